@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(accelcal VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Calibrate three-axis MEMS accelerometers with a rail, a caliper and gravity")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACCELCAL_WERROR "Treat compiler warnings as errors" OFF)
+option(ACCELCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACCELCAL_BUILD_TESTS "Build the test suite" ON)
+option(ACCELCAL_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Charts LinguistTools)
+qt_standard_project_setup()
+
+# Project-wide warning policy, applied per target through accelcal_warnings().
+add_library(accelcal_warnings INTERFACE)
+target_compile_options(accelcal_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                       -Wconversion -Wno-sign-conversion -Wdouble-promotion -Wformat=2)
+if(ACCELCAL_WERROR)
+    target_compile_options(accelcal_warnings INTERFACE -Werror)
+endif()
+if(ACCELCAL_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_definitions(ACCELCAL_VERSION="${PROJECT_VERSION}" QT_NO_KEYWORDS)
+
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+
+if(ACCELCAL_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

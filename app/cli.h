@@ -1,0 +1,49 @@
+#pragma once
+/// \file cli.h
+/// Headless verbs of the `accelcal` executable. Each verb is a function taking its arguments
+/// (without the program name and the verb) and returning the process exit code:
+///   0 ok, 1 failure at run time, 2 bad input or usage, 3 fit not determined.
+
+#include <QCommandLineParser>
+#include <QStringList>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace accelcal::cli {
+
+enum ExitCode : int { Ok = 0, Failure = 1, BadInput = 2, NotDetermined = 3 };
+
+struct Verb
+{
+    QString name;
+    QString summary;
+    std::function<int(const QStringList &args)> run;
+};
+
+/// All verbs registered so far, sorted by name.
+std::vector<Verb> &verbs();
+
+/// Registers a verb at static-initialisation time.
+struct Registrar
+{
+    Registrar(const char *name, const char *summary, int (*run)(const QStringList &));
+};
+
+/// Parses `args` for verb `name`, handling --help. Returns false if the caller should return
+/// `exitCode` at once (help printed, or a usage error reported on stderr).
+bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringList &args,
+               int &exitCode);
+
+/// Writes to stdout / stderr (UTF-8, flushed).
+void out(const QString &text);
+void err(const QString &text);
+
+/// "accelcal VERB: message" on stderr; returns `code`.
+int fail(const QString &verb, const QString &message, int code);
+
+} // namespace accelcal::cli
+
+#define ACCELCAL_VERB(ident, name, summary, fn)                                                    \
+    static const ::accelcal::cli::Registrar accelcal_verb_registrar_##ident(name, summary, fn)

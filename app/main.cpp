@@ -1,0 +1,65 @@
+// accelcal: the GUI without a verb, otherwise one headless verb (see `accelcal --help`).
+#include "app/cli.h"
+
+#include <QCoreApplication>
+
+#include <cstring>
+
+#if __has_include("ui/gui_main.h")
+#include "ui/gui_main.h"
+#define ACCELCAL_HAVE_GUI 1
+#endif
+
+using namespace accelcal;
+
+namespace {
+
+QString usage()
+{
+    QString text =
+        QStringLiteral(
+            "AccelCal %1: calibrate a three-axis accelerometer with a rail, a caliper and "
+            "gravity.\n\n"
+            "Usage: accelcal                 start the graphical application\n"
+            "       accelcal VERB [options]  run one step headless (accelcal VERB --help)\n"
+            "       accelcal --version | --help\n\nVerbs:\n")
+            .arg(QStringLiteral(ACCELCAL_VERSION));
+    for (const cli::Verb &v : cli::verbs())
+        text += QStringLiteral("  %1 %2\n").arg(v.name, -12).arg(v.summary);
+    text += QStringLiteral("\nExit codes: 0 ok, 1 failure, 2 bad input, 3 fit not determined.\n");
+    return text;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc >= 2 && argv[1][0] != '-') {
+        QCoreApplication app(argc, argv);
+        QCoreApplication::setApplicationName(QStringLiteral("accelcal"));
+        QCoreApplication::setApplicationVersion(QStringLiteral(ACCELCAL_VERSION));
+        QStringList args = QCoreApplication::arguments();
+        const QString verb = args.value(1);
+        args.remove(0, 2);
+        for (const cli::Verb &v : cli::verbs())
+            if (v.name == verb)
+                return v.run(args);
+        cli::err(QStringLiteral("accelcal: unknown verb '%1'\n\n").arg(verb) + usage());
+        return cli::BadInput;
+    }
+    if (argc >= 2 && (!std::strcmp(argv[1], "--version") || !std::strcmp(argv[1], "-v"))) {
+        cli::out(QStringLiteral("accelcal %1\n").arg(QStringLiteral(ACCELCAL_VERSION)));
+        return cli::Ok;
+    }
+    if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
+        cli::out(usage());
+        return cli::Ok;
+    }
+#ifdef ACCELCAL_HAVE_GUI
+    return ui::guiMain(argc, argv);
+#else
+    cli::err(QStringLiteral("accelcal: this build has no graphical application yet.\n\n") +
+             usage());
+    return cli::Failure;
+#endif
+}

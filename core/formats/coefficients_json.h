@@ -1,0 +1,34 @@
+#pragma once
+/// \file coefficients_json.h
+/// The `accelcal-coefficients` v1 file (DESIGN §5): the model in raw units, its 1σ, and how it
+/// was obtained. Other tools read this file: key names and the E12/E2 ordering are fixed.
+
+#include "core/model/sensor_model.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+
+namespace accelcal {
+
+struct CoefficientsFile
+{
+    QString sensorId;
+    QString units;              ///< the raw output's units, e.g. "counts"
+    SensorModel model;          ///< raw units → m/s², fixture frame
+    std::optional<Theta> sigma; ///< 1σ of every entry of Θ, same layout
+    QJsonObject fit;    ///< method, trials, condition, rms_static_mps2, ... (passed through)
+    QString createdUtc; ///< ISO 8601, e.g. 2026-12-12T10:00:00Z
+    QString software;   ///< "accelcal 0.1.0"
+};
+
+constexpr int kCoefficientsVersion = 1;
+
+QJsonObject toJson(const CoefficientsFile &c);
+/// Throws InputError naming the file and JSON path of anything wrong.
+CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &fileName);
+CoefficientsFile readCoefficientsFile(const QString &fileName);
+bool writeCoefficientsFile(const QString &fileName, const CoefficientsFile &c, QString &error);
+
+} // namespace accelcal

@@ -1,0 +1,210 @@
+#include "core/formats/json_util.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace accelcal::json {
+
+Path Path::key(const QString &k) const
+{
+    return Path(m_file, m_path.empty() ? k.toStdString() : m_path + "." + k.toStdString());
+}
+
+Path Path::index(qsizetype i) const
+{
+    return Path(m_file, m_path + "[" + std::to_string(i) + "]");
+}
+
+void Path::fail(const std::string &what) const
+{
+    throw InputError(m_file, (m_path.empty() ? std::string() : m_path + ": ") + what);
+}
+
+QJsonObject readObjectFile(const QString &fileName)
+{
+    QFile f(fileName);
+    const std::string name = fileName.toStdString();
+    if (!f.open(QIODevice::ReadOnly))
+        throw InputError(name, "cannot open for reading: " + f.errorString().toStdString());
+    const QByteArray bytes = f.readAll();
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
+    if (err.error != QJsonParseError::NoError) {
+        // Translate the byte offset into line:column for the user.
+        int line = 1, col = 1;
+        for (int i = 0; i < err.offset && i < bytes.size(); ++i) {
+            if (bytes[i] == '\n') {
+                ++line;
+                col = 1;
+            } else {
+                ++col;
+            }
+        }
+        throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(col),
+                         "malformed JSON: " + err.errorString().toStdString());
+    }
+    if (!doc.isObject())
+        throw InputError(name, "expected a JSON object at the top level");
+    return doc.object();
+}
+
+bool writeObjectFile(const QString &fileName, const QJsonObject &obj, QString &error)
+{
+    QSaveFile f(fileName);
+    if (!f.open(QIODevice::WriteOnly)) {
+        error = fileName + ": " + f.errorString();
+        return false;
+    }
+    f.write(QJsonDocument(obj).toJson(QJsonDocument::Indented));
+    if (!f.commit()) {
+        error = fileName + ": " + f.errorString();
+        return false;
+    }
+    return true;
+}
+
+QString typeName(const QJsonValue &v)
+{
+    switch (v.type()) {
+    case QJsonValue::Null:
+        return QStringLiteral("null");
+    case QJsonValue::Bool:
+        return QStringLiteral("a boolean");
+    case QJsonValue::Double:
+        return QStringLiteral("a number");
+    case QJsonValue::String:
+        return QStringLiteral("a string");
+    case QJsonValue::Array:
+        return QStringLiteral("an array");
+    case QJsonValue::Object:
+        return QStringLiteral("an object");
+    case QJsonValue::Undefined:
+        break;
+    }
+    return QStringLiteral("nothing");
+}
+
+const QJsonValue &require(const QJsonObject &o, const QString &k, const Path &p, QJsonValue &tmp)
+{
+    tmp = o.value(k);
+    if (tmp.isUndefined())
+        p.key(k).fail("required key is missing");
+    return tmp;
+}
+
+QString requireString(const QJsonObject &o, const QString &k, const Path &p)
+{
+    QJsonValue tmp;
+    const QJsonValue &v = require(o, k, p, tmp);
+    if (!v.isString())
+        p.key(k).fail("expected a string, found " + typeName(v).toStdString());
+    return v.toString();
+}
+
+static double checkedNumber(const QJsonValue &v, const Path &p)
+{
+    if (!v.isDouble())
+        p.fail("expected a number, found " + typeName(v).toStdString());
+    const double d = v.toDouble();
+    if (!std::isfinite(d))
+        p.fail("the number is not finite");
+    return d;
+}
+
+double requireNumber(const QJsonObject &o, const QString &k, const Path &p)
+{
+    QJsonValue tmp;
+    return checkedNumber(require(o, k, p, tmp), p.key(k));
+}
+
+double optionalNumber(const QJsonObject &o, const QString &k, const Path &p, double fallback)
+{
+    const QJsonValue v = o.value(k);
+    if (v.isUndefined() || v.isNull())
+        return fallback;
+    return checkedNumber(v, p.key(k));
+}
+
+QJsonObject requireObject(const QJsonObject &o, const QString &k, const Path &p)
+{
+    QJsonValue tmp;
+    const QJsonValue &v = require(o, k, p, tmp);
+    if (!v.isObject())
+        p.key(k).fail("expected an object, found " + typeName(v).toStdString());
+    return v.toObject();
+}
+
+QJsonArray requireArray(const QJsonObject &o, const QString &k, const Path &p)
+{
+    QJsonValue tmp;
+    const QJsonValue &v = require(o, k, p, tmp);
+    if (!v.isArray())
+        p.key(k).fail("expected an array, found " + typeName(v).toStdString());
+    return v.toArray();
+}
+
+double numberAt(const QJsonArray &a, qsizetype i, const Path &p)
+{
+    return checkedNumber(a.at(i), p.index(i));
+}
+
+Mat3 requireMat3(const QJsonObject &o, const QString &k, const Path &p)
+{
+    const QJsonArray rows = requireArray(o, k, p);
+    const Path pk = p.key(k);
+    if (rows.size() != 3)
+        pk.fail("expected a 3×3 matrix (3 rows), found " + std::to_string(rows.size()) + " rows");
+    Mat3 m;
+    for (qsizetype r = 0; r < 3; ++r) {
+        if (!rows.at(r).isArray() || rows.at(r).toArray().size() != 3)
+            pk.index(r).fail("expected a row of 3 numbers");
+        const QJsonArray row = rows.at(r).toArray();
+        for (qsizetype c = 0; c < 3; ++c)
+            m(r, c) = numberAt(row, c, pk.index(r));
+    }
+    return m;
+}
+
+Vec3 requireVec3(const QJsonObject &o, const QString &k, const Path &p)
+{
+    const QJsonArray a = requireArray(o, k, p);
+    if (a.size() != 3)
+        p.key(k).fail("expected 3 numbers, found " + std::to_string(a.size()));
+    return Vec3(numberAt(a, 0, p.key(k)), numberAt(a, 1, p.key(k)), numberAt(a, 2, p.key(k)));
+}
+
+void checkFormat(const QJsonObject &o, const QString &format, int maxVersion, const Path &p)
+{
+    const QString f = requireString(o, QStringLiteral("format"), p);
+    if (f != format)
+        p.key(QStringLiteral("format"))
+            .fail("unknown format '" + f.toStdString() + "' (expected '" + format.toStdString() +
+                  "')");
+    const double v = requireNumber(o, QStringLiteral("version"), p);
+    if (v != std::floor(v) || v < 1)
+        p.key(QStringLiteral("version")).fail("expected a positive whole number");
+    if (v > maxVersion)
+        p.key(QStringLiteral("version"))
+            .fail("version " + std::to_string(static_cast<int>(v)) +
+                  " is newer than this AccelCal understands (up to " + std::to_string(maxVersion) +
+                  "); update AccelCal");
+}
+
+QJsonArray toJson(const Mat3 &m)
+{
+    QJsonArray rows;
+    for (int r = 0; r < 3; ++r)
+        rows.append(QJsonArray{m(r, 0), m(r, 1), m(r, 2)});
+    return rows;
+}
+
+QJsonArray toJson(const Vec3 &v)
+{
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+} // namespace accelcal::json

@@ -1,0 +1,35 @@
+#pragma once
+/// \file samples.h
+/// A recorded stream: device time in seconds (strictly increasing) and raw output E in the
+/// sensor's own units (counts, volts, g: whatever the device prints).
+
+#include "core/model/sensor_model.h"
+
+#include <string>
+#include <vector>
+
+namespace accelcal {
+
+struct SampleSeries
+{
+    std::vector<double> t;    ///< s, device clock, strictly increasing
+    std::vector<Vec3> e;      ///< raw output, device units
+    std::vector<double> gaps; ///< device times (s) after which the recorder marked a gap
+
+    std::size_t size() const { return t.size(); }
+    bool empty() const { return t.empty(); }
+    void reserve(std::size_t n)
+    {
+        t.reserve(n);
+        e.reserve(n);
+    }
+    void push(double time, const Vec3 &raw)
+    {
+        t.push_back(time);
+        e.push_back(raw);
+    }
+    /// Index of the first sample with t >= time (size() if none).
+    std::size_t lowerBound(double time) const;
+};
+
+} // namespace accelcal

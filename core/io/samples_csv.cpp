@@ -1,0 +1,283 @@
+#include "core/io/samples_csv.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+namespace accelcal {
+
+std::size_t SampleSeries::lowerBound(double time) const
+{
+    return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), time) - t.begin());
+}
+
+namespace {
+
+const char *const kColumnNames[4] = {"t", "ex", "ey", "ez"};
+
+bool isSpace(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r';
+}
+
+std::string_view trim(std::string_view s)
+{
+    while (!s.empty() && (isSpace(s.front()) || s.front() == '\n'))
+        s.remove_prefix(1);
+    while (!s.empty() && (isSpace(s.back()) || s.back() == '\n'))
+        s.remove_suffix(1);
+    return s;
+}
+
+std::string shorten(std::string_view s)
+{
+    constexpr std::size_t kMax = 40;
+    std::string out(s.substr(0, kMax));
+    if (s.size() > kMax)
+        out += "...";
+    return out;
+}
+
+/// Splits one data line into exactly four numbers. Returns an empty string on success, else the
+/// reason (without location).
+std::string parseLine(std::string_view line, bool commaSeparated, double out[4])
+{
+    const char *p = line.data();
+    const char *const end = line.data() + line.size();
+    int col = 0;
+    while (true) {
+        while (p < end && isSpace(*p))
+            ++p;
+        if (p == end)
+            break;
+        if (col == 4) {
+            int extra = 1;
+            for (const char *q = p; q < end; ++q)
+                extra += (*q == (commaSeparated ? ',' : ' ')) ? 1 : 0;
+            return "expected 4 columns (t,ex,ey,ez), found " + std::to_string(4 + extra);
+        }
+        const char *start = p;
+        if (*p == '+')
+            ++p;
+        double v = 0.0;
+        const auto res = std::from_chars(p, end, v);
+        const char *fieldEnd = res.ptr;
+        if (res.ec == std::errc::result_out_of_range)
+            return std::string("column ") + kColumnNames[col] + ": value '" +
+                   shorten(std::string_view(start, static_cast<std::size_t>(end - start))) +
+                   "' is out of range";
+        if (res.ec != std::errc() || (fieldEnd < end && !isSpace(*fieldEnd) && *fieldEnd != ',')) {
+            const char *stop = start;
+            while (stop < end && *stop != ',' && !isSpace(*stop))
+                ++stop;
+            return std::string("column ") + kColumnNames[col] + ": '" +
+                   shorten(std::string_view(start, static_cast<std::size_t>(stop - start))) +
+                   "' is not a number";
+        }
+        if (!std::isfinite(v))
+            return std::string("column ") + kColumnNames[col] + ": value is " +
+                   (std::isnan(v) ? "NaN" : "infinite") + ", which no sensor reports";
+        out[col++] = v;
+        p = fieldEnd;
+        while (p < end && isSpace(*p))
+            ++p;
+        if (p < end && *p == ',') {
+            if (!commaSeparated)
+                return "mixed separators: commas in a whitespace-separated file";
+            ++p;
+            if (col == 4) {
+                while (p < end && isSpace(*p))
+                    ++p;
+                if (p == end)
+                    return "trailing comma after the last column";
+            }
+        } else if (commaSeparated && p < end && col < 4) {
+            return "expected a comma after column " + std::string(kColumnNames[col - 1]);
+        }
+    }
+    if (col < 4)
+        return "expected 4 columns (t,ex,ey,ez), found " + std::to_string(col);
+    return {};
+}
+
+bool parseHeader(std::string_view line, std::string &why)
+{
+    std::string_view rest = line;
+    for (int col = 0; col < 4; ++col) {
+        const std::size_t comma = rest.find(',');
+        std::string_view name = trim(rest.substr(0, comma));
+        if (name != kColumnNames[col]) {
+            why = "expected the header 't,ex,ey,ez', found '" + shorten(trim(line)) + "'";
+            return false;
+        }
+        if (col < 3) {
+            if (comma == std::string_view::npos) {
+                why = "expected the header 't,ex,ey,ez', found '" + shorten(trim(line)) + "'";
+                return false;
+            }
+            rest.remove_prefix(comma + 1);
+        } else if (comma != std::string_view::npos) {
+            why = "the header has more than the 4 columns t,ex,ey,ez";
+            return false;
+        }
+    }
+    return true;
+}
+
+void noteGapMarker(std::string_view comment, SampleSeries &samples)
+{
+    // Recorder marker: "# gap after t=12.345 ..."
+    constexpr std::string_view key = "gap after t=";
+    const std::size_t pos = comment.find(key);
+    if (pos == std::string_view::npos)
+        return;
+    const char *p = comment.data() + pos + key.size();
+    double v = 0.0;
+    if (std::from_chars(p, comment.data() + comment.size(), v).ec == std::errc())
+        samples.gaps.push_back(v);
+}
+
+} // namespace
+
+CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name)
+{
+    CsvReadResult result;
+    SampleSeries &s = result.samples;
+    s.reserve(text.size() / 28 + 16);
+
+    enum class State { Header, Data };
+    State state = State::Header;
+    bool comma = true;
+    long long lineNo = 0;
+    long long prevLine = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t nl = text.find('\n', pos);
+        const bool terminated = nl != std::string_view::npos;
+        if (!terminated)
+            nl = text.size();
+        std::string_view line = text.substr(pos, nl - pos);
+        pos = nl + 1;
+        ++lineNo;
+        const std::string_view trimmed = trim(line);
+        if (trimmed.empty())
+            continue;
+        if (trimmed.front() == '#') {
+            noteGapMarker(trimmed, s);
+            continue;
+        }
+        if (state == State::Header) {
+            state = State::Data;
+            const char c = trimmed.front();
+            const bool numeric = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
+            if (!numeric) {
+                std::string why;
+                if (!parseHeader(trimmed, why))
+                    throw InputError(fileLine(name, lineNo), why);
+                continue;
+            }
+            result.headerless = true;
+            comma = trimmed.find(',') != std::string_view::npos;
+        }
+        double v[4];
+        const std::string why = parseLine(line, comma, v);
+        if (!why.empty() || !terminated) {
+            if (!terminated) {
+                result.notes.push_back(fileLine(name, lineNo) +
+                                       ": the last line has no line end (a torn write?) "
+                                       "and was ignored");
+                break;
+            }
+            throw InputError(fileLine(name, lineNo), why);
+        }
+        if (!s.t.empty() && !(v[0] > s.t.back())) {
+            const std::string kind = v[0] == s.t.back() ? "repeats" : "goes back before";
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "t = %.9g %s the previous sample's t = %.9g (line %lld): "
+                          "t must be strictly increasing",
+                          v[0], kind.c_str(), s.t.back(), prevLine);
+            throw InputError(fileLine(name, lineNo), buf);
+        }
+        s.push(v[0], Vec3(v[1], v[2], v[3]));
+        prevLine = lineNo;
+    }
+    if (state == State::Header)
+        throw InputError(name, "no header and no samples: the file is empty");
+    if (s.empty())
+        throw InputError(name, "the file has a header but no samples");
+    return result;
+}
+
+CsvReadResult readSamplesCsv(const std::string &path)
+{
+    std::unique_ptr<std::FILE, int (*)(std::FILE *)> f(std::fopen(path.c_str(), "rb"),
+                                                       &std::fclose);
+    if (!f)
+        throw InputError(path, "cannot open the samples file for reading");
+    std::string buffer;
+    if (std::fseek(f.get(), 0, SEEK_END) == 0) {
+        const long size = std::ftell(f.get());
+        if (size > 0)
+            buffer.resize(static_cast<std::size_t>(size));
+        std::rewind(f.get());
+    }
+    const std::size_t got = std::fread(buffer.data(), 1, buffer.size(), f.get());
+    if (got != buffer.size())
+        throw InputError(path, "read error: the file could not be read completely");
+    return parseSamplesCsv(buffer, path);
+}
+
+std::string formatSampleLine(double t, const Vec3 &e)
+{
+    char buf[160];
+    char *p = buf;
+    char *const end = buf + sizeof buf;
+    auto put = [&](double v, bool fixedTime) {
+        std::to_chars_result r = fixedTime
+                                     ? std::to_chars(p, end, v, std::chars_format::general, 17)
+                                     : std::to_chars(p, end, v);
+        p = r.ptr;
+    };
+    put(t, true);
+    for (int i = 0; i < 3; ++i) {
+        *p++ = ',';
+        put(e[i], false);
+    }
+    return std::string(buf, static_cast<std::size_t>(p - buf));
+}
+
+bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::string &error,
+                     const std::vector<std::string> &comments)
+{
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        error = path + ": cannot open for writing";
+        return false;
+    }
+    for (const std::string &c : comments)
+        out << "# " << c << '\n';
+    out << "t,ex,ey,ez\n";
+    std::string chunk;
+    chunk.reserve(1 << 16);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        chunk += formatSampleLine(samples.t[i], samples.e[i]);
+        chunk += '\n';
+        if (chunk.size() > (1 << 16) - 200) {
+            out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+            chunk.clear();
+        }
+    }
+    out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    out.flush();
+    if (!out) {
+        error = path + ": write failed (disk full?)";
+        return false;
+    }
+    return true;
+}
+
+} // namespace accelcal

@@ -1,0 +1,40 @@
+#pragma once
+/// \file samples_csv.h
+/// Samples files (DESIGN §5): optional `#` comment lines, a header `t,ex,ey,ez`, then one
+/// sample per line with t in seconds, strictly increasing. Also accepted: whitespace-separated
+/// `t x y z` files without a header (as imu_tk and many loggers write them).
+/// A torn last line (no newline, unparsable: the recorder was killed mid-write) is ignored with a
+/// note; anything else malformed is refused with an InputError naming file, line and problem.
+
+#include "core/io/input_error.h"
+#include "core/io/samples.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace accelcal {
+
+struct CsvReadResult
+{
+    SampleSeries samples;
+    std::vector<std::string> notes; ///< non-fatal remarks (torn last line, gap markers, ...)
+    bool headerless = false;        ///< the file had no `t,ex,ey,ez` header (whitespace import)
+};
+
+/// Parses a whole samples file held in memory. `name` is used in messages.
+/// Throws InputError on malformed content.
+CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name);
+
+/// Reads and parses a samples file. Throws InputError (also for unreadable files).
+CsvReadResult readSamplesCsv(const std::string &path);
+
+/// Writes `t,ex,ey,ez` with full precision (17 significant digits for t, shortest round-trip for
+/// the values). Returns false with `error` set if the file cannot be written.
+bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::string &error,
+                     const std::vector<std::string> &comments = {});
+
+/// Formats one sample line (no newline) exactly as writeSamplesCsv does.
+std::string formatSampleLine(double t, const Vec3 &e);
+
+} // namespace accelcal

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Test)
+
+# accelcal_test(NAME LIBS...): tests/tst_NAME.cpp, a GoogleTest executable, registered with ctest.
+# Every test runs with QT_QPA_PLATFORM=offscreen and knows where the accelcal executable is.
+function(accelcal_test name)
+    add_executable(tst_${name} tst_${name}.cpp ${ACCELCAL_TEST_SUPPORT})
+    target_link_libraries(tst_${name} PRIVATE GTest::gtest_main ${ARGN} accelcal_warnings)
+    target_include_directories(tst_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(tst_${name} PRIVATE
+        ACCELCAL_EXE="$<TARGET_FILE:accelcal>"
+        ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    add_dependencies(tst_${name} accelcal)
+    add_test(NAME ${name} COMMAND tst_${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                         TIMEOUT 600)
+endfunction()
+
+set(ACCELCAL_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_runner.cpp)
+
+accelcal_test(sensor_model accelcal_core)
+accelcal_test(samples_csv accelcal_core)
+accelcal_test(coefficients_json accelcal_qtio)
+
+if(ACCELCAL_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+# accelcal_benchmark(NAME LIBS...): tests/bench/bench_NAME.cpp, built as bench_NAME (not run by ctest).
+function(accelcal_benchmark name)
+    add_executable(bench_${name} bench_${name}.cpp)
+    target_link_libraries(bench_${name} PRIVATE benchmark::benchmark ${ARGN} accelcal_warnings)
+    set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endfunction()
+
+accelcal_benchmark(csv accelcal_core)

@@ -1,0 +1,107 @@
+#include "core/io/samples_csv.h"
+#include "support/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace accelcal;
+
+namespace {
+
+std::string errorOf(const std::string &text)
+{
+    try {
+        parseSamplesCsv(text, "s.csv");
+    } catch (const InputError &e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+} // namespace
+
+TEST(SamplesCsv, ReadsHeaderCommentsAndValues)
+{
+    const auto r = parseSamplesCsv("# sensor X\n# gap after t=0.02 (port)\nt,ex,ey,ez\n"
+                                   "0.0,1,2,3\n0.01,-4.5,5e2,+6\r\n0.03, 7 , 8 ,9\n",
+                                   "s.csv");
+    ASSERT_EQ(r.samples.size(), 3u);
+    EXPECT_FALSE(r.headerless);
+    EXPECT_EQ(r.samples.t[1], 0.01);
+    EXPECT_EQ(r.samples.e[1], Vec3(-4.5, 500, 6));
+    EXPECT_EQ(r.samples.e[2], Vec3(7, 8, 9));
+    ASSERT_EQ(r.samples.gaps.size(), 1u);
+    EXPECT_EQ(r.samples.gaps[0], 0.02);
+    EXPECT_TRUE(r.notes.empty());
+}
+
+TEST(SamplesCsv, ReadsHeaderlessWhitespaceFiles)
+{
+    const auto r = parseSamplesCsv("   2.98e-02   3.3108e+04   3.3329e+04   3.6429e+04\n"
+                                   "\t3.98e-02\t33096 33336  36437\n",
+                                   "x.txt");
+    ASSERT_EQ(r.samples.size(), 2u);
+    EXPECT_TRUE(r.headerless);
+    EXPECT_EQ(r.samples.e[0], Vec3(33108, 33329, 36429));
+}
+
+TEST(SamplesCsv, TornLastLineIsIgnoredWithANote)
+{
+    const auto r = parseSamplesCsv("t,ex,ey,ez\n0,1,2,3\n0.01,1,2,3\n0.02,1,2", "s.csv");
+    EXPECT_EQ(r.samples.size(), 2u);
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_NE(r.notes[0].find("s.csv:4"), std::string::npos);
+    EXPECT_NE(r.notes[0].find("torn"), std::string::npos);
+}
+
+TEST(SamplesCsv, RejectsEveryMalformedCaseWithFileLineAndReason)
+{
+    EXPECT_EQ(errorOf("t,ex,ey\n0,1,2\n"),
+              "s.csv:1: expected the header 't,ex,ey,ez', found 't,ex,ey'");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2\n"), "s.csv:2: expected 4 columns (t,ex,ey,ez), found 3");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,3,4\n"),
+              "s.csv:2: expected 4 columns (t,ex,ey,ez), found 5");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,abc,3\n"), "s.csv:2: column ey: 'abc' is not a number");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,nan,3\n"),
+              "s.csv:2: column ey: value is NaN, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,inf\n"),
+              "s.csv:2: column ez: value is infinite, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,3\n0,1,2,3\n"),
+              "s.csv:3: t = 0 repeats the previous sample's t = 0 (line 2): t must be strictly "
+              "increasing");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n1,1,2,3\n# c\n0.5,1,2,3\n"),
+              "s.csv:4: t = 0.5 goes back before the previous sample's t = 1 (line 2): t must be "
+              "strictly increasing");
+    EXPECT_EQ(errorOf(""), "s.csv: no header and no samples: the file is empty");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n"), "s.csv: the file has a header but no samples");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,3,\n"), "s.csv:2: trailing comma after the last column");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n\x01\xff\xfe,1,2,3\n"),
+              "s.csv:2: column t: '\x01\xff\xfe' is not a number");
+}
+
+TEST(SamplesCsv, WriteThenReadRoundTripsExactly)
+{
+    SampleSeries s;
+    s.push(0.1, Vec3(1.0 / 3.0, -2e-300, 12345678.9));
+    s.push(1e5 + 1e-9, Vec3(0, -0.0, 1e300));
+    const std::string path = test::scratchDir() + "/rt.csv";
+    std::string error;
+    ASSERT_TRUE(writeSamplesCsv(path, s, error, {"made by a test"})) << error;
+    const auto r = readSamplesCsv(path);
+    ASSERT_EQ(r.samples.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(r.samples.t[i], s.t[i]);
+        EXPECT_EQ(r.samples.e[i], s.e[i]);
+    }
+}
+
+TEST(SamplesCsv, MissingFileIsNamed)
+{
+    try {
+        readSamplesCsv("/nonexistent/x.csv");
+        FAIL() << "accepted a missing file";
+    } catch (const InputError &e) {
+        EXPECT_STREQ(e.what(), "/nonexistent/x.csv: cannot open the samples file for reading");
+    }
+}
