@@ -16,7 +16,11 @@ std::size_t SampleSeries::lowerBound(double time) const
 
 namespace {
 
-const char *const kColumnNames[4] = {"t", "ex", "ey", "ez"};
+std::string headerText(const CsvColumns &cols)
+{
+    return std::string(cols.names[0]) + "," + cols.names[1] + "," + cols.names[2] + "," +
+           cols.names[3];
+}
 
 bool isSpace(char c)
 {
@@ -43,7 +47,8 @@ std::string shorten(std::string_view s)
 
 /// Splits one data line into exactly four numbers. Returns an empty string on success, else the
 /// reason (without location).
-std::string parseLine(std::string_view line, bool commaSeparated, double out[4])
+std::string parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols,
+                      double out[4])
 {
     const char *p = line.data();
     const char *const end = line.data() + line.size();
@@ -57,7 +62,8 @@ std::string parseLine(std::string_view line, bool commaSeparated, double out[4])
             int extra = 1;
             for (const char *q = p; q < end; ++q)
                 extra += (*q == (commaSeparated ? ',' : ' ')) ? 1 : 0;
-            return "expected 4 columns (t,ex,ey,ez), found " + std::to_string(4 + extra);
+            return "expected 4 columns (" + headerText(cols) + "), found " +
+                   std::to_string(4 + extra);
         }
         const char *start = p;
         if (*p == '+')
@@ -66,19 +72,19 @@ std::string parseLine(std::string_view line, bool commaSeparated, double out[4])
         const auto res = std::from_chars(p, end, v);
         const char *fieldEnd = res.ptr;
         if (res.ec == std::errc::result_out_of_range)
-            return std::string("column ") + kColumnNames[col] + ": value '" +
+            return std::string("column ") + cols.names[col] + ": value '" +
                    shorten(std::string_view(start, static_cast<std::size_t>(end - start))) +
                    "' is out of range";
         if (res.ec != std::errc() || (fieldEnd < end && !isSpace(*fieldEnd) && *fieldEnd != ',')) {
             const char *stop = start;
             while (stop < end && *stop != ',' && !isSpace(*stop))
                 ++stop;
-            return std::string("column ") + kColumnNames[col] + ": '" +
+            return std::string("column ") + cols.names[col] + ": '" +
                    shorten(std::string_view(start, static_cast<std::size_t>(stop - start))) +
                    "' is not a number";
         }
         if (!std::isfinite(v))
-            return std::string("column ") + kColumnNames[col] + ": value is " +
+            return std::string("column ") + cols.names[col] + ": value is " +
                    (std::isnan(v) ? "NaN" : "infinite") + ", which no sensor reports";
         out[col++] = v;
         p = fieldEnd;
@@ -95,32 +101,34 @@ std::string parseLine(std::string_view line, bool commaSeparated, double out[4])
                     return "trailing comma after the last column";
             }
         } else if (commaSeparated && p < end && col < 4) {
-            return "expected a comma after column " + std::string(kColumnNames[col - 1]);
+            return "expected a comma after column " + std::string(cols.names[col - 1]);
         }
     }
     if (col < 4)
-        return "expected 4 columns (t,ex,ey,ez), found " + std::to_string(col);
+        return "expected 4 columns (" + headerText(cols) + "), found " + std::to_string(col);
     return {};
 }
 
-bool parseHeader(std::string_view line, std::string &why)
+bool parseHeader(std::string_view line, const CsvColumns &cols, std::string &why)
 {
     std::string_view rest = line;
     for (int col = 0; col < 4; ++col) {
         const std::size_t comma = rest.find(',');
         std::string_view name = trim(rest.substr(0, comma));
-        if (name != kColumnNames[col]) {
-            why = "expected the header 't,ex,ey,ez', found '" + shorten(trim(line)) + "'";
+        if (name != cols.names[col]) {
+            why = "expected the header '" + headerText(cols) + "', found '" + shorten(trim(line)) +
+                  "'";
             return false;
         }
         if (col < 3) {
             if (comma == std::string_view::npos) {
-                why = "expected the header 't,ex,ey,ez', found '" + shorten(trim(line)) + "'";
+                why = "expected the header '" + headerText(cols) + "', found '" +
+                      shorten(trim(line)) + "'";
                 return false;
             }
             rest.remove_prefix(comma + 1);
         } else if (comma != std::string_view::npos) {
-            why = "the header has more than the 4 columns t,ex,ey,ez";
+            why = "the header has more than the 4 columns " + headerText(cols);
             return false;
         }
     }
@@ -142,7 +150,8 @@ void noteGapMarker(std::string_view comment, SampleSeries &samples)
 
 } // namespace
 
-CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name)
+CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
+                              const CsvColumns &columns)
 {
     CsvReadResult result;
     SampleSeries &s = result.samples;
@@ -175,7 +184,7 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name)
             const bool numeric = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
             if (!numeric) {
                 std::string why;
-                if (!parseHeader(trimmed, why))
+                if (!parseHeader(trimmed, columns, why))
                     throw InputError(fileLine(name, lineNo), why);
                 continue;
             }
@@ -183,7 +192,7 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name)
             comma = trimmed.find(',') != std::string_view::npos;
         }
         double v[4];
-        const std::string why = parseLine(line, comma, v);
+        const std::string why = parseLine(line, comma, columns, v);
         if (!why.empty() || !terminated) {
             if (!terminated) {
                 result.notes.push_back(fileLine(name, lineNo) +
@@ -212,7 +221,7 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name)
     return result;
 }
 
-CsvReadResult readSamplesCsv(const std::string &path)
+CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns)
 {
     std::unique_ptr<std::FILE, int (*)(std::FILE *)> f(std::fopen(path.c_str(), "rb"),
                                                        &std::fclose);
@@ -228,7 +237,7 @@ CsvReadResult readSamplesCsv(const std::string &path)
     const std::size_t got = std::fread(buffer.data(), 1, buffer.size(), f.get());
     if (got != buffer.size())
         throw InputError(path, "read error: the file could not be read completely");
-    return parseSamplesCsv(buffer, path);
+    return parseSamplesCsv(buffer, path, columns);
 }
 
 std::string formatSampleLine(double t, const Vec3 &e)

@@ -22,12 +22,22 @@ struct CsvReadResult
     bool headerless = false;        ///< the file had no `t,ex,ey,ez` header (whitespace import)
 };
 
+/// The four column names of a file: {"t","ex","ey","ez"} for samples, {"t","fx","fy","fz"} for
+/// table reference files (specific force, m/s², fixture frame). Same rules for both.
+struct CsvColumns
+{
+    const char *names[4];
+};
+constexpr CsvColumns kSampleColumns{{"t", "ex", "ey", "ez"}};
+constexpr CsvColumns kReferenceColumns{{"t", "fx", "fy", "fz"}};
+
 /// Parses a whole samples file held in memory. `name` is used in messages.
 /// Throws InputError on malformed content.
-CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name);
+CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
+                              const CsvColumns &columns = kSampleColumns);
 
 /// Reads and parses a samples file. Throws InputError (also for unreadable files).
-CsvReadResult readSamplesCsv(const std::string &path);
+CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns = kSampleColumns);
 
 /// Writes `t,ex,ey,ez` with full precision (17 significant digits for t, shortest round-trip for
 /// the values). Returns false with `error` set if the file cannot be written.
