@@ -1,0 +1,132 @@
+// accelcal simulate: a simulated session with known truth (samples.csv, session.json,
+// truth.json), deterministic per seed.
+#include "app/cli.h"
+#include "core/formats/coefficients_json.h"
+#include "core/formats/session_json.h"
+#include "core/sim/session_sim.h"
+
+#include <QDateTime>
+#include <QDir>
+
+using namespace accelcal;
+
+namespace {
+
+bool numberOption(const QCommandLineParser &p, const QString &name, double &value, double lo,
+                  double hi, QString &error)
+{
+    if (!p.isSet(name))
+        return true;
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    if (!ok || !(v >= lo && v <= hi)) {
+        error = QStringLiteral("--%1 '%2' must be a number from %3 to %4")
+                    .arg(name, p.value(name))
+                    .arg(lo)
+                    .arg(hi);
+        return false;
+    }
+    value = v;
+    return true;
+}
+
+int run(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Simulate a calibration session with known truth."));
+    const QString plans = QString::fromStdString([] {
+        std::string s;
+        for (const std::string &n : planNames())
+            s += (s.empty() ? "" : "|") + n;
+        return s;
+    }());
+    p.addOptions({
+        {QStringLiteral("out"),
+         QStringLiteral("Folder to write samples.csv, session.json, truth.json."),
+         QStringLiteral("DIR")},
+        {QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."), QStringLiteral("N")},
+        {QStringLiteral("plan"), QStringLiteral("Trial plan: %1 (default recommended).").arg(plans),
+         QStringLiteral("NAME")},
+        {QStringLiteral("noise"), QStringLiteral("White noise, raw counts 1σ (default 4)."),
+         QStringLiteral("COUNTS")},
+        {QStringLiteral("placement-error"),
+         QStringLiteral("Fixture placement error, degrees 1σ per axis (default 0.1)."),
+         QStringLiteral("DEG")},
+        {QStringLiteral("wobble"),
+         QStringLiteral("Carriage tilt wobble while sliding, degrees (default 0.05)."),
+         QStringLiteral("DEG")},
+        {QStringLiteral("caliper-sigma"), QStringLiteral("Caliper error, mm 1σ (default 0.02)."),
+         QStringLiteral("MM")},
+        {QStringLiteral("rate"), QStringLiteral("Sample rate, Hz (default 100)."),
+         QStringLiteral("HZ")},
+        {QStringLiteral("noise-free"),
+         QStringLiteral("Turn every error source off (noise, quantisation, jitter, placement, "
+                        "wobble, caliper).")},
+        {QStringLiteral("linear-truth"), QStringLiteral("The true sensor has no A and S terms.")},
+    });
+    int code = 0;
+    if (!cli::parseArgs(p, QStringLiteral("simulate"), args, code))
+        return code;
+    if (!p.isSet(QStringLiteral("out")))
+        return cli::fail(QStringLiteral("simulate"), QStringLiteral("--out DIR is required"),
+                         cli::BadInput);
+
+    sim::SessionSimOptions opt;
+    opt.bench.placementErrorDeg = 0.1;
+    opt.bench.wobbleDeg = 0.05;
+    opt.bench.caliperSigmaMm = 0.02;
+    if (p.isSet(QStringLiteral("noise-free")))
+        opt = sim::noiseFreeOptions();
+    QString error;
+    double seed = 1;
+    if (!numberOption(p, QStringLiteral("seed"), seed, 0, 4e9, error) ||
+        !numberOption(p, QStringLiteral("noise"), opt.truth.noise, 0, 1e4, error) ||
+        !numberOption(p, QStringLiteral("placement-error"), opt.bench.placementErrorDeg, 0, 10,
+                      error) ||
+        !numberOption(p, QStringLiteral("wobble"), opt.bench.wobbleDeg, 0, 10, error) ||
+        !numberOption(p, QStringLiteral("caliper-sigma"), opt.bench.caliperSigmaMm, 0, 10, error) ||
+        !numberOption(p, QStringLiteral("rate"), opt.bench.rateHz, 10, 10000, error))
+        return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
+    opt.truth.quadratic = !p.isSet(QStringLiteral("linear-truth"));
+    std::vector<PlannedTrial> plan;
+    const QString planName = p.value(QStringLiteral("plan")).isEmpty()
+                                 ? QStringLiteral("recommended")
+                                 : p.value(QStringLiteral("plan"));
+    if (!planByName(planName.toStdString(), plan))
+        return cli::fail(QStringLiteral("simulate"),
+                         QStringLiteral("unknown plan '%1' (expected %2)").arg(planName, plans),
+                         cli::BadInput);
+
+    const sim::SimulatedSession s =
+        sim::simulateSession(plan, opt, static_cast<std::uint64_t>(seed));
+    const QDir dir(p.value(QStringLiteral("out")));
+    if (!QDir().mkpath(dir.path()))
+        return cli::fail(QStringLiteral("simulate"),
+                         QStringLiteral("cannot create folder '%1'").arg(dir.path()), cli::Failure);
+    std::string werr;
+    if (!writeSamplesCsv(dir.filePath(QStringLiteral("samples.csv")).toStdString(), s.samples, werr,
+                         {"simulated by accelcal " ACCELCAL_VERSION ", plan " +
+                          planName.toStdString() + ", seed " +
+                          std::to_string(static_cast<long long>(seed))}))
+        return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr), cli::Failure);
+    if (!writeSessionFile(dir.filePath(QStringLiteral("session.json")), s.info, error))
+        return cli::fail(QStringLiteral("simulate"), error, cli::Failure);
+    CoefficientsFile truth;
+    truth.sensorId = QString::fromStdString(s.info.sensorId);
+    truth.units = QStringLiteral("counts");
+    truth.model = s.truth.model;
+    truth.fit = QJsonObject{{QStringLiteral("method"), QStringLiteral("simulation truth")}};
+    truth.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    truth.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    if (!writeCoefficientsFile(dir.filePath(QStringLiteral("truth.json")), truth, error))
+        return cli::fail(QStringLiteral("simulate"), error, cli::Failure);
+    cli::out(QStringLiteral("wrote %1 samples, %2 trials (plan %3) to %4\n")
+                 .arg(s.samples.size())
+                 .arg(s.info.trials.size())
+                 .arg(planName, dir.path()));
+    return cli::Ok;
+}
+
+} // namespace
+
+ACCELCAL_VERB(simulate, "simulate", "write a simulated session with known truth", run);

@@ -1,0 +1,42 @@
+#pragma once
+/// \file session_json.h
+/// The `accelcal-session` v1 manifest (DESIGN §5). Paths inside are relative to the manifest's
+/// folder. Reading validates everything a fit relies on and names the JSON path of any problem.
+
+#include "core/io/samples_csv.h"
+#include "core/model/session.h"
+
+#include <QJsonObject>
+#include <QString>
+
+namespace accelcal {
+
+constexpr int kSessionVersion = 1;
+constexpr double kMinDistanceMm = 1.0;    ///< shorter slides are not a caliper reading
+constexpr double kMaxDistanceMm = 2000.0; ///< longer than any bench rail
+
+QJsonObject toJson(const SessionInfo &s);
+/// Throws InputError (file name and JSON path in the message).
+SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName);
+SessionInfo readSessionFile(const QString &fileName);
+bool writeSessionFile(const QString &fileName, const SessionInfo &s, QString &error);
+
+/// Checks the trial windows against the recording: inside it, with enough samples.
+/// Throws InputError naming the trial.
+void validateTrialsAgainstSamples(const SessionInfo &s, const SampleSeries &samples,
+                                  const std::string &fileName);
+
+/// A manifest with its samples loaded and checked.
+struct LoadedSession
+{
+    SessionInfo info;
+    SampleSeries samples;
+    QString folder;                 ///< the manifest's folder (paths resolve against it)
+    std::vector<std::string> notes; ///< non-fatal remarks from reading the samples
+    QString resolve(const std::string &relative) const;
+};
+
+/// Reads the manifest and its samples file. Throws InputError.
+LoadedSession loadSession(const QString &manifestPath);
+
+} // namespace accelcal

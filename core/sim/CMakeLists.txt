@@ -1,0 +1,1 @@
+target_sources(accelcal_core PRIVATE virtual_sensor.cpp motion.cpp bench.cpp session_sim.cpp)

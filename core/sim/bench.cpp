@@ -1,0 +1,79 @@
+#include "core/sim/bench.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace accelcal::sim {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+} // namespace
+
+Mat3 rotationFromVector(const Vec3 &w)
+{
+    const double angle = w.norm();
+    if (angle < 1e-300)
+        return Mat3::Identity();
+    return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+Bench::Bench(VirtualSensor sensor, BenchOptions options, std::uint64_t seed)
+    : m_sensor(std::move(sensor)), m_opt(options), m_rng(seed), m_nextNominal(options.startTime)
+{
+}
+
+void Bench::setPose(const Mat3 &nominalR)
+{
+    std::normal_distribution<double> n(0.0, m_opt.placementErrorDeg * kDeg);
+    const Vec3 delta(n(m_rng), n(m_rng), n(m_rng));
+    m_trueR = nominalR * rotationFromVector(delta);
+}
+
+void Bench::startSlide(double distanceMm, double durationS)
+{
+    m_slide.emplace(distanceMm * 1e-3, durationS, m_nextNominal, m_opt.wiggle, m_rng);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    m_wobbleAxis = Vec3(u(m_rng), u(m_rng), 0.0).normalized();
+    std::normal_distribution<double> n(0.0, m_opt.caliperSigmaMm);
+    m_lastCaliperMm = std::round((distanceMm + n(m_rng)) * 100.0) / 100.0;
+}
+
+bool Bench::moving() const
+{
+    return m_slide && m_nextNominal >= m_slide->begin() && m_nextNominal <= m_slide->end();
+}
+
+Mat3 Bench::wobble(double t) const
+{
+    if (!m_slide || m_opt.wobbleDeg <= 0.0 || t <= m_slide->begin() || t >= m_slide->end())
+        return Mat3::Identity();
+    const double s = (t - m_slide->begin()) / (m_slide->end() - m_slide->begin());
+    const double envelope = std::sin(kPi * s) * std::sin(kPi * s);
+    const double angle = m_opt.wobbleDeg * kDeg * envelope * std::sin(6.0 * kPi * s);
+    return rotationFromVector(m_wobbleAxis * angle);
+}
+
+Vec3 Bench::specificForce(double t) const
+{
+    const double a = m_slide ? m_slide->accel(t) : 0.0;
+    const Mat3 R = wobble(t) * m_trueR;
+    return R.transpose() * Vec3(a, 0.0, m_opt.gravity);
+}
+
+void Bench::generate(double untilTime, SampleSeries &out)
+{
+    std::normal_distribution<double> jitter(0.0, m_opt.jitter);
+    const double period = 1.0 / m_opt.rateHz;
+    while (m_nextNominal <= untilTime) {
+        double t = m_nextNominal + (m_opt.jitter > 0.0 && m_index > 0 ? jitter(m_rng) : 0.0);
+        if (!out.empty() && t <= out.t.back())
+            t = out.t.back() + 1e-9;
+        out.push(t, m_sensor.raw(specificForce(t)));
+        ++m_index;
+        m_nextNominal = m_opt.startTime + static_cast<double>(m_index) * period;
+    }
+}
+
+} // namespace accelcal::sim

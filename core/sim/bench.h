@@ -1,0 +1,70 @@
+#pragma once
+/// \file bench.h
+/// A simulated bench: the virtual sensor in the fixture on the rail carriage, sampled at the
+/// device's own rate (device timestamps with jitter). Event-driven and deterministic per seed,
+/// so the same code drives batch sessions (`accelcal simulate`) and the real-time virtual
+/// serial device. Specific force at the sensor: f = R(t)ᵀ·([a(t) 0 0]ᵀ − g_rail),
+/// g_rail = [0 0 −g], R(t) = wobble(t)·R_true (fixture → rail).
+
+#include "core/io/samples.h"
+#include "core/sim/motion.h"
+#include "core/sim/virtual_sensor.h"
+
+#include <optional>
+
+namespace accelcal::sim {
+
+struct BenchOptions
+{
+    double rateHz = 100.0;          ///< nominal sample rate
+    double jitter = 5e-6;           ///< 1σ sample-time jitter, s (device clock is exact)
+    double gravity = 9.80665;       ///< m/s²
+    double placementErrorDeg = 0.0; ///< 1σ per axis of the fixture placement error
+    double wobbleDeg = 0.0;         ///< amplitude of carriage tilt while sliding
+    double caliperSigmaMm = 0.0;    ///< 1σ of the caliper reading (readings round to 0.01 mm)
+    double wiggle = 0.15;           ///< hand-push imperfection of the slide profile (0 = none)
+    double startTime = 0.0;         ///< device time of the first sample, s
+};
+
+class Bench
+{
+public:
+    Bench(VirtualSensor sensor, BenchOptions options, std::uint64_t seed);
+
+    /// Mounts the fixture in the nominal pose R (fixture → rail); the true pose differs by the
+    /// placement error. Takes effect for samples after now().
+    void setPose(const Mat3 &nominalR);
+    /// Starts a hand slide of `distanceMm` lasting `durationS`, beginning at now().
+    void startSlide(double distanceMm, double durationS);
+
+    /// Appends every sample with nominal time <= `untilTime` (device clock, s) to `out`.
+    void generate(double untilTime, SampleSeries &out);
+
+    double now() const { return m_nextNominal; }             ///< nominal time of the next sample
+    bool moving() const;                                     ///< a slide is under way at now()
+    double lastCaliperMm() const { return m_lastCaliperMm; } ///< reading of the last slide
+    const Mat3 &truePose() const { return m_trueR; }
+    const BenchOptions &options() const { return m_opt; }
+    VirtualSensor &sensor() { return m_sensor; }
+
+    /// Specific force (m/s², fixture frame) at device time t for the current state.
+    Vec3 specificForce(double t) const;
+
+private:
+    Mat3 wobble(double t) const;
+
+    VirtualSensor m_sensor;
+    BenchOptions m_opt;
+    std::mt19937_64 m_rng;
+    Mat3 m_trueR = Mat3::Identity();
+    std::optional<SlideProfile> m_slide;
+    Vec3 m_wobbleAxis = Vec3::UnitY();
+    double m_nextNominal = 0.0;
+    long long m_index = 0;
+    double m_lastCaliperMm = 0.0;
+};
+
+/// exp([w]×): rotation by |w| radians about w.
+Mat3 rotationFromVector(const Vec3 &w);
+
+} // namespace accelcal::sim

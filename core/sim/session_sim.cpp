@@ -1,0 +1,63 @@
+#include "core/sim/session_sim.h"
+
+namespace accelcal::sim {
+
+SessionSimOptions noiseFreeOptions()
+{
+    SessionSimOptions o;
+    o.truth.noise = 0.0;
+    o.truth.quantum = 0.0;
+    o.bench.jitter = 0.0;
+    o.bench.placementErrorDeg = 0.0;
+    o.bench.wobbleDeg = 0.0;
+    o.bench.caliperSigmaMm = 0.0;
+    o.bench.wiggle = 0.0;
+    return o;
+}
+
+SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
+                                 const SessionSimOptions &opt, std::uint64_t seed)
+{
+    SimulatedSession s;
+    s.truth = randomTruth(opt.truth, seed);
+    Bench bench(VirtualSensor(s.truth, seed * 7919 + 1), opt.bench, seed * 104729 + 3);
+    s.info.sensorId = opt.sensorId;
+    s.info.units = "counts";
+    s.info.nominalScale = opt.truth.unitsPerG;
+    s.info.gravity = opt.bench.gravity;
+    s.info.temperatureC = 23.0;
+    s.samples.reserve(static_cast<std::size_t>(static_cast<double>(plan.size()) * 8.0 * opt.bench.rateHz));
+
+    double t = opt.bench.startTime;
+    for (const PlannedTrial &p : plan) {
+        bench.setPose(p.placement.R);
+        t += opt.handlingS;
+        bench.generate(t, s.samples);
+        Trial trial;
+        trial.id = p.id;
+        trial.kind = p.kind;
+        trial.placement = p.placement;
+        trial.tBegin = bench.now();
+        if (p.kind == TrialKind::Slide) {
+            t += opt.restBeforeS;
+            bench.generate(t, s.samples);
+            bench.startSlide(p.distanceMm, p.durationS);
+            t += p.durationS;
+            bench.generate(t, s.samples);
+            t += opt.restAfterS;
+            bench.generate(t, s.samples);
+            trial.distanceMm = bench.lastCaliperMm();
+        } else {
+            t += p.durationS;
+            bench.generate(t, s.samples);
+        }
+        trial.tEnd = t;
+        s.info.trials.push_back(trial);
+        s.trueR.push_back(bench.truePose());
+    }
+    // A little rest after the last trial so its window ends before the recording does.
+    bench.generate(t + 0.5, s.samples);
+    return s;
+}
+
+} // namespace accelcal::sim
