@@ -1,1 +1,2 @@
-target_sources(accelcal_core PRIVATE plan.cpp)
+target_sources(
+    accelcal_core PRIVATE plan.cpp normalization.cpp observations.cpp estimator.cpp planner.cpp)

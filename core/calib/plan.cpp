@@ -61,13 +61,19 @@ Placement wedgePlacement(const std::string &up, const std::string &along, double
 
 std::vector<PlannedTrial> facesPlan()
 {
+    // The classic six-position calibration: each face up once, held still.
     std::vector<PlannedTrial> plan;
     const std::pair<const char *, const char *> faces[6] = {
         {"+z", "+x"}, {"-z", "+x"}, {"+x", "+y"}, {"-x", "+y"}, {"+y", "+z"}, {"-y", "+z"}};
-    for (const auto &[up, along] : faces)
-        plan.push_back(
-            slide(id("f", plan.size() + 1), facePlacement(up, along), 150.0, 2.0,
-                  std::string("fixture face ") + up + " up, axis " + along + " along the rail"));
+    for (const auto &[up, along] : faces) {
+        PlannedTrial t;
+        t.id = id("f", plan.size() + 1);
+        t.kind = TrialKind::Static;
+        t.placement = facePlacement(up, along);
+        t.durationS = 3.0;
+        t.instruction = std::string("fixture face ") + up + " up: hold still";
+        plan.push_back(t);
+    }
     return plan;
 }
 

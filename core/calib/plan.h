@@ -26,7 +26,7 @@ struct PlannedTrial
 /// combination of S that rail data can see; the "1 g sphere" combinations stay undetermined
 /// (DESIGN §2) unless fast slides are added ("dynamic").
 std::vector<PlannedTrial> recommendedPlan();
-/// Only the six faces, one slide each along the rail: A and the sphere are undetermined.
+/// The six faces held still (classic six-position): A and the sphere are undetermined.
 std::vector<PlannedTrial> facesPlan();
 /// One placement (+z up, +x along), slid six times: one direction of gravity, one rail direction.
 std::vector<PlannedTrial> oneRailPlan();

@@ -37,7 +37,10 @@ void Bench::startSlide(double distanceMm, double durationS)
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     m_wobbleAxis = Vec3(u(m_rng), u(m_rng), 0.0).normalized();
     std::normal_distribution<double> n(0.0, m_opt.caliperSigmaMm);
-    m_lastCaliperMm = std::round((distanceMm + n(m_rng)) * 100.0) / 100.0;
+    // A real caliper reads to 0.01 mm; an ideal one (σ = 0, noise-free runs) is exact.
+    m_lastCaliperMm = m_opt.caliperSigmaMm > 0.0
+                          ? std::round((distanceMm + n(m_rng)) * 100.0) / 100.0
+                          : distanceMm;
 }
 
 bool Bench::moving() const

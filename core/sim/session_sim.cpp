@@ -1,5 +1,7 @@
 #include "core/sim/session_sim.h"
 
+#include <cmath>
+
 namespace accelcal::sim {
 
 SessionSimOptions noiseFreeOptions()
@@ -26,7 +28,8 @@ SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
     s.info.nominalScale = opt.truth.unitsPerG;
     s.info.gravity = opt.bench.gravity;
     s.info.temperatureC = 23.0;
-    s.samples.reserve(static_cast<std::size_t>(static_cast<double>(plan.size()) * 8.0 * opt.bench.rateHz));
+    s.samples.reserve(
+        static_cast<std::size_t>(static_cast<double>(plan.size()) * 8.0 * opt.bench.rateHz));
 
     double t = opt.bench.startTime;
     for (const PlannedTrial &p : plan) {
@@ -37,7 +40,7 @@ SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
         trial.id = p.id;
         trial.kind = p.kind;
         trial.placement = p.placement;
-        trial.tBegin = bench.now();
+        trial.tBegin = std::ceil(bench.now() * 1000.0) / 1000.0;
         if (p.kind == TrialKind::Slide) {
             t += opt.restBeforeS;
             bench.generate(t, s.samples);
@@ -51,7 +54,8 @@ SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
             t += p.durationS;
             bench.generate(t, s.samples);
         }
-        trial.tEnd = t;
+        // Windows on whole milliseconds, inside the samples of this pose (jitter-proof).
+        trial.tEnd = std::floor(s.samples.t.back() * 1000.0) / 1000.0;
         s.info.trials.push_back(trial);
         s.trueR.push_back(bench.truePose());
     }

@@ -1,0 +1,60 @@
+// accelcal apply: raw samples → calibrated specific force (m/s², fixture frame).
+#include "app/cli.h"
+#include "core/formats/coefficients_json.h"
+#include "core/io/samples_csv.h"
+
+#include <QSaveFile>
+
+using namespace accelcal;
+
+namespace {
+
+int run(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Apply coefficients to a samples file; writes t,fx,fy,fz (m/s², fixture frame)."));
+    p.addPositionalArgument(QStringLiteral("COEFFS"), QStringLiteral("Coefficients JSON."));
+    p.addPositionalArgument(QStringLiteral("SAMPLES"), QStringLiteral("Samples CSV (t,ex,ey,ez)."));
+    p.addOption({{QStringLiteral("o"), QStringLiteral("output")},
+                 QStringLiteral("Output CSV."),
+                 QStringLiteral("FILE")});
+    int code = 0;
+    const QString verb = QStringLiteral("apply");
+    if (!cli::parseArgs(p, verb, args, code))
+        return code;
+    if (p.positionalArguments().size() != 2 || !p.isSet(QStringLiteral("output")))
+        return cli::fail(verb,
+                         QStringLiteral("usage: accelcal apply COEFFS.json SAMPLES.csv -o OUT.csv"),
+                         cli::BadInput);
+    CoefficientsFile c;
+    CsvReadResult r;
+    try {
+        c = readCoefficientsFile(p.positionalArguments().at(0));
+        r = readSamplesCsv(p.positionalArguments().at(1).toStdString());
+    } catch (const InputError &e) {
+        return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
+    }
+    for (const std::string &n : r.notes)
+        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+    QSaveFile out(p.value(QStringLiteral("output")));
+    if (!out.open(QIODevice::WriteOnly))
+        return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
+                         cli::Failure);
+    std::string text = "t,fx,fy,fz\n";
+    text.reserve(r.samples.size() * 64);
+    for (std::size_t i = 0; i < r.samples.size(); ++i) {
+        text += formatSampleLine(r.samples.t[i], c.model.apply(r.samples.e[i]));
+        text += '\n';
+    }
+    out.write(text.data(), static_cast<qint64>(text.size()));
+    if (!out.commit())
+        return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
+                         cli::Failure);
+    cli::out(QStringLiteral("wrote %1 samples to %2\n").arg(r.samples.size()).arg(out.fileName()));
+    return cli::Ok;
+}
+
+} // namespace
+
+ACCELCAL_VERB(apply, "apply", "apply coefficients to a samples file", run);

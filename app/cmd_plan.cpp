@@ -1,0 +1,94 @@
+// accelcal plan: the recommended trial plan, or, for a session so far, the next best placements.
+#include "app/cli.h"
+#include "core/calib/planner.h"
+#include "core/formats/session_json.h"
+
+using namespace accelcal;
+
+namespace {
+
+QString placementText(const Placement &p)
+{
+    if (!p.up.empty())
+        return QStringLiteral("up %1, along %2")
+            .arg(QString::fromStdString(p.up), QString::fromStdString(p.along));
+    QString t = QStringLiteral("R_fixture_to_rail [");
+    for (int r = 0; r < 3; ++r)
+        t += QStringLiteral("[%1 %2 %3]")
+                 .arg(p.R(r, 0), 0, 'f', 4)
+                 .arg(p.R(r, 1), 0, 'f', 4)
+                 .arg(p.R(r, 2), 0, 'f', 4);
+    return t + QLatin1Char(']');
+}
+
+int run(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Print a trial plan, or with --session rank the placements that would help most next."));
+    p.addOptions({
+        {QStringLiteral("plan"),
+         QStringLiteral("recommended (default), faces, one-rail or dynamic."),
+         QStringLiteral("NAME")},
+        {QStringLiteral("session"), QStringLiteral("Rank next placements for this session so far."),
+         QStringLiteral("FILE")},
+        {QStringLiteral("top"), QStringLiteral("How many ranked placements to print (default 5)."),
+         QStringLiteral("N")},
+    });
+    int code = 0;
+    const QString verb = QStringLiteral("plan");
+    if (!cli::parseArgs(p, verb, args, code))
+        return code;
+    if (p.isSet(QStringLiteral("session"))) {
+        LoadedSession s;
+        try {
+            s = loadSession(p.value(QStringLiteral("session")));
+        } catch (const InputError &e) {
+            return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
+        }
+        const FitResult f = fitSession(s.info, s.samples, FitOptions{});
+        const double rate = s.samples.size() > 1 ? static_cast<double>(s.samples.size() - 1) /
+                                                       (s.samples.t.back() - s.samples.t.front())
+                                                 : 100.0;
+        const auto ranked = rankNextPlacements(f, candidatePlacements(), s.info.gravity, rate);
+        const int top = p.isSet(QStringLiteral("top")) ? p.value(QStringLiteral("top")).toInt() : 5;
+        cli::out(
+            QStringLiteral("%1 trials so far; model %2. Next best placements (information gain):\n")
+                .arg(s.info.trials.size())
+                .arg(f.determined ? QString::fromStdString(describe(f.variant))
+                                  : QStringLiteral("not determined")));
+        for (int i = 0; i < top && i < static_cast<int>(ranked.size()); ++i)
+            cli::out(QStringLiteral("  %1. %2  (gain %3)\n")
+                         .arg(i + 1)
+                         .arg(QString::fromStdString(
+                             ranked[static_cast<std::size_t>(i)].trial.instruction))
+                         .arg(ranked[static_cast<std::size_t>(i)].gain, 0, 'f', 2));
+        return cli::Ok;
+    }
+    const QString name = p.value(QStringLiteral("plan")).isEmpty()
+                             ? QStringLiteral("recommended")
+                             : p.value(QStringLiteral("plan"));
+    std::vector<PlannedTrial> plan;
+    if (!planByName(name.toStdString(), plan))
+        return cli::fail(verb, QStringLiteral("unknown plan '%1'").arg(name), cli::BadInput);
+    cli::out(
+        QStringLiteral(
+            "Plan '%1': %2 trials. Each slide: hold still ≥ 1 s, slide the carriage to the stop, "
+            "hold still ≥ 1 s, type the caliper reading.\n")
+            .arg(name)
+            .arg(plan.size()));
+    for (const PlannedTrial &t : plan)
+        cli::out(QStringLiteral("  %1 %2 %3 %4\n")
+                     .arg(QString::fromStdString(t.id), -4)
+                     .arg(t.kind == TrialKind::Slide
+                              ? QStringLiteral("slide %1 mm").arg(t.distanceMm, 0, 'f', 0)
+                              : QStringLiteral("static"),
+                          -13)
+                     .arg(QString::fromStdString(t.instruction))
+                     .arg(placementText(t.placement)));
+    return cli::Ok;
+}
+
+} // namespace
+
+ACCELCAL_VERB(plan, "plan", "print the recommended trial plan, or rank the next placement", run);

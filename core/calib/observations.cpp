@@ -1,0 +1,146 @@
+#include "core/calib/observations.h"
+
+#include "core/sim/motion.h"
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+#include <random>
+
+namespace accelcal {
+
+namespace {
+
+Mat3 skew(const Vec3 &v)
+{
+    Mat3 m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+}
+
+/// Rows (xᵀ ⊗ I₃): three equations Θ·x = ..., one per output axis.
+void putRegressor(Eigen::MatrixXd &X, Eigen::Index row0, const Regressor &x)
+{
+    for (int j = 0; j < 10; ++j)
+        for (int r = 0; r < 3; ++r)
+            X(row0 + r, 3 * j + r) = x[j];
+}
+
+/// Accumulates the integrals over motion samples with times t and regressors phi.
+template <typename TimeAt, typename PhiAt>
+void integrate(TrialObservation &o, std::size_t n, TimeAt t, PhiAt phi)
+{
+    if (n < 2)
+        return;
+    const double tEnd = t(n - 1);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double left = k > 0 ? t(k) - t(k - 1) : 0.0;
+        const double right = k + 1 < n ? t(k + 1) - t(k) : 0.0;
+        const double wV = 0.5 * (left + right); // trapezoid weight
+        const double wD = (tEnd - t(k)) * wV;   // ∫(t₁ − s)·x(s) ds
+        const Regressor d = phi(k) - o.phiBar;
+        o.V.noalias() += wV * d;
+        o.D.noalias() += wD * d;
+        o.WV += wV;
+        o.WD += wD;
+        o.sumWV2 += wV * wV;
+        o.sumWD2 += wD * wD;
+        o.sumWVWD += wV * wD;
+    }
+}
+
+} // namespace
+
+TrialObservation observeTrial(const SampleSeries &samples, const Segmentation &seg,
+                              const Trial &trial, const Normalization &norm)
+{
+    TrialObservation o;
+    o.slide = trial.kind == TrialKind::Slide;
+    o.R = trial.placement.R;
+    o.distanceM = trial.distanceMm * 1e-3;
+    Vec3 rawSum = Vec3::Zero();
+    for (const Span &s : {seg.restBefore, seg.restAfter})
+        for (std::size_t i = s.begin; i < s.end; ++i) {
+            o.phiBar.noalias() += norm.phi(samples.e[i]);
+            rawSum += samples.e[i];
+            o.restCount += 1.0;
+        }
+    o.phiBar /= o.restCount;
+    o.restMeanRaw = rawSum / o.restCount;
+    o.restSigmaRaw = seg.restSigma;
+    if (o.slide) {
+        const std::size_t b = seg.motion.begin;
+        integrate(
+            o, seg.motion.size(), [&](std::size_t k) { return samples.t[b + k]; },
+            [&](std::size_t k) { return norm.phi(samples.e[b + k]); });
+    }
+    return o;
+}
+
+RowBlock buildRows(const TrialObservation &o, const NoiseModel &nm)
+{
+    const Eigen::Index m = o.slide ? 9 : 3;
+    RowBlock rb;
+    rb.X.setZero(m, 30);
+    rb.y.setZero(m);
+    rb.C.setZero(m, m);
+    const Vec3 ug = o.R.transpose() * Vec3(0.0, 0.0, nm.gravity); // gravity reaction, fixture
+    putRegressor(rb.X, 0, o.phiBar);
+    rb.y.segment<3>(0) = ug;
+
+    const Vec3 sig = o.restSigmaRaw.cwiseMax(nm.rawSigmaFloor);
+    const Mat3 sn = nm.jacobian * sig.cwiseProduct(sig).asDiagonal() * nm.jacobian.transpose();
+    const Mat3 cMean = sn / o.restCount; // covariance of the rest-mean noise
+    const double sp2 = nm.placementSigmaRad * nm.placementSigmaRad;
+    const Mat3 Ps = skew(ug);
+    rb.C.block<3, 3>(0, 0) = cMean + sp2 * Ps * Ps.transpose();
+    if (o.slide) {
+        const Vec3 uL = o.R.transpose() * Vec3(o.distanceM, 0.0, 0.0);
+        const Vec3 aL = o.R.transpose() * Vec3::UnitX();
+        const Mat3 Pd = skew(uL);
+        putRegressor(rb.X, 3, o.V);
+        putRegressor(rb.X, 6, o.D);
+        rb.y.segment<3>(6) = uL;
+        // e_s = n̄ + P_s δ;  e_V = m_V − τ n̄;  e_D = m_D − W_D n̄ + P_D δ − c·a_L
+        rb.C.block<3, 3>(3, 3) = sn * o.sumWV2 + o.WV * o.WV * cMean;
+        rb.C.block<3, 3>(6, 6) = sn * o.sumWD2 + o.WD * o.WD * cMean + sp2 * Pd * Pd.transpose() +
+                                 nm.caliperSigmaM * nm.caliperSigmaM * aL * aL.transpose();
+        rb.C.block<3, 3>(0, 3) = -o.WV * cMean;
+        rb.C.block<3, 3>(0, 6) = -o.WD * cMean + sp2 * Ps * Pd.transpose();
+        rb.C.block<3, 3>(3, 6) = sn * o.sumWVWD + o.WV * o.WD * cMean;
+        rb.C.block<3, 3>(3, 0) = rb.C.block<3, 3>(0, 3).transpose();
+        rb.C.block<3, 3>(6, 0) = rb.C.block<3, 3>(0, 6).transpose();
+        rb.C.block<3, 3>(6, 3) = rb.C.block<3, 3>(3, 6).transpose();
+    }
+    return rb;
+}
+
+TrialObservation syntheticObservation(const Mat3 &R, bool slide, double distanceMm,
+                                      double durationS, double rateHz, double sigmaG,
+                                      double gravity)
+{
+    TrialObservation o;
+    o.slide = slide;
+    o.R = R;
+    o.distanceM = distanceMm * 1e-3;
+    const Vec3 u0 = R.transpose() * Vec3(0.0, 0.0, 1.0);
+    o.phiBar = regressor(u0);
+    o.restCount = 3.0 * rateHz;
+    o.restMeanRaw = u0;
+    o.restSigmaRaw = Vec3::Constant(sigmaG);
+    if (slide) {
+        std::mt19937_64 rng(1);
+        const double pad = 0.3;
+        const sim::SlideProfile prof(o.distanceM, durationS, pad, 0.0, rng);
+        const std::size_t n = static_cast<std::size_t>((durationS + 2 * pad) * rateHz) + 1;
+        integrate(
+            o, n, [&](std::size_t k) { return static_cast<double>(k) / rateHz; },
+            [&](std::size_t k) {
+                const double a = prof.accel(static_cast<double>(k) / rateHz);
+                return regressor(R.transpose() * Vec3(a / gravity, 0.0, 1.0));
+            });
+    }
+    return o;
+}
+
+} // namespace accelcal

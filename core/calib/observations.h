@@ -1,0 +1,68 @@
+#pragma once
+/// \file observations.h
+/// The rows of the weighted least-squares problem (DESIGN §2, paper eqs. 2–4), per trial, in
+/// the fixture frame and in normalised regressors φ(u):
+///   static      Θ·φ̄        = Rᵀ·[0 0 g]ᵀ          (m/s²)
+///   velocity    Θ·∫Δφ dt    = 0                    (m/s)
+///   displacement Θ·∬Δφ dt²  = Rᵀ·[L 0 0]ᵀ          (m)
+/// with Δφ = φ − φ̄ over the motion window and φ̄ the mean over both rests. Each trial's rows get
+/// a full covariance: sample noise through the integrals and the shared rest mean, placement
+/// error (a small rotation δ of the fixture, shared by the static and displacement rows), and
+/// the caliper.
+
+#include "core/calib/normalization.h"
+#include "core/io/samples.h"
+#include "core/model/session.h"
+#include "core/signal/segment.h"
+
+#include <Eigen/Core>
+
+namespace accelcal {
+
+struct TrialObservation
+{
+    bool slide = false;
+    Mat3 R = Mat3::Identity();            ///< nominal fixture → rail
+    Regressor phiBar = Regressor::Zero(); ///< rest mean of φ(u)
+    Regressor V = Regressor::Zero();      ///< ∫Δφ dt over the motion window, s
+    Regressor D = Regressor::Zero();      ///< ∬Δφ dt² = ∫(t₁ − t)Δφ dt, s²
+    double restCount = 0.0;               ///< N_r, samples in the rests
+    double sumWV2 = 0.0, sumWD2 = 0.0, sumWVWD = 0.0; ///< Σw_V², Σw_D², Σw_V·w_D
+    double WV = 0.0, WD = 0.0;                        ///< Σw_V = τ, Σw_D ≈ τ²/2
+    Vec3 restMeanRaw = Vec3::Zero();                  ///< raw rest mean (to evaluate ∂f/∂E)
+    Vec3 restSigmaRaw = Vec3::Zero();                 ///< raw per-sample noise, 1σ
+    double distanceM = 0.0;                           ///< caliper reading, m
+};
+
+/// Builds the observation of one segmented trial.
+TrialObservation observeTrial(const SampleSeries &samples, const Segmentation &seg,
+                              const Trial &trial, const Normalization &norm);
+
+struct NoiseModel
+{
+    Mat3 jacobian = Mat3::Identity(); ///< ∂f/∂E (m/s² per raw unit) at the rest point
+    double placementSigmaRad = 0.0;   ///< fixture placement error, 1σ per axis
+    double caliperSigmaM = 2e-5;      ///< caliper, 1σ
+    double gravity = 9.80665;
+    double rawSigmaFloor = 0.0; ///< lower bound on the raw per-sample noise
+};
+
+/// Rows of one trial: X·vec(Θ_u) = y with covariance C (3 rows static, 9 for a slide: static,
+/// velocity, displacement). Column index of vec(Θ_u): 3·(regressor index) + output row.
+struct RowBlock
+{
+    Eigen::MatrixXd X;
+    Eigen::VectorXd y;
+    Eigen::MatrixXd C;
+};
+
+RowBlock buildRows(const TrialObservation &obs, const NoiseModel &noise);
+
+/// A predicted observation for planning: an ideal sensor (f = g·u) in placement `R`, with
+/// per-sample noise `sigmaG` (in g), sampled at `rateHz`; a slide of `distanceMm` over
+/// `durationS` when `slide`.
+TrialObservation syntheticObservation(const Mat3 &R, bool slide, double distanceMm,
+                                      double durationS, double rateHz, double sigmaG,
+                                      double gravity);
+
+} // namespace accelcal
