@@ -24,7 +24,6 @@ Registrar::Registrar(const char *name, const char *summary, int (*run)(const QSt
 bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringList &args,
                int &exitCode)
 {
-    parser.setApplicationDescription(QString());
     const QCommandLineOption help(QStringList{QStringLiteral("h"), QStringLiteral("help")},
                                   QStringLiteral("Show this help."));
     parser.addOption(help);
@@ -38,9 +37,12 @@ bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringLis
         return false;
     }
     if (parser.isSet(help)) {
+        // helpText() names the executable's path; show the command the user types instead.
         QString text = parser.helpText();
-        text.replace(QStringLiteral("Usage: accelcal ") + name + QStringLiteral(" [options]"),
-                     QStringLiteral("Usage: accelcal ") + name + QStringLiteral(" [options]"));
+        const qsizetype start = text.indexOf(QStringLiteral("Usage: "));
+        const qsizetype end = text.indexOf(QStringLiteral(" [options]"));
+        if (start >= 0 && end > start)
+            text.replace(start, end - start, QStringLiteral("Usage: accelcal ") + name);
         out(text);
         exitCode = Ok;
         return false;

@@ -84,7 +84,6 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
     for (std::size_t k = 0; k < n; ++k)
         mask[k] = mv[k] > seg.threshold ? 1 : 0;
     std::vector<Span> runs = findRuns(mask, samplesFor(opt.mergeGapS));
-    const double t0 = samples.t[i0];
     auto tl = [&](std::size_t k) { return samples.t[i0 + std::min(k, n - 1)]; };
 
     if (trial.kind == TrialKind::Static) {
@@ -111,19 +110,21 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
         seg.reason =
             strformat("no motion found between t = %.2f and %.2f s: the variance never rises "
                       "above %.0f× the rest noise",
-                      t0, samples.t[i1 - 1], opt.thresholdFactor);
+                      trial.tBegin, trial.tEnd, opt.thresholdFactor);
         return seg;
     }
-    if (runs.front().begin <= h) {
+    // Less than a quarter second of stillness at an edge: the motion runs into it.
+    const std::size_t edge = std::max(h, samplesFor(0.25));
+    if (runs.front().begin <= edge) {
         seg.reason = strformat("the motion touches the start of the window (t = %.2f s): the "
                                "trial must begin at rest",
-                               t0);
+                               trial.tBegin);
         return seg;
     }
-    if (runs.back().end + h >= n) {
+    if (runs.back().end + edge >= n) {
         seg.reason = strformat("the motion touches the end of the window (t = %.2f s): the trial "
                                "must end at rest",
-                               samples.t[i1 - 1]);
+                               trial.tEnd);
         return seg;
     }
     if (runs.size() > 1) {

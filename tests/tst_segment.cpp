@@ -1,0 +1,143 @@
+// Rest / motion segmentation on hand-built streams with known structure.
+#include "core/signal/segment.h"
+#include "core/sim/bench.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace accelcal;
+
+namespace {
+
+/// 100 Hz stream, +z up, noise 4 counts: `script` is a list of (seconds, slide?) steps.
+struct Stream
+{
+    SampleSeries s;
+    sim::Bench bench;
+    explicit Stream(double noise = 4.0)
+        : bench(sim::VirtualSensor(truth(noise), 7), sim::BenchOptions{}, 11)
+    {
+    }
+    static sim::SensorTruth truth(double noise)
+    {
+        sim::SensorTruth t;
+        t.model = SensorModel::ideal(16384.0, 9.80665);
+        t.noiseSigma = Vec3::Constant(noise);
+        t.quantum = 1.0;
+        return t;
+    }
+    void rest(double sec) { bench.generate(bench.now() + sec, s); }
+    void slide(double mm, double sec)
+    {
+        bench.startSlide(mm, sec);
+        bench.generate(bench.now() + sec, s);
+    }
+    Trial trial(TrialKind kind, double b, double e) const
+    {
+        Trial t;
+        t.id = "t";
+        t.kind = kind;
+        t.tBegin = b;
+        t.tEnd = e;
+        t.distanceMm = 150;
+        return t;
+    }
+};
+
+} // namespace
+
+TEST(Segment, FindsRestMotionRestAndTheRestNoise)
+{
+    Stream st;
+    st.rest(2.0);
+    st.slide(150, 2.0);
+    st.rest(2.0);
+    const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 5.99));
+    ASSERT_TRUE(seg.ok) << seg.reason;
+    // The motion (2.0–4.0 s) lies inside the padded motion span; the rests are outside it.
+    EXPECT_LE(st.s.t[seg.motion.begin], 2.0);
+    EXPECT_GE(st.s.t[seg.motion.end - 1], 4.0);
+    EXPECT_GT(st.s.t[seg.motion.begin], 1.4);
+    EXPECT_LT(st.s.t[seg.motion.end - 1], 4.6);
+    EXPECT_GE(seg.restBefore.size(), 140u);
+    EXPECT_GE(seg.restAfter.size(), 140u);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(seg.restSigma[i], 4.0, 0.4); // white noise of 4 counts (plus quantisation)
+}
+
+TEST(Segment, RejectsAWindowWithoutMotion)
+{
+    Stream st;
+    st.rest(5.0);
+    const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 4.9));
+    EXPECT_FALSE(seg.ok);
+    EXPECT_NE(seg.reason.find("no motion found between t = 0.00 and 4.90 s"), std::string::npos)
+        << seg.reason;
+}
+
+TEST(Segment, RejectsMotionTouchingEitherEdge)
+{
+    Stream st;
+    st.rest(2.0);
+    st.slide(150, 2.0);
+    st.rest(2.0);
+    Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 2.3, 5.9));
+    EXPECT_FALSE(seg.ok);
+    EXPECT_NE(seg.reason.find("touches the start of the window (t = 2.30 s)"), std::string::npos)
+        << seg.reason;
+    seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 3.5));
+    EXPECT_FALSE(seg.ok);
+    EXPECT_NE(seg.reason.find("touches the end of the window"), std::string::npos) << seg.reason;
+}
+
+TEST(Segment, RejectsTooShortRests)
+{
+    Stream st;
+    st.rest(2.0);
+    st.slide(150, 2.0);
+    st.rest(2.0);
+    const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 1.55, 5.9));
+    EXPECT_FALSE(seg.ok);
+    EXPECT_NE(seg.reason.find("no rest before the slide"), std::string::npos) << seg.reason;
+}
+
+TEST(Segment, RejectsTwoSeparateBursts)
+{
+    Stream st;
+    st.rest(2.0);
+    st.slide(100, 1.5);
+    st.rest(1.5);
+    st.slide(100, 1.5);
+    st.rest(2.0);
+    const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 8.4));
+    EXPECT_FALSE(seg.ok);
+    EXPECT_NE(seg.reason.find("two separate motion bursts"), std::string::npos) << seg.reason;
+}
+
+TEST(Segment, StaticTrialMustBeStillAndNamesTheSpan)
+{
+    Stream st;
+    st.rest(3.0);
+    EXPECT_TRUE(segmentTrial(st.s, st.trial(TrialKind::Static, 0.0, 2.9)).ok);
+    st.slide(50, 0.6);
+    st.rest(3.0);
+    const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Static, 0.0, 6.5));
+    EXPECT_FALSE(seg.ok);
+    EXPECT_NE(seg.reason.find("not still: motion at t = "), std::string::npos) << seg.reason;
+}
+
+TEST(Segment, NoiseFreeDataStillSegments)
+{
+    Stream st(0.0);
+    sim::BenchOptions exact;
+    exact.jitter = 0.0;
+    st.bench = sim::Bench(sim::VirtualSensor(Stream::truth(0.0), 1), exact, 1);
+    st.rest(2.0);
+    st.slide(150, 2.0);
+    st.rest(2.0);
+    const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 5.99));
+    ASSERT_TRUE(seg.ok) << seg.reason;
+    EXPECT_LE(st.s.t[seg.motion.begin], 2.0);
+    EXPECT_GE(st.s.t[seg.motion.end - 1], 4.0);
+}
