@@ -7,8 +7,10 @@ target_compile_definitions(accelcal_core PUBLIC EIGEN_MPL2_ONLY)
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(signal)
+add_subdirectory(parse)
 
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
 add_library(accelcal_qtio STATIC)
 target_link_libraries(accelcal_qtio PUBLIC accelcal_core Qt6::Core PRIVATE accelcal_warnings)
 add_subdirectory(formats)
+add_subdirectory(acquire)

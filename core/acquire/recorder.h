@@ -1,0 +1,74 @@
+#pragma once
+/// \file recorder.h
+/// Crash-safe samples CSV writer (DESIGN §5, issue 3). The header `t,ex,ey,ez` is written on
+/// open; every sample becomes one line as writeSamplesCsv() would write it; a gap before a
+/// sample becomes the comment line `# gap after t=<seconds> <reason>` (which readSamplesCsv()
+/// parses into SampleSeries::gaps). Buffered lines reach the kernel at least every
+/// flushInterval (default 0.25 s, so a kill -9 loses at most that much); sync() also fsyncs
+/// them to the disk and is meant for every completed trial. Lines are only ever written whole,
+/// so the file is readable at any moment except possibly for a torn last line, which the reader
+/// ignores with a note. Thread-safe: the worker appends while the owner calls sync().
+/// Plain POSIX I/O, no Qt.
+
+#include "core/parse/stream_parser.h"
+
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace accelcal::acquire {
+
+class Recorder
+{
+public:
+    Recorder() = default;
+    ~Recorder();
+    Recorder(const Recorder &) = delete;
+    Recorder &operator=(const Recorder &) = delete;
+
+    /// Creates (truncates) `path` and writes `# comment` lines and the header. Returns false
+    /// with `error` ("path: what") if it cannot.
+    bool open(const std::string &path, std::string &error,
+              const std::vector<std::string> &comments = {});
+    bool isOpen() const;
+
+    /// Appends samples (strictly increasing t, as the parser delivers them); writes a gap marker
+    /// before each sample with a gap reason. Flushes when due.
+    void append(const parse::Sample *samples, std::size_t n);
+    /// Writes buffered lines if the flush interval has passed since the last write.
+    void flushIfDue();
+    /// Writes buffered lines now. False once a write has failed (see errorText()).
+    bool flush();
+    /// flush() and fsync(): call at every completed trial. False on failure.
+    bool sync();
+    /// sync() and close. Safe to call twice.
+    void close();
+
+    void setFlushInterval(double seconds); ///< clamped to [0, 0.5]
+    bool failed() const;
+    std::string errorText() const;
+    std::uint64_t samplesWritten() const;
+    std::uint64_t gapsWritten() const;
+    const std::string &path() const { return m_path; }
+
+private:
+    bool flushLocked();
+    void appendLine(const parse::Sample &s);
+    void appendGap(const parse::Sample &s);
+
+    mutable std::mutex m_mutex;
+    std::string m_path;
+    int m_fd = -1;
+    std::string m_buf;
+    std::string m_error;
+    std::chrono::steady_clock::time_point m_lastFlush;
+    std::chrono::steady_clock::duration m_interval = std::chrono::milliseconds(250);
+    std::uint64_t m_samples = 0;
+    std::uint64_t m_gaps = 0;
+    bool m_haveLast = false;
+    double m_lastT = 0.0;
+};
+
+} // namespace accelcal::acquire

@@ -1,0 +1,243 @@
+#include "core/acquire/recorder.h"
+#include "core/acquire/sample_source.h"
+#include "core/acquire/source_worker.h"
+
+#include <QSerialPortInfo>
+#include <QTimer>
+
+namespace accelcal::acquire {
+
+QString PortInfo::label() const
+{
+    QString s = name;
+    if (!description.isEmpty())
+        s += QStringLiteral(" — ") + description;
+    if (hasVidPid)
+        s += QStringLiteral(" [%1:%2]")
+                 .arg(vid, 4, 16, QLatin1Char('0'))
+                 .arg(pid, 4, 16, QLatin1Char('0'));
+    return s;
+}
+
+std::vector<PortInfo> availablePorts()
+{
+    std::vector<PortInfo> list;
+    const auto ports = QSerialPortInfo::availablePorts();
+    for (const QSerialPortInfo &p : ports) {
+        PortInfo info;
+        info.name = p.portName();
+        info.path = p.systemLocation();
+        info.description = p.description();
+        info.manufacturer = p.manufacturer();
+        info.serialNumber = p.serialNumber();
+        info.hasVidPid = p.hasVendorIdentifier() && p.hasProductIdentifier();
+        info.vid = p.vendorIdentifier();
+        info.pid = p.productIdentifier();
+        list.push_back(info);
+    }
+    return list;
+}
+
+std::vector<qint32> standardBaudRates()
+{
+    return {1200,   2400,   4800,   9600,   19200,  38400,   57600,  115200,
+            230400, 250000, 460800, 500000, 921600, 1000000, 2000000};
+}
+
+double SerialSettings::bitsPerCharacter() const
+{
+    const double parityBits = parity == QSerialPort::NoParity ? 0.0 : 1.0;
+    const double stop = stopBits == QSerialPort::TwoStop
+                            ? 2.0
+                            : (stopBits == QSerialPort::OneAndHalfStop ? 1.5 : 1.0);
+    return 1.0 + static_cast<double>(dataBits) + parityBits + stop;
+}
+
+QString openFailureMessage(const QString &path, QSerialPort::SerialPortError error,
+                           const QString &systemText)
+{
+    switch (error) {
+    case QSerialPort::PermissionError:
+        return QObject::tr("cannot open %1: permission denied (or the port is in use). "
+                           "Add yourself to the serial-port group and log in again: "
+                           "sudo usermod -aG dialout $USER")
+            .arg(path);
+    case QSerialPort::DeviceNotFoundError:
+        return QObject::tr("cannot open %1: no such device (is it plugged in? typed paths "
+                           "such as /dev/pts/N or symlinks are accepted)")
+            .arg(path);
+    default:
+        return QObject::tr("cannot open %1: %2").arg(path, systemText);
+    }
+}
+
+namespace {
+
+class SerialWorker final : public SourceWorker
+{
+public:
+    SerialWorker(SampleSource &source, Recorder *recorder, const SerialSettings &settings)
+        : SourceWorker(source, recorder), m_settings(settings), m_parser(settings.parser)
+    {
+        m_health.linkBytesPerSecond =
+            static_cast<double>(settings.baud) / settings.bitsPerCharacter();
+        m_batch.reserve(8192);
+        m_readBuf.resize(64 * 1024);
+    }
+
+    void begin() override
+    {
+        m_tick = std::make_unique<QTimer>();
+        m_tick->setInterval(100);
+        connect(m_tick.get(), &QTimer::timeout, this, [this] {
+            flushRecorder(false);
+            publish(m_parser.health());
+        });
+        m_retry = std::make_unique<QTimer>();
+        m_retry->setInterval(m_settings.retryIntervalMs);
+        connect(m_retry.get(), &QTimer::timeout, this, &SerialWorker::retry);
+        setState(SourceState::Connecting);
+        QString why;
+        if (!openPort(why)) {
+            reportFault(why);
+            setState(SourceState::Failed, why);
+            return;
+        }
+        m_tick->start();
+        setState(SourceState::Streaming);
+    }
+
+    void end() override
+    {
+        m_retry.reset();
+        m_tick.reset();
+        if (m_port) {
+            m_port->disconnect(this);
+            m_port->close();
+        }
+        m_port.reset();
+        m_parser.finish(m_batch);
+        deliver(m_batch);
+        publish(m_parser.health());
+        flushRecorder(true);
+    }
+
+private:
+    bool openPort(QString &why)
+    {
+        auto port = std::make_unique<QSerialPort>();
+        port->setPortName(m_settings.port);
+        if (!port->open(QIODevice::ReadWrite)) {
+            why = openFailureMessage(m_settings.port, port->error(), port->errorString());
+            return false;
+        }
+        const bool configured =
+            port->setBaudRate(m_settings.baud) && port->setDataBits(m_settings.dataBits) &&
+            port->setParity(m_settings.parity) && port->setStopBits(m_settings.stopBits) &&
+            port->setFlowControl(QSerialPort::NoFlowControl);
+        if (!configured) {
+            why = tr("cannot configure %1 (%2 baud): %3")
+                      .arg(m_settings.port)
+                      .arg(m_settings.baud)
+                      .arg(port->errorString());
+            return false;
+        }
+        // Optional lines: ptys answer "Inappropriate ioctl for device", which is fine.
+        if (m_settings.dtr != LineSignal::Leave)
+            port->setDataTerminalReady(m_settings.dtr == LineSignal::On);
+        if (m_settings.rts != LineSignal::Leave)
+            port->setRequestToSend(m_settings.rts == LineSignal::On);
+        port->clearError();
+        connect(port.get(), &QSerialPort::readyRead, this, &SerialWorker::readAvailable);
+        connect(port.get(), &QSerialPort::errorOccurred, this, &SerialWorker::onError);
+        m_port = std::move(port);
+        return true;
+    }
+
+    void readAvailable()
+    {
+        if (!m_port)
+            return;
+        while (m_port) {
+            const qint64 n = m_port->read(m_readBuf.data(), static_cast<qint64>(m_readBuf.size()));
+            if (n <= 0)
+                break;
+            m_parser.feed(std::string_view(m_readBuf.data(), static_cast<std::size_t>(n)), m_batch);
+        }
+        deliver(m_batch);
+        publish(m_parser.health());
+    }
+
+    void onError(QSerialPort::SerialPortError error)
+    {
+        if (error == QSerialPort::NoError || error == QSerialPort::TimeoutError ||
+            error == QSerialPort::UnsupportedOperationError)
+            return;
+        fault(m_port ? m_port->errorString() : tr("unknown error"));
+    }
+
+    /// Closes at the first fault (a pty whose master closed floods ReadErrors otherwise),
+    /// reports it once and retries every retry interval.
+    void fault(const QString &text)
+    {
+        if (!m_port)
+            return;
+        QSerialPort *port = m_port.release();
+        port->disconnect(this);
+        port->close();
+        port->deleteLater(); // we may be inside its signal
+        deliver(m_batch);
+        m_parser.reconnect();
+        flushRecorder(true);
+        ++m_health.faults;
+        const QString message = tr("%1: %2; the port was closed, reopening every %3 s")
+                                    .arg(m_settings.port, text)
+                                    .arg(m_settings.retryIntervalMs / 1000.0);
+        reportFault(message);
+        setState(SourceState::Reconnecting, message);
+        m_retry->start();
+    }
+
+    void retry()
+    {
+        QString why;
+        if (!openPort(why))
+            return; // still gone; the outage was reported once
+        m_retry->stop();
+        ++m_health.reconnects;
+        setState(SourceState::Streaming, tr("%1: reconnected").arg(m_settings.port));
+    }
+
+    SerialSettings m_settings;
+    parse::StreamParser m_parser;
+    std::unique_ptr<QSerialPort> m_port;
+    std::unique_ptr<QTimer> m_retry;
+    std::unique_ptr<QTimer> m_tick;
+    std::vector<Sample> m_batch;
+    std::vector<char> m_readBuf;
+};
+
+} // namespace
+
+SerialSource::SerialSource(const SerialSettings &settings, QObject *parent,
+                           std::size_t ringCapacity)
+    : SampleSource(ringCapacity, parent), m_settings(settings)
+{
+}
+
+SerialSource::~SerialSource()
+{
+    stop();
+}
+
+QString SerialSource::describe() const
+{
+    return tr("serial %1 at %2 baud").arg(m_settings.port).arg(m_settings.baud);
+}
+
+std::unique_ptr<SourceWorker> SerialSource::makeWorker()
+{
+    return std::make_unique<SerialWorker>(*this, recorder(), m_settings);
+}
+
+} // namespace accelcal::acquire
