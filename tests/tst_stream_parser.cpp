@@ -1,0 +1,426 @@
+// Stream parser (issue 3), data-driven: every format and every malformed case with exact
+// counts, fed whole and in every small chunking (the result must not depend on how the bytes
+// arrive).
+#include "core/parse/stream_parser.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace accelcal;
+using namespace accelcal::parse;
+
+namespace {
+
+struct Result
+{
+    std::vector<Sample> samples;
+    ParserHealth health;
+};
+
+Result run(const ParserOptions &o, const std::string &bytes, std::size_t chunk)
+{
+    StreamParser p(o);
+    Result r;
+    for (std::size_t i = 0; i < bytes.size(); i += chunk)
+        p.feed(std::string_view(bytes).substr(i, chunk), r.samples);
+    p.finish(r.samples);
+    r.health = p.health();
+    return r;
+}
+
+struct Case
+{
+    const char *name;
+    ParserOptions options;
+    std::string input;
+    std::size_t samples;
+    std::map<ErrorKind, std::uint64_t> errors; ///< every kind not listed must be zero
+    std::uint64_t gaps = 0;
+    std::vector<double> t = {}; ///< expected times (checked if not empty)
+};
+
+ParserOptions text()
+{
+    return ParserOptions{};
+}
+ParserOptions withRate(double hz)
+{
+    ParserOptions o;
+    o.nominalRateHz = hz;
+    return o;
+}
+ParserOptions unit(TimeUnit u, double hz = 0.0)
+{
+    ParserOptions o;
+    o.timeUnit = u;
+    o.nominalRateHz = hz;
+    return o;
+}
+ParserOptions columns(int t, int x, int y, int z)
+{
+    ParserOptions o;
+    o.autoColumns = false;
+    o.colT = t;
+    o.colEx = x;
+    o.colEy = y;
+    o.colEz = z;
+    return o;
+}
+
+using K = ErrorKind;
+
+std::vector<Case> cases()
+{
+    const std::string longLine = std::string(5000, '1') + ",2,3,4\n";
+    return {
+        {"csv_lf",
+         text(),
+         "12,3\n0.00,1,2,3\n0.01,4,5,6\n0.02,7,8,9\n",
+         3,
+         {{K::PartialFirstLine, 1}},
+         0,
+         {0.0, 0.01, 0.02}},
+        {"crlf", text(), "x\r\n0.00,1,2,3\r\n0.01,4,5,6\r\n", 2, {{K::PartialFirstLine, 1}}},
+        {"cr_only", text(), "x\r0.00,1,2,3\r0.01,4,5,6\r", 2, {{K::PartialFirstLine, 1}}},
+        {"semicolon_tab_spaces",
+         text(),
+         "\n0;1;2;3\n0.01\t4\t5\t6\n0.02   7  8 9\n",
+         3,
+         {{K::PartialFirstLine, 1}}},
+        {"arduino_pairs_3col",
+         withRate(100),
+         "\nax:1 ay:2 az:3\nax:4,ay:5,az:6\nax: 7 ay: 8 az: 9\n",
+         3,
+         {{K::PartialFirstLine, 1}},
+         0,
+         {0.0, 0.01, 0.02}},
+        {"label_header_banner_blank",
+         text(),
+         "\nMPU6050 ready v1.2\nt ax ay az\n\n\n0,1,2,3\n0.01,4,5,6\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::Banner, 2}, {K::Blank, 2}}},
+        {"overlong",
+         text(),
+         "\n0,1,2,3\n" + longLine + "0.01,4,5,6\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::Overlong, 1}}},
+        {"non_numeric",
+         text(),
+         "\n0,1,2,3\n0.01,abc,5,6\n0.02,1x,2,3\n0.03,7,8,9\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::NonNumeric, 2}}},
+        {"nan_inf",
+         text(),
+         "\n0,1,2,3\n0.01,nan,5,6\n0.02,1,inf,3\n0.03,1,2,1e999\n0.04,7,8,9\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::NonFinite, 3}}},
+        {"torn_and_extra",
+         text(),
+         "\n0,1,2,3\n0.01,4,5,6\n0.02,7\n0.03,1,2,3,4\n0.04,7,8,9\n",
+         3,
+         {{K::PartialFirstLine, 1}, {K::TornLine, 1}, {K::ColumnCount, 1}}},
+        {"unusable_count_before_lock",
+         text(),
+         "\n1,2\n0,1,2,3\n0.01,4,5,6\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::ColumnCount, 1}}},
+        {"held_line_disagrees",
+         text(),
+         "\n0,1,2\n0,1,2,3\n0.01,4,5,6\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::ColumnCount, 1}}},
+        {"backwards_once",
+         text(),
+         "\n0,1,2,3\n0.01,1,2,3\n0.005,1,2,3\n0.02,1,2,3\n",
+         3,
+         {{K::PartialFirstLine, 1}, {K::TimeBackwards, 1}},
+         0,
+         {0.0, 0.01, 0.02}},
+        {"repeat_is_backwards",
+         text(),
+         "\n0,1,2,3\n0.01,1,2,3\n0.01,1,2,3\n0.02,1,2,3\n",
+         3,
+         {{K::PartialFirstLine, 1}, {K::TimeBackwards, 1}}},
+        {"jump_once",
+         text(),
+         "\n0,1,2,3\n0.01,1,2,3\n1000,1,2,3\n0.02,1,2,3\n",
+         3,
+         {{K::PartialFirstLine, 1}, {K::TimeJump, 1}},
+         0,
+         {0.0, 0.01, 0.02}},
+        {"gap_interval",
+         withRate(100),
+         "\n0,1,2,3\n0.01,1,2,3\n0.05,1,2,3\n0.06,1,2,3\n",
+         4,
+         {{K::PartialFirstLine, 1}},
+         1},
+        {"jitter_no_gap",
+         withRate(100),
+         "\n0,1,2,3\n0.0114,1,2,3\n0.0199,1,2,3\n",
+         3,
+         {{K::PartialFirstLine, 1}},
+         0},
+        {"micros_wrap",
+         unit(TimeUnit::Microseconds, 1000),
+         "\n4294965296,1,2,3\n4294966296,1,2,3\n0,1,2,3\n1000,1,2,3\n",
+         4,
+         {{K::PartialFirstLine, 1}},
+         0,
+         {4294.965296, 4294.966296, 4294.967296, 4294.968296}},
+        {"millis_wrap",
+         unit(TimeUnit::Milliseconds, 100),
+         "\n4294967286,1,2,3\n0,1,2,3\n10,1,2,3\n",
+         3,
+         {{K::PartialFirstLine, 1}},
+         0,
+         {4294967.286, 4294967.296, 4294967.306}},
+        {"clock_reset_follows",
+         unit(TimeUnit::Milliseconds, 100),
+         "\n5000,1,2,3\n5010,1,2,3\n0,1,2,3\n10,1,2,3\n20,1,2,3\n",
+         4,
+         {{K::PartialFirstLine, 1}, {K::TimeBackwards, 1}},
+         1,
+         {5.0, 5.01, 5.02, 5.03}},
+        {"integers_and_decimals",
+         text(),
+         "\n0,-16384,+12,3.5e2\n0.5,1.25,-0.75,.5\n",
+         2,
+         {{K::PartialFirstLine, 1}}},
+        {"columns_t_last",
+         columns(3, 0, 1, 2),
+         "\n1,2,3,0\n4,5,6,0.01\n",
+         2,
+         {{K::PartialFirstLine, 1}},
+         0,
+         {0.0, 0.01}},
+        {"columns_no_time",
+         [] {
+             ParserOptions o = columns(-1, 0, 1, 2);
+             o.nominalRateHz = 50;
+             return o;
+         }(),
+         "\n1,2,3\n4,5,6\n7,8,9\n",
+         3,
+         {{K::PartialFirstLine, 1}},
+         0,
+         {0.0, 0.02, 0.04}},
+        {"no_skip_first",
+         [] {
+             ParserOptions o;
+             o.skipFirstLine = false;
+             return o;
+         }(),
+         "0,1,2,3\n0.01,1,2,3\n",
+         2,
+         {}},
+        {"unterminated_tail_is_torn",
+         text(),
+         "\n0,1,2,3\n0.01,1,2,3\n0.02,1,2",
+         2,
+         {{K::PartialFirstLine, 1}, {K::TornLine, 1}}},
+        {"single_line_released_at_finish", text(), "\n0,1,2,3\n", 1, {{K::PartialFirstLine, 1}}},
+    };
+}
+
+void check(const Case &c, const Result &r, const std::string &how)
+{
+    SCOPED_TRACE(std::string(c.name) + " " + how);
+    EXPECT_EQ(r.samples.size(), c.samples);
+    EXPECT_EQ(r.health.samples, c.samples);
+    for (int k = 0; k < kErrorKindCount; ++k) {
+        const auto it = c.errors.find(static_cast<ErrorKind>(k));
+        EXPECT_EQ(r.health.errors[static_cast<std::size_t>(k)],
+                  it == c.errors.end() ? 0u : it->second)
+            << toString(static_cast<ErrorKind>(k));
+    }
+    EXPECT_EQ(r.health.gaps, c.gaps);
+    for (std::size_t i = 1; i < r.samples.size(); ++i)
+        EXPECT_GT(r.samples[i].t, r.samples[i - 1].t) << i;
+    if (!c.t.empty()) {
+        ASSERT_EQ(r.samples.size(), c.t.size());
+        for (std::size_t i = 0; i < c.t.size(); ++i)
+            EXPECT_NEAR(r.samples[i].t, c.t[i], 1e-9) << i;
+    }
+}
+
+} // namespace
+
+TEST(StreamParser, EveryCaseWholeAndChunked)
+{
+    for (const Case &c : cases()) {
+        check(c, run(c.options, c.input, c.input.size() + 1), "whole");
+        for (std::size_t chunk : {1u, 2u, 3u, 7u})
+            check(c, run(c.options, c.input, chunk), "chunk " + std::to_string(chunk));
+    }
+}
+
+TEST(StreamParser, ValuesAndAutoColumns)
+{
+    const Result r4 = run(text(), "\n0.5,-16384,12,350\n", 64);
+    ASSERT_EQ(r4.samples.size(), 1u);
+    EXPECT_EQ(r4.samples[0].e, Vec3(-16384, 12, 350));
+    EXPECT_FALSE(r4.health.hostClock);
+    EXPECT_EQ(r4.health.columns, 4);
+    const Result r3 = run(withRate(10), "\nax:1 ay:-2 az:3.25\nax:4 ay:5 az:6\n", 64);
+    ASSERT_EQ(r3.samples.size(), 2u);
+    EXPECT_EQ(r3.samples[0].e, Vec3(1, -2, 3.25));
+    EXPECT_TRUE(r3.health.hostClock) << "no device time: the user must be told";
+    EXPECT_EQ(r3.health.columns, 3);
+}
+
+TEST(StreamParser, GapReasonsAndReconnect)
+{
+    StreamParser p(withRate(100));
+    std::vector<Sample> out;
+    p.feed("\n0,1,2,3\n0.01,1,2,3\n0.05,1,2,3\n", out);
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out[2].gap, GapReason::Interval);
+    p.feed("0.06,1,", out); // torn by the unplug: dropped on reconnect
+    p.reconnect();
+    p.feed("2,3\n2.5,1,2,3\n2.51,1,2,3\n", out);
+    ASSERT_EQ(out.size(), 5u);
+    EXPECT_EQ(out[3].t, 2.5);
+    EXPECT_EQ(out[3].gap, GapReason::Reconnect);
+    EXPECT_EQ(out[4].gap, GapReason::None);
+    EXPECT_EQ(p.health().count(ErrorKind::PartialFirstLine), 2u);
+    EXPECT_EQ(p.health().gaps, 2u);
+}
+
+TEST(StreamParser, ReconnectAfterDeviceRestartKeepsTimeIncreasing)
+{
+    StreamParser p(unit(TimeUnit::Milliseconds, 100));
+    std::vector<Sample> out;
+    p.feed("\n9000,1,2,3\n9010,1,2,3\n", out);
+    p.reconnect();
+    p.feed("\n0,1,2,3\n10,1,2,3\n", out);
+    ASSERT_EQ(out.size(), 4u);
+    EXPECT_NEAR(out[2].t, 9.02, 1e-12);
+    EXPECT_NEAR(out[3].t, 9.03, 1e-12);
+    EXPECT_EQ(out[2].gap, GapReason::Reconnect);
+}
+
+TEST(StreamParser, PeriodEstimatedWithoutNominalRate)
+{
+    std::string s = "\n";
+    for (int i = 0; i < 20; ++i)
+        s += std::to_string(i * 0.002) + ",1,2,3\n";
+    s += "0.1,1,2,3\n"; // 0.062 s after 0.038: a gap
+    const Result r = run(text(), s, 5);
+    EXPECT_NEAR(r.health.periodS, 0.002, 1e-9);
+    EXPECT_EQ(r.health.gaps, 1u);
+    EXPECT_EQ(r.samples.back().gap, GapReason::Interval);
+}
+
+TEST(StreamParser, ErrorSummaryNamesKinds)
+{
+    const Result r = run(text(), "\n0,1,2,3\n0.01,4,5,6\n0.02,4,5\n0.03,x,1,2\n0.04,1,2,3\n", 100);
+    EXPECT_EQ(r.health.errorSummary(), "1 partial first line, 1 non-numeric field, 1 torn line");
+    EXPECT_EQ(ParserHealth{}.errorSummary(), "none");
+}
+
+// ---- binary -------------------------------------------------------------------------------
+
+namespace {
+
+std::string frames(const ParserOptions &o, int n, std::uint32_t t0, std::uint32_t dt)
+{
+    std::string s;
+    std::vector<std::uint8_t> f(binaryFrameSize(o));
+    for (int i = 0; i < n; ++i) {
+        const std::int16_t e[3] = {static_cast<std::int16_t>(100 + i),
+                                   static_cast<std::int16_t>(-200 - i), -32768};
+        encodeBinaryFrame(o, e, t0 + static_cast<std::uint32_t>(i) * dt, f.data());
+        s.append(reinterpret_cast<const char *>(f.data()), f.size());
+    }
+    return s;
+}
+
+ParserOptions binary(ByteOrder order, Checksum ck, bool ts = true)
+{
+    ParserOptions o;
+    o.format = WireFormat::Binary;
+    o.byteOrder = order;
+    o.checksum = ck;
+    o.binaryTimestamp = ts;
+    o.timeUnit = TimeUnit::Microseconds;
+    o.nominalRateHz = 1000;
+    return o;
+}
+
+} // namespace
+
+TEST(StreamParser, Crc16CcittCheckValue)
+{
+    const char *check = "123456789"; // the standard check string: CRC-16/CCITT-FALSE = 0x29B1
+    EXPECT_EQ(crc16Ccitt(reinterpret_cast<const std::uint8_t *>(check), 9), 0x29B1);
+}
+
+TEST(StreamParser, BinaryAllVariantsWholeAndChunked)
+{
+    for (ByteOrder order : {ByteOrder::Little, ByteOrder::Big})
+        for (Checksum ck : {Checksum::None, Checksum::Sum8, Checksum::Crc16Ccitt}) {
+            const ParserOptions o = binary(order, ck);
+            const std::string s = "\x01\x02\x03" + frames(o, 10, 4294960000u, 1000);
+            for (std::size_t chunk : {1u, 5u, 1000u}) {
+                SCOPED_TRACE(std::to_string(static_cast<int>(order)) + "/" +
+                             std::to_string(static_cast<int>(ck)) + "/" + std::to_string(chunk));
+                const Result r = run(o, s, chunk);
+                ASSERT_EQ(r.samples.size(), 10u);
+                EXPECT_EQ(r.health.skippedBytes, 3u);
+                EXPECT_EQ(r.health.errorTotal(), 0u);
+                EXPECT_EQ(r.samples[9].e, Vec3(109, -209, -32768));
+                // 4294960000 + 9000 µs wraps past 2^32: unwrapped, still 1 ms apart.
+                EXPECT_NEAR(r.samples[9].t - r.samples[0].t, 0.009, 1e-9);
+                EXPECT_EQ(r.health.gaps, 0u);
+            }
+        }
+}
+
+TEST(StreamParser, BinaryBadFrameResynchronises)
+{
+    for (Checksum ck : {Checksum::Sum8, Checksum::Crc16Ccitt}) {
+        const ParserOptions o = binary(ByteOrder::Little, ck);
+        std::string s = frames(o, 5, 0, 1000);
+        const std::size_t fs = binaryFrameSize(o);
+        s[2 * fs + 3] = static_cast<char>(s[2 * fs + 3] ^ 0x40); // corrupt frame 2's payload
+        const Result r = run(o, s, 3);
+        SCOPED_TRACE(static_cast<int>(ck));
+        ASSERT_EQ(r.samples.size(), 4u);
+        EXPECT_EQ(r.health.count(ErrorKind::BadFrame), 1u);
+        EXPECT_EQ(r.health.skippedBytes, fs); // the bad frame, byte by byte
+        EXPECT_EQ(r.health.gaps, 1u);         // one sample missing: 2 ms between neighbours
+        EXPECT_NEAR(r.samples[2].t, 0.003, 1e-12);
+    }
+}
+
+TEST(StreamParser, BinaryWithoutTimestampUsesNominalRate)
+{
+    const ParserOptions o = binary(ByteOrder::Big, Checksum::Crc16Ccitt, false);
+    const Result r = run(o, frames(o, 3, 0, 0), 4);
+    ASSERT_EQ(r.samples.size(), 3u);
+    EXPECT_TRUE(r.health.hostClock);
+    EXPECT_NEAR(r.samples[2].t, 0.002, 1e-12);
+}
+
+TEST(StreamParser, GarbageNeverCrashesAndKeepsTimeIncreasing)
+{
+    std::uint64_t state = 42;
+    std::string junk;
+    for (int i = 0; i < 200000; ++i) {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        const char alphabet[] = "0123456789,;: \t\r\n.-+eEnaif";
+        junk += alphabet[(state >> 33) % (sizeof alphabet - 1)];
+    }
+    for (WireFormat f : {WireFormat::Text, WireFormat::Binary}) {
+        ParserOptions o;
+        o.format = f;
+        const Result r = run(o, junk, 777);
+        for (std::size_t i = 1; i < r.samples.size(); ++i)
+            ASSERT_GT(r.samples[i].t, r.samples[i - 1].t);
+        EXPECT_EQ(r.health.bytes, junk.size());
+    }
+}
