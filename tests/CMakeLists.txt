@@ -23,6 +23,7 @@ accelcal_test(sensor_model accelcal_core)
 accelcal_test(samples_csv accelcal_core)
 accelcal_test(coefficients_json accelcal_qtio)
 accelcal_test(stream_parser accelcal_core)
+accelcal_test(acquire accelcal_qtio)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

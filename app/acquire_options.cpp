@@ -1,0 +1,199 @@
+#include "app/acquire_options.h"
+
+namespace accelcal::cli {
+
+namespace {
+
+QCommandLineOption opt(const char *name, const char *help, const char *value = nullptr,
+                       const char *def = nullptr)
+{
+    QCommandLineOption o(QString::fromLatin1(name), QString::fromUtf8(help));
+    if (value)
+        o.setValueName(QString::fromLatin1(value));
+    if (def)
+        o.setDefaultValue(QString::fromLatin1(def));
+    return o;
+}
+
+bool readColumns(const QString &text, parse::ParserOptions &out, QString &error)
+{
+    if (text == QLatin1String("auto")) {
+        out.autoColumns = true;
+        return true;
+    }
+    const QStringList parts = text.split(QLatin1Char(','));
+    int idx[4];
+    bool ok = parts.size() == 4;
+    for (int i = 0; ok && i < 4; ++i) {
+        if (i == 0 && parts[0].trimmed() == QLatin1String("-")) {
+            idx[0] = -1;
+            continue;
+        }
+        idx[i] = parts[i].trimmed().toInt(&ok);
+        ok = ok && idx[i] >= 0 && idx[i] < 16;
+    }
+    if (!ok) {
+        error = QStringLiteral("--columns: expected 'auto' or four field indices t,ex,ey,ez "
+                               "such as 0,1,2,3 (t '-' for none), got '%1'")
+                    .arg(text);
+        return false;
+    }
+    out.autoColumns = false;
+    out.colT = idx[0];
+    out.colEx = idx[1];
+    out.colEy = idx[2];
+    out.colEz = idx[3];
+    return true;
+}
+
+} // namespace
+
+void addParserOptions(QCommandLineParser &parser)
+{
+    parser.addOption(opt("format",
+                         "Wire format: csv (any text lines, also Arduino label:value) "
+                         "or binary (framed).",
+                         "csv|binary", "csv"));
+    parser.addOption(opt("columns",
+                         "Which numeric fields are t,ex,ey,ez: 'auto' (4 fields: t first; 3: no "
+                         "time) or indices like 0,1,2,3 or -,0,1,2.",
+                         "auto|T,X,Y,Z", "auto"));
+    parser.addOption(opt("time-unit",
+                         "Unit of the device timestamp: s, ms or us (32-bit "
+                         "counters are unwrapped).",
+                         "s|ms|us", "s"));
+    parser.addOption(opt("rate",
+                         "Nominal sample rate in Hz (needed without a timestamp; "
+                         "otherwise estimated).",
+                         "HZ", "0"));
+    parser.addOption(opt("byte-order", "Binary: le or be.", "le|be", "le"));
+    parser.addOption(opt("checksum", "Binary: none, sum8 or crc16.", "none|sum8|crc16", "crc16"));
+    parser.addOption(opt("no-timestamp", "Binary: frames carry no u32 timestamp."));
+}
+
+bool readParserOptions(const QCommandLineParser &parser, parse::ParserOptions &out, QString &error)
+{
+    const QString format = parser.value(QStringLiteral("format"));
+    if (format == QLatin1String("csv") || format == QLatin1String("arduino"))
+        out.format = parse::WireFormat::Text;
+    else if (format == QLatin1String("binary"))
+        out.format = parse::WireFormat::Binary;
+    else {
+        error = QStringLiteral("--format: expected csv or binary, got '%1'").arg(format);
+        return false;
+    }
+    if (!readColumns(parser.value(QStringLiteral("columns")), out, error))
+        return false;
+    const QString unit = parser.value(QStringLiteral("time-unit"));
+    if (unit == QLatin1String("s"))
+        out.timeUnit = parse::TimeUnit::Seconds;
+    else if (unit == QLatin1String("ms"))
+        out.timeUnit = parse::TimeUnit::Milliseconds;
+    else if (unit == QLatin1String("us"))
+        out.timeUnit = parse::TimeUnit::Microseconds;
+    else {
+        error = QStringLiteral("--time-unit: expected s, ms or us, got '%1'").arg(unit);
+        return false;
+    }
+    bool ok = false;
+    out.nominalRateHz = parser.value(QStringLiteral("rate")).toDouble(&ok);
+    if (!ok || !(out.nominalRateHz >= 0.0) || out.nominalRateHz > 1e6) {
+        error = QStringLiteral("--rate: expected a rate in Hz between 0 and 1e6, got '%1'")
+                    .arg(parser.value(QStringLiteral("rate")));
+        return false;
+    }
+    const QString order = parser.value(QStringLiteral("byte-order"));
+    if (order != QLatin1String("le") && order != QLatin1String("be")) {
+        error = QStringLiteral("--byte-order: expected le or be, got '%1'").arg(order);
+        return false;
+    }
+    out.byteOrder = order == QLatin1String("le") ? parse::ByteOrder::Little : parse::ByteOrder::Big;
+    const QString ck = parser.value(QStringLiteral("checksum"));
+    if (ck == QLatin1String("none"))
+        out.checksum = parse::Checksum::None;
+    else if (ck == QLatin1String("sum8"))
+        out.checksum = parse::Checksum::Sum8;
+    else if (ck == QLatin1String("crc16"))
+        out.checksum = parse::Checksum::Crc16Ccitt;
+    else {
+        error = QStringLiteral("--checksum: expected none, sum8 or crc16, got '%1'").arg(ck);
+        return false;
+    }
+    out.binaryTimestamp = !parser.isSet(QStringLiteral("no-timestamp"));
+    const bool noTime = out.format == parse::WireFormat::Binary
+                            ? !out.binaryTimestamp
+                            : (!out.autoColumns && out.colT < 0);
+    if (noTime && out.nominalRateHz <= 0.0) {
+        error = QStringLiteral("--rate is required when the stream has no timestamp");
+        return false;
+    }
+    return true;
+}
+
+void addSerialOptions(QCommandLineParser &parser)
+{
+    parser.addOption(opt("port",
+                         "Serial port: a name (ttyUSB0) or any path (/dev/pts/3, a "
+                         "symlink).",
+                         "PATH"));
+    parser.addOption(opt("baud", "Baud rate (standard or custom).", "B", "115200"));
+    parser.addOption(opt("data-bits", "5, 6, 7 or 8.", "N", "8"));
+    parser.addOption(opt("parity", "none, even, odd, space or mark.", "P", "none"));
+    parser.addOption(opt("stop-bits", "1, 1.5 or 2.", "N", "1"));
+}
+
+bool readSerialOptions(const QCommandLineParser &parser, acquire::SerialSettings &out,
+                       QString &error)
+{
+    out.port = parser.value(QStringLiteral("port"));
+    if (out.port.isEmpty()) {
+        error = QStringLiteral("--port is required (a device name or path)");
+        return false;
+    }
+    bool ok = false;
+    out.baud = parser.value(QStringLiteral("baud")).toInt(&ok);
+    if (!ok || out.baud <= 0) {
+        error = QStringLiteral("--baud: expected a positive rate, got '%1'")
+                    .arg(parser.value(QStringLiteral("baud")));
+        return false;
+    }
+    const int bits = parser.value(QStringLiteral("data-bits")).toInt(&ok);
+    if (!ok || bits < 5 || bits > 8) {
+        error = QStringLiteral("--data-bits: expected 5 to 8, got '%1'")
+                    .arg(parser.value(QStringLiteral("data-bits")));
+        return false;
+    }
+    out.dataBits = static_cast<QSerialPort::DataBits>(bits);
+    const QString parity = parser.value(QStringLiteral("parity"));
+    static const std::pair<const char *, QSerialPort::Parity> parities[] = {
+        {"none", QSerialPort::NoParity},
+        {"even", QSerialPort::EvenParity},
+        {"odd", QSerialPort::OddParity},
+        {"space", QSerialPort::SpaceParity},
+        {"mark", QSerialPort::MarkParity}};
+    ok = false;
+    for (const auto &p : parities)
+        if (parity == QLatin1String(p.first)) {
+            out.parity = p.second;
+            ok = true;
+        }
+    if (!ok) {
+        error = QStringLiteral("--parity: expected none, even, odd, space or mark, got '%1'")
+                    .arg(parity);
+        return false;
+    }
+    const QString stop = parser.value(QStringLiteral("stop-bits"));
+    if (stop == QLatin1String("1"))
+        out.stopBits = QSerialPort::OneStop;
+    else if (stop == QLatin1String("1.5"))
+        out.stopBits = QSerialPort::OneAndHalfStop;
+    else if (stop == QLatin1String("2"))
+        out.stopBits = QSerialPort::TwoStop;
+    else {
+        error = QStringLiteral("--stop-bits: expected 1, 1.5 or 2, got '%1'").arg(stop);
+        return false;
+    }
+    return true;
+}
+
+} // namespace accelcal::cli

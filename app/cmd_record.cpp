@@ -1,0 +1,152 @@
+// accelcal record: stream a serial device into a crash-safe samples CSV.
+#include "app/acquire_options.h"
+#include "app/cli.h"
+
+#include "core/acquire/recorder.h"
+#include "core/acquire/sample_source.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+
+using namespace accelcal;
+
+namespace {
+
+const QString kVerb = QStringLiteral("record");
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onInterrupt(int)
+{
+    g_interrupted = true;
+}
+
+QString errorsLine(const parse::ParserHealth &h)
+{
+    return QString::fromStdString(h.errorSummary());
+}
+
+QString progressLine(double elapsed, const acquire::SourceHealth &h)
+{
+    return QStringLiteral("record: %1 s, %2 samples, %3 samples/s, %4 B/s%5, %6 gaps, errors: %7\n")
+        .arg(elapsed, 0, 'f', 1)
+        .arg(h.parser.samples)
+        .arg(h.samplesPerSecond, 0, 'f', 1)
+        .arg(h.bytesPerSecond, 0, 'f', 0)
+        .arg(h.nearLinkLimit ? QStringLiteral(" (near the baud limit!)") : QString())
+        .arg(h.parser.gaps)
+        .arg(errorsLine(h.parser));
+}
+
+QString summary(const QString &path, double seconds, const acquire::SourceHealth &h,
+                const acquire::Recorder &rec)
+{
+    const double rate = h.parser.periodS > 0.0 ? 1.0 / h.parser.periodS : 0.0;
+    QString s = QStringLiteral("recorded %1 samples in %2 s to %3\n")
+                    .arg(rec.samplesWritten())
+                    .arg(seconds, 0, 'f', 1)
+                    .arg(path);
+    s += QStringLiteral("rate: %1 Hz (device clock)%2\n")
+             .arg(rate, 0, 'f', 2)
+             .arg(h.parser.hostClock ? QStringLiteral(" -- no device timestamps: times come from "
+                                                      "the nominal rate; host arrival time is "
+                                                      "not a clock")
+                                     : QString());
+    s += QStringLiteral("gaps: %1 (marked in the file)\n").arg(rec.gapsWritten());
+    s += QStringLiteral("errors: %1\n").arg(errorsLine(h.parser));
+    s += QStringLiteral("port faults: %1, reconnects: %2\n").arg(h.faults).arg(h.reconnects);
+    return s;
+}
+
+int runRecord(const QStringList &args)
+{
+    QCommandLineParser parser;
+    cli::addSerialOptions(parser);
+    cli::addParserOptions(parser);
+    parser.addOption(QCommandLineOption(QStringLiteral("seconds"),
+                                        QStringLiteral("How long to record (device clock not "
+                                                       "needed; host time)."),
+                                        QStringLiteral("S")));
+    parser.addOption(QCommandLineOption(QStringList{QStringLiteral("o"), QStringLiteral("output")},
+                                        QStringLiteral("The samples CSV to write."),
+                                        QStringLiteral("FILE")));
+    parser.addOption(
+        QCommandLineOption(QStringLiteral("quiet"), QStringLiteral("No progress lines.")));
+    int code = 0;
+    if (!cli::parseArgs(parser, kVerb, args, code))
+        return code;
+    acquire::SerialSettings settings;
+    QString why;
+    if (!cli::readSerialOptions(parser, settings, why) ||
+        !cli::readParserOptions(parser, settings.parser, why))
+        return cli::fail(kVerb, why, cli::BadInput);
+    bool ok = false;
+    const double seconds = parser.value(QStringLiteral("seconds")).toDouble(&ok);
+    if (!ok || !(seconds > 0.0))
+        return cli::fail(kVerb, QStringLiteral("--seconds: expected a positive duration"),
+                         cli::BadInput);
+    const QString output = parser.value(QStringLiteral("output"));
+    if (output.isEmpty())
+        return cli::fail(kVerb, QStringLiteral("-o FILE is required"), cli::BadInput);
+
+    acquire::Recorder recorder;
+    std::string error;
+    if (!recorder.open(output.toStdString(), error,
+                       {"accelcal record from " + settings.port.toStdString()}))
+        return cli::fail(kVerb, QString::fromStdString(error), cli::Failure);
+
+    acquire::SerialSource source(settings);
+    source.setRecorder(&recorder);
+    const bool quiet = parser.isSet(QStringLiteral("quiet"));
+    QObject::connect(&source, &acquire::SampleSource::faultReported, &source,
+                     [](const QString &m) { cli::err(QStringLiteral("accelcal record: ") + m + "\n"); });
+    QObject::connect(&source, &acquire::SampleSource::stateChanged, &source,
+                     [quiet](acquire::SourceState s, const QString &m) {
+                         if (!quiet && s == acquire::SourceState::Streaming && !m.isEmpty())
+                             cli::err(QStringLiteral("record: ") + m + "\n");
+                     });
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+
+    QEventLoop loop;
+    QElapsedTimer clock;
+    clock.start();
+    QTimer poll;
+    std::vector<acquire::Sample> live;
+    live.reserve(1 << 16);
+    qint64 lastProgress = 0;
+    QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+        live.clear();
+        source.pull(live); // the live view of a GUI; here only drained
+        const qint64 ms = clock.elapsed();
+        if (source.state() == acquire::SourceState::Failed || g_interrupted ||
+            ms >= static_cast<qint64>(seconds * 1000.0)) {
+            loop.quit();
+            return;
+        }
+        if (!quiet && ms - lastProgress >= 1000) {
+            lastProgress = ms;
+            cli::err(progressLine(static_cast<double>(ms) / 1000.0, source.health()));
+        }
+    });
+    poll.start(33);
+    source.start();
+    loop.exec();
+    source.stop();
+    const acquire::SourceHealth h = source.health();
+    recorder.close();
+    if (h.state == acquire::SourceState::Failed)
+        return cli::Failure; // the fault was reported
+    if (recorder.failed())
+        return cli::fail(kVerb, QString::fromStdString(recorder.errorText()), cli::Failure);
+    cli::out(summary(output, static_cast<double>(clock.elapsed()) / 1000.0, h, recorder));
+    return cli::Ok;
+}
+
+} // namespace
+
+ACCELCAL_VERB(record, "record", "stream a serial device into a crash-safe samples CSV", runRecord);

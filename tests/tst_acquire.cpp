@@ -1,0 +1,429 @@
+// Live acquisition (issue 3): recorder, ring, replay, and the serial source end to end over a
+// pty made in-process with openpty (no socat): zero loss at 1 kHz, unplug/replug with one
+// report and one marked gap, kill -9 of a recording process.
+#include "core/acquire/pty_endpoint.h"
+#include "core/acquire/recorder.h"
+#include "core/acquire/sample_source.h"
+#include "core/io/samples_csv.h"
+#include "support/cli_runner.h"
+
+#include <QCoreApplication>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace accelcal;
+using namespace accelcal::acquire;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+void ensureApp()
+{
+    static int argc = 1;
+    static char name[] = "tst_acquire";
+    static char *argv[] = {name, nullptr};
+    static QCoreApplication *app = new QCoreApplication(argc, argv);
+    (void)app;
+}
+
+/// A fake microcontroller: prints `t_us,ex,ey,ez` lines into a pty at `rateHz`, paced in real
+/// time, with the device counter t = k × period (k never skips, so loss is visible).
+class FakeDevice
+{
+public:
+    FakeDevice(std::string link, double rateHz) : m_link(std::move(link)), m_rate(rateHz) {}
+    ~FakeDevice() { stop(); }
+
+    void plug()
+    {
+        std::string error;
+        ASSERT_TRUE(m_pty.open(m_link, error)) << error;
+    }
+    void unplug() { m_pty.close(); }
+    /// Streams for `seconds` (blocking); the counter keeps running while unplugged.
+    void stream(double seconds)
+    {
+        const auto start = Clock::now();
+        const std::uint64_t k0 = m_k;
+        const auto n = static_cast<std::uint64_t>(seconds * m_rate);
+        std::string chunk;
+        while (m_k < k0 + n && !m_stop) {
+            const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+            const auto due =
+                std::min(k0 + n, k0 + static_cast<std::uint64_t>(elapsed * m_rate) + 1);
+            chunk.clear();
+            for (; m_k < due; ++m_k)
+                chunk += line(m_k);
+            if (m_pty.isOpen() && !chunk.empty())
+                m_pty.write(chunk.data(), chunk.size());
+            m_sent = m_k;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+    }
+    /// Advances the counter without sending (the device samples while the cable is out).
+    void skip(double seconds)
+    {
+        std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+        m_k += static_cast<std::uint64_t>(seconds * m_rate);
+    }
+    void stop() { m_stop = true; }
+    std::uint64_t periodUs() const { return static_cast<std::uint64_t>(1e6 / m_rate); }
+    std::uint64_t sent() const { return m_sent; }
+    double timeOf(std::uint64_t k) const { return static_cast<double>(k * periodUs()) * 1e-6; }
+
+private:
+    std::string line(std::uint64_t k) const
+    {
+        return std::to_string(k * periodUs()) + "," + std::to_string(k % 1000) + ",-" +
+               std::to_string(k % 7) + ",16384\n";
+    }
+
+    PtyEndpoint m_pty;
+    std::string m_link;
+    double m_rate;
+    std::uint64_t m_k = 1000; ///< start away from zero
+    std::atomic<std::uint64_t> m_sent{0};
+    std::atomic<bool> m_stop{false};
+};
+
+SerialSettings serialFor(const std::string &path, double rateHz)
+{
+    SerialSettings s;
+    s.port = QString::fromStdString(path);
+    s.baud = 921600;
+    s.parser.timeUnit = parse::TimeUnit::Microseconds;
+    s.parser.nominalRateHz = rateHz;
+    return s;
+}
+
+bool waitFor(const std::function<bool()> &condition, double seconds)
+{
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    while (Clock::now() < end) {
+        if (condition())
+            return true;
+        QCoreApplication::processEvents();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return condition();
+}
+
+/// Every consecutive pair 1 period apart, except at the listed number of gaps.
+void expectContiguous(const std::vector<double> &t, double period, std::size_t gaps)
+{
+    std::size_t jumps = 0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        const double dt = t[i] - t[i - 1];
+        ASSERT_GT(dt, 0.0) << "duplicate or reordered sample at " << i;
+        if (std::abs(dt - period) > 1e-9)
+            ++jumps;
+    }
+    EXPECT_EQ(jumps, gaps);
+}
+
+} // namespace
+
+TEST(SampleRing, BoundedFifoKeepsOrderAndRefusesOverflow)
+{
+    SampleRing ring(5);
+    std::vector<Sample> in(7);
+    for (std::size_t i = 0; i < in.size(); ++i)
+        in[i].t = static_cast<double>(i);
+    EXPECT_EQ(ring.push(in.data(), 3), 3u);
+    std::vector<Sample> out;
+    EXPECT_EQ(ring.pop(out, 2), 2u);
+    EXPECT_EQ(ring.push(in.data() + 3, 4), 4u); // wraps around the end of the buffer
+    EXPECT_EQ(ring.push(in.data(), 1), 0u);     // full: the caller counts the drop
+    EXPECT_EQ(ring.pop(out, 100), 5u);
+    ASSERT_EQ(out.size(), 7u);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        EXPECT_EQ(out[i].t, static_cast<double>(i));
+}
+
+TEST(Recorder, WritesReadableCsvWithGapMarkers)
+{
+    const std::string path = test::scratchDir() + "/rec.csv";
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(path, error, {"unit test"})) << error;
+    std::vector<Sample> s(4);
+    for (int i = 0; i < 4; ++i) {
+        s[static_cast<std::size_t>(i)].t = 0.1 * i + (i >= 2 ? 1.0 : 0.0);
+        s[static_cast<std::size_t>(i)].e = Vec3(i, -i, 16384.5);
+    }
+    s[2].gap = parse::GapReason::Reconnect;
+    rec.append(s.data(), s.size());
+    ASSERT_TRUE(rec.sync());
+    const std::string text = test::readText(path);
+    EXPECT_NE(text.find("# unit test\nt,ex,ey,ez\n" + formatSampleLine(s[0].t, s[0].e) + "\n" +
+                        formatSampleLine(s[1].t, s[1].e) + "\n# gap"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("# gap after t=0.10000000000000001 reconnect\n1.2"), std::string::npos)
+        << text;
+    const CsvReadResult r = readSamplesCsv(path);
+    ASSERT_EQ(r.samples.size(), 4u);
+    ASSERT_EQ(r.samples.gaps.size(), 1u);
+    EXPECT_DOUBLE_EQ(r.samples.gaps[0], 0.1);
+    EXPECT_EQ(r.samples.e[3], Vec3(3, -3, 16384.5));
+    EXPECT_EQ(rec.gapsWritten(), 1u);
+    EXPECT_EQ(rec.samplesWritten(), 4u);
+}
+
+TEST(Recorder, FlushesWithinTheIntervalWithoutBeingAsked)
+{
+    const std::string path = test::scratchDir() + "/rec.csv";
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(path, error)) << error;
+    rec.setFlushInterval(0.05);
+    Sample s;
+    rec.append(&s, 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(80));
+    rec.flushIfDue();
+    // The process could die now: the kernel has the line.
+    EXPECT_EQ(test::readText(path), "t,ex,ey,ez\n0,0,0,0\n");
+}
+
+TEST(Recorder, UnwritablePathIsReportedWithThePath)
+{
+    Recorder rec;
+    std::string error;
+    EXPECT_FALSE(rec.open("/nonexistent-dir/x.csv", error));
+    EXPECT_NE(error.find("/nonexistent-dir/x.csv: cannot open for writing"), std::string::npos)
+        << error;
+}
+
+TEST(ReplaySource, DeliversEverySampleAndKeepsGaps)
+{
+    ensureApp();
+    const std::string path = test::scratchDir() + "/in.csv";
+    test::writeText(path, "t,ex,ey,ez\n0,1,2,3\n0.01,1,2,3\n# gap after t=0.01 reconnect\n"
+                          "0.5,4,5,6\n0.51,7,8,9\n");
+    ReplaySettings settings;
+    settings.path = QString::fromStdString(path);
+    settings.speed = 0.0;
+    ReplaySource src(settings);
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Finished; }, 10.0));
+    std::vector<Sample> out;
+    src.pull(out);
+    src.stop();
+    ASSERT_EQ(out.size(), 4u);
+    EXPECT_EQ(out[2].t, 0.5);
+    EXPECT_EQ(out[2].gap, parse::GapReason::Interval);
+    EXPECT_EQ(out[1].gap, parse::GapReason::None);
+    EXPECT_EQ(out[3].e, Vec3(7, 8, 9));
+    EXPECT_EQ(src.health().parser.gaps, 1u);
+}
+
+TEST(ReplaySource, BadFileFailsWithTheReadersMessage)
+{
+    ensureApp();
+    ReplaySettings settings;
+    settings.path = QString::fromStdString(test::scratchDir() + "/missing.csv");
+    ReplaySource src(settings);
+    QString fault;
+    QObject::connect(&src, &SampleSource::faultReported, &src,
+                     [&](const QString &m) { fault = m; });
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return !fault.isEmpty(); }, 10.0));
+    EXPECT_EQ(src.state(), SourceState::Failed);
+    EXPECT_TRUE(fault.contains(QStringLiteral("missing.csv: cannot open"))) << fault.toStdString();
+    src.stop();
+}
+
+TEST(SerialSource, OpenFailuresSayWhatToDo)
+{
+    const QString denied =
+        openFailureMessage(QStringLiteral("/dev/ttyUSB0"), QSerialPort::PermissionError, {});
+    EXPECT_TRUE(denied.contains(QStringLiteral("dialout"))) << denied.toStdString();
+    EXPECT_TRUE(denied.contains(QStringLiteral("/dev/ttyUSB0")));
+    ensureApp();
+    SerialSource src(serialFor("/dev/accelcal-no-such-port", 100));
+    std::atomic<int> faults{0};
+    QString message;
+    QObject::connect(&src, &SampleSource::faultReported, &src, [&](const QString &m) {
+        ++faults;
+        message = m;
+    });
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Failed; }, 10.0));
+    waitFor([&] { return faults > 0; }, 2.0);
+    src.stop();
+    EXPECT_EQ(faults, 1);
+    EXPECT_TRUE(message.contains(QStringLiteral("no such device"))) << message.toStdString();
+}
+
+TEST(SerialSource, PermissionDeniedMentionsDialout)
+{
+    if (::geteuid() == 0)
+        GTEST_SKIP() << "root opens any device; the message itself is checked above";
+    ensureApp();
+    PtyEndpoint pty;
+    std::string error;
+    ASSERT_TRUE(pty.open({}, error)) << error;
+    ASSERT_EQ(::chmod(pty.slavePath().c_str(), 0), 0);
+    SerialSource src(serialFor(pty.slavePath(), 100));
+    QString message;
+    QObject::connect(&src, &SampleSource::faultReported, &src,
+                     [&](const QString &m) { message = m; });
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return !message.isEmpty(); }, 10.0));
+    src.stop();
+    EXPECT_TRUE(message.contains(QStringLiteral("dialout"))) << message.toStdString();
+}
+
+TEST(SerialSource, PtyEndToEndOneKilohertzTenSecondsLosesNothing)
+{
+    ensureApp();
+    const std::string link = test::scratchDir() + "/dev-e2e";
+    FakeDevice dev(link, 1000.0);
+    dev.plug();
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(test::scratchDir() + "/e2e.csv", error)) << error;
+    SerialSource src(serialFor(link, 1000.0));
+    src.setRecorder(&rec);
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
+    std::vector<Sample> live;
+    std::atomic<bool> done{false};
+    std::thread device([&] {
+        dev.stream(10.0);
+        done = true;
+    });
+    while (!done) {
+        waitFor([] { return false; }, 1.0 / 30); // the GUI's pull rate
+        src.pull(live);
+    }
+    device.join();
+    waitFor([&] { return src.health().parser.samples >= 9999; }, 5.0);
+    src.stop();
+    src.pull(live);
+    rec.close();
+    const SourceHealth h = src.health();
+    // 10000 lines sent; the first one is the possible fragment after opening.
+    EXPECT_EQ(h.parser.samples, 9999u);
+    EXPECT_EQ(h.parser.count(parse::ErrorKind::PartialFirstLine), 1u);
+    EXPECT_EQ(h.parser.errorTotal(), 1u) << h.parser.errorSummary();
+    EXPECT_EQ(h.parser.gaps, 0u);
+    EXPECT_EQ(h.ringDropped, 0u);
+    ASSERT_EQ(live.size(), 9999u);
+    std::vector<double> t;
+    for (const Sample &s : live)
+        t.push_back(s.t);
+    expectContiguous(t, 0.001, 0);
+    const CsvReadResult file = readSamplesCsv(test::scratchDir() + "/e2e.csv");
+    EXPECT_EQ(file.samples.t, t);
+    EXPECT_TRUE(file.samples.gaps.empty());
+}
+
+TEST(SerialSource, UnplugReplugReportsOnceReconnectsAndMarksOneGap)
+{
+    ensureApp();
+    const std::string link = test::scratchDir() + "/dev-unplug";
+    const std::string csv = test::scratchDir() + "/unplug.csv";
+    FakeDevice dev(link, 200.0);
+    dev.plug();
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(csv, error)) << error;
+    SerialSource src(serialFor(link, 200.0));
+    src.setRecorder(&rec);
+    std::atomic<int> faults{0};
+    QObject::connect(
+        &src, &SampleSource::faultReported, &src, [&](const QString &) { ++faults; },
+        Qt::DirectConnection);
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
+    dev.stream(1.0);
+    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples >= 199; }, 5.0));
+    dev.unplug();
+    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Reconnecting; }, 5.0));
+    dev.skip(2.0);
+    dev.plug();
+    dev.stream(1.5);
+    ASSERT_TRUE(waitFor([&] { return src.health().reconnects == 1; }, 5.0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    src.stop();
+    rec.close();
+    const SourceHealth h = src.health();
+    EXPECT_EQ(faults, 1);
+    EXPECT_EQ(h.faults, 1u);
+    EXPECT_EQ(h.reconnects, 1u);
+    EXPECT_EQ(h.parser.gaps, 1u);
+    const CsvReadResult file = readSamplesCsv(csv);
+    ASSERT_EQ(file.samples.gaps.size(), 1u);
+    expectContiguous(file.samples.t, 0.005, 1);
+    EXPECT_GT(file.samples.size(), 199u + 100u); // both sides of the outage are there
+}
+
+TEST(RecordVerb, KillNineLosesAtMostHalfASecondAndLeavesAReadableFile)
+{
+    ensureApp();
+    const std::string link = test::scratchDir() + "/dev-kill";
+    const std::string csv = test::scratchDir() + "/killed.csv";
+    FakeDevice dev(link, 1000.0);
+    dev.plug();
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::execl(ACCELCAL_EXE, ACCELCAL_EXE, "record", "--port", link.c_str(), "--time-unit", "us",
+                "--rate", "1000", "--seconds", "60", "--quiet", "-o", csv.c_str(),
+                static_cast<char *>(nullptr));
+        ::_exit(127);
+    }
+    std::thread device([&] { dev.stream(30.0); });
+    // Let it record for a while (however slow the start under sanitizers), then pull the plug
+    // on the process, not the port.
+    bool recording = waitFor(
+        [&] {
+            const std::string text = test::readText(csv);
+            return std::count(text.begin(), text.end(), '\n') > 1500;
+        },
+        20.0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(333));
+    const std::uint64_t sentAtKill = dev.sent();
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    dev.stop();
+    device.join();
+    ASSERT_TRUE(recording) << "the recorder never wrote 1500 lines";
+    EXPECT_TRUE(WIFSIGNALED(status));
+    const CsvReadResult file = readSamplesCsv(csv); // readable: throws on anything malformed
+    ASSERT_GT(file.samples.size(), 1000u);
+    expectContiguous(file.samples.t, 0.001, 0);
+    const double lost = dev.timeOf(sentAtKill - 1) - file.samples.t.back();
+    EXPECT_LE(lost, 0.5) << "last sample sent at " << dev.timeOf(sentAtKill - 1);
+}
+
+TEST(RecordVerb, UsageAndMissingPortErrors)
+{
+    const auto bad = test::runCli({"record", "--port", "/dev/null", "-o", "x.csv"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("accelcal record: --seconds"), std::string::npos) << bad.err;
+    const auto cols = test::runCli(
+        {"record", "--port", "p", "--seconds", "1", "--columns", "1,2", "-o", "x.csv"});
+    EXPECT_EQ(cols.exitCode, 2);
+    EXPECT_NE(cols.err.find("--columns"), std::string::npos) << cols.err;
+    const std::string out = test::scratchDir() + "/none.csv";
+    const auto missing =
+        test::runCli({"record", "--port", "/dev/accelcal-missing", "--seconds", "1", "-o", out});
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_NE(
+        missing.err.find("accelcal record: cannot open /dev/accelcal-missing: no such device"),
+        std::string::npos)
+        << missing.err;
+}
