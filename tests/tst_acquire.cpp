@@ -4,6 +4,7 @@
 #include "core/acquire/pty_endpoint.h"
 #include "core/acquire/recorder.h"
 #include "core/acquire/sample_source.h"
+#include "core/acquire/sim_device.h"
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 
@@ -284,7 +285,7 @@ TEST(SerialSource, PermissionDeniedMentionsDialout)
     EXPECT_TRUE(message.contains(QStringLiteral("dialout"))) << message.toStdString();
 }
 
-TEST(SerialSource, PtyEndToEndOneKilohertzTenSecondsLosesNothing)
+TEST(SerialSource, PtyEndToEndExactCounterLosesNothing)
 {
     ensureApp();
     const std::string link = test::scratchDir() + "/dev-e2e";
@@ -300,7 +301,7 @@ TEST(SerialSource, PtyEndToEndOneKilohertzTenSecondsLosesNothing)
     std::vector<Sample> live;
     std::atomic<bool> done{false};
     std::thread device([&] {
-        dev.stream(10.0);
+        dev.stream(3.0);
         done = true;
     });
     while (!done) {
@@ -308,18 +309,18 @@ TEST(SerialSource, PtyEndToEndOneKilohertzTenSecondsLosesNothing)
         src.pull(live);
     }
     device.join();
-    waitFor([&] { return src.health().parser.samples >= 9999; }, 5.0);
+    waitFor([&] { return src.health().parser.samples >= 2999; }, 5.0);
     src.stop();
     src.pull(live);
     rec.close();
     const SourceHealth h = src.health();
-    // 10000 lines sent; the first one is the possible fragment after opening.
-    EXPECT_EQ(h.parser.samples, 9999u);
+    // 3000 lines sent; the first one is the possible fragment after opening.
+    EXPECT_EQ(h.parser.samples, 2999u);
     EXPECT_EQ(h.parser.count(parse::ErrorKind::PartialFirstLine), 1u);
     EXPECT_EQ(h.parser.errorTotal(), 1u) << h.parser.errorSummary();
     EXPECT_EQ(h.parser.gaps, 0u);
     EXPECT_EQ(h.ringDropped, 0u);
-    ASSERT_EQ(live.size(), 9999u);
+    ASSERT_EQ(live.size(), 2999u);
     std::vector<double> t;
     for (const Sample &s : live)
         t.push_back(s.t);
@@ -426,4 +427,158 @@ TEST(RecordVerb, UsageAndMissingPortErrors)
         missing.err.find("accelcal record: cannot open /dev/accelcal-missing: no such device"),
         std::string::npos)
         << missing.err;
+}
+
+namespace {
+
+/// Starts `accelcal ARGS...` with stdout and stderr to `outPath`; returns its pid.
+pid_t spawnCli(const std::vector<std::string> &args, const std::string &outPath)
+{
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        std::freopen(outPath.c_str(), "w", stdout);
+        std::freopen(outPath.c_str(), "a", stderr);
+        std::vector<char *> argv{const_cast<char *>(ACCELCAL_EXE)};
+        for (const std::string &a : args)
+            argv.push_back(const_cast<char *>(a.c_str()));
+        argv.push_back(nullptr);
+        ::execv(ACCELCAL_EXE, argv.data());
+        ::_exit(127);
+    }
+    return pid;
+}
+
+int waitExit(pid_t pid)
+{
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+bool linkExists(const std::string &path)
+{
+    return std::filesystem::exists(std::filesystem::symlink_status(path));
+}
+
+} // namespace
+
+TEST(SimDevice, EveryFormatParsesBackToTheSameSamples)
+{
+    for (acquire::SimFormat f : {SimFormat::Csv, SimFormat::Arduino, SimFormat::Binary}) {
+        SimDeviceOptions o;
+        o.rateHz = 500;
+        o.format = f;
+        o.truth.unitsPerG = 8000; // in int16 range for the binary frames
+        SimDevice dev(o);
+        std::string bytes;
+        dev.produce(1.0, bytes);
+        parse::ParserOptions po = parserOptionsFor(f, 500);
+        po.skipFirstLine = false;
+        parse::StreamParser p(po);
+        std::vector<Sample> out;
+        p.feed(bytes, out);
+        p.finish(out);
+        SCOPED_TRACE(static_cast<int>(f));
+        EXPECT_EQ(out.size(), 501u); // t = 0 .. 1 s inclusive
+        EXPECT_EQ(p.health().errorTotal(), 0u) << p.health().errorSummary();
+        EXPECT_EQ(p.health().gaps, 0u);
+        ASSERT_FALSE(out.empty());
+        EXPECT_NEAR(out.back().t, 1.0, 1e-4);
+        EXPECT_NEAR(out[10].e.z(), 8000, 400) << "+z up at rest reads about 1 g";
+    }
+}
+
+TEST(SimDevice, CommandsAreCheckedAndSlidesReportTheCaliper)
+{
+    SimDevice dev(SimDeviceOptions{});
+    EXPECT_TRUE(dev.command("pose up=+x along=+y").ok);
+    EXPECT_FALSE(dev.command("pose up=+x along=+x").ok) << "not perpendicular";
+    EXPECT_FALSE(dev.command("slide -3").ok);
+    EXPECT_FALSE(dev.command("fly 3").ok);
+    EXPECT_EQ(dev.command("unplug 2").unplugS, 2.0);
+    EXPECT_TRUE(dev.command("slide 150 1.5").ok);
+    EXPECT_EQ(dev.takeEvent(), "");
+    std::string bytes;
+    dev.produce(dev.now() + 2.0, bytes);
+    EXPECT_EQ(dev.takeEvent(), "caliper 150.00 mm"); // default caliper σ is 0
+    EXPECT_EQ(dev.takeEvent(), "");
+}
+
+TEST(SimDeviceVerb, OneKilohertzTenSecondsIntoSerialSourceLosesNothing)
+{
+    ensureApp();
+    const std::string link = test::scratchDir() + "/sim-e2e";
+    const pid_t pid = spawnCli({"sim-device", "--rate", "1000", "--link", link, "--seconds", "25"},
+                               test::scratchDir() + "/sim.out");
+    ASSERT_TRUE(waitFor([&] { return linkExists(link); }, 20.0));
+    SerialSource src(serialFor(link, 1000.0));
+    src.start();
+    std::vector<Sample> live;
+    const auto end = Clock::now() + std::chrono::seconds(10);
+    while (Clock::now() < end) {
+        waitFor([] { return false; }, 1.0 / 30);
+        src.pull(live);
+    }
+    src.stop();
+    src.pull(live);
+    ::kill(pid, SIGTERM);
+    EXPECT_EQ(waitExit(pid), 0);
+    const SourceHealth h = src.health();
+    ASSERT_GT(live.size(), 9000u);
+    EXPECT_EQ(h.parser.errorTotal(), h.parser.count(parse::ErrorKind::PartialFirstLine))
+        << h.parser.errorSummary();
+    EXPECT_EQ(h.parser.gaps, 0u);
+    EXPECT_EQ(h.ringDropped, 0u);
+    // Device timestamps (µs counter, 5 µs jitter): every step one period, none missing or doubled.
+    for (std::size_t i = 1; i < live.size(); ++i) {
+        const double dt = live[i].t - live[i - 1].t;
+        ASSERT_GT(dt, 0.0005) << i;
+        ASSERT_LT(dt, 0.0015) << i;
+    }
+}
+
+TEST(SimDeviceVerb, UnplugCommandGivesOneReportAReconnectAndOneMarkedGap)
+{
+    ensureApp();
+    const std::string link = test::scratchDir() + "/sim-unplug";
+    const std::string out = test::scratchDir() + "/sim.out";
+    const std::string csv = test::scratchDir() + "/unplug.csv";
+    const pid_t pid =
+        spawnCli({"sim-device", "--rate", "200", "--link", link, "--seconds", "30"}, out);
+    ASSERT_TRUE(waitFor([&] { return linkExists(link); }, 20.0));
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(csv, error)) << error;
+    SerialSource src(serialFor(link, 200.0));
+    src.setRecorder(&rec);
+    std::atomic<int> faults{0};
+    QObject::connect(
+        &src, &SampleSource::faultReported, &src, [&](const QString &) { ++faults; },
+        Qt::DirectConnection);
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples > 100; }, 10.0));
+    src.sendToDevice("slide 100 0.5\nunplug 2\n");
+    ASSERT_TRUE(waitFor([&] { return src.health().faults == 1; }, 10.0));
+    ASSERT_TRUE(waitFor([&] { return src.health().reconnects == 1; }, 10.0));
+    const std::uint64_t after = src.health().parser.samples;
+    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples > after + 100; }, 10.0));
+    src.stop();
+    rec.close();
+    ::kill(pid, SIGTERM);
+    EXPECT_EQ(waitExit(pid), 0);
+    EXPECT_EQ(faults, 1);
+    const CsvReadResult file = readSamplesCsv(csv);
+    ASSERT_EQ(file.samples.gaps.size(), 1u);
+    std::size_t jumps = 0;
+    for (std::size_t i = 1; i < file.samples.size(); ++i)
+        jumps += file.samples.t[i] - file.samples.t[i - 1] > 0.0075 ? 1 : 0;
+    EXPECT_EQ(jumps, 1u);
+    const std::string log = test::readText(out);
+    EXPECT_NE(log.find("unplug 2"), std::string::npos) << log;
+    std::size_t plugs = 0;
+    for (std::size_t at = log.find("device /dev/"); at != std::string::npos;
+         at = log.find("device /dev/", at + 1))
+        ++plugs;
+    EXPECT_EQ(plugs, 2u) << log; // plugged at start and again after the unplug
+    EXPECT_NE(log.find("slide 100.00 mm"), std::string::npos) << log;
 }

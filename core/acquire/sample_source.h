@@ -125,6 +125,7 @@ protected:
     /// Creates the worker; called from start() in the owner thread, then moved to the thread.
     virtual std::unique_ptr<SourceWorker> makeWorker() = 0;
     Recorder *recorder() const { return m_recorder; }
+    SourceWorker *worker() const { return m_worker.get(); }
 
 private:
     friend class SourceWorker;
@@ -195,6 +196,9 @@ public:
     ~SerialSource() override;
     const SerialSettings &settings() const { return m_settings; }
     QString describe() const override;
+    /// Writes `bytes` to the device (e.g. commands for `accelcal sim-device`), on the worker
+    /// thread; dropped while the port is closed. Owner thread only, while running.
+    void sendToDevice(const QByteArray &bytes);
 
 protected:
     std::unique_ptr<SourceWorker> makeWorker() override;

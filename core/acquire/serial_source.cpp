@@ -122,6 +122,12 @@ public:
         flushRecorder(true);
     }
 
+    void writeToPort(const QByteArray &bytes)
+    {
+        if (m_port)
+            m_port->write(bytes);
+    }
+
 private:
     bool openPort(QString &why)
     {
@@ -233,6 +239,14 @@ SerialSource::~SerialSource()
 QString SerialSource::describe() const
 {
     return tr("serial %1 at %2 baud").arg(m_settings.port).arg(m_settings.baud);
+}
+
+void SerialSource::sendToDevice(const QByteArray &bytes)
+{
+    auto *w = static_cast<SerialWorker *>(worker());
+    if (w)
+        QMetaObject::invokeMethod(
+            w, [w, bytes] { w->writeToPort(bytes); }, Qt::QueuedConnection);
 }
 
 std::unique_ptr<SourceWorker> SerialSource::makeWorker()
