@@ -25,6 +25,8 @@ accelcal_test(coefficients_json accelcal_qtio)
 accelcal_test(segment accelcal_core)
 accelcal_test(estimator accelcal_core)
 accelcal_test(cli_fit accelcal_qtio)
+accelcal_test(stream_parser accelcal_core)
+accelcal_test(acquire accelcal_qtio)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)
