@@ -1,4 +1,21 @@
-# accelcal_ui: Qt Widgets (main window, live chart, wizard). Filled by the GUI work; until then an
-# interface target so the executable links the same way.
-add_library(accelcal_ui INTERFACE)
-target_link_libraries(accelcal_ui INTERFACE accelcal_qtio)
+# accelcal_ui: Qt Widgets (main window, connection panel, live chart, trial wizard).
+add_library(accelcal_ui STATIC
+    gui_main.h gui_main.cpp
+    main_window.h main_window.cpp
+    connection_panel.h connection_panel.cpp
+    acquisition.h acquisition.cpp
+    live_chart.h live_chart.cpp
+    sample_history.h sample_history.cpp
+    stillness.h stillness.cpp
+    session_store.h session_store.cpp
+    wizard/calibration_wizard.h wizard/calibration_wizard.cpp
+    wizard/placement_view.h wizard/placement_view.cpp
+    wizard/fit_runner.h wizard/fit_runner.cpp
+    wizard/session_page.h wizard/session_page.cpp
+    wizard/plan_page.h wizard/plan_page.cpp
+    wizard/trial_page.h wizard/trial_page.cpp
+    wizard/fit_page.h wizard/fit_page.cpp
+    wizard/export_page.h wizard/export_page.cpp)
+target_include_directories(accelcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(accelcal_ui PUBLIC accelcal_qtio Qt6::Widgets Qt6::Charts
+                      PRIVATE accelcal_warnings)

@@ -60,6 +60,8 @@ bool Recorder::open(const std::string &path, std::string &error,
     m_error.clear();
     m_samples = m_gaps = 0;
     m_haveLast = false;
+    m_continuationPending = false;
+    m_offset = 0.0;
     m_buf.clear();
     m_buf.reserve(kFlushBytes + 4096);
     for (const std::string &c : comments)
@@ -95,8 +97,19 @@ void Recorder::appendGap(const parse::Sample &s)
     ++m_gaps;
 }
 
-void Recorder::appendLine(const parse::Sample &s)
+void Recorder::appendLine(const parse::Sample &in)
 {
+    parse::Sample s = in;
+    if (m_continuationPending) {
+        m_continuationPending = false;
+        if (m_haveLast && s.t <= m_lastT) {
+            m_offset = m_lastT + 1.0 - s.t;
+            s.gap = parse::GapReason::ClockReset;
+        } else if (m_haveLast) {
+            s.gap = parse::GapReason::Reconnect;
+        }
+    }
+    s.t += m_offset;
     if (s.gap != parse::GapReason::None)
         appendGap(s);
     putNumber(m_buf, s.t, true);
@@ -170,6 +183,19 @@ void Recorder::close()
     if (m_fd >= 0)
         ::close(m_fd);
     m_fd = -1;
+}
+
+void Recorder::beginContinuation()
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_continuationPending = true;
+    m_offset = 0.0;
+}
+
+double Recorder::timeOffset() const
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_offset;
 }
 
 void Recorder::setFlushInterval(double seconds)

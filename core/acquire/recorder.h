@@ -46,6 +46,15 @@ public:
     /// sync() and close. Safe to call twice.
     void close();
 
+    /// Resuming a session after a restart: the device clock may have restarted, yet t must keep
+    /// increasing within the file. From now on, if the next appended sample is not later than
+    /// the last one written, it and every later sample are shifted by the same offset so that
+    /// they start one second after it, behind a `clock-reset` gap marker. Call after the
+    /// previous run's samples have been appended.
+    void beginContinuation();
+    /// The shift applied to samples since beginContinuation(), s (0 until decided or if none).
+    double timeOffset() const;
+
     void setFlushInterval(double seconds); ///< clamped to [0, 0.5]
     bool failed() const;
     std::string errorText() const;
@@ -69,6 +78,8 @@ private:
     std::uint64_t m_gaps = 0;
     bool m_haveLast = false;
     double m_lastT = 0.0;
+    bool m_continuationPending = false;
+    double m_offset = 0.0;
 };
 
 } // namespace accelcal::acquire

@@ -1,0 +1,73 @@
+#pragma once
+/// \file connection_panel.h
+/// Where the samples come from: a serial port (listed ports or a typed path such as a pty or a
+/// symlink, baud, wire format and columns), a recorded file replayed, or the built-in simulator
+/// (the default when no port is present). Builds the SampleSource; remembers its choices in
+/// QSettings. GUI thread only.
+
+#include "core/acquire/sample_source.h"
+#include "core/acquire/sim_source.h"
+
+#include <QWidget>
+
+#include <memory>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLineEdit;
+class QPushButton;
+class QSettings;
+class QSpinBox;
+class QStackedWidget;
+
+namespace accelcal::ui {
+
+class ConnectionPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    enum class Kind { Simulator = 0, Serial = 1, Replay = 2 };
+
+    explicit ConnectionPanel(QSettings *settings, QWidget *parent = nullptr);
+
+    Kind kind() const;
+    void setKind(Kind kind);
+    /// The source the widgets describe, or nullptr with `why` set when they are incomplete.
+    std::unique_ptr<acquire::SampleSource> makeSource(QString &why) const;
+    /// Serial settings as entered (for tests and the status line).
+    acquire::SerialSettings serialSettings() const;
+    void setSerialPort(const QString &path);
+    void setSimulatorSpeed(double speed);
+    void setConnected(bool connected);
+    void saveSettings() const;
+    void refreshPorts();
+
+Q_SIGNALS:
+    void connectRequested();
+    void disconnectRequested();
+
+private:
+    QWidget *buildSerial();
+    QWidget *buildReplay();
+    QWidget *buildSimulator();
+    void loadSettings();
+
+    QSettings *m_settings;
+    QComboBox *m_kind = nullptr;
+    QStackedWidget *m_pages = nullptr;
+    QComboBox *m_port = nullptr;
+    QComboBox *m_baud = nullptr;
+    QComboBox *m_format = nullptr;
+    QLineEdit *m_columns = nullptr;
+    QComboBox *m_timeUnit = nullptr;
+    QDoubleSpinBox *m_rate = nullptr;
+    QLineEdit *m_replayFile = nullptr;
+    QDoubleSpinBox *m_replaySpeed = nullptr;
+    QDoubleSpinBox *m_simRate = nullptr;
+    QDoubleSpinBox *m_simSpeed = nullptr;
+    QSpinBox *m_simSeed = nullptr;
+    QPushButton *m_connect = nullptr;
+    bool m_connected = false;
+};
+
+} // namespace accelcal::ui

@@ -1,0 +1,337 @@
+#include "ui/live_chart.h"
+
+#include "ui/acquisition.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QStandardItemModel>
+#include <QToolButton>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelcal::ui {
+
+namespace {
+const char *const kAxisNames[3] = {"x", "y", "z"};
+const QColor kAxisColors[3] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
+                               QColor(0x1f, 0x77, 0xb4)};
+} // namespace
+
+LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
+{
+    m_chart = new QChart;
+    m_chart->legend()->setAlignment(Qt::AlignTop);
+    m_chart->setMargins(QMargins(4, 4, 4, 4));
+    m_axisX = new QValueAxis;
+    m_axisX->setTitleText(tr("device time (s)"));
+    m_axisX->setLabelFormat(QStringLiteral("%.1f"));
+    m_axisY = new QValueAxis;
+    m_chart->addAxis(m_axisX, Qt::AlignBottom);
+    m_chart->addAxis(m_axisY, Qt::AlignLeft);
+    for (int k = 0; k < 3; ++k) {
+        m_series[k] = new QLineSeries;
+        m_series[k]->setName(QString::fromLatin1(kAxisNames[k]));
+        m_series[k]->setPen(QPen(kAxisColors[k], 1.2));
+        m_series[k]->setUseOpenGL(false); // OpenGL crashes offscreen and on many VMs
+        m_chart->addSeries(m_series[k]);
+        m_series[k]->attachAxis(m_axisX);
+        m_series[k]->attachAxis(m_axisY);
+    }
+    m_view3 = new QChartView(m_chart);
+    m_view3->setRenderHint(QPainter::Antialiasing, false);
+    m_view3->setMinimumSize(480, 260);
+    m_view3->setToolTip(tr("Live sensor output; the newest sample is at the right edge"));
+    buildControls();
+    m_timer.setInterval(33);
+    connect(&m_timer, &QTimer::timeout, this, [this] {
+        if (isVisible())
+            refresh();
+    });
+    m_timer.start();
+    setView(View::Raw);
+}
+
+void LiveChart::buildControls()
+{
+    auto *bar = new QHBoxLayout;
+    m_window = new QDoubleSpinBox;
+    m_window->setRange(0.5, 3600.0);
+    m_window->setDecimals(1);
+    m_window->setValue(10.0);
+    m_window->setSuffix(tr(" s"));
+    m_window->setToolTip(tr("Length of the time window shown"));
+    m_pause = new QToolButton;
+    m_pause->setText(tr("&Pause"));
+    m_pause->setCheckable(true);
+    m_pause->setToolTip(tr("Freeze the view; acquisition and recording go on"));
+    m_fixedY = new QCheckBox(tr("Fixed &Y"));
+    m_fixedY->setToolTip(tr("Use a fixed Y range instead of autoscaling"));
+    m_yMin = new QDoubleSpinBox;
+    m_yMax = new QDoubleSpinBox;
+    for (QDoubleSpinBox *b : {m_yMin, m_yMax}) {
+        b->setRange(-1e9, 1e9);
+        b->setDecimals(3);
+        b->setEnabled(false);
+    }
+    m_yMin->setToolTip(tr("Lower end of the fixed Y range"));
+    m_yMax->setToolTip(tr("Upper end of the fixed Y range"));
+    m_yMin->setValue(-20000);
+    m_yMax->setValue(20000);
+    m_viewBox = new QComboBox;
+    m_viewBox->addItem(tr("Raw output"));
+    m_viewBox->addItem(tr("Calibrated, m/s²"));
+    m_viewBox->addItem(tr("Calibrated, g"));
+    m_viewBox->setToolTip(tr("Raw sensor output, or calibrated specific force when "
+                             "coefficients are loaded"));
+    m_save = new QPushButton(tr("Save &PNG…"));
+    m_save->setToolTip(tr("Save the current view as a PNG image"));
+    m_still = new QLabel;
+    m_still->setMinimumWidth(150);
+    m_still->setAlignment(Qt::AlignCenter);
+    m_still->setToolTip(tr("Rest detected from the data (windowed variance against the rest "
+                           "noise)"));
+    auto *windowLabel = new QLabel(tr("&Window"));
+    windowLabel->setBuddy(m_window);
+    bar->addWidget(windowLabel);
+    bar->addWidget(m_window);
+    bar->addWidget(m_pause);
+    bar->addWidget(m_fixedY);
+    bar->addWidget(m_yMin);
+    bar->addWidget(m_yMax);
+    bar->addWidget(m_viewBox);
+    bar->addStretch();
+    bar->addWidget(m_still);
+    bar->addWidget(m_save);
+
+    auto *stats = new QGridLayout;
+    for (int k = 0; k < 3; ++k) {
+        m_statLabels[k] = new QLabel;
+        m_statLabels[k]->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        m_statLabels[k]->setStyleSheet(
+            QStringLiteral("color: %1; font-family: monospace;").arg(kAxisColors[k].name()));
+        stats->addWidget(m_statLabels[k], 0, k);
+    }
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(bar);
+    layout->addWidget(m_view3, 1);
+    layout->addLayout(stats);
+
+    connect(m_window, &QDoubleSpinBox::valueChanged, this, [this] { refresh(); });
+    connect(m_pause, &QToolButton::toggled, this, [this](bool on) {
+        m_pause->setText(on ? tr("&Resume") : tr("&Pause"));
+        refresh();
+    });
+    connect(m_fixedY, &QCheckBox::toggled, this, [this](bool on) {
+        m_yMin->setEnabled(on);
+        m_yMax->setEnabled(on);
+        refresh();
+    });
+    connect(m_viewBox, &QComboBox::currentIndexChanged, this,
+            [this](int i) { setView(static_cast<View>(i)); });
+    connect(m_save, &QPushButton::clicked, this, &LiveChart::savePngInteractive);
+}
+
+void LiveChart::setHistory(const SampleHistory *history)
+{
+    m_history = history;
+    modelChanged();
+}
+
+void LiveChart::setAcquisition(const Acquisition *acquisition)
+{
+    m_acq = acquisition;
+}
+
+void LiveChart::setWindowSeconds(double seconds)
+{
+    m_window->setValue(seconds);
+}
+
+double LiveChart::windowSeconds() const
+{
+    return m_window->value();
+}
+
+void LiveChart::setPaused(bool paused)
+{
+    m_pause->setChecked(paused);
+}
+
+bool LiveChart::isPaused() const
+{
+    return m_pause->isChecked();
+}
+
+void LiveChart::setYRange(bool fixed, double lo, double hi)
+{
+    m_yMin->setValue(lo);
+    m_yMax->setValue(hi);
+    m_fixedY->setChecked(fixed);
+}
+
+void LiveChart::modelChanged()
+{
+    const bool model = m_history && m_history->hasModel();
+    if (auto *items = qobject_cast<QStandardItemModel *>(m_viewBox->model()))
+        for (int i = 1; i < 3; ++i)
+            items->item(i)->setEnabled(model);
+    if (!model && m_view != View::Raw)
+        setView(View::Raw);
+}
+
+void LiveChart::setView(View view)
+{
+    if (view != View::Raw && !(m_history && m_history->hasModel()))
+        view = View::Raw;
+    m_view = view;
+    if (m_viewBox->currentIndex() != static_cast<int>(view))
+        m_viewBox->setCurrentIndex(static_cast<int>(view));
+    switch (view) {
+    case View::Raw:
+        m_axisY->setTitleText(tr("raw output"));
+        break;
+    case View::MetresPerSecond2:
+        m_axisY->setTitleText(tr("specific force (m/s²)"));
+        break;
+    case View::G:
+        m_axisY->setTitleText(tr("specific force (g)"));
+        break;
+    }
+    refresh();
+}
+
+double LiveChart::viewScale() const
+{
+    return m_view == View::G ? 1.0 / 9.80665 : 1.0;
+}
+
+int LiveChart::columns() const
+{
+    const int w = static_cast<int>(m_chart->plotArea().width());
+    return std::max(w > 0 ? w : m_view3->width() - 80, 100);
+}
+
+void LiveChart::refresh()
+{
+    updateStillness();
+    if (!m_history || isPaused() || m_history->empty())
+        return;
+    const SampleHistory &h = *m_history;
+    const double t1 = h.lastT();
+    const double t0 = t1 - m_window->value();
+    const std::size_t i0 = h.lowerBound(t0), i1 = h.size();
+    const int base = m_view == View::Raw ? 0 : 3;
+    const double scale = viewScale();
+    const int cols = columns();
+    double lo = 0.0, hi = 0.0;
+    bool first = true;
+    m_lastPoints = 0;
+    for (int k = 0; k < 3; ++k) {
+        m_scratch.clear();
+        h.channel(base + k).decimate(h.times(), i0, i1, cols, m_scratch);
+        m_points.resize(static_cast<qsizetype>(m_scratch.size()));
+        for (std::size_t i = 0; i < m_scratch.size(); ++i) {
+            const double v = m_scratch[i].v * scale;
+            m_points[static_cast<qsizetype>(i)] = QPointF(m_scratch[i].t, v);
+            if (first || v < lo)
+                lo = v;
+            if (first || v > hi)
+                hi = v;
+            first = false;
+        }
+        m_series[k]->replace(m_points);
+        m_lastPoints += static_cast<int>(m_points.size());
+    }
+    m_axisX->setRange(t0, t1);
+    if (m_fixedY->isChecked()) {
+        m_axisY->setRange(m_yMin->value(), m_yMax->value());
+    } else {
+        const double pad = std::max((hi - lo) * 0.05, 1e-6 + std::abs(hi) * 1e-3);
+        m_axisY->setRange(lo - pad, hi + pad);
+    }
+    updateStats(i0, i1);
+}
+
+void LiveChart::drawRawForBenchmark(const QList<QPointF> points[3])
+{
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 3; ++k) {
+        m_series[k]->replace(points[k]);
+        if (!points[k].isEmpty()) {
+            t0 = points[k].front().x();
+            t1 = points[k].back().x();
+        }
+    }
+    m_axisX->setRange(t0, t1);
+}
+
+void LiveChart::updateStats(std::size_t i0, std::size_t i1)
+{
+    const int base = m_view == View::Raw ? 0 : 3;
+    const double scale = viewScale();
+    const int digits = m_view == View::Raw ? 1 : 4;
+    for (int k = 0; k < 3; ++k) {
+        RangeStats s = m_history->channel(base + k).stats(i0, i1);
+        s.mean *= scale;
+        s.sigma *= scale;
+        s.min *= scale;
+        s.max *= scale;
+        m_stats[k] = s;
+        m_statLabels[k]->setText(tr("%1: mean %2  σ %3  min %4  max %5")
+                                     .arg(QString::fromLatin1(kAxisNames[k]))
+                                     .arg(s.mean, 0, 'f', digits)
+                                     .arg(s.sigma, 0, 'f', digits + 1)
+                                     .arg(s.min, 0, 'f', digits)
+                                     .arg(s.max, 0, 'f', digits));
+    }
+}
+
+void LiveChart::updateStillness()
+{
+    if (!m_acq || !m_acq->stillness().known()) {
+        m_still->setText(tr("no data"));
+        m_still->setStyleSheet(QStringLiteral("background: #ddd; padding: 3px;"));
+        return;
+    }
+    const StillnessDetector &s = m_acq->stillness();
+    if (s.isStill() && s.stillForS() >= 1.0) {
+        m_still->setText(tr("still for %1 s").arg(s.stillForS(), 0, 'f', 1));
+        m_still->setStyleSheet(
+            QStringLiteral("background: #2ca02c; color: white; padding: 3px;"));
+    } else if (s.isStill()) {
+        m_still->setText(tr("settling…"));
+        m_still->setStyleSheet(QStringLiteral("background: #f2c200; padding: 3px;"));
+    } else {
+        m_still->setText(tr("moving"));
+        m_still->setStyleSheet(QStringLiteral("background: #ff7f0e; padding: 3px;"));
+    }
+}
+
+bool LiveChart::savePng(const QString &fileName)
+{
+    return m_view3->grab().save(fileName, "PNG");
+}
+
+void LiveChart::savePngInteractive()
+{
+    const QString name = QFileDialog::getSaveFileName(this, tr("Save the view as PNG"),
+                                                      QStringLiteral("accelcal-live.png"),
+                                                      tr("PNG images (*.png)"));
+    if (!name.isEmpty())
+        savePng(name);
+}
+
+} // namespace accelcal::ui

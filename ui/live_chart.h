@@ -1,0 +1,99 @@
+#pragma once
+/// \file live_chart.h
+/// The live monitor: three traces (x, y, z) on device time, drawn with Qt Charts from the
+/// decimated history (min/max per pixel column: the cost of a frame does not grow with the
+/// history; Qt Charts is never handed the raw samples). Refreshed on a ~30 Hz timer with
+/// QXYSeries::replace(). Window length, pause (the acquisition and the recording go on), Y
+/// auto/fixed, raw or calibrated view (m/s² or g) when a model is loaded, per-axis statistics
+/// of the visible window, a stillness indicator, and save-as-PNG. GUI thread only.
+
+#include "ui/sample_history.h"
+
+#include <QList>
+#include <QPointF>
+#include <QTimer>
+#include <QWidget>
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QToolButton;
+
+namespace accelcal::ui {
+
+class Acquisition;
+
+class LiveChart : public QWidget
+{
+    Q_OBJECT
+public:
+    enum class View { Raw, MetresPerSecond2, G };
+
+    explicit LiveChart(QWidget *parent = nullptr);
+
+    /// The history to draw (not owned) and, optionally, the acquisition for the stillness lamp.
+    void setHistory(const SampleHistory *history);
+    void setAcquisition(const Acquisition *acquisition);
+
+    void setWindowSeconds(double seconds);
+    double windowSeconds() const;
+    void setPaused(bool paused);
+    bool isPaused() const;
+    /// Fixed Y range in the current view's units; autoscale when `fixed` is false.
+    void setYRange(bool fixed, double lo, double hi);
+    void setView(View view);
+    View view() const { return m_view; }
+    /// Call when the history's model changed (enables the calibrated views).
+    void modelChanged();
+
+    /// Redraws from the history now (the timer calls this every 33 ms while visible).
+    void refresh();
+    /// Draws `raw` points per trace directly, bypassing decimation: the benchmark baseline.
+    void drawRawForBenchmark(const QList<QPointF> points[3]);
+    /// Points handed to Qt Charts in the last refresh, over all three traces.
+    int lastPointCount() const { return m_lastPoints; }
+    /// Per-axis statistics of the visible window in the view's units (as last shown).
+    const RangeStats &lastStats(int axis) const { return m_stats[axis]; }
+
+    bool savePng(const QString &fileName);
+    QChartView *chartView() const { return m_view3; }
+
+private:
+    void buildControls();
+    void updateStats(std::size_t i0, std::size_t i1);
+    void updateStillness();
+    double viewScale() const;
+    int columns() const;
+    void savePngInteractive();
+
+    const SampleHistory *m_history = nullptr;
+    const Acquisition *m_acq = nullptr;
+    View m_view = View::Raw;
+    QChart *m_chart = nullptr;
+    QChartView *m_view3 = nullptr;
+    QLineSeries *m_series[3] = {};
+    QValueAxis *m_axisX = nullptr;
+    QValueAxis *m_axisY = nullptr;
+    QDoubleSpinBox *m_window = nullptr;
+    QToolButton *m_pause = nullptr;
+    QCheckBox *m_fixedY = nullptr;
+    QDoubleSpinBox *m_yMin = nullptr;
+    QDoubleSpinBox *m_yMax = nullptr;
+    QComboBox *m_viewBox = nullptr;
+    QPushButton *m_save = nullptr;
+    QLabel *m_statLabels[3] = {};
+    QLabel *m_still = nullptr;
+    QTimer m_timer;
+    std::vector<ChartPoint> m_scratch;
+    QList<QPointF> m_points;
+    RangeStats m_stats[3];
+    int m_lastPoints = 0;
+};
+
+} // namespace accelcal::ui

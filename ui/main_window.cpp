@@ -1,0 +1,277 @@
+#include "ui/main_window.h"
+
+#include "core/acquire/recorder.h"
+#include "core/formats/coefficients_json.h"
+#include "core/io/input_error.h"
+#include "ui/acquisition.h"
+#include "ui/connection_panel.h"
+#include "ui/live_chart.h"
+#include "ui/session_store.h"
+#include "ui/wizard/calibration_wizard.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTime>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace accelcal::ui {
+
+MainWindow::MainWindow(QSettings *settings, QWidget *parent)
+    : QMainWindow(parent), m_settings(settings), m_acq(new Acquisition(this))
+{
+    setWindowTitle(tr("AccelCal"));
+    m_panel = new ConnectionPanel(settings);
+    auto *dock = new QDockWidget(tr("Connection"));
+    dock->setObjectName(QStringLiteral("connection"));
+    dock->setWidget(m_panel);
+    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+    m_banner = new QLabel;
+    m_banner->setWordWrap(true);
+    m_banner->setStyleSheet(
+        QStringLiteral("background: #fff3cd; color: #664d03; padding: 6px; border: 1px solid "
+                       "#e0c36c;"));
+    m_banner->hide();
+    m_tabs = new QTabWidget;
+    auto *central = new QWidget;
+    auto *layout = new QVBoxLayout(central);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_banner);
+    layout->addWidget(m_tabs, 1);
+    setCentralWidget(central);
+
+    m_chart = new LiveChart;
+    m_chart->setHistory(&m_acq->history());
+    m_chart->setAcquisition(m_acq);
+    // Pages: one line each.
+    addPage(m_chart, tr("&Live monitor"));
+
+    buildActions();
+    buildStatusBar();
+    connect(m_panel, &ConnectionPanel::connectRequested, this, &MainWindow::connectSource);
+    connect(m_panel, &ConnectionPanel::disconnectRequested, this, &MainWindow::disconnectSource);
+    connect(m_acq, &Acquisition::faultReported, this, &MainWindow::showFault);
+    connect(m_acq, &Acquisition::stateChanged, this, &MainWindow::onState);
+    auto *timer = new QTimer(this);
+    timer->setInterval(250);
+    connect(timer, &QTimer::timeout, this, &MainWindow::updateStatus);
+    timer->start();
+    resize(1100, 700);
+    restoreGeometry(m_settings->value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(m_settings->value(QStringLiteral("window/state")).toByteArray());
+}
+
+MainWindow::~MainWindow()
+{
+    delete m_wizard;
+    m_acq->disconnectSource();
+}
+
+int MainWindow::addPage(QWidget *page, const QString &title)
+{
+    return m_tabs->addTab(page, title);
+}
+
+void MainWindow::buildActions()
+{
+    QToolBar *bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("main-toolbar"));
+    QAction *calibrate = bar->addAction(tr("&Calibrate…"), this, [this] { openWizard(); });
+    calibrate->setShortcut(QKeySequence(tr("Ctrl+K")));
+    calibrate->setToolTip(tr("Start the slide-trial wizard (Ctrl+K)"));
+    QAction *load = bar->addAction(tr("&Load coefficients…"), this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, tr("Load coefficients"), {},
+                                                       tr("Coefficients (*.json)"));
+        QString error;
+        if (!f.isEmpty() && !loadCoefficients(f, error))
+            QMessageBox::warning(this, tr("Load coefficients"), error);
+    });
+    load->setToolTip(tr("Show calibrated output in the live monitor"));
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(calibrate);
+    file->addAction(load);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::buildStatusBar()
+{
+    m_state = new QLabel;
+    m_rate = new QLabel;
+    m_bytes = new QLabel;
+    m_bad = new QLabel;
+    m_gaps = new QLabel;
+    m_recording = new QLabel;
+    for (QLabel *l : {m_state, m_rate, m_bytes, m_bad, m_gaps})
+        statusBar()->addWidget(l);
+    statusBar()->addPermanentWidget(m_recording, 1);
+    m_rate->setToolTip(tr("Samples per second over the last second"));
+    m_bytes->setToolTip(tr("Bytes per second against what the baud rate can carry"));
+    m_bad->setToolTip(tr("Lines or frames skipped by the parser"));
+    m_gaps->setToolTip(tr("Gaps in the device time (lost samples, reconnects)"));
+    m_recording->setToolTip(tr("Where the samples are being recorded"));
+    updateStatus();
+}
+
+QString MainWindow::statusText() const
+{
+    return QStringList{m_state->text(), m_rate->text(), m_bytes->text(), m_bad->text(),
+                       m_gaps->text(), m_recording->text()}
+        .join(QStringLiteral(" | "));
+}
+
+void MainWindow::updateStatus()
+{
+    const acquire::SourceHealth h = m_acq->health();
+    const acquire::SampleSource *src = m_acq->source();
+    m_state->setText(src ? tr("%1: %2").arg(src->describe(), acquire::toString(h.state))
+                         : tr("not connected"));
+    m_rate->setText(tr("%1 samples/s").arg(h.samplesPerSecond, 0, 'f', 0));
+    m_bytes->setText(h.linkBytesPerSecond > 0.0
+                         ? tr("%1 of %2 B/s%3")
+                               .arg(h.bytesPerSecond, 0, 'f', 0)
+                               .arg(h.linkBytesPerSecond, 0, 'f', 0)
+                               .arg(h.nearLinkLimit ? tr(" — near the baud limit!") : QString())
+                         : tr("%1 B/s").arg(h.bytesPerSecond, 0, 'f', 0));
+    m_bytes->setStyleSheet(h.nearLinkLimit ? QStringLiteral("color: #b00020;") : QString());
+    m_bad->setText(tr("%1 bad lines").arg(h.parser.errorTotal()));
+    m_gaps->setText(tr("%1 gaps").arg(h.parser.gaps));
+    const acquire::Recorder *rec = m_acq->recorder();
+    m_recording->setText(rec && rec->isOpen()
+                             ? tr("recording %1 (%2 samples)")
+                                   .arg(QString::fromStdString(rec->path()))
+                                   .arg(rec->samplesWritten())
+                             : tr("not recording"));
+}
+
+bool MainWindow::connectSource()
+{
+    QString why;
+    std::unique_ptr<acquire::SampleSource> src = m_panel->makeSource(why);
+    if (!src) {
+        m_banner->setText(tr("Cannot connect: %1").arg(why));
+        m_banner->show();
+        return false;
+    }
+    m_faultShown = false;
+    m_banner->hide();
+    m_acq->connectSource(std::move(src));
+    m_panel->setConnected(true);
+    m_panel->saveSettings();
+    return true;
+}
+
+void MainWindow::disconnectSource()
+{
+    m_acq->disconnectSource();
+    m_panel->setConnected(false);
+    m_banner->hide();
+}
+
+void MainWindow::showFault(const QString &message)
+{
+    // Once per outage (the source reports each once); the reconnect shows in the same banner.
+    m_faultShown = true;
+    m_banner->setText(tr("%1 — reconnecting automatically…").arg(message));
+    m_banner->show();
+}
+
+void MainWindow::onState()
+{
+    const acquire::SampleSource *src = m_acq->source();
+    if (!src)
+        return;
+    const acquire::SourceState s = src->state();
+    if (s == acquire::SourceState::Streaming && m_faultShown) {
+        m_faultShown = false;
+        m_banner->setText(tr("Reconnected at %1; recording goes on.")
+                              .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss"))));
+        QTimer::singleShot(8000, m_banner, [this] {
+            if (!m_faultShown)
+                m_banner->hide();
+        });
+    } else if (s == acquire::SourceState::Failed) {
+        m_banner->setText(tr("The source failed: connect again from the connection panel."));
+        m_banner->show();
+        m_panel->setConnected(false);
+    }
+}
+
+CalibrationWizard *MainWindow::openWizard()
+{
+    if (!m_wizard) {
+        m_wizard = new CalibrationWizard(m_acq, m_settings, nullptr);
+        m_wizard->setAttribute(Qt::WA_DeleteOnClose, false);
+        connect(m_wizard, &QDialog::finished, this, [this] {
+            m_wizard->deleteLater();
+            m_wizard = nullptr;
+        });
+    }
+    m_wizard->show();
+    m_wizard->raise();
+    return m_wizard;
+}
+
+CalibrationWizard *MainWindow::offerResume(const std::function<bool(const QString &)> &ask)
+{
+    const QString folder = m_settings->value(QStringLiteral("session/open")).toString();
+    if (!SessionStore::isUnfinished(folder) || m_wizard)
+        return nullptr;
+    const bool yes =
+        ask ? ask(folder)
+            : QMessageBox::question(
+                  this, tr("Resume the unfinished session?"),
+                  tr("The session in %1 was not finished (the application was closed or "
+                     "crashed). Resume it? Every completed trial is kept.")
+                      .arg(folder)) == QMessageBox::Yes;
+    if (!yes) {
+        m_settings->remove(QStringLiteral("session/open"));
+        return nullptr;
+    }
+    CalibrationWizard *w = openWizard();
+    QString error;
+    if (!w->resume(folder, error)) {
+        m_banner->setText(tr("Cannot resume %1: %2").arg(folder, error));
+        m_banner->show();
+        w->reject();
+        return nullptr;
+    }
+    w->restart();
+    return w;
+}
+
+bool MainWindow::loadCoefficients(const QString &fileName, QString &error)
+{
+    try {
+        const CoefficientsFile c = readCoefficientsFile(fileName);
+        m_acq->history().setModel(c.model);
+        m_chart->modelChanged();
+        m_chart->setView(LiveChart::View::MetresPerSecond2);
+        return true;
+    } catch (const InputError &e) {
+        error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    m_settings->setValue(QStringLiteral("window/geometry"), saveGeometry());
+    m_settings->setValue(QStringLiteral("window/state"), saveState());
+    m_panel->saveSettings();
+    if (m_wizard)
+        m_wizard->close();
+    QMainWindow::closeEvent(event);
+}
+
+} // namespace accelcal::ui

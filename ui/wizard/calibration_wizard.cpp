@@ -1,0 +1,93 @@
+#include "ui/wizard/calibration_wizard.h"
+
+#include "ui/acquisition.h"
+#include "ui/wizard/export_page.h"
+#include "ui/wizard/fit_page.h"
+#include "ui/wizard/plan_page.h"
+#include "ui/wizard/session_page.h"
+#include "ui/wizard/trial_page.h"
+
+#include <QSettings>
+
+namespace accelcal::ui {
+
+const PlannedTrial *WizardContext::planned(const std::string &id) const
+{
+    for (const PlannedTrial &t : plan)
+        if (t.id == id)
+            return &t;
+    return nullptr;
+}
+
+int WizardContext::doneCount() const
+{
+    int n = 0;
+    for (const PlannedTrial &t : plan)
+        n += done(t.id);
+    return n;
+}
+
+CalibrationWizard::CalibrationWizard(Acquisition *acq, QSettings *settings, QWidget *parent)
+    : QWizard(parent)
+{
+    m_ctx.acq = acq;
+    m_ctx.settings = settings;
+    setWindowTitle(tr("AccelCal — calibrate a sensor"));
+    setWizardStyle(QWizard::ClassicStyle);
+    setOption(QWizard::NoBackButtonOnStartPage);
+    setOption(QWizard::HaveHelpButton, false);
+    m_session = new SessionPage(m_ctx);
+    m_planPage = new PlanPage(m_ctx);
+    m_trials = new TrialPage(m_ctx);
+    m_fit = new FitPage(m_ctx);
+    m_export = new ExportPage(m_ctx);
+    setPage(Session, m_session);
+    setPage(Plan, m_planPage);
+    setPage(Trials, m_trials);
+    setPage(Fit, m_fit);
+    setPage(Export, m_export);
+    resize(960, 720);
+}
+
+CalibrationWizard::~CalibrationWizard()
+{
+    if (m_ctx.acq && m_ctx.acq->recorder() == m_ctx.store.recorder())
+        m_ctx.acq->setRecorder(nullptr);
+    m_ctx.store.close();
+}
+
+void CalibrationWizard::attachRecording()
+{
+    m_ctx.acq->setRecorder(m_ctx.store.recorder());
+    m_ctx.settings->setValue(QStringLiteral("session/open"), m_ctx.store.folder());
+}
+
+bool CalibrationWizard::resume(const QString &folder, QString &error)
+{
+    if (!m_ctx.store.resume(folder, error))
+        return false;
+    if (!planByName(m_ctx.store.planName().toStdString(), m_ctx.plan))
+        m_ctx.plan = recommendedPlan();
+    attachRecording();
+    m_session->showResumed();
+    setStartId(Trials);
+    return true;
+}
+
+void CalibrationWizard::redoFromFit(const std::string &id)
+{
+    while (currentId() != Trials && currentId() > Trials)
+        back();
+    m_trials->redoTrial(id);
+}
+
+void CalibrationWizard::done(int result)
+{
+    // Cancel (or Finish): stop recording at once; an unfinished session stays resumable.
+    if (m_ctx.acq && m_ctx.acq->recorder() == m_ctx.store.recorder())
+        m_ctx.acq->setRecorder(nullptr);
+    m_ctx.store.close();
+    QWizard::done(result);
+}
+
+} // namespace accelcal::ui

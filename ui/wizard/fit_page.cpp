@@ -1,0 +1,239 @@
+#include "ui/wizard/fit_page.h"
+
+#include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/fit_runner.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QTableWidget>
+#include <QTimer>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+namespace accelcal::ui {
+
+FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_ctx(ctx)
+{
+    setTitle(tr("Fit"));
+    setSubTitle(tr("The calibration fitted to the recorded trials, with 1σ uncertainties."));
+    m_runner = new FitRunner(this);
+    m_progress = new QProgressBar;
+    m_progress->setTextVisible(true);
+    m_summary = new QLabel;
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_table = new QTableWidget(10, 3);
+    m_table->setHorizontalHeaderLabels({tr("x"), tr("y"), tr("z")});
+    m_table->setVerticalHeaderLabels({tr("T row x"), tr("T row y"), tr("T row z"),
+                                      tr("A row x"), tr("A row y"), tr("A row z"),
+                                      tr("S row x"), tr("S row y"), tr("S row z"), tr("b")});
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setToolTip(tr("Coefficients in raw units (T: m/s² per unit, b: m/s²) ± 1σ"));
+    auto *chart = new QChart;
+    chart->setTitle(tr("Normalised residual per trial (flagged above 3)"));
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    m_chart = new QChartView(chart);
+    m_chart->setMinimumHeight(200);
+    m_chart->setToolTip(tr("How well each trial agrees with the fit; flagged trials in red"));
+    m_flagged = new QListWidget;
+    m_flagged->setToolTip(tr("Trials whose residual exceeds 3σ"));
+    m_flagged->setMaximumHeight(90);
+    m_redo = new QPushButton(tr("&Redo flagged trial"));
+    m_redo->setToolTip(tr("Go back and record the selected flagged trial again"));
+    m_redo->setEnabled(false);
+    m_undetermined = new QLabel;
+    m_undetermined->setWordWrap(true);
+    m_tick = new QTimer(this);
+    m_tick->setInterval(100);
+
+    auto *grid = new QGridLayout(this);
+    grid->addWidget(m_progress, 0, 0, 1, 2);
+    grid->addWidget(m_summary, 1, 0, 1, 2);
+    grid->addWidget(m_table, 2, 0);
+    grid->addWidget(m_chart, 2, 1);
+    grid->addWidget(m_flagged, 3, 0);
+    grid->addWidget(m_redo, 3, 1, Qt::AlignLeft | Qt::AlignTop);
+    grid->addWidget(m_undetermined, 4, 0, 1, 2);
+    grid->setColumnStretch(0, 1);
+    grid->setColumnStretch(1, 1);
+    grid->setRowStretch(2, 1);
+
+    connect(m_runner, &FitRunner::finished, this, &FitPage::showResult);
+    connect(m_flagged, &QListWidget::currentRowChanged, this,
+            [this](int row) { m_redo->setEnabled(row >= 0); });
+    connect(m_redo, &QPushButton::clicked, this, [this] {
+        const QListWidgetItem *item = m_flagged->currentItem();
+        if (item)
+            static_cast<CalibrationWizard *>(wizard())->redoFromFit(
+                item->data(Qt::UserRole).toString().toStdString());
+    });
+    connect(m_tick, &QTimer::timeout, this, [this] {
+        m_progress->setValue((m_progress->value() + 5) % 100);
+    });
+}
+
+void FitPage::initializePage()
+{
+    m_ctx.fit.reset();
+    m_summary->setText(tr("Fitting %1 trials from %2 …")
+                           .arg(m_ctx.store.info().trials.size())
+                           .arg(m_ctx.store.manifestPath()));
+    m_progress->setRange(0, 100);
+    m_progress->setValue(0);
+    m_progress->setFormat(tr("fitting…"));
+    m_progress->show();
+    m_tick->start();
+    m_flagged->clear();
+    m_undetermined->clear();
+    m_runner->start(m_ctx.store.manifestPath(), FitOptions{});
+    Q_EMIT completeChanged();
+}
+
+bool FitPage::isRunning() const
+{
+    return m_runner->isRunning();
+}
+
+bool FitPage::isComplete() const
+{
+    return m_ctx.fit && m_ctx.fit->determined;
+}
+
+void FitPage::showResult()
+{
+    m_tick->stop();
+    m_progress->setValue(100);
+    const FitOutcome &o = m_runner->outcome();
+    m_progress->setFormat(tr("done in %1 s").arg(o.seconds, 0, 'f', 2));
+    if (!o.loaded) {
+        m_summary->setText(tr("The session could not be read: %1").arg(o.error));
+        Q_EMIT fitFinished();
+        return;
+    }
+    m_ctx.fit = o.fit;
+    const FitResult &f = o.fit;
+    int rejected = 0;
+    QString rejectedText;
+    for (const TrialFit &t : f.trials)
+        if (!t.used) {
+            ++rejected;
+            rejectedText += tr("\nrejected %1: %2")
+                                .arg(QString::fromStdString(t.id),
+                                     QString::fromStdString(t.rejectReason));
+        }
+    if (f.determined)
+        m_summary->setText(
+            tr("Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms "
+               "%5 mm, χ²/dof %6.")
+                .arg(QString::fromStdString(describe(f.variant)))
+                .arg(f.usedTrials)
+                .arg(f.condition, 0, 'g', 3)
+                .arg(f.rmsStaticMps2, 0, 'g', 3)
+                .arg(f.rmsDisplacementMm, 0, 'g', 3)
+                .arg(f.dof > 0 ? f.chi2 / f.dof : 0.0, 0, 'f', 2) +
+            rejectedText);
+    else
+        m_summary->setText(tr("NOT DETERMINED: %1 Nothing can be exported yet.")
+                               .arg(QString::fromStdString(f.refusal)) +
+                           rejectedText);
+    fillTable();
+    fillChart();
+    for (const TrialFit &t : f.trials)
+        if (t.used && t.flagged) {
+            auto *item = new QListWidgetItem(
+                tr("%1: residual %2σ — redo it or check the caliper reading")
+                    .arg(QString::fromStdString(t.id))
+                    .arg(t.normalisedResidual, 0, 'f', 1));
+            item->setData(Qt::UserRole, QString::fromStdString(t.id));
+            m_flagged->addItem(item);
+        }
+    if (m_flagged->count() == 0)
+        m_flagged->addItem(tr("No trial is flagged."));
+    QString und;
+    for (const Undetermined &u : f.undetermined)
+        und += tr("Undetermined: %1 — %2; %3\n")
+                   .arg(QString::fromStdString(u.what), QString::fromStdString(u.why),
+                        QString::fromStdString(u.advice));
+    for (std::size_t i = 0; i < 3 && i < o.next.size(); ++i)
+        und += tr("Add next (%1): %2\n")
+                   .arg(i + 1)
+                   .arg(QString::fromStdString(o.next[i].trial.instruction));
+    if (und.isEmpty())
+        und = tr("Every parameter of the model is determined by the trials.");
+    m_undetermined->setText(und.trimmed());
+    Q_EMIT completeChanged();
+    Q_EMIT fitFinished();
+}
+
+void FitPage::fillTable()
+{
+    const FitResult &f = *m_ctx.fit;
+    for (int block = 0; block < 3; ++block)
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+                const int col = block * 3 + c;
+                const bool shown = f.determined && (block == 0 || f.model.kind ==
+                                                                      ModelKind::Quadratic);
+                m_table->setItem(block * 3 + r, c,
+                                 new QTableWidgetItem(
+                                     shown ? QStringLiteral("%1 ± %2")
+                                                 .arg(f.model.theta(r, col), 0, 'g', 6)
+                                                 .arg(f.sigma(r, col), 0, 'g', 2)
+                                           : QStringLiteral("—")));
+            }
+    for (int r = 0; r < 3; ++r)
+        m_table->setItem(9, r,
+                         new QTableWidgetItem(f.determined ? QStringLiteral("%1 ± %2")
+                                                                 .arg(f.model.b()[r], 0, 'g', 6)
+                                                                 .arg(f.sigma(r, 9), 0, 'g', 2)
+                                                           : QStringLiteral("—")));
+}
+
+void FitPage::fillChart()
+{
+    QChart *chart = m_chart->chart();
+    chart->removeAllSeries();
+    for (QAbstractAxis *a : chart->axes())
+        chart->removeAxis(a);
+    auto *ok = new QScatterSeries;
+    ok->setName(tr("trial"));
+    ok->setMarkerSize(7);
+    auto *bad = new QScatterSeries;
+    bad->setName(tr("flagged"));
+    bad->setColor(QColor(0xd6, 0x27, 0x28));
+    bad->setMarkerSize(9);
+    double hi = 3.5;
+    int n = 0;
+    for (const TrialFit &t : m_ctx.fit->trials) {
+        ++n;
+        if (!t.used)
+            continue;
+        (t.flagged ? bad : ok)->append(n, t.normalisedResidual);
+        hi = std::max(hi, t.normalisedResidual * 1.1);
+    }
+    chart->addSeries(ok);
+    chart->addSeries(bad);
+    auto *x = new QValueAxis;
+    x->setRange(0, n + 1);
+    x->setTitleText(tr("trial number"));
+    x->setLabelFormat(QStringLiteral("%d"));
+    auto *y = new QValueAxis;
+    y->setRange(0, hi);
+    y->setTitleText(tr("normalised residual"));
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (QScatterSeries *s : {ok, bad}) {
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+}
+
+} // namespace accelcal::ui

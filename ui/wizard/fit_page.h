@@ -1,0 +1,53 @@
+#pragma once
+/// \file fit_page.h
+/// Step 4: the fit, off the GUI thread with progress: T, A, S, b ± 1σ, residuals per trial on
+/// a chart, flagged trials with Redo, what is still undetermined and which placement to add.
+
+#include <QWizardPage>
+
+class QChartView;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QTimer;
+
+namespace accelcal::ui {
+
+struct WizardContext;
+class FitRunner;
+
+class FitPage : public QWizardPage
+{
+    Q_OBJECT
+public:
+    explicit FitPage(WizardContext &ctx, QWidget *parent = nullptr);
+    void initializePage() override;
+    bool isComplete() const override;
+    bool isRunning() const;
+    QTableWidget *coefficients() const { return m_table; }
+    QListWidget *flagged() const { return m_flagged; }
+    QLabel *summary() const { return m_summary; }
+
+Q_SIGNALS:
+    void fitFinished();
+
+private:
+    void showResult();
+    void fillTable();
+    void fillChart();
+
+    WizardContext &m_ctx;
+    FitRunner *m_runner;
+    QProgressBar *m_progress;
+    QLabel *m_summary;
+    QTableWidget *m_table;
+    QChartView *m_chart;
+    QListWidget *m_flagged;
+    QPushButton *m_redo;
+    QLabel *m_undetermined;
+    QTimer *m_tick;
+};
+
+} // namespace accelcal::ui

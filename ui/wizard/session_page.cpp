@@ -1,0 +1,177 @@
+#include "ui/wizard/session_page.h"
+
+#include "ui/acquisition.h"
+#include "ui/wizard/calibration_wizard.h"
+
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QToolButton>
+
+#include <cmath>
+
+namespace accelcal::ui {
+
+double localGravity(double latitudeDeg, double altitudeM)
+{
+    const double phi = latitudeDeg * 3.14159265358979323846 / 180.0;
+    const double s = std::sin(phi), s2 = std::sin(2.0 * phi);
+    return 9.780327 * (1.0 + 0.0053024 * s * s - 0.0000058 * s2 * s2) - 3.086e-6 * altitudeM;
+}
+
+SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_ctx(ctx)
+{
+    setTitle(tr("Session"));
+    setSubTitle(tr("Which sensor, where, and where to keep the recording."));
+    m_sensor = new QLineEdit;
+    m_sensor->setPlaceholderText(tr("e.g. MPU6050-0042"));
+    m_sensor->setToolTip(tr("An identifier for the sensor; it goes into every file"));
+    m_units = new QComboBox;
+    m_units->setEditable(true);
+    m_units->addItems({QStringLiteral("counts"), QStringLiteral("g"), QStringLiteral("V"),
+                       QStringLiteral("mV")});
+    m_units->setToolTip(tr("Units of the raw output the device prints"));
+    m_scale = new QDoubleSpinBox;
+    m_scale->setRange(0.0, 1e9);
+    m_scale->setDecimals(3);
+    m_scale->setValue(16384.0);
+    m_scale->setSpecialValueText(tr("unknown"));
+    m_scale->setToolTip(tr("Nominal raw units per g (from the data sheet); seeds the fit and "
+                           "the plausibility check of caliper readings"));
+    m_gravity = new QDoubleSpinBox;
+    m_gravity->setRange(9.76, 9.84);
+    m_gravity->setDecimals(5);
+    m_gravity->setValue(9.80665);
+    m_gravity->setSuffix(tr(" m/s²"));
+    m_gravity->setToolTip(tr("Local gravity; or compute it from latitude and altitude"));
+    m_latitude = new QDoubleSpinBox;
+    m_latitude->setRange(-90.0, 90.0);
+    m_latitude->setDecimals(4);
+    m_latitude->setSuffix(tr("°"));
+    m_latitude->setToolTip(tr("Geodetic latitude of the lab"));
+    m_altitude = new QDoubleSpinBox;
+    m_altitude->setRange(-500.0, 9000.0);
+    m_altitude->setDecimals(0);
+    m_altitude->setSuffix(tr(" m"));
+    m_altitude->setToolTip(tr("Height of the lab above sea level"));
+    auto *compute = new QPushButton(tr("&Compute g"));
+    compute->setToolTip(tr("Set gravity from latitude and altitude (international gravity "
+                           "formula with free-air correction)"));
+    connect(compute, &QPushButton::clicked, this, [this] {
+        m_gravity->setValue(localGravity(m_latitude->value(), m_altitude->value()));
+    });
+    auto *gRow = new QHBoxLayout;
+    gRow->addWidget(m_latitude);
+    gRow->addWidget(m_altitude);
+    gRow->addWidget(compute);
+    m_temperature = new QDoubleSpinBox;
+    m_temperature->setRange(-40.0, 85.0);
+    m_temperature->setValue(23.0);
+    m_temperature->setSuffix(tr(" °C"));
+    m_temperature->setToolTip(tr("Temperature of the sensor during the session"));
+    m_plan = new QComboBox;
+    m_plan->addItem(tr("Recommended (60 trials: faces, wedge slides, wedge holds)"),
+                    QStringLiteral("recommended"));
+    m_plan->addItem(tr("Dynamic (recommended with brisk pushes: full quadratic model)"),
+                    QStringLiteral("dynamic"));
+    m_plan->addItem(tr("Six faces held still (classic, linear model only)"),
+                    QStringLiteral("faces"));
+    m_plan->addItem(tr("One rail direction (6 slides: a quick check, not a calibration)"),
+                    QStringLiteral("one-rail"));
+    m_plan->setToolTip(tr("Which trials to perform"));
+    m_folder = new QLineEdit;
+    const QString base = m_ctx.settings->value(QStringLiteral("session/base"),
+                                               QStandardPaths::writableLocation(
+                                                   QStandardPaths::DocumentsLocation))
+                             .toString();
+    m_folder->setText(QDir(base).filePath(
+        QStringLiteral("accelcal-%1")
+            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")))));
+    m_folder->setToolTip(tr("The session is written here as it runs (samples and manifest)"));
+    auto *browse = new QToolButton;
+    browse->setText(tr("…"));
+    browse->setToolTip(tr("Choose the folder"));
+    connect(browse, &QToolButton::clicked, this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, tr("Session folder"));
+        if (!d.isEmpty())
+            m_folder->setText(d);
+    });
+    auto *fRow = new QHBoxLayout;
+    fRow->addWidget(m_folder, 1);
+    fRow->addWidget(browse);
+    m_error = new QLabel;
+    m_error->setWordWrap(true);
+    m_error->setStyleSheet(QStringLiteral("color: #b00020;"));
+
+    auto *form = new QFormLayout(this);
+    form->addRow(tr("Sensor &id"), m_sensor);
+    form->addRow(tr("&Units"), m_units);
+    form->addRow(tr("&Nominal scale (per g)"), m_scale);
+    form->addRow(tr("&Gravity"), m_gravity);
+    form->addRow(tr("&Latitude, altitude"), gRow);
+    form->addRow(tr("&Temperature"), m_temperature);
+    form->addRow(tr("&Plan"), m_plan);
+    form->addRow(tr("&Folder"), fRow);
+    form->addRow(m_error);
+    connect(m_sensor, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
+    connect(m_folder, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
+}
+
+bool SessionPage::isComplete() const
+{
+    return !m_sensor->text().trimmed().isEmpty() && !m_folder->text().trimmed().isEmpty();
+}
+
+void SessionPage::showResumed()
+{
+    const SessionInfo &s = m_ctx.store.info();
+    m_sensor->setText(QString::fromStdString(s.sensorId));
+    m_units->setCurrentText(QString::fromStdString(s.units));
+    m_scale->setValue(s.nominalScale);
+    m_gravity->setValue(s.gravity);
+    m_temperature->setValue(s.temperatureC);
+    m_folder->setText(m_ctx.store.folder());
+    setEnabled(false);
+}
+
+bool SessionPage::validatePage()
+{
+    if (m_ctx.store.isOpen())
+        return true; // created earlier (Back, then Next again) or resumed
+    if (!m_ctx.acq->isConnected()) {
+        m_error->setText(tr("Connect a sensor first (the connection panel of the main window)."));
+        return false;
+    }
+    SessionInfo info;
+    info.sensorId = m_sensor->text().trimmed().toStdString();
+    info.units = m_units->currentText().trimmed().toStdString();
+    info.nominalScale = m_scale->value();
+    info.gravity = m_gravity->value();
+    info.temperatureC = m_temperature->value();
+    const QString planName = m_plan->currentData().toString();
+    if (!planByName(planName.toStdString(), m_ctx.plan)) {
+        m_error->setText(tr("Unknown plan '%1'.").arg(planName));
+        return false;
+    }
+    QString error;
+    if (!m_ctx.store.create(m_folder->text().trimmed(), info, planName, error)) {
+        m_error->setText(error);
+        return false;
+    }
+    m_error->clear();
+    m_ctx.settings->setValue(QStringLiteral("session/base"),
+                             QFileInfo(m_ctx.store.folder()).absolutePath());
+    static_cast<CalibrationWizard *>(wizard())->attachRecording();
+    return true;
+}
+
+} // namespace accelcal::ui

@@ -1,0 +1,52 @@
+#pragma once
+/// \file session_page.h
+/// Step 1: the sensor, the environment, the plan and the session folder. Going on creates the
+/// folder and starts recording into it.
+
+#include <QWizardPage>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+
+namespace accelcal::ui {
+
+struct WizardContext;
+
+/// Local gravity (m/s²) from geodetic latitude (degrees) and height above sea level (m):
+/// the 1980 international gravity formula with the free-air correction −3.086e-6 s⁻²·h.
+double localGravity(double latitudeDeg, double altitudeM);
+
+class SessionPage : public QWizardPage
+{
+    Q_OBJECT
+public:
+    explicit SessionPage(WizardContext &ctx, QWidget *parent = nullptr);
+
+    bool validatePage() override;
+    bool isComplete() const override;
+    /// After a resume: shows the session's values read-only.
+    void showResumed();
+
+    QLineEdit *sensorId() const { return m_sensor; }
+    QLineEdit *folder() const { return m_folder; }
+    QComboBox *planBox() const { return m_plan; }
+    QDoubleSpinBox *nominalScale() const { return m_scale; }
+    QDoubleSpinBox *gravity() const { return m_gravity; }
+
+private:
+    WizardContext &m_ctx;
+    QLineEdit *m_sensor;
+    QComboBox *m_units;
+    QDoubleSpinBox *m_scale;
+    QDoubleSpinBox *m_gravity;
+    QDoubleSpinBox *m_latitude;
+    QDoubleSpinBox *m_altitude;
+    QDoubleSpinBox *m_temperature;
+    QLineEdit *m_folder;
+    QComboBox *m_plan;
+    QLabel *m_error;
+};
+
+} // namespace accelcal::ui

@@ -1,0 +1,119 @@
+#pragma once
+/// \file trial_page.h
+/// Step 3: the trials, one after the other: instructions for the placement → "hold still"
+/// (green after ≥ 1 s of rest detected from the data) → "slide now" (motion start and end
+/// detected) → "hold still" → caliper entry (0.01 mm, 1–2000 mm, checked against the
+/// displacement integrated with the nominal scale). Static trials are held still for their
+/// duration. Every accepted trial is written to the session at once and shows its quality;
+/// any trial can be redone or deleted. Timeouts only ever add a hint; nothing waits blocking,
+/// so Cancel works at once.
+
+#include "core/calib/plan.h"
+#include "core/signal/segment.h"
+
+#include <QWizardPage>
+
+#include <optional>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QElapsedTimer;
+class QLabel;
+class QPushButton;
+class QTableWidget;
+
+namespace accelcal::ui {
+
+struct WizardContext;
+struct TrialQuality;
+class PlacementView;
+
+class TrialPage : public QWizardPage
+{
+    Q_OBJECT
+public:
+    enum class Step { Ready, WaitStill, SlideNow, Sliding, HoldStill, Caliper, Confirm, AllDone };
+    Q_ENUM(Step)
+
+    explicit TrialPage(WizardContext &ctx, QWidget *parent = nullptr);
+
+    void initializePage() override;
+    bool isComplete() const override;
+
+    Step step() const { return m_step; }
+    /// The planned trial in progress (nullptr when all are done).
+    const PlannedTrial *current() const;
+    void redoTrial(const std::string &id);
+    void deleteTrial(const std::string &id);
+
+    // For keyboard users and tests.
+    QPushButton *startButton() const { return m_start; }
+    QPushButton *acceptButton() const { return m_accept; }
+    QPushButton *useAnywayButton() const { return m_useAnyway; }
+    QPushButton *redoButton() const { return m_redo; }
+    QDoubleSpinBox *caliper() const { return m_caliper; }
+    QTableWidget *table() const { return m_table; }
+    QLabel *message() const { return m_message; }
+    QLabel *faultLabel() const { return m_fault; }
+    double integratedMm() const { return m_integratedMm; }
+
+    /// Relative and absolute tolerance of the plausibility check (caliper vs integrated).
+    static constexpr double kPlausibleRel = 0.2;
+    static constexpr double kPlausibleAbsMm = 10.0;
+
+Q_SIGNALS:
+    void stepChanged(accelcal::ui::TrialPage::Step step);
+    void trialAccepted(const QString &id);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    void build();
+    void setStep(Step step, const QString &text);
+    void pickNext();
+    void startTrial();
+    void onSamples();
+    void onState();
+    void finishWindow();
+    void acceptCaliper(bool confirmed);
+    void acceptStatic();
+    bool commit(Trial trial, const TrialQuality &q);
+    void abortTrial(const QString &why);
+    void refreshTable();
+    void checkTimeouts();
+    bool windowHasGap() const;
+    std::optional<Segmentation> segmentWindow(const Trial &t, double &integratedMm,
+                                              TrialQuality &q) const;
+
+    WizardContext &m_ctx;
+    Step m_step = Step::Ready;
+    std::string m_currentId;
+    std::string m_redoId;
+    double m_tBegin = 0.0, m_tEnd = 0.0;
+    double m_stepSince = 0.0;   ///< device time the current step began
+    double m_restStart = 0.0;   ///< device time the current rest began
+    double m_integratedMm = 0.0;
+    bool m_hinted = false;
+    QString m_pendingQuality;
+    PlacementView *m_view = nullptr;
+    QLabel *m_title = nullptr;
+    QLabel *m_instruction = nullptr;
+    QLabel *m_lamp = nullptr;
+    QLabel *m_message = nullptr;
+    QLabel *m_fault = nullptr;
+    QLabel *m_simHint = nullptr;
+    QCheckBox *m_simulate = nullptr;
+    QPushButton *m_start = nullptr;
+    QDoubleSpinBox *m_caliper = nullptr;
+    QPushButton *m_accept = nullptr;
+    QPushButton *m_useAnyway = nullptr;
+    QPushButton *m_redo = nullptr;
+    QTableWidget *m_table = nullptr;
+    QPushButton *m_redoSelected = nullptr;
+    QPushButton *m_deleteSelected = nullptr;
+    QLabel *m_progress = nullptr;
+    std::unique_ptr<QElapsedTimer> m_noData;
+};
+
+} // namespace accelcal::ui
