@@ -23,8 +23,7 @@ void Acquisition::connectSource(std::unique_ptr<acquire::SampleSource> source)
     m_source = std::move(source);
     if (!m_source)
         return;
-    connect(m_source.get(), &acquire::SampleSource::stateChanged, this,
-            &Acquisition::stateChanged);
+    connect(m_source.get(), &acquire::SampleSource::stateChanged, this, &Acquisition::stateChanged);
     connect(m_source.get(), &acquire::SampleSource::faultReported, this,
             &Acquisition::faultReported);
     attach();

@@ -27,8 +27,7 @@ int guiMain(int argc, char **argv)
     p.process(app);
     std::unique_ptr<QSettings> settings =
         p.isSet(QStringLiteral("settings"))
-            ? std::make_unique<QSettings>(p.value(QStringLiteral("settings")),
-                                          QSettings::IniFormat)
+            ? std::make_unique<QSettings>(p.value(QStringLiteral("settings")), QSettings::IniFormat)
             : std::make_unique<QSettings>();
     MainWindow w(settings.get());
     w.show();

@@ -15,8 +15,8 @@
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QToolButton>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 
 #include <algorithm>
 #include <cmath>
@@ -309,8 +309,7 @@ void LiveChart::updateStillness()
     const StillnessDetector &s = m_acq->stillness();
     if (s.isStill() && s.stillForS() >= 1.0) {
         m_still->setText(tr("still for %1 s").arg(s.stillForS(), 0, 'f', 1));
-        m_still->setStyleSheet(
-            QStringLiteral("background: #2ca02c; color: white; padding: 3px;"));
+        m_still->setStyleSheet(QStringLiteral("background: #2ca02c; color: white; padding: 3px;"));
     } else if (s.isStill()) {
         m_still->setText(tr("settling…"));
         m_still->setStyleSheet(QStringLiteral("background: #f2c200; padding: 3px;"));
@@ -327,9 +326,9 @@ bool LiveChart::savePng(const QString &fileName)
 
 void LiveChart::savePngInteractive()
 {
-    const QString name = QFileDialog::getSaveFileName(this, tr("Save the view as PNG"),
-                                                      QStringLiteral("accelcal-live.png"),
-                                                      tr("PNG images (*.png)"));
+    const QString name =
+        QFileDialog::getSaveFileName(this, tr("Save the view as PNG"),
+                                     QStringLiteral("accelcal-live.png"), tr("PNG images (*.png)"));
     if (!name.isEmpty())
         savePng(name);
 }

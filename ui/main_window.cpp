@@ -125,8 +125,8 @@ void MainWindow::buildStatusBar()
 
 QString MainWindow::statusText() const
 {
-    return QStringList{m_state->text(), m_rate->text(), m_bytes->text(), m_bad->text(),
-                       m_gaps->text(), m_recording->text()}
+    return QStringList{m_state->text(), m_rate->text(), m_bytes->text(),
+                       m_bad->text(),   m_gaps->text(), m_recording->text()}
         .join(QStringLiteral(" | "));
 }
 
@@ -147,11 +147,10 @@ void MainWindow::updateStatus()
     m_bad->setText(tr("%1 bad lines").arg(h.parser.errorTotal()));
     m_gaps->setText(tr("%1 gaps").arg(h.parser.gaps));
     const acquire::Recorder *rec = m_acq->recorder();
-    m_recording->setText(rec && rec->isOpen()
-                             ? tr("recording %1 (%2 samples)")
-                                   .arg(QString::fromStdString(rec->path()))
-                                   .arg(rec->samplesWritten())
-                             : tr("not recording"));
+    m_recording->setText(rec && rec->isOpen() ? tr("recording %1 (%2 samples)")
+                                                    .arg(QString::fromStdString(rec->path()))
+                                                    .arg(rec->samplesWritten())
+                                              : tr("not recording"));
 }
 
 bool MainWindow::connectSource()

@@ -135,7 +135,10 @@ void MinMaxChannel::decimate(const std::vector<double> &t, std::size_t i0, std::
         return;
     }
     cover(
-        i0, i1, level, [&](std::size_t i) { out.push_back({t[i], m_v[i]}); },
+        i0, i1, level,
+        [&](std::size_t i) {
+            out.push_back({t[i], m_v[i]});
+        },
         [&](const Block &b) {
             const std::uint32_t a = std::min(b.iLo, b.iHi), z = std::max(b.iLo, b.iHi);
             out.push_back({t[a], m_v[a]});

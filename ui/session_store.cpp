@@ -82,8 +82,8 @@ bool SessionStore::resume(const QString &folder, QString &error)
         error = QString::fromStdString(e.what());
         return false;
     }
-    m_plan = readState(m_folder).value(QStringLiteral("plan")).toString(QStringLiteral(
-        "recommended"));
+    m_plan =
+        readState(m_folder).value(QStringLiteral("plan")).toString(QStringLiteral("recommended"));
     // Keep the previous recording next to the new one, then copy it into the new file.
     SampleSeries old;
     const QString samples = samplesPath();
@@ -198,10 +198,8 @@ bool SessionStore::writeManifest(QString &error)
 bool SessionStore::writeState(bool finished, QString &error)
 {
     QSaveFile f(QDir(m_folder).filePath(stateName()));
-    const QJsonObject o{{QStringLiteral("plan"), m_plan},
-                        {QStringLiteral("finished"), finished}};
-    if (!f.open(QIODevice::WriteOnly) ||
-        f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
+    const QJsonObject o{{QStringLiteral("plan"), m_plan}, {QStringLiteral("finished"), finished}};
+    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
         error = tr("%1: cannot write (%2)").arg(f.fileName(), f.errorString());
         return false;
     }

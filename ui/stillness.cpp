@@ -36,7 +36,8 @@ void StillnessDetector::update(const SampleHistory &h)
 void StillnessDetector::evaluate(const SampleHistory &h, std::size_t i1)
 {
     const double now = h.t(i1 - 1);
-    const std::size_t i0 = std::min(h.lowerBound(now - m_opt.windowS), i1 - std::min<std::size_t>(i1, 4));
+    const std::size_t i0 =
+        std::min(h.lowerBound(now - m_opt.windowS), i1 - std::min<std::size_t>(i1, 4));
     double v = 0.0;
     for (int k = 0; k < 3; ++k) {
         const double s = h.channel(k).stats(i0, i1).sigma;
@@ -56,6 +57,8 @@ void StillnessDetector::evaluate(const SampleHistory &h, std::size_t i1)
     const bool still = v <= m_opt.thresholdFactor * m_restLevel;
     if (still && !m_still)
         m_stillSince = now;
+    if (!still)
+        m_lastMotion = now;
     m_still = still;
     m_now = now;
 }

@@ -34,6 +34,9 @@ public:
     /// Device time of the last sample evaluated.
     double now() const { return m_now; }
     double restLevel() const { return m_restLevel; }
+    /// Device time of the newest window that showed motion (−inf before any): motion between
+    /// two updates is never missed, even when the stream is still again at the last sample.
+    double lastMotionT() const { return m_lastMotion; }
     double lastVariance() const { return m_variance; }
     bool known() const { return m_known; } ///< enough samples have been seen
 
@@ -48,6 +51,7 @@ private:
     double m_restLevel = 0.0;
     double m_levelT = 0.0;
     double m_variance = 0.0;
+    double m_lastMotion = -1e300;
 };
 
 } // namespace accelcal::ui

@@ -54,6 +54,9 @@ public:
     };
     /// Executes one command line.
     Reply command(std::string_view line);
+    /// Mounts the fixture in nominal pose R (fixture → rail), e.g. a wedge pose that the `pose`
+    /// command cannot name.
+    void setPose(const Mat3 &R) { m_bench->setPose(R); }
     /// After a slide has finished: "caliper 150.02 mm" once, else empty.
     std::string takeEvent();
 

@@ -69,9 +69,8 @@ protected:
 private:
     double deviceNow() const
     {
-        return m_sim.m_settings.startTimeS +
-               static_cast<double>(m_sim.m_hostClock.nsecsElapsed()) * 1e-9 *
-                   m_sim.m_settings.speed;
+        return m_sim.m_settings.startTimeS + static_cast<double>(m_sim.m_hostClock.nsecsElapsed()) *
+                                                 1e-9 * m_sim.m_settings.speed;
     }
 
     void apply(const SimSource::Command &c)
@@ -109,8 +108,7 @@ private:
     bool m_slideRunning = false;
 };
 
-SimSource::SimSource(const SimSourceSettings &settings, QObject *parent,
-                     std::size_t ringCapacity)
+SimSource::SimSource(const SimSourceSettings &settings, QObject *parent, std::size_t ringCapacity)
     : SampleSource(ringCapacity, parent), m_settings(settings)
 {
     m_settings.rateHz = std::clamp(m_settings.rateHz, 1.0, 10000.0);
@@ -121,8 +119,8 @@ SimSource::SimSource(const SimSourceSettings &settings, QObject *parent,
     bench.rateHz = m_settings.rateHz;
     bench.gravity = m_settings.truth.gravity;
     bench.startTime = m_settings.startTimeS;
-    m_bench = std::make_unique<sim::Bench>(sim::VirtualSensor(m_truth, m_settings.seed + 1),
-                                           bench, m_settings.seed + 2);
+    m_bench = std::make_unique<sim::Bench>(sim::VirtualSensor(m_truth, m_settings.seed + 1), bench,
+                                           m_settings.seed + 2);
 }
 
 SimSource::~SimSource()

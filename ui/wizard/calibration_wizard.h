@@ -28,8 +28,8 @@ class ExportPage;
 /// What a trial's data looked like when it was accepted.
 struct TrialQuality
 {
-    QString grade;        ///< "good", "fair", "poor"
-    QString text;         ///< one line for the table
+    QString grade; ///< "good", "fair", "poor"
+    QString text;  ///< one line for the table
     double integratedMm = 0.0;
 };
 

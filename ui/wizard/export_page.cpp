@@ -61,10 +61,9 @@ void ExportPage::initializePage()
 {
     m_exported = false;
     m_path->setText(QDir(m_ctx.store.folder()).filePath(QStringLiteral("coefficients.json")));
-    m_status->setText(
-        tr("Session: %1\nTo reproduce the fit from the files: accelcal fit \"%1\" -o "
-           "coefficients.json")
-            .arg(m_ctx.store.manifestPath()));
+    m_status->setText(tr("Session: %1\nTo reproduce the fit from the files: accelcal fit \"%1\" -o "
+                         "coefficients.json")
+                          .arg(m_ctx.store.manifestPath()));
 }
 
 bool ExportPage::exportNow(QString &error)

@@ -14,8 +14,8 @@
 #include <QScatterSeries>
 #include <QTableWidget>
 #include <QTimer>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 
 namespace accelcal::ui {
 
@@ -31,9 +31,9 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_table = new QTableWidget(10, 3);
     m_table->setHorizontalHeaderLabels({tr("x"), tr("y"), tr("z")});
-    m_table->setVerticalHeaderLabels({tr("T row x"), tr("T row y"), tr("T row z"),
-                                      tr("A row x"), tr("A row y"), tr("A row z"),
-                                      tr("S row x"), tr("S row y"), tr("S row z"), tr("b")});
+    m_table->setVerticalHeaderLabels({tr("T row x"), tr("T row y"), tr("T row z"), tr("A row x"),
+                                      tr("A row y"), tr("A row z"), tr("S row x"), tr("S row y"),
+                                      tr("S row z"), tr("b")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setToolTip(tr("Coefficients in raw units (T: m/s² per unit, b: m/s²) ± 1σ"));
@@ -75,9 +75,8 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
             static_cast<CalibrationWizard *>(wizard())->redoFromFit(
                 item->data(Qt::UserRole).toString().toStdString());
     });
-    connect(m_tick, &QTimer::timeout, this, [this] {
-        m_progress->setValue((m_progress->value() + 5) % 100);
-    });
+    connect(m_tick, &QTimer::timeout, this,
+            [this] { m_progress->setValue((m_progress->value() + 5) % 100); });
 }
 
 void FitPage::initializePage()
@@ -125,9 +124,9 @@ void FitPage::showResult()
     for (const TrialFit &t : f.trials)
         if (!t.used) {
             ++rejected;
-            rejectedText += tr("\nrejected %1: %2")
-                                .arg(QString::fromStdString(t.id),
-                                     QString::fromStdString(t.rejectReason));
+            rejectedText +=
+                tr("\nrejected %1: %2")
+                    .arg(QString::fromStdString(t.id), QString::fromStdString(t.rejectReason));
         }
     if (f.determined)
         m_summary->setText(
@@ -148,10 +147,10 @@ void FitPage::showResult()
     fillChart();
     for (const TrialFit &t : f.trials)
         if (t.used && t.flagged) {
-            auto *item = new QListWidgetItem(
-                tr("%1: residual %2σ — redo it or check the caliper reading")
-                    .arg(QString::fromStdString(t.id))
-                    .arg(t.normalisedResidual, 0, 'f', 1));
+            auto *item =
+                new QListWidgetItem(tr("%1: residual %2σ — redo it or check the caliper reading")
+                                        .arg(QString::fromStdString(t.id))
+                                        .arg(t.normalisedResidual, 0, 'f', 1));
             item->setData(Qt::UserRole, QString::fromStdString(t.id));
             m_flagged->addItem(item);
         }
@@ -180,14 +179,14 @@ void FitPage::fillTable()
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) {
                 const int col = block * 3 + c;
-                const bool shown = f.determined && (block == 0 || f.model.kind ==
-                                                                      ModelKind::Quadratic);
-                m_table->setItem(block * 3 + r, c,
-                                 new QTableWidgetItem(
-                                     shown ? QStringLiteral("%1 ± %2")
-                                                 .arg(f.model.theta(r, col), 0, 'g', 6)
-                                                 .arg(f.sigma(r, col), 0, 'g', 2)
-                                           : QStringLiteral("—")));
+                const bool shown =
+                    f.determined && (block == 0 || f.model.kind == ModelKind::Quadratic);
+                m_table->setItem(
+                    block * 3 + r, c,
+                    new QTableWidgetItem(shown ? QStringLiteral("%1 ± %2")
+                                                     .arg(f.model.theta(r, col), 0, 'g', 6)
+                                                     .arg(f.sigma(r, col), 0, 'g', 2)
+                                               : QStringLiteral("—")));
             }
     for (int r = 0; r < 3; ++r)
         m_table->setItem(9, r,

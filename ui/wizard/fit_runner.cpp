@@ -8,8 +8,7 @@
 
 namespace accelcal::ui {
 
-FitRunner::FitRunner(QObject *parent)
-    : QObject(parent), m_outcome(std::make_shared<FitOutcome>())
+FitRunner::FitRunner(QObject *parent) : QObject(parent), m_outcome(std::make_shared<FitOutcome>())
 {
 }
 
@@ -44,12 +43,12 @@ void FitRunner::start(const QString &manifest, const FitOptions &options)
             outcome->fit = fitSession(s.info, s.samples, options);
             if (!outcome->fit.undetermined.empty() && outcome->fit.usedTrials >= 2 &&
                 outcome->fit.information.size() > 0) {
-                const double rate =
-                    s.samples.size() > 1 ? static_cast<double>(s.samples.size() - 1) /
-                                               (s.samples.t.back() - s.samples.t.front())
-                                         : 100.0;
-                outcome->next = rankNextPlacements(outcome->fit, candidatePlacements(),
-                                                   s.info.gravity, rate);
+                const double rate = s.samples.size() > 1
+                                        ? static_cast<double>(s.samples.size() - 1) /
+                                              (s.samples.t.back() - s.samples.t.front())
+                                        : 100.0;
+                outcome->next =
+                    rankNextPlacements(outcome->fit, candidatePlacements(), s.info.gravity, rate);
             }
         } catch (const InputError &e) {
             outcome->error = QString::fromStdString(e.what());

@@ -28,8 +28,7 @@ Mat3 viewMatrix()
 
 QString axisName(int axis, double sign)
 {
-    return QString(sign > 0 ? QLatin1Char('+') : QLatin1Char('-')) +
-           QLatin1Char("xyz"[axis]);
+    return QString(sign > 0 ? QLatin1Char('+') : QLatin1Char('-')) + QLatin1Char("xyz"[axis]);
 }
 
 } // namespace
@@ -90,8 +89,8 @@ void PlacementView::paintEvent(QPaintEvent *)
     p.setBrush(QColor(0x88, 0x88, 0x88));
     for (double x : {-2.6, 2.6}) {
         QPolygonF stop;
-        for (const Vec3 &c : {Vec3(x, -0.6, -1.05), Vec3(x, 0.6, -1.05), Vec3(x, 0.6, -0.6),
-                              Vec3(x, -0.6, -0.6)})
+        for (const Vec3 &c :
+             {Vec3(x, -0.6, -1.05), Vec3(x, 0.6, -1.05), Vec3(x, 0.6, -0.6), Vec3(x, -0.6, -0.6)})
             stop << project(c);
         p.drawPolygon(stop);
     }
@@ -126,8 +125,8 @@ void PlacementView::paintEvent(QPaintEvent *)
             continue;
         const Vec3 u = R.col((axis + 1) % 3), w = R.col((axis + 2) % 3);
         QPolygonF face;
-        for (const auto &[a, b] : std::array<std::pair<double, double>, 4>{
-                 {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}})
+        for (const auto &[a, b] :
+             std::array<std::pair<double, double>, 4>{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}})
             face << project((n + a * u + b * w) * 0.8);
         const double light = 0.55 + 0.45 * std::max(0.0, -(V * n).y());
         QColor c = f == upFace ? QColor(0xff, 0xd2, 0x4d) : QColor(0xc8, 0xd4, 0xe3);
@@ -153,8 +152,8 @@ void PlacementView::paintEvent(QPaintEvent *)
     // Caption.
     p.setPen(Qt::black);
     p.setFont(bold);
-    const QString what = m_kind == TrialKind::Slide ? tr("slide along the rail")
-                                                    : tr("hold still (no slide)");
+    const QString what =
+        m_kind == TrialKind::Slide ? tr("slide along the rail") : tr("hold still (no slide)");
     p.drawText(QRectF(6, 4, width() - 12, 40), Qt::AlignLeft | Qt::TextWordWrap,
                describePlacement(m_placement) + QStringLiteral(" — ") + what);
 }

@@ -37,8 +37,8 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     m_sensor->setToolTip(tr("An identifier for the sensor; it goes into every file"));
     m_units = new QComboBox;
     m_units->setEditable(true);
-    m_units->addItems({QStringLiteral("counts"), QStringLiteral("g"), QStringLiteral("V"),
-                       QStringLiteral("mV")});
+    m_units->addItems(
+        {QStringLiteral("counts"), QStringLiteral("g"), QStringLiteral("V"), QStringLiteral("mV")});
     m_units->setToolTip(tr("Units of the raw output the device prints"));
     m_scale = new QDoubleSpinBox;
     m_scale->setRange(0.0, 1e9);
@@ -89,10 +89,11 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
                     QStringLiteral("one-rail"));
     m_plan->setToolTip(tr("Which trials to perform"));
     m_folder = new QLineEdit;
-    const QString base = m_ctx.settings->value(QStringLiteral("session/base"),
-                                               QStandardPaths::writableLocation(
-                                                   QStandardPaths::DocumentsLocation))
-                             .toString();
+    const QString base =
+        m_ctx.settings
+            ->value(QStringLiteral("session/base"),
+                    QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+            .toString();
     m_folder->setText(QDir(base).filePath(
         QStringLiteral("accelcal-%1")
             .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")))));

@@ -310,16 +310,18 @@ void TrialPage::onSamples()
                       "to be redone. Every other trial is kept."));
         return;
     }
+    // Only rest after Start counts: before it the fixture was being mounted.
+    const double restFor = s.isStill() ? std::min(s.stillForS(), now - m_restStart) : 0.0;
     switch (m_step) {
     case Step::WaitStill:
         if (t->kind == TrialKind::Static) {
-            if (s.isStill() && s.stillForS() >= t->durationS + 0.3) {
+            if (restFor >= t->durationS + 0.3) {
                 m_tBegin = now - t->durationS;
                 m_tEnd = now;
                 acceptStatic();
             }
-        } else if (s.isStill() && s.stillForS() >= kRestS) {
-            m_tBegin = std::max(now - s.stillForS() + 0.2, now - kMaxRestBeforeS);
+        } else if (restFor >= kRestS) {
+            m_tBegin = std::max(now - restFor + 0.2, now - kMaxRestBeforeS);
             setStep(Step::SlideNow, tr("Slide now: push the carriage smoothly to the right "
                                        "stop."));
             if (acquire::SimSource *sim = m_ctx.acq->simulator(); sim && m_simulate->isChecked())
@@ -327,7 +329,7 @@ void TrialPage::onSamples()
         }
         break;
     case Step::SlideNow:
-        if (!s.isStill())
+        if (s.lastMotionT() > m_stepSince)
             setStep(Step::Sliding, tr("Sliding…"));
         break;
     case Step::Sliding:
@@ -427,8 +429,8 @@ std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &int
     const double vRel = vPeak > 0.0 ? v.norm() / vPeak : 1.0;
     const double cross = std::hypot(x.y(), x.z()) / std::max(1e-9, std::abs(x.x()));
     q.integratedMm = integratedMm;
-    q.grade = vRel < 0.1 && cross < 0.1 ? tr("good") : (vRel < 0.25 && cross < 0.25 ? tr("fair")
-                                                                                    : tr("poor"));
+    q.grade = vRel < 0.1 && cross < 0.1 ? tr("good")
+                                        : (vRel < 0.25 && cross < 0.25 ? tr("fair") : tr("poor"));
     q.text = tr("%1: end speed %2 % of peak, sideways %3 %, noise %4")
                  .arg(q.grade)
                  .arg(vRel * 100.0, 0, 'f', 0)
@@ -456,8 +458,8 @@ void TrialPage::finishWindow()
     m_pendingQuality = q.text;
     m_caliper->setValue(0.0);
     if (acquire::SimSource *sim = m_ctx.acq->simulator())
-        m_simHint->setText(tr("The simulator's caliper reads %1 mm.")
-                               .arg(sim->lastCaliperMm(), 0, 'f', 2));
+        m_simHint->setText(
+            tr("The simulator's caliper reads %1 mm.").arg(sim->lastCaliperMm(), 0, 'f', 2));
     setStep(Step::Caliper, tr("Read the caliper and type the distance (motion integrated with "
                               "the nominal scale: about %1 mm). Quality: %2")
                                .arg(m_integratedMm, 0, 'f', 0)
@@ -537,8 +539,7 @@ bool TrialPage::commit(Trial trial, const TrialQuality &q)
     refreshTable();
     Q_EMIT trialAccepted(QString::fromStdString(trial.id));
     pickNext();
-    m_message->setText(tr("Trial %1 saved (%2). ")
-                           .arg(QString::fromStdString(trial.id), q.text) +
+    m_message->setText(tr("Trial %1 saved (%2). ").arg(QString::fromStdString(trial.id), q.text) +
                        m_message->text());
     return true;
 }
@@ -578,8 +579,7 @@ void TrialPage::refreshTable()
         const auto it = m_ctx.quality.find(t.id);
         const QString quality = it != m_ctx.quality.end() ? it->second.text : tr("(resumed)");
         const QStringList cells{
-            QString::fromStdString(t.id),
-            t.kind == TrialKind::Slide ? tr("slide") : tr("static"),
+            QString::fromStdString(t.id), t.kind == TrialKind::Slide ? tr("slide") : tr("static"),
             describePlacement(t.placement),
             t.kind == TrialKind::Slide ? tr("%1 mm").arg(t.distanceMm, 0, 'f', 2) : QString(),
             quality};

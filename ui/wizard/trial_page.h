@@ -91,8 +91,8 @@ private:
     std::string m_currentId;
     std::string m_redoId;
     double m_tBegin = 0.0, m_tEnd = 0.0;
-    double m_stepSince = 0.0;   ///< device time the current step began
-    double m_restStart = 0.0;   ///< device time the current rest began
+    double m_stepSince = 0.0; ///< device time the current step began
+    double m_restStart = 0.0; ///< device time the current rest began
     double m_integratedMm = 0.0;
     bool m_hinted = false;
     QString m_pendingQuality;

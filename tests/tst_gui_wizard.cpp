@@ -1,0 +1,207 @@
+// The whole wizard driven by QTest through the full recommended plan against the virtual
+// serial device on an in-process pty (faster than real time): the simulator performs the
+// slides and reports the caliper value, the test types it. The exported coefficients must
+// match the simulator's truth within the reported uncertainty, and `accelcal fit` on the
+// exported session must give the same coefficients. Screenshots of every page are written to
+// the build folder.
+#include "support/cli_runner.h"
+#include "support/gui_support.h"
+
+#include "core/formats/coefficients_json.h"
+#include "core/formats/session_json.h"
+#include "ui/acquisition.h"
+#include "ui/connection_panel.h"
+#include "ui/live_chart.h"
+#include "ui/main_window.h"
+#include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/export_page.h"
+#include "ui/wizard/fit_page.h"
+#include "ui/wizard/session_page.h"
+#include "ui/wizard/trial_page.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+using accelcal::guitest::waitFor;
+
+namespace {
+
+QString screenshotDir()
+{
+    const QString d = QStringLiteral(ACCELCAL_TEST_TMP "/../../screenshots");
+    QDir().mkpath(d);
+    return QDir(d).absolutePath();
+}
+
+void shoot(QWidget *w, const QString &name)
+{
+    QTest::qWait(50);
+    w->grab().save(QDir(screenshotDir()).filePath(name + QStringLiteral(".png")));
+}
+
+/// σ of f_r(E) from the covariance of vec(Θ) (column-major: index = col·3 + row).
+double outputSigma(const FitResult &f, const Vec3 &e, int r)
+{
+    const Regressor phi = regressor(e);
+    double v = 0.0;
+    for (int j = 0; j < 10; ++j)
+        for (int k = 0; k < 10; ++k)
+            v += phi[j] * phi[k] * f.covariance(j * 3 + r, k * 3 + r);
+    return std::sqrt(std::max(0.0, v));
+}
+
+} // namespace
+
+TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
+{
+    guitest::guiApp();
+    acquire::SimDeviceOptions dopt;
+    dopt.rateHz = 100.0;
+    dopt.seed = 7;
+    // A linear truth satisfies the fit's "1 g sphere" convention (trace S = 0), so every one of
+    // the 30 coefficients can be compared with the truth; the poses check the outputs too.
+    dopt.truth.quadratic = false;
+    guitest::PtyDevice dev(dopt, 25.0);
+    ASSERT_TRUE(dev.ok()) << dev.error();
+
+    const QString scratch = QString::fromStdString(test::scratchDir());
+    QSettings settings(scratch + QStringLiteral("/settings.ini"), QSettings::IniFormat);
+    MainWindow w(&settings);
+    w.show();
+    w.connectionPanel()->setKind(ConnectionPanel::Kind::Serial);
+    w.connectionPanel()->setSerialPort(QString::fromStdString(dev.path()));
+    ASSERT_TRUE(w.connectSource());
+    ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 300; }, 20000));
+    shoot(&w, QStringLiteral("main_window"));
+
+    CalibrationWizard *wiz = w.openWizard();
+    SessionPage *sp = wiz->sessionPage();
+    sp->sensorId()->setText(QStringLiteral("PTY-SIM-7"));
+    sp->folder()->setText(scratch + QStringLiteral("/session"));
+    sp->planBox()->setCurrentIndex(sp->planBox()->findData(QStringLiteral("recommended")));
+    shoot(wiz, QStringLiteral("wizard_1_session"));
+    wiz->next();
+    ASSERT_EQ(wiz->currentId(), CalibrationWizard::Plan);
+    shoot(wiz, QStringLiteral("wizard_2_plan"));
+    wiz->next();
+    ASSERT_EQ(wiz->currentId(), CalibrationWizard::Trials);
+
+    TrialPage *tp = wiz->trialPage();
+    // The simulator follows the prompts: it mounts the pose when the trial starts and slides
+    // when told to slide now.
+    QObject::connect(tp, &TrialPage::stepChanged, tp, [&](TrialPage::Step s) {
+        const PlannedTrial *t = tp->current();
+        if (!t)
+            return;
+        if (s == TrialPage::Step::WaitStill)
+            dev.pose(t->placement.R);
+        else if (s == TrialPage::Step::SlideNow)
+            dev.slide(t->distanceMm, t->durationS);
+    });
+    int trials = 0;
+    bool shotTrial = false;
+    while (tp->step() != TrialPage::Step::AllDone) {
+        ASSERT_EQ(tp->step(), TrialPage::Step::Ready) << tp->message()->text().toStdString();
+        const std::string id = tp->current()->id;
+        const bool slide = tp->current()->kind == TrialKind::Slide;
+        const int slidesBefore = dev.slidesFinished();
+        QTest::keyClick(wiz, Qt::Key_Return); // keyboard only: Enter starts the trial
+        if (slide) {
+            ASSERT_TRUE(waitFor([&] { return tp->step() == TrialPage::Step::Caliper; }, 30000))
+                << id << ": " << tp->message()->text().toStdString()
+                << " / device: " << dev.lastReply() << " rest "
+                << w.acquisition()->stillness().restLevel() << " var "
+                << w.acquisition()->stillness().lastVariance() << " hist "
+                << w.acquisition()->history().size() << " t " << w.acquisition()->now();
+            ASSERT_TRUE(waitFor([&] { return dev.slidesFinished() > slidesBefore; }, 5000));
+            if (!shotTrial) {
+                shoot(wiz, QStringLiteral("wizard_3_trial_caliper"));
+                shotTrial = true;
+            }
+            tp->caliper()->setFocus();
+            tp->caliper()->selectAll();
+            QTest::keyClicks(tp->caliper(), QString::number(dev.caliper(), 'f', 2));
+            QTest::keyClick(tp->caliper(), Qt::Key_Return);
+        }
+        ASSERT_TRUE(waitFor(
+            [&] {
+                return tp->step() == TrialPage::Step::AllDone ||
+                       (tp->step() == TrialPage::Step::Ready && tp->current()->id != id);
+            },
+            30000))
+            << id << ": " << tp->message()->text().toStdString() << " step "
+            << static_cast<int>(tp->step());
+        ++trials;
+        ASSERT_LT(trials, 70);
+    }
+    EXPECT_EQ(trials, 60);
+    shoot(wiz, QStringLiteral("wizard_3_trial_all_done"));
+
+    wiz->next();
+    ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
+    ASSERT_TRUE(waitFor([&] { return !wiz->fitPage()->isRunning(); }, 60000));
+    QTest::qWait(50);
+    const FitResult fit = *wiz->context().fit;
+    ASSERT_TRUE(fit.determined) << fit.refusal;
+    shoot(wiz, QStringLiteral("wizard_4_fit"));
+    wiz->next();
+    ASSERT_EQ(wiz->currentId(), CalibrationWizard::Export);
+    shoot(wiz, QStringLiteral("wizard_5_export"));
+    const QString coeffPath = wiz->exportPage()->path()->text();
+    const QString manifest = wiz->context().store.manifestPath();
+    QTest::keyClick(wiz, Qt::Key_Return); // Finish
+    ASSERT_TRUE(waitFor([&] { return w.wizard() == nullptr; }, 5000));
+    EXPECT_FALSE(SessionStore::isUnfinished(scratch + QStringLiteral("/session")));
+
+    // Against the truth: every coefficient within 4σ, and f on every rest pose within 4σ.
+    const CoefficientsFile c = readCoefficientsFile(coeffPath);
+    const sim::SensorTruth &truth = dev.truth();
+    ASSERT_TRUE(c.sigma.has_value());
+    int outside2 = 0;
+    for (int r = 0; r < 3; ++r)
+        for (int j = 0; j < 10; ++j) {
+            const double err = std::abs(c.model.theta(r, j) - truth.model.theta(r, j));
+            const double sd = (*c.sigma)(r, j);
+            EXPECT_LE(err, 4.0 * sd + 1e-12 * std::abs(truth.model.theta(r, j)))
+                << "Θ(" << r << "," << j << ") " << parameterName(j * 3 + r);
+            outside2 += err > 2.0 * sd;
+        }
+    EXPECT_LE(outside2, 5); // ~5 % of 30 expected beyond 2σ
+    const LoadedSession s = loadSession(manifest);
+    ASSERT_EQ(s.info.trials.size(), 60u);
+    int checked = 0;
+    for (const Trial &t : s.info.trials) {
+        const std::size_t i0 = s.samples.lowerBound(t.tBegin), i1 = i0 + 30;
+        Vec3 e = Vec3::Zero();
+        for (std::size_t i = i0; i < i1; ++i)
+            e += s.samples.e[i];
+        e /= 30.0;
+        const Vec3 df = c.model.apply(e) - truth.model.apply(e);
+        for (int r = 0; r < 3; ++r)
+            EXPECT_LE(std::abs(df[r]), 4.0 * outputSigma(fit, e, r) + 2e-3)
+                << t.id << " axis " << r;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 60);
+
+    // `accelcal fit` on the exported session reproduces the coefficients exactly.
+    const QString cliOut = scratch + QStringLiteral("/cli_coefficients.json");
+    const test::CliResult cli =
+        test::runCli({"fit", manifest.toStdString(), "-o", cliOut.toStdString()});
+    ASSERT_EQ(cli.exitCode, 0) << cli.err;
+    const CoefficientsFile cc = readCoefficientsFile(cliOut);
+    EXPECT_EQ(cc.model.kind, c.model.kind);
+    EXPECT_TRUE(cc.model.theta == c.model.theta);
+    EXPECT_TRUE(*cc.sigma == *c.sigma);
+}

@@ -1,0 +1,183 @@
+// The live view's history: min/max decimation against a brute-force scan, bounded output
+// regardless of history length, O(1) statistics against a direct computation, dropping the
+// oldest half, the calibrated channels, and the live stillness detector on simulated data.
+#include "ui/sample_history.h"
+#include "ui/stillness.h"
+
+#include "core/sim/bench.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+namespace {
+
+SampleHistory noisyHistory(std::size_t n, unsigned seed = 3)
+{
+    SampleHistory h;
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g(0.0, 50.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i) * 1e-3;
+        h.append(t, Vec3(g(rng) + 1000.0 * std::sin(t), g(rng), 16384.0 + g(rng)));
+    }
+    return h;
+}
+
+} // namespace
+
+TEST(LiveHistory, DecimationKeepsEveryExtremeOfEveryColumn)
+{
+    const SampleHistory h = noisyHistory(100003);
+    for (const auto &[i0, i1, cols] : std::vector<std::tuple<std::size_t, std::size_t, int>>{
+             {0, 100003, 700}, {12345, 54321, 300}, {99000, 100003, 800}, {17, 2000, 100}}) {
+        for (int c = 0; c < 3; ++c) {
+            std::vector<ChartPoint> pts;
+            h.channel(c).decimate(h.times(), i0, i1, cols, pts);
+            // Bounded: at most two points per column plus the unaligned edges.
+            EXPECT_LE(pts.size(), static_cast<std::size_t>(4 * cols + 64));
+            // Time order, and the global min and max of the range are present exactly.
+            double lo = 1e300, hi = -1e300;
+            for (std::size_t i = i0; i < i1; ++i) {
+                lo = std::min(lo, h.channel(c).value(i));
+                hi = std::max(hi, h.channel(c).value(i));
+            }
+            double plo = 1e300, phi = -1e300;
+            for (std::size_t k = 0; k < pts.size(); ++k) {
+                if (k > 0) {
+                    EXPECT_LE(pts[k - 1].t, pts[k].t);
+                }
+                EXPECT_GE(pts[k].t, h.t(i0));
+                EXPECT_LE(pts[k].t, h.t(i1 - 1));
+                plo = std::min(plo, pts[k].v);
+                phi = std::max(phi, pts[k].v);
+            }
+            EXPECT_EQ(plo, lo);
+            EXPECT_EQ(phi, hi);
+            // The envelope covers every sample: within one column's time of any sample
+            // there are points at or below and at or above it.
+            const double column = (h.t(i1 - 1) - h.t(i0)) / cols;
+            std::size_t from = 0;
+            for (std::size_t i = i0; i < i1; i += 7) {
+                const double ti = h.t(i), vi = h.channel(c).value(i);
+                while (from < pts.size() && pts[from].t < ti - column)
+                    ++from;
+                bool below = false, above = false;
+                for (std::size_t k = from; k < pts.size() && pts[k].t <= ti + column; ++k) {
+                    below |= pts[k].v <= vi;
+                    above |= pts[k].v >= vi;
+                }
+                ASSERT_TRUE(below && above) << "sample " << i << " channel " << c;
+            }
+        }
+    }
+}
+
+TEST(LiveHistory, OutputSizeDoesNotGrowWithHistory)
+{
+    std::size_t sizes[3];
+    int k = 0;
+    for (std::size_t n : {1000u * 10, 100000u, 600000u}) {
+        const SampleHistory h = noisyHistory(n);
+        std::vector<ChartPoint> pts;
+        h.channel(0).decimate(h.times(), 0, h.size(), 800, pts);
+        sizes[k++] = pts.size();
+    }
+    EXPECT_LE(sizes[2], 4u * 800u + 64u);
+    EXPECT_LE(sizes[1], 4u * 800u + 64u);
+    // Fewer samples than pixels: every sample is drawn.
+    const SampleHistory small = noisyHistory(500);
+    std::vector<ChartPoint> pts;
+    small.channel(1).decimate(small.times(), 0, small.size(), 800, pts);
+    EXPECT_EQ(pts.size(), 500u);
+}
+
+TEST(LiveHistory, StatisticsMatchADirectComputation)
+{
+    const SampleHistory h = noisyHistory(50000);
+    for (const auto &[i0, i1] : std::vector<std::pair<std::size_t, std::size_t>>{
+             {0, 50000}, {49990, 50000}, {1234, 40000}}) {
+        for (int c = 0; c < 3; ++c) {
+            double m = 0.0;
+            for (std::size_t i = i0; i < i1; ++i)
+                m += h.channel(c).value(i);
+            m /= static_cast<double>(i1 - i0);
+            double v = 0.0, lo = 1e300, hi = -1e300;
+            for (std::size_t i = i0; i < i1; ++i) {
+                const double d = h.channel(c).value(i) - m;
+                v += d * d;
+                lo = std::min(lo, h.channel(c).value(i));
+                hi = std::max(hi, h.channel(c).value(i));
+            }
+            const double sd = std::sqrt(v / static_cast<double>(i1 - i0 - 1));
+            const RangeStats s = h.channel(c).stats(i0, i1);
+            EXPECT_NEAR(s.mean, m, 1e-9 * (1.0 + std::abs(m)));
+            EXPECT_NEAR(s.sigma, sd, 1e-6 * sd);
+            EXPECT_EQ(s.min, lo);
+            EXPECT_EQ(s.max, hi);
+        }
+    }
+}
+
+TEST(LiveHistory, DropsTheOldestHalfAtCapacityAndRestartsOnANewTimeline)
+{
+    SampleHistory h(4096);
+    for (int i = 0; i < 5000; ++i)
+        h.append(i * 0.01, Vec3(i, -i, 2 * i));
+    EXPECT_LT(h.size(), 4096u);
+    EXPECT_EQ(h.dropped() + h.size(), 5000u);
+    EXPECT_EQ(h.channel(0).value(h.size() - 1), 4999.0);
+    const RangeStats s = h.channel(2).stats(0, h.size());
+    EXPECT_EQ(s.max, 2 * 4999.0);
+    EXPECT_EQ(s.min, 2.0 * static_cast<double>(h.dropped()));
+    h.append(1.0, Vec3::Zero()); // earlier than the last sample: another device's clock
+    EXPECT_EQ(h.size(), 1u);
+}
+
+TEST(LiveHistory, CalibratedChannelsApplyTheModelToTheWholeHistory)
+{
+    SampleHistory h = noisyHistory(1000);
+    const SensorModel m = SensorModel::ideal(16384.0, 9.80665);
+    h.setModel(m);
+    h.append(5.0, Vec3(0, 0, 16384.0));
+    ASSERT_EQ(h.channel(5).size(), h.size());
+    EXPECT_NEAR(h.channel(5).value(h.size() - 1), 9.80665, 1e-12);
+    EXPECT_NEAR(h.channel(3).value(10), m.apply(h.raw(10)).x(), 1e-12);
+    h.setModel(std::nullopt);
+    EXPECT_EQ(h.channel(5).size(), 0u);
+}
+
+TEST(LiveStillness, TellsRestFromASlideOnTheSimulatedBench)
+{
+    sim::TruthOptions to;
+    const sim::SensorTruth truth = sim::randomTruth(to, 5);
+    sim::BenchOptions bo;
+    sim::Bench bench(sim::VirtualSensor(truth, 6), bo, 7);
+    SampleHistory h;
+    StillnessDetector still;
+    SampleSeries s;
+    auto run = [&](double until) {
+        // Feed in GUI-sized batches (30 Hz at 40× real time: 1.3 s of data per batch).
+        while (bench.now() < until) {
+            s = SampleSeries{};
+            bench.generate(std::min(until, bench.now() + 1.3), s);
+            for (std::size_t i = 0; i < s.size(); ++i)
+                h.append(s.t[i], s.e[i]);
+            still.update(h);
+        }
+    };
+    run(3.0);
+    EXPECT_TRUE(still.isStill());
+    EXPECT_GT(still.stillForS(), 2.0);
+    bench.startSlide(150.0, 2.0);
+    run(bench.now() + 1.0); // mid-slide
+    EXPECT_FALSE(still.isStill());
+    run(bench.now() + 2.5); // 1.5 s after the slide ended
+    EXPECT_TRUE(still.isStill());
+    EXPECT_GT(still.stillForS(), 0.8);
+    EXPECT_LT(still.stillForS(), 1.6);
+}
