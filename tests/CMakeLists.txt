@@ -28,6 +28,7 @@ accelcal_test(cli_fit accelcal_qtio)
 accelcal_test(stream_parser accelcal_core)
 accelcal_test(acquire accelcal_qtio)
 accelcal_test(gui_wizard accelcal_ui Qt6::Test)
+accelcal_test(gui_session accelcal_ui Qt6::Test)
 accelcal_test(live_history accelcal_ui)
 
 if(ACCELCAL_BUILD_BENCHMARKS)

@@ -26,7 +26,13 @@ void StillnessDetector::update(const SampleHistory &h)
     const std::size_t stride =
         std::max<std::size_t>(1, static_cast<std::size_t>(m_opt.windowS / 4.0 / period));
     from = std::min(n - 1, from + stride);
+    std::size_t prev = from > stride ? from - stride : 0;
     for (std::size_t end = from;; end = std::min(n - 1, end + stride)) {
+        // A hole in the data (a pulled cable, a restarted device): rest starts again after it.
+        for (std::size_t i = std::max<std::size_t>(prev, 1); i <= end; ++i)
+            if (h.t(i) - h.t(i - 1) > m_opt.windowS)
+                m_still = false;
+        prev = end + 1;
         evaluate(h, end + 1);
         if (end == n - 1)
             break;

@@ -352,7 +352,7 @@ void TrialPage::onSamples()
 bool TrialPage::windowHasGap() const
 {
     for (double g : m_ctx.acq->gapTimes())
-        if (g >= m_restStart - 1e-9)
+        if (g > m_restStart) // samples of this trial precede the gap
             return true;
     return false;
 }
