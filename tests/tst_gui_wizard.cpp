@@ -83,6 +83,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     w.connectionPanel()->setSerialPort(QString::fromStdString(dev.path()));
     ASSERT_TRUE(w.connectSource());
     ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 300; }, 20000));
+    QTest::qWait(1200); // a full second of rates in the status bar
     shoot(&w, QStringLiteral("main_window"));
 
     CalibrationWizard *wiz = w.openWizard();

@@ -43,7 +43,7 @@ ConnectionPanel::ConnectionPanel(QSettings *settings, QWidget *parent)
     layout->addWidget(m_kind);
     layout->addWidget(m_pages);
     layout->addWidget(m_connect);
-    layout->addStretch();
+    layout->addStretch(1);
     connect(m_kind, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
     connect(m_connect, &QPushButton::clicked, this, [this] {
         if (m_connected)
@@ -94,7 +94,9 @@ QWidget *ConnectionPanel::buildSerial()
     m_rate->setSuffix(tr(" Hz"));
     m_rate->setSpecialValueText(tr("estimate"));
     m_rate->setToolTip(tr("Nominal sample rate; needed only without device timestamps"));
-    form->addRow(tr("&Port"), portRow);
+    auto *portLabel = new QLabel(tr("&Port"));
+    portLabel->setBuddy(m_port);
+    form->addRow(portLabel, portRow);
     form->addRow(tr("&Baud"), m_baud);
     form->addRow(tr("&Format"), m_format);
     form->addRow(tr("C&olumns"), m_columns);
@@ -129,7 +131,9 @@ QWidget *ConnectionPanel::buildReplay()
     m_replaySpeed->setSuffix(tr("×"));
     m_replaySpeed->setSpecialValueText(tr("as fast as possible"));
     m_replaySpeed->setToolTip(tr("Replay speed relative to real time"));
-    form->addRow(tr("F&ile"), row);
+    auto *fileLabel = new QLabel(tr("F&ile"));
+    fileLabel->setBuddy(m_replayFile);
+    form->addRow(fileLabel, row);
     form->addRow(tr("Sp&eed"), m_replaySpeed);
     return w;
 }
@@ -187,6 +191,11 @@ void ConnectionPanel::setSerialPort(const QString &path)
 void ConnectionPanel::setSimulatorSpeed(double speed)
 {
     m_simSpeed->setValue(speed);
+}
+
+void ConnectionPanel::setSimulatorRate(double hz)
+{
+    m_simRate->setValue(hz);
 }
 
 void ConnectionPanel::setConnected(bool connected)

@@ -38,6 +38,7 @@ public:
     acquire::SerialSettings serialSettings() const;
     void setSerialPort(const QString &path);
     void setSimulatorSpeed(double speed);
+    void setSimulatorRate(double hz);
     void setConnected(bool connected);
     void saveSettings() const;
     void refreshPorts();

@@ -43,7 +43,7 @@ LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
     for (int k = 0; k < 3; ++k) {
         m_series[k] = new QLineSeries;
         m_series[k]->setName(QString::fromLatin1(kAxisNames[k]));
-        m_series[k]->setPen(QPen(kAxisColors[k], 1.2));
+        m_series[k]->setPen(QPen(kAxisColors[k], 1.0));
         m_series[k]->setUseOpenGL(false); // OpenGL crashes offscreen and on many VMs
         m_chart->addSeries(m_series[k]);
         m_series[k]->attachAxis(m_axisX);
@@ -115,14 +115,26 @@ void LiveChart::buildControls()
     bar->addWidget(m_still);
     bar->addWidget(m_save);
 
+    // Statistics of the visible window: one row per axis, one column per quantity.
     auto *stats = new QGridLayout;
-    for (int k = 0; k < 3; ++k) {
-        m_statLabels[k] = new QLabel;
-        m_statLabels[k]->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        m_statLabels[k]->setStyleSheet(
-            QStringLiteral("color: %1; font-family: monospace;").arg(kAxisColors[k].name()));
-        stats->addWidget(m_statLabels[k], 0, k);
+    const QStringList heads{tr("axis"), tr("mean"), tr("σ"), tr("min"), tr("max")};
+    for (int c = 0; c < heads.size(); ++c) {
+        auto *h = new QLabel(QStringLiteral("<b>%1</b>").arg(heads[c]));
+        h->setAlignment(c == 0 ? Qt::AlignLeft : Qt::AlignRight);
+        stats->addWidget(h, 0, c);
     }
+    for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 5; ++c) {
+            auto *l = new QLabel(c == 0 ? QString::fromLatin1(kAxisNames[k]) : QString());
+            l->setStyleSheet(QStringLiteral("color: %1;").arg(kAxisColors[k].name()));
+            l->setAlignment(c == 0 ? Qt::AlignLeft : Qt::AlignRight);
+            l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+            l->setToolTip(tr("Statistics of the visible window"));
+            stats->addWidget(l, k + 1, c);
+            if (c > 0)
+                m_statCells[k][c - 1] = l;
+        }
+    stats->setColumnStretch(5, 1);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addLayout(bar);
@@ -262,7 +274,10 @@ void LiveChart::refresh()
         const double pad = std::max((hi - lo) * 0.05, 1e-6 + std::abs(hi) * 1e-3);
         m_axisY->setRange(lo - pad, hi + pad);
     }
-    updateStats(i0, i1);
+    if (!m_statsClock.isValid() || m_statsClock.elapsed() >= 250) {
+        m_statsClock.start(); // numbers that change 30 times a second cannot be read anyway
+        updateStats(i0, i1);
+    }
 }
 
 void LiveChart::drawRawForBenchmark(const QList<QPointF> points[3])
@@ -290,33 +305,39 @@ void LiveChart::updateStats(std::size_t i0, std::size_t i1)
         s.min *= scale;
         s.max *= scale;
         m_stats[k] = s;
-        m_statLabels[k]->setText(tr("%1: mean %2  σ %3  min %4  max %5")
-                                     .arg(QString::fromLatin1(kAxisNames[k]))
-                                     .arg(s.mean, 0, 'f', digits)
-                                     .arg(s.sigma, 0, 'f', digits + 1)
-                                     .arg(s.min, 0, 'f', digits)
-                                     .arg(s.max, 0, 'f', digits));
+        const double v[4] = {s.mean, s.sigma, s.min, s.max};
+        for (int c = 0; c < 4; ++c)
+            m_statCells[k][c]->setText(QString::number(v[c], 'f', c == 1 ? digits + 1 : digits));
     }
 }
 
 void LiveChart::updateStillness()
 {
-    if (!m_acq || !m_acq->stillness().known()) {
-        m_still->setText(tr("no data"));
-        m_still->setStyleSheet(QStringLiteral("background: #ddd; padding: 3px;"));
+    // Restyle only on a change of state (setStyleSheet re-polishes the widget: not per frame).
+    int state = 0;
+    QString text = tr("no data");
+    if (m_acq && m_acq->stillness().known()) {
+        const StillnessDetector &s = m_acq->stillness();
+        if (s.isStill() && s.stillForS() >= 1.0) {
+            state = 1;
+            text = tr("still for %1 s").arg(s.stillForS(), 0, 'f', 0);
+        } else if (s.isStill()) {
+            state = 2;
+            text = tr("settling…");
+        } else {
+            state = 3;
+            text = tr("moving");
+        }
+    }
+    if (text != m_still->text())
+        m_still->setText(text);
+    if (state == m_stillState)
         return;
-    }
-    const StillnessDetector &s = m_acq->stillness();
-    if (s.isStill() && s.stillForS() >= 1.0) {
-        m_still->setText(tr("still for %1 s").arg(s.stillForS(), 0, 'f', 1));
-        m_still->setStyleSheet(QStringLiteral("background: #2ca02c; color: white; padding: 3px;"));
-    } else if (s.isStill()) {
-        m_still->setText(tr("settling…"));
-        m_still->setStyleSheet(QStringLiteral("background: #f2c200; padding: 3px;"));
-    } else {
-        m_still->setText(tr("moving"));
-        m_still->setStyleSheet(QStringLiteral("background: #ff7f0e; padding: 3px;"));
-    }
+    m_stillState = state;
+    static const char *const styles[4] = {
+        "background: #ddd; padding: 3px;", "background: #2ca02c; color: white; padding: 3px;",
+        "background: #f2c200; padding: 3px;", "background: #ff7f0e; padding: 3px;"};
+    m_still->setStyleSheet(QString::fromLatin1(styles[state]));
 }
 
 bool LiveChart::savePng(const QString &fileName)

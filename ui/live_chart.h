@@ -9,6 +9,7 @@
 
 #include "ui/sample_history.h"
 
+#include <QElapsedTimer>
 #include <QList>
 #include <QPointF>
 #include <QTimer>
@@ -87,13 +88,15 @@ private:
     QDoubleSpinBox *m_yMax = nullptr;
     QComboBox *m_viewBox = nullptr;
     QPushButton *m_save = nullptr;
-    QLabel *m_statLabels[3] = {};
+    QLabel *m_statCells[3][4] = {}; ///< per axis: mean, σ, min, max
     QLabel *m_still = nullptr;
     QTimer m_timer;
     std::vector<ChartPoint> m_scratch;
     QList<QPointF> m_points;
     RangeStats m_stats[3];
     int m_lastPoints = 0;
+    int m_stillState = -1;
+    QElapsedTimer m_statsClock;
 };
 
 } // namespace accelcal::ui

@@ -8,3 +8,4 @@ endfunction()
 
 accelcal_benchmark(csv accelcal_core)
 accelcal_benchmark(stream_parser accelcal_qtio)
+accelcal_benchmark(live_chart accelcal_ui Qt6::Test)

@@ -136,7 +136,7 @@ void PlacementView::paintEvent(QPaintEvent *)
         p.drawPolygon(face);
         p.setFont(bold);
         p.setPen(kAxisColor[axis].darker(130));
-        const QPointF mid = project(n * 0.8);
+        const QPointF mid = project(n * 0.8 - (u + w) * 0.4); // clear of the axis arrow
         p.drawText(QRectF(mid - QPointF(20, 10), QSizeF(40, 20)), Qt::AlignCenter,
                    axisName(axis, sign));
     }

@@ -118,10 +118,14 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     form->addRow(tr("&Units"), m_units);
     form->addRow(tr("&Nominal scale (per g)"), m_scale);
     form->addRow(tr("&Gravity"), m_gravity);
-    form->addRow(tr("&Latitude, altitude"), gRow);
+    auto *latLabel = new QLabel(tr("&Latitude, altitude"));
+    latLabel->setBuddy(m_latitude);
+    form->addRow(latLabel, gRow);
     form->addRow(tr("&Temperature"), m_temperature);
     form->addRow(tr("&Plan"), m_plan);
-    form->addRow(tr("&Folder"), fRow);
+    auto *folderLabel = new QLabel(tr("&Folder"));
+    folderLabel->setBuddy(m_folder);
+    form->addRow(folderLabel, fRow);
     form->addRow(m_error);
     connect(m_sensor, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
     connect(m_folder, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);

@@ -82,6 +82,7 @@ void TrialPage::build()
     m_caliper->setToolTip(tr("The distance the carriage moved, read from the caliper "
                              "(1 to 2000 mm, 0.01 mm resolution); Enter accepts"));
     m_caliper->installEventFilter(this);
+    m_caliper->setMinimumWidth(150);
     m_accept = new QPushButton(tr("&Accept reading"));
     m_accept->setToolTip(tr("Store the trial with this caliper reading (Enter)"));
     m_useAnyway = new QPushButton(tr("&Use anyway"));
