@@ -99,15 +99,12 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Trials);
 
     TrialPage *tp = wiz->trialPage();
-    // The simulator follows the prompts: it mounts the pose when the trial starts and slides
-    // when told to slide now.
+    // The simulator follows the prompts: it slides when told to slide now.
     QObject::connect(tp, &TrialPage::stepChanged, tp, [&](TrialPage::Step s) {
         const PlannedTrial *t = tp->current();
         if (!t)
             return;
-        if (s == TrialPage::Step::WaitStill)
-            dev.pose(t->placement.R);
-        else if (s == TrialPage::Step::SlideNow)
+        if (s == TrialPage::Step::SlideNow)
             dev.slide(t->distanceMm, t->durationS);
     });
     int trials = 0;
@@ -117,6 +114,12 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         const std::string id = tp->current()->id;
         const bool slide = tp->current()->kind == TrialKind::Slide;
         const int slidesBefore = dev.slidesFinished();
+        // The technician mounts the fixture, then presses Start: wait until the new pose is in
+        // the data the application has seen.
+        dev.pose(tp->current()->placement.R);
+        ASSERT_TRUE(waitFor(
+            [&] { return dev.poseT() >= 0.0 && w.acquisition()->now() > dev.poseT() + 0.2; },
+            10000));
         QTest::keyClick(wiz, Qt::Key_Return); // keyboard only: Enter starts the trial
         if (slide) {
             ASSERT_TRUE(waitFor([&] { return tp->step() == TrialPage::Step::Caliper; }, 30000))

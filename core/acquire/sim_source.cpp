@@ -79,6 +79,8 @@ private:
         switch (c.kind) {
         case SimSource::Command::Kind::Pose:
             bench.setPose(c.R);
+            m_sim.m_lastPoseT.store(bench.now());
+            ++m_sim.m_posesApplied;
             break;
         case SimSource::Command::Kind::Slide:
             if (!bench.moving()) {

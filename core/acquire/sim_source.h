@@ -52,6 +52,10 @@ public:
     void unplug(double seconds);
     /// The caliper reading of the last finished slide, mm (0 before the first). Any thread.
     double lastCaliperMm() const { return m_lastCaliper.load(); }
+    /// How many setPose() commands the worker has applied, and the device time of the last
+    /// (s). A consumer that must not mix two poses waits for the count to move. Any thread.
+    int posesApplied() const { return m_posesApplied.load(); }
+    double lastPoseT() const { return m_lastPoseT.load(); }
 
 Q_SIGNALS:
     /// A slide has finished; `caliperMm` is what the caliper reads (rounded to 0.01 mm).
@@ -80,6 +84,8 @@ private:
     std::mutex m_commandMutex;
     std::vector<Command> m_commands;
     std::atomic<double> m_lastCaliper{0.0};
+    std::atomic<int> m_posesApplied{0};
+    std::atomic<double> m_lastPoseT{0.0};
 };
 
 } // namespace accelcal::acquire

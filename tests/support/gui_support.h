@@ -65,10 +65,16 @@ public:
     std::string path() const { return m_path; }
     const sim::SensorTruth &truth() const { return m_dev.truth(); }
 
+    /// Mounts R; returns at once. poseT() tells the device time it took effect (−1: pending).
     void pose(const Mat3 &R)
     {
-        post([this, R] { m_dev.setPose(R); });
+        m_poseT.store(-1.0);
+        post([this, R] {
+            m_dev.setPose(R);
+            m_poseT.store(m_dev.now());
+        });
     }
+    double poseT() const { return m_poseT.load(); }
     void slide(double mm, double seconds)
     {
         post([this, mm, seconds] {
@@ -133,6 +139,7 @@ private:
     std::vector<std::function<void()>> m_queue;
     std::atomic<double> m_caliper{0.0};
     std::atomic<int> m_slides{0};
+    std::atomic<double> m_poseT{0.0};
     mutable std::mutex m_replyMutex;
     std::string m_reply;
 };

@@ -279,8 +279,11 @@ void TrialPage::startTrial()
         m_message->setText(tr("No sensor is connected: connect one in the main window."));
         return;
     }
-    if (acquire::SimSource *sim = m_ctx.acq->simulator(); sim && m_simulate->isChecked())
+    m_poseToken = -1;
+    if (acquire::SimSource *sim = m_ctx.acq->simulator(); sim && m_simulate->isChecked()) {
+        m_poseToken = sim->posesApplied();
         sim->setPose(t->placement.R);
+    }
     m_restStart = m_ctx.acq->now();
     setStep(Step::WaitStill, tr("Hold still…"));
 }
@@ -310,6 +313,14 @@ void TrialPage::onSamples()
         abortTrial(tr("Samples were lost during this trial (the connection dropped); it has "
                       "to be redone. Every other trial is kept."));
         return;
+    }
+    if (m_step == Step::WaitStill && m_poseToken >= 0) {
+        // The simulator mounts the pose on its own clock: rest counts from then on.
+        const acquire::SimSource *sim = m_ctx.acq->simulator();
+        if (!sim || sim->posesApplied() <= m_poseToken || now < sim->lastPoseT())
+            return;
+        m_restStart = std::max(m_restStart, sim->lastPoseT());
+        m_poseToken = -1;
     }
     // Only rest after Start counts: before it the fixture was being mounted.
     const double restFor = s.isStill() ? std::min(s.stillForS(), now - m_restStart) : 0.0;

@@ -95,6 +95,7 @@ private:
     double m_restStart = 0.0; ///< device time the current rest began
     double m_integratedMm = 0.0;
     bool m_hinted = false;
+    int m_poseToken = -1; ///< simulator: poses applied before this trial's (−1: not waiting)
     QString m_pendingQuality;
     PlacementView *m_view = nullptr;
     QLabel *m_title = nullptr;
