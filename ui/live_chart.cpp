@@ -38,6 +38,7 @@ LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
     m_axisX->setTitleText(tr("device time (s)"));
     m_axisX->setLabelFormat(QStringLiteral("%.1f"));
     m_axisY = new QValueAxis;
+    m_axisY->setLabelFormat(QStringLiteral("%.6g"));
     m_chart->addAxis(m_axisX, Qt::AlignBottom);
     m_chart->addAxis(m_axisY, Qt::AlignLeft);
     for (int k = 0; k < 3; ++k) {
@@ -273,6 +274,7 @@ void LiveChart::refresh()
     } else {
         const double pad = std::max((hi - lo) * 0.05, 1e-6 + std::abs(hi) * 1e-3);
         m_axisY->setRange(lo - pad, hi + pad);
+        m_axisY->applyNiceNumbers(); // round tick values
     }
     if (!m_statsClock.isValid() || m_statsClock.elapsed() >= 250) {
         m_statsClock.start(); // numbers that change 30 times a second cannot be read anyway
