@@ -1,1 +1,1 @@
-target_sources(accelcal_core PRIVATE sensor_model.cpp)
+target_sources(accelcal_core PRIVATE sensor_model.cpp gravity.cpp)

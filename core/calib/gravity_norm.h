@@ -1,0 +1,121 @@
+#pragma once
+/// \file gravity_norm.h
+/// Orientation-free calibration from static poses (issue 6, imu_tk-style): find the model f(E)
+/// whose output has the norm of local gravity at every static pose,
+///     r_i(θ) = ‖f(E_i)‖ − g = 0,    f(E) = R·u + b,   u = (E − c)/s   (normalised, DESIGN §1)
+/// solved by Levenberg–Marquardt, optionally with a robust loss (IRLS).
+///
+/// Gauge: norms are blind to a rotation of the output frame (3 dofs) and to a sign flip per
+/// axis. We fix them as imu_tk does: R (and so the raw T) is upper triangular with a positive
+/// diagonal, i.e. the output x axis is the sensor's x sensing axis, the output y axis lies in
+/// the plane of the sensor's x and y axes, z completes a right-handed frame. The full linear
+/// model (T 3×3, b: 12 unknowns) thus has 9 free parameters here; the other 3 need orientation
+/// information (known-orientation rows of the core estimator).
+///
+/// Coefficients are returned in raw units (T = R/s, b_raw = b − R·c/s) in a SensorModel.
+
+#include "core/calib/static_intervals.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace accelcal {
+
+/// Nested models for norm fitting. Parameter counts: Bias 4 (one common scale and 3 biases:
+/// without a known scale the bias alone has no meaning), ScaleBias 6, Linear 9 (upper-triangular
+/// gauge), Quadratic: refused (see kQuadraticNormRefusal).
+enum class NormModel { Bias, ScaleBias, Linear, Quadratic };
+
+std::string toString(NormModel m);
+/// Parses "bias", "scale-bias", "linear", "quadratic"; false otherwise.
+bool parseNormModel(const std::string &text, NormModel &out);
+int parameterCount(NormModel m);
+
+/// Why norm constraints cannot determine the quadratic model.
+extern const char *const kQuadraticNormRefusal;
+
+enum class RobustLoss { None, Huber, Cauchy };
+
+struct GravityNormSettings
+{
+    NormModel model = NormModel::Linear;
+    RobustLoss loss = RobustLoss::None;
+    double gravity = 9.80665; ///< m/s², local gravity (see core/model/gravity.h)
+    int maxIterations = 200;  ///< LM iterations per (re)weighting
+    /// Relative singular value (column-scaled Jacobian) below which a fit is not determined.
+    double rankTolerance = 1e-7;
+};
+
+struct GravityNormFit
+{
+    enum class Status { Ok, NotDetermined, NotConverged };
+    Status status = Status::NotDetermined;
+    std::string message; ///< why not determined / not converged, or empty
+
+    NormModel model = NormModel::Linear;
+    SensorModel sensor;          ///< raw units → m/s² (kind Linear, A = S = 0)
+    Theta sigma = Theta::Zero(); ///< 1σ of every entry of sensor.theta
+    RawNormalisation normalisation;
+    Eigen::VectorXd params;     ///< θ, normalised units (see parameterNames())
+    Eigen::VectorXd paramSigma; ///< 1σ of θ
+    Eigen::MatrixXd covariance; ///< of θ, scaled by χ²/(N − k)
+
+    std::vector<double> residuals; ///< m/s², ‖f(E_i)‖ − g per pose
+    std::vector<double> weights;   ///< robust weights per pose (1 without a robust loss)
+    double rms = 0.0;              ///< m/s², RMS of the residuals
+    double rawNormSpread = 0.0; ///< m/s², g × sd/mean of ‖E_i − c‖: the uncalibrated spread
+    double condition = 0.0;     ///< of the column-scaled Jacobian at the solution
+    int iterations = 0;
+    PoseDiagnosis diagnosis;
+
+    bool ok() const { return status == Status::Ok; }
+};
+
+/// Names of θ for `model`, e.g. {"s", "bx", "by", "bz"}; R entries as "Rxy" (normalised units).
+std::vector<std::string> parameterNames(NormModel model);
+
+/// Fits `model` to static pose means (raw units). Preconditions: none on the poses; too few or
+/// too similar poses, and the quadratic model, give Status::NotDetermined with the reason.
+GravityNormFit fitGravityNorm(const std::vector<Vec3> &poseMeans,
+                              const GravityNormSettings &settings);
+
+/// The calibrated norm ‖f(E)‖ (m/s²) for a raw output with a fitted model.
+inline double calibratedNorm(const SensorModel &m, const Vec3 &e)
+{
+    return m.apply(e).norm();
+}
+
+/// Model selection over Bias, ScaleBias, Linear (Quadratic listed as refused).
+enum class SelectionCriterion { CrossValidation, Aic, Bic };
+
+struct ModelSelectionRow
+{
+    NormModel model = NormModel::Linear;
+    int parameters = 0;
+    bool determined = false;
+    double rms = 0.0;   ///< m/s², in-sample
+    double aic = 0.0;   ///< N·ln(RSS/N) + 2k
+    double bic = 0.0;   ///< N·ln(RSS/N) + k·ln N
+    double cvRms = 0.0; ///< m/s², leave-one-pose-out prediction RMS
+    std::string note;
+};
+
+struct ModelSelection
+{
+    std::vector<ModelSelectionRow> rows;
+    NormModel chosen = NormModel::Linear;
+    SelectionCriterion criterion = SelectionCriterion::CrossValidation;
+    bool anyDetermined = false;
+};
+
+/// Fits every model with `base` settings (its `model` ignored) and picks the best determined one
+/// by `criterion` (smallest value).
+ModelSelection selectNormModel(const std::vector<Vec3> &poseMeans, const GravityNormSettings &base,
+                               SelectionCriterion criterion = SelectionCriterion::CrossValidation);
+
+/// Fixed-width text table of a selection, with the choice marked.
+std::string formatSelectionTable(const ModelSelection &selection);
+
+} // namespace accelcal
