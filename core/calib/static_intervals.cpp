@@ -142,10 +142,15 @@ StaticDetection detectStaticIntervals(const SampleSeries &samples,
     noteRestQuality(d, 2 * d.halfWidth + 1);
     double base = d.restQ99Variance;
     if (!(base > 0.0)) {
-        // Noise-free rest (simulated or saturated data): fall back to a relative floor.
-        base = 1e-18 * stats.mean(0, restEnd).squaredNorm() + 1e-300;
-        d.notes.push_back("the initial rest shows no noise at all: the threshold uses a tiny "
-                          "relative floor instead");
+        // Noise-free rest (simulated or saturated data): the floor is the rounding error of the
+        // rolling sums, about N·range²·ε, with a wide margin.
+        double range2 = 0.0;
+        for (const Vec3 &e : samples.e)
+            range2 = std::max(range2, (e - samples.e.front()).squaredNorm());
+        base = 1e-12 * static_cast<double>(samples.size()) * range2 + 1e-300;
+        d.notes.push_back(
+            "the initial rest shows no noise at all: the threshold uses the numerical "
+            "floor of the rolling variance instead");
     }
     d.threshold = settings.thresholdFactor * base;
 
@@ -278,17 +283,23 @@ PoseDiagnosis diagnosePoses(const std::vector<Vec3> &poseMeans, int parameterCou
     d.required = parameterCount + 1;
     const RawNormalisation norm = RawNormalisation::fromPoses(poseMeans);
     std::vector<Vec3> dirs;
-    Mat3 scatter = Mat3::Zero();
+    std::vector<Vec3> units;
+    Vec3 mean = Vec3::Zero();
     for (const Vec3 &m : poseMeans) {
-        const Vec3 u = norm.toUnit(m);
-        if (u.norm() > 0.0) {
-            dirs.push_back(u.normalized());
-            scatter += dirs.back() * dirs.back().transpose();
-        }
+        units.push_back(norm.toUnit(m));
+        mean += units.back();
+        if (units.back().norm() > 0.0)
+            dirs.push_back(units.back().normalized());
     }
     d.distinctOrientations = countDistinct(dirs, sameDirectionDeg);
-    if (!dirs.empty()) {
-        const Eigen::SelfAdjointEigenSolver<Mat3> eig(scatter / static_cast<double>(dirs.size()));
+    if (!units.empty()) {
+        // Pose outputs on one plane nᵀu = d (rotations about one axis, or a cone about it) leave
+        // R + v·nᵀ, b − v·d indistinguishable from R, b: the fit is not determined.
+        mean /= static_cast<double>(units.size());
+        Mat3 scatter = Mat3::Zero();
+        for (const Vec3 &u : units)
+            scatter += (u - mean) * (u - mean).transpose();
+        const Eigen::SelfAdjointEigenSolver<Mat3> eig(scatter / static_cast<double>(units.size()));
         d.planarity = eig.eigenvalues()(0);
         d.weakAxis = eig.eigenvectors().col(0);
     }
@@ -303,7 +314,8 @@ PoseDiagnosis diagnosePoses(const std::vector<Vec3> &poseMeans, int parameterCou
         << "with " << parameterCount << " unknowns needs at least " << d.required << ".";
     if (planar)
         msg << " All poses lie near one plane (rotations about sensor axis " << axisName(d.weakAxis)
-            << "): the scale, bias and misalignment of that axis are not determined. Add at least "
+            << ", or a cone about it): the scale, bias and misalignment of that axis are not "
+               "determined. Add at least "
             << d.missing << " poses with the sensor's " << axisName(d.weakAxis)
             << " axis pointing up or down, or tilted 30 deg or more out of that plane.";
     else if (d.missing > 0)

@@ -80,9 +80,9 @@ struct RawNormalisation
 
 /// Whether a set of static poses can determine a gravity-norm fit with `parameterCount`
 /// unknowns, and if not, what to add. Poses within `sameDirectionDeg` of each other count as one
-/// orientation. Needed: more distinct orientations than unknowns, and orientations that leave the
-/// plane of any one rotation axis (all poses about one axis leave the scale and bias of that axis,
-/// and its misalignment, undetermined).
+/// orientation. Needed: more distinct orientations than unknowns, and pose outputs that do not lie
+/// on one plane (all poses rotated about one axis, or on a cone about it, leave the scale, bias
+/// and misalignment of that axis undetermined).
 struct PoseDiagnosis
 {
     bool sufficient = false;

@@ -1,0 +1,235 @@
+#include "core/calib/gravity_norm.h"
+#include "support/static_sim.h"
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+
+#include <gtest/gtest.h>
+
+using namespace accelcal;
+
+namespace {
+
+constexpr double kG = 9.80665;
+
+GravityNormSettings settings(NormModel m, RobustLoss loss = RobustLoss::None)
+{
+    GravityNormSettings s;
+    s.model = m;
+    s.loss = loss;
+    s.gravity = kG;
+    return s;
+}
+
+/// The gauge-fixed form of a truth, computed independently with Householder QR: T = Q·R,
+/// R upper triangular with positive diagonal, so ‖T·E + b‖ = ‖R·E + Qᵀb‖ for every E.
+SensorModel upperTriangularForm(const SensorModel &truth)
+{
+    const Eigen::HouseholderQR<Mat3> qr(truth.T());
+    Mat3 Q = qr.householderQ();
+    Mat3 R = qr.matrixQR().triangularView<Eigen::Upper>();
+    for (int j = 0; j < 3; ++j) {
+        if (R(j, j) < 0.0) {
+            R.row(j) *= -1.0;
+            Q.col(j) *= -1.0;
+        }
+    }
+    return SensorModel::fromBlocks(ModelKind::Linear, R, Mat3::Zero(), Mat3::Zero(),
+                                   Q.transpose() * truth.b());
+}
+
+std::vector<Vec3> simulatedMeans(const SensorModel &truth, int poses, double noise, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    return test::poseMeans(truth, test::randomRotations(poses, rng), kG, noise, rng);
+}
+
+} // namespace
+
+TEST(GravityNorm, LinearFitRecoversTheGaugeFixedTruth)
+{
+    const SensorModel truth = test::typicalTruth(kG);
+    const GravityNormFit f =
+        fitGravityNorm(simulatedMeans(truth, 30, 0.05, 1), settings(NormModel::Linear));
+    ASSERT_TRUE(f.ok()) << f.message;
+    const SensorModel expect = upperTriangularForm(truth);
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 10; ++c) {
+            const double tol = 6.0 * f.sigma(r, c) + 1e-15;
+            EXPECT_NEAR(f.sensor.theta(r, c), expect.theta(r, c), tol) << r << "," << c;
+        }
+    }
+    EXPECT_EQ(f.sensor.T()(1, 0), 0.0);
+    EXPECT_EQ(f.sensor.T()(2, 1), 0.0);
+    // Zero-g output and sensitivities are gauge-free: compare with the truth directly.
+    const Vec3 zeroFit = -f.sensor.T().inverse() * f.sensor.b();
+    EXPECT_LT((zeroFit - Vec3(32978.0, 32628.0, 32863.0)).norm(), 0.5);
+    EXPECT_LT(f.rms, 0.001);
+    EXPECT_GT(f.rawNormSpread, 20.0 * f.rms);
+}
+
+TEST(GravityNorm, SignedOutputInGWorksToo)
+{
+    Mat3 mis = Mat3::Zero();
+    mis(0, 1) = 0.01;
+    mis(2, 0) = -0.008;
+    const SensorModel truth =
+        test::truthModel(Vec3(1.02, 0.97, 1.01), mis, Vec3(0.02, -0.015, 0.03), kG);
+    const GravityNormFit f =
+        fitGravityNorm(simulatedMeans(truth, 24, 2e-5, 2), settings(NormModel::Linear));
+    ASSERT_TRUE(f.ok()) << f.message;
+    const SensorModel expect = upperTriangularForm(truth);
+    EXPECT_LT((f.sensor.theta - expect.theta).cwiseAbs().maxCoeff(), 2e-3);
+}
+
+TEST(GravityNorm, SigmaMatchesTheScatterOverRepeatedExperiments)
+{
+    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel expect = upperTriangularForm(truth);
+    double z2 = 0.0;
+    int n = 0;
+    for (unsigned seed = 100; seed < 140; ++seed) {
+        const GravityNormFit f =
+            fitGravityNorm(simulatedMeans(truth, 20, 0.5, seed), settings(NormModel::Linear));
+        ASSERT_TRUE(f.ok());
+        for (int r = 0; r < 3; ++r) {
+            for (int c : {r, 9}) {
+                const double z = (f.sensor.theta(r, c) - expect.theta(r, c)) / f.sigma(r, c);
+                z2 += z * z;
+                ++n;
+            }
+        }
+    }
+    const double rmsZ = std::sqrt(z2 / n);
+    EXPECT_GT(rmsZ, 0.7);
+    EXPECT_LT(rmsZ, 1.4);
+}
+
+TEST(GravityNorm, NestedModelsRecoverTruthsOfTheirOwnForm)
+{
+    const SensorModel scaleBias = test::truthModel(Vec3(4010.0, 3950.0, 4075.0), Mat3::Zero(),
+                                                   Vec3(32900.0, 32700.0, 32800.0), kG);
+    const GravityNormFit sb =
+        fitGravityNorm(simulatedMeans(scaleBias, 20, 0.05, 3), settings(NormModel::ScaleBias));
+    ASSERT_TRUE(sb.ok()) << sb.message;
+    EXPECT_LT(((sb.sensor.theta - scaleBias.theta).cwiseAbs() - 5.0 * sb.sigma).maxCoeff(), 1e-15);
+    EXPECT_EQ(sb.sensor.T()(0, 1), 0.0);
+    const SensorModel bias =
+        test::truthModel(Vec3::Constant(4000.0), Mat3::Zero(), Vec3(32900.0, 32700.0, 32800.0), kG);
+    const GravityNormFit b =
+        fitGravityNorm(simulatedMeans(bias, 12, 0.05, 4), settings(NormModel::Bias));
+    ASSERT_TRUE(b.ok()) << b.message;
+    EXPECT_LT(((b.sensor.theta - bias.theta).cwiseAbs() - 5.0 * b.sigma).maxCoeff(), 1e-15);
+    EXPECT_NEAR(b.sensor.T()(0, 0), kG / 4000.0, 1e-7);
+    EXPECT_EQ(b.sensor.T()(1, 1), b.sensor.T()(0, 0));
+}
+
+TEST(GravityNorm, RobustLossResistsABadPose)
+{
+    const SensorModel truth = test::typicalTruth(kG);
+    std::vector<Vec3> m = simulatedMeans(truth, 30, 0.3, 5);
+    m[7] += Vec3(60.0, -40.0, 25.0); // the sensor was touched during that pose
+    const SensorModel expect = upperTriangularForm(truth);
+    const GravityNormFit plain = fitGravityNorm(m, settings(NormModel::Linear));
+    const GravityNormFit huber = fitGravityNorm(m, settings(NormModel::Linear, RobustLoss::Huber));
+    const GravityNormFit cauchy =
+        fitGravityNorm(m, settings(NormModel::Linear, RobustLoss::Cauchy));
+    ASSERT_TRUE(plain.ok() && huber.ok() && cauchy.ok());
+    const double ePlain = (plain.sensor.theta - expect.theta).cwiseAbs().maxCoeff();
+    const double eHuber = (huber.sensor.theta - expect.theta).cwiseAbs().maxCoeff();
+    const double eCauchy = (cauchy.sensor.theta - expect.theta).cwiseAbs().maxCoeff();
+    EXPECT_LT(eHuber, 0.3 * ePlain);
+    EXPECT_LT(eCauchy, 0.3 * ePlain);
+    EXPECT_LT(huber.weights[7], 0.2);
+    EXPECT_NEAR(huber.weights[0], 1.0, 1e-12);
+}
+
+TEST(GravityNorm, HeldOutPosesAgreeWithGravity)
+{
+    const SensorModel truth = test::typicalTruth(kG);
+    const GravityNormFit f =
+        fitGravityNorm(simulatedMeans(truth, 20, 0.3, 6), settings(NormModel::Linear));
+    ASSERT_TRUE(f.ok());
+    for (const Vec3 &e : simulatedMeans(truth, 10, 0.0, 77))
+        EXPECT_NEAR(calibratedNorm(f.sensor, e), kG, 2e-3);
+}
+
+// ---- near-singular and refused cases ----------------------------------------------------------
+
+TEST(GravityNorm, TooFewPosesAreRefusedWithWhatToAdd)
+{
+    const GravityNormFit f = fitGravityNorm(simulatedMeans(test::typicalTruth(kG), 7, 0.3, 8),
+                                            settings(NormModel::Linear));
+    EXPECT_EQ(f.status, GravityNormFit::Status::NotDetermined);
+    EXPECT_NE(f.message.find("Add 3 more poses"), std::string::npos) << f.message;
+    const GravityNormFit none = fitGravityNorm({}, settings(NormModel::Bias));
+    EXPECT_EQ(none.status, GravityNormFit::Status::NotDetermined);
+}
+
+TEST(GravityNorm, AllPosesAboutOneAxisAreRefused)
+{
+    std::vector<Mat3> r;
+    for (int k = 0; k < 30; ++k)
+        r.push_back(test::rotationAbout(Vec3::UnitX(), M_PI / 2) *
+                    test::rotationAbout(Vec3::UnitZ(), 2.0 * M_PI * k / 30.0));
+    std::mt19937 rng(9);
+    const auto m = test::poseMeans(test::typicalTruth(kG), r, kG, 0.3, rng);
+    for (NormModel model : {NormModel::Bias, NormModel::ScaleBias, NormModel::Linear}) {
+        const GravityNormFit f = fitGravityNorm(m, settings(model));
+        EXPECT_EQ(f.status, GravityNormFit::Status::NotDetermined) << toString(model);
+        EXPECT_NE(f.message.find("sensor's Z axis pointing up or down"), std::string::npos)
+            << f.message;
+    }
+}
+
+TEST(GravityNorm, RankDeficientJacobianIsRefused)
+{
+    GravityNormSettings s = settings(NormModel::Linear);
+    s.rankTolerance = 0.9; // demands a perfectly isotropic design: no real design meets it
+    const GravityNormFit f = fitGravityNorm(simulatedMeans(test::typicalTruth(kG), 20, 0.3, 10), s);
+    EXPECT_EQ(f.status, GravityNormFit::Status::NotDetermined);
+    EXPECT_NE(f.message.find("rank deficient"), std::string::npos);
+}
+
+TEST(GravityNorm, QuadraticModelIsRefusedAndTheReasonHolds)
+{
+    const SensorModel truth = test::typicalTruth(kG);
+    const auto m = simulatedMeans(truth, 30, 0.0, 11);
+    const GravityNormFit q = fitGravityNorm(m, settings(NormModel::Quadratic));
+    EXPECT_EQ(q.status, GravityNormFit::Status::NotDetermined);
+    EXPECT_NE(q.message.find("not determined by gravity norms alone"), std::string::npos);
+    // The stated reason, checked numerically: Q(E) = ‖f(E)‖²/g² is quadratic in E, Q − 1 = 0 at
+    // every pose; adding c·(Q − 1) to one output changes no pose norm but the output at 0.5 g.
+    const auto deformed = [&](const Vec3 &e) {
+        const double Q = truth.apply(e).squaredNorm() / (kG * kG);
+        return Vec3(truth.apply(e) + Vec3(0.0, 0.0, 0.4 * (Q - 1.0)));
+    };
+    for (const Vec3 &e : m)
+        EXPECT_NEAR(deformed(e).norm(), kG, 1e-9);
+    const Vec3 halfG = test::rawFor(truth, Vec3(0.0, 0.0, 0.5 * kG));
+    EXPECT_GT((deformed(halfG) - truth.apply(halfG)).norm(), 0.25);
+}
+
+TEST(ModelSelection, PicksTheTruthsFormAndPrintsTheTable)
+{
+    const SensorModel scaleBias = test::truthModel(Vec3(4010.0, 3950.0, 4075.0), Mat3::Zero(),
+                                                   Vec3(32900.0, 32700.0, 32800.0), kG);
+    const ModelSelection a = selectNormModel(simulatedMeans(scaleBias, 30, 0.5, 12),
+                                             settings(NormModel::Linear), SelectionCriterion::Bic);
+    EXPECT_TRUE(a.anyDetermined);
+    EXPECT_EQ(a.chosen, NormModel::ScaleBias);
+    const ModelSelection b =
+        selectNormModel(simulatedMeans(test::typicalTruth(kG), 30, 0.5, 13),
+                        settings(NormModel::Linear), SelectionCriterion::CrossValidation);
+    EXPECT_EQ(b.chosen, NormModel::Linear);
+    ASSERT_EQ(b.rows.size(), 4u);
+    EXPECT_FALSE(b.rows[3].determined);
+    EXPECT_LT(b.rows[2].cvRms, b.rows[1].cvRms);
+    const std::string table = formatSelectionTable(b);
+    EXPECT_NE(table.find("linear"), std::string::npos);
+    EXPECT_NE(table.find("<- chosen"), std::string::npos);
+    EXPECT_NE(table.find("refused"), std::string::npos);
+    const ModelSelection none =
+        selectNormModel(simulatedMeans(scaleBias, 3, 0.5, 14), settings(NormModel::Linear));
+    EXPECT_FALSE(none.anyDetermined);
+}
