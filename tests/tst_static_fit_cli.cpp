@@ -1,0 +1,129 @@
+#include "core/formats/coefficients_json.h"
+#include "core/io/samples_csv.h"
+#include "support/cli_runner.h"
+#include "support/static_sim.h"
+
+#include <gtest/gtest.h>
+
+using namespace accelcal;
+
+namespace {
+
+const std::string kXsens = ACCELCAL_SOURCE_DIR "/../shared/data/xsens/xsens_acc.txt";
+
+bool has(const std::string &text, const std::string &part)
+{
+    return text.find(part) != std::string::npos;
+}
+
+/// A small simulated recording with `poses` random poses, written as CSV.
+std::string simulatedFile(int poses, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    test::RecordingPlan plan;
+    plan.restSeconds = 5.0;
+    plan.holdSeconds = 3.0;
+    plan.moveSeconds = 1.0;
+    std::vector<std::pair<double, double>> holds;
+    const SampleSeries s = test::simulateRecording(
+        test::typicalTruth(9.80665), test::randomRotations(poses, rng), 9.80665, plan, rng, holds);
+    const std::string path = test::scratchDir() + "/sim.csv";
+    std::string error;
+    EXPECT_TRUE(writeSamplesCsv(path, s, error)) << error;
+    return path;
+}
+
+} // namespace
+
+TEST(StaticFitCli, FitsTheXsensRecordingAndWritesCoefficients)
+{
+    const std::string out = test::scratchDir() + "/c.json";
+    const auto r = test::runCli({"static-fit", kXsens, "--gravity", "9.81744", "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "static intervals: 40")) << r.out;
+    EXPECT_TRUE(has(r.out, "gravity-norm residual RMS")) << r.out;
+    EXPECT_TRUE(has(r.out, "<- chosen")) << r.out;
+    EXPECT_TRUE(has(r.out, "model: linear")) << r.out;
+    const CoefficientsFile c = readCoefficientsFile(QString::fromStdString(out));
+    EXPECT_EQ(c.fit.value(QStringLiteral("method")).toString(), QStringLiteral("gravity-norm"));
+    EXPECT_LT(c.fit.value(QStringLiteral("rms_static_mps2")).toDouble(), 0.003);
+    EXPECT_EQ(c.model.kind, ModelKind::Linear);
+    ASSERT_TRUE(c.sigma.has_value());
+    // The written model maps the first pose (the initial rest) to |f| = g.
+    const Vec3 rest(33102.2223, 33330.5525, 36433.7367);
+    EXPECT_NEAR(c.model.apply(rest).norm(), 9.81744, 0.005);
+}
+
+TEST(StaticFitCli, LatitudeGivesWgs84Gravity)
+{
+    const auto r = test::runCli(
+        {"static-fit", kXsens, "--latitude", "45", "--altitude", "100", "--model", "scale-bias"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "gravity: 9.8058892")) << r.out;
+    EXPECT_TRUE(has(r.out, "WGS-84")) << r.out;
+    EXPECT_FALSE(has(r.out, "model selection")) << r.out;
+}
+
+TEST(StaticFitCli, RobustOptionRuns)
+{
+    const auto r = test::runCli(
+        {"static-fit", kXsens, "--gravity", "9.81744", "--robust", "--model", "linear"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "model: linear"));
+}
+
+TEST(StaticFitCli, QuadraticIsRefusedWithTheReason)
+{
+    const auto r = test::runCli({"static-fit", kXsens, "--model", "quadratic"});
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_TRUE(has(r.err, "accelcal static-fit: the quadratic model is not determined by gravity "
+                           "norms alone"))
+        << r.err;
+}
+
+TEST(StaticFitCli, TooFewPosesSaysWhatToAdd)
+{
+    const auto r = test::runCli(
+        {"static-fit", simulatedFile(4, 3), "--init-static", "5", "--model", "linear"});
+    EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+    EXPECT_TRUE(has(r.err, "Add 5 more poses")) << r.err;
+}
+
+TEST(StaticFitCli, SimulatedRecordingIsFitted)
+{
+    const auto r = test::runCli({"static-fit", simulatedFile(16, 4), "--init-static", "5"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "static intervals: 17")) << r.out;
+}
+
+TEST(StaticFitCli, BadInputIsRefusedClearly)
+{
+    const std::string dir = test::scratchDir();
+    test::writeText(dir + "/garbage.csv", std::string("\x01\x02\xff garbage\n", 13));
+    struct Case
+    {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"static-fit"}, "expected one SAMPLES file"},
+        {{"static-fit", dir + "/missing.csv"}, "missing.csv"},
+        {{"static-fit", dir + "/garbage.csv"}, "garbage.csv"},
+        {{"static-fit", kXsens, "--gravity", "abc"}, "--gravity: expected a number"},
+        {{"static-fit", kXsens, "--gravity", "98.1"}, "not a gravity on the Earth"},
+        {{"static-fit", kXsens, "--latitude", "95"}, "latitude 95"},
+        {{"static-fit", kXsens, "--altitude", "10"}, "--altitude needs --latitude"},
+        {{"static-fit", kXsens, "--gravity", "9.8", "--latitude", "4"}, "not both"},
+        {{"static-fit", kXsens, "--init-static", "5000"}, "less than the 5000"},
+        {{"static-fit", kXsens, "--threshold-factor", "0.5"}, "threshold factor must be above 1"},
+        {{"static-fit", kXsens, "--model", "cubic"}, "unknown model \"cubic\""},
+        {{"static-fit", kXsens, "--criterion", "vibes"}, "--criterion"},
+        {{"static-fit", kXsens, "--loss", "l7"}, "--loss"},
+    };
+    for (const Case &c : cases) {
+        const auto r = test::runCli(c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.args.back() << ": " << r.err;
+        EXPECT_TRUE(has(r.err, "accelcal static-fit: ")) << r.err;
+        EXPECT_TRUE(has(r.err, c.message)) << c.message << " / " << r.err;
+    }
+}
