@@ -1,0 +1,79 @@
+#include "core/io/samples_csv.h"
+#include "support/cli_runner.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace accelcal;
+
+namespace {
+
+std::string whiteNoiseFile(std::size_t n, double sd)
+{
+    std::mt19937 rng(8);
+    std::normal_distribution<double> g(0.0, sd);
+    SampleSeries s;
+    for (std::size_t i = 0; i < n; ++i)
+        s.push(0.01 * static_cast<double>(i), Vec3(32768.0 + g(rng), g(rng), 4000.0 + g(rng)));
+    const std::string path = test::scratchDir() + "/rest.csv";
+    std::string error;
+    EXPECT_TRUE(writeSamplesCsv(path, s, error)) << error;
+    return path;
+}
+
+} // namespace
+
+TEST(NoiseCli, JsonHoldsTheCurveAndTheNoiseTerms)
+{
+    const auto r = test::runCli({"noise", whiteNoiseFile(20000, 2.0), "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+    EXPECT_EQ(o.value(QStringLiteral("format")).toString(), QStringLiteral("accelcal-noise"));
+    EXPECT_NEAR(o.value(QStringLiteral("sample_period_s")).toDouble(), 0.01, 1e-9);
+    const QJsonArray n = o.value(QStringLiteral("white_noise_density")).toArray();
+    ASSERT_EQ(n.size(), 3);
+    for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(n.at(a).toDouble(), 0.2, 0.01); // σ·sqrt(τ0)
+    const QJsonArray tau = o.value(QStringLiteral("tau_s")).toArray();
+    EXPECT_EQ(
+        tau.size(),
+        o.value(QStringLiteral("adev")).toObject().value(QStringLiteral("x")).toArray().size());
+}
+
+TEST(NoiseCli, TableOnTheXsensRest)
+{
+    const auto r = test::runCli(
+        {"noise", ACCELCAL_SOURCE_DIR "/../shared/data/xsens/xsens_acc.txt", "--end", "50"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("white-noise density [raw units/sqrt(Hz)]"), std::string::npos);
+    EXPECT_NE(r.out.find("bias instability"), std::string::npos);
+}
+
+TEST(NoiseCli, BadInputIsRefusedClearly)
+{
+    const std::string f = whiteNoiseFile(100, 1.0);
+    struct Case
+    {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"noise"}, "expected one SAMPLES file"},
+        {{"noise", test::scratchDir() + "/none.csv"}, "none.csv"},
+        {{"noise", f, "--begin", "x"}, "--begin: expected a time"},
+        {{"noise", f, "--begin", "5", "--end", "1"}, "--begin must be before --end"},
+        {{"noise", f, "--begin", "0.5", "--end", "0.53"}, "only 4 samples"},
+        {{"noise", f, "--coefficients", f}, "rest.csv"},
+    };
+    for (const Case &c : cases) {
+        const auto r = test::runCli(c.args);
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+        EXPECT_NE(r.err.find("accelcal noise: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.message << " / " << r.err;
+    }
+}

@@ -1,1 +1,1 @@
-target_sources(accelcal_core PRIVATE window_stats.cpp)
+target_sources(accelcal_core PRIVATE window_stats.cpp allan.cpp)
