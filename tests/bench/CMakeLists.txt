@@ -7,3 +7,5 @@ function(accelcal_benchmark name)
 endfunction()
 
 accelcal_benchmark(csv accelcal_core)
+accelcal_benchmark(static_fit accelcal_core)
+target_compile_definitions(bench_static_fit PRIVATE ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
