@@ -184,4 +184,6 @@ int noise(const QStringList &args)
 
 } // namespace
 
-ACCELCAL_VERB(noise, "noise", "Allan deviation, white-noise density and bias instability", noise);
+ACCELCAL_VERB(noise, "noise",
+              "Allan deviation, white-noise density and bias instability of a static recording",
+              noise);

@@ -354,5 +354,5 @@ int staticFit(const QStringList &args)
 } // namespace
 
 ACCELCAL_VERB(static_fit, "static-fit",
-              "Orientation-free gravity-norm calibration from static poses in one recording",
+              "orientation-free gravity-norm calibration from static poses in one recording",
               staticFit);
