@@ -8,3 +8,5 @@ endfunction()
 
 accelcal_benchmark(csv accelcal_core)
 accelcal_benchmark(stream_parser accelcal_qtio)
+accelcal_benchmark(static_fit accelcal_core)
+target_compile_definitions(bench_static_fit PRIVATE ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
