@@ -120,14 +120,15 @@ QString summary(const FitResult &f)
                      .arg(f.model.b()[i], 0, 'g', 8)
                      .arg(f.sigma(i, 9), 0, 'g', 2);
         t += QStringLiteral("\nresiduals: static rms %1 m/s², displacement rms %2 mm, χ²/dof %3 "
-                            "(%4 dof), fixture precision %5° (%6)\n")
+                            "(%4 dof), fixture precision %5° (%6), static model error %7 m/s²\n")
                  .arg(f.rmsStaticMps2, 0, 'g', 3)
                  .arg(f.rmsDisplacementMm, 0, 'g', 3)
                  .arg(f.dof > 0 ? f.chi2 / f.dof : 0.0, 0, 'f', 2)
                  .arg(f.dof)
                  .arg(f.fixturePrecisionDeg, 0, 'g', 2)
                  .arg(f.fixturePrecisionEstimated ? QStringLiteral("estimated")
-                                                  : QStringLiteral("given"));
+                                                  : QStringLiteral("given"))
+                 .arg(f.staticModelErrorMps2, 0, 'g', 2);
         t += QStringLiteral(
             "per trial (static |r| m/s², displacement along rail mm, normalised):\n");
         for (const TrialFit &tr : f.trials) {
@@ -241,6 +242,20 @@ int run(const QStringList &args)
     for (const std::string &n : s.notes)
         cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
     const FitResult f = fitSession(s.info, s.samples, opt);
+    // Export before printing, so that a closed stdout (`| head`) cannot lose the file.
+    if (f.determined && p.isSet(QStringLiteral("output"))) {
+        CoefficientsFile c;
+        c.sensorId = QString::fromStdString(s.info.sensorId);
+        c.units = QString::fromStdString(s.info.units);
+        c.model = f.model;
+        c.sigma = f.sigma;
+        c.fit = fitInfo(f);
+        c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+        c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+        QString error;
+        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), c, error))
+            return cli::fail(verb, error, cli::Failure);
+    }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o = resultJson(f);
         if (f.determined) {
@@ -256,19 +271,6 @@ int run(const QStringList &args)
     }
     if (!f.determined)
         return f.usedTrials < 2 ? cli::BadInput : cli::NotDetermined;
-    if (p.isSet(QStringLiteral("output"))) {
-        CoefficientsFile c;
-        c.sensorId = QString::fromStdString(s.info.sensorId);
-        c.units = QString::fromStdString(s.info.units);
-        c.model = f.model;
-        c.sigma = f.sigma;
-        c.fit = fitInfo(f);
-        c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-        c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
-        QString error;
-        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), c, error))
-            return cli::fail(verb, error, cli::Failure);
-    }
     return cli::Ok;
 }
 

@@ -216,6 +216,25 @@ TEST(Estimator, OnePlacementLeavesScaleAndBiasUndetermined)
     EXPECT_NE(ranked.front().trial.placement.R.row(2), Vec3(0, 0, 1).transpose());
 }
 
+TEST(Estimator, AModelTooSimpleForTheSensorStaysSane)
+{
+    // A linear fit of a quadratic sensor cannot match the poses; the misfit must be weighted as
+    // such (not read as noise-free magnitudes), or the fit shears away from the truth.
+    const auto s = sim::simulateSession(recommendedPlan(), noisy(), 30);
+    const FitResult f = fit(s, ModelChoice::Linear);
+    ASSERT_TRUE(f.determined);
+    EXPECT_GT(f.staticModelErrorMps2, 0.003);
+    EXPECT_LT(f.rmsStaticMps2, 0.06);
+    EXPECT_LT(f.fixturePrecisionDeg, 0.3);
+    double worst = 0.0;
+    for (const Trial &t : s.info.trials) {
+        const std::size_t i = s.samples.lowerBound(t.tBegin + 0.5);
+        worst = std::max(
+            worst, (f.model.apply(s.samples.e[i]) - s.truth.model.apply(s.samples.e[i])).norm());
+    }
+    EXPECT_LT(worst, 0.1); // m/s²: the quadratic terms the linear model cannot represent
+}
+
 TEST(Estimator, RejectedTrialsAreReportedAndTheRestIsUsed)
 {
     auto s = sim::simulateSession(recommendedPlan(), noisy(), 28);

@@ -26,6 +26,7 @@ const char *const kAxis[3] = {"x", "y", "z"};
 // 0.001° of placement error are better than any MEMS sensor and fixture.
 constexpr double kRawSigmaFloor = 1e-4;
 constexpr double kMinPlacementRad = 1e-3 * kRad;
+constexpr double kMaxPlacementRad = 1.0 * kRad; ///< beyond a degree the fixture is not a fixture
 const char *const kTerm[10] = {"x", "y", "z", "xy", "yz", "zx", "xx", "yy", "zz", ""};
 
 using Eigen::Index;
@@ -354,6 +355,7 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
                                 Mat3::Zero(), Mat3::Zero(), -(g / norm.scale) * norm.centre);
     const bool estimateSp = opt.fixturePrecisionDeg < 0.0;
     double sp = (estimateSp ? 0.1 : opt.fixturePrecisionDeg) * kRad;
+    double sm = 0.0; // static model error (m/s², isotropic), estimated from the residuals
     std::vector<double> weight(obs.size(), 1.0);
     auto noiseModels = [&]() {
         std::vector<NoiseModel> nm(obs.size());
@@ -363,6 +365,7 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
             nm[k].caliperSigmaM = std::max(opt.caliperSigmaMm, 1e-3) * 1e-3;
             nm[k].gravity = g;
             nm[k].rawSigmaFloor = kRawSigmaFloor * norm.scale;
+            nm[k].staticModelSigma = sm;
         }
         return nm;
     };
@@ -427,7 +430,7 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
     // precision re-estimated from the static residuals, robust trial weights.
     const MatrixXd P = variantMap(res.variant);
     Solution sol;
-    for (int iter = 0; iter < 6; ++iter) {
+    for (int iter = 0; iter < 8; ++iter) {
         const std::vector<NoiseModel> nm = noiseModels();
         design = whiten(obs, nm, weight);
         sol = solve(design, P);
@@ -443,8 +446,10 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
                 std::sqrt(r.segment(design.start[k], design.count[k]).squaredNorm() /
                           static_cast<double>(design.count[k]) / weight[k]);
         }
-        if (estimateSp) {
-            double num = 0.0, den = 0.0;
+        // Variance components from the static residuals: along gravity they show what the
+        // model cannot explain (σ_m, isotropic); across it, that plus the placement error.
+        {
+            double numPar = 0.0, numPerp = 0.0, wsum = 0.0;
             for (std::size_t k = 0; k < obs.size(); ++k) {
                 const Vec3 rs =
                     (unvec(sol.theta30) * obs[k].phiBar) - obs[k].R.transpose() * Vec3(0.0, 0.0, g);
@@ -453,14 +458,25 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
                 const Vec3 sig = obs[k].restSigmaRaw.cwiseMax(nm[k].rawSigmaFloor);
                 const Mat3 sn = nm[k].jacobian * sig.cwiseProduct(sig).asDiagonal() *
                                 nm[k].jacobian.transpose() / obs[k].restCount;
-                num += weight[k] * ((perp * rs).squaredNorm() - (perp * sn).trace());
-                den += weight[k] * 2.0 * g * g;
+                const double par = up.dot(rs);
+                numPar += weight[k] * (par * par - up.dot(sn * up));
+                numPerp += weight[k] * ((perp * rs).squaredNorm() - (perp * sn).trace());
+                wsum += weight[k];
             }
             const double rows = static_cast<double>(design.A.rows());
             const double p = static_cast<double>(P.cols());
             const double dofCorrection = rows / std::max(1.0, rows - p);
-            sp = std::sqrt(std::max(0.0, num / den * dofCorrection));
-            sp = std::clamp(sp, kMinPlacementRad, 5.0 * kRad);
+            const double sm2 = std::max(0.0, numPar / wsum * dofCorrection);
+            // Damped updates: a model that cannot fit (or a bad start) must not talk itself into
+            // a sloppy fixture, which would free the rotation and feed on itself.
+            sm = iter == 0 ? std::min(std::sqrt(sm2), 1.0)
+                           : std::clamp(std::sqrt(sm2), sm / 4.0, std::max(sm * 4.0, 1e-6));
+            if (estimateSp) {
+                const double sp2 =
+                    std::max(0.0, (numPerp / wsum * dofCorrection - 2.0 * sm2) / (2.0 * g * g));
+                sp = std::clamp(std::sqrt(sp2), std::max(kMinPlacementRad, sp / 2.0),
+                                std::min(kMaxPlacementRad, sp * 2.0));
+            }
         }
         if (opt.robust) {
             const double s = robustScale(res.trials);
@@ -472,6 +488,11 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
     }
     res.fixturePrecisionDeg = sp / kRad;
     res.fixturePrecisionEstimated = estimateSp;
+    res.staticModelErrorMps2 = sm;
+    if (sm > 10.0 * kRawSigmaFloor * g)
+        res.notes.push_back(strformat("the static poses disagree with the model by %.3g m/s² "
+                                      "(1σ) beyond their noise: weighted accordingly",
+                                      sm));
 
     // Results, residuals, flags.
     const Theta thetaU = unvec(sol.theta30);

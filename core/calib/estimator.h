@@ -79,6 +79,7 @@ struct FitResult
     bool covarianceScaled = false; ///< σ multiplied by √(χ²/dof)
     double fixturePrecisionDeg = 0.0;
     bool fixturePrecisionEstimated = false;
+    double staticModelErrorMps2 = 0.0; ///< σ of what the model cannot explain at static poses
     double rmsStaticMps2 = 0.0;
     double rmsDisplacementMm = 0.0;
     int usedTrials = 0;

@@ -93,7 +93,8 @@ RowBlock buildRows(const TrialObservation &o, const NoiseModel &nm)
     const Mat3 cMean = sn / o.restCount; // covariance of the rest-mean noise
     const double sp2 = nm.placementSigmaRad * nm.placementSigmaRad;
     const Mat3 Ps = skew(ug);
-    rb.C.block<3, 3>(0, 0) = cMean + sp2 * Ps * Ps.transpose();
+    rb.C.block<3, 3>(0, 0) = cMean + sp2 * Ps * Ps.transpose() +
+                             nm.staticModelSigma * nm.staticModelSigma * Mat3::Identity();
     if (o.slide) {
         const Vec3 uL = o.R.transpose() * Vec3(o.distanceM, 0.0, 0.0);
         const Vec3 aL = o.R.transpose() * Vec3::UnitX();

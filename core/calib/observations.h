@@ -44,7 +44,8 @@ struct NoiseModel
     double placementSigmaRad = 0.0;   ///< fixture placement error, 1σ per axis
     double caliperSigmaM = 2e-5;      ///< caliper, 1σ
     double gravity = 9.80665;
-    double rawSigmaFloor = 0.0; ///< lower bound on the raw per-sample noise
+    double rawSigmaFloor = 0.0;    ///< lower bound on the raw per-sample noise
+    double staticModelSigma = 0.0; ///< model error at static poses, m/s², isotropic
 };
 
 /// Rows of one trial: X·vec(Θ_u) = y with covariance C (3 rows static, 9 for a slide: static,
