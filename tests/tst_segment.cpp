@@ -115,6 +115,40 @@ TEST(Segment, RejectsTwoSeparateBursts)
     EXPECT_NE(seg.reason.find("two separate motion bursts"), std::string::npos) << seg.reason;
 }
 
+TEST(Segment, APushACruiseAndABrakeAreOneSlide)
+{
+    // Accelerate, coast at constant speed for 1.5 s (no acceleration: looks like rest to the
+    // variance), brake: one slide, since the carriage never stopped.
+    const Stream st;
+    SampleSeries s;
+    const double g = 9.80665;
+    const double dt = 0.01;
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n(0.0, 4.0);
+    auto push = [&](double time, double a) {
+        const Vec3 f(a, 0.0, g);
+        Vec3 e = f * (16384.0 / g);
+        for (int i = 0; i < 3; ++i)
+            e[i] = std::round(e[i] + n(rng));
+        s.push(time, e);
+    };
+    double time = 0.0;
+    for (; time < 2.0; time += dt)
+        push(time, 0.0);
+    for (double u = 0.0; u < 0.5; u += dt, time += dt)
+        push(time, 0.4 * std::sin(3.14159265358979 * u / 0.5)); // accelerate
+    for (double u = 0.0; u < 1.5; u += dt, time += dt)
+        push(time, 0.0); // cruise
+    for (double u = 0.0; u < 0.5; u += dt, time += dt)
+        push(time, -0.4 * std::sin(3.14159265358979 * u / 0.5)); // brake
+    for (double u = 0.0; u < 2.0; u += dt, time += dt)
+        push(time, 0.0);
+    const Segmentation seg = segmentTrial(s, st.trial(TrialKind::Slide, 0.0, time - 0.05));
+    ASSERT_TRUE(seg.ok) << seg.reason;
+    EXPECT_LE(s.t[seg.motion.begin], 2.0);
+    EXPECT_GE(s.t[seg.motion.end - 1], 4.5);
+}
+
 TEST(Segment, StaticTrialMustBeStillAndNamesTheSpan)
 {
     Stream st;

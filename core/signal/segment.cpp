@@ -45,6 +45,42 @@ Vec3 pooledSigma(const WindowStats &ws, Span a, Span b)
     return dof > 0.0 ? Vec3((ss / dof).cwiseSqrt()) : Vec3::Zero();
 }
 
+/// Merges bursts separated by a spell of constant speed (a cruise): the carriage is still
+/// moving when, integrated from the rest before, the velocity in the gap stays above a fifth of
+/// its peak. Velocity in raw units × s, from the mean of the samples outside every burst, which
+/// is good enough to tell moving from stopped.
+void mergeCruises(const SampleSeries &samples, std::size_t i0, std::vector<Span> &runs)
+{
+    if (runs.size() < 2)
+        return;
+    const std::size_t first = runs.front().begin, last = runs.back().end;
+    Vec3 rest = Vec3::Zero();
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < first; ++k, ++count)
+        rest += samples.e[i0 + k];
+    if (count == 0)
+        return;
+    rest /= static_cast<double>(count);
+    std::vector<double> speed(last - first + 1, 0.0);
+    Vec3 v = Vec3::Zero();
+    for (std::size_t k = first; k < last; ++k) {
+        v += (samples.e[i0 + k] - rest) * (samples.t[i0 + k + 1] - samples.t[i0 + k]);
+        speed[k - first] = v.norm();
+    }
+    const double peak = *std::max_element(speed.begin(), speed.end());
+    std::vector<Span> merged{runs.front()};
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+        double slowest = peak;
+        for (std::size_t k = merged.back().end; k < runs[r].begin; ++k)
+            slowest = std::min(slowest, speed[k - first]);
+        if (slowest > 0.2 * peak)
+            merged.back().end = runs[r].end;
+        else
+            merged.push_back(runs[r]);
+    }
+    runs = merged;
+}
+
 } // namespace
 
 Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
@@ -127,6 +163,7 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
                                trial.tEnd);
         return seg;
     }
+    mergeCruises(samples, i0, runs);
     if (runs.size() > 1) {
         seg.reason = strformat(
             "two separate motion bursts, at t = %.2f–%.2f s and %.2f–%.2f s: one "
