@@ -33,6 +33,13 @@ struct Stream
         bench.startSlide(mm, sec);
         bench.generate(bench.now() + sec, s);
     }
+    /// The protocol: 2 s rest, a 150 mm slide over 2 s, 2 s rest (the slide spans 2.0–4.0 s).
+    void standardTrial()
+    {
+        rest(2.0);
+        slide(150, 2.0);
+        rest(2.0);
+    }
     Trial trial(TrialKind kind, double b, double e) const
     {
         Trial t;
@@ -50,9 +57,7 @@ struct Stream
 TEST(Segment, FindsRestMotionRestAndTheRestNoise)
 {
     Stream st;
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 5.99));
     ASSERT_TRUE(seg.ok) << seg.reason;
     // The motion (2.0–4.0 s) lies inside the padded motion span; the rests are outside it.
@@ -79,9 +84,7 @@ TEST(Segment, RejectsAWindowWithoutMotion)
 TEST(Segment, RejectsMotionTouchingEitherEdge)
 {
     Stream st;
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 2.3, 5.9));
     EXPECT_FALSE(seg.ok);
     EXPECT_NE(seg.reason.find("touches the start of the window (t = 2.30 s)"), std::string::npos)
@@ -94,9 +97,7 @@ TEST(Segment, RejectsMotionTouchingEitherEdge)
 TEST(Segment, RejectsTooShortRests)
 {
     Stream st;
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 1.55, 5.9));
     EXPECT_FALSE(seg.ok);
     EXPECT_NE(seg.reason.find("no rest before the slide"), std::string::npos) << seg.reason;
@@ -167,9 +168,7 @@ TEST(Segment, NoiseFreeDataStillSegments)
     sim::BenchOptions exact;
     exact.jitter = 0.0;
     st.bench = sim::Bench(sim::VirtualSensor(Stream::truth(0.0), 1), exact, 1);
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 5.99));
     ASSERT_TRUE(seg.ok) << seg.reason;
     EXPECT_LE(st.s.t[seg.motion.begin], 2.0);
