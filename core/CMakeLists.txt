@@ -7,6 +7,7 @@ target_compile_definitions(accelcal_core PUBLIC EIGEN_MPL2_ONLY)
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(signal)
+add_subdirectory(table)
 
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
 add_library(accelcal_qtio STATIC)
