@@ -1,0 +1,100 @@
+#pragma once
+/// \file train.h
+/// Training of the MLP (DESIGN §3): a seeded train/validation/test division, early stopping on
+/// the validation error, and two trainers on the normalised mean squared error
+/// E(w) = Σ(y − t)²/(outputs·N):
+///  - gradient descent with momentum, the paper's update
+///        W(k+1) = W(k) + δ·ΔW(k−1) − α·∂E/∂W,   ΔW(k) = W(k+1) − W(k)
+///    (full batch, one update per epoch);
+///  - Levenberg–Marquardt as the reference toolbox's trainlm: per epoch solve
+///        (JᵀJ + μI)·Δw = −Jᵀe
+///    with μ starting at 1e−3, ×10 after a step that does not lower E (retried), ÷10 after one
+///    that does; stops when μ exceeds μ_max.
+/// Everything is deterministic for a given seed.
+
+#include "core/nn/mlp.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace accelcal::nn {
+
+enum class Trainer { LevenbergMarquardt, GradientDescentMomentum };
+std::string toString(Trainer t);
+bool parseTrainer(const std::string &text, Trainer &out); ///< "lm" / "gdm"
+
+/// Indices of the samples in each subset, in increasing order.
+struct Division
+{
+    std::vector<Index> train, validation, test;
+};
+
+/// Seeded random division of N samples by the ratios (normalised to their sum; each ≥ 0, train
+/// > 0). Subset sizes are round(N·ratio) for validation and test, the rest for training.
+Division divideRandom(Index n, double trainRatio, double validationRatio, double testRatio,
+                      std::uint64_t seed);
+
+enum class StopReason {
+    EpochLimit,
+    ValidationStop, ///< `maxValidationFailures` epochs in a row without a better validation E
+    Goal,           ///< training E ≤ goal, or validation E ≤ validationGoal
+    MinimumGradient,
+    MuLimit, ///< LM: μ exceeded μ_max without finding a step that lowers E
+    Cancelled
+};
+std::string toString(StopReason r);
+
+struct EpochReport
+{
+    int epoch = 0;      ///< 0 = the initial weights
+    double train = 0.0; ///< normalised MSE on each subset (test/validation NaN when empty)
+    double validation = 0.0;
+    double test = 0.0;
+    double mu = 0.0;       ///< LM only
+    double gradient = 0.0; ///< |∂E/∂w|
+};
+
+struct TrainOptions
+{
+    Trainer trainer = Trainer::LevenbergMarquardt;
+    std::vector<int> hidden{50, 50};
+    std::uint64_t seed = 1;
+    double trainRatio = 0.70, validationRatio = 0.15, testRatio = 0.15;
+    int maxEpochs = 1000;
+    int maxValidationFailures = 6;
+    double goal = 0.0;           ///< stop when the normalised training E ≤ goal
+    double validationGoal = 0.0; ///< stop when the normalised validation E ≤ this (0: off)
+    double minGradient = 1e-10;
+    // Gradient descent with momentum (paper): α and δ.
+    double learningRate = 0.01;
+    double momentum = 0.65;
+    // Levenberg–Marquardt (trainlm defaults).
+    double mu = 1e-3, muDecrease = 0.1, muIncrease = 10.0, muMax = 1e10;
+    /// Called after every epoch (and once for epoch 0); return false to cancel.
+    std::function<bool(const EpochReport &)> progress;
+    /// Checked every epoch; set from another thread to cancel.
+    const std::atomic<bool> *cancel = nullptr;
+};
+
+struct TrainResult
+{
+    Mlp net; ///< weights at the best validation epoch, normalisation set
+    Division division;
+    StopReason reason = StopReason::EpochLimit;
+    int epochs = 0; ///< epochs run
+    int bestEpoch = 0;
+    std::vector<EpochReport> history;
+};
+
+/// Trains a new network mapping `inputs` (inputs × N) to `targets` (outputs × N), raw units.
+/// The normalisation is fitted on all N samples. Preconditions: N ≥ 3, all values finite,
+/// option values valid (checkTrainOptions).
+TrainResult train(const MatrixXd &inputs, const MatrixXd &targets, const TrainOptions &options);
+
+/// Empty if the options are usable, otherwise what is wrong.
+std::string checkTrainOptions(const TrainOptions &options);
+
+} // namespace accelcal::nn

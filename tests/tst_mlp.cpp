@@ -1,0 +1,366 @@
+// MLP and its trainers: normalisation, back-propagation and the LM Jacobian against finite
+// differences, the paper's momentum update replayed by hand, LM against an exact least-squares
+// solution, early stopping, cancel, determinism, and fitting a known function.
+#include "core/nn/train.h"
+
+#include <Eigen/QR>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+using namespace accelcal::nn;
+
+namespace {
+
+MatrixXd randomMatrix(Index rows, Index cols, unsigned seed, double scale = 1.0)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-scale, scale);
+    MatrixXd m(rows, cols);
+    for (Index i = 0; i < m.size(); ++i)
+        m.data()[i] = u(rng);
+    return m;
+}
+
+Mlp smallNet()
+{
+    Mlp net(3, {4, 5}, 3);
+    net.initialise(3);
+    // Spread the weights so no unit saturates and every path is exercised.
+    net.setWeights(net.weights() + 0.3 * randomMatrix(net.weightCount(), 1, 9).col(0));
+    return net;
+}
+
+/// A smooth 3→3 map like a sensor's inverse model (known truth for the fitting tests).
+MatrixXd truth(const MatrixXd &x)
+{
+    MatrixXd t(3, x.cols());
+    for (Index n = 0; n < x.cols(); ++n) {
+        const double a = x(0, n), b = x(1, n), c = x(2, n);
+        t.col(n) << 9.8 * a + 0.05 * b + 0.3 * a * a - 0.1, 9.7 * b - 0.04 * a + 0.2 * b * c,
+            9.9 * c + 0.2 * c * c - 0.1 * a * b + 0.05;
+    }
+    return t;
+}
+
+} // namespace
+
+TEST(MinMax, MapsRangeToMinusOneOneAndBack)
+{
+    MatrixXd x(2, 4);
+    x << 1, 3, 2, 5, //
+        -10, 0, 10, 5;
+    const MinMax m = MinMax::fit(x);
+    const MatrixXd y = m.apply(x);
+    EXPECT_DOUBLE_EQ(y(0, 0), -1.0);
+    EXPECT_DOUBLE_EQ(y(0, 3), 1.0);
+    EXPECT_DOUBLE_EQ(y(0, 1), 0.0);
+    EXPECT_DOUBLE_EQ(y(1, 1), 0.0);
+    EXPECT_LT((m.reverse(y) - x).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+TEST(MinMax, ConstantRowGetsUnitGainInsteadOfInfinity)
+{
+    MatrixXd x(2, 3);
+    x << 4, 4, 4, //
+        0, 1, 2;
+    const MinMax m = MinMax::fit(x);
+    const MatrixXd y = m.apply(x);
+    EXPECT_TRUE(y.allFinite());
+    EXPECT_EQ(y.row(0), Eigen::RowVector3d::Zero());
+    MatrixXd other(2, 1);
+    other << 5.5, 1; // a new value on the constant row still maps and reverses exactly
+    EXPECT_DOUBLE_EQ(m.apply(other)(0, 0), 1.5);
+    EXPECT_LT((m.reverse(m.apply(other)) - other).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(Mlp, ShapesAndWeightCountOfThePaperNetwork)
+{
+    const Mlp net(3, {50, 50}, 3);
+    EXPECT_EQ(net.weightCount(), 3 * 50 + 50 + 50 * 50 + 50 + 50 * 3 + 3); // 2903
+    EXPECT_EQ(net.hidden(), (std::vector<int>{50, 50}));
+    Mlp a = smallNet();
+    const VectorXd w = a.weights();
+    Mlp b(3, {4, 5}, 3);
+    b.setWeights(w);
+    EXPECT_EQ(b.weights(), w);
+    EXPECT_EQ(b.layers()[1].W, a.layers()[1].W);
+}
+
+TEST(Mlp, ForwardMatchesHandComputation)
+{
+    Mlp net(2, {2}, 1);
+    std::vector<Layer> layers(2);
+    layers[0].W = (MatrixXd(2, 2) << 0.5, -1.0, 2.0, 0.25).finished();
+    layers[0].b = (VectorXd(2) << 0.1, -0.2).finished();
+    layers[1].W = (MatrixXd(1, 2) << 1.5, -0.5).finished();
+    layers[1].b = (VectorXd(1) << 0.3).finished();
+    net.setLayers(layers);
+    MatrixXd x(2, 1);
+    x << 0.4, -0.6;
+    const double h1 = std::tanh(0.5 * 0.4 + 1.0 * 0.6 + 0.1);
+    const double h2 = std::tanh(2.0 * 0.4 - 0.25 * 0.6 - 0.2);
+    EXPECT_NEAR(net.forwardNormalised(x)(0, 0), 1.5 * h1 - 0.5 * h2 + 0.3, 1e-15);
+}
+
+TEST(Mlp, BackpropGradientMatchesFiniteDifferences)
+{
+    Mlp net = smallNet();
+    const MatrixXd x = randomMatrix(3, 17, 1);
+    const MatrixXd t = randomMatrix(3, 17, 2);
+    VectorXd grad;
+    net.mse(x, t, &grad);
+    const VectorXd w = net.weights();
+    const double h = 1e-6;
+    for (Index i = 0; i < w.size(); ++i) {
+        VectorXd wp = w, wm = w;
+        wp(i) += h;
+        wm(i) -= h;
+        net.setWeights(wp);
+        const double ep = net.mse(x, t);
+        net.setWeights(wm);
+        const double em = net.mse(x, t);
+        EXPECT_NEAR(grad(i), (ep - em) / (2 * h), 1e-8 * std::max(1.0, std::abs(grad(i))))
+            << "weight " << i;
+    }
+}
+
+TEST(Mlp, JacobianMatchesFiniteDifferencesAndTheGradient)
+{
+    Mlp net = smallNet();
+    const MatrixXd x = randomMatrix(3, 9, 4);
+    const MatrixXd t = randomMatrix(3, 9, 5);
+    RowMatrixXd J;
+    net.jacobian(x, 2, 6, J); // samples 2..7
+    ASSERT_EQ(J.rows(), 18);
+    ASSERT_EQ(J.cols(), net.weightCount());
+    const VectorXd w = net.weights();
+    const double h = 1e-6;
+    for (Index i = 0; i < w.size(); ++i) {
+        VectorXd wp = w, wm = w;
+        wp(i) += h;
+        wm(i) -= h;
+        net.setWeights(wp);
+        const MatrixXd yp = net.forwardNormalised(x.middleCols(2, 6));
+        net.setWeights(wm);
+        const MatrixXd ym = net.forwardNormalised(x.middleCols(2, 6));
+        const MatrixXd d = (yp - ym) / (2 * h); // outputs × samples; J row = n·outputs + k
+        for (Index n = 0; n < 6; ++n)
+            for (Index k = 0; k < 3; ++k)
+                EXPECT_NEAR(J(n * 3 + k, i), d(k, n), 1e-8) << "row " << n * 3 + k << " w " << i;
+    }
+    net.setWeights(w);
+    // Independent route to the same numbers: ∂E/∂w = 2·Jᵀe/(outputs·N) over all samples.
+    net.jacobian(x, 0, 9, J);
+    const MatrixXd r = net.forwardNormalised(x) - t;
+    const VectorXd e = Eigen::Map<const VectorXd>(r.data(), r.size());
+    VectorXd grad;
+    net.mse(x, t, &grad);
+    EXPECT_LT((grad - 2.0 * J.transpose() * e / 27.0).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+TEST(Division, SeededSeventyFifteenFifteenDisjointAndComplete)
+{
+    const Division d = divideRandom(1000, 0.7, 0.15, 0.15, 42);
+    EXPECT_EQ(d.train.size(), 700u);
+    EXPECT_EQ(d.validation.size(), 150u);
+    EXPECT_EQ(d.test.size(), 150u);
+    std::set<Index> all(d.train.begin(), d.train.end());
+    all.insert(d.validation.begin(), d.validation.end());
+    all.insert(d.test.begin(), d.test.end());
+    EXPECT_EQ(all.size(), 1000u);
+    EXPECT_EQ(*all.rbegin(), 999);
+    const Division again = divideRandom(1000, 0.7, 0.15, 0.15, 42);
+    EXPECT_EQ(again.validation, d.validation);
+    EXPECT_NE(divideRandom(1000, 0.7, 0.15, 0.15, 43).validation, d.validation);
+    // Validation indices are spread over the whole range, not a block at one end.
+    EXPECT_LT(d.validation.front(), 100);
+    EXPECT_GT(d.validation.back(), 900);
+}
+
+TEST(Division, TinyAndZeroShares)
+{
+    const Division d = divideRandom(3, 1.0, 0.0, 0.0, 1);
+    EXPECT_EQ(d.train.size(), 3u);
+    EXPECT_TRUE(d.validation.empty());
+    EXPECT_TRUE(d.test.empty());
+}
+
+TEST(Train, MomentumUpdateIsExactlyThePapersEquation)
+{
+    const MatrixXd x = randomMatrix(3, 40, 11);
+    const MatrixXd t = truth(x);
+    TrainOptions o;
+    o.trainer = Trainer::GradientDescentMomentum;
+    o.hidden = {4};
+    o.trainRatio = 1.0;
+    o.validationRatio = o.testRatio = 0.0; // every epoch is "best": the result is the last step
+    o.maxEpochs = 3;
+    o.learningRate = 0.05;
+    o.momentum = 0.65;
+    o.seed = 5;
+    const TrainResult r = train(x, t, o);
+    ASSERT_EQ(r.epochs, 3);
+    // Replay by hand: W(k+1) = W(k) + δ·ΔW(k−1) − α·∂E/∂W with ΔW(−1) = 0.
+    Mlp net(3, {4}, 3);
+    net.inputNorm = MinMax::fit(x);
+    net.outputNorm = MinMax::fit(t);
+    net.initialise(5);
+    const MatrixXd xn = net.inputNorm.apply(x), tn = net.outputNorm.apply(t);
+    VectorXd w = net.weights(), dw = VectorXd::Zero(w.size()), g;
+    for (int k = 0; k < 3; ++k) {
+        net.setWeights(w);
+        net.mse(xn, tn, &g);
+        const VectorXd next = w + 0.65 * dw - 0.05 * g;
+        dw = next - w;
+        w = next;
+    }
+    EXPECT_LT((r.net.weights() - w).cwiseAbs().maxCoeff(), 1e-13);
+    ASSERT_EQ(r.history.size(), 4u);
+    EXPECT_LT(r.history[3].train, r.history[0].train);
+}
+
+TEST(Train, LmOnALinearNetworkReachesTheLeastSquaresSolution)
+{
+    // No hidden layer: y = W·x + b is linear in the weights, so one LM step with tiny μ is the
+    // Gauss–Newton step, i.e. the least-squares solution (computed independently by QR).
+    const MatrixXd x = randomMatrix(3, 60, 21);
+    MatrixXd t = truth(x) + 0.01 * randomMatrix(3, 60, 22);
+    TrainOptions o;
+    o.hidden = {};
+    o.trainRatio = 1.0;
+    o.validationRatio = o.testRatio = 0.0;
+    o.maxEpochs = 1;
+    o.mu = 1e-12;
+    o.muMax = 1.0;
+    const TrainResult r = train(x, t, o);
+    const MatrixXd xn = r.net.inputNorm.apply(x), tn = r.net.outputNorm.apply(t);
+    MatrixXd A(60, 4);
+    A << xn.transpose(), VectorXd::Ones(60);
+    const MatrixXd sol = A.colPivHouseholderQr().solve(tn.transpose()); // 4 × 3
+    EXPECT_LT((r.net.layers()[0].W - sol.topRows(3).transpose()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((r.net.layers()[0].b - sol.row(3).transpose()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_NEAR(r.history[1].mu, 1e-13, 1e-25); // ÷10 after a successful step
+}
+
+TEST(Train, LmStopsWhenNoStepLowersTheErrorAndMuRunsOut)
+{
+    // Targets exactly linear in the inputs: after the first step E ≈ 0 and nothing lowers it.
+    const MatrixXd x = randomMatrix(3, 30, 31);
+    const MatrixXd t = 2.0 * x;
+    TrainOptions o;
+    o.hidden = {};
+    o.trainRatio = 1.0;
+    o.validationRatio = o.testRatio = 0.0;
+    o.maxEpochs = 50;
+    o.minGradient = 0.0;
+    o.muMax = 1e3;
+    const TrainResult r = train(x, t, o);
+    EXPECT_EQ(r.reason, StopReason::MuLimit);
+    EXPECT_LT(r.epochs, 50);
+    EXPECT_LT(r.history.back().train, 1e-20);
+}
+
+TEST(Train, LmFitsAKnownSmoothMapOnUnseenSamples)
+{
+    const MatrixXd x = randomMatrix(3, 400, 41, 1.5);
+    const MatrixXd t = truth(x);
+    TrainOptions o;
+    o.hidden = {8, 8};
+    o.maxEpochs = 200;
+    const TrainResult r = train(x, t, o);
+    const MatrixXd xs = randomMatrix(3, 200, 42, 1.4); // fresh points inside the range
+    const double rms = std::sqrt((r.net.predict(xs) - truth(xs)).squaredNorm() / 600.0);
+    EXPECT_LT(rms, 0.01) << toString(r.reason) << " after " << r.epochs;
+    EXPECT_LT(r.history.back().test, 1e-5);
+}
+
+TEST(Train, EarlyStoppingKeepsTheBestValidationWeights)
+{
+    // Few noisy samples and many weights: validation error turns up and training stops.
+    const MatrixXd x = randomMatrix(3, 60, 51);
+    const MatrixXd t = truth(x) + 2.0 * randomMatrix(3, 60, 52);
+    TrainOptions o;
+    o.hidden = {20, 20};
+    o.maxEpochs = 500;
+    const TrainResult r = train(x, t, o);
+    ASSERT_EQ(r.reason, StopReason::ValidationStop);
+    EXPECT_EQ(r.epochs, r.bestEpoch + 6);
+    double best = 1e300;
+    int arg = -1;
+    for (const EpochReport &e : r.history)
+        if (e.validation < best) {
+            best = e.validation;
+            arg = e.epoch;
+        }
+    EXPECT_EQ(arg, r.bestEpoch);
+    const MatrixXd xn = r.net.inputNorm.apply(x), tn = r.net.outputNorm.apply(t);
+    MatrixXd xv(3, static_cast<Index>(r.division.validation.size())), tv = xv;
+    for (std::size_t i = 0; i < r.division.validation.size(); ++i) {
+        xv.col(static_cast<Index>(i)) = xn.col(r.division.validation[i]);
+        tv.col(static_cast<Index>(i)) = tn.col(r.division.validation[i]);
+    }
+    EXPECT_DOUBLE_EQ(r.net.mse(xv, tv), best);
+}
+
+TEST(Train, DeterministicPerSeed)
+{
+    const MatrixXd x = randomMatrix(3, 100, 61);
+    const MatrixXd t = truth(x);
+    TrainOptions o;
+    o.hidden = {5, 5};
+    o.maxEpochs = 10;
+    o.seed = 7;
+    const TrainResult a = train(x, t, o), b = train(x, t, o);
+    EXPECT_EQ(a.net.weights(), b.net.weights());
+    o.seed = 8;
+    EXPECT_NE(train(x, t, o).net.weights(), a.net.weights());
+}
+
+TEST(Train, ProgressCallbackAndAtomicFlagCancel)
+{
+    const MatrixXd x = randomMatrix(3, 50, 71);
+    const MatrixXd t = truth(x);
+    TrainOptions o;
+    o.hidden = {5};
+    o.maxEpochs = 100;
+    std::vector<int> seen;
+    o.progress = [&seen](const EpochReport &e) {
+        seen.push_back(e.epoch);
+        return e.epoch < 3;
+    };
+    TrainResult r = train(x, t, o);
+    EXPECT_EQ(r.reason, StopReason::Cancelled);
+    EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3}));
+    std::atomic<bool> flag{true};
+    o.progress = nullptr;
+    o.cancel = &flag;
+    r = train(x, t, o);
+    EXPECT_EQ(r.reason, StopReason::Cancelled);
+    EXPECT_EQ(r.epochs, 0);
+    EXPECT_TRUE(r.net.weights().allFinite());
+}
+
+TEST(Train, OptionsAreChecked)
+{
+    TrainOptions o;
+    EXPECT_EQ(checkTrainOptions(o), "");
+    o.hidden = {50, 0};
+    EXPECT_NE(checkTrainOptions(o), "");
+    o = {};
+    o.momentum = 1.0;
+    EXPECT_NE(checkTrainOptions(o), "");
+    o = {};
+    o.trainRatio = 0.0;
+    EXPECT_NE(checkTrainOptions(o), "");
+    o = {};
+    o.muIncrease = 0.5;
+    EXPECT_NE(checkTrainOptions(o), "");
+    Trainer tr;
+    EXPECT_TRUE(parseTrainer("gdm", tr));
+    EXPECT_EQ(tr, Trainer::GradientDescentMomentum);
+    EXPECT_FALSE(parseTrainer("adam", tr));
+}
