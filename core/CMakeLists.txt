@@ -9,6 +9,7 @@ add_subdirectory(io)
 add_subdirectory(signal)
 add_subdirectory(table)
 add_subdirectory(nn)
+add_subdirectory(verify)
 
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
 add_library(accelcal_qtio STATIC)
