@@ -1,2 +1,2 @@
-target_sources(accelcal_qtio PRIVATE json_util.cpp coefficients_json.cpp)
+target_sources(accelcal_qtio PRIVATE json_util.cpp coefficients_json.cpp mlp_json.cpp)
 target_include_directories(accelcal_qtio PUBLIC ${PROJECT_SOURCE_DIR})
