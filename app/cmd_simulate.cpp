@@ -4,9 +4,12 @@
 #include "core/formats/coefficients_json.h"
 #include "core/formats/session_json.h"
 #include "core/sim/session_sim.h"
+#include "core/sim/table_sim.h"
 
 #include <QDateTime>
 #include <QDir>
+
+#include <optional>
 
 using namespace accelcal;
 
@@ -63,6 +66,9 @@ int run(const QStringList &args)
          QStringLiteral("Turn every error source off (noise, quantisation, jitter, placement, "
                         "wobble, caliper).")},
         {QStringLiteral("linear-truth"), QStringLiteral("The true sensor has no A and S terms.")},
+        {QStringLiteral("table"),
+         QStringLiteral("Also run the table campaign (24 experiments and a periodic verification "
+                        "run) and write table_reference.csv and verification_reference.csv.")},
     });
     int code = 0;
     if (!cli::parseArgs(p, QStringLiteral("simulate"), args, code))
@@ -97,8 +103,15 @@ int run(const QStringList &args)
                          QStringLiteral("unknown plan '%1' (expected %2)").arg(planName, plans),
                          cli::BadInput);
 
-    const sim::SimulatedSession s =
-        sim::simulateSession(plan, opt, static_cast<std::uint64_t>(seed));
+    sim::SimulatedSession s = sim::simulateSession(plan, opt, static_cast<std::uint64_t>(seed));
+    std::optional<sim::TableCampaign> table;
+    if (p.isSet(QStringLiteral("table"))) {
+        sim::TableCampaignOptions topt;
+        topt.rateHz = opt.bench.rateHz;
+        topt.jitter = opt.bench.jitter;
+        topt.gravity = opt.bench.gravity;
+        table = sim::addTableCampaign(s, topt, static_cast<std::uint64_t>(seed));
+    }
     const QDir dir(p.value(QStringLiteral("out")));
     if (!QDir().mkpath(dir.path()))
         return cli::fail(QStringLiteral("simulate"),
@@ -108,6 +121,14 @@ int run(const QStringList &args)
                          {"simulated by accelcal " ACCELCAL_VERSION ", plan " +
                           planName.toStdString() + ", seed " +
                           std::to_string(static_cast<long long>(seed))}))
+        return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr), cli::Failure);
+    if (table &&
+        (!sim::writeReferenceCsv(
+             dir.filePath(QString::fromStdString(table->table.reference)).toStdString(),
+             table->reference, werr) ||
+         !sim::writeReferenceCsv(
+             dir.filePath(QString::fromStdString(table->verification.reference)).toStdString(),
+             table->verificationReference, werr)))
         return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr), cli::Failure);
     if (!writeSessionFile(dir.filePath(QStringLiteral("session.json")), s.info, error))
         return cli::fail(QStringLiteral("simulate"), error, cli::Failure);
@@ -124,6 +145,11 @@ int run(const QStringList &args)
                  .arg(s.samples.size())
                  .arg(s.info.trials.size())
                  .arg(planName, dir.path()));
+    if (table)
+        cli::out(QStringLiteral("table campaign: %1 experiments, verification %2 s to %3 s\n")
+                     .arg(table->table.experiments.size())
+                     .arg(table->verification.tBegin, 0, 'f', 2)
+                     .arg(table->verification.tEnd, 0, 'f', 2));
     return cli::Ok;
 }
 

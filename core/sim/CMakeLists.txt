@@ -1,1 +1,2 @@
 target_sources(accelcal_core PRIVATE virtual_sensor.cpp motion.cpp bench.cpp session_sim.cpp)
+target_sources(accelcal_core PRIVATE table_sim.cpp)

@@ -1,1 +1,1 @@
-target_sources(accelcal_core PRIVATE metrics.cpp)
+target_sources(accelcal_core PRIVATE metrics.cpp table_pairs.cpp)

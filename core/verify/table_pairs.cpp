@@ -1,0 +1,76 @@
+#include "core/verify/table_pairs.h"
+
+#include "core/io/input_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace accelcal {
+
+namespace {
+
+std::string seconds(double t)
+{
+    std::ostringstream s;
+    s.precision(10);
+    s << t << " s";
+    return s.str();
+}
+
+/// Reference at time t (see pairWithReference). Precondition: reference not empty.
+Vec3 referenceAt(const SampleSeries &ref, double t, double maxGapS, const std::string &where)
+{
+    const std::size_t i = ref.lowerBound(t);
+    constexpr double kSame = 1e-6;
+    if (i < ref.size() && ref.t[i] - t <= kSame)
+        return ref.e[i];
+    if (i > 0 && t - ref.t[i - 1] <= kSame)
+        return ref.e[i - 1];
+    if (i == 0 || i == ref.size())
+        throw InputError(where, "sample time " + seconds(t) + " is outside the reference (" +
+                                    seconds(ref.t.front()) + " to " + seconds(ref.t.back()) + ")");
+    const double t0 = ref.t[i - 1], t1 = ref.t[i];
+    if (t1 - t0 > maxGapS)
+        throw InputError(where, "the reference has a gap from " + seconds(t0) + " to " +
+                                    seconds(t1) + " around sample time " + seconds(t));
+    const double w = (t - t0) / (t1 - t0);
+    return (1.0 - w) * ref.e[i - 1] + w * ref.e[i];
+}
+
+} // namespace
+
+PairedSeries pairWithReference(const SampleSeries &samples, const SampleSeries &reference,
+                               const std::vector<TimeWindow> &windows,
+                               const std::string &referenceName, double maxGapS)
+{
+    if (reference.empty())
+        throw InputError(referenceName, "the reference has no rows");
+    std::vector<std::size_t> rows;
+    std::vector<Vec3> ref;
+    for (const TimeWindow &w : windows) {
+        const std::string where = referenceName + " (window " + w.id + ")";
+        const std::size_t first = samples.lowerBound(w.tBegin);
+        std::size_t n = 0;
+        for (std::size_t i = first; i < samples.size() && samples.t[i] <= w.tEnd; ++i, ++n) {
+            rows.push_back(i);
+            ref.push_back(referenceAt(reference, samples.t[i], maxGapS, where));
+        }
+        if (n == 0)
+            throw InputError(where,
+                             "no samples between " + seconds(w.tBegin) + " and " + seconds(w.tEnd));
+    }
+    PairedSeries p;
+    p.t.reserve(rows.size());
+    p.raw.resize(static_cast<Eigen::Index>(rows.size()), 3);
+    p.reference.resize(static_cast<Eigen::Index>(rows.size()), 3);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto r = static_cast<Eigen::Index>(k);
+        p.t.push_back(samples.t[rows[k]]);
+        p.raw.row(r) = samples.e[rows[k]].transpose();
+        p.reference.row(r) = ref[k].transpose();
+    }
+    return p;
+}
+
+} // namespace accelcal
