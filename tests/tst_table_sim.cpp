@@ -1,0 +1,132 @@
+// The simulated table campaign: smooth motion, constant windows, ±1.5 g on every axis, samples
+// and reference on one clock; and the pairing of samples with a reference file.
+#include "core/io/input_error.h"
+#include "core/sim/table_sim.h"
+#include "core/verify/table_pairs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace accelcal;
+using namespace accelcal::sim;
+
+namespace {
+
+constexpr double kG = 9.80665;
+constexpr double kPi = 3.14159265358979323846;
+
+SensorTruth quietTruth()
+{
+    TruthOptions o;
+    o.noise = 0.0;
+    o.quantum = 0.0;
+    return randomTruth(o, 3);
+}
+
+} // namespace
+
+TEST(TableSim, MotionIsContinuousAndWindowsAreConstantConditions)
+{
+    const TableCampaignOptions opt;
+    const std::vector<TablePiece> plan = tableCampaignPlan(opt, 100.0);
+    int windows = 0;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+        const TablePiece &p = plan[i];
+        const double d = p.end - p.begin;
+        if (i + 1 < plan.size()) {
+            const TablePiece &q = plan[i + 1];
+            EXPECT_DOUBLE_EQ(q.begin, p.end);
+            for (auto [a, b] : {std::pair{p.outer.at(d), q.outer.at(0.0)},
+                                std::pair{p.inner.at(d), q.inner.at(0.0)}}) {
+                // Angles continuous modulo a full turn (re-zeroed at rest), rates continuous.
+                EXPECT_NEAR(std::remainder(a.angle - b.angle, 2 * kPi), 0.0, 1e-9) << i;
+                EXPECT_NEAR(a.rate, b.rate, 1e-9) << i;
+            }
+        }
+        if (!p.window.empty() && p.window != "verification") {
+            ++windows;
+            for (double tau : {0.0, 0.3 * d, d}) {
+                EXPECT_EQ(p.outer.at(tau).rate, 0.0);
+                EXPECT_EQ(p.inner.at(tau).accel, 0.0);
+                EXPECT_DOUBLE_EQ(p.inner.at(tau).rate, p.inner.at(0).rate);
+            }
+        }
+    }
+    EXPECT_EQ(windows, 24);
+    EXPECT_EQ(plan.front().outer.at(0).rate, 0.0); // starts at rest
+    EXPECT_NEAR(plan.back().inner.at(plan.back().end - plan.back().begin).rate, 0.0, 1e-12);
+}
+
+TEST(TableSim, CampaignSpansOnePointFiveGOnEveryAxisAndSharesTheClock)
+{
+    VirtualSensor sensor(quietTruth(), 5);
+    SampleSeries samples;
+    samples.push(10.0, Vec3::Zero()); // a preceding recording on the same clock
+    TableCampaignOptions opt;
+    opt.windowS = 2.0;
+    opt.verificationS = 10.0;
+    const TableCampaign c = simulateTableCampaign(sensor, opt, 12.0, 9, samples);
+    ASSERT_EQ(c.table.experiments.size(), 24u);
+    EXPECT_EQ(c.table.experiments[0].id, "tb01");
+    EXPECT_EQ(c.table.experiments[23].id, "tb24");
+    EXPECT_EQ(samples.size(), 1 + c.reference.size() + c.verificationReference.size());
+    std::vector<TimeWindow> windows;
+    for (const TableExperiment &e : c.table.experiments)
+        windows.push_back({e.id, e.tBegin, e.tEnd});
+    const PairedSeries p = pairWithReference(samples, c.reference, windows, "ref");
+    Vec3 lo = Vec3::Constant(1e9), hi = -lo;
+    for (Eigen::Index i = 0; i < p.size(); ++i) {
+        const Vec3 f = p.reference.row(i).transpose();
+        lo = lo.cwiseMin(f);
+        hi = hi.cwiseMax(f);
+        // Noise-free sensor: its true model maps the raw output back onto the reference.
+        const Vec3 back = sensor.truth().model.apply(p.raw.row(i).transpose());
+        ASSERT_LT((back - f).norm(), 1e-9) << "sample " << i;
+    }
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_LT(lo(k), -1.5 * kG) << k;
+        EXPECT_GT(hi(k), 1.5 * kG) << k;
+        EXPECT_LT(hi(k), 1.6 * kG) << k;
+    }
+    // Verification: a periodic acceleration on all three axes.
+    const PairedSeries v =
+        pairWithReference(samples, c.verificationReference,
+                          {{"verification", c.verification.tBegin, c.verification.tEnd}}, "ver");
+    for (int k = 0; k < 3; ++k) {
+        const double spread = v.reference.col(k).maxCoeff() - v.reference.col(k).minCoeff();
+        EXPECT_GT(spread, 0.5 * kG) << k;
+    }
+}
+
+TEST(TablePairs, ExactInterpolatedAndRefusedTimes)
+{
+    SampleSeries samples, ref;
+    for (int i = 0; i < 10; ++i)
+        samples.push(0.01 * i, Vec3(i, 0, 0));
+    for (int i = 0; i < 5; ++i) // reference at half the rate: every other sample interpolates
+        ref.push(0.02 * i, Vec3(0, 0, 10.0 * i));
+    const PairedSeries p = pairWithReference(samples, ref, {{"w", 0.0, 0.08}}, "ref.csv");
+    ASSERT_EQ(p.size(), 9);
+    EXPECT_DOUBLE_EQ(p.reference(2, 2), 10.0);
+    EXPECT_NEAR(p.reference(3, 2), 15.0, 1e-12);
+    EXPECT_EQ(p.raw(3, 0), 3.0);
+    auto message = [&](const std::vector<TimeWindow> &w, const SampleSeries &r, double gap) {
+        try {
+            pairWithReference(samples, r, w, "ref.csv", gap);
+        } catch (const InputError &e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    EXPECT_NE(message({{"w", 0.0, 0.09}}, ref, 0.05)
+                  .find("ref.csv (window w): sample time 0.09 s "
+                        "is outside the reference"),
+              std::string::npos);
+    EXPECT_NE(message({{"w", 0.0, 0.08}}, ref, 0.015).find("the reference has a gap from"),
+              std::string::npos);
+    EXPECT_NE(message({{"tb07", 5.0, 6.0}}, ref, 0.05).find("ref.csv (window tb07): no samples"),
+              std::string::npos);
+    EXPECT_NE(message({{"w", 0.0, 0.08}}, SampleSeries{}, 0.05).find("the reference has no rows"),
+              std::string::npos);
+}
