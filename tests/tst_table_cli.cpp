@@ -1,0 +1,206 @@
+// accelcal simulate --table, train-nn and verify driven through the CLI the way a user runs
+// them: the issue's targets on the simulated campaign, the --json keys, and bad input refused.
+#include "core/formats/mlp_json.h"
+#include "support/cli_runner.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace accelcal;
+using test::runCli;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// One campaign shared by every test (simulating it is the slow part); tests copy it to modify.
+const std::string &campaign()
+{
+    static const std::string dir = [] {
+        const std::string d = std::string(ACCELCAL_TEST_TMP) + "/table_cli_campaign";
+        fs::remove_all(d);
+        const test::CliResult r =
+            runCli({"simulate", "--out", d, "--plan", "faces", "--seed", "4", "--table"});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return d;
+    }();
+    return dir;
+}
+
+std::string copyCampaign()
+{
+    const std::string d = test::scratchDir() + "/campaign";
+    fs::copy(campaign(), d, fs::copy_options::recursive);
+    return d;
+}
+
+/// A small network keeps the test fast; the default 50,50 is exercised by the benchmark.
+test::CliResult trainSmall(const std::string &session, const std::string &out,
+                           const std::string &seed = "3")
+{
+    return runCli({"train-nn", session, "-o", out, "--hidden", "10,10", "--epochs", "60",
+                   "--max-samples", "1500", "--seed", seed, "--quiet"});
+}
+
+QJsonObject parseObject(const std::string &text)
+{
+    QJsonParseError e;
+    const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString(text), &e);
+    EXPECT_EQ(e.error, QJsonParseError::NoError) << text;
+    return d.object();
+}
+
+} // namespace
+
+TEST(TableCli, SimulateWritesReferencesAndManifestSections)
+{
+    const std::string d = campaign();
+    for (const char *f : {"samples.csv", "session.json", "truth.json", "table_reference.csv",
+                          "verification_reference.csv"})
+        EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
+    const QJsonObject s = parseObject(test::readText(d + "/session.json"));
+    const QJsonObject table = s[QStringLiteral("table")].toObject();
+    EXPECT_EQ(table[QStringLiteral("reference")].toString(), QStringLiteral("table_reference.csv"));
+    EXPECT_EQ(table[QStringLiteral("experiments")].toArray().size(), 24);
+    const QJsonObject ver = s[QStringLiteral("verification")].toObject();
+    EXPECT_GT(ver[QStringLiteral("t_end")].toDouble() - ver[QStringLiteral("t_begin")].toDouble(),
+              29.0);
+    EXPECT_NE(test::readText(d + "/table_reference.csv").find("\nt,fx,fy,fz\n"), std::string::npos);
+}
+
+TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
+{
+    const std::string d = campaign();
+    const std::string nn = test::scratchDir() + "/nn.json";
+    const test::CliResult t = trainSmall(d + "/session.json", nn);
+    ASSERT_EQ(t.exitCode, 0) << t.err;
+    for (const char *split : {"train:", "validation:", "test:"})
+        EXPECT_NE(t.out.find(split), std::string::npos) << t.out;
+    // The slide calibration stands in as the true model (what a perfect slide fit returns).
+    const test::CliResult v = runCli(
+        {"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--nn", nn, "--json"});
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const QJsonObject c = parseObject(v.out).value(QStringLiteral("comparisons")).toObject();
+    ASSERT_EQ(c.size(), 3);
+    const double paper[3] = {0.00145, 0.00576, 0.0315}; // Table 1, (m/s²)²
+    for (const char *name : {"slide_vs_reference", "mlp_vs_reference"}) {
+        const QJsonObject m = c[QLatin1String(name)].toObject();
+        for (const char *key : {"mse", "rms", "r", "r_overall"})
+            EXPECT_TRUE(m.contains(QLatin1String(key))) << name << " " << key;
+        EXPECT_GE(m[QStringLiteral("r_overall")].toDouble(), 0.999) << name;
+        for (int k = 0; k < 3; ++k) {
+            const double mse = m[QStringLiteral("mse")].toArray()[k].toDouble();
+            EXPECT_LT(mse, paper[k] / 10.0) << name << " axis " << k;
+            EXPECT_NEAR(m[QStringLiteral("rms")].toArray()[k].toDouble(), std::sqrt(mse), 1e-12);
+            EXPECT_GE(m[QStringLiteral("r")].toArray()[k].toDouble(), 0.999) << name << k;
+        }
+    }
+    EXPECT_TRUE(c.contains(QStringLiteral("slide_vs_mlp")));
+    // Without --nn only the slide comparison; the text table names it too.
+    const test::CliResult v1 =
+        runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--json"});
+    ASSERT_EQ(v1.exitCode, 0) << v1.err;
+    EXPECT_EQ(parseObject(v1.out).value(QStringLiteral("comparisons")).toObject().keys(),
+              QStringList{QStringLiteral("slide_vs_reference")});
+    const test::CliResult v2 =
+        runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--nn", nn});
+    EXPECT_NE(v2.out.find("mlp_vs_reference"), std::string::npos);
+}
+
+TEST(TableCli, TrainingIsDeterministicPerSeed)
+{
+    const std::string d = campaign(), dir = test::scratchDir();
+    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/a.json").exitCode, 0);
+    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/b.json").exitCode, 0);
+    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/c.json", "4").exitCode, 0);
+    const auto layers = [&](const char *f) -> QJsonValue {
+        return parseObject(test::readText(dir + "/" + f)).value(QStringLiteral("layers"));
+    };
+    EXPECT_EQ(layers("a.json"), layers("b.json"));
+    EXPECT_NE(layers("a.json"), layers("c.json"));
+}
+
+TEST(TableCli, BadOptionsAreRefused)
+{
+    const std::string s = campaign() + "/session.json", nn = test::scratchDir() + "/nn.json";
+    struct Case
+    {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases{
+        {{"train-nn", s, "-o", nn, "--hidden", "50,0"}, "--hidden '50,0' must be"},
+        {{"train-nn", s, "-o", nn, "--trainer", "adam"}, "--trainer 'adam' must be lm or gdm"},
+        {{"train-nn", s, "-o", nn, "--epochs", "-3"}, "--epochs '-3' must be a whole number"},
+        {{"train-nn", s}, "-o NN.json is required"},
+        {{"train-nn", "-o", nn}, "expected one SESSION.json"},
+        {{"verify", s}, "--coefficients C.json is required"},
+        {{"verify", s, "--coefficients", s}, "format"},
+    };
+    for (const Case &c : cases) {
+        const test::CliResult r = runCli(c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.message;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(nn));
+    }
+}
+
+TEST(TableCli, BrokenTableDataIsRefusedWithWhereAndWhat)
+{
+    const std::string d = copyCampaign(), nn = d + "/nn.json";
+    // A torn line in the middle of the reference: named with file and line.
+    std::string ref = test::readText(d + "/table_reference.csv");
+    const std::size_t line5 = ref.find('\n', ref.find("\nt,fx,fy,fz\n") + 12 + 200);
+    ref.insert(line5 + 1, "12.5,0.1,\n");
+    test::writeText(d + "/table_reference.csv", ref);
+    test::CliResult r = trainSmall(d + "/session.json", nn);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("table_reference.csv:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(nn));
+    // Missing reference file.
+    fs::remove(d + "/table_reference.csv");
+    r = trainSmall(d + "/session.json", nn);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("table_reference.csv"), std::string::npos) << r.err;
+    // Garbage bytes as the verification reference.
+    test::writeText(d + "/verification_reference.csv", std::string("\x7f\x45\x4c\x46\x02\x01", 6));
+    r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("verification_reference.csv"), std::string::npos) << r.err;
+}
+
+TEST(TableCli, SessionWithoutTableSectionsIsRefused)
+{
+    const std::string d = test::scratchDir() + "/plain";
+    ASSERT_EQ(runCli({"simulate", "--out", d, "--plan", "faces"}).exitCode, 0);
+    test::CliResult r = trainSmall(d + "/session.json", d + "/nn.json");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("the session has no table experiments"), std::string::npos) << r.err;
+    r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("the session has no verification run"), std::string::npos) << r.err;
+}
+
+TEST(TableCli, NetworkFilesThatCannotCalibrateAreRefused)
+{
+    const std::string d = campaign(), dir = test::scratchDir();
+    MlpFile f;
+    f.net = nn::Mlp(2, {3}, 3);
+    f.net.initialise(1);
+    QString error;
+    ASSERT_TRUE(writeMlpFile(QString::fromStdString(dir + "/two.json"), f, error));
+    test::CliResult r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json",
+                                "--nn", dir + "/two.json"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("the network maps 2 inputs to 3 outputs"), std::string::npos) << r.err;
+    test::writeText(dir + "/cut.json", "{\"format\": \"accelcal-mlp\", \"version\": 1, \"arch");
+    r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--nn",
+                dir + "/cut.json"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("cut.json:1:"), std::string::npos) << r.err;
+}
