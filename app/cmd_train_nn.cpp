@@ -116,7 +116,7 @@ QJsonObject splitMetrics(const nn::Mlp &net, const nn::MatrixXd &x, const nn::Ma
 struct Settings
 {
     nn::TrainOptions train;
-    long long maxSamples = 3000;
+    long long maxSamples = 1000;
     bool quiet = false;
 };
 
@@ -141,8 +141,13 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
         !intOption(p, QStringLiteral("epochs"), 0, 10000000, epochs, error) ||
         !intOption(p, QStringLiteral("max-samples"), 10, 1000000, s.maxSamples, error) ||
         !realOption(p, QStringLiteral("learning-rate"), 0.0, 1e3, s.train.learningRate, error) ||
-        !realOption(p, QStringLiteral("momentum"), -1e-300, 1.0, s.train.momentum, error))
+        !realOption(p, QStringLiteral("momentum"), -1.0, 1.0, s.train.momentum, error))
         return false;
+    if (s.train.momentum < 0.0) {
+        error = QStringLiteral("--momentum '%1' must be from 0 to below 1")
+                    .arg(p.value(QStringLiteral("momentum")));
+        return false;
+    }
     s.train.seed = static_cast<std::uint64_t>(seed);
     s.train.maxEpochs = static_cast<int>(epochs);
     s.quiet = p.isSet(QStringLiteral("quiet"));
@@ -167,7 +172,7 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("epochs"), QStringLiteral("Epoch limit (default 1000 lm, 20000 gdm)."),
          QStringLiteral("N")},
         {QStringLiteral("max-samples"),
-         QStringLiteral("Use every k-th table sample so at most N are used (default 3000)."),
+         QStringLiteral("Use every k-th table sample so at most N are used (default 1000)."),
          QStringLiteral("N")},
         {QStringLiteral("learning-rate"), QStringLiteral("gdm: α (default 0.01)."),
          QStringLiteral("A")},
@@ -207,7 +212,10 @@ int run(const QStringList &args)
         return cli::fail(
             kVerb, QStringLiteral("only %1 table samples: at least 10 are needed").arg(x.cols()),
             cli::BadInput);
-    const int every = std::max(1, s.train.maxEpochs / 50);
+    // LM converges in tens of epochs: show each; gradient descent needs thousands.
+    const int every = s.train.trainer == nn::Trainer::LevenbergMarquardt
+                          ? 1
+                          : std::max(1, s.train.maxEpochs / 100);
     if (!s.quiet)
         s.train.progress = [every](const nn::EpochReport &e) {
             if (e.epoch % every == 0)

@@ -9,6 +9,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <cmath>
 #include <optional>
 
 using namespace accelcal;
@@ -19,7 +20,10 @@ const QString kVerb = QStringLiteral("verify");
 
 QJsonArray vec3(const Eigen::Vector3d &v)
 {
-    return QJsonArray{v.x(), v.y(), v.z()}; // NaN (undefined R) is written as null
+    QJsonArray a;
+    for (int k = 0; k < 3; ++k) // an undefined R (constant axis) is written as null
+        a.append(std::isfinite(v(k)) ? QJsonValue(v(k)) : QJsonValue());
+    return a;
 }
 
 QJsonObject toJson(const ComparisonMetrics &m)
@@ -27,7 +31,8 @@ QJsonObject toJson(const ComparisonMetrics &m)
     return QJsonObject{{QStringLiteral("mse"), vec3(m.mse)},
                        {QStringLiteral("rms"), vec3(m.rms)},
                        {QStringLiteral("r"), vec3(m.r)},
-                       {QStringLiteral("r_overall"), m.rOverall}};
+                       {QStringLiteral("r_overall"),
+                        std::isfinite(m.rOverall) ? QJsonValue(m.rOverall) : QJsonValue()}};
 }
 
 QString tableRow(const QString &name, const ComparisonMetrics &m)

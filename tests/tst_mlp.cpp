@@ -3,6 +3,7 @@
 // solution, early stopping, cancel, determinism, and fitting a known function.
 #include "core/nn/train.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
@@ -363,4 +364,56 @@ TEST(Train, OptionsAreChecked)
     EXPECT_TRUE(parseTrainer("gdm", tr));
     EXPECT_EQ(tr, Trainer::GradientDescentMomentum);
     EXPECT_FALSE(parseTrainer("adam", tr));
+}
+
+TEST(LmSystem, PrimalAndDualFormsGiveTheSameStep)
+{
+    // Few samples (12 residuals) against 3·6+6 + 6·3+3 = 45 weights, and many (300 residuals):
+    // both forms must agree with each other and with a dense solve of (JᵀJ + μI)Δ = −Jᵀe.
+    Mlp net(3, {6}, 3);
+    net.initialise(2);
+    for (Index n : {4, 100}) {
+        const MatrixXd x = randomMatrix(3, n, 80 + static_cast<unsigned>(n));
+        const MatrixXd t = randomMatrix(3, n, 90 + static_cast<unsigned>(n));
+        const LmSystem primal(net, x, t, LmSystem::Form::Primal);
+        const LmSystem dual(net, x, t, LmSystem::Form::Dual);
+        EXPECT_EQ(LmSystem(net, x, t).dual(), 3 * n < net.weightCount());
+        RowMatrixXd J;
+        net.jacobian(x, 0, n, J);
+        const MatrixXd r = net.forwardNormalised(x) - t;
+        const VectorXd e = Eigen::Map<const VectorXd>(r.data(), r.size());
+        for (double mu : {1e-3, 1.0}) {
+            MatrixXd A = J.transpose() * J;
+            A.diagonal().array() += mu;
+            const VectorXd want = -A.ldlt().solve(J.transpose() * e);
+            VectorXd a, b;
+            ASSERT_TRUE(primal.step(mu, a));
+            ASSERT_TRUE(dual.step(mu, b));
+            const double scale = want.cwiseAbs().maxCoeff();
+            EXPECT_LT((a - want).cwiseAbs().maxCoeff(), 1e-8 * scale) << n << " " << mu;
+            EXPECT_LT((b - want).cwiseAbs().maxCoeff(), 1e-8 * scale) << n << " " << mu;
+        }
+        EXPECT_NEAR(primal.sse(), e.squaredNorm(), 1e-12);
+        EXPECT_LT((primal.jte() - dual.jte()).cwiseAbs().maxCoeff(), 1e-12);
+    }
+}
+
+TEST(LmSystem, RepeatedSamplesMakeTheDualSystemSingularAndTrainingCopes)
+{
+    // 5 distinct samples, each 4 times: JJᵀ has rank ≤ 15 of 60, only μ keeps it invertible.
+    const MatrixXd base = randomMatrix(3, 5, 101);
+    MatrixXd x(3, 20);
+    for (Index i = 0; i < 20; ++i)
+        x.col(i) = base.col(i % 5);
+    const MatrixXd t = truth(x);
+    TrainOptions o;
+    o.hidden = {10};
+    o.trainRatio = 1.0;
+    o.validationRatio = o.testRatio = 0.0;
+    o.maxEpochs = 30;
+    Mlp probe(3, {10}, 3);
+    ASSERT_LT(60, probe.weightCount()); // the dual form is the one used
+    const TrainResult r = train(x, t, o);
+    EXPECT_TRUE(r.net.weights().allFinite());
+    EXPECT_LT(r.history.back().train, 1e-3 * r.history.front().train) << toString(r.reason);
 }

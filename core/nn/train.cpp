@@ -114,29 +114,6 @@ double mseOf(const Mlp &net, const Subset &s)
     return s.empty() ? kNaN : net.mse(s.x, s.t);
 }
 
-/// Accumulates JᵀJ (lower triangle) and Jᵀe over the training set in chunks, so J is never held
-/// whole; returns the sum of squared residuals.
-double normalEquations(const Mlp &net, const Subset &s, MatrixXd &JtJ, VectorXd &Jte)
-{
-    const Index W = net.weightCount();
-    constexpr Index kChunk = 128;
-    JtJ.setZero(W, W);
-    Jte.setZero(W);
-    RowMatrixXd J;
-    double sse = 0.0;
-    for (Index first = 0; first < s.x.cols(); first += kChunk) {
-        const Index count = std::min(kChunk, s.x.cols() - first);
-        net.jacobian(s.x, first, count, J);
-        const MatrixXd r =
-            net.forwardNormalised(s.x.middleCols(first, count)) - s.t.middleCols(first, count);
-        const Eigen::Map<const VectorXd> e(r.data(), r.size()); // sample-major, as J's rows
-        sse += e.squaredNorm();
-        JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
-        Jte.noalias() += J.transpose() * e;
-    }
-    return sse;
-}
-
 class Run
 {
 public:
@@ -188,20 +165,16 @@ private:
 
     bool stepLm(double &e, double &g)
     {
-        MatrixXd JtJ;
-        VectorXd Jte;
+        const LmSystem system(m_r.net, m_train.x, m_train.t);
         const double n = static_cast<double>(m_train.t.size());
-        const double sse = normalEquations(m_r.net, m_train, JtJ, Jte);
-        g = 2.0 * Jte.norm() / n;
+        g = 2.0 * system.jte().norm() / n;
         const VectorXd w = m_r.net.weights();
+        VectorXd dw;
         while (m_mu <= m_o.muMax) {
-            MatrixXd A = JtJ;
-            A.diagonal().array() += m_mu;
-            const Eigen::LLT<MatrixXd, Eigen::Lower> llt(A);
-            if (llt.info() == Eigen::Success) {
-                m_r.net.setWeights(w - llt.solve(Jte));
+            if (system.step(m_mu, dw)) {
+                m_r.net.setWeights(w + dw);
                 e = m_r.net.mse(m_train.x, m_train.t);
-                if (std::isfinite(e) && e * n < sse) {
+                if (std::isfinite(e) && e * n < system.sse()) {
                     m_mu = std::max(m_mu * m_o.muDecrease, 1e-20);
                     return true;
                 }
@@ -209,7 +182,7 @@ private:
             m_mu *= m_o.muIncrease;
         }
         m_r.net.setWeights(w);
-        e = sse / n;
+        e = system.sse() / n;
         return false;
     }
 
@@ -262,6 +235,47 @@ private:
 };
 
 } // namespace
+
+LmSystem::LmSystem(const Mlp &net, const MatrixXd &xn, const MatrixXd &tn, Form form)
+{
+    const Index W = net.weightCount(), m = tn.size();
+    m_dual = form == Form::Dual || (form == Form::Automatic && m < W);
+    const MatrixXd r = net.forwardNormalised(xn) - tn;
+    const Eigen::Map<const VectorXd> e(r.data(), r.size()); // sample-major, as J's rows
+    m_sse = e.squaredNorm();
+    if (m_dual) {
+        net.jacobian(xn, 0, xn.cols(), m_J);
+        m_e = e;
+        m_jte.noalias() = m_J.transpose() * m_e;
+        m_normal.setZero(m, m);
+        m_normal.selfadjointView<Eigen::Lower>().rankUpdate(m_J);
+        return;
+    }
+    constexpr Index kChunk = 128;
+    m_normal.setZero(W, W);
+    m_jte.setZero(W);
+    RowMatrixXd J;
+    for (Index first = 0; first < xn.cols(); first += kChunk) {
+        const Index count = std::min(kChunk, xn.cols() - first);
+        net.jacobian(xn, first, count, J);
+        m_normal.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+        m_jte.noalias() += J.transpose() * e.segment(first * tn.rows(), count * tn.rows());
+    }
+}
+
+bool LmSystem::step(double mu, VectorXd &dw) const
+{
+    MatrixXd A = m_normal;
+    A.diagonal().array() += mu;
+    const Eigen::LLT<MatrixXd, Eigen::Lower> llt(A);
+    if (llt.info() != Eigen::Success)
+        return false;
+    if (m_dual)
+        dw.noalias() = -(m_J.transpose() * llt.solve(m_e));
+    else
+        dw = -llt.solve(m_jte);
+    return dw.allFinite();
+}
 
 TrainResult train(const MatrixXd &inputs, const MatrixXd &targets, const TrainOptions &options)
 {

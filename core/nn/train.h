@@ -89,6 +89,32 @@ struct TrainResult
     std::vector<EpochReport> history;
 };
 
+/// The Levenberg–Marquardt linear system of one epoch, Δw = −(JᵀJ + μI)⁻¹·Jᵀe, over the
+/// residuals e = vec(y − t) of the samples (normalised units). Built in whichever form is
+/// smaller: primal (JᵀJ, W × W, accumulated in chunks so J is never held whole) when there are
+/// at least as many residuals as weights, dual otherwise: Δw = −Jᵀ(JJᵀ + μI)⁻¹e, the same step
+/// by the push-through identity, with an m × m system (m residuals) and J held whole.
+class LmSystem
+{
+public:
+    enum class Form { Automatic, Primal, Dual };
+    LmSystem(const Mlp &net, const MatrixXd &xn, const MatrixXd &tn, Form form = Form::Automatic);
+
+    double sse() const { return m_sse; }          ///< Σe² at the current weights
+    const VectorXd &jte() const { return m_jte; } ///< Jᵀe (∂E/∂w = 2·Jᵀe / m)
+    bool dual() const { return m_dual; }
+    /// The step for damping μ > 0; false if the factorisation fails (then raise μ).
+    bool step(double mu, VectorXd &dw) const;
+
+private:
+    bool m_dual = false;
+    double m_sse = 0.0;
+    VectorXd m_jte;
+    MatrixXd m_normal; ///< lower triangle of JᵀJ (primal) or JJᵀ (dual)
+    RowMatrixXd m_J;   ///< dual only
+    VectorXd m_e;      ///< dual only
+};
+
 /// Trains a new network mapping `inputs` (inputs × N) to `targets` (outputs × N), raw units.
 /// The normalisation is fitted on all N samples. Preconditions: N ≥ 3, all values finite,
 /// option values valid (checkTrainOptions).

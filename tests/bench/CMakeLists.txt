@@ -7,3 +7,4 @@ function(accelcal_benchmark name)
 endfunction()
 
 accelcal_benchmark(csv accelcal_core)
+accelcal_benchmark(mlp accelcal_core)
