@@ -7,4 +7,8 @@ function(accelcal_benchmark name)
 endfunction()
 
 accelcal_benchmark(csv accelcal_core)
+accelcal_benchmark(stream_parser accelcal_qtio)
+accelcal_benchmark(static_fit accelcal_core)
+target_compile_definitions(bench_static_fit PRIVATE ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+accelcal_benchmark(fit accelcal_core)
 accelcal_benchmark(mlp accelcal_core)
