@@ -24,9 +24,11 @@ const std::string &campaign()
     static const std::string dir = [] {
         const std::string d = std::string(ACCELCAL_TEST_TMP) + "/table_cli_campaign";
         fs::remove_all(d);
-        const test::CliResult r =
-            runCli({"simulate", "--out", d, "--plan", "faces", "--seed", "4", "--table"});
+        const test::CliResult r = runCli({"simulate", "--out", d, "--seed", "4", "--table"});
         EXPECT_EQ(r.exitCode, 0) << r.err;
+        // The slide calibration of the same sensor, from the session's rail trials.
+        const test::CliResult f = runCli({"fit", d + "/session.json", "-o", d + "/slide.json"});
+        EXPECT_EQ(f.exitCode, 0) << f.err;
         return d;
     }();
     return dir;
@@ -41,9 +43,9 @@ std::string copyCampaign()
 
 /// A small network keeps the test fast; the default 50,50 is exercised by the benchmark.
 test::CliResult trainSmall(const std::string &session, const std::string &out,
-                           const std::string &seed = "3")
+                           const std::string &seed = "3", const std::string &epochs = "60")
 {
-    return runCli({"train-nn", session, "-o", out, "--hidden", "10,10", "--epochs", "60",
+    return runCli({"train-nn", session, "-o", out, "--hidden", "10,10", "--epochs", epochs,
                    "--max-samples", "1500", "--seed", seed, "--quiet"});
 }
 
@@ -81,9 +83,8 @@ TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
     ASSERT_EQ(t.exitCode, 0) << t.err;
     for (const char *split : {"train:", "validation:", "test:"})
         EXPECT_NE(t.out.find(split), std::string::npos) << t.out;
-    // The slide calibration stands in as the true model (what a perfect slide fit returns).
     const test::CliResult v = runCli(
-        {"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--nn", nn, "--json"});
+        {"verify", d + "/session.json", "--coefficients", d + "/slide.json", "--nn", nn, "--json"});
     ASSERT_EQ(v.exitCode, 0) << v.err;
     const QJsonObject c = parseObject(v.out).value(QStringLiteral("comparisons")).toObject();
     ASSERT_EQ(c.size(), 3);
@@ -103,7 +104,7 @@ TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
     EXPECT_TRUE(c.contains(QStringLiteral("slide_vs_mlp")));
     // Without --nn only the slide comparison; the text table names it too.
     const test::CliResult v1 =
-        runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--json"});
+        runCli({"verify", d + "/session.json", "--coefficients", d + "/slide.json", "--json"});
     ASSERT_EQ(v1.exitCode, 0) << v1.err;
     EXPECT_EQ(parseObject(v1.out).value(QStringLiteral("comparisons")).toObject().keys(),
               QStringList{QStringLiteral("slide_vs_reference")});
@@ -115,9 +116,9 @@ TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
 TEST(TableCli, TrainingIsDeterministicPerSeed)
 {
     const std::string d = campaign(), dir = test::scratchDir();
-    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/a.json").exitCode, 0);
-    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/b.json").exitCode, 0);
-    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/c.json", "4").exitCode, 0);
+    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/a.json", "3", "8").exitCode, 0);
+    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/b.json", "3", "8").exitCode, 0);
+    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/c.json", "4", "8").exitCode, 0);
     const auto layers = [&](const char *f) -> QJsonValue {
         return parseObject(test::readText(dir + "/" + f)).value(QStringLiteral("layers"));
     };
