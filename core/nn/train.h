@@ -73,9 +73,11 @@ struct TrainOptions
     double momentum = 0.65;
     // Levenberg–Marquardt (trainlm defaults).
     double mu = 1e-3, muDecrease = 0.1, muIncrease = 10.0, muMax = 1e10;
-    /// Called after every epoch (and once for epoch 0); return false to cancel.
+    /// Called after every epoch (and once for epoch 0) on the thread running train(); return
+    /// false to cancel. A GUI runs train() on a worker thread and posts these to the UI.
     std::function<bool(const EpochReport &)> progress;
-    /// Checked every epoch; set from another thread to cancel.
+    /// Checked before every epoch; may be set from any thread to cancel. Cancelling keeps the
+    /// best weights so far (TrainResult::reason = Cancelled).
     const std::atomic<bool> *cancel = nullptr;
 };
 

@@ -3,13 +3,12 @@
 //    momentum (the paper's trainer), on the same data, division and initial weights;
 //    scikit-learn's MLPRegressor (lbfgs, adam) runs on the same exported data in
 //    tests/bench/bench_mlp_sklearn.py (run `bench_mlp --export=FILE` first);
-//  - the cost of one LM epoch (JᵀJ accumulation, and the Cholesky solve);
+//  - the cost of one LM epoch: building the system (primal JᵀJ or dual JJᵀ) and one step;
 //  - inference throughput (samples/s).
 #include "core/nn/train.h"
 #include "core/sim/table_sim.h"
 #include "core/verify/table_pairs.h"
 
-#include <Eigen/Cholesky>
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -94,34 +93,43 @@ void BM_TrainToTarget_GDM(benchmark::State &state)
     trainToTarget(state, nn::Trainer::GradientDescentMomentum, 300.0);
 }
 
-void BM_LmNormalEquations(benchmark::State &state)
+/// One LM epoch's system on the campaign's training share (700 samples, 2100 residuals,
+/// 2903 weights), built in the primal (JᵀJ) or the dual (JJᵀ) form, and one step from it.
+void lmSystem(benchmark::State &state, nn::LmSystem::Form form, bool solve)
 {
     nn::Mlp net(3, {50, 50}, 3);
     net.initialise(1);
-    const nn::Index n = 700; // the 70 % training share of 1000 samples
-    const nn::MatrixXd xn = nn::MatrixXd::Random(3, n);
-    nn::RowMatrixXd J;
-    nn::MatrixXd JtJ(net.weightCount(), net.weightCount());
+    net.inputNorm = nn::MinMax::fit(data().x);
+    net.outputNorm = nn::MinMax::fit(data().t);
+    const nn::MatrixXd xn = net.inputNorm.apply(data().x.leftCols(700));
+    const nn::MatrixXd tn = net.outputNorm.apply(data().t.leftCols(700));
+    const nn::LmSystem built(net, xn, tn, form);
+    nn::VectorXd dw;
     for (auto _ : state) {
-        JtJ.setZero();
-        for (nn::Index first = 0; first < n; first += 128) {
-            net.jacobian(xn, first, std::min<nn::Index>(128, n - first), J);
-            JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+        if (solve) {
+            benchmark::DoNotOptimize(built.step(1e-3, dw));
+        } else {
+            const nn::LmSystem s(net, xn, tn, form);
+            benchmark::DoNotOptimize(s.sse());
         }
-        benchmark::DoNotOptimize(JtJ.data());
     }
 }
 
-void BM_LmCholesky(benchmark::State &state)
+void BM_LmBuild_Primal(benchmark::State &s)
 {
-    const nn::Index w = 2903;
-    const nn::MatrixXd B = nn::MatrixXd::Random(w, w);
-    nn::MatrixXd A = B * B.transpose();
-    A.diagonal().array() += 1.0;
-    for (auto _ : state) {
-        Eigen::LLT<nn::MatrixXd, Eigen::Lower> llt(A);
-        benchmark::DoNotOptimize(llt.matrixLLT().data());
-    }
+    lmSystem(s, nn::LmSystem::Form::Primal, false);
+}
+void BM_LmBuild_Dual(benchmark::State &s)
+{
+    lmSystem(s, nn::LmSystem::Form::Dual, false);
+}
+void BM_LmStep_Primal(benchmark::State &s)
+{
+    lmSystem(s, nn::LmSystem::Form::Primal, true);
+}
+void BM_LmStep_Dual(benchmark::State &s)
+{
+    lmSystem(s, nn::LmSystem::Form::Dual, true);
 }
 
 void BM_Inference(benchmark::State &state)
@@ -162,8 +170,10 @@ bool exportData(const char *path)
 
 BENCHMARK(BM_TrainToTarget_LM)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_TrainToTarget_GDM)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_LmNormalEquations)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LmCholesky)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LmBuild_Primal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LmBuild_Dual)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LmStep_Primal)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LmStep_Dual)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Inference)->Arg(1)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char **argv)
