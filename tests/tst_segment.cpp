@@ -33,6 +33,13 @@ struct Stream
         bench.startSlide(mm, sec);
         bench.generate(bench.now() + sec, s);
     }
+    /// The protocol: 2 s rest, a 150 mm slide over 2 s, 2 s rest (the slide spans 2.0–4.0 s).
+    void standardTrial()
+    {
+        rest(2.0);
+        slide(150, 2.0);
+        rest(2.0);
+    }
     Trial trial(TrialKind kind, double b, double e) const
     {
         Trial t;
@@ -50,9 +57,7 @@ struct Stream
 TEST(Segment, FindsRestMotionRestAndTheRestNoise)
 {
     Stream st;
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 5.99));
     ASSERT_TRUE(seg.ok) << seg.reason;
     // The motion (2.0–4.0 s) lies inside the padded motion span; the rests are outside it.
@@ -79,9 +84,7 @@ TEST(Segment, RejectsAWindowWithoutMotion)
 TEST(Segment, RejectsMotionTouchingEitherEdge)
 {
     Stream st;
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 2.3, 5.9));
     EXPECT_FALSE(seg.ok);
     EXPECT_NE(seg.reason.find("touches the start of the window (t = 2.30 s)"), std::string::npos)
@@ -94,9 +97,7 @@ TEST(Segment, RejectsMotionTouchingEitherEdge)
 TEST(Segment, RejectsTooShortRests)
 {
     Stream st;
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 1.55, 5.9));
     EXPECT_FALSE(seg.ok);
     EXPECT_NE(seg.reason.find("no rest before the slide"), std::string::npos) << seg.reason;
@@ -113,6 +114,40 @@ TEST(Segment, RejectsTwoSeparateBursts)
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 8.4));
     EXPECT_FALSE(seg.ok);
     EXPECT_NE(seg.reason.find("two separate motion bursts"), std::string::npos) << seg.reason;
+}
+
+TEST(Segment, APushACruiseAndABrakeAreOneSlide)
+{
+    // Accelerate, coast at constant speed for 1.5 s (no acceleration: looks like rest to the
+    // variance), brake: one slide, since the carriage never stopped.
+    const Stream st;
+    SampleSeries s;
+    const double g = 9.80665;
+    const double dt = 0.01;
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n(0.0, 4.0);
+    auto push = [&](double time, double a) {
+        const Vec3 f(a, 0.0, g);
+        Vec3 e = f * (16384.0 / g);
+        for (int i = 0; i < 3; ++i)
+            e[i] = std::round(e[i] + n(rng));
+        s.push(time, e);
+    };
+    double time = 0.0;
+    for (; time < 2.0; time += dt)
+        push(time, 0.0);
+    for (double u = 0.0; u < 0.5; u += dt, time += dt)
+        push(time, 0.4 * std::sin(3.14159265358979 * u / 0.5)); // accelerate
+    for (double u = 0.0; u < 1.5; u += dt, time += dt)
+        push(time, 0.0); // cruise
+    for (double u = 0.0; u < 0.5; u += dt, time += dt)
+        push(time, -0.4 * std::sin(3.14159265358979 * u / 0.5)); // brake
+    for (double u = 0.0; u < 2.0; u += dt, time += dt)
+        push(time, 0.0);
+    const Segmentation seg = segmentTrial(s, st.trial(TrialKind::Slide, 0.0, time - 0.05));
+    ASSERT_TRUE(seg.ok) << seg.reason;
+    EXPECT_LE(s.t[seg.motion.begin], 2.0);
+    EXPECT_GE(s.t[seg.motion.end - 1], 4.5);
 }
 
 TEST(Segment, StaticTrialMustBeStillAndNamesTheSpan)
@@ -133,9 +168,7 @@ TEST(Segment, NoiseFreeDataStillSegments)
     sim::BenchOptions exact;
     exact.jitter = 0.0;
     st.bench = sim::Bench(sim::VirtualSensor(Stream::truth(0.0), 1), exact, 1);
-    st.rest(2.0);
-    st.slide(150, 2.0);
-    st.rest(2.0);
+    st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 5.99));
     ASSERT_TRUE(seg.ok) << seg.reason;
     EXPECT_LE(st.s.t[seg.motion.begin], 2.0);

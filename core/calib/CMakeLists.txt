@@ -1,2 +1,2 @@
-target_sources(
-    accelcal_core PRIVATE plan.cpp normalization.cpp observations.cpp estimator.cpp planner.cpp)
+target_sources(accelcal_core PRIVATE plan.cpp normalization.cpp observations.cpp estimator.cpp
+                                     planner.cpp static_intervals.cpp gravity_norm.cpp)
