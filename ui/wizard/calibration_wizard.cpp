@@ -46,7 +46,7 @@ CalibrationWizard::CalibrationWizard(Acquisition *acq, QSettings *settings, QWid
     setPage(Trials, m_trials);
     setPage(Fit, m_fit);
     setPage(Export, m_export);
-    resize(960, 720);
+    resize(1100, 760);
 }
 
 CalibrationWizard::~CalibrationWizard()

@@ -95,7 +95,12 @@ void TrialPage::build()
     m_table = new QTableWidget(0, 5);
     m_table->setHorizontalHeaderLabels(
         {tr("Trial"), tr("Kind"), tr("Placement"), tr("Distance"), tr("Quality")});
-    m_table->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
+    QHeaderView *header = m_table->horizontalHeader();
+    for (int c : {0, 1, 3})
+        header->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(2, QHeaderView::Interactive);
+    header->setSectionResizeMode(4, QHeaderView::Stretch);
+    header->resizeSection(2, 150);
     m_table->verticalHeader()->hide();
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -597,8 +602,9 @@ void TrialPage::refreshTable()
             quality};
         for (int c = 0; c < cells.size(); ++c)
             m_table->setItem(static_cast<int>(i), c, new QTableWidgetItem(cells[c]));
+        m_table->item(static_cast<int>(i), 4)->setToolTip(quality);
+        m_table->item(static_cast<int>(i), 2)->setToolTip(cells[2]);
     }
-    m_table->resizeColumnsToContents();
 }
 
 void TrialPage::checkTimeouts()
