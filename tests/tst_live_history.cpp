@@ -4,7 +4,10 @@
 #include "ui/sample_history.h"
 #include "ui/stillness.h"
 
+#include "core/acquire/recorder.h"
+#include "core/io/samples_csv.h"
 #include "core/sim/bench.h"
+#include "support/cli_runner.h"
 
 #include <gtest/gtest.h>
 
@@ -180,4 +183,40 @@ TEST(LiveStillness, TellsRestFromASlideOnTheSimulatedBench)
     EXPECT_TRUE(still.isStill());
     EXPECT_GT(still.stillForS(), 0.8);
     EXPECT_LT(still.stillForS(), 1.6);
+}
+
+TEST(RecorderContinuation, AStreamWhoseClockRestartedContinuesAfterTheOldSamples)
+{
+    const std::string dir = test::scratchDir();
+    const std::string path = dir + "/samples.csv";
+    acquire::Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(path, error)) << error;
+    std::vector<parse::Sample> old(101);
+    for (int i = 0; i <= 100; ++i)
+        old[static_cast<std::size_t>(i)].t = 0.01 * i; // 0 .. 1 s
+    rec.append(old.data(), old.size());
+    rec.beginContinuation();
+    std::vector<parse::Sample> fresh(50);
+    for (int i = 0; i < 50; ++i)
+        fresh[static_cast<std::size_t>(i)].t = 0.2 + 0.01 * i; // the device restarted
+    rec.append(fresh.data(), fresh.size());
+    EXPECT_DOUBLE_EQ(rec.timeOffset(), 1.0 + 1.0 - 0.2);
+    rec.close();
+    const SampleSeries s = readSamplesCsv(path).samples;
+    ASSERT_EQ(s.size(), 151u);
+    for (std::size_t i = 1; i < s.size(); ++i)
+        ASSERT_GT(s.t[i], s.t[i - 1]) << i;
+    EXPECT_DOUBLE_EQ(s.t[101], 2.0);
+    ASSERT_EQ(s.gaps.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.gaps[0], 1.0);
+    // A clock that did not restart is not shifted (only a gap is marked).
+    acquire::Recorder rec2;
+    ASSERT_TRUE(rec2.open(dir + "/b.csv", error));
+    rec2.append(old.data(), old.size());
+    rec2.beginContinuation();
+    for (parse::Sample &f : fresh)
+        f.t += 5.0;
+    rec2.append(fresh.data(), fresh.size());
+    EXPECT_EQ(rec2.timeOffset(), 0.0);
 }
