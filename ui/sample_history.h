@@ -4,7 +4,7 @@
 /// calibrated x y z when a model is loaded), each with prefix sums (O(1) mean and σ over any
 /// range) and a min/max pyramid (blocks of 16, 32, 64, ... samples), so that drawing any time
 /// range at one point pair per pixel column costs O(columns), never O(history).
-/// Qt-free apart from nothing; GUI thread only (not thread-safe).
+/// Qt-free; GUI thread only (not thread-safe).
 
 #include "core/model/sensor_model.h"
 
@@ -67,8 +67,10 @@ private:
 class SampleHistory
 {
 public:
-    /// Holds up to `capacity` samples; beyond that the oldest half is dropped.
-    explicit SampleHistory(std::size_t capacity = std::size_t(1) << 23);
+    /// Holds up to `capacity` samples (default 2^21: 35 min at 1 kHz, about 190 MB with the
+    /// calibrated channels); beyond that the oldest half is dropped. The recording on disk is
+    /// complete regardless.
+    explicit SampleHistory(std::size_t capacity = std::size_t(1) << 21);
 
     /// Appends one sample (t strictly increasing; an earlier t clears the history first: a new
     /// timeline, e.g. another device).
