@@ -13,7 +13,9 @@ function(accelcal_test name)
         ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     add_dependencies(tst_${name} accelcal)
     add_test(NAME ${name} COMMAND tst_${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    # fontconfig keeps its caches for the life of the process: not our leak (tests/lsan.supp).
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+                         "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
                          TIMEOUT 600)
 endfunction()
 

@@ -73,7 +73,9 @@ MainWindow::MainWindow(QSettings *settings, QWidget *parent)
 
 MainWindow::~MainWindow()
 {
-    delete m_wizard;
+    // Wizards (also one closed but not yet deleted) detach from the acquisition: before it goes.
+    qDeleteAll(findChildren<CalibrationWizard *>(Qt::FindDirectChildrenOnly));
+    m_wizard = nullptr;
     m_acq->disconnectSource();
 }
 
@@ -209,7 +211,7 @@ void MainWindow::onState()
 CalibrationWizard *MainWindow::openWizard()
 {
     if (!m_wizard) {
-        m_wizard = new CalibrationWizard(m_acq, m_settings, nullptr);
+        m_wizard = new CalibrationWizard(m_acq, m_settings, this); // a window of its own
         m_wizard->setAttribute(Qt::WA_DeleteOnClose, false);
         connect(m_wizard, &QDialog::finished, this, [this] {
             m_wizard->deleteLater();
