@@ -53,3 +53,5 @@ endif()
 if(ACCELCAL_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()
+
+include(cmake/packaging.cmake)
