@@ -10,6 +10,7 @@ add_subdirectory(signal)
 add_subdirectory(parse)
 add_subdirectory(calib)
 add_subdirectory(sim)
+add_subdirectory(firmware)
 
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
 add_library(accelcal_qtio STATIC)

@@ -34,6 +34,7 @@ accelcal_test(xsens_static accelcal_qtio)
 accelcal_test(static_fit_cli accelcal_qtio)
 accelcal_test(allan accelcal_core)
 accelcal_test(noise_cli accelcal_qtio)
+accelcal_test(export_c accelcal_qtio)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

@@ -1,0 +1,86 @@
+// accelcal export-c: a C header with the coefficients and a static inline function applying the
+// model, for firmware (DESIGN §1 ordering of E12 and E2).
+#include "app/cli.h"
+#include "core/firmware/c_header.h"
+#include "core/formats/coefficients_json.h"
+#include "core/io/input_error.h"
+
+#include <QFileInfo>
+#include <QSaveFile>
+
+using namespace accelcal;
+
+namespace {
+
+const QString kVerb = QStringLiteral("export-c");
+
+bool allFinite(const SensorModel &m)
+{
+    return m.theta.allFinite();
+}
+
+int run(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(
+        QStringLiteral("Write a C header with the coefficients and a function applying them."));
+    p.addPositionalArgument(QStringLiteral("C.json"), QStringLiteral("Coefficients JSON."));
+    p.addOptions(
+        {{{QStringLiteral("o"), QStringLiteral("output")},
+          QStringLiteral("Header to write (default: standard output)."),
+          QStringLiteral("FILE.h")},
+         {QStringLiteral("prefix"), QStringLiteral("Prefix of the C names (default accelcal)."),
+          QStringLiteral("NAME")}});
+    int code = 0;
+    if (!cli::parseArgs(p, kVerb, args, code))
+        return code;
+    if (p.positionalArguments().size() != 1)
+        return cli::fail(kVerb,
+                         QStringLiteral("expected one C.json (see accelcal export-c --help)"),
+                         cli::BadInput);
+    CHeaderInfo info;
+    if (p.isSet(QStringLiteral("prefix")))
+        info.prefix = p.value(QStringLiteral("prefix")).toStdString();
+    if (!isCPrefix(info.prefix))
+        return cli::fail(kVerb,
+                         QStringLiteral("--prefix '%1' is not a C identifier (a letter, then "
+                                        "letters, digits or _, at most 40)")
+                             .arg(QString::fromStdString(info.prefix)),
+                         cli::BadInput);
+    const QString input = p.positionalArguments().front();
+    CoefficientsFile c;
+    try {
+        c = readCoefficientsFile(input);
+    } catch (const InputError &e) {
+        return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
+    }
+    if (!allFinite(c.model))
+        return cli::fail(kVerb, input + QStringLiteral(": coefficients are not all finite"),
+                         cli::BadInput);
+    info.sensorId = c.sensorId.toStdString();
+    info.units = c.units.toStdString();
+    info.createdUtc = c.createdUtc.toStdString();
+    info.software = "accelcal " ACCELCAL_VERSION;
+    info.source = QFileInfo(input).fileName().toStdString();
+    const std::string text = cHeader(c.model, info);
+    if (!p.isSet(QStringLiteral("output"))) {
+        cli::out(QString::fromStdString(text));
+        return cli::Ok;
+    }
+    QSaveFile out(p.value(QStringLiteral("output")));
+    if (!out.open(QIODevice::WriteOnly) ||
+        out.write(text.data(), static_cast<qint64>(text.size())) !=
+            static_cast<qint64>(text.size()) ||
+        !out.commit())
+        return cli::fail(kVerb, out.fileName() + QStringLiteral(": ") + out.errorString(),
+                         cli::Failure);
+    cli::out(QStringLiteral("wrote %1 (%2 model, prefix %3)\n")
+                 .arg(out.fileName(), QString::fromStdString(toString(c.model.kind)),
+                      QString::fromStdString(info.prefix)));
+    return cli::Ok;
+}
+
+} // namespace
+
+ACCELCAL_VERB(export_c, "export-c", "write a C header applying the coefficients, for firmware",
+              run);
