@@ -13,10 +13,11 @@ std::vector<Verb> &verbs()
     return list;
 }
 
-Registrar::Registrar(const char *name, const char *summary, int (*run)(const QStringList &))
+Registrar::Registrar(const char *name, const char *summary, int (*run)(const QStringList &),
+                     bool needsGui)
 {
     auto &list = verbs();
-    list.push_back({QString::fromUtf8(name), QString::fromUtf8(summary), run});
+    list.push_back({QString::fromUtf8(name), QString::fromUtf8(summary), run, needsGui});
     std::sort(list.begin(), list.end(),
               [](const Verb &a, const Verb &b) { return a.name < b.name; });
 }

@@ -20,6 +20,9 @@ struct Verb
     QString name;
     QString summary;
     std::function<int(const QStringList &args)> run;
+    /// The verb paints (fonts, charts, PDF): main() creates a QApplication instead of a
+    /// QCoreApplication, on the offscreen platform when there is no display.
+    bool needsGui = false;
 };
 
 /// All verbs registered so far, sorted by name.
@@ -28,7 +31,8 @@ std::vector<Verb> &verbs();
 /// Registers a verb at static-initialisation time.
 struct Registrar
 {
-    Registrar(const char *name, const char *summary, int (*run)(const QStringList &));
+    Registrar(const char *name, const char *summary, int (*run)(const QStringList &),
+              bool needsGui = false);
 };
 
 /// Parses `args` for verb `name`, handling --help. Returns false if the caller should return
@@ -47,3 +51,7 @@ int fail(const QString &verb, const QString &message, int code);
 
 #define ACCELCAL_VERB(ident, name, summary, fn)                                                    \
     static const ::accelcal::cli::Registrar accelcal_verb_registrar_##ident(name, summary, fn)
+
+/// A verb that paints (see Verb::needsGui).
+#define ACCELCAL_GUI_VERB(ident, name, summary, fn)                                                \
+    static const ::accelcal::cli::Registrar accelcal_verb_registrar_##ident(name, summary, fn, true)

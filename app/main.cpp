@@ -1,6 +1,9 @@
 // accelcal: the GUI without a verb, otherwise one headless verb (see `accelcal --help`).
 #include "app/cli.h"
 
+#include "ui/i18n/language.h"
+
+#include <QApplication>
 #include <QCoreApplication>
 
 #include <cstring>
@@ -30,20 +33,48 @@ QString usage()
     return text;
 }
 
+/// A verb that paints gets a QApplication, on the offscreen platform when no display is
+/// around, and speaks the chosen language (ui/i18n/language.h).
+int runGuiVerb(const cli::Verb &verb, int argc, char **argv)
+{
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("accelcal"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(ACCELCAL_VERSION));
+    QString note;
+    ui::installLanguage(ui::chosenLanguage(&note));
+    if (!note.isEmpty())
+        cli::err(QStringLiteral("accelcal %1: note: %2\n").arg(verb.name, note));
+    QStringList args = QCoreApplication::arguments();
+    args.remove(0, 2);
+    return verb.run(args);
+}
+
+const cli::Verb *findVerb(const QString &name)
+{
+    for (const cli::Verb &v : cli::verbs())
+        if (v.name == name)
+            return &v;
+    return nullptr;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
     if (argc >= 2 && argv[1][0] != '-') {
+        if (const cli::Verb *v = findVerb(QString::fromLocal8Bit(argv[1])); v && v->needsGui)
+            return runGuiVerb(*v, argc, argv);
         QCoreApplication app(argc, argv);
         QCoreApplication::setApplicationName(QStringLiteral("accelcal"));
         QCoreApplication::setApplicationVersion(QStringLiteral(ACCELCAL_VERSION));
         QStringList args = QCoreApplication::arguments();
         const QString verb = args.value(1);
         args.remove(0, 2);
-        for (const cli::Verb &v : cli::verbs())
-            if (v.name == verb)
-                return v.run(args);
+        if (const cli::Verb *v = findVerb(verb))
+            return v->run(args);
         cli::err(QStringLiteral("accelcal: unknown verb '%1'\n\n").arg(verb) + usage());
         return cli::BadInput;
     }

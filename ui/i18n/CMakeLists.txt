@@ -1,0 +1,18 @@
+# accelcal_i18n: picks the language (ACCELCAL_LANG, QSettings, system locale) and installs the
+# translator; the .qm files are compiled in as resources under :/i18n.
+add_library(accelcal_i18n STATIC language.cpp language.h)
+target_link_libraries(accelcal_i18n PUBLIC Qt6::Gui PRIVATE accelcal_warnings)
+target_include_directories(accelcal_i18n PUBLIC ${PROJECT_SOURCE_DIR})
+
+# lupdate reads every user-visible string of the application: pass ui/ and app/ explicitly (Qt
+# 6.4 only scans the target's own sources otherwise). `cmake --build B --target
+# update_translations` refreshes the .ts files; scripts/check-translations checks them.
+file(GLOB_RECURSE ACCELCAL_TR_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
+     ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.h)
+qt_add_translations(accelcal_i18n
+    TS_FILES ${PROJECT_SOURCE_DIR}/translations/accelcal_en.ts
+             ${PROJECT_SOURCE_DIR}/translations/accelcal_fa.ts
+    SOURCES ${ACCELCAL_TR_SOURCES}
+    LUPDATE_OPTIONS -no-obsolete -locations none
+    RESOURCE_PREFIX /i18n)

@@ -1,0 +1,341 @@
+#include "ui/report/certificate.h"
+
+#include "ui/report/page_layout.h"
+
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <QJsonValue>
+#include <QLocale>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+
+#include <cmath>
+#include <limits>
+
+namespace accelcal::ui {
+
+namespace {
+
+class Certificate
+{
+    Q_DECLARE_TR_FUNCTIONS(Certificate)
+};
+
+QString num(double v, int digits = 4)
+{
+    if (!std::isfinite(v))
+        return QStringLiteral("—");
+    return QLocale().toString(v, 'g', digits);
+}
+
+QString fixed(double v, int decimals)
+{
+    return std::isfinite(v) ? QLocale().toString(v, 'f', decimals) : QStringLiteral("—");
+}
+
+QString placementText(const Placement &p)
+{
+    if (!p.up.empty())
+        return Certificate::tr("%1 up, %2 along the rail")
+            .arg(QString::fromStdString(p.up), QString::fromStdString(p.along));
+    // Rows of R are the rail's x (along) and z (up) in the fixture frame.
+    auto vec = [](const Eigen::RowVector3d &v) {
+        QStringList c;
+        for (int k = 0; k < 3; ++k) // rounded first, so no "-0.00"
+            c << fixed(std::round(v(k) * 100.0) / 100.0 + 0.0, 2);
+        return QStringLiteral("(%1)").arg(c.join(QStringLiteral(", ")));
+    };
+    return Certificate::tr("up %1, along %2").arg(vec(p.R.row(2)), vec(p.R.row(0)));
+}
+
+const TrialFit *findFit(const FitResult &f, const std::string &id)
+{
+    for (const TrialFit &t : f.trials)
+        if (t.id == id)
+            return &t;
+    return nullptr;
+}
+
+void identity(PageLayout &page, const CertificateInput &in)
+{
+    page.title(Certificate::tr("Accelerometer calibration certificate"));
+    const CoefficientsFile &c = in.coefficients;
+    const SessionInfo &s = in.session;
+    page.keyValues({
+        {Certificate::tr("Sensor"), QString::fromStdString(s.sensorId)},
+        {Certificate::tr("Raw output units"), QString::fromStdString(s.units)},
+        {Certificate::tr("Nominal scale"),
+         s.nominalScale > 0 ? Certificate::tr("%1 %2 per g")
+                                  .arg(num(s.nominalScale, 6), QString::fromStdString(s.units))
+                            : Certificate::tr("not given")},
+        {Certificate::tr("Calibrated"), c.createdUtc},
+        {Certificate::tr("Certificate issued"), in.issuedUtc.toString(Qt::ISODate)},
+        {Certificate::tr("Software"),
+         c.software == in.software || c.software.isEmpty()
+             ? in.software
+             : Certificate::tr("%1 (coefficients made by %2)").arg(in.software, c.software)},
+        {Certificate::tr("Session"), in.sessionFile},
+        {Certificate::tr("Coefficients"), in.coefficientsFile},
+    });
+    page.heading(Certificate::tr("Environment"));
+    page.keyValues(
+        {{Certificate::tr("Local gravity"), Certificate::tr("%1 m/s²").arg(num(s.gravity, 7))},
+         {Certificate::tr("Temperature"), Certificate::tr("%1 °C").arg(fixed(s.temperatureC, 1))}});
+}
+
+void method(PageLayout &page, const CertificateInput &in)
+{
+    const FitResult &f = in.refit;
+    const QJsonObject &fit = in.coefficients.fit;
+    page.heading(Certificate::tr("Method"));
+    page.paragraph(Certificate::tr(
+        "The sensor was mounted in a fixture in the placements listed below. Static trials "
+        "observe gravity; slides along the rail between two rests, measured with a caliper, "
+        "observe the scale along the rail through the double integral of the acceleration. "
+        "The model f = T·E + A·E12 + S·E2 + b (E raw output, E12 = [ExEy, EyEz, EzEx], "
+        "E2 = [Ex², Ey², Ez²], f specific force in m/s², fixture frame) is fitted by weighted "
+        "least squares; uncertainties are 1σ from the covariance."));
+    const QString methodName = fit.value(QStringLiteral("method")).toString();
+    const QString variant = fit.value(QStringLiteral("variant")).toString();
+    page.keyValues({
+        {Certificate::tr("Model"),
+         variant.isEmpty() ? QString::fromStdString(toString(in.coefficients.model.kind))
+                           : variant},
+        {Certificate::tr("Fit"),
+         methodName.isEmpty() ? Certificate::tr("not recorded") : methodName},
+        {Certificate::tr("Trials used"),
+         Certificate::tr("%1 of %2")
+             .arg(QLocale().toString(f.usedTrials))
+             .arg(QLocale().toString(static_cast<qlonglong>(in.session.trials.size())))},
+        {Certificate::tr("Condition number"), num(f.condition, 3)},
+        {Certificate::tr("Static residual (RMS)"),
+         Certificate::tr("%1 m/s²").arg(num(f.rmsStaticMps2, 3))},
+        {Certificate::tr("Displacement residual (RMS)"),
+         Certificate::tr("%1 mm").arg(num(f.rmsDisplacementMm, 3))},
+        {Certificate::tr("χ²/dof"),
+         f.dof > 0 ? Certificate::tr("%1 (%2 degrees of freedom)")
+                         .arg(fixed(f.chi2 / f.dof, 2), QLocale().toString(f.dof))
+                   : QStringLiteral("—")},
+        {Certificate::tr("Fixture precision"),
+         Certificate::tr("%1° (%2)")
+             .arg(num(f.fixturePrecisionDeg, 2), f.fixturePrecisionEstimated
+                                                     ? Certificate::tr("estimated from the data")
+                                                     : Certificate::tr("given"))},
+    });
+    const double dev = refitDeviationSigma(in);
+    if (!f.determined)
+        page.paragraph(Certificate::tr("Note: refitting this session does not determine the "
+                                       "model (%1); the residuals below are of that attempt.")
+                           .arg(QString::fromStdString(f.refusal)));
+    else if (dev > 0.01)
+        page.paragraph(Certificate::tr("Note: the coefficients differ from a refit of this "
+                                       "session by up to %1σ (they were made with other options "
+                                       "or data); the residuals below are of the refit.")
+                           .arg(num(dev, 2)));
+}
+
+void trials(PageLayout &page, const CertificateInput &in)
+{
+    page.heading(Certificate::tr("Trials"));
+    std::vector<QStringList> rows;
+    for (const Trial &t : in.session.trials) {
+        const TrialFit *f = findFit(in.refit, t.id);
+        const bool slide = t.kind == TrialKind::Slide;
+        QString status = Certificate::tr("not fitted");
+        QString staticRes = QStringLiteral("—"), dispRes = QStringLiteral("—"),
+                norm = QStringLiteral("—");
+        if (f && f->used) {
+            status = f->flagged ? Certificate::tr("flagged: over %1σ").arg(num(in.flagThreshold, 2))
+                                : Certificate::tr("used");
+            staticRes = num(f->staticResidual.norm(), 3);
+            if (slide)
+                dispRes = fixed(f->displacementResidualMm.x(), 3);
+            norm = fixed(f->normalisedResidual, 2);
+        } else if (f) {
+            status = Certificate::tr("rejected: %1").arg(QString::fromStdString(f->rejectReason));
+        }
+        rows.push_back({QString::fromStdString(t.id),
+                        slide ? Certificate::tr("slide") : Certificate::tr("static"),
+                        placementText(t.placement),
+                        Certificate::tr("%1 – %2").arg(fixed(t.tBegin, 2), fixed(t.tEnd, 2)),
+                        slide ? fixed(t.distanceMm, 2) : QStringLiteral("—"), staticRes, dispRes,
+                        norm, status});
+    }
+    page.table({Certificate::tr("Trial"), Certificate::tr("Kind"), Certificate::tr("Placement"),
+                Certificate::tr("Window (s)"), Certificate::tr("Caliper (mm)"),
+                Certificate::tr("Static |r| (m/s²)"), Certificate::tr("Displ. r (mm)"),
+                Certificate::tr("Norm. r"), Certificate::tr("Status")},
+               rows, {0.9, 0.9, 2.8, 1.7, 1.1, 1.2, 1.2, 0.9, 1.9});
+    auto chart = trialResidualChart(trialResidualBars(in.refit), in.flagThreshold);
+    page.block(70.0, [&](QPainter &p, const QRectF &r) {
+        renderChart(*chart, p, r, QSizeF(r.width() / r.height() * 280.0, 280.0));
+    });
+}
+
+QString plusMinus(double v, const std::optional<Theta> &sigma, int row, int col)
+{
+    if (!sigma)
+        return num(v, 6);
+    return Certificate::tr("%1 ± %2").arg(num(v, 6), num((*sigma)(row, col), 2));
+}
+
+void coefficientBlock(PageLayout &page, const CertificateInput &in, const QString &caption,
+                      int firstCol, const QStringList &columns)
+{
+    const SensorModel &m = in.coefficients.model;
+    page.paragraph(caption);
+    std::vector<QStringList> rows;
+    const char *const outputs[3] = {"fx", "fy", "fz"};
+    for (int r = 0; r < 3; ++r) {
+        QStringList row{QLatin1String(outputs[r])};
+        for (int c = 0; c < columns.size(); ++c)
+            row << plusMinus(m.theta(r, firstCol + c), in.coefficients.sigma, r, firstCol + c);
+        rows.push_back(row);
+    }
+    QStringList header{Certificate::tr("Output")};
+    header << columns;
+    std::vector<double> widths{0.7};
+    widths.resize(static_cast<std::size_t>(columns.size()) + 1, 2.0);
+    page.table(header, rows, widths);
+}
+
+void coefficients(PageLayout &page, const CertificateInput &in)
+{
+    page.heading(Certificate::tr("Coefficients (raw units → m/s², fixture frame), ± 1σ"));
+    if (!in.coefficients.sigma)
+        page.paragraph(Certificate::tr("The coefficients file gives no uncertainties."));
+    coefficientBlock(page, in, Certificate::tr("T: scale and misalignment (m/s² per unit)"),
+                     theta_cols::T,
+                     {QStringLiteral("Ex"), QStringLiteral("Ey"), QStringLiteral("Ez")});
+    if (in.coefficients.model.kind == ModelKind::Quadratic) {
+        coefficientBlock(page, in, Certificate::tr("A: cross-product terms (m/s² per unit²)"),
+                         theta_cols::A,
+                         {QStringLiteral("ExEy"), QStringLiteral("EyEz"), QStringLiteral("EzEx")});
+        coefficientBlock(page, in, Certificate::tr("S: quadratic terms (m/s² per unit²)"),
+                         theta_cols::S,
+                         {QStringLiteral("Ex²"), QStringLiteral("Ey²"), QStringLiteral("Ez²")});
+    } else {
+        page.paragraph(Certificate::tr("Linear model: A and S are zero."));
+    }
+    coefficientBlock(page, in, Certificate::tr("b: bias (m/s²)"), theta_cols::b,
+                     {Certificate::tr("bias")});
+}
+
+void undetermined(PageLayout &page, const CertificateInput &in)
+{
+    page.heading(Certificate::tr("What the trials do not determine"));
+    if (in.refit.undetermined.empty()) {
+        page.paragraph(Certificate::tr("These trials determine every parameter of the model "
+                                       "that was fitted."));
+    } else {
+        std::vector<QStringList> rows;
+        for (const Undetermined &u : in.refit.undetermined)
+            rows.push_back({QString::fromStdString(u.what), QString::fromStdString(u.why),
+                            QString::fromStdString(u.advice)});
+        page.table(
+            {Certificate::tr("Parameters"), Certificate::tr("Why"), Certificate::tr("What to add")},
+            rows, {1.2, 2.0, 2.0});
+    }
+    for (const std::string &n : in.refit.notes)
+        page.paragraph(Certificate::tr("Note: %1").arg(QString::fromStdString(n)));
+}
+
+void verification(PageLayout &page, const CertificateInput &in)
+{
+    page.heading(Certificate::tr("Verification against the table"));
+    if (!in.verification) {
+        page.paragraph(Certificate::tr("The session has no verification run; this certificate "
+                                       "contains no comparison with a table."));
+        return;
+    }
+    const CertificateVerification &v = *in.verification;
+    page.paragraph(
+        Certificate::tr("Reference %1: %2 samples from %3 s to %4 s.")
+            .arg(v.reference, QLocale().toString(v.samples), fixed(v.tBegin, 2), fixed(v.tEnd, 2)) +
+        (in.nnFile.isEmpty() ? QString() : Certificate::tr(" MLP model: %1.").arg(in.nnFile)));
+    std::vector<QStringList> rows;
+    for (const VerificationRow &r : v.rows) {
+        QStringList row{r.comparison};
+        for (int k = 0; k < 3; ++k)
+            row << num(r.mse(k), 3);
+        for (int k = 0; k < 3; ++k)
+            row << num(r.rms(k), 3);
+        for (int k = 0; k < 3; ++k)
+            row << fixed(r.r(k), 4);
+        row << fixed(r.rOverall, 4);
+        rows.push_back(row);
+    }
+    page.table({Certificate::tr("Comparison"), Certificate::tr("MSE x (m/s²)²"),
+                Certificate::tr("MSE y (m/s²)²"), Certificate::tr("MSE z (m/s²)²"),
+                Certificate::tr("RMS x (m/s²)"), Certificate::tr("RMS y (m/s²)"),
+                Certificate::tr("RMS z (m/s²)"), Certificate::tr("R x"), Certificate::tr("R y"),
+                Certificate::tr("R z"), Certificate::tr("R all")},
+               rows, {2.4, 1, 1, 1, 1, 1, 1, 0.9, 0.9, 0.9, 0.9});
+    for (int axis = 0; axis < 3; ++axis) {
+        auto chart = verificationOverlayChart(axis, v.t, v.axes[static_cast<std::size_t>(axis)]);
+        page.block(62.0, [&](QPainter &p, const QRectF &r) {
+            renderChart(*chart, p, r, QSizeF(r.width() / r.height() * 250.0, 250.0));
+        });
+    }
+}
+
+} // namespace
+
+double refitDeviationSigma(const CertificateInput &in)
+{
+    if (!in.refit.determined)
+        return std::numeric_limits<double>::infinity();
+    const Theta &sigma = in.coefficients.sigma ? *in.coefficients.sigma : in.refit.sigma;
+    const Theta diff = in.coefficients.model.theta - in.refit.model.theta;
+    double worst = 0.0;
+    for (int c = 0; c < 10; ++c)
+        for (int r = 0; r < 3; ++r) {
+            if (diff(r, c) == 0.0)
+                continue;
+            worst = std::max(worst, sigma(r, c) > 0.0 ? std::abs(diff(r, c)) / sigma(r, c)
+                                                      : std::numeric_limits<double>::infinity());
+        }
+    return worst;
+}
+
+bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QString &error)
+{
+    QSaveFile file(fileName);
+    if (!file.open(QIODevice::WriteOnly)) {
+        error = fileName + QStringLiteral(": ") + file.errorString();
+        return false;
+    }
+    {
+        QPdfWriter writer(&file);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setPageMargins(QMarginsF(15, 15, 15, 12), QPageLayout::Millimeter);
+        writer.setResolution(300);
+        writer.setTitle(Certificate::tr("Calibration certificate %1")
+                            .arg(QString::fromStdString(in.session.sensorId)));
+        writer.setCreator(in.software);
+        QPainter painter;
+        if (!painter.begin(&writer)) {
+            error = fileName + QStringLiteral(": cannot start the PDF");
+            return false;
+        }
+        const bool rtl = QGuiApplication::layoutDirection() == Qt::RightToLeft;
+        PageLayout page(writer, painter, rtl,
+                        Certificate::tr("AccelCal calibration certificate · sensor %1 · page %2")
+                            .arg(QString::fromStdString(in.session.sensorId)));
+        identity(page, in);
+        method(page, in);
+        trials(page, in);
+        coefficients(page, in);
+        undetermined(page, in);
+        verification(page, in);
+        painter.end();
+    }
+    if (!file.commit()) {
+        error = fileName + QStringLiteral(": ") + file.errorString();
+        return false;
+    }
+    return true;
+}
+
+} // namespace accelcal::ui

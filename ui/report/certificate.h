@@ -1,0 +1,69 @@
+#pragma once
+/// \file certificate.h
+/// The calibration certificate (PDF): who and what was calibrated, when, with which software
+/// and environment, the method and every trial with its residual, the coefficients with 1σ,
+/// what the trials do not determine, the verification against the table (when the session has
+/// one) and the charts of ui/charts. Text goes through tr(): the certificate comes out in the
+/// installed language (Persian is laid out right to left, numbers in the locale's digits).
+
+#include "core/calib/estimator.h"
+#include "core/formats/coefficients_json.h"
+#include "core/model/session.h"
+#include "ui/charts/charts.h"
+
+#include <QDateTime>
+#include <QString>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace accelcal::ui {
+
+/// One row of the verification table: a comparison (e.g. slide calibration vs table reference)
+/// with its per-axis MSE ((m/s²)²), RMS (m/s²) and correlation R; NaN R means undefined.
+struct VerificationRow
+{
+    QString comparison;
+    Vec3 mse = Vec3::Zero();
+    Vec3 rms = Vec3::Zero();
+    Vec3 r = Vec3::Zero();
+    double rOverall = 0.0;
+};
+
+struct CertificateVerification
+{
+    QString reference;     ///< the reference file
+    long long samples = 0; ///< samples in the run
+    double tBegin = 0.0, tEnd = 0.0;
+    std::vector<VerificationRow> rows;
+    std::vector<double> t;                         ///< s, for the overlay charts
+    std::array<std::vector<OverlayCurve>, 3> axes; ///< per axis: reference first, then outputs
+};
+
+struct CertificateInput
+{
+    SessionInfo session;
+    QString sessionFile;
+    CoefficientsFile coefficients;
+    QString coefficientsFile;
+    /// fitSession() of the session with the coefficients' model: per-trial residuals and
+    /// what is undetermined.
+    FitResult refit;
+    double flagThreshold = 3.0;
+    QString nnFile; ///< the MLP used in the verification, if any
+    std::optional<CertificateVerification> verification;
+    QDateTime issuedUtc;
+    QString software; ///< "accelcal 0.1.0"
+};
+
+/// Largest |Θ_file − Θ_refit| / σ over the free entries (σ from the file, else the refit's);
+/// 0 when they agree, +inf when the refit is not determined. Says whether the residuals of the
+/// refit describe the coefficients printed.
+double refitDeviationSigma(const CertificateInput &in);
+
+/// Writes the certificate to `fileName` (atomically). Precondition: a QApplication exists.
+/// Returns false with `error` ("file: reason") when the file cannot be written.
+bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QString &error);
+
+} // namespace accelcal::ui
