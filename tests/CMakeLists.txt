@@ -35,6 +35,7 @@ accelcal_test(static_fit_cli accelcal_qtio)
 accelcal_test(allan accelcal_core)
 accelcal_test(noise_cli accelcal_qtio)
 accelcal_test(export_c accelcal_qtio)
+accelcal_test(report accelcal_report accelcal_i18n)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

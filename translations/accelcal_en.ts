@@ -398,5 +398,9 @@
         <source>f%1 (m/s²)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>trials %1 to %2, in the order of the trial table</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

@@ -398,5 +398,9 @@
         <source>f%1 (m/s²)</source>
         <translation>f%1 (m/s²)</translation>
     </message>
+    <message>
+        <source>trials %1 to %2, in the order of the trial table</source>
+        <translation>آزمون‌های %1 تا %2، به ترتیب جدول آزمون‌ها</translation>
+    </message>
 </context>
 </TS>

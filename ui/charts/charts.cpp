@@ -93,7 +93,14 @@ std::unique_ptr<QChart> trialResidualChart(const std::vector<TrialResidualBar> &
 
     auto *x = new QBarCategoryAxis;
     x->append(categories);
-    x->setLabelsAngle(categories.size() > 12 ? -90 : 0);
+    if (categories.size() > 24) { // too many to label: say which bars are which instead
+        x->setLabelsVisible(false);
+        chart->setTitle(chart->title() + QStringLiteral(": ") +
+                        ChartText::tr("trials %1 to %2, in the order of the trial table")
+                            .arg(categories.front(), categories.back()));
+    } else {
+        x->setLabelsAngle(categories.size() > 12 ? -90 : 0);
+    }
     auto *y = new QValueAxis;
     y->setRange(0.0, top * 1.1);
     y->applyNiceNumbers();

@@ -184,6 +184,7 @@ void coefficientBlock(PageLayout &page, const CertificateInput &in, const QStrin
                       int firstCol, const QStringList &columns)
 {
     const SensorModel &m = in.coefficients.model;
+    page.need(30.0);
     page.paragraph(caption);
     std::vector<QStringList> rows;
     const char *const outputs[3] = {"fx", "fy", "fz"};

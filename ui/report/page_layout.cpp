@@ -185,3 +185,12 @@ void PageLayout::space(double mm)
 }
 
 } // namespace accelcal::ui
+
+namespace accelcal::ui {
+
+void PageLayout::need(double mm)
+{
+    ensure(px(mm));
+}
+
+} // namespace accelcal::ui

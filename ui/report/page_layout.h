@@ -33,6 +33,8 @@ public:
     /// Calls draw(painter, rect) for a block `heightMm` high and the full text width.
     void block(double heightMm, const std::function<void(QPainter &, const QRectF &)> &draw);
     void space(double mm);
+    /// Starts a new page unless `mm` of height are left (keeps a caption with its table).
+    void need(double mm);
 
     int pages() const { return m_page; }
 

@@ -1,0 +1,353 @@
+// The calibration certificate: rendered through the CLI as a user does (English and Persian),
+// checked page by page with pdftotext against `accelcal fit --json`, rasterised with pdftoppm;
+// the verification section from given metrics; the chart builders; the language choice; and
+// every bad input of `accelcal report`.
+#include "core/formats/session_json.h"
+#include "support/cli_runner.h"
+#include "ui/charts/charts.h"
+#include "ui/i18n/language.h"
+#include "ui/report/certificate.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QBarCategoryAxis>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLineSeries>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace accelcal;
+using namespace accelcal::test;
+
+namespace {
+
+int shell(const std::string &cmd)
+{
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+/// pdftotext of the whole file, NFKC-normalised (Arabic presentation forms → letters) and
+/// without the bidi embedding marks pdftotext adds.
+QString pdfText(const std::string &pdf)
+{
+    const std::string txt = pdf + ".txt";
+    EXPECT_EQ(shell("pdftotext '" + pdf + "' '" + txt + "'"), 0);
+    QString s = QString::fromStdString(readText(txt)).normalized(QString::NormalizationForm_KC);
+    s.remove(QRegularExpression(QStringLiteral("[\\x{200E}\\x{200F}\\x{202A}-\\x{202E}]")));
+    return s;
+}
+
+/// `text` (from pdfText) contains `s`, normalised the same way (so "m/s²" matches "m/s2").
+bool has(const QString &text, const QString &s)
+{
+    return text.contains(s.normalized(QString::NormalizationForm_KC));
+}
+
+int pdfPages(const std::string &pdf)
+{
+    const QString text = pdfText(pdf);
+    return static_cast<int>(text.count(QLatin1Char('\f')));
+}
+
+struct Campaign
+{
+    std::string dir, session, coefficients;
+    QJsonObject fit; ///< accelcal fit --json
+};
+
+const Campaign &campaign()
+{
+    static Campaign c = [] {
+        Campaign k;
+        k.dir = std::string(ACCELCAL_TEST_TMP) + "/report-campaign";
+        k.session = k.dir + "/session.json";
+        k.coefficients = k.dir + "/C.json";
+        EXPECT_EQ(runCli({"simulate", "--out", k.dir, "--seed", "5"}).exitCode, 0);
+        EXPECT_EQ(runCli({"fit", k.session, "-o", k.coefficients}).exitCode, 0);
+        const CliResult j = runCli({"fit", k.session, "--json"});
+        k.fit = QJsonDocument::fromJson(QByteArray::fromStdString(j.out)).object();
+        return k;
+    }();
+    return c;
+}
+
+} // namespace
+
+TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
+{
+    const Campaign &c = campaign();
+    const std::string pdf = scratchDir() + "/report.pdf";
+    const CliResult r =
+        runCli({"report", c.session, "--coefficients", c.coefficients, "-o", pdf, "--lang", "en"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QString text = pdfText(pdf);
+    const int pages = pdfPages(pdf);
+    EXPECT_GE(pages, 4);
+    EXPECT_LE(pages, 8);
+    for (const char *s :
+         {"Accelerometer calibration certificate", "SIM-0001", "accelcal " ACCELCAL_VERSION,
+          "Environment", "9.80665 m/s²", "23.0 °C", "Method", "slide+static", "Trials",
+          "Coefficients (raw units → m/s², fixture frame), ± 1σ",
+          "What the trials do not determine", "Verification against the table",
+          "Normalised residual per trial", "page 1", "session.json", "C.json"})
+        EXPECT_TRUE(has(text, QString::fromUtf8(s))) << s;
+    // Every trial, with the normalised residual `fit --json` reports, to the 2 decimals printed.
+    const QJsonArray trials = c.fit.value(QStringLiteral("trials")).toArray();
+    ASSERT_GT(trials.size(), 10);
+    for (const QJsonValue &v : trials) {
+        const QJsonObject t = v.toObject();
+        EXPECT_TRUE(text.contains(t.value(QStringLiteral("id")).toString()));
+        const QString norm =
+            QString::number(t.value(QStringLiteral("normalised_residual")).toDouble(), 'f', 2);
+        EXPECT_TRUE(text.contains(norm)) << norm.toStdString();
+    }
+    // T[x,x] ± σ as in the coefficients file, 6 and 2 significant digits.
+    const QJsonObject coeffs = c.fit.value(QStringLiteral("coefficients")).toObject();
+    const double txx = coeffs.value(QStringLiteral("T")).toArray()[0].toArray()[0].toDouble();
+    const double sxx = coeffs.value(QStringLiteral("sigma"))
+                           .toObject()
+                           .value(QStringLiteral("T"))
+                           .toArray()[0]
+                           .toArray()[0]
+                           .toDouble();
+    const QString cell =
+        QStringLiteral("%1 ± %2").arg(QLocale(QLocale::English).toString(txx, 'g', 6),
+                                      QLocale(QLocale::English).toString(sxx, 'g', 2));
+    EXPECT_TRUE(has(text, cell)) << cell.toStdString();
+    // What the estimator says is undetermined appears in words.
+    for (const QJsonValue &u : c.fit.value(QStringLiteral("undetermined")).toArray())
+        EXPECT_TRUE(has(text, u.toObject().value(QStringLiteral("what")).toString().left(12)));
+
+    // A rasterised page: A4 at 50 dpi, with ink on it (text and the residual chart's bars).
+    ASSERT_EQ(shell("pdftoppm -r 50 -png -f 1 -l 1 '" + pdf + "' '" + scratchDir() + "/page'"), 0);
+    QImage page(QString::fromStdString(scratchDir() + "/page-1.png"));
+    ASSERT_FALSE(page.isNull());
+    EXPECT_NEAR(page.width(), 413, 2); // 210 mm
+    EXPECT_NEAR(page.height(), 585, 2);
+    long dark = 0;
+    for (int y = 0; y < page.height(); ++y)
+        for (int x = 0; x < page.width(); ++x)
+            dark += qGray(page.pixel(x, y)) < 128;
+    EXPECT_GT(dark, 2000);
+}
+
+TEST(Report, PersianCertificateIsTranslatedWithPersianDigits)
+{
+    const Campaign &c = campaign();
+    const std::string pdf = scratchDir() + "/fa.pdf";
+    const CliResult r =
+        runCli({"report", c.session, "--coefficients", c.coefficients, "-o", pdf, "--lang", "fa"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QString text = pdfText(pdf);
+    for (const char *s : {"گواهی", "کالیبراسیون", "حسگر", "شرایط محیطی", "آزمون‌ها",
+                          "ضرایب", "راستی‌آزمایی", "لغزش", "ایستا"})
+        EXPECT_TRUE(has(text, QString::fromUtf8(s).remove(QChar(0x200C)).left(4))) << s;
+    EXPECT_FALSE(text.contains(QStringLiteral("Accelerometer calibration certificate")));
+    // Numbers through QLocale: the 60 trials used are "۶۰", the temperature "۲۳٫۰".
+    EXPECT_TRUE(text.contains(QString::fromUtf8("۲۳٫۰"))) << text.left(400).toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("23.0 °C")));
+}
+
+TEST(Report, BadInputIsRefusedWithTheReason)
+{
+    const Campaign &c = campaign();
+    const std::string dir = scratchDir();
+    CliResult r = runCli({"report", c.session, "-o", dir + "/x.pdf"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("accelcal report: --coefficients C.json is required"), std::string::npos)
+        << r.err;
+    r = runCli({"report", c.session, "--coefficients", c.coefficients});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("-o report.pdf is required"), std::string::npos) << r.err;
+    r = runCli(
+        {"report", dir + "/none.json", "--coefficients", c.coefficients, "-o", dir + "/x.pdf"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("none.json"), std::string::npos) << r.err;
+    writeText(dir + "/torn.json", "{\"format\": \"accelcal-coefficients\", \"vers");
+    r = runCli({"report", c.session, "--coefficients", dir + "/torn.json", "-o", dir + "/x.pdf"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("torn.json:1:"), std::string::npos) << r.err;
+    // Coefficients of another sensor do not certify this one.
+    QJsonObject other =
+        QJsonDocument::fromJson(QByteArray::fromStdString(readText(c.coefficients))).object();
+    QJsonObject sensor = other.value(QStringLiteral("sensor")).toObject();
+    sensor[QStringLiteral("id")] = QStringLiteral("OTHER-7");
+    other[QStringLiteral("sensor")] = sensor;
+    writeText(dir + "/other.json", QJsonDocument(other).toJson().toStdString());
+    r = runCli({"report", c.session, "--coefficients", dir + "/other.json", "-o", dir + "/x.pdf"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("is for sensor 'OTHER-7' but the session is of 'SIM-0001'"),
+              std::string::npos)
+        << r.err;
+    r = runCli({"report", c.session, "--coefficients", c.coefficients, "-o", dir + "/x.pdf",
+                "--lang", "xx"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--lang 'xx': no such translation (available: en, fa)"), std::string::npos)
+        << r.err;
+    r = runCli(
+        {"report", c.session, "--coefficients", c.coefficients, "-o", dir + "/no/such/dir/x.pdf"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("no/such/dir/x.pdf"), std::string::npos) << r.err;
+}
+
+namespace {
+
+ui::CertificateInput certificateInput()
+{
+    const Campaign &c = campaign();
+    const LoadedSession s = loadSession(QString::fromStdString(c.session));
+    ui::CertificateInput in;
+    in.session = s.info;
+    in.sessionFile = QStringLiteral("session.json");
+    in.coefficients = readCoefficientsFile(QString::fromStdString(c.coefficients));
+    in.coefficientsFile = QStringLiteral("C.json");
+    in.refit = fitSession(s.info, s.samples, FitOptions{});
+    in.issuedUtc = QDateTime(QDate(2026, 12, 12), QTime(10, 0), Qt::UTC);
+    in.software = QStringLiteral("accelcal test");
+    return in;
+}
+
+} // namespace
+
+TEST(Report, VerificationSectionShowsTheMetricsAndOverlays)
+{
+    ui::installLanguage(QStringLiteral("en"));
+    ui::CertificateInput in = certificateInput();
+    ui::CertificateVerification v;
+    v.reference = QStringLiteral("verification_reference.csv");
+    v.samples = 3000;
+    v.tBegin = 200.0;
+    v.tEnd = 230.0;
+    ui::VerificationRow row{QStringLiteral("slide_vs_reference"), Vec3(0.00145, 0.00576, 0.0315),
+                            Vec3(0.0381, 0.0759, 0.177), Vec3(0.9991, 0.9972, 0.98), 0.979};
+    v.rows.push_back(row);
+    for (int i = 0; i < 3000; ++i)
+        v.t.push_back(200.0 + i * 0.01);
+    for (std::size_t a = 0; a < 3; ++a) {
+        ui::OverlayCurve ref{QStringLiteral("table reference"), {}},
+            cal{QStringLiteral("slide"), {}};
+        for (double t : v.t) {
+            ref.values.push_back(std::sin(t) + (a == 2 ? 9.8 : 0.0));
+            cal.values.push_back(ref.values.back() + 0.01 * std::cos(7 * t));
+        }
+        v.axes[a] = {ref, cal};
+    }
+    in.verification = v;
+    const std::string pdf = scratchDir() + "/verified.pdf";
+    QString error;
+    ASSERT_TRUE(ui::writeCertificatePdf(in, QString::fromStdString(pdf), error))
+        << error.toStdString();
+    const QString text = pdfText(pdf);
+    for (const char *s :
+         {"verification_reference.csv", "3,000 samples from 200.00 s to 230.00 s",
+          "slide_vs_reference", "0.00145", "0.00576", "0.0315", "0.0381", "0.9991", "0.9790",
+          "Verification run, axis x", "Verification run, axis z", "table reference"})
+        EXPECT_TRUE(has(text, QString::fromUtf8(s))) << s;
+    EXPECT_FALSE(text.contains(QStringLiteral("has no verification run")));
+    EXPECT_DOUBLE_EQ(ui::refitDeviationSigma(in), 0.0); // the file is this session's fit
+}
+
+TEST(Report, RefitDeviationIsMeasuredInSigma)
+{
+    ui::CertificateInput in = certificateInput();
+    ASSERT_TRUE(in.coefficients.sigma.has_value());
+    in.coefficients.model.theta(1, theta_cols::b) +=
+        2.5 * (*in.coefficients.sigma)(1, theta_cols::b);
+    EXPECT_NEAR(ui::refitDeviationSigma(in), 2.5, 1e-9);
+    in.refit.determined = false;
+    EXPECT_TRUE(std::isinf(ui::refitDeviationSigma(in)));
+}
+
+TEST(Charts, MinMaxDecimationKeepsPeaksAndOrder)
+{
+    std::vector<double> v(10000, 0.0);
+    v[1234] = 5.0;
+    v[8765] = -7.0;
+    const auto keep = ui::minMaxDecimation(v, 200);
+    EXPECT_LE(keep.size(), 200u);
+    EXPECT_TRUE(std::is_sorted(keep.begin(), keep.end()));
+    EXPECT_NE(std::find(keep.begin(), keep.end(), 1234u), keep.end());
+    EXPECT_NE(std::find(keep.begin(), keep.end(), 8765u), keep.end());
+    EXPECT_EQ(ui::minMaxDecimation(std::vector<double>(50, 1.0), 200).size(), 50u);
+    EXPECT_TRUE(ui::minMaxDecimation({}, 200).empty());
+}
+
+TEST(Charts, ResidualChartHasOneCategoryPerUsedTrial)
+{
+    const std::vector<ui::TrialResidualBar> bars{{QStringLiteral("s01"), true, false, 0.8},
+                                                 {QStringLiteral("p01"), false, false, 1.1},
+                                                 {QStringLiteral("s02"), true, true, 4.2}};
+    auto chart = ui::trialResidualChart(bars, 3.0);
+    const auto axes = chart->axes(Qt::Horizontal);
+    ASSERT_EQ(axes.size(), 1);
+    auto *x = qobject_cast<QBarCategoryAxis *>(axes.front());
+    ASSERT_NE(x, nullptr);
+    EXPECT_EQ(x->categories(), (QStringList{"s01", "p01", "s02"}));
+    EXPECT_EQ(chart->layoutDirection(), Qt::LeftToRight);
+    auto empty = ui::trialResidualChart({}, 3.0);
+    EXPECT_TRUE(empty->title().contains(QStringLiteral("no trial")));
+    // The fit's bars are its used trials, in order.
+    const auto fromFit = ui::trialResidualBars(certificateInput().refit);
+    EXPECT_EQ(fromFit.size(), static_cast<std::size_t>(certificateInput().refit.usedTrials));
+}
+
+TEST(Charts, OverlayChartIsDecimatedPerCurve)
+{
+    std::vector<double> t(5000);
+    std::vector<double> a(5000), b(5000);
+    for (int i = 0; i < 5000; ++i) {
+        t[static_cast<std::size_t>(i)] = i * 0.01;
+        a[static_cast<std::size_t>(i)] = std::sin(i * 0.01);
+        b[static_cast<std::size_t>(i)] = std::cos(i * 0.01);
+    }
+    auto chart = ui::verificationOverlayChart(
+        1, t, {{QStringLiteral("ref"), a}, {QStringLiteral("cal"), b}}, 400);
+    ASSERT_EQ(chart->series().size(), 2);
+    for (QAbstractSeries *s : chart->series()) {
+        const auto *line = qobject_cast<QLineSeries *>(s);
+        ASSERT_NE(line, nullptr);
+        EXPECT_LE(line->count(), 400);
+        EXPECT_GE(line->count(), 300);
+    }
+    EXPECT_TRUE(chart->title().endsWith(QStringLiteral("axis y")));
+}
+
+TEST(Language, ChoiceFromEnvironmentAndInstall)
+{
+    EXPECT_EQ(ui::availableLanguages(), (QStringList{"en", "fa"}));
+    qputenv("ACCELCAL_LANG", "fa_IR.UTF-8");
+    EXPECT_EQ(ui::chosenLanguage(), QStringLiteral("fa"));
+    qputenv("ACCELCAL_LANG", "de");
+    QString note;
+    const QString fallback = ui::chosenLanguage(&note);
+    EXPECT_TRUE(fallback == QStringLiteral("en") || fallback == QStringLiteral("fa"));
+    EXPECT_TRUE(note.contains(QStringLiteral("ACCELCAL_LANG asks for 'de'"))) << note.toStdString();
+    qunsetenv("ACCELCAL_LANG");
+
+    ASSERT_TRUE(ui::installLanguage(QStringLiteral("fa")));
+    EXPECT_EQ(QGuiApplication::layoutDirection(), Qt::RightToLeft);
+    EXPECT_EQ(QLocale().toString(23), QString::fromUtf8("۲۳"));
+    EXPECT_EQ(QCoreApplication::translate("Certificate", "Sensor"), QString::fromUtf8("حسگر"));
+    EXPECT_FALSE(ui::installLanguage(QStringLiteral("xx")));
+    EXPECT_EQ(ui::currentLanguage(), QStringLiteral("fa"));
+    ASSERT_TRUE(ui::installLanguage(QStringLiteral("en")));
+    EXPECT_EQ(QGuiApplication::layoutDirection(), Qt::LeftToRight);
+    EXPECT_EQ(QCoreApplication::translate("Certificate", "Sensor"), QStringLiteral("Sensor"));
+    EXPECT_EQ(QLocale().toString(23), QStringLiteral("23"));
+}
+
+int main(int argc, char **argv)
+{
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
