@@ -20,8 +20,8 @@ struct Verb
     QString name;
     QString summary;
     std::function<int(const QStringList &args)> run;
-    /// The verb paints (fonts, charts, PDF): main() creates a QApplication instead of a
-    /// QCoreApplication, on the offscreen platform when there is no display.
+    /// The verb paints (fonts, charts, PDF) but opens no window: main() creates a QApplication
+    /// instead of a QCoreApplication, on the offscreen platform unless QT_QPA_PLATFORM is set.
     bool needsGui = false;
 };
 

@@ -1,32 +1,14 @@
 // accelcal report: the calibration certificate (PDF) of a session and its coefficients.
 #include "app/cli.h"
-#include "core/calib/estimator.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/session_json.h"
 #include "core/io/input_error.h"
 #include "ui/i18n/language.h"
 #include "ui/report/certificate.h"
-
-#include <QDateTime>
-#include <QFileInfo>
 
 using namespace accelcal;
 
 namespace {
 
 const QString kVerb = QStringLiteral("report");
-
-/// fitSession with the coefficients' model: Auto first (the choice `fit` makes by default),
-/// then the file's kind explicitly if Auto chose another.
-FitResult refit(const LoadedSession &s, const CoefficientsFile &c)
-{
-    FitOptions opt;
-    FitResult f = fitSession(s.info, s.samples, opt);
-    if (f.determined && f.model.kind == c.model.kind)
-        return f;
-    opt.model = c.model.kind == ModelKind::Linear ? ModelChoice::Linear : ModelChoice::Quadratic;
-    return fitSession(s.info, s.samples, opt);
-}
 
 int run(const QStringList &args)
 {
@@ -64,26 +46,11 @@ int run(const QStringList &args)
     const QString manifest = p.positionalArguments().front();
     const QString coefficients = p.value(QStringLiteral("coefficients"));
     ui::CertificateInput in;
-    LoadedSession session;
     try {
-        session = loadSession(manifest);
-        in.coefficients = readCoefficientsFile(coefficients);
+        in = ui::loadCertificateInput(manifest, coefficients);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }
-    if (!in.coefficients.sensorId.isEmpty() &&
-        in.coefficients.sensorId.toStdString() != session.info.sensorId)
-        return cli::fail(kVerb,
-                         QStringLiteral("%1 is for sensor '%2' but the session is of '%3'")
-                             .arg(coefficients, in.coefficients.sensorId,
-                                  QString::fromStdString(session.info.sensorId)),
-                         cli::BadInput);
-    in.session = session.info;
-    in.sessionFile = QFileInfo(manifest).fileName();
-    in.coefficientsFile = QFileInfo(coefficients).fileName();
-    in.refit = refit(session, in.coefficients);
-    in.issuedUtc = QDateTime::currentDateTimeUtc();
-    in.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
     QString error;
     if (!ui::writeCertificatePdf(in, p.value(QStringLiteral("output")), error))
         return cli::fail(kVerb, error, cli::Failure);

@@ -33,12 +33,12 @@ QString usage()
     return text;
 }
 
-/// A verb that paints gets a QApplication, on the offscreen platform when no display is
-/// around, and speaks the chosen language (ui/i18n/language.h).
+/// A verb that paints gets a QApplication and speaks the chosen language (ui/i18n/language.h).
+/// It opens no window, so it uses the offscreen platform unless QT_QPA_PLATFORM says otherwise:
+/// it works the same over ssh, in CI and with a dead $DISPLAY.
 int runGuiVerb(const cli::Verb &verb, int argc, char **argv)
 {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
-        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("accelcal"));

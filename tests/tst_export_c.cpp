@@ -69,7 +69,8 @@ int shell(const std::string &cmd)
 /// A C program including `headers` (with `real` as the precision) that prints `<prefix>_apply`
 /// of every raw vector, one "fx fy fz" line each; compiled with cc and run. Returns its stdout.
 std::string compileAndRun(const std::vector<std::pair<std::string, std::string>> &headers,
-                          const std::string &real, const std::string &tag)
+                          const std::string &real, const std::string &tag,
+                          const std::string &compiler = "cc -std=c99")
 {
     const std::string dir = scratchDir();
     std::ostringstream c;
@@ -92,8 +93,8 @@ std::string compileAndRun(const std::vector<std::pair<std::string, std::string>>
     c << "    }\n    return 0;\n}\n";
     const std::string src = dir + "/" + tag + ".c", exe = dir + "/" + tag, out = exe + ".out";
     writeText(src, c.str());
-    const std::string flags = "-std=c99 -pedantic -Wall -Wextra -Werror -Wshadow -Wcast-qual";
-    EXPECT_EQ(shell("cc " + flags + " -I'" + dir + "' -o '" + exe + "' '" + src + "' -lm 2>'" +
+    const std::string flags = " -pedantic -Wall -Wextra -Werror -Wshadow -Wcast-qual";
+    EXPECT_EQ(shell(compiler + flags + " -I'" + dir + "' -o '" + exe + "' '" + src + "' -lm 2>'" +
                     exe + ".log'"),
               0)
         << readText(exe + ".log");
@@ -136,6 +137,10 @@ TEST(ExportC, QuadraticHeaderMatchesSensorModelInDoubleAndFloat)
     expectMatches(compileAndRun({{"coeffs.h", "accelcal"}}, "double", "dbl"), {m}, 1e-13);
     // float: 24-bit mantissa, the E² terms reach 1e9 counts², the sum ~10 m/s².
     expectMatches(compileAndRun({{"coeffs.h", "accelcal"}}, "float", "flt"), {m}, 2e-6);
+    // Arduino and other firmware builds compile it as C++.
+    expectMatches(
+        compileAndRun({{"coeffs.h", "accelcal"}}, "float", "cxx", "c++ -x c++ -std=c++11"), {m},
+        2e-6);
 }
 
 TEST(ExportC, LinearHeaderLeavesOutAAndS)

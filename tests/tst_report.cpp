@@ -184,7 +184,8 @@ TEST(Report, BadInputIsRefusedWithTheReason)
     writeText(dir + "/other.json", QJsonDocument(other).toJson().toStdString());
     r = runCli({"report", c.session, "--coefficients", dir + "/other.json", "-o", dir + "/x.pdf"});
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("is for sensor 'OTHER-7' but the session is of 'SIM-0001'"),
+    EXPECT_NE(r.err.find("other.json: sensor.id: these coefficients are for sensor 'OTHER-7' but "
+                         "the session is of 'SIM-0001'"),
               std::string::npos)
         << r.err;
     r = runCli({"report", c.session, "--coefficients", c.coefficients, "-o", dir + "/x.pdf",
@@ -203,15 +204,11 @@ namespace {
 ui::CertificateInput certificateInput()
 {
     const Campaign &c = campaign();
-    const LoadedSession s = loadSession(QString::fromStdString(c.session));
-    ui::CertificateInput in;
-    in.session = s.info;
-    in.sessionFile = QStringLiteral("session.json");
-    in.coefficients = readCoefficientsFile(QString::fromStdString(c.coefficients));
-    in.coefficientsFile = QStringLiteral("C.json");
-    in.refit = fitSession(s.info, s.samples, FitOptions{});
+    ui::CertificateInput in = ui::loadCertificateInput(QString::fromStdString(c.session),
+                                                       QString::fromStdString(c.coefficients));
+    EXPECT_EQ(in.sessionFile, QStringLiteral("session.json"));
+    EXPECT_TRUE(in.refit.determined);
     in.issuedUtc = QDateTime(QDate(2026, 12, 12), QTime(10, 0), Qt::UTC);
-    in.software = QStringLiteral("accelcal test");
     return in;
 }
 

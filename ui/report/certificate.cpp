@@ -2,7 +2,11 @@
 
 #include "ui/report/page_layout.h"
 
+#include "core/formats/session_json.h"
+#include "core/io/input_error.h"
+
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QJsonValue>
 #include <QLocale>
@@ -282,6 +286,32 @@ void verification(PageLayout &page, const CertificateInput &in)
 }
 
 } // namespace
+
+CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath)
+{
+    CertificateInput in;
+    const LoadedSession session = loadSession(sessionPath);
+    in.coefficients = readCoefficientsFile(coefficientsPath);
+    const std::string id = in.coefficients.sensorId.toStdString();
+    if (!id.empty() && id != session.info.sensorId)
+        throw InputError(coefficientsPath.toStdString(),
+                         "sensor.id: these coefficients are for sensor '" + id +
+                             "' but the session is of '" + session.info.sensorId + "'");
+    in.session = session.info;
+    in.sessionFile = QFileInfo(sessionPath).fileName();
+    in.coefficientsFile = QFileInfo(coefficientsPath).fileName();
+    FitOptions opt;
+    in.refit = fitSession(session.info, session.samples, opt);
+    if (!in.refit.determined || in.refit.model.kind != in.coefficients.model.kind) {
+        opt.model = in.coefficients.model.kind == ModelKind::Linear ? ModelChoice::Linear
+                                                                    : ModelChoice::Quadratic;
+        in.refit = fitSession(session.info, session.samples, opt);
+    }
+    in.flagThreshold = opt.flagThreshold;
+    in.issuedUtc = QDateTime::currentDateTimeUtc();
+    in.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    return in;
+}
 
 double refitDeviationSigma(const CertificateInput &in)
 {

@@ -57,6 +57,13 @@ struct CertificateInput
     QString software; ///< "accelcal 0.1.0"
 };
 
+/// Everything the certificate needs from a session manifest and a coefficients file: loads
+/// both, checks they are of the same sensor, and refits the session with the coefficients'
+/// model (Auto first, as `accelcal fit` does, then the file's kind if Auto chose another).
+/// Throws InputError naming the file. The GUI's "certificate" button and `accelcal report` both
+/// use it. issuedUtc is now, software this build.
+CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath);
+
 /// Largest |Θ_file − Θ_refit| / σ over the free entries (σ from the file, else the refit's);
 /// 0 when they agree, +inf when the refit is not determined. Says whether the residuals of the
 /// refit describe the coefficients printed.
