@@ -62,7 +62,10 @@ struct CertificateInput
 /// model (Auto first, as `accelcal fit` does, then the file's kind if Auto chose another).
 /// Throws InputError naming the file. The GUI's "certificate" button and `accelcal report` both
 /// use it. issuedUtc is now, software this build.
-CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath);
+/// When the session has a verification run, it is compared with the table reference per axis
+/// (MSE, RMS, R: core/verify) for the coefficients and, given `nnPath`, the MLP too.
+CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
+                                      const QString &nnPath = {});
 
 /// Largest |Θ_file − Θ_refit| / σ over the free entries (σ from the file, else the refit's);
 /// 0 when they agree, +inf when the refit is not determined. Says whether the residuals of the
