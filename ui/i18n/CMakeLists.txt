@@ -8,7 +8,7 @@ target_include_directories(accelcal_i18n PUBLIC ${PROJECT_SOURCE_DIR})
 # 6.4 only scans the target's own sources otherwise). `cmake --build B --target
 # update_translations` refreshes the .ts files; scripts/check-translations checks them.
 file(GLOB_RECURSE ACCELCAL_TR_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
+     ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h ${PROJECT_SOURCE_DIR}/ui/*.ui
      ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.h)
 qt_add_translations(accelcal_i18n
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/accelcal_en.ts
