@@ -1,4 +1,8 @@
 # accelcal_ui: Qt Widgets (main window, connection panel, live chart, trial wizard).
+add_subdirectory(i18n)   # accelcal_i18n: language choice, translations compiled in
+add_subdirectory(charts) # accelcal_charts: QChart builders shared by the GUI and the report
+add_subdirectory(report) # accelcal_report: the PDF calibration certificate
+
 add_library(accelcal_ui STATIC
     gui_main.h gui_main.cpp
     main_window.h main_window.cpp
@@ -17,5 +21,5 @@ add_library(accelcal_ui STATIC
     wizard/fit_page.h wizard/fit_page.cpp
     wizard/export_page.h wizard/export_page.cpp)
 target_include_directories(accelcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(accelcal_ui PUBLIC accelcal_qtio Qt6::Widgets Qt6::Charts
-                      PRIVATE accelcal_warnings)
+target_link_libraries(accelcal_ui PUBLIC accelcal_qtio accelcal_i18n accelcal_charts
+                      accelcal_report Qt6::Widgets Qt6::Charts PRIVATE accelcal_warnings)

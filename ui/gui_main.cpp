@@ -1,5 +1,6 @@
 #include "ui/gui_main.h"
 
+#include "ui/i18n/language.h"
 #include "ui/main_window.h"
 
 #include <QApplication>
@@ -17,6 +18,7 @@ int guiMain(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("AccelCal"));
     QApplication::setApplicationName(QStringLiteral("accelcal"));
     QApplication::setApplicationVersion(QStringLiteral(ACCELCAL_VERSION));
+    installLanguage(chosenLanguage()); // ACCELCAL_LANG, the setting, or the system's
     QCommandLineParser p;
     p.setApplicationDescription(QApplication::translate(
         "accelcal", "Calibrate a three-axis accelerometer with a rail, a caliper and gravity."));
