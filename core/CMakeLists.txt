@@ -13,6 +13,7 @@ add_subdirectory(sim)
 add_subdirectory(table)
 add_subdirectory(nn)
 add_subdirectory(verify)
+add_subdirectory(firmware)
 
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
 add_library(accelcal_qtio STATIC)

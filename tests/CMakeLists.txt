@@ -37,6 +37,8 @@ accelcal_test(noise_cli accelcal_qtio)
 accelcal_test(gui_wizard accelcal_ui Qt6::Test)
 accelcal_test(gui_session accelcal_ui Qt6::Test)
 accelcal_test(live_history accelcal_ui)
+accelcal_test(export_c accelcal_qtio)
+accelcal_test(report accelcal_report accelcal_i18n)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

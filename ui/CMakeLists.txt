@@ -17,5 +17,9 @@ add_library(accelcal_ui STATIC
     wizard/fit_page.h wizard/fit_page.cpp
     wizard/export_page.h wizard/export_page.cpp)
 target_include_directories(accelcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(accelcal_ui PUBLIC accelcal_qtio Qt6::Widgets Qt6::Charts
-                      PRIVATE accelcal_warnings)
+target_link_libraries(accelcal_ui PUBLIC accelcal_qtio Qt6::Widgets Qt6::Charts accelcal_i18n
+                      accelcal_charts accelcal_report PRIVATE accelcal_warnings)
+
+add_subdirectory(i18n)   # accelcal_i18n: language choice, translations compiled in
+add_subdirectory(charts) # accelcal_charts: QChart builders shared by the GUI and the report
+add_subdirectory(report) # accelcal_report: the PDF calibration certificate
