@@ -15,7 +15,9 @@ add_library(accelcal_ui STATIC
     wizard/plan_page.h wizard/plan_page.cpp
     wizard/trial_page.h wizard/trial_page.cpp
     wizard/fit_page.h wizard/fit_page.cpp
-    wizard/export_page.h wizard/export_page.cpp)
+    wizard/export_page.h wizard/export_page.cpp
+    train_runner.h train_runner.cpp table_page.h table_page.cpp
+    static_page.h static_page.cpp)
 target_include_directories(accelcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(accelcal_ui PUBLIC accelcal_qtio Qt6::Widgets Qt6::Charts accelcal_i18n
                       accelcal_charts accelcal_report PRIVATE accelcal_warnings)

@@ -7,6 +7,8 @@
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"
 #include "ui/session_store.h"
+#include "ui/static_page.h"
+#include "ui/table_page.h"
 #include "ui/wizard/calibration_wizard.h"
 
 #include <QCloseEvent>
@@ -55,6 +57,8 @@ MainWindow::MainWindow(QSettings *settings, QWidget *parent)
     m_chart->setAcquisition(m_acq);
     // Pages: one line each.
     addPage(m_chart, tr("&Live monitor"));
+    addPage(new TablePage, tr("&Table verification"));
+    addPage(new StaticPage, tr("&Static calibration"));
 
     buildActions();
     buildStatusBar();

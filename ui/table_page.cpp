@@ -1,0 +1,660 @@
+#include "ui/table_page.h"
+
+#include "core/formats/coefficients_json.h"
+#include "core/formats/mlp_json.h"
+#include "core/formats/table_data.h"
+#include "ui/charts/charts.h"
+#include "ui/train_runner.h"
+
+#include <QChartView>
+#include <QComboBox>
+#include <QDateTime>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonArray>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <exception>
+
+namespace accelcal::ui {
+
+namespace {
+
+constexpr int kLmEpochs = 1000; // train-nn's defaults
+constexpr int kGdmEpochs = 20000;
+constexpr int kDefaultMaxSamples = 1000;
+
+void replaceChart(QChartView *view, std::unique_ptr<QChart> chart)
+{
+    QChart *old = view->chart();
+    view->setChart(chart.release()); // the view releases, not deletes, the old chart
+    delete old;
+}
+
+QChartView *newChartView()
+{
+    auto *v = new QChartView;
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setMinimumSize(420, 300);
+    return v;
+}
+
+/// Same rule as `train-nn --hidden`: 1 to 8 layers of 1 to 1000 units.
+bool parseHidden(const QString &text, std::vector<int> &hidden)
+{
+    hidden.clear();
+    for (const QString &part : text.split(QLatin1Char(','))) {
+        bool ok = false;
+        const int v = part.trimmed().toInt(&ok);
+        if (!ok || v < 1 || v > 1000)
+            return false;
+        hidden.push_back(v);
+    }
+    return !hidden.empty() && hidden.size() <= 8;
+}
+
+QString formatNumber(double v, char format, int precision)
+{
+    return std::isfinite(v) ? QLocale().toString(v, format, precision) : QStringLiteral("–");
+}
+
+QString csvNumber(double v)
+{
+    return std::isfinite(v) ? QString::number(v, 'g', 10) : QString();
+}
+
+} // namespace
+
+TablePage::TablePage(QWidget *parent) : QWidget(parent), m_runner(new TrainRunner(this))
+{
+    m_tabs = new QTabWidget;
+    m_lossView = newChartView();
+    m_scatterView = newChartView();
+    m_tabs->addTab(m_lossView, tr("Training loss"));
+    m_tabs->addTab(m_scatterView, tr("Regression"));
+    for (int axis = 0; axis < 3; ++axis) {
+        m_overlayViews[axis] = newChartView();
+        m_tabs->addTab(m_overlayViews[axis],
+                       tr("Verification %1").arg(QLatin1Char(static_cast<char>('x' + axis))));
+    }
+    m_metrics = new QTableWidget(0, 11);
+    m_metrics->setHorizontalHeaderLabels(
+        {tr("Comparison"), tr("MSE x (m/s²)²"), tr("MSE y (m/s²)²"), tr("MSE z (m/s²)²"),
+         tr("RMS x (m/s²)"), tr("RMS y (m/s²)"), tr("RMS z (m/s²)"), tr("R x"), tr("R y"),
+         tr("R z"), tr("R all")});
+    m_metrics->verticalHeader()->hide();
+    m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_metrics->setMinimumHeight(120);
+
+    auto *right = new QSplitter(Qt::Vertical);
+    right->addWidget(m_tabs);
+    right->addWidget(m_metrics);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 1);
+    auto *layout = new QHBoxLayout(this);
+    layout->addWidget(buildControls());
+    layout->addWidget(right, 1);
+
+    m_lossTimer = new QTimer(this);
+    m_lossTimer->setInterval(200);
+    connect(m_lossTimer, &QTimer::timeout, this, [this] {
+        if (m_lossDirty)
+            updateLossChart();
+    });
+    connect(m_runner, &TrainRunner::epochDone, this, &TablePage::onEpoch);
+    connect(m_runner, &TrainRunner::finished, this, &TablePage::onTrainingFinished);
+    updateCharts();
+    updateLossChart();
+    updateEnabled();
+    setMessage(tr("Open a session with table experiments (simulate one with "
+                  "\"accelcal simulate --table\")."),
+               false);
+}
+
+TablePage::~TablePage() = default;
+
+QWidget *TablePage::buildControls()
+{
+    auto *dataBox = new QGroupBox(tr("Data"));
+    auto *open = new QPushButton(tr("Open &session…"));
+    auto *coeffs = new QPushButton(tr("Slide &coefficients…"));
+    auto *net = new QPushButton(tr("Open &network…"));
+    m_summary = new QLabel(tr("No session loaded."));
+    m_summary->setWordWrap(true);
+    auto *dl = new QVBoxLayout(dataBox);
+    dl->addWidget(open);
+    dl->addWidget(coeffs);
+    dl->addWidget(net);
+    dl->addWidget(m_summary);
+    connect(open, &QPushButton::clicked, this, &TablePage::openSession);
+    connect(coeffs, &QPushButton::clicked, this, &TablePage::openCoefficients);
+    connect(net, &QPushButton::clicked, this, &TablePage::openNetwork);
+
+    auto *training = new QGroupBox(tr("MLP training"));
+    m_hidden = new QLineEdit(QStringLiteral("50,50"));
+    m_hidden->setToolTip(tr("Units per hidden layer, comma-separated (tansig layers)."));
+    m_trainer = new QComboBox;
+    m_trainer->addItem(tr("Levenberg–Marquardt (lm)"), QStringLiteral("lm"));
+    m_trainer->addItem(tr("Gradient descent, momentum (gdm)"), QStringLiteral("gdm"));
+    m_seed = new QSpinBox;
+    m_seed->setRange(0, 2147483647);
+    m_seed->setValue(1);
+    m_epochs = new QSpinBox;
+    m_epochs->setRange(1, 10000000);
+    m_epochs->setValue(kLmEpochs);
+    m_maxSamples = new QSpinBox;
+    m_maxSamples->setRange(10, 1000000);
+    m_maxSamples->setValue(kDefaultMaxSamples);
+    m_maxSamples->setToolTip(tr("Every k-th table sample is used so at most this many are."));
+    auto *form = new QFormLayout;
+    form->addRow(tr("&Hidden layers:"), m_hidden);
+    form->addRow(tr("&Trainer:"), m_trainer);
+    form->addRow(tr("S&eed:"), m_seed);
+    form->addRow(tr("E&pochs:"), m_epochs);
+    form->addRow(tr("&Max samples:"), m_maxSamples);
+    m_train = new QPushButton(tr("&Train"));
+    m_cancel = new QPushButton(tr("Ca&ncel"));
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, kLmEpochs);
+    m_progress->setValue(0);
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(m_train);
+    buttons->addWidget(m_cancel);
+    auto *tl = new QVBoxLayout(training);
+    tl->addLayout(form);
+    tl->addLayout(buttons);
+    tl->addWidget(m_progress);
+    connect(m_trainer, &QComboBox::currentIndexChanged, this, &TablePage::onTrainerChanged);
+    connect(m_train, &QPushButton::clicked, this, &TablePage::startTraining);
+    connect(m_cancel, &QPushButton::clicked, this, &TablePage::cancelTraining);
+
+    auto *exporting = new QGroupBox(tr("Export"));
+    m_exportNet = new QPushButton(tr("Export network (JSON)…"));
+    m_exportTable = new QPushButton(tr("Export table (CSV)…"));
+    auto *el = new QVBoxLayout(exporting);
+    el->addWidget(m_exportNet);
+    el->addWidget(m_exportTable);
+    connect(m_exportNet, &QPushButton::clicked, this, &TablePage::saveNetwork);
+    connect(m_exportTable, &QPushButton::clicked, this, &TablePage::saveTable);
+
+    m_message = new QLabel;
+    m_message->setWordWrap(true);
+    m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *panel = new QWidget;
+    auto *pl = new QVBoxLayout(panel);
+    pl->setContentsMargins(0, 0, 0, 0);
+    pl->addWidget(dataBox);
+    pl->addWidget(training);
+    pl->addWidget(exporting);
+    pl->addWidget(m_message);
+    pl->addStretch(1);
+    panel->setFixedWidth(300);
+    return panel;
+}
+
+QString TablePage::message() const
+{
+    return m_message->text();
+}
+
+void TablePage::setMessage(const QString &text, bool error)
+{
+    m_message->setText(text);
+    m_message->setStyleSheet(error ? QStringLiteral("color: #a4161a; font-weight: bold;")
+                                   : QString());
+}
+
+bool TablePage::load(const QString &manifest)
+{
+    if (isTraining()) {
+        setMessage(tr("Cancel the training before opening another session."), true);
+        return false;
+    }
+    PairedSeries table, verification;
+    QStringList problems;
+    QString sensorId, units;
+    try {
+        const LoadedSession session = loadSession(manifest);
+        sensorId = QString::fromStdString(session.info.sensorId);
+        units = QString::fromStdString(session.info.units);
+        const std::string name = manifest.toStdString();
+        for (auto [reader, target] : {std::pair{&loadTablePairs, &table},
+                                      std::pair{&loadVerificationPairs, &verification}}) {
+            try {
+                *target = reader(session, name);
+            } catch (const InputError &e) {
+                problems << QString::fromStdString(e.what());
+            }
+        }
+    } catch (const std::exception &e) {
+        setMessage(tr("Cannot open the session: %1").arg(QString::fromStdString(e.what())), true);
+        return false;
+    }
+    if (table.size() == 0 && verification.size() == 0) {
+        setMessage(
+            tr("The session has no usable table data: %1").arg(problems.join(QLatin1String("; "))),
+            true);
+        return false;
+    }
+    m_manifest = manifest;
+    m_sensorId = sensorId;
+    m_units = units;
+    m_table = std::move(table);
+    m_verification = std::move(verification);
+    m_net.reset();
+    m_result.reset();
+    m_loss.clear();
+    decimateTable();
+    m_summary->setText(tr("%1: %2 table samples, verification run of %3 samples.")
+                           .arg(QFileInfo(manifest).fileName())
+                           .arg(m_table.size())
+                           .arg(m_verification.size()));
+    updateComparisons();
+    updateCharts();
+    updateLossChart();
+    updateEnabled();
+    setMessage(
+        problems.isEmpty()
+            ? tr("Session loaded.")
+            : tr("Session loaded, with problems: %1").arg(problems.join(QLatin1String("; "))),
+        !problems.isEmpty());
+    return true;
+}
+
+bool TablePage::loadCoefficients(const QString &fileName)
+{
+    try {
+        m_slide = readCoefficientsFile(fileName).model;
+    } catch (const std::exception &e) {
+        setMessage(tr("Cannot read the coefficients: %1").arg(QString::fromStdString(e.what())),
+                   true);
+        return false;
+    }
+    m_coefficientsName = QFileInfo(fileName).fileName();
+    updateComparisons();
+    updateCharts();
+    updateEnabled();
+    setMessage(tr("Slide calibration %1 loaded.").arg(m_coefficientsName), false);
+    return true;
+}
+
+bool TablePage::loadNetwork(const QString &fileName)
+{
+    if (isTraining()) {
+        setMessage(tr("Cancel the training before opening a network."), true);
+        return false;
+    }
+    try {
+        MlpFile f = readMlpFile(fileName);
+        if (f.net.inputs() != 3 || f.net.outputs() != 3)
+            throw InputError(fileName.toStdString(),
+                             "the network maps " + std::to_string(f.net.inputs()) + " inputs to " +
+                                 std::to_string(f.net.outputs()) +
+                                 " outputs; a calibration maps 3 to 3");
+        m_net = std::move(f.net);
+    } catch (const std::exception &e) {
+        setMessage(tr("Cannot read the network: %1").arg(QString::fromStdString(e.what())), true);
+        return false;
+    }
+    m_result.reset();
+    updateComparisons();
+    updateCharts();
+    updateEnabled();
+    setMessage(tr("Network %1 loaded.").arg(QFileInfo(fileName).fileName()), false);
+    return true;
+}
+
+void TablePage::decimateTable()
+{
+    // Every k-th pair, as `train-nn --max-samples` does (the windows hold many near-repeats).
+    const Eigen::Index all = m_table.size();
+    const Eigen::Index maxSamples = m_maxSamples->value();
+    const Eigen::Index stride = std::max<Eigen::Index>(1, (all + maxSamples - 1) / maxSamples);
+    const Eigen::Index n = (all + stride - 1) / stride;
+    m_x.resize(3, n);
+    m_t.resize(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        m_x.col(i) = m_table.raw.row(i * stride).transpose();
+        m_t.col(i) = m_table.reference.row(i * stride).transpose();
+    }
+}
+
+void TablePage::onTrainerChanged()
+{
+    // Gradient descent needs thousands of epochs where LM needs tens: train-nn's defaults.
+    const bool lm = m_trainer->currentData().toString() == QStringLiteral("lm");
+    m_epochs->setValue(lm ? kLmEpochs : kGdmEpochs);
+}
+
+bool TablePage::trainOptions(nn::TrainOptions &options, QString &error) const
+{
+    options = nn::TrainOptions{};
+    if (!nn::parseTrainer(m_trainer->currentData().toString().toStdString(), options.trainer)) {
+        error = tr("Unknown trainer.");
+        return false;
+    }
+    if (!parseHidden(m_hidden->text(), options.hidden)) {
+        error = tr("Hidden layers \"%1\": give 1 to 8 comma-separated unit counts from 1 to "
+                   "1000, e.g. 50,50.")
+                    .arg(m_hidden->text());
+        return false;
+    }
+    options.seed = static_cast<std::uint64_t>(m_seed->value());
+    options.maxEpochs = m_epochs->value();
+    const std::string check = nn::checkTrainOptions(options);
+    if (!check.empty()) {
+        error = QString::fromStdString(check);
+        return false;
+    }
+    return true;
+}
+
+bool TablePage::startTraining()
+{
+    if (isTraining())
+        return false;
+    if (m_table.size() == 0) {
+        setMessage(tr("Open a session with table experiments first."), true);
+        return false;
+    }
+    nn::TrainOptions options;
+    QString error;
+    if (!trainOptions(options, error)) {
+        setMessage(error, true);
+        return false;
+    }
+    decimateTable();
+    if (m_x.cols() < 10) {
+        setMessage(tr("Only %1 table samples: at least 10 are needed.").arg(m_x.cols()), true);
+        return false;
+    }
+    m_running = options;
+    m_loss.clear();
+    m_progress->setRange(0, options.maxEpochs);
+    m_progress->setValue(0);
+    m_runner->start(m_x, m_t, options);
+    m_lossTimer->start();
+    updateLossChart();
+    updateEnabled();
+    setMessage(tr("Training %1 weights on %2 samples…")
+                   .arg(nn::Mlp(3, options.hidden, 3).weightCount())
+                   .arg(m_x.cols()),
+               false);
+    return true;
+}
+
+void TablePage::cancelTraining()
+{
+    if (!isTraining())
+        return;
+    m_runner->cancel();
+    m_cancel->setEnabled(false);
+    setMessage(tr("Cancelling after the current epoch…"), false);
+}
+
+bool TablePage::isTraining() const
+{
+    return m_runner->isRunning();
+}
+
+void TablePage::onEpoch(const nn::EpochReport &report)
+{
+    m_loss.push_back({report.epoch, report.train, report.validation});
+    m_progress->setValue(std::min(report.epoch, m_progress->maximum()));
+    m_lossDirty = true;
+}
+
+void TablePage::onTrainingFinished()
+{
+    m_lossTimer->stop();
+    m_result = m_runner->result();
+    m_net = m_result->net;
+    const nn::TrainResult &r = *m_result;
+    // The history is complete here even if queued epoch reports were still on their way.
+    m_loss.clear();
+    for (const nn::EpochReport &e : r.history)
+        m_loss.push_back({e.epoch, e.train, e.validation});
+    if (r.reason != nn::StopReason::Cancelled)
+        m_progress->setValue(m_progress->maximum());
+    updateComparisons();
+    updateCharts();
+    updateLossChart();
+    updateEnabled();
+    const QString seconds = QLocale().toString(m_runner->seconds(), 'f', 2);
+    if (r.reason == nn::StopReason::Cancelled)
+        setMessage(tr("Training cancelled after %1 epochs (%2 s); the network keeps the best "
+                      "weights so far, from epoch %3.")
+                       .arg(r.epochs)
+                       .arg(seconds)
+                       .arg(r.bestEpoch),
+                   false);
+    else
+        setMessage(tr("Trained: %1 after %2 epochs (best %3), %4 s.")
+                       .arg(QString::fromStdString(nn::toString(r.reason)))
+                       .arg(r.epochs)
+                       .arg(r.bestEpoch)
+                       .arg(seconds),
+                   false);
+    Q_EMIT trainingFinished();
+}
+
+ForceSeries TablePage::mlpOutput(const Eigen::Matrix<double, Eigen::Dynamic, 3> &raw) const
+{
+    return m_net->predict(raw.transpose()).transpose();
+}
+
+void TablePage::updateComparisons()
+{
+    m_rows.clear();
+    if (m_verification.size() > 0) {
+        std::optional<ForceSeries> slide, mlp;
+        if (m_slide) {
+            Eigen::Matrix<double, Eigen::Dynamic, 3> out;
+            applyModel(*m_slide, m_verification.raw, out);
+            slide = out;
+            m_rows.push_back({tr("Slide calibration vs table"),
+                              compareSeries(*slide, m_verification.reference)});
+        }
+        if (m_net) {
+            mlp = mlpOutput(m_verification.raw);
+            m_rows.push_back({tr("MLP vs table"), compareSeries(*mlp, m_verification.reference)});
+        }
+        if (slide && mlp)
+            m_rows.push_back({tr("Slide calibration vs MLP"), compareSeries(*slide, *mlp)});
+    }
+    updateTableWidget();
+}
+
+void TablePage::updateTableWidget()
+{
+    m_metrics->setRowCount(static_cast<int>(m_rows.size()));
+    for (int r = 0; r < static_cast<int>(m_rows.size()); ++r) {
+        const ComparisonMetrics &m = m_rows[static_cast<std::size_t>(r)].metrics;
+        QStringList cells{m_rows[static_cast<std::size_t>(r)].name};
+        for (int k = 0; k < 3; ++k)
+            cells << formatNumber(m.mse(k), 'e', 3);
+        for (int k = 0; k < 3; ++k)
+            cells << formatNumber(m.rms(k), 'f', 5);
+        for (int k = 0; k < 3; ++k)
+            cells << formatNumber(m.r(k), 'f', 6);
+        cells << formatNumber(m.rOverall, 'f', 6);
+        for (int c = 0; c < cells.size(); ++c) {
+            auto *item = new QTableWidgetItem(cells[c]);
+            if (c > 0)
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            m_metrics->setItem(r, c, item);
+        }
+    }
+    m_metrics->resizeColumnsToContents();
+}
+
+void TablePage::updateCharts()
+{
+    if (m_net && m_x.cols() > 0) {
+        const ForceSeries pred = m_net->predict(m_x).transpose();
+        const ForceSeries ref = m_t.transpose();
+        replaceChart(m_scatterView,
+                     regressionScatterChart(pred, ref, compareSeries(pred, ref).rOverall));
+    } else {
+        replaceChart(m_scatterView,
+                     regressionScatterChart(ForceSeries(0, 3), ForceSeries(0, 3), std::nan("")));
+    }
+    std::vector<OverlayCurve> curves[3];
+    if (m_verification.size() > 0) {
+        std::vector<std::pair<QString, ForceSeries>> series{
+            {tr("table reference"), m_verification.reference}};
+        if (m_slide) {
+            Eigen::Matrix<double, Eigen::Dynamic, 3> out;
+            applyModel(*m_slide, m_verification.raw, out);
+            series.emplace_back(tr("slide calibration"), out);
+        }
+        if (m_net)
+            series.emplace_back(tr("MLP"), mlpOutput(m_verification.raw));
+        for (int axis = 0; axis < 3; ++axis)
+            for (const auto &[name, f] : series) {
+                const Eigen::VectorXd column = f.col(axis);
+                curves[axis].push_back(
+                    {name, std::vector<double>(column.data(), column.data() + column.size())});
+            }
+    }
+    for (int axis = 0; axis < 3; ++axis)
+        replaceChart(m_overlayViews[axis],
+                     verificationOverlayChart(axis, m_verification.t, curves[axis]));
+}
+
+void TablePage::updateLossChart()
+{
+    m_lossDirty = false;
+    replaceChart(m_lossView, lossCurveChart(m_loss));
+}
+
+void TablePage::updateEnabled()
+{
+    const bool training = isTraining();
+    m_train->setEnabled(!training && m_table.size() > 0);
+    m_cancel->setEnabled(training);
+    for (QWidget *w :
+         std::initializer_list<QWidget *>{m_hidden, m_trainer, m_seed, m_epochs, m_maxSamples})
+        w->setEnabled(!training);
+    m_exportNet->setEnabled(!training && m_net.has_value());
+    m_exportTable->setEnabled(!training && !m_rows.empty());
+}
+
+bool TablePage::exportNetwork(const QString &fileName)
+{
+    if (!m_net) {
+        setMessage(tr("There is no network to export: train one first."), true);
+        return false;
+    }
+    MlpFile f;
+    f.sensorId = m_sensorId;
+    f.units = m_units;
+    f.net = *m_net;
+    if (m_result)
+        f.training = QJsonObject{
+            {QStringLiteral("trainer"), QString::fromStdString(nn::toString(m_running.trainer))},
+            {QStringLiteral("seed"), static_cast<qint64>(m_running.seed)},
+            {QStringLiteral("epochs"), m_result->epochs},
+            {QStringLiteral("best_epoch"), m_result->bestEpoch},
+            {QStringLiteral("stop"), QString::fromStdString(nn::toString(m_result->reason))},
+            {QStringLiteral("samples"), static_cast<qint64>(m_x.cols())},
+            {QStringLiteral("division"),
+             QJsonArray{m_running.trainRatio, m_running.validationRatio, m_running.testRatio}},
+            {QStringLiteral("session"), m_manifest}};
+    f.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    f.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    QString error;
+    if (!writeMlpFile(fileName, f, error)) {
+        setMessage(tr("Cannot write the network: %1").arg(error), true);
+        return false;
+    }
+    setMessage(tr("Network written to %1.").arg(fileName), false);
+    return true;
+}
+
+bool TablePage::exportTable(const QString &fileName)
+{
+    if (m_rows.empty()) {
+        setMessage(tr("There is nothing to export: load a session with a verification run and a "
+                      "calibration or network."),
+                   true);
+        return false;
+    }
+    QString text = QStringLiteral("comparison,samples,mse_x,mse_y,mse_z,rms_x,rms_y,rms_z,"
+                                  "max_x,max_y,max_z,r_x,r_y,r_z,r_overall\n");
+    for (const ComparisonRow &row : m_rows) {
+        const ComparisonMetrics &m = row.metrics;
+        QStringList cells{QLatin1Char('"') + row.name + QLatin1Char('"'),
+                          QString::number(m.samples)};
+        for (const Eigen::Vector3d *v : {&m.mse, &m.rms, &m.maxError, &m.r})
+            for (int k = 0; k < 3; ++k)
+                cells << csvNumber((*v)(k));
+        cells << csvNumber(m.rOverall);
+        text += cells.join(QLatin1Char(',')) + QLatin1Char('\n');
+    }
+    QSaveFile file(fileName);
+    if (!file.open(QIODevice::WriteOnly) || file.write(text.toUtf8()) < 0 || !file.commit()) {
+        setMessage(tr("Cannot write %1: %2").arg(fileName, file.errorString()), true);
+        return false;
+    }
+    setMessage(tr("Table written to %1.").arg(fileName), false);
+    return true;
+}
+
+void TablePage::openSession()
+{
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open session"), QString(),
+                                                   tr("Session manifest (*.json)"));
+    if (!f.isEmpty())
+        load(f);
+}
+
+void TablePage::openCoefficients()
+{
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open slide calibration"), QString(),
+                                                   tr("Coefficients (*.json)"));
+    if (!f.isEmpty())
+        loadCoefficients(f);
+}
+
+void TablePage::openNetwork()
+{
+    const QString f =
+        QFileDialog::getOpenFileName(this, tr("Open network"), QString(), tr("MLP model (*.json)"));
+    if (!f.isEmpty())
+        loadNetwork(f);
+}
+
+void TablePage::saveNetwork()
+{
+    const QString f = QFileDialog::getSaveFileName(
+        this, tr("Export network"), QStringLiteral("nn.json"), tr("MLP model (*.json)"));
+    if (!f.isEmpty())
+        exportNetwork(f);
+}
+
+void TablePage::saveTable()
+{
+    const QString f = QFileDialog::getSaveFileName(
+        this, tr("Export table"), QStringLiteral("verification.csv"), tr("CSV (*.csv)"));
+    if (!f.isEmpty())
+        exportTable(f);
+}
+
+} // namespace accelcal::ui

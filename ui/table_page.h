@@ -1,0 +1,136 @@
+#pragma once
+/// \file table_page.h
+/// "Table verification" page (issue 5, DESIGN §3): imports a session with table experiments and
+/// a verification run, trains the MLP off the GUI thread (progress, live loss curve, Cancel;
+/// the defaults of `accelcal train-nn`), shows the regression scatter with R, the verification
+/// overlay per axis (reference, slide calibration, MLP) and the Table-1 comparison (MSE, RMS, R
+/// per axis), and exports the network (accelcal-mlp JSON) and the table (CSV).
+/// Every action has a programmatic twin (load, loadCoefficients, ...) for tests; failures
+/// return false and leave the reason in message().
+
+#include "core/nn/train.h"
+#include "core/verify/table_pairs.h"
+#include "ui/charts/analysis_charts.h"
+
+#include <QString>
+#include <QWidget>
+
+#include <optional>
+#include <vector>
+
+class QChartView;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QTabWidget;
+class QTimer;
+
+namespace accelcal::ui {
+
+class TrainRunner;
+
+/// One row of the comparison table: `a` against `b` on the verification run.
+struct ComparisonRow
+{
+    QString name;
+    ComparisonMetrics metrics;
+};
+
+class TablePage : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit TablePage(QWidget *parent = nullptr);
+    ~TablePage() override;
+
+    /// Reads a session manifest and pairs its table experiments and verification run with their
+    /// references. A session needs at least one of the two sections.
+    bool load(const QString &manifest);
+    /// Reads the slide calibration (accelcal-coefficients JSON) to verify.
+    bool loadCoefficients(const QString &fileName);
+    /// Reads a trained network (accelcal-mlp JSON) instead of training one.
+    bool loadNetwork(const QString &fileName);
+    /// Starts training with the settings in the form; false (message) if they are unusable.
+    bool startTraining();
+    void cancelTraining();
+    bool isTraining() const;
+    bool exportNetwork(const QString &fileName);
+    bool exportTable(const QString &fileName);
+
+    QString message() const;
+    const PairedSeries &tablePairs() const { return m_table; }
+    const PairedSeries &verificationPairs() const { return m_verification; }
+    /// The table samples used for training (every k-th pair, at most "max samples").
+    const nn::MatrixXd &trainingInputs() const { return m_x; }
+    const nn::MatrixXd &trainingTargets() const { return m_t; }
+    /// The options the form describes (without progress/cancel); false with `error`.
+    bool trainOptions(nn::TrainOptions &options, QString &error) const;
+    const std::optional<nn::Mlp> &network() const { return m_net; }
+    const std::optional<nn::TrainResult> &lastTraining() const { return m_result; }
+    const std::vector<ComparisonRow> &comparisons() const { return m_rows; }
+    const std::vector<LossPoint> &lossHistory() const { return m_loss; }
+
+    QLineEdit *hiddenEdit() const { return m_hidden; }
+    QComboBox *trainerCombo() const { return m_trainer; }
+    QSpinBox *seedSpin() const { return m_seed; }
+    QSpinBox *epochsSpin() const { return m_epochs; }
+    QSpinBox *maxSamplesSpin() const { return m_maxSamples; }
+    QPushButton *trainButton() const { return m_train; }
+    QPushButton *cancelButton() const { return m_cancel; }
+    QProgressBar *progressBar() const { return m_progress; }
+    QTableWidget *metricsTable() const { return m_metrics; }
+    QTabWidget *chartTabs() const { return m_tabs; }
+
+Q_SIGNALS:
+    void trainingFinished();
+
+private:
+    QWidget *buildControls();
+    void setMessage(const QString &text, bool error);
+    void openSession();
+    void openCoefficients();
+    void openNetwork();
+    void saveNetwork();
+    void saveTable();
+    void onTrainerChanged();
+    void onEpoch(const nn::EpochReport &report);
+    void onTrainingFinished();
+    void decimateTable();
+    void updateComparisons();
+    void updateTableWidget();
+    void updateCharts();
+    void updateLossChart();
+    void updateEnabled();
+    ForceSeries mlpOutput(const Eigen::Matrix<double, Eigen::Dynamic, 3> &raw) const;
+
+    TrainRunner *m_runner;
+    QLabel *m_summary = nullptr;
+    QLabel *m_message = nullptr;
+    QLineEdit *m_hidden = nullptr;
+    QComboBox *m_trainer = nullptr;
+    QSpinBox *m_seed = nullptr, *m_epochs = nullptr, *m_maxSamples = nullptr;
+    QPushButton *m_train = nullptr, *m_cancel = nullptr, *m_exportNet = nullptr,
+                *m_exportTable = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QTableWidget *m_metrics = nullptr;
+    QTabWidget *m_tabs = nullptr;
+    QChartView *m_lossView = nullptr, *m_scatterView = nullptr, *m_overlayViews[3] = {};
+    QTimer *m_lossTimer = nullptr;
+    bool m_lossDirty = false;
+
+    QString m_manifest, m_sensorId, m_units, m_coefficientsName;
+    PairedSeries m_table, m_verification;
+    nn::MatrixXd m_x, m_t;
+    std::optional<SensorModel> m_slide;
+    std::optional<nn::Mlp> m_net;
+    std::optional<nn::TrainResult> m_result;
+    nn::TrainOptions m_running; ///< options of the running / last training
+    std::vector<ComparisonRow> m_rows;
+    std::vector<LossPoint> m_loss;
+};
+
+} // namespace accelcal::ui
