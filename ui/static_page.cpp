@@ -95,6 +95,7 @@ StaticPage::StaticPage(QWidget *parent) : QWidget(parent)
     m_params->verticalHeader()->hide();
     m_params->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_params->horizontalHeader()->setStretchLastSection(true);
+    m_params->setMinimumWidth(330);
 
     auto *bottom = new QSplitter(Qt::Horizontal);
     bottom->addWidget(m_table);

@@ -280,6 +280,8 @@ std::unique_ptr<QChart> staticIntervalsChart(const SampleSeries &samples,
     auto *x = new QValueAxis;
     x->setTitleText(AnalysisChartText::tr("time (s)"));
     x->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
+    x->setLabelFormat(QStringLiteral("%.0f"));
+    x->setTickCount(9);
     auto *y = new QValueAxis;
     y->setTitleText(AnalysisChartText::tr("raw output"));
     y->setRange(lo, hi);

@@ -1,0 +1,285 @@
+// The "Static calibration" page driven as a user would, offscreen, on the Xsens recording of
+// imu_tk's test data: detection, fit and export must agree with the core and with
+// `accelcal static-fit`; moved, added and removed edges give the means makeInterval gives and
+// refuse overlaps; too few poses are diagnosed and the fit refused; the Allan deviation of a
+// span matches the core; bad files give a message. Screenshots go to the build folder.
+#include "support/cli_runner.h"
+#include "support/gui_support.h"
+
+#include "core/formats/coefficients_json.h"
+#include "core/io/samples_csv.h"
+#include "ui/main_window.h"
+#include "ui/static_page.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTableWidget>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kXsensGravity = 9.81744; // m/s², from the recording's README
+const char *const kXsensFile = ACCELCAL_SOURCE_DIR "/../shared/data/xsens/xsens_acc.txt";
+
+const SampleSeries &xsens()
+{
+    static const SampleSeries s = readSamplesCsv(kXsensFile).samples;
+    return s;
+}
+
+void shoot(QWidget *w, const QString &name)
+{
+    const QString d = QStringLiteral(ACCELCAL_TEST_TMP "/../../screenshots");
+    QDir().mkpath(d);
+    QTest::qWait(50);
+    w->grab().save(QDir(d).filePath(name + QStringLiteral(".png")));
+}
+
+/// A loaded page with the README's gravity and the linear model.
+void loadXsens(StaticPage &page)
+{
+    ASSERT_TRUE(std::ifstream(kXsensFile).good()) << kXsensFile;
+    page.gravitySpin()->setValue(kXsensGravity);
+    ASSERT_TRUE(page.load(QString::fromLatin1(kXsensFile))) << page.message().toStdString();
+}
+
+std::size_t firstAtOrAfter(double t)
+{
+    return static_cast<std::size_t>(std::lower_bound(xsens().t.begin(), xsens().t.end(), t) -
+                                    xsens().t.begin());
+}
+
+std::size_t firstAfter(double t)
+{
+    return static_cast<std::size_t>(std::upper_bound(xsens().t.begin(), xsens().t.end(), t) -
+                                    xsens().t.begin());
+}
+
+QPushButton *button(QWidget &page, const QString &text)
+{
+    for (QPushButton *b : page.findChildren<QPushButton *>())
+        if (b->text() == text)
+            return b;
+    ADD_FAILURE() << "no button " << text.toStdString();
+    return nullptr;
+}
+
+} // namespace
+
+TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
+{
+    guitest::guiApp();
+    StaticPage page;
+    page.resize(1250, 860);
+    page.show();
+    loadXsens(page);
+
+    const StaticDetection det = detectStaticIntervals(xsens(), StaticDetectionSettings{});
+    ASSERT_EQ(page.intervals().size(), det.intervals.size());
+    ASSERT_GT(det.intervals.size(), 20u);
+    for (std::size_t k = 0; k < det.intervals.size(); ++k) {
+        EXPECT_EQ(page.intervals()[k].begin, det.intervals[k].begin) << k;
+        EXPECT_EQ(page.intervals()[k].end, det.intervals[k].end) << k;
+        EXPECT_EQ(page.intervals()[k].mean, det.intervals[k].mean) << k;
+    }
+    EXPECT_EQ(page.intervalTable()->rowCount(), static_cast<int>(det.intervals.size()));
+    EXPECT_TRUE(page.diagnosis().sufficient);
+
+    QTest::mouseClick(page.fitButton(), Qt::LeftButton);
+    ASSERT_TRUE(page.fitResult().has_value()) << page.message().toStdString();
+    std::vector<Vec3> means;
+    for (const StaticInterval &iv : det.intervals)
+        means.push_back(iv.mean);
+    GravityNormSettings s;
+    s.gravity = kXsensGravity;
+    const GravityNormFit core = fitGravityNorm(means, s);
+    ASSERT_TRUE(core.ok());
+    EXPECT_EQ(page.fitResult()->sensor.theta, core.sensor.theta);
+    EXPECT_EQ(page.fitResult()->rms, core.rms);
+    EXPECT_EQ(page.parameterTable()->rowCount(), 9); // 6 upper-triangular T entries and 3 b
+    EXPECT_FALSE(page.intervalTable()->item(1, 8)->text().isEmpty()); // residual per pose
+    EXPECT_TRUE(page.fitLabel()->text().contains(QStringLiteral("residual RMS")));
+
+    // The export reads back as the fitted model, and equals what static-fit writes.
+    const std::string dir = test::scratchDir();
+    ASSERT_TRUE(page.exportCoefficients(QString::fromStdString(dir + "/gui.json")))
+        << page.message().toStdString();
+    const CoefficientsFile gui = readCoefficientsFile(QString::fromStdString(dir + "/gui.json"));
+    EXPECT_EQ(gui.model.theta, core.sensor.theta);
+    const test::CliResult r = test::runCli({"static-fit", kXsensFile, "--model", "linear",
+                                            "--gravity", "9.81744", "-o", dir + "/cli.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const CoefficientsFile cli = readCoefficientsFile(QString::fromStdString(dir + "/cli.json"));
+    EXPECT_LT((cli.model.theta - gui.model.theta).cwiseAbs().maxCoeff(), 1e-12);
+    ASSERT_TRUE(cli.sigma && gui.sigma);
+    EXPECT_LT((*cli.sigma - *gui.sigma).cwiseAbs().maxCoeff(), 1e-12);
+
+    page.selectInterval(3);
+    shoot(&page, QStringLiteral("static_fit"));
+}
+
+TEST(GuiStatic, EdgesMoveAddAndRemoveLikeMakeInterval)
+{
+    guitest::guiApp();
+    StaticPage page;
+    loadXsens(page);
+    const std::size_t n = page.intervals().size();
+    page.selectInterval(4);
+    const StaticInterval before = page.intervals()[4];
+    EXPECT_DOUBLE_EQ(page.beginSpin()->value(), std::round(before.tBegin * 1000.0) / 1000.0);
+
+    // Move both edges 0.5 s inwards with the spin boxes and the button.
+    const double b = before.tBegin + 0.5, e = before.tEnd - 0.5;
+    page.beginSpin()->setValue(b);
+    page.endSpin()->setValue(e);
+    const double bs = page.beginSpin()->value(), es = page.endSpin()->value(); // as shown
+    QTest::mouseClick(button(page, QStringLiteral("&Move edges")), Qt::LeftButton);
+    ASSERT_EQ(page.intervals().size(), n);
+    const StaticInterval expected = makeInterval(xsens(), firstAtOrAfter(bs), firstAfter(es));
+    EXPECT_EQ(page.intervals()[4].begin, expected.begin);
+    EXPECT_EQ(page.intervals()[4].end, expected.end);
+    EXPECT_EQ(page.intervals()[4].mean, expected.mean);
+    EXPECT_FALSE(page.fitResult().has_value()); // the old fit no longer applies
+
+    // Overlapping a neighbour, an empty span and a reversed span are refused with a message.
+    EXPECT_FALSE(page.moveSelectedEdges(bs, page.intervals()[5].tBegin + 0.1));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("overlaps interval 5")))
+        << page.message().toStdString();
+    EXPECT_FALSE(page.moveSelectedEdges(es, bs));
+    EXPECT_FALSE(page.addInterval(bs + 0.1, es - 0.1));
+    EXPECT_EQ(page.intervals()[4].mean, expected.mean);
+
+    // Add a span in the gap after interval 4 (the motion there is not static, but the user
+    // decides), then remove it again.
+    const double gapBegin = page.intervals()[4].tEnd + 0.05;
+    const double gapEnd = page.intervals()[5].tBegin - 0.05;
+    ASSERT_GT(gapEnd - gapBegin, 0.05);
+    ASSERT_TRUE(page.addInterval(gapBegin, gapEnd)) << page.message().toStdString();
+    ASSERT_EQ(page.intervals().size(), n + 1);
+    EXPECT_EQ(page.selectedInterval(), 5);
+    EXPECT_EQ(page.intervals()[5].mean,
+              makeInterval(xsens(), firstAtOrAfter(gapBegin), firstAfter(gapEnd)).mean);
+    QTest::mouseClick(button(page, QStringLiteral("&Remove")), Qt::LeftButton);
+    EXPECT_EQ(page.intervals().size(), n);
+
+    // Remove the last pose while the linear model (9 unknowns) is determined: the first pose
+    // that makes it undetermined leaves 9 distinct orientations, which still determine the
+    // bias model (4 unknowns, 5 orientations needed).
+    while (page.diagnosis().sufficient) {
+        page.selectInterval(static_cast<int>(page.intervals().size()) - 1);
+        ASSERT_TRUE(page.removeSelected());
+    }
+    EXPECT_FALSE(diagnosePoses(page.poseMeans(), 9).sufficient);
+    EXPECT_EQ(page.diagnosis().distinctOrientations,
+              diagnosePoses(page.poseMeans(), 9).distinctOrientations);
+    EXPECT_GE(page.diagnosis().distinctOrientations, 5);
+    EXPECT_TRUE(page.diagnosisLabel()->text().contains(QStringLiteral("Not enough poses")))
+        << page.diagnosisLabel()->text().toStdString();
+    EXPECT_FALSE(page.fit());
+    EXPECT_TRUE(page.message().contains(QStringLiteral("refused"))) << page.message().toStdString();
+    EXPECT_FALSE(page.exportCoefficients(QString::fromStdString(test::scratchDir() + "/c.json")));
+    page.modelCombo()->setCurrentIndex(0);
+    EXPECT_TRUE(page.diagnosis().sufficient) << page.diagnosis().message;
+    EXPECT_TRUE(page.fit()) << page.message().toStdString();
+    // The quadratic model is refused with the reason.
+    page.modelCombo()->setCurrentIndex(3);
+    EXPECT_FALSE(page.fit());
+    EXPECT_TRUE(page.message().contains(QStringLiteral("quadratic")))
+        << page.message().toStdString();
+    page.resize(1250, 860);
+    page.show();
+    shoot(&page, QStringLiteral("static_too_few"));
+}
+
+TEST(GuiStatic, AllanDeviationOfTheInitialRestMatchesTheCore)
+{
+    guitest::guiApp();
+    StaticPage page;
+    page.resize(1250, 860);
+    page.show();
+    loadXsens(page);
+    EXPECT_FALSE(page.computeAllan()); // nothing selected
+    page.selectInterval(0);
+    ASSERT_TRUE(page.computeAllan()) << page.message().toStdString();
+    const StaticInterval &rest = page.intervals()[0];
+    const std::vector<Vec3> y(xsens().e.begin() + static_cast<long>(rest.begin),
+                              xsens().e.begin() + static_cast<long>(rest.end));
+    const AllanResult core = allanDeviation(y, 0.01); // the recording's 100 Hz
+    ASSERT_TRUE(page.allan().has_value());
+    ASSERT_EQ(page.allan()->points.size(), core.points.size());
+    EXPECT_NEAR(page.allan()->samplePeriod, 0.01, 1e-4);
+    for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(page.allan()->whiteNoiseDensity(a), core.whiteNoiseDensity(a),
+                    0.01 * core.whiteNoiseDensity(a));
+    EXPECT_TRUE(page.allanLabel()->text().contains(QStringLiteral("white-noise density")));
+    EXPECT_EQ(page.chartTabs()->currentIndex(), 1);
+    shoot(&page, QStringLiteral("static_allan"));
+    page.chartTabs()->setCurrentIndex(0);
+    shoot(&page, QStringLiteral("static_recording"));
+}
+
+TEST(GuiStatic, BadFilesGiveAMessageAndKeepTheRecording)
+{
+    guitest::guiApp();
+    StaticPage page;
+    loadXsens(page);
+    const std::size_t n = page.intervals().size();
+    const std::string dir = test::scratchDir();
+    test::writeText(dir + "/garbage.txt",
+                    std::string("\x7f\x45\x4c\x46\x02\x01\x01\x00\xff\xfe", 10));
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/garbage.txt")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("garbage.txt")))
+        << page.message().toStdString();
+    test::writeText(dir + "/nan.csv", "t,ex,ey,ez\n0,1,2,3\n0.01,nan,2,3\n0.02,1,2,3\n");
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/nan.csv")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("nan.csv"))) << page.message().toStdString();
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/missing.csv")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("missing.csv")));
+    EXPECT_EQ(page.intervals().size(), n);
+    EXPECT_EQ(page.samples().size(), xsens().size());
+
+    // Shorter than the initial rest: loaded, but detection says why it found nothing.
+    std::string text = "t,ex,ey,ez\n";
+    for (int i = 0; i < 500; ++i)
+        text += formatSampleLine(0.01 * i, Vec3(1.0, 2.0, 3.0 + 0.001 * (i % 3))) + "\n";
+    test::writeText(dir + "/short.csv", text);
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/short.csv")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("static detection")))
+        << page.message().toStdString();
+    EXPECT_TRUE(page.intervals().empty());
+    EXPECT_FALSE(page.fitButton()->isEnabled());
+    // A shorter initial rest makes it usable.
+    page.initStaticSpin()->setValue(2.0);
+    EXPECT_TRUE(page.detect()) << page.message().toStdString();
+}
+
+TEST(GuiStatic, MainWindowHasBothPages)
+{
+    guitest::guiApp();
+    const std::string dir = test::scratchDir();
+    QSettings settings(QString::fromStdString(dir + "/settings.ini"), QSettings::IniFormat);
+    MainWindow w(&settings);
+    auto *tabs = w.findChild<QTabWidget *>();
+    ASSERT_NE(tabs, nullptr);
+    QStringList titles;
+    for (int i = 0; i < tabs->count(); ++i)
+        titles << tabs->tabText(i);
+    EXPECT_TRUE(titles.contains(QStringLiteral("&Table verification")))
+        << titles.join(',').toStdString();
+    EXPECT_TRUE(titles.contains(QStringLiteral("&Static calibration")));
+}

@@ -1,0 +1,287 @@
+// The "Table verification" page driven as a user would, offscreen, on the simulated campaign of
+// `accelcal simulate --table`: training off the GUI thread (small network, few epochs) must give
+// exactly the network nn::train gives on the same samples, the Table-1 numbers must match the
+// core metrics and `accelcal verify` on the exported network, Cancel must stop a long training,
+// and bad files must leave a message and the loaded data untouched. Screenshots of every chart
+// tab go to the build folder.
+#include "support/cli_runner.h"
+#include "support/gui_support.h"
+
+#include "core/formats/coefficients_json.h"
+#include "core/formats/mlp_json.h"
+#include "core/formats/table_data.h"
+#include "ui/table_page.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+using accelcal::guitest::waitFor;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string &campaign()
+{
+    static const std::string dir = [] {
+        const std::string d = std::string(ACCELCAL_TEST_TMP) + "/gui_table_campaign";
+        fs::remove_all(d);
+        const test::CliResult r = test::runCli({"simulate", "--out", d, "--seed", "5", "--table"});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        const test::CliResult f =
+            test::runCli({"fit", d + "/session.json", "-o", d + "/slide.json"});
+        EXPECT_EQ(f.exitCode, 0) << f.err;
+        return d;
+    }();
+    return dir;
+}
+
+QString session()
+{
+    return QString::fromStdString(campaign() + "/session.json");
+}
+
+QString slide()
+{
+    return QString::fromStdString(campaign() + "/slide.json");
+}
+
+void shoot(QWidget *w, const QString &name)
+{
+    const QString d = QStringLiteral(ACCELCAL_TEST_TMP "/../../screenshots");
+    QDir().mkpath(d);
+    QTest::qWait(50);
+    w->grab().save(QDir(d).filePath(name + QStringLiteral(".png")));
+}
+
+void expectSameMetrics(const ComparisonMetrics &a, const ComparisonMetrics &b)
+{
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(a.mse(k), b.mse(k), 1e-12 * (1.0 + b.mse(k))) << k;
+        EXPECT_NEAR(a.r(k), b.r(k), 1e-12) << k;
+    }
+    EXPECT_NEAR(a.rOverall, b.rOverall, 1e-12);
+    EXPECT_EQ(a.samples, b.samples);
+}
+
+QJsonObject parseObject(const std::string &text)
+{
+    return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
+}
+
+/// Sets a small network through the form, as a user types it.
+void setSmallNetwork(TablePage &page, const QString &trainer, int epochs)
+{
+    page.hiddenEdit()->setText(QStringLiteral("6,6"));
+    page.trainerCombo()->setCurrentIndex(page.trainerCombo()->findData(trainer));
+    page.epochsSpin()->setValue(epochs);
+    page.seedSpin()->setValue(3);
+    page.maxSamplesSpin()->setValue(600);
+}
+
+} // namespace
+
+TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
+{
+    guitest::guiApp();
+    TablePage page;
+    page.resize(1250, 820);
+    page.show();
+    ASSERT_TRUE(page.load(session())) << page.message().toStdString();
+    ASSERT_TRUE(page.loadCoefficients(slide())) << page.message().toStdString();
+
+    const LoadedSession s = loadSession(session());
+    const PairedSeries table = loadTablePairs(s, session().toStdString());
+    const PairedSeries ver = loadVerificationPairs(s, session().toStdString());
+    ASSERT_EQ(page.tablePairs().size(), table.size());
+    ASSERT_EQ(page.verificationPairs().size(), ver.size());
+
+    // Slide calibration against the table, before any network: one row.
+    ASSERT_EQ(page.comparisons().size(), 1u);
+    Eigen::Matrix<double, Eigen::Dynamic, 3> slideOut;
+    applyModel(readCoefficientsFile(slide()).model, ver.raw, slideOut);
+    expectSameMetrics(page.comparisons()[0].metrics, compareSeries(slideOut, ver.reference));
+    EXPECT_EQ(page.metricsTable()->rowCount(), 1);
+
+    setSmallNetwork(page, QStringLiteral("lm"), 25);
+    QSignalSpy finished(&page, &TablePage::trainingFinished);
+    QTest::mouseClick(page.trainButton(), Qt::LeftButton);
+    EXPECT_TRUE(page.isTraining() || finished.count() == 1);
+    if (page.isTraining()) {
+        EXPECT_FALSE(page.trainButton()->isEnabled());
+        EXPECT_TRUE(page.cancelButton()->isEnabled());
+    }
+    ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 120000));
+    EXPECT_FALSE(page.cancelButton()->isEnabled());
+    EXPECT_TRUE(page.trainButton()->isEnabled());
+    ASSERT_TRUE(page.network().has_value());
+    ASSERT_TRUE(page.lastTraining().has_value());
+
+    // The samples used: every k-th table pair, at most 600 (train-nn's --max-samples rule).
+    const Eigen::Index stride = (table.size() + 599) / 600;
+    ASSERT_EQ(page.trainingInputs().cols(), (table.size() + stride - 1) / stride);
+    EXPECT_EQ(page.trainingInputs().col(2), table.raw.row(2 * stride).transpose());
+    // The same options on the same samples in the core give the same network.
+    nn::TrainOptions opt;
+    opt.hidden = {6, 6};
+    opt.seed = 3;
+    opt.maxEpochs = 25;
+    const nn::TrainResult core = nn::train(page.trainingInputs(), page.trainingTargets(), opt);
+    EXPECT_EQ(page.network()->weights(), core.net.weights());
+    EXPECT_EQ(page.lastTraining()->epochs, core.epochs);
+    EXPECT_EQ(page.lossHistory().size(), core.history.size());
+    EXPECT_EQ(page.progressBar()->value(), page.progressBar()->maximum());
+
+    // Table 1: slide vs table, MLP vs table, slide vs MLP.
+    ASSERT_EQ(page.comparisons().size(), 3u);
+    const ForceSeries mlpOut = core.net.predict(ver.raw.transpose()).transpose();
+    expectSameMetrics(page.comparisons()[1].metrics, compareSeries(mlpOut, ver.reference));
+    expectSameMetrics(page.comparisons()[2].metrics, compareSeries(slideOut, mlpOut));
+    ASSERT_EQ(page.metricsTable()->rowCount(), 3);
+    EXPECT_FALSE(page.metricsTable()->item(1, 1)->text().isEmpty());
+
+    // Exports: the network reads back with the same predictions, and `accelcal verify` on it
+    // prints the numbers of the exported table.
+    const QString dir = QString::fromStdString(test::scratchDir());
+    const QString nnFile = dir + QStringLiteral("/nn.json");
+    const QString csvFile = dir + QStringLiteral("/table.csv");
+    ASSERT_TRUE(page.exportNetwork(nnFile)) << page.message().toStdString();
+    ASSERT_TRUE(page.exportTable(csvFile)) << page.message().toStdString();
+    EXPECT_EQ(readMlpFile(nnFile).net.predict(ver.raw.transpose()), mlpOut.transpose());
+    const test::CliResult v =
+        test::runCli({"verify", session().toStdString(), "--coefficients", slide().toStdString(),
+                      "--nn", nnFile.toStdString(), "--json"});
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const QJsonObject cmp = parseObject(v.out)[QStringLiteral("comparisons")].toObject();
+    QFile csv(csvFile);
+    ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'));
+    ASSERT_GE(lines.size(), 4);
+    EXPECT_TRUE(lines[0].startsWith(QStringLiteral("comparison,samples,mse_x")));
+    const char *keys[] = {"slide_vs_reference", "mlp_vs_reference", "slide_vs_mlp"};
+    for (int row = 0; row < 3; ++row) {
+        const QStringList cells = lines[row + 1].split(QLatin1Char(','));
+        ASSERT_EQ(cells.size(), 15) << lines[row + 1].toStdString();
+        const QJsonArray mse =
+            cmp[QLatin1String(keys[row])].toObject()[QStringLiteral("mse")].toArray();
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(cells[2 + k].toDouble(), mse[k].toDouble(), 1e-9 * mse[k].toDouble())
+                << keys[row] << " axis " << k;
+        EXPECT_NEAR(
+            cells[14].toDouble(),
+            cmp[QLatin1String(keys[row])].toObject()[QStringLiteral("r_overall")].toDouble(), 1e-9);
+    }
+    const char *names[] = {"table_loss", "table_regression", "table_overlay_x", "table_overlay_y",
+                           "table_overlay_z"};
+    for (int tab = 0; tab < 5; ++tab) {
+        page.chartTabs()->setCurrentIndex(tab);
+        shoot(&page, QString::fromLatin1(names[tab]));
+    }
+}
+
+TEST(GuiTable, CancelStopsALongTrainingAndKeepsTheBestWeights)
+{
+    guitest::guiApp();
+    TablePage page;
+    ASSERT_TRUE(page.load(session())) << page.message().toStdString();
+    setSmallNetwork(page, QStringLiteral("gdm"), 10000000);
+    QSignalSpy finished(&page, &TablePage::trainingFinished);
+    ASSERT_TRUE(page.startTraining()) << page.message().toStdString();
+    ASSERT_TRUE(waitFor([&] { return page.lossHistory().size() > 20; }, 60000));
+    EXPECT_TRUE(page.isTraining());
+    page.resize(1250, 820);
+    page.show();
+    shoot(&page, QStringLiteral("table_training"));
+    QTest::mouseClick(page.cancelButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 60000));
+    ASSERT_TRUE(page.lastTraining().has_value());
+    EXPECT_EQ(page.lastTraining()->reason, nn::StopReason::Cancelled);
+    EXPECT_LT(page.lastTraining()->epochs, 10000000);
+    EXPECT_TRUE(page.network().has_value());
+    EXPECT_TRUE(page.message().contains(QStringLiteral("cancelled")))
+        << page.message().toStdString();
+    EXPECT_TRUE(page.trainButton()->isEnabled());
+    EXPECT_LT(page.progressBar()->value(), page.progressBar()->maximum());
+}
+
+TEST(GuiTable, DestroyingThePageWhileTrainingCancelsAndWaits)
+{
+    guitest::guiApp();
+    auto page = std::make_unique<TablePage>();
+    ASSERT_TRUE(page->load(session()));
+    setSmallNetwork(*page, QStringLiteral("gdm"), 10000000);
+    ASSERT_TRUE(page->startTraining());
+    ASSERT_TRUE(waitFor([&] { return page->lossHistory().size() > 2; }, 60000));
+    page.reset(); // must return (cancel + join), without touching a deleted page
+    QTest::qWait(20);
+}
+
+TEST(GuiTable, BadFilesGiveAMessageAndKeepTheLoadedData)
+{
+    guitest::guiApp();
+    TablePage page;
+    ASSERT_TRUE(page.load(session()));
+    const Eigen::Index loaded = page.tablePairs().size();
+    const std::string dir = test::scratchDir();
+
+    test::writeText(dir + "/garbage.json", std::string("\x01\x02{not json", 11));
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/garbage.json")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("garbage.json")))
+        << page.message().toStdString();
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/missing.json")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("missing.json")));
+    EXPECT_EQ(page.tablePairs().size(), loaded);
+
+    // A session without table and verification sections: nothing to verify.
+    fs::copy(campaign(), dir + "/c", fs::copy_options::recursive);
+    QJsonObject m = parseObject(test::readText(dir + "/c/session.json"));
+    m.remove(QStringLiteral("table"));
+    m.remove(QStringLiteral("verification"));
+    test::writeText(dir + "/c/plain.json", QJsonDocument(m).toJson().toStdString());
+    EXPECT_FALSE(page.load(QString::fromStdString(dir + "/c/plain.json")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("table"))) << page.message().toStdString();
+    EXPECT_EQ(page.tablePairs().size(), loaded);
+
+    // A reference file torn in the middle of the verification run: the table part still loads,
+    // the problem is named.
+    const std::string ref = test::readText(dir + "/c/verification_reference.csv");
+    test::writeText(dir + "/c/verification_reference.csv", ref.substr(0, ref.size() / 2) + "\n");
+    EXPECT_TRUE(page.load(QString::fromStdString(dir + "/c/session.json")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("verification_reference.csv")))
+        << page.message().toStdString();
+    EXPECT_EQ(page.verificationPairs().size(), 0);
+    EXPECT_GT(page.tablePairs().size(), 0);
+
+    test::writeText(dir + "/coeffs.json",
+                    "{\"format\": \"accelcal-coefficients\", \"version\": 1}");
+    EXPECT_FALSE(page.loadCoefficients(QString::fromStdString(dir + "/coeffs.json")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("coeffs.json")));
+    test::writeText(dir + "/nn.json", "{\"format\": \"accelcal-mlp\", \"version\": 7}");
+    EXPECT_FALSE(page.loadNetwork(QString::fromStdString(dir + "/nn.json")));
+    EXPECT_TRUE(page.message().contains(QStringLiteral("nn.json")));
+    EXPECT_FALSE(page.network().has_value());
+
+    page.hiddenEdit()->setText(QStringLiteral("6,,6"));
+    EXPECT_FALSE(page.startTraining());
+    EXPECT_TRUE(page.message().contains(QStringLiteral("6,,6")));
+    EXPECT_FALSE(page.isTraining());
+    EXPECT_FALSE(page.exportNetwork(QString::fromStdString(dir + "/out.json")));
+    EXPECT_FALSE(fs::exists(dir + "/out.json"));
+}
