@@ -208,6 +208,7 @@ TEST(GuiTable, CancelStopsALongTrainingAndKeepsTheBestWeights)
     EXPECT_TRUE(page.isTraining());
     page.resize(1250, 820);
     page.show();
+    QTest::qWait(300); // the loss chart is redrawn every 200 ms while training
     shoot(&page, QStringLiteral("table_training"));
     QTest::mouseClick(page.cancelButton(), Qt::LeftButton);
     ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 60000));

@@ -236,12 +236,14 @@ QWidget *StaticPage::buildControls()
 
 QString StaticPage::message() const
 {
-    return m_message->text();
+    return m_messageText;
 }
 
 void StaticPage::setMessage(const QString &text, bool error)
 {
-    m_message->setText(text);
+    m_messageText = text;
+    // Long paths have no spaces to wrap at: allow a break after every '/'.
+    m_message->setText(QString(text).replace(QLatin1Char('/'), QStringLiteral("/\u200b")));
     m_message->setStyleSheet(error ? QStringLiteral("color: #a4161a; font-weight: bold;")
                                    : QString());
 }
@@ -310,7 +312,7 @@ bool StaticPage::load(const QString &fileName)
         QStringList notes;
         for (const std::string &n : csv.notes)
             notes << QString::fromStdString(n);
-        setMessage(message() + QLatin1Char(' ') +
+        setMessage(m_messageText + QLatin1Char(' ') +
                        tr("Notes: %1").arg(notes.join(QLatin1String("; "))),
                    false);
     }
@@ -623,7 +625,7 @@ bool StaticPage::exportCoefficients(const QString &fileName)
         setMessage(tr("Cannot write the coefficients: %1").arg(error), true);
         return false;
     }
-    setMessage(tr("Coefficients written to %1.").arg(fileName), false);
+    setMessage(tr("Coefficients written to %1.").arg(QFileInfo(fileName).fileName()), false);
     return true;
 }
 

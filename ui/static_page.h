@@ -109,6 +109,7 @@ private:
     QTabWidget *m_tabs = nullptr;
     QChartView *m_recordingView = nullptr, *m_allanView = nullptr;
 
+    QString m_messageText;
     QString m_fileName;
     SampleSeries m_samples;
     std::vector<StaticInterval> m_intervals;

@@ -94,17 +94,25 @@ TablePage::TablePage(QWidget *parent) : QWidget(parent), m_runner(new TrainRunne
                        tr("Verification %1").arg(QLatin1Char(static_cast<char>('x' + axis))));
     }
     m_metrics = new QTableWidget(0, 11);
-    m_metrics->setHorizontalHeaderLabels(
-        {tr("Comparison"), tr("MSE x (m/s²)²"), tr("MSE y (m/s²)²"), tr("MSE z (m/s²)²"),
-         tr("RMS x (m/s²)"), tr("RMS y (m/s²)"), tr("RMS z (m/s²)"), tr("R x"), tr("R y"),
-         tr("R z"), tr("R all")});
+    m_metrics->setHorizontalHeaderLabels({tr("Comparison"), tr("MSE x"), tr("MSE y"), tr("MSE z"),
+                                          tr("RMS x"), tr("RMS y"), tr("RMS z"), tr("R x"),
+                                          tr("R y"), tr("R z"), tr("R all")});
+    m_metrics->setToolTip(tr("MSE in (m/s²)², RMS in m/s², on the verification run."));
     m_metrics->verticalHeader()->hide();
     m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_metrics->setMinimumHeight(120);
+    auto *caption = new QLabel(tr("Verification run against the table (paper Table 1): MSE in "
+                                  "(m/s²)², RMS in m/s², correlation R per axis and pooled."));
+    caption->setWordWrap(true);
+    auto *bottom = new QWidget;
+    auto *bl = new QVBoxLayout(bottom);
+    bl->setContentsMargins(0, 0, 0, 0);
+    bl->addWidget(caption);
+    bl->addWidget(m_metrics);
 
     auto *right = new QSplitter(Qt::Vertical);
     right->addWidget(m_tabs);
-    right->addWidget(m_metrics);
+    right->addWidget(bottom);
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 1);
     auto *layout = new QHBoxLayout(this);
@@ -150,8 +158,8 @@ QWidget *TablePage::buildControls()
     m_hidden = new QLineEdit(QStringLiteral("50,50"));
     m_hidden->setToolTip(tr("Units per hidden layer, comma-separated (tansig layers)."));
     m_trainer = new QComboBox;
-    m_trainer->addItem(tr("Levenberg–Marquardt (lm)"), QStringLiteral("lm"));
-    m_trainer->addItem(tr("Gradient descent, momentum (gdm)"), QStringLiteral("gdm"));
+    m_trainer->addItem(tr("Levenberg–Marquardt"), QStringLiteral("lm"));
+    m_trainer->addItem(tr("GD with momentum"), QStringLiteral("gdm"));
     m_seed = new QSpinBox;
     m_seed->setRange(0, 2147483647);
     m_seed->setValue(1);
@@ -210,12 +218,14 @@ QWidget *TablePage::buildControls()
 
 QString TablePage::message() const
 {
-    return m_message->text();
+    return m_messageText;
 }
 
 void TablePage::setMessage(const QString &text, bool error)
 {
-    m_message->setText(text);
+    m_messageText = text;
+    // Long paths have no spaces to wrap at: allow a break after every '/'.
+    m_message->setText(QString(text).replace(QLatin1Char('/'), QStringLiteral("/\u200b")));
     m_message->setStyleSheet(error ? QStringLiteral("color: #a4161a; font-weight: bold;")
                                    : QString());
 }
@@ -584,7 +594,7 @@ bool TablePage::exportNetwork(const QString &fileName)
         setMessage(tr("Cannot write the network: %1").arg(error), true);
         return false;
     }
-    setMessage(tr("Network written to %1.").arg(fileName), false);
+    setMessage(tr("Network written to %1.").arg(QFileInfo(fileName).fileName()), false);
     return true;
 }
 
@@ -613,7 +623,7 @@ bool TablePage::exportTable(const QString &fileName)
         setMessage(tr("Cannot write %1: %2").arg(fileName, file.errorString()), true);
         return false;
     }
-    setMessage(tr("Table written to %1.").arg(fileName), false);
+    setMessage(tr("Table written to %1.").arg(QFileInfo(fileName).fileName()), false);
     return true;
 }
 

@@ -122,6 +122,7 @@ private:
     QTimer *m_lossTimer = nullptr;
     bool m_lossDirty = false;
 
+    QString m_messageText;
     QString m_manifest, m_sensorId, m_units, m_coefficientsName;
     PairedSeries m_table, m_verification;
     nn::MatrixXd m_x, m_t;

@@ -114,7 +114,8 @@ std::unique_ptr<QChart> lossCurveChart(const std::vector<LossPoint> &points, int
     auto *x = new QValueAxis;
     x->setTitleText(AnalysisChartText::tr("epoch"));
     x->setLabelFormat(QStringLiteral("%d"));
-    x->setRange(0.0, points.empty() ? 1.0 : std::max(1, points.back().epoch));
+    x->setRange(0.0, points.empty() ? 10.0 : std::max(10, points.back().epoch));
+    x->applyNiceNumbers();
     attachAll(*chart, x, decadeAxis(lo, hi, AnalysisChartText::tr("MSE (normalised)")));
     return chart;
 }
@@ -126,7 +127,7 @@ std::unique_ptr<QChart> regressionScatterChart(const ForceSeries &predicted,
     auto chart =
         styledChart(std::isfinite(rOverall)
                         ? AnalysisChartText::tr("MLP against table reference, R = %1")
-                              .arg(QLocale().toString(rOverall, 'f', 5))
+                              .arg(QLocale().toString(rOverall, 'f', 6))
                         : AnalysisChartText::tr("MLP against table reference: R undefined"));
     const Eigen::Index n = std::min(predicted.rows(), reference.rows());
     const Eigen::Index stride = std::max<Eigen::Index>(1, (n + maxPoints - 1) / maxPoints);
@@ -163,6 +164,8 @@ std::unique_ptr<QChart> regressionScatterChart(const ForceSeries &predicted,
     auto *y = new QValueAxis;
     y->setTitleText(AnalysisChartText::tr("predicted (m/s²)"));
     y->setRange(lo - pad, hi + pad);
+    x->applyNiceNumbers();
+    y->applyNiceNumbers();
     attachAll(*chart, x, y);
     return chart;
 }
