@@ -19,6 +19,9 @@ int run(const QStringList &args)
     p.addOptions({{QStringLiteral("coefficients"),
                    QStringLiteral("Coefficients to certify (accelcal-coefficients JSON)."),
                    QStringLiteral("C.json")},
+                  {QStringLiteral("nn"),
+                   QStringLiteral("MLP model (accelcal-mlp JSON) to include in the verification."),
+                   QStringLiteral("NN.json")},
                   {{QStringLiteral("o"), QStringLiteral("output")},
                    QStringLiteral("The PDF to write."),
                    QStringLiteral("report.pdf")},
@@ -47,7 +50,7 @@ int run(const QStringList &args)
     const QString coefficients = p.value(QStringLiteral("coefficients"));
     ui::CertificateInput in;
     try {
-        in = ui::loadCertificateInput(manifest, coefficients);
+        in = ui::loadCertificateInput(manifest, coefficients, p.value(QStringLiteral("nn")));
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }

@@ -199,6 +199,61 @@ TEST(Report, BadInputIsRefusedWithTheReason)
     EXPECT_NE(r.err.find("no/such/dir/x.pdf"), std::string::npos) << r.err;
 }
 
+TEST(Report, TableVerificationMatchesAccelcalVerify)
+{
+    const std::string d = std::string(ACCELCAL_TEST_TMP) + "/report-table";
+    ASSERT_EQ(runCli({"simulate", "--out", d, "--seed", "2", "--table"}).exitCode, 0);
+    ASSERT_EQ(runCli({"fit", d + "/session.json", "-o", d + "/C.json"}).exitCode, 0);
+    const CliResult t = runCli({"train-nn", d + "/session.json", "--hidden", "6,6", "--epochs",
+                                "60", "--max-samples", "300", "--quiet", "-o", d + "/NN.json"});
+    ASSERT_EQ(t.exitCode, 0) << t.err;
+    const CliResult v = runCli({"verify", d + "/session.json", "--coefficients", d + "/C.json",
+                                "--nn", d + "/NN.json", "--json"});
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const QJsonObject cmp = QJsonDocument::fromJson(QByteArray::fromStdString(v.out))
+                                .object()
+                                .value(QStringLiteral("comparisons"))
+                                .toObject();
+    const std::string pdf = scratchDir() + "/table.pdf";
+    const CliResult r = runCli({"report", d + "/session.json", "--coefficients", d + "/C.json",
+                                "--nn", d + "/NN.json", "-o", pdf, "--lang", "en"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QString text = pdfText(pdf);
+    EXPECT_TRUE(has(text, QStringLiteral("MLP model: NN.json")));
+    EXPECT_FALSE(has(text, QStringLiteral("has no verification run")));
+    const QLocale en(QLocale::English);
+    // Each comparison's numbers as `verify` computes them, to the digits the certificate prints.
+    for (const auto &[key, label] : {std::pair{"slide_vs_reference", "slide calibration vs table"},
+                                     std::pair{"mlp_vs_reference", "MLP vs table"},
+                                     std::pair{"slide_vs_mlp", "slide calibration vs MLP"}}) {
+        EXPECT_TRUE(has(text, QLatin1String(label))) << label;
+        const QJsonObject m = cmp.value(QLatin1String(key)).toObject();
+        ASSERT_FALSE(m.isEmpty()) << key;
+        for (int k = 0; k < 3; ++k) {
+            const QString mse = en.toString(m.value(QStringLiteral("mse"))[k].toDouble(), 'g', 3);
+            const QString rms = en.toString(m.value(QStringLiteral("rms"))[k].toDouble(), 'g', 3);
+            EXPECT_TRUE(has(text, mse)) << key << " mse " << mse.toStdString();
+            EXPECT_TRUE(has(text, rms)) << key << " rms " << rms.toStdString();
+        }
+    }
+    for (const char *s : {"Verification run, axis x", "Verification run, axis y",
+                          "Verification run, axis z", "table reference"})
+        EXPECT_TRUE(has(text, QLatin1String(s))) << s;
+
+    // --nn without a verification run to use it on, and an MLP file that is not one.
+    const Campaign &c = campaign();
+    CliResult bad = runCli({"report", c.session, "--coefficients", c.coefficients, "--nn",
+                            d + "/NN.json", "-o", scratchDir() + "/x.pdf"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("the session has no verification run to compare the MLP on"),
+              std::string::npos)
+        << bad.err;
+    bad = runCli({"report", d + "/session.json", "--coefficients", d + "/C.json", "--nn",
+                  d + "/C.json", "-o", scratchDir() + "/x.pdf"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("C.json"), std::string::npos) << bad.err;
+}
+
 namespace {
 
 ui::CertificateInput certificateInput()
@@ -245,7 +300,7 @@ TEST(Report, VerificationSectionShowsTheMetricsAndOverlays)
     const QString text = pdfText(pdf);
     for (const char *s :
          {"verification_reference.csv", "3,000 samples from 200.00 s to 230.00 s",
-          "slide_vs_reference", "0.00145", "0.00576", "0.0315", "0.0381", "0.9991", "0.9790",
+          "slide_vs_reference", "0.00145", "0.00576", "0.0315", "0.0381", "0.9991", "0.979000",
           "Verification run, axis x", "Verification run, axis z", "table reference"})
         EXPECT_TRUE(has(text, QString::fromUtf8(s))) << s;
     EXPECT_FALSE(text.contains(QStringLiteral("has no verification run")));

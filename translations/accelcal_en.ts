@@ -355,6 +355,30 @@
         <source>AccelCal calibration certificate · sensor %1 · page %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>slide calibration vs table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MLP vs table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide calibration vs MLP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>table reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MLP</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>

@@ -355,6 +355,30 @@
         <source>AccelCal calibration certificate · sensor %1 · page %2</source>
         <translation>گواهی کالیبراسیون AccelCal · حسگر %1 · صفحهٔ %2</translation>
     </message>
+    <message>
+        <source>slide calibration vs table</source>
+        <translation>کالیبراسیون لغزشی در برابر میز</translation>
+    </message>
+    <message>
+        <source>MLP vs table</source>
+        <translation>MLP در برابر میز</translation>
+    </message>
+    <message>
+        <source>slide calibration vs MLP</source>
+        <translation>کالیبراسیون لغزشی در برابر MLP</translation>
+    </message>
+    <message>
+        <source>table reference</source>
+        <translation>مرجع میز</translation>
+    </message>
+    <message>
+        <source>slide calibration</source>
+        <translation>کالیبراسیون لغزشی</translation>
+    </message>
+    <message>
+        <source>MLP</source>
+        <translation>MLP</translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>

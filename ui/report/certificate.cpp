@@ -2,7 +2,9 @@
 
 #include "ui/report/page_layout.h"
 
+#include "core/formats/mlp_json.h"
 #include "core/formats/session_json.h"
+#include "core/formats/table_data.h"
 #include "core/io/input_error.h"
 
 #include <QCoreApplication>
@@ -259,24 +261,27 @@ void verification(PageLayout &page, const CertificateInput &in)
         Certificate::tr("Reference %1: %2 samples from %3 s to %4 s.")
             .arg(v.reference, QLocale().toString(v.samples), fixed(v.tBegin, 2), fixed(v.tEnd, 2)) +
         (in.nnFile.isEmpty() ? QString() : Certificate::tr(" MLP model: %1.").arg(in.nnFile)));
-    std::vector<QStringList> rows;
+    std::vector<QStringList> errors, correlations;
     for (const VerificationRow &r : v.rows) {
-        QStringList row{r.comparison};
+        QStringList e{r.comparison}, c{r.comparison};
         for (int k = 0; k < 3; ++k)
-            row << num(r.mse(k), 3);
+            e << num(r.mse(k), 3);
         for (int k = 0; k < 3; ++k)
-            row << num(r.rms(k), 3);
-        for (int k = 0; k < 3; ++k)
-            row << fixed(r.r(k), 4);
-        row << fixed(r.rOverall, 4);
-        rows.push_back(row);
+            e << num(r.rms(k), 3);
+        for (int k = 0; k < 3; ++k) // R is close to 1: six decimals tell comparisons apart
+            c << fixed(r.r(k), 6);
+        c << fixed(r.rOverall, 6);
+        errors.push_back(e);
+        correlations.push_back(c);
     }
     page.table({Certificate::tr("Comparison"), Certificate::tr("MSE x (m/s²)²"),
                 Certificate::tr("MSE y (m/s²)²"), Certificate::tr("MSE z (m/s²)²"),
                 Certificate::tr("RMS x (m/s²)"), Certificate::tr("RMS y (m/s²)"),
-                Certificate::tr("RMS z (m/s²)"), Certificate::tr("R x"), Certificate::tr("R y"),
+                Certificate::tr("RMS z (m/s²)")},
+               errors, {2.2, 1, 1, 1, 1, 1, 1});
+    page.table({Certificate::tr("Comparison"), Certificate::tr("R x"), Certificate::tr("R y"),
                 Certificate::tr("R z"), Certificate::tr("R all")},
-               rows, {2.4, 1, 1, 1, 1, 1, 1, 0.9, 0.9, 0.9, 0.9});
+               correlations, {2.2, 1, 1, 1, 1});
     for (int axis = 0; axis < 3; ++axis) {
         auto chart = verificationOverlayChart(axis, v.t, v.axes[static_cast<std::size_t>(axis)]);
         page.block(62.0, [&](QPainter &p, const QRectF &r) {
@@ -287,11 +292,74 @@ void verification(PageLayout &page, const CertificateInput &in)
 
 } // namespace
 
-CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath)
+namespace {
+
+VerificationRow verificationRow(const QString &name, const ComparisonMetrics &m)
+{
+    return {name, m.mse, m.rms, m.r, m.rOverall};
+}
+
+/// The paper's Table 1 on the session's verification run (as `accelcal verify`), with the
+/// curves for the overlay charts. Throws InputError.
+CertificateVerification verificationOf(const LoadedSession &session, const QString &sessionPath,
+                                       const SensorModel &model, const QString &nnPath)
+{
+    const PairedSeries ver = loadVerificationPairs(session, sessionPath.toStdString());
+    ForceSeries slide;
+    applyModel(model, ver.raw, slide);
+    std::optional<ForceSeries> mlp;
+    if (!nnPath.isEmpty()) {
+        const MlpFile f = readMlpFile(nnPath);
+        if (f.net.inputs() != 3 || f.net.outputs() != 3)
+            throw InputError(nnPath.toStdString(),
+                             "the network maps " + std::to_string(f.net.inputs()) + " inputs to " +
+                                 std::to_string(f.net.outputs()) +
+                                 " outputs; a calibration maps 3 to 3");
+        mlp = f.net.predict(ver.raw.transpose()).transpose();
+    }
+    CertificateVerification v;
+    v.reference = QString::fromStdString(session.info.verification->reference);
+    v.samples = static_cast<long long>(ver.size());
+    v.tBegin = ver.t.front();
+    v.tEnd = ver.t.back();
+    v.t = ver.t;
+    v.rows.push_back(verificationRow(Certificate::tr("slide calibration vs table"),
+                                     compareSeries(slide, ver.reference)));
+    if (mlp) {
+        v.rows.push_back(
+            verificationRow(Certificate::tr("MLP vs table"), compareSeries(*mlp, ver.reference)));
+        v.rows.push_back(verificationRow(Certificate::tr("slide calibration vs MLP"),
+                                         compareSeries(slide, *mlp)));
+    }
+    auto column = [](const ForceSeries &s, int k) {
+        return std::vector<double>(s.col(k).data(), s.col(k).data() + s.rows());
+    };
+    for (int k = 0; k < 3; ++k) {
+        auto &curves = v.axes[static_cast<std::size_t>(k)];
+        curves.push_back({Certificate::tr("table reference"), column(ver.reference, k)});
+        curves.push_back({Certificate::tr("slide calibration"), column(slide, k)});
+        if (mlp)
+            curves.push_back({Certificate::tr("MLP"), column(*mlp, k)});
+    }
+    return v;
+}
+
+} // namespace
+
+CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
+                                      const QString &nnPath)
 {
     CertificateInput in;
     const LoadedSession session = loadSession(sessionPath);
     in.coefficients = readCoefficientsFile(coefficientsPath);
+    if (session.info.verification) {
+        in.verification = verificationOf(session, sessionPath, in.coefficients.model, nnPath);
+        in.nnFile = nnPath.isEmpty() ? QString() : QFileInfo(nnPath).fileName();
+    } else if (!nnPath.isEmpty()) {
+        throw InputError(sessionPath.toStdString(),
+                         "verification: the session has no verification run to compare the MLP "
+                         "on (--nn needs one)");
+    }
     const std::string id = in.coefficients.sensorId.toStdString();
     if (!id.empty() && id != session.info.sensorId)
         throw InputError(coefficientsPath.toStdString(),
