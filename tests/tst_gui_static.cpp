@@ -31,6 +31,14 @@ using namespace accelcal::ui;
 
 namespace fs = std::filesystem;
 
+// libfontconfig keeps one cache allocation for the life of the process (text in grab()); it is
+// the library's, not ours, so only it is exempt from the leak check.
+extern "C" const char *__lsan_default_suppressions();
+extern "C" const char *__lsan_default_suppressions()
+{
+    return "leak:libfontconfig.so";
+}
+
 namespace {
 
 constexpr double kXsensGravity = 9.81744; // m/s², from the recording's README

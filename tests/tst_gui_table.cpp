@@ -36,6 +36,14 @@ using accelcal::guitest::waitFor;
 
 namespace fs = std::filesystem;
 
+// libfontconfig keeps one cache allocation for the life of the process (text in grab()); it is
+// the library's, not ours, so only it is exempt from the leak check.
+extern "C" const char *__lsan_default_suppressions();
+extern "C" const char *__lsan_default_suppressions()
+{
+    return "leak:libfontconfig.so";
+}
+
 namespace {
 
 const std::string &campaign()

@@ -226,6 +226,8 @@ QAreaSeries *bands(const std::vector<std::pair<double, double>> &spans, double t
     lower->append(t0, lo);
     lower->append(t1, lo);
     auto *area = new QAreaSeries(upper, lower);
+    upper->setParent(area); // the area series does not own its boundary lines
+    lower->setParent(area);
     area->setName(name);
     area->setColor(colour);
     area->setBorderColor(colour);
