@@ -5,112 +5,112 @@
     <name>AnalysisChartText</name>
     <message>
         <source>Training loss: not trained yet</source>
-        <translation type="unfinished"></translation>
+        <translation>اتلاف آموزش: هنوز آموزش داده نشده</translation>
     </message>
     <message>
         <source>Training loss (normalised MSE)</source>
-        <translation type="unfinished"></translation>
+        <translation>اتلاف آموزش (MSE نرمال‌شده)</translation>
     </message>
     <message>
         <source>training</source>
-        <translation type="unfinished"></translation>
+        <translation>آموزش</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>اعتبارسنجی</translation>
     </message>
     <message>
         <source>epoch</source>
-        <translation type="unfinished"></translation>
+        <translation>دوره (epoch)</translation>
     </message>
     <message>
         <source>MSE (normalised)</source>
-        <translation type="unfinished"></translation>
+        <translation>MSE (نرمال‌شده)</translation>
     </message>
     <message>
         <source>MLP against table reference, R = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>MLP در برابر مرجع میز، R = %1</translation>
     </message>
     <message>
         <source>MLP against table reference: R undefined</source>
-        <translation type="unfinished"></translation>
+        <translation>MLP در برابر مرجع میز: R تعریف‌نشده</translation>
     </message>
     <message>
         <source>f%1</source>
-        <translation type="unfinished"></translation>
+        <translation>f%1</translation>
     </message>
     <message>
         <source>predicted = reference</source>
-        <translation type="unfinished"></translation>
+        <translation>پیش‌بینی = مرجع</translation>
     </message>
     <message>
         <source>reference (m/s²)</source>
-        <translation type="unfinished"></translation>
+        <translation>مرجع (m/s²)</translation>
     </message>
     <message>
         <source>predicted (m/s²)</source>
-        <translation type="unfinished"></translation>
+        <translation>پیش‌بینی (m/s²)</translation>
     </message>
     <message>
         <source>Allan deviation: no span chosen</source>
-        <translation type="unfinished"></translation>
+        <translation>انحراف آلن: هیچ بازه‌ای انتخاب نشده</translation>
     </message>
     <message>
         <source>Overlapping Allan deviation</source>
-        <translation type="unfinished"></translation>
+        <translation>انحراف آلن هم‌پوشان</translation>
     </message>
     <message>
         <source>axis %1</source>
-        <translation type="unfinished"></translation>
+        <translation>محور %1</translation>
     </message>
     <message>
         <source>white noise N/√τ (x)</source>
-        <translation type="unfinished"></translation>
+        <translation>نویز سفید N/√τ (x)</translation>
     </message>
     <message>
         <source>τ (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>τ (s)</translation>
     </message>
     <message>
         <source>σ(τ) (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>σ(τ) (%1)</translation>
     </message>
     <message>
         <source>No recording loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ ضبطی بارگذاری نشده</translation>
     </message>
     <message numerus="yes">
         <source>Recording with %n static interval(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>ضبط با %n بازهٔ ایستا</numerusform>
         </translation>
     </message>
     <message>
         <source>E%1</source>
-        <translation type="unfinished"></translation>
+        <translation>E%1</translation>
     </message>
     <message>
         <source>static</source>
-        <translation type="unfinished">ایستا</translation>
+        <translation>ایستا</translation>
     </message>
     <message>
         <source>selected</source>
-        <translation type="unfinished"></translation>
+        <translation>انتخاب‌شده</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished">زمان (s)</translation>
+        <translation>زمان (s)</translation>
     </message>
     <message>
         <source>raw output</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی خام</translation>
     </message>
 </context>
 <context>
     <name>CalibrationWizard</name>
     <message>
         <source>AccelCal — calibrate a sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>AccelCal — کالیبره‌کردن حسگر</translation>
     </message>
 </context>
 <context>
@@ -543,1886 +543,1891 @@
     <name>ConnectionPanel</name>
     <message>
         <source>Simulated sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>حسگر شبیه‌سازی‌شده</translation>
     </message>
     <message>
         <source>Serial port</source>
-        <translation type="unfinished"></translation>
+        <translation>درگاه سریال</translation>
     </message>
     <message>
         <source>Replay a recording</source>
-        <translation type="unfinished"></translation>
+        <translation>بازپخش یک ضبط</translation>
     </message>
     <message>
         <source>Where the samples come from</source>
-        <translation type="unfinished"></translation>
+        <translation>منبع نمونه‌ها</translation>
     </message>
     <message>
         <source>&amp;Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;اتصال</translation>
     </message>
     <message>
         <source>Open the source and start streaming (or stop it)</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن منبع و شروع جریان داده (یا توقف آن)</translation>
     </message>
     <message>
         <source>&amp;Source</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;منبع</translation>
     </message>
     <message>
         <source>A listed port, or type any path (/dev/pts/N, a symlink)</source>
-        <translation type="unfinished"></translation>
+        <translation>یکی از درگاه‌های فهرست‌شده، یا هر مسیری را تایپ کنید (/dev/pts/N، یک symlink)</translation>
     </message>
     <message>
         <source>↻</source>
-        <translation type="unfinished"></translation>
+        <translation>↻</translation>
     </message>
     <message>
         <source>List the serial ports again</source>
-        <translation type="unfinished"></translation>
+        <translation>فهرست دوبارهٔ درگاه‌های سریال</translation>
     </message>
     <message>
         <source>Bits per second; any positive rate may be typed</source>
-        <translation type="unfinished"></translation>
+        <translation>بیت بر ثانیه؛ هر نرخ مثبتی را می‌توان تایپ کرد</translation>
     </message>
     <message>
         <source>Text, columns detected</source>
-        <translation type="unfinished"></translation>
+        <translation>متنی، ستون‌ها خودکار تشخیص داده می‌شوند</translation>
     </message>
     <message>
         <source>Text, columns given</source>
-        <translation type="unfinished"></translation>
+        <translation>متنی، ستون‌ها مشخص‌شده</translation>
     </message>
     <message>
         <source>Binary frames (A5 5A, CRC-16)</source>
-        <translation type="unfinished"></translation>
+        <translation>قاب‌های دودویی (A5 5A، CRC-16)</translation>
     </message>
     <message>
         <source>How the device prints samples</source>
-        <translation type="unfinished"></translation>
+        <translation>نحوهٔ چاپ نمونه‌ها توسط دستگاه</translation>
     </message>
     <message>
         <source>Field indices of t, ex, ey, ez (t = -1: no timestamp)</source>
-        <translation type="unfinished"></translation>
+        <translation>شمارهٔ فیلدهای t، ex، ey، ez (t = -1: بدون برچسب زمانی)</translation>
     </message>
     <message>
         <source>seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>ثانیه</translation>
     </message>
     <message>
         <source>milliseconds</source>
-        <translation type="unfinished"></translation>
+        <translation>میلی‌ثانیه</translation>
     </message>
     <message>
         <source>microseconds</source>
-        <translation type="unfinished"></translation>
+        <translation>میکروثانیه</translation>
     </message>
     <message>
         <source>Unit of the device&apos;s timestamp column</source>
-        <translation type="unfinished"></translation>
+        <translation>یکای ستون برچسب زمانی دستگاه</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation type="unfinished"></translation>
+        <translation> Hz</translation>
     </message>
     <message>
         <source>estimate</source>
-        <translation type="unfinished"></translation>
+        <translation>تخمین</translation>
     </message>
     <message>
         <source>Nominal sample rate; needed only without device timestamps</source>
-        <translation type="unfinished"></translation>
+        <translation>نرخ نمونه‌برداری اسمی؛ فقط در نبود برچسب زمانی دستگاه لازم است</translation>
     </message>
     <message>
         <source>&amp;Port</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;درگاه</translation>
     </message>
     <message>
         <source>&amp;Baud</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;نرخ baud</translation>
     </message>
     <message>
         <source>&amp;Format</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;قالب</translation>
     </message>
     <message>
         <source>C&amp;olumns</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;ستون‌ها</translation>
     </message>
     <message>
         <source>&amp;Time unit</source>
-        <translation type="unfinished"></translation>
+        <translation>یکای &amp;زمان</translation>
     </message>
     <message>
         <source>&amp;Rate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;نرخ</translation>
     </message>
     <message>
         <source>A samples CSV (t,ex,ey,ez) recorded earlier</source>
-        <translation type="unfinished"></translation>
+        <translation>یک فایل CSV نمونه‌ها (t,ex,ey,ez) که پیش‌تر ضبط شده</translation>
     </message>
     <message>
         <source>…</source>
-        <translation type="unfinished"></translation>
+        <translation>…</translation>
     </message>
     <message>
         <source>Choose the file</source>
-        <translation type="unfinished"></translation>
+        <translation>انتخاب فایل</translation>
     </message>
     <message>
         <source>Samples (*.csv *.txt)</source>
-        <translation type="unfinished"></translation>
+        <translation>نمونه‌ها (*.csv *.txt)</translation>
     </message>
     <message>
         <source>×</source>
-        <translation type="unfinished"></translation>
+        <translation>×</translation>
     </message>
     <message>
         <source>as fast as possible</source>
-        <translation type="unfinished"></translation>
+        <translation>با بیشترین سرعت ممکن</translation>
     </message>
     <message>
         <source>Replay speed relative to real time</source>
-        <translation type="unfinished"></translation>
+        <translation>سرعت بازپخش نسبت به زمان واقعی</translation>
     </message>
     <message>
         <source>F&amp;ile</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;فایل</translation>
     </message>
     <message>
         <source>Sp&amp;eed</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;سرعت</translation>
     </message>
     <message>
         <source>Sample rate of the simulated sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>نرخ نمونه‌برداری حسگر شبیه‌سازی‌شده</translation>
     </message>
     <message>
         <source>Simulated time per real second (1 = real time)</source>
-        <translation type="unfinished"></translation>
+        <translation>زمان شبیه‌سازی‌شده به ازای هر ثانیهٔ واقعی (1 = زمان واقعی)</translation>
     </message>
     <message>
         <source>Which simulated sensor (its errors are drawn from this seed)</source>
-        <translation type="unfinished"></translation>
+        <translation>کدام حسگر شبیه‌سازی‌شده (خطاهای آن از این seed تولید می‌شوند)</translation>
     </message>
     <message>
         <source>R&amp;ate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;نرخ</translation>
     </message>
     <message>
         <source>Spee&amp;d</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;سرعت</translation>
     </message>
     <message>
         <source>S&amp;eed</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;بذر (seed)</translation>
     </message>
     <message>
         <source>&amp;Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;قطع اتصال</translation>
     </message>
     <message>
         <source>choose a serial port or type its path</source>
-        <translation type="unfinished"></translation>
+        <translation>یک درگاه سریال انتخاب کنید یا مسیر آن را تایپ کنید</translation>
     </message>
     <message>
         <source>the baud rate must be a positive whole number, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>نرخ baud باید یک عدد صحیح مثبت باشد، نه «%1»</translation>
     </message>
     <message>
         <source>columns: give four field indices for t, ex, ey, ez, e.g. &apos;0 1 2 3&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>ستون‌ها: چهار شمارهٔ فیلد برای t، ex، ey، ez بدهید، مثلاً «0 1 2 3»</translation>
     </message>
     <message>
         <source>choose the recording to replay</source>
-        <translation type="unfinished"></translation>
+        <translation>ضبطی را که باید بازپخش شود انتخاب کنید</translation>
     </message>
 </context>
 <context>
     <name>ExportPage</name>
     <message>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی</translation>
     </message>
     <message>
         <source>Write the coefficients. The session folder already holds the manifest and the samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>نوشتن ضرایب. پوشهٔ جلسه از قبل manifest و نمونه‌ها را در خود دارد.</translation>
     </message>
     <message>
         <source>Where to write the coefficients JSON (format v1)</source>
-        <translation type="unfinished"></translation>
+        <translation>محل نوشتن فایل JSON ضرایب (قالب v1)</translation>
     </message>
     <message>
         <source>&amp;Export coefficients</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;خروجی گرفتن از ضرایب</translation>
     </message>
     <message>
         <source>Write the file now (Finish does it too)</source>
-        <translation type="unfinished"></translation>
+        <translation>فایل را اکنون بنویس (دکمهٔ پایان هم این کار را می‌کند)</translation>
     </message>
     <message>
         <source>&amp;Coefficients file</source>
-        <translation type="unfinished"></translation>
+        <translation>فایل &amp;ضرایب</translation>
     </message>
     <message>
         <source>&amp;Finish</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پایان</translation>
     </message>
     <message>
         <source>Session: %1
 To reproduce the fit from the files: accelcal fit &quot;%1&quot; -o coefficients.json</source>
-        <translation type="unfinished"></translation>
+        <translation>جلسه: %1
+برای بازتولید برازش از روی فایل‌ها: accelcal fit &quot;%1&quot; -o coefficients.json</translation>
     </message>
     <message>
         <source>there is no determined fit to export</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ برازش تعیین‌شده‌ای برای خروجی وجود ندارد</translation>
     </message>
     <message>
         <source>Export failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی گرفتن ناموفق بود: %1</translation>
     </message>
     <message>
         <source>Written %1.
 The session %2 is complete; `accelcal fit` on it gives the same coefficients.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 نوشته شد.
+جلسهٔ %2 کامل است؛ اجرای `accelcal fit` روی آن همین ضرایب را می‌دهد.</translation>
     </message>
 </context>
 <context>
     <name>FitPage</name>
     <message>
         <source>Fit</source>
-        <translation type="unfinished">برازش</translation>
+        <translation>برازش</translation>
     </message>
     <message>
         <source>The calibration fitted to the recorded trials, with 1σ uncertainties.</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبراسیون برازش‌شده بر آزمون‌های ضبط‌شده، همراه با عدم‌قطعیت‌های 1σ.</translation>
     </message>
     <message>
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation>x</translation>
     </message>
     <message>
         <source>y</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <source>z</source>
-        <translation type="unfinished"></translation>
+        <translation>z</translation>
     </message>
     <message>
         <source>T row x</source>
-        <translation type="unfinished"></translation>
+        <translation>T سطر x</translation>
     </message>
     <message>
         <source>T row y</source>
-        <translation type="unfinished"></translation>
+        <translation>T سطر y</translation>
     </message>
     <message>
         <source>T row z</source>
-        <translation type="unfinished"></translation>
+        <translation>T سطر z</translation>
     </message>
     <message>
         <source>A row x</source>
-        <translation type="unfinished"></translation>
+        <translation>A سطر x</translation>
     </message>
     <message>
         <source>A row y</source>
-        <translation type="unfinished"></translation>
+        <translation>A سطر y</translation>
     </message>
     <message>
         <source>A row z</source>
-        <translation type="unfinished"></translation>
+        <translation>A سطر z</translation>
     </message>
     <message>
         <source>S row x</source>
-        <translation type="unfinished"></translation>
+        <translation>S سطر x</translation>
     </message>
     <message>
         <source>S row y</source>
-        <translation type="unfinished"></translation>
+        <translation>S سطر y</translation>
     </message>
     <message>
         <source>S row z</source>
-        <translation type="unfinished"></translation>
+        <translation>S سطر z</translation>
     </message>
     <message>
         <source>b</source>
-        <translation type="unfinished"></translation>
+        <translation>b</translation>
     </message>
     <message>
         <source>Coefficients in raw units (T: m/s² per unit, b: m/s²) ± 1σ</source>
-        <translation type="unfinished"></translation>
+        <translation>ضرایب بر حسب یکاهای خام (T: m/s² به ازای هر یکا، b: m/s²) ± 1σ</translation>
     </message>
     <message>
         <source>Normalised residual per trial (flagged above 3)</source>
-        <translation type="unfinished"></translation>
+        <translation>باقی‌ماندهٔ نرمال‌شدهٔ هر آزمون (بالاتر از 3 علامت‌گذاری می‌شود)</translation>
     </message>
     <message>
         <source>How well each trial agrees with the fit; flagged trials in red</source>
-        <translation type="unfinished"></translation>
+        <translation>میزان سازگاری هر آزمون با برازش؛ آزمون‌های علامت‌خورده به رنگ قرمز</translation>
     </message>
     <message>
         <source>Trials whose residual exceeds 3σ</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون‌هایی که باقی‌ماندهٔ آن‌ها از 3σ بیشتر است</translation>
     </message>
     <message>
         <source>&amp;Redo flagged trial</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;تکرار آزمون علامت‌خورده</translation>
     </message>
     <message>
         <source>Go back and record the selected flagged trial again</source>
-        <translation type="unfinished"></translation>
+        <translation>بازگشت و ضبط دوبارهٔ آزمون علامت‌خوردهٔ انتخاب‌شده</translation>
     </message>
     <message>
         <source>Fitting %1 trials from %2 …</source>
-        <translation type="unfinished"></translation>
+        <translation>برازش %1 آزمون از %2 …</translation>
     </message>
     <message>
         <source>fitting…</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال برازش…</translation>
     </message>
     <message>
         <source>done in %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>انجام شد در %1 s</translation>
     </message>
     <message>
         <source>The session could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>جلسه خوانده نشد: %1</translation>
     </message>
     <message>
         <source>
 rejected %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>
+رد شد %1: %2</translation>
     </message>
     <message>
         <source>Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms %5 mm, χ²/dof %6.</source>
-        <translation type="unfinished"></translation>
+        <translation>مدل: %1، %2 آزمون استفاده شد، عدد وضعیت %3؛ rms ایستا %4 m/s²، rms جابه‌جایی %5 mm، χ²/dof %6.</translation>
     </message>
     <message>
         <source>NOT DETERMINED: %1 Nothing can be exported yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>تعیین‌نشده: %1 هنوز چیزی برای خروجی وجود ندارد.</translation>
     </message>
     <message>
         <source>%1: residual %2σ — redo it or check the caliper reading</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: باقی‌مانده %2σ — آن را تکرار کنید یا خوانش کولیس را بررسی کنید</translation>
     </message>
     <message>
         <source>No trial is flagged.</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ آزمونی علامت نخورده است.</translation>
     </message>
     <message>
         <source>Undetermined: %1 — %2; %3
 </source>
-        <translation type="unfinished"></translation>
+        <translation>تعیین‌نشده: %1 — %2؛ %3
+</translation>
     </message>
     <message>
         <source>Add next (%1): %2
 </source>
-        <translation type="unfinished"></translation>
+        <translation>افزودن بعدی (%1): %2
+</translation>
     </message>
     <message>
         <source>Every parameter of the model is determined by the trials.</source>
-        <translation type="unfinished"></translation>
+        <translation>همهٔ پارامترهای مدل توسط آزمون‌ها تعیین شده‌اند.</translation>
     </message>
     <message>
         <source>trial</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون</translation>
     </message>
     <message>
         <source>flagged</source>
-        <translation type="unfinished">علامت‌خورده</translation>
+        <translation>علامت‌خورده</translation>
     </message>
     <message>
         <source>trial number</source>
-        <translation type="unfinished"></translation>
+        <translation>شمارهٔ آزمون</translation>
     </message>
     <message>
         <source>normalised residual</source>
-        <translation type="unfinished"></translation>
+        <translation>باقی‌ماندهٔ نرمال‌شده</translation>
     </message>
 </context>
 <context>
     <name>LiveChart</name>
     <message>
         <source>device time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>زمان دستگاه (s)</translation>
     </message>
     <message>
         <source>Live sensor output; the newest sample is at the right edge</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی زندهٔ حسگر؛ جدیدترین نمونه در لبهٔ راست است</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>Length of the time window shown</source>
-        <translation type="unfinished"></translation>
+        <translation>طول پنجرهٔ زمانی نمایش‌داده‌شده</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;مکث</translation>
     </message>
     <message>
         <source>Freeze the view; acquisition and recording go on</source>
-        <translation type="unfinished"></translation>
+        <translation>ثابت کردن نما؛ دریافت و ضبط داده ادامه می‌یابد</translation>
     </message>
     <message>
         <source>Fixed &amp;Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y &amp;ثابت</translation>
     </message>
     <message>
         <source>Use a fixed Y range instead of autoscaling</source>
-        <translation type="unfinished"></translation>
+        <translation>استفاده از بازهٔ ثابت Y به جای مقیاس‌بندی خودکار</translation>
     </message>
     <message>
         <source>Lower end of the fixed Y range</source>
-        <translation type="unfinished"></translation>
+        <translation>حد پایین بازهٔ ثابت Y</translation>
     </message>
     <message>
         <source>Upper end of the fixed Y range</source>
-        <translation type="unfinished"></translation>
+        <translation>حد بالای بازهٔ ثابت Y</translation>
     </message>
     <message>
         <source>Raw output</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی خام</translation>
     </message>
     <message>
         <source>Calibrated, m/s²</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبره‌شده، m/s²</translation>
     </message>
     <message>
         <source>Calibrated, g</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبره‌شده، g</translation>
     </message>
     <message>
         <source>Raw sensor output, or calibrated specific force when coefficients are loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی خام حسگر، یا نیروی ویژهٔ کالیبره‌شده وقتی ضرایب بارگذاری شده‌اند</translation>
     </message>
     <message>
         <source>Save &amp;PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>ذخیرهٔ &amp;PNG…</translation>
     </message>
     <message>
         <source>Save the current view as a PNG image</source>
-        <translation type="unfinished"></translation>
+        <translation>ذخیرهٔ نمای فعلی به صورت تصویر PNG</translation>
     </message>
     <message>
         <source>Rest detected from the data (windowed variance against the rest noise)</source>
-        <translation type="unfinished"></translation>
+        <translation>سکون تشخیص‌داده‌شده از داده‌ها (واریانس پنجره‌ای در برابر نویز حالت سکون)</translation>
     </message>
     <message>
         <source>&amp;Window</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پنجره</translation>
     </message>
     <message>
         <source>axis</source>
-        <translation type="unfinished"></translation>
+        <translation>محور</translation>
     </message>
     <message>
         <source>mean</source>
-        <translation type="unfinished"></translation>
+        <translation>میانگین</translation>
     </message>
     <message>
         <source>σ</source>
-        <translation type="unfinished"></translation>
+        <translation>σ</translation>
     </message>
     <message>
         <source>min</source>
-        <translation type="unfinished"></translation>
+        <translation>کمینه</translation>
     </message>
     <message>
         <source>max</source>
-        <translation type="unfinished"></translation>
+        <translation>بیشینه</translation>
     </message>
     <message>
         <source>Statistics of the visible window</source>
-        <translation type="unfinished"></translation>
+        <translation>آمار پنجرهٔ قابل مشاهده</translation>
     </message>
     <message>
         <source>&amp;Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;ادامه</translation>
     </message>
     <message>
         <source>raw output</source>
-        <translation type="unfinished"></translation>
+        <translation>خروجی خام</translation>
     </message>
     <message>
         <source>specific force (m/s²)</source>
-        <translation type="unfinished"></translation>
+        <translation>نیروی ویژه (m/s²)</translation>
     </message>
     <message>
         <source>specific force (g)</source>
-        <translation type="unfinished"></translation>
+        <translation>نیروی ویژه (g)</translation>
     </message>
     <message>
         <source>no data</source>
-        <translation type="unfinished"></translation>
+        <translation>بدون داده</translation>
     </message>
     <message>
         <source>still for %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>ساکن به مدت %1 s</translation>
     </message>
     <message>
         <source>settling…</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال نشست…</translation>
     </message>
     <message>
         <source>moving</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال حرکت</translation>
     </message>
     <message>
         <source>Save the view as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>ذخیرهٔ نما به صورت PNG</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>تصاویر PNG (*.png)</translation>
     </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
         <source>AccelCal</source>
-        <translation type="unfinished"></translation>
+        <translation>AccelCal</translation>
     </message>
     <message>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>اتصال</translation>
     </message>
     <message>
         <source>&amp;Live monitor</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پایش زنده</translation>
     </message>
     <message>
         <source>&amp;Table verification</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;راستی‌آزمایی با میز</translation>
     </message>
     <message>
         <source>&amp;Static calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبراسیون &amp;ایستا</translation>
     </message>
     <message>
         <source>Main</source>
-        <translation type="unfinished"></translation>
+        <translation>اصلی</translation>
     </message>
     <message>
         <source>&amp;Calibrate…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;کالیبره‌کردن…</translation>
     </message>
     <message>
         <source>Ctrl+K</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+K</translation>
     </message>
     <message>
         <source>Start the slide-trial wizard (Ctrl+K)</source>
-        <translation type="unfinished"></translation>
+        <translation>شروع راهنمای گام‌به‌گام آزمون‌های لغزشی (Ctrl+K)</translation>
     </message>
     <message>
         <source>&amp;Load coefficients…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;بارگذاری ضرایب…</translation>
     </message>
     <message>
         <source>Load coefficients</source>
-        <translation type="unfinished"></translation>
+        <translation>بارگذاری ضرایب</translation>
     </message>
     <message>
         <source>Coefficients (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>ضرایب (*.json)</translation>
     </message>
     <message>
         <source>Show calibrated output in the live monitor</source>
-        <translation type="unfinished"></translation>
+        <translation>نمایش خروجی کالیبره‌شده در پایش زنده</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;فایل</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;خروج</translation>
     </message>
     <message>
         <source>Samples per second over the last second</source>
-        <translation type="unfinished"></translation>
+        <translation>نمونه بر ثانیه در یک ثانیهٔ اخیر</translation>
     </message>
     <message>
         <source>Bytes per second against what the baud rate can carry</source>
-        <translation type="unfinished"></translation>
+        <translation>بایت بر ثانیه در برابر ظرفیت نرخ baud</translation>
     </message>
     <message>
         <source>Lines or frames skipped by the parser</source>
-        <translation type="unfinished"></translation>
+        <translation>خط‌ها یا قاب‌هایی که تجزیه‌گر نادیده گرفته است</translation>
     </message>
     <message>
         <source>Gaps in the device time (lost samples, reconnects)</source>
-        <translation type="unfinished"></translation>
+        <translation>شکاف‌ها در زمان دستگاه (نمونه‌های ازدست‌رفته، اتصال‌های دوباره)</translation>
     </message>
     <message>
         <source>Where the samples are being recorded</source>
-        <translation type="unfinished"></translation>
+        <translation>محل ضبط نمونه‌ها</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>متصل نیست</translation>
     </message>
     <message>
         <source>%1 samples/s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 نمونه/s</translation>
     </message>
     <message>
         <source>%1 of %2 B/s%3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 از %2 B/s%3</translation>
     </message>
     <message>
         <source> — near the baud limit!</source>
-        <translation type="unfinished"></translation>
+        <translation> — نزدیک به حد نرخ baud!</translation>
     </message>
     <message>
         <source>%1 B/s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 B/s</translation>
     </message>
     <message>
         <source>%1 bad lines</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 خط نامعتبر</translation>
     </message>
     <message>
         <source>%1 gaps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 شکاف</translation>
     </message>
     <message>
         <source>recording %1 (%2 samples)</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال ضبط %1 (%2 نمونه)</translation>
     </message>
     <message>
         <source>not recording</source>
-        <translation type="unfinished"></translation>
+        <translation>ضبط نمی‌شود</translation>
     </message>
     <message>
         <source>Cannot connect: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>اتصال ممکن نیست: %1</translation>
     </message>
     <message>
         <source>%1 — reconnecting automatically…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — در حال اتصال دوبارهٔ خودکار…</translation>
     </message>
     <message>
         <source>Reconnected at %1; recording goes on.</source>
-        <translation type="unfinished"></translation>
+        <translation>اتصال دوباره در %1؛ ضبط ادامه دارد.</translation>
     </message>
     <message>
         <source>The source failed: connect again from the connection panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>منبع از کار افتاد: از پنل اتصال دوباره وصل شوید.</translation>
     </message>
     <message>
         <source>Resume the unfinished session?</source>
-        <translation type="unfinished"></translation>
+        <translation>جلسهٔ ناتمام ادامه یابد؟</translation>
     </message>
     <message>
         <source>The session in %1 was not finished (the application was closed or crashed). Resume it? Every completed trial is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>جلسهٔ موجود در %1 تمام نشده بود (برنامه بسته شد یا از کار افتاد). آن را ادامه می‌دهید؟ همهٔ آزمون‌های کامل‌شده حفظ می‌شوند.</translation>
     </message>
     <message>
         <source>Cannot resume %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ادامهٔ %1 ممکن نیست: %2</translation>
     </message>
 </context>
 <context>
     <name>PlacementView</name>
     <message>
         <source>face %1 up, axis %2 along the rail</source>
-        <translation type="unfinished"></translation>
+        <translation>وجه %1 رو به بالا، محور %2 در امتداد ریل</translation>
     </message>
     <message>
         <source>tilted: face %1 up (%2° off), axis %3 along the rail (%4° off)</source>
-        <translation type="unfinished"></translation>
+        <translation>کج: وجه %1 رو به بالا (%2° انحراف)، محور %3 در امتداد ریل (%4° انحراف)</translation>
     </message>
     <message>
         <source>How to mount the fixture: the highlighted face points up, the rail runs left to right (the caliper distance is measured to the right)</source>
-        <translation type="unfinished"></translation>
+        <translation>نحوهٔ نصب فیکسچر: وجه برجسته‌شده رو به بالاست، ریل از چپ به راست امتداد دارد (فاصلهٔ کولیس به سمت راست اندازه‌گیری می‌شود)</translation>
     </message>
     <message>
         <source>rail +x</source>
-        <translation type="unfinished"></translation>
+        <translation>ریل +x</translation>
     </message>
     <message>
         <source>slide along the rail</source>
-        <translation type="unfinished"></translation>
+        <translation>لغزش در امتداد ریل</translation>
     </message>
     <message>
         <source>hold still (no slide)</source>
-        <translation type="unfinished"></translation>
+        <translation>ثابت نگه دارید (بدون لغزش)</translation>
     </message>
 </context>
 <context>
     <name>PlanPage</name>
     <message>
         <source>Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>برنامه</translation>
     </message>
     <message>
         <source>The trials AccelCal recommends, in order. Select one to see how the fixture is mounted.</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون‌هایی که AccelCal به ترتیب پیشنهاد می‌کند. یکی را انتخاب کنید تا نحوهٔ نصب فیکسچر را ببینید.</translation>
     </message>
     <message>
         <source>Planned trials; ✔ marks the ones recorded</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون‌های برنامه‌ریزی‌شده؛ ✔ آزمون‌های ضبط‌شده را نشان می‌دهد</translation>
     </message>
     <message>
         <source>%v of %m trials recorded</source>
-        <translation type="unfinished"></translation>
+        <translation>%v از %m آزمون ضبط شده</translation>
     </message>
     <message>
         <source>Placements that would add the most information now</source>
-        <translation type="unfinished"></translation>
+        <translation>جای‌گذاری‌هایی که اکنون بیشترین اطلاعات را می‌افزایند</translation>
     </message>
     <message>
         <source>Next best placements (appears once trials are recorded):</source>
-        <translation type="unfinished"></translation>
+        <translation>بهترین جای‌گذاری‌های بعدی (پس از ضبط آزمون‌ها نمایش داده می‌شود):</translation>
     </message>
     <message>
         <source>Next best placements (computing…):</source>
-        <translation type="unfinished"></translation>
+        <translation>بهترین جای‌گذاری‌های بعدی (در حال محاسبه…):</translation>
     </message>
     <message>
         <source>Next best placements: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>بهترین جای‌گذاری‌های بعدی: %1</translation>
     </message>
     <message>
         <source>Next best placements: the trials so far determine the model; continue with the plan.</source>
-        <translation type="unfinished"></translation>
+        <translation>بهترین جای‌گذاری‌های بعدی: آزمون‌های تاکنون مدل را تعیین می‌کنند؛ طبق برنامه ادامه دهید.</translation>
     </message>
     <message>
         <source>Next best placements:</source>
-        <translation type="unfinished"></translation>
+        <translation>بهترین جای‌گذاری‌های بعدی:</translation>
     </message>
     <message>
         <source>%1. %2 (gain %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2 (بهره %3)</translation>
     </message>
 </context>
 <context>
     <name>SessionPage</name>
     <message>
         <source>Session</source>
-        <translation type="unfinished">نشست</translation>
+        <translation>جلسه</translation>
     </message>
     <message>
         <source>Which sensor, where, and where to keep the recording.</source>
-        <translation type="unfinished"></translation>
+        <translation>کدام حسگر، کجا، و محل نگهداری ضبط.</translation>
     </message>
     <message>
         <source>e.g. MPU6050-0042</source>
-        <translation type="unfinished"></translation>
+        <translation>مثلاً MPU6050-0042</translation>
     </message>
     <message>
         <source>An identifier for the sensor; it goes into every file</source>
-        <translation type="unfinished"></translation>
+        <translation>شناسه‌ای برای حسگر؛ در همهٔ فایل‌ها درج می‌شود</translation>
     </message>
     <message>
         <source>Units of the raw output the device prints</source>
-        <translation type="unfinished"></translation>
+        <translation>یکاهای خروجی خامی که دستگاه چاپ می‌کند</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>نامعلوم</translation>
     </message>
     <message>
         <source>Nominal raw units per g (from the data sheet); seeds the fit and the plausibility check of caliper readings</source>
-        <translation type="unfinished"></translation>
+        <translation>یکای خام اسمی به ازای هر g (از برگهٔ مشخصات)؛ مقدار اولیهٔ برازش و بررسی معقول بودن خوانش‌های کولیس</translation>
     </message>
     <message>
         <source> m/s²</source>
-        <translation type="unfinished"></translation>
+        <translation> m/s²</translation>
     </message>
     <message>
         <source>Local gravity; or compute it from latitude and altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>گرانش محلی؛ یا آن را از عرض جغرافیایی و ارتفاع محاسبه کنید</translation>
     </message>
     <message>
         <source>°</source>
-        <translation type="unfinished"></translation>
+        <translation>°</translation>
     </message>
     <message>
         <source>Geodetic latitude of the lab</source>
-        <translation type="unfinished"></translation>
+        <translation>عرض جغرافیایی ژئودتیک آزمایشگاه</translation>
     </message>
     <message>
         <source> m</source>
-        <translation type="unfinished"></translation>
+        <translation> m</translation>
     </message>
     <message>
         <source>Height of the lab above sea level</source>
-        <translation type="unfinished"></translation>
+        <translation>ارتفاع آزمایشگاه از سطح دریا</translation>
     </message>
     <message>
         <source>&amp;Compute g</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;محاسبهٔ g</translation>
     </message>
     <message>
         <source>Set gravity from latitude and altitude (international gravity formula with free-air correction)</source>
-        <translation type="unfinished"></translation>
+        <translation>تنظیم گرانش از روی عرض جغرافیایی و ارتفاع (فرمول بین‌المللی گرانش با تصحیح هوای آزاد)</translation>
     </message>
     <message>
         <source> °C</source>
-        <translation type="unfinished"></translation>
+        <translation> °C</translation>
     </message>
     <message>
         <source>Temperature of the sensor during the session</source>
-        <translation type="unfinished"></translation>
+        <translation>دمای حسگر در طول جلسه</translation>
     </message>
     <message>
         <source>Recommended (60 trials: faces, wedge slides, wedge holds)</source>
-        <translation type="unfinished"></translation>
+        <translation>پیشنهادی (60 آزمون: وجه‌ها، لغزش‌های گُوه‌ای، نگه‌داشتن‌های گُوه‌ای)</translation>
     </message>
     <message>
         <source>Dynamic (recommended with brisk pushes: full quadratic model)</source>
-        <translation type="unfinished"></translation>
+        <translation>دینامیکی (پیشنهادی با هل‌دادن‌های تند: مدل درجه‌دوم کامل)</translation>
     </message>
     <message>
         <source>Six faces held still (classic, linear model only)</source>
-        <translation type="unfinished"></translation>
+        <translation>شش وجه در حالت سکون (کلاسیک، فقط مدل خطی)</translation>
     </message>
     <message>
         <source>One rail direction (6 slides: a quick check, not a calibration)</source>
-        <translation type="unfinished"></translation>
+        <translation>یک جهت ریل (6 لغزش: یک بررسی سریع، نه کالیبراسیون)</translation>
     </message>
     <message>
         <source>Which trials to perform</source>
-        <translation type="unfinished"></translation>
+        <translation>کدام آزمون‌ها انجام شوند</translation>
     </message>
     <message>
         <source>The session is written here as it runs (samples and manifest)</source>
-        <translation type="unfinished"></translation>
+        <translation>جلسه در حین اجرا اینجا نوشته می‌شود (نمونه‌ها و manifest)</translation>
     </message>
     <message>
         <source>…</source>
-        <translation type="unfinished"></translation>
+        <translation>…</translation>
     </message>
     <message>
         <source>Choose the folder</source>
-        <translation type="unfinished"></translation>
+        <translation>انتخاب پوشه</translation>
     </message>
     <message>
         <source>Session folder</source>
-        <translation type="unfinished"></translation>
+        <translation>پوشهٔ جلسه</translation>
     </message>
     <message>
         <source>Sensor &amp;id</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;شناسهٔ حسگر</translation>
     </message>
     <message>
         <source>&amp;Units</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;یکاها</translation>
     </message>
     <message>
         <source>&amp;Nominal scale (per g)</source>
-        <translation type="unfinished"></translation>
+        <translation>مقیاس &amp;اسمی (به ازای g)</translation>
     </message>
     <message>
         <source>&amp;Gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;گرانش</translation>
     </message>
     <message>
         <source>&amp;Latitude, altitude</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;عرض جغرافیایی، ارتفاع</translation>
     </message>
     <message>
         <source>&amp;Temperature</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;دما</translation>
     </message>
     <message>
         <source>&amp;Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;طرح</translation>
     </message>
     <message>
         <source>&amp;Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پوشه</translation>
     </message>
     <message>
         <source>Connect a sensor first (the connection panel of the main window).</source>
-        <translation type="unfinished"></translation>
+        <translation>ابتدا یک حسگر وصل کنید (پنل اتصال در پنجرهٔ اصلی).</translation>
     </message>
     <message>
         <source>Unknown plan &apos;%1&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>طرح ناشناخته «%1».</translation>
     </message>
 </context>
 <context>
     <name>SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: پوشهٔ نشست ایجاد نمی‌شود</translation>
     </message>
     <message>
         <source>%1 already holds a session; choose an empty folder or resume it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 از قبل یک نشست دارد؛ یک پوشهٔ خالی انتخاب کنید یا همان نشست را ادامه دهید</translation>
     </message>
     <message>
         <source>%1: cannot move the previous recording aside</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ضبط قبلی را نمی‌توان کنار گذاشت</translation>
     </message>
     <message>
         <source>%1: cannot write (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: نوشتن ممکن نیست (%2)</translation>
     </message>
 </context>
 <context>
     <name>StaticPage</name>
     <message>
         <source>Recording and static intervals</source>
-        <translation type="unfinished"></translation>
+        <translation>ضبط و بازه‌های ایستا</translation>
     </message>
     <message>
         <source>Allan deviation</source>
-        <translation type="unfinished"></translation>
+        <translation>انحراف آلن</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <source>Begin (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>شروع (s)</translation>
     </message>
     <message>
         <source>End (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>پایان (s)</translation>
     </message>
     <message>
         <source>Duration (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>مدت (s)</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>نمونه‌ها</translation>
     </message>
     <message>
         <source>Mean x</source>
-        <translation type="unfinished"></translation>
+        <translation>میانگین x</translation>
     </message>
     <message>
         <source>Mean y</source>
-        <translation type="unfinished"></translation>
+        <translation>میانگین y</translation>
     </message>
     <message>
         <source>Mean z</source>
-        <translation type="unfinished"></translation>
+        <translation>میانگین z</translation>
     </message>
     <message>
         <source>Residual (m/s²)</source>
-        <translation type="unfinished"></translation>
+        <translation>باقیمانده (m/s²)</translation>
     </message>
     <message>
         <source>Parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>پارامتر</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>مقدار</translation>
     </message>
     <message>
         <source>1σ</source>
-        <translation type="unfinished"></translation>
+        <translation>1σ</translation>
     </message>
     <message>
         <source>Open a recording with an initial rest and many static poses.</source>
-        <translation type="unfinished"></translation>
+        <translation>یک ضبط با سکون اولیه و وضعیت‌های ایستای متعدد باز کنید.</translation>
     </message>
     <message>
         <source>Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>ضبط</translation>
     </message>
     <message>
         <source>&amp;Open recording…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;باز کردن ضبط…</translation>
     </message>
     <message>
         <source>No recording loaded.</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ ضبطی بارگذاری نشده است.</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>&amp;Detect intervals</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;تشخیص بازه‌ها</translation>
     </message>
     <message>
         <source>&amp;Initial rest:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;سکون اولیه:</translation>
     </message>
     <message>
         <source>&amp;Window:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پنجره:</translation>
     </message>
     <message>
         <source>Threshold × &amp;q99:</source>
-        <translation type="unfinished"></translation>
+        <translation>ضریب آستانه × &amp;q99:</translation>
     </message>
     <message>
         <source>Shortest &amp;pose:</source>
-        <translation type="unfinished"></translation>
+        <translation>کوتاه‌ترین &amp;وضعیت:</translation>
     </message>
     <message>
         <source>Selected interval</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ انتخاب‌شده</translation>
     </message>
     <message>
         <source>&amp;Move edges</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;جابه‌جایی لبه‌ها</translation>
     </message>
     <message>
         <source>&amp;Add</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;افزودن</translation>
     </message>
     <message>
         <source>&amp;Remove</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;حذف</translation>
     </message>
     <message>
         <source>&amp;Begin:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;شروع:</translation>
     </message>
     <message>
         <source>&amp;End:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پایان:</translation>
     </message>
     <message>
         <source>Gravity-norm fit</source>
-        <translation type="unfinished"></translation>
+        <translation>برازش نُرم گرانش</translation>
     </message>
     <message>
         <source>Bias (4)</source>
-        <translation type="unfinished"></translation>
+        <translation>بایاس (4)</translation>
     </message>
     <message>
         <source>Scale and bias (6)</source>
-        <translation type="unfinished"></translation>
+        <translation>مقیاس و بایاس (6)</translation>
     </message>
     <message>
         <source>Linear (9)</source>
-        <translation type="unfinished"></translation>
+        <translation>خطی (9)</translation>
     </message>
     <message>
         <source>Quadratic (not determined)</source>
-        <translation type="unfinished"></translation>
+        <translation>درجه دوم (تعیین‌نشده)</translation>
     </message>
     <message>
         <source>None</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ</translation>
     </message>
     <message>
         <source>Huber</source>
-        <translation type="unfinished"></translation>
+        <translation>هوبر (Huber)</translation>
     </message>
     <message>
         <source>Cauchy</source>
-        <translation type="unfinished"></translation>
+        <translation>کوشی (Cauchy)</translation>
     </message>
     <message>
         <source> m/s²</source>
-        <translation type="unfinished"></translation>
+        <translation> m/s²</translation>
     </message>
     <message>
         <source>&amp;Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;برازش</translation>
     </message>
     <message>
         <source>E&amp;xport coefficients…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;صدور ضرایب…</translation>
     </message>
     <message>
         <source>Allan deviation of the se&amp;lected span</source>
-        <translation type="unfinished"></translation>
+        <translation>انحراف آلن بازهٔ &amp;انتخاب‌شده</translation>
     </message>
     <message>
         <source>&amp;Model:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;مدل:</translation>
     </message>
     <message>
         <source>Robust &amp;loss:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;تابع زیان مقاوم:</translation>
     </message>
     <message>
         <source>&amp;Gravity:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;گرانش:</translation>
     </message>
     <message>
         <source>Cannot read the recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>خواندن ضبط ممکن نیست: %1</translation>
     </message>
     <message>
         <source>%1 holds only %2 samples: too short for static detection.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 فقط %2 نمونه دارد: برای تشخیص ایستا بسیار کوتاه است.</translation>
     </message>
     <message>
         <source>%1: %2 samples, %3 s to %4 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 نمونه، از %3 s تا %4 s.</translation>
     </message>
     <message>
         <source>Notes: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>یادداشت‌ها: %1</translation>
     </message>
     <message>
         <source>Open a recording first.</source>
-        <translation type="unfinished"></translation>
+        <translation>ابتدا یک ضبط باز کنید.</translation>
     </message>
     <message>
         <source>Cannot detect static intervals: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>تشخیص بازه‌های ایستا ممکن نیست: %1</translation>
     </message>
     <message numerus="yes">
         <source>%n static interval(s) detected.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n بازهٔ ایستا تشخیص داده شد.</numerusform>
         </translation>
     </message>
     <message>
         <source>The interval&apos;s begin (%1 s) must be before its end (%2 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>شروع بازه (%1 s) باید پیش از پایان آن (%2 s) باشد.</translation>
     </message>
     <message>
         <source>%1 s to %2 s holds fewer than 2 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 s تا %2 s کمتر از 2 نمونه دارد.</translation>
     </message>
     <message>
         <source>%1 s to %2 s overlaps interval %3 (%4 s to %5 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 s تا %2 s با بازهٔ %3 (%4 s تا %5 s) هم‌پوشانی دارد.</translation>
     </message>
     <message>
         <source>Select an interval to move its edges.</source>
-        <translation type="unfinished"></translation>
+        <translation>برای جابه‌جایی لبه‌های یک بازه، آن را انتخاب کنید.</translation>
     </message>
     <message>
         <source>Interval %1 now spans %2 s to %3 s (%4 samples).</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 اکنون از %2 s تا %3 s است (%4 نمونه).</translation>
     </message>
     <message>
         <source>Interval %1 added (%2 samples).</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 افزوده شد (%2 نمونه).</translation>
     </message>
     <message>
         <source>Select an interval to remove.</source>
-        <translation type="unfinished"></translation>
+        <translation>بازه‌ای را برای حذف انتخاب کنید.</translation>
     </message>
     <message>
         <source>Interval %1 removed.</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 حذف شد.</translation>
     </message>
     <message>
         <source>The intervals changed: fit again.</source>
-        <translation type="unfinished"></translation>
+        <translation>بازه‌ها تغییر کردند: دوباره برازش کنید.</translation>
     </message>
     <message>
         <source>%1 (rest)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (سکون)</translation>
     </message>
     <message>
         <source>Gravity norms cannot determine the quadratic model: use the linear model, or add known-orientation and slide trials (accelcal fit).</source>
-        <translation type="unfinished"></translation>
+        <translation>نُرم‌های گرانش نمی‌توانند مدل درجه دوم را تعیین کنند: از مدل خطی استفاده کنید، یا آزمون‌های با جهت‌گیری معلوم و آزمون‌های لغزش اضافه کنید (accelcal fit).</translation>
     </message>
     <message>
         <source>%1 poses, %2 distinct orientations (%3 needed): enough for this model.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 وضعیت، %2 جهت‌گیری متمایز (%3 مورد لازم): برای این مدل کافی است.</translation>
     </message>
     <message>
         <source>Not enough poses (%1 distinct orientations of %2 needed): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>وضعیت‌ها کافی نیستند (%1 جهت‌گیری متمایز از %2 مورد لازم): %3</translation>
     </message>
     <message>
         <source>Not determined.</source>
-        <translation type="unfinished"></translation>
+        <translation>تعیین‌نشده.</translation>
     </message>
     <message>
         <source>Not converged.</source>
-        <translation type="unfinished"></translation>
+        <translation>همگرا نشد.</translation>
     </message>
     <message>
         <source>The fit was refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>برازش رد شد: %1</translation>
     </message>
     <message>
         <source>%1 model: residual RMS %2 m/s² over %3 poses (uncalibrated spread %4 m/s²), condition %5, %6 iterations.</source>
-        <translation type="unfinished"></translation>
+        <translation>مدل %1: RMS باقیمانده %2 m/s² روی %3 وضعیت (پراکندگی بدون کالیبراسیون %4 m/s²)، عدد شرطی %5، %6 تکرار.</translation>
     </message>
     <message>
         <source>Fitted.</source>
-        <translation type="unfinished"></translation>
+        <translation>برازش شد.</translation>
     </message>
     <message>
         <source>There is no fit to export: fit first.</source>
-        <translation type="unfinished"></translation>
+        <translation>برازشی برای صدور وجود ندارد: ابتدا برازش کنید.</translation>
     </message>
     <message>
         <source>Cannot write the coefficients: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>نوشتن ضرایب ممکن نیست: %1</translation>
     </message>
     <message>
         <source>Coefficients written to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>ضرایب در %1 نوشته شد.</translation>
     </message>
     <message>
         <source>Select a static interval for the Allan deviation.</source>
-        <translation type="unfinished"></translation>
+        <translation>یک بازهٔ ایستا برای انحراف آلن انتخاب کنید.</translation>
     </message>
     <message>
         <source>Interval %1 holds %2 samples; the Allan deviation needs at least 8.</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 دارای %2 نمونه است؛ انحراف آلن دست‌کم به 8 نمونه نیاز دارد.</translation>
     </message>
     <message>
         <source>Cannot compute the Allan deviation: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>محاسبهٔ انحراف آلن ممکن نیست: %1</translation>
     </message>
     <message>
         <source>raw units</source>
-        <translation type="unfinished"></translation>
+        <translation>واحدهای خام</translation>
     </message>
     <message>
         <source>Interval %1 (%2 s): white-noise density %3, %4, %5 raw/√Hz; bias instability %6, %7, %8 raw.</source>
-        <translation type="unfinished"></translation>
+        <translation>بازهٔ %1 (%2 s): چگالی نویز سفید %3، %4، %5 raw/√Hz؛ ناپایداری بایاس %6، %7، %8 raw.</translation>
     </message>
     <message>
         <source>Allan deviation of interval %1 computed.</source>
-        <translation type="unfinished"></translation>
+        <translation>انحراف آلن بازهٔ %1 محاسبه شد.</translation>
     </message>
     <message>
         <source>Open recording</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن ضبط</translation>
     </message>
     <message>
         <source>Recordings (*.csv *.txt);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>ضبط‌ها (*.csv *.txt);;همهٔ فایل‌ها (*)</translation>
     </message>
     <message>
         <source>Export coefficients</source>
-        <translation type="unfinished"></translation>
+        <translation>صدور ضرایب</translation>
     </message>
     <message>
         <source>Coefficients (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>ضرایب (*.json)</translation>
     </message>
 </context>
 <context>
     <name>TablePage</name>
     <message>
         <source>Training loss</source>
-        <translation type="unfinished"></translation>
+        <translation>زیان آموزش</translation>
     </message>
     <message>
         <source>Regression</source>
-        <translation type="unfinished"></translation>
+        <translation>رگرسیون</translation>
     </message>
     <message>
         <source>Verification %1</source>
-        <translation type="unfinished"></translation>
+        <translation>راستی‌آزمایی %1</translation>
     </message>
     <message>
         <source>Comparison</source>
-        <translation type="unfinished">مقایسه</translation>
+        <translation>مقایسه</translation>
     </message>
     <message>
         <source>MSE x</source>
-        <translation type="unfinished"></translation>
+        <translation>MSE محور x</translation>
     </message>
     <message>
         <source>MSE y</source>
-        <translation type="unfinished"></translation>
+        <translation>MSE محور y</translation>
     </message>
     <message>
         <source>MSE z</source>
-        <translation type="unfinished"></translation>
+        <translation>MSE محور z</translation>
     </message>
     <message>
         <source>RMS x</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS محور x</translation>
     </message>
     <message>
         <source>RMS y</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS محور y</translation>
     </message>
     <message>
         <source>RMS z</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS محور z</translation>
     </message>
     <message>
         <source>R x</source>
-        <translation type="unfinished">R x</translation>
+        <translation>R محور x</translation>
     </message>
     <message>
         <source>R y</source>
-        <translation type="unfinished">R y</translation>
+        <translation>R محور y</translation>
     </message>
     <message>
         <source>R z</source>
-        <translation type="unfinished">R z</translation>
+        <translation>R محور z</translation>
     </message>
     <message>
         <source>R all</source>
-        <translation type="unfinished">R کل</translation>
+        <translation>R کل</translation>
     </message>
     <message>
         <source>MSE in (m/s²)², RMS in m/s², on the verification run.</source>
-        <translation type="unfinished"></translation>
+        <translation>MSE بر حسب (m/s²)²، RMS بر حسب m/s²، روی اجرای راستی‌آزمایی.</translation>
     </message>
     <message>
         <source>Verification run against the table (paper Table 1): MSE in (m/s²)², RMS in m/s², correlation R per axis and pooled.</source>
-        <translation type="unfinished"></translation>
+        <translation>اجرای راستی‌آزمایی در برابر میز (جدول 1 مقاله): MSE بر حسب (m/s²)²، RMS بر حسب m/s²، همبستگی R برای هر محور و به‌صورت تجمیعی.</translation>
     </message>
     <message>
         <source>Open a session with table experiments (simulate one with &quot;accelcal simulate --table&quot;).</source>
-        <translation type="unfinished"></translation>
+        <translation>یک نشست با آزمایش‌های میز باز کنید (با «accelcal simulate --table» یکی شبیه‌سازی کنید).</translation>
     </message>
     <message>
         <source>Data</source>
-        <translation type="unfinished"></translation>
+        <translation>داده‌ها</translation>
     </message>
     <message>
         <source>Open &amp;session…</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن &amp;نشست…</translation>
     </message>
     <message>
         <source>Slide &amp;coefficients…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;ضرایب لغزش…</translation>
     </message>
     <message>
         <source>Open &amp;network…</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن &amp;شبکه…</translation>
     </message>
     <message>
         <source>No session loaded.</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ نشستی بارگذاری نشده است.</translation>
     </message>
     <message>
         <source>MLP training</source>
-        <translation type="unfinished"></translation>
+        <translation>آموزش MLP</translation>
     </message>
     <message>
         <source>Units per hidden layer, comma-separated (tansig layers).</source>
-        <translation type="unfinished"></translation>
+        <translation>تعداد واحد در هر لایهٔ پنهان، جداشده با ویرگول (لایه‌های tansig).</translation>
     </message>
     <message>
         <source>Levenberg–Marquardt</source>
-        <translation type="unfinished"></translation>
+        <translation>لونبرگ–مارکوارت (LM)</translation>
     </message>
     <message>
         <source>GD with momentum</source>
-        <translation type="unfinished"></translation>
+        <translation>گرادیان کاهشی با تکانه</translation>
     </message>
     <message>
         <source>Every k-th table sample is used so at most this many are.</source>
-        <translation type="unfinished"></translation>
+        <translation>از هر k نمونهٔ میز یکی استفاده می‌شود تا حداکثر همین تعداد به کار رود.</translation>
     </message>
     <message>
         <source>&amp;Hidden layers:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;لایه‌های پنهان:</translation>
     </message>
     <message>
         <source>&amp;Trainer:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;آموزش‌دهنده:</translation>
     </message>
     <message>
         <source>S&amp;eed:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;بذر:</translation>
     </message>
     <message>
         <source>E&amp;pochs:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;دوره‌ها:</translation>
     </message>
     <message>
         <source>&amp;Max samples:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;حداکثر نمونه‌ها:</translation>
     </message>
     <message>
         <source>&amp;Train</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;آموزش</translation>
     </message>
     <message>
         <source>Ca&amp;ncel</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;لغو</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>صدور</translation>
     </message>
     <message>
         <source>Export network (JSON)…</source>
-        <translation type="unfinished"></translation>
+        <translation>صدور شبکه (JSON)…</translation>
     </message>
     <message>
         <source>Export table (CSV)…</source>
-        <translation type="unfinished"></translation>
+        <translation>صدور جدول (CSV)…</translation>
     </message>
     <message>
         <source>Cancel the training before opening another session.</source>
-        <translation type="unfinished"></translation>
+        <translation>پیش از باز کردن نشست دیگر، آموزش را لغو کنید.</translation>
     </message>
     <message>
         <source>Cannot open the session: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن نشست ممکن نیست: %1</translation>
     </message>
     <message>
         <source>The session has no usable table data: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>نشست دادهٔ میز قابل‌استفاده ندارد: %1</translation>
     </message>
     <message>
         <source>%1: %2 table samples, verification run of %3 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 نمونهٔ میز، اجرای راستی‌آزمایی با %3 نمونه.</translation>
     </message>
     <message>
         <source>Session loaded.</source>
-        <translation type="unfinished"></translation>
+        <translation>نشست بارگذاری شد.</translation>
     </message>
     <message>
         <source>Session loaded, with problems: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>نشست با مشکلاتی بارگذاری شد: %1</translation>
     </message>
     <message>
         <source>Cannot read the coefficients: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>خواندن ضرایب ممکن نیست: %1</translation>
     </message>
     <message>
         <source>Slide calibration %1 loaded.</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبراسیون لغزش %1 بارگذاری شد.</translation>
     </message>
     <message>
         <source>Cancel the training before opening a network.</source>
-        <translation type="unfinished"></translation>
+        <translation>پیش از باز کردن یک شبکه، آموزش را لغو کنید.</translation>
     </message>
     <message>
         <source>Cannot read the network: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>خواندن شبکه ممکن نیست: %1</translation>
     </message>
     <message>
         <source>Network %1 loaded.</source>
-        <translation type="unfinished"></translation>
+        <translation>شبکهٔ %1 بارگذاری شد.</translation>
     </message>
     <message>
         <source>Unknown trainer.</source>
-        <translation type="unfinished"></translation>
+        <translation>آموزش‌دهندهٔ ناشناخته.</translation>
     </message>
     <message>
         <source>Hidden layers &quot;%1&quot;: give 1 to 8 comma-separated unit counts from 1 to 1000, e.g. 50,50.</source>
-        <translation type="unfinished"></translation>
+        <translation>لایه‌های پنهان «%1»: 1 تا 8 عدد تعداد واحد از 1 تا 1000، جداشده با ویرگول، وارد کنید؛ مثلاً 50,50.</translation>
     </message>
     <message>
         <source>Open a session with table experiments first.</source>
-        <translation type="unfinished"></translation>
+        <translation>ابتدا یک نشست با آزمایش‌های میز باز کنید.</translation>
     </message>
     <message>
         <source>Only %1 table samples: at least 10 are needed.</source>
-        <translation type="unfinished"></translation>
+        <translation>فقط %1 نمونهٔ میز: دست‌کم 10 نمونه لازم است.</translation>
     </message>
     <message>
         <source>Training %1 weights on %2 samples…</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال آموزش %1 وزن روی %2 نمونه…</translation>
     </message>
     <message>
         <source>Cancelling after the current epoch…</source>
-        <translation type="unfinished"></translation>
+        <translation>لغو پس از دورهٔ جاری…</translation>
     </message>
     <message>
         <source>Training cancelled after %1 epochs (%2 s); the network keeps the best weights so far, from epoch %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>آموزش پس از %1 دوره (%2 s) لغو شد؛ شبکه بهترین وزن‌های تاکنون را از دورهٔ %3 نگه می‌دارد.</translation>
     </message>
     <message>
         <source>Trained: %1 after %2 epochs (best %3), %4 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>آموزش‌دیده: %1 پس از %2 دوره (بهترین %3)، %4 s.</translation>
     </message>
     <message>
         <source>Slide calibration vs table</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبراسیون لغزش در برابر میز</translation>
     </message>
     <message>
         <source>MLP vs table</source>
-        <translation type="unfinished">MLP در برابر میز</translation>
+        <translation>MLP در برابر میز</translation>
     </message>
     <message>
         <source>Slide calibration vs MLP</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبراسیون لغزش در برابر MLP</translation>
     </message>
     <message>
         <source>table reference</source>
-        <translation type="unfinished">مرجع میز</translation>
+        <translation>مرجع میز</translation>
     </message>
     <message>
         <source>slide calibration</source>
-        <translation type="unfinished">کالیبراسیون لغزشی</translation>
+        <translation>کالیبراسیون لغزش</translation>
     </message>
     <message>
         <source>MLP</source>
-        <translation type="unfinished">MLP</translation>
+        <translation>MLP</translation>
     </message>
     <message>
         <source>There is no network to export: train one first.</source>
-        <translation type="unfinished"></translation>
+        <translation>شبکه‌ای برای صدور وجود ندارد: ابتدا یکی آموزش دهید.</translation>
     </message>
     <message>
         <source>Cannot write the network: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>نوشتن شبکه ممکن نیست: %1</translation>
     </message>
     <message>
         <source>Network written to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>شبکه در %1 نوشته شد.</translation>
     </message>
     <message>
         <source>There is nothing to export: load a session with a verification run and a calibration or network.</source>
-        <translation type="unfinished"></translation>
+        <translation>چیزی برای صدور وجود ندارد: نشستی با اجرای راستی‌آزمایی و یک کالیبراسیون یا شبکه بارگذاری کنید.</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>نوشتن %1 ممکن نیست: %2</translation>
     </message>
     <message>
         <source>Table written to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>جدول در %1 نوشته شد.</translation>
     </message>
     <message>
         <source>Open session</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن نشست</translation>
     </message>
     <message>
         <source>Session manifest (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>مانیفست نشست (*.json)</translation>
     </message>
     <message>
         <source>Open slide calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن کالیبراسیون لغزش</translation>
     </message>
     <message>
         <source>Coefficients (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>ضرایب (*.json)</translation>
     </message>
     <message>
         <source>Open network</source>
-        <translation type="unfinished"></translation>
+        <translation>باز کردن شبکه</translation>
     </message>
     <message>
         <source>MLP model (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>مدل MLP (*.json)</translation>
     </message>
     <message>
         <source>Export network</source>
-        <translation type="unfinished"></translation>
+        <translation>صدور شبکه</translation>
     </message>
     <message>
         <source>Export table</source>
-        <translation type="unfinished"></translation>
+        <translation>صدور جدول</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>فایل CSV (*.csv)</translation>
     </message>
 </context>
 <context>
     <name>TrialPage</name>
     <message>
         <source>Trials</source>
-        <translation type="unfinished">آزمون‌ها</translation>
+        <translation>آزمون‌ها</translation>
     </message>
     <message>
         <source>Mount the fixture as drawn, then follow the prompts. Enter starts a trial and accepts the caliper reading.</source>
-        <translation type="unfinished"></translation>
+        <translation>فیکسچر را مطابق شکل نصب کنید، سپس دستورها را دنبال کنید. Enter آزمون را شروع می‌کند و خواندن کولیس را می‌پذیرد.</translation>
     </message>
     <message>
         <source>Green after at least 1 s of rest, detected from the data</source>
-        <translation type="unfinished"></translation>
+        <translation>پس از دست‌کم 1 s سکون، تشخیص‌داده از داده‌ها، سبز می‌شود</translation>
     </message>
     <message>
         <source>The simulator performs the steps</source>
-        <translation type="unfinished"></translation>
+        <translation>شبیه‌ساز مراحل را انجام می‌دهد</translation>
     </message>
     <message>
         <source>With the built-in simulated sensor: mount the pose and push the carriage automatically</source>
-        <translation type="unfinished"></translation>
+        <translation>با حسگر شبیه‌سازی‌شدهٔ داخلی: وضعیت را نصب و ارابه را خودکار هل می‌دهد</translation>
     </message>
     <message>
         <source>&amp;Start trial</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;شروع آزمون</translation>
     </message>
     <message>
         <source>The fixture is mounted as drawn: start watching for rest (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>فیکسچر مطابق شکل نصب شده است: پایش سکون را آغاز کن (Enter)</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>enter reading</source>
-        <translation type="unfinished"></translation>
+        <translation>خواندن را وارد کنید</translation>
     </message>
     <message>
         <source>The distance the carriage moved, read from the caliper (1 to 2000 mm, 0.01 mm resolution); Enter accepts</source>
-        <translation type="unfinished"></translation>
+        <translation>مسافتی که ارابه جابه‌جا شد، خوانده‌شده از کولیس (1 تا 2000 mm، تفکیک‌پذیری 0.01 mm)؛ Enter می‌پذیرد</translation>
     </message>
     <message>
         <source>&amp;Accept reading</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;پذیرش خواندن</translation>
     </message>
     <message>
         <source>Store the trial with this caliper reading (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>ذخیرهٔ آزمون با این خواندن کولیس (Enter)</translation>
     </message>
     <message>
         <source>&amp;Use anyway</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;به‌هرحال استفاده شود</translation>
     </message>
     <message>
         <source>Keep the reading although it disagrees with the motion</source>
-        <translation type="unfinished"></translation>
+        <translation>خواندن را نگه دار، هرچند با حرکت هم‌خوانی ندارد</translation>
     </message>
     <message>
         <source>&amp;Redo this trial</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;تکرار این آزمون</translation>
     </message>
     <message>
         <source>Discard what was recorded for this trial and start it again</source>
-        <translation type="unfinished"></translation>
+        <translation>آنچه برای این آزمون ضبط شده دور ریخته و آزمون از نو شروع شود</translation>
     </message>
     <message>
         <source>&amp;Caliper</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;کولیس</translation>
     </message>
     <message>
         <source>Trial</source>
-        <translation type="unfinished">آزمون</translation>
+        <translation>آزمون</translation>
     </message>
     <message>
         <source>Kind</source>
-        <translation type="unfinished">نوع</translation>
+        <translation>نوع</translation>
     </message>
     <message>
         <source>Placement</source>
-        <translation type="unfinished">وضعیت نصب</translation>
+        <translation>جای‌گذاری</translation>
     </message>
     <message>
         <source>Distance</source>
-        <translation type="unfinished"></translation>
+        <translation>مسافت</translation>
     </message>
     <message>
         <source>Quality</source>
-        <translation type="unfinished"></translation>
+        <translation>کیفیت</translation>
     </message>
     <message>
         <source>Trials recorded so far; select one to redo or delete it</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون‌های ضبط‌شده تاکنون؛ یکی را برای تکرار یا حذف انتخاب کنید</translation>
     </message>
     <message>
         <source>Re&amp;do selected</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;تکرار انتخاب‌شده</translation>
     </message>
     <message>
         <source>Record the selected trial again (it is replaced when the new one is accepted)</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون انتخاب‌شده را دوباره ضبط کن (با پذیرش آزمون جدید جایگزین می‌شود)</translation>
     </message>
     <message>
         <source>De&amp;lete selected</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;حذف انتخاب‌شده</translation>
     </message>
     <message>
         <source>Remove the selected trial from the session</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون انتخاب‌شده را از نشست حذف کن</translation>
     </message>
     <message>
         <source>%1 of %2 planned trials recorded, %3 deleted</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 از %2 آزمون برنامه‌ریزی‌شده ضبط شد، %3 حذف شد</translation>
     </message>
     <message>
         <source>All planned trials are recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>همهٔ آزمون‌های برنامه‌ریزی‌شده ضبط شده‌اند.</translation>
     </message>
     <message>
         <source>Press Next to fit the calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>برای برازش کالیبراسیون، «بعدی» را بزنید.</translation>
     </message>
     <message>
         <source>Trial %1 (%2 of %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون %1 (%2 از %3)</translation>
     </message>
     <message>
         <source>Mount: %1. Put the carriage against the left stop, then press Start. You will slide it to the right stop in about %2 s (%3 mm).</source>
-        <translation type="unfinished"></translation>
+        <translation>نصب: %1. ارابه را به توقف‌گاه چپ بچسبانید، سپس «شروع» را بزنید. آن را در حدود %2 s تا توقف‌گاه راست می‌لغزانید (%3 mm).</translation>
     </message>
     <message>
         <source>Mount: %1. Press Start, then hold still for %2 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>نصب: %1. «شروع» را بزنید، سپس %2 s بی‌حرکت نگه دارید.</translation>
     </message>
     <message>
         <source>Press Start (Enter) when the fixture is mounted.</source>
-        <translation type="unfinished"></translation>
+        <translation>وقتی فیکسچر نصب شد، «شروع» (Enter) را بزنید.</translation>
     </message>
     <message>
         <source>No sensor is connected: connect one in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>هیچ حسگری وصل نیست: در پنجرهٔ اصلی یکی وصل کنید.</translation>
     </message>
     <message>
         <source>Hold still…</source>
-        <translation type="unfinished"></translation>
+        <translation>بی‌حرکت نگه دارید…</translation>
     </message>
     <message>
         <source>Data flow again.</source>
-        <translation type="unfinished"></translation>
+        <translation>داده‌ها دوباره جریان دارند.</translation>
     </message>
     <message>
         <source>waiting for data</source>
-        <translation type="unfinished"></translation>
+        <translation>در انتظار داده</translation>
     </message>
     <message>
         <source>STILL  (%1 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>ساکن  (%1 s)</translation>
     </message>
     <message>
         <source>settling…</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال نشست…</translation>
     </message>
     <message>
         <source>MOVING</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال حرکت</translation>
     </message>
     <message>
         <source>Samples were lost during this trial (the connection dropped); it has to be redone. Every other trial is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>در این آزمون نمونه‌هایی از دست رفت (اتصال قطع شد)؛ باید دوباره انجام شود. همهٔ آزمون‌های دیگر حفظ می‌شوند.</translation>
     </message>
     <message>
         <source>Slide now: push the carriage smoothly to the right stop.</source>
-        <translation type="unfinished"></translation>
+        <translation>اکنون بلغزانید: ارابه را به‌نرمی تا توقف‌گاه راست هل دهید.</translation>
     </message>
     <message>
         <source>Sliding…</source>
-        <translation type="unfinished"></translation>
+        <translation>در حال لغزش…</translation>
     </message>
     <message>
         <source>Hold still at the stop…</source>
-        <translation type="unfinished"></translation>
+        <translation>در توقف‌گاه بی‌حرکت نگه دارید…</translation>
     </message>
     <message>
         <source>The sensor connection was lost: reconnecting automatically…</source>
-        <translation type="unfinished"></translation>
+        <translation>اتصال حسگر قطع شد: در حال اتصال مجدد خودکار…</translation>
     </message>
     <message>
         <source>The sensor connection failed; connect it again in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>اتصال حسگر ناموفق بود؛ آن را دوباره در پنجرهٔ اصلی وصل کنید.</translation>
     </message>
     <message>
         <source>The connection was lost during this trial; redo it when the data flow again. Every other trial is kept.</source>
-        <translation type="unfinished"></translation>
+        <translation>اتصال در این آزمون قطع شد؛ وقتی داده‌ها دوباره جریان یافتند آن را تکرار کنید. همهٔ آزمون‌های دیگر حفظ می‌شوند.</translation>
     </message>
     <message>
         <source>Reconnected: data flow again.</source>
-        <translation type="unfinished"></translation>
+        <translation>دوباره وصل شد: داده‌ها دوباره جریان دارند.</translation>
     </message>
     <message>
         <source>Press Start (Enter) to redo it.</source>
-        <translation type="unfinished"></translation>
+        <translation>برای تکرار آن، «شروع» (Enter) را بزنید.</translation>
     </message>
     <message>
         <source>good</source>
-        <translation type="unfinished"></translation>
+        <translation>خوب</translation>
     </message>
     <message>
         <source>still, noise %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ساکن، نویز %1</translation>
     </message>
     <message>
         <source>fair</source>
-        <translation type="unfinished"></translation>
+        <translation>متوسط</translation>
     </message>
     <message>
         <source>poor</source>
-        <translation type="unfinished"></translation>
+        <translation>ضعیف</translation>
     </message>
     <message>
         <source>%1: end speed %2 % of peak, sideways %3 %, noise %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: سرعت پایانی %2 % از اوج، جانبی %3 %، نویز %4</translation>
     </message>
     <message>
         <source>This trial&apos;s data did not show rest → one slide → rest (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>داده‌های این آزمون الگوی سکون ← یک لغزش ← سکون را نشان نداد (%1).</translation>
     </message>
     <message>
         <source>The simulator&apos;s caliper reads %1 mm.</source>
-        <translation type="unfinished"></translation>
+        <translation>کولیس شبیه‌ساز %1 mm را نشان می‌دهد.</translation>
     </message>
     <message>
         <source>Read the caliper and type the distance (motion integrated with the nominal scale: about %1 mm). Quality: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>کولیس را بخوانید و مسافت را وارد کنید (حرکت انتگرال‌گیری‌شده با مقیاس اسمی: حدود %1 mm). کیفیت: %2</translation>
     </message>
     <message>
         <source>Enter the caliper reading: from %1 to %2 mm.</source>
-        <translation type="unfinished"></translation>
+        <translation>خواندن کولیس را وارد کنید: از %1 تا %2 mm.</translation>
     </message>
     <message>
         <source>%1 mm is far from the %2 mm the motion suggests. Check the reading: Use anyway, or Redo the trial.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm با %2 mm که حرکت نشان می‌دهد فاصلهٔ زیادی دارد. خواندن را بررسی کنید: «به‌هرحال استفاده شود» یا «تکرار آزمون».</translation>
     </message>
     <message>
         <source> (reading confirmed despite the mismatch)</source>
-        <translation type="unfinished"></translation>
+        <translation> (خواندن با وجود ناهمخوانی تأیید شد)</translation>
     </message>
     <message>
         <source>The sensor was not still throughout (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>حسگر در تمام مدت ساکن نبود (%1).</translation>
     </message>
     <message>
         <source>Could not save the trial: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ذخیرهٔ آزمون ممکن نشد: %1</translation>
     </message>
     <message>
         <source>Trial %1 saved (%2). </source>
-        <translation type="unfinished"></translation>
+        <translation>آزمون %1 ذخیره شد (%2). </translation>
     </message>
     <message>
         <source>Could not delete the trial: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>حذف آزمون ممکن نشد: %1</translation>
     </message>
     <message>
         <source>(resumed)</source>
-        <translation type="unfinished"></translation>
+        <translation>(ادامه‌یافته)</translation>
     </message>
     <message>
         <source>slide</source>
-        <translation type="unfinished">لغزش</translation>
+        <translation>لغزش</translation>
     </message>
     <message>
         <source>static</source>
-        <translation type="unfinished">ایستا</translation>
+        <translation>ایستا</translation>
     </message>
     <message>
         <source>%1 mm</source>
-        <translation type="unfinished">%1 mm</translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <source>No data from the sensor for %1 s: check the cable and the connection. The trial goes on when data arrive.</source>
-        <translation type="unfinished"></translation>
+        <translation>به مدت %1 s داده‌ای از حسگر نرسید: کابل و اتصال را بررسی کنید. با رسیدن داده‌ها آزمون ادامه می‌یابد.</translation>
     </message>
     <message>
         <source>Still waiting for rest: make sure nothing touches the fixture or the rail.</source>
-        <translation type="unfinished"></translation>
+        <translation>هنوز در انتظار سکون: مطمئن شوید چیزی به فیکسچر یا ریل تماس ندارد.</translation>
     </message>
     <message>
         <source>No slide detected yet: push the carriage to the right stop, or Redo.</source>
-        <translation type="unfinished"></translation>
+        <translation>هنوز لغزشی تشخیص داده نشده: ارابه را تا توقف‌گاه راست هل دهید، یا تکرار کنید.</translation>
     </message>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
-        <translation type="unfinished"></translation>
+        <translation>حرکت ادامه دارد: بگذارید ارابه در کنار توقف‌گاه به سکون برسد.</translation>
     </message>
 </context>
 <context>
     <name>accelcal</name>
     <message>
         <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
-        <translation type="unfinished"></translation>
+        <translation>کالیبره کردن شتاب‌سنج سه‌محوره با ریل، کولیس و گرانش.</translation>
     </message>
     <message>
         <source>Use this ini file for the settings.</source>
-        <translation type="unfinished"></translation>
+        <translation>از این فایل ini برای تنظیمات استفاده شود.</translation>
     </message>
 </context>
 </TS>
