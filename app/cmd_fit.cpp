@@ -3,10 +3,10 @@
 #include "core/calib/estimator.h"
 #include "core/calib/planner.h"
 #include "core/formats/coefficients_json.h"
+#include "core/formats/fit_coefficients.h"
 #include "core/formats/json_util.h"
 #include "core/formats/session_json.h"
 
-#include <QDateTime>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -73,20 +73,6 @@ QJsonObject resultJson(const FitResult &f)
     if (!f.determined)
         o[QStringLiteral("refusal")] = QString::fromStdString(f.refusal);
     return o;
-}
-
-QJsonObject fitInfo(const FitResult &f)
-{
-    return QJsonObject{{QStringLiteral("method"), QStringLiteral("slide+static")},
-                       {QStringLiteral("trials"), f.usedTrials},
-                       {QStringLiteral("condition"), f.condition},
-                       {QStringLiteral("rms_static_mps2"), f.rmsStaticMps2},
-                       {QStringLiteral("rms_displacement_mm"), f.rmsDisplacementMm},
-                       {QStringLiteral("variant"), QString::fromStdString(describe(f.variant))},
-                       {QStringLiteral("chi2"), f.chi2},
-                       {QStringLiteral("dof"), f.dof},
-                       {QStringLiteral("sigma_scaled_by_chi2"), f.covarianceScaled},
-                       {QStringLiteral("fixture_precision_deg"), f.fixturePrecisionDeg}};
 }
 
 QString summary(const FitResult &f)
@@ -244,27 +230,15 @@ int run(const QStringList &args)
     const FitResult f = fitSession(s.info, s.samples, opt);
     // Export before printing, so that a closed stdout (`| head`) cannot lose the file.
     if (f.determined && p.isSet(QStringLiteral("output"))) {
-        CoefficientsFile c;
-        c.sensorId = QString::fromStdString(s.info.sensorId);
-        c.units = QString::fromStdString(s.info.units);
-        c.model = f.model;
-        c.sigma = f.sigma;
-        c.fit = fitInfo(f);
-        c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-        c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+        const CoefficientsFile c = coefficientsFromFit(f, s.info);
         QString error;
         if (!writeCoefficientsFile(p.value(QStringLiteral("output")), c, error))
             return cli::fail(verb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o = resultJson(f);
-        if (f.determined) {
-            CoefficientsFile c;
-            c.model = f.model;
-            c.sigma = f.sigma;
-            c.fit = fitInfo(f);
-            o[QStringLiteral("coefficients")] = toJson(c);
-        }
+        if (f.determined)
+            o[QStringLiteral("coefficients")] = toJson(coefficientsFromFit(f, s.info));
         cli::out(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
     } else {
         cli::out(summary(f) + nextPlacements(f, s));

@@ -2,6 +2,8 @@
 
 #include "ui/wizard/calibration_wizard.h"
 
+#include "core/formats/fit_coefficients.h"
+
 #include <QDateTime>
 #include <QDir>
 #include <QFormLayout>
@@ -11,28 +13,6 @@
 #include <QSettings>
 
 namespace accelcal::ui {
-
-CoefficientsFile coefficientsFor(const FitResult &f, const SessionInfo &info)
-{
-    CoefficientsFile c;
-    c.sensorId = QString::fromStdString(info.sensorId);
-    c.units = QString::fromStdString(info.units);
-    c.model = f.model;
-    c.sigma = f.sigma;
-    c.fit = QJsonObject{{QStringLiteral("method"), QStringLiteral("slide+static")},
-                        {QStringLiteral("trials"), f.usedTrials},
-                        {QStringLiteral("condition"), f.condition},
-                        {QStringLiteral("rms_static_mps2"), f.rmsStaticMps2},
-                        {QStringLiteral("rms_displacement_mm"), f.rmsDisplacementMm},
-                        {QStringLiteral("variant"), QString::fromStdString(describe(f.variant))},
-                        {QStringLiteral("chi2"), f.chi2},
-                        {QStringLiteral("dof"), f.dof},
-                        {QStringLiteral("sigma_scaled_by_chi2"), f.covarianceScaled},
-                        {QStringLiteral("fixture_precision_deg"), f.fixturePrecisionDeg}};
-    c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
-    return c;
-}
 
 ExportPage::ExportPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_ctx(ctx)
 {
@@ -73,7 +53,7 @@ bool ExportPage::exportNow(QString &error)
         m_status->setText(error);
         return false;
     }
-    const CoefficientsFile c = coefficientsFor(*m_ctx.fit, m_ctx.store.info());
+    const CoefficientsFile c = coefficientsFromFit(*m_ctx.fit, m_ctx.store.info());
     if (!writeCoefficientsFile(m_path->text(), c, error) || !m_ctx.store.finish(error)) {
         m_status->setText(tr("Export failed: %1").arg(error));
         return false;

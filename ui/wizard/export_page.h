@@ -16,9 +16,6 @@ namespace accelcal::ui {
 
 struct WizardContext;
 
-/// The coefficients file for a determined fit, with the same `fit` block as `accelcal fit`.
-CoefficientsFile coefficientsFor(const FitResult &f, const SessionInfo &info);
-
 class ExportPage : public QWizardPage
 {
     Q_OBJECT
