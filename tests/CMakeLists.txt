@@ -29,6 +29,8 @@ accelcal_test(estimator accelcal_core)
 accelcal_test(cli_fit accelcal_qtio)
 accelcal_test(stream_parser accelcal_core)
 accelcal_test(acquire accelcal_qtio)
+# Real-time pty and kill -9 timing: run alone, not beside the GUI tests competing for the cores.
+set_tests_properties(acquire PROPERTIES RUN_SERIAL TRUE)
 accelcal_test(gravity accelcal_core)
 accelcal_test(static_intervals accelcal_core)
 accelcal_test(gravity_norm accelcal_core)
