@@ -17,19 +17,6 @@ namespace {
 
 const QString kVerb = QStringLiteral("train-nn");
 
-bool parseHidden(const QString &text, std::vector<int> &hidden)
-{
-    hidden.clear();
-    for (const QString &part : text.split(QLatin1Char(','))) {
-        bool ok = false;
-        const int v = part.trimmed().toInt(&ok);
-        if (!ok || v < 1 || v > 1000)
-            return false;
-        hidden.push_back(v);
-    }
-    return !hidden.empty() && hidden.size() <= 8;
-}
-
 bool intOption(const QCommandLineParser &p, const QString &name, long long lo, long long hi,
                long long &value, QString &error)
 {
@@ -129,7 +116,7 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
         return false;
     }
     if (p.isSet(QStringLiteral("hidden")) &&
-        !parseHidden(p.value(QStringLiteral("hidden")), s.train.hidden)) {
+        !parseHiddenLayers(p.value(QStringLiteral("hidden")), s.train.hidden)) {
         error =
             QStringLiteral("--hidden '%1' must be 1 to 8 comma-separated unit counts (1..1000), "
                            "e.g. 50,50")

@@ -55,20 +55,6 @@ QChartView *newChartView()
     return v;
 }
 
-/// Same rule as `train-nn --hidden`: 1 to 8 layers of 1 to 1000 units.
-bool parseHidden(const QString &text, std::vector<int> &hidden)
-{
-    hidden.clear();
-    for (const QString &part : text.split(QLatin1Char(','))) {
-        bool ok = false;
-        const int v = part.trimmed().toInt(&ok);
-        if (!ok || v < 1 || v > 1000)
-            return false;
-        hidden.push_back(v);
-    }
-    return !hidden.empty() && hidden.size() <= 8;
-}
-
 QString formatNumber(double v, char format, int precision)
 {
     return std::isfinite(v) ? QLocale().toString(v, format, precision) : QStringLiteral("–");
@@ -359,7 +345,7 @@ bool TablePage::trainOptions(nn::TrainOptions &options, QString &error) const
         error = tr("Unknown trainer.");
         return false;
     }
-    if (!parseHidden(m_hidden->text(), options.hidden)) {
+    if (!parseHiddenLayers(m_hidden->text(), options.hidden)) {
         error = tr("Hidden layers \"%1\": give 1 to 8 comma-separated unit counts from 1 to "
                    "1000, e.g. 50,50.")
                     .arg(m_hidden->text());

@@ -225,4 +225,17 @@ bool writeMlpFile(const QString &fileName, const MlpFile &f, QString &error)
     return writeObjectFile(fileName, toJson(f), error);
 }
 
+bool parseHiddenLayers(const QString &text, std::vector<int> &hidden)
+{
+    hidden.clear();
+    for (const QString &part : text.split(QLatin1Char(','))) {
+        bool ok = false;
+        const int v = part.trimmed().toInt(&ok);
+        if (!ok || v < 1 || v > 1000)
+            return false;
+        hidden.push_back(v);
+    }
+    return !hidden.empty() && hidden.size() <= 8;
+}
+
 } // namespace accelcal

@@ -25,6 +25,7 @@
 #include <QString>
 
 #include <string>
+#include <vector>
 
 namespace accelcal {
 
@@ -46,5 +47,9 @@ MlpFile mlpFromJson(const QJsonObject &o, const std::string &fileName);
 MlpFile readMlpFile(const QString &fileName);
 /// Refuses (false, `error` set) non-finite weights or normalisation.
 bool writeMlpFile(const QString &fileName, const MlpFile &f, QString &error);
+
+/// Hidden layer sizes as the user types them ("50,50"): 1 to 8 layers of 1 to 1000 units.
+/// The one rule of `train-nn --hidden` and the GUI's training form.
+bool parseHiddenLayers(const QString &text, std::vector<int> &hidden);
 
 } // namespace accelcal
