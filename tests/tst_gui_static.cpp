@@ -5,6 +5,7 @@
 // span matches the core; bad files give a message. Screenshots go to the build folder.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/screenshot.h"
 
 #include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
@@ -48,14 +49,6 @@ const SampleSeries &xsens()
 {
     static const SampleSeries s = readSamplesCsv(kXsensFile).samples;
     return s;
-}
-
-void shoot(QWidget *w, const QString &name)
-{
-    const QString d = QStringLiteral(ACCELCAL_TEST_TMP "/../../screenshots");
-    QDir().mkpath(d);
-    QTest::qWait(50);
-    w->grab().save(QDir(d).filePath(name + QStringLiteral(".png")));
 }
 
 /// A loaded page with the README's gravity and the linear model.
@@ -138,7 +131,7 @@ TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
     EXPECT_LT((*cli.sigma - *gui.sigma).cwiseAbs().maxCoeff(), 1e-12);
 
     page.selectInterval(3);
-    shoot(&page, QStringLiteral("static_fit"));
+    guitest::screenshot(&page, QStringLiteral("static_fit"));
 }
 
 TEST(GuiStatic, EdgesMoveAddAndRemoveLikeMakeInterval)
@@ -211,7 +204,7 @@ TEST(GuiStatic, EdgesMoveAddAndRemoveLikeMakeInterval)
         << page.message().toStdString();
     page.resize(1250, 860);
     page.show();
-    shoot(&page, QStringLiteral("static_too_few"));
+    guitest::screenshot(&page, QStringLiteral("static_too_few"));
 }
 
 TEST(GuiStatic, AllanDeviationOfTheInitialRestMatchesTheCore)
@@ -236,9 +229,9 @@ TEST(GuiStatic, AllanDeviationOfTheInitialRestMatchesTheCore)
                     0.01 * core.whiteNoiseDensity(a));
     EXPECT_TRUE(page.allanLabel()->text().contains(QStringLiteral("white-noise density")));
     EXPECT_EQ(page.chartTabs()->currentIndex(), 1);
-    shoot(&page, QStringLiteral("static_allan"));
+    guitest::screenshot(&page, QStringLiteral("static_allan"));
     page.chartTabs()->setCurrentIndex(0);
-    shoot(&page, QStringLiteral("static_recording"));
+    guitest::screenshot(&page, QStringLiteral("static_recording"));
 }
 
 TEST(GuiStatic, BadFilesGiveAMessageAndKeepTheRecording)

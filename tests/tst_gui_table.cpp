@@ -6,6 +6,7 @@
 // tab go to the build folder.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/screenshot.h"
 
 #include "core/formats/coefficients_json.h"
 #include "core/formats/mlp_json.h"
@@ -69,14 +70,6 @@ QString session()
 QString slide()
 {
     return QString::fromStdString(campaign() + "/slide.json");
-}
-
-void shoot(QWidget *w, const QString &name)
-{
-    const QString d = QStringLiteral(ACCELCAL_TEST_TMP "/../../screenshots");
-    QDir().mkpath(d);
-    QTest::qWait(50);
-    w->grab().save(QDir(d).filePath(name + QStringLiteral(".png")));
 }
 
 void expectSameMetrics(const ComparisonMetrics &a, const ComparisonMetrics &b)
@@ -200,7 +193,7 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
                            "table_overlay_z"};
     for (int tab = 0; tab < 5; ++tab) {
         page.chartTabs()->setCurrentIndex(tab);
-        shoot(&page, QString::fromLatin1(names[tab]));
+        guitest::screenshot(&page, QString::fromLatin1(names[tab]));
     }
 }
 
@@ -217,7 +210,7 @@ TEST(GuiTable, CancelStopsALongTrainingAndKeepsTheBestWeights)
     page.resize(1250, 820);
     page.show();
     QTest::qWait(300); // the loss chart is redrawn every 200 ms while training
-    shoot(&page, QStringLiteral("table_training"));
+    guitest::screenshot(&page, QStringLiteral("table_training"));
     QTest::mouseClick(page.cancelButton(), Qt::LeftButton);
     ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 60000));
     ASSERT_TRUE(page.lastTraining().has_value());

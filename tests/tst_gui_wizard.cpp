@@ -6,6 +6,7 @@
 // the build folder.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/screenshot.h"
 
 #include "core/formats/coefficients_json.h"
 #include "core/formats/session_json.h"
@@ -36,19 +37,6 @@ using namespace accelcal::ui;
 using accelcal::guitest::waitFor;
 
 namespace {
-
-QString screenshotDir()
-{
-    const QString d = QStringLiteral(ACCELCAL_TEST_TMP "/../../screenshots");
-    QDir().mkpath(d);
-    return QDir(d).absolutePath();
-}
-
-void shoot(QWidget *w, const QString &name)
-{
-    QTest::qWait(50);
-    w->grab().save(QDir(screenshotDir()).filePath(name + QStringLiteral(".png")));
-}
 
 /// σ of f_r(E) from the covariance of vec(Θ) (column-major: index = col·3 + row).
 double outputSigma(const FitResult &f, const Vec3 &e, int r)
@@ -84,17 +72,17 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     ASSERT_TRUE(w.connectSource());
     ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 300; }, 20000));
     QTest::qWait(1200); // a full second of rates in the status bar
-    shoot(&w, QStringLiteral("main_window"));
+    guitest::screenshot(&w, QStringLiteral("main_window"));
 
     CalibrationWizard *wiz = w.openWizard();
     SessionPage *sp = wiz->sessionPage();
     sp->sensorId()->setText(QStringLiteral("PTY-SIM-7"));
     sp->folder()->setText(scratch + QStringLiteral("/session"));
     sp->planBox()->setCurrentIndex(sp->planBox()->findData(QStringLiteral("recommended")));
-    shoot(wiz, QStringLiteral("wizard_1_session"));
+    guitest::screenshot(wiz, QStringLiteral("wizard_1_session"));
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Plan);
-    shoot(wiz, QStringLiteral("wizard_2_plan"));
+    guitest::screenshot(wiz, QStringLiteral("wizard_2_plan"));
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Trials);
 
@@ -130,7 +118,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
                 << w.acquisition()->history().size() << " t " << w.acquisition()->now();
             ASSERT_TRUE(waitFor([&] { return dev.slidesFinished() > slidesBefore; }, 5000));
             if (!shotTrial) {
-                shoot(wiz, QStringLiteral("wizard_3_trial_caliper"));
+                guitest::screenshot(wiz, QStringLiteral("wizard_3_trial_caliper"));
                 shotTrial = true;
             }
             tp->caliper()->setFocus();
@@ -150,7 +138,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         ASSERT_LT(trials, 70);
     }
     EXPECT_EQ(trials, 60);
-    shoot(wiz, QStringLiteral("wizard_3_trial_all_done"));
+    guitest::screenshot(wiz, QStringLiteral("wizard_3_trial_all_done"));
 
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
@@ -158,10 +146,10 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     QTest::qWait(50);
     const FitResult fit = *wiz->context().fit;
     ASSERT_TRUE(fit.determined) << fit.refusal;
-    shoot(wiz, QStringLiteral("wizard_4_fit"));
+    guitest::screenshot(wiz, QStringLiteral("wizard_4_fit"));
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Export);
-    shoot(wiz, QStringLiteral("wizard_5_export"));
+    guitest::screenshot(wiz, QStringLiteral("wizard_5_export"));
     const QString coeffPath = wiz->exportPage()->path()->text();
     const QString manifest = wiz->context().store.manifestPath();
     QTest::keyClick(wiz, Qt::Key_Return); // Finish
