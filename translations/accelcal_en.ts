@@ -108,7 +108,7 @@
     </message>
 </context>
 <context>
-    <name>CalibrationWizard</name>
+    <name>accelcal::ui::CalibrationWizard</name>
     <message>
         <source>AccelCal — calibrate a sensor</source>
         <translation type="unfinished"></translation>
@@ -541,7 +541,7 @@
     </message>
 </context>
 <context>
-    <name>ConnectionPanel</name>
+    <name>accelcal::ui::ConnectionPanel</name>
     <message>
         <source>Simulated sensor</source>
         <translation type="unfinished"></translation>
@@ -740,7 +740,7 @@
     </message>
 </context>
 <context>
-    <name>ExportPage</name>
+    <name>accelcal::ui::ExportPage</name>
     <message>
         <source>Export</source>
         <translation type="unfinished"></translation>
@@ -789,7 +789,7 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     </message>
 </context>
 <context>
-    <name>FitPage</name>
+    <name>accelcal::ui::FitPage</name>
     <message>
         <source>Fit</source>
         <translation type="unfinished"></translation>
@@ -943,7 +943,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>LiveChart</name>
+    <name>accelcal::ui::LiveChart</name>
     <message>
         <source>device time (s)</source>
         <translation type="unfinished"></translation>
@@ -1082,7 +1082,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>accelcal::ui::MainWindow</name>
     <message>
         <source>AccelCal</source>
         <translation type="unfinished"></translation>
@@ -1233,7 +1233,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlacementView</name>
+    <name>accelcal::ui::PlacementView</name>
     <message>
         <source>face %1 up, axis %2 along the rail</source>
         <translation type="unfinished"></translation>
@@ -1260,7 +1260,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlanPage</name>
+    <name>accelcal::ui::PlanPage</name>
     <message>
         <source>Plan</source>
         <translation type="unfinished"></translation>
@@ -1307,7 +1307,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionPage</name>
+    <name>accelcal::ui::SessionPage</name>
     <message>
         <source>Session</source>
         <translation type="unfinished"></translation>
@@ -1454,7 +1454,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionStore</name>
+    <name>accelcal::ui::SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
         <translation type="unfinished"></translation>
@@ -1473,7 +1473,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>StaticPage</name>
+    <name>accelcal::ui::StaticPage</name>
     <message>
         <source>Recording and static intervals</source>
         <translation type="unfinished"></translation>
@@ -1811,7 +1811,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TablePage</name>
+    <name>accelcal::ui::TablePage</name>
     <message>
         <source>Training loss</source>
         <translation type="unfinished"></translation>
@@ -2122,7 +2122,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TrialPage</name>
+    <name>accelcal::ui::TrialPage</name>
     <message>
         <source>Trials</source>
         <translation type="unfinished"></translation>

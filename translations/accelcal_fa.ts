@@ -107,7 +107,7 @@
     </message>
 </context>
 <context>
-    <name>CalibrationWizard</name>
+    <name>accelcal::ui::CalibrationWizard</name>
     <message>
         <source>AccelCal — calibrate a sensor</source>
         <translation>AccelCal — کالیبره‌کردن حسگر</translation>
@@ -540,7 +540,7 @@
     </message>
 </context>
 <context>
-    <name>ConnectionPanel</name>
+    <name>accelcal::ui::ConnectionPanel</name>
     <message>
         <source>Simulated sensor</source>
         <translation>حسگر شبیه‌سازی‌شده</translation>
@@ -739,7 +739,7 @@
     </message>
 </context>
 <context>
-    <name>ExportPage</name>
+    <name>accelcal::ui::ExportPage</name>
     <message>
         <source>Export</source>
         <translation>خروجی</translation>
@@ -790,7 +790,7 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     </message>
 </context>
 <context>
-    <name>FitPage</name>
+    <name>accelcal::ui::FitPage</name>
     <message>
         <source>Fit</source>
         <translation>برازش</translation>
@@ -947,7 +947,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>LiveChart</name>
+    <name>accelcal::ui::LiveChart</name>
     <message>
         <source>device time (s)</source>
         <translation>زمان دستگاه (s)</translation>
@@ -1086,7 +1086,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>accelcal::ui::MainWindow</name>
     <message>
         <source>AccelCal</source>
         <translation>AccelCal</translation>
@@ -1237,7 +1237,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlacementView</name>
+    <name>accelcal::ui::PlacementView</name>
     <message>
         <source>face %1 up, axis %2 along the rail</source>
         <translation>وجه %1 رو به بالا، محور %2 در امتداد ریل</translation>
@@ -1264,7 +1264,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlanPage</name>
+    <name>accelcal::ui::PlanPage</name>
     <message>
         <source>Plan</source>
         <translation>برنامه</translation>
@@ -1311,7 +1311,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionPage</name>
+    <name>accelcal::ui::SessionPage</name>
     <message>
         <source>Session</source>
         <translation>جلسه</translation>
@@ -1458,7 +1458,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionStore</name>
+    <name>accelcal::ui::SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
         <translation>%1: پوشهٔ نشست ایجاد نمی‌شود</translation>
@@ -1477,7 +1477,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>StaticPage</name>
+    <name>accelcal::ui::StaticPage</name>
     <message>
         <source>Recording and static intervals</source>
         <translation>ضبط و بازه‌های ایستا</translation>
@@ -1814,7 +1814,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TablePage</name>
+    <name>accelcal::ui::TablePage</name>
     <message>
         <source>Training loss</source>
         <translation>زیان آموزش</translation>
@@ -2125,7 +2125,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TrialPage</name>
+    <name>accelcal::ui::TrialPage</name>
     <message>
         <source>Trials</source>
         <translation>آزمون‌ها</translation>

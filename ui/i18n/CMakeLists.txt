@@ -5,7 +5,10 @@ target_link_libraries(accelcal_i18n PUBLIC Qt6::Gui PRIVATE accelcal_warnings)
 target_include_directories(accelcal_i18n PUBLIC ${PROJECT_SOURCE_DIR})
 
 # lupdate reads every user-visible string of the application: pass ui/ and app/ explicitly (Qt
-# 6.4 only scans the target's own sources otherwise). `cmake --build B --target
+# 6.4 only scans the target's own sources otherwise). lupdate also needs the include root (this
+# target's include directories, which the generated project file carries; scripts/check-
+# translations passes -I): without it, it cannot see that a class of "ui/x.h" lives in
+# accelcal::ui and files its strings under "X" instead of the "accelcal::ui::X" tr() looks up. `cmake --build B --target
 # update_translations` refreshes the .ts files; scripts/check-translations checks them.
 file(GLOB_RECURSE ACCELCAL_TR_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h ${PROJECT_SOURCE_DIR}/ui/*.ui
