@@ -29,7 +29,8 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
 # shlibdeps cannot see: qt6-qpa-plugins is named explicitly.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins (>= 6.4)")
-# Persian and Latin glyphs for the PDF certificate and the window.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core")
+# Persian and Latin glyphs for the PDF certificate and the window; Qt's own translations (file
+# dialogs, message box buttons), loaded when present (ui/i18n).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core, qt6-translations-l10n")
 set(CPACK_GENERATOR DEB)
 include(CPack)

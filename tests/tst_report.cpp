@@ -4,6 +4,7 @@
 // every bad input of `accelcal report`.
 #include "core/formats/session_json.h"
 #include "support/cli_runner.h"
+#include "support/pdf_text.h"
 #include "ui/charts/charts.h"
 #include "ui/i18n/language.h"
 #include "ui/report/certificate.h"
@@ -27,29 +28,6 @@ using namespace accelcal;
 using namespace accelcal::test;
 
 namespace {
-
-int shell(const std::string &cmd)
-{
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
-
-/// pdftotext of the whole file, NFKC-normalised (Arabic presentation forms → letters) and
-/// without the bidi embedding marks pdftotext adds.
-QString pdfText(const std::string &pdf)
-{
-    const std::string txt = pdf + ".txt";
-    EXPECT_EQ(shell("pdftotext '" + pdf + "' '" + txt + "'"), 0);
-    QString s = QString::fromStdString(readText(txt)).normalized(QString::NormalizationForm_KC);
-    s.remove(QRegularExpression(QStringLiteral("[\\x{200E}\\x{200F}\\x{202A}-\\x{202E}]")));
-    return s;
-}
-
-/// `text` (from pdfText) contains `s`, normalised the same way (so "m/s²" matches "m/s2").
-bool has(const QString &text, const QString &s)
-{
-    return text.contains(s.normalized(QString::NormalizationForm_KC));
-}
 
 int pdfPages(const std::string &pdf)
 {
@@ -98,7 +76,7 @@ TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
           "Coefficients (raw units → m/s², fixture frame), ± 1σ",
           "What the trials do not determine", "Verification against the table",
           "Normalised residual per trial", "page 1", "session.json", "C.json"})
-        EXPECT_TRUE(has(text, QString::fromUtf8(s))) << s;
+        EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s))) << s;
     // Every trial, with the normalised residual `fit --json` reports, to the 2 decimals printed.
     const QJsonArray trials = c.fit.value(QStringLiteral("trials")).toArray();
     ASSERT_GT(trials.size(), 10);
@@ -121,10 +99,10 @@ TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
     const QString cell =
         QStringLiteral("%1 ± %2").arg(QLocale(QLocale::English).toString(txx, 'g', 6),
                                       QLocale(QLocale::English).toString(sxx, 'g', 2));
-    EXPECT_TRUE(has(text, cell)) << cell.toStdString();
+    EXPECT_TRUE(pdfHas(text, cell)) << cell.toStdString();
     // What the estimator says is undetermined appears in words.
     for (const QJsonValue &u : c.fit.value(QStringLiteral("undetermined")).toArray())
-        EXPECT_TRUE(has(text, u.toObject().value(QStringLiteral("what")).toString().left(12)));
+        EXPECT_TRUE(pdfHas(text, u.toObject().value(QStringLiteral("what")).toString().left(12)));
 
     // A rasterised page: A4 at 50 dpi, with ink on it (text and the residual chart's bars).
     ASSERT_EQ(shell("pdftoppm -r 50 -png -f 1 -l 1 '" + pdf + "' '" + scratchDir() + "/page'"), 0);
@@ -149,7 +127,7 @@ TEST(Report, PersianCertificateIsTranslatedWithPersianDigits)
     const QString text = pdfText(pdf);
     for (const char *s : {"گواهی", "کالیبراسیون", "حسگر", "شرایط محیطی", "آزمون‌ها",
                           "ضرایب", "راستی‌آزمایی", "لغزش", "ایستا"})
-        EXPECT_TRUE(has(text, QString::fromUtf8(s).remove(QChar(0x200C)).left(4))) << s;
+        EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s).remove(QChar(0x200C)).left(4))) << s;
     EXPECT_FALSE(text.contains(QStringLiteral("Accelerometer calibration certificate")));
     // Numbers through QLocale: the 60 trials used are "۶۰", the temperature "۲۳٫۰".
     EXPECT_TRUE(text.contains(QString::fromUtf8("۲۳٫۰"))) << text.left(400).toStdString();
@@ -219,26 +197,26 @@ TEST(Report, TableVerificationMatchesAccelcalVerify)
                                 "--nn", d + "/NN.json", "-o", pdf, "--lang", "en"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const QString text = pdfText(pdf);
-    EXPECT_TRUE(has(text, QStringLiteral("MLP model: NN.json")));
-    EXPECT_FALSE(has(text, QStringLiteral("has no verification run")));
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("MLP model: NN.json")));
+    EXPECT_FALSE(pdfHas(text, QStringLiteral("has no verification run")));
     const QLocale en(QLocale::English);
     // Each comparison's numbers as `verify` computes them, to the digits the certificate prints.
     for (const auto &[key, label] : {std::pair{"slide_vs_reference", "slide calibration vs table"},
                                      std::pair{"mlp_vs_reference", "MLP vs table"},
                                      std::pair{"slide_vs_mlp", "slide calibration vs MLP"}}) {
-        EXPECT_TRUE(has(text, QLatin1String(label))) << label;
+        EXPECT_TRUE(pdfHas(text, QLatin1String(label))) << label;
         const QJsonObject m = cmp.value(QLatin1String(key)).toObject();
         ASSERT_FALSE(m.isEmpty()) << key;
         for (int k = 0; k < 3; ++k) {
             const QString mse = en.toString(m.value(QStringLiteral("mse"))[k].toDouble(), 'g', 3);
             const QString rms = en.toString(m.value(QStringLiteral("rms"))[k].toDouble(), 'g', 3);
-            EXPECT_TRUE(has(text, mse)) << key << " mse " << mse.toStdString();
-            EXPECT_TRUE(has(text, rms)) << key << " rms " << rms.toStdString();
+            EXPECT_TRUE(pdfHas(text, mse)) << key << " mse " << mse.toStdString();
+            EXPECT_TRUE(pdfHas(text, rms)) << key << " rms " << rms.toStdString();
         }
     }
     for (const char *s : {"Verification run, axis x", "Verification run, axis y",
                           "Verification run, axis z", "table reference"})
-        EXPECT_TRUE(has(text, QLatin1String(s))) << s;
+        EXPECT_TRUE(pdfHas(text, QLatin1String(s))) << s;
 
     // --nn without a verification run to use it on, and an MLP file that is not one.
     const Campaign &c = campaign();
@@ -302,7 +280,7 @@ TEST(Report, VerificationSectionShowsTheMetricsAndOverlays)
          {"verification_reference.csv", "3,000 samples from 200.00 s to 230.00 s",
           "slide_vs_reference", "0.00145", "0.00576", "0.0315", "0.0381", "0.9991", "0.979000",
           "Verification run, axis x", "Verification run, axis z", "table reference"})
-        EXPECT_TRUE(has(text, QString::fromUtf8(s))) << s;
+        EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s))) << s;
     EXPECT_FALSE(text.contains(QStringLiteral("has no verification run")));
     EXPECT_DOUBLE_EQ(ui::refitDeviationSigma(in), 0.0); // the file is this session's fit
 }

@@ -108,13 +108,6 @@
     </message>
 </context>
 <context>
-    <name>accelcal::ui::CalibrationWizard</name>
-    <message>
-        <source>AccelCal — calibrate a sensor</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>Certificate</name>
     <message>
         <source>%1 up, %2 along the rail</source>
@@ -541,6 +534,51 @@
     </message>
 </context>
 <context>
+    <name>accelcal</name>
+    <message>
+        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use this ini file for the settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::CalibrationWizard</name>
+    <message>
+        <source>AccelCal — calibrate a sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt; &amp;Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Next &gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Finish</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::CertificateRunner</name>
+    <message>
+        <source>Calibration certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>accelcal::ui::ConnectionPanel</name>
     <message>
         <source>Simulated sensor</source>
@@ -785,6 +823,30 @@ To reproduce the fit from the files: accelcal fit &quot;%1&quot; -o coefficients
     <message>
         <source>Written %1.
 The session %2 is complete; `accelcal fit` on it gives the same coefficients.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration ce&amp;rtificate (PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the coefficients if not done yet, then write the calibration certificate of this session (as accelcal report)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing the certificate %1 …</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Certificate written to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate could not be written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate is still being written; Finish when it is done.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1229,6 +1291,42 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot resume %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration ce&amp;rtificate (PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the calibration certificate of the session in view (as accelcal report)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to certify on this page yet: open a session and its slide calibration (coefficients) first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing is fitted yet: finish the trials and the fit in the calibration wizard; its Export page writes the certificate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing is fitted yet: calibrate a sensor first (Calibrate…), or open a session and its coefficients on the Table verification page.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writing the certificate %1 …</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Certificate written to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate could not be written: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2120,6 +2218,10 @@ rejected %1: %2</source>
         <source>CSV (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>trained on the table verification page, not saved</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::TrialPage</name>
@@ -2413,17 +2515,6 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>accelcal</name>
-    <message>
-        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Use this ini file for the settings.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -107,13 +107,6 @@
     </message>
 </context>
 <context>
-    <name>accelcal::ui::CalibrationWizard</name>
-    <message>
-        <source>AccelCal — calibrate a sensor</source>
-        <translation>AccelCal — کالیبره‌کردن حسگر</translation>
-    </message>
-</context>
-<context>
     <name>Certificate</name>
     <message>
         <source>%1 up, %2 along the rail</source>
@@ -233,7 +226,7 @@
     </message>
     <message>
         <source>%1 mm</source>
-        <translation>%1 mm</translation>
+        <translation>%1 میلی‌متر</translation>
     </message>
     <message>
         <source>χ²/dof</source>
@@ -409,7 +402,7 @@
     </message>
     <message>
         <source>Reference %1: %2 samples from %3 s to %4 s.</source>
-        <translation>مرجع %1: %2 نمونه از %3 s تا %4 s.</translation>
+        <translation>مرجع %1: %2 نمونه از %3 ثانیه تا %4 ثانیه.</translation>
     </message>
     <message>
         <source> MLP model: %1.</source>
@@ -537,6 +530,51 @@
     <message>
         <source>trials %1 to %2, in the order of the trial table</source>
         <translation>آزمون‌های %1 تا %2، به ترتیب جدول آزمون‌ها</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal</name>
+    <message>
+        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
+        <translation>کالیبره کردن شتاب‌سنج سه‌محوره با ریل، کولیس و گرانش.</translation>
+    </message>
+    <message>
+        <source>Use this ini file for the settings.</source>
+        <translation>از این فایل ini برای تنظیمات استفاده شود.</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::CalibrationWizard</name>
+    <message>
+        <source>AccelCal — calibrate a sensor</source>
+        <translation>AccelCal — کالیبره‌کردن حسگر</translation>
+    </message>
+    <message>
+        <source>&lt; &amp;Back</source>
+        <translation>&lt; &amp;قبلی</translation>
+    </message>
+    <message>
+        <source>&amp;Next &gt;</source>
+        <translation>&amp;بعدی &gt;</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>انصراف</translation>
+    </message>
+    <message>
+        <source>&amp;Finish</source>
+        <translation>&amp;پایان</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::CertificateRunner</name>
+    <message>
+        <source>Calibration certificate</source>
+        <translation>گواهی کالیبراسیون</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
     </message>
 </context>
 <context>
@@ -772,7 +810,7 @@
         <source>Session: %1
 To reproduce the fit from the files: accelcal fit &quot;%1&quot; -o coefficients.json</source>
         <translation>جلسه: %1
-برای بازتولید برازش از روی فایل‌ها: accelcal fit &quot;%1&quot; -o coefficients.json</translation>
+برای بازتولید برازش از روی فایل‌ها: ‪accelcal fit &quot;%1&quot; -o coefficients.json‬</translation>
     </message>
     <message>
         <source>there is no determined fit to export</source>
@@ -787,6 +825,30 @@ To reproduce the fit from the files: accelcal fit &quot;%1&quot; -o coefficients
 The session %2 is complete; `accelcal fit` on it gives the same coefficients.</source>
         <translation>%1 نوشته شد.
 جلسهٔ %2 کامل است؛ اجرای `accelcal fit` روی آن همین ضرایب را می‌دهد.</translation>
+    </message>
+    <message>
+        <source>Calibration ce&amp;rtificate (PDF)…</source>
+        <translation>&amp;گواهی کالیبراسیون (PDF)…</translation>
+    </message>
+    <message>
+        <source>Export the coefficients if not done yet, then write the calibration certificate of this session (as accelcal report)</source>
+        <translation>اگر ضرایب هنوز خروجی گرفته نشده‌اند، ابتدا خروجی بگیر و سپس گواهی کالیبراسیون این نشست را بنویس (همانند accelcal report)</translation>
+    </message>
+    <message>
+        <source>Writing the certificate %1 …</source>
+        <translation>در حال نوشتن گواهی %1 …</translation>
+    </message>
+    <message>
+        <source>Certificate written to %1.</source>
+        <translation>گواهی در %1 نوشته شد.</translation>
+    </message>
+    <message>
+        <source>The certificate could not be written: %1</source>
+        <translation>نوشتن گواهی ممکن نشد: %1</translation>
+    </message>
+    <message>
+        <source>The certificate is still being written; Finish when it is done.</source>
+        <translation>گواهی هنوز در حال نوشته‌شدن است؛ پس از پایان آن، دکمهٔ پایان را بزنید.</translation>
     </message>
 </context>
 <context>
@@ -885,7 +947,7 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     </message>
     <message>
         <source>done in %1 s</source>
-        <translation>انجام شد در %1 s</translation>
+        <translation>انجام شد در %1 ثانیه</translation>
     </message>
     <message>
         <source>The session could not be read: %1</source>
@@ -899,7 +961,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms %5 mm, χ²/dof %6.</source>
-        <translation>مدل: %1، %2 آزمون استفاده شد، عدد وضعیت %3؛ rms ایستا %4 m/s²، rms جابه‌جایی %5 mm، χ²/dof %6.</translation>
+        <translation>مدل: %1، %2 آزمون استفاده شد، عدد وضعیت %3؛ rms ایستا %4 m/s²، rms جابه‌جایی %5 میلی‌متر، χ²/dof %6.</translation>
     </message>
     <message>
         <source>NOT DETERMINED: %1 Nothing can be exported yet.</source>
@@ -1066,7 +1128,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>still for %1 s</source>
-        <translation>ساکن به مدت %1 s</translation>
+        <translation>ساکن به مدت %1 ثانیه</translation>
     </message>
     <message>
         <source>settling…</source>
@@ -1234,6 +1296,42 @@ rejected %1: %2</source>
     <message>
         <source>Cannot resume %1: %2</source>
         <translation>ادامهٔ %1 ممکن نیست: %2</translation>
+    </message>
+    <message>
+        <source>Calibration ce&amp;rtificate (PDF)…</source>
+        <translation>&amp;گواهی کالیبراسیون (PDF)…</translation>
+    </message>
+    <message>
+        <source>Write the calibration certificate of the session in view (as accelcal report)</source>
+        <translation>نوشتن گواهی کالیبراسیون نشستی که در حال نمایش است (همانند accelcal report)</translation>
+    </message>
+    <message>
+        <source>Nothing to certify on this page yet: open a session and its slide calibration (coefficients) first.</source>
+        <translation>هنوز چیزی در این صفحه برای صدور گواهی نیست: ابتدا یک نشست و کالیبراسیون لغزشی آن (ضرایب) را باز کنید.</translation>
+    </message>
+    <message>
+        <source>Nothing is fitted yet: finish the trials and the fit in the calibration wizard; its Export page writes the certificate.</source>
+        <translation>هنوز برازشی انجام نشده است: آزمون‌ها و برازش را در راهنمای کالیبراسیون به پایان برسانید؛ صفحهٔ خروجی آن گواهی را می‌نویسد.</translation>
+    </message>
+    <message>
+        <source>Nothing is fitted yet: calibrate a sensor first (Calibrate…), or open a session and its coefficients on the Table verification page.</source>
+        <translation>هنوز برازشی انجام نشده است: ابتدا یک حسگر را کالیبره کنید (کالیبره‌کردن…)، یا یک نشست و ضرایب آن را در صفحهٔ راستی‌آزمایی با میز باز کنید.</translation>
+    </message>
+    <message>
+        <source>Calibration certificate</source>
+        <translation>گواهی کالیبراسیون</translation>
+    </message>
+    <message>
+        <source>Writing the certificate %1 …</source>
+        <translation>در حال نوشتن گواهی %1 …</translation>
+    </message>
+    <message>
+        <source>Certificate written to %1.</source>
+        <translation>گواهی در %1 نوشته شد.</translation>
+    </message>
+    <message>
+        <source>The certificate could not be written: %1</source>
+        <translation>نوشتن گواهی ممکن نشد: %1</translation>
     </message>
 </context>
 <context>
@@ -1668,7 +1766,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1: %2 samples, %3 s to %4 s.</source>
-        <translation>%1: %2 نمونه، از %3 s تا %4 s.</translation>
+        <translation>%1: %2 نمونه، از %3 ثانیه تا %4 ثانیه.</translation>
     </message>
     <message>
         <source>Notes: %1</source>
@@ -1690,15 +1788,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The interval&apos;s begin (%1 s) must be before its end (%2 s).</source>
-        <translation>شروع بازه (%1 s) باید پیش از پایان آن (%2 s) باشد.</translation>
+        <translation>شروع بازه (%1 ثانیه) باید پیش از پایان آن (%2 ثانیه) باشد.</translation>
     </message>
     <message>
         <source>%1 s to %2 s holds fewer than 2 samples.</source>
-        <translation>بازهٔ %1 s تا %2 s کمتر از 2 نمونه دارد.</translation>
+        <translation>بازهٔ %1 ثانیه تا %2 ثانیه کمتر از 2 نمونه دارد.</translation>
     </message>
     <message>
         <source>%1 s to %2 s overlaps interval %3 (%4 s to %5 s).</source>
-        <translation>بازهٔ %1 s تا %2 s با بازهٔ %3 (%4 s تا %5 s) هم‌پوشانی دارد.</translation>
+        <translation>بازهٔ %1 ثانیه تا %2 ثانیه با بازهٔ %3 (%4 ثانیه تا %5 ثانیه) هم‌پوشانی دارد.</translation>
     </message>
     <message>
         <source>Select an interval to move its edges.</source>
@@ -1706,7 +1804,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Interval %1 now spans %2 s to %3 s (%4 samples).</source>
-        <translation>بازهٔ %1 اکنون از %2 s تا %3 s است (%4 نمونه).</translation>
+        <translation>بازهٔ %1 اکنون از %2 ثانیه تا %3 ثانیه است (%4 نمونه).</translation>
     </message>
     <message>
         <source>Interval %1 added (%2 samples).</source>
@@ -1790,7 +1888,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Interval %1 (%2 s): white-noise density %3, %4, %5 raw/√Hz; bias instability %6, %7, %8 raw.</source>
-        <translation>بازهٔ %1 (%2 s): چگالی نویز سفید %3، %4، %5 raw/√Hz؛ ناپایداری بایاس %6، %7، %8 raw.</translation>
+        <translation>بازهٔ %1 (%2 ثانیه): چگالی نویز سفید %3، %4، %5 raw/√Hz؛ ناپایداری بایاس %6، %7، %8 raw.</translation>
     </message>
     <message>
         <source>Allan deviation of interval %1 computed.</source>
@@ -2033,11 +2131,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Training cancelled after %1 epochs (%2 s); the network keeps the best weights so far, from epoch %3.</source>
-        <translation>آموزش پس از %1 دوره (%2 s) لغو شد؛ شبکه بهترین وزن‌های تاکنون را از دورهٔ %3 نگه می‌دارد.</translation>
+        <translation>آموزش پس از %1 دوره (%2 ثانیه) لغو شد؛ شبکه بهترین وزن‌های تاکنون را از دورهٔ %3 نگه می‌دارد.</translation>
     </message>
     <message>
         <source>Trained: %1 after %2 epochs (best %3), %4 s.</source>
-        <translation>آموزش‌دیده: %1 پس از %2 دوره (بهترین %3)، %4 s.</translation>
+        <translation>آموزش‌دیده: %1 پس از %2 دوره (بهترین %3)، %4 ثانیه.</translation>
     </message>
     <message>
         <source>Slide calibration vs table</source>
@@ -2123,6 +2221,10 @@ rejected %1: %2</source>
         <source>CSV (*.csv)</source>
         <translation>فایل CSV (*.csv)</translation>
     </message>
+    <message>
+        <source>trained on the table verification page, not saved</source>
+        <translation>آموزش‌دیده در صفحهٔ راستی‌آزمایی با میز، ذخیره‌نشده</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::TrialPage</name>
@@ -2136,7 +2238,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Green after at least 1 s of rest, detected from the data</source>
-        <translation>پس از دست‌کم 1 s سکون، تشخیص‌داده از داده‌ها، سبز می‌شود</translation>
+        <translation>پس از دست‌کم 1 ثانیه سکون، تشخیص‌داده از داده‌ها، سبز می‌شود</translation>
     </message>
     <message>
         <source>The simulator performs the steps</source>
@@ -2164,7 +2266,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The distance the carriage moved, read from the caliper (1 to 2000 mm, 0.01 mm resolution); Enter accepts</source>
-        <translation>مسافتی که ارابه جابه‌جا شد، خوانده‌شده از کولیس (1 تا 2000 mm، تفکیک‌پذیری 0.01 mm)؛ Enter می‌پذیرد</translation>
+        <translation>مسافتی که ارابه جابه‌جا شد، خوانده‌شده از کولیس (1 تا 2000 میلی‌متر، تفکیک‌پذیری 0.01 میلی‌متر)؛ Enter می‌پذیرد</translation>
     </message>
     <message>
         <source>&amp;Accept reading</source>
@@ -2252,11 +2354,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Mount: %1. Put the carriage against the left stop, then press Start. You will slide it to the right stop in about %2 s (%3 mm).</source>
-        <translation>نصب: %1. ارابه را به توقف‌گاه چپ بچسبانید، سپس «شروع» را بزنید. آن را در حدود %2 s تا توقف‌گاه راست می‌لغزانید (%3 mm).</translation>
+        <translation>نصب: %1. ارابه را به توقف‌گاه چپ بچسبانید، سپس «شروع» را بزنید. آن را در حدود %2 ثانیه تا توقف‌گاه راست می‌لغزانید (%3 میلی‌متر).</translation>
     </message>
     <message>
         <source>Mount: %1. Press Start, then hold still for %2 s.</source>
-        <translation>نصب: %1. «شروع» را بزنید، سپس %2 s بی‌حرکت نگه دارید.</translation>
+        <translation>نصب: %1. «شروع» را بزنید، سپس %2 ثانیه بی‌حرکت نگه دارید.</translation>
     </message>
     <message>
         <source>Press Start (Enter) when the fixture is mounted.</source>
@@ -2280,7 +2382,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>STILL  (%1 s)</source>
-        <translation>ساکن  (%1 s)</translation>
+        <translation>ساکن  (%1 ثانیه)</translation>
     </message>
     <message>
         <source>settling…</source>
@@ -2352,19 +2454,19 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The simulator&apos;s caliper reads %1 mm.</source>
-        <translation>کولیس شبیه‌ساز %1 mm را نشان می‌دهد.</translation>
+        <translation>کولیس شبیه‌ساز %1 میلی‌متر را نشان می‌دهد.</translation>
     </message>
     <message>
         <source>Read the caliper and type the distance (motion integrated with the nominal scale: about %1 mm). Quality: %2</source>
-        <translation>کولیس را بخوانید و مسافت را وارد کنید (حرکت انتگرال‌گیری‌شده با مقیاس اسمی: حدود %1 mm). کیفیت: %2</translation>
+        <translation>کولیس را بخوانید و مسافت را وارد کنید (حرکت انتگرال‌گیری‌شده با مقیاس اسمی: حدود %1 میلی‌متر). کیفیت: %2</translation>
     </message>
     <message>
         <source>Enter the caliper reading: from %1 to %2 mm.</source>
-        <translation>خواندن کولیس را وارد کنید: از %1 تا %2 mm.</translation>
+        <translation>خواندن کولیس را وارد کنید: از %1 تا %2 میلی‌متر.</translation>
     </message>
     <message>
         <source>%1 mm is far from the %2 mm the motion suggests. Check the reading: Use anyway, or Redo the trial.</source>
-        <translation>%1 mm با %2 mm که حرکت نشان می‌دهد فاصلهٔ زیادی دارد. خواندن را بررسی کنید: «به‌هرحال استفاده شود» یا «تکرار آزمون».</translation>
+        <translation>%1 میلی‌متر با %2 میلی‌متر که حرکت نشان می‌دهد فاصلهٔ زیادی دارد. خواندن را بررسی کنید: «به‌هرحال استفاده شود» یا «تکرار آزمون».</translation>
     </message>
     <message>
         <source> (reading confirmed despite the mismatch)</source>
@@ -2400,11 +2502,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 mm</source>
-        <translation>%1 mm</translation>
+        <translation>%1 میلی‌متر</translation>
     </message>
     <message>
         <source>No data from the sensor for %1 s: check the cable and the connection. The trial goes on when data arrive.</source>
-        <translation>به مدت %1 s داده‌ای از حسگر نرسید: کابل و اتصال را بررسی کنید. با رسیدن داده‌ها آزمون ادامه می‌یابد.</translation>
+        <translation>به مدت %1 ثانیه داده‌ای از حسگر نرسید: کابل و اتصال را بررسی کنید. با رسیدن داده‌ها آزمون ادامه می‌یابد.</translation>
     </message>
     <message>
         <source>Still waiting for rest: make sure nothing touches the fixture or the rail.</source>
@@ -2417,17 +2519,6 @@ rejected %1: %2</source>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
         <translation>حرکت ادامه دارد: بگذارید ارابه در کنار توقف‌گاه به سکون برسد.</translation>
-    </message>
-</context>
-<context>
-    <name>accelcal</name>
-    <message>
-        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
-        <translation>کالیبره کردن شتاب‌سنج سه‌محوره با ریل، کولیس و گرانش.</translation>
-    </message>
-    <message>
-        <source>Use this ini file for the settings.</source>
-        <translation>از این فایل ini برای تنظیمات استفاده شود.</translation>
     </message>
 </context>
 </TS>

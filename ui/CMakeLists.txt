@@ -12,6 +12,7 @@ add_library(accelcal_ui STATIC
     sample_history.h sample_history.cpp
     stillness.h stillness.cpp
     session_store.h session_store.cpp
+    certificate_runner.h certificate_runner.cpp
     wizard/calibration_wizard.h wizard/calibration_wizard.cpp
     wizard/placement_view.h wizard/placement_view.cpp
     wizard/fit_runner.h wizard/fit_runner.cpp

@@ -4,16 +4,19 @@
 #include "core/formats/coefficients_json.h"
 #include "core/io/input_error.h"
 #include "ui/acquisition.h"
+#include "ui/certificate_runner.h"
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"
 #include "ui/session_store.h"
 #include "ui/static_page.h"
 #include "ui/table_page.h"
 #include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/export_page.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -28,7 +31,8 @@
 namespace accelcal::ui {
 
 MainWindow::MainWindow(QSettings *settings, QWidget *parent)
-    : QMainWindow(parent), m_settings(settings), m_acq(new Acquisition(this))
+    : QMainWindow(parent), m_settings(settings), m_acq(new Acquisition(this)),
+      m_tablePage(new TablePage), m_certificate(new CertificateRunner(this))
 {
     setWindowTitle(tr("AccelCal"));
     m_panel = new ConnectionPanel(settings);
@@ -57,7 +61,7 @@ MainWindow::MainWindow(QSettings *settings, QWidget *parent)
     m_chart->setAcquisition(m_acq);
     // Pages: one line each.
     addPage(m_chart, tr("&Live monitor"));
-    addPage(new TablePage, tr("&Table verification"));
+    addPage(m_tablePage, tr("&Table verification"));
     addPage(new StaticPage, tr("&Static calibration"));
 
     buildActions();
@@ -66,6 +70,7 @@ MainWindow::MainWindow(QSettings *settings, QWidget *parent)
     connect(m_panel, &ConnectionPanel::disconnectRequested, this, &MainWindow::disconnectSource);
     connect(m_acq, &Acquisition::faultReported, this, &MainWindow::showFault);
     connect(m_acq, &Acquisition::stateChanged, this, &MainWindow::onState);
+    connect(m_certificate, &CertificateRunner::finished, this, &MainWindow::certificateDone);
     auto *timer = new QTimer(this);
     timer->setInterval(250);
     connect(timer, &QTimer::timeout, this, &MainWindow::updateStatus);
@@ -103,9 +108,14 @@ void MainWindow::buildActions()
             QMessageBox::warning(this, tr("Load coefficients"), error);
     });
     load->setToolTip(tr("Show calibrated output in the live monitor"));
+    m_certificateAction = new QAction(tr("Calibration ce&rtificate (PDF)…"), this);
+    m_certificateAction->setToolTip(tr("Write the calibration certificate of the session in view "
+                                       "(as accelcal report)"));
+    connect(m_certificateAction, &QAction::triggered, this, [this] { writeCertificate(); });
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(calibrate);
     file->addAction(load);
+    file->addAction(m_certificateAction);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
@@ -221,6 +231,15 @@ CalibrationWizard *MainWindow::openWizard()
             m_wizard->deleteLater();
             m_wizard = nullptr;
         });
+        ExportPage *exportPage = m_wizard->exportPage();
+        connect(exportPage, &ExportPage::coefficientsExported, this,
+                [this](const QString &manifest, const QString &coefficients) {
+                    m_exportedManifest = manifest;
+                    m_exportedCoefficients = coefficients;
+                });
+        // The page shows a failure itself; the status bar keeps the outcome once it is closed.
+        connect(exportPage, &ExportPage::certificateFinished, this,
+                [this](bool, const QString &message) { statusBar()->showMessage(message); });
     }
     m_wizard->show();
     m_wizard->raise();
@@ -267,6 +286,71 @@ bool MainWindow::loadCoefficients(const QString &fileName, QString &error)
         error = QString::fromStdString(e.what());
         return false;
     }
+}
+
+bool MainWindow::certificateRequest(CertificateRequest &request, QString &why) const
+{
+    if (m_tabs->currentWidget() == m_tablePage) {
+        if (m_tablePage->manifest().isEmpty() || m_tablePage->coefficientsPath().isEmpty()) {
+            why = tr("Nothing to certify on this page yet: open a session and its slide "
+                     "calibration (coefficients) first.");
+            return false;
+        }
+        request.manifest = m_tablePage->manifest();
+        request.coefficients = m_tablePage->coefficientsPath();
+        // The MLP is compared with the table on the verification run; without one it has no
+        // place in the certificate.
+        if (m_tablePage->network() && m_tablePage->verificationPairs().size() > 0) {
+            request.net = *m_tablePage->network();
+            request.netName = m_tablePage->networkName();
+        }
+        return true;
+    }
+    if (m_exportedManifest.isEmpty()) {
+        why = m_wizard ? tr("Nothing is fitted yet: finish the trials and the fit in the "
+                            "calibration wizard; its Export page writes the certificate.")
+                       : tr("Nothing is fitted yet: calibrate a sensor first (Calibrate…), or "
+                            "open a session and its coefficients on the Table verification page.");
+        return false;
+    }
+    request.manifest = m_exportedManifest;
+    request.coefficients = m_exportedCoefficients;
+    return true;
+}
+
+bool MainWindow::writeCertificate()
+{
+    if (m_tabs->currentWidget() != m_tablePage && m_wizard &&
+        m_wizard->currentId() == CalibrationWizard::Export)
+        return m_wizard->exportPage()->writeCertificate();
+    if (m_certificate->isRunning())
+        return false;
+    CertificateRequest request;
+    QString why;
+    if (!certificateRequest(request, why)) {
+        QMessageBox::warning(this, tr("Calibration certificate"), why);
+        return false;
+    }
+    request.output = askCertificateFile(this, QFileInfo(request.manifest).absolutePath());
+    if (request.output.isEmpty())
+        return false;
+    m_certificate->start(request);
+    m_certificateAction->setEnabled(false);
+    statusBar()->showMessage(tr("Writing the certificate %1 …").arg(request.output));
+    return true;
+}
+
+void MainWindow::certificateDone()
+{
+    m_certificateAction->setEnabled(true);
+    if (m_certificate->ok()) {
+        statusBar()->showMessage(tr("Certificate written to %1.").arg(m_certificate->output()));
+        return;
+    }
+    const QString message =
+        tr("The certificate could not be written: %1").arg(m_certificate->error());
+    statusBar()->showMessage(message);
+    QMessageBox::warning(this, tr("Calibration certificate"), message);
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -4,11 +4,15 @@
 /// live monitor first) and the status bar (samples/s, bytes/s against the link limit, bad
 /// lines, gaps, the recording file). Adding a page is one line: addPage(widget, title).
 /// The calibration wizard opens in its own window so the live view stays visible.
+/// File → Calibration certificate writes the PDF of `accelcal report` for what is in view: on
+/// the table verification tab, its session, slide calibration and network; elsewhere, the
+/// wizard's session (from its Export page, or the last one it exported).
 
 #include <QMainWindow>
 
 #include <functional>
 
+class QAction;
 class QLabel;
 class QSettings;
 class QTabWidget;
@@ -18,6 +22,9 @@ namespace accelcal::ui {
 
 class Acquisition;
 class CalibrationWizard;
+class CertificateRunner;
+struct CertificateRequest;
+class TablePage;
 class ConnectionPanel;
 class LiveChart;
 
@@ -53,6 +60,14 @@ public:
     /// Loads coefficients for the calibrated view. False with `error`.
     bool loadCoefficients(const QString &fileName, QString &error);
 
+    /// File → Calibration certificate: asks where (the session folder first) and writes it off
+    /// the GUI thread; the path goes to the status bar, a failure to a message box. False if
+    /// nothing was started (nothing to certify: said in a message box; dialog cancelled).
+    bool writeCertificate();
+    QAction *certificateAction() const { return m_certificateAction; }
+    TablePage *tablePage() const { return m_tablePage; }
+    QTabWidget *tabs() const { return m_tabs; }
+
 protected:
     void closeEvent(QCloseEvent *event) override;
 
@@ -62,6 +77,8 @@ private:
     void updateStatus();
     void showFault(const QString &message);
     void onState();
+    bool certificateRequest(CertificateRequest &request, QString &why) const;
+    void certificateDone();
 
     QSettings *m_settings;
     Acquisition *m_acq;
@@ -71,7 +88,11 @@ private:
     QLabel *m_banner;
     QLabel *m_state = nullptr, *m_rate = nullptr, *m_bytes = nullptr, *m_bad = nullptr,
            *m_gaps = nullptr, *m_recording = nullptr;
+    TablePage *m_tablePage;
     CalibrationWizard *m_wizard = nullptr;
+    QAction *m_certificateAction = nullptr;
+    CertificateRunner *m_certificate;
+    QString m_exportedManifest, m_exportedCoefficients; ///< the wizard's last export
     bool m_faultShown = false;
 };
 

@@ -165,6 +165,8 @@ QWidget *TablePage::buildControls()
     m_train = new QPushButton(tr("&Train"));
     m_cancel = new QPushButton(tr("Ca&ncel"));
     m_progress = new QProgressBar;
+    // Qt 6.4's Fusion style draws no text on a partly filled right-to-left bar.
+    m_progress->setLayoutDirection(Qt::LeftToRight);
     m_progress->setRange(0, kLmEpochs);
     m_progress->setValue(0);
     auto *buttons = new QHBoxLayout;
@@ -254,6 +256,7 @@ bool TablePage::load(const QString &manifest)
     m_table = std::move(table);
     m_verification = std::move(verification);
     m_net.reset();
+    m_networkFile.clear();
     m_result.reset();
     m_loss.clear();
     decimateTable();
@@ -283,6 +286,7 @@ bool TablePage::loadCoefficients(const QString &fileName)
         return false;
     }
     m_coefficientsName = QFileInfo(fileName).fileName();
+    m_coefficientsPath = fileName;
     updateComparisons();
     updateCharts();
     updateEnabled();
@@ -304,6 +308,7 @@ bool TablePage::loadNetwork(const QString &fileName)
                                  std::to_string(f.net.outputs()) +
                                  " outputs; a calibration maps 3 to 3");
         m_net = std::move(f.net);
+        m_networkFile = QFileInfo(fileName).fileName();
     } catch (const std::exception &e) {
         setMessage(tr("Cannot read the network: %1").arg(QString::fromStdString(e.what())), true);
         return false;
@@ -421,6 +426,7 @@ void TablePage::onTrainingFinished()
     m_lossTimer->stop();
     m_result = m_runner->result();
     m_net = m_result->net;
+    m_networkFile.clear();
     const nn::TrainResult &r = *m_result;
     // The history is complete here even if queued epoch reports were still on their way.
     m_loss.clear();
@@ -580,8 +586,17 @@ bool TablePage::exportNetwork(const QString &fileName)
         setMessage(tr("Cannot write the network: %1").arg(error), true);
         return false;
     }
-    setMessage(tr("Network written to %1.").arg(QFileInfo(fileName).fileName()), false);
+    m_networkFile = QFileInfo(fileName).fileName();
+    setMessage(tr("Network written to %1.").arg(m_networkFile), false);
     return true;
+}
+
+QString TablePage::networkName() const
+{
+    if (!m_net)
+        return {};
+    return m_networkFile.isEmpty() ? tr("trained on the table verification page, not saved")
+                                   : m_networkFile;
 }
 
 bool TablePage::exportTable(const QString &fileName)

@@ -62,6 +62,12 @@ public:
     bool exportTable(const QString &fileName);
 
     QString message() const;
+    /// What the calibration certificate of this page certifies: the session, the slide
+    /// calibration and the network (its file, or a description of the one trained here and not
+    /// saved; empty without a network).
+    const QString &manifest() const { return m_manifest; }
+    const QString &coefficientsPath() const { return m_coefficientsPath; }
+    QString networkName() const;
     const PairedSeries &tablePairs() const { return m_table; }
     const PairedSeries &verificationPairs() const { return m_verification; }
     /// The table samples used for training (every k-th pair, at most "max samples").
@@ -123,7 +129,8 @@ private:
     bool m_lossDirty = false;
 
     QString m_messageText;
-    QString m_manifest, m_sensorId, m_units, m_coefficientsName;
+    QString m_manifest, m_sensorId, m_units, m_coefficientsName, m_coefficientsPath;
+    QString m_networkFile; ///< the network's file (loaded or exported), empty if trained here
     PairedSeries m_table, m_verification;
     nn::MatrixXd m_x, m_t;
     std::optional<SensorModel> m_slide;

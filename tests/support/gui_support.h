@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTest>
+#include <QTimer>
 
 #include <atomic>
 #include <chrono>
@@ -38,6 +39,23 @@ inline bool waitFor(const std::function<bool()> &done, int timeoutMs)
         QTest::qWait(5);
     }
     return true;
+}
+
+/// Answers the next modal dialog (file dialog, message box) as a user would: once one is open,
+/// `answer` is called with it from inside the dialog's own event loop, once.
+inline void answerNextModal(std::function<void(QWidget *)> answer)
+{
+    auto *timer = new QTimer(&guiApp());
+    timer->setInterval(10);
+    QObject::connect(timer, &QTimer::timeout, timer, [timer, answer = std::move(answer)] {
+        QWidget *dialog = QApplication::activeModalWidget();
+        if (!dialog)
+            return;
+        timer->stop();
+        timer->deleteLater();
+        answer(dialog);
+    });
+    timer->start();
 }
 
 /// The virtual serial device on its own thread: device time runs `speed` times faster than

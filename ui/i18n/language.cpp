@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QFile>
 #include <QGuiApplication>
+#include <QLibraryInfo>
 #include <QLocale>
 #include <QPointer>
 #include <QRegularExpression>
@@ -16,6 +17,7 @@ namespace {
 
 QString g_current = QStringLiteral("en");
 QPointer<QTranslator> g_translator;
+QPointer<QTranslator> g_qtTranslator; ///< Qt's own strings (file dialogs, message boxes)
 
 QString qmPath(const QString &language)
 {
@@ -86,6 +88,16 @@ bool installLanguage(const QString &language)
     }
     g_translator = translator;
     QCoreApplication::installTranslator(translator);
+    delete g_qtTranslator; // removes itself from the application
+    auto *qt = new QTranslator(QCoreApplication::instance());
+    if (language != QStringLiteral("en") &&
+        qt->load(QStringLiteral("qtbase_") + language,
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+        g_qtTranslator = qt; // optional: Debian's qt6-translations-l10n
+        QCoreApplication::installTranslator(qt);
+    } else {
+        delete qt;
+    }
     const QLocale locale(language);
     QLocale::setDefault(locale);
     if (qobject_cast<QGuiApplication *>(QCoreApplication::instance()))
@@ -97,6 +109,14 @@ bool installLanguage(const QString &language)
 QString currentLanguage()
 {
     return g_current;
+}
+
+QString leftToRight(const QString &text)
+{
+    if (text.isEmpty() || !qobject_cast<QGuiApplication *>(QCoreApplication::instance()) ||
+        QGuiApplication::layoutDirection() != Qt::RightToLeft)
+        return text;
+    return QChar(0x202A) + text + QChar(0x202C);
 }
 
 } // namespace accelcal::ui

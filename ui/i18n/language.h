@@ -26,4 +26,9 @@ bool installLanguage(const QString &language);
 /// The language installed last ("en" before any call).
 QString currentLanguage();
 
+/// `text` kept left to right inside a right-to-left layout: numbers with a sign ("-0.18 ± 0.01"
+/// would show its minus on the right), formulas, and the core's messages, which are English.
+/// Embedded (U+202A … U+202C) when the application is laid out right to left, else unchanged.
+QString leftToRight(const QString &text);
+
 } // namespace accelcal::ui

@@ -301,22 +301,24 @@ VerificationRow verificationRow(const QString &name, const ComparisonMetrics &m)
 
 /// The paper's Table 1 on the session's verification run (as `accelcal verify`), with the
 /// curves for the overlay charts. Throws InputError.
+/// Throws InputError naming `where` unless `net` maps 3 raw outputs to 3 forces.
+void checkCalibrationNet(const nn::Mlp &net, const QString &where)
+{
+    if (net.inputs() != 3 || net.outputs() != 3)
+        throw InputError(where.toStdString(), "the network maps " + std::to_string(net.inputs()) +
+                                                  " inputs to " + std::to_string(net.outputs()) +
+                                                  " outputs; a calibration maps 3 to 3");
+}
+
 CertificateVerification verificationOf(const LoadedSession &session, const QString &sessionPath,
-                                       const SensorModel &model, const QString &nnPath)
+                                       const SensorModel &model, const nn::Mlp *net)
 {
     const PairedSeries ver = loadVerificationPairs(session, sessionPath.toStdString());
     ForceSeries slide;
     applyModel(model, ver.raw, slide);
     std::optional<ForceSeries> mlp;
-    if (!nnPath.isEmpty()) {
-        const MlpFile f = readMlpFile(nnPath);
-        if (f.net.inputs() != 3 || f.net.outputs() != 3)
-            throw InputError(nnPath.toStdString(),
-                             "the network maps " + std::to_string(f.net.inputs()) + " inputs to " +
-                                 std::to_string(f.net.outputs()) +
-                                 " outputs; a calibration maps 3 to 3");
-        mlp = f.net.predict(ver.raw.transpose()).transpose();
-    }
+    if (net)
+        mlp = net->predict(ver.raw.transpose()).transpose();
     CertificateVerification v;
     v.reference = QString::fromStdString(session.info.verification->reference);
     v.samples = static_cast<long long>(ver.size());
@@ -349,13 +351,26 @@ CertificateVerification verificationOf(const LoadedSession &session, const QStri
 CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
                                       const QString &nnPath)
 {
+    if (nnPath.isEmpty())
+        return loadCertificateInput(sessionPath, coefficientsPath, nullptr, {});
+    const MlpFile f = readMlpFile(nnPath);
+    checkCalibrationNet(f.net, nnPath);
+    return loadCertificateInput(sessionPath, coefficientsPath, &f.net,
+                                QFileInfo(nnPath).fileName());
+}
+
+CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
+                                      const nn::Mlp *net, const QString &nnName)
+{
     CertificateInput in;
     const LoadedSession session = loadSession(sessionPath);
     in.coefficients = readCoefficientsFile(coefficientsPath);
+    if (net)
+        checkCalibrationNet(*net, nnName);
     if (session.info.verification) {
-        in.verification = verificationOf(session, sessionPath, in.coefficients.model, nnPath);
-        in.nnFile = nnPath.isEmpty() ? QString() : QFileInfo(nnPath).fileName();
-    } else if (!nnPath.isEmpty()) {
+        in.verification = verificationOf(session, sessionPath, in.coefficients.model, net);
+        in.nnFile = net ? nnName : QString();
+    } else if (net) {
         throw InputError(sessionPath.toStdString(),
                          "verification: the session has no verification run to compare the MLP "
                          "on (--nn needs one)");

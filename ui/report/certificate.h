@@ -9,6 +9,7 @@
 #include "core/calib/estimator.h"
 #include "core/formats/coefficients_json.h"
 #include "core/model/session.h"
+#include "core/nn/mlp.h"
 #include "ui/charts/charts.h"
 
 #include <QDateTime>
@@ -66,6 +67,12 @@ struct CertificateInput
 /// (MSE, RMS, R: core/verify) for the coefficients and, given `nnPath`, the MLP too.
 CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
                                       const QString &nnPath = {});
+
+/// The same, with the MLP in memory (e.g. trained on the table verification page and not saved):
+/// `net` (none: no MLP) is called `nnName` in the certificate and in messages. Thread-safe (no
+/// GUI objects): the GUI runs it on a worker thread.
+CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
+                                      const nn::Mlp *net, const QString &nnName);
 
 /// Largest |Θ_file − Θ_refit| / σ over the free entries (σ from the file, else the refit's);
 /// 0 when they agree, +inf when the refit is not determined. Says whether the residuals of the

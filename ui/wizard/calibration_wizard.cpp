@@ -36,6 +36,11 @@ CalibrationWizard::CalibrationWizard(Acquisition *acq, QSettings *settings, QWid
     setWizardStyle(QWizard::ClassicStyle);
     setOption(QWizard::NoBackButtonOnStartPage);
     setOption(QWizard::HaveHelpButton, false);
+    // Our own texts, so the buttons follow AccelCal's translation even where Qt's is missing.
+    setButtonText(QWizard::BackButton, tr("< &Back"));
+    setButtonText(QWizard::NextButton, tr("&Next >"));
+    setButtonText(QWizard::CancelButton, tr("Cancel"));
+    setButtonText(QWizard::FinishButton, tr("&Finish"));
     m_session = new SessionPage(m_ctx);
     m_planPage = new PlanPage(m_ctx);
     m_trials = new TrialPage(m_ctx);

@@ -1,5 +1,7 @@
 #include "ui/wizard/export_page.h"
 
+#include "ui/certificate_runner.h"
+#include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 
 #include "core/formats/fit_coefficients.h"
@@ -23,17 +25,24 @@ ExportPage::ExportPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent
     m_path->setToolTip(tr("Where to write the coefficients JSON (format v1)"));
     m_export = new QPushButton(tr("&Export coefficients"));
     m_export->setToolTip(tr("Write the file now (Finish does it too)"));
+    m_certificate = new QPushButton(tr("Calibration ce&rtificate (PDF)…"));
+    m_certificate->setToolTip(tr("Export the coefficients if not done yet, then write the "
+                                 "calibration certificate of this session (as accelcal report)"));
+    m_runner = new CertificateRunner(this);
     m_status = new QLabel;
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *form = new QFormLayout(this);
     form->addRow(tr("&Coefficients file"), m_path);
     form->addRow(QString(), m_export);
+    form->addRow(QString(), m_certificate);
     form->addRow(m_status);
     connect(m_export, &QPushButton::clicked, this, [this] {
         QString error;
         exportNow(error);
     });
+    connect(m_certificate, &QPushButton::clicked, this, &ExportPage::writeCertificate);
+    connect(m_runner, &CertificateRunner::finished, this, &ExportPage::certificateDone);
     setButtonText(QWizard::FinishButton, tr("&Finish"));
 }
 
@@ -43,7 +52,7 @@ void ExportPage::initializePage()
     m_path->setText(QDir(m_ctx.store.folder()).filePath(QStringLiteral("coefficients.json")));
     m_status->setText(tr("Session: %1\nTo reproduce the fit from the files: accelcal fit \"%1\" -o "
                          "coefficients.json")
-                          .arg(m_ctx.store.manifestPath()));
+                          .arg(leftToRight(m_ctx.store.manifestPath())));
 }
 
 bool ExportPage::exportNow(QString &error)
@@ -55,19 +64,61 @@ bool ExportPage::exportNow(QString &error)
     }
     const CoefficientsFile c = coefficientsFromFit(*m_ctx.fit, m_ctx.store.info());
     if (!writeCoefficientsFile(m_path->text(), c, error) || !m_ctx.store.finish(error)) {
-        m_status->setText(tr("Export failed: %1").arg(error));
+        m_status->setText(tr("Export failed: %1").arg(leftToRight(error)));
         return false;
     }
     m_ctx.settings->remove(QStringLiteral("session/open"));
     m_exported = true;
-    m_status->setText(tr("Written %1.\nThe session %2 is complete; `accelcal fit` on it gives "
-                         "the same coefficients.")
-                          .arg(m_path->text(), m_ctx.store.manifestPath()));
+    m_status->setText(
+        tr("Written %1.\nThe session %2 is complete; `accelcal fit` on it gives "
+           "the same coefficients.")
+            .arg(leftToRight(m_path->text()), leftToRight(m_ctx.store.manifestPath())));
+    m_exportedPath = m_path->text();
+    Q_EMIT coefficientsExported(m_ctx.store.manifestPath(), m_exportedPath);
     return true;
+}
+
+bool ExportPage::writeCertificate()
+{
+    QString error;
+    if (m_runner->isRunning() ||
+        ((!m_exported || m_path->text() != m_exportedPath) && !exportNow(error)))
+        return false;
+    const QString pdf = askCertificateFile(this, m_ctx.store.folder());
+    if (pdf.isEmpty())
+        return false;
+    CertificateRequest request;
+    request.manifest = m_ctx.store.manifestPath();
+    request.coefficients = m_exportedPath;
+    request.output = pdf;
+    m_runner->start(request);
+    m_certificate->setEnabled(false);
+    m_status->setText(tr("Writing the certificate %1 …").arg(leftToRight(pdf)));
+    return true;
+}
+
+bool ExportPage::certificateRunning() const
+{
+    return m_runner->isRunning();
+}
+
+void ExportPage::certificateDone()
+{
+    m_certificate->setEnabled(true);
+    const QString message =
+        m_runner->ok()
+            ? tr("Certificate written to %1.").arg(leftToRight(m_runner->output()))
+            : tr("The certificate could not be written: %1").arg(leftToRight(m_runner->error()));
+    m_status->setText(message);
+    Q_EMIT certificateFinished(m_runner->ok(), message);
 }
 
 bool ExportPage::validatePage()
 {
+    if (m_runner->isRunning()) {
+        m_status->setText(tr("The certificate is still being written; Finish when it is done."));
+        return false;
+    }
     QString error;
     return m_exported || exportNow(error);
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// \file export_page.h
 /// Step 5: the coefficients JSON (format v1), next to the session (manifest + samples) that
-/// `accelcal fit` reproduces exactly: the fit shown was computed from those very files.
+/// `accelcal fit` reproduces exactly: the fit shown was computed from those very files. The
+/// calibration certificate (PDF, as `accelcal report` writes it) of the exported coefficients.
 
 #include "core/calib/estimator.h"
 #include "core/formats/coefficients_json.h"
@@ -14,6 +15,7 @@ class QPushButton;
 
 namespace accelcal::ui {
 
+class CertificateRunner;
 struct WizardContext;
 
 class ExportPage : public QWizardPage
@@ -24,15 +26,34 @@ public:
     void initializePage() override;
     bool validatePage() override;
     bool exportNow(QString &error);
+    /// The certificate button: exports the coefficients unless done (to the path shown), asks where
+    /// to write the PDF (the session folder first) and writes it off the GUI thread; the outcome
+    /// goes to the status line. False if nothing was started (no fit, export failed, dialog
+    /// cancelled).
+    bool writeCertificate();
+    bool certificateRunning() const;
     QLineEdit *path() const { return m_path; }
+    QPushButton *certificateButton() const { return m_certificate; }
+    QLabel *status() const { return m_status; }
     bool exported() const { return m_exported; }
 
+Q_SIGNALS:
+    /// The coefficients of the session `manifest` were written to `coefficients`.
+    void coefficientsExported(const QString &manifest, const QString &coefficients);
+    /// A certificate was written (`ok`) or failed; `message` says where or why.
+    void certificateFinished(bool ok, const QString &message);
+
 private:
+    void certificateDone();
+
     WizardContext &m_ctx;
     QLineEdit *m_path;
     QPushButton *m_export;
+    QPushButton *m_certificate;
     QLabel *m_status;
+    CertificateRunner *m_runner;
     bool m_exported = false;
+    QString m_exportedPath;
 };
 
 } // namespace accelcal::ui

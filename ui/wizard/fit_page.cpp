@@ -1,5 +1,6 @@
 #include "ui/wizard/fit_page.h"
 
+#include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
 
@@ -25,6 +26,8 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     setSubTitle(tr("The calibration fitted to the recorded trials, with 1σ uncertainties."));
     m_runner = new FitRunner(this);
     m_progress = new QProgressBar;
+    // Qt 6.4's Fusion style draws no text on a partly filled right-to-left bar.
+    m_progress->setLayoutDirection(Qt::LeftToRight);
     m_progress->setTextVisible(true);
     m_summary = new QLabel;
     m_summary->setWordWrap(true);
@@ -124,15 +127,15 @@ void FitPage::showResult()
     for (const TrialFit &t : f.trials)
         if (!t.used) {
             ++rejected;
-            rejectedText +=
-                tr("\nrejected %1: %2")
-                    .arg(QString::fromStdString(t.id), QString::fromStdString(t.rejectReason));
+            rejectedText += tr("\nrejected %1: %2")
+                                .arg(QString::fromStdString(t.id),
+                                     leftToRight(QString::fromStdString(t.rejectReason)));
         }
     if (f.determined)
         m_summary->setText(
             tr("Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms "
                "%5 mm, χ²/dof %6.")
-                .arg(QString::fromStdString(describe(f.variant)))
+                .arg(leftToRight(QString::fromStdString(describe(f.variant))))
                 .arg(f.usedTrials)
                 .arg(f.condition, 0, 'g', 3)
                 .arg(f.rmsStaticMps2, 0, 'g', 3)
@@ -141,7 +144,7 @@ void FitPage::showResult()
             rejectedText);
     else
         m_summary->setText(tr("NOT DETERMINED: %1 Nothing can be exported yet.")
-                               .arg(QString::fromStdString(f.refusal)) +
+                               .arg(leftToRight(QString::fromStdString(f.refusal))) +
                            rejectedText);
     fillTable();
     fillChart();
@@ -159,18 +162,29 @@ void FitPage::showResult()
     QString und;
     for (const Undetermined &u : f.undetermined)
         und += tr("Undetermined: %1 — %2; %3\n")
-                   .arg(QString::fromStdString(u.what), QString::fromStdString(u.why),
-                        QString::fromStdString(u.advice));
+                   .arg(leftToRight(QString::fromStdString(u.what)),
+                        leftToRight(QString::fromStdString(u.why)),
+                        leftToRight(QString::fromStdString(u.advice)));
     for (std::size_t i = 0; i < 3 && i < o.next.size(); ++i)
         und += tr("Add next (%1): %2\n")
                    .arg(i + 1)
-                   .arg(QString::fromStdString(o.next[i].trial.instruction));
+                   .arg(leftToRight(QString::fromStdString(o.next[i].trial.instruction)));
     if (und.isEmpty())
         und = tr("Every parameter of the model is determined by the trials.");
     m_undetermined->setText(und.trimmed());
     Q_EMIT completeChanged();
     Q_EMIT fitFinished();
 }
+
+namespace {
+
+/// "value ± σ", 6 and 2 significant digits, left to right in every layout.
+QString plusMinus(double value, double sigma)
+{
+    return leftToRight(QStringLiteral("%1 ± %2").arg(value, 0, 'g', 6).arg(sigma, 0, 'g', 2));
+}
+
+} // namespace
 
 void FitPage::fillTable()
 {
@@ -183,17 +197,14 @@ void FitPage::fillTable()
                     f.determined && (block == 0 || f.model.kind == ModelKind::Quadratic);
                 m_table->setItem(
                     block * 3 + r, c,
-                    new QTableWidgetItem(shown ? QStringLiteral("%1 ± %2")
-                                                     .arg(f.model.theta(r, col), 0, 'g', 6)
-                                                     .arg(f.sigma(r, col), 0, 'g', 2)
+                    new QTableWidgetItem(shown ? plusMinus(f.model.theta(r, col), f.sigma(r, col))
                                                : QStringLiteral("—")));
             }
     for (int r = 0; r < 3; ++r)
         m_table->setItem(9, r,
-                         new QTableWidgetItem(f.determined ? QStringLiteral("%1 ± %2")
-                                                                 .arg(f.model.b()[r], 0, 'g', 6)
-                                                                 .arg(f.sigma(r, 9), 0, 'g', 2)
-                                                           : QStringLiteral("—")));
+                         new QTableWidgetItem(f.determined
+                                                  ? plusMinus(f.model.b()[r], f.sigma(r, 9))
+                                                  : QStringLiteral("—")));
 }
 
 void FitPage::fillChart()

@@ -31,13 +31,20 @@ QString axisName(int axis, double sign)
     return QString(sign > 0 ? QLatin1Char('+') : QLatin1Char('-')) + QLatin1Char("xyz"[axis]);
 }
 
+/// `axis` ("+x") between left-to-right marks (U+200E): inside right-to-left text the sign
+/// would otherwise take the paragraph's direction and show on the other side ("x+").
+QString isolated(const QString &axis)
+{
+    return QChar(0x200E) + axis + QChar(0x200E);
+}
+
 } // namespace
 
 QString describePlacement(const Placement &p)
 {
     if (!p.up.empty() && !p.along.empty())
         return PlacementView::tr("face %1 up, axis %2 along the rail")
-            .arg(QString::fromStdString(p.up), QString::fromStdString(p.along));
+            .arg(isolated(QString::fromStdString(p.up)), isolated(QString::fromStdString(p.along)));
     // Tilted: the fixture axis closest to up (rail z) and to along (rail x), with the angle.
     auto nearest = [&](int railAxis, double &angleDeg) {
         int best = 0;
@@ -45,7 +52,7 @@ QString describePlacement(const Placement &p)
             if (std::abs(p.R(railAxis, k)) > std::abs(p.R(railAxis, best)))
                 best = k;
         angleDeg = std::acos(std::min(1.0, std::abs(p.R(railAxis, best)))) * 180.0 / kPi;
-        return axisName(best, p.R(railAxis, best));
+        return isolated(axisName(best, p.R(railAxis, best)));
     };
     double upAngle = 0.0, alongAngle = 0.0;
     const QString up = nearest(2, upAngle), along = nearest(0, alongAngle);
@@ -75,6 +82,9 @@ void PlacementView::paintEvent(QPaintEvent *)
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), QColor(0xfa, 0xfa, 0xf7));
+    // The drawing's labels ("+z", "rail +x") are not running text: left to right in every
+    // language, or a right-to-left layout shows "z+". The caption follows the widget.
+    p.setLayoutDirection(Qt::LeftToRight);
     const Mat3 V = viewMatrix();
     const double scale = std::min(width(), height()) * 0.22;
     const QPointF centre(width() * 0.5, height() * 0.52);
@@ -150,6 +160,7 @@ void PlacementView::paintEvent(QPaintEvent *)
         (void)o;
     }
     // Caption.
+    p.setLayoutDirection(layoutDirection());
     p.setPen(Qt::black);
     p.setFont(bold);
     const QString what =

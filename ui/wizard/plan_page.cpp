@@ -1,5 +1,6 @@
 #include "ui/wizard/plan_page.h"
 
+#include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
 #include "ui/wizard/placement_view.h"
@@ -20,6 +21,8 @@ PlanPage::PlanPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m
     m_list->setToolTip(tr("Planned trials; ✔ marks the ones recorded"));
     m_view = new PlacementView;
     m_progress = new QProgressBar;
+    // Qt 6.4's Fusion style draws no text on a partly filled right-to-left bar.
+    m_progress->setLayoutDirection(Qt::LeftToRight);
     m_progress->setFormat(tr("%v of %m trials recorded"));
     m_ranking = new QListWidget;
     m_ranking->setToolTip(tr("Placements that would add the most information now"));
@@ -48,7 +51,7 @@ void PlanPage::initializePage()
         m_list->addItem(QStringLiteral("%1 %2  %3")
                             .arg(done ? QStringLiteral("✔") : QStringLiteral("  "),
                                  QString::fromStdString(t.id),
-                                 QString::fromStdString(t.instruction)));
+                                 leftToRight(QString::fromStdString(t.instruction))));
     }
     m_progress->setRange(0, static_cast<int>(m_ctx.plan.size()));
     m_progress->setValue(m_ctx.doneCount());
@@ -84,10 +87,11 @@ void PlanPage::rankingDone()
     }
     m_rankingNote->setText(tr("Next best placements:"));
     for (std::size_t i = 0; i < 5 && i < o.next.size(); ++i)
-        m_ranking->addItem(tr("%1. %2 (gain %3)")
-                               .arg(i + 1)
-                               .arg(QString::fromStdString(o.next[i].trial.instruction))
-                               .arg(o.next[i].gain, 0, 'f', 1));
+        m_ranking->addItem(
+            tr("%1. %2 (gain %3)")
+                .arg(i + 1)
+                .arg(leftToRight(QString::fromStdString(o.next[i].trial.instruction)))
+                .arg(o.next[i].gain, 0, 'f', 1));
 }
 
 } // namespace accelcal::ui

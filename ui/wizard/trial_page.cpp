@@ -3,6 +3,7 @@
 #include "core/acquire/sim_source.h"
 #include "core/formats/session_json.h"
 #include "ui/acquisition.h"
+#include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/placement_view.h"
 
@@ -266,11 +267,11 @@ void TrialPage::pickNext()
         t->kind == TrialKind::Slide
             ? tr("Mount: %1. Put the carriage against the left stop, then press Start. You "
                  "will slide it to the right stop in about %2 s (%3 mm).")
-                  .arg(QString::fromStdString(t->instruction))
+                  .arg(leftToRight(QString::fromStdString(t->instruction)))
                   .arg(t->durationS, 0, 'f', 1)
                   .arg(t->distanceMm, 0, 'f', 0)
             : tr("Mount: %1. Press Start, then hold still for %2 s.")
-                  .arg(QString::fromStdString(t->instruction))
+                  .arg(leftToRight(QString::fromStdString(t->instruction)))
                   .arg(t->durationS, 0, 'f', 0));
     setStep(Step::Ready, tr("Press Start (Enter) when the fixture is mounted."));
 }

@@ -1,0 +1,300 @@
+// The calibration certificate from the GUI, offscreen, pressed as a user does: the wizard's
+// Export page (after six face holds recorded from the simulator) and File → Calibration
+// certificate in the main window (the table verification page's session, slide calibration
+// and network; the wizard's last export). The file dialog and the message boxes are answered
+// when they open. Each PDF must be the one `accelcal report` writes for the same files (text
+// equal but for the issue time) with the sensor id and the coefficients ± σ in it; a read-only
+// folder and nothing fitted give a clear message and no file.
+#include "support/cli_runner.h"
+#include "support/gui_support.h"
+#include "support/pdf_text.h"
+#include "support/wizard_rig.h"
+
+#include "core/formats/coefficients_json.h"
+#include "ui/i18n/language.h"
+#include "ui/table_page.h"
+#include "ui/wizard/export_page.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QTabWidget>
+
+#include <gtest/gtest.h>
+
+#include <linux/capability.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+using accelcal::guitest::waitFor;
+
+namespace {
+
+/// A folder nobody may write to, for the duration of the scope: mode 0555 and, when the tests
+/// run as root (who ignores the mode), CAP_DAC_OVERRIDE cleared from this thread's effective
+/// capabilities (the thread the GUI writes the PDF on) and restored afterwards.
+class ReadOnlyFolder
+{
+public:
+    explicit ReadOnlyFolder(const QString &path) : m_path(path)
+    {
+        QDir().mkpath(path);
+        ::chmod(path.toLocal8Bit().constData(), 0555);
+        if (::geteuid() == 0 && syscall(SYS_capget, &m_header, m_saved) == 0) {
+            __user_cap_data_struct lowered[2] = {m_saved[0], m_saved[1]};
+            lowered[0].effective &= ~(1u << CAP_DAC_OVERRIDE);
+            m_lowered = syscall(SYS_capset, &m_header, lowered) == 0;
+        }
+    }
+    ~ReadOnlyFolder()
+    {
+        if (m_lowered)
+            syscall(SYS_capset, &m_header, m_saved);
+        ::chmod(m_path.toLocal8Bit().constData(), 0755);
+    }
+    /// True if a file really cannot be created in it (else the test would prove nothing).
+    bool isReadOnly() const
+    {
+        QFile probe(m_path + QStringLiteral("/probe"));
+        const bool opened = probe.open(QIODevice::WriteOnly);
+        if (opened)
+            probe.remove();
+        return !opened;
+    }
+
+private:
+    QString m_path;
+    __user_cap_header_struct m_header{_LINUX_CAPABILITY_VERSION_3, 0};
+    __user_cap_data_struct m_saved[2] = {};
+    bool m_lowered = false;
+};
+
+/// What the save dialog showed when it opened.
+struct DialogSeen
+{
+    bool opened = false;
+    QString folder;    ///< the folder it opened in
+    QString suggested; ///< the file name it suggested
+};
+
+/// Answers the next file dialog by choosing `file`; records what it showed.
+void chooseFile(const QString &file, DialogSeen &seen)
+{
+    guitest::answerNextModal([file, &seen](QWidget *w) {
+        auto *d = qobject_cast<QFileDialog *>(w);
+        if (!d) {
+            ADD_FAILURE() << "expected a file dialog, got " << w->metaObject()->className();
+            w->close();
+            return;
+        }
+        seen.opened = true;
+        seen.folder = d->directory().absolutePath();
+        seen.suggested = d->selectedFiles().value(0);
+        d->selectFile(file);
+        static_cast<QDialog *>(d)->accept(); // QFileDialog::accept, as the Save button
+    });
+}
+
+/// Answers the next message box; its text.
+void readMessageBox(QString &text)
+{
+    guitest::answerNextModal([&text](QWidget *w) {
+        auto *box = qobject_cast<QMessageBox *>(w);
+        text = box ? box->text() : QStringLiteral("(not a message box)");
+        w->close();
+    });
+}
+
+/// The certificate's text without timestamps: the issue time differs between two runs.
+QString withoutTimes(const QString &text)
+{
+    QString s = text;
+    s.remove(QRegularExpression(QStringLiteral("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ?")));
+    return s;
+}
+
+/// What `accelcal report` writes for the same files, as text.
+QString cliCertificate(const std::vector<std::string> &args, const std::string &pdf)
+{
+    std::vector<std::string> a{"report"};
+    a.insert(a.end(), args.begin(), args.end());
+    a.insert(a.end(), {"-o", pdf, "--lang", "en"});
+    const test::CliResult r = test::runCli(a);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return test::pdfText(pdf);
+}
+
+/// The GUI as guiMain starts it: English (so the numbers are formatted as `--lang en` does).
+void englishGui()
+{
+    guitest::guiApp();
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
+}
+
+/// T(0,0) ± σ and b(2) ± σ of `c`, printed as the certificate prints them (6 and 2 digits).
+QStringList coefficientCells(const CoefficientsFile &c)
+{
+    const QLocale en(QLocale::English);
+    EXPECT_EQ(QLocale(), en);
+    QStringList cells;
+    for (const auto &[row, col] : {std::pair{0, theta_cols::T}, std::pair{2, theta_cols::b}})
+        cells << QStringLiteral("%1 ± %2").arg(en.toString(c.model.theta(row, col), 'g', 6),
+                                               en.toString((*c.sigma)(row, col), 'g', 2));
+    return cells;
+}
+
+} // namespace
+
+TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadOnlyFolder)
+{
+    englishGui();
+    const QString dir = QString::fromStdString(test::scratchDir());
+    guitest::WizardRig rig(dir, QStringLiteral("CERT-SIM-1"), QStringLiteral("faces"));
+    ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
+    ASSERT_TRUE(rig.next(CalibrationWizard::Trials));
+    ASSERT_TRUE(rig.runAllTrials());
+    ASSERT_TRUE(rig.toFit());
+    ASSERT_TRUE(rig.wiz->context().fit->determined) << rig.wiz->context().fit->refusal;
+    ASSERT_TRUE(rig.next(CalibrationWizard::Export));
+    ExportPage *page = rig.wiz->exportPage();
+    const QString session = QDir(dir + QStringLiteral("/session")).absolutePath();
+    const QString coefficients = page->path()->text();
+    ASSERT_FALSE(QFile::exists(coefficients));
+
+    // Pressed before exporting: the coefficients are exported first, then the PDF is written.
+    const QString pdf = session + QStringLiteral("/cert.pdf");
+    DialogSeen seen;
+    chooseFile(pdf, seen);
+    QTest::mouseClick(page->certificateButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return seen.opened && !page->certificateRunning(); }, 30000));
+    EXPECT_EQ(seen.folder, session);
+    EXPECT_EQ(QFileInfo(seen.suggested).fileName(), QStringLiteral("certificate.pdf"));
+    ASSERT_TRUE(QFile::exists(coefficients));
+    ASSERT_TRUE(QFile::exists(pdf)) << page->status()->text().toStdString();
+    EXPECT_TRUE(page->status()->text().contains(QStringLiteral("Certificate written to ") + pdf))
+        << page->status()->text().toStdString();
+    EXPECT_TRUE(rig.w.statusBar()->currentMessage().contains(pdf));
+    const QString text = test::pdfText(pdf.toStdString());
+    EXPECT_TRUE(text.contains(QStringLiteral("CERT-SIM-1")));
+    const CoefficientsFile c = readCoefficientsFile(coefficients);
+    ASSERT_TRUE(c.sigma.has_value());
+    for (const QString &cell : coefficientCells(c))
+        EXPECT_TRUE(test::pdfHas(text, cell)) << cell.toStdString();
+    const std::string manifest = rig.wiz->context().store.manifestPath().toStdString();
+    const QString cli = cliCertificate({manifest, "--coefficients", coefficients.toStdString()},
+                                       test::scratchDir() + "/cli.pdf");
+    EXPECT_EQ(withoutTimes(text), withoutTimes(cli));
+
+    // A folder that cannot be written: the reason and the path on the page, no file.
+    {
+        ReadOnlyFolder ro(session + QStringLiteral("/locked"));
+        ASSERT_TRUE(ro.isReadOnly());
+        const QString denied = session + QStringLiteral("/locked/cert.pdf");
+        DialogSeen again;
+        chooseFile(denied, again);
+        QTest::mouseClick(page->certificateButton(), Qt::LeftButton);
+        ASSERT_TRUE(waitFor([&] { return again.opened && !page->certificateRunning(); }, 30000));
+        const QString status = page->status()->text();
+        EXPECT_TRUE(status.startsWith(QStringLiteral("The certificate could not be written: ") +
+                                      denied + QStringLiteral(": ")))
+            << status.toStdString();
+        EXPECT_TRUE(status.endsWith(QStringLiteral("Permission denied"))) << status.toStdString();
+        EXPECT_FALSE(QFile::exists(denied));
+        EXPECT_TRUE(page->certificateButton()->isEnabled());
+    }
+
+    // After Finish, File → Calibration certificate certifies the session just exported.
+    QTest::keyClick(rig.wiz, Qt::Key_Return);
+    ASSERT_TRUE(waitFor([&] { return rig.w.wizard() == nullptr; }, 5000));
+    const QString later = session + QStringLiteral("/later.pdf");
+    DialogSeen fromMenu;
+    chooseFile(later, fromMenu);
+    ASSERT_TRUE(rig.w.certificateAction()->isEnabled());
+    rig.w.certificateAction()->trigger();
+    ASSERT_TRUE(
+        waitFor([&] { return fromMenu.opened && rig.w.certificateAction()->isEnabled(); }, 30000));
+    EXPECT_EQ(fromMenu.folder, session);
+    EXPECT_EQ(rig.w.statusBar()->currentMessage(),
+              QStringLiteral("Certificate written to %1.").arg(later));
+    EXPECT_EQ(withoutTimes(test::pdfText(later.toStdString())), withoutTimes(cli));
+}
+
+TEST(GuiCertificate, MenuSaysWhenNothingIsFittedYet)
+{
+    englishGui();
+    const QString dir = QString::fromStdString(test::scratchDir());
+    QSettings settings(dir + QStringLiteral("/settings.ini"), QSettings::IniFormat);
+    MainWindow w(&settings);
+    w.show();
+    QString text;
+    readMessageBox(text);
+    EXPECT_FALSE(w.writeCertificate());
+    EXPECT_TRUE(text.startsWith(QStringLiteral("Nothing is fitted yet: calibrate a sensor first")))
+        << text.toStdString();
+    // On the table verification page: that page's session and coefficients are missing.
+    w.tabs()->setCurrentWidget(w.tablePage());
+    text.clear();
+    readMessageBox(text);
+    w.certificateAction()->trigger();
+    EXPECT_TRUE(text.startsWith(QStringLiteral("Nothing to certify on this page yet")))
+        << text.toStdString();
+    // With the wizard open but no fit, the wizard is named.
+    w.tabs()->setCurrentIndex(0);
+    w.openWizard();
+    text.clear();
+    readMessageBox(text);
+    w.certificateAction()->trigger();
+    EXPECT_TRUE(text.contains(QStringLiteral("finish the trials and the fit in the calibration "
+                                             "wizard")))
+        << text.toStdString();
+    EXPECT_TRUE(QDir(dir).entryList({QStringLiteral("*.pdf")}, QDir::Files).isEmpty());
+}
+
+TEST(GuiCertificate, MenuCertifiesTheTablePageWithItsNetwork)
+{
+    englishGui();
+    const std::string d = std::string(ACCELCAL_TEST_TMP) + "/gui-certificate-table";
+    QDir(QString::fromStdString(d)).removeRecursively();
+    ASSERT_EQ(test::runCli({"simulate", "--out", d, "--seed", "5", "--table"}).exitCode, 0);
+    ASSERT_EQ(test::runCli({"fit", d + "/session.json", "-o", d + "/C.json"}).exitCode, 0);
+    const test::CliResult nn =
+        test::runCli({"train-nn", d + "/session.json", "--hidden", "6,6", "--epochs", "40",
+                      "--max-samples", "300", "--quiet", "-o", d + "/NN.json"});
+    ASSERT_EQ(nn.exitCode, 0) << nn.err;
+
+    QSettings settings(QString::fromStdString(test::scratchDir()) + QStringLiteral("/s.ini"),
+                       QSettings::IniFormat);
+    MainWindow w(&settings);
+    w.show();
+    TablePage *page = w.tablePage();
+    ASSERT_TRUE(page->load(QString::fromStdString(d + "/session.json")));
+    ASSERT_TRUE(page->loadCoefficients(QString::fromStdString(d + "/C.json")));
+    ASSERT_TRUE(page->loadNetwork(QString::fromStdString(d + "/NN.json")));
+    w.tabs()->setCurrentWidget(page);
+
+    const QString pdf = QString::fromStdString(test::scratchDir() + "/table-cert.pdf");
+    DialogSeen seen;
+    chooseFile(pdf, seen);
+    w.certificateAction()->trigger();
+    ASSERT_TRUE(waitFor([&] { return w.certificateAction()->isEnabled() && seen.opened; }, 60000));
+    EXPECT_EQ(seen.folder, QDir(QString::fromStdString(d)).absolutePath());
+    ASSERT_TRUE(QFile::exists(pdf)) << w.statusBar()->currentMessage().toStdString();
+    EXPECT_EQ(w.statusBar()->currentMessage(),
+              QStringLiteral("Certificate written to %1.").arg(pdf));
+    const QString text = test::pdfText(pdf.toStdString());
+    EXPECT_TRUE(text.contains(QStringLiteral("SIM-0001")));
+    EXPECT_TRUE(test::pdfHas(text, QStringLiteral("MLP model: NN.json")));
+    EXPECT_TRUE(text.contains(QStringLiteral("MLP vs table")));
+    for (const QString &cell :
+         coefficientCells(readCoefficientsFile(QString::fromStdString(d + "/C.json"))))
+        EXPECT_TRUE(test::pdfHas(text, cell)) << cell.toStdString();
+    const QString cli = cliCertificate(
+        {d + "/session.json", "--coefficients", d + "/C.json", "--nn", d + "/NN.json"},
+        test::scratchDir() + "/cli.pdf");
+    EXPECT_EQ(withoutTimes(text), withoutTimes(cli));
+}

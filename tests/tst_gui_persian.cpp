@@ -1,0 +1,138 @@
+// The wizard in Persian, offscreen: the language chosen through ACCELCAL_LANG as the GUI does,
+// right-to-left layout, and every page (session, plan, a trial, fit, export) checked against the
+// translation file: each page's title appears translated (from the installed .qm), and no
+// visible label or button still shows an English source text that has a Persian translation.
+// Screenshots wizard_*_fa.png go to the build folder.
+#include "support/cli_runner.h"
+#include "support/gui_support.h"
+#include "support/screenshot.h"
+#include "support/wizard_rig.h"
+
+#include "ui/i18n/language.h"
+#include "ui/wizard/export_page.h"
+
+#include <QAbstractButton>
+#include <QFile>
+#include <QHash>
+#include <QXmlStreamReader>
+
+#include <gtest/gtest.h>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+// libfontconfig keeps one cache allocation for the life of the process (text in grab()); it is
+// the library's, not ours, so only it is exempt from the leak check.
+extern "C" const char *__lsan_default_suppressions();
+extern "C" const char *__lsan_default_suppressions()
+{
+    return "leak:libfontconfig.so";
+}
+
+namespace {
+
+/// translations/accelcal_fa.ts: source → Persian, and "context|source" → Persian.
+struct Catalogue
+{
+    QHash<QString, QString> bySource, byContext;
+};
+
+Catalogue persianCatalogue()
+{
+    Catalogue out;
+    QFile f(QStringLiteral(ACCELCAL_SOURCE_DIR "/translations/accelcal_fa.ts"));
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&f);
+    QString context, source;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
+        if (xml.name() == QLatin1String("name"))
+            context = xml.readElementText();
+        else if (xml.name() == QLatin1String("source"))
+            source = xml.readElementText();
+        else if (xml.name() == QLatin1String("translation")) {
+            const QString t = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+            out.bySource.insert(source, t);
+            out.byContext.insert(context + QLatin1Char('|') + source, t);
+        }
+    }
+    EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
+    EXPECT_GT(out.bySource.size(), 500);
+    return out;
+}
+
+/// The texts of the visible labels and buttons of `w`.
+QStringList visibleTexts(QWidget *w)
+{
+    QStringList texts;
+    for (QLabel *l : w->findChildren<QLabel *>())
+        if (l->isVisibleTo(w) && !l->text().isEmpty())
+            texts << l->text();
+    for (QAbstractButton *b : w->findChildren<QAbstractButton *>())
+        if (b->isVisibleTo(w) && !b->text().isEmpty())
+            texts << b->text();
+    return texts;
+}
+
+/// Checks the current page of `wiz` in Persian and saves its screenshot as `name`.
+void checkPage(CalibrationWizard *wiz, const Catalogue &fa, const QString &title,
+               const QString &name)
+{
+    // The context tr() uses for the page's strings: its class name.
+    const char *context = wiz->currentPage()->metaObject()->className();
+    SCOPED_TRACE(name.toStdString());
+    guitest::screenshot(wiz, name);
+    EXPECT_EQ(wiz->layoutDirection(), Qt::RightToLeft);
+    EXPECT_EQ(wiz->currentPage()->layoutDirection(), Qt::RightToLeft);
+    const QStringList texts = visibleTexts(wiz);
+    // The title as the installed translator gives it, different from the English source.
+    const QString translated = QCoreApplication::translate(context, title.toUtf8().constData());
+    EXPECT_NE(translated, title);
+    EXPECT_EQ(translated, fa.byContext.value(QLatin1String(context) + QLatin1Char('|') + title));
+    EXPECT_TRUE(texts.contains(translated)) << texts.join(QStringLiteral(" | ")).toStdString();
+    // The wizard's own buttons are ours (translated), not Qt's English defaults.
+    const QString next =
+        QCoreApplication::translate(CalibrationWizard::staticMetaObject.className(), "&Next >");
+    EXPECT_NE(next, QStringLiteral("&Next >"));
+    EXPECT_EQ(wiz->buttonText(QWizard::NextButton), next);
+    for (const QString &t : texts) {
+        const auto it = fa.bySource.constFind(t);
+        EXPECT_FALSE(it != fa.bySource.constEnd() && *it != t)
+            << "untranslated: " << t.toStdString();
+    }
+}
+
+} // namespace
+
+TEST(GuiPersian, WizardPagesAreTranslatedAndRightToLeft)
+{
+    guitest::guiApp();
+    qputenv("ACCELCAL_LANG", "fa");
+    const QString lang = chosenLanguage();
+    qunsetenv("ACCELCAL_LANG");
+    ASSERT_EQ(lang, QStringLiteral("fa"));
+    ASSERT_TRUE(installLanguage(lang));
+    ASSERT_EQ(QGuiApplication::layoutDirection(), Qt::RightToLeft);
+    const Catalogue fa = persianCatalogue();
+
+    guitest::WizardRig rig(QString::fromStdString(test::scratchDir()), QStringLiteral("FA-SIM-1"),
+                           QStringLiteral("faces"));
+    CalibrationWizard *wiz = rig.wiz;
+    checkPage(wiz, fa, QStringLiteral("Session"), QStringLiteral("wizard_1_session_fa"));
+    ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
+    checkPage(wiz, fa, QStringLiteral("Plan"), QStringLiteral("wizard_2_plan_fa"));
+    ASSERT_TRUE(rig.next(CalibrationWizard::Trials));
+    checkPage(wiz, fa, QStringLiteral("Trials"), QStringLiteral("wizard_3_trial_fa"));
+    ASSERT_TRUE(rig.runTrial());
+    ASSERT_TRUE(rig.runAllTrials());
+    checkPage(wiz, fa, QStringLiteral("Trials"), QStringLiteral("wizard_3_trial_all_done_fa"));
+    ASSERT_TRUE(rig.toFit());
+    ASSERT_TRUE(wiz->context().fit->determined);
+    checkPage(wiz, fa, QStringLiteral("Fit"), QStringLiteral("wizard_4_fit_fa"));
+    ASSERT_TRUE(rig.next(CalibrationWizard::Export));
+    checkPage(wiz, fa, QStringLiteral("Export"), QStringLiteral("wizard_5_export_fa"));
+    // Persian digits where Qt's locale formats numbers.
+    EXPECT_EQ(QLocale().toString(60), QString::fromUtf8("۶۰"));
+    installLanguage(QStringLiteral("en"));
+}

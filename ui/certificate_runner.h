@@ -1,0 +1,70 @@
+#pragma once
+/// \file certificate_runner.h
+/// The calibration certificate from the GUI: the same PDF as `accelcal report` (ui/report).
+/// Threading: start() and the accessors are GUI-thread calls. The slow part, loading the
+/// session and refitting it (loadCertificateInput), runs on a worker thread; the PDF is then
+/// painted on the GUI thread, because its charts are QGraphicsWidgets (ui/charts). finished()
+/// is emitted on the GUI thread once the file is written or the run failed. One run at a time;
+/// the destructor waits for the worker and drops the result.
+
+#include "core/nn/mlp.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+class QThread;
+class QWidget;
+
+namespace accelcal::ui {
+
+struct CertificateInput;
+
+/// What to certify: as `accelcal report manifest --coefficients C [--nn] -o output`.
+struct CertificateRequest
+{
+    QString manifest;     ///< session manifest
+    QString coefficients; ///< accelcal-coefficients JSON
+    std::optional<nn::Mlp> net;
+    QString netName; ///< how the certificate names `net`
+    QString output;  ///< the PDF to write
+};
+
+class CertificateRunner : public QObject
+{
+    Q_OBJECT
+public:
+    explicit CertificateRunner(QObject *parent = nullptr);
+    ~CertificateRunner() override;
+
+    /// Starts writing `request.output`; false if a run is in progress.
+    bool start(const CertificateRequest &request);
+    bool isRunning() const { return m_running; }
+
+    /// Of the last finished run: success, and the reason it failed ("where: what").
+    bool ok() const { return m_ok; }
+    const QString &error() const { return m_error; }
+    const QString &output() const { return m_output; }
+    double loadSeconds() const { return m_loadSeconds; }
+    double writeSeconds() const { return m_writeSeconds; }
+
+Q_SIGNALS:
+    void finished();
+
+private:
+    void write(const std::shared_ptr<CertificateInput> &in, const QString &loadError);
+
+    QThread *m_thread = nullptr;
+    bool m_running = false;
+    bool m_ok = false;
+    QString m_error, m_output;
+    double m_loadSeconds = 0.0, m_writeSeconds = 0.0;
+};
+
+/// Asks where to write the certificate: a save dialog opening in `folder` (the session's) with
+/// "certificate.pdf" suggested. Empty if the user cancels.
+QString askCertificateFile(QWidget *parent, const QString &folder);
+
+} // namespace accelcal::ui
