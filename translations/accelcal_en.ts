@@ -108,13 +108,6 @@
     </message>
 </context>
 <context>
-    <name>CalibrationWizard</name>
-    <message>
-        <source>AccelCal — calibrate a sensor</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>Certificate</name>
     <message>
         <source>%1 up, %2 along the rail</source>
@@ -541,7 +534,25 @@
     </message>
 </context>
 <context>
-    <name>ConnectionPanel</name>
+    <name>accelcal</name>
+    <message>
+        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use this ini file for the settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::CalibrationWizard</name>
+    <message>
+        <source>AccelCal — calibrate a sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::ConnectionPanel</name>
     <message>
         <source>Simulated sensor</source>
         <translation type="unfinished"></translation>
@@ -740,7 +751,7 @@
     </message>
 </context>
 <context>
-    <name>ExportPage</name>
+    <name>accelcal::ui::ExportPage</name>
     <message>
         <source>Export</source>
         <translation type="unfinished"></translation>
@@ -789,7 +800,7 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     </message>
 </context>
 <context>
-    <name>FitPage</name>
+    <name>accelcal::ui::FitPage</name>
     <message>
         <source>Fit</source>
         <translation type="unfinished"></translation>
@@ -943,7 +954,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>LiveChart</name>
+    <name>accelcal::ui::LiveChart</name>
     <message>
         <source>device time (s)</source>
         <translation type="unfinished"></translation>
@@ -1082,7 +1093,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>accelcal::ui::MainWindow</name>
     <message>
         <source>AccelCal</source>
         <translation type="unfinished"></translation>
@@ -1233,7 +1244,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlacementView</name>
+    <name>accelcal::ui::PlacementView</name>
     <message>
         <source>face %1 up, axis %2 along the rail</source>
         <translation type="unfinished"></translation>
@@ -1260,7 +1271,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlanPage</name>
+    <name>accelcal::ui::PlanPage</name>
     <message>
         <source>Plan</source>
         <translation type="unfinished"></translation>
@@ -1307,7 +1318,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionPage</name>
+    <name>accelcal::ui::SessionPage</name>
     <message>
         <source>Session</source>
         <translation type="unfinished"></translation>
@@ -1454,7 +1465,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionStore</name>
+    <name>accelcal::ui::SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
         <translation type="unfinished"></translation>
@@ -1473,7 +1484,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>StaticPage</name>
+    <name>accelcal::ui::StaticPage</name>
     <message>
         <source>Recording and static intervals</source>
         <translation type="unfinished"></translation>
@@ -1811,7 +1822,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TablePage</name>
+    <name>accelcal::ui::TablePage</name>
     <message>
         <source>Training loss</source>
         <translation type="unfinished"></translation>
@@ -1921,6 +1932,10 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>&amp;Hidden layers:</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1938,6 +1953,10 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>&amp;Max samples:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Regularization ρ:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2122,7 +2141,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TrialPage</name>
+    <name>accelcal::ui::TrialPage</name>
     <message>
         <source>Trials</source>
         <translation type="unfinished"></translation>
@@ -2413,17 +2432,6 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>accelcal</name>
-    <message>
-        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Use this ini file for the settings.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -107,13 +107,6 @@
     </message>
 </context>
 <context>
-    <name>CalibrationWizard</name>
-    <message>
-        <source>AccelCal — calibrate a sensor</source>
-        <translation>AccelCal — کالیبره‌کردن حسگر</translation>
-    </message>
-</context>
-<context>
     <name>Certificate</name>
     <message>
         <source>%1 up, %2 along the rail</source>
@@ -540,7 +533,25 @@
     </message>
 </context>
 <context>
-    <name>ConnectionPanel</name>
+    <name>accelcal</name>
+    <message>
+        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
+        <translation>کالیبره کردن شتاب‌سنج سه‌محوره با ریل، کولیس و گرانش.</translation>
+    </message>
+    <message>
+        <source>Use this ini file for the settings.</source>
+        <translation>از این فایل ini برای تنظیمات استفاده شود.</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::CalibrationWizard</name>
+    <message>
+        <source>AccelCal — calibrate a sensor</source>
+        <translation>AccelCal — کالیبره‌کردن حسگر</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::ConnectionPanel</name>
     <message>
         <source>Simulated sensor</source>
         <translation>حسگر شبیه‌سازی‌شده</translation>
@@ -739,7 +750,7 @@
     </message>
 </context>
 <context>
-    <name>ExportPage</name>
+    <name>accelcal::ui::ExportPage</name>
     <message>
         <source>Export</source>
         <translation>خروجی</translation>
@@ -790,7 +801,7 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     </message>
 </context>
 <context>
-    <name>FitPage</name>
+    <name>accelcal::ui::FitPage</name>
     <message>
         <source>Fit</source>
         <translation>برازش</translation>
@@ -947,7 +958,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>LiveChart</name>
+    <name>accelcal::ui::LiveChart</name>
     <message>
         <source>device time (s)</source>
         <translation>زمان دستگاه (s)</translation>
@@ -1086,7 +1097,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>accelcal::ui::MainWindow</name>
     <message>
         <source>AccelCal</source>
         <translation>AccelCal</translation>
@@ -1237,7 +1248,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlacementView</name>
+    <name>accelcal::ui::PlacementView</name>
     <message>
         <source>face %1 up, axis %2 along the rail</source>
         <translation>وجه %1 رو به بالا، محور %2 در امتداد ریل</translation>
@@ -1264,7 +1275,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>PlanPage</name>
+    <name>accelcal::ui::PlanPage</name>
     <message>
         <source>Plan</source>
         <translation>برنامه</translation>
@@ -1311,7 +1322,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionPage</name>
+    <name>accelcal::ui::SessionPage</name>
     <message>
         <source>Session</source>
         <translation>جلسه</translation>
@@ -1458,7 +1469,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>SessionStore</name>
+    <name>accelcal::ui::SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
         <translation>%1: پوشهٔ نشست ایجاد نمی‌شود</translation>
@@ -1477,7 +1488,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>StaticPage</name>
+    <name>accelcal::ui::StaticPage</name>
     <message>
         <source>Recording and static intervals</source>
         <translation>ضبط و بازه‌های ایستا</translation>
@@ -1814,7 +1825,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TablePage</name>
+    <name>accelcal::ui::TablePage</name>
     <message>
         <source>Training loss</source>
         <translation>زیان آموزش</translation>
@@ -1924,6 +1935,10 @@ rejected %1: %2</source>
         <translation>از هر k نمونهٔ میز یکی استفاده می‌شود تا حداکثر همین تعداد به کار رود.</translation>
     </message>
     <message>
+        <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>
+        <translation>کاهش وزن ρ: آموزش مقدار (1 − ρ)·MSE + ρ·میانگین مربع وزن‌ها را کمینه می‌کند تا شبکه بین آزمایش‌های میز هموار بماند. 0: همان MSE ساده.</translation>
+    </message>
+    <message>
         <source>&amp;Hidden layers:</source>
         <translation>&amp;لایه‌های پنهان:</translation>
     </message>
@@ -1942,6 +1957,10 @@ rejected %1: %2</source>
     <message>
         <source>&amp;Max samples:</source>
         <translation>&amp;حداکثر نمونه‌ها:</translation>
+    </message>
+    <message>
+        <source>&amp;Regularization ρ:</source>
+        <translation>&amp;منظم‌سازی ρ:</translation>
     </message>
     <message>
         <source>&amp;Train</source>
@@ -2125,7 +2144,7 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>TrialPage</name>
+    <name>accelcal::ui::TrialPage</name>
     <message>
         <source>Trials</source>
         <translation>آزمون‌ها</translation>
@@ -2417,17 +2436,6 @@ rejected %1: %2</source>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
         <translation>حرکت ادامه دارد: بگذارید ارابه در کنار توقف‌گاه به سکون برسد.</translation>
-    </message>
-</context>
-<context>
-    <name>accelcal</name>
-    <message>
-        <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
-        <translation>کالیبره کردن شتاب‌سنج سه‌محوره با ریل، کولیس و گرانش.</translation>
-    </message>
-    <message>
-        <source>Use this ini file for the settings.</source>
-        <translation>از این فایل ini برای تنظیمات استفاده شود.</translation>
     </message>
 </context>
 </TS>
