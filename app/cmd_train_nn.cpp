@@ -128,13 +128,15 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
         !intOption(p, QStringLiteral("epochs"), 0, 10000000, epochs, error) ||
         !intOption(p, QStringLiteral("max-samples"), 10, 1000000, s.maxSamples, error) ||
         !realOption(p, QStringLiteral("learning-rate"), 0.0, 1e3, s.train.learningRate, error) ||
-        !realOption(p, QStringLiteral("momentum"), -1.0, 1.0, s.train.momentum, error))
+        !realOption(p, QStringLiteral("momentum"), -1.0, 1.0, s.train.momentum, error) ||
+        !realOption(p, QStringLiteral("regularization"), -1.0, 1.0, s.train.regularization, error))
         return false;
-    if (s.train.momentum < 0.0) {
-        error = QStringLiteral("--momentum '%1' must be from 0 to below 1")
-                    .arg(p.value(QStringLiteral("momentum")));
-        return false;
-    }
+    for (const auto &[name, value] : {std::pair{QStringLiteral("momentum"), s.train.momentum},
+                                      {QStringLiteral("regularization"), s.train.regularization}})
+        if (value < 0.0) {
+            error = QStringLiteral("--%1 '%2' must be from 0 to below 1").arg(name, p.value(name));
+            return false;
+        }
     s.train.seed = static_cast<std::uint64_t>(seed);
     s.train.maxEpochs = static_cast<int>(epochs);
     s.quiet = p.isSet(QStringLiteral("quiet"));
@@ -164,6 +166,10 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("learning-rate"), QStringLiteral("gdm: α (default 0.01)."),
          QStringLiteral("A")},
         {QStringLiteral("momentum"), QStringLiteral("gdm: δ (default 0.65)."), QStringLiteral("D")},
+        {QStringLiteral("regularization"),
+         QStringLiteral("Weight decay ρ: minimise (1 − ρ)·MSE + ρ·mean squared weight (default "
+                        "1e-4; 0: plain MSE)."),
+         QStringLiteral("R")},
         {QStringLiteral("quiet"), QStringLiteral("No per-epoch progress.")},
     });
 }

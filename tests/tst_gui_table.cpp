@@ -102,6 +102,7 @@ void setSmallNetwork(TablePage &page, const QString &trainer, int epochs)
     page.epochsSpin()->setValue(epochs);
     page.seedSpin()->setValue(3);
     page.maxSamplesSpin()->setValue(600);
+    page.regularizationSpin()->setValue(2e-4);
 }
 
 } // namespace
@@ -128,6 +129,7 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     expectSameMetrics(page.comparisons()[0].metrics, compareSeries(slideOut, ver.reference));
     EXPECT_EQ(page.metricsTable()->rowCount(), 1);
 
+    EXPECT_EQ(page.regularizationSpin()->value(), nn::TrainOptions{}.regularization);
     setSmallNetwork(page, QStringLiteral("lm"), 25);
     QSignalSpy finished(&page, &TablePage::trainingFinished);
     QTest::mouseClick(page.trainButton(), Qt::LeftButton);
@@ -151,6 +153,7 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     opt.hidden = {6, 6};
     opt.seed = 3;
     opt.maxEpochs = 25;
+    opt.regularization = 2e-4;
     const nn::TrainResult core = nn::train(page.trainingInputs(), page.trainingTargets(), opt);
     EXPECT_EQ(page.network()->weights(), core.net.weights());
     EXPECT_EQ(page.lastTraining()->epochs, core.epochs);

@@ -194,57 +194,73 @@ TEST(Train, MomentumUpdateIsExactlyThePapersEquation)
 {
     const MatrixXd x = randomMatrix(3, 40, 11);
     const MatrixXd t = truth(x);
-    TrainOptions o;
-    o.trainer = Trainer::GradientDescentMomentum;
-    o.hidden = {4};
-    o.trainRatio = 1.0;
-    o.validationRatio = o.testRatio = 0.0; // every epoch is "best": the result is the last step
-    o.maxEpochs = 3;
-    o.learningRate = 0.05;
-    o.momentum = 0.65;
-    o.seed = 5;
-    const TrainResult r = train(x, t, o);
-    ASSERT_EQ(r.epochs, 3);
-    // Replay by hand: W(k+1) = W(k) + δ·ΔW(k−1) − α·∂E/∂W with ΔW(−1) = 0.
-    Mlp net(3, {4}, 3);
-    net.inputNorm = MinMax::fit(x);
-    net.outputNorm = MinMax::fit(t);
-    net.initialise(5);
-    const MatrixXd xn = net.inputNorm.apply(x), tn = net.outputNorm.apply(t);
-    VectorXd w = net.weights(), dw = VectorXd::Zero(w.size()), g;
-    for (int k = 0; k < 3; ++k) {
-        net.setWeights(w);
-        net.mse(xn, tn, &g);
-        const VectorXd next = w + 0.65 * dw - 0.05 * g;
-        dw = next - w;
-        w = next;
+    for (double rho : {0.0, 0.01}) {
+        TrainOptions o;
+        o.trainer = Trainer::GradientDescentMomentum;
+        o.hidden = {4};
+        o.trainRatio = 1.0;
+        o.validationRatio = o.testRatio = 0.0; // every epoch is "best": the result is the last
+        o.maxEpochs = 3;
+        o.learningRate = 0.05;
+        o.momentum = 0.65;
+        o.seed = 5;
+        o.regularization = rho;
+        const TrainResult r = train(x, t, o);
+        ASSERT_EQ(r.epochs, 3);
+        // Replay by hand: W(k+1) = W(k) + δ·ΔW(k−1) − α·∂F/∂W with ΔW(−1) = 0 and
+        // ∂F/∂W = (1 − ρ)·∂E/∂W + 2ρ·W/(weight count).
+        Mlp net(3, {4}, 3);
+        net.inputNorm = MinMax::fit(x);
+        net.outputNorm = MinMax::fit(t);
+        net.initialise(5);
+        const MatrixXd xn = net.inputNorm.apply(x), tn = net.outputNorm.apply(t);
+        VectorXd w = net.weights(), dw = VectorXd::Zero(w.size()), g;
+        for (int k = 0; k < 3; ++k) {
+            net.setWeights(w);
+            net.mse(xn, tn, &g);
+            g = (1.0 - rho) * g + 2.0 * rho * w / static_cast<double>(w.size());
+            const VectorXd next = w + 0.65 * dw - 0.05 * g;
+            dw = next - w;
+            w = next;
+        }
+        EXPECT_LT((r.net.weights() - w).cwiseAbs().maxCoeff(), 1e-13) << rho;
+        ASSERT_EQ(r.history.size(), 4u);
+        EXPECT_LT(r.history[3].train, r.history[0].train);
     }
-    EXPECT_LT((r.net.weights() - w).cwiseAbs().maxCoeff(), 1e-13);
-    ASSERT_EQ(r.history.size(), 4u);
-    EXPECT_LT(r.history[3].train, r.history[0].train);
 }
 
 TEST(Train, LmOnALinearNetworkReachesTheLeastSquaresSolution)
 {
     // No hidden layer: y = W·x + b is linear in the weights, so one LM step with tiny μ is the
-    // Gauss–Newton step, i.e. the least-squares solution (computed independently by QR).
+    // Gauss–Newton step, i.e. the least-squares solution, or with weight decay the ridge
+    // solution (AᵀA + κI)⁻¹Aᵀt with κ = ρ·residuals/((1 − ρ)·weights) (computed independently).
     const MatrixXd x = randomMatrix(3, 60, 21);
     MatrixXd t = truth(x) + 0.01 * randomMatrix(3, 60, 22);
-    TrainOptions o;
-    o.hidden = {};
-    o.trainRatio = 1.0;
-    o.validationRatio = o.testRatio = 0.0;
-    o.maxEpochs = 1;
-    o.mu = 1e-12;
-    o.muMax = 1.0;
-    const TrainResult r = train(x, t, o);
-    const MatrixXd xn = r.net.inputNorm.apply(x), tn = r.net.outputNorm.apply(t);
-    MatrixXd A(60, 4);
-    A << xn.transpose(), VectorXd::Ones(60);
-    const MatrixXd sol = A.colPivHouseholderQr().solve(tn.transpose()); // 4 × 3
-    EXPECT_LT((r.net.layers()[0].W - sol.topRows(3).transpose()).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_LT((r.net.layers()[0].b - sol.row(3).transpose()).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_NEAR(r.history[1].mu, 1e-13, 1e-25); // ÷10 after a successful step
+    for (double rho : {0.0, 1e-3}) {
+        TrainOptions o;
+        o.hidden = {};
+        o.trainRatio = 1.0;
+        o.validationRatio = o.testRatio = 0.0;
+        o.maxEpochs = 1;
+        o.mu = 1e-12;
+        o.muMax = 1.0;
+        o.regularization = rho;
+        const TrainResult r = train(x, t, o);
+        const MatrixXd xn = r.net.inputNorm.apply(x), tn = r.net.outputNorm.apply(t);
+        MatrixXd A(60, 4);
+        A << xn.transpose(), VectorXd::Ones(60);
+        const double kappa = rho * 180.0 / ((1.0 - rho) * 12.0);
+        MatrixXd normal = A.transpose() * A;
+        normal.diagonal().array() += kappa;
+        const MatrixXd sol =
+            rho == 0.0 ? MatrixXd(A.colPivHouseholderQr().solve(tn.transpose()))
+                       : MatrixXd(normal.ldlt().solve(A.transpose() * tn.transpose())); // 4 × 3
+        EXPECT_LT((r.net.layers()[0].W - sol.topRows(3).transpose()).cwiseAbs().maxCoeff(), 1e-9)
+            << rho;
+        EXPECT_LT((r.net.layers()[0].b - sol.row(3).transpose()).cwiseAbs().maxCoeff(), 1e-9)
+            << rho;
+        EXPECT_NEAR(r.history[1].mu, 1e-13, 1e-25); // ÷10 after a successful step
+    }
 }
 
 TEST(Train, LmStopsWhenNoStepLowersTheErrorAndMuRunsOut)
@@ -259,6 +275,7 @@ TEST(Train, LmStopsWhenNoStepLowersTheErrorAndMuRunsOut)
     o.maxEpochs = 50;
     o.minGradient = 0.0;
     o.muMax = 1e3;
+    o.regularization = 0.0; // with weight decay the minimum is not E = 0
     const TrainResult r = train(x, t, o);
     EXPECT_EQ(r.reason, StopReason::MuLimit);
     EXPECT_LT(r.epochs, 50);
@@ -392,6 +409,18 @@ TEST(LmSystem, PrimalAndDualFormsGiveTheSameStep)
             const double scale = want.cwiseAbs().maxCoeff();
             EXPECT_LT((a - want).cwiseAbs().maxCoeff(), 1e-8 * scale) << n << " " << mu;
             EXPECT_LT((b - want).cwiseAbs().maxCoeff(), 1e-8 * scale) << n << " " << mu;
+            // Weight decay: (JᵀJ + (μ + κ)I)Δ = −(Jᵀe + κw), dense, against both forms.
+            const VectorXd w = net.weights();
+            for (double kappa : {1e-6, 0.05, 3.0}) {
+                MatrixXd K = J.transpose() * J;
+                K.diagonal().array() += mu + kappa;
+                const VectorXd wantK = -K.ldlt().solve(J.transpose() * e + kappa * w);
+                ASSERT_TRUE(primal.step(mu, kappa, w, a));
+                ASSERT_TRUE(dual.step(mu, kappa, w, b));
+                const double sk = wantK.cwiseAbs().maxCoeff();
+                EXPECT_LT((a - wantK).cwiseAbs().maxCoeff(), 1e-8 * sk) << n << " " << kappa;
+                EXPECT_LT((b - wantK).cwiseAbs().maxCoeff(), 1e-8 * sk) << n << " " << kappa;
+            }
         }
         EXPECT_NEAR(primal.sse(), e.squaredNorm(), 1e-12);
         EXPECT_LT((primal.jte() - dual.jte()).cwiseAbs().maxCoeff(), 1e-12);
@@ -416,4 +445,77 @@ TEST(LmSystem, RepeatedSamplesMakeTheDualSystemSingularAndTrainingCopes)
     const TrainResult r = train(x, t, o);
     EXPECT_TRUE(r.net.weights().allFinite());
     EXPECT_LT(r.history.back().train, 1e-3 * r.history.front().train) << toString(r.reason);
+}
+
+namespace {
+
+/// `count` points on the great circle of radius `radius` in the plane spanned by unit vectors
+/// u and v: what a table experiment at constant rate sweeps through the sensor's input space.
+MatrixXd circle(const Eigen::Vector3d &u, const Eigen::Vector3d &v, double radius, Index count)
+{
+    MatrixXd x(3, count);
+    for (Index k = 0; k < count; ++k) {
+        const double a = 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(count);
+        x.col(k) = radius * (std::cos(a) * u + std::sin(a) * v);
+    }
+    return x;
+}
+
+double rmsOn(const Mlp &net, const MatrixXd &x)
+{
+    return std::sqrt((net.predict(x) - truth(x)).squaredNorm() / static_cast<double>(x.size()));
+}
+
+} // namespace
+
+TEST(Train, RegularisationKeepsTheNetworkSmoothBetweenClusteredExperiments)
+{
+    // Training data on six circles (the three coordinate planes at two radii), as a table
+    // campaign gives; checked on circles in tilted planes that no training sample lies on. A
+    // network with far more weights than residuals fits the circles either way; only the
+    // regularised one stays near the smooth truth in between.
+    const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY(),
+                          ez = Eigen::Vector3d::UnitZ();
+    MatrixXd x(3, 0);
+    for (double radius : {0.8, 1.5})
+        for (const auto &[u, v] : {std::pair{ex, ey}, {ey, ez}, {ez, ex}}) {
+            const MatrixXd c = circle(u, v, radius, 24);
+            x.conservativeResize(3, x.cols() + c.cols());
+            x.rightCols(c.cols()) = c;
+        }
+    const MatrixXd between = [&] {
+        MatrixXd b(3, 0);
+        for (const auto &[u, v] : {std::pair{(ex + ey).normalized(), ez},
+                                   {(ey - ez).normalized(), (ex + 0.5 * ez).normalized()}}) {
+            const MatrixXd c = circle(u, v, 1.2, 40);
+            b.conservativeResize(3, b.cols() + c.cols());
+            b.rightCols(c.cols()) = c;
+        }
+        return b;
+    }();
+    TrainOptions o;
+    o.hidden = {20, 20};
+    o.maxEpochs = 80;
+    ASSERT_LT(3 * x.cols(), Mlp(3, o.hidden, 3).weightCount());
+    o.regularization = 0.0;
+    const TrainResult plain = train(x, truth(x), o);
+    o.regularization = 1e-5;
+    const TrainResult smooth = train(x, truth(x), o);
+    const double plainRms = rmsOn(plain.net, between), smoothRms = rmsOn(smooth.net, between);
+    EXPECT_LT(smoothRms, 0.3 * plainRms) << plainRms << " vs " << smoothRms;
+    EXPECT_LT(smooth.net.weights().norm(), plain.net.weights().norm());
+    // Regularisation must not spoil the fit where the data are.
+    EXPECT_LT(rmsOn(smooth.net, x), 0.05);
+}
+
+TEST(Train, RegularisationRatioIsChecked)
+{
+    TrainOptions o;
+    for (double bad : {-0.1, 1.0, 2.0, std::nan("")}) {
+        o.regularization = bad;
+        EXPECT_EQ(checkTrainOptions(o), "the regularization ratio must be from 0 to below 1")
+            << bad;
+    }
+    o.regularization = 0.5;
+    EXPECT_EQ(checkTrainOptions(o), "");
 }

@@ -41,7 +41,7 @@ std::string copyCampaign()
     return d;
 }
 
-/// A small network keeps the test fast; the default 50,50 is exercised by the benchmark.
+/// A small network keeps the tests of the command's mechanics fast.
 test::CliResult trainSmall(const std::string &session, const std::string &out,
                            const std::string &seed = "3", const std::string &epochs = "60")
 {
@@ -79,8 +79,12 @@ TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
 {
     const std::string d = campaign();
     const std::string nn = test::scratchDir() + "/nn.json";
-    const test::CliResult t = trainSmall(d + "/session.json", nn);
+    // The default network (3-50-50-3, weight decay ρ = 1e-5, as train-nn ships them) on a third of
+    // the default samples: the targets hold for what a user trains, at a test's cost.
+    const test::CliResult t = runCli({"train-nn", d + "/session.json", "-o", nn, "--max-samples",
+                                      "300", "--epochs", "150", "--quiet"});
     ASSERT_EQ(t.exitCode, 0) << t.err;
+    EXPECT_NE(t.out.find("2903 weights"), std::string::npos) << t.out;
     for (const char *split : {"train:", "validation:", "test:"})
         EXPECT_NE(t.out.find(split), std::string::npos) << t.out;
     const test::CliResult v = runCli(
@@ -138,6 +142,10 @@ TEST(TableCli, BadOptionsAreRefused)
         {{"train-nn", s, "-o", nn, "--hidden", "50,0"}, "--hidden '50,0' must be"},
         {{"train-nn", s, "-o", nn, "--trainer", "adam"}, "--trainer 'adam' must be lm or gdm"},
         {{"train-nn", s, "-o", nn, "--epochs", "-3"}, "--epochs '-3' must be a whole number"},
+        {{"train-nn", s, "-o", nn, "--regularization", "1"}, "--regularization '1' must be"},
+        {{"train-nn", s, "-o", nn, "--regularization", "-0.5"},
+         "--regularization '-0.5' must be from 0 to below 1"},
+        {{"train-nn", s, "-o", nn, "--regularization", "nan"}, "--regularization 'nan' must be"},
         {{"train-nn", s}, "-o NN.json is required"},
         {{"train-nn", "-o", nn}, "expected one SESSION.json"},
         {{"verify", s}, "--coefficients C.json is required"},

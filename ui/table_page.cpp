@@ -9,6 +9,7 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -156,12 +157,21 @@ QWidget *TablePage::buildControls()
     m_maxSamples->setRange(10, 1000000);
     m_maxSamples->setValue(kDefaultMaxSamples);
     m_maxSamples->setToolTip(tr("Every k-th table sample is used so at most this many are."));
+    m_regularization = new QDoubleSpinBox;
+    m_regularization->setDecimals(6);
+    m_regularization->setRange(0.0, 0.5);
+    m_regularization->setSingleStep(1e-5);
+    m_regularization->setValue(nn::TrainOptions{}.regularization);
+    m_regularization->setToolTip(
+        tr("Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps "
+           "the network smooth between the table experiments. 0: plain MSE."));
     auto *form = new QFormLayout;
     form->addRow(tr("&Hidden layers:"), m_hidden);
     form->addRow(tr("&Trainer:"), m_trainer);
     form->addRow(tr("S&eed:"), m_seed);
     form->addRow(tr("E&pochs:"), m_epochs);
     form->addRow(tr("&Max samples:"), m_maxSamples);
+    form->addRow(tr("&Regularization ρ:"), m_regularization);
     m_train = new QPushButton(tr("&Train"));
     m_cancel = new QPushButton(tr("Ca&ncel"));
     m_progress = new QProgressBar;
@@ -353,6 +363,7 @@ bool TablePage::trainOptions(nn::TrainOptions &options, QString &error) const
     }
     options.seed = static_cast<std::uint64_t>(m_seed->value());
     options.maxEpochs = m_epochs->value();
+    options.regularization = m_regularization->value();
     const std::string check = nn::checkTrainOptions(options);
     if (!check.empty()) {
         error = QString::fromStdString(check);
@@ -545,8 +556,8 @@ void TablePage::updateEnabled()
     const bool training = isTraining();
     m_train->setEnabled(!training && m_table.size() > 0);
     m_cancel->setEnabled(training);
-    for (QWidget *w :
-         std::initializer_list<QWidget *>{m_hidden, m_trainer, m_seed, m_epochs, m_maxSamples})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_hidden, m_trainer, m_seed, m_epochs,
+                                                       m_maxSamples, m_regularization})
         w->setEnabled(!training);
     m_exportNet->setEnabled(!training && m_net.has_value());
     m_exportTable->setEnabled(!training && !m_rows.empty());

@@ -25,6 +25,7 @@ class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class QDoubleSpinBox;
 class QTableWidget;
 class QTabWidget;
 class QTimer;
@@ -79,6 +80,7 @@ public:
     QSpinBox *seedSpin() const { return m_seed; }
     QSpinBox *epochsSpin() const { return m_epochs; }
     QSpinBox *maxSamplesSpin() const { return m_maxSamples; }
+    QDoubleSpinBox *regularizationSpin() const { return m_regularization; }
     QPushButton *trainButton() const { return m_train; }
     QPushButton *cancelButton() const { return m_cancel; }
     QProgressBar *progressBar() const { return m_progress; }
@@ -113,6 +115,7 @@ private:
     QLineEdit *m_hidden = nullptr;
     QComboBox *m_trainer = nullptr;
     QSpinBox *m_seed = nullptr, *m_epochs = nullptr, *m_maxSamples = nullptr;
+    QDoubleSpinBox *m_regularization = nullptr;
     QPushButton *m_train = nullptr, *m_cancel = nullptr, *m_exportNet = nullptr,
                 *m_exportTable = nullptr;
     QProgressBar *m_progress = nullptr;

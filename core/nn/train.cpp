@@ -78,6 +78,8 @@ std::string checkTrainOptions(const TrainOptions &o)
             return "every hidden layer needs at least one unit";
     if (!(o.trainRatio > 0.0) || !(o.validationRatio >= 0.0) || !(o.testRatio >= 0.0))
         return "the division ratios must be ≥ 0, with a positive training share";
+    if (!(o.regularization >= 0.0 && o.regularization < 1.0))
+        return "the regularization ratio must be from 0 to below 1";
     if (o.maxEpochs < 0 || o.maxValidationFailures < 1)
         return "the epoch limit must be ≥ 0 and the validation failures ≥ 1";
     if (!(o.learningRate > 0.0) || !(o.momentum >= 0.0 && o.momentum < 1.0))
@@ -156,6 +158,11 @@ private:
     {
         VectorXd grad;
         m_r.net.mse(m_train.x, m_train.t, &grad);
+        if (m_o.regularization > 0.0) { // ∂F/∂w = (1 − ρ)·∂E/∂w + 2ρ·w/W
+            const VectorXd w = m_r.net.weights();
+            grad = (1.0 - m_o.regularization) * grad +
+                   (2.0 * m_o.regularization / static_cast<double>(w.size())) * w;
+        }
         g = grad.norm();
         m_velocity = m_o.momentum * m_velocity - m_o.learningRate * grad;
         m_r.net.setWeights(m_r.net.weights() + m_velocity);
@@ -167,14 +174,18 @@ private:
     {
         const LmSystem system(m_r.net, m_train.x, m_train.t);
         const double n = static_cast<double>(m_train.t.size());
-        g = 2.0 * system.jte().norm() / n;
         const VectorXd w = m_r.net.weights();
+        // F·n/(1 − ρ) = Σe² + κ·Σw²: the objective the step lowers.
+        const double rho = m_o.regularization;
+        const double kappa = rho * n / ((1.0 - rho) * static_cast<double>(w.size()));
+        const double f0 = system.sse() + kappa * w.squaredNorm();
+        g = 2.0 * (1.0 - rho) * (system.jte() + kappa * w).norm() / n;
         VectorXd dw;
         while (m_mu <= m_o.muMax) {
-            if (system.step(m_mu, dw)) {
+            if (system.step(m_mu, kappa, w, dw)) {
                 m_r.net.setWeights(w + dw);
                 e = m_r.net.mse(m_train.x, m_train.t);
-                if (std::isfinite(e) && e * n < system.sse()) {
+                if (std::isfinite(e) && e * n + kappa * (w + dw).squaredNorm() < f0) {
                     m_mu = std::max(m_mu * m_o.muDecrease, 1e-20);
                     return true;
                 }
@@ -265,15 +276,28 @@ LmSystem::LmSystem(const Mlp &net, const MatrixXd &xn, const MatrixXd &tn, Form 
 
 bool LmSystem::step(double mu, VectorXd &dw) const
 {
+    return step(mu, 0.0, VectorXd(), dw);
+}
+
+bool LmSystem::step(double mu, double kappa, const VectorXd &w, VectorXd &dw) const
+{
+    const double c = mu + kappa;
     MatrixXd A = m_normal;
-    A.diagonal().array() += mu;
+    A.diagonal().array() += c;
     const Eigen::LLT<MatrixXd, Eigen::Lower> llt(A);
     if (llt.info() != Eigen::Success)
         return false;
-    if (m_dual)
+    if (!m_dual) {
+        dw = kappa > 0.0 ? VectorXd(-llt.solve(m_jte + kappa * w)) : VectorXd(-llt.solve(m_jte));
+    } else if (kappa > 0.0) {
+        // Δw = −Jᵀ(JJᵀ + cI)⁻¹(e − s·Jw) − s·w with s = κ/c: satisfies the primal system
+        // exactly, and only the κ·w part passes through a difference.
+        const double s = kappa / c;
+        dw.noalias() = -(m_J.transpose() * llt.solve(m_e - s * (m_J * w)));
+        dw -= s * w;
+    } else {
         dw.noalias() = -(m_J.transpose() * llt.solve(m_e));
-    else
-        dw = -llt.solve(m_jte);
+    }
     return dw.allFinite();
 }
 

@@ -2,7 +2,9 @@
 /// \file train.h
 /// Training of the MLP (DESIGN §3): a seeded train/validation/test division, early stopping on
 /// the validation error, and two trainers on the normalised mean squared error
-/// E(w) = Σ(y − t)²/(outputs·N):
+/// E(w) = Σ(y − t)²/(outputs·N), optionally regularised as the reference toolbox's msereg,
+///     F(w) = (1 − ρ)·E(w) + ρ·Σw²/W      (W weights, 0 ≤ ρ < 1),
+/// which keeps the weights small and the network smooth between the table experiments:
 ///  - gradient descent with momentum, the paper's update
 ///        W(k+1) = W(k) + δ·ΔW(k−1) − α·∂E/∂W,   ΔW(k) = W(k+1) − W(k)
 ///    (full batch, one update per epoch);
@@ -68,6 +70,11 @@ struct TrainOptions
     double goal = 0.0;           ///< stop when the normalised training E ≤ goal
     double validationGoal = 0.0; ///< stop when the normalised validation E ≤ this (0: off)
     double minGradient = 1e-10;
+    /// ρ of F(w) above (0: plain MSE). Both trainers minimise F; reports and early stopping
+    /// use the unregularised E. The default keeps a 3-50-50-3 network (2903 weights) trained on
+    /// ~1000 samples of 24 table experiments smooth in the gaps between them: on the simulated
+    /// campaign it lowers the verification MSE 40× (README, "Table verification").
+    double regularization = 1e-5;
     // Gradient descent with momentum (paper): α and δ.
     double learningRate = 0.01;
     double momentum = 0.65;
@@ -107,6 +114,10 @@ public:
     bool dual() const { return m_dual; }
     /// The step for damping μ > 0; false if the factorisation fails (then raise μ).
     bool step(double mu, VectorXd &dw) const;
+    /// The step for Σe² + κ·Σw² at weights w (κ ≥ 0, μ > 0):
+    ///     (JᵀJ + (μ + κ)I)·Δw = −(Jᵀe + κ·w);
+    /// in dual form through (JᵀJ + cI)⁻¹v = (v − Jᵀ(JJᵀ + cI)⁻¹Jv)/c, c = μ + κ.
+    bool step(double mu, double kappa, const VectorXd &w, VectorXd &dw) const;
 
 private:
     bool m_dual = false;

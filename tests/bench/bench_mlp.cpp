@@ -61,6 +61,7 @@ nn::TrainOptions options(nn::Trainer trainer)
     o.hidden = {50, 50};
     o.seed = 1;
     o.validationGoal = kTargetValidationMse;
+    o.regularization = 0.0;            // like for like with scikit-learn's alpha = 0
     o.maxValidationFailures = 1000000; // time to target: no early stop
     o.maxEpochs = trainer == nn::Trainer::LevenbergMarquardt ? 200 : 200000;
     o.learningRate = 0.2; // the largest that stays stable on this data (0.5 diverges)
