@@ -68,7 +68,9 @@ QLogValueAxis *decadeAxis(double lo, double hi, const QString &title)
         double b = std::pow(10.0, std::ceil(std::log10(hi)));
         if (b <= a)
             b = a * 10.0;
-        axis->setRange(a, b);
+        // Qt Charts places the first labelled decade at ceil(log10(min)); an exact power of ten
+        // can come out a hair above its integer and lose its label, so start just below it.
+        axis->setRange(a * (1.0 - 1e-9), b * (1.0 + 1e-9));
     }
     return axis;
 }
