@@ -3,6 +3,7 @@
 #include <QTextStream>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace accelcal::cli {
@@ -49,6 +50,49 @@ bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringLis
         return false;
     }
     return true;
+}
+
+bool realOption(const QCommandLineParser &p, const QString &name, const Range &range, double &value,
+                QString &error)
+{
+    if (!p.isSet(name))
+        return true;
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    const bool aboveLo = range.loOpen ? v > range.lo : v >= range.lo;
+    const bool belowHi = range.hiOpen ? v < range.hi : v <= range.hi;
+    if (ok && std::isfinite(v) && aboveLo && belowHi) {
+        value = v;
+        return true;
+    }
+    // "from 0 to 10", "from 0 to below 1", "above 0 and at most 1000", "above 0 and below 1".
+    const QString lo =
+        (range.loOpen ? QStringLiteral("above %1 and") : QStringLiteral("from %1 to"))
+            .arg(range.lo);
+    const QString hi = (range.hiOpen   ? QStringLiteral("below %1")
+                        : range.loOpen ? QStringLiteral("at most %1")
+                                       : QStringLiteral("%1"))
+                           .arg(range.hi);
+    error = QStringLiteral("--%1 '%2' must be a number %3 %4").arg(name, p.value(name), lo, hi);
+    return false;
+}
+
+bool intOption(const QCommandLineParser &p, const QString &name, long long lo, long long hi,
+               long long &value, QString &error)
+{
+    if (!p.isSet(name))
+        return true;
+    bool ok = false;
+    const long long v = p.value(name).toLongLong(&ok);
+    if (ok && v >= lo && v <= hi) {
+        value = v;
+        return true;
+    }
+    error = QStringLiteral("--%1 '%2' must be a whole number from %3 to %4")
+                .arg(name, p.value(name))
+                .arg(lo)
+                .arg(hi);
+    return false;
 }
 
 void out(const QString &text)

@@ -40,6 +40,23 @@ struct Registrar
 bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringList &args,
                int &exitCode);
 
+/// The range a numeric option must lie in; an open end excludes its bound.
+struct Range
+{
+    double lo = 0.0, hi = 0.0;
+    bool loOpen = false, hiOpen = false;
+};
+
+/// Reads option `name` as a finite number inside `range` into `value`, which is left as it is
+/// when the option is not given. Otherwise returns false with `error` = "--NAME 'TEXT' must be a
+/// number from LO to HI" (worded "above LO", "below HI" for open ends).
+bool realOption(const QCommandLineParser &p, const QString &name, const Range &range, double &value,
+                QString &error);
+
+/// The same for a whole number in [lo, hi].
+bool intOption(const QCommandLineParser &p, const QString &name, long long lo, long long hi,
+               long long &value, QString &error);
+
 /// Writes to stdout / stderr (UTF-8, flushed).
 void out(const QString &text);
 void err(const QString &text);

@@ -15,24 +15,6 @@ using namespace accelcal;
 
 namespace {
 
-bool numberOption(const QCommandLineParser &p, const QString &name, double &value, double lo,
-                  double hi, QString &error)
-{
-    if (!p.isSet(name))
-        return true;
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !(v >= lo && v <= hi)) {
-        error = QStringLiteral("--%1 '%2' must be a number from %3 to %4")
-                    .arg(name, p.value(name))
-                    .arg(lo)
-                    .arg(hi);
-        return false;
-    }
-    value = v;
-    return true;
-}
-
 int run(const QStringList &args)
 {
     QCommandLineParser p;
@@ -84,14 +66,15 @@ int run(const QStringList &args)
     if (p.isSet(QStringLiteral("noise-free")))
         opt = sim::noiseFreeOptions();
     QString error;
-    double seed = 1;
-    if (!numberOption(p, QStringLiteral("seed"), seed, 0, 4e9, error) ||
-        !numberOption(p, QStringLiteral("noise"), opt.truth.noise, 0, 1e4, error) ||
-        !numberOption(p, QStringLiteral("placement-error"), opt.bench.placementErrorDeg, 0, 10,
-                      error) ||
-        !numberOption(p, QStringLiteral("wobble"), opt.bench.wobbleDeg, 0, 10, error) ||
-        !numberOption(p, QStringLiteral("caliper-sigma"), opt.bench.caliperSigmaMm, 0, 10, error) ||
-        !numberOption(p, QStringLiteral("rate"), opt.bench.rateHz, 10, 10000, error))
+    long long seed = 1;
+    if (!cli::intOption(p, QStringLiteral("seed"), 0, 4294967295LL, seed, error) ||
+        !cli::realOption(p, QStringLiteral("noise"), {0, 1e4}, opt.truth.noise, error) ||
+        !cli::realOption(p, QStringLiteral("placement-error"), {0, 10}, opt.bench.placementErrorDeg,
+                         error) ||
+        !cli::realOption(p, QStringLiteral("wobble"), {0, 10}, opt.bench.wobbleDeg, error) ||
+        !cli::realOption(p, QStringLiteral("caliper-sigma"), {0, 10}, opt.bench.caliperSigmaMm,
+                         error) ||
+        !cli::realOption(p, QStringLiteral("rate"), {10, 10000}, opt.bench.rateHz, error))
         return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
     opt.truth.quadratic = !p.isSet(QStringLiteral("linear-truth"));
     std::vector<PlannedTrial> plan;
@@ -119,8 +102,7 @@ int run(const QStringList &args)
     std::string werr;
     if (!writeSamplesCsv(dir.filePath(QStringLiteral("samples.csv")).toStdString(), s.samples, werr,
                          {"simulated by accelcal " ACCELCAL_VERSION ", plan " +
-                          planName.toStdString() + ", seed " +
-                          std::to_string(static_cast<long long>(seed))}))
+                          planName.toStdString() + ", seed " + std::to_string(seed)}))
         return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr), cli::Failure);
     if (table &&
         (!sim::writeReferenceCsv(

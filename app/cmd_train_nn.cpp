@@ -17,42 +17,6 @@ namespace {
 
 const QString kVerb = QStringLiteral("train-nn");
 
-bool intOption(const QCommandLineParser &p, const QString &name, long long lo, long long hi,
-               long long &value, QString &error)
-{
-    if (!p.isSet(name))
-        return true;
-    bool ok = false;
-    const long long v = p.value(name).toLongLong(&ok);
-    if (!ok || v < lo || v > hi) {
-        error = QStringLiteral("--%1 '%2' must be a whole number from %3 to %4")
-                    .arg(name, p.value(name))
-                    .arg(lo)
-                    .arg(hi);
-        return false;
-    }
-    value = v;
-    return true;
-}
-
-bool realOption(const QCommandLineParser &p, const QString &name, double lo, double hi,
-                double &value, QString &error)
-{
-    if (!p.isSet(name))
-        return true;
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !(v > lo && v < hi)) {
-        error = QStringLiteral("--%1 '%2' must be a number between %3 and %4")
-                    .arg(name, p.value(name))
-                    .arg(lo)
-                    .arg(hi);
-        return false;
-    }
-    value = v;
-    return true;
-}
-
 /// Every `stride`-th pair, so training cost stays bounded (the windows hold many near-repeats).
 void decimate(const PairedSeries &all, Eigen::Index maxSamples, nn::MatrixXd &x, nn::MatrixXd &t)
 {
@@ -124,19 +88,16 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
         return false;
     }
     long long seed = 1, epochs = s.train.trainer == nn::Trainer::LevenbergMarquardt ? 1000 : 20000;
-    if (!intOption(p, QStringLiteral("seed"), 0, 4294967295LL, seed, error) ||
-        !intOption(p, QStringLiteral("epochs"), 0, 10000000, epochs, error) ||
-        !intOption(p, QStringLiteral("max-samples"), 10, 1000000, s.maxSamples, error) ||
-        !realOption(p, QStringLiteral("learning-rate"), 0.0, 1e3, s.train.learningRate, error) ||
-        !realOption(p, QStringLiteral("momentum"), -1.0, 1.0, s.train.momentum, error) ||
-        !realOption(p, QStringLiteral("regularization"), -1.0, 1.0, s.train.regularization, error))
+    if (!cli::intOption(p, QStringLiteral("seed"), 0, 4294967295LL, seed, error) ||
+        !cli::intOption(p, QStringLiteral("epochs"), 0, 10000000, epochs, error) ||
+        !cli::intOption(p, QStringLiteral("max-samples"), 10, 1000000, s.maxSamples, error) ||
+        !cli::realOption(p, QStringLiteral("learning-rate"), {0.0, 1e3, true, true},
+                         s.train.learningRate, error) ||
+        !cli::realOption(p, QStringLiteral("momentum"), {0.0, 1.0, false, true}, s.train.momentum,
+                         error) ||
+        !cli::realOption(p, QStringLiteral("regularization"), {0.0, 1.0, false, true},
+                         s.train.regularization, error))
         return false;
-    for (const auto &[name, value] : {std::pair{QStringLiteral("momentum"), s.train.momentum},
-                                      {QStringLiteral("regularization"), s.train.regularization}})
-        if (value < 0.0) {
-            error = QStringLiteral("--%1 '%2' must be from 0 to below 1").arg(name, p.value(name));
-            return false;
-        }
     s.train.seed = static_cast<std::uint64_t>(seed);
     s.train.maxEpochs = static_cast<int>(epochs);
     s.quiet = p.isSet(QStringLiteral("quiet"));

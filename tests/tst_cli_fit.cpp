@@ -9,6 +9,7 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -260,6 +261,21 @@ TEST(CliFit, HelpVersionAndUsageErrors)
     r = runCli({"fit", "x.json", "--model", "cubic"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("unknown --model 'cubic'"), std::string::npos);
+    // Numeric options: the value, its range and whether an end is included, named.
+    const std::string out = scratchDir() + "/never";
+    for (const auto &[args, message] :
+         std::vector<std::pair<std::vector<std::string>, std::string>>{
+             {{"--seed", "1.5"}, "--seed '1.5' must be a whole number from 0 to 4294967295"},
+             {{"--noise", "nan"}, "--noise 'nan' must be a number from 0 to 10000"},
+             {{"--rate", "5"}, "--rate '5' must be a number from 10 to 10000"},
+             {{"--wobble", "ten"}, "--wobble 'ten' must be a number from 0 to 10"}}) {
+        std::vector<std::string> full{"simulate", "--out", out};
+        full.insert(full.end(), args.begin(), args.end());
+        r = runCli(full);
+        EXPECT_EQ(r.exitCode, 2) << message;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    }
     r = runCli({"frobnicate"});
     EXPECT_EQ(r.exitCode, 2);
     r = runCli({"plan"});
