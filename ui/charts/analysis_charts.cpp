@@ -27,24 +27,6 @@ class AnalysisChartText
 const QColor kAxisColours[3] = {QColor(0xd6, 0x45, 0x3d), QColor(0x3a, 0x9a, 0x4a),
                                 QColor(0x3d, 0x6f, 0xd6)};
 
-/// The look of charts.cpp's charts (title, left-to-right, no animation, legend below).
-std::unique_ptr<QChart> styledChart(const QString &title)
-{
-    auto chart = std::make_unique<QChart>();
-    chart->setTitle(title);
-    chart->setLayoutDirection(Qt::LeftToRight);
-    chart->setAnimationOptions(QChart::NoAnimation);
-    chart->setBackgroundRoundness(0);
-    chart->layout()->setContentsMargins(0, 0, 0, 0);
-    chart->legend()->setAlignment(Qt::AlignBottom);
-    return chart;
-}
-
-QString axisLetter(int axis)
-{
-    return QString(QLatin1Char(static_cast<char>('x' + axis)));
-}
-
 void attachAll(QChart &chart, QAbstractAxis *x, QAbstractAxis *y)
 {
     chart.addAxis(x, Qt::AlignBottom);

@@ -28,9 +28,11 @@ const QColor kSlide(0x3d, 0x8b, 0xe5);
 const QColor kStatic(0x4c, 0xbf, 0x5a);
 const QColor kFlagged(0xe5, 0x53, 0x3d);
 
-QChart *newChart(const QString &title)
+} // namespace
+
+std::unique_ptr<QChart> styledChart(const QString &title)
 {
-    auto *chart = new QChart;
+    auto chart = std::make_unique<QChart>();
     chart->setTitle(title);
     chart->setLayoutDirection(Qt::LeftToRight);
     chart->setAnimationOptions(QChart::NoAnimation);
@@ -40,12 +42,10 @@ QChart *newChart(const QString &title)
     return chart;
 }
 
-QString axisName(int axis)
+QString axisLetter(int axis)
 {
     return QString(QLatin1Char(static_cast<char>('x' + axis)));
 }
-
-} // namespace
 
 std::vector<TrialResidualBar> trialResidualBars(const FitResult &fit)
 {
@@ -60,10 +60,10 @@ std::vector<TrialResidualBar> trialResidualBars(const FitResult &fit)
 std::unique_ptr<QChart> trialResidualChart(const std::vector<TrialResidualBar> &bars,
                                            double flagThreshold)
 {
-    std::unique_ptr<QChart> chart(
-        newChart(bars.empty() ? ChartText::tr("Residual per trial: no trial was used")
-                              : ChartText::tr("Normalised residual per trial (%1σ flags a trial)")
-                                    .arg(QLocale().toString(flagThreshold, 'g', 3))));
+    std::unique_ptr<QChart> chart(styledChart(
+        bars.empty() ? ChartText::tr("Residual per trial: no trial was used")
+                     : ChartText::tr("Normalised residual per trial (%1σ flags a trial)")
+                           .arg(QLocale().toString(flagThreshold, 'g', 3))));
     auto *slide = new QBarSet(ChartText::tr("slide"));
     auto *still = new QBarSet(ChartText::tr("static"));
     auto *flagged = new QBarSet(ChartText::tr("flagged"));
@@ -144,7 +144,7 @@ std::unique_ptr<QChart> verificationOverlayChart(int axis, const std::vector<dou
                                                  int maxPoints)
 {
     std::unique_ptr<QChart> chart(
-        newChart(ChartText::tr("Verification run, axis %1").arg(axisName(axis))));
+        styledChart(ChartText::tr("Verification run, axis %1").arg(axisLetter(axis))));
     const QColor colours[] = {QColor(0x30, 0x30, 0x30), kSlide, kFlagged, kStatic};
     double lo = INFINITY, hi = -INFINITY;
     for (std::size_t c = 0; c < curves.size(); ++c) {
@@ -166,7 +166,7 @@ std::unique_ptr<QChart> verificationOverlayChart(int axis, const std::vector<dou
     if (!t.empty())
         x->setRange(t.front(), t.back() > t.front() ? t.back() : t.front() + 1.0);
     auto *y = new QValueAxis;
-    y->setTitleText(ChartText::tr("f%1 (m/s²)").arg(axisName(axis)));
+    y->setTitleText(ChartText::tr("f%1 (m/s²)").arg(axisLetter(axis)));
     if (lo <= hi) {
         const double pad = std::max(0.05 * (hi - lo), 1e-3);
         y->setRange(lo - pad, hi + pad);

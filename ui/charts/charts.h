@@ -26,6 +26,14 @@ struct TrialResidualBar
     double normalised = 0.0;
 };
 
+/// A new chart with the look every AccelCal chart shares: the title, left-to-right even in a
+/// right-to-left language (axes and curves read the same way), no animation, square corners, no
+/// margins, the legend below.
+std::unique_ptr<QChart> styledChart(const QString &title);
+
+/// "x", "y", "z" for axis 0, 1, 2.
+QString axisLetter(int axis);
+
 /// The bars of a fit: every used trial, in the fit's order (rejected trials have no residual).
 std::vector<TrialResidualBar> trialResidualBars(const FitResult &fit);
 
