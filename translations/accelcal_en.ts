@@ -2019,6 +2019,10 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>&amp;Hidden layers:</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2036,6 +2040,10 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>&amp;Max samples:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Regularization ρ:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

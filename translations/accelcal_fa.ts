@@ -2022,6 +2022,10 @@ rejected %1: %2</source>
         <translation>از هر k نمونهٔ میز یکی استفاده می‌شود تا حداکثر همین تعداد به کار رود.</translation>
     </message>
     <message>
+        <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>
+        <translation>کاهش وزن ρ: آموزش مقدار (1 − ρ)·MSE + ρ·میانگین مربع وزن‌ها را کمینه می‌کند تا شبکه بین آزمایش‌های میز هموار بماند. 0: همان MSE ساده.</translation>
+    </message>
+    <message>
         <source>&amp;Hidden layers:</source>
         <translation>&amp;لایه‌های پنهان:</translation>
     </message>
@@ -2040,6 +2044,10 @@ rejected %1: %2</source>
     <message>
         <source>&amp;Max samples:</source>
         <translation>&amp;حداکثر نمونه‌ها:</translation>
+    </message>
+    <message>
+        <source>&amp;Regularization ρ:</source>
+        <translation>&amp;منظم‌سازی ρ:</translation>
     </message>
     <message>
         <source>&amp;Train</source>
