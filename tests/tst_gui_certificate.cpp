@@ -95,7 +95,17 @@ void chooseFile(const QString &file, DialogSeen &seen)
         seen.opened = true;
         seen.folder = d->directory().absolutePath();
         seen.suggested = d->selectedFiles().value(0);
-        d->selectFile(file);
+        // The dialog lists its folder asynchronously and may reselect its suggestion meanwhile:
+        // choose until the choice holds, then Save.
+        const bool chosen = waitFor(
+            [&] {
+                if (d->selectedFiles().value(0) == file)
+                    return true;
+                d->selectFile(file);
+                return false;
+            },
+            10000);
+        EXPECT_TRUE(chosen) << d->selectedFiles().value(0).toStdString();
         static_cast<QDialog *>(d)->accept(); // QFileDialog::accept, as the Save button
     });
 }

@@ -13,9 +13,16 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
+
+/// GoogleTest prints QStrings as text (found by argument-dependent lookup: QString is global).
+inline void PrintTo(const QString &s, std::ostream *os)
+{
+    *os << '"' << s.toStdString() << '"';
+}
 
 namespace accelcal::guitest {
 
