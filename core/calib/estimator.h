@@ -7,10 +7,12 @@
 /// information: a parameter combination whose 1σ would exceed `determinationTolMps2` (its effect
 /// on f at 1 g, m/s²) is undetermined and is named in words.
 
+#include "core/calib/noise_model.h"
 #include "core/calib/normalization.h"
 #include "core/model/session.h"
 #include "core/signal/segment.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,9 @@ struct FitOptions
     double determinationRatio = 3.0;
     double flagThreshold = 3.0; ///< normalised residual above which a trial is flagged
     SegmentOptions segment;
+    /// The sensor's noise from its Allan deviation (noise_model.h), raw units. When set, the σ
+    /// of every rest mean and integral comes from it instead of each rest's sample variance.
+    std::optional<NoiseModel> noise;
 };
 
 struct TrialFit

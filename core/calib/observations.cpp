@@ -77,7 +77,7 @@ TrialObservation observeTrial(const SampleSeries &samples, const Segmentation &s
     return o;
 }
 
-RowBlock buildRows(const TrialObservation &o, const NoiseModel &nm)
+RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
 {
     const Eigen::Index m = o.slide ? 9 : 3;
     RowBlock rb;
@@ -93,7 +93,9 @@ RowBlock buildRows(const TrialObservation &o, const NoiseModel &nm)
     const Mat3 cMean = sn / o.restCount; // covariance of the rest-mean noise
     const double sp2 = nm.placementSigmaRad * nm.placementSigmaRad;
     const Mat3 Ps = skew(ug);
-    rb.C.block<3, 3>(0, 0) = cMean + sp2 * Ps * Ps.transpose() +
+    const Vec3 fl = o.restMeanFloorRaw;
+    const Mat3 cFloor = nm.jacobian * fl.cwiseProduct(fl).asDiagonal() * nm.jacobian.transpose();
+    rb.C.block<3, 3>(0, 0) = cMean + cFloor + sp2 * Ps * Ps.transpose() +
                              nm.staticModelSigma * nm.staticModelSigma * Mat3::Identity();
     if (o.slide) {
         const Vec3 uL = o.R.transpose() * Vec3(o.distanceM, 0.0, 0.0);

@@ -31,14 +31,18 @@ struct TrialObservation
     double WV = 0.0, WD = 0.0;                        ///< Σw_V = τ, Σw_D ≈ τ²/2
     Vec3 restMeanRaw = Vec3::Zero();                  ///< raw rest mean (to evaluate ∂f/∂E)
     Vec3 restSigmaRaw = Vec3::Zero();                 ///< raw per-sample noise, 1σ
-    double distanceM = 0.0;                           ///< caliper reading, m
+    /// Bias floor of the rest mean (raw units, 1σ; 0 without a NoiseModel): enters the static
+    /// rows only, as it is constant over the trial and cancels in the integrals of Δφ.
+    Vec3 restMeanFloorRaw = Vec3::Zero();
+    double distanceM = 0.0; ///< caliper reading, m
 };
 
 /// Builds the observation of one segmented trial.
 TrialObservation observeTrial(const SampleSeries &samples, const Segmentation &seg,
                               const Trial &trial, const Normalization &norm);
 
-struct NoiseModel
+/// How the rows of one trial are weighted (not to be confused with the sensor's NoiseModel).
+struct RowNoise
 {
     Mat3 jacobian = Mat3::Identity(); ///< ∂f/∂E (m/s² per raw unit) at the rest point
     double placementSigmaRad = 0.0;   ///< fixture placement error, 1σ per axis
@@ -57,7 +61,7 @@ struct RowBlock
     Eigen::MatrixXd C;
 };
 
-RowBlock buildRows(const TrialObservation &obs, const NoiseModel &noise);
+RowBlock buildRows(const TrialObservation &obs, const RowNoise &noise);
 
 /// A predicted observation for planning: an ideal sensor (f = g·u) in placement `R`, with
 /// per-sample noise `sigmaG` (in g), sampled at `rateHz`; a slide of `distanceMm` over

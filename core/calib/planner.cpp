@@ -26,7 +26,7 @@ Eigen::MatrixXd predictedInformation(const PlannedTrial &t, double noiseG, doubl
     const TrialObservation o =
         syntheticObservation(t.placement.R, t.kind == TrialKind::Slide, t.distanceMm, t.durationS,
                              rateHz, noiseG, gravity);
-    NoiseModel nm;
+    RowNoise nm;
     nm.jacobian = Mat3::Identity() * gravity; // ideal sensor in normalised units: f = g·u
     nm.placementSigmaRad = std::max(placementDeg, 1e-3) * 3.14159265358979323846 / 180.0;
     nm.gravity = gravity;

@@ -1,0 +1,231 @@
+// Joint mode (norm rows + slides + orientation rows with a stated prior, core/calib/joint.h) on
+// simulated sessions with known truth: every comparison is against the simulator's true sensor.
+#include "core/calib/joint.h"
+#include "core/calib/plan.h"
+#include "core/sim/session_sim.h"
+#include "core/sim/virtual_sensor.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace accelcal;
+
+namespace {
+
+sim::SessionSimOptions linearSensorWithPlacementError(double deg)
+{
+    sim::SessionSimOptions o;
+    o.truth.quadratic = false;
+    o.bench.placementErrorDeg = deg;
+    o.bench.wobbleDeg = 0.02;
+    o.bench.caliperSigmaMm = 0.02;
+    return o;
+}
+
+/// Unit directions, a Fibonacci lattice (independent of maxChangeOnSphere's).
+std::vector<Vec3> directions(int n)
+{
+    std::vector<Vec3> out;
+    for (int i = 0; i < n; ++i) {
+        const double z = 1.0 - 2.0 * (i + 0.5) / n;
+        const double rho = std::sqrt(1.0 - z * z);
+        out.emplace_back(rho * std::cos(2.399963 * i), rho * std::sin(2.399963 * i), z);
+    }
+    return out;
+}
+
+/// Largest error of the calibrated output against the truth over the true 1 g sphere, m/s²:
+/// full (frame included) and of the norm only (what no orientation can fix or spoil).
+struct SphereError
+{
+    double full = 0.0;
+    double norm = 0.0;
+};
+
+SphereError sphereError(const SensorModel &m, const sim::SimulatedSession &s)
+{
+    const sim::VirtualSensor truth(s.truth, 1);
+    SphereError e;
+    for (const Vec3 &u : directions(300)) {
+        const Vec3 f = s.info.gravity * u;
+        const Vec3 raw = truth.rawExact(f);
+        e.full = std::max(e.full, (m.apply(raw) - f).norm());
+        e.norm = std::max(e.norm, std::abs(m.apply(raw).norm() - s.info.gravity));
+    }
+    return e;
+}
+
+JointOptions jointOptions(double priorDeg, ModelChoice model = ModelChoice::Linear)
+{
+    JointOptions jo;
+    jo.fixturePrecisionDeg = priorDeg;
+    jo.fit.model = model;
+    return jo;
+}
+
+FitResult plainFit(const sim::SimulatedSession &s, double priorDeg)
+{
+    FitOptions fo;
+    fo.fixturePrecisionDeg = priorDeg;
+    fo.model = ModelChoice::Linear;
+    return fitSession(s.info, s.samples, fo);
+}
+
+bool names(const FitResult &f, const std::string &what)
+{
+    for (const Undetermined &u : f.undetermined)
+        if (u.what.find(what) != std::string::npos)
+            return true;
+    return false;
+}
+
+std::vector<PlannedTrial> staticOnly()
+{
+    std::vector<PlannedTrial> plan = recommendedPlan();
+    for (PlannedTrial &t : plan)
+        t.kind = TrialKind::Static;
+    return plan;
+}
+
+} // namespace
+
+TEST(Joint, NoiseFreeLinearSensorIsRecoveredExactly)
+{
+    sim::SessionSimOptions o = sim::noiseFreeOptions();
+    o.truth.quadratic = false;
+    const auto s = sim::simulateSession(recommendedPlan(), o, 31);
+    const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.1));
+    ASSERT_TRUE(j.fit.determined) << j.fit.refusal;
+    EXPECT_TRUE(j.converged);
+    EXPECT_LT(sphereError(j.fit.model, s).full, 1e-8);
+    EXPECT_LT((j.fit.model.T() - s.truth.model.T()).cwiseAbs().maxCoeff(),
+              1e-9 * s.truth.model.T().cwiseAbs().maxCoeff());
+    EXPECT_EQ(j.normRows, 60);
+    EXPECT_EQ(j.slideRows, 4 * 48);
+    EXPECT_EQ(j.orientationRows, 2 * 60 + 2 * 48);
+}
+
+TEST(Joint, NoiseFreeQuadraticSensorIsRecoveredOnAPlanThatDeterminesIt)
+{
+    sim::SessionSimOptions o = sim::noiseFreeOptions();
+    o.bench.rateHz = 400.0;
+    const auto s = sim::simulateSession(dynamicPlan(), o, 32);
+    const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.1, ModelChoice::Auto));
+    ASSERT_TRUE(j.fit.determined) << j.fit.refusal;
+    EXPECT_EQ(j.fit.variant, ModelVariant::Quadratic);
+    EXPECT_LT(sphereError(j.fit.model, s).full, 1e-6);
+}
+
+TEST(Joint, UnderStatedPriorBiasesThePlainFitAndMuchLessTheJointFit)
+{
+    // True placement errors 0.5° per axis, stated as 0.05°. Measured (seeds 1–3): rotation-free
+    // error on the 1 g sphere plain 2.4e-2 / 2.5e-3 / 1.6e-3 m/s², joint ≈ 1e-4.
+    double plainFull = 0.0, jointFull = 0.0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+        const auto s =
+            sim::simulateSession(recommendedPlan(), linearSensorWithPlacementError(0.5), seed);
+        const FitResult plain = plainFit(s, 0.05);
+        const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.05));
+        ASSERT_TRUE(plain.determined && j.fit.determined) << j.fit.refusal;
+        const SphereError ep = sphereError(plain.model, s), ej = sphereError(j.fit.model, s);
+        EXPECT_LT(ej.norm, 0.2 * ep.norm) << "seed " << seed;
+        EXPECT_LT(ej.norm, 4e-4) << "seed " << seed;
+        plainFull += ep.full;
+        jointFull += ej.full;
+        // The table shows it: refits with the prior scaled move parameters by several σ.
+        EXPECT_TRUE(j.sensitivity.strong) << j.sensitivity.sentence;
+        EXPECT_NE(j.sensitivity.sentence.find("depends strongly"), std::string::npos);
+    }
+    // The frame itself is only as good as the fixture (≈ 0.5°/√60 · g ≈ 0.01 m/s²) for both.
+    EXPECT_LT(jointFull, plainFull);
+}
+
+TEST(Joint, RightPriorShowsWeakDependenceAndNoSecondOrderBias)
+{
+    for (std::uint64_t seed : {1, 2}) {
+        const auto s =
+            sim::simulateSession(recommendedPlan(), linearSensorWithPlacementError(0.5), seed);
+        const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.5));
+        ASSERT_TRUE(j.fit.determined) << j.fit.refusal;
+        EXPECT_FALSE(j.sensitivity.strong) << j.sensitivity.sentence;
+        EXPECT_NE(j.sensitivity.sentence.find("depends weakly"), std::string::npos);
+        ASSERT_EQ(j.sensitivity.rows.size(), 5u);
+        for (const PriorSensitivityRow &r : j.sensitivity.rows) {
+            EXPECT_TRUE(r.determined) << r.label << ": " << r.note;
+            EXPECT_LT(r.maxParameterChangeSigma, 1.0) << r.label;
+        }
+        EXPECT_EQ(j.sensitivity.rows.back().label, "no orientation rows");
+        // The plain fit's along-gravity row reads g·cos θ for a tilt θ: a scale bias of
+        // ≈ σ_p² (7.6e-5 relative) that the norm rows, linearised at the measured direction, avoid.
+        const SphereError ep = sphereError(plainFit(s, 0.5).model, s);
+        const SphereError ej = sphereError(j.fit.model, s);
+        EXPECT_LT(ej.norm, 0.25 * ep.norm) << "seed " << seed;
+        EXPECT_GT(ep.norm, 5e-4);
+    }
+}
+
+TEST(Joint, NormRowsOnlyRefuseTheQuadraticModelAndNameTheFrame)
+{
+    const auto s = sim::simulateSession(staticOnly(), linearSensorWithPlacementError(0.1), 33);
+    JointOptions jo = jointOptions(0.1, ModelChoice::Quadratic);
+    jo.orientationRows = false;
+    const JointResult q = fitJoint(s.info, s.samples, {}, jo);
+    EXPECT_FALSE(q.fit.determined);
+    EXPECT_TRUE(names(q.fit, "norm-preserving deformations")) << q.fit.refusal;
+    EXPECT_NE(q.fit.refusal.find("norm-preserving"), std::string::npos) << q.fit.refusal;
+    // The linear model is determined up to the output frame, which norms cannot see.
+    jo.fit.model = ModelChoice::Linear;
+    const JointResult l = fitJoint(s.info, s.samples, {}, jo);
+    EXPECT_FALSE(l.fit.determined);
+    EXPECT_TRUE(names(l.fit, "orientation of the output frame")) << l.fit.refusal;
+    EXPECT_FALSE(names(l.fit, "norm-preserving"));
+}
+
+TEST(Joint, OnePlacementSaysWhatIsUndetermined)
+{
+    const auto s = sim::simulateSession(oneRailPlan(), linearSensorWithPlacementError(0.1), 34);
+    const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.1));
+    EXPECT_FALSE(j.fit.determined);
+    ASSERT_FALSE(j.fit.undetermined.empty());
+    EXPECT_TRUE(names(j.fit, "T and b")) << j.fit.refusal;
+    EXPECT_NE(j.fit.refusal.find("not determined"), std::string::npos);
+}
+
+TEST(Joint, ExtraPosesDetermineWhatOnePlacementCannot)
+{
+    // One rail placement plus 24 orientation-free poses of the same sensor (an independent
+    // recording): the poses' norm rows fix scale, bias and non-orthogonality; the one
+    // placement's orientation rows fix the frame to the fixture's precision.
+    auto o = linearSensorWithPlacementError(0.1);
+    const auto s = sim::simulateSession(oneRailPlan(), o, 35);
+    sim::VirtualSensor sensor(s.truth, 99);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<RestPose> poses;
+    for (int k = 0; k < 24; ++k) {
+        const Vec3 u = Vec3(n(rng), n(rng), n(rng)).normalized();
+        Vec3 sum = Vec3::Zero();
+        for (int i = 0; i < 300; ++i)
+            sum += sensor.raw(s.info.gravity * u);
+        poses.push_back({sum / 300.0, s.truth.noiseSigma, 300.0, 100.0});
+    }
+    const JointResult j = fitJoint(s.info, s.samples, poses, jointOptions(0.1));
+    ASSERT_TRUE(j.fit.determined) << j.fit.refusal;
+    EXPECT_EQ(j.poses, 24);
+    EXPECT_EQ(j.normRows, 6 + 24);
+    const SphereError e = sphereError(j.fit.model, s);
+    EXPECT_LT(e.norm, 2e-3);
+    EXPECT_LT(e.full, 0.05); // one placement: the frame to ≈ 0.1° · g
+}
+
+TEST(Joint, SphereChangeOfAModelAgainstItselfIsZeroAndSeesAScaleChange)
+{
+    SensorModel m = SensorModel::ideal(16384.0, 9.80665);
+    EXPECT_EQ(maxChangeOnSphere(m, m, 9.80665), 0.0);
+    SensorModel scaled = m;
+    scaled.theta *= 1.001;
+    EXPECT_NEAR(maxChangeOnSphere(scaled, m, 9.80665), 9.80665e-3, 1e-9);
+}
