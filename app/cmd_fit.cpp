@@ -1,16 +1,23 @@
-// accelcal fit: slide + static calibration of a session (DESIGN §2).
+// accelcal fit: slide + static calibration of a session (DESIGN §2); with --joint, the joint
+// mode for uncertain fixtures (core/calib/joint.h): the same session, the same summary, JSON and
+// exit codes, so it is a mode of this verb rather than a verb of its own.
 #include "app/cli.h"
 #include "core/calib/estimator.h"
+#include "core/calib/joint.h"
 #include "core/calib/planner.h"
+#include "core/calib/static_intervals.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/json_util.h"
+#include "core/formats/noise_json.h"
 #include "core/formats/session_json.h"
+#include "core/io/samples_csv.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 
 #include <cmath>
+#include <optional>
 
 using namespace accelcal;
 
@@ -160,9 +167,10 @@ QString nextPlacements(const FitResult &f, const LoadedSession &s)
     return t;
 }
 
-int run(const QStringList &args)
+const QString kVerb = QStringLiteral("fit");
+
+void addOptions(QCommandLineParser &p)
 {
-    QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral("Fit the calibration model to a session's trials."));
     p.addPositionalArgument(QStringLiteral("SESSION"), QStringLiteral("Session manifest (JSON)."));
     p.addOptions({
@@ -177,75 +185,200 @@ int run(const QStringList &args)
         {QStringLiteral("caliper-resolution"), QStringLiteral("Caliper 1σ in mm (default 0.02)."),
          QStringLiteral("MM")},
         {QStringLiteral("fixture-precision"),
-         QStringLiteral("Placement precision in degrees (default: estimated from the data)."),
+         QStringLiteral("Placement precision in degrees (default: estimated from the data; with "
+                        "--joint the stated prior, default 0.1)."),
          QStringLiteral("DEG")},
+        {QStringLiteral("joint"),
+         QStringLiteral("Joint mode: gravity-norm rows at every rest, slide magnitudes, and "
+                        "orientation rows with the fixture prior; prints the prior sensitivity.")},
+        {QStringLiteral("poses"),
+         QStringLiteral("With --joint: extra orientation-free static poses, the static intervals "
+                        "of this recording (same sensor, raw units)."),
+         QStringLiteral("SAMPLES.csv")},
+        {QStringLiteral("poses-init-static"),
+         QStringLiteral("Initial rest of the --poses recording in s (default 50)."),
+         QStringLiteral("S")},
+        {QStringLiteral("noise"),
+         QStringLiteral("Noise model from accelcal noise --json (raw units): rest-mean and "
+                        "integral σ from it instead of each rest's sample variance."),
+         QStringLiteral("NOISE.json")},
     });
-    int code = 0;
-    if (!cli::parseArgs(p, QStringLiteral("fit"), args, code))
-        return code;
-    const QString verb = QStringLiteral("fit");
-    if (p.positionalArguments().size() != 1)
-        return cli::fail(verb,
-                         QStringLiteral("expected one SESSION.json (see accelcal fit --help)"),
-                         cli::BadInput);
+}
+
+struct Request
+{
     FitOptions opt;
+    bool joint = false;
+    bool priorGiven = false;
+    double priorDeg = 0.1;
+    QString poses;
+    double posesInitStatic = 50.0;
+    std::optional<NoiseModel> noise;
+};
+
+bool readNumber(const QCommandLineParser &p, const QString &name, double lo, double hi,
+                const QString &what, double &out, QString &error)
+{
+    if (!p.isSet(name))
+        return true;
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    if (!ok || !(v >= lo && v < hi)) {
+        error = QStringLiteral("--%1 must be %2, got \"%3\"").arg(name, what, p.value(name));
+        return false;
+    }
+    out = v;
+    return true;
+}
+
+bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
+{
     const QString model = p.value(QStringLiteral("model"));
     if (model.isEmpty() || model == QLatin1String("auto"))
-        opt.model = ModelChoice::Auto;
+        r.opt.model = ModelChoice::Auto;
     else if (model == QLatin1String("linear"))
-        opt.model = ModelChoice::Linear;
+        r.opt.model = ModelChoice::Linear;
     else if (model == QLatin1String("quadratic"))
-        opt.model = ModelChoice::Quadratic;
-    else
-        return cli::fail(
-            verb,
-            QStringLiteral("unknown --model '%1' (expected auto, linear or quadratic)").arg(model),
-            cli::BadInput);
-    opt.robust = p.isSet(QStringLiteral("robust"));
-    bool ok = true;
-    if (p.isSet(QStringLiteral("caliper-resolution"))) {
-        opt.caliperSigmaMm = p.value(QStringLiteral("caliper-resolution")).toDouble(&ok);
-        if (!ok || !(opt.caliperSigmaMm > 0.0 && opt.caliperSigmaMm < 10.0))
-            return cli::fail(
-                verb,
-                QStringLiteral("--caliper-resolution must be a number of mm between 0 and 10"),
-                cli::BadInput);
+        r.opt.model = ModelChoice::Quadratic;
+    else {
+        error =
+            QStringLiteral("unknown --model '%1' (expected auto, linear or quadratic)").arg(model);
+        return false;
     }
-    if (p.isSet(QStringLiteral("fixture-precision"))) {
-        opt.fixturePrecisionDeg = p.value(QStringLiteral("fixture-precision")).toDouble(&ok);
-        if (!ok || !(opt.fixturePrecisionDeg >= 0.0 && opt.fixturePrecisionDeg < 10.0))
-            return cli::fail(
-                verb,
-                QStringLiteral("--fixture-precision must be a number of degrees from 0 to 10"),
-                cli::BadInput);
+    r.opt.robust = p.isSet(QStringLiteral("robust"));
+    r.joint = p.isSet(QStringLiteral("joint"));
+    if (!readNumber(p, QStringLiteral("caliper-resolution"), 1e-300, 10.0,
+                    QStringLiteral("a number of mm between 0 and 10"), r.opt.caliperSigmaMm, error))
+        return false;
+    if (r.joint) {
+        r.priorGiven = p.isSet(QStringLiteral("fixture-precision"));
+        if (!readNumber(p, QStringLiteral("fixture-precision"), 1e-6, 10.0,
+                        QStringLiteral("a prior in degrees, above 0 and below 10"), r.priorDeg,
+                        error))
+            return false;
+    } else if (!readNumber(p, QStringLiteral("fixture-precision"), 0.0, 10.0,
+                           QStringLiteral("a number of degrees from 0 to 10"),
+                           r.opt.fixturePrecisionDeg, error)) {
+        return false;
     }
-    LoadedSession s;
-    try {
-        s = loadSession(p.positionalArguments().front());
-    } catch (const InputError &e) {
-        return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
-    }
-    for (const std::string &n : s.notes)
-        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
-    const FitResult f = fitSession(s.info, s.samples, opt);
+    for (const char *name : {"poses", "poses-init-static"})
+        if (!r.joint && p.isSet(QLatin1String(name))) {
+            error = QStringLiteral("--%1 needs --joint").arg(QLatin1String(name));
+            return false;
+        }
+    r.poses = p.value(QStringLiteral("poses"));
+    return readNumber(p, QStringLiteral("poses-init-static"), 1e-3, 1e6,
+                      QStringLiteral("a duration in s above 0"), r.posesInitStatic, error);
+}
+
+std::vector<RestPose> readPoses(const Request &r)
+{
+    if (r.poses.isEmpty())
+        return {};
+    const CsvReadResult csv = readSamplesCsv(r.poses.toStdString());
+    for (const std::string &n : csv.notes)
+        cli::err(QStringLiteral("note: %1: %2\n").arg(r.poses, QString::fromStdString(n)));
+    StaticDetectionSettings ds;
+    ds.initStaticSeconds = r.posesInitStatic;
+    const StaticDetection det = detectStaticIntervals(csv.samples, ds);
+    cli::err(
+        QStringLiteral("note: %1: %2 static poses found\n").arg(r.poses).arg(det.intervals.size()));
+    return posesFromIntervals(det.intervals, det.samplePeriod);
+}
+
+int finish(const QCommandLineParser &p, const FitResult &f, const CoefficientsFile *c,
+           const QString &text, const QJsonObject &extra)
+{
     // Export before printing, so that a closed stdout (`| head`) cannot lose the file.
-    if (f.determined && p.isSet(QStringLiteral("output"))) {
-        const CoefficientsFile c = coefficientsFromFit(f, s.info);
+    if (f.determined && c && p.isSet(QStringLiteral("output"))) {
         QString error;
-        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), c, error))
-            return cli::fail(verb, error, cli::Failure);
+        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *c, error))
+            return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o = resultJson(f);
-        if (f.determined)
-            o[QStringLiteral("coefficients")] = toJson(coefficientsFromFit(f, s.info));
+        if (f.determined && c)
+            o[QStringLiteral("coefficients")] = toJson(*c);
+        for (auto it = extra.begin(); it != extra.end(); ++it)
+            o[it.key()] = it.value();
         cli::out(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
     } else {
-        cli::out(summary(f) + nextPlacements(f, s));
+        cli::out(text);
     }
     if (!f.determined)
         return f.usedTrials < 2 ? cli::BadInput : cli::NotDetermined;
     return cli::Ok;
+}
+
+int runJoint(const QCommandLineParser &p, const Request &r, const LoadedSession &s)
+{
+    JointOptions jo;
+    jo.fit = r.opt;
+    jo.fixturePrecisionDeg = r.priorDeg;
+    if (!r.priorGiven)
+        cli::err(QStringLiteral("note: no --fixture-precision given: a prior of %1° assumed\n")
+                     .arg(r.priorDeg));
+    const std::vector<RestPose> poses = readPoses(r);
+    const JointResult j = fitJoint(s.info, s.samples, poses, jo);
+    CoefficientsFile c;
+    if (j.fit.determined) {
+        c = coefficientsFromJointFit(j, s.info);
+        if (r.noise)
+            c.fit[QStringLiteral("noise_model")] = noiseModelJson(*r.noise);
+    }
+    QString text = summary(j.fit);
+    if (!j.sensitivity.rows.empty())
+        text += QStringLiteral("dependence on the fixture prior (refits against the stated "
+                               "%1°):\n")
+                    .arg(r.priorDeg) +
+                QString::fromStdString(formatSensitivityTable(j.sensitivity));
+    text += nextPlacements(j.fit, s);
+    QJsonObject extra;
+    if (j.fit.determined)
+        extra[QStringLiteral("joint")] = jointFitInfoJson(j);
+    return finish(p, j.fit, j.fit.determined ? &c : nullptr, text, extra);
+}
+
+int runPlain(const QCommandLineParser &p, const Request &r, const LoadedSession &s)
+{
+    const FitResult f = fitSession(s.info, s.samples, r.opt);
+    CoefficientsFile c;
+    if (f.determined) {
+        c = coefficientsFromFit(f, s.info);
+        if (r.noise)
+            c.fit[QStringLiteral("noise_model")] = noiseModelJson(*r.noise);
+    }
+    return finish(p, f, f.determined ? &c : nullptr, summary(f) + nextPlacements(f, s), {});
+}
+
+int run(const QStringList &args)
+{
+    QCommandLineParser p;
+    addOptions(p);
+    int code = 0;
+    if (!cli::parseArgs(p, kVerb, args, code))
+        return code;
+    if (p.positionalArguments().size() != 1)
+        return cli::fail(kVerb,
+                         QStringLiteral("expected one SESSION.json (see accelcal fit --help)"),
+                         cli::BadInput);
+    Request r;
+    QString error;
+    if (!readRequest(p, r, error))
+        return cli::fail(kVerb, error, cli::BadInput);
+    LoadedSession s;
+    try {
+        if (p.isSet(QStringLiteral("noise"))) {
+            r.noise = readNoiseModelFile(p.value(QStringLiteral("noise")));
+            r.opt.noise = r.noise;
+        }
+        s = loadSession(p.positionalArguments().front());
+        for (const std::string &n : s.notes)
+            cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+        return r.joint ? runJoint(p, r, s) : runPlain(p, r, s);
+    } catch (const InputError &e) {
+        return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
+    }
 }
 
 } // namespace

@@ -5,6 +5,8 @@
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"
 #include "core/formats/coefficients_json.h"
+#include "core/formats/fit_coefficients.h"
+#include "core/formats/noise_json.h"
 #include "core/io/samples_csv.h"
 #include "core/model/gravity.h"
 
@@ -15,6 +17,7 @@
 #include <QJsonArray>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 using namespace accelcal;
@@ -35,6 +38,7 @@ struct Options
     SelectionCriterion criterion = SelectionCriterion::CrossValidation;
     QString sensorId;
     QString units;
+    QString noiseFile;
 };
 
 QString num(double v, int precision = 6)
@@ -165,6 +169,10 @@ void addOptions(QCommandLineParser &p)
          QStringLiteral("ID")},
         {QStringLiteral("units"), QStringLiteral("Raw units (default counts)."),
          QStringLiteral("U"), QStringLiteral("counts")},
+        {QStringLiteral("noise"),
+         QStringLiteral("Noise model from accelcal noise --json (raw units): weight each pose "
+                        "by its rest-mean σ and take the uncertainties from it."),
+         QStringLiteral("NOISE.json")},
     });
 }
 
@@ -180,6 +188,7 @@ bool readOptions(const QCommandLineParser &p, Options &o, QString &error)
     o.sensorId = p.isSet(QStringLiteral("sensor-id")) ? p.value(QStringLiteral("sensor-id"))
                                                       : QFileInfo(o.input).completeBaseName();
     o.units = p.value(QStringLiteral("units"));
+    o.noiseFile = p.value(QStringLiteral("noise"));
     StaticDetectionSettings &d = o.detection;
     return resolveGravity(p, o, error) && resolveModel(p, o, error) &&
            numberOption(p, QStringLiteral("init-static"), d.initStaticSeconds, error) &&
@@ -258,12 +267,13 @@ void printParameters(const GravityNormFit &f, const Options &o)
                  .arg(skew(0, 1), skew(0, 2), skew(1, 2)));
 }
 
-QJsonObject fitInfo(const GravityNormFit &f, const StaticDetection &det, const Options &o)
+QJsonObject fitInfo(const GravityNormFit &f, const StaticDetection &det, const Options &o,
+                    const std::optional<NoiseModel> &noise)
 {
     QJsonArray intervals;
     for (const StaticInterval &iv : det.intervals)
         intervals.append(QJsonArray{iv.tBegin, iv.tEnd});
-    return QJsonObject{
+    QJsonObject info{
         {QStringLiteral("method"), QStringLiteral("gravity-norm")},
         {QStringLiteral("norm_model"), QString::fromStdString(toString(f.model))},
         {QStringLiteral("gauge"), QStringLiteral("upper-triangular T, positive diagonal")},
@@ -280,16 +290,22 @@ QJsonObject fitInfo(const GravityNormFit &f, const StaticDetection &det, const O
                                                 : QStringLiteral("cauchy"))},
         {QStringLiteral("static_intervals_s"), intervals},
     };
+    if (noise) {
+        info[QStringLiteral("noise_model")] = noiseModelJson(*noise);
+        info[QStringLiteral("chi2_per_dof")] = f.chi2PerDof;
+    }
+    return info;
 }
 
-int writeOutput(const GravityNormFit &f, const StaticDetection &det, const Options &o)
+int writeOutput(const GravityNormFit &f, const StaticDetection &det, const Options &o,
+                const std::optional<NoiseModel> &noise)
 {
     CoefficientsFile c;
     c.sensorId = o.sensorId;
     c.units = o.units;
     c.model = f.sensor;
     c.sigma = f.sigma;
-    c.fit = fitInfo(f, det, o);
+    c.fit = fitInfo(f, det, o, noise);
     c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
     c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
     QString error;
@@ -301,6 +317,9 @@ int writeOutput(const GravityNormFit &f, const StaticDetection &det, const Optio
 
 int runFit(const Options &o)
 {
+    std::optional<NoiseModel> noise;
+    if (!o.noiseFile.isEmpty())
+        noise = readNoiseModelFile(o.noiseFile);
     const CsvReadResult csv = readSamplesCsv(o.input.toStdString());
     for (const std::string &n : csv.notes)
         cli::out(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
@@ -312,6 +331,14 @@ int runFit(const Options &o)
     cli::out(QStringLiteral("gravity: %1 m/s^2, %2\n").arg(num(o.gravity, 8), o.gravitySource));
     GravityNormSettings s = o.fit;
     s.gravity = o.gravity;
+    if (noise) {
+        std::vector<double> counts;
+        for (const StaticInterval &iv : det.intervals)
+            counts.push_back(static_cast<double>(iv.count()));
+        s.poseSigma = poseNormSigmas(means, counts, *noise, 1.0 / det.samplePeriod, o.gravity);
+        cli::out(QStringLiteral("noise model: %1 (pose weights and uncertainties from it)\n")
+                     .arg(o.noiseFile));
+    }
     if (s.model == NormModel::Quadratic && !o.autoModel)
         return cli::fail(kVerb, QString::fromStdString(kQuadraticNormRefusal), cli::NotDetermined);
     if (o.autoModel) {
@@ -330,7 +357,12 @@ int runFit(const Options &o)
         return cli::fail(kVerb, QString::fromStdString(f.message), cli::Failure);
     cli::out(QStringLiteral("model: %1\n").arg(QString::fromStdString(toString(f.model))));
     printParameters(f, o);
-    return o.output.isEmpty() ? cli::Ok : writeOutput(f, det, o);
+    for (const std::string &n : f.notes)
+        cli::out(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
+    if (noise)
+        cli::out(
+            QStringLiteral("chi2/dof against the noise model: %1\n").arg(num(f.chi2PerDof, 3)));
+    return o.output.isEmpty() ? cli::Ok : writeOutput(f, det, o, noise);
 }
 
 int staticFit(const QStringList &args)

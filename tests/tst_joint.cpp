@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace accelcal;
@@ -135,6 +136,13 @@ TEST(Joint, UnderStatedPriorBiasesThePlainFitAndMuchLessTheJointFit)
         EXPECT_LT(ej.norm, 4e-4) << "seed " << seed;
         plainFull += ep.full;
         jointFull += ej.full;
+        std::printf("seed %d, placement 0.5°, prior 0.05°: error on the 1 g sphere, norm only: "
+                    "plain %.2g, joint %.2g m/s²; full: plain %.2g, joint %.2g m/s²\n",
+                    static_cast<int>(seed), ep.norm, ej.norm, ep.full, ej.full);
+        bool noted = false;
+        for (const std::string &n : j.fit.notes)
+            noted = noted || n.find("imply a fixture precision of about") != std::string::npos;
+        EXPECT_TRUE(noted);
         // The table shows it: refits with the prior scaled move parameters by several σ.
         EXPECT_TRUE(j.sensitivity.strong) << j.sensitivity.sentence;
         EXPECT_NE(j.sensitivity.sentence.find("depends strongly"), std::string::npos);
@@ -164,6 +172,10 @@ TEST(Joint, RightPriorShowsWeakDependenceAndNoSecondOrderBias)
         const SphereError ej = sphereError(j.fit.model, s);
         EXPECT_LT(ej.norm, 0.25 * ep.norm) << "seed " << seed;
         EXPECT_GT(ep.norm, 5e-4);
+        std::printf("seed %d, placement 0.5°, prior 0.5°: error on the 1 g sphere, norm only: "
+                    "plain %.2g, joint %.2g m/s²; full: plain %.2g, joint %.2g m/s²\n",
+                    static_cast<int>(seed), ep.norm, ej.norm, ep.full,
+                    sphereError(j.fit.model, s).full);
     }
 }
 

@@ -288,7 +288,8 @@ void fixSigns(const Problem &pb, VectorXd &th)
     th.tail<3>() = b;
 }
 
-void fillCovariance(const Problem &pb, const VectorXd &w, GravityNormFit &fit, double tol)
+void fillCovariance(const Problem &pb, const VectorXd &w, GravityNormFit &fit, double tol,
+                    bool weighted)
 {
     VectorXd r;
     MatrixXd J;
@@ -306,7 +307,22 @@ void fillCovariance(const Problem &pb, const VectorXd &w, GravityNormFit &fit, d
     }
     const auto n = static_cast<double>(r.size());
     const double dof = n - static_cast<double>(pb.dim());
-    const double s2 = weightedCost(r, w) / std::max(dof, 1.0);
+    double s2 = weightedCost(r, w) / std::max(dof, 1.0);
+    if (weighted) {
+        // σ from the noise model; scaled only when the residuals exceed what it predicts.
+        fit.chi2PerDof = s2;
+        const double tolRatio = 1.0 + 3.0 * std::sqrt(2.0 / std::max(dof, 1.0));
+        if (s2 > tolRatio) {
+            char note[200];
+            std::snprintf(note, sizeof note,
+                          "residuals are %.2fx larger than the noise model predicts "
+                          "(chi2/dof = %.2f): uncertainties scaled by sqrt(chi2/dof)",
+                          std::sqrt(s2), s2);
+            fit.notes.emplace_back(note);
+        } else {
+            s2 = 1.0;
+        }
+    }
     fit.covariance = s2 * (WJ.transpose() * WJ).inverse();
     fit.paramSigma = fit.covariance.diagonal().cwiseSqrt();
 }
@@ -341,9 +357,10 @@ double rawSpread(const std::vector<Vec3> &poses, const RawNormalisation &nz, dou
 }
 
 /// Runs LM, reweighting for a robust loss until the weights settle.
-int solve(const Problem &pb, RobustLoss loss, int maxIterations, VectorXd &th, VectorXd &w)
+int solve(const Problem &pb, RobustLoss loss, int maxIterations, const VectorXd &base, VectorXd &th,
+          VectorXd &w)
 {
-    w = VectorXd::Ones(static_cast<Eigen::Index>(pb.u.size()));
+    w = base;
     int total = 0;
     for (int outer = 0; outer < (loss == RobustLoss::None ? 1 : 30); ++outer) {
         const int it = levenbergMarquardt(pb, w, th, maxIterations);
@@ -353,7 +370,9 @@ int solve(const Problem &pb, RobustLoss loss, int maxIterations, VectorXd &th, V
         VectorXd r;
         MatrixXd J;
         pb.evaluate(th, r, J);
-        const VectorXd wNew = robustWeights(loss, r, 1e-9 * pb.g);
+        const VectorXd sq = base.cwiseSqrt();
+        const VectorXd wNew =
+            base.cwiseProduct(robustWeights(loss, r.cwiseProduct(sq), 1e-9 * pb.g * sq.minCoeff()));
         const double change = (wNew - w).cwiseAbs().maxCoeff();
         w = wNew;
         if (change < 1e-6)
@@ -363,6 +382,20 @@ int solve(const Problem &pb, RobustLoss loss, int maxIterations, VectorXd &th, V
 }
 
 } // namespace
+
+std::vector<double> poseNormSigmas(const std::vector<Vec3> &poseMeans,
+                                   const std::vector<double> &counts, const NoiseModel &noise,
+                                   double rateHz, double gravity)
+{
+    const RawNormalisation nz = RawNormalisation::fromPoses(poseMeans);
+    std::vector<double> out;
+    for (std::size_t i = 0; i < poseMeans.size(); ++i) {
+        const Vec3 n = (poseMeans[i] - nz.centre).normalized();
+        const Vec3 sm = noise.restMeanSigma(std::max(counts[i], 1.0), rateHz);
+        out.push_back(gravity / nz.scale * sm.cwiseProduct(n).norm());
+    }
+    return out;
+}
 
 GravityNormFit fitGravityNorm(const std::vector<Vec3> &poseMeans,
                               const GravityNormSettings &settings)
@@ -385,8 +418,20 @@ GravityNormFit fitGravityNorm(const std::vector<Vec3> &poseMeans,
     for (const Vec3 &m : poseMeans)
         pb.u.push_back(fit.normalisation.toUnit(m));
     VectorXd th = initialParameters(pb, settings.model);
+    VectorXd base = VectorXd::Ones(static_cast<Eigen::Index>(pb.u.size()));
+    const bool weighted = !settings.poseSigma.empty();
+    if (weighted) {
+        if (settings.poseSigma.size() != poseMeans.size()) {
+            fit.message = "gravity-norm fit: " + std::to_string(settings.poseSigma.size()) +
+                          " pose σ for " + std::to_string(poseMeans.size()) + " poses";
+            return fit;
+        }
+        for (std::size_t i = 0; i < poseMeans.size(); ++i)
+            base(static_cast<Eigen::Index>(i)) =
+                1.0 / std::pow(std::max(settings.poseSigma[i], 1e-12), 2);
+    }
     VectorXd w;
-    fit.iterations = solve(pb, settings.loss, settings.maxIterations, th, w);
+    fit.iterations = solve(pb, settings.loss, settings.maxIterations, base, th, w);
     fixSigns(pb, th);
     fit.params = th;
     fit.weights.assign(w.data(), w.data() + w.size());
@@ -399,7 +444,7 @@ GravityNormFit fitGravityNorm(const std::vector<Vec3> &poseMeans,
     fit.sensor.kind = ModelKind::Linear;
     fit.sensor.theta = rawTheta(pb.R(th), pb.b(th), fit.normalisation);
     fit.status = GravityNormFit::Status::Ok;
-    fillCovariance(pb, w, fit, settings.rankTolerance);
+    fillCovariance(pb, w, fit, settings.rankTolerance, weighted);
     if (fit.ok())
         fillRawSigma(pb, fit);
     if (fit.ok() && fit.iterations < 0) {
@@ -418,11 +463,16 @@ double leaveOneOutRms(const std::vector<Vec3> &poses, const GravityNormSettings 
     ok = true;
     for (std::size_t i = 0; i < poses.size(); ++i) {
         std::vector<Vec3> rest;
+        GravityNormSettings si = s;
+        si.poseSigma.clear();
         rest.reserve(poses.size() - 1);
         for (std::size_t j = 0; j < poses.size(); ++j)
-            if (j != i)
+            if (j != i) {
                 rest.push_back(poses[j]);
-        const GravityNormFit f = fitGravityNorm(rest, s);
+                if (!s.poseSigma.empty())
+                    si.poseSigma.push_back(s.poseSigma[j]);
+            }
+        const GravityNormFit f = fitGravityNorm(rest, si);
         if (!f.ok()) {
             ok = false;
             return 0.0;

@@ -14,6 +14,7 @@
 ///
 /// Coefficients are returned in raw units (T = R/s, b_raw = b − R·c/s) in a SensorModel.
 
+#include "core/calib/noise_model.h"
 #include "core/calib/static_intervals.h"
 
 #include <Eigen/Core>
@@ -46,6 +47,11 @@ struct GravityNormSettings
     int maxIterations = 200;  ///< LM iterations per (re)weighting
     /// Relative singular value (column-scaled Jacobian) below which a fit is not determined.
     double rankTolerance = 1e-7;
+    /// 1σ of each pose's norm residual, m/s² (e.g. from a NoiseModel: the rest-mean σ projected
+    /// on the pose's direction). Empty: every pose weighs the same and σ comes from the scatter
+    /// of the residuals. Given: weights 1/σ², covariance from them, scaled by χ²/dof (with a
+    /// note) only when the residuals exceed what they predict.
+    std::vector<double> poseSigma;
 };
 
 struct GravityNormFit
@@ -68,6 +74,8 @@ struct GravityNormFit
     double rawNormSpread = 0.0; ///< m/s², g × sd/mean of ‖E_i − c‖: the uncalibrated spread
     double condition = 0.0;     ///< of the column-scaled Jacobian at the solution
     int iterations = 0;
+    double chi2PerDof = 0.0; ///< with poseSigma: Σ(r/σ)²/(N − k); without: 0
+    std::vector<std::string> notes;
     PoseDiagnosis diagnosis;
 
     bool ok() const { return status == Status::Ok; }
@@ -80,6 +88,15 @@ std::vector<std::string> parameterNames(NormModel model);
 /// too similar poses, and the quadratic model, give Status::NotDetermined with the reason.
 GravityNormFit fitGravityNorm(const std::vector<Vec3> &poseMeans,
                               const GravityNormSettings &settings);
+
+/// 1σ (m/s²) of the calibrated norm at each pose from a NoiseModel: each axis's rest-mean σ
+/// over `counts[i]` samples at `rateHz` (noise_model.h: σ² = N_d²·fs/N + (0.664·B)²), mapped by
+/// the nominal scale g/s and projected on the pose's direction:
+///     σ_i = (g/s)·‖diag(σ_mean)·n̂_i‖,   n̂_i = (E_i − c)/‖E_i − c‖
+/// with c, s the RawNormalisation of the poses (s ≈ raw units per g). Precondition: sizes equal.
+std::vector<double> poseNormSigmas(const std::vector<Vec3> &poseMeans,
+                                   const std::vector<double> &counts, const NoiseModel &noise,
+                                   double rateHz, double gravity);
 
 /// The calibrated norm ‖f(E)‖ (m/s²) for a raw output with a fitted model.
 inline double calibratedNorm(const SensorModel &m, const Vec3 &e)

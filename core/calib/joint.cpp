@@ -317,6 +317,31 @@ Solved solveSetting(const Context &c, const Setting &s, FitResult base)
     return out;
 }
 
+/// What the orientation rows' residuals say about the fixture: a tilt δ moves the static row by
+/// g·δ across n̂ (2 components), so √(mean |r⊥|² / 2)/g estimates the placement 1σ. Noted when
+/// it disagrees with the stated prior by more than 2× (the stated one is still used).
+void noteImpliedPrecision(const Context &c, const Solved &sv, JointResult &jr)
+{
+    if (!c.opt->orientationRows || c.prep.obs.size() < 3)
+        return;
+    const double g = c.info->gravity;
+    double sum = 0.0;
+    for (const TrialObservation &o : c.prep.obs) {
+        const Vec3 f = sv.thetaU * o.phiBar;
+        const Vec3 n = f.normalized();
+        const Vec3 r = f - o.R.transpose() * Vec3(0.0, 0.0, g);
+        sum += (r - n * n.dot(r)).squaredNorm();
+    }
+    const double implied =
+        std::sqrt(sum / (2.0 * static_cast<double>(c.prep.obs.size()))) / g / kRad;
+    const double stated = c.opt->fixturePrecisionDeg;
+    if (implied > 2.0 * stated || implied < 0.5 * stated)
+        jr.fit.notes.push_back(strformat("the static rows' residuals across gravity imply a "
+                                         "fixture precision of about %.2g°, the stated prior is "
+                                         "%.2g°: check the setting",
+                                         implied, stated));
+}
+
 /// Residuals, rms and notes of the stated fit (as the slide + static estimator reports them).
 void reportResiduals(const Context &c, const Solved &sv, JointResult &jr)
 {
@@ -346,6 +371,7 @@ void reportResiduals(const Context &c, const Solved &sv, JointResult &jr)
         sn += rn * rn;
     }
     const std::size_t rests = c.prep.obs.size() + c.poses.size();
+    noteImpliedPrecision(c, sv, jr);
     res.rmsStaticMps2 = std::sqrt(ss / static_cast<double>(c.prep.obs.size()));
     res.rmsDisplacementMm = nd > 0 ? std::sqrt(sd / nd) : 0.0;
     jr.rmsNormMps2 = std::sqrt(sn / static_cast<double>(rests));

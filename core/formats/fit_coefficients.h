@@ -4,6 +4,7 @@
 /// `accelcal fit` and the GUI wizard write exactly the same file.
 
 #include "core/calib/estimator.h"
+#include "core/calib/joint.h"
 #include "core/formats/coefficients_json.h"
 
 namespace accelcal {
@@ -14,5 +15,17 @@ QJsonObject fitInfoJson(const FitResult &f);
 
 /// The whole file for a determined fit of `info`'s session, stamped with the current UTC time.
 CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info);
+
+/// The `fit` object of a joint fit: fitInfoJson's keys with method "joint", plus the stated
+/// prior (fixture_prior_deg), the row counts, rms_norm_mps2, prior_dependence ("weak" /
+/// "strong") and the prior_sensitivity table — new keys only, readers of v1 are unaffected.
+QJsonObject jointFitInfoJson(const JointResult &j);
+
+/// The whole file for a determined joint fit.
+CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInfo &info);
+
+/// {"white_noise_density": [..], "bias_instability": [..], "units": "raw units"}: recorded in
+/// the `fit` object (key "noise_model") when the fit used one.
+QJsonObject noiseModelJson(const NoiseModel &m);
 
 } // namespace accelcal

@@ -1,0 +1,47 @@
+#include "core/formats/noise_json.h"
+
+#include "core/formats/json_util.h"
+
+#include <cmath>
+
+namespace accelcal {
+
+namespace {
+
+Vec3 requireTerm(const QJsonObject &o, const QString &key, const json::Path &p, bool positive)
+{
+    const Vec3 v = json::requireVec3(o, key, p);
+    for (int i = 0; i < 3; ++i) {
+        const double x = v[i];
+        const bool ok = std::isfinite(x) && (positive ? x > 0.0 : x >= 0.0) && x < 1e12;
+        if (!ok)
+            p.key(key).index(i).fail(
+                std::string(positive ? "expected a positive number" : "expected a number ≥ 0") +
+                ", found " + std::to_string(x));
+    }
+    return v;
+}
+
+} // namespace
+
+NoiseModel noiseModelFromJson(const QJsonObject &o, const std::string &fileName)
+{
+    const json::Path p(fileName);
+    json::checkFormat(o, QStringLiteral("accelcal-noise"), 1, p);
+    const QString units = json::requireString(o, QStringLiteral("units"), p);
+    if (units != QLatin1String("raw units"))
+        p.key(QStringLiteral("units"))
+            .fail("the estimators need the noise in raw units, found '" + units.toStdString() +
+                  "' (run accelcal noise without --coefficients)");
+    NoiseModel m;
+    m.whiteNoiseDensity = requireTerm(o, QStringLiteral("white_noise_density"), p, true);
+    m.biasInstability = requireTerm(o, QStringLiteral("bias_instability"), p, false);
+    return m;
+}
+
+NoiseModel readNoiseModelFile(const QString &fileName)
+{
+    return noiseModelFromJson(json::readObjectFile(fileName), fileName.toStdString());
+}
+
+} // namespace accelcal

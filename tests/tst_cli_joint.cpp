@@ -1,0 +1,166 @@
+// accelcal fit --joint, --poses and --noise (fit, static-fit) through the command line, as a
+// user would, including bad input with its message and exit code.
+#include "support/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+using namespace accelcal::test;
+
+namespace {
+
+std::string simulate(const std::string &name, const std::vector<std::string> &extra)
+{
+    const std::string dir = scratchDir() + "/" + name;
+    std::vector<std::string> args{"simulate", "--out", dir};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return dir;
+}
+
+QJsonObject readJson(const std::string &path)
+{
+    return QJsonDocument::fromJson(QByteArray::fromStdString(readText(path))).object();
+}
+
+bool contains(const std::string &text, const std::string &what)
+{
+    return text.find(what) != std::string::npos;
+}
+
+const char *const kWhiteNoise = R"({"format": "accelcal-noise", "version": 1,
+  "units": "raw units", "white_noise_density": [0.4, 0.4, 0.4], "bias_instability": [0, 0, 0]})";
+
+} // namespace
+
+TEST(CliJoint, UnderStatedPriorShowsStrongDependenceAndTheFileRecordsIt)
+{
+    const std::string dir =
+        simulate("s", {"--seed", "4", "--placement-error", "0.5", "--linear-truth"});
+    const CliResult r = runCli({"fit", dir + "/session.json", "--joint", "--fixture-precision",
+                                "0.05", "--model", "linear", "-o", dir + "/c.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "dependence on the fixture prior")) << r.out;
+    EXPECT_TRUE(contains(r.out, "no orientation rows")) << r.out;
+    EXPECT_TRUE(contains(r.out, "the result depends strongly on the fixture prior")) << r.out;
+    const QJsonObject fit = readJson(dir + "/c.json")["fit"].toObject();
+    EXPECT_EQ(fit["method"].toString(), "joint");
+    EXPECT_DOUBLE_EQ(fit["fixture_prior_deg"].toDouble(), 0.05);
+    EXPECT_EQ(fit["prior_dependence"].toString(), "strong");
+    EXPECT_EQ(fit["prior_sensitivity"].toArray().size(), 5);
+    EXPECT_EQ(fit["norm_rows"].toInt(), 60);
+    // The v1 keys a reader relies on are all still there.
+    for (const char *k : {"trials", "condition", "rms_static_mps2", "rms_displacement_mm"})
+        EXPECT_TRUE(fit.contains(QLatin1String(k))) << k;
+
+    const CliResult right = runCli({"fit", dir + "/session.json", "--joint", "--fixture-precision",
+                                    "0.5", "--model", "linear", "--json"});
+    ASSERT_EQ(right.exitCode, 0) << right.err;
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(right.out)).object();
+    EXPECT_EQ(o["joint"].toObject()["prior_dependence"].toString(), "weak") << right.out;
+    EXPECT_EQ(o["coefficients"].toObject()["fit"].toObject()["method"].toString(), "joint");
+}
+
+TEST(CliJoint, PosesFromAnotherRecordingDetermineAOnePlacementSession)
+{
+    // Same seed, same simulated sensor: the recommended session's recording supplies poses.
+    const std::string one = simulate("one", {"--seed", "6", "--plan", "one-rail"});
+    const std::string rec = simulate("rec", {"--seed", "6"});
+    const CliResult without =
+        runCli({"fit", one + "/session.json", "--joint", "--model", "linear"});
+    EXPECT_EQ(without.exitCode, 3) << without.out << without.err;
+    EXPECT_TRUE(contains(without.out, "NOT DETERMINED")) << without.out;
+    EXPECT_TRUE(contains(without.err, "a prior of 0.1° assumed")) << without.err;
+    const CliResult with =
+        runCli({"fit", one + "/session.json", "--joint", "--model", "linear", "--poses",
+                rec + "/samples.csv", "--poses-init-static", "2.5", "-o", one + "/c.json"});
+    ASSERT_EQ(with.exitCode, 0) << with.out << with.err;
+    EXPECT_TRUE(contains(with.err, "static poses found")) << with.err;
+    EXPECT_GT(readJson(one + "/c.json")["fit"].toObject()["poses"].toInt(), 20);
+}
+
+TEST(CliJoint, NoiseModelFeedsFitJointAndStaticFit)
+{
+    const std::string dir = simulate("s", {"--seed", "7", "--linear-truth"});
+    writeText(dir + "/noise.json", kWhiteNoise);
+    for (const std::vector<std::string> &mode :
+         {std::vector<std::string>{}, std::vector<std::string>{"--joint"}}) {
+        std::vector<std::string> args{"fit",     dir + "/session.json", "--model", "linear",
+                                      "--noise", dir + "/noise.json",   "-o",      dir + "/c.json"};
+        args.insert(args.end(), mode.begin(), mode.end());
+        const CliResult r = runCli(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_TRUE(contains(r.out, "Allan noise model")) << r.out;
+        const QJsonObject nm =
+            readJson(dir + "/c.json")["fit"].toObject()["noise_model"].toObject();
+        EXPECT_DOUBLE_EQ(nm["white_noise_density"].toArray()[1].toDouble(), 0.4);
+    }
+    // The chain a user runs: accelcal noise on a rest, then static-fit with it.
+    const CliResult n = runCli({"noise", dir + "/samples.csv", "--end", "2.5", "--json"});
+    ASSERT_EQ(n.exitCode, 0) << n.err;
+    writeText(dir + "/measured.json", n.out);
+    const CliResult sf =
+        runCli({"static-fit", dir + "/samples.csv", "--init-static", "2.5", "--model", "linear",
+                "--noise", dir + "/measured.json", "-o", dir + "/s.json"});
+    ASSERT_EQ(sf.exitCode, 0) << sf.out << sf.err;
+    EXPECT_TRUE(contains(sf.out, "chi2/dof against the noise model")) << sf.out;
+    EXPECT_TRUE(readJson(dir + "/s.json")["fit"].toObject().contains("noise_model"));
+}
+
+TEST(CliJoint, BadInputIsRefusedClearly)
+{
+    const std::string dir = simulate("s", {"--seed", "8", "--plan", "faces"});
+    const std::string session = dir + "/session.json";
+    writeText(dir + "/garbage.csv", "t,ex,ey,ez\n0,1,2,3\n0.01,1,2\n\x01\x02garbage\n");
+    writeText(dir + "/torn.json", R"({"format": "accelcal-noise", "version": 1, "units": )");
+    writeText(dir + "/units.json", R"({"format": "accelcal-noise", "version": 1,
+      "units": "m/s^2", "white_noise_density": [1, 1, 1], "bias_instability": [0, 0, 0]})");
+    writeText(dir + "/negative.json", R"({"format": "accelcal-noise", "version": 1,
+      "units": "raw units", "white_noise_density": [1, -1, 1], "bias_instability": [0, 0, 0]})");
+    writeText(dir + "/short.json", R"({"format": "accelcal-noise", "version": 1,
+      "units": "raw units", "white_noise_density": [1, 1], "bias_instability": [0, 0, 0]})");
+    writeText(dir + "/other.json", R"({"format": "accelcal-session", "version": 1})");
+    struct Case
+    {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"--joint", "--fixture-precision", "-1"}, "--fixture-precision must be a prior"},
+        {{"--joint", "--fixture-precision", "0"}, "--fixture-precision must be a prior"},
+        {{"--joint", "--fixture-precision", "nan"}, "--fixture-precision must be a prior"},
+        {{"--joint", "--fixture-precision", "1e300"}, "--fixture-precision must be a prior"},
+        {{"--joint", "--fixture-precision", "abc"}, "got \"abc\""},
+        {{"--fixture-precision", "inf"}, "--fixture-precision must be a number of degrees"},
+        {{"--poses", dir + "/samples.csv"}, "--poses needs --joint"},
+        {{"--joint", "--poses", dir + "/missing.csv"}, "missing.csv: cannot open"},
+        {{"--joint", "--poses", dir + "/garbage.csv"}, "garbage.csv:3"},
+        {{"--joint", "--poses", dir + "/samples.csv", "--poses-init-static", "-2"},
+         "--poses-init-static must be a duration"},
+        {{"--joint", "--poses", dir + "/samples.csv", "--poses-init-static", "1e5"},
+         "static detection"},
+        {{"--noise", dir + "/missing.json"}, "missing.json"},
+        {{"--noise", dir + "/torn.json"}, "torn.json"},
+        {{"--noise", dir + "/units.json"}, "units: the estimators need the noise in raw units"},
+        {{"--joint", "--noise", dir + "/negative.json"},
+         "white_noise_density[1]: expected a positive number"},
+        {{"--noise", dir + "/short.json"}, "white_noise_density: expected 3 numbers"},
+        {{"--noise", dir + "/other.json"}, "unknown format 'accelcal-session'"},
+    };
+    for (const Case &c : cases) {
+        std::vector<std::string> args{"fit", session};
+        args.insert(args.end(), c.args.begin(), c.args.end());
+        const CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 2) << c.message << " / " << r.err;
+        EXPECT_TRUE(contains(r.err, "accelcal fit: ")) << r.err;
+        EXPECT_TRUE(contains(r.err, c.message)) << c.message << " / " << r.err;
+    }
+    const CliResult sf = runCli({"static-fit", dir + "/samples.csv", "--init-static", "2.5",
+                                 "--noise", dir + "/negative.json"});
+    EXPECT_EQ(sf.exitCode, 2);
+    EXPECT_TRUE(contains(sf.err, "white_noise_density[1]")) << sf.err;
+}
