@@ -241,3 +241,25 @@ TEST(Joint, SphereChangeOfAModelAgainstItselfIsZeroAndSeesAScaleChange)
     scaled.theta *= 1.001;
     EXPECT_NEAR(maxChangeOnSphere(scaled, m, 9.80665), 9.80665e-3, 1e-9);
 }
+
+TEST(Joint, RobustWeightsDownWeightAMisreadCaliper)
+{
+    auto s = sim::simulateSession(recommendedPlan(), linearSensorWithPlacementError(0.1), 36);
+    ASSERT_EQ(s.info.trials[4].kind, TrialKind::Slide);
+    s.info.trials[4].distanceMm += 3.0; // a caliper misread by 3 mm
+    JointOptions jo = jointOptions(0.1);
+    jo.sensitivity = false;
+    const JointResult plain = fitJoint(s.info, s.samples, {}, jo);
+    jo.fit.robust = true;
+    const JointResult robust = fitJoint(s.info, s.samples, {}, jo);
+    ASSERT_TRUE(plain.fit.determined && robust.fit.determined);
+    EXPECT_TRUE(plain.fit.trials[4].flagged);
+    EXPECT_TRUE(robust.fit.trials[4].flagged);
+    EXPECT_LT(robust.fit.trials[4].weight, 0.25);
+    EXPECT_DOUBLE_EQ(plain.fit.trials[4].weight, 1.0);
+    // The misread shows whole in the residual (the norm rows hold the scale), and the output
+    // stays right: the norm rows, not the 48 slides, determine what a caliper could spoil.
+    EXPECT_NEAR(robust.fit.trials[4].displacementResidualMm.x(), -3.0, 1.0);
+    EXPECT_LT(sphereError(robust.fit.model, s).norm, 3e-4);
+    EXPECT_LT(sphereError(plain.fit.model, s).norm, 3e-4);
+}
