@@ -245,7 +245,6 @@ struct Solved
     FitResult res;
     int iterations = 0;
     bool converged = false;
-    lsq::Design design;
     Theta thetaU = Theta::Zero();
 };
 
@@ -312,7 +311,6 @@ Solved solveSetting(const Context &c, const Setting &s, FitResult base)
     res.information = d.A.transpose() * d.A;
     for (std::size_t k = 0; k < weight.size(); ++k)
         res.trials[c.prep.used[k]].weight = weight[k];
-    out.design = std::move(d);
     res.determined = true;
     return out;
 }
