@@ -216,21 +216,6 @@ struct Request
     std::optional<NoiseModel> noise;
 };
 
-bool readNumber(const QCommandLineParser &p, const QString &name, double lo, double hi,
-                const QString &what, double &out, QString &error)
-{
-    if (!p.isSet(name))
-        return true;
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !(v >= lo && v < hi)) {
-        error = QStringLiteral("--%1 must be %2, got \"%3\"").arg(name, what, p.value(name));
-        return false;
-    }
-    out = v;
-    return true;
-}
-
 bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
 {
     const QString model = p.value(QStringLiteral("model"));
@@ -247,18 +232,18 @@ bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
     }
     r.opt.robust = p.isSet(QStringLiteral("robust"));
     r.joint = p.isSet(QStringLiteral("joint"));
-    if (!readNumber(p, QStringLiteral("caliper-resolution"), 1e-300, 10.0,
-                    QStringLiteral("a number of mm between 0 and 10"), r.opt.caliperSigmaMm, error))
+    if (!cli::realOption(p, QStringLiteral("caliper-resolution"), {0.0, 10.0, true, true},
+                         r.opt.caliperSigmaMm, error))
         return false;
     if (r.joint) {
         r.priorGiven = p.isSet(QStringLiteral("fixture-precision"));
-        if (!readNumber(p, QStringLiteral("fixture-precision"), 1e-6, 10.0,
-                        QStringLiteral("a prior in degrees, above 0 and below 10"), r.priorDeg,
-                        error))
+        // The stated prior (degrees): above 0, as a perfect fixture would make the
+        // orientation rows exact.
+        if (!cli::realOption(p, QStringLiteral("fixture-precision"), {0.0, 10.0, true, true},
+                             r.priorDeg, error))
             return false;
-    } else if (!readNumber(p, QStringLiteral("fixture-precision"), 0.0, 10.0,
-                           QStringLiteral("a number of degrees from 0 to 10"),
-                           r.opt.fixturePrecisionDeg, error)) {
+    } else if (!cli::realOption(p, QStringLiteral("fixture-precision"), {0.0, 10.0, false, true},
+                                r.opt.fixturePrecisionDeg, error)) {
         return false;
     }
     for (const char *name : {"poses", "poses-init-static"})
@@ -267,8 +252,8 @@ bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
             return false;
         }
     r.poses = p.value(QStringLiteral("poses"));
-    return readNumber(p, QStringLiteral("poses-init-static"), 1e-3, 1e6,
-                      QStringLiteral("a duration in s above 0"), r.posesInitStatic, error);
+    return cli::realOption(p, QStringLiteral("poses-init-static"), {0.0, 1e6, true, false},
+                           r.posesInitStatic, error);
 }
 
 std::vector<RestPose> readPoses(const Request &r)
