@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace accelcal;
@@ -89,10 +90,11 @@ TEST(NoiseModel, FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds)
 {
     // No placement error or wobble: the only error sources are the sensor's white noise (which
     // the model describes), quantisation and the caliper (given). z = (θ̂ − θ)/σ over the 12
-    // linear parameters × seeds must have an RMS near 1.
-    double sumZ2 = 0.0, sumZ2Joint = 0.0;
+    // linear parameters × seeds must have an RMS near 1 (measured 0.78 for fit and 0.80 for the
+    // joint mode over 40 seeds: slightly conservative, the same with each rest's own variance).
+    double sumZ2 = 0.0, sumZ2Joint = 0.0, sumRatio = 0.0;
     int n = 0;
-    for (std::uint64_t seed = 200; seed < 212; ++seed) {
+    for (std::uint64_t seed = 200; seed < 240; ++seed) {
         const auto s = sim::simulateSession(recommendedPlan(), noiseOnly(), seed);
         FitOptions fo;
         fo.model = ModelChoice::Linear;
@@ -100,6 +102,10 @@ TEST(NoiseModel, FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds)
         fo.noise = whiteModel(s, 100.0);
         const FitResult f = fitSession(s.info, s.samples, fo);
         ASSERT_TRUE(f.determined) << f.refusal;
+        FitOptions sampleVariance = fo;
+        sampleVariance.noise.reset();
+        const FitResult v = fitSession(s.info, s.samples, sampleVariance);
+        ASSERT_TRUE(v.determined) << v.refusal;
         EXPECT_FALSE(f.covarianceScaled) << "seed " << seed << " χ²/dof " << f.chi2 / f.dof;
         JointOptions jo;
         jo.fit = fo;
@@ -112,10 +118,16 @@ TEST(NoiseModel, FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds)
                 const double truth = s.truth.model.theta(r, c);
                 sumZ2 += std::pow((f.model.theta(r, c) - truth) / f.sigma(r, c), 2);
                 sumZ2Joint += std::pow((j.fit.model.theta(r, c) - truth) / j.fit.sigma(r, c), 2);
+                sumRatio += f.sigma(r, c) / v.sigma(r, c);
                 ++n;
             }
     }
     const double rmsZ = std::sqrt(sumZ2 / n), rmsZJoint = std::sqrt(sumZ2Joint / n);
+    std::printf("RMS of (estimate - truth)/sigma over %d parameters: fit %.3f, joint %.3f; "
+                "sigma with the model / with each rest's sample variance: %.3f\n",
+                n, rmsZ, rmsZJoint, sumRatio / n);
+    // When the model is right it gives what each rest's own variance gives.
+    EXPECT_NEAR(sumRatio / n, 1.0, 0.05);
     EXPECT_GT(rmsZ, 0.7);
     EXPECT_LT(rmsZ, 1.4);
     EXPECT_GT(rmsZJoint, 0.7);
