@@ -2,6 +2,7 @@
 // simulated sessions with known truth: every comparison is against the simulator's true sensor.
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
+#include "core/io/strformat.h"
 #include "core/sim/session_sim.h"
 #include "core/sim/virtual_sensor.h"
 
@@ -262,4 +263,28 @@ TEST(Joint, RobustWeightsDownWeightAMisreadCaliper)
     EXPECT_NEAR(robust.fit.trials[4].displacementResidualMm.x(), -3.0, 1.0);
     EXPECT_LT(sphereError(robust.fit.model, s).norm, 3e-4);
     EXPECT_LT(sphereError(plain.fit.model, s).norm, 3e-4);
+}
+
+TEST(Joint, SensitivityTableColumnsLineUpInCharactersNotBytes)
+{
+    // "×", "Δ", "σ", "²" take two bytes each: the columns must line up as a terminal shows them.
+    PriorSensitivity s;
+    s.rows.push_back({"×0.25", 0.25, 0.0125, true, "", 0.0391, 23.4, "A[y,zx]"});
+    s.rows.push_back({"×4", 4.0, 0.2, true, "", 0.0274, 10.5, "T[y,y]"});
+    s.sentence = "the result depends strongly on the fixture prior";
+    const std::string table = formatSensitivityTable(s);
+    std::vector<std::size_t> columns;
+    std::size_t start = 0;
+    for (std::size_t end; (end = table.find('\n', start)) != std::string::npos; start = end + 1) {
+        const std::string line = table.substr(start, end - start);
+        for (const char *name : {"parameter", "A[y,zx]", "T[y,y]"})
+            if (const std::size_t at = line.find(name); at != std::string::npos)
+                columns.push_back(displayWidth(line.substr(0, at)));
+    }
+    ASSERT_EQ(columns.size(), 3u) << table;
+    EXPECT_EQ(columns[0], columns[1]) << table;
+    EXPECT_EQ(columns[0], columns[2]) << table;
+    EXPECT_EQ(displayWidth("×Δσ²"), 4u);
+    EXPECT_EQ(padLeft("σ", 3), "  σ");
+    EXPECT_EQ(padRight("toolong", 3), "toolong");
 }

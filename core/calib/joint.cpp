@@ -528,17 +528,21 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
 
 std::string formatSensitivityTable(const PriorSensitivity &s)
 {
-    std::string t = "  prior            deg   max |Δf| on 1 g [m/s²]   max |Δθ|/σ   parameter\n";
+    // Widths in characters (the labels and headers hold "×", "Δ", "σ", "²").
+    const auto row = [](const std::string &label, const std::string &deg, const std::string &df,
+                        const std::string &dtheta, const std::string &parameter) {
+        return "  " + padRight(label, 20) + padLeft(deg, 6) + padLeft(df, 26) +
+               padLeft(dtheta, 13) + "   " + parameter + "\n";
+    };
+    std::string t = row("prior", "deg", "max |Δf| on 1 g [m/s²]", "max |Δθ|/σ", "parameter");
     for (const PriorSensitivityRow &r : s.rows) {
-        if (!r.determined) {
-            t += strformat("  %-19s %8s  not determined: %s\n", r.label.c_str(),
-                           r.scale > 0.0 ? strformat("%.3g", r.priorDeg).c_str() : "-",
-                           r.note.c_str());
-            continue;
-        }
-        t += strformat("  %-19s %8s  %22.3g  %11.3g   %s\n", r.label.c_str(),
-                       r.scale > 0.0 ? strformat("%.3g", r.priorDeg).c_str() : "-",
-                       r.maxOutputChangeMps2, r.maxParameterChangeSigma, r.worstParameter.c_str());
+        const std::string deg = r.scale > 0.0 ? strformat("%.3g", r.priorDeg) : "-";
+        if (!r.determined)
+            t += "  " + padRight(r.label, 20) + padLeft(deg, 6) + "   not determined: " + r.note +
+                 "\n";
+        else
+            t += row(r.label, deg, strformat("%.3g", r.maxOutputChangeMps2),
+                     strformat("%.3g", r.maxParameterChangeSigma), r.worstParameter);
     }
     return t + s.sentence + "\n";
 }

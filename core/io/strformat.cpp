@@ -21,4 +21,24 @@ std::string strformat(const char *format, ...)
     return out;
 }
 
+std::size_t displayWidth(const std::string &text)
+{
+    std::size_t n = 0;
+    for (const char c : text)
+        n += (static_cast<unsigned char>(c) & 0xC0u) != 0x80u; // not a continuation byte
+    return n;
+}
+
+std::string padRight(const std::string &text, std::size_t width)
+{
+    const std::size_t w = displayWidth(text);
+    return w >= width ? text : text + std::string(width - w, ' ');
+}
+
+std::string padLeft(const std::string &text, std::size_t width)
+{
+    const std::size_t w = displayWidth(text);
+    return w >= width ? text : std::string(width - w, ' ') + text;
+}
+
 } // namespace accelcal
