@@ -99,6 +99,39 @@ TEST(TableSim, CampaignSpansOnePointFiveGOnEveryAxisAndSharesTheClock)
     }
 }
 
+TEST(TableSim, EverySampleInAWindowHasItsReferenceWhateverTheJitter)
+{
+    // A sample whose nominal time is a window's end (or just before its start) can be jittered
+    // across the edge: its reference must be written to the file of the window it lands in, or
+    // `verify` refuses the session (seed 3 of `simulate --table` once did).
+    TableCampaignOptions opt;
+    opt.windowS = 1.0;
+    opt.transitionS = 0.5;
+    opt.verificationS = 2.0;
+    opt.jitter = 2e-3; // large, so that many edges are crossed in a short campaign
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        VirtualSensor sensor(quietTruth(), seed);
+        SampleSeries samples;
+        const TableCampaign c = simulateTableCampaign(sensor, opt, 0.0, seed, samples);
+        std::vector<TimeWindow> windows;
+        for (const TableExperiment &e : c.table.experiments)
+            windows.push_back({e.id, e.tBegin, e.tEnd});
+        EXPECT_NO_THROW(pairWithReference(samples, c.reference, windows, "table")) << seed;
+        EXPECT_NO_THROW(pairWithReference(
+            samples, c.verificationReference,
+            {{"verification", c.verification.tBegin, c.verification.tEnd}}, "verification"))
+            << seed;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            const double t = samples.t[i];
+            if (t < c.verification.tBegin || t > c.verification.tEnd)
+                continue;
+            const std::size_t j = c.verificationReference.lowerBound(t);
+            ASSERT_TRUE(j < c.verificationReference.size() && c.verificationReference.t[j] == t)
+                << "seed " << seed << " sample " << i;
+        }
+    }
+}
+
 TEST(TablePairs, ExactInterpolatedAndRefusedTimes)
 {
     SampleSeries samples, ref;

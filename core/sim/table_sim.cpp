@@ -168,16 +168,21 @@ TableCampaign simulateTableCampaign(VirtualSensor &sensor, const TableCampaignOp
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> jitter(0.0, opt.jitter > 0.0 ? opt.jitter : 1.0);
     const double period = 1.0 / opt.rateHz;
+    // Sample k's time, jittered about its nominal time and kept increasing. A sample belongs to
+    // the piece its jittered time falls in (not its nominal one): a sample jittered across a
+    // window's edge must have its reference in the file of the window it lands in.
     long long k = 0;
+    const auto timeOf = [&](long long index) {
+        const double nominal = startTime + static_cast<double>(index) * period;
+        double t = nominal + (opt.jitter > 0.0 && index > 0 ? jitter(rng) : 0.0);
+        if (!samples.empty() && t <= samples.t.back())
+            t = samples.t.back() + 1e-9;
+        return t;
+    };
+    double t = timeOf(k);
     for (const TablePiece &piece : c.pieces) {
         const bool verification = piece.window == "verification";
-        for (;; ++k) {
-            const double nominal = startTime + static_cast<double>(k) * period;
-            if (nominal >= piece.end)
-                break;
-            double t = nominal + (opt.jitter > 0.0 && k > 0 ? jitter(rng) : 0.0);
-            if (!samples.empty() && t <= samples.t.back())
-                t = samples.t.back() + 1e-9;
+        for (; t < piece.end; t = timeOf(++k)) {
             const double tau = t - piece.begin;
             const Vec3 f = tableSpecificForce({piece.outer.at(tau), piece.inner.at(tau)},
                                               piece.mount, opt.gravity);
