@@ -808,21 +808,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Session: %1
-To reproduce the fit from the files: accelcal fit &quot;%1&quot; -o coefficients.json</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>there is no determined fit to export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Export failed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Written %1.
-The session %2 is complete; `accelcal fit` on it gives the same coefficients.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -847,6 +837,16 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     </message>
     <message>
         <source>The certificate is still being written; Finish when it is done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session: %1
+To reproduce the fit from the files: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Written %1.
+The session %2 is complete; %3 gives the same coefficients.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1001,6 +1001,34 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>normalised residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Uncertain fixture (joint mode)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adds a gravity-norm row at every rest and the slides&apos; displacement magnitudes, which do not depend on how well the fixture is placed, and states the fixture&apos;s precision as a prior instead of estimating it; reports how much the result depends on it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How well the fixture places the sensor: 1σ per axis, in degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fixture precision:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide rows; gravity-norm rms %5 m/s².</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

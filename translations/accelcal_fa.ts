@@ -807,24 +807,12 @@
         <translation>&amp;پایان</translation>
     </message>
     <message>
-        <source>Session: %1
-To reproduce the fit from the files: accelcal fit &quot;%1&quot; -o coefficients.json</source>
-        <translation>جلسه: %1
-برای بازتولید برازش از روی فایل‌ها: ‪accelcal fit &quot;%1&quot; -o coefficients.json‬</translation>
-    </message>
-    <message>
         <source>there is no determined fit to export</source>
         <translation>هیچ برازش تعیین‌شده‌ای برای خروجی وجود ندارد</translation>
     </message>
     <message>
         <source>Export failed: %1</source>
         <translation>خروجی گرفتن ناموفق بود: %1</translation>
-    </message>
-    <message>
-        <source>Written %1.
-The session %2 is complete; `accelcal fit` on it gives the same coefficients.</source>
-        <translation>%1 نوشته شد.
-جلسهٔ %2 کامل است؛ اجرای `accelcal fit` روی آن همین ضرایب را می‌دهد.</translation>
     </message>
     <message>
         <source>Calibration ce&amp;rtificate (PDF)…</source>
@@ -849,6 +837,18 @@ The session %2 is complete; `accelcal fit` on it gives the same coefficients.</s
     <message>
         <source>The certificate is still being written; Finish when it is done.</source>
         <translation>گواهی هنوز در حال نوشته‌شدن است؛ پس از پایان آن، دکمهٔ پایان را بزنید.</translation>
+    </message>
+    <message>
+        <source>Session: %1
+To reproduce the fit from the files: %2</source>
+        <translation>جلسه: %1
+برای بازتولید برازش از روی فایل‌ها: %2</translation>
+    </message>
+    <message>
+        <source>Written %1.
+The session %2 is complete; %3 gives the same coefficients.</source>
+        <translation>%1 نوشته شد.
+جلسهٔ %2 کامل است؛ اجرای %3 همین ضرایب را می‌دهد.</translation>
     </message>
 </context>
 <context>
@@ -1006,6 +1006,34 @@ rejected %1: %2</source>
     <message>
         <source>normalised residual</source>
         <translation>باقی‌ماندهٔ نرمال‌شده</translation>
+    </message>
+    <message>
+        <source>&amp;Uncertain fixture (joint mode)</source>
+        <translation>&amp;فیکسچر نامطمئن (حالت توأم)</translation>
+    </message>
+    <message>
+        <source>Adds a gravity-norm row at every rest and the slides&apos; displacement magnitudes, which do not depend on how well the fixture is placed, and states the fixture&apos;s precision as a prior instead of estimating it; reports how much the result depends on it.</source>
+        <translation>در هر سکون یک سطر نُرم گرانش و اندازهٔ جابه‌جایی لغزش‌ها را می‌افزاید که به دقت قرارگیری فیکسچر بستگی ندارند، و دقت فیکسچر را به‌جای برآورد، به‌صورت پیشین اعلام می‌کند؛ و گزارش می‌دهد نتیجه چقدر به آن وابسته است.</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>How well the fixture places the sensor: 1σ per axis, in degrees</source>
+        <translation>دقت قرارگیری حسگر توسط فیکسچر: 1σ برای هر محور، بر حسب درجه</translation>
+    </message>
+    <message>
+        <source>Re&amp;fit</source>
+        <translation>&amp;برازش دوباره</translation>
+    </message>
+    <message>
+        <source>Fixture precision:</source>
+        <translation>دقت فیکسچر:</translation>
+    </message>
+    <message>
+        <source>Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide rows; gravity-norm rms %5 m/s².</source>
+        <translation>حالت توأم، پیشین فیکسچر %1°: %2 سطر نُرم، %3 سطر جهت‌گیری، %4 سطر لغزش؛ rms نُرم گرانش %5 m/s².</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 
 #include "ui/report/page_layout.h"
 
+#include "core/calib/joint.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/session_json.h"
 #include "core/formats/table_data.h"
@@ -383,12 +384,26 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
     in.session = session.info;
     in.sessionFile = QFileInfo(sessionPath).fileName();
     in.coefficientsFile = QFileInfo(coefficientsPath).fileName();
+    // The trial list and residuals come from refitting the session the way the coefficients
+    // were fitted: in joint mode with their stated prior (fit.method "joint"), else plainly.
+    const auto refit = [&](const FitOptions &opt) {
+        const QJsonObject &fit = in.coefficients.fit;
+        const double prior = fit.value(QStringLiteral("fixture_prior_deg")).toDouble(0.0);
+        if (fit.value(QStringLiteral("method")).toString() != QLatin1String("joint") ||
+            !(prior > 0.0))
+            return fitSession(session.info, session.samples, opt);
+        JointOptions jo;
+        jo.fit = opt;
+        jo.fixturePrecisionDeg = prior;
+        jo.sensitivity = false;
+        return fitJoint(session.info, session.samples, {}, jo).fit;
+    };
     FitOptions opt;
-    in.refit = fitSession(session.info, session.samples, opt);
+    in.refit = refit(opt);
     if (!in.refit.determined || in.refit.model.kind != in.coefficients.model.kind) {
         opt.model = in.coefficients.model.kind == ModelKind::Linear ? ModelChoice::Linear
                                                                     : ModelChoice::Quadratic;
-        in.refit = fitSession(session.info, session.samples, opt);
+        in.refit = refit(opt);
     }
     in.flagThreshold = opt.flagThreshold;
     in.issuedUtc = QDateTime::currentDateTimeUtc();

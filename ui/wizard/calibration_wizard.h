@@ -5,6 +5,7 @@
 /// the fit). Cancel closes at once; the session stays on disk, unfinished, to be resumed.
 
 #include "core/calib/estimator.h"
+#include "core/calib/joint.h"
 #include "core/calib/plan.h"
 #include "ui/session_store.h"
 
@@ -42,6 +43,13 @@ struct WizardContext
     std::set<std::string> skipped; ///< planned trials the user deleted
     std::map<std::string, TrialQuality> quality;
     std::optional<FitResult> fit;
+    std::optional<JointResult> joint; ///< set when `fit` came from the joint mode
+
+    void clearFit()
+    {
+        fit.reset();
+        joint.reset();
+    }
 
     const PlannedTrial *planned(const std::string &id) const;
     bool done(const std::string &id) const { return store.trial(id) != nullptr; }

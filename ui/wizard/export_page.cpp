@@ -50,9 +50,18 @@ void ExportPage::initializePage()
 {
     m_exported = false;
     m_path->setText(QDir(m_ctx.store.folder()).filePath(QStringLiteral("coefficients.json")));
-    m_status->setText(tr("Session: %1\nTo reproduce the fit from the files: accelcal fit \"%1\" -o "
-                         "coefficients.json")
-                          .arg(leftToRight(m_ctx.store.manifestPath())));
+    m_status->setText(
+        tr("Session: %1\nTo reproduce the fit from the files: %2")
+            .arg(leftToRight(m_ctx.store.manifestPath()), leftToRight(reproduceCommand())));
+}
+
+QString ExportPage::reproduceCommand() const
+{
+    QString command = QStringLiteral("accelcal fit \"%1\"").arg(m_ctx.store.manifestPath());
+    if (m_ctx.joint)
+        command += QStringLiteral(" --joint --fixture-precision %1")
+                       .arg(m_ctx.joint->fit.fixturePrecisionDeg, 0, 'g', 6);
+    return command + QStringLiteral(" -o coefficients.json");
 }
 
 bool ExportPage::exportNow(QString &error)
@@ -62,17 +71,18 @@ bool ExportPage::exportNow(QString &error)
         m_status->setText(error);
         return false;
     }
-    const CoefficientsFile c = coefficientsFromFit(*m_ctx.fit, m_ctx.store.info());
+    const CoefficientsFile c = m_ctx.joint
+                                   ? coefficientsFromJointFit(*m_ctx.joint, m_ctx.store.info())
+                                   : coefficientsFromFit(*m_ctx.fit, m_ctx.store.info());
     if (!writeCoefficientsFile(m_path->text(), c, error) || !m_ctx.store.finish(error)) {
         m_status->setText(tr("Export failed: %1").arg(leftToRight(error)));
         return false;
     }
     m_ctx.settings->remove(QStringLiteral("session/open"));
     m_exported = true;
-    m_status->setText(
-        tr("Written %1.\nThe session %2 is complete; `accelcal fit` on it gives "
-           "the same coefficients.")
-            .arg(leftToRight(m_path->text()), leftToRight(m_ctx.store.manifestPath())));
+    m_status->setText(tr("Written %1.\nThe session %2 is complete; %3 gives the same coefficients.")
+                          .arg(leftToRight(m_path->text()), leftToRight(m_ctx.store.manifestPath()),
+                               leftToRight(reproduceCommand())));
     m_exportedPath = m_path->text();
     Q_EMIT coefficientsExported(m_ctx.store.manifestPath(), m_exportedPath);
     return true;

@@ -44,6 +44,8 @@ Q_SIGNALS:
     void certificateFinished(bool ok, const QString &message);
 
 private:
+    /// The `accelcal fit` command that gives the same coefficients from the session files.
+    QString reproduceCommand() const;
     void certificateDone();
 
     WizardContext &m_ctx;

@@ -6,13 +6,18 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScatterSeries>
+#include <QScrollArea>
+#include <QSettings>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -56,18 +61,72 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_undetermined->setWordWrap(true);
     m_tick = new QTimer(this);
     m_tick->setInterval(100);
+    m_jointBox = new QCheckBox(tr("&Uncertain fixture (joint mode)"));
+    m_jointBox->setToolTip(
+        tr("Adds a gravity-norm row at every rest and the slides' displacement magnitudes, which "
+           "do not depend on how well the fixture is placed, and states the fixture's precision "
+           "as a prior instead of estimating it; reports how much the result depends on it."));
+    m_prior = new QDoubleSpinBox;
+    m_prior->setRange(0.01, 10.0);
+    m_prior->setDecimals(2);
+    m_prior->setSingleStep(0.05);
+    m_prior->setSuffix(tr(" °"));
+    m_prior->setToolTip(tr("How well the fixture places the sensor: 1σ per axis, in degrees"));
+    m_refit = new QPushButton(tr("Re&fit"));
+    m_sensitivity = new QLabel;
+    m_sensitivity->setWordWrap(true);
+    m_sensitivity->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_sensitivity->hide();
+    if (m_ctx.settings) {
+        m_jointBox->setChecked(m_ctx.settings->value(QStringLiteral("fit/joint"), false).toBool());
+        m_prior->setValue(
+            m_ctx.settings->value(QStringLiteral("fit/fixturePrecisionDeg"), 0.1).toDouble());
+    } else {
+        m_prior->setValue(0.1);
+    }
+    m_prior->setEnabled(m_jointBox->isChecked());
+    auto *mode = new QHBoxLayout;
+    mode->addWidget(m_jointBox);
+    mode->addWidget(new QLabel(tr("Fixture precision:")));
+    mode->addWidget(m_prior);
+    mode->addWidget(m_refit);
+    mode->addStretch(1);
 
     auto *grid = new QGridLayout(this);
-    grid->addWidget(m_progress, 0, 0, 1, 2);
-    grid->addWidget(m_summary, 1, 0, 1, 2);
-    grid->addWidget(m_table, 2, 0);
-    grid->addWidget(m_chart, 2, 1);
-    grid->addWidget(m_flagged, 3, 0);
-    grid->addWidget(m_redo, 3, 1, Qt::AlignLeft | Qt::AlignTop);
-    grid->addWidget(m_undetermined, 4, 0, 1, 2);
+    grid->addLayout(mode, 0, 0, 1, 2);
+    grid->addWidget(m_progress, 1, 0, 1, 2);
+    grid->addWidget(m_summary, 2, 0, 1, 2);
+    grid->addWidget(m_table, 3, 0);
+    grid->addWidget(m_chart, 3, 1);
+    grid->addWidget(m_flagged, 4, 0);
+    grid->addWidget(m_redo, 4, 1, Qt::AlignLeft | Qt::AlignTop);
+    // The texts under the results scroll, so that a long sensitivity table or list of what is
+    // undetermined does not squeeze the coefficients and the chart.
+    auto *notes = new QWidget;
+    auto *notesLayout = new QVBoxLayout(notes);
+    notesLayout->setContentsMargins(0, 0, 0, 0);
+    notesLayout->addWidget(m_sensitivity);
+    notesLayout->addWidget(m_undetermined);
+    notesLayout->addStretch(1);
+    auto *scroll = new QScrollArea;
+    scroll->setWidget(notes);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumHeight(160);
+    scroll->setMaximumHeight(260);
+    grid->addWidget(scroll, 5, 0, 1, 2);
     grid->setColumnStretch(0, 1);
     grid->setColumnStretch(1, 1);
-    grid->setRowStretch(2, 1);
+    grid->setRowStretch(3, 1);
+
+    connect(m_jointBox, &QCheckBox::toggled, m_prior, &QWidget::setEnabled);
+    connect(m_refit, &QPushButton::clicked, this, [this] {
+        if (m_ctx.settings) {
+            m_ctx.settings->setValue(QStringLiteral("fit/joint"), m_jointBox->isChecked());
+            m_ctx.settings->setValue(QStringLiteral("fit/fixturePrecisionDeg"), m_prior->value());
+        }
+        startFit();
+    });
 
     connect(m_runner, &FitRunner::finished, this, &FitPage::showResult);
     connect(m_flagged, &QListWidget::currentRowChanged, this,
@@ -84,7 +143,14 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
 
 void FitPage::initializePage()
 {
-    m_ctx.fit.reset();
+    startFit();
+}
+
+void FitPage::startFit()
+{
+    if (m_runner->isRunning())
+        return;
+    m_ctx.clearFit();
     m_summary->setText(tr("Fitting %1 trials from %2 …")
                            .arg(m_ctx.store.info().trials.size())
                            .arg(m_ctx.store.manifestPath()));
@@ -95,7 +161,15 @@ void FitPage::initializePage()
     m_tick->start();
     m_flagged->clear();
     m_undetermined->clear();
-    m_runner->start(m_ctx.store.manifestPath(), FitOptions{});
+    m_sensitivity->clear();
+    m_sensitivity->hide();
+    m_refit->setEnabled(false);
+    std::optional<JointOptions> joint;
+    if (m_jointBox->isChecked()) {
+        joint.emplace();
+        joint->fixturePrecisionDeg = m_fitPriorDeg = m_prior->value();
+    }
+    m_runner->start(m_ctx.store.manifestPath(), FitOptions{}, joint);
     Q_EMIT completeChanged();
 }
 
@@ -120,7 +194,11 @@ void FitPage::showResult()
         Q_EMIT fitFinished();
         return;
     }
+    m_refit->setEnabled(true);
     m_ctx.fit = o.fit;
+    m_ctx.joint = o.joint;
+    if (o.joint)
+        showSensitivity(*o.joint);
     const FitResult &f = o.fit;
     int rejected = 0;
     QString rejectedText;
@@ -174,6 +252,31 @@ void FitPage::showResult()
     m_undetermined->setText(und.trimmed());
     Q_EMIT completeChanged();
     Q_EMIT fitFinished();
+}
+
+void FitPage::showSensitivity(const JointResult &j)
+{
+    // The table is the core's fixed-width text (a fixed font, left to right in every layout);
+    // its closing sentence wraps like the rest.
+    std::string table = formatSensitivityTable(j.sensitivity);
+    const std::string sentence = j.sensitivity.sentence + "\n";
+    if (table.size() >= sentence.size() &&
+        table.compare(table.size() - sentence.size(), sentence.size(), sentence) == 0)
+        table.resize(table.size() - sentence.size());
+    m_sensitivity->setTextFormat(Qt::RichText);
+    m_sensitivity->setText(
+        tr("Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide rows; "
+           "gravity-norm rms %5 m/s².")
+            .arg(m_fitPriorDeg, 0, 'g', 3)
+            .arg(j.normRows)
+            .arg(j.orientationRows)
+            .arg(j.slideRows)
+            .arg(j.rmsNormMps2, 0, 'g', 3)
+            .toHtmlEscaped() +
+        QStringLiteral("<pre dir=\"ltr\">%1</pre><p dir=\"ltr\">%2</p>")
+            .arg(QString::fromStdString(table).toHtmlEscaped(),
+                 QString::fromStdString(j.sensitivity.sentence).toHtmlEscaped()));
+    m_sensitivity->show();
 }
 
 namespace {

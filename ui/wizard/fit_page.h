@@ -5,7 +5,11 @@
 
 #include <QWizardPage>
 
+#include "core/calib/joint.h"
+
 class QChartView;
+class QCheckBox;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -29,12 +33,20 @@ public:
     QTableWidget *coefficients() const { return m_table; }
     QListWidget *flagged() const { return m_flagged; }
     QLabel *summary() const { return m_summary; }
+    /// Joint mode for an uncertain fixture (`accelcal fit --joint --fixture-precision DEG`):
+    /// the check box, the stated prior (degrees, 1σ per axis) and the button that refits.
+    QCheckBox *jointBox() const { return m_jointBox; }
+    QDoubleSpinBox *priorSpin() const { return m_prior; }
+    QPushButton *refitButton() const { return m_refit; }
+    QLabel *sensitivity() const { return m_sensitivity; }
 
 Q_SIGNALS:
     void fitFinished();
 
 private:
+    void startFit();
     void showResult();
+    void showSensitivity(const JointResult &j);
     void fillTable();
     void fillChart();
 
@@ -48,6 +60,11 @@ private:
     QPushButton *m_redo;
     QLabel *m_undetermined;
     QTimer *m_tick;
+    QCheckBox *m_jointBox;
+    QDoubleSpinBox *m_prior;
+    QPushButton *m_refit;
+    QLabel *m_sensitivity;
+    double m_fitPriorDeg = 0.0; ///< the prior of the joint fit running or shown
 };
 
 } // namespace accelcal::ui

@@ -25,7 +25,8 @@ bool FitRunner::isRunning() const
     return m_thread && m_thread->isRunning();
 }
 
-void FitRunner::start(const QString &manifest, const FitOptions &options)
+void FitRunner::start(const QString &manifest, const FitOptions &options,
+                      const std::optional<JointOptions> &joint)
 {
     if (isRunning())
         return;
@@ -34,13 +35,18 @@ void FitRunner::start(const QString &manifest, const FitOptions &options)
         delete m_thread;
     }
     auto outcome = std::make_shared<FitOutcome>();
-    m_thread = QThread::create([outcome, manifest, options] {
+    m_thread = QThread::create([outcome, manifest, options, joint] {
         QElapsedTimer clock;
         clock.start();
         try {
             const LoadedSession s = loadSession(manifest);
             outcome->loaded = true;
-            outcome->fit = fitSession(s.info, s.samples, options);
+            if (joint) {
+                outcome->joint = fitJoint(s.info, s.samples, {}, *joint);
+                outcome->fit = outcome->joint->fit;
+            } else {
+                outcome->fit = fitSession(s.info, s.samples, options);
+            }
             if (!outcome->fit.undetermined.empty() && outcome->fit.usedTrials >= 2 &&
                 outcome->fit.information.size() > 0) {
                 const double rate = s.samples.size() > 1

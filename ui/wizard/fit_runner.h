@@ -1,16 +1,19 @@
 #pragma once
 /// \file fit_runner.h
-/// Runs loadSession() + fitSession() (and, when the fit leaves something undetermined, the
-/// next-placement ranking) on a worker thread, exactly as `accelcal fit` does on the same
-/// manifest, and reports back on the GUI thread. One run at a time; the destructor waits.
+/// Runs loadSession() + fitSession() — or fitJoint() in joint mode — (and, when the fit leaves
+/// something undetermined, the next-placement ranking) on a worker thread, exactly as
+/// `accelcal fit [--joint --fixture-precision DEG]` does on the same manifest, and reports back
+/// on the GUI thread. One run at a time; the destructor waits.
 
 #include "core/calib/estimator.h"
+#include "core/calib/joint.h"
 #include "core/calib/planner.h"
 
 #include <QObject>
 #include <QString>
 
 #include <memory>
+#include <optional>
 
 class QThread;
 
@@ -19,8 +22,9 @@ namespace accelcal::ui {
 struct FitOutcome
 {
     bool loaded = false;
-    QString error; ///< the manifest or samples could not be read
-    FitResult fit;
+    QString error;                    ///< the manifest or samples could not be read
+    FitResult fit;                    ///< the plain fit, or joint->fit in joint mode
+    std::optional<JointResult> joint; ///< set in joint mode
     std::vector<RankedPlacement> next;
     double seconds = 0.0;
 };
@@ -31,8 +35,9 @@ class FitRunner : public QObject
 public:
     explicit FitRunner(QObject *parent = nullptr);
     ~FitRunner() override;
-    /// Starts a fit of `manifest`; ignored while one runs.
-    void start(const QString &manifest, const FitOptions &options);
+    /// Starts a fit of `manifest` (joint mode when `joint` is given); ignored while one runs.
+    void start(const QString &manifest, const FitOptions &options,
+               const std::optional<JointOptions> &joint = std::nullopt);
     bool isRunning() const;
     const FitOutcome &outcome() const { return *m_outcome; }
 

@@ -553,7 +553,7 @@ bool TrialPage::commit(Trial trial, const TrialQuality &q)
     }
     m_ctx.quality[trial.id] = q;
     m_ctx.skipped.erase(trial.id);
-    m_ctx.fit.reset();
+    m_ctx.clearFit();
     refreshTable();
     Q_EMIT trialAccepted(QString::fromStdString(trial.id));
     pickNext();
@@ -580,7 +580,7 @@ void TrialPage::deleteTrial(const std::string &id)
     }
     m_ctx.skipped.insert(id);
     m_ctx.quality.erase(id);
-    m_ctx.fit.reset();
+    m_ctx.clearFit();
     refreshTable();
     const bool wasCurrent = m_currentId == id;
     if (wasCurrent || m_step == Step::AllDone || m_step == Step::Ready)
