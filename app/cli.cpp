@@ -52,6 +52,23 @@ bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringLis
     return true;
 }
 
+bool checkArgs(const QCommandLineParser &p, const QString &verb, const QString &positional,
+               const std::vector<RequiredOption> &required, int &exitCode)
+{
+    if (p.positionalArguments().size() != 1) {
+        exitCode = fail(
+            verb, QStringLiteral("expected one %1 (see accelcal %2 --help)").arg(positional, verb),
+            BadInput);
+        return false;
+    }
+    for (const RequiredOption &o : required)
+        if (!p.isSet(o.name)) {
+            exitCode = fail(verb, o.shown + QStringLiteral(" is required"), BadInput);
+            return false;
+        }
+    return true;
+}
+
 bool realOption(const QCommandLineParser &p, const QString &name, const Range &range, double &value,
                 QString &error)
 {

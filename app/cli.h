@@ -40,6 +40,19 @@ struct Registrar
 bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringList &args,
                int &exitCode);
 
+/// An option a verb cannot run without: its name and how the message shows it ("-o NN.json").
+struct RequiredOption
+{
+    QString name, shown;
+};
+
+/// Checks that exactly one positional argument (`positional`, e.g. "SESSION.json") and every
+/// required option were given. Otherwise reports "accelcal VERB: expected one SESSION.json (see
+/// accelcal VERB --help)" or "accelcal VERB: -o NN.json is required", sets `exitCode` to
+/// BadInput and returns false.
+bool checkArgs(const QCommandLineParser &p, const QString &verb, const QString &positional,
+               const std::vector<RequiredOption> &required, int &exitCode);
+
 /// The range a numeric option must lie in; an open end excludes its bound.
 struct Range
 {

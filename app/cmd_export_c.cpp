@@ -34,10 +34,8 @@ int run(const QStringList &args)
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
-    if (p.positionalArguments().size() != 1)
-        return cli::fail(kVerb,
-                         QStringLiteral("expected one C.json (see accelcal export-c --help)"),
-                         cli::BadInput);
+    if (!cli::checkArgs(p, kVerb, QStringLiteral("C.json"), {}, code))
+        return code;
     CHeaderInfo info;
     if (p.isSet(QStringLiteral("prefix")))
         info.prefix = p.value(QStringLiteral("prefix")).toStdString();

@@ -343,10 +343,8 @@ int run(const QStringList &args)
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
-    if (p.positionalArguments().size() != 1)
-        return cli::fail(kVerb,
-                         QStringLiteral("expected one SESSION.json (see accelcal fit --help)"),
-                         cli::BadInput);
+    if (!cli::checkArgs(p, kVerb, QStringLiteral("SESSION.json"), {}, code))
+        return code;
     Request r;
     QString error;
     if (!readRequest(p, r, error))

@@ -33,13 +33,11 @@ int run(const QStringList &args)
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
-    if (p.positionalArguments().size() != 1)
-        return cli::fail(kVerb, QStringLiteral("expected one SESSION.json (see --help)"),
-                         cli::BadInput);
-    if (!p.isSet(QStringLiteral("coefficients")))
-        return cli::fail(kVerb, QStringLiteral("--coefficients C.json is required"), cli::BadInput);
-    if (!p.isSet(QStringLiteral("output")))
-        return cli::fail(kVerb, QStringLiteral("-o report.pdf is required"), cli::BadInput);
+    if (!cli::checkArgs(p, kVerb, QStringLiteral("SESSION.json"),
+                        {{QStringLiteral("coefficients"), QStringLiteral("--coefficients C.json")},
+                         {QStringLiteral("output"), QStringLiteral("-o report.pdf")}},
+                        code))
+        return code;
     if (p.isSet(QStringLiteral("lang")) && !ui::installLanguage(p.value(QStringLiteral("lang"))))
         return cli::fail(kVerb,
                          QStringLiteral("--lang '%1': no such translation (available: %2)")

@@ -142,11 +142,9 @@ int run(const QStringList &args)
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
-    if (p.positionalArguments().size() != 1)
-        return cli::fail(kVerb, QStringLiteral("expected one SESSION.json (see --help)"),
-                         cli::BadInput);
-    if (!p.isSet(QStringLiteral("output")))
-        return cli::fail(kVerb, QStringLiteral("-o NN.json is required"), cli::BadInput);
+    if (!cli::checkArgs(p, kVerb, QStringLiteral("SESSION.json"),
+                        {{QStringLiteral("output"), QStringLiteral("-o NN.json")}}, code))
+        return code;
     Settings s;
     QString error;
     if (!readSettings(p, s, error))

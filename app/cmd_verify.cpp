@@ -83,11 +83,10 @@ int run(const QStringList &args)
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
-    if (p.positionalArguments().size() != 1)
-        return cli::fail(kVerb, QStringLiteral("expected one SESSION.json (see --help)"),
-                         cli::BadInput);
-    if (!p.isSet(QStringLiteral("coefficients")))
-        return cli::fail(kVerb, QStringLiteral("--coefficients C.json is required"), cli::BadInput);
+    if (!cli::checkArgs(p, kVerb, QStringLiteral("SESSION.json"),
+                        {{QStringLiteral("coefficients"), QStringLiteral("--coefficients C.json")}},
+                        code))
+        return code;
     const QString manifest = p.positionalArguments().front();
     PairedSeries ver;
     CoefficientsFile coeffs;
