@@ -11,6 +11,7 @@
 #include "support/wizard_rig.h"
 
 #include "core/formats/coefficients_json.h"
+#include "ui/certificate_runner.h"
 #include "ui/i18n/language.h"
 #include "ui/table_page.h"
 #include "ui/wizard/export_page.h"
@@ -82,10 +83,29 @@ struct DialogSeen
     QString suggested; ///< the file name it suggested
 };
 
-/// Answers the next file dialog by choosing `file`; records what it showed.
+/// Answers the next certificate-file question by choosing `file`, through the chooser hook (the
+/// widget dialog's asynchronous listing reselects its suggestion, so choosing in it races);
+/// records the folder and the suggestion it was asked with. ChooserReset removes the hook.
 void chooseFile(const QString &file, DialogSeen &seen)
 {
-    guitest::answerNextModal([file, &seen](QWidget *w) {
+    ui::setCertificateFileChooser([file, &seen](QWidget *, const QString &suggested) {
+        seen.opened = true;
+        seen.folder = QFileInfo(suggested).absolutePath();
+        seen.suggested = suggested;
+        return file;
+    });
+}
+
+struct ChooserReset
+{
+    ~ChooserReset() { ui::setCertificateFileChooser({}); }
+};
+
+/// Answers the next real file dialog by cancelling it; records the folder and the suggestion it
+/// showed when it opened.
+void cancelDialog(DialogSeen &seen)
+{
+    guitest::answerNextModal([&seen](QWidget *w) {
         auto *d = qobject_cast<QFileDialog *>(w);
         if (!d) {
             ADD_FAILURE() << "expected a file dialog, got " << w->metaObject()->className();
@@ -95,18 +115,7 @@ void chooseFile(const QString &file, DialogSeen &seen)
         seen.opened = true;
         seen.folder = d->directory().absolutePath();
         seen.suggested = d->selectedFiles().value(0);
-        // The dialog lists its folder asynchronously and may reselect its suggestion meanwhile:
-        // choose until the choice holds, then Save.
-        const bool chosen = waitFor(
-            [&] {
-                if (d->selectedFiles().value(0) == file)
-                    return true;
-                d->selectFile(file);
-                return false;
-            },
-            10000);
-        EXPECT_TRUE(chosen) << d->selectedFiles().value(0).toStdString();
-        static_cast<QDialog *>(d)->accept(); // QFileDialog::accept, as the Save button
+        d->reject();
     });
 }
 
@@ -176,7 +185,18 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     const QString coefficients = page->path()->text();
     ASSERT_FALSE(QFile::exists(coefficients));
 
-    // Pressed before exporting: the coefficients are exported first, then the PDF is written.
+    // The real dialog opens in the session folder with certificate.pdf suggested; cancelling
+    // it writes nothing. (Pressed before exporting: the coefficients are exported first.)
+    DialogSeen shown;
+    cancelDialog(shown);
+    QTest::mouseClick(page->certificateButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitFor([&] { return shown.opened && !page->certificateRunning(); }, 30000));
+    EXPECT_EQ(shown.folder, session);
+    EXPECT_EQ(QFileInfo(shown.suggested).fileName(), QStringLiteral("certificate.pdf"));
+    EXPECT_FALSE(QFile::exists(session + QStringLiteral("/certificate.pdf")));
+    ASSERT_TRUE(QFile::exists(coefficients));
+
+    const ChooserReset reset;
     const QString pdf = session + QStringLiteral("/cert.pdf");
     DialogSeen seen;
     chooseFile(pdf, seen);
@@ -288,6 +308,7 @@ TEST(GuiCertificate, MenuCertifiesTheTablePageWithItsNetwork)
     w.tabs()->setCurrentWidget(page);
 
     const QString pdf = QString::fromStdString(test::scratchDir() + "/table-cert.pdf");
+    const ChooserReset reset;
     DialogSeen seen;
     chooseFile(pdf, seen);
     w.certificateAction()->trigger();

@@ -63,11 +63,29 @@ void CertificateRunner::write(const std::shared_ptr<CertificateInput> &in, const
     Q_EMIT finished();
 }
 
+namespace {
+
+CertificateFileChooser &fileChooser()
+{
+    static CertificateFileChooser chooser;
+    return chooser;
+}
+
+} // namespace
+
+CertificateFileChooser setCertificateFileChooser(CertificateFileChooser chooser)
+{
+    std::swap(fileChooser(), chooser);
+    return chooser;
+}
+
 QString askCertificateFile(QWidget *parent, const QString &folder)
 {
+    const QString suggested = QDir(folder).filePath(QStringLiteral("certificate.pdf"));
+    if (fileChooser())
+        return fileChooser()(parent, suggested);
     return QFileDialog::getSaveFileName(parent, CertificateRunner::tr("Calibration certificate"),
-                                        QDir(folder).filePath(QStringLiteral("certificate.pdf")),
-                                        CertificateRunner::tr("PDF (*.pdf)"));
+                                        suggested, CertificateRunner::tr("PDF (*.pdf)"));
 }
 
 } // namespace accelcal::ui

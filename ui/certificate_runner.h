@@ -12,6 +12,7 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -66,5 +67,13 @@ private:
 /// Asks where to write the certificate: a save dialog opening in `folder` (the session's) with
 /// "certificate.pdf" suggested. Empty if the user cancels.
 QString askCertificateFile(QWidget *parent, const QString &folder);
+
+/// What askCertificateFile() asks instead of the dialog while set: called with the dialog's
+/// parent and the suggested path (folder/certificate.pdf), returns the chosen file. For tests:
+/// the widget dialog lists its folder asynchronously and reselects its suggestion meanwhile, so a
+/// test choosing a file through it races with the listing. Returns the previous chooser;
+/// an empty function restores the dialog.
+using CertificateFileChooser = std::function<QString(QWidget *parent, const QString &suggested)>;
+CertificateFileChooser setCertificateFileChooser(CertificateFileChooser chooser);
 
 } // namespace accelcal::ui
