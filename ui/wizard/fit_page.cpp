@@ -314,8 +314,10 @@ void FitPage::fillChart()
 {
     QChart *chart = m_chart->chart();
     chart->removeAllSeries();
-    for (QAbstractAxis *a : chart->axes())
-        chart->removeAxis(a);
+    for (QAbstractAxis *a : chart->axes()) {
+        chart->removeAxis(a); // gives the axis back to us: a refit would leak the old ones
+        delete a;
+    }
     auto *ok = new QScatterSeries;
     ok->setName(tr("trial"));
     ok->setMarkerSize(7);
