@@ -457,7 +457,7 @@ std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &int
     return seg;
 }
 
-void TrialPage::finishWindow()
+Trial TrialPage::windowTrial() const
 {
     const PlannedTrial *p = current();
     Trial t;
@@ -466,6 +466,12 @@ void TrialPage::finishWindow()
     t.placement = p->placement;
     t.tBegin = m_tBegin;
     t.tEnd = m_tEnd;
+    return t;
+}
+
+void TrialPage::finishWindow()
+{
+    Trial t = windowTrial();
     TrialQuality q;
     const std::optional<Segmentation> seg = segmentWindow(t, m_integratedMm, q);
     if (!seg || !seg->ok) {
@@ -508,13 +514,7 @@ void TrialPage::acceptCaliper(bool confirmed)
         m_useAnyway->setFocus();
         return;
     }
-    const PlannedTrial *p = current();
-    Trial t;
-    t.id = p->id;
-    t.kind = p->kind;
-    t.placement = p->placement;
-    t.tBegin = m_tBegin;
-    t.tEnd = m_tEnd;
+    Trial t = windowTrial();
     t.distanceMm = mm;
     TrialQuality q;
     q.text = m_pendingQuality;
@@ -526,13 +526,8 @@ void TrialPage::acceptCaliper(bool confirmed)
 
 void TrialPage::acceptStatic()
 {
-    const PlannedTrial *p = current();
-    Trial t;
-    t.id = p->id;
+    Trial t = windowTrial();
     t.kind = TrialKind::Static;
-    t.placement = p->placement;
-    t.tBegin = m_tBegin;
-    t.tEnd = m_tEnd;
     TrialQuality q;
     double unused = 0.0;
     const std::optional<Segmentation> seg = segmentWindow(t, unused, q);

@@ -75,6 +75,8 @@ private:
     void startTrial();
     void onSamples();
     void onState();
+    /// The trial being recorded: the planned one's id, kind and placement over the window.
+    Trial windowTrial() const;
     void finishWindow();
     void acceptCaliper(bool confirmed);
     void acceptStatic();
