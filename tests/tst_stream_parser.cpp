@@ -303,6 +303,23 @@ TEST(StreamParser, ReconnectAfterDeviceRestartKeepsTimeIncreasing)
     EXPECT_EQ(out[2].gap, GapReason::Reconnect);
 }
 
+TEST(StreamParser, TimeKeepsIncreasingBeyondTheClocksResolution)
+{
+    // Found by the fuzzer: at t = 1e13 s a double resolves 2 ms, so "last + 1 µs" after a clock
+    // reset or a restart was the same time again. Times must still strictly increase.
+    for (const bool reconnect : {false, true}) {
+        StreamParser p(unit(TimeUnit::Seconds, 0));
+        std::vector<Sample> out;
+        p.feed("\n99999999999990,1,2,3\n", out);
+        if (reconnect)
+            p.reconnect();
+        p.feed("5,4,5,6\n6,4,5,6\n7,4,5,6\n", out);
+        ASSERT_GE(out.size(), 2u) << reconnect;
+        for (std::size_t i = 1; i < out.size(); ++i)
+            EXPECT_GT(out[i].t, out[i - 1].t) << reconnect << " sample " << i;
+    }
+}
+
 TEST(StreamParser, PeriodEstimatedWithoutNominalRate)
 {
     std::string s = "\n";

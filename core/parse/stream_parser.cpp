@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace accelcal::parse {
 
@@ -513,6 +514,17 @@ void StreamParser::learnPeriod(double dt)
     }
 }
 
+namespace {
+
+/// `last + step`, but strictly after `last` even where `step` is below its resolution (a clock
+/// at 1e13 s has a resolution of 2 ms: the fuzzer found times that stopped increasing).
+double after(double last, double step)
+{
+    return std::max(last + step, std::nextafter(last, std::numeric_limits<double>::infinity()));
+}
+
+} // namespace
+
 bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
 {
     const bool reconnected = m_reconnected;
@@ -535,8 +547,9 @@ bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
         const double dt = t - m_lastT;
         if (reconnected) {
             if (dt <= 0.0) { // the device restarted while unplugged
-                m_offsetS += m_lastT + step - t;
-                t = m_lastT + step;
+                const double next = after(m_lastT, step);
+                m_offsetS += next - t;
+                t = next;
             }
             s.gap = GapReason::Reconnect;
         } else if (dt <= 0.0 || dt > maxJump) {
@@ -550,8 +563,9 @@ bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
             // Two consecutive samples agree on a new timeline: the device clock changed.
             ++m_health.clockResets;
             if (dt <= 0.0) {
-                m_offsetS += m_lastT + step - t;
-                t = m_lastT + step;
+                const double next = after(m_lastT, step);
+                m_offsetS += next - t;
+                t = next;
             }
             s.gap = GapReason::ClockReset;
         } else {
