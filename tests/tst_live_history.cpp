@@ -6,6 +6,7 @@
 
 #include "core/acquire/recorder.h"
 #include "core/io/samples_csv.h"
+#include "core/model/session.h"
 #include "core/sim/bench.h"
 #include "support/cli_runner.h"
 
@@ -154,37 +155,106 @@ TEST(LiveHistory, CalibratedChannelsApplyTheModelToTheWholeHistory)
     EXPECT_EQ(h.channel(5).size(), 0u);
 }
 
-TEST(LiveStillness, TellsRestFromASlideOnTheSimulatedBench)
+namespace {
+
+/// The live lamp on a simulated bench fed in GUI-sized batches, with the trial page's rules:
+/// "still for ≥ 1.2 s" after a slide ends the trial window.
+struct LiveBench
 {
-    // The live sources' sensor (virtual_sensor.h: the variance lamp cannot see a gentle slide
-    // at MPU-6050 noise yet).
-    const sim::TruthOptions to = sim::quietLiveTruth();
-    const sim::SensorTruth truth = sim::randomTruth(to, 5);
-    sim::BenchOptions bo;
-    sim::Bench bench(sim::VirtualSensor(truth, 6), bo, 7);
-    SampleHistory h;
-    StillnessDetector still;
-    SampleSeries s;
-    auto run = [&](double until) {
-        // Feed in GUI-sized batches (30 Hz at 40× real time: 1.3 s of data per batch).
+    static constexpr double kHoldS = 1.2; // TrialPage's rest after the slide
+
+    explicit LiveBench(std::uint64_t seed)
+        : bench(sim::VirtualSensor(sim::randomTruth(sim::TruthOptions{}, seed), seed + 1),
+                sim::handBuiltBench(), seed + 2)
+    {
+    }
+
+    /// Runs until `until`; calls `watch` after every batch.
+    template <class Watch> void run(double until, Watch watch)
+    {
         while (bench.now() < until) {
-            s = SampleSeries{};
-            bench.generate(std::min(until, bench.now() + 1.3), s);
+            SampleSeries s;
+            bench.generate(std::min(until, bench.now() + batchS), s);
             for (std::size_t i = 0; i < s.size(); ++i)
                 h.append(s.t[i], s.e[i]);
             still.update(h);
+            watch();
         }
-    };
-    run(3.0);
-    EXPECT_TRUE(still.isStill());
-    EXPECT_GT(still.stillForS(), 2.0);
-    bench.startSlide(150.0, 2.0);
-    run(bench.now() + 1.0); // mid-slide
-    EXPECT_FALSE(still.isStill());
-    run(bench.now() + 2.5); // 1.5 s after the slide ended
-    EXPECT_TRUE(still.isStill());
-    EXPECT_GT(still.stillForS(), 0.8);
-    EXPECT_LT(still.stillForS(), 1.6);
+    }
+    void run(double until)
+    {
+        run(until, [] {});
+    }
+    bool held() const { return still.isStill() && still.stillForS() >= kHoldS; }
+
+    sim::Bench bench;
+    double batchS = 0.05; // 20 batches per device second
+    SampleHistory h;
+    StillnessDetector still;
+};
+
+} // namespace
+
+TEST(LiveStillness, SeesEverySlideOfEveryOperatorAtMpu6050NoiseAndNeverEndsOneEarly)
+{
+    // The wizard's sequence on a drawn MPU-6050 (65.5 counts): rest, slide, "still for 1.2 s".
+    // The variance alone cannot see a gentle slide at this noise; the mean deviation must. Per
+    // seed: motion is seen during the slide, the hold never completes before the slide (knock
+    // included) has ended, and it completes within 1.2 s + 1.5 s of the end.
+    int slides = 0;
+    for (sim::OperatorKind op :
+         {sim::OperatorKind::Gentle, sim::OperatorKind::Brisk, sim::OperatorKind::Rough})
+        for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+            SCOPED_TRACE(sim::operatorName(op) + " seed " + std::to_string(seed));
+            LiveBench lb(seed);
+            lb.bench.setPose(Mat3::Identity());
+            lb.run(3.0);
+            ASSERT_TRUE(lb.held()) << "rest not seen: z " << lb.still.lastDeviation();
+            const double t0 = lb.bench.now();
+            // 50–300 mm as the plans ask; the operator takes its own time.
+            const double mm = 50.0 + 250.0 * static_cast<double>(seed % 6) / 5.0;
+            lb.bench.startSlide(op, mm, 2.0);
+            double heldAt = -1.0, movingUntil = t0;
+            lb.run(t0 + 8.0, [&] {
+                if (lb.bench.moving())
+                    movingUntil = lb.bench.now();
+                if (lb.held() && heldAt < 0.0 && lb.still.lastMotionT() > t0)
+                    heldAt = lb.still.now();
+            });
+            EXPECT_GT(lb.still.lastMotionT(), t0) << "the slide was never seen";
+            ASSERT_GT(heldAt, 0.0) << "never still after the slide";
+            EXPECT_GT(heldAt, movingUntil + 0.5) << "the hold completed while the carriage moved";
+            EXPECT_LT(heldAt, movingUntil + LiveBench::kHoldS + 1.5);
+            ++slides;
+        }
+    EXPECT_EQ(slides, 36);
+}
+
+TEST(LiveStillness, LearnsANewPoseAndRaisesNoFalseMotionInLongRests)
+{
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        LiveBench lb(seed);
+        lb.run(2.0);
+        // A new mounting moves the mean for good: rest is learnt again within adoptS + hold.
+        Mat3 R;
+        std::string why;
+        ASSERT_TRUE(placementFromUpAlong("+x", "+y", R, why)) << why;
+        lb.bench.setPose(R);
+        const double tPose = lb.bench.now();
+        double heldAt = -1.0;
+        lb.run(tPose + 6.0, [&] {
+            if (heldAt < 0.0 && lb.held())
+                heldAt = lb.still.now();
+        });
+        ASSERT_GT(heldAt, 0.0) << "the new pose was never learnt";
+        EXPECT_LT(heldAt - tPose, 3.5);
+        // Two minutes of rest: never "moving" (χ²₃ > 30 has p ≈ 1e-6 per window).
+        const double quietFrom = lb.bench.now();
+        lb.run(quietFrom + 120.0);
+        EXPECT_LT(lb.still.lastMotionT(), quietFrom) << "false motion in a rest";
+        EXPECT_TRUE(lb.held());
+    }
 }
 
 TEST(RecorderContinuation, AStreamWhoseClockRestartedContinuesAfterTheOldSamples)
