@@ -1,6 +1,7 @@
 // accelcal sim-device: a virtual serial device (openpty) streaming the core simulator in real
 // time, scriptable with text commands written to the port.
 #include "app/cli.h"
+#include "app/sim_part_options.h"
 
 #include "core/acquire/pty_endpoint.h"
 #include "core/acquire/sim_device.h"
@@ -125,6 +126,7 @@ private:
 int runSimDevice(const QStringList &args)
 {
     QCommandLineParser p;
+    p.addOptions(cli::simPartOptions());
     p.addOptions({
         {QStringLiteral("rate"), QStringLiteral("Sample rate in Hz (default 100)."),
          QStringLiteral("HZ"), QStringLiteral("100")},
@@ -156,6 +158,11 @@ int runSimDevice(const QStringList &args)
                              .arg(p.value(QStringLiteral("format"))),
                          cli::BadInput);
     opt.seed = static_cast<std::uint64_t>(seed);
+    cli::SimPart part;
+    if (!cli::readSimPart(p, opt.rateHz, part, why))
+        return cli::fail(kVerb, why, cli::BadInput);
+    opt.truth = part.truth;
+    opt.op = part.op;
     acquire::SimDevice dev(opt);
     DeviceLoop loop(dev, p.value(QStringLiteral("link")).toStdString());
     std::signal(SIGINT, onStop);

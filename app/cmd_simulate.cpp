@@ -1,9 +1,9 @@
 // accelcal simulate: a simulated session with known truth (samples.csv, session.json,
 // truth.json), deterministic per seed.
 #include "app/cli.h"
+#include "app/sim_part_options.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/session_json.h"
-#include "core/sim/sensor_presets.h"
 #include "core/sim/session_sim.h"
 #include "core/sim/table_sim.h"
 
@@ -26,21 +26,13 @@ int run(const QStringList &args)
             s += (s.empty() ? "" : "|") + n;
         return s;
     }());
+    p.addOptions(cli::simPartOptions());
     p.addOptions({
         {QStringLiteral("out"),
          QStringLiteral("Folder to write samples.csv, session.json, truth.json."),
          QStringLiteral("DIR")},
         {QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."), QStringLiteral("N")},
         {QStringLiteral("plan"), QStringLiteral("Trial plan: %1 (default recommended).").arg(plans),
-         QStringLiteral("NAME")},
-        {QStringLiteral("sensor"),
-         QStringLiteral("Sensor part, from its datasheet: %1 (default mpu6050).")
-             .arg(QString::fromStdString(sim::sensorPresetNames())),
-         QStringLiteral("NAME")},
-        {QStringLiteral("operator"),
-         QStringLiteral("How the slides are performed: %1 (default gentle: smooth slides of "
-                        "50-300 mm in 0.8-3 s; plan: the plan's own slides, exactly integrable).")
-             .arg(QString::fromStdString(sim::operatorNames())),
          QStringLiteral("NAME")},
         {QStringLiteral("noise"),
          QStringLiteral("White noise, raw units 1σ per sample (default: the sensor's datasheet "
@@ -72,36 +64,22 @@ int run(const QStringList &args)
                          cli::BadInput);
 
     sim::SessionSimOptions opt;
-    opt.bench.placementErrorDeg = 0.3;
-    opt.bench.wobbleDeg = 0.05;
-    opt.bench.caliperSigmaMm = 0.02;
+    opt.bench = sim::handBuiltBench();
     if (p.isSet(QStringLiteral("noise-free")))
         opt = sim::noiseFreeOptions();
     QString error;
     if (!cli::realOption(p, QStringLiteral("rate"), {10, 10000}, opt.bench.rateHz, error))
         return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
-    const QString sensorName = p.value(QStringLiteral("sensor")).isEmpty()
-                                   ? QStringLiteral("mpu6050")
-                                   : p.value(QStringLiteral("sensor"));
-    sim::SensorPreset preset;
-    if (!sim::sensorPreset(sensorName.toStdString(), preset))
-        return cli::fail(QStringLiteral("simulate"),
-                         QStringLiteral("unknown sensor '%1' (expected %2)")
-                             .arg(sensorName, QString::fromStdString(sim::sensorPresetNames())),
-                         cli::BadInput);
+    cli::SimPart part;
+    if (!cli::readSimPart(p, opt.bench.rateHz, part, error))
+        return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
+    opt.truth = part.truth;
+    if (p.isSet(QStringLiteral("operator"))) // else the default's: gentle, or noise-free's plan
+        opt.op = part.op;
     const bool noiseFree = p.isSet(QStringLiteral("noise-free"));
-    opt.truth = sim::presetTruth(preset, opt.bench.rateHz);
     if (noiseFree) {
         opt.truth.noise = 0.0;
         opt.truth.quantum = 0.0;
-    }
-    if (p.isSet(QStringLiteral("operator"))) {
-        const QString op = p.value(QStringLiteral("operator"));
-        if (!sim::operatorByName(op.toStdString(), opt.op))
-            return cli::fail(QStringLiteral("simulate"),
-                             QStringLiteral("unknown operator '%1' (expected %2)")
-                                 .arg(op, QString::fromStdString(sim::operatorNames())),
-                             cli::BadInput);
     }
     long long seed = 1;
     if (!cli::intOption(p, QStringLiteral("seed"), 0, 4294967295LL, seed, error) ||
@@ -138,7 +116,7 @@ int run(const QStringList &args)
     std::string werr;
     if (!writeSamplesCsv(dir.filePath(QStringLiteral("samples.csv")).toStdString(), s.samples, werr,
                          {"simulated by accelcal " ACCELCAL_VERSION ", plan " +
-                          planName.toStdString() + ", sensor " + preset.name + ", operator " +
+                          planName.toStdString() + ", sensor " + part.sensor + ", operator " +
                           sim::operatorName(opt.op) + ", seed " + std::to_string(seed)}))
         return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr), cli::Failure);
     if (table &&
@@ -163,7 +141,7 @@ int run(const QStringList &args)
     cli::out(QStringLiteral("wrote %1 samples, %2 trials (plan %3, sensor %4, operator %5) to %6\n")
                  .arg(s.samples.size())
                  .arg(s.info.trials.size())
-                 .arg(planName, QString::fromStdString(preset.name),
+                 .arg(planName, QString::fromStdString(part.sensor),
                       QString::fromStdString(sim::operatorName(opt.op)), dir.path()));
     if (table)
         cli::out(QStringLiteral("table campaign: %1 experiments, verification %2 s to %3 s\n")

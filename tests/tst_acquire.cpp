@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <csignal>
 #include <filesystem>
 #include <thread>
@@ -491,7 +492,10 @@ TEST(SimDevice, EveryFormatParsesBackToTheSameSamples)
 
 TEST(SimDevice, CommandsAreCheckedAndSlidesReportTheCaliper)
 {
-    SimDevice dev(SimDeviceOptions{});
+    SimDeviceOptions opt;
+    opt.op = sim::OperatorKind::Plan; // the slide takes the 1.5 s asked for
+    opt.bench.caliperSigmaMm = 0.0;
+    SimDevice dev(opt);
     EXPECT_TRUE(dev.command("pose up=+x along=+y").ok);
     EXPECT_FALSE(dev.command("pose up=+x along=+x").ok) << "not perpendicular";
     EXPECT_FALSE(dev.command("slide -3").ok);
@@ -501,8 +505,26 @@ TEST(SimDevice, CommandsAreCheckedAndSlidesReportTheCaliper)
     EXPECT_EQ(dev.takeEvent(), "");
     std::string bytes;
     dev.produce(dev.now() + 2.0, bytes);
-    EXPECT_EQ(dev.takeEvent(), "caliper 150.00 mm"); // default caliper σ is 0
+    EXPECT_EQ(dev.takeEvent(), "caliper 150.00 mm"); // caliper σ 0 here
     EXPECT_EQ(dev.takeEvent(), "");
+}
+
+TEST(SimDevice, TheDefaultGentleHandTakesItsOwnTimeAndTheCaliperIsReadToTheHundredth)
+{
+    const SimDeviceOptions opt; // an MPU-6050, the gentle operator, a hand-built bench
+    SimDevice dev(opt);
+    const SimDevice::Reply r = dev.command("slide 150 1.5");
+    ASSERT_TRUE(r.ok) << r.text;
+    double mm = 0.0, seconds = 0.0;
+    ASSERT_EQ(std::sscanf(r.text.c_str(), "slide %lf mm over %lf s", &mm, &seconds), 2) << r.text;
+    EXPECT_EQ(mm, 150.0);
+    EXPECT_GE(seconds, 0.8); // gentle: 0.8–3 s, whatever was asked
+    EXPECT_LE(seconds, 3.0);
+    std::string bytes;
+    dev.produce(dev.now() + seconds + 0.5, bytes);
+    const std::string event = dev.takeEvent();
+    ASSERT_EQ(event.rfind("caliper ", 0), 0u) << event;
+    EXPECT_NEAR(std::stod(event.substr(8)), 150.0, 0.1); // 0.02 mm 1σ, rounded to 0.01 mm
 }
 
 TEST(SimDeviceVerb, OneKilohertzTenSecondsIntoSerialSourceLosesNothing)

@@ -4,13 +4,17 @@
 
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/screenshot.h"
 
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/main_window.h"
+#include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/session_page.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QSettings>
 #include <QStandardPaths>
 
@@ -208,4 +212,42 @@ TEST_F(GuiSource, TheTimeUnitIsDetectedByDefault)
     usePorts({usbAdapter()});
     ConnectionPanel panel(settings.get());
     EXPECT_TRUE(panel.serialSettings().detectTimeUnit);
+}
+
+TEST_F(GuiSource, TheSimulatorIsAnMpu6050ByDefaultAndThePanelChoosesThePartAndTheOperator)
+{
+    usePorts({});
+    MainWindow w(settings.get());
+    w.show();
+    ConnectionPanel *panel = w.connectionPanel();
+    ASSERT_EQ(panel->kind(), ConnectionPanel::Kind::Simulator);
+    panel->setSimulatorSpeed(20.0);
+    ASSERT_TRUE(w.connectSource());
+    const acquire::SimSource *sim = w.acquisition()->simulator();
+    ASSERT_NE(sim, nullptr);
+    EXPECT_EQ(sim->truth().unitsPerG, 16384.0);
+    EXPECT_EQ(sim->settings().op, sim::OperatorKind::Gentle);
+    // The stream itself has the datasheet's noise (4 mg rms at 100 Hz: 65.5 counts), measured
+    // here from the samples at rest, not taken from the settings.
+    ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 400; }, 20000));
+    const SampleHistory &h = w.acquisition()->history();
+    const RangeStats x = h.channel(0).stats(h.size() - 300, h.size());
+    EXPECT_NEAR(x.sigma, 65.5, 0.15 * 65.5);
+    guitest::screenshot(&w, QStringLiteral("main_window_simulator"));
+    w.disconnectSource();
+
+    // Another part and a rough hand; the wizard takes the part's nominal scale.
+    ASSERT_TRUE(panel->setSimulatorSensor(QStringLiteral("adxl345")));
+    ASSERT_TRUE(panel->setSimulatorOperator(QStringLiteral("rough")));
+    EXPECT_FALSE(panel->setSimulatorSensor(QStringLiteral("bma999")));
+    ASSERT_TRUE(w.connectSource());
+    sim = w.acquisition()->simulator();
+    ASSERT_NE(sim, nullptr);
+    EXPECT_EQ(sim->truth().unitsPerG, 256.0);
+    EXPECT_EQ(sim->settings().op, sim::OperatorKind::Rough);
+    CalibrationWizard *wiz = w.openWizard();
+    ASSERT_NE(wiz, nullptr);
+    EXPECT_EQ(wiz->sessionPage()->nominalScale()->value(), 256.0);
+    wiz->reject();
+    w.disconnectSource();
 }

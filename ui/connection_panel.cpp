@@ -1,6 +1,7 @@
 #include "ui/connection_panel.h"
 
 #include "core/acquire/sim_device.h"
+#include "core/sim/sensor_presets.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -215,6 +216,23 @@ QWidget *ConnectionPanel::buildSimulator()
     m_simSeed->setRange(0, 1000000);
     m_simSeed->setValue(1);
     m_simSeed->setToolTip(tr("Which simulated sensor (its errors are drawn from this seed)"));
+    m_simSensor = new QComboBox;
+    for (const sim::SensorPreset &p : sim::sensorPresets()) {
+        m_simSensor->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
+        m_simSensor->setItemData(m_simSensor->count() - 1, QString::fromStdString(p.description),
+                                 Qt::ToolTipRole);
+    }
+    m_simSensor->setToolTip(tr("Which part is simulated: noise, offsets, sensitivity and "
+                               "cross-axis errors from its datasheet"));
+    m_simOperator = new QComboBox;
+    m_simOperator->addItem(tr("gentle: smooth slides of 0.8 to 3 s"), QStringLiteral("gentle"));
+    m_simOperator->addItem(tr("brisk: fast pushes of 0.4 to 0.8 s"), QStringLiteral("brisk"));
+    m_simOperator->addItem(tr("rough: vibration, a knock at the stop, tremor"),
+                           QStringLiteral("rough"));
+    m_simOperator->addItem(tr("plan: exactly the planned slide"), QStringLiteral("plan"));
+    m_simOperator->setToolTip(tr("How the simulated hand performs the slides"));
+    form->addRow(tr("Se&nsor"), m_simSensor);
+    form->addRow(tr("&Operator"), m_simOperator);
     form->addRow(tr("R&ate"), m_simRate);
     form->addRow(tr("Spee&d"), m_simSpeed);
     form->addRow(tr("S&eed"), m_simSeed);
@@ -253,6 +271,22 @@ void ConnectionPanel::setSimulatorSpeed(double speed)
 void ConnectionPanel::setSimulatorRate(double hz)
 {
     m_simRate->setValue(hz);
+}
+
+bool ConnectionPanel::setSimulatorSensor(const QString &name)
+{
+    const int i = m_simSensor->findData(name);
+    if (i >= 0)
+        m_simSensor->setCurrentIndex(i);
+    return i >= 0;
+}
+
+bool ConnectionPanel::setSimulatorOperator(const QString &name)
+{
+    const int i = m_simOperator->findData(name);
+    if (i >= 0)
+        m_simOperator->setCurrentIndex(i);
+    return i >= 0;
 }
 
 void ConnectionPanel::setConnected(bool connected)
@@ -296,6 +330,13 @@ std::unique_ptr<acquire::SampleSource> ConnectionPanel::makeSource(QString &why)
         s.rateHz = m_simRate->value();
         s.speed = m_simSpeed->value();
         s.seed = static_cast<std::uint64_t>(m_simSeed->value());
+        sim::SensorPreset preset;
+        if (!sim::sensorPreset(m_simSensor->currentData().toString().toStdString(), preset) ||
+            !sim::operatorByName(m_simOperator->currentData().toString().toStdString(), s.op)) {
+            why = tr("unknown simulated sensor or operator");
+            return nullptr;
+        }
+        s.truth = sim::presetTruth(preset, s.rateHz);
         return std::make_unique<acquire::SimSource>(s);
     }
     case Kind::Serial: {

@@ -56,6 +56,10 @@ public:
     void setSerialPort(const QString &path);
     void setSimulatorSpeed(double speed);
     void setSimulatorRate(double hz);
+    /// Chooses the simulated part (sim::sensorPresets name) and who performs the slides
+    /// (sim::operatorNames); false for an unknown name.
+    bool setSimulatorSensor(const QString &name);
+    bool setSimulatorOperator(const QString &name);
     void setConnected(bool connected);
     void saveSettings() const;
     void refreshPorts();
@@ -87,6 +91,8 @@ private:
     QDoubleSpinBox *m_simRate = nullptr;
     QDoubleSpinBox *m_simSpeed = nullptr;
     QSpinBox *m_simSeed = nullptr;
+    QComboBox *m_simSensor = nullptr;
+    QComboBox *m_simOperator = nullptr;
     QPushButton *m_connect = nullptr;
     bool m_connected = false;
 };

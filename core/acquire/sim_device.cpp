@@ -151,7 +151,7 @@ SimDevice::Reply SimDevice::command(std::string_view line)
             r.text = "slide: a slide is under way";
             return r;
         }
-        m_bench->startSlide(mm, seconds);
+        seconds = m_bench->startSlide(m_opt.op, mm, seconds);
         m_slideReported = false;
         char buf[96];
         std::snprintf(buf, sizeof buf, "slide %.2f mm over %.2f s", mm, seconds);

@@ -8,7 +8,8 @@
 ///   csv      `t_us,ex,ey,ez`            (record with --time-unit us)
 ///   arduino  `t:t_us ax:ex ay:ey az:ez` (Arduino serial-plotter pairs)
 ///   binary   sync A5 5A, int16 ex ey ez, u32 t_us, CRC-16/CCITT, little-endian
-/// Commands (one per line): `pose up=+z along=+x`, `slide MM [SECONDS]`, `still`, `unplug S`.
+/// Commands (one per line): `pose up=+z along=+x`, `slide MM [SECONDS]` (SECONDS is kept by the
+/// plan operator only: a hand takes its own time), `still`, `unplug S`.
 
 #include "core/parse/stream_parser.h"
 #include "core/sim/bench.h"
@@ -27,10 +28,11 @@ struct SimDeviceOptions
     double rateHz = 100.0;
     SimFormat format = SimFormat::Csv;
     std::uint64_t seed = 1;
-    double slideDurationS = 2.0;                     ///< default duration of `slide MM`
-    double startTimeS = 0.0;                         ///< device time at power-up
-    sim::TruthOptions truth = sim::quietLiveTruth(); ///< the drawn sensor
-    sim::BenchOptions bench;                         ///< rateHz is overwritten by rateHz above
+    double slideDurationS = 2.0; ///< default duration of `slide MM` (plan operator only)
+    double startTimeS = 0.0;     ///< device time at power-up
+    sim::TruthOptions truth;     ///< the drawn sensor: an MPU-6050 by default (sensor_presets.h)
+    sim::OperatorKind op = sim::OperatorKind::Gentle; ///< who performs `slide` (operator.h)
+    sim::BenchOptions bench = sim::handBuiltBench();  ///< rateHz is overwritten by rateHz above
 };
 
 /// Parser options that read `format` back (for `record` and the tests).

@@ -84,7 +84,8 @@ private:
             break;
         case SimSource::Command::Kind::Slide:
             if (!bench.moving()) {
-                bench.startSlide(c.a, c.b > 0.0 ? c.b : m_sim.m_settings.slideDurationS);
+                bench.startSlide(m_sim.m_settings.op, c.a,
+                                 c.b > 0.0 ? c.b : m_sim.m_settings.slideDurationS);
                 m_slideRunning = true;
             }
             break;

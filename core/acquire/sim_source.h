@@ -24,9 +24,11 @@ struct SimSourceSettings
     double speed = 1.0;          ///< device seconds per host second (> 0)
     std::uint64_t seed = 1;      ///< the drawn sensor and the noise
     double startTimeS = 0.0;     ///< device time of the first sample
-    double slideDurationS = 2.0; ///< default duration of startSlide()
-    sim::TruthOptions truth = sim::quietLiveTruth();
-    sim::BenchOptions bench; ///< rateHz, gravity, startTime are taken from above / truth
+    double slideDurationS = 2.0; ///< default duration of startSlide() (plan operator only)
+    sim::TruthOptions truth;     ///< the drawn sensor: an MPU-6050 by default (sensor_presets.h)
+    sim::OperatorKind op = sim::OperatorKind::Gentle; ///< who performs the slides (operator.h)
+    /// rateHz, gravity, startTime are taken from above / truth
+    sim::BenchOptions bench = sim::handBuiltBench();
 };
 
 class SimSource : public SampleSource
@@ -44,8 +46,9 @@ public:
 
     /// Mounts the fixture in nominal pose R (fixture → rail). Any thread.
     void setPose(const Mat3 &R);
-    /// Slides by `distanceMm` over `durationS` (<= 0: the default). Ignored while a slide is
-    /// under way. Any thread.
+    /// Slides by `distanceMm`, performed by the settings' operator (sim::liveSlide: `durationS`,
+    /// <= 0 for the default, is kept by the plan operator only; a hand takes its own time).
+    /// Ignored while a slide is under way. Any thread.
     void startSlide(double distanceMm, double durationS = 0.0);
     /// Simulates a pulled cable for `seconds` of device time: a fault is reported once, the
     /// state goes to Reconnecting, samples are lost, then streaming resumes with a gap.

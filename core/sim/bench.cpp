@@ -20,6 +20,15 @@ Mat3 rotationFromVector(const Vec3 &w)
     return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
+BenchOptions handBuiltBench()
+{
+    BenchOptions b;
+    b.placementErrorDeg = 0.3;
+    b.wobbleDeg = 0.05;
+    b.caliperSigmaMm = 0.02;
+    return b;
+}
+
 Bench::Bench(VirtualSensor sensor, BenchOptions options, std::uint64_t seed)
     : m_sensor(std::move(sensor)), m_opt(options), m_rng(seed), m_nextNominal(options.startTime)
 {
@@ -35,6 +44,15 @@ void Bench::setPose(const Mat3 &nominalR)
 void Bench::startSlide(double distanceMm, double durationS)
 {
     startSlide(SlideProfile(distanceMm * 1e-3, durationS, m_nextNominal, m_opt.wiggle, m_rng));
+}
+
+double Bench::startSlide(OperatorKind op, double distanceMm, double plannedS)
+{
+    const SlideProfile p = liveSlide(op, distanceMm, plannedS, m_nextNominal, m_opt.wiggle, m_rng);
+    startSlide(p);
+    for (const Oscillation &o : holdTremor(op, p.end(), p.end() + 3.0, m_rng))
+        addOscillation(o);
+    return p.duration();
 }
 
 void Bench::startSlide(const SlideProfile &profile)

@@ -8,6 +8,7 @@
 
 #include "core/io/samples.h"
 #include "core/sim/motion.h"
+#include "core/sim/operator.h"
 #include "core/sim/virtual_sensor.h"
 
 #include <optional>
@@ -27,6 +28,11 @@ struct BenchOptions
     double startTime = 0.0;         ///< device time of the first sample, s
 };
 
+/// A bench as built by hand (the defaults of `accelcal simulate` and the live simulated sources):
+/// 0.3° placement error (1σ per axis: a fixture face against a bracket), 0.05° carriage wobble,
+/// and a caliper read with 0.02 mm 1σ (a 0.01 mm digital caliper, read twice).
+BenchOptions handBuiltBench();
+
 class Bench
 {
 public:
@@ -38,6 +44,10 @@ public:
     /// Starts a hand slide of `distanceMm` lasting `durationS`, beginning at now() (the bump
     /// profile with the bench's wiggle).
     void startSlide(double distanceMm, double durationS);
+    /// Starts a slide of `distanceMm` performed by `op` now (operator.h liveSlide: `plannedS` is
+    /// used by the plan operator only); a rough operator's hand trembles for 3 s after it.
+    /// Returns the slide's duration, s.
+    double startSlide(OperatorKind op, double distanceMm, double plannedS);
     /// Starts the slide `profile` (its begin() should be now()); the caliper reads its distance.
     void startSlide(const SlideProfile &profile);
     /// Adds a zero-net oscillation along the rail outside any slide (hand tremor at rest).

@@ -37,6 +37,14 @@ struct PerformedSlide
 PerformedSlide performSlide(OperatorKind kind, double plannedMm, double plannedS, double trialStart,
                             double defaultRestS, double wiggle, std::mt19937_64 &rng);
 
+/// A slide performed live (the simulated sources of the GUI and `accelcal sim-device`): the rail's
+/// stops fix the distance, `distanceMm`; the operator's hand gives the profile, starting at device
+/// time `t0`. Plan: the bump profile over `plannedS` with `wiggle`; the others draw duration,
+/// ripple (and for rough, vibration and the knock at the stop) as performSlide does, ignoring
+/// `plannedS`: a person pushes at their own pace whatever the wizard suggests.
+SlideProfile liveSlide(OperatorKind kind, double distanceMm, double plannedS, double t0,
+                       double wiggle, std::mt19937_64 &rng);
+
 /// Hand tremor along the rail during a static hold of [t0, t1] (rough operator only).
 std::vector<Oscillation> holdTremor(OperatorKind kind, double t0, double t1, std::mt19937_64 &rng);
 

@@ -5,13 +5,6 @@
 
 namespace accelcal::sim {
 
-TruthOptions quietLiveTruth()
-{
-    TruthOptions t;
-    t.noise = 4.0;
-    return t;
-}
-
 SensorTruth randomTruth(const TruthOptions &opt, std::uint64_t seed)
 {
     std::mt19937_64 rng(seed ^ 0x5eed5eedULL);

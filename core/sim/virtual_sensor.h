@@ -46,12 +46,6 @@ struct TruthOptions
     bool quadratic = true; ///< false: A = S = 0
 };
 
-/// The quiet sensor (4 counts of white noise, MPU-6050 tolerances) that the GUI's simulated
-/// source and the virtual serial device still use: the wizard's live stillness lamp tells rest
-/// from motion by the variance alone, which cannot see a gentle slide at MPU-6050 noise. Until
-/// the live detection uses the rest-mean deviation of segment.h, the live sources stay quiet.
-TruthOptions quietLiveTruth();
-
 /// Draws a true sensor from `opt`, deterministic per seed.
 SensorTruth randomTruth(const TruthOptions &opt, std::uint64_t seed);
 

@@ -1,5 +1,6 @@
 #include "ui/wizard/session_page.h"
 
+#include "core/acquire/sim_source.h"
 #include "ui/acquisition.h"
 #include "ui/wizard/calibration_wizard.h"
 
@@ -146,6 +147,13 @@ void SessionPage::showResumed()
     m_temperature->setValue(s.temperatureC);
     m_folder->setText(m_ctx.store.folder());
     setEnabled(false);
+}
+
+void SessionPage::initializePage()
+{
+    // A simulated part's nominal scale is its datasheet's (an ADXL345 is not 16384 LSB/g).
+    if (const acquire::SimSource *sim = m_ctx.acq->simulator(); sim && !m_ctx.store.isOpen())
+        m_scale->setValue(sim->truth().unitsPerG);
 }
 
 bool SessionPage::validatePage()

@@ -24,6 +24,7 @@ class SessionPage : public QWizardPage
 public:
     explicit SessionPage(WizardContext &ctx, QWidget *parent = nullptr);
 
+    void initializePage() override;
     bool validatePage() override;
     bool isComplete() const override;
     /// After a resume: shows the session's values read-only.

@@ -1,0 +1,29 @@
+#pragma once
+/// \file sim_part_options.h
+/// `--sensor NAME` and `--operator NAME`, shared by the verbs that simulate a bench
+/// (`simulate`, `sim-device`): the part from its datasheet (core/sim/sensor_presets.h) and who
+/// performs the slides (core/sim/operator.h).
+
+#include "core/sim/operator.h"
+#include "core/sim/virtual_sensor.h"
+
+#include <QCommandLineParser>
+
+#include <string>
+
+namespace accelcal::cli {
+
+struct SimPart
+{
+    std::string sensor = "mpu6050";
+    sim::TruthOptions truth; ///< the preset's, at the sample rate given
+    sim::OperatorKind op = sim::OperatorKind::Gentle;
+};
+
+/// The two options, with help naming every preset and operator.
+QList<QCommandLineOption> simPartOptions();
+/// Reads them (mpu6050 and gentle when absent), the preset's truth taken at `rateHz`. False with
+/// `error` naming the unknown value and the choices.
+bool readSimPart(const QCommandLineParser &p, double rateHz, SimPart &out, QString &error);
+
+} // namespace accelcal::cli
