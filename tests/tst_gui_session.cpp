@@ -115,8 +115,10 @@ TEST(GuiSession, CaliperFieldIsRangeCheckedAndFarOffReadingsAskToConfirm)
     EXPECT_LE(rig.tp->caliper()->value(), 2000.0);
     // 0.01 mm resolution.
     EXPECT_EQ(rig.tp->caliper()->decimals(), 2);
-    // Far from the integrated displacement (≈150 mm): confirm or redo, nothing saved yet.
-    EXPECT_NEAR(rig.tp->integratedMm(), rig.simCaliper(), 0.2 * rig.simCaliper());
+    // Far from the integrated displacement (≈150 mm, within the check's own tolerance of the
+    // true distance): confirm or redo, nothing saved yet.
+    EXPECT_NEAR(rig.tp->integratedMm(), rig.simCaliper(), rig.tp->plausibleToleranceMm());
+    EXPECT_LT(rig.tp->plausibleToleranceMm(), 250.0 - rig.simCaliper());
     rig.type(400.0);
     EXPECT_EQ(rig.tp->step(), TrialPage::Step::Confirm);
     EXPECT_TRUE(rig.manifest().trials.empty());

@@ -1,9 +1,12 @@
 // Rest / motion segmentation on hand-built streams with known structure.
+#include "core/calib/plan.h"
+#include "core/signal/rail_displacement.h"
 #include "core/signal/segment.h"
 #include "core/sim/bench.h"
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
 using namespace accelcal;
@@ -176,4 +179,63 @@ TEST(Segment, NoiseFreeDataStillSegments)
     ASSERT_TRUE(seg.ok) << seg.reason;
     EXPECT_LE(st.s.t[seg.motion.begin], 2.0);
     EXPECT_GE(st.s.t[seg.motion.end - 1], 4.0);
+}
+
+TEST(RailDisplacement, TheLiveCheckCoversEveryHonestSlideOfAnMpu6050AndCatchesWrongReadings)
+{
+    // The wizard's caliper check (trial_page.cpp, caliperToleranceMm: the largest of 20 %, 10 mm
+    // and 4.5σ_x around the corrected displacement). On drawn MPU-6050s (65.5 counts,
+    // ±3 % sensitivity, ±2 % cross-axis, 0.3° placement), every operator, every pose of the
+    // recommended plan: an honest reading always passes, a reading ×2 or ×0.5 almost never does
+    // (a slow 50 mm slide is integrated over ~4 s: σ_x ≈ 9 mm, and 25 mm can be within 4.5σ).
+    const std::vector<PlannedTrial> plan = recommendedPlan();
+    int slides = 0, within2Sigma = 0, wrongCaught = 0, wrongTried = 0;
+    double worstZ = 0.0;
+    for (sim::OperatorKind op :
+         {sim::OperatorKind::Gentle, sim::OperatorKind::Brisk, sim::OperatorKind::Rough})
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            sim::Bench bench(sim::VirtualSensor(sim::randomTruth(sim::TruthOptions{}, seed), seed),
+                             sim::handBuiltBench(), seed + 100);
+            std::mt19937_64 rng(seed);
+            for (const PlannedTrial &p : plan) {
+                if (p.kind != TrialKind::Slide)
+                    continue;
+                SCOPED_TRACE(sim::operatorName(op) + " seed " + std::to_string(seed) + " " + p.id);
+                SampleSeries s;
+                bench.setPose(p.placement.R);
+                const double t0 = bench.now();
+                bench.generate(t0 + std::uniform_real_distribution<double>(1.2, 3.0)(rng), s);
+                bench.startSlide(op, p.distanceMm, p.durationS);
+                while (bench.moving())
+                    bench.generate(bench.now() + 0.1, s);
+                bench.generate(bench.now() + 1.3, s);
+                Trial t;
+                t.id = p.id;
+                t.kind = TrialKind::Slide;
+                t.placement = p.placement;
+                t.tBegin = s.t.front();
+                t.tEnd = s.t.back();
+                const Segmentation seg = segmentTrial(s, t);
+                ASSERT_TRUE(seg.ok) << seg.reason;
+                const RailDisplacement d =
+                    railDisplacement(s, seg, p.placement.R, 9.80665 / 16384.0);
+                const double truth = bench.lastCaliperMm();
+                const double err = std::abs(d.mm.x() - truth);
+                const double tol = caliperToleranceMm(d.mm.x(), d.sigmaMm.x());
+                EXPECT_LE(err, tol) << "σ " << d.sigmaMm.x() << " T " << d.durationS;
+                // Noise alone (the nominal scale's 3 % aside) is mostly within 2σ.
+                within2Sigma += err <= 2.0 * d.sigmaMm.x() + 0.03 * truth;
+                worstZ = std::max(worstZ, err / d.sigmaMm.x());
+                for (double wrong : {2.0 * truth, 0.5 * truth}) {
+                    ++wrongTried;
+                    wrongCaught += std::abs(d.mm.x() - wrong) > tol;
+                }
+                ++slides;
+            }
+        }
+    EXPECT_GT(slides, 200);
+    EXPECT_GT(within2Sigma, 0.9 * slides);
+    EXPECT_GE(wrongCaught, 0.99 * wrongTried) << "of " << wrongTried;
+    std::cout << slides << " slides, " << within2Sigma << " within 2σ + 3 %, worst |err|/σ "
+              << worstZ << ", wrong readings caught " << wrongCaught << "/" << wrongTried << "\n";
 }

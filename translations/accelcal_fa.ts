@@ -843,6 +843,42 @@
         <source>choose the recording to replay</source>
         <translation>ضبطی را که باید بازپخش شود انتخاب کنید</translation>
     </message>
+    <message>
+        <source>Which part is simulated: noise, offsets, sensitivity and cross-axis errors from its datasheet</source>
+        <translation>کدام قطعه شبیه‌سازی می‌شود: نوفه، آفست‌ها، حساسیت و خطای محورهای متقاطع از برگه‌ی مشخصات آن</translation>
+    </message>
+    <message>
+        <source>gentle: smooth slides of 0.8 to 3 s</source>
+        <translation>آرام: لغزش‌های نرم ۰٫۸ تا ۳ ثانیه</translation>
+    </message>
+    <message>
+        <source>brisk: fast pushes of 0.4 to 0.8 s</source>
+        <translation>تند: هل‌دادن‌های سریع ۰٫۴ تا ۰٫۸ ثانیه</translation>
+    </message>
+    <message>
+        <source>rough: vibration, a knock at the stop, tremor</source>
+        <translation>خشن: لرزش، ضربه در انتهای ریل، رعشه‌ی دست</translation>
+    </message>
+    <message>
+        <source>plan: exactly the planned slide</source>
+        <translation>طبق برنامه: دقیقاً لغزش برنامه‌ریزی‌شده</translation>
+    </message>
+    <message>
+        <source>How the simulated hand performs the slides</source>
+        <translation>دست شبیه‌سازی‌شده لغزش‌ها را چگونه انجام می‌دهد</translation>
+    </message>
+    <message>
+        <source>Se&amp;nsor</source>
+        <translation>&amp;حسگر</translation>
+    </message>
+    <message>
+        <source>&amp;Operator</source>
+        <translation>ا&amp;پراتور</translation>
+    </message>
+    <message>
+        <source>unknown simulated sensor or operator</source>
+        <translation>حسگر یا اپراتور شبیه‌سازی‌شده‌ی ناشناخته</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::ExportPage</name>
@@ -2691,10 +2727,6 @@ rejected %1: %2</source>
         <translation>ضعیف</translation>
     </message>
     <message>
-        <source>%1: end speed %2 % of peak, sideways %3 %, noise %4</source>
-        <translation>%1: سرعت پایانی %2 % از اوج، جانبی %3 %، نویز %4</translation>
-    </message>
-    <message>
         <source>This trial&apos;s data did not show rest → one slide → rest (%1).</source>
         <translation>داده‌های این آزمون الگوی سکون ← یک لغزش ← سکون را نشان نداد (%1).</translation>
     </message>
@@ -2765,6 +2797,10 @@ rejected %1: %2</source>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
         <translation>حرکت ادامه دارد: بگذارید ارابه در کنار توقف‌گاه به سکون برسد.</translation>
+    </message>
+    <message>
+        <source>%1: end speed %2 % of peak (noise alone: up to %3 %), sideways %4 % (up to %5 %), noise %6</source>
+        <translation>%1: سرعت پایانی %2 % از اوج (نوفه به‌تنهایی: تا %3 %)، جانبی %4 % (تا %5 %)، نوفه %6</translation>
     </message>
 </context>
 </TS>

@@ -1,1 +1,1 @@
-target_sources(accelcal_core PRIVATE window_stats.cpp segment.cpp allan.cpp)
+target_sources(accelcal_core PRIVATE window_stats.cpp segment.cpp allan.cpp rail_displacement.cpp)

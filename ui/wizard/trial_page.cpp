@@ -2,6 +2,7 @@
 
 #include "core/acquire/sim_source.h"
 #include "core/formats/session_json.h"
+#include "core/signal/rail_displacement.h"
 #include "ui/acquisition.h"
 #include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
@@ -25,8 +26,12 @@
 namespace accelcal::ui {
 
 namespace {
-constexpr double kRestS = 1.0;        ///< rest needed before and after a slide (issue: ≥ 1 s)
-constexpr double kRestAfterS = 1.2;   ///< after the slide: 1 s plus the variance window
+constexpr double kRestS = 1.0; ///< the lamp turns green after this much rest (issue: ≥ 1 s)
+/// Rest asked for before and after a slide. At MPU-6050 noise the segmentation's hysteresis can
+/// stretch a detected motion by a few tenths of a second into the rests, and it keeps
+/// SegmentOptions::minRestS + padS of rest on each side: 1.5 s leaves a margin for both.
+constexpr double kRestBeforeSlideS = 1.5;
+constexpr double kRestAfterS = 1.5;
 constexpr double kMaxRestBeforeS = 3; ///< longest rest kept before the slide
 } // namespace
 
@@ -338,7 +343,7 @@ void TrialPage::onSamples()
                 m_tEnd = now;
                 acceptStatic();
             }
-        } else if (restFor >= kRestS) {
+        } else if (restFor >= kRestBeforeSlideS) {
             m_tBegin = std::max(now - restFor + 0.2, now - kMaxRestBeforeS);
             setStep(Step::SlideNow, tr("Slide now: push the carriage smoothly to the right "
                                        "stop."));
@@ -406,7 +411,7 @@ void TrialPage::abortTrial(const QString &why)
 }
 
 std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &integratedMm,
-                                                     TrialQuality &q) const
+                                                     TrialQuality &q)
 {
     const SampleHistory &h = m_ctx.acq->history();
     const std::size_t i0 = h.lowerBound(t.tBegin - 0.5), i1 = h.lowerBound(t.tEnd + 0.5);
@@ -423,36 +428,34 @@ std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &int
         q.text = tr("still, noise %1").arg(restNoise.norm(), 0, 'g', 3);
         return seg;
     }
-    // Displacement along the rail with the nominal scale (plausibility only; the fit uses
-    // the full model): a = R·(f − f_rest) in the rail frame, integrated twice (trapezoid).
+    // Displacement along the rail with the nominal scale, corrected for zero velocity at the
+    // stop (plausibility only; the fit uses the full model): core/signal/rail_displacement.h.
     const SessionInfo &info = m_ctx.store.info();
-    Vec3 rest = Vec3::Zero();
-    for (std::size_t i = seg.restBefore.begin; i < seg.restBefore.end; ++i)
-        rest += series.e[i];
-    rest /= static_cast<double>(std::max<std::size_t>(1, seg.restBefore.size()));
-    const double scale = info.nominalScale > 0.0 ? info.nominalScale : rest.norm();
-    const double k = info.gravity / scale;
-    Vec3 v = Vec3::Zero(), x = Vec3::Zero(), aPrev = Vec3::Zero();
-    double vPeak = 0.0;
-    for (std::size_t i = seg.motion.begin + 1; i < seg.motion.end; ++i) {
-        const double dt = series.t[i] - series.t[i - 1];
-        const Vec3 a = t.placement.R * ((series.e[i] - rest) * k);
-        const Vec3 vNew = v + 0.5 * (a + aPrev) * dt;
-        x += 0.5 * (v + vNew) * dt;
-        v = vNew;
-        aPrev = a;
-        vPeak = std::max(vPeak, std::abs(v.x()));
-    }
-    integratedMm = x.x() * 1000.0;
-    const double vRel = vPeak > 0.0 ? v.norm() / vPeak : 1.0;
-    const double cross = std::hypot(x.y(), x.z()) / std::max(1e-9, std::abs(x.x()));
+    const double scale = info.nominalScale > 0.0 ? info.nominalScale : seg.restMean.norm();
+    const RailDisplacement d = railDisplacement(series, seg, t.placement.R, info.gravity / scale);
+    integratedMm = d.mm.x();
+    m_plausibleTolMm = caliperToleranceMm(integratedMm, d.sigmaMm.x());
+    // Quality against what noise alone would give: end speed and sideways displacement.
+    const double vRel = d.endSpeedMmS / std::max(1e-9, d.peakSpeedMmS);
+    const double vNoise = 3.0 * d.sigmaEndSpeedMmS / std::max(1e-9, d.peakSpeedMmS);
+    const double sideways = std::hypot(d.mm.y(), d.mm.z());
+    const double cross = sideways / std::max(1e-9, std::abs(d.mm.x()));
+    const double crossNoise =
+        3.0 * std::hypot(d.sigmaMm.y(), d.sigmaMm.z()) / std::max(1e-9, std::abs(d.mm.x()));
+    auto within = [](double value, double noise, double limit) {
+        return value < std::max(limit, noise);
+    };
     q.integratedMm = integratedMm;
-    q.grade = vRel < 0.1 && cross < 0.1 ? tr("good")
-                                        : (vRel < 0.25 && cross < 0.25 ? tr("fair") : tr("poor"));
-    q.text = tr("%1: end speed %2 % of peak, sideways %3 %, noise %4")
+    q.grade = within(vRel, vNoise, 0.1) && within(cross, crossNoise, 0.1)     ? tr("good")
+              : within(vRel, vNoise, 0.25) && within(cross, crossNoise, 0.25) ? tr("fair")
+                                                                              : tr("poor");
+    q.text = tr("%1: end speed %2 % of peak (noise alone: up to %3 %), sideways %4 % (up to "
+                "%5 %), noise %6")
                  .arg(q.grade)
                  .arg(vRel * 100.0, 0, 'f', 0)
+                 .arg(vNoise * 100.0, 0, 'f', 0)
                  .arg(cross * 100.0, 0, 'f', 0)
+                 .arg(crossNoise * 100.0, 0, 'f', 0)
                  .arg(restNoise.norm(), 0, 'g', 3);
     return seg;
 }
@@ -503,8 +506,7 @@ void TrialPage::acceptCaliper(bool confirmed)
         return;
     }
     const double d = m_integratedMm;
-    const bool plausible =
-        std::abs(mm - d) <= std::max(kPlausibleRel * std::abs(d), kPlausibleAbsMm);
+    const bool plausible = std::abs(mm - d) <= m_plausibleTolMm;
     if (!plausible && !confirmed) {
         setStep(Step::Confirm,
                 tr("%1 mm is far from the %2 mm the motion suggests. Check the reading: Use "

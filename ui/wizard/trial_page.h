@@ -57,9 +57,9 @@ public:
     QLabel *faultLabel() const { return m_fault; }
     double integratedMm() const { return m_integratedMm; }
 
-    /// Relative and absolute tolerance of the plausibility check (caliper vs integrated).
-    static constexpr double kPlausibleRel = 0.2;
-    static constexpr double kPlausibleAbsMm = 10.0;
+    /// Tolerance of the last plausibility check (caliper vs integrated), mm:
+    /// caliperToleranceMm() of core/signal/rail_displacement.h.
+    double plausibleToleranceMm() const { return m_plausibleTolMm; }
 
 Q_SIGNALS:
     void stepChanged(accelcal::ui::TrialPage::Step step);
@@ -86,7 +86,7 @@ private:
     void checkTimeouts();
     bool windowHasGap() const;
     std::optional<Segmentation> segmentWindow(const Trial &t, double &integratedMm,
-                                              TrialQuality &q) const;
+                                              TrialQuality &q);
 
     WizardContext &m_ctx;
     Step m_step = Step::Ready;
@@ -96,6 +96,7 @@ private:
     double m_stepSince = 0.0; ///< device time the current step began
     double m_restStart = 0.0; ///< device time the current rest began
     double m_integratedMm = 0.0;
+    double m_plausibleTolMm = 0.0;
     bool m_hinted = false;
     int m_poseToken = -1; ///< simulator: poses applied before this trial's (−1: not waiting)
     QString m_pendingQuality;
