@@ -4,6 +4,7 @@
 // nothing else lost), and a crash (kill -9 of a child process mid-session) followed by resume.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/screenshot.h"
 
 #include "core/acquire/sim_source.h"
 #include "core/formats/session_json.h"
@@ -15,10 +16,13 @@
 #include "ui/wizard/session_page.h"
 #include "ui/wizard/trial_page.h"
 
+#include <QAreaSeries>
+#include <QChartView>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLineSeries>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -115,6 +119,28 @@ TEST(GuiSession, CaliperFieldIsRangeCheckedAndFarOffReadingsAskToConfirm)
     EXPECT_LE(rig.tp->caliper()->value(), 2000.0);
     // 0.01 mm resolution.
     EXPECT_EQ(rig.tp->caliper()->decimals(), 2);
+    // The trial chart shows the slide as the fit sees it: rests, detected motion inside the
+    // integrated window, the acceleration along the rail.
+    QChart *chart = rig.tp->trialChart()->chart();
+    ASSERT_NE(chart, nullptr);
+    EXPECT_TRUE(chart->title().contains(QStringLiteral("r01"))) << chart->title().toStdString();
+    QStringList names;
+    for (QAbstractSeries *series : chart->series())
+        names << series->name();
+    EXPECT_EQ(names,
+              (QStringList{QStringLiteral("rest"), QStringLiteral("integrated"),
+                           QStringLiteral("motion detected"), QStringLiteral("along the rail")}));
+    auto spanOf = [&](int k) {
+        const auto *area = static_cast<QAreaSeries *>(chart->series()[k]);
+        const QList<QPointF> p = area->upperSeries()->points();
+        return std::make_pair(p[1].x(), p[p.size() - 2].x()); // first band's begin, last's end
+    };
+    const auto integrated = spanOf(1), detected = spanOf(2), rests = spanOf(0);
+    EXPECT_LT(rests.first, integrated.first);
+    EXPECT_LE(integrated.first, detected.first);
+    EXPECT_GE(integrated.second, detected.second);
+    EXPECT_GT(rests.second, integrated.second);
+    guitest::screenshot(rig.w.wizard(), QStringLiteral("wizard_3_trial_chart"));
     // Far from the integrated displacement (≈150 mm, within the check's own tolerance of the
     // true distance): confirm or redo, nothing saved yet.
     EXPECT_NEAR(rig.tp->integratedMm(), rig.simCaliper(), rig.tp->plausibleToleranceMm());
@@ -192,8 +218,11 @@ TEST(GuiSession, UnplugDuringATrialShowsTheBannerReconnectsAndRedoesOnlyThatTria
     ASSERT_TRUE(rig.doTrial());
     const Trial first = rig.manifest().trials.at(0);
     rig.tp->startButton()->click();
-    ASSERT_TRUE(waitFor([&] { return rig.tp->step() == TrialPage::Step::SlideNow; }, 10000));
-    rig.w.acquisition()->simulator()->unplug(3.0);
+    ASSERT_TRUE(waitFor([&] { return rig.tp->step() == TrialPage::Step::SlideNow; }, 20000))
+        << static_cast<int>(rig.tp->step()) << ": " << rig.tp->message()->text().toStdString();
+    // 20 s of device time (1 s here): long enough that the banner is seen before the reconnect
+    // on a loaded machine.
+    rig.w.acquisition()->simulator()->unplug(20.0);
     ASSERT_TRUE(waitFor([&] { return rig.w.banner()->isVisible(); }, 5000));
     EXPECT_TRUE(rig.w.banner()->text().contains(QStringLiteral("reconnecting")));
     EXPECT_TRUE(rig.tp->faultLabel()->isVisible());

@@ -105,6 +105,26 @@
         <source>raw output</source>
         <translation>خروجی خام</translation>
     </message>
+    <message>
+        <source>along the rail</source>
+        <translation>در امتداد ریل</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>سکون</translation>
+    </message>
+    <message>
+        <source>integrated</source>
+        <translation>انتگرال‌گیری‌شده</translation>
+    </message>
+    <message>
+        <source>motion detected</source>
+        <translation>حرکت آشکارشده</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
 </context>
 <context>
     <name>Certificate</name>
@@ -2801,6 +2821,18 @@ rejected %1: %2</source>
     <message>
         <source>%1: end speed %2 % of peak (noise alone: up to %3 %), sideways %4 % (up to %5 %), noise %6</source>
         <translation>%1: سرعت پایانی %2 % از اوج (نوفه به‌تنهایی: تا %3 %)، جانبی %4 % (تا %5 %)، نوفه %6</translation>
+    </message>
+    <message>
+        <source>The last slide as the fit sees it: rests, the motion detected and the window integrated</source>
+        <translation>آخرین لغزش، همان‌گونه که برازش آن را می‌بیند: سکون‌ها، حرکت آشکارشده و پنجره‌ی انتگرال‌گیری</translation>
+    </message>
+    <message>
+        <source>Trial %1 as the fit sees it</source>
+        <translation>آزمایش %1، همان‌گونه که برازش آن را می‌بیند</translation>
+    </message>
+    <message>
+        <source>Trial %1: not rest → one slide → rest</source>
+        <translation>آزمایش %1: نه سکون ← یک لغزش ← سکون</translation>
     </message>
 </context>
 </TS>

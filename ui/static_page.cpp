@@ -3,6 +3,7 @@
 #include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 #include "ui/charts/analysis_charts.h"
+#include "ui/charts/charts.h"
 
 #include <QChartView>
 #include <QCheckBox>
@@ -31,13 +32,6 @@
 namespace accelcal::ui {
 
 namespace {
-
-void replaceChart(QChartView *view, std::unique_ptr<QChart> chart)
-{
-    QChart *old = view->chart();
-    view->setChart(chart.release()); // the view releases, not deletes, the old chart
-    delete old;
-}
 
 QDoubleSpinBox *spin(double lo, double hi, double value, int decimals, const QString &suffix)
 {

@@ -105,12 +105,23 @@ void StillnessDetector::evaluate(const SampleHistory &h, std::size_t i1)
     };
     m_variance = v;
     m_deviation = deviation(mu, nRef);
+    // The slowest slides show only in a longer mean (segment.h longMeanWindowS): it starts motion
+    // and holds it, never ends it early.
+    const std::size_t l0 = std::min(h.lowerBound(now - so.longMeanWindowS), i1 - kMinWindowSamples);
+    double zLong = 0.0;
+    {
+        const double nL = static_cast<double>(i1 - l0);
+        for (int a = 0; a < 3; ++a) {
+            const double d = h.channel(a).stats(l0, i1).mean - mu[a];
+            zLong += d * d / (var[a] * (1.0 / nL + 1.0 / nRef));
+        }
+    }
     const bool varMotion = v > so.thresholdFactor * m_restLevel;
     // Data far quieter than the reference: the reference was not a rest (data began moving).
     const bool refNotRest = m_restLevel > 3.0 * m_opt.floor * so.thresholdFactor &&
                             v * so.thresholdFactor < m_restLevel;
-    const bool moving =
-        varMotion || refNotRest || m_deviation > (m_still ? so.detectChi2 : so.extendChi2);
+    const bool moving = varMotion || refNotRest || zLong > so.detectChi2 ||
+                        m_deviation > (m_still ? so.detectChi2 : so.extendChi2);
     if (!moving) {
         if (!m_still) { // back at the reference level: a new rest begins after the motion
             m_still = true;

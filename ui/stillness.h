@@ -8,7 +8,8 @@
 /// m: mean of the newest meanWindowS of samples (n_w of them); var: their variance over
 /// varianceWindowS; μ, σ: mean and per-sample noise of the reference rest (N_r samples), the
 /// latest stretch of data found still. Motion starts at z > detectChi2 or the variance test and
-/// lasts while z > extendChi2 or the variance test holds (hysteresis). A smooth hand slide hardly
+/// lasts while z > extendChi2 or the variance test holds (hysteresis); z over longMeanWindowS
+/// above detectChi2 counts as motion too (the slowest slides). A smooth hand slide hardly
 /// raises the variance above a cheap sensor's noise, but moves the mean by several σ for a second.
 ///
 /// A new mounting (another pose) moves the mean for good: once the data have stayed consistent

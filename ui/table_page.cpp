@@ -41,13 +41,6 @@ constexpr int kLmEpochs = 1000; // train-nn's defaults
 constexpr int kGdmEpochs = 20000;
 constexpr int kDefaultMaxSamples = 1000;
 
-void replaceChart(QChartView *view, std::unique_ptr<QChart> chart)
-{
-    QChart *old = view->chart();
-    view->setChart(chart.release()); // the view releases, not deletes, the old chart
-    delete old;
-}
-
 QChartView *newChartView()
 {
     auto *v = new QChartView;

@@ -278,4 +278,60 @@ std::unique_ptr<QChart> staticIntervalsChart(const SampleSeries &samples,
     return chart;
 }
 
+std::unique_ptr<QChart> slideTrialChart(const SampleSeries &series, const Segmentation &seg,
+                                        const Mat3 &R, double k, const QString &title,
+                                        int maxPoints)
+{
+    auto chart = styledChart(title);
+    std::vector<double> a(series.size());
+    for (std::size_t i = 0; i < series.size(); ++i)
+        a[i] = k * (R * (series.e[i] - seg.restMean)).x();
+    double lo = -0.05, hi = 0.05; // m/s²: a still trace still gets a readable scale
+    auto *line = new QLineSeries;
+    line->setName(AnalysisChartText::tr("along the rail"));
+    line->setPen(QPen(kAxisColours[0], 1.2));
+    QList<QPointF> pts;
+    for (std::size_t i : minMaxDecimation(a, maxPoints)) {
+        pts.append(QPointF(series.t[i], a[i]));
+        lo = std::min(lo, a[i]);
+        hi = std::max(hi, a[i]);
+    }
+    line->replace(pts);
+    const double pad = 0.05 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    const double t0 = series.empty() ? 0.0 : series.t.front();
+    const double t1 = series.empty() ? 1.0 : series.t.back();
+    auto span = [&](const Span &s) {
+        return std::make_pair(series.t[s.begin], series.t[s.end - 1]);
+    };
+    if (seg.ok && seg.motion.size() > 1) {
+        std::vector<std::pair<double, double>> rests;
+        for (const Span &s : {seg.restBefore, seg.restAfter})
+            if (s.size() > 1)
+                rests.push_back(span(s));
+        chart->addSeries(bands(rests, t0, t1, lo, hi, QColor(0x4c, 0xbf, 0x5a, 60),
+                               AnalysisChartText::tr("rest")));
+        chart->addSeries(bands({span(seg.motion)}, t0, t1, lo, hi, QColor(0x3d, 0x8b, 0xe5, 50),
+                               AnalysisChartText::tr("integrated")));
+        if (seg.detected.size() > 1)
+            chart->addSeries(bands({span(seg.detected)}, t0, t1, lo, hi,
+                                   QColor(0xf0, 0xa0, 0x20, 90),
+                                   AnalysisChartText::tr("motion detected")));
+    }
+    chart->addSeries(line);
+    auto *x = new QValueAxis;
+    x->setTitleText(AnalysisChartText::tr("time (s)"));
+    x->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
+    x->setLabelFormat(QStringLiteral("%.0f"));
+    x->setTickCount(4);
+    auto *y = new QValueAxis;
+    y->setTitleText(AnalysisChartText::tr("m/s²"));
+    y->setTickCount(3);
+    y->setRange(lo, hi);
+    y->setLabelFormat(QStringLiteral("%.2f"));
+    attachAll(*chart, x, y);
+    return chart;
+}
+
 } // namespace accelcal::ui

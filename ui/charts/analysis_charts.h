@@ -7,6 +7,7 @@
 
 #include "core/calib/static_intervals.h"
 #include "core/signal/allan.h"
+#include "core/signal/segment.h"
 #include "core/verify/metrics.h"
 
 #include <QChart>
@@ -46,5 +47,13 @@ std::unique_ptr<QChart> allanDeviationChart(const AllanResult &allan, const QStr
 std::unique_ptr<QChart> staticIntervalsChart(const SampleSeries &samples,
                                              const std::vector<StaticInterval> &intervals,
                                              int selected, int maxPoints = 1500);
+
+/// One slide trial as the segmentation saw it: the acceleration along the rail,
+/// a = k·(R·(E − μ))ₓ in m/s² (k m/s² per raw unit, R fixture → rail, μ the rest mean), against
+/// time, with the rests, the motion as detected and the integration window shaded
+/// (`seg` from segmentTrial on `series`; an unsegmented trial shows the trace alone).
+std::unique_ptr<QChart> slideTrialChart(const SampleSeries &series, const Segmentation &seg,
+                                        const Mat3 &R, double k, const QString &title,
+                                        int maxPoints = 1200);
 
 } // namespace accelcal::ui

@@ -2,6 +2,7 @@
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
+#include <QChartView>
 #include <QCoreApplication>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
@@ -40,6 +41,13 @@ std::unique_ptr<QChart> styledChart(const QString &title)
     chart->layout()->setContentsMargins(0, 0, 0, 0);
     chart->legend()->setAlignment(Qt::AlignBottom);
     return chart;
+}
+
+void replaceChart(QChartView *view, std::unique_ptr<QChart> chart)
+{
+    QChart *old = view->chart();
+    view->setChart(chart.release());
+    delete old;
 }
 
 QString axisLetter(int axis)

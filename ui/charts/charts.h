@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+class QChartView;
 class QPainter;
 
 namespace accelcal::ui {
@@ -30,6 +31,10 @@ struct TrialResidualBar
 /// right-to-left language (axes and curves read the same way), no animation, square corners, no
 /// margins, the legend below.
 std::unique_ptr<QChart> styledChart(const QString &title);
+
+/// Shows `chart` in `view` and deletes the chart shown before (QChartView::setChart only
+/// releases it).
+void replaceChart(QChartView *view, std::unique_ptr<QChart> chart);
 
 /// "x", "y", "z" for axis 0, 1, 2.
 QString axisLetter(int axis);

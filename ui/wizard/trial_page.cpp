@@ -4,10 +4,13 @@
 #include "core/formats/session_json.h"
 #include "core/signal/rail_displacement.h"
 #include "ui/acquisition.h"
+#include "ui/charts/analysis_charts.h"
+#include "ui/charts/charts.h"
 #include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/placement_view.h"
 
+#include <QChartView>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -118,6 +121,11 @@ void TrialPage::build()
     m_deleteSelected = new QPushButton(tr("De&lete selected"));
     m_deleteSelected->setToolTip(tr("Remove the selected trial from the session"));
     m_progress = new QLabel;
+    m_trialChart = new QChartView;
+    m_trialChart->setMinimumHeight(280);
+    m_trialChart->setRenderHint(QPainter::Antialiasing);
+    m_trialChart->setToolTip(tr("The last slide as the fit sees it: rests, the motion detected and "
+                                "the window integrated"));
 
     auto *controls = new QHBoxLayout;
     controls->addWidget(m_start);
@@ -142,6 +150,7 @@ void TrialPage::build()
     tableButtons->addWidget(m_deleteSelected);
     auto *right = new QVBoxLayout;
     right->addWidget(m_progress);
+    right->addWidget(m_trialChart);
     right->addWidget(m_table, 1);
     right->addLayout(tableButtons);
     auto *grid = new QHBoxLayout(this);
@@ -420,6 +429,10 @@ std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &int
     for (std::size_t i = i0; i < i1; ++i)
         series.push(h.t(i), h.raw(i));
     const Segmentation seg = segmentTrial(series, t);
+    const SessionInfo &info = m_ctx.store.info();
+    const double scale = info.nominalScale > 0.0 ? info.nominalScale : seg.restMean.norm();
+    if (t.kind == TrialKind::Slide)
+        showTrialChart(series, seg, t, info.gravity / scale);
     if (!seg.ok)
         return seg;
     const Vec3 restNoise = seg.restSigma;
@@ -430,8 +443,6 @@ std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &int
     }
     // Displacement along the rail with the nominal scale, corrected for zero velocity at the
     // stop (plausibility only; the fit uses the full model): core/signal/rail_displacement.h.
-    const SessionInfo &info = m_ctx.store.info();
-    const double scale = info.nominalScale > 0.0 ? info.nominalScale : seg.restMean.norm();
     const RailDisplacement d = railDisplacement(series, seg, t.placement.R, info.gravity / scale);
     integratedMm = d.mm.x();
     m_plausibleTolMm = caliperToleranceMm(integratedMm, d.sigmaMm.x());
@@ -458,6 +469,15 @@ std::optional<Segmentation> TrialPage::segmentWindow(const Trial &t, double &int
                  .arg(crossNoise * 100.0, 0, 'f', 0)
                  .arg(restNoise.norm(), 0, 'g', 3);
     return seg;
+}
+
+void TrialPage::showTrialChart(const SampleSeries &series, const Segmentation &seg, const Trial &t,
+                               double k)
+{
+    const QString title =
+        seg.ok ? tr("Trial %1 as the fit sees it").arg(QString::fromStdString(t.id))
+               : tr("Trial %1: not rest → one slide → rest").arg(QString::fromStdString(t.id));
+    replaceChart(m_trialChart, slideTrialChart(series, seg, t.placement.R, k, title));
 }
 
 Trial TrialPage::windowTrial() const

@@ -15,6 +15,7 @@
 
 #include <optional>
 
+class QChartView;
 class QCheckBox;
 class QDoubleSpinBox;
 class QElapsedTimer;
@@ -53,6 +54,9 @@ public:
     QPushButton *redoButton() const { return m_redo; }
     QDoubleSpinBox *caliper() const { return m_caliper; }
     QTableWidget *table() const { return m_table; }
+    /// The last slide as segmented: acceleration along the rail with its rests, detected motion
+    /// and integration window shaded (empty before the first slide).
+    QChartView *trialChart() const { return m_trialChart; }
     QLabel *message() const { return m_message; }
     QLabel *faultLabel() const { return m_fault; }
     double integratedMm() const { return m_integratedMm; }
@@ -85,6 +89,8 @@ private:
     void refreshTable();
     void checkTimeouts();
     bool windowHasGap() const;
+    void showTrialChart(const SampleSeries &series, const Segmentation &seg, const Trial &t,
+                        double k);
     std::optional<Segmentation> segmentWindow(const Trial &t, double &integratedMm,
                                               TrialQuality &q);
 
@@ -114,6 +120,7 @@ private:
     QPushButton *m_useAnyway = nullptr;
     QPushButton *m_redo = nullptr;
     QTableWidget *m_table = nullptr;
+    QChartView *m_trialChart = nullptr;
     QPushButton *m_redoSelected = nullptr;
     QPushButton *m_deleteSelected = nullptr;
     QLabel *m_progress = nullptr;
