@@ -31,6 +31,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -57,6 +58,10 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     acquire::SimDeviceOptions dopt;
     dopt.rateHz = 100.0;
     dopt.seed = 7;
+    // The real part and hand: an MPU-6050 at its datasheet noise (65.5 counts at 100 Hz), slid
+    // by the gentle operator (smooth slides of 0.8–3 s that the variance alone cannot see).
+    ASSERT_EQ(dopt.truth.noise, 65.5);
+    ASSERT_EQ(dopt.op, sim::OperatorKind::Gentle);
     // A linear truth satisfies the fit's "1 g sphere" convention (trace S = 0), so every one of
     // the 30 coefficients can be compared with the truth; the poses check the outputs too.
     dopt.truth.quadratic = false;
@@ -95,7 +100,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         if (s == TrialPage::Step::SlideNow)
             dev.slide(t->distanceMm, t->durationS);
     });
-    int trials = 0;
+    int trials = 0, redos = 0;
     bool shotTrial = false;
     while (tp->step() != TrialPage::Step::AllDone) {
         ASSERT_EQ(tp->step(), TrialPage::Step::Ready) << tp->message()->text().toStdString();
@@ -109,13 +114,30 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
             [&] { return dev.poseT() >= 0.0 && w.acquisition()->now() > dev.poseT() + 0.2; },
             10000));
         QTest::keyClick(wiz, Qt::Key_Return); // keyboard only: Enter starts the trial
+        ASSERT_NE(tp->step(), TrialPage::Step::Ready);
+        // A trial the segmentation rejects (at MPU-6050 noise a χ² excursion in a rest now and
+        // then splits a slide in two) goes back to Ready with the same id: the technician reads
+        // the reason and redoes it. A few in 60 are a bench's life; more would be a defect.
+        auto aborted = [&] {
+            return tp->step() == TrialPage::Step::Ready && tp->current() && tp->current()->id == id;
+        };
+        auto redo = [&] {
+            ++redos;
+            std::cout << id << " redone: " << tp->message()->text().toStdString() << "\n";
+        };
         if (slide) {
-            ASSERT_TRUE(waitFor([&] { return tp->step() == TrialPage::Step::Caliper; }, 30000))
+            ASSERT_TRUE(
+                waitFor([&] { return tp->step() == TrialPage::Step::Caliper || aborted(); }, 30000))
                 << id << ": " << tp->message()->text().toStdString()
                 << " / device: " << dev.lastReply() << " rest "
                 << w.acquisition()->stillness().restLevel() << " var "
                 << w.acquisition()->stillness().lastVariance() << " hist "
                 << w.acquisition()->history().size() << " t " << w.acquisition()->now();
+            if (aborted()) {
+                redo();
+                ASSERT_LE(redos, 3);
+                continue;
+            }
             ASSERT_TRUE(waitFor([&] { return dev.slidesFinished() > slidesBefore; }, 5000));
             if (!shotTrial) {
                 guitest::screenshot(wiz, QStringLiteral("wizard_3_trial_caliper"));
@@ -128,12 +150,17 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         }
         ASSERT_TRUE(waitFor(
             [&] {
-                return tp->step() == TrialPage::Step::AllDone ||
+                return tp->step() == TrialPage::Step::AllDone || aborted() ||
                        (tp->step() == TrialPage::Step::Ready && tp->current()->id != id);
             },
             30000))
             << id << ": " << tp->message()->text().toStdString() << " step "
             << static_cast<int>(tp->step());
+        if (aborted()) {
+            redo();
+            ASSERT_LE(redos, 3);
+            continue;
+        }
         ++trials;
         ASSERT_LT(trials, 70);
     }

@@ -154,6 +154,28 @@ void mergeCruises(const SampleSeries &samples, std::size_t i0, std::vector<Span>
     runs = merged;
 }
 
+/// Merges the two lobes of one gentle slide seen as two bursts (its acceleration crosses zero in
+/// mid-slide for longer than mergeGapS): after the first burst the carriage still moves (the
+/// summed deviation over it, the velocity, is far from zero: χ²₃ > chi2), and the next burst
+/// brings the velocity back towards zero. A bump or a second slide has no net velocity of its
+/// own, so it is never merged.
+void mergeLobes(const WindowStats &ws, const RestEstimate &rest, double chi2,
+                std::vector<Span> &runs)
+{
+    if (runs.size() < 2)
+        return;
+    std::vector<Span> merged{runs.front()};
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+        Span &a = merged.back();
+        const double alone = netDeviationChi2(ws, rest, a.begin, a.end);
+        if (alone > chi2 && netDeviationChi2(ws, rest, a.begin, runs[k].end) < alone)
+            a.end = runs[k].end;
+        else
+            merged.push_back(runs[k]);
+    }
+    runs = merged;
+}
+
 } // namespace
 
 namespace {
@@ -254,11 +276,26 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
             mask[k] = mv[k] > seg.threshold || z[k] > opt.detectChi2 ? 1 : 0;
             seg.peakChi2 = std::max(seg.peakChi2, z[k]);
         }
-        std::vector<Span> runs = findRuns(mask, samplesFor(opt.mergeGapS));
         const std::size_t minBurst = samplesFor(opt.minBurstS);
-        runs.erase(std::remove_if(runs.begin(), runs.end(),
-                                  [&](const Span &r) { return r.size() < minBurst; }),
-                   runs.end());
+        auto bursts = [&] {
+            std::vector<Span> r = findRuns(mask, samplesFor(opt.mergeGapS));
+            r.erase(std::remove_if(r.begin(), r.end(),
+                                   [&](const Span &b) { return b.size() < minBurst; }),
+                    r.end());
+            return r;
+        };
+        std::vector<Span> runs = bursts();
+        if (runs.empty()) {
+            // The slowest slides (50 mm in 3 s is 3 mg at its peak): a longer mean, matched to
+            // an acceleration lobe, sees them; only then, since it blurs the motion's bounds.
+            const std::vector<double> zLong =
+                deviationChi2(ws, std::max(hMean, samplesFor(opt.longMeanWindowS / 2.0)), rest);
+            for (std::size_t k = 0; k < n; ++k) {
+                mask[k] = mask[k] || zLong[k] > opt.detectChi2 ? 1 : 0;
+                seg.peakChi2 = std::max(seg.peakChi2, zLong[k]);
+            }
+            runs = bursts();
+        }
         if (runs.empty()) {
             seg.reason = strformat(
                 "no motion found between t = %.2f and %.2f s: the mean never leaves the rest "
@@ -269,6 +306,7 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
             return seg;
         }
         mergeCruises(samples, i0, runs);
+        mergeLobes(ws, rest, opt.extendChi2, runs);
         if (runs.size() > 1) {
             seg.reason = strformat(
                 "two separate motion bursts, at t = %.2f–%.2f s and %.2f–%.2f s: one "

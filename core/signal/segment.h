@@ -8,7 +8,8 @@
 ///   variance   v_k = Σ_axes var_k,a  >  thresholdFactor · Σ_axes σ_a²
 /// with m_k the moving mean over meanWindowS, var_k the moving variance over varianceWindowS, μ and
 /// σ the rest mean and per-sample noise (re-estimated from the rests found), N_r the rest count.
-/// Motion is detected where z > detectChi2 or the variance test fires, extended while
+/// Motion is detected where z > detectChi2 or the variance test fires (when neither does, z over
+/// longMeanWindowS is tried: the slowest slides), extended while
 /// z > extendChi2 (hysteresis), and the integration window is padded by padS + padFraction ×
 /// its length into the rests, keeping at least minRestS of rest at each end: integrating rest
 /// costs only noise (which the trial covariance carries), cutting motion biases the displacement.
@@ -23,6 +24,7 @@ namespace accelcal {
 struct SegmentOptions
 {
     double meanWindowS = 0.3;     ///< moving-mean window of the deviation statistic, s
+    double longMeanWindowS = 1.0; ///< its second window, used when the first finds no motion, s
     double varianceWindowS = 0.2; ///< moving-variance window, s
     double thresholdFactor = 4.0; ///< variance test: motion above this × the rest level
     double detectChi2 = 30.0;     ///< deviation statistic that detects motion (χ²₃: p ≈ 1e-6)
