@@ -132,4 +132,17 @@ int fail(const QString &verb, const QString &message, int code)
     return code;
 }
 
+void warnAll(const std::vector<std::string> &warnings)
+{
+    for (const std::string &w : warnings)
+        err(QStringLiteral("warning: %1\n").arg(QString::fromStdString(w)));
+}
+
+QCommandLineOption allowOverlapOption()
+{
+    return {QStringLiteral("allow-overlap"),
+            QStringLiteral("Use trials whose windows hold the same samples (each overlap is "
+                           "still named on stderr); without it such a session is refused.")};
+}
+
 } // namespace accelcal::cli

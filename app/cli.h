@@ -77,6 +77,12 @@ void err(const QString &text);
 /// "accelcal VERB: message" on stderr; returns `code`.
 int fail(const QString &verb, const QString &message, int code);
 
+/// Prints each of `warnings` as "warning: W" on stderr.
+void warnAll(const std::vector<std::string> &warnings);
+
+/// --allow-overlap, of every verb that fits a session's trials (checkTrialOverlaps()).
+QCommandLineOption allowOverlapOption();
+
 } // namespace accelcal::cli
 
 #define ACCELCAL_VERB(ident, name, summary, fn)                                                    \

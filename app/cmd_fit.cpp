@@ -1,6 +1,6 @@
-// accelcal fit: slide + static calibration of a session (docs/physics.md §2); with --joint, the joint
-// mode for uncertain fixtures (core/calib/joint.h): the same session, the same summary, JSON and
-// exit codes, so it is a mode of this verb rather than a verb of its own.
+// accelcal fit: slide + static calibration of a session (docs/physics.md §2); with --joint, the
+// joint mode for uncertain fixtures (core/calib/joint.h): the same session, the same summary, JSON
+// and exit codes, so it is a mode of this verb rather than a verb of its own.
 #include "app/cli.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
@@ -11,6 +11,7 @@
 #include "core/formats/json_util.h"
 #include "core/formats/noise_json.h"
 #include "core/formats/session_json.h"
+#include "core/formats/trial_overlap.h"
 #include "core/io/samples_csv.h"
 
 #include <QJsonArray>
@@ -250,6 +251,7 @@ void addOptions(QCommandLineParser &p)
          QStringLiteral("Export even a fit that disagrees with its own data, did not converge "
                         "or is far from the nominal scale (experts only): the file then says "
                         "NOT A VALID CALIBRATION on its first line.")},
+        cli::allowOverlapOption(),
     });
 }
 
@@ -425,6 +427,9 @@ int run(const QStringList &args)
         s = loadSession(p.positionalArguments().front());
         for (const std::string &n : s.notes)
             cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+        cli::warnAll(checkTrialOverlaps(s.info, s.samples,
+                                        p.positionalArguments().front().toStdString(),
+                                        p.isSet(QStringLiteral("allow-overlap"))));
         return r.joint ? runJoint(p, r, s) : runPlain(p, r, s);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);

@@ -2,6 +2,7 @@
 #include "app/cli.h"
 #include "core/calib/planner.h"
 #include "core/formats/session_json.h"
+#include "core/formats/trial_overlap.h"
 
 using namespace accelcal;
 
@@ -34,6 +35,7 @@ int run(const QStringList &args)
          QStringLiteral("FILE")},
         {QStringLiteral("top"), QStringLiteral("How many ranked placements to print (default 5)."),
          QStringLiteral("N")},
+        cli::allowOverlapOption(),
     });
     int code = 0;
     const QString verb = QStringLiteral("plan");
@@ -43,6 +45,9 @@ int run(const QStringList &args)
         LoadedSession s;
         try {
             s = loadSession(p.value(QStringLiteral("session")));
+            cli::warnAll(checkTrialOverlaps(s.info, s.samples,
+                                            p.value(QStringLiteral("session")).toStdString(),
+                                            p.isSet(QStringLiteral("allow-overlap"))));
         } catch (const InputError &e) {
             return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
         }

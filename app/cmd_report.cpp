@@ -33,7 +33,8 @@ int run(const QStringList &args)
                   {QStringLiteral("force"),
                    QStringLiteral("Write the certificate even of coefficients that are not a valid "
                                   "calibration (a forced file, or a session whose refit is "
-                                  "refused): its first line then says NOT A VALID CALIBRATION.")}});
+                                  "refused): its first line then says NOT A VALID CALIBRATION.")},
+                  cli::allowOverlapOption()});
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
@@ -52,10 +53,12 @@ int run(const QStringList &args)
     const QString coefficients = p.value(QStringLiteral("coefficients"));
     ui::CertificateInput in;
     try {
-        in = ui::loadCertificateInput(manifest, coefficients, p.value(QStringLiteral("nn")));
+        in = ui::loadCertificateInput(manifest, coefficients, p.value(QStringLiteral("nn")),
+                                      p.isSet(QStringLiteral("allow-overlap")));
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }
+    cli::warnAll(in.overlapWarnings);
     // Never certify a wrong calibration (unless forced, and then the certificate says so first).
     const QString refusal = ui::certificateRefusal(in);
     in.force = p.isSet(QStringLiteral("force"));

@@ -10,6 +10,7 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -366,4 +367,88 @@ TEST(CliFit, GarbageSessionsAreRefusedAndNothingIsWritten)
             << name << "\n"
             << r.err;
     }
+}
+
+namespace {
+
+/// Appends a copy of trial 0 under the id `id`, its window moved by `shiftS` at the start.
+std::string appendCopyOfFirstTrial(const std::string &manifest, const std::string &id,
+                                   double shiftS)
+{
+    std::string first;
+    editTrials(manifest, [&](QJsonArray &t) {
+        QJsonObject copy = t[0].toObject();
+        first = copy["id"].toString().toStdString();
+        copy["id"] = QString::fromStdString(id);
+        copy["t_begin"] = copy["t_begin"].toDouble() + shiftS;
+        t.append(copy);
+    });
+    return first;
+}
+
+double firstTrialLength(const std::string &manifest)
+{
+    const QJsonObject t = readJson(manifest)["trials"].toArray()[0].toObject();
+    return t["t_end"].toDouble() - t["t_begin"].toDouble();
+}
+
+} // namespace
+
+TEST(CliFit, TheSameWindowUnderTwoTrialIdsIsRefusedByEveryVerbUnlessAllowed)
+{
+    const std::string dir = simulate("recommended", "3", "duplicate");
+    const std::string session = dir + "/session.json";
+    // Coefficients of the clean session, for `report`.
+    CliResult r = runCli({"fit", session, "-o", dir + "/clean.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const double length = firstTrialLength(session);
+    const std::string first = appendCopyOfFirstTrial(session, "again", 0.0);
+    const std::string pair = "trials '" + first + "' and 'again'";
+    const std::vector<std::vector<std::string>> verbs = {
+        {"fit", session, "-o", dir + "/c.json"},
+        {"fit", "--joint", session, "-o", dir + "/c.json"},
+        {"plan", "--session", session},
+        {"report", session, "--coefficients", dir + "/clean.json", "-o", dir + "/r.pdf"},
+    };
+    for (const std::vector<std::string> &args : verbs) {
+        r = runCli(args);
+        const std::string verb = args[0] + " " + args[1];
+        EXPECT_EQ(r.exitCode, 2) << verb << "\n" << r.err << r.out;
+        EXPECT_NE(r.err.find(pair + " use the same samples window"), std::string::npos)
+            << verb << "\n"
+            << r.err;
+        EXPECT_NE(r.err.find("--allow-overlap"), std::string::npos) << verb << "\n" << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/r.pdf"));
+    // Allowed, it is fitted (joint mode then finds the doubled trial inconsistent: exit 3) and
+    // still named, with the overlap in seconds.
+    char overlap[64];
+    std::snprintf(overlap, sizeof overlap, "overlap by %.3f s", length);
+    for (std::vector<std::string> args : verbs) {
+        args.push_back("--allow-overlap");
+        r = runCli(args);
+        const std::string verb = args[0] + " " + args[1];
+        EXPECT_EQ(r.exitCode, args[1] == "--joint" ? 3 : 0) << verb << "\n" << r.err << r.out;
+        EXPECT_NE(r.err.find("warning: " + pair + " " + overlap), std::string::npos) << verb << "\n"
+                                                                                     << r.err;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir + "/c.json"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/r.pdf"));
+}
+
+TEST(CliFit, OverlappingTrialWindowsAreWarnedAboutWithBothIdsAndTheOverlap)
+{
+    const std::string dir = simulate("recommended", "3", "overlap");
+    const std::string session = dir + "/session.json";
+    const double length = firstTrialLength(session);
+    const std::string first = appendCopyOfFirstTrial(session, "late", 1.0);
+    const CliResult r = runCli({"fit", session});
+    EXPECT_NE(r.exitCode, 2) << r.err;
+    char expected[160];
+    std::snprintf(expected, sizeof expected, "warning: trials '%s' and 'late' overlap by %.3f s",
+                  first.c_str(), length - 1.0);
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    // Exactly one pair overlaps: the simulated trials themselves only touch.
+    EXPECT_EQ(r.err.find("overlap by"), r.err.rfind("overlap by")) << r.err;
 }

@@ -6,6 +6,7 @@
 #include "core/formats/mlp_json.h"
 #include "core/formats/session_json.h"
 #include "core/formats/table_data.h"
+#include "core/formats/trial_overlap.h"
 #include "core/io/input_error.h"
 
 #include <QCoreApplication>
@@ -399,21 +400,23 @@ CertificateVerification verificationOf(const LoadedSession &session, const QStri
 } // namespace
 
 CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
-                                      const QString &nnPath)
+                                      const QString &nnPath, bool allowOverlap)
 {
     if (nnPath.isEmpty())
-        return loadCertificateInput(sessionPath, coefficientsPath, nullptr, {});
+        return loadCertificateInput(sessionPath, coefficientsPath, nullptr, {}, allowOverlap);
     const MlpFile f = readMlpFile(nnPath);
     checkCalibrationNet(f.net, nnPath);
-    return loadCertificateInput(sessionPath, coefficientsPath, &f.net,
-                                QFileInfo(nnPath).fileName());
+    return loadCertificateInput(sessionPath, coefficientsPath, &f.net, QFileInfo(nnPath).fileName(),
+                                allowOverlap);
 }
 
 CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
-                                      const nn::Mlp *net, const QString &nnName)
+                                      const nn::Mlp *net, const QString &nnName, bool allowOverlap)
 {
     CertificateInput in;
     const LoadedSession session = loadSession(sessionPath);
+    in.overlapWarnings =
+        checkTrialOverlaps(session.info, session.samples, sessionPath.toStdString(), allowOverlap);
     in.coefficients = readCoefficientsFile(coefficientsPath);
     if (net)
         checkCalibrationNet(*net, nnName);

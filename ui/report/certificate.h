@@ -64,6 +64,8 @@ struct CertificateInput
     /// Write the certificate even when certificateRefusal() is not empty (`report --force`); its
     /// first line then says NOT A VALID CALIBRATION and why (forcedBanner).
     bool force = false;
+    /// checkTrialOverlaps() of the session: trials that share samples, one line per pair.
+    std::vector<std::string> overlapWarnings;
 };
 
 /// Why these coefficients must not be certified, in words naming the file (empty: they may be):
@@ -80,14 +82,16 @@ QString certificateBanner(const CertificateInput &in);
 /// use it. issuedUtc is now, software this build.
 /// When the session has a verification run, it is compared with the table reference per axis
 /// (MSE, RMS, R: core/verify) for the coefficients and, given `nnPath`, the MLP too.
+/// Trials that use the same samples window are refused unless `allowOverlap` (as `fit` does).
 CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
-                                      const QString &nnPath = {});
+                                      const QString &nnPath = {}, bool allowOverlap = false);
 
 /// The same, with the MLP in memory (e.g. trained on the table verification page and not saved):
 /// `net` (none: no MLP) is called `nnName` in the certificate and in messages. Thread-safe (no
 /// GUI objects): the GUI runs it on a worker thread.
 CertificateInput loadCertificateInput(const QString &sessionPath, const QString &coefficientsPath,
-                                      const nn::Mlp *net, const QString &nnName);
+                                      const nn::Mlp *net, const QString &nnName,
+                                      bool allowOverlap = false);
 
 /// Largest |Θ_file − Θ_refit| / σ over the free entries (σ from the file, else the refit's);
 /// 0 when they agree, +inf when the refit is not determined. Says whether the residuals of the

@@ -2,6 +2,7 @@
 
 #include "core/calib/plan.h"
 #include "core/formats/session_json.h"
+#include "core/formats/trial_overlap.h"
 
 #include <QElapsedTimer>
 #include <QThread>
@@ -40,6 +41,9 @@ void FitRunner::start(const QString &manifest, const FitOptions &options,
         clock.start();
         try {
             const LoadedSession s = loadSession(manifest);
+            // As `accelcal fit` without --allow-overlap: a window used twice is refused.
+            const std::vector<std::string> overlaps =
+                checkTrialOverlaps(s.info, s.samples, manifest.toStdString(), false);
             outcome->loaded = true;
             if (joint) {
                 outcome->joint = fitJoint(s.info, s.samples, {}, *joint);
@@ -47,6 +51,7 @@ void FitRunner::start(const QString &manifest, const FitOptions &options,
             } else {
                 outcome->fit = fitSession(s.info, s.samples, options);
             }
+            outcome->fit.notes.insert(outcome->fit.notes.begin(), overlaps.begin(), overlaps.end());
             if (!outcome->fit.undetermined.empty() && outcome->fit.usedTrials >= 2 &&
                 outcome->fit.information.size() > 0) {
                 const double rate = s.samples.size() > 1
