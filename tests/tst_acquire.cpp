@@ -77,6 +77,12 @@ public:
         std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
         m_k += static_cast<std::uint64_t>(seconds * m_rate);
     }
+    /// Killed and powered up again after `seconds`: the counter starts over from zero.
+    void restart(double seconds)
+    {
+        std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+        m_k = 0;
+    }
     void stop() { m_stop = true; }
     std::uint64_t periodUs() const { return static_cast<std::uint64_t>(1e6 / m_rate); }
     std::uint64_t sent() const { return m_sent; }
@@ -368,6 +374,49 @@ TEST(SerialSource, UnplugReplugReportsOnceReconnectsAndMarksOneGap)
     ASSERT_EQ(file.samples.gaps.size(), 1u);
     expectContiguous(file.samples.t, 0.005, 1);
     EXPECT_GT(file.samples.size(), 199u + 100u); // both sides of the outage are there
+}
+
+TEST(SerialSource, ADeviceRestartedDuringAnOutageKeepsTheOutagesLengthOnTheTimeAxis)
+{
+    // The device is unplugged, restarted (its clock back to zero) and plugged in again: the
+    // recording's time must go on by the host time that passed, not by one sample period.
+    ensureApp();
+    const std::string link = test::scratchDir() + "/dev-restart";
+    const std::string csv = test::scratchDir() + "/restart.csv";
+    FakeDevice dev(link, 200.0);
+    dev.plug();
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(csv, error)) << error;
+    SerialSource src(serialFor(link, 200.0));
+    src.setRecorder(&rec);
+    src.start();
+    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
+    dev.stream(1.0);
+    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples >= 199; }, 5.0));
+    const auto unplugged = Clock::now();
+    dev.unplug();
+    dev.restart(2.0);
+    const double outOfPort = std::chrono::duration<double>(Clock::now() - unplugged).count();
+    dev.plug();
+    dev.stream(1.5);
+    ASSERT_TRUE(waitFor([&] { return src.health().reconnects == 1; }, 5.0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    src.stop();
+    rec.close();
+    const CsvReadResult file = readSamplesCsv(csv);
+    ASSERT_EQ(file.samples.gaps.size(), 1u);
+    const std::vector<double> &t = file.samples.t;
+    const std::size_t after = file.samples.lowerBound(file.samples.gaps[0] + 1e-9);
+    ASSERT_GT(after, 0u);
+    ASSERT_LT(after, t.size());
+    // The host's outage: unplugged, plus the samples the device sent before the port was read
+    // again (the device streamed 1.5 s from its restart; what is missing of it was not read).
+    const double unread = 1.5 - 0.005 * static_cast<double>(t.size() - after);
+    const double outage = outOfPort + unread;
+    const double gap = t[after] - t[after - 1];
+    EXPECT_NEAR(gap, outage, 0.3 * outage) << "unplugged " << outOfPort << " s, unread " << unread;
+    expectContiguous(std::vector<double>(t.begin() + static_cast<long>(after), t.end()), 0.005, 0);
 }
 
 TEST(RecordVerb, KillNineLosesAtMostHalfASecondAndLeavesAReadableFile)

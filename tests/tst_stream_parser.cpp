@@ -305,6 +305,54 @@ TEST(StreamParser, ReconnectAfterDeviceRestartKeepsTimeIncreasing)
     EXPECT_EQ(out[2].gap, GapReason::Reconnect);
 }
 
+TEST(StreamParser, AClockResetKeepsTheHostTimeThatPassed)
+{
+    // (device time, host arrival time) pairs at 100 Hz: 1 s of samples, 3 s of host time with
+    // nothing, then the device's clock restarted (unplugged or not) or jumped far ahead. The
+    // recording's time must go on by the 3 s that passed, not by one period (issue 13).
+    enum class How { RestartWhileUnplugged, ResetOnTheLine, JumpForward };
+    for (const How how : {How::RestartWhileUnplugged, How::ResetOnTheLine, How::JumpForward}) {
+        SCOPED_TRACE(static_cast<int>(how));
+        StreamParser p(unit(TimeUnit::Milliseconds, 100));
+        std::vector<Sample> out;
+        const auto line = [](long long ms) { return std::to_string(ms) + ",1,2,3\n"; };
+        double host = 100.0;
+        p.feed("\n", out, host);
+        for (int k = 0; k < 100; ++k)
+            p.feed(line(9000 + 10 * k), out, host += 0.01);
+        ASSERT_EQ(out.size(), 100u);
+        const double lastT = out.back().t;
+        host += 3.0;
+        if (how == How::RestartWhileUnplugged) {
+            p.reconnect();
+            p.feed("\n", out, host);
+        }
+        const long long device = how == How::JumpForward ? 500000 : 0;
+        for (int k = 0; k < 50; ++k)
+            p.feed(line(device + 10 * k), out, host += 0.01);
+        // A reset on the line is followed once a second sample agrees: the first is skipped.
+        const std::size_t skipped = how == How::RestartWhileUnplugged ? 0 : 1;
+        ASSERT_EQ(out.size(), 150u - skipped);
+        const Sample &after = out[100];
+        EXPECT_EQ(after.gap,
+                  how == How::RestartWhileUnplugged ? GapReason::Reconnect : GapReason::ClockReset);
+        EXPECT_NEAR(after.t - lastT, 3.0 + 0.01 * static_cast<double>(1 + skipped), 1e-9);
+        for (std::size_t i = 101; i < out.size(); ++i)
+            EXPECT_NEAR(out[i].t - out[i - 1].t, 0.01, 1e-9) << i;
+    }
+}
+
+TEST(StreamParser, WithoutHostTimeAResetGoesOnByOnePeriod)
+{
+    // Replayed bytes have no arrival time: the reset is placed one period on, as before.
+    StreamParser p(unit(TimeUnit::Milliseconds, 100));
+    std::vector<Sample> out;
+    p.feed("\n9000,1,2,3\n9010,1,2,3\n0,1,2,3\n10,1,2,3\n", out);
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out[2].gap, GapReason::ClockReset);
+    EXPECT_NEAR(out[2].t, 9.02, 1e-12);
+}
+
 TEST(StreamParser, TimeKeepsIncreasingBeyondTheClocksResolution)
 {
     // Found by the fuzzer: at t = 1e13 s a double resolves 2 ms, so "last + 1 µs" after a clock

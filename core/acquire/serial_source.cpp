@@ -178,11 +178,15 @@ private:
             if (n <= 0)
                 break;
             const std::string_view bytes(m_readBuf.data(), static_cast<std::size_t>(n));
-            measureClock(bytes);
+            // Arrival time: it keeps the recording's time across a device clock restart.
+            const double host =
+                std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                    .count();
+            measureClock(bytes, host);
             if (m_detecting)
                 m_held.append(bytes);
             else
-                m_parser.feed(bytes, m_batch);
+                m_parser.feed(bytes, m_batch, host);
         }
         if (m_detecting && (m_probe.verdict() != parse::ClockUnitProbe::Verdict::Undecided ||
                             m_held.size() > kMaxHeldBytes))
@@ -192,13 +196,10 @@ private:
     }
 
     /// Feeds the clock probe until it has measured the device's ticks per second.
-    void measureClock(std::string_view bytes)
+    void measureClock(std::string_view bytes, double host)
     {
         if (m_probe.verdict() != parse::ClockUnitProbe::Verdict::Undecided)
             return;
-        const double host =
-            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-                .count();
         m_probe.feed(bytes, host);
         if (m_probe.verdict() == parse::ClockUnitProbe::Verdict::Decided) {
             m_health.clockTicksPerSecond = m_probe.ticksPerSecond();

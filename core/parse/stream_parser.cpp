@@ -212,6 +212,13 @@ StreamParser::StreamParser(const ParserOptions &options) : m_opt(options)
     m_bin.reserve(4096);
 }
 
+void StreamParser::feed(std::string_view bytes, std::vector<Sample> &out, double hostTimeS)
+{
+    m_hostNow = hostTimeS;
+    feed(bytes, out);
+    m_hostNow = std::numeric_limits<double>::quiet_NaN();
+}
+
 void StreamParser::feed(std::string_view bytes, std::vector<Sample> &out)
 {
     m_health.bytes += bytes.size();
@@ -543,14 +550,19 @@ bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
     const double period = m_health.periodS;
     const double maxJump = std::max(m_opt.maxJumpS, 10.0 * period);
     const double step = period > 0.0 ? period : 1e-6;
+    // Where the device clock no longer tells the time that passed (it restarted or jumped), the
+    // host's arrival times do when the caller gave them: a 3 s outage stays 3 s long.
+    const double hostStep = m_hostNow - m_lastHost; // NaN without arrival times
+    const auto reanchor = [&] {
+        const double next = after(m_lastT, hostStep > step ? hostStep : step);
+        m_offsetS += next - t;
+        t = next;
+    };
     if (m_haveTime) {
         const double dt = t - m_lastT;
         if (reconnected) {
-            if (dt <= 0.0) { // the device restarted while unplugged
-                const double next = after(m_lastT, step);
-                m_offsetS += next - t;
-                t = next;
-            }
+            if (dt <= 0.0) // the device restarted while unplugged
+                reanchor();
             s.gap = GapReason::Reconnect;
         } else if (dt <= 0.0 || dt > maxJump) {
             const bool follows = m_haveCandidate && t > m_candidateT && t - m_candidateT <= maxJump;
@@ -562,11 +574,8 @@ bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
             }
             // Two consecutive samples agree on a new timeline: the device clock changed.
             ++m_health.clockResets;
-            if (dt <= 0.0) {
-                const double next = after(m_lastT, step);
-                m_offsetS += next - t;
-                t = next;
-            }
+            if (dt <= 0.0 || std::isfinite(hostStep)) // a jump ahead is kept only without host time
+                reanchor();
             s.gap = GapReason::ClockReset;
         } else {
             if (period > 0.0 && dt > m_opt.gapFactor * period)
@@ -581,6 +590,7 @@ bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
     m_haveTime = true;
     m_lastRaw = u;
     m_lastT = t;
+    m_lastHost = m_hostNow;
     s.t = t;
     return true;
 }

@@ -20,13 +20,16 @@
 /// are unwrapped. A sample whose time goes backwards or jumps forward by more than maxJumpS is
 /// skipped and counted; if the next sample continues the new timeline, the device clock really
 /// changed (a reset) and the parser follows it, keeping output time strictly increasing and
-/// marking a gap. Without a timestamp column, t = n / nominalRateHz: host arrival time is not a
-/// clock, so none is used (health().hostClock tells the user).
+/// marking a gap; given the bytes' host arrival times, the new timeline starts as much later as
+/// the host saw pass (feed() with hostTimeS), so outages keep their length. Without a timestamp
+/// column, t = n / nominalRateHz: host arrival time is not a clock, so none is used
+/// (health().hostClock tells the user).
 
 #include "core/model/sensor_model.h"
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -136,6 +139,11 @@ public:
     /// Parses `bytes` (any chunking; a line or frame may straddle calls) and appends the
     /// samples completed by them to `out`. Never throws; allocates only when `out` grows.
     void feed(std::string_view bytes, std::vector<Sample> &out);
+    /// The same, with the host's arrival time of `bytes` (s, a steady clock). When the device
+    /// clock restarts (a reset, or a reconnect with time gone back) or jumps, output time then
+    /// goes on by the host time that passed since the last sample, so the marked gap is as long
+    /// as the outage. Without arrival times a reset goes on by one period and a jump is kept.
+    void feed(std::string_view bytes, std::vector<Sample> &out, double hostTimeS);
 
     /// End of stream: an unterminated last line counts as torn; a sample held back while the
     /// column count was being locked is released.
@@ -192,6 +200,8 @@ private:
     double m_wrapOffset = 0.0; ///< raw units added by counter wraps
     double m_offsetS = 0.0;    ///< added after clock resets to keep t increasing
     double m_lastT = 0.0;
+    double m_hostNow = std::numeric_limits<double>::quiet_NaN();  ///< arrival time of the bytes fed
+    double m_lastHost = std::numeric_limits<double>::quiet_NaN(); ///< ...of the last sample
     bool m_haveCandidate = false;
     double m_candidateT = 0.0;
     std::uint64_t m_index = 0; ///< sample count, for host-clock-free time
