@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 
 namespace accelcal {
@@ -149,100 +150,193 @@ void noteGapMarker(std::string_view comment, SampleSeries &samples)
         samples.gaps.push_back(v);
 }
 
+/// The reading of one samples file line by line, shared by the whole-text and the block reader:
+/// header, comments, gap markers, the torn last line, strictly increasing t across blocks.
+class LineReader
+{
+public:
+    LineReader(const std::string &name, const CsvColumns &columns, CsvReadResult &result)
+        : m_name(name), m_columns(columns), m_result(result)
+    {
+    }
+
+    /// One line without its '\n' (`terminated`: one followed it). False after the last line
+    /// that can be read (an unterminated one, which is ignored with a note).
+    bool line(std::string_view line, bool terminated)
+    {
+        SampleSeries &s = m_result.samples;
+        ++m_lineNo;
+        const std::string_view trimmed = trim(line);
+        if (trimmed.empty())
+            return true;
+        if (trimmed.front() == '#') {
+            noteGapMarker(trimmed, s);
+            return true;
+        }
+        if (m_state == State::Header) {
+            m_state = State::Data;
+            const char c = trimmed.front();
+            const bool numeric = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
+            if (!numeric) {
+                std::string why;
+                if (!parseHeader(trimmed, m_columns, why))
+                    throw InputError(fileLine(m_name, m_lineNo), why);
+                return true;
+            }
+            m_result.headerless = true;
+            m_comma = trimmed.find(',') != std::string_view::npos;
+        }
+        double v[4];
+        const std::string why = parseLine(line, m_comma, m_columns, v);
+        if (!why.empty() || !terminated) {
+            if (!terminated) {
+                m_result.notes.push_back(fileLine(m_name, m_lineNo) +
+                                         ": the last line has no line end (a torn write?) "
+                                         "and was ignored");
+                return false;
+            }
+            throw InputError(fileLine(m_name, m_lineNo), why);
+        }
+        if (m_count > 0 && !(v[0] > m_prevT)) {
+            const std::string kind = v[0] == m_prevT ? "repeats" : "goes back before";
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "t = %.9g %s the previous sample's t = %.9g (line %lld): "
+                          "t must be strictly increasing",
+                          v[0], kind.c_str(), m_prevT, m_prevLine);
+            throw InputError(fileLine(m_name, m_lineNo), buf);
+        }
+        s.push(v[0], Vec3(v[1], v[2], v[3]));
+        m_prevT = v[0];
+        m_prevLine = m_lineNo;
+        ++m_count;
+        return true;
+    }
+
+    /// After the last line: a file without samples is refused.
+    void finish() const
+    {
+        if (m_state == State::Header)
+            throw InputError(m_name, "no header and no samples: the file is empty");
+        if (m_count == 0)
+            throw InputError(m_name, "the file has a header but no samples");
+    }
+
+private:
+    enum class State { Header, Data };
+    const std::string &m_name;
+    const CsvColumns &m_columns;
+    CsvReadResult &m_result;
+    State m_state = State::Header;
+    bool m_comma = true;
+    long long m_lineNo = 0;
+    long long m_prevLine = 0;
+    double m_prevT = 0.0;
+    std::size_t m_count = 0;
+};
+
+using File = std::unique_ptr<std::FILE, int (*)(std::FILE *)>;
+
+File openSamplesFile(const std::string &path)
+{
+    // A folder opens for reading on Linux and then reports a size that is no size at all.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path, "is a folder, not a samples file");
+    File f(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!f)
+        throw InputError(path, "cannot open the samples file for reading");
+    return f;
+}
+
+/// Reads the next chunk (pipes and FIFOs have no size: read as a stream). False at the end.
+bool readChunk(std::FILE *f, const std::string &path, char *chunk, std::size_t size,
+               std::size_t &got)
+{
+    got = std::fread(chunk, 1, size, f);
+    if (got < size && std::ferror(f))
+        throw InputError(path, "read error: the file could not be read completely");
+    return got == size;
+}
+
+constexpr std::size_t kChunkBytes = 1 << 16;
+
 } // namespace
 
 CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
                               const CsvColumns &columns)
 {
     CsvReadResult result;
-    SampleSeries &s = result.samples;
-    s.reserve(text.size() / 28 + 16);
-
-    enum class State { Header, Data };
-    State state = State::Header;
-    bool comma = true;
-    long long lineNo = 0;
-    long long prevLine = 0;
+    result.samples.reserve(text.size() / 28 + 16);
+    LineReader reader(name, columns, result);
     std::size_t pos = 0;
     while (pos < text.size()) {
         std::size_t nl = text.find('\n', pos);
         const bool terminated = nl != std::string_view::npos;
         if (!terminated)
             nl = text.size();
-        std::string_view line = text.substr(pos, nl - pos);
+        if (!reader.line(text.substr(pos, nl - pos), terminated))
+            break;
         pos = nl + 1;
-        ++lineNo;
-        const std::string_view trimmed = trim(line);
-        if (trimmed.empty())
-            continue;
-        if (trimmed.front() == '#') {
-            noteGapMarker(trimmed, s);
-            continue;
-        }
-        if (state == State::Header) {
-            state = State::Data;
-            const char c = trimmed.front();
-            const bool numeric = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
-            if (!numeric) {
-                std::string why;
-                if (!parseHeader(trimmed, columns, why))
-                    throw InputError(fileLine(name, lineNo), why);
-                continue;
-            }
-            result.headerless = true;
-            comma = trimmed.find(',') != std::string_view::npos;
-        }
-        double v[4];
-        const std::string why = parseLine(line, comma, columns, v);
-        if (!why.empty() || !terminated) {
-            if (!terminated) {
-                result.notes.push_back(fileLine(name, lineNo) +
-                                       ": the last line has no line end (a torn write?) "
-                                       "and was ignored");
-                break;
-            }
-            throw InputError(fileLine(name, lineNo), why);
-        }
-        if (!s.t.empty() && !(v[0] > s.t.back())) {
-            const std::string kind = v[0] == s.t.back() ? "repeats" : "goes back before";
-            char buf[160];
-            std::snprintf(buf, sizeof buf,
-                          "t = %.9g %s the previous sample's t = %.9g (line %lld): "
-                          "t must be strictly increasing",
-                          v[0], kind.c_str(), s.t.back(), prevLine);
-            throw InputError(fileLine(name, lineNo), buf);
-        }
-        s.push(v[0], Vec3(v[1], v[2], v[3]));
-        prevLine = lineNo;
     }
-    if (state == State::Header)
-        throw InputError(name, "no header and no samples: the file is empty");
-    if (s.empty())
-        throw InputError(name, "the file has a header but no samples");
+    reader.finish();
     return result;
+}
+
+std::vector<std::string>
+readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
+                     const std::function<void(const SampleSeries &)> &onBlock,
+                     const CsvColumns &columns)
+{
+    blockSamples = std::max<std::size_t>(blockSamples, 1);
+    const File f = openSamplesFile(path);
+    CsvReadResult block;
+    block.samples.reserve(blockSamples);
+    LineReader reader(path, columns, block);
+    const auto deliver = [&] {
+        onBlock(block.samples);
+        block.samples.t.clear();
+        block.samples.e.clear();
+        block.samples.gaps.clear();
+    };
+    std::vector<char> chunk(kChunkBytes);
+    std::string carry; // a line straddling two chunks
+    bool more = true;
+    while (more) {
+        std::size_t got = 0;
+        more = readChunk(f.get(), path, chunk.data(), chunk.size(), got);
+        std::string_view rest(chunk.data(), got);
+        for (std::size_t nl; (nl = rest.find('\n')) != std::string_view::npos;) {
+            std::string_view line = rest.substr(0, nl);
+            if (!carry.empty()) {
+                carry.append(line);
+                line = carry;
+            }
+            reader.line(line, true);
+            carry.clear();
+            rest.remove_prefix(nl + 1);
+            if (block.samples.size() >= blockSamples)
+                deliver();
+        }
+        carry.append(rest);
+    }
+    if (!carry.empty())
+        reader.line(carry, false);
+    reader.finish();
+    if (!block.samples.empty())
+        deliver();
+    return block.notes;
 }
 
 CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns)
 {
-    // A folder opens for reading on Linux and then reports a size that is no size at all.
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, "is a folder, not a samples file");
-    std::unique_ptr<std::FILE, int (*)(std::FILE *)> f(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
-    if (!f)
-        throw InputError(path, "cannot open the samples file for reading");
-    // Read as a stream: pipes and FIFOs (`cat file | accelcal noise /dev/stdin`) have no size.
+    const File f = openSamplesFile(path);
     std::string buffer;
-    char chunk[1 << 16];
-    for (;;) {
-        const std::size_t got = std::fread(chunk, 1, sizeof chunk, f.get());
-        buffer.append(chunk, got);
-        if (got < sizeof chunk) {
-            if (std::ferror(f.get()))
-                throw InputError(path, "read error: the file could not be read completely");
-            break;
-        }
+    std::vector<char> chunk(kChunkBytes);
+    for (bool more = true; more;) {
+        std::size_t got = 0;
+        more = readChunk(f.get(), path, chunk.data(), chunk.size(), got);
+        buffer.append(chunk.data(), got);
     }
     return parseSamplesCsv(buffer, path, columns);
 }

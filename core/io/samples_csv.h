@@ -9,6 +9,7 @@
 #include "core/io/input_error.h"
 #include "core/io/samples.h"
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,15 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
 
 /// Reads and parses a samples file. Throws InputError (also for unreadable files).
 CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns = kSampleColumns);
+
+/// The same rules and messages, in bounded memory: `onBlock` gets the samples in file order, at
+/// most `blockSamples` at a time (with the gap markers among them), so memory does not grow
+/// with the file. Returns the notes. An InputError may come after earlier blocks were handed on:
+/// callers that write must not let a half result pass for a whole one.
+std::vector<std::string>
+readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
+                     const std::function<void(const SampleSeries &)> &onBlock,
+                     const CsvColumns &columns = kSampleColumns);
 
 /// Writes `t,ex,ey,ez` with full precision (17 significant digits for t, shortest round-trip for
 /// the values). Returns false with `error` set if the file cannot be written.
