@@ -28,30 +28,45 @@ int run(const QStringList &args)
                          QStringLiteral("usage: accelcal apply COEFFS.json SAMPLES.csv -o OUT.csv"),
                          cli::BadInput);
     CoefficientsFile c;
-    CsvReadResult r;
     try {
         c = readCoefficientsFile(p.positionalArguments().at(0));
-        r = readSamplesCsv(p.positionalArguments().at(1).toStdString());
     } catch (const InputError &e) {
         return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
     }
-    for (const std::string &n : r.notes)
-        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+    // Streamed block by block (memory does not grow with the file) into a temporary beside the
+    // output, renamed over it only once the whole input was read: a bad line anywhere leaves no
+    // output, and an earlier file of that name as it was.
     QSaveFile out(p.value(QStringLiteral("output")));
     if (!out.open(QIODevice::WriteOnly))
         return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
                          cli::Failure);
+    constexpr std::size_t kBlockSamples = 1 << 16;
     std::string text = "t,fx,fy,fz\n";
-    text.reserve(r.samples.size() * 64);
-    for (std::size_t i = 0; i < r.samples.size(); ++i) {
-        text += formatSampleLine(r.samples.t[i], c.model.apply(r.samples.e[i]));
-        text += '\n';
+    text.reserve(kBlockSamples * 64);
+    std::size_t written = 0;
+    std::vector<std::string> notes;
+    try {
+        notes = readSamplesCsvBlocks(p.positionalArguments().at(1).toStdString(), kBlockSamples,
+                                     [&](const SampleSeries &block) {
+                                         for (std::size_t i = 0; i < block.size(); ++i) {
+                                             text += formatSampleLine(block.t[i],
+                                                                      c.model.apply(block.e[i]));
+                                             text += '\n';
+                                         }
+                                         out.write(text.data(), static_cast<qint64>(text.size()));
+                                         text.clear();
+                                         written += block.size();
+                                     });
+    } catch (const InputError &e) {
+        out.cancelWriting();
+        return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
     }
-    out.write(text.data(), static_cast<qint64>(text.size()));
+    for (const std::string &n : notes)
+        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
     if (!out.commit())
         return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
                          cli::Failure);
-    cli::out(QStringLiteral("wrote %1 samples to %2\n").arg(r.samples.size()).arg(out.fileName()));
+    cli::out(QStringLiteral("wrote %1 samples to %2\n").arg(written).arg(out.fileName()));
     return cli::Ok;
 }
 

@@ -1,6 +1,7 @@
 // accelcal simulate / fit / apply / plan driven through the command line, as a user would,
 // including every kind of bad input with its message and exit code.
 #include "core/formats/coefficients_json.h"
+#include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -451,4 +453,87 @@ TEST(CliFit, OverlappingTrialWindowsAreWarnedAboutWithBothIdsAndTheOverlap)
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     // Exactly one pair overlaps: the simulated trials themselves only touch.
     EXPECT_EQ(r.err.find("overlap by"), r.err.rfind("overlap by")) << r.err;
+}
+
+namespace {
+
+/// A samples file of `n` lines (more than apply's block of samples), with a gap marker.
+std::string bigSamplesText(std::size_t n)
+{
+    std::string text = "# big\nt,ex,ey,ez\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == n / 2)
+            text += "# gap after t=1 reconnect\n";
+        const double k = static_cast<double>(i);
+        text += accelcal::formatSampleLine(
+                    0.001 * k, accelcal::Vec3(0.5 * k - 3000.0, std::fmod(k * 7.3, 211.0),
+                                              16384.0 - std::fmod(k, 97.0))) +
+                "\n";
+    }
+    return text;
+}
+
+/// What apply must write: the header, then each sample as formatSampleLine of the model.
+std::string applyReference(const std::string &coefficients, const std::string &samples)
+{
+    const accelcal::CoefficientsFile c =
+        accelcal::readCoefficientsFile(QString::fromStdString(coefficients));
+    const accelcal::CsvReadResult r = accelcal::readSamplesCsv(samples);
+    std::string text = "t,fx,fy,fz\n";
+    for (std::size_t i = 0; i < r.samples.size(); ++i)
+        text += accelcal::formatSampleLine(r.samples.t[i], c.model.apply(r.samples.e[i])) + "\n";
+    return text;
+}
+
+std::vector<std::string> filesIn(const std::string &dir)
+{
+    std::vector<std::string> names;
+    for (const auto &e : std::filesystem::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+} // namespace
+
+TEST(CliApply, AFileOfManyBlocksGivesTheSameBytesAsTheModel)
+{
+    const std::string dir = simulate("recommended", "3", "apply-big");
+    ASSERT_EQ(runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"}).exitCode, 0);
+    const std::string in = dir + "/big.csv";
+    writeText(in, bigSamplesText(200000));
+    const CliResult r = runCli({"apply", dir + "/c.json", in, "-o", dir + "/f.csv"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote 200000 samples to " + dir + "/f.csv\n");
+    const std::string got = readText(dir + "/f.csv");
+    const std::string want = applyReference(dir + "/c.json", in);
+    EXPECT_EQ(got.size(), want.size());
+    EXPECT_TRUE(got == want) << "output differs from the model's lines";
+}
+
+TEST(CliApply, ABadLineInALaterBlockIsNamedAndLeavesNoHalfWrittenOutput)
+{
+    const std::string dir = simulate("recommended", "3", "apply-bad");
+    ASSERT_EQ(runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"}).exitCode, 0);
+    std::string text = bigSamplesText(200000);
+    // Line 180003 of the file: sample 180000 (2 lines before the data, 1 marker).
+    std::size_t pos = 0;
+    for (int line = 1; line < 180003; ++line)
+        pos = text.find('\n', pos) + 1;
+    text.replace(pos, text.find('\n', pos) - pos, "0.5,1,2,oops");
+    const std::string in = dir + "/bad.csv";
+    writeText(in, text);
+    const std::string outDir = dir + "/out";
+    writeText(outDir + "/f.csv", "an earlier result\n");
+    const CliResult r = runCli({"apply", dir + "/c.json", in, "-o", outDir + "/f.csv"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("bad.csv:180003: column ez: 'oops' is not a number"), std::string::npos)
+        << r.err;
+    // Nothing of this run is left: the earlier file is as it was, and no temporary beside it.
+    EXPECT_EQ(readText(outDir + "/f.csv"), "an earlier result\n");
+    EXPECT_EQ(filesIn(outDir), std::vector<std::string>{"f.csv"});
+    // Without an earlier file, none is made.
+    const CliResult fresh = runCli({"apply", dir + "/c.json", in, "-o", outDir + "/new.csv"});
+    EXPECT_EQ(fresh.exitCode, 2) << fresh.err;
+    EXPECT_EQ(filesIn(outDir), std::vector<std::string>{"f.csv"});
 }
