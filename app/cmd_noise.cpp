@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 using namespace accelcal;
@@ -47,13 +48,14 @@ bool readRange(const QCommandLineParser &p, Range &r, QString &error)
     return true;
 }
 
-double medianPeriod(const std::vector<double> &t)
+/// Median of the sample intervals; overwrites `t` with them (it is not needed after).
+double medianPeriod(std::vector<double> &t)
 {
-    std::vector<double> dt(t.size() - 1);
     for (std::size_t i = 0; i + 1 < t.size(); ++i)
-        dt[i] = t[i + 1] - t[i];
-    std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-    return dt[dt.size() / 2];
+        t[i] = t[i + 1] - t[i];
+    t.pop_back();
+    std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
+    return t[t.size() / 2];
 }
 
 QJsonArray array(const Vec3 &v)
@@ -128,18 +130,28 @@ int run(const QCommandLineParser &p)
     QString error;
     if (!readRange(p, range, error))
         return cli::fail(kVerb, error, cli::BadInput);
-    const CsvReadResult csv = readSamplesCsv(pos.front().toStdString());
     std::optional<CoefficientsFile> coeff;
     if (p.isSet(QStringLiteral("coefficients")))
         coeff = readCoefficientsFile(p.value(QStringLiteral("coefficients")));
+    // Only t and the three axes of the samples in range are kept (32 B a sample), read block
+    // by block; t becomes the intervals, then y the Allan sums in place.
+    const std::string path = pos.front().toStdString();
     std::vector<double> t;
     std::vector<Vec3> y;
-    for (std::size_t i = 0; i < csv.samples.size(); ++i) {
-        if (csv.samples.t[i] < range.begin || csv.samples.t[i] > range.end)
-            continue;
-        t.push_back(csv.samples.t[i]);
-        y.push_back(coeff ? coeff->model.apply(csv.samples.e[i]) : csv.samples.e[i]);
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (!ec) { // untouched capacity costs no memory; growing by doubling would copy
+        t.reserve(static_cast<std::size_t>(bytes / 24));
+        y.reserve(static_cast<std::size_t>(bytes / 24) + 1);
     }
+    readSamplesCsvBlocks(path, 1 << 16, [&](const SampleSeries &block) {
+        for (std::size_t i = 0; i < block.size(); ++i) {
+            if (block.t[i] < range.begin || block.t[i] > range.end)
+                continue;
+            t.push_back(block.t[i]);
+            y.push_back(coeff ? coeff->model.apply(block.e[i]) : block.e[i]);
+        }
+    });
     if (y.size() < 8)
         return cli::fail(kVerb,
                          QStringLiteral("%1: only %2 samples in the chosen time range, the Allan "
@@ -148,7 +160,9 @@ int run(const QCommandLineParser &p)
                              .arg(y.size()),
                          cli::BadInput);
     const QString units = coeff ? QStringLiteral("m/s^2") : QStringLiteral("raw units");
-    const AllanResult r = allanDeviation(y, medianPeriod(t));
+    const double period = medianPeriod(t);
+    std::vector<double>().swap(t);
+    const AllanResult r = allanDeviationInPlace(y, period);
     if (p.isSet(QStringLiteral("json")))
         cli::out(
             QString::fromUtf8(QJsonDocument(toJson(r, units)).toJson(QJsonDocument::Indented)));

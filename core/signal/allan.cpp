@@ -51,22 +51,63 @@ double whiteDensity(const std::vector<AllanPoint> &p, int axis)
 
 } // namespace
 
-AllanResult allanDeviation(const std::vector<Vec3> &y, double samplePeriod, int perDecade)
+namespace {
+
+void checkInput(const std::vector<Vec3> &y, double samplePeriod)
 {
     if (!(samplePeriod > 0.0) || !std::isfinite(samplePeriod))
         throw std::invalid_argument("Allan deviation: the sample period must be positive");
     if (y.size() < 8)
         throw std::invalid_argument("Allan deviation: needs at least 8 samples, got " +
                                     std::to_string(y.size()));
-    const std::size_t n = y.size();
-    // Cumulative sums about the mean keep X small (offset-binary counts near 32768).
+}
+
+// Cumulative sums about the mean keep X small (offset-binary counts near 32768).
+Vec3 meanOf(const std::vector<Vec3> &y)
+{
     Vec3 mean = Vec3::Zero();
     for (const Vec3 &v : y)
         mean += v;
-    mean /= static_cast<double>(n);
+    return mean / static_cast<double>(y.size());
+}
+
+/// From X[k] = Σ_{i<k} (y[i] − mean), k = 0..n.
+AllanResult fromCumulative(const std::vector<Vec3> &X, double samplePeriod, int perDecade);
+
+} // namespace
+
+AllanResult allanDeviation(const std::vector<Vec3> &y, double samplePeriod, int perDecade)
+{
+    checkInput(y, samplePeriod);
+    const std::size_t n = y.size();
+    const Vec3 mean = meanOf(y);
     std::vector<Vec3> X(n + 1, Vec3::Zero());
     for (std::size_t k = 0; k < n; ++k)
         X[k + 1] = X[k] + (y[k] - mean);
+    return fromCumulative(X, samplePeriod, perDecade);
+}
+
+AllanResult allanDeviationInPlace(std::vector<Vec3> &y, double samplePeriod, int perDecade)
+{
+    checkInput(y, samplePeriod);
+    const std::size_t n = y.size();
+    const Vec3 mean = meanOf(y);
+    y.emplace_back(Vec3::Zero());
+    Vec3 sum = Vec3::Zero(); // the same sums in the same order as allanDeviation
+    for (std::size_t k = 0; k < n; ++k) {
+        const Vec3 v = y[k];
+        y[k] = sum;
+        sum = sum + (v - mean);
+    }
+    y[n] = sum;
+    return fromCumulative(y, samplePeriod, perDecade);
+}
+
+namespace {
+
+AllanResult fromCumulative(const std::vector<Vec3> &X, double samplePeriod, int perDecade)
+{
+    const std::size_t n = X.size() - 1;
     AllanResult r;
     r.samplePeriod = samplePeriod;
     for (std::size_t m : clusterSizes(n, std::max(perDecade, 1))) {
@@ -92,5 +133,7 @@ AllanResult allanDeviation(const std::vector<Vec3> &y, double samplePeriod, int 
     }
     return r;
 }
+
+} // namespace
 
 } // namespace accelcal

@@ -36,5 +36,8 @@ struct AllanResult
 /// N/4 (larger τ has too few independent clusters to trust). Preconditions: samples uniform in
 /// time with period `samplePeriod` > 0, y.size() ≥ 8; throws std::invalid_argument otherwise.
 AllanResult allanDeviation(const std::vector<Vec3> &y, double samplePeriod, int perDecade = 10);
+/// The same result, in no memory beyond `y`, which it overwrites with its cumulative sums (one
+/// element longer: reserve y.size() + 1 to keep it from growing). For files of 1e7 samples.
+AllanResult allanDeviationInPlace(std::vector<Vec3> &y, double samplePeriod, int perDecade = 10);
 
 } // namespace accelcal
