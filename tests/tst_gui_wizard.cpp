@@ -17,6 +17,7 @@
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/fit_page.h"
+#include "ui/wizard/fit_runner.h"
 #include "ui/wizard/session_page.h"
 #include "ui/wizard/trial_page.h"
 
@@ -196,4 +197,47 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     EXPECT_EQ(cc.model.kind, c.model.kind);
     EXPECT_TRUE(cc.model.theta == c.model.theta);
     EXPECT_TRUE(*cc.sigma == *c.sigma);
+}
+
+namespace {
+
+/// The wizard's fit of `manifest`, as the fit page starts it.
+FitOutcome runFit(const QString &manifest)
+{
+    FitRunner runner;
+    bool done = false;
+    QObject::connect(&runner, &FitRunner::finished, [&] { done = true; });
+    runner.start(manifest, FitOptions{});
+    EXPECT_TRUE(waitFor([&] { return done; }, 60000));
+    return runner.outcome();
+}
+
+} // namespace
+
+TEST(GuiWizard, TheFitRefusesAWindowUnderTwoTrialIdsAndNamesOverlaps)
+{
+    guitest::guiApp();
+    const std::string dir = test::scratchDir() + "/sim";
+    ASSERT_EQ(test::runCli({"simulate", "--out", dir, "--seed", "3"}).exitCode, 0);
+    const QString manifest = QString::fromStdString(dir + "/session.json");
+    SessionInfo s = readSessionFile(manifest);
+    const std::string first = s.trials[0].id;
+    Trial copy = s.trials[0];
+    copy.id = "late";
+    copy.tBegin += 1.0;
+    s.trials.push_back(copy);
+    QString error;
+    ASSERT_TRUE(writeSessionFile(manifest, s, error)) << error.toStdString();
+    FitOutcome o = runFit(manifest);
+    ASSERT_TRUE(o.loaded) << o.error.toStdString();
+    ASSERT_EQ(o.overlaps.size(), 1u);
+    EXPECT_EQ(o.overlaps[0].rfind("trials '" + first + "' and 'late' overlap by", 0), 0u)
+        << o.overlaps[0];
+    s.trials.back().tBegin = s.trials[0].tBegin;
+    ASSERT_TRUE(writeSessionFile(manifest, s, error)) << error.toStdString();
+    o = runFit(manifest);
+    EXPECT_FALSE(o.loaded);
+    EXPECT_NE(o.error.toStdString().find("trials '" + first + "' and 'late' use the same samples"),
+              std::string::npos)
+        << o.error.toStdString();
 }

@@ -225,6 +225,8 @@ void FitPage::showResult()
                                 .arg(QString::fromStdString(t.id),
                                      leftToRight(QString::fromStdString(t.rejectReason)));
         }
+    for (const std::string &w : o.overlaps) // as `accelcal fit` warns on stderr
+        rejectedText += QStringLiteral("\n") + leftToRight(QString::fromStdString(w));
     if (f.determined)
         m_summary->setText(
             tr("Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms "

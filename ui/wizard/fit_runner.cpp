@@ -42,7 +42,7 @@ void FitRunner::start(const QString &manifest, const FitOptions &options,
         try {
             const LoadedSession s = loadSession(manifest);
             // As `accelcal fit` without --allow-overlap: a window used twice is refused.
-            const std::vector<std::string> overlaps =
+            outcome->overlaps =
                 checkTrialOverlaps(s.info, s.samples, manifest.toStdString(), false);
             outcome->loaded = true;
             if (joint) {
@@ -51,7 +51,6 @@ void FitRunner::start(const QString &manifest, const FitOptions &options,
             } else {
                 outcome->fit = fitSession(s.info, s.samples, options);
             }
-            outcome->fit.notes.insert(outcome->fit.notes.begin(), overlaps.begin(), overlaps.end());
             if (!outcome->fit.undetermined.empty() && outcome->fit.usedTrials >= 2 &&
                 outcome->fit.information.size() > 0) {
                 const double rate = s.samples.size() > 1

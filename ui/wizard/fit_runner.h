@@ -26,6 +26,7 @@ struct FitOutcome
     FitResult fit;                    ///< the plain fit, or joint->fit in joint mode
     std::optional<JointResult> joint; ///< set in joint mode
     std::vector<RankedPlacement> next;
+    std::vector<std::string> overlaps; ///< checkTrialOverlaps(): trials that share samples
     double seconds = 0.0;
 };
 
