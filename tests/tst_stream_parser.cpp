@@ -342,6 +342,30 @@ TEST(StreamParser, AClockResetKeepsTheHostTimeThatPassed)
     }
 }
 
+TEST(StreamParser, AfterAReconnectTheHostTimeDecidesWhetherTheDeviceClockRanOn)
+{
+    // Unplugged for 3 s of host time. A device that ran on reports 3 s more: its own time is
+    // kept. One that restarted and has been up longer than the last timestamp reports less than
+    // the host saw pass (here 0.5 s more): the host's 3 s are kept instead.
+    for (const long long resumeMs : {13000LL, 10500LL}) {
+        SCOPED_TRACE(resumeMs);
+        StreamParser p(unit(TimeUnit::Milliseconds, 100));
+        std::vector<Sample> out;
+        double host = 100.0;
+        p.feed("\n", out, host);
+        for (int k = 0; k < 100; ++k)
+            p.feed(std::to_string(9000 + 10 * k) + ",1,2,3\n", out, host += 0.01);
+        const double lastT = out.back().t;
+        p.reconnect();
+        host += 3.0;
+        p.feed("\n", out, host);
+        p.feed(std::to_string(resumeMs) + ",1,2,3\n", out, host += 0.01);
+        ASSERT_EQ(out.size(), 101u);
+        EXPECT_EQ(out[100].gap, GapReason::Reconnect);
+        EXPECT_NEAR(out[100].t - lastT, resumeMs == 13000 ? 13.0 - 9.99 : 3.01, 1e-9);
+    }
+}
+
 TEST(StreamParser, WithoutHostTimeAResetGoesOnByOnePeriod)
 {
     // Replayed bytes have no arrival time: the reset is placed one period on, as before.

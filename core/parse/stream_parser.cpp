@@ -561,7 +561,9 @@ bool StreamParser::placeInTime(double rawT, bool hasT, Sample &s)
     if (m_haveTime) {
         const double dt = t - m_lastT;
         if (reconnected) {
-            if (dt <= 0.0) // the device restarted while unplugged
+            // The device restarted while unplugged: its time went back, or (given arrival
+            // times) moved on by clearly less or more than the host saw pass.
+            if (dt <= 0.0 || std::abs(dt - hostStep) > maxJump)
                 reanchor();
             s.gap = GapReason::Reconnect;
         } else if (dt <= 0.0 || dt > maxJump) {

@@ -140,9 +140,10 @@ public:
     /// samples completed by them to `out`. Never throws; allocates only when `out` grows.
     void feed(std::string_view bytes, std::vector<Sample> &out);
     /// The same, with the host's arrival time of `bytes` (s, a steady clock). When the device
-    /// clock restarts (a reset, or a reconnect with time gone back) or jumps, output time then
-    /// goes on by the host time that passed since the last sample, so the marked gap is as long
-    /// as the outage. Without arrival times a reset goes on by one period and a jump is kept.
+    /// clock restarts (a reset; a reconnect after which device time went back, or moved on by
+    /// more than maxJumpS more or less than the host's) or jumps, output time then goes on by the
+    /// host time that passed since the last sample, so the marked gap is as long as the outage.
+    /// Without arrival times a reset goes on by one period and a jump is kept.
     void feed(std::string_view bytes, std::vector<Sample> &out, double hostTimeS);
 
     /// End of stream: an unterminated last line counts as torn; a sample held back while the
