@@ -48,16 +48,6 @@ bool readRange(const QCommandLineParser &p, Range &r, QString &error)
     return true;
 }
 
-/// Median of the sample intervals; overwrites `t` with them (it is not needed after).
-double medianPeriod(std::vector<double> &t)
-{
-    for (std::size_t i = 0; i + 1 < t.size(); ++i)
-        t[i] = t[i + 1] - t[i];
-    t.pop_back();
-    std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
-    return t[t.size() / 2];
-}
-
 QJsonArray array(const Vec3 &v)
 {
     return QJsonArray{v.x(), v.y(), v.z()};
@@ -133,22 +123,21 @@ int run(const QCommandLineParser &p)
     std::optional<CoefficientsFile> coeff;
     if (p.isSet(QStringLiteral("coefficients")))
         coeff = readCoefficientsFile(p.value(QStringLiteral("coefficients")));
-    // Only t and the three axes of the samples in range are kept (32 B a sample), read block
-    // by block; t becomes the intervals, then y the Allan sums in place.
+    // Only the three axes of the samples in range are kept (24 B a sample), read block by
+    // block; the median period is counted over the distinct intervals as they come, and y
+    // becomes the Allan sums in place.
     const std::string path = pos.front().toStdString();
-    std::vector<double> t;
     std::vector<Vec3> y;
+    IntervalMedian period;
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(path, ec);
-    if (!ec) { // untouched capacity costs no memory; growing by doubling would copy
-        t.reserve(static_cast<std::size_t>(bytes / 24));
+    if (!ec) // untouched capacity costs no memory; growing by doubling would copy
         y.reserve(static_cast<std::size_t>(bytes / 24) + 1);
-    }
     readSamplesCsvBlocks(path, 1 << 16, [&](const SampleSeries &block) {
         for (std::size_t i = 0; i < block.size(); ++i) {
             if (block.t[i] < range.begin || block.t[i] > range.end)
                 continue;
-            t.push_back(block.t[i]);
+            period.add(block.t[i]);
             y.push_back(coeff ? coeff->model.apply(block.e[i]) : block.e[i]);
         }
     });
@@ -160,9 +149,7 @@ int run(const QCommandLineParser &p)
                              .arg(y.size()),
                          cli::BadInput);
     const QString units = coeff ? QStringLiteral("m/s^2") : QStringLiteral("raw units");
-    const double period = medianPeriod(t);
-    std::vector<double>().swap(t);
-    const AllanResult r = allanDeviationInPlace(y, period);
+    const AllanResult r = allanDeviationInPlace(y, period.median());
     if (p.isSet(QStringLiteral("json")))
         cli::out(
             QString::fromUtf8(QJsonDocument(toJson(r, units)).toJson(QJsonDocument::Indented)));

@@ -119,3 +119,42 @@ TEST(Allan, ImpossibleInputIsRefused)
     EXPECT_THROW(allanDeviation(whiteNoise(100, Vec3::Ones(), 1), std::nan("")),
                  std::invalid_argument);
 }
+
+TEST(Allan, InPlaceGivesTheSameBitsAsTheCopy)
+{
+    const std::vector<Vec3> y = whiteNoise(5000, Vec3(3.0, 1.0, 0.5), 4, 32768.0);
+    const AllanResult a = allanDeviation(y, 0.01);
+    std::vector<Vec3> work = y;
+    const AllanResult b = allanDeviationInPlace(work, 0.01);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) {
+        EXPECT_EQ(a.points[i].tau, b.points[i].tau);
+        EXPECT_EQ(a.points[i].deviation, b.points[i].deviation) << i;
+    }
+    EXPECT_EQ(a.whiteNoiseDensity, b.whiteNoiseDensity);
+    EXPECT_EQ(a.biasInstability, b.biasInstability);
+}
+
+TEST(IntervalMedian, IsTheMedianOfAllIntervalsInFewDistinctValuesOrMany)
+{
+    // A device clock (few distinct intervals), and a jittered one (all distinct, past the cap).
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-2e-4, 2e-4);
+    for (const bool jittered : {false, true}) {
+        for (const std::size_t n : {2u, 3u, 1000u, 1001u}) {
+            IntervalMedian m(64);
+            std::vector<double> t, dt;
+            for (std::size_t i = 0; i < n; ++i) {
+                t.push_back(std::stod(std::to_string(static_cast<double>(i) / 1000.0)) +
+                            (jittered ? jitter(rng) + 1e-3 * static_cast<double>(i) : 0.0));
+                m.add(t.back());
+            }
+            for (std::size_t i = 0; i + 1 < n; ++i)
+                dt.push_back(t[i + 1] - t[i]);
+            std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
+            EXPECT_EQ(m.intervals(), n - 1);
+            EXPECT_EQ(m.median(), dt[dt.size() / 2]) << jittered << " " << n;
+            EXPECT_EQ(m.distinctOverflow() > 0, jittered && n > 64) << n;
+        }
+    }
+}

@@ -136,4 +136,46 @@ AllanResult fromCumulative(const std::vector<Vec3> &X, double samplePeriod, int 
 
 } // namespace
 
+void IntervalMedian::add(double t)
+{
+    if (m_havePrevious) {
+        const double dt = t - m_previous;
+        const auto it = m_counts.find(dt);
+        if (it != m_counts.end())
+            ++it->second;
+        else if (m_counts.size() < m_maxDistinct)
+            m_counts.emplace(dt, 1);
+        else
+            m_rest.push_back(dt);
+        ++m_intervals;
+    }
+    m_previous = t;
+    m_havePrevious = true;
+}
+
+double IntervalMedian::median()
+{
+    if (m_intervals == 0)
+        throw std::invalid_argument("median of intervals: needs at least two times");
+    std::sort(m_rest.begin(), m_rest.end());
+    // Walk the distinct values and the sorted rest together up to element size/2.
+    std::size_t remaining = m_intervals / 2;
+    auto rest = m_rest.begin();
+    for (auto it = m_counts.begin();;) {
+        const bool fromCounts =
+            it != m_counts.end() && (rest == m_rest.end() || it->first <= *rest);
+        if (fromCounts) {
+            if (remaining < it->second)
+                return it->first;
+            remaining -= it->second;
+            ++it;
+        } else {
+            if (remaining == 0)
+                return *rest;
+            --remaining;
+            ++rest;
+        }
+    }
+}
+
 } // namespace accelcal

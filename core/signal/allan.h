@@ -9,6 +9,7 @@
 
 #include "core/model/sensor_model.h"
 
+#include <map>
 #include <vector>
 
 namespace accelcal {
@@ -39,5 +40,29 @@ AllanResult allanDeviation(const std::vector<Vec3> &y, double samplePeriod, int 
 /// The same result, in no memory beyond `y`, which it overwrites with its cumulative sums (one
 /// element longer: reserve y.size() + 1 to keep it from growing). For files of 1e7 samples.
 AllanResult allanDeviationInPlace(std::vector<Vec3> &y, double samplePeriod, int perDecade = 10);
+
+/// The median of the intervals between consecutive times: element size/2 of them sorted (as
+/// std::nth_element over all of them gives), in memory that grows with the number of distinct
+/// intervals only, as long as there are at most `maxDistinct` (a device clock's intervals take
+/// a few dozen values); intervals beyond those are kept one by one.
+class IntervalMedian
+{
+public:
+    explicit IntervalMedian(std::size_t maxDistinct = 4096) : m_maxDistinct(maxDistinct) {}
+    void add(double t);
+    std::size_t intervals() const { return m_intervals; }
+    /// Requires intervals() >= 1.
+    double median();
+    /// Intervals kept one by one because there were more than maxDistinct distinct values.
+    std::size_t distinctOverflow() const { return m_rest.size(); }
+
+private:
+    std::size_t m_maxDistinct;
+    std::map<double, std::size_t> m_counts;
+    std::vector<double> m_rest;
+    std::size_t m_intervals = 0;
+    bool m_havePrevious = false;
+    double m_previous = 0.0;
+};
 
 } // namespace accelcal
