@@ -1,6 +1,7 @@
 // accelcal simulate / fit / apply / plan driven through the command line, as a user would,
 // including every kind of bad input with its message and exit code.
 #include "core/formats/coefficients_json.h"
+#include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 
 #include <gtest/gtest.h>
@@ -9,7 +10,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -366,4 +369,171 @@ TEST(CliFit, GarbageSessionsAreRefusedAndNothingIsWritten)
             << name << "\n"
             << r.err;
     }
+}
+
+namespace {
+
+/// Appends a copy of trial 0 under the id `id`, its window moved by `shiftS` at the start.
+std::string appendCopyOfFirstTrial(const std::string &manifest, const std::string &id,
+                                   double shiftS)
+{
+    std::string first;
+    editTrials(manifest, [&](QJsonArray &t) {
+        QJsonObject copy = t[0].toObject();
+        first = copy["id"].toString().toStdString();
+        copy["id"] = QString::fromStdString(id);
+        copy["t_begin"] = copy["t_begin"].toDouble() + shiftS;
+        t.append(copy);
+    });
+    return first;
+}
+
+double firstTrialLength(const std::string &manifest)
+{
+    const QJsonObject t = readJson(manifest)["trials"].toArray()[0].toObject();
+    return t["t_end"].toDouble() - t["t_begin"].toDouble();
+}
+
+} // namespace
+
+TEST(CliFit, TheSameWindowUnderTwoTrialIdsIsRefusedByEveryVerbUnlessAllowed)
+{
+    const std::string dir = simulate("recommended", "3", "duplicate");
+    const std::string session = dir + "/session.json";
+    // Coefficients of the clean session, for `report`.
+    CliResult r = runCli({"fit", session, "-o", dir + "/clean.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const double length = firstTrialLength(session);
+    const std::string first = appendCopyOfFirstTrial(session, "again", 0.0);
+    const std::string pair = "trials '" + first + "' and 'again'";
+    const std::vector<std::vector<std::string>> verbs = {
+        {"fit", session, "-o", dir + "/c.json"},
+        {"fit", "--joint", session, "-o", dir + "/c.json"},
+        {"plan", "--session", session},
+        {"report", session, "--coefficients", dir + "/clean.json", "-o", dir + "/r.pdf"},
+    };
+    for (const std::vector<std::string> &args : verbs) {
+        r = runCli(args);
+        const std::string verb = args[0] + " " + args[1];
+        EXPECT_EQ(r.exitCode, 2) << verb << "\n" << r.err << r.out;
+        EXPECT_NE(r.err.find(pair + " use the same samples window"), std::string::npos)
+            << verb << "\n"
+            << r.err;
+        EXPECT_NE(r.err.find("--allow-overlap"), std::string::npos) << verb << "\n" << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/r.pdf"));
+    // Allowed, it is fitted (joint mode then finds the doubled trial inconsistent: exit 3) and
+    // still named, with the overlap in seconds.
+    char overlap[64];
+    std::snprintf(overlap, sizeof overlap, "overlap by %.3f s", length);
+    for (std::vector<std::string> args : verbs) {
+        args.push_back("--allow-overlap");
+        r = runCli(args);
+        const std::string verb = args[0] + " " + args[1];
+        EXPECT_EQ(r.exitCode, args[1] == "--joint" ? 3 : 0) << verb << "\n" << r.err << r.out;
+        EXPECT_NE(r.err.find("warning: " + pair + " " + overlap), std::string::npos) << verb << "\n"
+                                                                                     << r.err;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir + "/c.json"));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/r.pdf"));
+}
+
+TEST(CliFit, OverlappingTrialWindowsAreWarnedAboutWithBothIdsAndTheOverlap)
+{
+    const std::string dir = simulate("recommended", "3", "overlap");
+    const std::string session = dir + "/session.json";
+    const double length = firstTrialLength(session);
+    const std::string first = appendCopyOfFirstTrial(session, "late", 1.0);
+    const CliResult r = runCli({"fit", session});
+    EXPECT_NE(r.exitCode, 2) << r.err;
+    char expected[160];
+    std::snprintf(expected, sizeof expected, "warning: trials '%s' and 'late' overlap by %.3f s",
+                  first.c_str(), length - 1.0);
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    // Exactly one pair overlaps: the simulated trials themselves only touch.
+    EXPECT_EQ(r.err.find("overlap by"), r.err.rfind("overlap by")) << r.err;
+}
+
+namespace {
+
+/// A samples file of `n` lines (more than apply's block of samples), with a gap marker.
+std::string bigSamplesText(std::size_t n)
+{
+    std::string text = "# big\nt,ex,ey,ez\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == n / 2)
+            text += "# gap after t=1 reconnect\n";
+        const double k = static_cast<double>(i);
+        text += accelcal::formatSampleLine(
+                    0.001 * k, accelcal::Vec3(0.5 * k - 3000.0, std::fmod(k * 7.3, 211.0),
+                                              16384.0 - std::fmod(k, 97.0))) +
+                "\n";
+    }
+    return text;
+}
+
+/// What apply must write: the header, then each sample as formatSampleLine of the model.
+std::string applyReference(const std::string &coefficients, const std::string &samples)
+{
+    const accelcal::CoefficientsFile c =
+        accelcal::readCoefficientsFile(QString::fromStdString(coefficients));
+    const accelcal::CsvReadResult r = accelcal::readSamplesCsv(samples);
+    std::string text = "t,fx,fy,fz\n";
+    for (std::size_t i = 0; i < r.samples.size(); ++i)
+        text += accelcal::formatSampleLine(r.samples.t[i], c.model.apply(r.samples.e[i])) + "\n";
+    return text;
+}
+
+std::vector<std::string> filesIn(const std::string &dir)
+{
+    std::vector<std::string> names;
+    for (const auto &e : std::filesystem::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+} // namespace
+
+TEST(CliApply, AFileOfManyBlocksGivesTheSameBytesAsTheModel)
+{
+    const std::string dir = simulate("recommended", "3", "apply-big");
+    ASSERT_EQ(runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"}).exitCode, 0);
+    const std::string in = dir + "/big.csv";
+    writeText(in, bigSamplesText(200000));
+    const CliResult r = runCli({"apply", dir + "/c.json", in, "-o", dir + "/f.csv"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, "wrote 200000 samples to " + dir + "/f.csv\n");
+    const std::string got = readText(dir + "/f.csv");
+    const std::string want = applyReference(dir + "/c.json", in);
+    EXPECT_EQ(got.size(), want.size());
+    EXPECT_TRUE(got == want) << "output differs from the model's lines";
+}
+
+TEST(CliApply, ABadLineInALaterBlockIsNamedAndLeavesNoHalfWrittenOutput)
+{
+    const std::string dir = simulate("recommended", "3", "apply-bad");
+    ASSERT_EQ(runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"}).exitCode, 0);
+    std::string text = bigSamplesText(200000);
+    // Line 180003 of the file: sample 180000 (2 lines before the data, 1 marker).
+    std::size_t pos = 0;
+    for (int line = 1; line < 180003; ++line)
+        pos = text.find('\n', pos) + 1;
+    text.replace(pos, text.find('\n', pos) - pos, "0.5,1,2,oops");
+    const std::string in = dir + "/bad.csv";
+    writeText(in, text);
+    const std::string outDir = dir + "/out";
+    writeText(outDir + "/f.csv", "an earlier result\n");
+    const CliResult r = runCli({"apply", dir + "/c.json", in, "-o", outDir + "/f.csv"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("bad.csv:180003: column ez: 'oops' is not a number"), std::string::npos)
+        << r.err;
+    // Nothing of this run is left: the earlier file is as it was, and no temporary beside it.
+    EXPECT_EQ(readText(outDir + "/f.csv"), "an earlier result\n");
+    EXPECT_EQ(filesIn(outDir), std::vector<std::string>{"f.csv"});
+    // Without an earlier file, none is made.
+    const CliResult fresh = runCli({"apply", dir + "/c.json", in, "-o", outDir + "/new.csv"});
+    EXPECT_EQ(fresh.exitCode, 2) << fresh.err;
+    EXPECT_EQ(filesIn(outDir), std::vector<std::string>{"f.csv"});
 }
