@@ -14,8 +14,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
@@ -113,6 +113,50 @@ SerialSettings serialFor(const std::string &path, double rateHz)
     s.parser.nominalRateHz = rateHz;
     return s;
 }
+
+bool waitFor(const std::function<bool()> &condition, double seconds);
+
+/// A fake device at 200 Hz recorded through a SerialSource into `csv`: after start(), the source
+/// streams and has received the first second; replugAndStop() plugs the device in again, streams
+/// 1.5 s, waits for the reconnect and closes the recording.
+struct RecordedFakeDevice
+{
+    explicit RecordedFakeDevice(const std::string &name)
+        : link(test::scratchDir() + "/dev-" + name), csv(test::scratchDir() + "/" + name + ".csv"),
+          dev(link, 200.0), src(serialFor(link, 200.0))
+    {
+    }
+    bool start()
+    {
+        dev.plug();
+        std::string error;
+        if (!rec.open(csv, error)) {
+            ADD_FAILURE() << error;
+            return false;
+        }
+        src.setRecorder(&rec);
+        src.start();
+        if (!waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0))
+            return false;
+        dev.stream(1.0);
+        return waitFor([&] { return src.health().parser.samples >= 199; }, 5.0);
+    }
+    bool replugAndStop()
+    {
+        dev.plug();
+        dev.stream(1.5);
+        const bool reconnected = waitFor([&] { return src.health().reconnects == 1; }, 5.0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        src.stop();
+        rec.close();
+        return reconnected;
+    }
+
+    std::string link, csv;
+    FakeDevice dev;
+    Recorder rec;
+    SerialSource src;
+};
 
 bool waitFor(const std::function<bool()> &condition, double seconds)
 {
@@ -340,38 +384,22 @@ TEST(SerialSource, PtyEndToEndExactCounterLosesNothing)
 TEST(SerialSource, UnplugReplugReportsOnceReconnectsAndMarksOneGap)
 {
     ensureApp();
-    const std::string link = test::scratchDir() + "/dev-unplug";
-    const std::string csv = test::scratchDir() + "/unplug.csv";
-    FakeDevice dev(link, 200.0);
-    dev.plug();
-    Recorder rec;
-    std::string error;
-    ASSERT_TRUE(rec.open(csv, error)) << error;
-    SerialSource src(serialFor(link, 200.0));
-    src.setRecorder(&rec);
+    RecordedFakeDevice d("unplug");
     std::atomic<int> faults{0};
     QObject::connect(
-        &src, &SampleSource::faultReported, &src, [&](const QString &) { ++faults; },
+        &d.src, &SampleSource::faultReported, &d.src, [&](const QString &) { ++faults; },
         Qt::DirectConnection);
-    src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
-    dev.stream(1.0);
-    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples >= 199; }, 5.0));
-    dev.unplug();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Reconnecting; }, 5.0));
-    dev.skip(2.0);
-    dev.plug();
-    dev.stream(1.5);
-    ASSERT_TRUE(waitFor([&] { return src.health().reconnects == 1; }, 5.0));
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    src.stop();
-    rec.close();
-    const SourceHealth h = src.health();
+    ASSERT_TRUE(d.start());
+    d.dev.unplug();
+    ASSERT_TRUE(waitFor([&] { return d.src.state() == SourceState::Reconnecting; }, 5.0));
+    d.dev.skip(2.0);
+    ASSERT_TRUE(d.replugAndStop());
+    const SourceHealth h = d.src.health();
     EXPECT_EQ(faults, 1);
     EXPECT_EQ(h.faults, 1u);
     EXPECT_EQ(h.reconnects, 1u);
     EXPECT_EQ(h.parser.gaps, 1u);
-    const CsvReadResult file = readSamplesCsv(csv);
+    const CsvReadResult file = readSamplesCsv(d.csv);
     ASSERT_EQ(file.samples.gaps.size(), 1u);
     expectContiguous(file.samples.t, 0.005, 1);
     EXPECT_GT(file.samples.size(), 199u + 100u); // both sides of the outage are there
@@ -382,30 +410,14 @@ TEST(SerialSource, ADeviceRestartedDuringAnOutageKeepsTheOutagesLengthOnTheTimeA
     // The device is unplugged, restarted (its clock back to zero) and plugged in again: the
     // recording's time must go on by the host time that passed, not by one sample period.
     ensureApp();
-    const std::string link = test::scratchDir() + "/dev-restart";
-    const std::string csv = test::scratchDir() + "/restart.csv";
-    FakeDevice dev(link, 200.0);
-    dev.plug();
-    Recorder rec;
-    std::string error;
-    ASSERT_TRUE(rec.open(csv, error)) << error;
-    SerialSource src(serialFor(link, 200.0));
-    src.setRecorder(&rec);
-    src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
-    dev.stream(1.0);
-    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples >= 199; }, 5.0));
+    RecordedFakeDevice d("restart");
+    ASSERT_TRUE(d.start());
     const auto unplugged = Clock::now();
-    dev.unplug();
-    dev.restart(2.0);
+    d.dev.unplug();
+    d.dev.restart(2.0);
     const double outOfPort = std::chrono::duration<double>(Clock::now() - unplugged).count();
-    dev.plug();
-    dev.stream(1.5);
-    ASSERT_TRUE(waitFor([&] { return src.health().reconnects == 1; }, 5.0));
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    src.stop();
-    rec.close();
-    const CsvReadResult file = readSamplesCsv(csv);
+    ASSERT_TRUE(d.replugAndStop());
+    const CsvReadResult file = readSamplesCsv(d.csv);
     ASSERT_EQ(file.samples.gaps.size(), 1u);
     const std::vector<double> &t = file.samples.t;
     const std::size_t after = file.samples.lowerBound(file.samples.gaps[0] + 1e-9);

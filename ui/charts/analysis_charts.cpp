@@ -194,6 +194,17 @@ std::unique_ptr<QChart> allanDeviationChart(const AllanResult &allan, const QStr
 namespace {
 
 /// An area series covering [tBegin, tEnd] of every interval in `spans`, full chart height.
+/// A time axis in whole seconds over [t0, t1] (one second when the range is empty).
+QValueAxis *timeAxis(double t0, double t1, int ticks)
+{
+    auto *x = new QValueAxis;
+    x->setTitleText(AnalysisChartText::tr("time (s)"));
+    x->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
+    x->setLabelFormat(QStringLiteral("%.0f"));
+    x->setTickCount(ticks);
+    return x;
+}
+
 QAreaSeries *bands(const std::vector<std::pair<double, double>> &spans, double t0, double t1,
                    double lo, double hi, const QColor &colour, const QString &name)
 {
@@ -266,11 +277,7 @@ std::unique_ptr<QChart> staticIntervalsChart(const SampleSeries &samples,
                                AnalysisChartText::tr("selected")));
     for (QLineSeries *line : lines)
         chart->addSeries(line);
-    auto *x = new QValueAxis;
-    x->setTitleText(AnalysisChartText::tr("time (s)"));
-    x->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
-    x->setLabelFormat(QStringLiteral("%.0f"));
-    x->setTickCount(9);
+    QValueAxis *x = timeAxis(t0, t1, 9);
     auto *y = new QValueAxis;
     y->setTitleText(AnalysisChartText::tr("raw output"));
     y->setRange(lo, hi);
@@ -320,11 +327,7 @@ std::unique_ptr<QChart> slideTrialChart(const SampleSeries &series, const Segmen
                                    AnalysisChartText::tr("motion detected")));
     }
     chart->addSeries(line);
-    auto *x = new QValueAxis;
-    x->setTitleText(AnalysisChartText::tr("time (s)"));
-    x->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
-    x->setLabelFormat(QStringLiteral("%.0f"));
-    x->setTickCount(4);
+    QValueAxis *x = timeAxis(t0, t1, 4);
     auto *y = new QValueAxis;
     y->setTitleText(AnalysisChartText::tr("m/s²"));
     y->setTickCount(3);
