@@ -20,6 +20,7 @@ add_library(accelcal_ui STATIC
     wizard/plan_page.h wizard/plan_page.cpp
     wizard/trial_page.h wizard/trial_page.cpp
     wizard/fit_page.h wizard/fit_page.cpp
+    wizard/refusal_panel.h wizard/refusal_panel.cpp
     wizard/export_page.h wizard/export_page.cpp
     train_runner.h train_runner.cpp table_page.h table_page.cpp
     static_page.h static_page.cpp)

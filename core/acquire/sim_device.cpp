@@ -36,13 +36,10 @@ parse::ParserOptions parserOptionsFor(SimFormat format, double rateHz)
 
 SimDevice::SimDevice(const SimDeviceOptions &options) : m_opt(options)
 {
-    m_truth = sim::randomTruth(m_opt.truth, m_opt.seed);
-    sim::BenchOptions bench = m_opt.bench;
-    bench.rateHz = m_opt.rateHz;
-    bench.gravity = m_opt.truth.gravity;
-    bench.startTime = m_opt.startTimeS;
-    m_bench = std::make_unique<sim::Bench>(sim::VirtualSensor(m_truth, m_opt.seed + 1), bench,
-                                           m_opt.seed + 2);
+    sim::DrawnBench d =
+        sim::drawBench(m_opt.truth, m_opt.bench, m_opt.rateHz, m_opt.startTimeS, m_opt.seed);
+    m_truth = d.truth;
+    m_bench = std::move(d.bench);
     m_binary = parserOptionsFor(SimFormat::Binary, m_opt.rateHz);
     m_scratch.reserve(4096);
 }

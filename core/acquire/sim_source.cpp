@@ -117,13 +117,10 @@ SimSource::SimSource(const SimSourceSettings &settings, QObject *parent, std::si
     m_settings.rateHz = std::clamp(m_settings.rateHz, 1.0, 10000.0);
     if (!(m_settings.speed > 0.0))
         m_settings.speed = 1.0;
-    m_truth = sim::randomTruth(m_settings.truth, m_settings.seed);
-    sim::BenchOptions bench = m_settings.bench;
-    bench.rateHz = m_settings.rateHz;
-    bench.gravity = m_settings.truth.gravity;
-    bench.startTime = m_settings.startTimeS;
-    m_bench = std::make_unique<sim::Bench>(sim::VirtualSensor(m_truth, m_settings.seed + 1), bench,
-                                           m_settings.seed + 2);
+    sim::DrawnBench d = sim::drawBench(m_settings.truth, m_settings.bench, m_settings.rateHz,
+                                       m_settings.startTimeS, m_settings.seed);
+    m_truth = d.truth;
+    m_bench = std::move(d.bench);
 }
 
 SimSource::~SimSource()

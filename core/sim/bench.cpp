@@ -29,6 +29,18 @@ BenchOptions handBuiltBench()
     return b;
 }
 
+DrawnBench drawBench(const TruthOptions &truth, BenchOptions bench, double rateHz,
+                     double startTimeS, std::uint64_t seed)
+{
+    DrawnBench d;
+    d.truth = randomTruth(truth, seed);
+    bench.rateHz = rateHz;
+    bench.gravity = truth.gravity;
+    bench.startTime = startTimeS;
+    d.bench = std::make_unique<Bench>(VirtualSensor(d.truth, seed + 1), bench, seed + 2);
+    return d;
+}
+
 Bench::Bench(VirtualSensor sensor, BenchOptions options, std::uint64_t seed)
     : m_sensor(std::move(sensor)), m_opt(options), m_rng(seed), m_nextNominal(options.startTime)
 {

@@ -11,6 +11,7 @@
 #include "core/sim/operator.h"
 #include "core/sim/virtual_sensor.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -80,6 +81,17 @@ private:
     long long m_index = 0;
     double m_lastCaliperMm = 0.0;
 };
+
+/// A drawn sensor on its bench, as the live sources run it (SimSource, SimDevice): the part drawn
+/// from `truth` with `seed`, its noise from seed + 1, the bench's from seed + 2, sampled at
+/// `rateHz` from device time `startTimeS` (both override `bench`; gravity is the truth's).
+struct DrawnBench
+{
+    SensorTruth truth;
+    std::unique_ptr<Bench> bench;
+};
+DrawnBench drawBench(const TruthOptions &truth, BenchOptions bench, double rateHz,
+                     double startTimeS, std::uint64_t seed);
 
 /// exp([w]×): rotation by |w| radians about w.
 Mat3 rotationFromVector(const Vec3 &w);

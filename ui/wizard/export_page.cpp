@@ -3,6 +3,7 @@
 #include "ui/certificate_runner.h"
 #include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/refusal_panel.h"
 
 #include "core/formats/fit_coefficients.h"
 
@@ -32,16 +33,9 @@ ExportPage::ExportPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent
     m_certificate->setToolTip(tr("Export the coefficients if not done yet, then write the "
                                  "calibration certificate of this session (as accelcal report)"));
     m_runner = new CertificateRunner(this);
-    m_refusal = new QLabel;
-    m_refusal->setWordWrap(true);
-    m_refusal->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_refusal->setStyleSheet(QStringLiteral("color: #a4161a; font-weight: bold;"));
-    m_refusalScroll = new QScrollArea;
-    m_refusalScroll->setWidget(m_refusal);
-    m_refusalScroll->setWidgetResizable(true);
-    m_refusalScroll->setFrameShape(QFrame::NoFrame);
-    m_refusalScroll->setMaximumHeight(180);
-    m_refusalScroll->hide();
+    const RefusalPanel refusal = makeRefusalPanel(180);
+    m_refusal = refusal.label;
+    m_refusalScroll = refusal.scroll;
     m_force = new QCheckBox(tr("Export an&yway (not a valid calibration)"));
     m_force->setToolTip(tr("Write the coefficients although the fit is refused, as accelcal fit "
                            "--force: the file and the certificate then say NOT A VALID "

@@ -3,6 +3,7 @@
 #include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
+#include "ui/wizard/refusal_panel.h"
 
 #include <QChart>
 #include <QChartView>
@@ -39,17 +40,10 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_summary = new QLabel;
     m_summary->setWordWrap(true);
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_refusal = new QLabel;
-    m_refusal->setWordWrap(true);
-    m_refusal->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_refusal->setStyleSheet(QStringLiteral("color: #a4161a; font-weight: bold;"));
     // A long diagnosis scrolls instead of squeezing the coefficients and the chart.
-    m_refusalScroll = new QScrollArea;
-    m_refusalScroll->setWidget(m_refusal);
-    m_refusalScroll->setWidgetResizable(true);
-    m_refusalScroll->setFrameShape(QFrame::NoFrame);
-    m_refusalScroll->setMaximumHeight(130);
-    m_refusalScroll->hide();
+    const RefusalPanel refusal = makeRefusalPanel(130);
+    m_refusal = refusal.label;
+    m_refusalScroll = refusal.scroll;
     m_table = new QTableWidget(10, 3);
     m_table->setHorizontalHeaderLabels({tr("x"), tr("y"), tr("z")});
     m_table->setVerticalHeaderLabels({tr("T row x"), tr("T row y"), tr("T row z"), tr("A row x"),
