@@ -4,32 +4,74 @@
 
 namespace accelcal {
 
-WindowStats::WindowStats(const std::vector<Vec3> &e) : m_n(e.size())
+void WindowStats::Moments::add(const Vec3 &x)
 {
-    if (!e.empty())
-        m_origin = e.front();
-    m_s1.resize(m_n + 1, Vec3::Zero());
-    m_s2.resize(m_n + 1, Vec3::Zero());
-    for (std::size_t i = 0; i < m_n; ++i) {
-        const Vec3 d = e[i] - m_origin;
-        m_s1[i + 1] = m_s1[i] + d;
-        m_s2[i + 1] = m_s2[i] + d.cwiseProduct(d);
+    n += 1.0;
+    const Vec3 d = x - mean;
+    mean += d / n;
+    m2 += d.cwiseProduct(x - mean);
+}
+
+void WindowStats::Moments::add(const Moments &o)
+{
+    if (o.n == 0.0)
+        return;
+    if (n == 0.0) {
+        *this = o;
+        return;
     }
+    const double total = n + o.n;
+    const Vec3 d = o.mean - mean;
+    // d·(o.n/total), not (d·o.n)/total: a glitch of 1e300 must not overflow the mean.
+    mean += d * (o.n / total);
+    m2 += o.m2 + d.cwiseProduct(d) * (n * (o.n / total));
+    n = total;
+}
+
+WindowStats::WindowStats(const std::vector<Vec3> &e) : m_e(e), m_blocks(e.size() / kBlock)
+{
+    m_tree.resize(2 * m_blocks);
+    for (std::size_t b = 0; b < m_blocks; ++b)
+        for (std::size_t i = b * kBlock; i < (b + 1) * kBlock; ++i)
+            m_tree[m_blocks + b].add(m_e[i]);
+    for (std::size_t k = m_blocks; k-- > 1;) {
+        m_tree[k] = m_tree[2 * k];
+        m_tree[k].add(m_tree[2 * k + 1]);
+    }
+}
+
+WindowStats::Moments WindowStats::span(std::size_t begin, std::size_t end) const
+{
+    Moments m;
+    // Whole blocks [bb, be) from the tree; the samples before and after them one by one.
+    const std::size_t bb = (begin + kBlock - 1) / kBlock, be = end / kBlock;
+    if (bb >= be) {
+        for (std::size_t i = begin; i < end; ++i)
+            m.add(m_e[i]);
+        return m;
+    }
+    for (std::size_t i = begin; i < bb * kBlock; ++i)
+        m.add(m_e[i]);
+    for (std::size_t l = bb + m_blocks, r = be + m_blocks; l < r; l /= 2, r /= 2) {
+        if (l & 1)
+            m.add(m_tree[l++]);
+        if (r & 1)
+            m.add(m_tree[--r]);
+    }
+    for (std::size_t i = be * kBlock; i < end; ++i)
+        m.add(m_e[i]);
+    return m;
 }
 
 Vec3 WindowStats::mean(std::size_t begin, std::size_t end) const
 {
-    const double n = static_cast<double>(end - begin);
-    return m_origin + (m_s1[end] - m_s1[begin]) / n;
+    return span(begin, end).mean;
 }
 
 Vec3 WindowStats::variance(std::size_t begin, std::size_t end) const
 {
-    const double n = static_cast<double>(end - begin);
-    const Vec3 s1 = m_s1[end] - m_s1[begin];
-    const Vec3 s2 = m_s2[end] - m_s2[begin];
-    const Vec3 v = (s2 - s1.cwiseProduct(s1) / n) / (n - 1.0);
-    return v.cwiseMax(0.0);
+    const Moments m = span(begin, end);
+    return (m.m2 / (m.n - 1.0)).cwiseMax(0.0);
 }
 
 std::vector<double> movingTotalVariance(const WindowStats &stats, std::size_t halfWidth)
