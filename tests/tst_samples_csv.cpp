@@ -23,6 +23,12 @@ std::string errorOf(const std::string &text)
     return "(accepted)";
 }
 
+/// The bytes of a literal, NULs included.
+template <std::size_t N> std::string bytes(const char (&text)[N])
+{
+    return std::string(text, N - 1);
+}
+
 } // namespace
 
 TEST(SamplesCsv, ReadsHeaderCommentsAndValues)
@@ -81,14 +87,75 @@ TEST(SamplesCsv, RejectsEveryMalformedCaseWithFileLineAndReason)
     EXPECT_EQ(errorOf("t,ex,ey,ez\n"), "s.csv: the file has a header but no samples");
     EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,3,\n"), "s.csv:2: trailing comma after the last column");
     EXPECT_EQ(errorOf("t,ex,ey,ez\n\x01\xff\xfe,1,2,3\n"),
-              "s.csv:2: column t: '\x01\xff\xfe' is not a number");
+              "s.csv:2: column t: '\\x01\\xff\\xfe' is not a number");
+}
+
+TEST(SamplesCsv, ValuesNoSensorCanProduceAreRefusedWithLineAndColumn)
+{
+    // Beyond kMaxRawValue (1e12 raw units): a glitch, or fields that ran together.
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,3\n0.1,1e13,1,1\n"),
+              "s.csv:3: column ex: value 1e+13 is beyond ±1e+12, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,3\n0.1,1,1,-1e308\n"),
+              "s.csv:3: column ez: value -1e+308 is beyond ±1e+12, which no sensor reports");
+    EXPECT_EQ(errorOf("0 1 2 3\n0.1 1 1e160 1\n"),
+              "s.csv:2: column ey: value 1e+160 is beyond ±1e+12, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,NaN,2,3\n"),
+              "s.csv:2: column ex: value is NaN, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,-Infinity,3\n"),
+              "s.csv:2: column ey: value is infinite, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\nnan,1,2,3\n"),
+              "s.csv:2: column t: value is NaN, which no sensor reports");
+    // Right at the limit is still a value (a sensor in odd units may print large numbers).
+    const auto r = parseSamplesCsv("t,ex,ey,ez\n0,1e12,-1e12,3310833329\n", "s.csv");
+    EXPECT_EQ(r.samples.e[0], Vec3(1e12, -1e12, 3310833329.0));
+}
+
+TEST(SamplesCsv, AByteOrderMarkIsSkipped)
+{
+    const std::string bom = "\xEF\xBB\xBF";
+    auto r = parseSamplesCsv(bom + "t,ex,ey,ez\n0,1,2,3\n", "s.csv");
+    ASSERT_EQ(r.samples.size(), 1u);
+    EXPECT_FALSE(r.headerless);
+    r = parseSamplesCsv(bom + "0 1 2 3\n0.1 4 5 6\n", "s.csv");
+    ASSERT_EQ(r.samples.size(), 2u);
+    EXPECT_TRUE(r.headerless);
+    r = parseSamplesCsv(bom + "# made by Excel\nt,ex,ey,ez\n0,1,2,3\n", "s.csv");
+    EXPECT_EQ(r.samples.size(), 1u);
+    // Only at the start of the file: elsewhere it is bad input.
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n" + bom + "0,1,2,3\n"),
+              "s.csv:2: column t: '\\xef\\xbb\\xbf0' is not a number");
+}
+
+TEST(SamplesCsv, ControlBytesInBadInputAreShownEscaped)
+{
+    // A NUL used to cut the message short ("column t: '14"); an ESC could drive the terminal.
+    EXPECT_EQ(errorOf(bytes("t,ex,ey,ez\n14\0,1,2,3\n")),
+              "s.csv:2: column t: '14\\x00' is not a number");
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,\x1b[2J,2,3\n"),
+              "s.csv:2: column ex: '\\x1b[2J' is not a number");
+    EXPECT_EQ(errorOf(bytes("t,\0x,ey,ez\n")),
+              "s.csv:1: expected the header 't,ex,ey,ez', found 't,\\x00x,ey,ez'");
+    // UTF-8 text is shown as it is.
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,σ\n"), "s.csv:2: column ez: 'σ' is not a number");
+}
+
+TEST(QuoteInput, EscapesControlAndInvalidBytesAndShortens)
+{
+    EXPECT_EQ(quoteInput("abc"), "'abc'");
+    EXPECT_EQ(quoteInput(bytes("a\0b")), "'a\\x00b'");
+    EXPECT_EQ(quoteInput("tab\there\r\n"), "'tab\\there\\r\\n'");
+    EXPECT_EQ(quoteInput("\x7f\xc3"), "'\\x7f\\xc3'");
+    EXPECT_EQ(quoteInput("Δx"), "'Δx'");
+    EXPECT_EQ(quoteInput(std::string(50, 'a')), "'" + std::string(40, 'a') + "...'");
+    // Shortening never cuts a UTF-8 character in two.
+    EXPECT_EQ(quoteInput(std::string(39, 'a') + "σσ"), "'" + std::string(39, 'a') + "...'");
 }
 
 TEST(SamplesCsv, WriteThenReadRoundTripsExactly)
 {
     SampleSeries s;
     s.push(0.1, Vec3(1.0 / 3.0, -2e-300, 12345678.9));
-    s.push(1e5 + 1e-9, Vec3(0, -0.0, 1e300));
+    s.push(1e5 + 1e-9, Vec3(0, -0.0, -kMaxRawValue));
     const std::string path = test::scratchDir() + "/rt.csv";
     std::string error;
     ASSERT_TRUE(writeSamplesCsv(path, s, error, {"made by a test"})) << error;

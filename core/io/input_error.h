@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace accelcal {
 
@@ -21,5 +22,12 @@ private:
 
 /// "file:line" for messages.
 std::string fileLine(const std::string &file, long long line);
+
+/// Input text as a message quotes it: in single quotes, cut after `maxBytes` bytes ("..." then,
+/// never inside a UTF-8 character), with control bytes, DEL, C1 controls, a byte-order mark and
+/// bytes that are not UTF-8 written as escapes (\t, \n, \r, \xNN). A NUL in bad input can then
+/// neither cut the message short nor an escape sequence drive the user's terminal. Every message
+/// that shows input uses it.
+std::string quoteInput(std::string_view text, std::size_t maxBytes = 40);
 
 } // namespace accelcal

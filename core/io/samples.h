@@ -10,6 +10,11 @@
 
 namespace accelcal {
 
+/// No sensor reports a value beyond ±1e12 in its raw units (a 32-bit counter is 4.3e9): such a
+/// value is a glitch or fields that ran together, and the readers refuse it (samples files) or
+/// skip and count it (device streams) rather than let it into a recording.
+constexpr double kMaxRawValue = 1e12;
+
 struct SampleSeries
 {
     std::vector<double> t;    ///< s, device clock, strictly increasing

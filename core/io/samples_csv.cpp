@@ -1,5 +1,7 @@
 #include "core/io/samples_csv.h"
 
+#include "core/io/strformat.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -37,15 +39,6 @@ std::string_view trim(std::string_view s)
     return s;
 }
 
-std::string shorten(std::string_view s)
-{
-    constexpr std::size_t kMax = 40;
-    std::string out(s.substr(0, kMax));
-    if (s.size() > kMax)
-        out += "...";
-    return out;
-}
-
 /// Splits one data line into exactly four numbers. Returns an empty string on success, else the
 /// reason (without location).
 std::string parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols,
@@ -73,20 +66,23 @@ std::string parseLine(std::string_view line, bool commaSeparated, const CsvColum
         const auto res = std::from_chars(p, end, v);
         const char *fieldEnd = res.ptr;
         if (res.ec == std::errc::result_out_of_range)
-            return std::string("column ") + cols.names[col] + ": value '" +
-                   shorten(std::string_view(start, static_cast<std::size_t>(end - start))) +
-                   "' is out of range";
+            return std::string("column ") + cols.names[col] + ": value " +
+                   quoteInput(std::string_view(start, static_cast<std::size_t>(end - start))) +
+                   " is out of range";
         if (res.ec != std::errc() || (fieldEnd < end && !isSpace(*fieldEnd) && *fieldEnd != ',')) {
             const char *stop = start;
             while (stop < end && *stop != ',' && !isSpace(*stop))
                 ++stop;
-            return std::string("column ") + cols.names[col] + ": '" +
-                   shorten(std::string_view(start, static_cast<std::size_t>(stop - start))) +
-                   "' is not a number";
+            return std::string("column ") + cols.names[col] + ": " +
+                   quoteInput(std::string_view(start, static_cast<std::size_t>(stop - start))) +
+                   " is not a number";
         }
         if (!std::isfinite(v))
             return std::string("column ") + cols.names[col] + ": value is " +
                    (std::isnan(v) ? "NaN" : "infinite") + ", which no sensor reports";
+        if (std::abs(v) > kMaxRawValue)
+            return strformat("column %s: value %g is beyond ±%g, which no sensor reports",
+                             cols.names[col], v, kMaxRawValue);
         out[col++] = v;
         p = fieldEnd;
         while (p < end && isSpace(*p))
@@ -117,14 +113,13 @@ bool parseHeader(std::string_view line, const CsvColumns &cols, std::string &why
         const std::size_t comma = rest.find(',');
         std::string_view name = trim(rest.substr(0, comma));
         if (name != cols.names[col]) {
-            why = "expected the header '" + headerText(cols) + "', found '" + shorten(trim(line)) +
-                  "'";
+            why = "expected the header '" + headerText(cols) + "', found " + quoteInput(trim(line));
             return false;
         }
         if (col < 3) {
             if (comma == std::string_view::npos) {
-                why = "expected the header '" + headerText(cols) + "', found '" +
-                      shorten(trim(line)) + "'";
+                why = "expected the header '" + headerText(cols) + "', found " +
+                      quoteInput(trim(line));
                 return false;
             }
             rest.remove_prefix(comma + 1);
@@ -163,7 +158,8 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
     bool comma = true;
     long long lineNo = 0;
     long long prevLine = 0;
-    std::size_t pos = 0;
+    // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first line.
+    std::size_t pos = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
     while (pos < text.size()) {
         std::size_t nl = text.find('\n', pos);
         const bool terminated = nl != std::string_view::npos;
