@@ -120,6 +120,20 @@ std::vector<Case> cases()
          "\n0,1,2,3\n0.01,nan,5,6\n0.02,1,inf,3\n0.03,1,2,1e999\n0.04,7,8,9\n",
          2,
          {{K::PartialFirstLine, 1}, {K::NonFinite, 3}}},
+        {"beyond_any_sensor", // |value| > kMaxRawValue (1e12): a glitch, or fields run together
+         text(),
+         "\n0,1,2,3\n0.01,1e13,5,6\nt,1e308,1,1\n0.02,1,-2e12,3\n0.03,1,2,1e300\n0.04,7,8,9\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::NonFinite, 3}, {K::NonNumeric, 1}},
+         0,
+         {0.0, 0.04}},
+        {"beyond_any_sensor_before_the_lock",
+         text(),
+         "\n0,1e13,2,3\n0.01,4,5,6\n0.02,7,8,9\n",
+         2,
+         {{K::PartialFirstLine, 1}, {K::NonFinite, 1}},
+         0,
+         {0.01, 0.02}},
         {"torn_and_extra",
          text(),
          "\n0,1,2,3\n0.01,4,5,6\n0.02,7\n0.03,1,2,3,4\n0.04,7,8,9\n",
@@ -272,6 +286,20 @@ TEST(StreamParser, ValuesAndAutoColumns)
     EXPECT_EQ(r3.samples[0].e, Vec3(1, -2, 3.25));
     EXPECT_TRUE(r3.health.hostClock) << "no device time: the user must be told";
     EXPECT_EQ(r3.health.columns, 3);
+}
+
+TEST(StreamParser, TheLimitOnValuesIsAnOption)
+{
+    ParserOptions o;
+    o.maxAbsValue = 100.0;
+    const Result r = run(o, "\n0,1,2,3\n0.01,1,-100,3\n0.02,1,100.5,3\n0.03,4,5,6\n", 64);
+    ASSERT_EQ(r.samples.size(), 3u);
+    EXPECT_EQ(r.samples[1].e, Vec3(1, -100, 3));
+    EXPECT_EQ(r.health.count(ErrorKind::NonFinite), 1u);
+    // Device time is not a sensor value: a millisecond epoch clock is beyond 1e12.
+    const Result t =
+        run(unit(TimeUnit::Milliseconds, 100), "\n1765000000000,1,2,3\n1765000000010,4,5,6\n", 64);
+    EXPECT_EQ(t.samples.size(), 2u) << t.health.errorSummary();
 }
 
 TEST(StreamParser, GapReasonsAndReconnect)

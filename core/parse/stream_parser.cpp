@@ -26,9 +26,10 @@ const char *toString(GapReason reason)
 const char *toString(ErrorKind kind)
 {
     static const char *const names[kErrorKindCount] = {
-        "partial first line", "blank line", "banner",    "overlong line",
-        "non-numeric field",  "NaN or Inf", "torn line", "wrong column count",
-        "time backwards",     "time jump",  "bad frame"};
+        "partial first line", "blank line",         "banner",
+        "overlong line",      "non-numeric field",  "NaN, Inf or absurd value",
+        "torn line",          "wrong column count", "time backwards",
+        "time jump",          "bad frame"};
     const int i = static_cast<int>(kind);
     return i >= 0 && i < kErrorKindCount ? names[i] : "?";
 }
@@ -423,6 +424,11 @@ void StreamParser::acceptFields(const double *v, int n, std::vector<Sample> &out
 
 void StreamParser::emitFields(const double *v, std::vector<Sample> &out)
 {
+    for (const int c : {m_opt.colEx, m_opt.colEy, m_opt.colEz})
+        if (!(std::abs(v[c]) <= m_opt.maxAbsValue)) {
+            error(ErrorKind::NonFinite);
+            return;
+        }
     const bool hasT = m_opt.colT >= 0;
     emit(hasT ? v[m_opt.colT] : 0.0, hasT, Vec3(v[m_opt.colEx], v[m_opt.colEy], v[m_opt.colEz]),
          out);

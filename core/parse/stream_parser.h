@@ -23,6 +23,7 @@
 /// marking a gap. Without a timestamp column, t = n / nominalRateHz: host arrival time is not a
 /// clock, so none is used (health().hostClock tells the user).
 
+#include "core/io/samples.h"
 #include "core/model/sensor_model.h"
 
 #include <array>
@@ -56,7 +57,7 @@ enum class ErrorKind : int {
     Banner,           ///< text without numbers: banners, label-only header lines
     Overlong,         ///< longer than maxLineBytes
     NonNumeric,       ///< a field that is neither a number nor an Arduino label
-    NonFinite,        ///< NaN, Inf or out of double range
+    NonFinite,        ///< NaN, Inf, out of double range, or a value beyond ±maxAbsValue
     TornLine,         ///< fewer fields than the locked column count (a line cut short)
     ColumnCount,      ///< more fields than locked, or a count the column map cannot use
     TimeBackwards,    ///< timestamp not after the previous sample's
@@ -85,7 +86,10 @@ struct ParserOptions
     int colT = 0;            ///< -1: no timestamp column (only when !autoColumns)
     int colEx = 1, colEy = 2, colEz = 3;
     std::size_t maxLineBytes = 4096; ///< longer lines are skipped as Overlong
-    bool skipFirstLine = true;       ///< the first line after opening may be a fragment
+    /// Lines with an ex, ey or ez beyond ± this (no sensor produces it: a glitch, or fields that
+    /// ran together) are skipped as NonFinite. Device time is not limited by it.
+    double maxAbsValue = kMaxRawValue;
+    bool skipFirstLine = true; ///< the first line after opening may be a fragment
 
     // Time (both formats).
     TimeUnit timeUnit = TimeUnit::Seconds;
