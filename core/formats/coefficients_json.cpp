@@ -58,7 +58,8 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
     const QString model = requireString(o, QStringLiteral("model"), p);
     if (!parseModelKind(model.toStdString(), c.model.kind))
         p.key(QStringLiteral("model"))
-            .fail("unknown model '" + model.toStdString() + "' (expected linear or quadratic)");
+            .fail("unknown model " + quoteInput(model.toStdString()) +
+                  " (expected linear or quadratic)");
     const Mat3 T = requireMat3(o, QStringLiteral("T"), p);
     const Mat3 A = requireMat3(o, QStringLiteral("A"), p);
     const Mat3 S = requireMat3(o, QStringLiteral("S"), p);

@@ -5,6 +5,7 @@
 #include <QJsonParseError>
 #include <QSaveFile>
 
+#include <charconv>
 #include <cmath>
 
 namespace accelcal::json {
@@ -30,7 +31,11 @@ QJsonObject readObjectFile(const QString &fileName)
     const std::string name = fileName.toStdString();
     if (!f.open(QIODevice::ReadOnly))
         throw InputError(name, "cannot open for reading: " + f.errorString().toStdString());
-    const QByteArray bytes = f.readAll();
+    return parseObject(f.readAll(), name);
+}
+
+QJsonObject parseObject(const QByteArray &bytes, const std::string &name)
+{
     QJsonParseError err;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
     if (err.error != QJsonParseError::NoError) {
@@ -187,16 +192,29 @@ void checkFormat(const QJsonObject &o, const QString &format, int maxVersion, co
     const QString f = requireString(o, QStringLiteral("format"), p);
     if (f != format)
         p.key(QStringLiteral("format"))
-            .fail("unknown format '" + f.toStdString() + "' (expected '" + format.toStdString() +
-                  "')");
-    const double v = requireNumber(o, QStringLiteral("version"), p);
-    if (v != std::floor(v) || v < 1)
-        p.key(QStringLiteral("version")).fail("expected a positive whole number");
-    if (v > maxVersion)
-        p.key(QStringLiteral("version"))
-            .fail("version " + std::to_string(static_cast<int>(v)) +
-                  " is newer than this AccelCal understands (up to " + std::to_string(maxVersion) +
-                  "); update AccelCal");
+            .fail("unknown format " + quoteInput(f.toStdString()) + " (expected '" +
+                  format.toStdString() + "')");
+    QJsonValue tmp;
+    const QJsonValue &v = require(o, QStringLiteral("version"), p, tmp);
+    const Path pv = p.key(QStringLiteral("version"));
+    const std::string range =
+        "version must be a whole number from 1 to " + std::to_string(maxVersion) + ", got ";
+    if (!v.isDouble())
+        pv.fail(range + (v.isString() ? "a string " + quoteInput(v.toString().toStdString())
+                                      : typeName(v).toStdString()));
+    // Beyond this no file was ever written by a newer AccelCal: the version is garbage (and a
+    // double like 1e10 has no int to convert to).
+    constexpr double kPlausibleVersion = 1000;
+    const double d = v.toDouble();
+    if (d != std::floor(d) || d < 1 || d > kPlausibleVersion) {
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, d);
+        pv.fail(range + std::string(buf, r.ptr));
+    }
+    if (d > maxVersion)
+        pv.fail("version " + std::to_string(static_cast<int>(d)) +
+                " is newer than this AccelCal understands (up to " + std::to_string(maxVersion) +
+                "); update AccelCal");
 }
 
 QJsonArray toJson(const Mat3 &m)

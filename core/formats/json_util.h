@@ -34,6 +34,8 @@ private:
 
 /// Reads and parses a JSON object file; throws InputError with line/column of a syntax error.
 QJsonObject readObjectFile(const QString &fileName);
+/// Parses the bytes of a JSON object file called `name` (for messages), as readObjectFile does.
+QJsonObject parseObject(const QByteArray &bytes, const std::string &name);
 /// Writes atomically (QSaveFile). Returns false with `error` set on failure.
 bool writeObjectFile(const QString &fileName, const QJsonObject &obj, QString &error);
 /// Writes `bytes` atomically (QSaveFile); false with `error` naming the file.

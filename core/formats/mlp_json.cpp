@@ -97,7 +97,7 @@ void requireWord(const QJsonObject &o, const QString &k, const QString &want, co
 {
     const QString s = requireString(o, k, p);
     if (s != want)
-        p.key(k).fail("unsupported '" + s.toStdString() + "' (this version knows '" +
+        p.key(k).fail("unsupported " + quoteInput(s.toStdString()) + " (this version knows '" +
                       want.toStdString() + "')");
 }
 

@@ -31,8 +31,8 @@ NoiseModel noiseModelFromJson(const QJsonObject &o, const std::string &fileName)
     const QString units = json::requireString(o, QStringLiteral("units"), p);
     if (units != QLatin1String("raw units"))
         p.key(QStringLiteral("units"))
-            .fail("the estimators need the noise in raw units, found '" + units.toStdString() +
-                  "' (run accelcal noise without --coefficients)");
+            .fail("the estimators need the noise in raw units, found " +
+                  quoteInput(units.toStdString()) + " (run accelcal noise without --coefficients)");
     NoiseModel m;
     m.whiteNoiseDensity = requireTerm(o, QStringLiteral("white_noise_density"), p, true);
     m.biasInstability = requireTerm(o, QStringLiteral("bias_instability"), p, false);

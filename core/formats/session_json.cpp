@@ -74,7 +74,7 @@ Trial trialFromJson(const QJsonObject &o, const Path &p)
         t.kind = TrialKind::Static;
     else
         p.key(QStringLiteral("kind"))
-            .fail("unknown kind '" + kind.toStdString() + "' (expected slide or static)");
+            .fail("unknown kind " + quoteInput(kind.toStdString()) + " (expected slide or static)");
     t.placement = placementFromJson(requireObject(o, QStringLiteral("placement"), p),
                                     p.key(QStringLiteral("placement")));
     t.tBegin = requireNumber(o, QStringLiteral("t_begin"), p);
@@ -169,7 +169,7 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName)
             pt.fail("expected an object, found " + typeName(trials.at(i)).toStdString());
         Trial t = trialFromJson(trials.at(i).toObject(), pt);
         if (!ids.insert(t.id).second)
-            pt.key(QStringLiteral("id")).fail("duplicate trial id '" + t.id + "'");
+            pt.key(QStringLiteral("id")).fail("duplicate trial id " + quoteInput(t.id));
         s.trials.push_back(std::move(t));
     }
     if (o.contains(QStringLiteral("table"))) {
@@ -229,24 +229,21 @@ void validateTrialsAgainstSamples(SessionInfo &s, const SampleSeries &samples,
             const double clipped = std::clamp(*end, first, last);
             if (clipped != *end && std::abs(clipped - *end) <= period) {
                 if (notes)
-                    notes->push_back(strformat("trial '%s': window end %.6f s clipped to the "
+                    notes->push_back(strformat("trial %s: window end %.6f s clipped to the "
                                                "recording's %s sample at %.6f s",
-                                               t.id.c_str(), *end,
+                                               quoteInput(t.id).c_str(), *end,
                                                clipped == first ? "first" : "last", clipped));
                 *end = clipped;
             }
         }
         if (t.tBegin < first || t.tEnd > last) {
-            char buf[200];
-            std::snprintf(buf, sizeof buf,
-                          "trial '%s' window [%.3f, %.3f] s lies outside the recording "
-                          "[%.3f, %.3f] s",
-                          t.id.c_str(), t.tBegin, t.tEnd, first, last);
-            p.fail(buf);
+            p.fail(strformat("trial %s window [%.3f, %.3f] s lies outside the recording "
+                             "[%.3f, %.3f] s",
+                             quoteInput(t.id).c_str(), t.tBegin, t.tEnd, first, last));
         }
         const std::size_t n = samples.lowerBound(t.tEnd) - samples.lowerBound(t.tBegin);
         if (n < 20)
-            p.fail("trial '" + t.id + "' window holds only " + std::to_string(n) +
+            p.fail("trial " + quoteInput(t.id) + " window holds only " + std::to_string(n) +
                    " samples; a trial needs at least 20");
     }
 }

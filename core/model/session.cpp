@@ -1,5 +1,7 @@
 #include "core/model/session.h"
 
+#include "core/io/input_error.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -31,15 +33,16 @@ bool placementFromUpAlong(const std::string &up, const std::string &along, Mat3 
 {
     Vec3 u, a;
     if (!axisFromLabel(up, u)) {
-        why = "up '" + up + "' is not one of +x -x +y -y +z -z";
+        why = "up " + quoteInput(up) + " is not one of +x -x +y -y +z -z";
         return false;
     }
     if (!axisFromLabel(along, a)) {
-        why = "along '" + along + "' is not one of +x -x +y -y +z -z";
+        why = "along " + quoteInput(along) + " is not one of +x -x +y -y +z -z";
         return false;
     }
     if (u.dot(a) != 0.0) {
-        why = "up '" + up + "' and along '" + along + "' must be perpendicular fixture axes";
+        why = "up " + quoteInput(up) + " and along " + quoteInput(along) +
+              " must be perpendicular fixture axes";
         return false;
     }
     R.row(0) = a.transpose();
