@@ -132,4 +132,13 @@ int fail(const QString &verb, const QString &message, int code)
     return code;
 }
 
+QString nonFiniteCalibration(const QString &samplesFile, double t, const QString &coefficientsFile)
+{
+    return QStringLiteral("%1: the sample at t = %2 s calibrates to a value that is not finite (%3 "
+                          "does not fit this sensor's output)")
+        .arg(samplesFile)
+        .arg(t, 0, 'g', 9)
+        .arg(coefficientsFile);
+}
+
 } // namespace accelcal::cli

@@ -77,6 +77,11 @@ void err(const QString &text);
 /// "accelcal VERB: message" on stderr; returns `code`.
 int fail(const QString &verb, const QString &message, int code);
 
+/// Why a verb refuses to go on when coefficients turn a sample into inf or NaN (rather than
+/// write or print it): "SAMPLES: the sample at t = T s calibrates to a value that is not finite
+/// (COEFFS does not fit this sensor's output)".
+QString nonFiniteCalibration(const QString &samplesFile, double t, const QString &coefficientsFile);
+
 } // namespace accelcal::cli
 
 #define ACCELCAL_VERB(ident, name, summary, fn)                                                    \

@@ -44,7 +44,14 @@ int run(const QStringList &args)
     std::string text = "t,fx,fy,fz\n";
     text.reserve(r.samples.size() * 64);
     for (std::size_t i = 0; i < r.samples.size(); ++i) {
-        text += formatSampleLine(r.samples.t[i], c.model.apply(r.samples.e[i]));
+        const Vec3 f = c.model.apply(r.samples.e[i]);
+        if (!f.allFinite()) // never write inf or nan: the file is discarded (not committed)
+            return cli::fail(verb,
+                             cli::nonFiniteCalibration(p.positionalArguments().at(1),
+                                                       r.samples.t[i],
+                                                       p.positionalArguments().at(0)),
+                             cli::BadInput);
+        text += formatSampleLine(r.samples.t[i], f);
         text += '\n';
     }
     out.write(text.data(), static_cast<qint64>(text.size()));

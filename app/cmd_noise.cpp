@@ -139,6 +139,11 @@ int run(const QCommandLineParser &p)
             continue;
         t.push_back(csv.samples.t[i]);
         y.push_back(coeff ? coeff->model.apply(csv.samples.e[i]) : csv.samples.e[i]);
+        if (!y.back().allFinite())
+            return cli::fail(kVerb,
+                             cli::nonFiniteCalibration(pos.front(), t.back(),
+                                                       p.value(QStringLiteral("coefficients"))),
+                             cli::BadInput);
     }
     if (y.size() < 8)
         return cli::fail(kVerb,
@@ -147,6 +152,17 @@ int run(const QCommandLineParser &p)
                              .arg(pos.front())
                              .arg(y.size()),
                          cli::BadInput);
+    // A stuck or saturated axis has no noise: its zero densities would be printed as results
+    // and written to a noise file that the estimators (rightly) refuse.
+    for (int a = 0; a < 3; ++a)
+        if (std::all_of(y.begin(), y.end(), [&](const Vec3 &v) { return v[a] == y.front()[a]; }))
+            return cli::fail(kVerb,
+                             QStringLiteral("%1: axis %2 does not vary (every sample is %3): there "
+                                            "is no noise to measure (a stuck or saturated sensor?)")
+                                 .arg(pos.front())
+                                 .arg(QLatin1Char("xyz"[a]))
+                                 .arg(y.front()[a], 0, 'g', 9),
+                             cli::BadInput);
     const QString units = coeff ? QStringLiteral("m/s^2") : QStringLiteral("raw units");
     const AllanResult r = allanDeviation(y, medianPeriod(t));
     if (p.isSet(QStringLiteral("json")))

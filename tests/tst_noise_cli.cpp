@@ -1,5 +1,6 @@
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
+#include "support/coefficients_files.h"
 #include "support/test_data.h"
 
 #include <QJsonArray>
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 using namespace accelcal;
@@ -76,5 +78,70 @@ TEST(NoiseCli, BadInputIsRefusedClearly)
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_NE(r.err.find("accelcal noise: "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << c.message << " / " << r.err;
+    }
+}
+
+namespace {
+
+/// `n` samples at 100 Hz, each axis from `axis(i, a)`.
+std::string seriesFile(const std::string &name, std::size_t n,
+                       const std::function<double(std::size_t, int)> &axis)
+{
+    SampleSeries s;
+    for (std::size_t i = 0; i < n; ++i)
+        s.push(0.01 * static_cast<double>(i), Vec3(axis(i, 0), axis(i, 1), axis(i, 2)));
+    const std::string path = test::scratchDir() + "/" + name;
+    std::string error;
+    EXPECT_TRUE(writeSamplesCsv(path, s, error)) << error;
+    return path;
+}
+
+} // namespace
+
+TEST(NoiseCli, NoNoiseToMeasureIsRefusedNotPrintedAsZeroOrNull)
+{
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g(0.0, 2.0);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        // A stuck sensor: every axis constant.
+        {seriesFile("stuck.csv", 2000, [](std::size_t, int a) { return 100.0 * (a + 1); }),
+         "axis x does not vary (every sample is 100): there is no noise to measure"},
+        // One saturated axis among noisy ones.
+        {seriesFile("saturated.csv", 2000,
+                    [&](std::size_t, int a) { return a == 2 ? 32767.0 : g(rng); }),
+         "axis z does not vary (every sample is 32767): there is no noise to measure"},
+    };
+    for (const auto &[file, message] : cases) {
+        for (const bool json : {false, true}) {
+            std::vector<std::string> args = {"noise", file};
+            if (json)
+                args.push_back("--json");
+            const auto r = test::runCli(args);
+            EXPECT_EQ(r.exitCode, 2) << file << r.out;
+            EXPECT_NE(r.err.find("accelcal noise: " + file + ": " + message), std::string::npos)
+                << r.err;
+            EXPECT_EQ(r.out, "") << file;
+        }
+    }
+}
+
+TEST(NoiseCli, CalibratedValuesThatOverflowAreRefusedNotPrintedAsNull)
+{
+    // Coefficients absurd for this sensor: the calibrated samples overflow to inf, and the
+    // Allan deviation of inf is NaN, which QJsonDocument writes as null.
+    const std::string dir = test::scratchDir();
+    const std::string coefficients = test::writeOverflowingCoefficients(dir + "/c.json");
+    const std::string file = whiteNoiseFile(2000, 2.0);
+    for (const bool json : {false, true}) {
+        std::vector<std::string> args = {"noise", file, "--coefficients", coefficients};
+        if (json)
+            args.push_back("--json");
+        const auto r = test::runCli(args);
+        EXPECT_EQ(r.exitCode, 2) << r.out;
+        EXPECT_EQ(r.out, "");
+        EXPECT_NE(r.err.find("accelcal noise: " + file + ": the sample at t = 0 s calibrates to a "
+                             "value that is not finite"),
+                  std::string::npos)
+            << r.err;
     }
 }
