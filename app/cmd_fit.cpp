@@ -1,6 +1,6 @@
-// accelcal fit: slide + static calibration of a session (docs/physics.md §2); with --joint, the joint
-// mode for uncertain fixtures (core/calib/joint.h): the same session, the same summary, JSON and
-// exit codes, so it is a mode of this verb rather than a verb of its own.
+// accelcal fit: slide + static calibration of a session (docs/physics.md §2); with --joint, the
+// joint mode for uncertain fixtures (core/calib/joint.h): the same session, the same summary, JSON
+// and exit codes, so it is a mode of this verb rather than a verb of its own.
 #include "app/cli.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
@@ -423,6 +423,12 @@ int run(const QStringList &args)
             r.opt.noise = r.noise;
         }
         s = loadSession(p.positionalArguments().front());
+        if (s.info.trials.empty())
+            return cli::fail(kVerb,
+                             p.positionalArguments().front() +
+                                 QStringLiteral(": trials: the session has no trials, so there is "
+                                                "nothing to fit (record the trials first)"),
+                             cli::BadInput);
         for (const std::string &n : s.notes)
             cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
         return r.joint ? runJoint(p, r, s) : runPlain(p, r, s);

@@ -370,7 +370,13 @@ int runFit(const Options &o)
     const CsvReadResult csv = readSamplesCsv(o.input.toStdString());
     for (const std::string &n : csv.notes)
         text(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
-    const StaticDetection det = detectStaticIntervals(csv.samples, o.detection);
+    const StaticDetection det = [&] {
+        try {
+            return detectStaticIntervals(csv.samples, o.detection);
+        } catch (const InputError &e) { // "static detection: the recording has only 1 samples"
+            throw InputError(o.input.toStdString(), e.what());
+        }
+    }();
     printIntervals(det);
     std::vector<Vec3> means;
     for (const StaticInterval &iv : det.intervals)

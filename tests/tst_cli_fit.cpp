@@ -2,6 +2,7 @@
 // including every kind of bad input with its message and exit code.
 #include "core/formats/coefficients_json.h"
 #include "support/cli_runner.h"
+#include "support/coefficients_files.h"
 
 #include <gtest/gtest.h>
 
@@ -366,4 +367,41 @@ TEST(CliFit, GarbageSessionsAreRefusedAndNothingIsWritten)
             << name << "\n"
             << r.err;
     }
+}
+
+TEST(CliFit, ASessionWithoutTrialsSaysSoOnStderrAndNothingOnStdout)
+{
+    const std::string dir = simulate("recommended", "3", "no-trials");
+    for (const char *flag : {"", "--json"}) {
+        QJsonObject o = readJson(dir + "/session.json");
+        o["trials"] = QJsonArray();
+        writeJson(dir + "/edited.json", o);
+        std::vector<std::string> args = {"fit", dir + "/edited.json", "-o", dir + "/c.json"};
+        if (*flag)
+            args.push_back(flag);
+        const CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 2) << flag;
+        EXPECT_EQ(r.out, "") << flag;
+        EXPECT_NE(r.err.find("accelcal fit: " + dir + "/edited.json: trials: the session has no "
+                             "trials"),
+                  std::string::npos)
+            << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+    }
+}
+
+TEST(CliFit, ApplyNeverWritesInfOrNan)
+{
+    const std::string dir = scratchDir();
+    const std::string coefficients = writeOverflowingCoefficients(dir + "/c.json");
+    writeText(dir + "/s.csv", "t,ex,ey,ez\n0,0,0,0\n0.01,1,2,3\n0.02,40000,2,3\n");
+    const CliResult r = runCli({"apply", coefficients, dir + "/s.csv", "-o", dir + "/f.csv"});
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+    EXPECT_NE(r.err.find("accelcal apply: " + dir + "/s.csv: the sample at t = 0.02 s calibrates "
+                         "to a value that is not finite (" +
+                         coefficients + " does not fit this sensor's output)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/f.csv")) << "a file with inf was written";
+    EXPECT_EQ(r.out, "");
 }

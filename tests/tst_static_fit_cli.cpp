@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 using namespace accelcal;
 
@@ -144,6 +145,65 @@ TEST(StaticFitCli, BadInputIsRefusedClearly)
         EXPECT_EQ(r.exitCode, 2) << c.args.back() << ": " << r.err;
         EXPECT_TRUE(has(r.err, "accelcal static-fit: ")) << r.err;
         EXPECT_TRUE(has(r.err, c.message)) << c.message << " / " << r.err;
+    }
+}
+
+/// The Xsens recording with the first value of the sample at t = 300 s replaced by `value`;
+/// `line` is set to that sample's line number.
+static std::string xsensWithGlitch(const std::string &value, int &line)
+{
+    std::istringstream in(test::readText(kXsens));
+    std::string text, l;
+    line = 0;
+    for (int n = 1; std::getline(in, l); ++n) {
+        std::istringstream fields(l);
+        double t = 0.0;
+        std::string ex;
+        if (line == 0 && fields >> t >> ex && t >= 300.0) {
+            l.replace(l.find(ex), ex.size(), value);
+            line = n;
+        }
+        text += l + "\n";
+    }
+    const std::string path = test::scratchDir() + "/xsens_glitch.txt";
+    test::writeText(path, text);
+    return path;
+}
+
+TEST(StaticFitCli, OneGlitchDoesNotHideThePoses)
+{
+    ASSERT_TRUE(test::dataFileReadable(kXsens));
+    // Two fields run together (33108 and 33329) and an absurd but readable value: the moving
+    // variance used to carry them forward for the rest of the recording, and poses were lost.
+    for (const char *glitch : {"3310833329", "1e11"}) {
+        int line = 0;
+        const std::string path = xsensWithGlitch(glitch, line);
+        ASSERT_GT(line, 0);
+        const auto r = test::runCli({"static-fit", path, "--gravity", "9.81744"});
+        EXPECT_EQ(r.exitCode, 0) << glitch << ": " << r.err;
+        EXPECT_TRUE(has(r.out, "static intervals: 40")) << glitch << ": " << r.out;
+    }
+    // Beyond what any sensor produces: refused when read, naming file, line and column.
+    int line = 0;
+    const std::string path = xsensWithGlitch("1e160", line);
+    const auto r = test::runCli({"static-fit", path, "--gravity", "9.81744"});
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+    EXPECT_TRUE(has(r.err, path + ":" + std::to_string(line) +
+                               ": column ex: value 1e+160 is beyond ±1e+12"))
+        << r.err;
+    EXPECT_EQ(r.out, "");
+}
+
+TEST(StaticFitCli, AOneLineFileIsRefusedNamingIt)
+{
+    const std::string dir = test::scratchDir();
+    for (const std::string &text : {std::string("t,ex,ey,ez\n0,1,2,3\n"), std::string("0 1 2 3\n"),
+                                    std::string("t,ex,ey,ez\n0,1,2,3\n0.01,1,2,3\n")}) {
+        test::writeText(dir + "/short.csv", text);
+        const auto r = test::runCli({"static-fit", dir + "/short.csv"});
+        EXPECT_EQ(r.exitCode, 2) << text << r.out;
+        EXPECT_TRUE(has(r.err, "accelcal static-fit: " + dir + "/short.csv: ")) << text << r.err;
+        EXPECT_EQ(r.out, "") << text;
     }
 }
 
