@@ -177,3 +177,38 @@ TEST(Segment, NoiseFreeDataStillSegments)
     EXPECT_LE(st.s.t[seg.motion.begin], 2.0);
     EXPECT_GE(st.s.t[seg.motion.end - 1], 4.0);
 }
+
+TEST(Segment, AWindowEndingInMotionAtTheLastSampleReadsNothingBeyondIt)
+{
+    // Found by fuzz_segment (tests/fuzz/seeds/segment/crash-window-at-recording-end): merging
+    // the bursts of a slide across its cruise integrated the last sample with t[i + 1], one past
+    // the recording when the window ends there in motion. Replayed here with the clock's next
+    // step or garbage parked just past the end (pushed, then popped: the vectors keep it in their
+    // spare capacity): the result must not depend on it.
+    std::vector<Segmentation> results;
+    for (const double beyond : {0.01, 1e9}) {
+        // 2 s rest, then along x: +2000 counts for 0.3 s, a 2 s cruise, −2000 for 0.3 s (the
+        // recording ends in the deceleration).
+        std::mt19937 rng(2);
+        std::normal_distribution<double> noise(0.0, 4.0);
+        SampleSeries s;
+        for (int i = 0; i < 460; ++i) {
+            const double x = i < 200 ? 0.0 : i < 230 ? 2000.0 : i < 430 ? 0.0 : -2000.0;
+            s.push(0.01 * i, Vec3(x + noise(rng), noise(rng), 16384.0 + noise(rng)));
+        }
+        Trial trial;
+        trial.id = "t";
+        trial.tBegin = 0.0;
+        trial.tEnd = s.t.back();
+        trial.distanceMm = 150;
+        s.reserve(s.size() + 1);
+        s.push(s.t.back() + beyond, s.e.back());
+        s.t.pop_back();
+        s.e.pop_back();
+        results.push_back(segmentTrial(s, trial));
+    }
+    EXPECT_FALSE(results[0].ok) << "the slide has no rest after it";
+    EXPECT_EQ(results[0].reason, results[1].reason);
+    EXPECT_EQ(results[0].detected.begin, results[1].detected.begin);
+    EXPECT_EQ(results[0].detected.end, results[1].detected.end);
+}

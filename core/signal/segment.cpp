@@ -137,7 +137,12 @@ void mergeCruises(const SampleSeries &samples, std::size_t i0, std::vector<Span>
     std::vector<double> speed(last - first + 1, 0.0);
     Vec3 v = Vec3::Zero();
     for (std::size_t k = first; k < last; ++k) {
-        v += (samples.e[i0 + k] - rest) * (samples.t[i0 + k + 1] - samples.t[i0 + k]);
+        // Each sample over the step to the next; the recording's last (a window that ends there
+        // in motion) over the step before it: there is no t[i + 1].
+        const std::size_t i = i0 + k;
+        const double dt = i + 1 < samples.size() ? samples.t[i + 1] - samples.t[i]
+                                                 : samples.t[i] - samples.t[i - 1];
+        v += (samples.e[i] - rest) * dt;
         speed[k - first] = v.norm();
     }
     const double peak = *std::max_element(speed.begin(), speed.end());
