@@ -178,6 +178,25 @@ int run(const QStringList &args)
     }
     const std::vector<TableComparison> rows = verifyAgainstTable(
         ver, &coeffs.model, mlp ? &mlp->net : nullptr, noise ? &*noise : nullptr);
+    // Never print inf or nan as results (R may be undefined: it is reported as such).
+    for (const TableComparison &c : rows) {
+        const ComparisonMetrics &m = c.metrics;
+        const bool finite =
+            m.mse.allFinite() && m.rms.allFinite() &&
+            (!c.floor || (c.floor->floor.allFinite() && c.floor->excess.allFinite() &&
+                          c.floor->excessSigma.allFinite()));
+        if (!finite)
+            return cli::fail(
+                kVerb,
+                QStringLiteral(
+                    "%1: the %2 comparison is not finite (the calibrated values or their "
+                    "errors overflow): this calibration does not fit this sensor's "
+                    "output")
+                    .arg(c.id.rfind("slide", 0) == 0 ? p.value(QStringLiteral("coefficients"))
+                                                     : p.value(QStringLiteral("nn")),
+                         QString::fromStdString(c.id)),
+                cli::BadInput);
+    }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject comparisons;
         for (const TableComparison &c : rows)

@@ -2,6 +2,7 @@
 // them: the targets on the simulated campaign, the --json keys, and bad input refused.
 #include "core/formats/mlp_json.h"
 #include "support/cli_runner.h"
+#include "support/coefficients_files.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -314,4 +315,24 @@ TEST(TableCli, VerifyReportsTheNoiseFloorOfAnMpu6050ClassSensor)
                      .toObject()
                      .contains(QStringLiteral("noise_floor")));
     EXPECT_EQ(none.out.find("null"), std::string::npos) << none.out;
+}
+
+TEST(TableCli, VerifyRefusesCoefficientsWhoseComparisonIsNotFinite)
+{
+    // Coefficients that overflow this sensor's output: the MSE, RMS and floor were printed as
+    // inf and nan (null in the JSON).
+    const std::string d = copyCampaign();
+    const std::string bad = test::writeOverflowingCoefficients(d + "/overflow.json");
+    for (const bool json : {false, true}) {
+        std::vector<std::string> args = {"verify", d + "/session.json", "--coefficients", bad};
+        if (json)
+            args.push_back("--json");
+        const test::CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 2) << r.out;
+        EXPECT_EQ(r.out, "");
+        EXPECT_NE(r.err.find("accelcal verify: " + bad +
+                             ": the slide_vs_reference comparison is not finite"),
+                  std::string::npos)
+            << r.err;
+    }
 }
