@@ -4,7 +4,9 @@
 /// sample per line with t in seconds, strictly increasing. Also accepted: whitespace-separated
 /// `t x y z` files without a header (as imu_tk and many loggers write them).
 /// A torn last line (no newline, unparsable: the recorder was killed mid-write) is ignored with a
-/// note; anything else malformed is refused with an InputError naming file, line and problem.
+/// note; anything else malformed is refused with an InputError naming file, line and problem,
+/// including NaN, infinities and any value (t too) beyond ±kMaxRawValue. A UTF-8 byte-order mark
+/// at the start is skipped.
 
 #include "core/io/input_error.h"
 #include "core/io/samples.h"
