@@ -382,7 +382,8 @@ TEST(CliFit, ASessionWithoutTrialsSaysSoOnStderrAndNothingOnStdout)
         const CliResult r = runCli(args);
         EXPECT_EQ(r.exitCode, 2) << flag;
         EXPECT_EQ(r.out, "") << flag;
-        EXPECT_NE(r.err.find("accelcal fit: " + dir + "/edited.json: trials: the session has no "
+        EXPECT_NE(r.err.find("accelcal fit: " + dir +
+                             "/edited.json: trials: the session has no "
                              "trials"),
                   std::string::npos)
             << r.err;
@@ -397,7 +398,8 @@ TEST(CliFit, ApplyNeverWritesInfOrNan)
     writeText(dir + "/s.csv", "t,ex,ey,ez\n0,0,0,0\n0.01,1,2,3\n0.02,40000,2,3\n");
     const CliResult r = runCli({"apply", coefficients, dir + "/s.csv", "-o", dir + "/f.csv"});
     EXPECT_EQ(r.exitCode, 2) << r.out;
-    EXPECT_NE(r.err.find("accelcal apply: " + dir + "/s.csv: the sample at t = 0.02 s calibrates "
+    EXPECT_NE(r.err.find("accelcal apply: " + dir +
+                         "/s.csv: the sample at t = 0.02 s calibrates "
                          "to a value that is not finite (" +
                          coefficients + " does not fit this sensor's output)"),
               std::string::npos)
