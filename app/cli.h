@@ -82,6 +82,12 @@ int fail(const QString &verb, const QString &message, int code);
 /// (COEFFS does not fit this sensor's output)".
 QString nonFiniteCalibration(const QString &samplesFile, double t, const QString &coefficientsFile);
 
+/// Prints each of `warnings` as "warning: W" on stderr.
+void warnAll(const std::vector<std::string> &warnings);
+
+/// --allow-overlap, of every verb that fits a session's trials (checkTrialOverlaps()).
+QCommandLineOption allowOverlapOption();
+
 } // namespace accelcal::cli
 
 #define ACCELCAL_VERB(ident, name, summary, fn)                                                    \

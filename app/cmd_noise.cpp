@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 using namespace accelcal;
@@ -45,15 +46,6 @@ bool readRange(const QCommandLineParser &p, Range &r, QString &error)
         return false;
     }
     return true;
-}
-
-double medianPeriod(const std::vector<double> &t)
-{
-    std::vector<double> dt(t.size() - 1);
-    for (std::size_t i = 0; i + 1 < t.size(); ++i)
-        dt[i] = t[i + 1] - t[i];
-    std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-    return dt[dt.size() / 2];
 }
 
 QJsonArray array(const Vec3 &v)
@@ -128,23 +120,32 @@ int run(const QCommandLineParser &p)
     QString error;
     if (!readRange(p, range, error))
         return cli::fail(kVerb, error, cli::BadInput);
-    const CsvReadResult csv = readSamplesCsv(pos.front().toStdString());
     std::optional<CoefficientsFile> coeff;
     if (p.isSet(QStringLiteral("coefficients")))
         coeff = readCoefficientsFile(p.value(QStringLiteral("coefficients")));
-    std::vector<double> t;
+    // Only the three axes of the samples in range are kept (24 B a sample), read block by
+    // block; the median period is counted over the distinct intervals as they come, and y
+    // becomes the Allan sums in place.
+    const std::string path = pos.front().toStdString();
     std::vector<Vec3> y;
-    for (std::size_t i = 0; i < csv.samples.size(); ++i) {
-        if (csv.samples.t[i] < range.begin || csv.samples.t[i] > range.end)
-            continue;
-        t.push_back(csv.samples.t[i]);
-        y.push_back(coeff ? coeff->model.apply(csv.samples.e[i]) : csv.samples.e[i]);
-        if (!y.back().allFinite())
-            return cli::fail(kVerb,
-                             cli::nonFiniteCalibration(pos.front(), t.back(),
-                                                       p.value(QStringLiteral("coefficients"))),
-                             cli::BadInput);
-    }
+    IntervalMedian period;
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (!ec) // untouched capacity costs no memory; growing by doubling would copy
+        y.reserve(static_cast<std::size_t>(bytes / 24) + 1);
+    readSamplesCsvBlocks(path, 1 << 16, [&](const SampleSeries &block) {
+        for (std::size_t i = 0; i < block.size(); ++i) {
+            if (block.t[i] < range.begin || block.t[i] > range.end)
+                continue;
+            period.add(block.t[i]);
+            y.push_back(coeff ? coeff->model.apply(block.e[i]) : block.e[i]);
+            if (!y.back().allFinite())
+                throw InputError({},
+                                 cli::nonFiniteCalibration(pos.front(), block.t[i],
+                                                           p.value(QStringLiteral("coefficients")))
+                                     .toStdString());
+        }
+    });
     if (y.size() < 8)
         return cli::fail(kVerb,
                          QStringLiteral("%1: only %2 samples in the chosen time range, the Allan "
@@ -164,7 +165,7 @@ int run(const QCommandLineParser &p)
                                  .arg(y.front()[a], 0, 'g', 9),
                              cli::BadInput);
     const QString units = coeff ? QStringLiteral("m/s^2") : QStringLiteral("raw units");
-    const AllanResult r = allanDeviation(y, medianPeriod(t));
+    const AllanResult r = allanDeviationInPlace(y, period.median());
     if (p.isSet(QStringLiteral("json")))
         cli::out(
             QString::fromUtf8(QJsonDocument(toJson(r, units)).toJson(QJsonDocument::Indented)));

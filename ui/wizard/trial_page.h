@@ -15,6 +15,7 @@
 
 #include <optional>
 
+class QChartView;
 class QCheckBox;
 class QDoubleSpinBox;
 class QElapsedTimer;
@@ -53,13 +54,16 @@ public:
     QPushButton *redoButton() const { return m_redo; }
     QDoubleSpinBox *caliper() const { return m_caliper; }
     QTableWidget *table() const { return m_table; }
+    /// The last slide as segmented: acceleration along the rail with its rests, detected motion
+    /// and integration window shaded (empty before the first slide).
+    QChartView *trialChart() const { return m_trialChart; }
     QLabel *message() const { return m_message; }
     QLabel *faultLabel() const { return m_fault; }
     double integratedMm() const { return m_integratedMm; }
 
-    /// Relative and absolute tolerance of the plausibility check (caliper vs integrated).
-    static constexpr double kPlausibleRel = 0.2;
-    static constexpr double kPlausibleAbsMm = 10.0;
+    /// Tolerance of the last plausibility check (caliper vs integrated), mm:
+    /// caliperToleranceMm() of core/signal/rail_displacement.h.
+    double plausibleToleranceMm() const { return m_plausibleTolMm; }
 
 Q_SIGNALS:
     void stepChanged(accelcal::ui::TrialPage::Step step);
@@ -85,8 +89,10 @@ private:
     void refreshTable();
     void checkTimeouts();
     bool windowHasGap() const;
+    void showTrialChart(const SampleSeries &series, const Segmentation &seg, const Trial &t,
+                        double k);
     std::optional<Segmentation> segmentWindow(const Trial &t, double &integratedMm,
-                                              TrialQuality &q) const;
+                                              TrialQuality &q);
 
     WizardContext &m_ctx;
     Step m_step = Step::Ready;
@@ -96,6 +102,7 @@ private:
     double m_stepSince = 0.0; ///< device time the current step began
     double m_restStart = 0.0; ///< device time the current rest began
     double m_integratedMm = 0.0;
+    double m_plausibleTolMm = 0.0;
     bool m_hinted = false;
     int m_poseToken = -1; ///< simulator: poses applied before this trial's (−1: not waiting)
     QString m_pendingQuality;
@@ -113,6 +120,7 @@ private:
     QPushButton *m_useAnyway = nullptr;
     QPushButton *m_redo = nullptr;
     QTableWidget *m_table = nullptr;
+    QChartView *m_trialChart = nullptr;
     QPushButton *m_redoSelected = nullptr;
     QPushButton *m_deleteSelected = nullptr;
     QLabel *m_progress = nullptr;
