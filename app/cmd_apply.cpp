@@ -46,17 +46,23 @@ int run(const QStringList &args)
     std::size_t written = 0;
     std::vector<std::string> notes;
     try {
-        notes = readSamplesCsvBlocks(p.positionalArguments().at(1).toStdString(), kBlockSamples,
-                                     [&](const SampleSeries &block) {
-                                         for (std::size_t i = 0; i < block.size(); ++i) {
-                                             text += formatSampleLine(block.t[i],
-                                                                      c.model.apply(block.e[i]));
-                                             text += '\n';
-                                         }
-                                         out.write(text.data(), static_cast<qint64>(text.size()));
-                                         text.clear();
-                                         written += block.size();
-                                     });
+        notes = readSamplesCsvBlocks(
+            p.positionalArguments().at(1).toStdString(), kBlockSamples,
+            [&](const SampleSeries &block) {
+                for (std::size_t i = 0; i < block.size(); ++i) {
+                    const Vec3 f = c.model.apply(block.e[i]);
+                    if (!f.allFinite()) // never write inf or nan
+                        throw InputError(
+                            {}, cli::nonFiniteCalibration(p.positionalArguments().at(1), block.t[i],
+                                                          p.positionalArguments().at(0))
+                                    .toStdString());
+                    text += formatSampleLine(block.t[i], f);
+                    text += '\n';
+                }
+                out.write(text.data(), static_cast<qint64>(text.size()));
+                text.clear();
+                written += block.size();
+            });
     } catch (const InputError &e) {
         out.cancelWriting();
         return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);

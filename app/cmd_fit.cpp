@@ -425,6 +425,12 @@ int run(const QStringList &args)
             r.opt.noise = r.noise;
         }
         s = loadSession(p.positionalArguments().front());
+        if (s.info.trials.empty())
+            return cli::fail(kVerb,
+                             p.positionalArguments().front() +
+                                 QStringLiteral(": trials: the session has no trials, so there is "
+                                                "nothing to fit (record the trials first)"),
+                             cli::BadInput);
         for (const std::string &n : s.notes)
             cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
         cli::warnAll(checkTrialOverlaps(s.info, s.samples,
