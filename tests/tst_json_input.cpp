@@ -68,8 +68,11 @@ TEST(JsonInput, VersionsThatAreNotWholeNumbersInRangeAreRefusedInWords)
                                                               {"\"2\"", "a string '2'"},
                                                               {"null", "null"},
                                                               {"[1]", "an array"}}) {
-            EXPECT_EQ(rejection(r, header(r, version)),
-                      "f.json: version: version must be a whole number from 1 to 1, got " + shown)
+            EXPECT_EQ(
+                rejection(r, header(r, version)),
+                "f.json: version: version must be a whole number (this AccelCal reads version 1), "
+                "got " +
+                    shown)
                 << version;
         }
         // A plausible newer version still says what to do.

@@ -198,7 +198,8 @@ void checkFormat(const QJsonObject &o, const QString &format, int maxVersion, co
     const QJsonValue &v = require(o, QStringLiteral("version"), p, tmp);
     const Path pv = p.key(QStringLiteral("version"));
     const std::string range =
-        "version must be a whole number from 1 to " + std::to_string(maxVersion) + ", got ";
+        "version must be a whole number (this AccelCal reads version " +
+        (maxVersion == 1 ? std::string("1") : "1 to " + std::to_string(maxVersion)) + "), got ";
     if (!v.isDouble())
         pv.fail(range + (v.isString() ? "a string " + quoteInput(v.toString().toStdString())
                                       : typeName(v).toStdString()));
