@@ -194,6 +194,24 @@ std::unique_ptr<QChart> allanDeviationChart(const AllanResult &allan, const QStr
 namespace {
 
 /// An area series covering [tBegin, tEnd] of every interval in `spans`, full chart height.
+/// `v` against `t`, min/max-reduced to at most `maxPoints`, widening [lo, hi] to what it shows.
+QLineSeries *decimatedLine(const std::vector<double> &t, const std::vector<double> &v,
+                           int maxPoints, const QString &name, const QColor &colour, double &lo,
+                           double &hi)
+{
+    auto *line = new QLineSeries;
+    line->setName(name);
+    line->setPen(QPen(colour, 1.2));
+    QList<QPointF> pts;
+    for (std::size_t i : minMaxDecimation(v, maxPoints)) {
+        pts.append(QPointF(t[i], v[i]));
+        lo = std::min(lo, v[i]);
+        hi = std::max(hi, v[i]);
+    }
+    line->replace(pts);
+    return line;
+}
+
 /// A time axis in whole seconds over [t0, t1] (one second when the range is empty).
 QValueAxis *timeAxis(double t0, double t1, int ticks)
 {
@@ -245,17 +263,9 @@ std::unique_ptr<QChart> staticIntervalsChart(const SampleSeries &samples,
         std::vector<double> v(samples.size());
         for (std::size_t i = 0; i < samples.size(); ++i)
             v[i] = samples.e[i](axis);
-        auto *line = new QLineSeries;
-        line->setName(AnalysisChartText::tr("E%1").arg(axisLetter(axis)));
-        line->setPen(QPen(kAxisColours[axis], 1.2));
-        QList<QPointF> pts;
-        for (std::size_t i : minMaxDecimation(v, maxPoints)) {
-            pts.append(QPointF(samples.t[i], v[i]));
-            lo = std::min(lo, v[i]);
-            hi = std::max(hi, v[i]);
-        }
-        line->replace(pts);
-        lines.push_back(line);
+        lines.push_back(decimatedLine(samples.t, v, maxPoints,
+                                      AnalysisChartText::tr("E%1").arg(axisLetter(axis)),
+                                      kAxisColours[axis], lo, hi));
     }
     if (!(lo <= hi)) {
         lo = 0.0;
@@ -294,16 +304,8 @@ std::unique_ptr<QChart> slideTrialChart(const SampleSeries &series, const Segmen
     for (std::size_t i = 0; i < series.size(); ++i)
         a[i] = k * (R * (series.e[i] - seg.restMean)).x();
     double lo = -0.05, hi = 0.05; // m/s²: a still trace still gets a readable scale
-    auto *line = new QLineSeries;
-    line->setName(AnalysisChartText::tr("along the rail"));
-    line->setPen(QPen(kAxisColours[0], 1.2));
-    QList<QPointF> pts;
-    for (std::size_t i : minMaxDecimation(a, maxPoints)) {
-        pts.append(QPointF(series.t[i], a[i]));
-        lo = std::min(lo, a[i]);
-        hi = std::max(hi, a[i]);
-    }
-    line->replace(pts);
+    QLineSeries *line = decimatedLine(
+        series.t, a, maxPoints, AnalysisChartText::tr("along the rail"), kAxisColours[0], lo, hi);
     const double pad = 0.05 * (hi - lo);
     lo -= pad;
     hi += pad;
