@@ -263,7 +263,6 @@ struct Request
     double priorDeg = 0.1;
     QString poses;
     double posesInitStatic = 50.0;
-    std::optional<NoiseModel> noise;
 };
 
 bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
@@ -374,11 +373,8 @@ int runJoint(const QCommandLineParser &p, const Request &r, const LoadedSession 
     const std::vector<RestPose> poses = readPoses(r);
     const JointResult j = fitJoint(s.info, s.samples, poses, jo);
     CoefficientsFile c;
-    if (j.fit.determined) {
+    if (j.fit.determined)
         c = coefficientsFromJointFit(j, s.info);
-        if (r.noise)
-            c.fit[QStringLiteral("noise_model")] = noiseModelJson(*r.noise);
-    }
     QString text = summary(j.fit, s.samples);
     if (!j.sensitivity.rows.empty())
         text += QStringLiteral("dependence on the fixture prior (refits against the stated "
@@ -396,11 +392,8 @@ int runPlain(const QCommandLineParser &p, const Request &r, const LoadedSession 
 {
     const FitResult f = fitSession(s.info, s.samples, r.opt);
     CoefficientsFile c;
-    if (f.determined) {
+    if (f.determined)
         c = coefficientsFromFit(f, s.info);
-        if (r.noise)
-            c.fit[QStringLiteral("noise_model")] = noiseModelJson(*r.noise);
-    }
     return finish(p, f, f.determined ? &c : nullptr, summary(f, s.samples) + nextPlacements(f, s),
                   {}, &s.samples);
 }
@@ -421,8 +414,7 @@ int run(const QStringList &args)
     LoadedSession s;
     try {
         if (p.isSet(QStringLiteral("noise"))) {
-            r.noise = readNoiseModelFile(p.value(QStringLiteral("noise")));
-            r.opt.noise = r.noise;
+            r.opt.noise = readNoiseModelFile(p.value(QStringLiteral("noise")));
         }
         s = loadSession(p.positionalArguments().front());
         if (s.info.trials.empty())

@@ -1,4 +1,5 @@
 #include "core/formats/coefficients_json.h"
+#include "core/formats/fit_coefficients.h"
 #include "core/formats/json_util.h"
 #include "support/cli_runner.h"
 
@@ -89,4 +90,64 @@ TEST(CoefficientsJson, RejectsBadFilesNamingThePath)
     lin[QStringLiteral("model")] = QStringLiteral("linear");
     EXPECT_EQ(rejection(QJsonDocument(lin).toJson()),
               "c.json: A: a linear model must have zero A and S; this file has non-zero terms");
+}
+
+TEST(CoefficientsJson, FitOptionsRoundTripAndBadOnesAreNamed)
+{
+    FitOptions opt;
+    opt.model = ModelChoice::Quadratic;
+    opt.caliperSigmaMm = 0.5;
+    opt.fixturePrecisionDeg = 0.25;
+    opt.robust = true;
+    NoiseModel noise;
+    noise.whiteNoiseDensity = Vec3(6.5, 6.6, 7.0);
+    noise.biasInstability = Vec3(1.0, 0.0, 2.0);
+    opt.noise = noise;
+    QJsonObject fit{{QStringLiteral("options"), fitOptionsJson(opt)},
+                    {QStringLiteral("noise_model"), noiseModelJson(noise)}};
+    const FitOptions back = fitOptionsFromJson(fit, "c.json");
+    EXPECT_EQ(back.model, ModelChoice::Quadratic);
+    EXPECT_EQ(back.caliperSigmaMm, 0.5);
+    EXPECT_EQ(back.fixturePrecisionDeg, 0.25);
+    EXPECT_TRUE(back.robust);
+    ASSERT_TRUE(back.noise.has_value());
+    EXPECT_EQ(back.noise->whiteNoiseDensity, noise.whiteNoiseDensity);
+    EXPECT_EQ(back.noise->biasInstability, noise.biasInstability);
+
+    // A file from before the options were recorded: the defaults (fixture precision estimated).
+    const FitOptions none = fitOptionsFromJson(QJsonObject{}, "c.json");
+    EXPECT_EQ(none.model, ModelChoice::Auto);
+    EXPECT_EQ(none.caliperSigmaMm, FitOptions{}.caliperSigmaMm);
+    EXPECT_LT(none.fixturePrecisionDeg, 0.0);
+    EXPECT_FALSE(none.noise.has_value());
+
+    const auto message = [](const QJsonObject &f) {
+        try {
+            fitOptionsFromJson(f, "c.json");
+        } catch (const InputError &e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    const auto withOption = [&](const char *key, const QJsonValue &v) {
+        QJsonObject o = fitOptionsJson(FitOptions{});
+        o[QLatin1String(key)] = v;
+        return message(QJsonObject{{QStringLiteral("options"), o}});
+    };
+    EXPECT_NE(withOption("model", QStringLiteral("cubic")).find("fit.options.model"),
+              std::string::npos);
+    EXPECT_NE(withOption("caliper_resolution_mm", -1.0).find("fit.options.caliper_resolution_mm"),
+              std::string::npos);
+    EXPECT_NE(withOption("fixture_precision_deg", 45.0).find("expected a number in (0, 10]"),
+              std::string::npos);
+    EXPECT_NE(withOption("robust", QStringLiteral("yes")).find("fit.options.robust"),
+              std::string::npos);
+    EXPECT_NE(message(QJsonObject{{QStringLiteral("options"), 3}}).find("fit.options"),
+              std::string::npos);
+    QJsonObject badNoise = noiseModelJson(noise);
+    badNoise[QStringLiteral("units")] = QStringLiteral("m/s^2");
+    EXPECT_NE(message(QJsonObject{{QStringLiteral("noise_model"), badNoise}})
+                  .find("c.json: fit.noise_model.units"),
+              std::string::npos)
+        << message(QJsonObject{{QStringLiteral("noise_model"), badNoise}});
 }

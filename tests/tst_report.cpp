@@ -2,6 +2,7 @@
 // checked page by page with pdftotext against `accelcal fit --json`, rasterised with pdftoppm;
 // the verification section from given metrics; the chart builders; the language choice; and
 // every bad input of `accelcal report`.
+#include "core/formats/json_util.h"
 #include "core/formats/session_json.h"
 #include "support/cli_runner.h"
 #include "support/pdf_text.h"
@@ -358,6 +359,40 @@ TEST(Report, VerificationSectionShowsTheMetricsAndOverlays)
         EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s))) << s;
     EXPECT_FALSE(text.contains(QStringLiteral("has no verification run")));
     EXPECT_DOUBLE_EQ(ui::refitDeviationSigma(in), 0.0); // the file is this session's fit
+}
+
+TEST(Report, RefitsTheSessionWithTheOptionsItWasFittedWith)
+{
+    // A file fitted with --caliper-resolution, --fixture-precision and --robust records them
+    // (fit.options), and the certificate's refit uses them: it reproduces the file exactly.
+    const Campaign &c = campaign();
+    const std::string file = scratchDir() + "/options.json";
+    ASSERT_EQ(runCli({"fit", c.session, "-o", file, "--caliper-resolution", "1",
+                      "--fixture-precision", "0.2", "--robust"})
+                  .exitCode,
+              0);
+    ui::CertificateInput in =
+        ui::loadCertificateInput(QString::fromStdString(c.session), QString::fromStdString(file));
+    ASSERT_TRUE(in.refit.determined);
+    EXPECT_EQ(in.refit.options.caliperSigmaMm, 1.0);
+    EXPECT_EQ(in.refit.options.fixturePrecisionDeg, 0.2);
+    EXPECT_TRUE(in.refit.options.robust);
+    EXPECT_FALSE(in.refit.fixturePrecisionEstimated);
+    EXPECT_DOUBLE_EQ(in.refit.fixturePrecisionDeg, 0.2);
+    EXPECT_DOUBLE_EQ(ui::refitDeviationSigma(in), 0.0);
+
+    // The same file without its options (as written before they were recorded) is refitted
+    // with the defaults, which do not reproduce it.
+    QJsonObject o = json::readObjectFile(QString::fromStdString(file));
+    QJsonObject fit = o.value(QStringLiteral("fit")).toObject();
+    fit.remove(QStringLiteral("options"));
+    o[QStringLiteral("fit")] = fit;
+    const std::string bare = scratchDir() + "/no-options.json";
+    QString error;
+    ASSERT_TRUE(json::writeObjectFile(QString::fromStdString(bare), o, error));
+    in = ui::loadCertificateInput(QString::fromStdString(c.session), QString::fromStdString(bare));
+    EXPECT_EQ(in.refit.options.caliperSigmaMm, FitOptions{}.caliperSigmaMm);
+    EXPECT_GT(ui::refitDeviationSigma(in), 0.0);
 }
 
 TEST(Report, RefitDeviationIsMeasuredInSigma)

@@ -267,9 +267,7 @@ bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions 
     return true;
 }
 
-} // namespace
-
-FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const FitOptions &opt)
+FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const FitOptions &opt)
 {
     FitResult res;
     lsq::PreparedTrials prep;
@@ -409,6 +407,15 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
     assessConsistency(
         res, info, opt.consistency, haveStart ? &start : nullptr,
         std::sqrt(startSigma * startSigma + 3.0 * linearModelError * linearModelError));
+    return res;
+}
+
+} // namespace
+
+FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const FitOptions &opt)
+{
+    FitResult res = fitWith(info, samples, opt);
+    res.options = opt;
     return res;
 }
 

@@ -148,6 +148,9 @@ struct FitResult
     double noiseG = 0.0;
     double toleranceMps2 = 0.0;
     Vec3 predictedMse = Vec3::Zero(); ///< mean outputSigma² over the 0.9–1.1 g shell, (m/s²)²
+    /// The options this fit was made with, so that a file written from it can say how it was
+    /// obtained and `report` can refit the session the same way (fit_coefficients.h).
+    FitOptions options;
 };
 
 /// Fits `info.trials` on `samples`. Never throws on bad trials (they are rejected with a

@@ -484,6 +484,7 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
         poseMeans.push_back(p.meanRaw);
     if (!lsq::prepareTrials(info, samples, opt.fit, base, c.prep, poseMeans)) {
         jr.fit = base;
+        jr.fit.options = opt.fit;
         return jr;
     }
     for (const RestPose &p : poses) {
@@ -504,6 +505,7 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
                          std::nullopt};
     Solved sv = solveSetting(c, stated, base);
     jr.fit = sv.res;
+    jr.fit.options = opt.fit;
     jr.fit.noiseG = lsq::medianNoiseG(c.prep.obs, c.prep.norm);
     jr.fit.fixturePrecisionDeg = opt.fixturePrecisionDeg;
     jr.fit.fixturePrecisionEstimated = false;

@@ -1,24 +1,106 @@
 #include "core/formats/fit_coefficients.h"
 
 #include "core/formats/json_util.h"
+#include "core/formats/noise_json.h"
+#include "core/io/strformat.h"
 
 #include <QDateTime>
 #include <QJsonArray>
 
 namespace accelcal {
 
+namespace {
+
+const char *modelChoiceName(ModelChoice m)
+{
+    switch (m) {
+    case ModelChoice::Linear:
+        return "linear";
+    case ModelChoice::Quadratic:
+        return "quadratic";
+    case ModelChoice::Auto:
+        break;
+    }
+    return "auto";
+}
+
+} // namespace
+
+QJsonObject fitOptionsJson(const FitOptions &opt)
+{
+    QJsonObject o{{QStringLiteral("model"), QLatin1String(modelChoiceName(opt.model))},
+                  {QStringLiteral("caliper_resolution_mm"), opt.caliperSigmaMm},
+                  {QStringLiteral("robust"), opt.robust}};
+    if (opt.fixturePrecisionDeg >= 0.0)
+        o[QStringLiteral("fixture_precision_deg")] = opt.fixturePrecisionDeg;
+    return o;
+}
+
+FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileName)
+{
+    FitOptions opt;
+    const json::Path p = json::Path(fileName).key(QStringLiteral("fit"));
+    if (fit.contains(QStringLiteral("noise_model"))) {
+        const QJsonValue v = fit.value(QStringLiteral("noise_model"));
+        if (!v.isObject())
+            p.key(QStringLiteral("noise_model"))
+                .fail("expected an object, found " + json::typeName(v).toStdString());
+        opt.noise = noiseTermsFromJson(v.toObject(), fileName, "fit.noise_model");
+    }
+    if (!fit.contains(QStringLiteral("options")))
+        return opt;
+    const QJsonObject o = json::requireObject(fit, QStringLiteral("options"), p);
+    const json::Path po = p.key(QStringLiteral("options"));
+    if (o.contains(QStringLiteral("model"))) {
+        const QString m = json::requireString(o, QStringLiteral("model"), po);
+        if (m == QLatin1String("auto"))
+            opt.model = ModelChoice::Auto;
+        else if (m == QLatin1String("linear"))
+            opt.model = ModelChoice::Linear;
+        else if (m == QLatin1String("quadratic"))
+            opt.model = ModelChoice::Quadratic;
+        else
+            po.key(QStringLiteral("model"))
+                .fail("expected \"auto\", \"linear\" or \"quadratic\", found " +
+                      quoteInput(m.toStdString()));
+    }
+    // The ranges `accelcal fit` accepts for the same options.
+    const auto positive = [&](const QString &key, double max, double fallback) {
+        const double x = json::optionalNumber(o, key, po, fallback);
+        if (!(x > 0.0 && x <= max))
+            po.key(key).fail(strformat("expected a number in (0, %g], found %g", max, x));
+        return x;
+    };
+    opt.caliperSigmaMm =
+        positive(QStringLiteral("caliper_resolution_mm"), 10.0, opt.caliperSigmaMm);
+    if (o.contains(QStringLiteral("fixture_precision_deg")))
+        opt.fixturePrecisionDeg = positive(QStringLiteral("fixture_precision_deg"), 10.0, 0.0);
+    if (o.contains(QStringLiteral("robust"))) {
+        const QJsonValue r = o.value(QStringLiteral("robust"));
+        if (!r.isBool())
+            po.key(QStringLiteral("robust"))
+                .fail("expected true or false, found " + json::typeName(r).toStdString());
+        opt.robust = r.toBool();
+    }
+    return opt;
+}
+
 QJsonObject fitInfoJson(const FitResult &f)
 {
-    return QJsonObject{{QStringLiteral("method"), QStringLiteral("slide+static")},
-                       {QStringLiteral("trials"), f.usedTrials},
-                       {QStringLiteral("condition"), f.condition},
-                       {QStringLiteral("rms_static_mps2"), f.rmsStaticMps2},
-                       {QStringLiteral("rms_displacement_mm"), f.rmsDisplacementMm},
-                       {QStringLiteral("variant"), QString::fromStdString(describe(f.variant))},
-                       {QStringLiteral("chi2"), f.chi2},
-                       {QStringLiteral("dof"), f.dof},
-                       {QStringLiteral("sigma_scaled_by_chi2"), f.covarianceScaled},
-                       {QStringLiteral("fixture_precision_deg"), f.fixturePrecisionDeg}};
+    QJsonObject o{{QStringLiteral("method"), QStringLiteral("slide+static")},
+                  {QStringLiteral("trials"), f.usedTrials},
+                  {QStringLiteral("condition"), f.condition},
+                  {QStringLiteral("rms_static_mps2"), f.rmsStaticMps2},
+                  {QStringLiteral("rms_displacement_mm"), f.rmsDisplacementMm},
+                  {QStringLiteral("variant"), QString::fromStdString(describe(f.variant))},
+                  {QStringLiteral("chi2"), f.chi2},
+                  {QStringLiteral("dof"), f.dof},
+                  {QStringLiteral("sigma_scaled_by_chi2"), f.covarianceScaled},
+                  {QStringLiteral("fixture_precision_deg"), f.fixturePrecisionDeg},
+                  {QStringLiteral("options"), fitOptionsJson(f.options)}};
+    if (f.options.noise)
+        o[QStringLiteral("noise_model")] = noiseModelJson(*f.options.noise);
+    return o;
 }
 
 CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info)

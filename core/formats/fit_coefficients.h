@@ -28,4 +28,17 @@ CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInf
 /// the `fit` object (key "noise_model") when the fit used one.
 QJsonObject noiseModelJson(const NoiseModel &m);
 
+/// The options a fit was made with that a user can set (`fit --model`, `--caliper-resolution`,
+/// `--fixture-precision`, `--robust`), as the `fit` object records them (key "options"):
+/// {"model": "auto", "caliper_resolution_mm": 0.02, "robust": false} plus
+/// "fixture_precision_deg" when it was given rather than estimated. The noise model has its own
+/// key (noise_model).
+QJsonObject fitOptionsJson(const FitOptions &opt);
+
+/// The FitOptions to refit a session with the way its coefficients were fitted: fit.options and
+/// fit.noise_model of a coefficients file's `fit` object; the defaults for what a file made
+/// before these keys existed does not say. Strict: throws InputError naming `fileName` and the
+/// JSON path (e.g. "fit.options.caliper_resolution_mm") of anything wrong.
+FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileName);
+
 } // namespace accelcal

@@ -22,12 +22,8 @@ Vec3 requireTerm(const QJsonObject &o, const QString &key, const json::Path &p, 
     return v;
 }
 
-} // namespace
-
-NoiseModel noiseModelFromJson(const QJsonObject &o, const std::string &fileName)
+NoiseModel termsAt(const QJsonObject &o, const json::Path &p)
 {
-    const json::Path p(fileName);
-    json::checkFormat(o, QStringLiteral("accelcal-noise"), 1, p);
     const QString units = json::requireString(o, QStringLiteral("units"), p);
     if (units != QLatin1String("raw units"))
         p.key(QStringLiteral("units"))
@@ -37,6 +33,21 @@ NoiseModel noiseModelFromJson(const QJsonObject &o, const std::string &fileName)
     m.whiteNoiseDensity = requireTerm(o, QStringLiteral("white_noise_density"), p, true);
     m.biasInstability = requireTerm(o, QStringLiteral("bias_instability"), p, false);
     return m;
+}
+
+} // namespace
+
+NoiseModel noiseModelFromJson(const QJsonObject &o, const std::string &fileName)
+{
+    const json::Path p(fileName);
+    json::checkFormat(o, QStringLiteral("accelcal-noise"), 1, p);
+    return termsAt(o, p);
+}
+
+NoiseModel noiseTermsFromJson(const QJsonObject &o, const std::string &fileName,
+                              const std::string &path)
+{
+    return termsAt(o, json::Path(fileName, path));
 }
 
 NoiseModel readNoiseModelFile(const QString &fileName)

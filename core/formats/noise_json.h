@@ -15,6 +15,11 @@ namespace accelcal {
 
 /// Throws InputError ("file: path: what").
 NoiseModel noiseModelFromJson(const QJsonObject &o, const std::string &fileName);
+/// The terms alone ({"units": "raw units", "white_noise_density", "bias_instability"}), as a
+/// coefficients file records the noise model its fit used (fit.noise_model); `path` is where
+/// that object sits, for messages. Throws InputError.
+NoiseModel noiseTermsFromJson(const QJsonObject &o, const std::string &fileName,
+                              const std::string &path);
 NoiseModel readNoiseModelFile(const QString &fileName);
 
 } // namespace accelcal

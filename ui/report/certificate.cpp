@@ -3,6 +3,7 @@
 #include "ui/report/page_layout.h"
 
 #include "core/calib/joint.h"
+#include "core/formats/fit_coefficients.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/session_json.h"
 #include "core/formats/table_data.h"
@@ -450,7 +451,9 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
         jo.sensitivity = false;
         return fitJoint(session.info, session.samples, {}, jo).fit;
     };
-    FitOptions opt;
+    // With the options the coefficients were fitted with (fit.options, fit.noise_model): a fit
+    // made with --caliper-resolution, --fixture-precision or --noise is judged as it was made.
+    FitOptions opt = fitOptionsFromJson(in.coefficients.fit, coefficientsPath.toStdString());
     in.refit = refit(opt);
     if (!in.refit.determined || in.refit.model.kind != in.coefficients.model.kind) {
         opt.model = in.coefficients.model.kind == ModelKind::Linear ? ModelChoice::Linear
