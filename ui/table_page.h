@@ -1,12 +1,12 @@
 #pragma once
 /// \file table_page.h
-/// "Table verification" page (issue 5, docs/physics.md §3): imports a session with table experiments and
-/// a verification run, trains the MLP off the GUI thread (progress, live loss curve, Cancel;
-/// the defaults of `accelcal train-nn`), shows the regression scatter with R, the verification
-/// overlay per axis (reference, slide calibration, MLP) and the Table-1 comparison (MSE, RMS, R
-/// per axis), and exports the network (accelcal-mlp JSON) and the table (CSV).
-/// Every action has a programmatic twin (load, loadCoefficients, ...) for tests; failures
-/// return false and leave the reason in message().
+/// "Table verification" page (issue 5, docs/physics.md §3): imports a session with table
+/// experiments and a verification run, trains the MLP off the GUI thread (progress, live loss
+/// curve, Cancel; the defaults of `accelcal train-nn`), shows the regression scatter with R, the
+/// verification overlay per axis (reference, slide calibration, MLP) and the Table-1 comparison
+/// (MSE, RMS, R per axis), and exports the network (accelcal-mlp JSON) and the table (CSV). Every
+/// action has a programmatic twin (load, loadCoefficients, ...) for tests; failures return false
+/// and leave the reason in message().
 
 #include "core/nn/train.h"
 #include "core/verify/noise_floor.h"

@@ -1,7 +1,7 @@
 #pragma once
 /// \file coefficients_json.h
-/// The `accelcal-coefficients` v1 file (docs/formats.md): the model in raw units, its 1σ, and how it
-/// was obtained. Other tools read this file: key names and the E12/E2 ordering are fixed.
+/// The `accelcal-coefficients` v1 file (docs/formats.md): the model in raw units, its 1σ, and how
+/// it was obtained. Other tools read this file: key names and the E12/E2 ordering are fixed.
 
 #include "core/model/sensor_model.h"
 

@@ -1,7 +1,8 @@
 #pragma once
 /// \file session_json.h
-/// The `accelcal-session` v1 manifest (docs/formats.md). Paths inside are relative to the manifest's
-/// folder. Reading validates everything a fit relies on and names the JSON path of any problem.
+/// The `accelcal-session` v1 manifest (docs/formats.md). Paths inside are relative to the
+/// manifest's folder. Reading validates everything a fit relies on and names the JSON path of any
+/// problem.
 
 #include "core/io/samples_csv.h"
 #include "core/model/session.h"

@@ -1,8 +1,8 @@
 #pragma once
 /// \file session.h
-/// What a calibration session is, independent of its files (docs/physics.md §2, docs/formats.md): the sensor, the
-/// environment, the trials with their windows on the samples' clock, and optional table data.
-/// Rail frame: x along the rail in the direction the caliper distance is measured, z up
+/// What a calibration session is, independent of its files (docs/physics.md §2, docs/formats.md):
+/// the sensor, the environment, the trials with their windows on the samples' clock, and optional
+/// table data. Rail frame: x along the rail in the direction the caliper distance is measured, z up
 /// (against gravity), y = z × x. Each trial's placement is the fixture-to-rail rotation R
 /// (v_rail = R·v_fixture).
 

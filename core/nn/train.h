@@ -1,8 +1,8 @@
 #pragma once
 /// \file train.h
-/// Training of the MLP (docs/physics.md §3): a seeded train/validation/test division, early stopping on
-/// the validation error, and two trainers on the normalised mean squared error
-/// E(w) = Σ(y − t)²/(outputs·N), optionally regularised as the reference toolbox's msereg,
+/// Training of the MLP (docs/physics.md §3): a seeded train/validation/test division, early
+/// stopping on the validation error, and two trainers on the normalised mean squared error E(w) =
+/// Σ(y − t)²/(outputs·N), optionally regularised as the reference toolbox's msereg,
 ///     F(w) = (1 − ρ)·E(w) + ρ·Σw²/W      (W weights, 0 ≤ ρ < 1),
 /// which keeps the weights small and the network smooth between the table experiments:
 ///  - gradient descent with momentum, the paper's update

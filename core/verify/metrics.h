@@ -1,7 +1,7 @@
 #pragma once
 /// \file metrics.h
-/// Per-axis agreement between two specific-force series (docs/physics.md §3, paper Table 1 and Fig. 6):
-/// MSE, RMS and maximum absolute error in (m/s²)² / m/s², the Pearson correlation R per axis,
+/// Per-axis agreement between two specific-force series (docs/physics.md §3, paper Table 1 and Fig.
+/// 6): MSE, RMS and maximum absolute error in (m/s²)² / m/s², the Pearson correlation R per axis,
 /// and the overall R over all three outputs pooled (how the paper's R = 0.979 is computed:
 /// one regression of every output value against its target).
 
