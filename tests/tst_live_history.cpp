@@ -1,8 +1,8 @@
 // The live view's history: min/max decimation against a brute-force scan, bounded output
 // regardless of history length, O(1) statistics against a direct computation, dropping the
 // oldest half, the calibrated channels, and the live stillness detector on simulated data.
-#include "ui/sample_history.h"
-#include "ui/stillness.h"
+#include "core/signal/sample_history.h"
+#include "core/signal/stillness.h"
 
 #include "core/acquire/recorder.h"
 #include "core/io/samples_csv.h"
@@ -16,7 +16,6 @@
 #include <random>
 
 using namespace accelcal;
-using namespace accelcal::ui;
 
 namespace {
 

@@ -9,8 +9,6 @@ add_library(accelcal_ui STATIC
     connection_panel.h connection_panel.cpp
     acquisition.h acquisition.cpp
     live_chart.h live_chart.cpp
-    sample_history.h sample_history.cpp
-    stillness.h stillness.cpp
     session_store.h session_store.cpp
     certificate_runner.h certificate_runner.cpp
     wizard/calibration_wizard.h wizard/calibration_wizard.cpp

@@ -7,8 +7,8 @@
 /// GUI thread only.
 
 #include "core/acquire/sample_source.h"
-#include "ui/sample_history.h"
-#include "ui/stillness.h"
+#include "core/signal/sample_history.h"
+#include "core/signal/stillness.h"
 
 #include <QObject>
 #include <QTimer>

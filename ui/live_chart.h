@@ -7,7 +7,7 @@
 /// auto/fixed, raw or calibrated view (m/s² or g) when a model is loaded, per-axis statistics
 /// of the visible window, a stillness indicator, and save-as-PNG. GUI thread only.
 
-#include "ui/sample_history.h"
+#include "core/signal/sample_history.h"
 
 #include <QElapsedTimer>
 #include <QList>

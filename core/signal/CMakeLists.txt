@@ -1,1 +1,2 @@
-target_sources(accelcal_core PRIVATE window_stats.cpp segment.cpp allan.cpp rail_displacement.cpp)
+target_sources(accelcal_core PRIVATE window_stats.cpp segment.cpp allan.cpp rail_displacement.cpp
+               sample_history.cpp stillness.cpp)

@@ -16,12 +16,12 @@
 /// with a constant (a candidate rest, tested with the same statistic) for adoptS, the candidate
 /// becomes the reference rest, and rest is counted from the candidate's start. The reference
 /// keeps at most the last maxReferenceS, so that slow drift is followed.
-/// Qt-free. GUI thread only.
+/// Qt-free; not thread-safe (the GUI feeds it from its own thread).
 
 #include "core/signal/segment.h"
-#include "ui/sample_history.h"
+#include "core/signal/sample_history.h"
 
-namespace accelcal::ui {
+namespace accelcal {
 
 struct StillnessOptions
 {
@@ -76,4 +76,4 @@ private:
     double m_lastMotion = -1e300;
 };
 
-} // namespace accelcal::ui
+} // namespace accelcal

@@ -1,9 +1,9 @@
-#include "ui/sample_history.h"
+#include "core/signal/sample_history.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace accelcal::ui {
+namespace accelcal {
 
 // ---- MinMaxChannel --------------------------------------------------------------------------
 
@@ -243,4 +243,4 @@ void SampleHistory::dropOldest()
     m_dropped += drop;
 }
 
-} // namespace accelcal::ui
+} // namespace accelcal

@@ -4,7 +4,7 @@
 /// calibrated x y z when a model is loaded), each with prefix sums (O(1) mean and σ over any
 /// range) and a min/max pyramid (blocks of 16, 32, 64, ... samples), so that drawing any time
 /// range at one point pair per pixel column costs O(columns), never O(history).
-/// Qt-free; GUI thread only (not thread-safe).
+/// Qt-free; not thread-safe (the GUI feeds it from its own thread).
 
 #include "core/model/sensor_model.h"
 
@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace accelcal::ui {
+namespace accelcal {
 
 /// One decimated point: device time (s) and value.
 struct ChartPoint
@@ -104,4 +104,4 @@ private:
     std::uint64_t m_dropped = 0;
 };
 
-} // namespace accelcal::ui
+} // namespace accelcal

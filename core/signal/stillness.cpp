@@ -1,9 +1,9 @@
-#include "ui/stillness.h"
+#include "core/signal/stillness.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace accelcal::ui {
+namespace accelcal {
 
 namespace {
 constexpr std::size_t kMinWindowSamples = 4; ///< fewest samples in a mean or variance window
@@ -168,4 +168,4 @@ void StillnessDetector::evaluate(const SampleHistory &h, std::size_t i1)
     }
 }
 
-} // namespace accelcal::ui
+} // namespace accelcal
