@@ -424,8 +424,8 @@ int runFit(const Options &o)
     // Never export a wrong calibration: not converged, a sensitivity far from nominal, or poses
     // that disagree (unless forced, and then the file says so on its first line).
     QString why;
-    for (const std::string &w :
-         gravityNormInconsistencies(f, o.gravity, o.nominalScale, o.units.toStdString()))
+    for (const std::string &w : gravityNormInconsistencies(f, o.gravity, o.nominalScale,
+                                                           o.units.toStdString(), {}, &means, &s))
         why += (why.isEmpty() ? QString() : QStringLiteral("; ")) + QString::fromStdString(w);
     if (!why.isEmpty() && !o.force)
         return cli::fail(kVerb,

@@ -337,8 +337,8 @@ TEST(GuiStatic, AWrongCalibrationIsRefusedUnlessExportedAnywayAndThenMarked)
     ASSERT_EQ(page.intervals().size(), 17u);
     EXPECT_FALSE(page.fit());
     ASSERT_TRUE(page.fitResult().has_value()); // shown, but not a valid calibration
-    EXPECT_TRUE(page.message().startsWith(QStringLiteral("Not a valid calibration: the "
-                                                         "gravity-norm residual RMS")))
+    EXPECT_TRUE(page.message().startsWith(QStringLiteral("Not a valid calibration: pose 5 "
+                                                         "disagrees with the others")))
         << page.message().toStdString();
     EXPECT_TRUE(page.message().contains(QStringLiteral("pose 5"))) << page.message().toStdString();
     EXPECT_FALSE(page.notValid().isEmpty());
@@ -353,7 +353,7 @@ TEST(GuiStatic, AWrongCalibrationIsRefusedUnlessExportedAnywayAndThenMarked)
     page.forceBox()->setChecked(true);
     ASSERT_TRUE(page.exportCoefficients(out)) << page.message().toStdString();
     EXPECT_TRUE(readCoefficientsFile(out).forced.startsWith(
-        QStringLiteral("the gravity-norm residual RMS")));
+        QStringLiteral("pose 5 disagrees with the others")));
     EXPECT_EQ(test::readText(out.toStdString()).rfind("{ \"forced\": \"NOT A VALID CALIBRATION", 0),
               0u);
     // A refit of the same poses without the bad one is valid again, and the box goes away.

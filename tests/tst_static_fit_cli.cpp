@@ -250,11 +250,11 @@ TEST(StaticFitCli, TenPosesSayWhatTheLinearModelNeedsOnStderrAndInJson)
 
 namespace {
 
-/// simulatedFile(16, 4)'s recording with the raw output of hold `corrupt` (0: none) scaled ×0.8
-/// about the zero-g output, as a sensor that read 20 % low during that pose. (Much larger
-/// factors drag the poses' centre estimate so far that the poses are refused as not
+/// simulatedFile(16, 4)'s recording with the raw output of hold `corrupt` (0: none) scaled by
+/// `factor` (×0.8: a sensor that read 20 % low during that pose) about the zero-g output. (Much
+/// larger factors drag the poses' centre estimate so far that the poses are refused as not
 /// determined instead.)
-std::string corruptedFile(int corrupt, const std::string &name)
+std::string corruptedFile(int corrupt, const std::string &name, double factor = 0.8)
 {
     std::mt19937 rng(4);
     const std::vector<Mat3> rotations = test::randomRotations(16, rng);
@@ -270,7 +270,7 @@ std::string corruptedFile(int corrupt, const std::string &name)
         for (std::size_t i = 0; i < s.size(); ++i)
             if (s.t[i] >= holds[static_cast<std::size_t>(corrupt)].first &&
                 s.t[i] <= holds[static_cast<std::size_t>(corrupt)].second)
-                s.e[i] = zeroG + 0.8 * (s.e[i] - zeroG);
+                s.e[i] = zeroG + factor * (s.e[i] - zeroG);
     }
     const std::string path = test::scratchDir() + "/" + name + ".csv";
     std::string error;
@@ -308,10 +308,21 @@ TEST(StaticFitCli, AWrongCalibrationIsRefusedUnlessForcedAndThenMarked)
     const std::string out = dir + "/bad.json";
     r = test::runCli({"static-fit", bad, "--init-static", "5", "--model", "linear", "-o", out});
     EXPECT_EQ(r.exitCode, 3) << r.err << r.out;
-    EXPECT_TRUE(has(r.err, "refused: not a valid calibration: the gravity-norm residual RMS"))
+    EXPECT_TRUE(has(r.err, "refused: not a valid calibration: pose 5 disagrees with the others"))
         << r.err;
-    EXPECT_TRUE(has(r.err, "pose 5")) << r.err;
+    EXPECT_TRUE(has(r.err, "the gravity-norm residual RMS")) << r.err;
     EXPECT_FALSE(std::filesystem::exists(out));
+    // One pose 10 % low (or 5 % high) hides in the RMS of the 16 (under 3 % of g) but not from
+    // the others' spread.
+    for (const double factor : {0.9, 1.05}) {
+        const std::string tenth = corruptedFile(9, "tenth", factor);
+        r = test::runCli(
+            {"static-fit", tenth, "--init-static", "5", "--model", "linear", "-o", out});
+        EXPECT_EQ(r.exitCode, 3) << factor << r.err << r.out;
+        EXPECT_TRUE(has(r.err, "pose 9 disagrees with the others")) << r.err;
+        EXPECT_FALSE(has(r.err, "residual RMS")) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(out));
+    }
     r = test::runCli(
         {"static-fit", bad, "--init-static", "5", "--model", "linear", "--json", "-o", out});
     EXPECT_EQ(r.exitCode, 3) << r.err;
@@ -323,12 +334,12 @@ TEST(StaticFitCli, AWrongCalibrationIsRefusedUnlessForcedAndThenMarked)
     EXPECT_TRUE(has(r.err, "warning: NOT A VALID CALIBRATION")) << r.err;
     const std::string file = test::readText(out);
     EXPECT_EQ(file.rfind("{ \"forced\": \"NOT A VALID CALIBRATION: exported with --force although "
-                         "the gravity-norm residual RMS",
+                         "pose 5 disagrees with the others",
                          0),
               0u)
         << file.substr(0, 300);
     const CoefficientsFile c = readCoefficientsFile(QString::fromStdString(out));
-    EXPECT_TRUE(c.forced.startsWith(QStringLiteral("the gravity-norm residual RMS")))
+    EXPECT_TRUE(c.forced.startsWith(QStringLiteral("pose 5 disagrees with the others")))
         << c.forced.toStdString();
     // ...and export-c then refuses it as any forced file.
     r = test::runCli({"export-c", out});

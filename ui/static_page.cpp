@@ -577,12 +577,14 @@ void StaticPage::updateEnabled()
 bool StaticPage::fit()
 {
     const GravityNormSettings settings = fitSettings();
-    GravityNormFit f = fitGravityNorm(poseMeans(), settings);
+    const std::vector<Vec3> means = poseMeans();
+    GravityNormFit f = fitGravityNorm(means, settings);
     // Never export a wrong calibration (as static-fit): not converged, a sensitivity far from the
     // poses' own scale, or poses that disagree.
     m_notValid.clear();
     if (f.status != GravityNormFit::Status::NotDetermined)
-        for (const std::string &w : gravityNormInconsistencies(f, settings.gravity, 0.0))
+        for (const std::string &w :
+             gravityNormInconsistencies(f, settings.gravity, 0.0, "counts", {}, &means, &settings))
             m_notValid += (m_notValid.isEmpty() ? QString() : QStringLiteral("; ")) +
                           QString::fromStdString(w);
     m_forceBox->setChecked(false);

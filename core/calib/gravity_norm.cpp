@@ -621,9 +621,54 @@ std::string formatSelectionTable(const ModelSelection &selection)
     return out.str();
 }
 
+PoseOutlier outlyingPose(const std::vector<Vec3> &poseMeans, const GravityNormSettings &settings,
+                         const GravityNormFit &fit, const GravityNormLimits &limits)
+{
+    PoseOutlier worst;
+    const std::size_t n = poseMeans.size();
+    // The fit without a pose must keep enough poses beyond its parameters for its residuals to
+    // say how well the others agree.
+    const std::size_t k = static_cast<std::size_t>(parameterCount(settings.model));
+    if (fit.status == GravityNormFit::Status::NotDetermined || n < limits.minPosesForOutlierTest ||
+        n < k + 1 + limits.minSparePoses || fit.residuals.size() != n)
+        return worst;
+    // σ of one pose's residual from the others' RMS, with their degrees of freedom.
+    const double dofScale = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n - 1 - k));
+    double worstRatio = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i < fit.weights.size() && fit.weights[i] < 0.5)
+            continue; // the robust loss already set it aside
+        std::vector<Vec3> others;
+        GravityNormSettings s = settings;
+        s.poseSigma.clear();
+        for (std::size_t j = 0; j < n; ++j)
+            if (j != i) {
+                others.push_back(poseMeans[j]);
+                if (j < settings.poseSigma.size())
+                    s.poseSigma.push_back(settings.poseSigma[j]);
+            }
+        if (s.poseSigma.size() != others.size())
+            s.poseSigma.clear();
+        const GravityNormFit loo = fitGravityNorm(others, s);
+        if (!loo.ok())
+            continue;
+        const double error = calibratedNorm(loo.sensor, poseMeans[i]) - settings.gravity;
+        const double floor = limits.outlierFloorG * settings.gravity;
+        const double sigma = loo.rms * dofScale;
+        const double ratio = std::abs(error) / std::max(sigma, 1e-300);
+        if (std::abs(error) > floor && ratio > limits.outlierRatio && ratio > worstRatio) {
+            worstRatio = ratio;
+            worst = {true, i, error, sigma};
+        }
+    }
+    return worst;
+}
+
 std::vector<std::string> gravityNormInconsistencies(const GravityNormFit &fit, double gravity,
                                                     double nominalScale, const std::string &units,
-                                                    const GravityNormLimits &limits)
+                                                    const GravityNormLimits &limits,
+                                                    const std::vector<Vec3> *poseMeans,
+                                                    const GravityNormSettings *settings)
 {
     std::vector<std::string> why;
     char buf[400];
@@ -652,6 +697,21 @@ std::vector<std::string> gravityNormInconsistencies(const GravityNormFit &fit, d
         swr2 += w * fit.residuals[i] * fit.residuals[i];
     }
     const double rms = sw > 0.0 ? std::sqrt(swr2 / sw) : 0.0;
+    if (poseMeans && settings) {
+        const PoseOutlier odd = outlyingPose(*poseMeans, *settings, fit, limits);
+        if (odd.found) {
+            std::snprintf(
+                buf, sizeof buf,
+                "pose %zu disagrees with the others: fitted without it, the others "
+                "agree to %.2g m/s^2 (1 sigma) but predict its norm %+.3g m/s^2 off "
+                "(%.0f times that, limit %.0f times and %.1f %% of g); redo that pose, held "
+                "still, and check that the sensor was not touched during it",
+                odd.pose, odd.othersRms, odd.predictionError,
+                std::abs(odd.predictionError) / std::max(odd.othersRms, 1e-300),
+                limits.outlierRatio, 100.0 * limits.outlierFloorG);
+            why.emplace_back(buf);
+        }
+    }
     if (!(rms <= limits.maxRmsG * gravity)) {
         std::vector<std::size_t> order(fit.residuals.size());
         for (std::size_t i = 0; i < order.size(); ++i)

@@ -111,7 +111,33 @@ struct GravityNormLimits
 {
     double maxScaleDeviation = 0.2; ///< |T_kk·nominal/g − 1| above this: inconsistent
     double maxRmsG = 0.03;          ///< residual RMS above this × g: inconsistent
+    /// One pose that the others, fitted without it, predict worse than outlierRatio × their own
+    /// residual RMS and worse than outlierFloorG × g: inconsistent (outlyingPose; tested with at
+    /// least minPosesForOutlierTest poses).
+    double outlierRatio = 10.0;
+    double outlierFloorG = 0.005;
+    std::size_t minPosesForOutlierTest = 8;
+    /// ... and at least this many poses beyond the model's parameters in the fit without it.
+    std::size_t minSparePoses = 4;
 };
+
+/// A pose that disagrees with all the others (outlyingPose).
+struct PoseOutlier
+{
+    bool found = false;
+    std::size_t pose = 0;         ///< 0-based, in the order given
+    double predictionError = 0.0; ///< m/s²: ‖f₋ᵢ(E_i)‖ − g, f₋ᵢ fitted without pose i
+    /// m/s²: 1σ of one pose's norm from that fit's residuals, RMS·√((N−1)/(N−1−k))
+    double othersRms = 0.0;
+};
+
+/// Single-pose deletion: for every pose i the robust loss kept, refits `settings.model` on the
+/// others and compares the norm it predicts at pose i with g. One pose read wrong hides in the
+/// RMS of many good ones (a pose 10 % low among 16 leaves an RMS under 2 % of g, because the fit
+/// bends towards it), but not from the fit made without it (docs/physics.md, "Static fit
+/// consistency"). Returns the pose with the largest |error| / RMS above the limits, if any.
+PoseOutlier outlyingPose(const std::vector<Vec3> &poseMeans, const GravityNormSettings &settings,
+                         const GravityNormFit &fit, const GravityNormLimits &limits = {});
 
 /// Why `fit` (Status Ok or NotConverged) must not be exported, one sentence each; empty when it
 /// may be. Findings:
@@ -119,14 +145,19 @@ struct GravityNormLimits
 ///  - a sensitivity T_kk·nominal/g departs from 1 by more than maxScaleDeviation, nominal being
 ///    `nominalScale` (raw units per g) when > 0, else the poses' own scale
 ///    (fit.normalisation.scale, the median ‖E − c‖);
+///  - one pose disagrees with the fit of all the others (outlyingPose; when the poses are given);
 ///  - the residual RMS (weighted by the robust weights, so a pose the robust loss set aside
 ///    does not count) exceeds maxRmsG·g; the sentence names the poses (0-based, in the order
 ///    given) whose |residual| is largest, to redo first.
 /// `units`: how raw units are called in the sentences ("counts").
+/// With `poseMeans` and the `settings` the fit was made with, the single-pose deletion test of
+/// outlyingPose runs too.
 std::vector<std::string> gravityNormInconsistencies(const GravityNormFit &fit, double gravity,
                                                     double nominalScale,
                                                     const std::string &units = "counts",
-                                                    const GravityNormLimits &limits = {});
+                                                    const GravityNormLimits &limits = {},
+                                                    const std::vector<Vec3> *poseMeans = nullptr,
+                                                    const GravityNormSettings *settings = nullptr);
 
 /// Model selection over Bias, ScaleBias, Linear (Quadratic listed as refused).
 enum class SelectionCriterion { CrossValidation, Aic, Bic };
