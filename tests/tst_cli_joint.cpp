@@ -88,9 +88,9 @@ TEST(CliJoint, PosesFromAnotherRecordingDetermineAOnePlacementSession)
     EXPECT_EQ(without.exitCode, 3) << without.out << without.err;
     EXPECT_TRUE(contains(without.out, "NOT DETERMINED")) << without.out;
     EXPECT_TRUE(contains(without.err, "a prior of 0.1° assumed")) << without.err;
-    // The poses determine the model, but the consistency checks find χ²/dof in the thousands
-    // (an open problem of --poses against another recording, noted in the issue): refused
-    // unless forced.
+    // The poses determine the model, but this sensor is quadratic (0.5 % nonlinearity) and the
+    // model asked for is linear: against 107 poses known to 4 counts the misfit is χ²/dof ≈ 5e3,
+    // and the fit is refused unless forced (the linear-truth case below is accepted).
     const std::vector<std::string> args{"fit",
                                         one + "/session.json",
                                         "--joint",
@@ -110,6 +110,23 @@ TEST(CliJoint, PosesFromAnotherRecordingDetermineAOnePlacementSession)
     ASSERT_EQ(with.exitCode, 0) << with.out << with.err;
     EXPECT_TRUE(contains(with.err, "static poses found")) << with.err;
     EXPECT_GT(readJson(one + "/c.json")["fit"].toObject()["poses"].toInt(), 20);
+
+    // The same with a linear sensor: the linear model describes it, and the poses from the other
+    // recording agree with the one-placement session (χ²/dof near 1): exported.
+    const std::string oneLinear =
+        simulate("one-linear", {"--seed", "6", "--plan", "one-rail", "--noise", "4", "--operator",
+                                "plan", "--placement-error", "0.1", "--linear-truth"});
+    const std::string recLinear =
+        simulate("rec-linear", {"--seed", "6", "--noise", "4", "--operator", "plan",
+                                "--placement-error", "0.1", "--linear-truth"});
+    const CliResult linear =
+        runCli({"fit", oneLinear + "/session.json", "--joint", "--model", "linear", "--poses",
+                recLinear + "/samples.csv", "--poses-init-static", "2.5", "--json", "-o",
+                oneLinear + "/c.json"});
+    ASSERT_EQ(linear.exitCode, 0) << linear.err;
+    const QJsonObject fit = readJson(oneLinear + "/c.json")["fit"].toObject();
+    EXPECT_GT(fit["poses"].toInt(), 20);
+    EXPECT_LT(fit["chi2"].toDouble() / fit["dof"].toDouble(), 2.0) << linear.out;
 }
 
 TEST(CliJoint, NoiseModelFeedsFitJointAndStaticFit)
