@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace accelcal {
 
@@ -26,13 +27,30 @@ void putRegressor(Eigen::MatrixXd &X, Eigen::Index row0, const Regressor &x)
             X(row0 + r, 3 * j + r) = x[j];
 }
 
-/// Accumulates the integrals over motion samples with times t and regressors phi.
-template <typename TimeAt, typename PhiAt>
-void integrate(TrialObservation &o, std::size_t n, TimeAt t, PhiAt phi)
+/// Accumulates the integrals over motion samples with times t and regressors phi, and the
+/// Richardson estimate of the trapezoid's error from raw outputs raw (minus the rest mean).
+template <typename TimeAt, typename PhiAt, typename RawAt>
+void integrate(TrialObservation &o, std::size_t n, TimeAt t, PhiAt phi, RawAt raw)
 {
     if (n < 2)
         return;
     const double tEnd = t(n - 1);
+    // Trapezoid weights on every other sample (the last one always kept): twice the step, about
+    // four times the trapezoid's error. Zero on the samples skipped.
+    std::vector<double> coarse(n, 0.0);
+    if (n >= 5) {
+        std::size_t prev = 0;
+        for (std::size_t k = 0;;) {
+            const std::size_t after = k + 2 < n ? k + 2 : n - 1;
+            coarse[k] =
+                0.5 * ((k > 0 ? t(k) - t(prev) : 0.0) + (k + 1 < n ? t(after) - t(k) : 0.0));
+            if (k == n - 1)
+                break;
+            prev = k;
+            k = after;
+        }
+    }
+    Vec3 diffV = Vec3::Zero(), diffD = Vec3::Zero();
     for (std::size_t k = 0; k < n; ++k) {
         const double left = k > 0 ? t(k) - t(k - 1) : 0.0;
         const double right = k + 1 < n ? t(k + 1) - t(k) : 0.0;
@@ -46,7 +64,29 @@ void integrate(TrialObservation &o, std::size_t n, TimeAt t, PhiAt phi)
         o.sumWV2 += wV * wV;
         o.sumWD2 += wD * wD;
         o.sumWVWD += wV * wD;
+        if (n >= 5) {
+            const double dV = (wV - coarse[k]) / 3.0, dD = (tEnd - t(k)) * dV;
+            const Vec3 dr = raw(k) - o.restMeanRaw;
+            diffV += dV * dr;
+            diffD += dD * dr;
+            o.quadratureNoiseV += dV * dV;
+            o.quadratureNoiseD += dD * dD;
+        }
     }
+    o.quadratureV = diffV;
+    o.quadratureD = diffD;
+}
+
+/// The trapezoid's error as a covariance (m², or (m/s)²): q·qᵀ less what the sensor noise alone
+/// puts into q (σ² of q along its own direction), kept only when positive.
+Mat3 quadratureCovariance(const Vec3 &q, const Mat3 &noise, double noiseWeight2)
+{
+    const double q2 = q.squaredNorm();
+    if (!(q2 > 0.0))
+        return Mat3::Zero();
+    const Vec3 u = q / std::sqrt(q2);
+    const double excess = q2 - noiseWeight2 * u.dot(noise * u);
+    return excess > 0.0 ? Mat3(excess * u * u.transpose()) : Mat3::Zero();
 }
 
 } // namespace
@@ -72,7 +112,8 @@ TrialObservation observeTrial(const SampleSeries &samples, const Segmentation &s
         const std::size_t b = seg.motion.begin;
         integrate(
             o, seg.motion.size(), [&](std::size_t k) { return samples.t[b + k]; },
-            [&](std::size_t k) { return norm.phi(samples.e[b + k]); });
+            [&](std::size_t k) { return norm.phi(samples.e[b + k]); },
+            [&](std::size_t k) { return samples.e[b + k]; });
     }
     return o;
 }
@@ -109,9 +150,13 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
         putRegressor(rb.X, 6, o.D);
         rb.y.segment<3>(6) = uL;
         // e_s = n̄ + P_s δ;  e_V = m_V − τ n̄;  e_D = m_D − W_D n̄ + P_D δ − c·a_L
-        rb.C.block<3, 3>(3, 3) = sn * o.sumWV2 + o.WV * o.WV * cMean;
+        // The trapezoid's own error (Richardson estimate, in m/s and m): one draw, used as its
+        // expected square, shared by the velocity and displacement rows.
+        const Mat3 qV = quadratureCovariance(nm.jacobian * o.quadratureV, sn, o.quadratureNoiseV);
+        const Mat3 qD = quadratureCovariance(nm.jacobian * o.quadratureD, sn, o.quadratureNoiseD);
+        rb.C.block<3, 3>(3, 3) = sn * o.sumWV2 + o.WV * o.WV * cMean + qV;
         rb.C.block<3, 3>(6, 6) = sn * o.sumWD2 + o.WD * o.WD * cMean + sp2 * Pd * Pd.transpose() +
-                                 nm.caliperSigmaM * nm.caliperSigmaM * aL * aL.transpose();
+                                 nm.caliperSigmaM * nm.caliperSigmaM * aL * aL.transpose() + qD;
         rb.C.block<3, 3>(0, 3) = -o.WV * cMean;
         rb.C.block<3, 3>(0, 6) = -o.WD * cMean + sp2 * Ps * Pd.transpose();
         rb.C.block<3, 3>(3, 6) = sn * o.sumWVWD + o.WV * o.WD * cMean;
@@ -145,6 +190,10 @@ TrialObservation syntheticObservation(const Mat3 &R, bool slide, double distance
             [&](std::size_t k) {
                 const double a = prof.accel(static_cast<double>(k) / rateHz);
                 return regressor(R.transpose() * Vec3(a / gravity, 0.0, 1.0));
+            },
+            [&](std::size_t k) {
+                const double a = prof.accel(static_cast<double>(k) / rateHz);
+                return Vec3(R.transpose() * Vec3(a / gravity, 0.0, 1.0));
             });
     }
     return o;

@@ -35,6 +35,15 @@ struct TrialObservation
     /// rows only, as it is constant over the trial and cancels in the integrals of Δφ.
     Vec3 restMeanFloorRaw = Vec3::Zero();
     double distanceM = 0.0; ///< caliper reading, m
+    /// The trapezoid rule's own error in ∫ΔE and ∬ΔE (raw units·s, raw units·s²), estimated by
+    /// Richardson from the same sums on every other sample: (I_h − I_2h)/3 (docs/physics.md,
+    /// "Weights"). A slide's acceleration has kinks (the jerk steps at its start and stop) that
+    /// the samples straddle; at 100 Hz a brisk slide of 0.4 s loses up to ~1 mm to them.
+    Vec3 quadratureV = Vec3::Zero();
+    Vec3 quadratureD = Vec3::Zero();
+    /// Σ of the squared weights of those estimates (s², s⁴): the share of the sensor's noise in
+    /// them, σ²·Σ, which is not quadrature error and is taken out.
+    double quadratureNoiseV = 0.0, quadratureNoiseD = 0.0;
 };
 
 /// Builds the observation of one segmented trial.
