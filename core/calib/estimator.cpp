@@ -113,7 +113,8 @@ Vec3 FitResult::outputSigma(const Vec3 &e) const
 {
     const Regressor phi = regressor(e);
     const Vec3 u = normalization.normalise(e);
-    const double off = sphereConventionSigma * std::abs(u.squaredNorm() - 1.0);
+    const double magnitude2 = (model.apply(e) / gravity).squaredNorm();
+    const double off = sphereConventionSigma * std::abs(magnitude2 - 1.0);
     const double quad = unmodelledQuadraticSigma * regressor(u).segment<6>(3).norm();
     Vec3 out;
     for (int r = 0; r < 3; ++r) {
@@ -270,6 +271,7 @@ bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions 
 FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const FitOptions &opt)
 {
     FitResult res;
+    res.gravity = info.gravity;
     lsq::PreparedTrials prep;
     if (!lsq::prepareTrials(info, samples, opt, res, prep))
         return res;

@@ -111,7 +111,9 @@ struct FitResult
     bool fixturePrecisionAtBound = false; ///< the estimate ran into its upper limit
     double staticModelErrorMps2 = 0.0;    ///< σ of what the model cannot explain at static poses
     /// Pinned model: 1σ (m/s² per g²) of the isotropic part of S that the convention sets to 0;
-    /// the output at magnitude |u| (g) is uncertain by this × | |u|² − 1 |.
+    /// the output at magnitude |u| (g) is uncertain by this × | |u|² − 1 |, |u| the calibrated
+    /// magnitude |f(e)|/g (not the normalised raw output, which is off by the part's sensitivity
+    /// error: ±10 % on an ADXL345 moves the 1 g sphere by as much as the shell is wide).
     double sphereConventionSigma = 0.0;
     /// Linear model: 1σ (m/s² per g²) of each quadratic coefficient the model leaves out (the
     /// part's nonlinearity bound, uniform ±q: q/√3); the output at u (g) is uncertain by this ×
@@ -148,6 +150,7 @@ struct FitResult
     double noiseG = 0.0;
     double toleranceMps2 = 0.0;
     Vec3 predictedMse = Vec3::Zero(); ///< mean outputSigma² over the 0.9–1.1 g shell, (m/s²)²
+    double gravity = 9.80665;         ///< m/s², the session's local gravity
     /// The options this fit was made with, so that a file written from it can say how it was
     /// obtained and `report` can refit the session the same way (fit_coefficients.h).
     FitOptions options;

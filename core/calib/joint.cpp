@@ -479,12 +479,14 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
     c.info = &info;
     c.opt = &opt;
     FitResult base;
+    base.gravity = info.gravity;
     std::vector<Vec3> poseMeans;
     for (const RestPose &p : poses)
         poseMeans.push_back(p.meanRaw);
     if (!lsq::prepareTrials(info, samples, opt.fit, base, c.prep, poseMeans)) {
         jr.fit = base;
         jr.fit.options = opt.fit;
+        jr.fit.gravity = info.gravity;
         return jr;
     }
     for (const RestPose &p : poses) {
@@ -506,6 +508,7 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
     Solved sv = solveSetting(c, stated, base);
     jr.fit = sv.res;
     jr.fit.options = opt.fit;
+    jr.fit.gravity = info.gravity;
     jr.fit.noiseG = lsq::medianNoiseG(c.prep.obs, c.prep.norm);
     jr.fit.fixturePrecisionDeg = opt.fixturePrecisionDeg;
     jr.fit.fixturePrecisionEstimated = false;

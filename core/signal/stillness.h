@@ -18,8 +18,8 @@
 /// keeps at most the last maxReferenceS, so that slow drift is followed.
 /// Qt-free; not thread-safe (the GUI feeds it from its own thread).
 
-#include "core/signal/segment.h"
 #include "core/signal/sample_history.h"
+#include "core/signal/segment.h"
 
 namespace accelcal {
 
