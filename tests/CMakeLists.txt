@@ -13,11 +13,22 @@ else()
     message(WARNING "${ACCELCAL_XSENS_ARCHIVE} is missing: the tests reading the Xsens recording will fail")
 endif()
 
-# accelcal_test(NAME LIBS...): tests/tst_NAME.cpp, a GoogleTest executable, registered with ctest.
-# Every test runs with QT_QPA_PLATFORM=offscreen and knows where the accelcal executable is.
+include(GoogleTest)
+
+# accelcal_test(NAME [RUN_SERIAL] [FILTER PATTERN] LIBS...): tests/tst_NAME.cpp, a GoogleTest
+# executable whose cases are ctest tests of their own, named Suite.Case (run one with
+# `ctest --preset release -R '^Suite\.Case$'`). The cases are listed by running the executable
+# with --gtest_list_tests when ctest starts (DISCOVERY_MODE PRE_TEST), again only after it was
+# rebuilt, not at build time: the ASan pass builds without running every binary. Every case runs
+# with QT_QPA_PLATFORM=offscreen and knows where the accelcal executable is; its timeout is the
+# 60 s floor unless tests/timeouts.cmake gives it more (the rule is there). RUN_SERIAL: each
+# case runs alone, none beside it. FILTER: a --gtest_filter for the cases ctest lists (to leave
+# out a helper that only another case of the executable runs).
 function(accelcal_test name)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "")
     add_executable(tst_${name} tst_${name}.cpp ${ACCELCAL_TEST_SUPPORT})
-    target_link_libraries(tst_${name} PRIVATE GTest::gtest_main ${ARGN} accelcal_warnings)
+    target_link_libraries(tst_${name} PRIVATE GTest::gtest_main ${arg_UNPARSED_ARGUMENTS}
+                                              accelcal_warnings)
     target_include_directories(tst_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(tst_${name} PRIVATE
         ACCELCAL_EXE="$<TARGET_FILE:accelcal>"
@@ -25,11 +36,22 @@ function(accelcal_test name)
         ACCELCAL_TEST_DATA_DIR="${ACCELCAL_TEST_DATA_DIR}"
         ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     add_dependencies(tst_${name} accelcal)
-    add_test(NAME ${name} COMMAND tst_${name})
     # fontconfig keeps its caches for the life of the process: not our leak (tests/lsan.supp).
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT
-                         "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
-                         TIMEOUT 600)
+    # LSAN_OPTIONS is its own property: the script gtest_discover_tests generates splits a list
+    # value (ENVIRONMENT "A=1;B=2") into separate arguments, whatever the escaping.
+    set(properties
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+        ENVIRONMENT_MODIFICATION "LSAN_OPTIONS=set:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+        TIMEOUT 60)
+    if(arg_RUN_SERIAL)
+        list(APPEND properties RUN_SERIAL TRUE)
+    endif()
+    gtest_discover_tests(tst_${name}
+        DISCOVERY_MODE PRE_TEST
+        DISCOVERY_TIMEOUT 60 # the listing of an ASan binary on a loaded machine
+        TEST_LIST tst_${name}_TESTS
+        TEST_FILTER "${arg_FILTER}"
+        PROPERTIES ${properties})
 endfunction()
 
 # scripts/check-deps refuses a package list without libqt6opengl6-dev (Debian only: dpkg, apt-cache).
@@ -52,9 +74,8 @@ accelcal_test(window_stats accelcal_core)
 accelcal_test(estimator accelcal_core)
 accelcal_test(cli_fit accelcal_qtio)
 accelcal_test(stream_parser accelcal_core)
-accelcal_test(acquire accelcal_qtio)
-# Real-time pty and kill -9 timing: run alone, not beside the GUI tests competing for the cores.
-set_tests_properties(acquire PROPERTIES RUN_SERIAL TRUE)
+# Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
+accelcal_test(acquire RUN_SERIAL accelcal_qtio)
 accelcal_test(gravity accelcal_core)
 accelcal_test(static_intervals accelcal_core)
 accelcal_test(gravity_norm accelcal_core)
@@ -65,7 +86,8 @@ accelcal_test(noise_cli accelcal_qtio)
 accelcal_test(export_c accelcal_qtio)
 accelcal_test(report accelcal_report accelcal_i18n)
 accelcal_test(gui_wizard accelcal_ui Qt6::Test)
-accelcal_test(gui_session accelcal_ui Qt6::Test)
+# GuiSession.CrashChild is the process CrashThenResumeKeepsEveryCompletedTrial kills.
+accelcal_test(gui_session FILTER "-GuiSession.CrashChild" accelcal_ui Qt6::Test)
 accelcal_test(live_history accelcal_ui)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
@@ -90,3 +112,6 @@ accelcal_test(gui_persian accelcal_ui Qt6::Test)
 accelcal_test(gui_joint accelcal_ui Qt6::Test)
 accelcal_test(gui_source accelcal_ui Qt6::Test)
 accelcal_test(gui_refusal accelcal_ui Qt6::Test)
+
+# Longer timeouts for the slow cases, set when ctest reads the discovered cases (after them).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/timeouts.cmake)

@@ -1,6 +1,7 @@
 // Live acquisition (issue 3): recorder, ring, replay, and the serial source end to end over a
 // pty made in-process with openpty (no socat): zero loss at 1 kHz, unplug/replug with one
-// report and one marked gap, kill -9 of a recording process.
+// report and one marked gap, the recorder's flush policy on a clock of the test's own, kill -9
+// of a recording process.
 #include "core/acquire/pty_endpoint.h"
 #include "core/acquire/recorder.h"
 #include "core/acquire/sample_source.h"
@@ -9,10 +10,13 @@
 #include "support/cli_runner.h"
 
 #include <QCoreApplication>
+#include <QtCore/qtestsupport_core.h> // QTest::qWaitFor, qWait
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -85,6 +89,8 @@ public:
         m_k = 0;
     }
     void stop() { m_stop = true; }
+    /// After stop(): stream() sends again, the counter going on where it stopped.
+    void resume() { m_stop = false; }
     std::uint64_t periodUs() const { return static_cast<std::uint64_t>(1e6 / m_rate); }
     std::uint64_t sent() const { return m_sent; }
     double timeOf(std::uint64_t k) const { return static_cast<double>(k * periodUs()) * 1e-6; }
@@ -114,8 +120,6 @@ SerialSettings serialFor(const std::string &path, double rateHz)
     return s;
 }
 
-bool waitFor(const std::function<bool()> &condition, double seconds);
-
 /// A fake device at 200 Hz recorded through a SerialSource into `csv`: after start(), the source
 /// streams and has received the first second; replugAndStop() plugs the device in again, streams
 /// 1.5 s, waits for the reconnect and closes the recording.
@@ -136,16 +140,17 @@ struct RecordedFakeDevice
         }
         src.setRecorder(&rec);
         src.start();
-        if (!waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0))
+        if (!QTest::qWaitFor([&] { return src.state() == SourceState::Streaming; }, 10000))
             return false;
         dev.stream(1.0);
-        return waitFor([&] { return src.health().parser.samples >= 199; }, 5.0);
+        return QTest::qWaitFor([&] { return src.health().parser.samples >= 199; }, 5000);
     }
     bool replugAndStop()
     {
         dev.plug();
         dev.stream(1.5);
-        const bool reconnected = waitFor([&] { return src.health().reconnects == 1; }, 5.0);
+        const bool reconnected =
+            QTest::qWaitFor([&] { return src.health().reconnects == 1; }, 5000);
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         src.stop();
         rec.close();
@@ -158,16 +163,17 @@ struct RecordedFakeDevice
     SerialSource src;
 };
 
-bool waitFor(const std::function<bool()> &condition, double seconds)
+/// The time of the last whole sample line in the recording at `path`; -1 before the first.
+double lastRecordedTime(const std::string &path)
 {
-    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
-    while (Clock::now() < end) {
-        if (condition())
-            return true;
-        QCoreApplication::processEvents();
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return condition();
+    const std::string text = test::readText(path);
+    const std::size_t end = text.rfind('\n');
+    if (end == std::string::npos || end == 0)
+        return -1.0;
+    const std::size_t begin = text.rfind('\n', end - 1) + 1; // npos + 1 == 0
+    if (!std::isdigit(static_cast<unsigned char>(text[begin])))
+        return -1.0; // the header
+    return std::stod(text.substr(begin, end - begin));
 }
 
 /// Every consecutive pair 1 period apart, except at the listed number of gaps.
@@ -232,19 +238,87 @@ TEST(Recorder, WritesReadableCsvWithGapMarkers)
     EXPECT_EQ(rec.samplesWritten(), 4u);
 }
 
-TEST(Recorder, FlushesWithinTheIntervalWithoutBeingAsked)
+TEST(Recorder, FlushesOnceTheIntervalHasPassedAndNotBefore)
 {
+    // The policy of recorder.h on a clock of the test's own (no waiting, no load dependence):
+    // buffered lines reach the file at the first append() or flushIfDue() once the interval
+    // (0.25 s by default) has passed since the last write, and not before.
+    using std::chrono::milliseconds;
     const std::string path = test::scratchDir() + "/rec.csv";
+    std::chrono::steady_clock::time_point now{};
     Recorder rec;
+    rec.setClock([&] { return now; });
     std::string error;
     ASSERT_TRUE(rec.open(path, error)) << error;
-    rec.setFlushInterval(0.05);
-    Sample s;
-    rec.append(&s, 1);
-    std::this_thread::sleep_for(std::chrono::milliseconds(80));
+    std::string expected = "t,ex,ey,ez\n";
+    EXPECT_EQ(test::readText(path), expected); // the header is written at once
+    std::vector<Sample> s(7);
+    std::vector<std::string> line(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s[i].t = 0.01 * static_cast<double>(i);
+        s[i].e = Vec3(static_cast<double>(i), -1.0, 16384.0);
+        line[i] = formatSampleLine(s[i].t, s[i].e) + "\n";
+    }
+    rec.append(&s[0], 1);
+    now += milliseconds(249);
+    rec.append(&s[1], 1);
     rec.flushIfDue();
-    // The process could die now: the kernel has the line.
-    EXPECT_EQ(test::readText(path), "t,ex,ey,ez\n0,0,0,0\n");
+    EXPECT_EQ(test::readText(path), expected) << "written before the interval had passed";
+    now += milliseconds(1); // 0.25 s after the header: due, and the process could die now
+    rec.flushIfDue();
+    expected += line[0] + line[1];
+    EXPECT_EQ(test::readText(path), expected);
+    // The interval starts again at each write; an append that finds it passed writes too.
+    now += milliseconds(200);
+    rec.append(&s[2], 1);
+    EXPECT_EQ(test::readText(path), expected);
+    now += milliseconds(50);
+    rec.append(&s[3], 1);
+    expected += line[2] + line[3];
+    EXPECT_EQ(test::readText(path), expected);
+    // The interval is clamped to [0, 0.5] s.
+    rec.setFlushInterval(2.0);
+    now += milliseconds(499);
+    rec.append(&s[4], 1);
+    rec.flushIfDue();
+    EXPECT_EQ(test::readText(path), expected) << "an interval over 0.5 s was not clamped";
+    now += milliseconds(1);
+    rec.flushIfDue();
+    expected += line[4];
+    EXPECT_EQ(test::readText(path), expected);
+    rec.setFlushInterval(-1.0); // 0: every append is written
+    rec.append(&s[5], 1);
+    expected += line[5];
+    EXPECT_EQ(test::readText(path), expected);
+    rec.setFlushInterval(0.05);
+    now += milliseconds(50);
+    rec.append(&s[6], 1);
+    expected += line[6];
+    EXPECT_EQ(test::readText(path), expected);
+    EXPECT_EQ(rec.samplesWritten(), s.size());
+}
+
+TEST(Recorder, WritesAFullBufferWithoutWaitingForTheInterval)
+{
+    // However fast the samples come, no more than kFlushBytes wait for the interval: the clock
+    // stands still here, and the buffer reaches the file when it holds kFlushBytes.
+    const std::string path = test::scratchDir() + "/rec.csv";
+    Recorder rec;
+    rec.setClock([] { return std::chrono::steady_clock::time_point{}; });
+    std::string error;
+    ASSERT_TRUE(rec.open(path, error)) << error;
+    const std::string header = "t,ex,ey,ez\n";
+    std::string pending;
+    Sample x;
+    for (int i = 0; pending.size() < Recorder::kFlushBytes; ++i) {
+        ASSERT_EQ(std::filesystem::file_size(path), header.size())
+            << "written after " << i << " lines, " << pending.size() << " bytes";
+        x.t = 0.001 * i;
+        x.e = Vec3(i % 1000, -(i % 7), 16384);
+        pending += formatSampleLine(x.t, x.e) + "\n";
+        rec.append(&x, 1);
+    }
+    EXPECT_EQ(test::readText(path), header + pending);
 }
 
 TEST(Recorder, UnwritablePathIsReportedWithThePath)
@@ -267,7 +341,7 @@ TEST(ReplaySource, DeliversEverySampleAndKeepsGaps)
     settings.speed = 0.0;
     ReplaySource src(settings);
     src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Finished; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Finished; }, 10000));
     std::vector<Sample> out;
     src.pull(out);
     src.stop();
@@ -289,7 +363,7 @@ TEST(ReplaySource, BadFileFailsWithTheReadersMessage)
     QObject::connect(&src, &SampleSource::faultReported, &src,
                      [&](const QString &m) { fault = m; });
     src.start();
-    ASSERT_TRUE(waitFor([&] { return !fault.isEmpty(); }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !fault.isEmpty(); }, 10000));
     EXPECT_EQ(src.state(), SourceState::Failed);
     EXPECT_TRUE(fault.contains(QStringLiteral("missing.csv: cannot open"))) << fault.toStdString();
     src.stop();
@@ -310,8 +384,8 @@ TEST(SerialSource, OpenFailuresSayWhatToDo)
         message = m;
     });
     src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Failed; }, 10.0));
-    waitFor([&] { return faults > 0; }, 2.0);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Failed; }, 10000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return faults > 0; }, 2000));
     src.stop();
     EXPECT_EQ(faults, 1);
     EXPECT_TRUE(message.contains(QStringLiteral("no such device"))) << message.toStdString();
@@ -331,7 +405,7 @@ TEST(SerialSource, PermissionDeniedMentionsDialout)
     QObject::connect(&src, &SampleSource::faultReported, &src,
                      [&](const QString &m) { message = m; });
     src.start();
-    ASSERT_TRUE(waitFor([&] { return !message.isEmpty(); }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !message.isEmpty(); }, 10000));
     src.stop();
     EXPECT_TRUE(message.contains(QStringLiteral("dialout"))) << message.toStdString();
 }
@@ -348,7 +422,7 @@ TEST(SerialSource, PtyEndToEndExactCounterLosesNothing)
     SerialSource src(serialFor(link, 1000.0));
     src.setRecorder(&rec);
     src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Streaming; }, 10000));
     std::vector<Sample> live;
     std::atomic<bool> done{false};
     std::thread device([&] {
@@ -356,11 +430,11 @@ TEST(SerialSource, PtyEndToEndExactCounterLosesNothing)
         done = true;
     });
     while (!done) {
-        waitFor([] { return false; }, 1.0 / 30); // the GUI's pull rate
+        QTest::qWait(33); // the GUI's pull rate
         src.pull(live);
     }
     device.join();
-    waitFor([&] { return src.health().parser.samples >= 2999; }, 5.0);
+    EXPECT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples >= 2999; }, 5000));
     src.stop();
     src.pull(live);
     rec.close();
@@ -391,7 +465,7 @@ TEST(SerialSource, UnplugReplugReportsOnceReconnectsAndMarksOneGap)
         Qt::DirectConnection);
     ASSERT_TRUE(d.start());
     d.dev.unplug();
-    ASSERT_TRUE(waitFor([&] { return d.src.state() == SourceState::Reconnecting; }, 5.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return d.src.state() == SourceState::Reconnecting; }, 5000));
     d.dev.skip(2.0);
     ASSERT_TRUE(d.replugAndStop());
     const SourceHealth h = d.src.health();
@@ -432,8 +506,13 @@ TEST(SerialSource, ADeviceRestartedDuringAnOutageKeepsTheOutagesLengthOnTheTimeA
     expectContiguous(std::vector<double>(t.begin() + static_cast<long>(after), t.end()), 0.005, 0);
 }
 
-TEST(RecordVerb, KillNineLosesAtMostHalfASecondAndLeavesAReadableFile)
+TEST(RecordVerb, KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile)
 {
+    // What a kill -9 may lose is what the recorder had not written yet: at most one flush
+    // interval's lines (checked above on a clock of the test's own; how many samples that is
+    // here would depend on the machine's load). This checks the process: `record` writes
+    // without being asked (no trial completes, nothing is closed), and a kill keeps all it
+    // wrote, in a file that reads back whole.
     ensureApp();
     const std::string link = test::scratchDir() + "/dev-kill";
     const std::string csv = test::scratchDir() + "/killed.csv";
@@ -448,28 +527,42 @@ TEST(RecordVerb, KillNineLosesAtMostHalfASecondAndLeavesAReadableFile)
         ::_exit(127);
     }
     std::thread device([&] { dev.stream(30.0); });
-    // Let it record for a while (however slow the start under sanitizers), then pull the plug
-    // on the process, not the port.
-    bool recording = waitFor(
+    // Let it record for a while (however slow the start under sanitizers), then pause the
+    // device: all it sent must reach the file with the recorder asked nothing, and with less
+    // than kFlushBytes in the whole file the size rule cannot be what wrote it.
+    const bool recording = QTest::qWaitFor(
         [&] {
             const std::string text = test::readText(csv);
             return std::count(text.begin(), text.end(), '\n') > 1500;
         },
-        20.0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(333));
-    const std::uint64_t sentAtKill = dev.sent();
+        20000);
+    dev.stop();
+    device.join();
+    const double lastSent = dev.timeOf(dev.sent() - 1);
+    const bool written =
+        QTest::qWaitFor([&] { return lastRecordedTime(csv) >= lastSent - 1e-7; }, 20000);
+    std::error_code noFile;
+    const std::uintmax_t bytesWritten = std::filesystem::file_size(csv, noFile);
+    // Streaming again, the process is killed while it records.
+    dev.resume();
+    device = std::thread([&] { dev.stream(30.0); });
+    const bool again =
+        QTest::qWaitFor([&] { return lastRecordedTime(csv) > lastSent + 0.2; }, 20000);
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     dev.stop();
     device.join();
     ASSERT_TRUE(recording) << "the recorder never wrote 1500 lines";
-    EXPECT_TRUE(WIFSIGNALED(status));
+    ASSERT_TRUE(written) << "the samples sent until t = " << lastSent
+                         << " s never reached the file; its last is " << lastRecordedTime(csv);
+    EXPECT_LT(bytesWritten, Recorder::kFlushBytes) << noFile.message();
+    EXPECT_TRUE(again) << "nothing recorded after the pause";
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
     const CsvReadResult file = readSamplesCsv(csv); // readable: throws on anything malformed
-    ASSERT_GT(file.samples.size(), 1000u);
-    expectContiguous(file.samples.t, 0.001, 0);
-    const double lost = dev.timeOf(sentAtKill - 1) - file.samples.t.back();
-    EXPECT_LE(lost, 0.5) << "last sample sent at " << dev.timeOf(sentAtKill - 1);
+    ASSERT_GT(file.samples.size(), 1500u);
+    expectContiguous(file.samples.t, 0.001, 0); // across the pause too: the counter went on
+    EXPECT_GE(file.samples.t.back(), lastSent + 0.2 - 1e-7) << "the kill lost what was written";
 }
 
 TEST(RecordVerb, UsageAndMissingPortErrors)
@@ -594,13 +687,13 @@ TEST(SimDeviceVerb, OneKilohertzTenSecondsIntoSerialSourceLosesNothing)
     const std::string link = test::scratchDir() + "/sim-e2e";
     const pid_t pid = spawnCli({"sim-device", "--rate", "1000", "--link", link, "--seconds", "25"},
                                test::scratchDir() + "/sim.out");
-    ASSERT_TRUE(waitFor([&] { return linkExists(link); }, 20.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return linkExists(link); }, 20000));
     SerialSource src(serialFor(link, 1000.0));
     src.start();
     std::vector<Sample> live;
     const auto end = Clock::now() + std::chrono::seconds(10);
     while (Clock::now() < end) {
-        waitFor([] { return false; }, 1.0 / 30);
+        QTest::qWait(33);
         src.pull(live);
     }
     src.stop();
@@ -629,7 +722,7 @@ TEST(SimDeviceVerb, UnplugCommandGivesOneReportAReconnectAndOneMarkedGap)
     const std::string csv = test::scratchDir() + "/unplug.csv";
     const pid_t pid =
         spawnCli({"sim-device", "--rate", "200", "--link", link, "--seconds", "30"}, out);
-    ASSERT_TRUE(waitFor([&] { return linkExists(link); }, 20.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return linkExists(link); }, 20000));
     Recorder rec;
     std::string error;
     ASSERT_TRUE(rec.open(csv, error)) << error;
@@ -640,12 +733,12 @@ TEST(SimDeviceVerb, UnplugCommandGivesOneReportAReconnectAndOneMarkedGap)
         &src, &SampleSource::faultReported, &src, [&](const QString &) { ++faults; },
         Qt::DirectConnection);
     src.start();
-    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples > 100; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples > 100; }, 10000));
     src.sendToDevice("slide 100 0.5\nunplug 2\n");
-    ASSERT_TRUE(waitFor([&] { return src.health().faults == 1; }, 10.0));
-    ASSERT_TRUE(waitFor([&] { return src.health().reconnects == 1; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.health().faults == 1; }, 10000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.health().reconnects == 1; }, 10000));
     const std::uint64_t after = src.health().parser.samples;
-    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples > after + 100; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples > after + 100; }, 10000));
     src.stop();
     rec.close();
     ::kill(pid, SIGTERM);
@@ -696,7 +789,7 @@ TEST(RecordVerb, WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample)
     const std::string link = test::scratchDir() + "/sim-defaults";
     const std::string csv = test::scratchDir() + "/defaults.csv";
     SimDeviceProcess device(link);
-    ASSERT_TRUE(waitFor([&] { return linkExists(link); }, 20.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return linkExists(link); }, 20000));
     const auto r = test::runCli({"record", "--port", link, "--seconds", "4", "-o", csv});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("device clock: microseconds (detected"), std::string::npos) << r.out;
@@ -717,7 +810,7 @@ TEST(RecordVerb, KeepingFewerThanHalfTheSamplesFailsWithTheReasonAndTheFix)
     const std::string link = test::scratchDir() + "/sim-seconds";
     const std::string csv = test::scratchDir() + "/seconds.csv";
     SimDeviceProcess device(link);
-    ASSERT_TRUE(waitFor([&] { return linkExists(link); }, 20.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return linkExists(link); }, 20000));
     const auto r = test::runCli(
         {"record", "--port", link, "--time-unit", "s", "--seconds", "3", "--quiet", "-o", csv});
     EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
@@ -767,12 +860,12 @@ TEST(SerialSource, InputWaitingInThePortAtOpenIsDiscarded)
     ASSERT_EQ(pty.write(old.data(), old.size()), old.size());
     SerialSource src(serialFor(link, 1000.0));
     src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Streaming; }, 10000));
     std::string fresh;
     for (int k = 0; k < 200; ++k)
         fresh += std::to_string(5'000'000 + k * 1000) + ",4,5,6\n";
     ASSERT_EQ(pty.write(fresh.data(), fresh.size()), fresh.size());
-    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples >= 199; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples >= 199; }, 10000));
     src.stop();
     std::vector<Sample> live;
     src.pull(live);
@@ -794,9 +887,9 @@ TEST(SerialSource, DetectedTimeUnitLosesNoSample)
     s.detectTimeUnit = true;
     SerialSource src(s);
     src.start();
-    ASSERT_TRUE(waitFor([&] { return src.state() == SourceState::Streaming; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Streaming; }, 10000));
     dev.stream(2.0);
-    ASSERT_TRUE(waitFor([&] { return src.health().parser.samples >= 999; }, 10.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples >= 999; }, 10000));
     src.stop();
     const SourceHealth h = src.health();
     EXPECT_TRUE(h.timeUnitDetected);

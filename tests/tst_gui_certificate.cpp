@@ -33,7 +33,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-using accelcal::guitest::waitFor;
 
 namespace {
 
@@ -207,7 +206,8 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     DialogSeen shown;
     cancelDialog(shown);
     QTest::mouseClick(page->certificateButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitFor([&] { return shown.opened && !page->certificateRunning(); }, 30000));
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return shown.opened && !page->certificateRunning(); }, 30000));
     EXPECT_EQ(shown.folder, session);
     EXPECT_EQ(QFileInfo(shown.suggested).fileName(), QStringLiteral("certificate.pdf"));
     EXPECT_FALSE(QFile::exists(session + QStringLiteral("/certificate.pdf")));
@@ -218,7 +218,7 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     DialogSeen seen;
     chooseFile(pdf, seen);
     QTest::mouseClick(page->certificateButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitFor([&] { return seen.opened && !page->certificateRunning(); }, 30000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return seen.opened && !page->certificateRunning(); }, 30000));
     EXPECT_EQ(seen.folder, session);
     EXPECT_EQ(QFileInfo(seen.suggested).fileName(), QStringLiteral("certificate.pdf"));
     ASSERT_TRUE(QFile::exists(coefficients));
@@ -248,7 +248,8 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
         DialogSeen again;
         chooseFile(denied, again);
         QTest::mouseClick(page->certificateButton(), Qt::LeftButton);
-        ASSERT_TRUE(waitFor([&] { return again.opened && !page->certificateRunning(); }, 30000));
+        ASSERT_TRUE(
+            QTest::qWaitFor([&] { return again.opened && !page->certificateRunning(); }, 30000));
         const QString status = page->status()->text();
         EXPECT_TRUE(status.startsWith(QStringLiteral("The certificate could not be written: ") +
                                       denied + QStringLiteral(": ")))
@@ -261,7 +262,7 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     // After Finish, File → Calibration certificate certifies the session just exported (and
     // refuses it in words, writing nothing, when it was exported anyway).
     QTest::keyClick(rig.wiz, Qt::Key_Return);
-    ASSERT_TRUE(waitFor([&] { return rig.w.wizard() == nullptr; }, 5000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.w.wizard() == nullptr; }, 5000));
     const QString later = session + QStringLiteral("/later.pdf");
     DialogSeen fromMenu;
     chooseFile(later, fromMenu);
@@ -270,11 +271,11 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     if (!valid)
         readMessageBox(box);
     rig.w.certificateAction()->trigger();
-    ASSERT_TRUE(
-        waitFor([&] { return fromMenu.opened && rig.w.certificateAction()->isEnabled(); }, 30000));
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return fromMenu.opened && rig.w.certificateAction()->isEnabled(); }, 30000));
     EXPECT_EQ(fromMenu.folder, session);
     if (!valid) {
-        ASSERT_TRUE(waitFor([&] { return !box.isEmpty(); }, 10000));
+        ASSERT_TRUE(QTest::qWaitFor([&] { return !box.isEmpty(); }, 10000));
         EXPECT_TRUE(box.contains(QStringLiteral("refused: not a valid calibration: "
                                                 "coefficients.json was exported with --force")))
             << box.toStdString();
@@ -344,7 +345,8 @@ TEST(GuiCertificate, MenuCertifiesTheTablePageWithItsNetwork)
     DialogSeen seen;
     chooseFile(pdf, seen);
     w.certificateAction()->trigger();
-    ASSERT_TRUE(waitFor([&] { return w.certificateAction()->isEnabled() && seen.opened; }, 60000));
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return w.certificateAction()->isEnabled() && seen.opened; }, 60000));
     EXPECT_EQ(seen.folder, QDir(QString::fromStdString(d)).absolutePath());
     ASSERT_TRUE(QFile::exists(pdf)) << w.statusBar()->currentMessage().toStdString();
     EXPECT_EQ(w.statusBar()->currentMessage(),

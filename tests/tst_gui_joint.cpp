@@ -48,7 +48,7 @@ TEST(GuiJoint, JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior)
     QTest::keyClicks(page->priorSpin(), QLocale().toString(0.2, 'f', 2));
     ASSERT_DOUBLE_EQ(page->priorSpin()->value(), 0.2);
     QTest::mouseClick(page->refitButton(), Qt::LeftButton);
-    ASSERT_TRUE(guitest::waitFor(
+    ASSERT_TRUE(QTest::qWaitFor(
         [&] { return !page->isRunning() && wiz->context().fit.has_value(); }, 60000));
     ASSERT_TRUE(wiz->context().joint.has_value());
     const JointResult &joint = *wiz->context().joint;

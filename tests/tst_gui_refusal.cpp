@@ -36,7 +36,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-using accelcal::guitest::waitFor;
 
 // libfontconfig keeps one cache allocation for the life of the process (text in grab()).
 extern "C" const char *__lsan_default_suppressions();
@@ -96,7 +95,7 @@ TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenT
     w.connectionPanel()->setSimulatorSpeed(20.0);
     w.show();
     ASSERT_TRUE(w.connectSource());
-    ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 100; }, 10000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return w.acquisition()->history().size() > 100; }, 10000));
     CalibrationWizard *wiz = w.offerResume([](const QString &) { return true; });
     ASSERT_NE(wiz, nullptr);
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Trials);
@@ -105,8 +104,8 @@ TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenT
     // The fit page: determined, but not a valid calibration; why and what to redo, in red.
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
-    ASSERT_TRUE(
-        waitFor([&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; }, 120000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; },
+                                120000));
     const FitResult &f = *wiz->context().fit;
     ASSERT_TRUE(f.determined) << f.refusal;
     ASSERT_FALSE(f.exportable());
@@ -173,7 +172,7 @@ TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenT
     EXPECT_EQ(readCoefficientsFile(coefficients).forced,
               QString::fromStdString(f.whyNotExportable()));
     ASSERT_TRUE(page->writeCertificate());
-    ASSERT_TRUE(waitFor([&] { return !page->certificateRunning(); }, 60000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !page->certificateRunning(); }, 60000));
     ASSERT_TRUE(QFile::exists(pdf)) << page->status()->text().toStdString();
     const QString text = test::pdfText(pdf.toStdString()).trimmed();
     EXPECT_TRUE(text.startsWith(QStringLiteral("NOT A VALID CALIBRATION: exported with --force")))
@@ -186,7 +185,7 @@ TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenT
     request.coefficients = coefficients;
     request.output = QString::fromStdString(dir + "/menu.pdf");
     ASSERT_TRUE(runner.start(request));
-    ASSERT_TRUE(waitFor([&] { return !runner.isRunning(); }, 60000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !runner.isRunning(); }, 60000));
     EXPECT_FALSE(runner.ok());
     EXPECT_TRUE(runner.error().contains(QStringLiteral(
         "refused: not a valid calibration: coefficients.json was exported with --force")))

@@ -35,7 +35,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-using accelcal::guitest::waitFor;
 
 namespace {
 
@@ -52,7 +51,8 @@ struct Rig
         w.connectionPanel()->setSimulatorSpeed(kSpeed);
         w.show();
         EXPECT_TRUE(w.connectSource());
-        EXPECT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 100; }, 10000));
+        EXPECT_TRUE(
+            QTest::qWaitFor([&] { return w.acquisition()->history().size() > 100; }, 10000));
         if (!startSession)
             return;
         wiz = w.openWizard();
@@ -72,7 +72,7 @@ struct Rig
         if (tp->step() != TrialPage::Step::Ready)
             return false;
         tp->startButton()->click();
-        return waitFor([&] { return tp->step() == TrialPage::Step::Caliper; }, 20000);
+        return QTest::qWaitFor([&] { return tp->step() == TrialPage::Step::Caliper; }, 20000);
     }
     double simCaliper() const { return w.acquisition()->simulator()->lastCaliperMm(); }
     void type(double mm)
@@ -91,7 +91,8 @@ struct Rig
             return false;
         }
         type(simCaliper());
-        return waitFor([&] { return wiz->context().store.info().trials.size() > before; }, 5000);
+        return QTest::qWaitFor([&] { return wiz->context().store.info().trials.size() > before; },
+                               5000);
     }
     SessionInfo manifest() const { return readSessionFile(wiz->context().store.manifestPath()); }
 
@@ -178,8 +179,8 @@ TEST(GuiSession, RedoReplacesATrialAndDeleteRemovesIt)
     EXPECT_EQ(rig.tp->current()->id, "r01");
     ASSERT_TRUE(rig.toCaliper());
     rig.type(rig.simCaliper());
-    ASSERT_TRUE(
-        waitFor([&] { return rig.manifest().trials[0].tBegin > before.trials[1].tEnd; }, 5000));
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return rig.manifest().trials[0].tBegin > before.trials[1].tEnd; }, 5000));
     SessionInfo after = rig.manifest();
     ASSERT_EQ(after.trials.size(), 2u);
     EXPECT_EQ(after.trials[1].tBegin, before.trials[1].tBegin); // r02 untouched
@@ -208,7 +209,7 @@ TEST(GuiSession, CancelMidTrialClosesAtOnceAndLeavesAResumableSession)
     EXPECT_TRUE(SessionStore::isUnfinished(dir + QStringLiteral("/session")));
     EXPECT_EQ(rig.settings.value(QStringLiteral("session/open")).toString(),
               QDir(dir + QStringLiteral("/session")).absolutePath());
-    EXPECT_TRUE(waitFor([&] { return rig.w.wizard() == nullptr; }, 2000));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.w.wizard() == nullptr; }, 2000));
     EXPECT_EQ(readSessionFile(dir + QStringLiteral("/session/session.json")).trials.size(), 1u);
 }
 
@@ -218,17 +219,17 @@ TEST(GuiSession, UnplugDuringATrialShowsTheBannerReconnectsAndRedoesOnlyThatTria
     ASSERT_TRUE(rig.doTrial());
     const Trial first = rig.manifest().trials.at(0);
     rig.tp->startButton()->click();
-    ASSERT_TRUE(waitFor([&] { return rig.tp->step() == TrialPage::Step::SlideNow; }, 20000))
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.tp->step() == TrialPage::Step::SlideNow; }, 20000))
         << static_cast<int>(rig.tp->step()) << ": " << rig.tp->message()->text().toStdString();
     // 20 s of device time (1 s here): long enough that the banner is seen before the reconnect
     // on a loaded machine.
     rig.w.acquisition()->simulator()->unplug(20.0);
-    ASSERT_TRUE(waitFor([&] { return rig.w.banner()->isVisible(); }, 5000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.w.banner()->isVisible(); }, 5000));
     EXPECT_TRUE(rig.w.banner()->text().contains(QStringLiteral("reconnecting")));
     EXPECT_TRUE(rig.tp->faultLabel()->isVisible());
-    ASSERT_TRUE(waitFor([&] { return rig.tp->step() == TrialPage::Step::Ready; }, 5000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.tp->step() == TrialPage::Step::Ready; }, 5000));
     EXPECT_EQ(rig.tp->current()->id, "r02"); // to be redone
-    ASSERT_TRUE(waitFor(
+    ASSERT_TRUE(QTest::qWaitFor(
         [&] { return rig.w.banner()->text().contains(QStringLiteral("Reconnected")); }, 10000));
     ASSERT_TRUE(rig.doTrial());
     const SessionInfo s = rig.manifest();
@@ -253,11 +254,12 @@ TEST(GuiSession, CrashChild)
     rig.tp->startButton()->click(); // mid-trial when killed
     std::printf("READY\n");
     std::fflush(stdout);
-    waitFor([] { return false; }, 60000);
+    QTest::qWait(60000); // until killed
 }
 
 TEST(GuiSession, CrashThenResumeKeepsEveryCompletedTrial)
 {
+    guitest::guiApp(); // applicationFilePath() and the event loop, whichever case runs first
     const QString dir = QString::fromStdString(test::scratchDir());
     QProcess child;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -267,7 +269,7 @@ TEST(GuiSession, CrashThenResumeKeepsEveryCompletedTrial)
     child.start(QCoreApplication::applicationFilePath(),
                 {QStringLiteral("--gtest_filter=GuiSession.CrashChild")});
     ASSERT_TRUE(child.waitForStarted());
-    ASSERT_TRUE(waitFor(
+    ASSERT_TRUE(QTest::qWaitFor(
         [&] {
             child.waitForReadyRead(10);
             return child.readAllStandardOutput().contains("READY") ||

@@ -22,7 +22,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-using accelcal::guitest::waitFor;
 
 namespace {
 
@@ -98,7 +97,7 @@ TEST_F(GuiSource, FirstStartWithALegacyTtyS0StreamsTheSimulator)
         << listed(*w.connectionPanel()).join(',').toStdString();
     // What guiMain does on start: connect the source the panel describes.
     ASSERT_TRUE(w.connectSource());
-    EXPECT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 50; }, 10000))
+    EXPECT_TRUE(QTest::qWaitFor([&] { return w.acquisition()->history().size() > 50; }, 10000))
         << "the simulator did not stream: " << w.acquisition()->history().size() << " samples";
     EXPECT_EQ(w.acquisition()->source()->state(), acquire::SourceState::Streaming);
     w.disconnectSource();
@@ -229,7 +228,7 @@ TEST_F(GuiSource, TheSimulatorIsAnMpu6050ByDefaultAndThePanelChoosesThePartAndTh
     EXPECT_EQ(sim->settings().op, sim::OperatorKind::Gentle);
     // The stream itself has the datasheet's noise (4 mg rms at 100 Hz: 65.5 counts), measured
     // here from the samples at rest, not taken from the settings.
-    ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 400; }, 20000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return w.acquisition()->history().size() > 400; }, 20000));
     const SampleHistory &h = w.acquisition()->history();
     const RangeStats x = h.channel(0).stats(h.size() - 300, h.size());
     EXPECT_NEAR(x.sigma, 65.5, 0.15 * 65.5);

@@ -31,10 +31,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 using namespace accelcal;
 using namespace accelcal::ui;
-using accelcal::guitest::waitFor;
 
 namespace fs = std::filesystem;
 
@@ -48,11 +49,12 @@ extern "C" const char *__lsan_default_suppressions()
 
 namespace {
 
+/// The campaign every case reads, simulated once per process in the scratch folder of the case
+/// that first asks (ctest runs each case in its own process, two of them at a time).
 const std::string &campaign()
 {
     static const std::string dir = [] {
-        const std::string d = std::string(ACCELCAL_TEST_TMP) + "/gui_table_campaign";
-        fs::remove_all(d);
+        const std::string d = test::scratchDir() + "/shared-campaign";
         const test::CliResult r = test::runCli({"simulate", "--out", d, "--seed", "5", "--table"});
         EXPECT_EQ(r.exitCode, 0) << r.err;
         const test::CliResult f =
@@ -71,6 +73,16 @@ QString session()
 QString slide()
 {
     return QString::fromStdString(campaign() + "/slide.json");
+}
+
+/// Threads of this process (Linux): the kernel's count, so a joined thread is gone from it.
+int threadCount()
+{
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("Threads:", 0) == 0)
+            return std::stoi(line.substr(8));
+    return -1;
 }
 
 void expectSameMetrics(const ComparisonMetrics &a, const ComparisonMetrics &b)
@@ -143,13 +155,15 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     EXPECT_EQ(page.regularizationSpin()->value(), nn::TrainOptions{}.regularization);
     setSmallNetwork(page, QStringLiteral("lm"), 25);
     QSignalSpy finished(&page, &TablePage::trainingFinished);
+    // The click starts the training and returns (QTest delivers it without running the event
+    // loop): however soon the worker ends, the page learns it only from the event loop, so
+    // until then it shows a training in progress.
     QTest::mouseClick(page.trainButton(), Qt::LeftButton);
-    EXPECT_TRUE(page.isTraining() || finished.count() == 1);
-    if (page.isTraining()) {
-        EXPECT_FALSE(page.trainButton()->isEnabled());
-        EXPECT_TRUE(page.cancelButton()->isEnabled());
-    }
-    ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 120000));
+    EXPECT_EQ(finished.count(), 0);
+    EXPECT_FALSE(page.trainButton()->isEnabled());
+    EXPECT_TRUE(page.cancelButton()->isEnabled());
+    EXPECT_FALSE(page.hiddenEdit()->isEnabled());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return finished.count() == 1; }, 120000));
     EXPECT_FALSE(page.cancelButton()->isEnabled());
     EXPECT_TRUE(page.trainButton()->isEnabled());
     ASSERT_TRUE(page.network().has_value());
@@ -235,14 +249,14 @@ TEST(GuiTable, CancelStopsALongTrainingAndKeepsTheBestWeights)
     setSmallNetwork(page, QStringLiteral("gdm"), 10000000);
     QSignalSpy finished(&page, &TablePage::trainingFinished);
     ASSERT_TRUE(page.startTraining()) << page.message().toStdString();
-    ASSERT_TRUE(waitFor([&] { return page.lossHistory().size() > 20; }, 60000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return page.lossHistory().size() > 20; }, 60000));
     EXPECT_TRUE(page.isTraining());
     page.resize(1250, 820);
     page.show();
     QTest::qWait(300); // the loss chart is redrawn every 200 ms while training
     guitest::screenshot(&page, QStringLiteral("table_training"));
     QTest::mouseClick(page.cancelButton(), Qt::LeftButton);
-    ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }, 60000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return finished.count() == 1; }, 60000));
     ASSERT_TRUE(page.lastTraining().has_value());
     EXPECT_EQ(page.lastTraining()->reason, nn::StopReason::Cancelled);
     EXPECT_LT(page.lastTraining()->epochs, 10000000);
@@ -259,10 +273,18 @@ TEST(GuiTable, DestroyingThePageWhileTrainingCancelsAndWaits)
     auto page = std::make_unique<TablePage>();
     ASSERT_TRUE(page->load(session()));
     setSmallNetwork(*page, QStringLiteral("gdm"), 10000000);
+    const int threadsBefore = threadCount();
     ASSERT_TRUE(page->startTraining());
-    ASSERT_TRUE(waitFor([&] { return page->lossHistory().size() > 2; }, 60000));
-    page.reset(); // must return (cancel + join), without touching a deleted page
-    QTest::qWait(20);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return page->lossHistory().size() > 2; }, 60000));
+    ASSERT_GT(threadCount(), threadsBefore); // the training's worker
+    // 10 million epochs: the destructor returns only if it cancels them, and it must wait for
+    // the worker (which posts to the page's runner after every epoch) before the page is gone.
+    page.reset();
+    // A finished QThread is detached: the kernel may list it a moment longer. Meanwhile the
+    // event loop meets the reports still queued for the deleted page: they must be dropped
+    // (ASan would report a use after free).
+    EXPECT_TRUE(QTest::qWaitFor([&] { return threadCount() <= threadsBefore; }, 10000))
+        << threadCount() << " threads, " << threadsBefore << " before the training";
 }
 
 TEST(GuiTable, BadFilesGiveAMessageAndKeepTheLoadedData)

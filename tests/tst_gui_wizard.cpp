@@ -36,7 +36,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-using accelcal::guitest::waitFor;
 
 namespace {
 
@@ -76,7 +75,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     w.connectionPanel()->setKind(ConnectionPanel::Kind::Serial);
     w.connectionPanel()->setSerialPort(QString::fromStdString(dev.path()));
     ASSERT_TRUE(w.connectSource());
-    ASSERT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 300; }, 20000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return w.acquisition()->history().size() > 300; }, 20000));
     QTest::qWait(1200); // a full second of rates in the status bar
     guitest::screenshot(&w, QStringLiteral("main_window"));
 
@@ -111,7 +110,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         // The technician mounts the fixture, then presses Start: wait until the new pose is in
         // the data the application has seen.
         dev.pose(tp->current()->placement.R);
-        ASSERT_TRUE(waitFor(
+        ASSERT_TRUE(QTest::qWaitFor(
             [&] { return dev.poseT() >= 0.0 && w.acquisition()->now() > dev.poseT() + 0.2; },
             10000));
         QTest::keyClick(wiz, Qt::Key_Return); // keyboard only: Enter starts the trial
@@ -127,8 +126,8 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
             std::cout << id << " redone: " << tp->message()->text().toStdString() << "\n";
         };
         if (slide) {
-            ASSERT_TRUE(
-                waitFor([&] { return tp->step() == TrialPage::Step::Caliper || aborted(); }, 30000))
+            ASSERT_TRUE(QTest::qWaitFor(
+                [&] { return tp->step() == TrialPage::Step::Caliper || aborted(); }, 30000))
                 << id << ": " << tp->message()->text().toStdString()
                 << " / device: " << dev.lastReply() << " rest "
                 << w.acquisition()->stillness().restLevel() << " var "
@@ -139,7 +138,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
                 ASSERT_LE(redos, 3);
                 continue;
             }
-            ASSERT_TRUE(waitFor([&] { return dev.slidesFinished() > slidesBefore; }, 5000));
+            ASSERT_TRUE(QTest::qWaitFor([&] { return dev.slidesFinished() > slidesBefore; }, 5000));
             if (!shotTrial) {
                 guitest::screenshot(wiz, QStringLiteral("wizard_3_trial_caliper"));
                 shotTrial = true;
@@ -149,7 +148,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
             QTest::keyClicks(tp->caliper(), QString::number(dev.caliper(), 'f', 2));
             QTest::keyClick(tp->caliper(), Qt::Key_Return);
         }
-        ASSERT_TRUE(waitFor(
+        ASSERT_TRUE(QTest::qWaitFor(
             [&] {
                 return tp->step() == TrialPage::Step::AllDone || aborted() ||
                        (tp->step() == TrialPage::Step::Ready && tp->current()->id != id);
@@ -170,7 +169,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
 
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
-    ASSERT_TRUE(waitFor([&] { return !wiz->fitPage()->isRunning(); }, 60000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !wiz->fitPage()->isRunning(); }, 60000));
     QTest::qWait(50);
     const FitResult fit = *wiz->context().fit;
     ASSERT_TRUE(fit.determined) << fit.refusal;
@@ -181,7 +180,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     const QString coeffPath = wiz->exportPage()->path()->text();
     const QString manifest = wiz->context().store.manifestPath();
     QTest::keyClick(wiz, Qt::Key_Return); // Finish
-    ASSERT_TRUE(waitFor([&] { return w.wizard() == nullptr; }, 5000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return w.wizard() == nullptr; }, 5000));
     EXPECT_FALSE(SessionStore::isUnfinished(scratch + QStringLiteral("/session")));
 
     // Against the truth: every coefficient within 4σ, and f on every rest pose within 4σ.
@@ -235,7 +234,7 @@ FitOutcome runFit(const QString &manifest)
     bool done = false;
     QObject::connect(&runner, &FitRunner::finished, [&] { done = true; });
     runner.start(manifest, FitOptions{});
-    EXPECT_TRUE(waitFor([&] { return done; }, 60000));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return done; }, 60000));
     return runner.outcome();
 }
 

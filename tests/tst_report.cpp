@@ -18,6 +18,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineSeries>
+#include <QSettings>
 
 #include <sys/wait.h>
 
@@ -42,11 +43,13 @@ struct Campaign
     QJsonObject fit; ///< accelcal fit --json
 };
 
+/// Simulated and fitted once per process, in the scratch folder of the case that first asks
+/// (ctest runs each case in its own process, two of them at a time).
 const Campaign &campaign()
 {
     static Campaign c = [] {
         Campaign k;
-        k.dir = std::string(ACCELCAL_TEST_TMP) + "/report-campaign";
+        k.dir = scratchDir() + "/shared-campaign";
         k.session = k.dir + "/session.json";
         k.coefficients = k.dir + "/C.json";
         EXPECT_EQ(runCli({"simulate", "--out", k.dir, "--seed", "5"}).exitCode, 0);
@@ -428,14 +431,35 @@ TEST(Charts, OverlayChartIsDecimatedPerCurve)
 TEST(Language, ChoiceFromEnvironmentAndInstall)
 {
     EXPECT_EQ(ui::availableLanguages(), (QStringList{"en", "fa"}));
+    // The "language" setting is read from this test's folder, not from the user's settings, so
+    // only the system locale is outside the test; what it gives is taken first.
+    const QString dir = QString::fromStdString(scratchDir());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       dir + QStringLiteral("/user"));
+    QSettings::setPath(QSettings::NativeFormat, QSettings::SystemScope,
+                       dir + QStringLiteral("/system"));
+    qunsetenv("ACCELCAL_LANG");
+    const QString fromSystem = ui::chosenLanguage();
+    ASSERT_TRUE(ui::availableLanguages().contains(fromSystem)) << fromSystem.toStdString();
+    const QString other =
+        fromSystem == QStringLiteral("en") ? QStringLiteral("fa") : QStringLiteral("en");
+
     qputenv("ACCELCAL_LANG", "fa_IR.UTF-8");
     EXPECT_EQ(ui::chosenLanguage(), QStringLiteral("fa"));
+    // A language without a translation is reported and skipped: the system locale decides, as
+    // if ACCELCAL_LANG were not set...
     qputenv("ACCELCAL_LANG", "de");
     QString note;
-    const QString fallback = ui::chosenLanguage(&note);
-    EXPECT_TRUE(fallback == QStringLiteral("en") || fallback == QStringLiteral("fa"));
+    EXPECT_EQ(ui::chosenLanguage(&note), fromSystem);
+    EXPECT_TRUE(note.contains(QStringLiteral("ACCELCAL_LANG asks for 'de'"))) << note.toStdString();
+    // ... or the setting, when there is one (here the language the system locale does not give).
+    QSettings(QStringLiteral("AccelCal"), QStringLiteral("accelcal"))
+        .setValue(QStringLiteral("language"), other);
+    note.clear();
+    EXPECT_EQ(ui::chosenLanguage(&note), other);
     EXPECT_TRUE(note.contains(QStringLiteral("ACCELCAL_LANG asks for 'de'"))) << note.toStdString();
     qunsetenv("ACCELCAL_LANG");
+    EXPECT_EQ(ui::chosenLanguage(), other);
 
     ASSERT_TRUE(ui::installLanguage(QStringLiteral("fa")));
     EXPECT_EQ(QGuiApplication::layoutDirection(), Qt::RightToLeft);

@@ -19,12 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// One campaign shared by every test (simulating it is the slow part); tests copy it to modify.
+/// One campaign shared by every test of the process (simulating it is the slow part), in the
+/// scratch folder of the case that first asks (ctest runs each case in its own process, two of
+/// them at a time); tests copy it to modify.
 const std::string &campaign()
 {
     static const std::string dir = [] {
-        const std::string d = std::string(ACCELCAL_TEST_TMP) + "/table_cli_campaign";
-        fs::remove_all(d);
+        const std::string d = test::scratchDir() + "/shared-campaign";
         const test::CliResult r =
             runCli({"simulate", "--out", d, "--seed", "4", "--table", "--noise", "4"});
         EXPECT_EQ(r.exitCode, 0) << r.err;

@@ -37,8 +37,6 @@ bool writeAll(int fd, const char *p, std::size_t n, std::string &error)
     return true;
 }
 
-constexpr std::size_t kFlushBytes = 192 * 1024;
-
 } // namespace
 
 Recorder::~Recorder()
@@ -149,20 +147,25 @@ void Recorder::append(const parse::Sample *samples, std::size_t n)
         if (m_buf.size() >= kFlushBytes)
             flushLocked();
     }
-    if (std::chrono::steady_clock::now() - m_lastFlush >= m_interval)
+    if (nowLocked() - m_lastFlush >= m_interval)
         flushLocked();
 }
 
 void Recorder::flushIfDue()
 {
     std::lock_guard<std::mutex> lock(m_mutex);
-    if (m_fd >= 0 && std::chrono::steady_clock::now() - m_lastFlush >= m_interval)
+    if (m_fd >= 0 && nowLocked() - m_lastFlush >= m_interval)
         flushLocked();
+}
+
+std::chrono::steady_clock::time_point Recorder::nowLocked() const
+{
+    return m_clock ? m_clock() : std::chrono::steady_clock::now();
 }
 
 bool Recorder::flushLocked()
 {
-    m_lastFlush = std::chrono::steady_clock::now();
+    m_lastFlush = nowLocked();
     if (m_fd < 0 || !m_error.empty())
         return m_error.empty();
     std::string why;
@@ -220,6 +223,13 @@ void Recorder::setFlushInterval(double seconds)
     const double s = seconds < 0.0 ? 0.0 : (seconds > 0.5 ? 0.5 : seconds);
     m_interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(s));
+}
+
+void Recorder::setClock(Clock clock)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_clock = std::move(clock);
+    m_lastFlush = nowLocked();
 }
 
 bool Recorder::failed() const

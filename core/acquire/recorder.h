@@ -3,17 +3,21 @@
 /// Crash-safe samples CSV writer (docs/formats.md, issue 3). The header `t,ex,ey,ez` is written on
 /// open; every sample becomes one line as writeSamplesCsv() would write it; a gap before a
 /// sample becomes the comment line `# gap after t=<seconds> <reason>` (which readSamplesCsv()
-/// parses into SampleSeries::gaps). Buffered lines reach the kernel at least every
-/// flushInterval (default 0.25 s, so a kill -9 loses at most that much); sync() also fsyncs
-/// them to the disk and is meant for every completed trial. Lines are only ever written whole,
-/// so the file is readable at any moment except possibly for a torn last line, which the reader
-/// ignores with a note. Thread-safe: the worker appends while the owner calls sync().
-/// Plain POSIX I/O, no Qt.
+/// parses into SampleSeries::gaps). Buffered lines reach the kernel at the first append() or
+/// flushIfDue() once flushInterval (default 0.25 s) has passed since the last write, and
+/// whenever the buffer reaches kFlushBytes; the source workers call flushIfDue() periodically
+/// (the serial one every 100 ms), so a kill -9 loses about the last interval. sync() also
+/// fsyncs them to the disk and is meant for every completed trial. Lines are only ever written
+/// whole, so the file is readable at any moment except possibly for a torn last line, which the
+/// reader ignores with a note. The interval is measured on an injectable clock (setClock;
+/// std::chrono::steady_clock by default), so the policy can be checked without waiting.
+/// Thread-safe: the worker appends while the owner calls sync(). Plain POSIX I/O, no Qt.
 
 #include "core/parse/stream_parser.h"
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -23,6 +27,10 @@ namespace accelcal::acquire {
 class Recorder
 {
 public:
+    /// Buffered bytes that are written at once, whether the interval has passed or not.
+    static constexpr std::size_t kFlushBytes = 192 * 1024;
+    using Clock = std::function<std::chrono::steady_clock::time_point()>;
+
     Recorder() = default;
     ~Recorder();
     Recorder(const Recorder &) = delete;
@@ -61,6 +69,9 @@ public:
     double timeOffset() const;
 
     void setFlushInterval(double seconds); ///< clamped to [0, 0.5]
+    /// The clock the flush interval is measured on; the interval starts again from its now().
+    /// Empty: std::chrono::steady_clock. Tests inject one to check the policy deterministically.
+    void setClock(Clock clock);
     bool failed() const;
     std::string errorText() const;
     std::uint64_t samplesWritten() const;
@@ -69,6 +80,7 @@ public:
 
 private:
     bool flushLocked();
+    std::chrono::steady_clock::time_point nowLocked() const;
     void appendLine(const parse::Sample &s);
     void appendGap(const parse::Sample &s);
 
@@ -79,6 +91,7 @@ private:
     std::string m_error;
     std::chrono::steady_clock::time_point m_lastFlush;
     std::chrono::steady_clock::duration m_interval = std::chrono::milliseconds(250);
+    Clock m_clock;
     std::uint64_t m_samples = 0;
     std::uint64_t m_gaps = 0;
     bool m_haveLast = false;

@@ -1,6 +1,7 @@
 #pragma once
-// Support for the GUI tests: one QApplication for the process, waiting on the event loop, and
-// the virtual serial device (core SimDevice behind an in-process pty) run faster than real time.
+// Support for the GUI tests: one QApplication for the process (the tests wait on its event loop
+// with QTest::qWaitFor), and the virtual serial device (core SimDevice behind an in-process pty)
+// run faster than real time.
 #include "core/acquire/pty_endpoint.h"
 #include "core/acquire/sim_device.h"
 
@@ -33,19 +34,6 @@ inline QApplication &guiApp()
     static char *argv[] = {name, nullptr};
     static QApplication *app = new QApplication(argc, argv); // lives until exit
     return *app;
-}
-
-/// Processes events until `done()` or `timeoutMs` (host time) passes; returns done().
-inline bool waitFor(const std::function<bool()> &done, int timeoutMs)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done()) {
-        if (clock.elapsed() > timeoutMs)
-            return done();
-        QTest::qWait(5);
-    }
-    return true;
 }
 
 /// Answers the next modal dialog (file dialog, message box) as a user would: once one is open,

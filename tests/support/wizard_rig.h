@@ -36,7 +36,8 @@ struct WizardRig
         w.connectionPanel()->setSimulatorSpeed(speed);
         w.show();
         EXPECT_TRUE(w.connectSource());
-        EXPECT_TRUE(waitFor([&] { return w.acquisition()->history().size() > 100; }, 10000));
+        EXPECT_TRUE(
+            QTest::qWaitFor([&] { return w.acquisition()->history().size() > 100; }, 10000));
         wiz = w.openWizard();
         wiz->sessionPage()->sensorId()->setText(sensorId);
         wiz->sessionPage()->folder()->setText(dir + QStringLiteral("/session"));
@@ -74,7 +75,8 @@ struct WizardRig
         const bool slide = tp->current()->kind == TrialKind::Slide;
         tp->startButton()->click();
         if (slide) {
-            if (!waitFor([&] { return tp->step() == ui::TrialPage::Step::Caliper; }, 30000)) {
+            if (!QTest::qWaitFor([&] { return tp->step() == ui::TrialPage::Step::Caliper; },
+                                 30000)) {
                 ADD_FAILURE() << "no caliper step: " << tp->message()->text().toStdString();
                 return false;
             }
@@ -84,8 +86,8 @@ struct WizardRig
             QTest::keyClicks(tp->caliper(), QLocale().toString(mm, 'f', 2));
             QTest::keyClick(tp->caliper(), Qt::Key_Return);
         }
-        const bool saved =
-            waitFor([&] { return wiz->context().store.info().trials.size() > before; }, 30000);
+        const bool saved = QTest::qWaitFor(
+            [&] { return wiz->context().store.info().trials.size() > before; }, 30000);
         if (!saved)
             ADD_FAILURE() << "trial not saved: " << tp->message()->text().toStdString();
         return saved;
@@ -96,7 +98,8 @@ struct WizardRig
     {
         if (!next(ui::CalibrationWizard::Fit))
             return false;
-        return waitFor([&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; }, 60000);
+        return QTest::qWaitFor([&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; },
+                               60000);
     }
 
     QApplication *app;

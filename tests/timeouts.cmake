@@ -1,0 +1,73 @@
+# Per-case ctest timeouts. tests/CMakeLists.txt adds this file to TEST_INCLUDE_FILES, so ctest
+# reads it after the cases gtest_discover_tests listed (tst_NAME_TESTS are their lists).
+#
+# The rule: a case may take 3 times as long as it takes in the slower pass, ASan+UBSan (Debug
+# -O1), and never less than 60 s (the floor every case gets from accelcal_test), rounded up to
+# 10 s. Its ASan time is the one measured where there is one, otherwise 10 times its release
+# time: the largest ratio measured on a case over 1.5 s (Train.Regularisation..., 2.7 s release,
+# 27.7 s ASan; numeric code is 4-10 times slower under ASan, real-time pty and GUI cases barely
+# slower, so the estimate errs long for those). Release times: the largest of three
+# `ctest --preset release -j2` runs on the 2-core machine shared with other builds (load 3.5-4.5,
+# 16 Dec 2026); ASan times: the 184 cases an earlier `ctest --preset asan` of main had finished
+# on the same machine that day (its Testing/Temporary/LastTest.log.tmp).
+# Only the cases the rule gives more than the floor are listed, i.e. an estimated ASan time
+# over 20 s. A case that outgrows its entry fails on its timeout: measure it again and update
+# the entry; an entry naming a case that is not discovered any more stops ctest.
+
+# accelcal_case_timeout(TARGET CASE RELEASE_MS [ASAN_MS])
+function(accelcal_case_timeout target case release_ms)
+    if(NOT DEFINED ${target}_TESTS)
+        return() # not built: ctest lists ${target}_NOT_BUILT instead
+    endif()
+    list(FIND ${target}_TESTS "${case}" index) # not IN_LIST: ctest runs this with old policies
+    if(index EQUAL -1)
+        message(FATAL_ERROR "tests/timeouts.cmake: ${target} has no case ${case} (renamed?)")
+    endif()
+    if(ARGC GREATER 3)
+        set(asan_ms ${ARGV3})
+    else()
+        math(EXPR asan_ms "10 * ${release_ms}")
+    endif()
+    math(EXPR seconds "(3 * ${asan_ms} + 9999) / 10000 * 10")
+    if(seconds LESS 60)
+        set(seconds 60)
+    endif()
+    set_tests_properties(${case} PROPERTIES TIMEOUT ${seconds})
+endfunction()
+
+# Timeout (s) by the rule at the end of each line.
+accelcal_case_timeout(tst_table_cli TableCli.SlideCalibrationAndMlpMeetTheTargets 14767) # 450
+accelcal_case_timeout(tst_acquire
+    SimDeviceVerb.OneKilohertzTenSecondsIntoSerialSourceLosesNothing 10057) # 310
+accelcal_case_timeout(tst_noise_model
+    NoiseModel.FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds 7450) # 230
+accelcal_case_timeout(tst_acquire
+    SerialSource.UnplugReplugReportsOnceReconnectsAndMarksOneGap 4730) # 150
+accelcal_case_timeout(tst_acquire
+    SerialSource.ADeviceRestartedDuringAnOutageKeepsTheOutagesLengthOnTheTimeAxis 4720) # 150
+accelcal_case_timeout(tst_gui_wizard
+    GuiWizard.FullRecommendedPlanOverPtyMatchesTruthAndTheCli 34548 43531) # 140
+accelcal_case_timeout(tst_acquire
+    RecordVerb.WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample 4100) # 130
+accelcal_case_timeout(tst_acquire
+    SimDeviceVerb.UnplugCommandGivesOneReportAReconnectAndOneMarkedGap 3995) # 120
+accelcal_case_timeout(tst_accuracy
+    Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration 3780) # 120
+accelcal_case_timeout(tst_acquire SerialSource.PtyEndToEndExactCounterLosesNothing 3060) # 100
+accelcal_case_timeout(tst_acquire
+    RecordVerb.KeepingFewerThanHalfTheSamplesFailsWithTheReasonAndTheFix 3150) # 100
+accelcal_case_timeout(tst_gui_static GuiStatic.EdgesMoveAddAndRemoveLikeMakeInterval 3130) # 100
+accelcal_case_timeout(tst_gui_persian GuiPersian.WizardPagesAreTranslatedAndRightToLeft 3176) # 100
+accelcal_case_timeout(tst_gui_certificate
+    GuiCertificate.ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadOnlyFolder 3116) # 100
+accelcal_case_timeout(tst_mlp
+    Train.RegularisationKeepsTheNetworkSmoothBetweenClusteredExperiments 2678 27700) # 90
+accelcal_case_timeout(tst_gui_table
+    GuiTable.TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli 2844) # 90
+accelcal_case_timeout(tst_gui_joint
+    GuiJoint.JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior 2744) # 90
+accelcal_case_timeout(tst_acquire SerialSource.DetectedTimeUnitLosesNoSample 2040) # 70
+accelcal_case_timeout(tst_acquire
+    RecordVerb.KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile 2210) # 70
+accelcal_case_timeout(tst_gui_certificate
+    GuiCertificate.MenuCertifiesTheTablePageWithItsNetwork 2328) # 70
