@@ -22,8 +22,8 @@ include(GoogleTest)
 # rebuilt, not at build time: the ASan pass builds without running every binary. Every case runs
 # with QT_QPA_PLATFORM=offscreen and knows where the accelcal executable is; its timeout is the
 # 60 s floor unless tests/timeouts.cmake gives it more (the rule is there). RUN_SERIAL: each
-# case runs alone, none beside it. FILTER: a --gtest_filter for the cases ctest lists (to leave
-# out a helper that only another case of the executable runs).
+# case runs alone, none beside it, and they run first. FILTER: a --gtest_filter for the cases
+# ctest lists (to leave out a helper that only another case of the executable runs).
 function(accelcal_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "")
     add_executable(tst_${name} tst_${name}.cpp ${ACCELCAL_TEST_SUPPORT})
@@ -44,7 +44,9 @@ function(accelcal_test name)
         ENVIRONMENT_MODIFICATION "LSAN_OPTIONS=set:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
         TIMEOUT 60)
     if(arg_RUN_SERIAL)
-        list(APPEND properties RUN_SERIAL TRUE)
+        # First (the highest COST starts first when ctest has no times of its own yet): run at
+        # the end, they waited for the last long parallel case, leaving a core idle meanwhile.
+        list(APPEND properties RUN_SERIAL TRUE COST 1000)
     endif()
     gtest_discover_tests(tst_${name}
         DISCOVERY_MODE PRE_TEST

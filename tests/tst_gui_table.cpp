@@ -7,6 +7,7 @@
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
 #include "support/screenshot.h"
+#include "support/shared_folder.h"
 
 #include "core/formats/coefficients_json.h"
 #include "core/formats/mlp_json.h"
@@ -49,19 +50,17 @@ extern "C" const char *__lsan_default_suppressions()
 
 namespace {
 
-/// The campaign every case reads, simulated once per process in the scratch folder of the case
-/// that first asks (ctest runs each case in its own process, two of them at a time).
 const std::string &campaign()
 {
-    static const std::string dir = [] {
-        const std::string d = test::scratchDir() + "/shared-campaign";
+    static const std::string dir = test::sharedFolder("gui_table_campaign", [](const std::string
+                                                                                   &d) {
         const test::CliResult r = test::runCli({"simulate", "--out", d, "--seed", "5", "--table"});
         EXPECT_EQ(r.exitCode, 0) << r.err;
         const test::CliResult f =
             test::runCli({"fit", d + "/session.json", "-o", d + "/slide.json"});
         EXPECT_EQ(f.exitCode, 0) << f.err;
-        return d;
-    }();
+        return r.exitCode == 0 && f.exitCode == 0;
+    });
     return dir;
 }
 

@@ -5,6 +5,7 @@
 #include "core/formats/session_json.h"
 #include "support/cli_runner.h"
 #include "support/pdf_text.h"
+#include "support/shared_folder.h"
 #include "ui/charts/charts.h"
 #include "ui/i18n/language.h"
 #include "ui/report/certificate.h"
@@ -40,22 +41,28 @@ int pdfPages(const std::string &pdf)
 struct Campaign
 {
     std::string dir, session, coefficients;
-    QJsonObject fit; ///< accelcal fit --json
+    QJsonObject fit; ///< accelcal fit --json (its output, kept as fit.json)
 };
 
-/// Simulated and fitted once per process, in the scratch folder of the case that first asks
-/// (ctest runs each case in its own process, two of them at a time).
 const Campaign &campaign()
 {
     static Campaign c = [] {
         Campaign k;
-        k.dir = scratchDir() + "/shared-campaign";
+        k.dir = sharedFolder("report-campaign", [](const std::string &d) {
+            const bool simulated = runCli({"simulate", "--out", d, "--seed", "5"}).exitCode == 0;
+            EXPECT_TRUE(simulated);
+            const bool fitted =
+                runCli({"fit", d + "/session.json", "-o", d + "/C.json"}).exitCode == 0;
+            EXPECT_TRUE(fitted);
+            const CliResult j = runCli({"fit", d + "/session.json", "--json"});
+            EXPECT_EQ(j.exitCode, 0) << j.err;
+            writeText(d + "/fit.json", j.out);
+            return simulated && fitted && j.exitCode == 0;
+        });
         k.session = k.dir + "/session.json";
         k.coefficients = k.dir + "/C.json";
-        EXPECT_EQ(runCli({"simulate", "--out", k.dir, "--seed", "5"}).exitCode, 0);
-        EXPECT_EQ(runCli({"fit", k.session, "-o", k.coefficients}).exitCode, 0);
-        const CliResult j = runCli({"fit", k.session, "--json"});
-        k.fit = QJsonDocument::fromJson(QByteArray::fromStdString(j.out)).object();
+        k.fit = QJsonDocument::fromJson(QByteArray::fromStdString(readText(k.dir + "/fit.json")))
+                    .object();
         return k;
     }();
     return c;

@@ -3,6 +3,7 @@
 #include "core/formats/mlp_json.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"
+#include "support/shared_folder.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -19,21 +20,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// One campaign shared by every test of the process (simulating it is the slow part), in the
-/// scratch folder of the case that first asks (ctest runs each case in its own process, two of
-/// them at a time); tests copy it to modify.
+/// One campaign shared by every test (simulating it is the slow part); tests copy it to modify.
 const std::string &campaign()
 {
-    static const std::string dir = [] {
-        const std::string d = test::scratchDir() + "/shared-campaign";
-        const test::CliResult r =
-            runCli({"simulate", "--out", d, "--seed", "4", "--table", "--noise", "4"});
-        EXPECT_EQ(r.exitCode, 0) << r.err;
-        // The slide calibration of the same sensor, from the session's rail trials.
-        const test::CliResult f = runCli({"fit", d + "/session.json", "-o", d + "/slide.json"});
-        EXPECT_EQ(f.exitCode, 0) << f.err;
-        return d;
-    }();
+    static const std::string dir =
+        test::sharedFolder("table_cli_campaign", [](const std::string &d) {
+            const test::CliResult r =
+                runCli({"simulate", "--out", d, "--seed", "4", "--table", "--noise", "4"});
+            EXPECT_EQ(r.exitCode, 0) << r.err;
+            // The slide calibration of the same sensor, from the session's rail trials.
+            const test::CliResult f = runCli({"fit", d + "/session.json", "-o", d + "/slide.json"});
+            EXPECT_EQ(f.exitCode, 0) << f.err;
+            return r.exitCode == 0 && f.exitCode == 0;
+        });
     return dir;
 }
 
