@@ -541,6 +541,7 @@ TEST(RecordVerb, KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile)
     const double lastSent = dev.timeOf(dev.sent() - 1);
     const bool written =
         QTest::qWaitFor([&] { return lastRecordedTime(csv) >= lastSent - 1e-7; }, 20000);
+    const double lastWritten = lastRecordedTime(csv);
     std::error_code noFile;
     const std::uintmax_t bytesWritten = std::filesystem::file_size(csv, noFile);
     // Streaming again, the process is killed while it records.
@@ -555,7 +556,7 @@ TEST(RecordVerb, KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile)
     device.join();
     ASSERT_TRUE(recording) << "the recorder never wrote 1500 lines";
     ASSERT_TRUE(written) << "the samples sent until t = " << lastSent
-                         << " s never reached the file; its last is " << lastRecordedTime(csv);
+                         << " s never reached the file; its last was " << lastWritten;
     EXPECT_LT(bytesWritten, Recorder::kFlushBytes) << noFile.message();
     EXPECT_TRUE(again) << "nothing recorded after the pause";
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
