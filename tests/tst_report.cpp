@@ -6,6 +6,7 @@
 #include "core/formats/session_json.h"
 #include "support/cli_runner.h"
 #include "support/pdf_text.h"
+#include "support/shared_folder.h"
 #include "ui/charts/charts.h"
 #include "ui/i18n/language.h"
 #include "ui/report/certificate.h"
@@ -19,6 +20,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineSeries>
+#include <QSettings>
 
 #include <sys/wait.h>
 
@@ -40,20 +42,28 @@ int pdfPages(const std::string &pdf)
 struct Campaign
 {
     std::string dir, session, coefficients;
-    QJsonObject fit; ///< accelcal fit --json
+    QJsonObject fit; ///< accelcal fit --json (its output, kept as fit.json)
 };
 
 const Campaign &campaign()
 {
     static Campaign c = [] {
         Campaign k;
-        k.dir = std::string(ACCELCAL_TEST_TMP) + "/report-campaign";
+        k.dir = sharedFolder("report-campaign", [](const std::string &d) {
+            const bool simulated = runCli({"simulate", "--out", d, "--seed", "5"}).exitCode == 0;
+            EXPECT_TRUE(simulated);
+            const bool fitted =
+                runCli({"fit", d + "/session.json", "-o", d + "/C.json"}).exitCode == 0;
+            EXPECT_TRUE(fitted);
+            const CliResult j = runCli({"fit", d + "/session.json", "--json"});
+            EXPECT_EQ(j.exitCode, 0) << j.err;
+            writeText(d + "/fit.json", j.out);
+            return simulated && fitted && j.exitCode == 0;
+        });
         k.session = k.dir + "/session.json";
         k.coefficients = k.dir + "/C.json";
-        EXPECT_EQ(runCli({"simulate", "--out", k.dir, "--seed", "5"}).exitCode, 0);
-        EXPECT_EQ(runCli({"fit", k.session, "-o", k.coefficients}).exitCode, 0);
-        const CliResult j = runCli({"fit", k.session, "--json"});
-        k.fit = QJsonDocument::fromJson(QByteArray::fromStdString(j.out)).object();
+        k.fit = QJsonDocument::fromJson(QByteArray::fromStdString(readText(k.dir + "/fit.json")))
+                    .object();
         return k;
     }();
     return c;
@@ -463,14 +473,35 @@ TEST(Charts, OverlayChartIsDecimatedPerCurve)
 TEST(Language, ChoiceFromEnvironmentAndInstall)
 {
     EXPECT_EQ(ui::availableLanguages(), (QStringList{"en", "fa"}));
+    // The "language" setting is read from this test's folder, not from the user's settings, so
+    // only the system locale is outside the test; what it gives is taken first.
+    const QString dir = QString::fromStdString(scratchDir());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       dir + QStringLiteral("/user"));
+    QSettings::setPath(QSettings::NativeFormat, QSettings::SystemScope,
+                       dir + QStringLiteral("/system"));
+    qunsetenv("ACCELCAL_LANG");
+    const QString fromSystem = ui::chosenLanguage();
+    ASSERT_TRUE(ui::availableLanguages().contains(fromSystem)) << fromSystem.toStdString();
+    const QString other =
+        fromSystem == QStringLiteral("en") ? QStringLiteral("fa") : QStringLiteral("en");
+
     qputenv("ACCELCAL_LANG", "fa_IR.UTF-8");
     EXPECT_EQ(ui::chosenLanguage(), QStringLiteral("fa"));
+    // A language without a translation is reported and skipped: the system locale decides, as
+    // if ACCELCAL_LANG were not set...
     qputenv("ACCELCAL_LANG", "de");
     QString note;
-    const QString fallback = ui::chosenLanguage(&note);
-    EXPECT_TRUE(fallback == QStringLiteral("en") || fallback == QStringLiteral("fa"));
+    EXPECT_EQ(ui::chosenLanguage(&note), fromSystem);
+    EXPECT_TRUE(note.contains(QStringLiteral("ACCELCAL_LANG asks for 'de'"))) << note.toStdString();
+    // ... or the setting, when there is one (here the language the system locale does not give).
+    QSettings(QStringLiteral("AccelCal"), QStringLiteral("accelcal"))
+        .setValue(QStringLiteral("language"), other);
+    note.clear();
+    EXPECT_EQ(ui::chosenLanguage(&note), other);
     EXPECT_TRUE(note.contains(QStringLiteral("ACCELCAL_LANG asks for 'de'"))) << note.toStdString();
     qunsetenv("ACCELCAL_LANG");
+    EXPECT_EQ(ui::chosenLanguage(), other);
 
     ASSERT_TRUE(ui::installLanguage(QStringLiteral("fa")));
     EXPECT_EQ(QGuiApplication::layoutDirection(), Qt::RightToLeft);
