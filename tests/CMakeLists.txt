@@ -43,6 +43,7 @@ endif()
 set(ACCELCAL_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_runner.cpp)
 
 accelcal_test(sensor_model accelcal_core)
+accelcal_test(datasheet_figures accelcal_core)
 accelcal_test(samples_csv accelcal_core)
 accelcal_test(samples_stream accelcal_core)
 accelcal_test(coefficients_json accelcal_qtio)

@@ -98,6 +98,8 @@ QJsonObject toJson(const SessionInfo &s)
                        {QStringLiteral("units"), QString::fromStdString(s.units)}};
     if (s.nominalScale > 0.0)
         sensor[QStringLiteral("nominal_scale")] = s.nominalScale;
+    if (!s.part.empty())
+        sensor[QStringLiteral("part")] = QString::fromStdString(s.part);
     QJsonArray trials;
     for (const Trial &t : s.trials) {
         QJsonObject o{{QStringLiteral("id"), QString::fromStdString(t.id)},
@@ -150,6 +152,8 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName)
     s.nominalScale = optionalNumber(sensor, QStringLiteral("nominal_scale"), ps, 0.0);
     if (sensor.contains(QStringLiteral("nominal_scale")) && !(s.nominalScale > 0.0))
         ps.key(QStringLiteral("nominal_scale")).fail("must be positive (raw units per g)");
+    if (sensor.contains(QStringLiteral("part")))
+        s.part = requireString(sensor, QStringLiteral("part"), ps).toStdString();
     if (o.contains(QStringLiteral("environment"))) {
         const QJsonObject env = requireObject(o, QStringLiteral("environment"), p);
         const Path pe = p.key(QStringLiteral("environment"));

@@ -58,7 +58,10 @@ struct SessionInfo
     std::string sensorId;
     std::string units = "counts";
     double nominalScale = 0.0; ///< raw units per g; 0 = not given
-    double gravity = 9.80665;  ///< m/s², local
+    /// The part, a sensor preset name (core/sim/sensor_presets.h, e.g. "mpu6050"); empty = not
+    /// given. When known, the datasheet figures are checked against its limits.
+    std::string part;
+    double gravity = 9.80665; ///< m/s², local
     double temperatureC = 23.0;
     std::string samples = "samples.csv"; ///< relative to the manifest's folder
     std::vector<Trial> trials;

@@ -141,6 +141,20 @@ TruthOptions presetTruth(const SensorPreset &p, double rateHz)
     return t;
 }
 
+std::optional<DatasheetLimits> datasheetLimits(const std::string &name)
+{
+    SensorPreset p;
+    if (name == "ideal" || !sensorPreset(name, p))
+        return std::nullopt;
+    DatasheetLimits l;
+    l.part = p.name;
+    l.sensitivityTol = p.truth.sensitivityTol;
+    l.offsetTolMg = 1000.0 * p.truth.offsetTolG;
+    l.crossAxisTol = p.truth.crossAxisTol;
+    l.quadraticTolPerG = p.truth.quadratic ? p.truth.nonlinearityMps2PerG2 / kG : 0.0;
+    return l;
+}
+
 std::string sensorPresetNames()
 {
     std::string s;

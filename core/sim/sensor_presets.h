@@ -5,7 +5,10 @@
 /// source is cited in sensor_presets.cpp. Per-sample noise is given at `rateHz`; white noise
 /// scales with √(rate / datasheet rate) when the part's low-pass filter follows the data rate.
 
+#include "core/calib/datasheet_figures.h"
 #include "core/sim/virtual_sensor.h"
+
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -27,6 +30,11 @@ bool sensorPreset(const std::string &name, SensorPreset &out);
 /// The preset's truth options for sampling at `rateHz` (noise scaled with √(rate/datasheet rate),
 /// never below the datasheet figure: slower output is filtered no further than the datasheet's).
 TruthOptions presetTruth(const SensorPreset &p, double rateHz);
+/// The datasheet limits of the part called `name` (a preset other than "ideal", which is no
+/// part): sensitivity, zero-g offset and cross-axis tolerances, and the largest on-axis quadratic
+/// coefficient the nonlinearity figure allows (TruthOptions::nonlinearityMps2PerG2 / g). None for
+/// an unknown name.
+std::optional<DatasheetLimits> datasheetLimits(const std::string &name);
 /// "mpu6050|adxl345|..."
 std::string sensorPresetNames();
 

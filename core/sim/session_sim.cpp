@@ -27,6 +27,7 @@ SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
     s.info.sensorId = opt.sensorId;
     s.info.units = "counts";
     s.info.nominalScale = opt.truth.unitsPerG;
+    s.info.part = opt.truth.part;
     s.info.gravity = opt.bench.gravity;
     s.info.temperatureC = 23.0;
     s.samples.reserve(
