@@ -43,8 +43,9 @@ QJsonArray vec(const Vec3 &v)
     return json::toJson(v);
 }
 
-QJsonObject resultJson(const FitResult &f, const SampleSeries *times)
+QJsonObject resultJson(const FitResult &f, const LoadedSession &s)
 {
+    const SampleSeries *times = &s.samples;
     QJsonArray trials;
     for (const TrialFit &t : f.trials) {
         QJsonObject o{{QStringLiteral("id"), QString::fromStdString(t.id)},
@@ -104,11 +105,15 @@ QJsonObject resultJson(const FitResult &f, const SampleSeries *times)
     for (const std::string &i : f.redo)
         redo.append(QString::fromStdString(i));
     o[QStringLiteral("redo")] = redo;
+    if (f.determined)
+        o[QStringLiteral("datasheet_figures")] =
+            datasheetFiguresJson(datasheetFigures(f.model, figuresCovariance(f), s.info));
     return o;
 }
 
-QString summary(const FitResult &f, const SampleSeries &samples)
+QString summary(const FitResult &f, const LoadedSession &session)
 {
+    const SampleSeries &samples = session.samples;
     QString t;
     int rejected = 0;
     for (const TrialFit &tr : f.trials)
@@ -137,7 +142,9 @@ QString summary(const FitResult &f, const SampleSeries &samples)
             t += QStringLiteral("%1 ± %2   ")
                      .arg(f.model.b()[i], 0, 'g', 8)
                      .arg(f.sigma(i, 9), 0, 'g', 2);
-        t += QStringLiteral("\nresiduals: static rms %1 m/s², displacement rms %2 mm, χ²/dof %3 "
+        t += QLatin1Char('\n') + QString::fromStdString(formatDatasheetFigures(datasheetFigures(
+                                     f.model, figuresCovariance(f), session.info)));
+        t += QStringLiteral("residuals: static rms %1 m/s², displacement rms %2 mm, χ²/dof %3 "
                             "(%4 dof), fixture precision %5° (%6), static model error %7 m/s²\n")
                  .arg(f.rmsStaticMps2, 0, 'g', 3)
                  .arg(f.rmsDisplacementMm, 0, 'g', 3)
@@ -321,7 +328,7 @@ std::vector<RestPose> readPoses(const Request &r)
 }
 
 int finish(const QCommandLineParser &p, const FitResult &f, CoefficientsFile *c,
-           const QString &text, const QJsonObject &extra, const SampleSeries *times)
+           const QString &text, const QJsonObject &extra, const LoadedSession &s)
 {
     const bool force = p.isSet(QStringLiteral("force"));
     const bool exportable = f.exportable();
@@ -336,7 +343,7 @@ int finish(const QCommandLineParser &p, const FitResult &f, CoefficientsFile *c,
             return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject o = resultJson(f, times);
+        QJsonObject o = resultJson(f, s);
         if (f.determined && c && (exportable || force))
             o[QStringLiteral("coefficients")] = toJson(*c);
         for (auto it = extra.begin(); it != extra.end(); ++it)
@@ -375,7 +382,7 @@ int runJoint(const QCommandLineParser &p, const Request &r, const LoadedSession 
     CoefficientsFile c;
     if (j.fit.determined)
         c = coefficientsFromJointFit(j, s.info);
-    QString text = summary(j.fit, s.samples);
+    QString text = summary(j.fit, s);
     if (!j.sensitivity.rows.empty())
         text += QStringLiteral("dependence on the fixture prior (refits against the stated "
                                "%1°):\n")
@@ -385,7 +392,7 @@ int runJoint(const QCommandLineParser &p, const Request &r, const LoadedSession 
     QJsonObject extra;
     if (j.fit.determined)
         extra[QStringLiteral("joint")] = jointFitInfoJson(j);
-    return finish(p, j.fit, j.fit.determined ? &c : nullptr, text, extra, &s.samples);
+    return finish(p, j.fit, j.fit.determined ? &c : nullptr, text, extra, s);
 }
 
 int runPlain(const QCommandLineParser &p, const Request &r, const LoadedSession &s)
@@ -394,8 +401,7 @@ int runPlain(const QCommandLineParser &p, const Request &r, const LoadedSession 
     CoefficientsFile c;
     if (f.determined)
         c = coefficientsFromFit(f, s.info);
-    return finish(p, f, f.determined ? &c : nullptr, summary(f, s.samples) + nextPlacements(f, s),
-                  {}, &s.samples);
+    return finish(p, f, f.determined ? &c : nullptr, summary(f, s) + nextPlacements(f, s), {}, s);
 }
 
 int run(const QStringList &args)

@@ -577,3 +577,107 @@ TEST(CliApply, ABadLineInALaterBlockIsNamedAndLeavesNoHalfWrittenOutput)
     EXPECT_EQ(fresh.exitCode, 2) << fresh.err;
     EXPECT_EQ(filesIn(outDir), std::vector<std::string>{"f.csv"});
 }
+
+namespace {
+
+/// Raw reading for input `a` (g) along fixture axis `axis` of the model in `c`, by Newton on
+/// the model itself (independent of the datasheet figures' own algebra).
+accelcal::Vec3 rawAtG(const accelcal::SensorModel &m, int axis, double a, double g)
+{
+    accelcal::Vec3 e;
+    EXPECT_TRUE(accelcal::invertModel(m, g * a * accelcal::Vec3::Unit(axis), e, 1e-11));
+    return e;
+}
+
+} // namespace
+
+TEST(CliFit, DatasheetFiguresArePrintedAndInTheJsonAndMatchTheModel)
+{
+    using namespace accelcal;
+    const std::string dir = simulate("recommended", "3", "datasheet");
+    const CliResult fit = runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"});
+    ASSERT_EQ(fit.exitCode, 0) << fit.err;
+    for (const char *s : {"datasheet figures (per sensor axis, ± 1σ; mpu6050 datasheet limits in "
+                          "brackets):",
+                          "  x sensitivity ", "LSB/g, ", "% from the nominal 16384 [±3 %]",
+                          "  z zero-g offset ", "counts = ", "mg [±80 mg]", "  y cross-axis to x ",
+                          "mrad (", "[±2 %]", "  x nonlinearity ", "µg/g²",
+                          "  non-orthogonality (90° − angle between sensor axes): xy "})
+        EXPECT_NE(fit.out.find(s), std::string::npos) << s << "\n" << fit.out;
+    // Next to the raw matrices: after b, before the residuals.
+    EXPECT_LT(fit.out.find("  b = "), fit.out.find("datasheet figures"));
+    EXPECT_LT(fit.out.find("datasheet figures"), fit.out.find("residuals: static rms"));
+
+    const CliResult js = runCli({"fit", dir + "/session.json", "--json"});
+    ASSERT_EQ(js.exitCode, 0) << js.err;
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(js.out)).object();
+    const QJsonObject d = o["datasheet_figures"].toObject();
+    ASSERT_TRUE(d["available"].toBool()) << js.out.substr(0, 400);
+    EXPECT_EQ(d["part"].toString(), "mpu6050");
+    EXPECT_EQ(d["nominal_scale"].toDouble(), 16384.0);
+    const QJsonArray axes = d["axes"].toArray();
+    ASSERT_EQ(axes.size(), 3);
+    const SensorModel m = readCoefficientsFile(QString::fromStdString(dir + "/c.json")).model;
+    const double g = 9.80665;
+    Vec3 e0;
+    ASSERT_TRUE(invertModel(m, Vec3::Zero(), e0));
+    for (int i = 0; i < 3; ++i) {
+        const QJsonObject a = axes[i].toObject();
+        auto value = [&](const char *k) {
+            return a[QLatin1String(k)].toObject()["value"].toDouble();
+        };
+        auto sigma = [&](const char *k) {
+            return a[QLatin1String(k)].toObject()["sigma"].toDouble();
+        };
+        // Sensitivity: the slope of the model's inverse along fixture axis i, by differences.
+        const double h = 1e-4;
+        const Vec3 ep = rawAtG(m, i, h, g), em = rawAtG(m, i, -h, g);
+        const double slope = (ep[i] - em[i]) / (2 * h);
+        EXPECT_NEAR(value("sensitivity_lsb_per_g"), slope, 1e-5 * slope);
+        EXPECT_GT(sigma("sensitivity_lsb_per_g"), 0.0);
+        EXPECT_NEAR(value("sensitivity_deviation_pct"), 100.0 * (slope / 16384.0 - 1.0), 1e-3);
+        EXPECT_DOUBLE_EQ(a["sensitivity_deviation_pct"].toObject()["limit"].toDouble(), 3.0);
+        EXPECT_NEAR(value("zero_g_offset_counts"), e0[i], 1e-3);
+        EXPECT_NEAR(value("zero_g_offset_mg"), 1000.0 * e0[i] / slope, 1e-3);
+        EXPECT_GT(sigma("zero_g_offset_mg"), 0.0);
+        // Cross-axis: what axis i reads per g along the other fixture axes, over its slope.
+        for (const QJsonValue &cv : a["cross_axis"].toArray()) {
+            const QJsonObject c = cv.toObject();
+            const int j = c["to"].toString() == "x" ? 0 : (c["to"].toString() == "y" ? 1 : 2);
+            ASSERT_NE(j, i);
+            const double cross = (rawAtG(m, j, h, g)[i] - rawAtG(m, j, -h, g)[i]) / (2 * h) / slope;
+            EXPECT_NEAR(c["pct"].toObject()["value"].toDouble(), 100.0 * cross, 1e-4);
+            EXPECT_NEAR(c["mrad"].toObject()["value"].toDouble(), 1000.0 * std::atan(cross), 1e-3);
+        }
+        EXPECT_TRUE(a.contains("nonlinearity_ug_per_g2"));
+    }
+    EXPECT_TRUE(d["non_orthogonality_mrad"].toObject().contains("zx"));
+}
+
+TEST(CliFit, ARangeSettingMistakeIsFlaggedAgainstTheDatasheet)
+{
+    // The manifest says 8192 LSB/g (±4 g) but the part is at ±2 g (16384): every sensitivity is
+    // +100 % from nominal, outside the MPU-6050's ±3 %. The fit itself refuses the scale too.
+    const std::string dir = simulate("recommended", "3", "range");
+    const CliResult r = fitEdited(dir, [](QJsonObject &o) {
+        QJsonObject s = o["sensor"].toObject();
+        s["nominal_scale"] = 8192.0;
+        o["sensor"] = s;
+    });
+    EXPECT_NE(r.out.find("x sensitivity"), std::string::npos) << r.out << r.err;
+    EXPECT_NE(r.out.find("% from the nominal 8192 [±3 %, OUTSIDE]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("OUTSIDE THE DATASHEET: x sensitivity"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("a part far outside its datasheet usually means a wiring or "
+                         "range-setting mistake"),
+              std::string::npos)
+        << r.out;
+    // Without the part there are no limits and no flags, but still the figures.
+    const CliResult n = fitEdited(dir, [](QJsonObject &o) {
+        QJsonObject s = o["sensor"].toObject();
+        s.remove("part");
+        o["sensor"] = s;
+    });
+    EXPECT_EQ(n.exitCode, 0) << n.err;
+    EXPECT_NE(n.out.find("datasheet figures (per sensor axis, ± 1σ):"), std::string::npos) << n.out;
+    EXPECT_EQ(n.out.find("OUTSIDE"), std::string::npos);
+}

@@ -116,6 +116,66 @@ CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info
     return c;
 }
 
+namespace {
+
+QJsonObject figureJson(const Figure &f)
+{
+    QJsonObject o{{QStringLiteral("value"), f.value}, {QStringLiteral("sigma"), f.sigma}};
+    if (f.limit > 0.0) {
+        o[QStringLiteral("limit")] = f.limit;
+        o[QStringLiteral("outside")] = f.outside;
+    }
+    return o;
+}
+
+} // namespace
+
+QJsonObject datasheetFiguresJson(const DatasheetFigures &d)
+{
+    if (!d.valid)
+        return QJsonObject{{QStringLiteral("available"), false},
+                           {QStringLiteral("problem"), QString::fromStdString(d.problem)}};
+    static const char *const axis[3] = {"x", "y", "z"};
+    QJsonArray axes;
+    for (int i = 0; i < 3; ++i) {
+        const AxisFigures &a = d.axis[static_cast<std::size_t>(i)];
+        QJsonObject o{{QStringLiteral("axis"), QLatin1String(axis[i])},
+                      {QStringLiteral("sensitivity_lsb_per_g"), figureJson(a.sensitivity)},
+                      {QStringLiteral("zero_g_offset_counts"), figureJson(a.offsetCounts)},
+                      {QStringLiteral("zero_g_offset_mg"), figureJson(a.offsetMg)}};
+        if (d.hasNominal)
+            o[QStringLiteral("sensitivity_deviation_pct")] = figureJson(a.deviationPct);
+        QJsonArray cross;
+        for (std::size_t k = 0; k < 2; ++k)
+            cross.append(QJsonObject{{QStringLiteral("to"), QLatin1String(axis[a.crossTo[k]])},
+                                     {QStringLiteral("mrad"), figureJson(a.crossMrad[k])},
+                                     {QStringLiteral("pct"), figureJson(a.crossPct[k])}});
+        o[QStringLiteral("cross_axis")] = cross;
+        if (d.quadratic)
+            o[QStringLiteral("nonlinearity_ug_per_g2")] = figureJson(a.nonlinearityUgPerG2);
+        axes.append(o);
+    }
+    QJsonObject o{{QStringLiteral("available"), true},
+                  {QStringLiteral("definitions"), QStringLiteral("docs/physics.md §6")},
+                  {QStringLiteral("axes"), axes},
+                  {QStringLiteral("non_orthogonality_mrad"),
+                   QJsonObject{{QStringLiteral("xy"), figureJson(d.nonOrthogonalityMrad[0])},
+                               {QStringLiteral("yz"), figureJson(d.nonOrthogonalityMrad[1])},
+                               {QStringLiteral("zx"), figureJson(d.nonOrthogonalityMrad[2])}}}};
+    if (d.hasNominal)
+        o[QStringLiteral("nominal_scale")] = d.nominalScale;
+    if (d.limits) {
+        o[QStringLiteral("part")] = QString::fromStdString(d.limits->part);
+        QJsonArray outside;
+        for (const std::string &s : d.outside)
+            outside.append(QString::fromStdString(s));
+        o[QStringLiteral("outside")] = outside;
+        if (!d.outside.empty())
+            o[QStringLiteral("advice")] = QLatin1String(kDatasheetAdvice);
+    }
+    return o;
+}
+
 QJsonObject jointFitInfoJson(const JointResult &j)
 {
     QJsonObject o = fitInfoJson(j.fit);

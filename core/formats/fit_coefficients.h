@@ -3,6 +3,7 @@
 /// The coefficients file a slide + static fit exports (docs/formats.md), built in one place so that
 /// `accelcal fit` and the GUI wizard write exactly the same file.
 
+#include "core/calib/datasheet_figures.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/formats/coefficients_json.h"
@@ -23,6 +24,11 @@ QJsonObject jointFitInfoJson(const JointResult &j);
 
 /// The whole file for a determined joint fit.
 CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInfo &info);
+
+/// The datasheet figures (core/calib/datasheet_figures.h) as the `datasheet_figures` object of
+/// `accelcal fit --json`: per axis {"value", "sigma"[, "limit", "outside"]} for each figure, the
+/// part and its flags; {"available": false, "problem": ...} when the model does not invert.
+QJsonObject datasheetFiguresJson(const DatasheetFigures &d);
 
 /// {"white_noise_density": [..], "bias_instability": [..], "units": "raw units"}: recorded in
 /// the `fit` object (key "noise_model") when the fit used one.
