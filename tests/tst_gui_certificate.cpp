@@ -21,9 +21,11 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <linux/capability.h>
@@ -168,6 +170,22 @@ QStringList coefficientCells(const CoefficientsFile &c)
     return cells;
 }
 
+/// The first "value ± σ" printed after `label` in `text`; false if there is none.
+bool valueAfter(const QString &text, const QString &label, double &value, int &decimals)
+{
+    const qsizetype at = text.indexOf(label);
+    if (at < 0)
+        return false;
+    const QRegularExpressionMatch m =
+        QRegularExpression(QStringLiteral("(-?[0-9]+(?:\\.([0-9]+))?) ± [0-9]"))
+            .match(text, at + label.size());
+    if (!m.hasMatch())
+        return false;
+    value = m.captured(1).toDouble();
+    decimals = static_cast<int>(m.captured(2).size());
+    return true;
+}
+
 } // namespace
 
 TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadOnlyFolder)
@@ -232,6 +250,20 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     ASSERT_TRUE(c.sigma.has_value());
     for (const QString &cell : coefficientCells(c))
         EXPECT_TRUE(test::pdfHas(text, cell)) << cell.toStdString();
+    // The results in datasheet units, against the part's limits (the simulator's MPU-6050): the
+    // x sensitivity printed is g·(T⁻¹)ₓₓ of the exported linear model, computed here, to the
+    // decimals printed.
+    ASSERT_EQ(c.model.kind, ModelKind::Linear);
+    EXPECT_TRUE(test::pdfHas(text, QStringLiteral("Results in datasheet units")));
+    EXPECT_TRUE(test::pdfHas(text, QStringLiteral("limits of the mpu6050 datasheet")));
+    for (const char *s : {"Sensitivity (LSB/g)", "Zero-g offset (mg)", "Non-orthogonality"})
+        EXPECT_TRUE(test::pdfHas(text, QString::fromUtf8(s))) << s;
+    double sx = 0.0;
+    int decimals = 0;
+    ASSERT_TRUE(valueAfter(text, QStringLiteral("Sensitivity (LSB/g)"), sx, decimals))
+        << text.toStdString();
+    const double expected = rig.wiz->context().store.info().gravity * c.model.T().inverse()(0, 0);
+    EXPECT_NEAR(sx, expected, 0.5 * std::pow(10.0, -decimals) + 1e-9 * expected);
     const std::string manifest = rig.wiz->context().store.manifestPath().toStdString();
     std::vector<std::string> args{manifest, "--coefficients", coefficients.toStdString()};
     if (!valid)

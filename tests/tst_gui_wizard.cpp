@@ -28,7 +28,10 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QTabWidget>
+#include <QTableWidget>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,6 +88,10 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     sp->sensorId()->setText(QStringLiteral("PTY-SIM-7"));
     sp->folder()->setText(scratch + QStringLiteral("/session"));
     sp->planBox()->setCurrentIndex(sp->planBox()->findData(QStringLiteral("recommended")));
+    // A serial device says nothing of its part: the technician names it.
+    ASSERT_EQ(sp->part()->currentData().toString(), QString());
+    sp->part()->setCurrentIndex(sp->part()->findData(QStringLiteral("mpu6050")));
+    ASSERT_GT(sp->part()->currentIndex(), 0);
     guitest::screenshot(wiz, QStringLiteral("wizard_1_session"));
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Plan);
@@ -175,6 +182,37 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     const FitResult fit = *wiz->context().fit;
     ASSERT_TRUE(fit.determined) << fit.refusal;
     guitest::screenshot(wiz, QStringLiteral("wizard_4_fit"));
+    // The datasheet figures, the first tab: the sensitivity of each axis against the truth's,
+    // g·T⁻¹ of the simulated linear part (computed here), within 4σ of what the page prints.
+    FitPage *fp = wiz->fitPage();
+    EXPECT_EQ(fp->resultTabs()->currentIndex(), 0);
+    QTableWidget *ds = fp->datasheet();
+    ASSERT_GE(ds->rowCount(), 7);
+    ASSERT_EQ(ds->columnCount(), 5);
+    EXPECT_EQ(ds->item(0, 0)->text(), QStringLiteral("Sensitivity (LSB/g)"));
+    EXPECT_EQ(ds->item(1, 0)->text(), QStringLiteral("Deviation from nominal 16384 (%)"));
+    EXPECT_EQ(ds->item(1, 4)->text(), QStringLiteral("±3 %"));
+    EXPECT_EQ(ds->item(3, 0)->text(), QStringLiteral("Zero-g offset (mg)"));
+    const Mat3 sensTrue = 9.80665 * dev.truth().model.T().inverse();
+    const Vec3 e0True = -dev.truth().model.T().inverse() * dev.truth().model.b();
+    for (int i = 0; i < 3; ++i) {
+        const QStringList s = ds->item(0, i + 1)->text().split(QStringLiteral(" ± "));
+        ASSERT_EQ(s.size(), 2) << ds->item(0, i + 1)->text().toStdString();
+        const double value = s[0].toDouble(), sigma = s[1].toDouble();
+        EXPECT_GT(sigma, 0.0);
+        EXPECT_NEAR(value, sensTrue(i, i), 4.0 * sigma + 0.1) << "axis " << i;
+        const QStringList o = ds->item(2, i + 1)->text().split(QStringLiteral(" ± "));
+        ASSERT_EQ(o.size(), 2);
+        EXPECT_NEAR(o[0].toDouble(), e0True[i], 4.0 * o[1].toDouble() + 0.1) << "axis " << i;
+    }
+    EXPECT_TRUE(fp->datasheetNotes()->text().contains(QStringLiteral("mpu6050 datasheet")))
+        << fp->datasheetNotes()->text().toStdString();
+    EXPECT_TRUE(fp->datasheetNotes()->text().contains(QStringLiteral("Non-orthogonality")));
+    // The raw matrices are one tab away.
+    fp->resultTabs()->setCurrentIndex(1);
+    guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_raw"));
+    EXPECT_EQ(fp->coefficients()->item(0, 0)->text().split(QStringLiteral(" ± ")).size(), 2);
+    fp->resultTabs()->setCurrentIndex(0);
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Export);
     guitest::screenshot(wiz, QStringLiteral("wizard_5_export"));

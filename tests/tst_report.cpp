@@ -22,6 +22,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -102,6 +103,27 @@ TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
         QStringLiteral("%1 ± %2").arg(QLocale(QLocale::English).toString(txx, 'g', 6),
                                       QLocale(QLocale::English).toString(sxx, 'g', 2));
     EXPECT_TRUE(pdfHas(text, cell)) << cell.toStdString();
+    // The results in datasheet units: each axis's sensitivity ± σ as `fit --json` gives it (the
+    // same function; tst_cli_fit checks it against the model), to the σ's second digit.
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Results in datasheet units")));
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("limits of the mpu6050 datasheet")));
+    EXPECT_TRUE(
+        pdfHas(text, QStringLiteral("Every figure is inside the mpu6050 datasheet's limits.")));
+    const QJsonArray axes = c.fit.value(QStringLiteral("datasheet_figures"))
+                                .toObject()
+                                .value(QStringLiteral("axes"))
+                                .toArray();
+    ASSERT_EQ(axes.size(), 3);
+    for (const QJsonValue &a : axes) {
+        const QJsonObject s =
+            a.toObject().value(QStringLiteral("sensitivity_lsb_per_g")).toObject();
+        const double v = s.value(QStringLiteral("value")).toDouble();
+        const double sd = s.value(QStringLiteral("sigma")).toDouble();
+        const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(sd))), 0, 3);
+        const QString sens =
+            QStringLiteral("%1 ± %2").arg(v, 0, 'f', decimals).arg(sd, 0, 'f', decimals);
+        EXPECT_TRUE(pdfHas(text, sens)) << sens.toStdString();
+    }
     // What the estimator says is undetermined appears in words.
     for (const QJsonValue &u : c.fit.value(QStringLiteral("undetermined")).toArray())
         EXPECT_TRUE(pdfHas(text, u.toObject().value(QStringLiteral("what")).toString().left(12)));
@@ -226,6 +248,39 @@ TEST(Report, AnInvalidCalibrationIsRefusedUnlessForcedAndThenSaysSoFirst)
         {"report", good.session, "--coefficients", good.coefficients, "-o", pdf, "--lang", "en"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_FALSE(pdfHas(pdfText(pdf), QStringLiteral("NOT A VALID CALIBRATION")));
+}
+
+TEST(Report, APartOutsideItsDatasheetIsFlaggedWithTheAdvice)
+{
+    // The manifest says 8192 LSB/g (the ±4 g range) for an MPU-6050 read at ±2 g: the fit refuses
+    // the scale, and the forced certificate says which figures are outside the datasheet, in red,
+    // with what that usually means.
+    const std::string dir = scratchDir();
+    ASSERT_EQ(runCli({"simulate", "--out", dir, "--seed", "5"}).exitCode, 0);
+    QJsonObject o =
+        QJsonDocument::fromJson(QByteArray::fromStdString(readText(dir + "/session.json")))
+            .object();
+    QJsonObject sensor = o.value(QStringLiteral("sensor")).toObject();
+    EXPECT_EQ(sensor.value(QStringLiteral("part")).toString(), QStringLiteral("mpu6050"));
+    sensor[QStringLiteral("nominal_scale")] = 8192.0;
+    o[QStringLiteral("sensor")] = sensor;
+    const std::string session = dir + "/range.json", coeffs = dir + "/C.json", pdf = dir + "/r.pdf";
+    writeText(session, QJsonDocument(o).toJson().toStdString());
+    ASSERT_EQ(runCli({"fit", session, "--force", "-o", coeffs}).exitCode, 0);
+    const CliResult r =
+        runCli({"report", session, "--coefficients", coeffs, "-o", pdf, "--lang", "en", "--force"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QString text = pdfText(pdf);
+    // pdftotext breaks the paragraphs into lines: compared with the lines joined.
+    const QString flat = text.simplified();
+    EXPECT_TRUE(pdfHas(flat, QStringLiteral("OUTSIDE THE mpu6050 DATASHEET: Deviation from nominal "
+                                            "8192 (%), axis x; Deviation from nominal 8192 (%), "
+                                            "axis y; Deviation from nominal 8192 (%), axis z.")))
+        << text.toStdString();
+    EXPECT_TRUE(pdfHas(flat, QStringLiteral("A part far outside its datasheet usually means a "
+                                            "wiring or range-setting mistake.")));
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("(outside)")));
+    EXPECT_FALSE(pdfHas(text, QStringLiteral("Every figure is inside")));
 }
 
 TEST(Report, TableVerificationMatchesAccelcalVerify)

@@ -560,6 +560,18 @@
         <source>%1: refused: not a valid calibration: %2 (nothing was written)</source>
         <translation>%1: رد شد: کالیبراسیون معتبری نیست: %2 (چیزی نوشته نشد)</translation>
     </message>
+    <message>
+        <source>The 1σ come from the coefficients file&apos;s σ without their correlations (refitting the session did not give this model).</source>
+        <translation>مقادیر ۱σ از σ فایل ضرایب و بدون همبستگی‌های آن‌ها آمده‌اند (برازش دوبارهٔ جلسه این مدل را نداد).</translation>
+    </message>
+    <message>
+        <source>No uncertainties: the coefficients file gives none.</source>
+        <translation>بدون عدم‌قطعیت: فایل ضرایب عدم‌قطعیتی نمی‌دهد.</translation>
+    </message>
+    <message>
+        <source>Results in datasheet units</source>
+        <translation>نتایج به یکاهای برگهٔ مشخصات</translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>
@@ -606,6 +618,97 @@
     <message>
         <source>trials %1 to %2, in the order of the trial table</source>
         <translation>آزمون‌های %1 تا %2، به ترتیب جدول آزمون‌ها</translation>
+    </message>
+</context>
+<context>
+    <name>DatasheetText</name>
+    <message>
+        <source>%1 ± %2</source>
+        <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <source>±%1 %2</source>
+        <translation>±%1 %2</translation>
+    </message>
+    <message>
+        <source>Figure (± 1σ)</source>
+        <translation>کمیت (± ۱σ)</translation>
+    </message>
+    <message>
+        <source>Datasheet limit</source>
+        <translation>حد برگهٔ مشخصات</translation>
+    </message>
+    <message>
+        <source>Datasheet figures: not available.</source>
+        <translation>کمیت‌های برگهٔ مشخصات: در دسترس نیست.</translation>
+    </message>
+    <message>
+        <source>%1 (outside)</source>
+        <translation>%1 (بیرون از حد)</translation>
+    </message>
+    <message>
+        <source>Sensitivity (LSB/g)</source>
+        <translation>حساسیت (LSB/g)</translation>
+    </message>
+    <message>
+        <source>Zero-g offset (counts)</source>
+        <translation>آفست در صفر g (شمارش)</translation>
+    </message>
+    <message>
+        <source>Zero-g offset (mg)</source>
+        <translation>آفست در صفر g (mg)</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3 mg</source>
+        <translation>%1، %2، %3 mg</translation>
+    </message>
+    <message>
+        <source>%1 (%2 %)</source>
+        <translation>%1 (%2 %)</translation>
+    </message>
+    <message>
+        <source>Nonlinearity (µg/g²)</source>
+        <translation>ناخطی‌بودن (µg/g²)</translation>
+    </message>
+    <message>
+        <source>Non-orthogonality (90° minus the angle between two sensor axes): xy %1, yz %2, zx %3 mrad.</source>
+        <translation>ناعمود بودن (۹۰° منهای زاویهٔ میان دو محور حسگر): xy %1، yz %2، zx %3 mrad.</translation>
+    </message>
+    <message>
+        <source>The session names no known part (sensor.part), so there are no datasheet limits to compare with.</source>
+        <translation>جلسه قطعهٔ شناخته‌شده‌ای را نام نمی‌برد (sensor.part)، پس حدی از برگهٔ مشخصات برای مقایسه در دست نیست.</translation>
+    </message>
+    <message>
+        <source>%1, axis %2</source>
+        <translation>%1، محور %2</translation>
+    </message>
+    <message>
+        <source>Every figure is inside the %1 datasheet&apos;s limits.</source>
+        <translation>همهٔ کمیت‌ها درون حدهای برگهٔ مشخصات %1 هستند.</translation>
+    </message>
+    <message>
+        <source>OUTSIDE THE %1 DATASHEET: %2.</source>
+        <translation>بیرون از برگهٔ مشخصات %1: %2.</translation>
+    </message>
+    <message>
+        <source>A part far outside its datasheet usually means a wiring or range-setting mistake.</source>
+        <translation>قطعه‌ای که بسیار بیرون از برگهٔ مشخصات خود باشد معمولاً نشانهٔ اشتباه در سیم‌کشی یا در تنظیم بازهٔ اندازه‌گیری است.</translation>
+    </message>
+    <message>
+        <source>Datasheet figures per sensor axis, with the limits of the %1 datasheet. Cross-axis to j: what the axis reads per g along fixture axis j, as a misalignment angle and in % (definitions: docs/physics.md §6).</source>
+        <translation>کمیت‌های برگهٔ مشخصات برای هر محور حسگر، با حدهای برگهٔ مشخصات %1. حساسیت متقاطع به j: آنچه محور به ازای هر g در امتداد محور j نگهدارنده می‌خواند، به صورت زاویهٔ ناهم‌راستایی و به درصد (تعریف‌ها: docs/physics.md §6).</translation>
+    </message>
+    <message>
+        <source>Datasheet figures per sensor axis. Cross-axis to j: what the axis reads per g along fixture axis j, as a misalignment angle and in % (definitions: docs/physics.md §6).</source>
+        <translation>کمیت‌های برگهٔ مشخصات برای هر محور حسگر. حساسیت متقاطع به j: آنچه محور به ازای هر g در امتداد محور j نگهدارنده می‌خواند، به صورت زاویهٔ ناهم‌راستایی و به درصد (تعریف‌ها: docs/physics.md §6).</translation>
+    </message>
+    <message>
+        <source>Deviation from nominal %1 (%)</source>
+        <translation>انحراف از مقدار اسمی %1 (%)</translation>
+    </message>
+    <message>
+        <source>Cross-axis to %1: mrad (%)</source>
+        <translation>حساسیت متقاطع به %1: mrad (%)</translation>
     </message>
 </context>
 <context>
@@ -1209,6 +1312,22 @@ rejected %1: %2</source>
         <source>Why: %1</source>
         <translation>چرا: %1</translation>
     </message>
+    <message>
+        <source>The calibration in the units of the sensor&apos;s datasheet, per sensor axis, ± 1σ; red: outside the part&apos;s datasheet limit</source>
+        <translation>کالیبراسیون به یکاهای برگهٔ مشخصات حسگر، برای هر محور حسگر، ± ۱σ؛ قرمز: بیرون از حد برگهٔ مشخصات قطعه</translation>
+    </message>
+    <message>
+        <source>&amp;Datasheet units</source>
+        <translation>یکاهای &amp;برگهٔ مشخصات</translation>
+    </message>
+    <message>
+        <source>Ra&amp;w coefficients</source>
+        <translation>ضرایب &amp;خام</translation>
+    </message>
+    <message>
+        <source>No datasheet figures: the fit is not determined.</source>
+        <translation>کمیت‌های برگهٔ مشخصات در دست نیست: برازش تعیین نشده است.</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::LiveChart</name>
@@ -1779,6 +1898,18 @@ rejected %1: %2</source>
     <message>
         <source>Unknown plan &apos;%1&apos;.</source>
         <translation>طرح ناشناخته «%1».</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>داده نشده</translation>
+    </message>
+    <message>
+        <source>The part, if it is one AccelCal knows: the fit and the certificate compare the results with its datasheet limits. Choosing one sets its nominal scale.</source>
+        <translation>قطعه، اگر AccelCal آن را بشناسد: برازش و گواهی نتایج را با حدهای برگهٔ مشخصات آن مقایسه می‌کنند. انتخاب آن، مقیاس اسمی‌اش را تنظیم می‌کند.</translation>
+    </message>
+    <message>
+        <source>Pa&amp;rt</source>
+        <translation>&amp;قطعه</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,6 @@
 #include "ui/report/certificate.h"
 
+#include "ui/report/datasheet_table.h"
 #include "ui/report/page_layout.h"
 
 #include "core/calib/joint.h"
@@ -230,6 +231,42 @@ void coefficients(PageLayout &page, const CertificateInput &in)
     }
     coefficientBlock(page, in, Certificate::tr("b: bias (m/s²)"), theta_cols::b,
                      {Certificate::tr("bias")});
+}
+
+void datasheet(PageLayout &page, const CertificateInput &in)
+{
+    // The covariance of the refit when it fitted the file's model (the file keeps only each
+    // coefficient's σ, not their correlations); else the file's σ without correlations.
+    const SensorModel &m = in.coefficients.model;
+    Mat30 cov = Mat30::Zero();
+    QString covNote;
+    if (in.refit.determined && in.refit.model.kind == m.kind) {
+        cov = figuresCovariance(in.refit);
+    } else if (in.coefficients.sigma) {
+        const Theta &s = *in.coefficients.sigma;
+        for (int k = 0; k < 30; ++k)
+            cov(k, k) = s.data()[k] * s.data()[k];
+        covNote = Certificate::tr("The 1σ come from the coefficients file's σ without their "
+                                  "correlations (refitting the session did not give this model).");
+    } else {
+        covNote = Certificate::tr("No uncertainties: the coefficients file gives none.");
+    }
+    const DatasheetTable t = datasheetTable(datasheetFigures(m, cov, in.session), QLocale());
+    page.need(60.0);
+    page.heading(Certificate::tr("Results in datasheet units"));
+    page.paragraph(t.caption);
+    if (!t.rows.empty())
+        page.table(t.header, t.rows, {2.6, 1.6, 1.6, 1.6, 1.3});
+    if (!t.nonOrthogonality.isEmpty())
+        page.paragraph(t.nonOrthogonality);
+    if (!covNote.isEmpty())
+        page.paragraph(covNote);
+    for (const QString &n : t.notes) {
+        if (t.anyOutside)
+            page.warning(n);
+        else
+            page.paragraph(n);
+    }
 }
 
 void undetermined(PageLayout &page, const CertificateInput &in)
@@ -540,6 +577,7 @@ bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QS
         method(page, in);
         trials(page, in);
         coefficients(page, in);
+        datasheet(page, in);
         undetermined(page, in);
         verification(page, in);
         painter.end();

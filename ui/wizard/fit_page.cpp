@@ -1,6 +1,7 @@
 #include "ui/wizard/fit_page.h"
 
 #include "ui/i18n/language.h"
+#include "ui/report/datasheet_table.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
 #include "ui/wizard/refusal_panel.h"
@@ -19,6 +20,7 @@
 #include <QScatterSeries>
 #include <QScrollArea>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -52,6 +54,23 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setToolTip(tr("Coefficients in raw units (T: m/s² per unit, b: m/s²) ± 1σ"));
+    m_datasheet = new QTableWidget(0, 5);
+    // The numbers as wide as they are, the figure names wrapped in a narrower column, the limits
+    // in what is left: all eight figures show without scrolling.
+    m_datasheet->setWordWrap(true);
+    m_datasheet->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_datasheet->horizontalHeader()->setStretchLastSection(true);
+    m_datasheet->verticalHeader()->hide();
+    m_datasheet->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_datasheet->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_datasheet->setToolTip(tr("The calibration in the units of the sensor's datasheet, per "
+                               "sensor axis, ± 1σ; red: outside the part's datasheet limit"));
+    m_datasheetNotes = new QLabel;
+    m_datasheetNotes->setWordWrap(true);
+    m_datasheetNotes->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_tabs = new QTabWidget;
+    m_tabs->addTab(m_datasheet, tr("&Datasheet units"));
+    m_tabs->addTab(m_table, tr("Ra&w coefficients"));
     auto *chart = new QChart;
     chart->setTitle(tr("Normalised residual per trial (flagged above 3)"));
     chart->legend()->setAlignment(Qt::AlignBottom);
@@ -104,7 +123,7 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     grid->addWidget(m_progress, 1, 0, 1, 2);
     grid->addWidget(m_summary, 2, 0, 1, 2);
     grid->addWidget(m_refusalScroll, 3, 0, 1, 2);
-    grid->addWidget(m_table, 4, 0);
+    grid->addWidget(m_tabs, 4, 0);
     grid->addWidget(m_chart, 4, 1);
     grid->addWidget(m_flagged, 5, 0);
     grid->addWidget(m_redo, 5, 1, Qt::AlignLeft | Qt::AlignTop);
@@ -113,6 +132,7 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     auto *notes = new QWidget;
     auto *notesLayout = new QVBoxLayout(notes);
     notesLayout->setContentsMargins(0, 0, 0, 0);
+    notesLayout->addWidget(m_datasheetNotes);
     notesLayout->addWidget(m_sensitivity);
     notesLayout->addWidget(m_undetermined);
     notesLayout->addStretch(1);
@@ -123,8 +143,8 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     scroll->setMinimumHeight(160);
     scroll->setMaximumHeight(260);
     grid->addWidget(scroll, 6, 0, 1, 2);
-    grid->setColumnStretch(0, 1);
-    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(0, 5); // the figures and coefficients need the room more than the chart
+    grid->setColumnStretch(1, 2);
     grid->setRowStretch(4, 1);
 
     connect(m_jointBox, &QCheckBox::toggled, m_prior, &QWidget::setEnabled);
@@ -171,6 +191,8 @@ void FitPage::startFit()
     m_refusal->clear();
     m_refusalScroll->hide();
     m_undetermined->clear();
+    m_datasheet->setRowCount(0);
+    m_datasheetNotes->clear();
     m_sensitivity->clear();
     m_sensitivity->hide();
     m_refit->setEnabled(false);
@@ -251,6 +273,7 @@ void FitPage::showResult()
         m_refusalScroll->show();
     }
     fillTable();
+    fillDatasheet();
     fillChart();
     // The trials to redo first can be redone from the list, like the flagged ones.
     for (const std::string &id : f.redo) {
@@ -345,6 +368,46 @@ void FitPage::fillTable()
                          new QTableWidgetItem(f.determined
                                                   ? plusMinus(f.model.b()[r], f.sigma(r, 9))
                                                   : QStringLiteral("—")));
+}
+
+void FitPage::fillDatasheet()
+{
+    const FitResult &f = *m_ctx.fit;
+    m_datasheet->setRowCount(0);
+    if (!f.determined) {
+        m_datasheetNotes->setText(tr("No datasheet figures: the fit is not determined."));
+        return;
+    }
+    // The function `accelcal fit` and the certificate use, with the session's nominal scale,
+    // gravity and part.
+    const DatasheetTable t = datasheetTable(
+        datasheetFigures(f.model, figuresCovariance(f), m_ctx.store.info()), QLocale::c());
+    m_datasheet->setHorizontalHeaderLabels(t.header);
+    m_datasheet->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
+    m_datasheet->setColumnWidth(0, m_datasheet->fontMetrics().horizontalAdvance(QLatin1Char('x')) *
+                                       24);
+    m_datasheet->setRowCount(static_cast<int>(t.rows.size()));
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+        for (int c = 0; c < t.rows[r].size(); ++c) {
+            const bool number = c >= 1 && c <= 3;
+            auto *item = new QTableWidgetItem(number ? leftToRight(t.rows[r][c]) : t.rows[r][c]);
+            if (number && t.outside[r][static_cast<std::size_t>(c - 1)]) {
+                item->setForeground(QColor(0xd6, 0x27, 0x28));
+                QFont bold = item->font();
+                bold.setBold(true);
+                item->setFont(bold);
+            }
+            m_datasheet->setItem(static_cast<int>(r), c, item);
+        }
+    QString html = QStringLiteral("<p>%1</p>").arg(t.caption.toHtmlEscaped());
+    if (!t.nonOrthogonality.isEmpty())
+        html += QStringLiteral("<p>%1</p>").arg(t.nonOrthogonality.toHtmlEscaped());
+    for (const QString &n : t.notes)
+        html += (t.anyOutside ? QStringLiteral("<p style=\"color:#d62728\"><b>%1</b></p>")
+                              : QStringLiteral("<p>%1</p>"))
+                    .arg(n.toHtmlEscaped());
+    m_datasheetNotes->setTextFormat(Qt::RichText);
+    m_datasheetNotes->setText(html);
 }
 
 void FitPage::fillChart()

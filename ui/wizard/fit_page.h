@@ -1,7 +1,9 @@
 #pragma once
 /// \file fit_page.h
-/// Step 4: the fit, off the GUI thread with progress: T, A, S, b ± 1σ, residuals per trial on
-/// a chart, flagged trials with Redo, what is still undetermined and which placement to add.
+/// Step 4: the fit, off the GUI thread with progress: the results in datasheet units (sensitivity,
+/// zero-g offset, cross-axis, nonlinearity ± 1σ against the part's datasheet limits, as
+/// `accelcal fit` prints them) next to T, A, S, b ± 1σ, residuals per trial on a chart, flagged
+/// trials with Redo, what is still undetermined and which placement to add.
 
 #include <QWizardPage>
 
@@ -15,6 +17,7 @@ class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QScrollArea;
+class QTabWidget;
 class QTableWidget;
 class QTimer;
 
@@ -32,6 +35,13 @@ public:
     bool isComplete() const override;
     bool isRunning() const;
     QTableWidget *coefficients() const { return m_table; }
+    /// The datasheet figures (ui/report/datasheet_table.h): rows of figures, columns x, y, z and
+    /// the datasheet limit; a figure outside its limit is marked and drawn in red.
+    QTableWidget *datasheet() const { return m_datasheet; }
+    /// Under it: non-orthogonality, what is outside the datasheet and the advice.
+    QLabel *datasheetNotes() const { return m_datasheetNotes; }
+    /// "Datasheet units" and "Raw coefficients".
+    QTabWidget *resultTabs() const { return m_tabs; }
     QListWidget *flagged() const { return m_flagged; }
     QLabel *summary() const { return m_summary; }
     /// Shown when the fit is determined but not a valid calibration (FitResult::exportable()):
@@ -52,6 +62,7 @@ private:
     void showResult();
     void showSensitivity(const JointResult &j);
     void fillTable();
+    void fillDatasheet();
     void fillChart();
 
     WizardContext &m_ctx;
@@ -61,6 +72,9 @@ private:
     QLabel *m_refusal;
     QScrollArea *m_refusalScroll;
     QTableWidget *m_table;
+    QTableWidget *m_datasheet;
+    QLabel *m_datasheetNotes;
+    QTabWidget *m_tabs;
     QChartView *m_chart;
     QListWidget *m_flagged;
     QPushButton *m_redo;

@@ -1,6 +1,7 @@
 #include "ui/wizard/session_page.h"
 
 #include "core/acquire/sim_source.h"
+#include "core/sim/sensor_presets.h"
 #include "ui/acquisition.h"
 #include "ui/wizard/calibration_wizard.h"
 
@@ -21,6 +22,17 @@
 #include <cmath>
 
 namespace accelcal::ui {
+
+namespace {
+
+/// Selects the part called `name` ("not given" for an empty or unknown name).
+void selectPart(QComboBox *box, const std::string &name)
+{
+    const int i = box->findData(QString::fromStdString(name));
+    box->setCurrentIndex(i < 0 ? 0 : i);
+}
+
+} // namespace
 
 double localGravity(double latitudeDeg, double altitudeM)
 {
@@ -48,6 +60,22 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     m_scale->setSpecialValueText(tr("unknown"));
     m_scale->setToolTip(tr("Nominal raw units per g (from the data sheet); seeds the fit and "
                            "the plausibility check of caliper readings"));
+    m_part = new QComboBox;
+    m_part->addItem(tr("not given"), QString());
+    for (const sim::SensorPreset &p : sim::sensorPresets())
+        if (sim::datasheetLimits(p.name)) {
+            m_part->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
+            m_part->setItemData(m_part->count() - 1, QString::fromStdString(p.description),
+                                Qt::ToolTipRole);
+        }
+    m_part->setToolTip(tr("The part, if it is one AccelCal knows: the fit and the certificate "
+                          "compare the results with its datasheet limits. Choosing one sets its "
+                          "nominal scale."));
+    connect(m_part, &QComboBox::activated, this, [this](int index) {
+        sim::SensorPreset p;
+        if (sim::sensorPreset(m_part->itemData(index).toString().toStdString(), p))
+            m_scale->setValue(p.truth.unitsPerG);
+    });
     m_gravity = new QDoubleSpinBox;
     m_gravity->setRange(9.76, 9.84);
     m_gravity->setDecimals(5);
@@ -117,6 +145,7 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     auto *form = new QFormLayout(this);
     form->addRow(tr("Sensor &id"), m_sensor);
     form->addRow(tr("&Units"), m_units);
+    form->addRow(tr("Pa&rt"), m_part);
     form->addRow(tr("&Nominal scale (per g)"), m_scale);
     form->addRow(tr("&Gravity"), m_gravity);
     auto *latLabel = new QLabel(tr("&Latitude, altitude"));
@@ -143,6 +172,7 @@ void SessionPage::showResumed()
     m_sensor->setText(QString::fromStdString(s.sensorId));
     m_units->setCurrentText(QString::fromStdString(s.units));
     m_scale->setValue(s.nominalScale);
+    selectPart(m_part, s.part);
     m_gravity->setValue(s.gravity);
     m_temperature->setValue(s.temperatureC);
     m_folder->setText(m_ctx.store.folder());
@@ -152,8 +182,10 @@ void SessionPage::showResumed()
 void SessionPage::initializePage()
 {
     // A simulated part's nominal scale is its datasheet's (an ADXL345 is not 16384 LSB/g).
-    if (const acquire::SimSource *sim = m_ctx.acq->simulator(); sim && !m_ctx.store.isOpen())
+    if (const acquire::SimSource *sim = m_ctx.acq->simulator(); sim && !m_ctx.store.isOpen()) {
         m_scale->setValue(sim->truth().unitsPerG);
+        selectPart(m_part, sim->settings().truth.part);
+    }
 }
 
 bool SessionPage::validatePage()
@@ -168,6 +200,7 @@ bool SessionPage::validatePage()
     info.sensorId = m_sensor->text().trimmed().toStdString();
     info.units = m_units->currentText().trimmed().toStdString();
     info.nominalScale = m_scale->value();
+    info.part = m_part->currentData().toString().toStdString();
     info.gravity = m_gravity->value();
     info.temperatureC = m_temperature->value();
     const QString planName = m_plan->currentData().toString();

@@ -34,6 +34,9 @@ public:
     QLineEdit *folder() const { return m_folder; }
     QComboBox *planBox() const { return m_plan; }
     QDoubleSpinBox *nominalScale() const { return m_scale; }
+    /// The part (a sensor preset name, data ""; not given): the fit page and the certificate
+    /// check the datasheet figures against its limits. A simulated source selects its own.
+    QComboBox *part() const { return m_part; }
     QDoubleSpinBox *gravity() const { return m_gravity; }
 
 private:
@@ -41,6 +44,7 @@ private:
     QLineEdit *m_sensor;
     QComboBox *m_units;
     QDoubleSpinBox *m_scale;
+    QComboBox *m_part;
     QDoubleSpinBox *m_gravity;
     QDoubleSpinBox *m_latitude;
     QDoubleSpinBox *m_altitude;
