@@ -62,9 +62,10 @@ const QString kTs = QStringLiteral(ACCELCAL_SOURCE_DIR "/translations/accelcal_f
 TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
 {
     guitest::guiApp();
-    std::set<QString> used{QStringLiteral("Certificate"), QStringLiteral("ChartText"),
-                           QStringLiteral("AnalysisChartText"), QStringLiteral("accelcal"),
-                           QStringLiteral("accelcal::ui::SessionStore")};
+    std::set<QString> used{
+        QStringLiteral("Certificate"), QStringLiteral("DatasheetText"),
+        QStringLiteral("ChartText"),   QStringLiteral("AnalysisChartText"),
+        QStringLiteral("accelcal"),    QStringLiteral("accelcal::ui::SessionStore")};
     for (const QMetaObject *m :
          {&ui::MainWindow::staticMetaObject, &ui::ConnectionPanel::staticMetaObject,
           &ui::LiveChart::staticMetaObject, &ui::StaticPage::staticMetaObject,
