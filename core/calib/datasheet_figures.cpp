@@ -223,17 +223,23 @@ Mat30 figuresCovariance(const FitResult &fit)
     Mat30 cov = fit.covariance;
     if (fit.variant != ModelVariant::QuadraticSpherePinned || !(fit.sphereConventionSigma > 0.0))
         return cov;
-    // |u|² − 1 with u = (E − c)/s, in raw-unit coefficients: S[r,jj] 1/s², T[r,j] −2c_j/s²,
-    // b[r] |c|²/s² − 1.
-    const Vec3 c = fit.normalization.centre;
-    const double s2 = fit.normalization.scale * fit.normalization.scale;
+    // |f(E)/g|² − 1 (the calibrated magnitude, as FitResult::outputSigma takes it), with the
+    // fitted linear part f ≈ T·E + b, in raw-unit coefficients of φ(E): E2 (TᵀT)_jj/g², E12
+    // 2(TᵀT)_xy/g², 2(TᵀT)_yz/g², 2(TᵀT)_zx/g², E 2(Tᵀb)/g², 1 |b|²/g² − 1.
+    const Mat3 T = fit.model.T();
+    const Vec3 b = fit.model.b();
+    const Mat3 G = T.transpose() * T;
+    const Vec3 Gb = T.transpose() * b;
+    const double g2 = fit.gravity * fit.gravity;
+    const int cross[3][2] = {{0, 1}, {1, 2}, {2, 0}}; // E12 = [ExEy, EyEz, EzEx]
     for (int r = 0; r < 3; ++r) {
         Eigen::Matrix<double, 30, 1> v = Eigen::Matrix<double, 30, 1>::Zero();
         for (int j = 0; j < 3; ++j) {
-            v[3 * (theta_cols::S + j) + r] = 1.0 / s2;
-            v[3 * (theta_cols::T + j) + r] = -2.0 * c[j] / s2;
+            v[3 * (theta_cols::S + j) + r] = G(j, j) / g2;
+            v[3 * (theta_cols::A + j) + r] = 2.0 * G(cross[j][0], cross[j][1]) / g2;
+            v[3 * (theta_cols::T + j) + r] = 2.0 * Gb[j] / g2;
         }
-        v[3 * theta_cols::b + r] = c.squaredNorm() / s2 - 1.0;
+        v[3 * theta_cols::b + r] = b.squaredNorm() / g2 - 1.0;
         cov += fit.sphereConventionSigma * fit.sphereConventionSigma * v * v.transpose();
     }
     return cov;
