@@ -275,13 +275,7 @@ struct Request
 bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
 {
     const QString model = p.value(QStringLiteral("model"));
-    if (model.isEmpty() || model == QLatin1String("auto"))
-        r.opt.model = ModelChoice::Auto;
-    else if (model == QLatin1String("linear"))
-        r.opt.model = ModelChoice::Linear;
-    else if (model == QLatin1String("quadratic"))
-        r.opt.model = ModelChoice::Quadratic;
-    else {
+    if (!model.isEmpty() && !parseModelChoice(model.toStdString(), r.opt.model)) {
         error =
             QStringLiteral("unknown --model '%1' (expected auto, linear or quadratic)").arg(model);
         return false;

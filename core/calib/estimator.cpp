@@ -67,6 +67,29 @@ std::string describe(ModelVariant v)
     return {};
 }
 
+std::string toString(ModelChoice m)
+{
+    switch (m) {
+    case ModelChoice::Linear:
+        return "linear";
+    case ModelChoice::Quadratic:
+        return "quadratic";
+    case ModelChoice::Auto:
+        break;
+    }
+    return "auto";
+}
+
+bool parseModelChoice(const std::string &text, ModelChoice &out)
+{
+    for (ModelChoice m : {ModelChoice::Auto, ModelChoice::Linear, ModelChoice::Quadratic})
+        if (text == toString(m)) {
+            out = m;
+            return true;
+        }
+    return false;
+}
+
 std::string parameterName(int i)
 {
     const int col = i / 3, row = i % 3;

@@ -24,6 +24,10 @@ enum class ModelChoice { Auto, Linear, Quadratic };
 enum class ModelVariant { Linear, Quadratic, QuadraticSpherePinned };
 
 std::string describe(ModelVariant v);
+/// "auto", "linear", "quadratic" (the `fit --model` values).
+std::string toString(ModelChoice m);
+/// Parses those; false for anything else.
+bool parseModelChoice(const std::string &text, ModelChoice &out);
 
 /// Thresholds of the consistency checks (consistency.h).
 struct ConsistencyLimits

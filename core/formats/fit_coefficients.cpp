@@ -9,26 +9,9 @@
 
 namespace accelcal {
 
-namespace {
-
-const char *modelChoiceName(ModelChoice m)
-{
-    switch (m) {
-    case ModelChoice::Linear:
-        return "linear";
-    case ModelChoice::Quadratic:
-        return "quadratic";
-    case ModelChoice::Auto:
-        break;
-    }
-    return "auto";
-}
-
-} // namespace
-
 QJsonObject fitOptionsJson(const FitOptions &opt)
 {
-    QJsonObject o{{QStringLiteral("model"), QLatin1String(modelChoiceName(opt.model))},
+    QJsonObject o{{QStringLiteral("model"), QString::fromStdString(toString(opt.model))},
                   {QStringLiteral("caliper_resolution_mm"), opt.caliperSigmaMm},
                   {QStringLiteral("robust"), opt.robust}};
     if (opt.fixturePrecisionDeg >= 0.0)
@@ -53,13 +36,7 @@ FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileNam
     const json::Path po = p.key(QStringLiteral("options"));
     if (o.contains(QStringLiteral("model"))) {
         const QString m = json::requireString(o, QStringLiteral("model"), po);
-        if (m == QLatin1String("auto"))
-            opt.model = ModelChoice::Auto;
-        else if (m == QLatin1String("linear"))
-            opt.model = ModelChoice::Linear;
-        else if (m == QLatin1String("quadratic"))
-            opt.model = ModelChoice::Quadratic;
-        else
+        if (!parseModelChoice(m.toStdString(), opt.model))
             po.key(QStringLiteral("model"))
                 .fail("expected \"auto\", \"linear\" or \"quadratic\", found " +
                       quoteInput(m.toStdString()));
