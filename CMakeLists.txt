@@ -40,7 +40,11 @@ if(ACCELCAL_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_compile_definitions(ACCELCAL_VERSION="${PROJECT_VERSION}" QT_NO_KEYWORDS)
+add_compile_definitions(QT_NO_KEYWORDS)
+# ACCELCAL_VERSION comes from a generated header, not a global define (which recompiled
+# everything when the version changed).
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/accelcal_version.h @ONLY)
+include_directories(${PROJECT_BINARY_DIR}/generated)
 
 add_subdirectory(core)
 add_subdirectory(ui)

@@ -1,5 +1,6 @@
 // accelcal simulate: a simulated session with known truth (samples.csv, session.json,
 // truth.json), deterministic per seed.
+#include "accelcal_version.h"
 #include "app/cli.h"
 #include "app/sim_part_options.h"
 #include "core/formats/coefficients_json.h"

@@ -1,6 +1,7 @@
 // accelcal static-fit: orientation-free (gravity-norm) calibration from one continuous recording
 // with an initial rest and many static poses (issue 6).
 
+#include "accelcal_version.h"
 #include "app/cli.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"

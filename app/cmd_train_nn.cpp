@@ -1,5 +1,6 @@
 // accelcal train-nn: trains the MLP calibration model (docs/physics.md §3) on a session's table
 // experiments (raw output → table reference specific force) and writes accelcal-mlp JSON.
+#include "accelcal_version.h"
 #include "app/cli.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/table_data.h"

@@ -1,4 +1,5 @@
 // accelcal: the GUI without a verb, otherwise one headless verb (see `accelcal --help`).
+#include "accelcal_version.h"
 #include "app/cli.h"
 
 #include "ui/i18n/language.h"

@@ -2,6 +2,7 @@
 // checked page by page with pdftotext against `accelcal fit --json`, rasterised with pdftoppm;
 // the verification section from given metrics; the chart builders; the language choice; and
 // every bad input of `accelcal report`.
+#include "accelcal_version.h"
 #include "core/formats/json_util.h"
 #include "core/formats/session_json.h"
 #include "support/cli_runner.h"

@@ -1,5 +1,6 @@
 #include "ui/gui_main.h"
 
+#include "accelcal_version.h"
 #include "ui/i18n/language.h"
 #include "ui/main_window.h"
 

@@ -1,5 +1,6 @@
 #include "ui/session_store.h"
 
+#include "accelcal_version.h"
 #include "core/formats/session_json.h"
 #include "core/io/samples_csv.h"
 

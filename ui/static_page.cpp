@@ -1,5 +1,6 @@
 #include "ui/static_page.h"
 
+#include "accelcal_version.h"
 #include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 #include "ui/charts/analysis_charts.h"

@@ -1,5 +1,6 @@
 #include "ui/table_page.h"
 
+#include "accelcal_version.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/table_data.h"

@@ -1,5 +1,6 @@
 #include "core/formats/fit_coefficients.h"
 
+#include "accelcal_version.h"
 #include "core/formats/json_util.h"
 #include "core/formats/noise_json.h"
 #include "core/io/strformat.h"

@@ -3,6 +3,7 @@
 #include "ui/report/datasheet_table.h"
 #include "ui/report/page_layout.h"
 
+#include "accelcal_version.h"
 #include "core/calib/joint.h"
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/mlp_json.h"
