@@ -634,6 +634,7 @@ PoseOutlier outlyingPose(const std::vector<Vec3> &poseMeans, const GravityNormSe
         return worst;
     // σ of one pose's residual from the others' RMS, with their degrees of freedom.
     const double dofScale = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n - 1 - k));
+    const double floor = limits.outlierFloorG * settings.gravity;
     double worstRatio = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         if (i < fit.weights.size() && fit.weights[i] < 0.5)
@@ -653,7 +654,6 @@ PoseOutlier outlyingPose(const std::vector<Vec3> &poseMeans, const GravityNormSe
         if (!loo.ok())
             continue;
         const double error = calibratedNorm(loo.sensor, poseMeans[i]) - settings.gravity;
-        const double floor = limits.outlierFloorG * settings.gravity;
         const double sigma = loo.rms * dofScale;
         const double ratio = std::abs(error) / std::max(sigma, 1e-300);
         if (std::abs(error) > floor && ratio > limits.outlierRatio && ratio > worstRatio) {
@@ -706,8 +706,8 @@ std::vector<std::string> gravityNormInconsistencies(const GravityNormFit &fit, d
                 "agree to %.2g m/s^2 (1 sigma) but predict its norm %+.3g m/s^2 off "
                 "(%.0f times that, limit %.0f times and %.1f %% of g); redo that pose, held "
                 "still, and check that the sensor was not touched during it",
-                odd.pose, odd.othersRms, odd.predictionError,
-                std::abs(odd.predictionError) / std::max(odd.othersRms, 1e-300),
+                odd.pose, odd.othersSigma, odd.predictionError,
+                std::abs(odd.predictionError) / std::max(odd.othersSigma, 1e-300),
                 limits.outlierRatio, 100.0 * limits.outlierFloorG);
             why.emplace_back(buf);
         }

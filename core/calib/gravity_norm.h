@@ -128,7 +128,7 @@ struct PoseOutlier
     std::size_t pose = 0;         ///< 0-based, in the order given
     double predictionError = 0.0; ///< m/s²: ‖f₋ᵢ(E_i)‖ − g, f₋ᵢ fitted without pose i
     /// m/s²: 1σ of one pose's norm from that fit's residuals, RMS·√((N−1)/(N−1−k))
-    double othersRms = 0.0;
+    double othersSigma = 0.0;
 };
 
 /// Single-pose deletion: for every pose i the robust loss kept, refits `settings.model` on the

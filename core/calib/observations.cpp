@@ -185,16 +185,14 @@ TrialObservation syntheticObservation(const Mat3 &R, bool slide, double distance
         const double pad = 0.3;
         const sim::SlideProfile prof(o.distanceM, durationS, pad, 0.0, rng);
         const std::size_t n = static_cast<std::size_t>((durationS + 2 * pad) * rateHz) + 1;
+        // The noise-free output at sample k, in g (this observation's raw unit).
+        const auto rawAt = [&](std::size_t k) {
+            const double a = prof.accel(static_cast<double>(k) / rateHz);
+            return Vec3(R.transpose() * Vec3(a / gravity, 0.0, 1.0));
+        };
         integrate(
             o, n, [&](std::size_t k) { return static_cast<double>(k) / rateHz; },
-            [&](std::size_t k) {
-                const double a = prof.accel(static_cast<double>(k) / rateHz);
-                return regressor(R.transpose() * Vec3(a / gravity, 0.0, 1.0));
-            },
-            [&](std::size_t k) {
-                const double a = prof.accel(static_cast<double>(k) / rateHz);
-                return Vec3(R.transpose() * Vec3(a / gravity, 0.0, 1.0));
-            });
+            [&](std::size_t k) { return regressor(rawAt(k)); }, rawAt);
     }
     return o;
 }
