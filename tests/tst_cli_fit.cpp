@@ -69,14 +69,14 @@ TEST(CliFit, SimulateFitApplyRoundTrip)
     const std::string dir = simulate();
     const CliResult fit = runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"});
     ASSERT_EQ(fit.exitCode, 0) << fit.err;
-    EXPECT_NE(fit.out.find("model: quadratic (1 g sphere pinned), 60 trials used"),
+    EXPECT_NE(fit.out.find("model: quadratic (1 g sphere pinned), 84 trials used"),
               std::string::npos)
         << fit.out;
     EXPECT_NE(fit.out.find("undetermined: S·E2 + b: the '1 g sphere'"), std::string::npos);
     const QJsonObject c = readJson(dir + "/c.json");
     EXPECT_EQ(c["format"].toString(), "accelcal-coefficients");
     EXPECT_EQ(c["model"].toString(), "quadratic");
-    EXPECT_EQ(c["fit"].toObject()["trials"].toInt(), 60);
+    EXPECT_EQ(c["fit"].toObject()["trials"].toInt(), 84);
     // apply, checked against the model evaluated independently here.
     const CliResult ap =
         runCli({"apply", dir + "/c.json", dir + "/samples.csv", "-o", dir + "/f.csv"});
@@ -110,6 +110,36 @@ TEST(CliFit, SimulateFitApplyRoundTrip)
             EXPECT_NEAR(f[1 + k], v, 1e-9 * (1 + std::abs(v)));
         }
     }
+}
+
+TEST(CliFit, AFixtureBeyondTheLimitOfTheStatedUncertaintyIsRefusedWithoutBlamingATrial)
+{
+    // At 0.8° placement error the stated σ is about 1.3× optimistic (docs/physics.md, "Validity
+    // of the stated σ"): the fit refuses, names the fixture and no trial, and writes nothing.
+    const std::string dir = scratchDir() + "/sim-imprecise";
+    CliResult r = runCli({"simulate", "--out", dir, "--seed", "5", "--operator", "brisk",
+                          "--placement-error", "0.8"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"});
+    EXPECT_EQ(r.exitCode, 3) << r.out;
+    EXPECT_NE(r.err.find("the fixture places the sensor to 0.7"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(1σ, estimated from the rests)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("more than the 0.45°"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("redo them"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+    // Told the fixture's precision, the fit refuses the same way.
+    r = runCli({"fit", dir + "/session.json", "--fixture-precision", "0.8", "-o", dir + "/c.json"});
+    EXPECT_EQ(r.exitCode, 3) << r.out;
+    EXPECT_NE(r.err.find("the fixture places the sensor to 0.80° (1σ)"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+    // The same bench at 0.3° is exported.
+    const std::string good = scratchDir() + "/sim-precise";
+    ASSERT_EQ(runCli({"simulate", "--out", good, "--seed", "5", "--operator", "brisk"}).exitCode,
+              0);
+    r = runCli({"fit", good + "/session.json", "-o", good + "/c.json"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err.find("the fixture places"), std::string::npos) << r.err;
 }
 
 TEST(CliFit, JsonOutputAndExitCodesForUndeterminedModels)
@@ -263,7 +293,7 @@ TEST(CliFit, TrialsThatBreakTheProtocolAreRejectedWithTheReason)
     EXPECT_NE(r.out.find("rejected trial s01: no motion found"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("rejected trial s02: the motion touches the start of the window"),
               std::string::npos);
-    EXPECT_NE(r.out.find("58 trials used (2 rejected)"), std::string::npos);
+    EXPECT_NE(r.out.find("82 trials used (2 rejected)"), std::string::npos);
 }
 
 TEST(CliFit, HelpVersionAndUsageErrors)
@@ -303,7 +333,7 @@ TEST(CliFit, HelpVersionAndUsageErrors)
     EXPECT_EQ(r.exitCode, 2);
     r = runCli({"plan"});
     EXPECT_EQ(r.exitCode, 0);
-    EXPECT_NE(r.out.find("60 trials"), std::string::npos);
+    EXPECT_NE(r.out.find("84 trials"), std::string::npos);
 }
 
 namespace {

@@ -62,7 +62,7 @@ TEST(CliJoint, UnderStatedPriorShowsStrongDependenceAndTheFileRecordsIt)
     EXPECT_DOUBLE_EQ(fit["fixture_prior_deg"].toDouble(), 0.05);
     EXPECT_EQ(fit["prior_dependence"].toString(), "strong");
     EXPECT_EQ(fit["prior_sensitivity"].toArray().size(), 5);
-    EXPECT_EQ(fit["norm_rows"].toInt(), 60);
+    EXPECT_EQ(fit["norm_rows"].toInt(), 84);
     // The v1 keys a reader relies on are all still there.
     for (const char *k : {"trials", "condition", "rms_static_mps2", "rms_displacement_mm"})
         EXPECT_TRUE(fit.contains(QLatin1String(k))) << k;
@@ -137,8 +137,18 @@ TEST(CliJoint, NoiseModelFeedsFitJointAndStaticFit)
     writeText(dir + "/noise.json", kWhiteNoise);
     for (const std::vector<std::string> &mode :
          {std::vector<std::string>{}, std::vector<std::string>{"--joint"}}) {
-        std::vector<std::string> args{"fit",     dir + "/session.json", "--model", "linear",
-                                      "--noise", dir + "/noise.json",   "-o",      dir + "/c.json"};
+        // The simulated bench places to 0.3°: the joint fit is told so (its 0.1° default prior
+        // is too tight for 36 static holds).
+        std::vector<std::string> args{"fit",
+                                      dir + "/session.json",
+                                      "--model",
+                                      "linear",
+                                      "--noise",
+                                      dir + "/noise.json",
+                                      "-o",
+                                      dir + "/c.json",
+                                      "--fixture-precision",
+                                      "0.3"};
         args.insert(args.end(), mode.begin(), mode.end());
         const CliResult r = runCli(args);
         ASSERT_EQ(r.exitCode, 0) << r.err;

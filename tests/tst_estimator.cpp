@@ -60,7 +60,7 @@ TEST(Estimator, NoiseFreeLinearModelIsRecoveredTo1e9)
     const auto s = sim::simulateSession(recommendedPlan(), o, 21);
     const FitResult f = fit(s, ModelChoice::Linear);
     ASSERT_TRUE(f.determined) << f.refusal;
-    EXPECT_EQ(f.usedTrials, 60);
+    EXPECT_EQ(f.usedTrials, 84);
     EXPECT_LT(relError(f.model.T(), s.truth.model.T()), 1e-9);
     EXPECT_LT(relError(f.model.b(), s.truth.model.b()), 1e-9);
     EXPECT_LT(f.rmsDisplacementMm, 1e-6);
@@ -248,5 +248,5 @@ TEST(Estimator, RejectedTrialsAreReportedAndTheRestIsUsed)
     ASSERT_TRUE(f.determined);
     EXPECT_FALSE(f.trials[0].used);
     EXPECT_NE(f.trials[0].rejectReason.find("touches the start"), std::string::npos);
-    EXPECT_EQ(f.usedTrials, 59);
+    EXPECT_EQ(f.usedTrials, 83);
 }

@@ -124,7 +124,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         ASSERT_NE(tp->step(), TrialPage::Step::Ready);
         // A trial the segmentation rejects (at MPU-6050 noise a χ² excursion in a rest now and
         // then splits a slide in two) goes back to Ready with the same id: the technician reads
-        // the reason and redoes it. A few in 60 are a bench's life; more would be a defect.
+        // the reason and redoes it. A few in 84 are a bench's life; more would be a defect.
         auto aborted = [&] {
             return tp->step() == TrialPage::Step::Ready && tp->current() && tp->current()->id == id;
         };
@@ -169,9 +169,9 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
             continue;
         }
         ++trials;
-        ASSERT_LT(trials, 70);
+        ASSERT_LT(trials, 100);
     }
-    EXPECT_EQ(trials, 60);
+    EXPECT_EQ(trials, 84);
     guitest::screenshot(wiz, QStringLiteral("wizard_3_trial_all_done"));
 
     wiz->next();
@@ -236,7 +236,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         }
     EXPECT_LE(outside2, 5); // ~5 % of 30 expected beyond 2σ
     const LoadedSession s = loadSession(manifest);
-    ASSERT_EQ(s.info.trials.size(), 60u);
+    ASSERT_EQ(s.info.trials.size(), 84u);
     int checked = 0;
     for (const Trial &t : s.info.trials) {
         const std::size_t i0 = s.samples.lowerBound(t.tBegin), i1 = i0 + 30;
@@ -250,7 +250,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
                 << t.id << " axis " << r;
         ++checked;
     }
-    EXPECT_EQ(checked, 60);
+    EXPECT_EQ(checked, 84);
 
     // `accelcal fit` on the exported session reproduces the coefficients exactly.
     const QString cliOut = scratch + QStringLiteral("/cli_coefficients.json");

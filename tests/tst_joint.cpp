@@ -110,9 +110,9 @@ TEST(Joint, NoiseFreeLinearSensorIsRecoveredExactly)
     EXPECT_LT(sphereError(j.fit.model, s).full, 1e-8);
     EXPECT_LT((j.fit.model.T() - s.truth.model.T()).cwiseAbs().maxCoeff(),
               1e-9 * s.truth.model.T().cwiseAbs().maxCoeff());
-    EXPECT_EQ(j.normRows, 60);
+    EXPECT_EQ(j.normRows, 84);
     EXPECT_EQ(j.slideRows, 4 * 48);
-    EXPECT_EQ(j.orientationRows, 2 * 60 + 2 * 48);
+    EXPECT_EQ(j.orientationRows, 2 * 84 + 2 * 48);
 }
 
 TEST(Joint, NoiseFreeQuadraticSensorIsRecoveredOnAPlanThatDeterminesIt)
@@ -153,7 +153,7 @@ TEST(Joint, UnderStatedPriorBiasesThePlainFitAndMuchLessTheJointFit)
         EXPECT_TRUE(j.sensitivity.strong) << j.sensitivity.sentence;
         EXPECT_NE(j.sensitivity.sentence.find("depends strongly"), std::string::npos);
     }
-    // The frame itself is only as good as the fixture (≈ 0.5°/√60 · g ≈ 0.01 m/s²) for both.
+    // The frame itself is only as good as the fixture (≈ 0.5°/√84 · g ≈ 0.01 m/s²) for both.
     EXPECT_LT(jointFull, plainFull);
 }
 

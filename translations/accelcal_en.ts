@@ -1644,7 +1644,7 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Recommended (60 trials: faces, wedge slides, wedge holds)</source>
+        <source>Recommended (84 trials: faces, wedge slides, wedge holds)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1824,8 +1824,8 @@ rejected %1: %2</source>
         <translation>دمای حسگر در طول جلسه</translation>
     </message>
     <message>
-        <source>Recommended (60 trials: faces, wedge slides, wedge holds)</source>
-        <translation>پیشنهادی (60 آزمون: وجه‌ها، لغزش‌های گُوه‌ای، نگه‌داشتن‌های گُوه‌ای)</translation>
+        <source>Recommended (84 trials: faces, wedge slides, wedge holds)</source>
+        <translation>پیشنهادی (84 آزمون: وجه‌ها، لغزش‌های گُوه‌ای، نگه‌داشتن‌های گُوه‌ای)</translation>
     </message>
     <message>
         <source>Dynamic (recommended with brisk pushes: full quadratic model)</source>

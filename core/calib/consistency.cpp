@@ -52,6 +52,16 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
         out.push_back(strformat("the placements disagree with the rests by more than a fixture "
                                 "allows (estimated precision ran into its %.1f° limit)",
                                 res.fixturePrecisionDeg));
+    const bool imprecise = !(res.fixturePrecisionDeg <= lim.maxFixturePrecisionDeg);
+    if (imprecise && !res.fixturePrecisionAtBound)
+        out.push_back(strformat(
+            "the fixture places the sensor to %.2f° (1σ%s), more than the %.2f° within which "
+            "the stated uncertainty holds: beyond it the calibration is off by more than it "
+            "says. Use a fixture with hard stops (a face pressed against a bracket places to "
+            "about 0.3°), or add the shims that stop it rocking, and redo the session",
+            res.fixturePrecisionDeg,
+            res.fixturePrecisionEstimated ? ", estimated from the rests" : "",
+            lim.maxFixturePrecisionDeg));
     if (startModel && startSphereSigmaMps2 > 0.0) {
         const double change = maxChangeOnSphere(res.model, *startModel, g);
         res.staticStartChangeMps2 = change;
@@ -109,6 +119,11 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
         res.redo.push_back(used[i]->id);
         worst += strformat("%s%s (%.1fσ)", worst.empty() ? "" : ", ", used[i]->id.c_str(),
                            used[i]->normalisedResidual);
+    }
+    if (imprecise && out.size() == 1) {
+        // Only the fixture: no trial is to blame, and redoing some would not help.
+        res.advice = "--force exports anyway, marked as not a valid calibration";
+        return;
     }
     res.advice = "check that the session's placements and caliper readings belong to this "
                  "recording";

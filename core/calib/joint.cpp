@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace accelcal {
@@ -529,7 +530,11 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
     if (!jr.converged)
         jr.fit.notes.push_back("Gauss–Newton did NOT converge: the last iterate is not a "
                                "calibration");
-    assessConsistency(jr.fit, info, opt.fit.consistency);
+    // The fixture precision is a prior here, and each trial's orientation is estimated: the
+    // plain fit's limit on it (docs/physics.md, "Validity of the stated σ") does not apply.
+    ConsistencyLimits limits = opt.fit.consistency;
+    limits.maxFixturePrecisionDeg = std::numeric_limits<double>::infinity();
+    assessConsistency(jr.fit, info, limits);
     if (opt.sensitivity && opt.orientationRows)
         jr.sensitivity = sensitivityStudy(c, sv);
     return jr;

@@ -134,17 +134,31 @@ std::vector<PlannedTrial> recommendedPlan()
                       std::string("45° wedge, fixture face ") + up + " on the wedge, axis " +
                           along + " along the rail, leaning " + (rep == 0 ? "left" : "right")));
         }
-    for (std::size_t k = 0; k < 12; ++k) {
-        const auto &[up, along] = wedge[k];
-        PlannedTrial t;
-        t.id = id("p", k + 1);
-        t.kind = TrialKind::Static;
-        t.placement = wedgePlacement(up, along, 45.0, true);
-        t.durationS = 3.0;
-        t.instruction = std::string("45° wedge leaning forward, fixture face ") + up +
-                        " on the wedge, axis " + along + " along the rail: hold still";
-        plan.push_back(t);
-    }
+    // Static holds on the wedge, each a fresh mount: leaning forward, backward and sideways, so
+    // that every cube edge is held with both signs. At a hand-built fixture's 0.3° the placement
+    // error, not the sensor's noise, limits the calibration, and it averages down only with the
+    // number of mounts (README, "Accuracy"): 12 holds gave a per-axis MSE of 1.6–2.0e-4 (m/s²)²
+    // for an MPU-6050 at 0.3°, these 36 give 1.15–1.22e-4, for 24 more remounts of a 3 s hold each.
+    struct Lean
+    {
+        double angle;
+        bool aboutRailY;
+        const char *words;
+    };
+    const Lean leans[3] = {{45.0, true, "leaning forward"},
+                           {-45.0, true, "leaning backward"},
+                           {45.0, false, "leaning sideways"}};
+    for (const Lean &lean : leans)
+        for (const auto &[up, along] : wedge) {
+            PlannedTrial t;
+            t.id = id("p", plan.size() - 47);
+            t.kind = TrialKind::Static;
+            t.placement = wedgePlacement(up, along, lean.angle, lean.aboutRailY);
+            t.durationS = 3.0;
+            t.instruction = std::string("45° wedge ") + lean.words + ", fixture face " + up +
+                            " on the wedge, axis " + along + " along the rail: hold still";
+            plan.push_back(t);
+        }
     return plan;
 }
 

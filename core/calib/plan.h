@@ -21,10 +21,12 @@ struct PlannedTrial
 };
 
 /// The plan AccelCal recommends: 24 face-up slides (every face up, four rail directions each),
-/// 24 slides on the 45° wedge (every cube edge up, two rail directions each) and 12 static holds
-/// on the wedge. It determines the linear model, the cross-product terms A and every
-/// combination of S that rail data can see; the "1 g sphere" combinations stay undetermined
-/// (docs/physics.md §2) unless fast slides are added ("dynamic").
+/// 24 slides on the 45° wedge (every cube edge up, two rail directions each) and 36 static holds
+/// on the wedge (leaning forward, backward and sideways: every edge with both signs, each a fresh
+/// mount, because placement error averages down only with the number of mounts). It determines the
+/// linear model, the cross-product terms A and every combination of S that rail data can see; the
+/// "1 g sphere" combinations stay undetermined (docs/physics.md §2) unless fast slides are added
+/// ("dynamic").
 std::vector<PlannedTrial> recommendedPlan();
 /// The six faces held still (classic six-position): A and the sphere are undetermined.
 std::vector<PlannedTrial> facesPlan();

@@ -108,7 +108,7 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     m_temperature->setSuffix(tr(" °C"));
     m_temperature->setToolTip(tr("Temperature of the sensor during the session"));
     m_plan = new QComboBox;
-    m_plan->addItem(tr("Recommended (60 trials: faces, wedge slides, wedge holds)"),
+    m_plan->addItem(tr("Recommended (84 trials: faces, wedge slides, wedge holds)"),
                     QStringLiteral("recommended"));
     m_plan->addItem(tr("Dynamic (recommended with brisk pushes: full quadratic model)"),
                     QStringLiteral("dynamic"));
