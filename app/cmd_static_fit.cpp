@@ -2,6 +2,7 @@
 // with an initial rest and many static poses (issue 6).
 
 #include "accelcal_version.h"
+
 #include "app/cli.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"
@@ -9,6 +10,7 @@
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/noise_json.h"
 #include "core/io/samples_csv.h"
+#include "core/model/constants.h"
 #include "core/model/gravity.h"
 
 #include <Eigen/LU>
@@ -32,7 +34,7 @@ struct Options
 {
     QString input;
     QString output;
-    double gravity = 9.80665;
+    double gravity = kStandardGravity;
     QString gravitySource = QStringLiteral("standard gravity (no --gravity or --latitude given)");
     StaticDetectionSettings detection;
     GravityNormSettings fit;
@@ -305,7 +307,7 @@ void printParameters(const GravityNormFit &f, const Options &o)
                   num(o.gravity * Ti.row(1).norm(), 7), num(o.gravity * Ti.row(2).norm(), 7)));
     const auto skew = [&](int i, int j) {
         const double c = Ti.row(i).normalized().dot(Ti.row(j).normalized());
-        return num(90.0 - std::acos(c) * 180.0 / M_PI, 4);
+        return num(90.0 - std::acos(c) * (1.0 / kDegToRad), 4);
     };
     text(QStringLiteral("sensing-axis non-orthogonality [deg]: xy %1, xz %2, yz %3\n")
              .arg(skew(0, 1), skew(0, 2), skew(1, 2)));

@@ -1,5 +1,6 @@
 // 2-DOF table reference specific force against hand-derived cases and against an independent
 // computation (second finite difference of the sensor's world position along a trajectory).
+#include "core/model/constants.h"
 #include "core/table/table_kinematics.h"
 
 #include <Eigen/Geometry>
@@ -13,7 +14,6 @@ using namespace accelcal;
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 void expectNear(const Vec3 &a, const Vec3 &b, double tol)
 {

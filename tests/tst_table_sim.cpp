@@ -14,7 +14,6 @@ using namespace accelcal::sim;
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 SensorTruth quietTruth()
 {

@@ -1,5 +1,7 @@
 #include "ui/live_chart.h"
 
+#include "core/model/constants.h"
+
 #include "ui/acquisition.h"
 
 #include <QChart>
@@ -228,7 +230,7 @@ void LiveChart::setView(View view)
 
 double LiveChart::viewScale() const
 {
-    return m_view == View::G ? 1.0 / 9.80665 : 1.0;
+    return m_view == View::G ? 1.0 / kStandardGravity : 1.0;
 }
 
 int LiveChart::columns() const

@@ -1,5 +1,7 @@
 #include "ui/static_page.h"
 
+#include "core/model/constants.h"
+
 #include "accelcal_version.h"
 #include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
@@ -179,7 +181,7 @@ QWidget *StaticPage::buildFitBox()
     m_loss->addItem(tr("None"), static_cast<int>(RobustLoss::None));
     m_loss->addItem(tr("Huber"), static_cast<int>(RobustLoss::Huber));
     m_loss->addItem(tr("Cauchy"), static_cast<int>(RobustLoss::Cauchy));
-    m_gravity = spin(9.7, 9.9, 9.80665, 5, tr(" m/s²"));
+    m_gravity = spin(9.7, 9.9, kStandardGravity, 5, tr(" m/s²"));
     m_diagnosisLabel = new QLabel;
     m_diagnosisLabel->setWordWrap(true);
     m_fitButton = new QPushButton(tr("&Fit"));

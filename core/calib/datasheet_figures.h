@@ -16,6 +16,7 @@
 
 #include "core/calib/estimator.h"
 #include "core/calib/normalization.h"
+#include "core/model/constants.h"
 #include "core/model/sensor_model.h"
 #include "core/model/session.h"
 
@@ -74,7 +75,7 @@ struct DatasheetFigures
     std::string problem;
     bool hasNominal = false;
     bool quadratic = false;
-    double gravity = 9.80665;
+    double gravity = kStandardGravity;
     double nominalScale = 0.0;
     std::array<AxisFigures, 3> axis;
     /// Non-orthogonality of the sensor axis pairs xy, yz, zx: the angle between their sensitive

@@ -1,5 +1,7 @@
 #include "core/calib/estimator.h"
 
+#include "core/model/constants.h"
+
 #include "core/calib/consistency.h"
 #include "core/calib/lsq.h"
 #include "core/calib/observations.h"
@@ -13,8 +15,6 @@
 namespace accelcal {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRad = kPi / 180.0;
 const char *const kAxis[3] = {"x", "y", "z"};
 // Floors of the noise model, so that noise-free or heavily quantised data do not make

@@ -9,6 +9,7 @@
 
 #include "core/calib/noise_model.h"
 #include "core/calib/normalization.h"
+#include "core/model/constants.h"
 #include "core/model/session.h"
 #include "core/signal/segment.h"
 
@@ -159,8 +160,8 @@ struct FitResult
     Eigen::MatrixXd information;
     double noiseG = 0.0;
     double toleranceMps2 = 0.0;
-    Vec3 predictedMse = Vec3::Zero(); ///< mean outputSigma² over the 0.9–1.1 g shell, (m/s²)²
-    double gravity = 9.80665;         ///< m/s², the session's local gravity
+    Vec3 predictedMse = Vec3::Zero();  ///< mean outputSigma² over the 0.9–1.1 g shell, (m/s²)²
+    double gravity = kStandardGravity; ///< m/s², the session's local gravity
     /// The options this fit was made with, so that a file written from it can say how it was
     /// obtained and `report` can refit the session the same way (fit_coefficients.h).
     FitOptions options;

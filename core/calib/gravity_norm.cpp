@@ -1,5 +1,7 @@
 #include "core/calib/gravity_norm.h"
 
+#include "core/model/constants.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -106,7 +108,7 @@ struct Problem
 {
     std::vector<Vec3> u; ///< normalised pose outputs
     MatrixXd P;          ///< structure of R
-    double g = 9.80665;
+    double g = kStandardGravity;
 
     int dim() const { return static_cast<int>(P.cols()) + 3; }
     Mat3 R(const VectorXd &th) const

@@ -17,6 +17,7 @@
 
 #include "core/calib/noise_model.h"
 #include "core/calib/static_intervals.h"
+#include "core/model/constants.h"
 
 #include <Eigen/Core>
 
@@ -44,8 +45,8 @@ struct GravityNormSettings
 {
     NormModel model = NormModel::Linear;
     RobustLoss loss = RobustLoss::None;
-    double gravity = 9.80665; ///< m/s², local gravity (see core/model/gravity.h)
-    int maxIterations = 200;  ///< LM iterations per (re)weighting
+    double gravity = kStandardGravity; ///< m/s², local gravity (see core/model/gravity.h)
+    int maxIterations = 200;           ///< LM iterations per (re)weighting
     /// Relative singular value (column-scaled Jacobian) below which a fit is not determined.
     double rankTolerance = 1e-7;
     /// 1σ of each pose's norm residual, m/s² (e.g. from a NoiseModel: the rest-mean σ projected

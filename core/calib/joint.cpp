@@ -1,5 +1,7 @@
 #include "core/calib/joint.h"
 
+#include "core/model/constants.h"
+
 #include "core/calib/consistency.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/lsq.h"
@@ -18,8 +20,6 @@
 namespace accelcal {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRad = kPi / 180.0;
 
 using Eigen::Index;

@@ -12,6 +12,7 @@
 
 #include "core/calib/normalization.h"
 #include "core/io/samples.h"
+#include "core/model/constants.h"
 #include "core/model/session.h"
 #include "core/signal/segment.h"
 
@@ -56,7 +57,7 @@ struct RowNoise
     Mat3 jacobian = Mat3::Identity(); ///< ∂f/∂E (m/s² per raw unit) at the rest point
     double placementSigmaRad = 0.0;   ///< fixture placement error, 1σ per axis
     double caliperSigmaM = 2e-5;      ///< caliper, 1σ
-    double gravity = 9.80665;
+    double gravity = kStandardGravity;
     double rawSigmaFloor = 0.0;    ///< lower bound on the raw per-sample noise
     double staticModelSigma = 0.0; ///< model error at static poses, m/s², isotropic
 };

@@ -1,5 +1,7 @@
 #include "core/calib/plan.h"
 
+#include "core/model/constants.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -7,8 +9,6 @@
 namespace accelcal {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 const char *const kAxes[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
 
 bool perpendicular(const std::string &a, const std::string &b)

@@ -1,5 +1,7 @@
 #include "core/calib/planner.h"
 
+#include "core/model/constants.h"
+
 #include "core/calib/observations.h"
 
 #include <Eigen/Cholesky>
@@ -28,7 +30,7 @@ Eigen::MatrixXd predictedInformation(const PlannedTrial &t, double noiseG, doubl
                              rateHz, noiseG, gravity);
     RowNoise nm;
     nm.jacobian = Mat3::Identity() * gravity; // ideal sensor in normalised units: f = g·u
-    nm.placementSigmaRad = std::max(placementDeg, 1e-3) * 3.14159265358979323846 / 180.0;
+    nm.placementSigmaRad = std::max(placementDeg, 1e-3) * kDegToRad;
     nm.gravity = gravity;
     const RowBlock rb = buildRows(o, nm);
     const Eigen::LLT<Eigen::MatrixXd> llt(rb.C);

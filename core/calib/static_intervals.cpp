@@ -1,5 +1,7 @@
 #include "core/calib/static_intervals.h"
 
+#include "core/model/constants.h"
+
 #include "core/io/input_error.h"
 #include "core/signal/window_stats.h"
 
@@ -255,7 +257,7 @@ namespace {
 
 int countDistinct(const std::vector<Vec3> &dirs, double sameDirectionDeg)
 {
-    const double cosLimit = std::cos(sameDirectionDeg * M_PI / 180.0);
+    const double cosLimit = std::cos(sameDirectionDeg * kDegToRad);
     std::vector<Vec3> reps;
     for (const Vec3 &n : dirs) {
         const bool known = std::any_of(reps.begin(), reps.end(),

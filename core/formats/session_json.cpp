@@ -1,5 +1,7 @@
 #include "core/formats/session_json.h"
 
+#include "core/model/constants.h"
+
 #include "core/io/strformat.h"
 
 #include "core/formats/json_util.h"
@@ -157,7 +159,7 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName)
     if (o.contains(QStringLiteral("environment"))) {
         const QJsonObject env = requireObject(o, QStringLiteral("environment"), p);
         const Path pe = p.key(QStringLiteral("environment"));
-        s.gravity = optionalNumber(env, QStringLiteral("gravity_mps2"), pe, 9.80665);
+        s.gravity = optionalNumber(env, QStringLiteral("gravity_mps2"), pe, kStandardGravity);
         if (s.gravity < 9.7 || s.gravity > 9.9)
             pe.key(QStringLiteral("gravity_mps2"))
                 .fail("local gravity " + std::to_string(s.gravity) +

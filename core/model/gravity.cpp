@@ -1,5 +1,7 @@
 #include "core/model/gravity.h"
 
+#include "core/model/constants.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,7 +15,7 @@ double sin2Latitude(double latitudeDeg)
     if (!(latitudeDeg >= -90.0 && latitudeDeg <= 90.0))
         throw std::invalid_argument("latitude " + std::to_string(latitudeDeg) +
                                     " deg is outside [-90, 90]");
-    const double s = std::sin(latitudeDeg * M_PI / 180.0);
+    const double s = std::sin(latitudeDeg * kDegToRad);
     return s * s;
 }
 

@@ -6,6 +6,7 @@
 /// (against gravity), y = z × x. Each trial's placement is the fixture-to-rail rotation R
 /// (v_rail = R·v_fixture).
 
+#include "core/model/constants.h"
 #include "core/model/sensor_model.h"
 
 #include <optional>
@@ -61,7 +62,7 @@ struct SessionInfo
     /// The part, a sensor preset name (core/sim/sensor_presets.h, e.g. "mpu6050"); empty = not
     /// given. When known, the datasheet figures are checked against its limits.
     std::string part;
-    double gravity = 9.80665; ///< m/s², local
+    double gravity = kStandardGravity; ///< m/s², local
     double temperatureC = 23.0;
     std::string samples = "samples.csv"; ///< relative to the manifest's folder
     std::vector<Trial> trials;

@@ -1,5 +1,7 @@
 #include "core/signal/allan.h"
 
+#include "core/model/constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -121,7 +123,7 @@ AllanResult fromCumulative(const std::vector<Vec3> &X, double samplePeriod, int 
         p.deviation = (acc / (2.0 * md * md * static_cast<double>(p.clusters))).cwiseSqrt();
         r.points.push_back(p);
     }
-    const double flicker = std::sqrt(2.0 * std::log(2.0) / M_PI);
+    const double flicker = std::sqrt(2.0 * std::log(2.0) / kPi);
     for (int a = 0; a < 3; ++a) {
         r.whiteNoiseDensity(a) = whiteDensity(r.points, a);
         const auto best = std::min_element(r.points.begin(), r.points.end(),

@@ -1,5 +1,7 @@
 #include "core/sim/bench.h"
 
+#include "core/model/constants.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 namespace accelcal::sim {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 } // namespace
 

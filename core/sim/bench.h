@@ -7,6 +7,7 @@
 /// g_rail = [0 0 −g], R(t) = wobble(t)·R_true (fixture → rail).
 
 #include "core/io/samples.h"
+#include "core/model/constants.h"
 #include "core/sim/motion.h"
 #include "core/sim/operator.h"
 #include "core/sim/virtual_sensor.h"
@@ -19,14 +20,14 @@ namespace accelcal::sim {
 
 struct BenchOptions
 {
-    double rateHz = 100.0;          ///< nominal sample rate
-    double jitter = 5e-6;           ///< 1σ sample-time jitter, s (device clock is exact)
-    double gravity = 9.80665;       ///< m/s²
-    double placementErrorDeg = 0.0; ///< 1σ per axis of the fixture placement error
-    double wobbleDeg = 0.0;         ///< amplitude of carriage tilt while sliding
-    double caliperSigmaMm = 0.0;    ///< 1σ of the caliper reading (readings round to 0.01 mm)
-    double wiggle = 0.15;           ///< hand-push imperfection of the slide profile (0 = none)
-    double startTime = 0.0;         ///< device time of the first sample, s
+    double rateHz = 100.0;             ///< nominal sample rate
+    double jitter = 5e-6;              ///< 1σ sample-time jitter, s (device clock is exact)
+    double gravity = kStandardGravity; ///< m/s²
+    double placementErrorDeg = 0.0;    ///< 1σ per axis of the fixture placement error
+    double wobbleDeg = 0.0;            ///< amplitude of carriage tilt while sliding
+    double caliperSigmaMm = 0.0;       ///< 1σ of the caliper reading (readings round to 0.01 mm)
+    double wiggle = 0.15;              ///< hand-push imperfection of the slide profile (0 = none)
+    double startTime = 0.0;            ///< device time of the first sample, s
 };
 
 /// A bench as built by hand (the defaults of `accelcal simulate` and the live simulated sources):

@@ -1,13 +1,13 @@
 #include "core/sim/motion.h"
 
+#include "core/model/constants.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace accelcal::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double bump(double x)
 {

@@ -1,12 +1,12 @@
 #include "core/sim/operator.h"
 
+#include "core/model/constants.h"
+
 #include <cmath>
 
 namespace accelcal::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double uniform(std::mt19937_64 &rng, double lo, double hi)
 {

@@ -1,5 +1,7 @@
 #include "core/sim/sensor_presets.h"
 
+#include "core/model/constants.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,7 +9,7 @@ namespace accelcal::sim {
 
 namespace {
 
-constexpr double kG = 9.80665;
+constexpr double kG = kStandardGravity;
 
 /// c = 2·N·g / F (virtual_sensor.h): nonlinearity N (fraction of full scale), full scale F in g.
 constexpr double quadraticFromNonlinearity(double fractionOfFullScale, double fullScaleG)

@@ -1,5 +1,7 @@
 #include "core/sim/table_sim.h"
 
+#include "core/model/constants.h"
+
 #include "core/io/samples_csv.h"
 
 #include <cmath>
@@ -10,8 +12,6 @@
 namespace accelcal::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 /// Fixture axis `axis` (0..2) along `sign`·(inwards, −x of the platter), the next axis along the

@@ -16,6 +16,7 @@
 /// both axes sinusoidally, so all three axes see a periodic acceleration.
 
 #include "core/io/samples.h"
+#include "core/model/constants.h"
 #include "core/model/session.h"
 #include "core/sim/session_sim.h"
 #include "core/sim/virtual_sensor.h"
@@ -29,13 +30,13 @@ namespace accelcal::sim {
 
 struct TableCampaignOptions
 {
-    double rateHz = 100.0;       ///< sample rate
-    double jitter = 5e-6;        ///< 1σ sample-time jitter, s
-    double gravity = 9.80665;    ///< m/s²
-    double leverArmM = 0.2;      ///< radius of the campaign mounts, m
-    double transitionS = 2.0;    ///< table moving to the next condition (outside windows)
-    double windowS = 5.0;        ///< constant-condition window per experiment
-    double verificationS = 30.0; ///< the periodic verification run
+    double rateHz = 100.0;             ///< sample rate
+    double jitter = 5e-6;              ///< 1σ sample-time jitter, s
+    double gravity = kStandardGravity; ///< m/s²
+    double leverArmM = 0.2;            ///< radius of the campaign mounts, m
+    double transitionS = 2.0;          ///< table moving to the next condition (outside windows)
+    double windowS = 5.0;              ///< constant-condition window per experiment
+    double verificationS = 30.0;       ///< the periodic verification run
 };
 
 /// A table axis trajectory piece in local time τ ∈ [0, duration]:

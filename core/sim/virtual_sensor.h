@@ -8,6 +8,7 @@
 /// part lies anywhere inside the datasheet's tolerances (uniform draws), so a calibration that
 /// works on the simulator works on the worst part the datasheet allows, not on a typical one.
 
+#include "core/model/constants.h"
 #include "core/model/sensor_model.h"
 
 #include <cstdint>
@@ -42,7 +43,7 @@ struct TruthOptions
     double noise = 65.5;      ///< white-noise σ of x and y per sample, raw units
     double noiseZRatio = 1.0; ///< z-axis noise / x-axis noise
     double quantum = 1.0;     ///< raw resolution; 0 = none
-    double gravity = 9.80665;
+    double gravity = kStandardGravity;
     bool quadratic = true; ///< false: A = S = 0
 };
 

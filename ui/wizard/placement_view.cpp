@@ -1,5 +1,7 @@
 #include "ui/wizard/placement_view.h"
 
+#include "core/model/constants.h"
+
 #include <QPainter>
 #include <QPainterPath>
 
@@ -10,8 +12,6 @@
 namespace accelcal::ui {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 const QColor kAxisColor[3] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
                               QColor(0x1f, 0x77, 0xb4)};
 

@@ -1,5 +1,7 @@
 #include "ui/wizard/session_page.h"
 
+#include "core/model/constants.h"
+
 #include "core/acquire/sim_source.h"
 #include "core/sim/sensor_presets.h"
 #include "ui/acquisition.h"
@@ -36,7 +38,7 @@ void selectPart(QComboBox *box, const std::string &name)
 
 double localGravity(double latitudeDeg, double altitudeM)
 {
-    const double phi = latitudeDeg * 3.14159265358979323846 / 180.0;
+    const double phi = latitudeDeg * kDegToRad;
     const double s = std::sin(phi), s2 = std::sin(2.0 * phi);
     return 9.780327 * (1.0 + 0.0053024 * s * s - 0.0000058 * s2 * s2) - 3.086e-6 * altitudeM;
 }
@@ -79,7 +81,7 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     m_gravity = new QDoubleSpinBox;
     m_gravity->setRange(9.76, 9.84);
     m_gravity->setDecimals(5);
-    m_gravity->setValue(9.80665);
+    m_gravity->setValue(kStandardGravity);
     m_gravity->setSuffix(tr(" m/s²"));
     m_gravity->setToolTip(tr("Local gravity; or compute it from latitude and altitude"));
     m_latitude = new QDoubleSpinBox;
