@@ -213,3 +213,19 @@ TEST(SamplesCsv, APipeIsReadAsAStream)
     EXPECT_EQ(r.samples.size(), 20000u);
     EXPECT_DOUBLE_EQ(r.samples.e.back().z(), 16384.0);
 }
+
+TEST(SampleSeries, MedianTimeStepIgnoresAGapAndJitterAndTakesASubrange)
+{
+    // 100 Hz with ±0.1 ms jitter and one 2 s gap: the median step is 10 ms, where the mean step
+    // would be 30 ms.
+    std::vector<double> t;
+    for (int i = 0; i < 100; ++i)
+        t.push_back(0.01 * i + (i % 2 ? 1e-4 : -1e-4) + (i >= 50 ? 2.0 : 0.0));
+    EXPECT_NEAR(accelcal::medianTimeStep(t, 0, t.size()), 0.01, 2.1e-4);
+    // A subrange at another rate, and an end past the data clipped.
+    for (int i = 0; i < 10; ++i)
+        t.push_back(t.back() + 0.002);
+    EXPECT_NEAR(accelcal::medianTimeStep(t, 100, t.size() + 5), 0.002, 1e-12);
+    EXPECT_EQ(accelcal::medianTimeStep(t, 3, 4), 0.0);
+    EXPECT_EQ(accelcal::medianTimeStep({}, 0, 0), 0.0);
+}

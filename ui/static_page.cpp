@@ -51,17 +51,6 @@ QString number(double v, int precision = 6)
     return std::isfinite(v) ? QLocale().toString(v, 'g', precision) : QStringLiteral("–");
 }
 
-double medianStep(const std::vector<double> &t, std::size_t begin, std::size_t end)
-{
-    std::vector<double> dt;
-    for (std::size_t i = begin; i + 1 < end; ++i)
-        dt.push_back(t[i + 1] - t[i]);
-    if (dt.empty())
-        return 0.0;
-    std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-    return dt[dt.size() / 2];
-}
-
 } // namespace
 
 StaticPage::StaticPage(QWidget *parent) : QWidget(parent)
@@ -296,7 +285,7 @@ bool StaticPage::load(const QString &fileName)
     }
     m_fileName = fileName;
     m_samples = std::move(csv.samples);
-    const double step = medianStep(m_samples.t, 0, m_samples.size());
+    const double step = medianTimeStep(m_samples.t, 0, m_samples.size());
     for (QDoubleSpinBox *s : {m_begin, m_end}) {
         s->setRange(m_samples.t.front(), m_samples.t.back());
         s->setSingleStep(step > 0.0 ? step : 0.01);
@@ -689,7 +678,7 @@ bool StaticPage::computeAllan()
         return false;
     }
     try {
-        m_allan = allanDeviation(y, medianStep(m_samples.t, iv.begin, iv.end));
+        m_allan = allanDeviation(y, medianTimeStep(m_samples.t, iv.begin, iv.end));
     } catch (const std::exception &e) {
         setMessage(
             tr("Cannot compute the Allan deviation: %1").arg(QString::fromStdString(e.what())),

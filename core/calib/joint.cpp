@@ -26,13 +26,6 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-Mat3 skew(const Vec3 &v)
-{
-    Mat3 m;
-    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return m;
-}
-
 /// Rows [n̂ᵀ; e₁ᵀ; e₂ᵀ]: an orthonormal basis with n̂ first.
 Mat3 basisAlong(const Vec3 &n)
 {

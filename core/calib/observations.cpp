@@ -12,13 +12,6 @@ namespace accelcal {
 
 namespace {
 
-Mat3 skew(const Vec3 &v)
-{
-    Mat3 m;
-    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return m;
-}
-
 /// Rows (xᵀ ⊗ I₃): three equations Θ·x = ..., one per output axis.
 void putRegressor(Eigen::MatrixXd &X, Eigen::Index row0, const Regressor &x)
 {

@@ -34,15 +34,6 @@ void checkSettings(const StaticDetectionSettings &s)
         refuse("the minimum static duration must be at least half the variance window");
 }
 
-double medianStep(const std::vector<double> &t)
-{
-    std::vector<double> dt(t.size() - 1);
-    for (std::size_t i = 0; i + 1 < t.size(); ++i)
-        dt[i] = t[i + 1] - t[i];
-    std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
-    return dt[dt.size() / 2];
-}
-
 double quantile(std::vector<double> v, double q)
 {
     const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
@@ -123,7 +114,7 @@ StaticDetection detectStaticIntervals(const SampleSeries &samples,
     if (samples.size() < 10)
         refuse("the recording has only " + std::to_string(samples.size()) + " samples");
     StaticDetection d;
-    d.samplePeriod = medianStep(samples.t);
+    d.samplePeriod = medianTimeStep(samples.t, 0, samples.size());
     const double span = samples.t.back() - samples.t.front();
     if (span < settings.initStaticSeconds)
         refuse("the recording lasts " + std::to_string(span) + " s, less than the " +

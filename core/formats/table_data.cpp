@@ -75,13 +75,7 @@ RawNoise measureSessionNoise(const LoadedSession &s, const std::string &manifest
 
 double sampleRateHz(const SampleSeries &samples)
 {
-    if (samples.size() < 2)
-        return 0.0;
-    std::vector<double> dt(samples.size() - 1);
-    for (std::size_t i = 1; i < samples.size(); ++i)
-        dt[i - 1] = samples.t[i] - samples.t[i - 1];
-    std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
-    const double m = dt[dt.size() / 2];
+    const double m = medianTimeStep(samples.t, 0, samples.size());
     return m > 0.0 ? 1.0 / m : 0.0;
 }
 

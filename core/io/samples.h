@@ -37,4 +37,8 @@ struct SampleSeries
     std::size_t lowerBound(double time) const;
 };
 
+/// Median time step (s) of the samples [begin, end) of `t`: robust to the odd gap or jitter.
+/// 0 with fewer than two samples.
+double medianTimeStep(const std::vector<double> &t, std::size_t begin, std::size_t end);
+
 } // namespace accelcal

@@ -18,6 +18,19 @@ std::size_t SampleSeries::lowerBound(double time) const
     return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), time) - t.begin());
 }
 
+double medianTimeStep(const std::vector<double> &t, std::size_t begin, std::size_t end)
+{
+    end = std::min(end, t.size());
+    if (end < begin + 2)
+        return 0.0;
+    std::vector<double> dt(end - begin - 1);
+    for (std::size_t i = begin; i + 1 < end; ++i)
+        dt[i - begin] = t[i + 1] - t[i];
+    const auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
+    std::nth_element(dt.begin(), mid, dt.end());
+    return *mid;
+}
+
 namespace {
 
 std::string headerText(const CsvColumns &cols)

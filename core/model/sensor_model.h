@@ -16,6 +16,14 @@ using Mat3 = Eigen::Matrix3d;
 using Regressor = Eigen::Matrix<double, 10, 1>; ///< φ(E) = [E; E12; E2; 1]
 using Theta = Eigen::Matrix<double, 3, 10>;     ///< Θ = [T A S b]
 
+/// The cross-product matrix: skew(v)·w = v × w.
+inline Mat3 skew(const Vec3 &v)
+{
+    Mat3 m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+}
+
 /// Which terms of the model are free. `Linear` has A = S = 0 (12 unknowns: T, b);
 /// `Quadratic` has all 30.
 enum class ModelKind { Linear, Quadratic };
