@@ -133,6 +133,18 @@ TEST(CliFit, AFixtureBeyondTheLimitOfTheStatedUncertaintyIsRefusedWithoutBlaming
     EXPECT_NE(r.err.find("the fixture places the sensor to 0.80° (1σ)"), std::string::npos)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+    // With the default gentle operator the given 0.8° leaves even the linear model undetermined:
+    // the refusal says that the fixture, not more faces, is what is missing.
+    const std::string gentle = scratchDir() + "/sim-imprecise-gentle";
+    ASSERT_EQ(
+        runCli({"simulate", "--out", gentle, "--seed", "1", "--placement-error", "0.8"}).exitCode,
+        0);
+    r = runCli(
+        {"fit", gentle + "/session.json", "--fixture-precision", "0.8", "-o", gentle + "/c.json"});
+    EXPECT_EQ(r.exitCode, 3) << r.out;
+    EXPECT_NE(r.out.find("NOT DETERMINED"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("more placements will not help"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(gentle + "/c.json"));
     // The same bench at 0.3° is exported.
     const std::string good = scratchDir() + "/sim-precise";
     ASSERT_EQ(runCli({"simulate", "--out", good, "--seed", "5", "--operator", "brisk"}).exitCode,

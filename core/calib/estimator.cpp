@@ -330,8 +330,17 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     Design design = whiten(obs, rowNoise(obs, current, st, opt, norm, g), weight);
     const bool chosen = lsq::chooseVariant(design, chooseOpt, res);
     res.noiseG = lsq::medianNoiseG(obs, norm);
-    if (!chosen)
+    if (!chosen) {
+        // At a fixture precision beyond the validity of the stated σ even a full plan leaves
+        // combinations undetermined: the fixture, not the placements, is what is missing.
+        if (!estimateSp && opt.fixturePrecisionDeg > opt.consistency.maxFixturePrecisionDeg)
+            res.refusal += strformat(
+                "; but with the fixture precision given, %.2f°, above the %.2f° within which the "
+                "stated uncertainty holds, more placements will not help: a fixture with hard "
+                "stops (about 0.3°) will",
+                opt.fixturePrecisionDeg, opt.consistency.maxFixturePrecisionDeg);
         return res;
+    }
     if (chooseOpt.determinationFloorMps2 > opt.determinationFloorMps2)
         res.notes.push_back(strformat("the linear model leaves about %.3g m/s² of model error: "
                                       "combinations resolved better than that are fitted",
