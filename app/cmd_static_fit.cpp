@@ -307,7 +307,7 @@ void printParameters(const GravityNormFit &f, const Options &o)
                   num(o.gravity * Ti.row(1).norm(), 7), num(o.gravity * Ti.row(2).norm(), 7)));
     const auto skew = [&](int i, int j) {
         const double c = Ti.row(i).normalized().dot(Ti.row(j).normalized());
-        return num(90.0 - std::acos(c) * (1.0 / kDegToRad), 4);
+        return num(90.0 - std::acos(c) / kDegToRad, 4);
     };
     text(QStringLiteral("sensing-axis non-orthogonality [deg]: xy %1, xz %2, yz %3\n")
              .arg(skew(0, 1), skew(0, 2), skew(1, 2)));

@@ -15,16 +15,15 @@
 namespace accelcal {
 
 namespace {
-constexpr double kRad = kPi / 180.0;
 const char *const kAxis[3] = {"x", "y", "z"};
 // Floors of the noise model, so that noise-free or heavily quantised data do not make
 // combinations look determined that a real bench could never resolve: 1e-4 g per sample and
 // 0.001° of placement error are better than any MEMS sensor and fixture.
 constexpr double kRawSigmaFloor = lsq::kRawSigmaFloorG;
-constexpr double kMinPlacementRad = 1e-3 * kRad;
+constexpr double kMinPlacementRad = 1e-3 * kDegToRad;
 /// Beyond 3° (1σ per axis) the fixture is not a fixture: an estimate that runs into this bound
 /// means wrong placements (consistency.h).
-constexpr double kMaxPlacementRad = 3.0 * kRad;
+constexpr double kMaxPlacementRad = 3.0 * kDegToRad;
 /// Upper bound of the static model error, m/s² (half a g: far beyond any consistent fit).
 constexpr double kMaxModelErrorMps2 = 4.9;
 const char *const kTerm[10] = {"x", "y", "z", "xy", "yz", "zx", "xx", "yy", "zz", ""};
@@ -169,8 +168,8 @@ namespace {
 /// The noise of every trial's rows for the current state of the iteration.
 struct NoiseState
 {
-    double sp = 0.1 * kRad; ///< placement precision, rad
-    double sm = 0.0;        ///< static model error, m/s²
+    double sp = 0.1 * kDegToRad; ///< placement precision, rad
+    double sm = 0.0;             ///< static model error, m/s²
 };
 
 std::vector<RowNoise> rowNoise(const std::vector<TrialObservation> &obs, const SensorModel &model,
@@ -260,7 +259,7 @@ bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions 
         SensorModel::fromBlocks(ModelKind::Linear, Mat3::Identity() * (g / norm.scale),
                                 Mat3::Zero(), Mat3::Zero(), -(g / norm.scale) * norm.centre);
     NoiseState st;
-    st.sp = (opt.fixturePrecisionDeg < 0.0 ? 0.1 : opt.fixturePrecisionDeg) * kRad;
+    st.sp = (opt.fixturePrecisionDeg < 0.0 ? 0.1 : opt.fixturePrecisionDeg) * kDegToRad;
     const std::vector<double> weight(rests.size(), 1.0);
     const MatrixXd P = variantMap(ModelVariant::Linear);
     SensorModel current = nominal;
@@ -323,7 +322,7 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
         chooseOpt.determinationFloorMps2 = std::min(leftOut, opt.determinationTolMps2);
     const bool estimateSp = opt.fixturePrecisionDeg < 0.0;
     NoiseState st;
-    st.sp = (estimateSp ? 0.1 : opt.fixturePrecisionDeg) * kRad;
+    st.sp = (estimateSp ? 0.1 : opt.fixturePrecisionDeg) * kDegToRad;
     std::vector<double> weight(obs.size(), 1.0);
 
     // Choose the model: the richest that the trials determine (or the one asked for).
@@ -392,7 +391,7 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
             break;
         }
     }
-    res.fixturePrecisionDeg = st.sp / kRad;
+    res.fixturePrecisionDeg = st.sp / kDegToRad;
     res.fixturePrecisionEstimated = estimateSp;
     res.fixturePrecisionAtBound = estimateSp && st.sp >= kMaxPlacementRad * (1.0 - 1e-9);
     res.staticModelErrorMps2 = st.sm;

@@ -20,7 +20,6 @@
 namespace accelcal {
 
 namespace {
-constexpr double kRad = kPi / 180.0;
 
 using Eigen::Index;
 using Eigen::MatrixXd;
@@ -326,7 +325,7 @@ void noteImpliedPrecision(const Context &c, const Solved &sv, JointResult &jr)
         sum += (r - n * n.dot(r)).squaredNorm();
     }
     const double implied =
-        std::sqrt(sum / (2.0 * static_cast<double>(c.prep.obs.size()))) / g / kRad;
+        std::sqrt(sum / (2.0 * static_cast<double>(c.prep.obs.size()))) / g / kDegToRad;
     const double stated = c.opt->fixturePrecisionDeg;
     if (implied > 2.0 * stated || implied < 0.5 * stated)
         jr.fit.notes.push_back(strformat("the static rows' residuals across gravity imply a "
@@ -437,7 +436,7 @@ PriorSensitivity sensitivityStudy(const Context &c, const Solved &ref)
     PriorSensitivity s;
     const double prior = c.opt->fixturePrecisionDeg;
     for (double k : c.opt->sensitivityScales) {
-        Setting st{prior * k * kRad, true, ref.res.variant, std::nullopt};
+        Setting st{prior * k * kDegToRad, true, ref.res.variant, std::nullopt};
         FitResult base;
         base.trials = ref.res.trials;
         const Solved alt = solveSetting(c, st, base);
@@ -497,7 +496,7 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
     }
     for (const TrialObservation &o : c.prep.obs)
         c.anySlide = c.anySlide || o.slide;
-    const Setting stated{opt.fixturePrecisionDeg * kRad, opt.orientationRows, std::nullopt,
+    const Setting stated{opt.fixturePrecisionDeg * kDegToRad, opt.orientationRows, std::nullopt,
                          std::nullopt};
     Solved sv = solveSetting(c, stated, base);
     jr.fit = sv.res;

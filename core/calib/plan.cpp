@@ -148,10 +148,11 @@ std::vector<PlannedTrial> recommendedPlan()
     const Lean leans[3] = {{45.0, true, "leaning forward"},
                            {-45.0, true, "leaning backward"},
                            {45.0, false, "leaning sideways"}};
+    std::size_t holds = 0;
     for (const Lean &lean : leans)
         for (const auto &[up, along] : wedge) {
             PlannedTrial t;
-            t.id = id("p", plan.size() - 47);
+            t.id = id("p", ++holds);
             t.kind = TrialKind::Static;
             t.placement = wedgePlacement(up, along, lean.angle, lean.aboutRailY);
             t.durationS = 3.0;

@@ -10,7 +10,6 @@
 namespace accelcal::sim {
 
 namespace {
-constexpr double kDeg = kPi / 180.0;
 } // namespace
 
 Mat3 rotationFromVector(const Vec3 &w)
@@ -49,7 +48,7 @@ Bench::Bench(VirtualSensor sensor, BenchOptions options, std::uint64_t seed)
 
 void Bench::setPose(const Mat3 &nominalR)
 {
-    std::normal_distribution<double> n(0.0, m_opt.placementErrorDeg * kDeg);
+    std::normal_distribution<double> n(0.0, m_opt.placementErrorDeg * kDegToRad);
     const Vec3 delta(n(m_rng), n(m_rng), n(m_rng));
     m_trueR = nominalR * rotationFromVector(delta);
 }
@@ -103,7 +102,7 @@ Mat3 Bench::wobble(double t) const
         return Mat3::Identity();
     const double s = (t - m_slide->begin()) / m_slide->duration();
     const double envelope = std::sin(kPi * s) * std::sin(kPi * s);
-    const double angle = m_opt.wobbleDeg * kDeg * envelope * std::sin(6.0 * kPi * s);
+    const double angle = m_opt.wobbleDeg * kDegToRad * envelope * std::sin(6.0 * kPi * s);
     return rotationFromVector(m_wobbleAxis * angle);
 }
 

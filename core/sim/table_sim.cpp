@@ -12,7 +12,6 @@
 namespace accelcal::sim {
 
 namespace {
-constexpr double kDeg = kPi / 180.0;
 
 /// Fixture axis `axis` (0..2) along `sign`·(inwards, −x of the platter), the next axis along the
 /// inner axis (platter z), the third completing a right-handed frame; lever arm on platter +x.
@@ -31,7 +30,8 @@ TableMount verificationMount()
 {
     TableMount m;
     m.leverArm = Vec3(0.15, 0.05, 0.10);
-    m.R_PF = Eigen::AngleAxisd(40.0 * kDeg, Vec3(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+    m.R_PF =
+        Eigen::AngleAxisd(40.0 * kDegToRad, Vec3(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
     return m;
 }
 
@@ -95,11 +95,11 @@ void addVerification(Planner &p, const TableCampaignOptions &opt)
 {
     const TableMount mount = verificationMount();
     AxisPiece outer, inner;
-    outer.c[0] = 20.0 * kDeg;
-    outer.amplitude = 40.0 * kDeg;
+    outer.c[0] = 20.0 * kDegToRad;
+    outer.amplitude = 40.0 * kDegToRad;
     outer.omega = 2.0 * kPi * 0.1;
     inner.c[0] = p.m_inner.angle;
-    inner.amplitude = 120.0 * kDeg;
+    inner.amplitude = 120.0 * kDegToRad;
     inner.omega = 2.0 * kPi * 0.25;
     // Ease into the sinusoid: end the transition at its initial angle and rate.
     const double T = 1.5 * opt.transitionS;
@@ -148,10 +148,10 @@ std::vector<TablePiece> tableCampaignPlan(const TableCampaignOptions &opt, doubl
         const double sign = m % 2 == 0 ? 1.0 : -1.0;
         const TableMount mount = campaignMount(axis, sign, r);
         const double spin = m % 2 == 0 ? 1.0 : -1.0; // alternate the direction of rotation
-        p.go({45.0 * kDeg, (60.0 * m + 30.0) * kDeg, 0.0}, mount, id());
-        p.go({90.0 * kDeg, 0.0, 0.8 * spin}, mount, id());
-        p.go({30.0 * kDeg, 0.0, spin * std::sqrt(1.0 * g / r)}, mount, id());
-        p.go({60.0 * kDeg, 0.0, -spin * std::sqrt(0.65 * g / r)}, mount, id());
+        p.go({45.0 * kDegToRad, (60.0 * m + 30.0) * kDegToRad, 0.0}, mount, id());
+        p.go({90.0 * kDegToRad, 0.0, 0.8 * spin}, mount, id());
+        p.go({30.0 * kDegToRad, 0.0, spin * std::sqrt(1.0 * g / r)}, mount, id());
+        p.go({60.0 * kDegToRad, 0.0, -spin * std::sqrt(0.65 * g / r)}, mount, id());
         p.stop(mount);
     }
     addVerification(p, opt);
