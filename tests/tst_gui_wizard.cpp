@@ -31,6 +31,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
@@ -225,16 +226,45 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     const CoefficientsFile c = readCoefficientsFile(coeffPath);
     const sim::SensorTruth &truth = dev.truth();
     ASSERT_TRUE(c.sigma.has_value());
-    int outside2 = 0;
+    Eigen::Matrix<double, 30, 1> d;
     for (int r = 0; r < 3; ++r)
         for (int j = 0; j < 10; ++j) {
-            const double err = std::abs(c.model.theta(r, j) - truth.model.theta(r, j));
+            const double err = c.model.theta(r, j) - truth.model.theta(r, j);
             const double sd = (*c.sigma)(r, j);
-            EXPECT_LE(err, 4.0 * sd + 1e-12 * std::abs(truth.model.theta(r, j)))
+            EXPECT_LE(std::abs(err), 4.0 * sd + 1e-12 * std::abs(truth.model.theta(r, j)))
                 << "Θ(" << r << "," << j << ") " << parameterName(j * 3 + r);
-            outside2 += err > 2.0 * sd;
+            EXPECT_NEAR(sd, std::sqrt(fit.covariance(j * 3 + r, j * 3 + r)), 1e-9 * sd);
+            d[j * 3 + r] = err;
         }
-    EXPECT_LE(outside2, 5); // ~5 % of 30 expected beyond 2σ
+    // Jointly: the error's χ² against the full covariance, over the directions the fit
+    // determines (the pinned model's convention removes one). The coefficients are strongly
+    // correlated (T with b), so a count of those beyond 2σ has a far wider spread than a
+    // binomial's; this session's timing is set by the real-time pty, so no count is fixed.
+    // The bound is χ²(k) at p = 1e-5 (Wilson–Hilferty), with the coverage the accuracy matrix
+    // measures for this cell (94 % within 2σ: σ about 10 % optimistic) still passing.
+    // In units of each coefficient's σ (raw units span ten decades between b and A).
+    const Eigen::Matrix<double, 30, 1> sd = fit.covariance.diagonal().cwiseSqrt();
+    const Mat30 corr =
+        sd.cwiseInverse().asDiagonal() * fit.covariance * sd.cwiseInverse().asDiagonal();
+    const Eigen::Matrix<double, 30, 1> z = d.cwiseQuotient(sd);
+    const Eigen::SelfAdjointEigenSolver<Mat30> eig(corr);
+    const double lmax = eig.eigenvalues().maxCoeff();
+    double chi2 = 0.0;
+    int k = 0;
+    for (int i = 0; i < 30; ++i)
+        if (eig.eigenvalues()[i] > 1e-10 * lmax) {
+            const double p = eig.eigenvectors().col(i).dot(z);
+            chi2 += p * p / eig.eigenvalues()[i];
+            ++k;
+        }
+    // The pinned model's convention fixes one combination per output axis (S·E2 + b on the 1 g
+    // sphere); the others are all determined.
+    EXPECT_EQ(k, fit.variant == ModelVariant::QuadraticSpherePinned ? 27 : 30);
+    const double h = 2.0 / (9.0 * k), q = 4.265; // one-sided normal quantile at 1e-5
+    const double chi2Bound = k * std::pow(1.0 - h + q * std::sqrt(h), 3);
+    EXPECT_LE(chi2, chi2Bound) << "k " << k;
+    std::cout << "coefficient error chi2 " << chi2 << " over " << k << " directions (bound "
+              << chi2Bound << ")\n";
     const LoadedSession s = loadSession(manifest);
     ASSERT_EQ(s.info.trials.size(), 84u);
     int checked = 0;
