@@ -26,15 +26,9 @@ include(GoogleTest)
 # ctest lists (to leave out a helper that only another case of the executable runs).
 function(accelcal_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "")
-    add_executable(tst_${name} tst_${name}.cpp ${ACCELCAL_TEST_SUPPORT})
-    target_link_libraries(tst_${name} PRIVATE GTest::gtest_main ${arg_UNPARSED_ARGUMENTS}
-                                              accelcal_warnings)
-    target_include_directories(tst_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(tst_${name} PRIVATE
-        ACCELCAL_EXE="$<TARGET_FILE:accelcal>"
-        ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        ACCELCAL_TEST_DATA_DIR="${ACCELCAL_TEST_DATA_DIR}"
-        ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    add_executable(tst_${name} tst_${name}.cpp)
+    target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
+                                              ${arg_UNPARSED_ARGUMENTS} accelcal_warnings)
     add_dependencies(tst_${name} accelcal)
     # fontconfig keeps its caches for the life of the process: not our leak (tests/lsan.supp).
     # LSAN_OPTIONS is its own property: the script gtest_discover_tests generates splits a list
@@ -64,7 +58,16 @@ if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE)
     set_tests_properties(check_deps PROPERTIES TIMEOUT 300)
 endif()
 
-set(ACCELCAL_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_runner.cpp)
+# tests/support: compiled once for all the executables (it was compiled into each, 43 times);
+# the paths every test knows are its public definitions.
+add_library(accelcal_test_support STATIC support/cli_runner.cpp)
+target_link_libraries(accelcal_test_support PUBLIC GTest::gtest PRIVATE accelcal_warnings)
+target_include_directories(accelcal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(accelcal_test_support PUBLIC
+    ACCELCAL_EXE="$<TARGET_FILE:accelcal>"
+    ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ACCELCAL_TEST_DATA_DIR="${ACCELCAL_TEST_DATA_DIR}"
+    ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 accelcal_test(sensor_model accelcal_core)
 accelcal_test(datasheet_figures accelcal_core)
