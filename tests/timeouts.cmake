@@ -53,6 +53,11 @@ accelcal_case_timeout(tst_acquire
     SimDeviceVerb.UnplugCommandGivesOneReportAReconnectAndOneMarkedGap 3995) # 120
 accelcal_case_timeout(tst_accuracy
     Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration 3780) # 120
+# ASan 26.3 s measured (CI run of 16 Dec, beside other work); the quiet part's case by the
+# same ratio (38) from its 1.13 s in release.
+accelcal_case_timeout(tst_estimator Estimator.UncertaintiesAreHonestOverManySeeds 690 26330) # 80
+accelcal_case_timeout(tst_estimator
+    Estimator.UncertaintiesOfAQuietPartAreHonestAtAHandBuiltFixture 1125 43000) # 130
 accelcal_case_timeout(tst_acquire SerialSource.PtyEndToEndExactCounterLosesNothing 3060) # 100
 accelcal_case_timeout(tst_acquire
     RecordVerb.KeepingFewerThanHalfTheSamplesFailsWithTheReasonAndTheFix 3150) # 100

@@ -114,8 +114,9 @@ TEST(CliFit, SimulateFitApplyRoundTrip)
 
 TEST(CliFit, AFixtureBeyondTheLimitOfTheStatedUncertaintyIsRefusedWithoutBlamingATrial)
 {
-    // At 0.8° placement error the stated σ is about 1.3× optimistic (docs/physics.md, "Validity
-    // of the stated σ"): the fit refuses, names the fixture and no trial, and writes nothing.
+    // At 0.8° placement error the stated σ of a quiet sensor is optimistic (docs/physics.md,
+    // "Validity of the stated σ"): the fit refuses, names the fixture and no trial, and writes
+    // nothing.
     const std::string dir = scratchDir() + "/sim-imprecise";
     CliResult r = runCli({"simulate", "--out", dir, "--seed", "5", "--operator", "brisk",
                           "--placement-error", "0.8"});
@@ -124,7 +125,7 @@ TEST(CliFit, AFixtureBeyondTheLimitOfTheStatedUncertaintyIsRefusedWithoutBlaming
     EXPECT_EQ(r.exitCode, 3) << r.out;
     EXPECT_NE(r.err.find("the fixture places the sensor to 0.7"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("(1σ, estimated from the rests)"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("more than the 0.45°"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("more than the 0.50°"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("redo them"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
     // Told the fixture's precision, the fit refuses the same way.

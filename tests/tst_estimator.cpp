@@ -171,6 +171,31 @@ TEST(Estimator, UncertaintiesAreHonestOverManySeeds)
     EXPECT_LT(f2, 0.98);
 }
 
+TEST(Estimator, UncertaintiesOfAQuietPartAreHonestAtAHandBuiltFixture)
+{
+    // The ADXL355 (25 µg/√Hz) at 0.3°: the placement error, not the noise, sets its errors, so
+    // the rests' second-order part is as large as their noise. In the nominal frame its σ was
+    // optimistic (58 % / 89 % over 30 seeds); the magnitude basis (docs/physics.md, "Placement
+    // error") gives 73 % / 97 %.
+    double in1 = 0.0, in2 = 0.0;
+    int n = 0;
+    for (std::uint64_t seed = 200; seed < 216; ++seed) {
+        const sim::AccuracyOutcome o =
+            sim::runAccuracyCase({"adxl355", sim::OperatorKind::Gentle, 0.3, seed});
+        ASSERT_TRUE(o.exported) << "seed " << seed << ": " << o.why;
+        EXPECT_FALSE(o.wrong) << "seed " << seed << ": " << o.why;
+        in1 += o.within1;
+        in2 += o.within2;
+        ++n;
+    }
+    const double f1 = in1 / n, f2 = in2 / n;
+    RecordProperty("within1sigma", std::to_string(f1));
+    RecordProperty("within2sigma", std::to_string(f2));
+    EXPECT_GT(f1, 0.62);
+    EXPECT_LT(f1, 0.85);
+    EXPECT_GT(f2, 0.93);
+}
+
 TEST(Estimator, FlagsACorruptedCaliperReadingAndRobustModeDownWeightsIt)
 {
     auto s = sim::simulateSession(recommendedPlan(), noisy(), 25);

@@ -126,35 +126,36 @@ TEST(Joint, NoiseFreeQuadraticSensorIsRecoveredOnAPlanThatDeterminesIt)
     EXPECT_LT(sphereError(j.fit.model, s).full, 1e-6);
 }
 
-TEST(Joint, UnderStatedPriorBiasesThePlainFitAndMuchLessTheJointFit)
+TEST(Joint, UnderStatedPriorBiasesNeitherFitsMagnitudeAndTheJointFitSaysSo)
 {
-    // True placement errors 0.5° per axis, stated as 0.05°. Measured (seeds 1–3): rotation-free
-    // error on the 1 g sphere plain 2.4e-2 / 2.5e-3 / 1.6e-3 m/s², joint ≈ 1e-4.
-    double plainFull = 0.0, jointFull = 0.0;
+    // True placement errors 0.5° per axis, stated as 0.05°. Both fits write the rests in the
+    // magnitude basis (|f| = g along the measured direction), which no rotation changes, so
+    // neither the prior nor the tilt's cos-shortening reaches the scale: measured (seeds 1–3),
+    // the rotation-free error on the 1 g sphere is 1.1e-4 / 8.5e-5 / 6.7e-5 m/s² for both (before
+    // the plain fit used the nominal frame: 2.4e-2 / 2.5e-3 / 1.6e-3).
     for (std::uint64_t seed : {1, 2, 3}) {
         const auto s =
             sim::simulateSession(recommendedPlan(), linearSensorWithPlacementError(0.5), seed);
         const FitResult plain = plainFit(s, 0.05);
         const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.05));
-        ASSERT_TRUE(plain.determined && j.fit.determined) << j.fit.refusal;
+        ASSERT_TRUE(plain.determined) << plain.refusal;
+        ASSERT_TRUE(j.fit.determined) << j.fit.refusal;
         const SphereError ep = sphereError(plain.model, s), ej = sphereError(j.fit.model, s);
-        EXPECT_LT(ej.norm, 0.2 * ep.norm) << "seed " << seed;
+        EXPECT_LT(ep.norm, 4e-4) << "seed " << seed;
         EXPECT_LT(ej.norm, 4e-4) << "seed " << seed;
-        plainFull += ep.full;
-        jointFull += ej.full;
         std::printf("seed %d, placement 0.5°, prior 0.05°: error on the 1 g sphere, norm only: "
                     "plain %.2g, joint %.2g m/s²; full: plain %.2g, joint %.2g m/s²\n",
                     static_cast<int>(seed), ep.norm, ej.norm, ep.full, ej.full);
+        // The frame is only as good as the fixture (≈ 0.5°/√84 · g ≈ 0.01 m/s²), not 0.05°:
+        // the plain fit's χ² and the joint fit's note and sensitivity table say so.
+        EXPECT_GT(plain.chi2 / plain.dof, 10.0);
         bool noted = false;
         for (const std::string &n : j.fit.notes)
             noted = noted || n.find("imply a fixture precision of about") != std::string::npos;
         EXPECT_TRUE(noted);
-        // The table shows it: refits with the prior scaled move parameters by several σ.
         EXPECT_TRUE(j.sensitivity.strong) << j.sensitivity.sentence;
         EXPECT_NE(j.sensitivity.sentence.find("depends strongly"), std::string::npos);
     }
-    // The frame itself is only as good as the fixture (≈ 0.5°/√84 · g ≈ 0.01 m/s²) for both.
-    EXPECT_LT(jointFull, plainFull);
 }
 
 TEST(Joint, RightPriorShowsWeakDependenceAndNoSecondOrderBias)
@@ -172,16 +173,13 @@ TEST(Joint, RightPriorShowsWeakDependenceAndNoSecondOrderBias)
             EXPECT_LT(r.maxParameterChangeSigma, 1.0) << r.label;
         }
         EXPECT_EQ(j.sensitivity.rows.back().label, "no orientation rows");
-        // The plain fit's along-gravity row reads g·cos θ for a tilt θ: a scale bias of
-        // ≈ σ_p² (7.6e-5 relative) that the norm rows, linearised at the measured direction, avoid.
-        const SphereError ep = sphereError(plainFit(s, 0.5).model, s);
+        // The norm rows, linearised at the measured direction, carry no cos-shortening: the
+        // scale is right to ≈ 1e-4 m/s² (the shortening alone would be g·σ_p² = 7.5e-4).
         const SphereError ej = sphereError(j.fit.model, s);
-        EXPECT_LT(ej.norm, 0.25 * ep.norm) << "seed " << seed;
-        EXPECT_GT(ep.norm, 5e-4);
+        EXPECT_LT(ej.norm, 4e-4) << "seed " << seed;
         std::printf("seed %d, placement 0.5°, prior 0.5°: error on the 1 g sphere, norm only: "
-                    "plain %.2g, joint %.2g m/s²; full: plain %.2g, joint %.2g m/s²\n",
-                    static_cast<int>(seed), ep.norm, ej.norm, ep.full,
-                    sphereError(j.fit.model, s).full);
+                    "joint %.2g m/s²; full: joint %.2g m/s²\n",
+                    static_cast<int>(seed), ej.norm, ej.full);
     }
 }
 

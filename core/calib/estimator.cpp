@@ -184,13 +184,18 @@ std::vector<RowNoise> rowNoise(const std::vector<TrialObservation> &obs, const S
         nm[k].gravity = g;
         nm[k].rawSigmaFloor = kRawSigmaFloor * norm.scale;
         nm[k].staticModelSigma = st.sm;
+        // The static rows in the magnitude basis, along f as the current model reads it.
+        const Vec3 f = model.apply(obs[k].restMeanRaw);
+        if (f.allFinite() && f.norm() > 0.0)
+            nm[k].measuredDirection = f / f.norm();
     }
     return nm;
 }
 
 /// Moment estimates of the variance components from the static residuals (docs/physics.md,
-/// "Variance components"): along gravity they show what the model cannot explain (σ_m²,
-/// isotropic); across it, that plus the placement error (2·g²·σ_p² for two tilt axes).
+/// "Variance components"): the magnitude |f| − g shows what the model cannot explain (σ_m²,
+/// isotropic), as a rotation leaves it unchanged; across gravity they show that plus the
+/// placement error (2·g²·σ_p² for two tilt axes).
 NoiseState varianceComponents(const std::vector<TrialObservation> &obs,
                               const std::vector<RowNoise> &nm, const std::vector<double> &weight,
                               const Theta &thetaU, double g, double rows, double params,
@@ -198,17 +203,17 @@ NoiseState varianceComponents(const std::vector<TrialObservation> &obs,
 {
     double numPar = 0.0, numPerp = 0.0, wsum = 0.0;
     for (std::size_t k = 0; k < obs.size(); ++k) {
-        const double sp2 = current.sp * current.sp;
-        const Vec3 rs =
-            thetaU * obs[k].phiBar - obs[k].R.transpose() * Vec3(0.0, 0.0, g * (1.0 - sp2));
+        const Vec3 fk = thetaU * obs[k].phiBar;
+        const Vec3 rs = fk - obs[k].R.transpose() * Vec3(0.0, 0.0, g);
         const Vec3 up = obs[k].R.transpose() * Vec3::UnitZ();
         const Mat3 perp = Mat3::Identity() - up * up.transpose();
         const Vec3 sig = obs[k].restSigmaRaw.cwiseMax(nm[k].rawSigmaFloor);
         const Vec3 fl = obs[k].restMeanFloorRaw;
         const Vec3 meanVar = sig.cwiseProduct(sig) / obs[k].restCount + fl.cwiseProduct(fl);
         const Mat3 sn = nm[k].jacobian * meanVar.asDiagonal() * nm[k].jacobian.transpose();
-        const double par = up.dot(rs);
-        numPar += weight[k] * (par * par - up.dot(sn * up) - g * g * sp2 * sp2);
+        const double par = fk.norm() - g;
+        const Vec3 along = fk.normalized();
+        numPar += weight[k] * (par * par - along.dot(sn * along));
         numPerp += weight[k] * ((perp * rs).squaredNorm() - (perp * sn).trace());
         wsum += weight[k];
     }

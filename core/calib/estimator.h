@@ -46,11 +46,10 @@ struct ConsistencyLimits
     /// placement errors near 1° the matrix shows it up to 1.4× low (README, "Accuracy").
     Vec3 maxPredictedMse = Vec3(0.00145, 0.00576, 0.0315) / 2.0;
     /// Fixture precision (1σ per axis, estimated or given) above which the stated uncertainty is
-    /// not trusted: the rows are linear in the placement error, and beyond about 0.45° what they
-    /// leave out makes the σ optimistic (docs/physics.md, "Validity of the stated σ"): within
-    /// 1σ / 2σ 64–67 % / 93–95 % at 0.3° and 60–64 % / 92–94 % at 0.4°, but 56–62 % / 89–93 % at
-    /// 0.5° and 53–54 % / 84–87 % at 0.8°, with errors over 5σ (mpu6050, lis3dh; 30 seeds).
-    double maxFixturePrecisionDeg = 0.45;
+    /// not trusted (docs/physics.md, "Validity of the stated σ"). Measured within 1σ / 2σ, gentle
+    /// operator, 30 seeds: mpu6050 and lis3dh 67 % / 94–95 % from 0.3° to 1.5°; the quiet
+    /// adxl355 73 % / 96–97 % to 0.5°, but 63 % / 83 % at 0.8°.
+    double maxFixturePrecisionDeg = 0.5;
 };
 
 struct FitOptions

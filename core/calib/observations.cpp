@@ -3,6 +3,7 @@
 #include "core/sim/motion.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <random>
@@ -135,6 +136,29 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
     rb.C.block<3, 3>(0, 0) = cMean + cFloor + sp2 * Ps * Ps.transpose() +
                              sp2 * sp2 * ug * ug.transpose() +
                              nm.staticModelSigma * nm.staticModelSigma * Mat3::Identity();
+    // The magnitude basis (docs/physics.md, "Placement error"): the first static row becomes
+    // ŵᵀ·f = g along the measured direction ŵ, the other two stay the components across the
+    // nominal gravity direction. The magnitude does not turn with δ, so that row carries no
+    // placement error at all; in the nominal frame its along-gravity row carried the tilt's
+    // cos-shortening, whose size grows with the same |δ| that tilts that row's regressor, a
+    // dependence no covariance can state (the σ of the frame came out 1.7× optimistic).
+    const bool magnitude = nm.measuredDirection.squaredNorm() > 0.0;
+    Mat3 B = Mat3::Identity(); // static rows → magnitude basis
+    Eigen::Matrix<double, 2, 3> across;
+    if (magnitude) {
+        const Vec3 up = ug.normalized();
+        const Vec3 q1 = up.unitOrthogonal(), q2 = up.cross(q1);
+        across.row(0) = q1.transpose();
+        across.row(1) = q2.transpose();
+        B.row(0) = nm.measuredDirection.normalized().transpose();
+        B.bottomRows<2>() = across;
+        rb.X.topRows(3) = B * rb.X.topRows(3);
+        rb.y.segment<3>(0) = Vec3(nm.gravity, 0.0, 0.0);
+        const Mat3 cNoise =
+            cMean + cFloor + nm.staticModelSigma * nm.staticModelSigma * Mat3::Identity();
+        rb.C.block<3, 3>(0, 0) = B * cNoise * B.transpose();
+        rb.C.block<2, 2>(1, 1) += sp2 * ug.squaredNorm() * Eigen::Matrix2d::Identity();
+    }
     if (o.slide) {
         const Vec3 uL = o.R.transpose() * Vec3(o.distanceM, 0.0, 0.0);
         const Vec3 aL = o.R.transpose() * Vec3::UnitX();
@@ -150,8 +174,12 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
         rb.C.block<3, 3>(3, 3) = sn * o.sumWV2 + o.WV * o.WV * cMean + qV;
         rb.C.block<3, 3>(6, 6) = sn * o.sumWD2 + o.WD * o.WD * cMean + sp2 * Pd * Pd.transpose() +
                                  nm.caliperSigmaM * nm.caliperSigmaM * aL * aL.transpose() + qD;
-        rb.C.block<3, 3>(0, 3) = -o.WV * cMean;
-        rb.C.block<3, 3>(0, 6) = -o.WD * cMean + sp2 * Ps * Pd.transpose();
+        rb.C.block<3, 3>(0, 3) = -o.WV * B * cMean;
+        rb.C.block<3, 3>(0, 6) = -o.WD * B * cMean;
+        if (magnitude)
+            rb.C.block<2, 3>(1, 6) += across * (sp2 * Ps * Pd.transpose());
+        else
+            rb.C.block<3, 3>(0, 6) += sp2 * Ps * Pd.transpose();
         rb.C.block<3, 3>(3, 6) = sn * o.sumWVWD + o.WV * o.WD * cMean;
         rb.C.block<3, 3>(3, 0) = rb.C.block<3, 3>(0, 3).transpose();
         rb.C.block<3, 3>(6, 0) = rb.C.block<3, 3>(0, 6).transpose();

@@ -2,7 +2,9 @@
 /// \file observations.h
 /// The rows of the weighted least-squares problem (docs/physics.md §2, paper eqs. 2–4), per trial,
 /// in the fixture frame and in normalised regressors φ(u):
-///   static      Θ·φ̄        = Rᵀ·[0 0 g]ᵀ          (m/s²)
+///   static      Θ·φ̄        = Rᵀ·[0 0 g]ᵀ          (m/s²; with a measured direction ŵ, the
+///                                                  magnitude ŵᵀΘφ̄ = g and the two components
+///                                                  across Rᵀẑ)
 ///   velocity    Θ·∫Δφ dt    = 0                    (m/s)
 ///   displacement Θ·∬Δφ dt²  = Rᵀ·[L 0 0]ᵀ          (m)
 /// with Δφ = φ − φ̄ over the motion window and φ̄ the mean over both rests. Each trial's rows get
@@ -60,6 +62,11 @@ struct RowNoise
     double gravity = kStandardGravity;
     double rawSigmaFloor = 0.0;    ///< lower bound on the raw per-sample noise
     double staticModelSigma = 0.0; ///< model error at static poses, m/s², isotropic
+    /// Direction of the specific force at the rest as the current model reads it (unit vector,
+    /// fixture frame): the static rows are then written in the magnitude basis (docs/physics.md,
+    /// "Placement error"). Zero: the rows stay in the nominal frame (planning, where the
+    /// orientation is exact, and the joint fit, which estimates it).
+    Vec3 measuredDirection = Vec3::Zero();
 };
 
 /// Rows of one trial: X·vec(Θ_u) = y with covariance C (3 rows static, 9 for a slide: static,
