@@ -79,6 +79,7 @@ accelcal_test(segment accelcal_core)
 accelcal_test(window_stats accelcal_core)
 accelcal_test(estimator accelcal_core)
 accelcal_test(cli_fit accelcal_qtio)
+accelcal_test(cli_reference accelcal_core)
 accelcal_test(stream_parser accelcal_core)
 # Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
 accelcal_test(acquire RUN_SERIAL accelcal_qtio)

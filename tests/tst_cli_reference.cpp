@@ -1,0 +1,151 @@
+// The README's one command-line reference against the program itself: every verb that
+// `accelcal --help` lists has a row, no row names a verb that does not exist, and the options a
+// verb's rows name are exactly the long options its `accelcal VERB --help` prints.
+#include "support/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+using namespace accelcal::test;
+
+namespace {
+
+std::string readmeText()
+{
+    std::ifstream in(ACCELCAL_SOURCE_DIR "/README.md");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+/// The options a synopsis names: long ones, and short ones ("-o") as written.
+std::set<std::string> longOptions(const std::string &text)
+{
+    std::set<std::string> out;
+    static const std::regex option("--[a-z][a-z0-9-]*|(?:^|[ \\[])(-[a-zA-Z])(?=[ \\]]|$)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), option);
+         it != std::sregex_iterator(); ++it)
+        out.insert((*it)[1].matched ? (*it)[1].str() : it->str());
+    return out;
+}
+
+/// verb → the long options named in its rows of the table under "## Command-line reference".
+std::map<std::string, std::set<std::string>> referenceTable(const std::string &readme, int &tables)
+{
+    std::map<std::string, std::set<std::string>> rows;
+    tables = 0;
+    std::istringstream in(readme);
+    std::string line;
+    bool inSection = false;
+    while (std::getline(in, line)) {
+        if (line.rfind("#", 0) == 0) {
+            const bool heading = line.find("Command-line reference") != std::string::npos;
+            tables += heading;
+            inSection = heading;
+            continue;
+        }
+        if (!inSection || line.rfind("| `", 0) != 0)
+            continue;
+        const std::size_t open = 3, close = line.find('`', open);
+        if (close == std::string::npos)
+            continue;
+        const std::string synopsis = line.substr(open, close - open);
+        const std::string verb = synopsis.substr(0, synopsis.find(' '));
+        std::set<std::string> &opts = rows[verb];
+        const std::set<std::string> named = longOptions(synopsis);
+        opts.insert(named.begin(), named.end());
+    }
+    return rows;
+}
+
+std::set<std::string> helpVerbs(const std::string &help)
+{
+    std::set<std::string> verbs;
+    std::istringstream in(help);
+    std::string line;
+    bool inVerbs = false;
+    static const std::regex row("^  ([a-z][a-z0-9-]*)  .*");
+    while (std::getline(in, line)) {
+        if (line == "Verbs:") {
+            inVerbs = true;
+            continue;
+        }
+        std::smatch m;
+        if (inVerbs && std::regex_match(line, m, row))
+            verbs.insert(m[1]);
+        else if (inVerbs && line.empty())
+            break;
+    }
+    return verbs;
+}
+
+/// The options of a verb's help, from the lines that start one (indented, then "-"): each long
+/// option, and its short form when it has one ("-o, --output" → --output ↔ -o).
+std::map<std::string, std::string> helpOptions(const std::string &help)
+{
+    std::map<std::string, std::string> out;
+    std::istringstream in(help);
+    std::string line;
+    static const std::regex start("^  (?:(-[a-zA-Z]), )?(--[a-z][a-z0-9-]*).*");
+    while (std::getline(in, line)) {
+        std::smatch m;
+        if (std::regex_match(line, m, start) && m[2] != "--help")
+            out[m[2]] = m[1].matched ? m[1].str() : std::string();
+    }
+    return out;
+}
+
+std::string join(const std::set<std::string> &s)
+{
+    std::string out;
+    for (const std::string &x : s)
+        out += (out.empty() ? "" : " ") + x;
+    return out;
+}
+
+} // namespace
+
+TEST(CliReference, TheReadmeHasOneTableAndItMatchesEveryVerbsHelp)
+{
+    int tables = 0;
+    const auto table = referenceTable(readmeText(), tables);
+    EXPECT_EQ(tables, 1) << "the README should have one command-line reference, not " << tables;
+    const CliResult top = runCli({"--help"});
+    ASSERT_EQ(top.exitCode, 0) << top.err;
+    const std::set<std::string> verbs = helpVerbs(top.out);
+    ASSERT_GE(verbs.size(), 10u) << top.out;
+    for (const std::string &verb : verbs)
+        EXPECT_TRUE(table.count(verb)) << "README: no row for `accelcal " << verb << "`";
+    for (const auto &[verb, opts] : table) {
+        if (!verbs.count(verb)) {
+            ADD_FAILURE() << "README: a row for `" << verb << "`, which accelcal --help does not "
+                          << "list";
+            continue;
+        }
+        const CliResult r = runCli({verb, "--help"});
+        ASSERT_EQ(r.exitCode, 0) << verb << ": " << r.err;
+        const std::map<std::string, std::string> help = helpOptions(r.out);
+        EXPECT_FALSE(help.empty()) << verb << ": no options read from\n" << r.out;
+        std::set<std::string> missing, extra, known;
+        for (const auto &[longName, shortName] : help) {
+            known.insert(longName);
+            if (!shortName.empty())
+                known.insert(shortName);
+            if (!opts.count(longName) && !(shortName.size() && opts.count(shortName)))
+                missing.insert(longName);
+        }
+        for (const std::string &o : opts)
+            if (!known.count(o))
+                extra.insert(o);
+        EXPECT_TRUE(missing.empty())
+            << "README, `" << verb << "`: leaves out " << join(missing) << " (in its --help)";
+        EXPECT_TRUE(extra.empty())
+            << "README, `" << verb << "`: names " << join(extra) << ", which its --help does not";
+    }
+}
