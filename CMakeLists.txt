@@ -15,10 +15,15 @@ option(ACCELCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(ACCELCAL_BUILD_TESTS "Build the test suite" ON)
 option(ACCELCAL_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(ACCELCAL_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz-smoke)" OFF)
+# The Qt-free numerics alone: accelcal_core, the tests that use nothing else, and the
+# benchmarks on it. No Qt package is looked for (tests/core_only_test.sh checks that).
+option(ACCELCAL_CORE_ONLY "Build only accelcal_core and its tests, without Qt" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Charts LinguistTools)
-qt_standard_project_setup()
+if(NOT ACCELCAL_CORE_ONLY)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Charts LinguistTools)
+    qt_standard_project_setup()
+endif()
 
 # Project-wide warning policy, applied per target through accelcal_warnings().
 add_library(accelcal_warnings INTERFACE)
@@ -47,8 +52,10 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/accelcal_versi
 include_directories(${PROJECT_BINARY_DIR}/generated)
 
 add_subdirectory(core)
-add_subdirectory(ui)
-add_subdirectory(app)
+if(NOT ACCELCAL_CORE_ONLY)
+    add_subdirectory(ui)
+    add_subdirectory(app)
+endif()
 
 if(ACCELCAL_BUILD_TESTS)
     enable_testing()
@@ -58,4 +65,6 @@ if(ACCELCAL_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()
 
-include(cmake/packaging.cmake)
+if(NOT ACCELCAL_CORE_ONLY)
+    include(cmake/packaging.cmake)
+endif()

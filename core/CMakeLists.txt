@@ -15,6 +15,9 @@ add_subdirectory(table)
 add_subdirectory(nn)
 add_subdirectory(verify)
 
+if(ACCELCAL_CORE_ONLY)
+    return()
+endif()
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
 add_library(accelcal_qtio STATIC)
 target_link_libraries(accelcal_qtio PUBLIC accelcal_core Qt6::Core PRIVATE accelcal_warnings)

@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Test)
+if(NOT ACCELCAL_CORE_ONLY)
+    find_package(Qt6 REQUIRED COMPONENTS Test)
+endif()
 
 # The real recordings the tests read (tests/data/README.md) are kept compressed in the
 # repository and unpacked here when configuring: ${ACCELCAL_TEST_DATA_DIR}/xsens/xsens_acc.txt.
@@ -29,7 +31,9 @@ function(accelcal_test name)
     add_executable(tst_${name} tst_${name}.cpp)
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
                                               ${arg_UNPARSED_ARGUMENTS} accelcal_warnings)
-    add_dependencies(tst_${name} accelcal)
+    if(TARGET accelcal)
+        add_dependencies(tst_${name} accelcal)
+    endif()
     # fontconfig keeps its caches for the life of the process: not our leak (tests/lsan.supp).
     # LSAN_OPTIONS is its own property: the script gtest_discover_tests generates splits a list
     # value (ENVIRONMENT "A=1;B=2") into separate arguments, whatever the escaping.
@@ -58,37 +62,68 @@ if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE)
     set_tests_properties(check_deps PROPERTIES TIMEOUT 300)
 endif()
 
+# ACCELCAL_CORE_ONLY configures without Qt (a configure-only check, a few seconds).
+if(NOT ACCELCAL_CORE_ONLY)
+    add_test(NAME core_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.sh)
+    set_tests_properties(core_only PROPERTIES TIMEOUT 120)
+endif()
+
 # tests/support: compiled once for all the executables (it was compiled into each, 43 times);
 # the paths every test knows are its public definitions.
+if(TARGET accelcal)
+    set(ACCELCAL_EXE_PATH "$<TARGET_FILE:accelcal>")
+else()
+    set(ACCELCAL_EXE_PATH "") # ACCELCAL_CORE_ONLY: no executable, and no test runs one
+endif()
 add_library(accelcal_test_support STATIC support/cli_runner.cpp)
 target_link_libraries(accelcal_test_support PUBLIC GTest::gtest PRIVATE accelcal_warnings)
 target_include_directories(accelcal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(accelcal_test_support PUBLIC
-    ACCELCAL_EXE="$<TARGET_FILE:accelcal>"
+    ACCELCAL_EXE="${ACCELCAL_EXE_PATH}"
     ACCELCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ACCELCAL_TEST_DATA_DIR="${ACCELCAL_TEST_DATA_DIR}"
     ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
+# The tests of accelcal_core alone (all that ACCELCAL_CORE_ONLY builds).
 accelcal_test(sensor_model accelcal_core)
 accelcal_test(datasheet_figures accelcal_core)
-accelcal_test(samples_csv accelcal_core)
 accelcal_test(samples_stream accelcal_core)
-accelcal_test(coefficients_json accelcal_qtio)
-accelcal_test(json_input accelcal_qtio)
 accelcal_test(segment accelcal_core)
 accelcal_test(window_stats accelcal_core)
 accelcal_test(estimator accelcal_core)
-accelcal_test(cli_fit accelcal_qtio)
-accelcal_test(cli_reference accelcal_core)
 accelcal_test(stream_parser accelcal_core)
-# Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
-accelcal_test(acquire RUN_SERIAL accelcal_qtio)
 accelcal_test(gravity accelcal_core)
 accelcal_test(static_intervals accelcal_core)
 accelcal_test(gravity_norm accelcal_core)
+accelcal_test(allan accelcal_core)
+accelcal_test(table_kinematics accelcal_core)
+accelcal_test(mlp accelcal_core)
+accelcal_test(verify_metrics accelcal_core)
+accelcal_test(noise_floor accelcal_core)
+accelcal_test(table_sim accelcal_core)
+accelcal_test(joint accelcal_core)
+accelcal_test(noise_model accelcal_core)
+accelcal_test(accuracy accelcal_core)
+
+# Longer timeouts for the slow cases, set when ctest reads the discovered cases (after them).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/timeouts.cmake)
+if(ACCELCAL_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()
+if(ACCELCAL_CORE_ONLY)
+    return()
+endif()
+
+# The rest: the QtCore layer, the CLI (samples_csv runs `accelcal noise` once) and the GUI.
+accelcal_test(samples_csv accelcal_core)
+accelcal_test(coefficients_json accelcal_qtio)
+accelcal_test(json_input accelcal_qtio)
+accelcal_test(cli_fit accelcal_qtio)
+accelcal_test(cli_reference accelcal_core)
+# Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
+accelcal_test(acquire RUN_SERIAL accelcal_qtio)
 accelcal_test(xsens_static accelcal_qtio)
 accelcal_test(static_fit_cli accelcal_qtio)
-accelcal_test(allan accelcal_core)
 accelcal_test(noise_cli accelcal_qtio)
 accelcal_test(export_c accelcal_qtio)
 accelcal_test(report accelcal_report accelcal_i18n)
@@ -96,23 +131,11 @@ accelcal_test(gui_wizard accelcal_ui Qt6::Test)
 # GuiSession.CrashChild is the process CrashThenResumeKeepsEveryCompletedTrial kills.
 accelcal_test(gui_session FILTER "-GuiSession.CrashChild" accelcal_ui Qt6::Test)
 accelcal_test(live_history accelcal_ui)
-
-if(ACCELCAL_BUILD_BENCHMARKS)
-    add_subdirectory(bench)
-endif()
-accelcal_test(table_kinematics accelcal_core)
-accelcal_test(mlp accelcal_core)
-accelcal_test(verify_metrics accelcal_core)
-accelcal_test(noise_floor accelcal_core)
 accelcal_test(mlp_json accelcal_qtio)
-accelcal_test(table_sim accelcal_core)
 accelcal_test(table_cli accelcal_qtio)
 accelcal_test(gui_table accelcal_ui Qt6::Test)
 accelcal_test(gui_static accelcal_ui Qt6::Test)
 accelcal_test(gui_language accelcal_ui Qt6::Test)
-accelcal_test(joint accelcal_core)
-accelcal_test(noise_model accelcal_core)
-accelcal_test(accuracy accelcal_core)
 accelcal_test(cli_joint accelcal_qtio)
 accelcal_test(gui_certificate accelcal_ui Qt6::Test)
 accelcal_test(gui_persian accelcal_ui Qt6::Test)
@@ -120,5 +143,3 @@ accelcal_test(gui_joint accelcal_ui Qt6::Test)
 accelcal_test(gui_source accelcal_ui Qt6::Test)
 accelcal_test(gui_refusal accelcal_ui Qt6::Test)
 
-# Longer timeouts for the slow cases, set when ctest reads the discovered cases (after them).
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/timeouts.cmake)

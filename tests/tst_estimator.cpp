@@ -146,25 +146,34 @@ TEST(Estimator, RailOnlyNoisyPlanReportsTheSphereAndPinsIt)
     EXPECT_LT(worst, 0.02); // m/s², with 0.1° placement error
 }
 
-TEST(Estimator, UncertaintiesAreHonestOverManySeeds)
+namespace {
+
+/// Mean coverage (within 1σ, within 2σ) of the stated σ of the calibrated output against the
+/// truth over the 0.9–1.1 g shell, over seeds [first, first + n) of `sensor` with the gentle
+/// operator at 0.3°; every seed must export and none wrongly.
+std::pair<double, double> coverageOverSeeds(const std::string &sensor, std::uint64_t first, int n)
 {
-    // Coverage of the stated 1σ of the calibrated output (outputSigma) against the truth over
-    // the 0.9–1.1 g shell, over many seeds of the default part (MPU-6050) and operator (gentle),
-    // with quantisation, placement error, wobble and caliper error.
     double in1 = 0.0, in2 = 0.0;
-    int n = 0;
-    for (std::uint64_t seed = 100; seed < 116; ++seed) {
+    for (std::uint64_t seed = first; seed < first + static_cast<std::uint64_t>(n); ++seed) {
         const sim::AccuracyOutcome o =
-            sim::runAccuracyCase({"mpu6050", sim::OperatorKind::Gentle, 0.3, seed});
-        ASSERT_TRUE(o.exported) << "seed " << seed << ": " << o.why;
-        EXPECT_FALSE(o.wrong) << "seed " << seed << ": " << o.why;
+            sim::runAccuracyCase({sensor, sim::OperatorKind::Gentle, 0.3, seed});
+        EXPECT_TRUE(o.exported) << sensor << " seed " << seed << ": " << o.why;
+        EXPECT_FALSE(o.wrong) << sensor << " seed " << seed << ": " << o.why;
         in1 += o.within1;
         in2 += o.within2;
-        ++n;
     }
-    const double f1 = in1 / n, f2 = in2 / n;
-    RecordProperty("within1sigma", std::to_string(f1));
-    RecordProperty("within2sigma", std::to_string(f2));
+    ::testing::Test::RecordProperty("within1sigma", std::to_string(in1 / n));
+    ::testing::Test::RecordProperty("within2sigma", std::to_string(in2 / n));
+    return {in1 / n, in2 / n};
+}
+
+} // namespace
+
+TEST(Estimator, UncertaintiesAreHonestOverManySeeds)
+{
+    // The default part (MPU-6050) and operator (gentle), with quantisation, placement error,
+    // wobble and caliper error.
+    const auto [f1, f2] = coverageOverSeeds("mpu6050", 100, 16);
     EXPECT_GT(f1, 0.60);
     EXPECT_LT(f1, 0.76);
     EXPECT_GT(f2, 0.90);
@@ -175,22 +184,9 @@ TEST(Estimator, UncertaintiesOfAQuietPartAreHonestAtAHandBuiltFixture)
 {
     // The ADXL355 (25 µg/√Hz) at 0.3°: the placement error, not the noise, sets its errors, so
     // the rests' second-order part is as large as their noise. In the nominal frame its σ was
-    // optimistic (58 % / 89 % over 30 seeds); the magnitude basis (docs/physics.md, "Placement
-    // error") gives 73 % / 97 %.
-    double in1 = 0.0, in2 = 0.0;
-    int n = 0;
-    for (std::uint64_t seed = 200; seed < 216; ++seed) {
-        const sim::AccuracyOutcome o =
-            sim::runAccuracyCase({"adxl355", sim::OperatorKind::Gentle, 0.3, seed});
-        ASSERT_TRUE(o.exported) << "seed " << seed << ": " << o.why;
-        EXPECT_FALSE(o.wrong) << "seed " << seed << ": " << o.why;
-        in1 += o.within1;
-        in2 += o.within2;
-        ++n;
-    }
-    const double f1 = in1 / n, f2 = in2 / n;
-    RecordProperty("within1sigma", std::to_string(f1));
-    RecordProperty("within2sigma", std::to_string(f2));
+    // optimistic (58 % / 89 % over 30 seeds, 51 % / 86 % over these 16); the magnitude basis
+    // (docs/physics.md, "Placement error") gives 73 % / 97 %.
+    const auto [f1, f2] = coverageOverSeeds("adxl355", 200, 16);
     EXPECT_GT(f1, 0.62);
     EXPECT_LT(f1, 0.85);
     EXPECT_GT(f2, 0.93);
