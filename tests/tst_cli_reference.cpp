@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,14 +24,42 @@ std::string readmeText()
     return ss.str();
 }
 
+bool optionChar(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+}
+
+/// The option that starts at text[i] ("--long" or "-x"), or "" (plain string scanning: std::regex
+/// trips GCC 12's -Wmaybe-uninitialized inside libstdc++ under the ASan build's -O1).
+std::string optionAt(const std::string &text, std::size_t i)
+{
+    if (text.compare(i, 2, "--") == 0 && i + 2 < text.size() && text[i + 2] >= 'a' &&
+        text[i + 2] <= 'z') {
+        std::size_t j = i + 2;
+        while (j < text.size() && optionChar(text[j]))
+            ++j;
+        return text.substr(i, j - i);
+    }
+    const bool shortStart = text[i] == '-' && i + 1 < text.size() &&
+                            std::isalpha(static_cast<unsigned char>(text[i + 1]));
+    const bool shortEnd =
+        i + 2 >= text.size() || text[i + 2] == ' ' || text[i + 2] == ']' || text[i + 2] == ',';
+    return shortStart && shortEnd ? text.substr(i, 2) : std::string();
+}
+
 /// The options a synopsis names: long ones, and short ones ("-o") as written.
 std::set<std::string> longOptions(const std::string &text)
 {
     std::set<std::string> out;
-    static const std::regex option("--[a-z][a-z0-9-]*|(?:^|[ \\[])(-[a-zA-Z])(?=[ \\]]|$)");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), option);
-         it != std::sregex_iterator(); ++it)
-        out.insert((*it)[1].matched ? (*it)[1].str() : it->str());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '-' || (i > 0 && text[i - 1] != ' ' && text[i - 1] != '['))
+            continue;
+        const std::string o = optionAt(text, i);
+        if (!o.empty()) {
+            out.insert(o);
+            i += o.size();
+        }
+    }
     return out;
 }
 
@@ -70,17 +98,20 @@ std::set<std::string> helpVerbs(const std::string &help)
     std::istringstream in(help);
     std::string line;
     bool inVerbs = false;
-    static const std::regex row("^  ([a-z][a-z0-9-]*)  .*");
     while (std::getline(in, line)) {
         if (line == "Verbs:") {
             inVerbs = true;
             continue;
         }
-        std::smatch m;
-        if (inVerbs && std::regex_match(line, m, row))
-            verbs.insert(m[1]);
-        else if (inVerbs && line.empty())
+        if (!inVerbs)
+            continue;
+        if (line.empty())
             break;
+        // "  fit          fit the calibration model ..."
+        const std::size_t end = line.find("  ", 2);
+        if (line.rfind("  ", 0) == 0 && end != std::string::npos && line[2] >= 'a' &&
+            line[2] <= 'z')
+            verbs.insert(line.substr(2, end - 2));
     }
     return verbs;
 }
@@ -92,11 +123,16 @@ std::map<std::string, std::string> helpOptions(const std::string &help)
     std::map<std::string, std::string> out;
     std::istringstream in(help);
     std::string line;
-    static const std::regex start("^  (?:(-[a-zA-Z]), )?(--[a-z][a-z0-9-]*).*");
     while (std::getline(in, line)) {
-        std::smatch m;
-        if (std::regex_match(line, m, start) && m[2] != "--help")
-            out[m[2]] = m[1].matched ? m[1].str() : std::string();
+        if (line.rfind("  -", 0) != 0)
+            continue;
+        std::string shortName = optionAt(line, 2), longName = shortName;
+        if (shortName.size() == 2 && line.compare(4, 2, ", ") == 0)
+            longName = optionAt(line, 6);
+        else
+            shortName.clear();
+        if (longName.size() > 2 && longName != "--help")
+            out[longName] = shortName;
     }
     return out;
 }
