@@ -4,15 +4,14 @@
 #include "app/cli.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
-#include "core/calib/planner.h"
 #include "core/calib/static_intervals.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/json_util.h"
 #include "core/formats/noise_json.h"
 #include "core/formats/session_json.h"
-#include "core/formats/trial_overlap.h"
 #include "core/io/samples_csv.h"
+#include "core/usecase/session_fit.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -203,14 +202,10 @@ QString summary(const FitResult &f, const LoadedSession &session)
     return t;
 }
 
-QString nextPlacements(const FitResult &f, const LoadedSession &s)
+QString nextPlacements(const std::vector<RankedPlacement> &ranked)
 {
-    if (f.undetermined.empty())
+    if (ranked.empty())
         return {};
-    const double rate = s.samples.size() > 1 ? static_cast<double>(s.samples.size() - 1) /
-                                                   (s.samples.t.back() - s.samples.t.front())
-                                             : 100.0;
-    const auto ranked = rankNextPlacements(f, candidatePlacements(), s.info.gravity, rate);
     QString t = QStringLiteral("next best placements:\n");
     for (std::size_t i = 0; i < 3 && i < ranked.size(); ++i)
         t += QStringLiteral("  %1. %2\n")
@@ -321,28 +316,27 @@ std::vector<RestPose> readPoses(const Request &r)
     return posesFromIntervals(det.intervals, det.samplePeriod);
 }
 
-int finish(const QCommandLineParser &p, const FitResult &f, CoefficientsFile *c,
-           const QString &text, const QJsonObject &extra, const LoadedSession &s)
+int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QString &text,
+           const QJsonObject &extra, const LoadedSession &s)
 {
+    const FitResult &f = o.fit;
     const bool force = p.isSet(QStringLiteral("force"));
     const bool exportable = f.exportable();
     const QString why = QString::fromStdString(f.whyNotExportable());
-    if (f.determined && !exportable && c)
-        c->forced = why;
     // Export before printing, so that a closed stdout (`| head`) cannot lose the file; never a
     // calibration that disagrees with its own data (unless forced, and then marked).
-    if (f.determined && c && p.isSet(QStringLiteral("output")) && (exportable || force)) {
+    if (o.coefficients && p.isSet(QStringLiteral("output")) && (exportable || force)) {
         QString error;
-        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *c, error))
+        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *o.coefficients, error))
             return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject o = resultJson(f, s);
-        if (f.determined && c && (exportable || force))
-            o[QStringLiteral("coefficients")] = toJson(*c);
+        QJsonObject o2 = resultJson(f, s);
+        if (o.coefficients && (exportable || force))
+            o2[QStringLiteral("coefficients")] = toJson(*o.coefficients);
         for (auto it = extra.begin(); it != extra.end(); ++it)
-            o[it.key()] = it.value();
-        cli::out(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
+            o2[it.key()] = it.value();
+        cli::out(QString::fromUtf8(QJsonDocument(o2).toJson(QJsonDocument::Indented)));
     } else {
         cli::out(text);
     }
@@ -363,39 +357,16 @@ int finish(const QCommandLineParser &p, const FitResult &f, CoefficientsFile *c,
     return cli::Ok;
 }
 
-int runJoint(const QCommandLineParser &p, const Request &r, const LoadedSession &s)
+/// The summary text: the fit's, the joint mode's prior sensitivity, the next placements.
+QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s)
 {
-    JointOptions jo;
-    jo.fit = r.opt;
-    jo.fixturePrecisionDeg = r.priorDeg;
-    if (!r.priorGiven)
-        cli::err(QStringLiteral("note: no --fixture-precision given: a prior of %1° assumed\n")
-                     .arg(r.priorDeg));
-    const std::vector<RestPose> poses = readPoses(r);
-    const JointResult j = fitJoint(s.info, s.samples, poses, jo);
-    CoefficientsFile c;
-    if (j.fit.determined)
-        c = coefficientsFromJointFit(j, s.info);
-    QString text = summary(j.fit, s);
-    if (!j.sensitivity.rows.empty())
+    QString text = summary(o.fit, s);
+    if (o.joint && !o.joint->sensitivity.rows.empty())
         text += QStringLiteral("dependence on the fixture prior (refits against the stated "
                                "%1°):\n")
                     .arg(r.priorDeg) +
-                QString::fromStdString(formatSensitivityTable(j.sensitivity));
-    text += nextPlacements(j.fit, s);
-    QJsonObject extra;
-    if (j.fit.determined)
-        extra[QStringLiteral("joint")] = jointFitInfoJson(j);
-    return finish(p, j.fit, j.fit.determined ? &c : nullptr, text, extra, s);
-}
-
-int runPlain(const QCommandLineParser &p, const Request &r, const LoadedSession &s)
-{
-    const FitResult f = fitSession(s.info, s.samples, r.opt);
-    CoefficientsFile c;
-    if (f.determined)
-        c = coefficientsFromFit(f, s.info);
-    return finish(p, f, f.determined ? &c : nullptr, summary(f, s) + nextPlacements(f, s), {}, s);
+                QString::fromStdString(formatSensitivityTable(o.joint->sensitivity));
+    return text + nextPlacements(o.next);
 }
 
 int run(const QStringList &args)
@@ -416,19 +387,33 @@ int run(const QStringList &args)
         if (p.isSet(QStringLiteral("noise"))) {
             r.opt.noise = readNoiseModelFile(p.value(QStringLiteral("noise")));
         }
-        s = loadSession(p.positionalArguments().front());
+        const QString manifest = p.positionalArguments().front();
+        s = loadSession(manifest);
         if (s.info.trials.empty())
             return cli::fail(kVerb,
-                             p.positionalArguments().front() +
-                                 QStringLiteral(": trials: the session has no trials, so there is "
-                                                "nothing to fit (record the trials first)"),
+                             manifest + QStringLiteral(": trials: the session has no trials, so "
+                                                       "there is nothing to fit (record the "
+                                                       "trials first)"),
                              cli::BadInput);
         for (const std::string &n : s.notes)
             cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
-        cli::warnAll(checkTrialOverlaps(s.info, s.samples,
-                                        p.positionalArguments().front().toStdString(),
-                                        p.isSet(QStringLiteral("allow-overlap"))));
-        return r.joint ? runJoint(p, r, s) : runPlain(p, r, s);
+        SessionFitRequest request;
+        request.fit = r.opt;
+        request.allowOverlap = p.isSet(QStringLiteral("allow-overlap"));
+        if (r.joint) {
+            request.jointPriorDeg = r.priorDeg;
+            if (!r.priorGiven)
+                cli::err(
+                    QStringLiteral("note: no --fixture-precision given: a prior of %1° assumed\n")
+                        .arg(r.priorDeg));
+            request.poses = readPoses(r);
+        }
+        const SessionFitOutcome o = runSessionFit(s, manifest.toStdString(), request);
+        cli::warnAll(o.warnings);
+        QJsonObject extra;
+        if (o.joint && o.joint->fit.determined)
+            extra[QStringLiteral("joint")] = jointFitInfoJson(*o.joint);
+        return finish(p, o, outcomeText(o, r, s), extra, s);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }

@@ -1,8 +1,6 @@
 // accelcal plan: the recommended trial plan, or, for a session so far, the next best placements.
 #include "app/cli.h"
-#include "core/calib/planner.h"
-#include "core/formats/session_json.h"
-#include "core/formats/trial_overlap.h"
+#include "core/usecase/session_fit.h"
 
 using namespace accelcal;
 
@@ -43,19 +41,20 @@ int run(const QStringList &args)
         return code;
     if (p.isSet(QStringLiteral("session"))) {
         LoadedSession s;
+        SessionFitOutcome o;
         try {
-            s = loadSession(p.value(QStringLiteral("session")));
-            cli::warnAll(checkTrialOverlaps(s.info, s.samples,
-                                            p.value(QStringLiteral("session")).toStdString(),
-                                            p.isSet(QStringLiteral("allow-overlap"))));
+            const QString manifest = p.value(QStringLiteral("session"));
+            s = loadSession(manifest);
+            SessionFitRequest request;
+            request.allowOverlap = p.isSet(QStringLiteral("allow-overlap"));
+            o = runSessionFit(s, manifest.toStdString(), request);
+            cli::warnAll(o.warnings);
         } catch (const InputError &e) {
             return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
         }
-        const FitResult f = fitSession(s.info, s.samples, FitOptions{});
-        const double rate = s.samples.size() > 1 ? static_cast<double>(s.samples.size() - 1) /
-                                                       (s.samples.t.back() - s.samples.t.front())
-                                                 : 100.0;
-        const auto ranked = rankNextPlacements(f, candidatePlacements(), s.info.gravity, rate);
+        const FitResult &f = o.fit;
+        // Ranked even when everything is determined: what would help most next.
+        const auto ranked = o.next.empty() ? rankNextForSession(f, s) : o.next;
         const int top = p.isSet(QStringLiteral("top")) ? p.value(QStringLiteral("top")).toInt() : 5;
         cli::out(
             QStringLiteral("%1 trials so far; model %2. Next best placements (information gain):\n")

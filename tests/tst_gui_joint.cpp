@@ -11,9 +11,12 @@
 #include "core/formats/coefficients_json.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 
 #include <gtest/gtest.h>
@@ -105,4 +108,121 @@ TEST(GuiJoint, JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior)
     // The choice is remembered for the next session.
     EXPECT_TRUE(rig.settings.value(QStringLiteral("fit/joint")).toBool());
     EXPECT_DOUBLE_EQ(rig.settings.value(QStringLiteral("fit/fixturePrecisionDeg")).toDouble(), 0.2);
+}
+
+namespace {
+
+/// The file's bytes with the line of its creation time taken out: two exports of one fit
+/// differ only there.
+QByteArray withoutCreationTime(const QString &file)
+{
+    QFile f(file);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << file.toStdString();
+    QByteArray out;
+    for (const QByteArray &line : f.readAll().split('\n'))
+        if (!line.contains("\"created_utc\""))
+            out += line + '\n';
+    return out;
+}
+
+} // namespace
+
+TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions)
+{
+    const QString scratch = QString::fromStdString(test::scratchDir());
+    guitest::WizardRig rig(scratch, QStringLiteral("OPTIONS-1"), QStringLiteral("faces"));
+    CalibrationWizard *wiz = rig.wiz;
+    ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
+    ASSERT_TRUE(rig.next(CalibrationWizard::Trials));
+    ASSERT_TRUE(rig.runAllTrials());
+    ASSERT_TRUE(rig.toFit());
+    FitPage *page = wiz->fitPage();
+    const FitResult plain = *wiz->context().fit;
+    ASSERT_TRUE(plain.determined) << plain.refusal;
+    // The defaults are `accelcal fit`'s.
+    EXPECT_EQ(page->modelBox()->currentData().toString(), QStringLiteral("auto"));
+    EXPECT_FALSE(page->robustBox()->isChecked());
+    EXPECT_DOUBLE_EQ(page->caliperSpin()->value(), 0.02);
+    EXPECT_TRUE(page->noiseFile()->text().isEmpty());
+
+    // A noise file that is not one: the page says which file and what is wrong, and keeps the
+    // fit it shows.
+    const QString noise = scratch + QStringLiteral("/noise.json");
+    {
+        QFile f(noise);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"accelcal-noise\", \"version\": 1, \"units\": \"raw units\"}");
+    }
+    page->noiseFile()->setText(noise);
+    QTest::mouseClick(page->refitButton(), Qt::LeftButton);
+    EXPECT_FALSE(page->isRunning());
+    EXPECT_TRUE(page->summary()->text().contains(QStringLiteral("noise.json")))
+        << page->summary()->text().toStdString();
+    EXPECT_TRUE(page->summary()->text().contains(QStringLiteral("white_noise_density")))
+        << page->summary()->text().toStdString();
+
+    // Every option set away from its default, and refitted.
+    {
+        QFile f(noise);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write("{\"format\": \"accelcal-noise\", \"version\": 1, \"units\": \"raw units\", "
+                "\"white_noise_density\": [6.5, 6.5, 6.5], \"bias_instability\": [0.5, 0.5, 0.5]}");
+    }
+    page->modelBox()->setCurrentIndex(page->modelBox()->findData(QStringLiteral("linear")));
+    QTest::mouseClick(page->robustBox(), Qt::LeftButton);
+    page->caliperSpin()->selectAll();
+    QTest::keyClicks(page->caliperSpin(), QLocale().toString(0.05, 'f', 3));
+    ASSERT_DOUBLE_EQ(page->caliperSpin()->value(), 0.05);
+    QTest::mouseClick(page->refitButton(), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return !page->isRunning() && wiz->context().fit.has_value(); }, 60000));
+    const FitResult &f = *wiz->context().fit;
+    ASSERT_TRUE(f.determined) << f.refusal;
+    EXPECT_EQ(f.variant, ModelVariant::Linear);
+    EXPECT_FALSE(f.model.theta == plain.model.theta);
+    guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_options"));
+
+    ASSERT_TRUE(rig.next(CalibrationWizard::Export));
+    QString error;
+    const bool valid = f.exportable();
+    if (!valid)
+        wiz->exportPage()->forceBox()->setChecked(true);
+    ASSERT_TRUE(wiz->exportPage()->exportNow(error)) << error.toStdString();
+    const QString manifest = wiz->context().store.manifestPath();
+    const QString expectedCommand =
+        QStringLiteral("accelcal fit \"%1\" --model linear --robust --caliper-resolution 0.05 "
+                       "--noise \"%2\" -o coefficients.json")
+            .arg(manifest, noise);
+    bool commandShown = false;
+    for (const QLabel *l : wiz->exportPage()->findChildren<QLabel *>())
+        commandShown = commandShown || l->text().contains(expectedCommand);
+    EXPECT_TRUE(commandShown) << expectedCommand.toStdString();
+
+    // The same options on the command line write the same file, byte for byte.
+    const std::string cliOut = test::scratchDir() + "/cli.json";
+    std::vector<std::string> args = {"fit",
+                                     manifest.toStdString(),
+                                     "--model",
+                                     "linear",
+                                     "--robust",
+                                     "--caliper-resolution",
+                                     "0.05",
+                                     "--noise",
+                                     noise.toStdString(),
+                                     "-o",
+                                     cliOut};
+    if (!valid)
+        args.push_back("--force");
+    const test::CliResult cli = test::runCli(args);
+    ASSERT_EQ(cli.exitCode, 0) << cli.err;
+    const QByteArray gui = withoutCreationTime(wiz->exportPage()->path()->text());
+    EXPECT_TRUE(gui.contains("\"robust\": true")) << gui.toStdString();
+    EXPECT_TRUE(gui.contains("\"noise_model\"")) << gui.toStdString();
+    EXPECT_EQ(gui.toStdString(), withoutCreationTime(QString::fromStdString(cliOut)).toStdString());
+
+    // The options are remembered for the next session.
+    EXPECT_EQ(rig.settings.value(QStringLiteral("fit/model")).toString(), QStringLiteral("linear"));
+    EXPECT_TRUE(rig.settings.value(QStringLiteral("fit/robust")).toBool());
+    EXPECT_DOUBLE_EQ(rig.settings.value(QStringLiteral("fit/caliperMm")).toDouble(), 0.05);
+    EXPECT_EQ(rig.settings.value(QStringLiteral("fit/noiseModel")).toString(), noise);
 }

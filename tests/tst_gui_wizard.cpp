@@ -301,7 +301,7 @@ FitOutcome runFit(const QString &manifest)
     FitRunner runner;
     bool done = false;
     QObject::connect(&runner, &FitRunner::finished, [&] { done = true; });
-    runner.start(manifest, FitOptions{});
+    runner.start(manifest, SessionFitRequest{});
     EXPECT_TRUE(QTest::qWaitFor([&] { return done; }, 60000));
     return runner.outcome();
 }
@@ -324,9 +324,9 @@ TEST(GuiWizard, TheFitRefusesAWindowUnderTwoTrialIdsAndNamesOverlaps)
     ASSERT_TRUE(writeSessionFile(manifest, s, error)) << error.toStdString();
     FitOutcome o = runFit(manifest);
     ASSERT_TRUE(o.loaded) << o.error.toStdString();
-    ASSERT_EQ(o.overlaps.size(), 1u);
-    EXPECT_EQ(o.overlaps[0].rfind("trials '" + first + "' and 'late' overlap by", 0), 0u)
-        << o.overlaps[0];
+    ASSERT_EQ(o.warnings.size(), 1u);
+    EXPECT_EQ(o.warnings[0].rfind("trials '" + first + "' and 'late' overlap by", 0), 0u)
+        << o.warnings[0];
     s.trials.back().tBegin = s.trials[0].tBegin;
     ASSERT_TRUE(writeSessionFile(manifest, s, error)) << error.toStdString();
     o = runFit(manifest);

@@ -106,6 +106,26 @@
         <source>raw output</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>along the rail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>integrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>motion detected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Certificate</name>
@@ -541,6 +561,18 @@
         <source>%1: refused: not a valid calibration: %2 (nothing was written)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The 1σ come from the coefficients file&apos;s σ without their correlations (refitting the session did not give this model).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No uncertainties: the coefficients file gives none.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Results in datasheet units</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>
@@ -586,6 +618,97 @@
     </message>
     <message>
         <source>trials %1 to %2, in the order of the trial table</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>DatasheetText</name>
+    <message>
+        <source>%1 ± %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>±%1 %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure (± 1σ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Datasheet limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Datasheet figures: not available.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Datasheet figures per sensor axis, with the limits of the %1 datasheet. Cross-axis to j: what the axis reads per g along fixture axis j, as a misalignment angle and in % (definitions: docs/physics.md §6).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Datasheet figures per sensor axis. Cross-axis to j: what the axis reads per g along fixture axis j, as a misalignment angle and in % (definitions: docs/physics.md §6).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (outside)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensitivity (LSB/g)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Deviation from nominal %1 (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zero-g offset (counts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zero-g offset (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2, %3 mg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cross-axis to %1: mrad (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nonlinearity (µg/g²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Non-orthogonality (90° minus the angle between two sensor axes): xy %1, yz %2, zx %3 mrad.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session names no known part (sensor.part), so there are no datasheet limits to compare with.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, axis %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every figure is inside the %1 datasheet&apos;s limits.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OUTSIDE THE %1 DATASHEET: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A part far outside its datasheet usually means a wiring or range-setting mistake.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -842,6 +965,42 @@
     </message>
     <message>
         <source>choose the recording to replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Which part is simulated: noise, offsets, sensitivity and cross-axis errors from its datasheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gentle: smooth slides of 0.8 to 3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>brisk: fast pushes of 0.4 to 0.8 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rough: vibration, a knock at the stop, tremor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan: exactly the planned slide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How the simulated hand performs the slides</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Se&amp;nsor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Operator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown simulated sensor or operator</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1146,6 +1305,94 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Why: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration in the units of the sensor&apos;s datasheet, per sensor axis, ± 1σ; red: outside the part&apos;s datasheet limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Datasheet units</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ra&amp;w coefficients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>richest determined</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>quadratic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Which model to fit (accelcal fit --model)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R&amp;obust</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Down-weight trials with large residuals (accelcal fit --robust)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The caliper&apos;s resolution, used as its 1σ (accelcal fit --caliper-resolution)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none: each rest&apos;s own variance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A noise model from accelcal noise --json (raw units): the rest means&apos; and integrals&apos; σ come from it (accelcal fit --noise)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Model:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Caliper 1σ:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Noise model:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise model (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not fitted: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No datasheet figures: the fit is not determined.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1717,6 +1964,18 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Unknown plan &apos;%1&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The part, if it is one AccelCal knows: the fit and the certificate compare the results with its datasheet limits. Choosing one sets its nominal scale.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pa&amp;rt</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2687,10 +2946,6 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: end speed %2 % of peak, sideways %3 %, noise %4</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>This trial&apos;s data did not show rest → one slide → rest (%1).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2760,6 +3015,22 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The motion goes on: let the carriage rest against the stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The last slide as the fit sees it: rests, the motion detected and the window integrated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: end speed %2 % of peak (noise alone: up to %3 %), sideways %4 % (up to %5 %), noise %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 as the fit sees it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1: not rest → one slide → rest</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

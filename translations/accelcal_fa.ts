@@ -1328,6 +1328,78 @@ rejected %1: %2</source>
         <source>No datasheet figures: the fit is not determined.</source>
         <translation>کمیت‌های برگهٔ مشخصات در دست نیست: برازش تعیین نشده است.</translation>
     </message>
+    <message>
+        <source>richest determined</source>
+        <translation>غنی‌ترین مدل تعیین‌شده</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>خطی</translation>
+    </message>
+    <message>
+        <source>quadratic</source>
+        <translation>درجه دو</translation>
+    </message>
+    <message>
+        <source>Which model to fit (accelcal fit --model)</source>
+        <translation>کدام مدل برازش شود (accelcal fit --model)</translation>
+    </message>
+    <message>
+        <source>R&amp;obust</source>
+        <translation>مقا&amp;وم</translation>
+    </message>
+    <message>
+        <source>Down-weight trials with large residuals (accelcal fit --robust)</source>
+        <translation>کاهش وزن آزمون‌هایی با باقیماندهٔ بزرگ (accelcal fit --robust)</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>The caliper&apos;s resolution, used as its 1σ (accelcal fit --caliper-resolution)</source>
+        <translation>تفکیک‌پذیری کولیس، به‌عنوان 1σ آن (accelcal fit --caliper-resolution)</translation>
+    </message>
+    <message>
+        <source>none: each rest&apos;s own variance</source>
+        <translation>هیچ: واریانس خود هر سکون</translation>
+    </message>
+    <message>
+        <source>A noise model from accelcal noise --json (raw units): the rest means&apos; and integrals&apos; σ come from it (accelcal fit --noise)</source>
+        <translation>مدل نویز از accelcal noise --json (واحد خام): σ میانگین‌های سکون و انتگرال‌ها از آن می‌آید (accelcal fit --noise)</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;مرور…</translation>
+    </message>
+    <message>
+        <source>&amp;Model:</source>
+        <translation>&amp;مدل:</translation>
+    </message>
+    <message>
+        <source>&amp;Caliper 1σ:</source>
+        <translation>1σ &amp;کولیس:</translation>
+    </message>
+    <message>
+        <source>&amp;Noise model:</source>
+        <translation>مدل &amp;نویز:</translation>
+    </message>
+    <message>
+        <source>Noise model</source>
+        <translation>مدل نویز</translation>
+    </message>
+    <message>
+        <source>Noise model (*.json);;All files (*)</source>
+        <translation>مدل نویز (*.json);;همهٔ پرونده‌ها (*)</translation>
+    </message>
+    <message>
+        <source>Not fitted: %1</source>
+        <translation>برازش نشد: %1</translation>
+    </message>
+    <message>
+        <source>unknown model</source>
+        <translation>مدل ناشناخته</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::LiveChart</name>

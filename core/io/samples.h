@@ -41,4 +41,8 @@ struct SampleSeries
 /// 0 with fewer than two samples.
 double medianTimeStep(const std::vector<double> &t, std::size_t begin, std::size_t end);
 
+/// Mean sample rate (Hz) of the whole series, (n − 1) / (t_last − t_first); `fallback` with
+/// fewer than two samples.
+double meanSampleRateHz(const SampleSeries &s, double fallback = 100.0);
+
 } // namespace accelcal

@@ -31,6 +31,13 @@ double medianTimeStep(const std::vector<double> &t, std::size_t begin, std::size
     return *mid;
 }
 
+double meanSampleRateHz(const SampleSeries &s, double fallback)
+{
+    if (s.size() < 2 || !(s.t.back() > s.t.front()))
+        return fallback;
+    return static_cast<double>(s.size() - 1) / (s.t.back() - s.t.front());
+}
+
 namespace {
 
 std::string headerText(const CsvColumns &cols)

@@ -7,6 +7,7 @@
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
+#include "core/usecase/session_fit.h"
 #include "ui/session_store.h"
 
 #include <QWizard>
@@ -44,11 +45,16 @@ struct WizardContext
     std::map<std::string, TrialQuality> quality;
     std::optional<FitResult> fit;
     std::optional<JointResult> joint; ///< set when `fit` came from the joint mode
+    /// The file the export page writes: runSessionFit()'s, `forced` set when not exportable.
+    std::optional<CoefficientsFile> coefficients;
+    SessionFitRequest request; ///< the options the last fit was started with
+    QString noiseFile;         ///< the noise model file request.fit.noise was read from, or empty
 
     void clearFit()
     {
         fit.reset();
         joint.reset();
+        coefficients.reset();
     }
 
     const PlannedTrial *planned(const std::string &id) const;

@@ -5,7 +5,7 @@
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/refusal_panel.h"
 
-#include "core/formats/fit_coefficients.h"
+#include "core/formats/coefficients_json.h"
 
 #include <QCheckBox>
 #include <QDateTime>
@@ -89,10 +89,23 @@ void ExportPage::initializePage()
 
 QString ExportPage::reproduceCommand() const
 {
+    // The options of the fit shown, as `accelcal fit` takes them (defaults left out).
+    const FitOptions defaults;
+    const FitOptions &opt = m_ctx.request.fit;
     QString command = QStringLiteral("accelcal fit \"%1\"").arg(m_ctx.store.manifestPath());
-    if (m_ctx.joint)
+    if (opt.model != defaults.model)
+        command += QStringLiteral(" --model %1")
+                       .arg(opt.model == ModelChoice::Linear ? QStringLiteral("linear")
+                                                             : QStringLiteral("quadratic"));
+    if (opt.robust)
+        command += QStringLiteral(" --robust");
+    if (opt.caliperSigmaMm != defaults.caliperSigmaMm)
+        command += QStringLiteral(" --caliper-resolution %1").arg(opt.caliperSigmaMm, 0, 'g', 6);
+    if (!m_ctx.noiseFile.isEmpty())
+        command += QStringLiteral(" --noise \"%1\"").arg(m_ctx.noiseFile);
+    if (m_ctx.request.jointPriorDeg)
         command += QStringLiteral(" --joint --fixture-precision %1")
-                       .arg(m_ctx.joint->fit.fixturePrecisionDeg, 0, 'g', 6);
+                       .arg(*m_ctx.request.jointPriorDeg, 0, 'g', 6);
     command += QStringLiteral(" -o coefficients.json");
     if (m_ctx.fit && m_ctx.fit->determined && !m_ctx.fit->exportable())
         command += QStringLiteral(" --force"); // as "Export anyway" writes it
@@ -101,7 +114,7 @@ QString ExportPage::reproduceCommand() const
 
 bool ExportPage::exportNow(QString &error)
 {
-    if (!m_ctx.fit || !m_ctx.fit->determined) {
+    if (!m_ctx.fit || !m_ctx.fit->determined || !m_ctx.coefficients) {
         error = tr("there is no determined fit to export");
         m_status->setText(error);
         return false;
@@ -119,11 +132,9 @@ bool ExportPage::exportNow(QString &error)
                               .arg(leftToRight(m_path->text())));
         return false;
     }
-    CoefficientsFile c = m_ctx.joint ? coefficientsFromJointFit(*m_ctx.joint, m_ctx.store.info())
-                                     : coefficientsFromFit(*m_ctx.fit, m_ctx.store.info());
-    if (!valid)
-        c.forced = QString::fromStdString(m_ctx.fit->whyNotExportable());
-    if (!writeCoefficientsFile(m_path->text(), c, error) || !m_ctx.store.finish(error)) {
+    // The file runSessionFit() made, as `accelcal fit -o` writes it (marked when forced).
+    if (!writeCoefficientsFile(m_path->text(), *m_ctx.coefficients, error) ||
+        !m_ctx.store.finish(error)) {
         m_status->setText(tr("Export failed: %1").arg(leftToRight(error)));
         return false;
     }

@@ -6,14 +6,20 @@
 #include "ui/wizard/fit_runner.h"
 #include "ui/wizard/refusal_panel.h"
 
+#include "core/formats/noise_json.h"
+#include "core/io/input_error.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
@@ -103,13 +109,36 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_sensitivity->setWordWrap(true);
     m_sensitivity->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_sensitivity->hide();
-    if (m_ctx.settings) {
-        m_jointBox->setChecked(m_ctx.settings->value(QStringLiteral("fit/joint"), false).toBool());
-        m_prior->setValue(
-            m_ctx.settings->value(QStringLiteral("fit/fixturePrecisionDeg"), 0.1).toDouble());
-    } else {
-        m_prior->setValue(0.1);
-    }
+    m_model = new QComboBox;
+    m_model->addItem(tr("richest determined"), QStringLiteral("auto"));
+    m_model->addItem(tr("linear"), QStringLiteral("linear"));
+    m_model->addItem(tr("quadratic"), QStringLiteral("quadratic"));
+    m_model->setToolTip(tr("Which model to fit (accelcal fit --model)"));
+    m_robust = new QCheckBox(tr("R&obust"));
+    m_robust->setToolTip(tr("Down-weight trials with large residuals (accelcal fit --robust)"));
+    m_caliper = new QDoubleSpinBox;
+    m_caliper->setRange(0.001, 10.0);
+    m_caliper->setDecimals(3);
+    m_caliper->setSingleStep(0.01);
+    m_caliper->setSuffix(tr(" mm"));
+    m_caliper->setToolTip(tr("The caliper's resolution, used as its 1σ (accelcal fit "
+                             "--caliper-resolution)"));
+    m_noise = new QLineEdit;
+    m_noise->setPlaceholderText(tr("none: each rest's own variance"));
+    m_noise->setToolTip(tr("A noise model from accelcal noise --json (raw units): the rest means' "
+                           "and integrals' σ come from it (accelcal fit --noise)"));
+    m_noiseBrowse = new QPushButton(tr("&Browse…"));
+    const FitOptions defaults;
+    const auto setting = [this](const char *key, const QVariant &fallback) {
+        return m_ctx.settings ? m_ctx.settings->value(QLatin1String(key), fallback) : fallback;
+    };
+    m_jointBox->setChecked(setting("fit/joint", false).toBool());
+    m_prior->setValue(setting("fit/fixturePrecisionDeg", 0.1).toDouble());
+    m_model->setCurrentIndex(
+        std::max(0, m_model->findData(setting("fit/model", QStringLiteral("auto")))));
+    m_robust->setChecked(setting("fit/robust", defaults.robust).toBool());
+    m_caliper->setValue(setting("fit/caliperMm", defaults.caliperSigmaMm).toDouble());
+    m_noise->setText(setting("fit/noiseModel", QString()).toString());
     m_prior->setEnabled(m_jointBox->isChecked());
     auto *mode = new QHBoxLayout;
     mode->addWidget(m_jointBox);
@@ -117,16 +146,32 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     mode->addWidget(m_prior);
     mode->addWidget(m_refit);
     mode->addStretch(1);
+    auto *options = new QHBoxLayout;
+    auto *modelLabel = new QLabel(tr("&Model:"));
+    modelLabel->setBuddy(m_model);
+    options->addWidget(modelLabel);
+    options->addWidget(m_model);
+    options->addWidget(m_robust);
+    auto *caliperLabel = new QLabel(tr("&Caliper 1σ:"));
+    caliperLabel->setBuddy(m_caliper);
+    options->addWidget(caliperLabel);
+    options->addWidget(m_caliper);
+    auto *noiseLabel = new QLabel(tr("&Noise model:"));
+    noiseLabel->setBuddy(m_noise);
+    options->addWidget(noiseLabel);
+    options->addWidget(m_noise, 1);
+    options->addWidget(m_noiseBrowse);
 
     auto *grid = new QGridLayout(this);
     grid->addLayout(mode, 0, 0, 1, 2);
-    grid->addWidget(m_progress, 1, 0, 1, 2);
-    grid->addWidget(m_summary, 2, 0, 1, 2);
-    grid->addWidget(m_refusalScroll, 3, 0, 1, 2);
-    grid->addWidget(m_tabs, 4, 0);
-    grid->addWidget(m_chart, 4, 1);
-    grid->addWidget(m_flagged, 5, 0);
-    grid->addWidget(m_redo, 5, 1, Qt::AlignLeft | Qt::AlignTop);
+    grid->addLayout(options, 1, 0, 1, 2);
+    grid->addWidget(m_progress, 2, 0, 1, 2);
+    grid->addWidget(m_summary, 3, 0, 1, 2);
+    grid->addWidget(m_refusalScroll, 4, 0, 1, 2);
+    grid->addWidget(m_tabs, 5, 0);
+    grid->addWidget(m_chart, 5, 1);
+    grid->addWidget(m_flagged, 6, 0);
+    grid->addWidget(m_redo, 6, 1, Qt::AlignLeft | Qt::AlignTop);
     // The texts under the results scroll, so that a long sensitivity table or list of what is
     // undetermined does not squeeze the coefficients and the chart.
     auto *notes = new QWidget;
@@ -142,18 +187,21 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setMinimumHeight(160);
     scroll->setMaximumHeight(260);
-    grid->addWidget(scroll, 6, 0, 1, 2);
+    grid->addWidget(scroll, 7, 0, 1, 2);
     grid->setColumnStretch(0, 5); // the figures and coefficients need the room more than the chart
     grid->setColumnStretch(1, 2);
-    grid->setRowStretch(4, 1);
+    grid->setRowStretch(5, 1);
 
     connect(m_jointBox, &QCheckBox::toggled, m_prior, &QWidget::setEnabled);
     connect(m_refit, &QPushButton::clicked, this, [this] {
-        if (m_ctx.settings) {
-            m_ctx.settings->setValue(QStringLiteral("fit/joint"), m_jointBox->isChecked());
-            m_ctx.settings->setValue(QStringLiteral("fit/fixturePrecisionDeg"), m_prior->value());
-        }
+        saveOptions();
         startFit();
+    });
+    connect(m_noiseBrowse, &QPushButton::clicked, this, [this] {
+        const QString file = QFileDialog::getOpenFileName(
+            this, tr("Noise model"), m_noise->text(), tr("Noise model (*.json);;All files (*)"));
+        if (!file.isEmpty())
+            m_noise->setText(file);
     });
 
     connect(m_runner, &FitRunner::finished, this, &FitPage::showResult);
@@ -196,13 +244,56 @@ void FitPage::startFit()
     m_sensitivity->clear();
     m_sensitivity->hide();
     m_refit->setEnabled(false);
-    std::optional<JointOptions> joint;
-    if (m_jointBox->isChecked()) {
-        joint.emplace();
-        joint->fixturePrecisionDeg = m_fitPriorDeg = m_prior->value();
+    SessionFitRequest request;
+    QString error;
+    if (!this->request(request, error)) {
+        m_tick->stop();
+        m_progress->hide();
+        m_summary->setText(tr("Not fitted: %1").arg(leftToRight(error)));
+        m_refit->setEnabled(true);
+        Q_EMIT completeChanged();
+        return;
     }
-    m_runner->start(m_ctx.store.manifestPath(), FitOptions{}, joint);
+    m_fitPriorDeg = request.jointPriorDeg.value_or(0.0);
+    m_ctx.request = request;
+    m_ctx.noiseFile = m_noise->text().trimmed();
+    m_runner->start(m_ctx.store.manifestPath(), request);
     Q_EMIT completeChanged();
+}
+
+bool FitPage::request(SessionFitRequest &out, QString &error) const
+{
+    out = SessionFitRequest{};
+    if (!parseModelChoice(m_model->currentData().toString().toStdString(), out.fit.model)) {
+        error = tr("unknown model");
+        return false;
+    }
+    out.fit.robust = m_robust->isChecked();
+    out.fit.caliperSigmaMm = m_caliper->value();
+    const QString noise = m_noise->text().trimmed();
+    if (!noise.isEmpty()) {
+        try {
+            out.fit.noise = readNoiseModelFile(noise);
+        } catch (const InputError &e) {
+            error = QString::fromStdString(e.what());
+            return false;
+        }
+    }
+    if (m_jointBox->isChecked())
+        out.jointPriorDeg = m_prior->value();
+    return true;
+}
+
+void FitPage::saveOptions() const
+{
+    if (!m_ctx.settings)
+        return;
+    m_ctx.settings->setValue(QStringLiteral("fit/joint"), m_jointBox->isChecked());
+    m_ctx.settings->setValue(QStringLiteral("fit/fixturePrecisionDeg"), m_prior->value());
+    m_ctx.settings->setValue(QStringLiteral("fit/model"), m_model->currentData());
+    m_ctx.settings->setValue(QStringLiteral("fit/robust"), m_robust->isChecked());
+    m_ctx.settings->setValue(QStringLiteral("fit/caliperMm"), m_caliper->value());
+    m_ctx.settings->setValue(QStringLiteral("fit/noiseModel"), m_noise->text().trimmed());
 }
 
 bool FitPage::isRunning() const
@@ -229,6 +320,7 @@ void FitPage::showResult()
     m_refit->setEnabled(true);
     m_ctx.fit = o.fit;
     m_ctx.joint = o.joint;
+    m_ctx.coefficients = o.coefficients;
     if (o.joint)
         showSensitivity(*o.joint);
     const FitResult &f = o.fit;
@@ -241,7 +333,7 @@ void FitPage::showResult()
                                 .arg(QString::fromStdString(t.id),
                                      leftToRight(QString::fromStdString(t.rejectReason)));
         }
-    for (const std::string &w : o.overlaps) // as `accelcal fit` warns on stderr
+    for (const std::string &w : o.warnings) // as `accelcal fit` warns on stderr
         rejectedText += QStringLiteral("\n") + leftToRight(QString::fromStdString(w));
     if (f.determined)
         m_summary->setText(

@@ -7,12 +7,14 @@
 
 #include <QWizardPage>
 
-#include "core/calib/joint.h"
+#include "core/usecase/session_fit.h"
 
 class QChartView;
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
@@ -52,6 +54,13 @@ public:
     QCheckBox *jointBox() const { return m_jointBox; }
     QDoubleSpinBox *priorSpin() const { return m_prior; }
     QPushButton *refitButton() const { return m_refit; }
+    /// The fit's options, as `accelcal fit` takes them: --model (auto, linear, quadratic as
+    /// item data), --robust, --caliper-resolution (mm, 1σ) and --noise (a noise model file from
+    /// `accelcal noise --json`, empty for none). Refit applies them; they are remembered.
+    QComboBox *modelBox() const { return m_model; }
+    QCheckBox *robustBox() const { return m_robust; }
+    QDoubleSpinBox *caliperSpin() const { return m_caliper; }
+    QLineEdit *noiseFile() const { return m_noise; }
     QLabel *sensitivity() const { return m_sensitivity; }
 
 Q_SIGNALS:
@@ -59,6 +68,10 @@ Q_SIGNALS:
 
 private:
     void startFit();
+    /// The request the page's controls describe; false (and `error` says why) when the noise
+    /// model file cannot be read.
+    bool request(SessionFitRequest &out, QString &error) const;
+    void saveOptions() const;
     void showResult();
     void showSensitivity(const JointResult &j);
     void fillTable();
@@ -83,6 +96,11 @@ private:
     QCheckBox *m_jointBox;
     QDoubleSpinBox *m_prior;
     QPushButton *m_refit;
+    QComboBox *m_model;
+    QCheckBox *m_robust;
+    QDoubleSpinBox *m_caliper;
+    QLineEdit *m_noise;
+    QPushButton *m_noiseBrowse;
     QLabel *m_sensitivity;
     double m_fitPriorDeg = 0.0; ///< the prior of the joint fit running or shown
 };

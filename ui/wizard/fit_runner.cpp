@@ -1,9 +1,5 @@
 #include "ui/wizard/fit_runner.h"
 
-#include "core/calib/plan.h"
-#include "core/formats/session_json.h"
-#include "core/formats/trial_overlap.h"
-
 #include <QElapsedTimer>
 #include <QThread>
 
@@ -26,8 +22,7 @@ bool FitRunner::isRunning() const
     return m_thread && m_thread->isRunning();
 }
 
-void FitRunner::start(const QString &manifest, const FitOptions &options,
-                      const std::optional<JointOptions> &joint)
+void FitRunner::start(const QString &manifest, const SessionFitRequest &request)
 {
     if (isRunning())
         return;
@@ -36,31 +31,16 @@ void FitRunner::start(const QString &manifest, const FitOptions &options,
         delete m_thread;
     }
     auto outcome = std::make_shared<FitOutcome>();
-    m_thread = QThread::create([outcome, manifest, options, joint] {
+    m_thread = QThread::create([outcome, manifest, request] {
         QElapsedTimer clock;
         clock.start();
         try {
             const LoadedSession s = loadSession(manifest);
-            // As `accelcal fit` without --allow-overlap: a window used twice is refused.
-            outcome->overlaps =
-                checkTrialOverlaps(s.info, s.samples, manifest.toStdString(), false);
             outcome->loaded = true;
-            if (joint) {
-                outcome->joint = fitJoint(s.info, s.samples, {}, *joint);
-                outcome->fit = outcome->joint->fit;
-            } else {
-                outcome->fit = fitSession(s.info, s.samples, options);
-            }
-            if (!outcome->fit.undetermined.empty() && outcome->fit.usedTrials >= 2 &&
-                outcome->fit.information.size() > 0) {
-                const double rate = s.samples.size() > 1
-                                        ? static_cast<double>(s.samples.size() - 1) /
-                                              (s.samples.t.back() - s.samples.t.front())
-                                        : 100.0;
-                outcome->next =
-                    rankNextPlacements(outcome->fit, candidatePlacements(), s.info.gravity, rate);
-            }
+            static_cast<SessionFitOutcome &>(*outcome) =
+                runSessionFit(s, manifest.toStdString(), request);
         } catch (const InputError &e) {
+            outcome->loaded = false;
             outcome->error = QString::fromStdString(e.what());
         }
         outcome->seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;

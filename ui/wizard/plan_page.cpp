@@ -59,7 +59,7 @@ void PlanPage::initializePage()
     m_ranking->clear();
     if (m_ctx.store.info().trials.size() >= 2) {
         m_rankingNote->setText(tr("Next best placements (computing…):"));
-        m_runner->start(m_ctx.store.manifestPath(), FitOptions{});
+        m_runner->start(m_ctx.store.manifestPath(), SessionFitRequest{});
     }
 }
 
