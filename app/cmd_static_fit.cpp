@@ -1,21 +1,18 @@
 // accelcal static-fit: orientation-free (gravity-norm) calibration from one continuous recording
 // with an initial rest and many static poses (issue 6).
 
-#include "accelcal_version.h"
-
 #include "app/cli.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"
 #include "core/formats/coefficients_json.h"
-#include "core/formats/fit_coefficients.h"
 #include "core/formats/noise_json.h"
 #include "core/io/samples_csv.h"
 #include "core/model/constants.h"
 #include "core/model/gravity.h"
+#include "core/usecase/gravity_norm_fit.h"
 
 #include <Eigen/LU>
 
-#include <QDateTime>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -55,16 +52,6 @@ void text(const QString &s)
 {
     if (!gJson)
         cli::out(s);
-}
-
-QJsonObject adviceJson(const CrossValidationAdvice &a)
-{
-    return QJsonObject{{QStringLiteral("model"), QString::fromStdString(toString(a.model))},
-                       {QStringLiteral("poses"), a.poses},
-                       {QStringLiteral("distinct_orientations"), a.distinctOrientations},
-                       {QStringLiteral("required_orientations"), a.required},
-                       {QStringLiteral("more_poses"), a.morePoses},
-                       {QStringLiteral("message"), QString::fromStdString(a.message)}};
 }
 
 QString num(double v, int precision = 6)
@@ -313,63 +300,18 @@ void printParameters(const GravityNormFit &f, const Options &o)
              .arg(skew(0, 1), skew(0, 2), skew(1, 2)));
 }
 
-QJsonObject fitInfo(const GravityNormFit &f, const StaticDetection &det, const Options &o,
-                    const std::optional<NoiseModel> &noise, const CrossValidationAdvice &advice)
-{
-    QJsonArray intervals;
-    for (const StaticInterval &iv : det.intervals)
-        intervals.append(QJsonArray{iv.tBegin, iv.tEnd});
-    QJsonObject info{
-        {QStringLiteral("method"), QStringLiteral("gravity-norm")},
-        {QStringLiteral("norm_model"), QString::fromStdString(toString(f.model))},
-        {QStringLiteral("gauge"), QStringLiteral("upper-triangular T, positive diagonal")},
-        {QStringLiteral("trials"), static_cast<int>(f.residuals.size())},
-        {QStringLiteral("poses"), static_cast<int>(f.residuals.size())},
-        {QStringLiteral("gravity_mps2"), o.gravity},
-        {QStringLiteral("condition"), f.condition},
-        {QStringLiteral("rms_static_mps2"), f.rms},
-        {QStringLiteral("raw_norm_spread_mps2"), f.rawNormSpread},
-        {QStringLiteral("robust_loss"),
-         o.fit.loss == RobustLoss::None
-             ? QStringLiteral("none")
-             : (o.fit.loss == RobustLoss::Huber ? QStringLiteral("huber")
-                                                : QStringLiteral("cauchy"))},
-        {QStringLiteral("static_intervals_s"), intervals},
-    };
-    if (noise) {
-        info[QStringLiteral("noise_model")] = noiseModelJson(*noise);
-        info[QStringLiteral("chi2_per_dof")] = f.chi2PerDof;
-    }
-    if (advice.needed)
-        info[QStringLiteral("cross_validation_advice")] = adviceJson(advice);
-    return info;
-}
-
-int writeOutput(const GravityNormFit &f, const StaticDetection &det, const Options &o,
-                const std::optional<NoiseModel> &noise, const CrossValidationAdvice &advice,
-                const QString &forced)
-{
-    CoefficientsFile c;
-    c.forced = forced;
-    c.sensorId = o.sensorId;
-    c.units = o.units;
-    c.model = f.sensor;
-    c.sigma = f.sigma;
-    c.fit = fitInfo(f, det, o, noise, advice);
-    c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
-    QString error;
-    if (!writeCoefficientsFile(o.output, c, error))
-        return cli::fail(kVerb, error, cli::Failure);
-    text(QStringLiteral("wrote %1\n").arg(o.output));
-    return cli::Ok;
-}
-
 int runFit(const Options &o)
 {
-    std::optional<NoiseModel> noise;
+    GravityNormRequest request;
+    request.fit = o.fit;
+    request.fit.gravity = o.gravity;
+    request.autoModel = o.autoModel;
+    request.criterion = o.criterion;
+    request.nominalScale = o.nominalScale;
+    request.sensorId = o.sensorId;
+    request.units = o.units;
     if (!o.noiseFile.isEmpty())
-        noise = readNoiseModelFile(o.noiseFile);
+        request.noise = readNoiseModelFile(o.noiseFile);
     const CsvReadResult csv = readSamplesCsv(o.input.toStdString());
     for (const std::string &n : csv.notes)
         text(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
@@ -381,55 +323,28 @@ int runFit(const Options &o)
         }
     }();
     printIntervals(det);
-    std::vector<Vec3> means;
-    for (const StaticInterval &iv : det.intervals)
-        means.push_back(iv.mean);
     text(QStringLiteral("gravity: %1 m/s^2, %2\n").arg(num(o.gravity, 8), o.gravitySource));
-    GravityNormSettings s = o.fit;
-    s.gravity = o.gravity;
-    if (noise) {
-        std::vector<double> counts;
-        for (const StaticInterval &iv : det.intervals)
-            counts.push_back(static_cast<double>(iv.count()));
-        s.poseSigma = poseNormSigmas(means, counts, *noise, 1.0 / det.samplePeriod, o.gravity);
+    if (request.noise)
         text(QStringLiteral("noise model: %1 (pose weights and uncertainties from it)\n")
                  .arg(o.noiseFile));
-    }
-    if (s.model == NormModel::Quadratic && !o.autoModel)
-        return cli::fail(kVerb, QString::fromStdString(kQuadraticNormRefusal), cli::NotDetermined);
-    CrossValidationAdvice advice;
-    std::optional<ModelSelection> sel;
-    if (o.autoModel) {
-        sel = selectNormModel(means, s, o.criterion);
+    const GravityNormOutcome out = runGravityNormFit(det.intervals, det.samplePeriod, request);
+    if (out.selection)
         text(QStringLiteral("model selection:\n") +
-             QString::fromStdString(formatSelectionTable(*sel)));
-        if (!sel->anyDetermined)
-            return cli::fail(kVerb, QString::fromStdString(diagnosePoses(means, 4).message),
-                             cli::NotDetermined);
-        s.model = sel->chosen;
-        advice = sel->advice;
-    } else if (s.model != NormModel::Quadratic) {
-        advice = crossValidationAdvice(means, s.model);
-    }
+             QString::fromStdString(formatSelectionTable(*out.selection)));
     // Said on stderr even with --json: the user asked for a richer model than the data allow.
-    if (advice.needed)
-        cli::err(QStringLiteral("static-fit: note: ") + QString::fromStdString(advice.message) +
+    if (out.advice.needed)
+        cli::err(QStringLiteral("static-fit: note: ") + QString::fromStdString(out.advice.message) +
                  QLatin1Char('\n'));
-    const GravityNormFit f = fitGravityNorm(means, s);
-    if (f.status == GravityNormFit::Status::NotDetermined)
-        return cli::fail(kVerb, QString::fromStdString(f.message), cli::NotDetermined);
+    if (!out.refusal.empty())
+        return cli::fail(kVerb, QString::fromStdString(out.refusal), cli::NotDetermined);
+    const GravityNormFit &f = out.fit;
     text(QStringLiteral("model: %1\n").arg(QString::fromStdString(toString(f.model))));
     printParameters(f, o);
     for (const std::string &n : f.notes)
         text(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
-    if (noise)
+    if (request.noise)
         text(QStringLiteral("chi2/dof against the noise model: %1\n").arg(num(f.chi2PerDof, 3)));
-    // Never export a wrong calibration: not converged, a sensitivity far from nominal, or poses
-    // that disagree (unless forced, and then the file says so on its first line).
-    QString why;
-    for (const std::string &w : gravityNormInconsistencies(f, o.gravity, o.nominalScale,
-                                                           o.units.toStdString(), {}, &means, &s))
-        why += (why.isEmpty() ? QString() : QStringLiteral("; ")) + QString::fromStdString(w);
+    const QString why = QString::fromStdString(out.notValid);
     if (!why.isEmpty() && !o.force)
         return cli::fail(kVerb,
                          QStringLiteral("refused: not a valid calibration: %1 (nothing was "
@@ -438,12 +353,17 @@ int runFit(const Options &o)
                          cli::NotDetermined);
     if (!why.isEmpty())
         cli::err(QStringLiteral("warning: %1\n").arg(forcedBanner(why)));
-    const int code = o.output.isEmpty() ? cli::Ok : writeOutput(f, det, o, noise, advice, why);
-    if (o.json && code == cli::Ok) {
-        QJsonObject j = fitInfo(f, det, o, noise, advice);
-        if (sel) {
+    if (!o.output.isEmpty()) {
+        QString error;
+        if (!writeCoefficientsFile(o.output, *out.coefficients, error))
+            return cli::fail(kVerb, error, cli::Failure);
+        text(QStringLiteral("wrote %1\n").arg(o.output));
+    }
+    if (o.json) {
+        QJsonObject j = out.coefficients->fit;
+        if (out.selection) {
             QJsonArray rows;
-            for (const ModelSelectionRow &r : sel->rows) {
+            for (const ModelSelectionRow &r : out.selection->rows) {
                 QJsonObject row{
                     {QStringLiteral("model"), QString::fromStdString(toString(r.model))},
                     {QStringLiteral("parameters"), r.parameters},
@@ -467,7 +387,7 @@ int runFit(const Options &o)
             j[QStringLiteral("forced")] = forcedBanner(why);
         cli::out(QString::fromUtf8(QJsonDocument(j).toJson(QJsonDocument::Compact) + '\n'));
     }
-    return code;
+    return cli::Ok;
 }
 
 int staticFit(const QStringList &args)

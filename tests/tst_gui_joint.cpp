@@ -110,23 +110,6 @@ TEST(GuiJoint, JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior)
     EXPECT_DOUBLE_EQ(rig.settings.value(QStringLiteral("fit/fixturePrecisionDeg")).toDouble(), 0.2);
 }
 
-namespace {
-
-/// The file's bytes with the line of its creation time taken out: two exports of one fit
-/// differ only there.
-QByteArray withoutCreationTime(const QString &file)
-{
-    QFile f(file);
-    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << file.toStdString();
-    QByteArray out;
-    for (const QByteArray &line : f.readAll().split('\n'))
-        if (!line.contains("\"created_utc\""))
-            out += line + '\n';
-    return out;
-}
-
-} // namespace
-
 TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions)
 {
     const QString scratch = QString::fromStdString(test::scratchDir());
@@ -215,10 +198,11 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
         args.push_back("--force");
     const test::CliResult cli = test::runCli(args);
     ASSERT_EQ(cli.exitCode, 0) << cli.err;
-    const QByteArray gui = withoutCreationTime(wiz->exportPage()->path()->text());
-    EXPECT_TRUE(gui.contains("\"robust\": true")) << gui.toStdString();
-    EXPECT_TRUE(gui.contains("\"noise_model\"")) << gui.toStdString();
-    EXPECT_EQ(gui.toStdString(), withoutCreationTime(QString::fromStdString(cliOut)).toStdString());
+    const std::string gui =
+        test::textWithoutCreationTime(wiz->exportPage()->path()->text().toStdString());
+    EXPECT_NE(gui.find("\"robust\": true"), std::string::npos) << gui;
+    EXPECT_NE(gui.find("\"noise_model\""), std::string::npos) << gui;
+    EXPECT_EQ(gui, test::textWithoutCreationTime(cliOut));
 
     // The options are remembered for the next session.
     EXPECT_EQ(rig.settings.value(QStringLiteral("fit/model")).toString(), QStringLiteral("linear"));

@@ -120,7 +120,8 @@ TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
     EXPECT_FALSE(page.intervalTable()->item(1, 8)->text().isEmpty()); // residual per pose
     EXPECT_TRUE(page.fitLabel()->text().contains(QStringLiteral("residual RMS")));
 
-    // The export reads back as the fitted model, and equals what static-fit writes.
+    // The export reads back as the fitted model, and is the file static-fit writes, byte for
+    // byte (but for the time it was made).
     const std::string dir = test::scratchDir();
     ASSERT_TRUE(page.exportCoefficients(QString::fromStdString(dir + "/gui.json")))
         << page.message().toStdString();
@@ -129,13 +130,29 @@ TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
     const test::CliResult r = test::runCli({"static-fit", kXsensFile, "--model", "linear",
                                             "--gravity", "9.81744", "-o", dir + "/cli.json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const CoefficientsFile cli = readCoefficientsFile(QString::fromStdString(dir + "/cli.json"));
-    EXPECT_LT((cli.model.theta - gui.model.theta).cwiseAbs().maxCoeff(), 1e-12);
-    ASSERT_TRUE(cli.sigma && gui.sigma);
-    EXPECT_LT((*cli.sigma - *gui.sigma).cwiseAbs().maxCoeff(), 1e-12);
-
+    EXPECT_EQ(test::textWithoutCreationTime(dir + "/gui.json"),
+              test::textWithoutCreationTime(dir + "/cli.json"));
     page.selectInterval(3);
     guitest::screenshot(&page, QStringLiteral("static_fit"));
+
+    // Every fit option the page offers reaches the file as static-fit's does: the robust loss
+    // (the GUI's file had none), the model and the gravity.
+    page.lossCombo()->setCurrentIndex(
+        page.lossCombo()->findData(static_cast<int>(RobustLoss::Cauchy)));
+    page.modelCombo()->setCurrentIndex(
+        page.modelCombo()->findData(static_cast<int>(NormModel::ScaleBias)));
+    QTest::mouseClick(page.fitButton(), Qt::LeftButton);
+    ASSERT_TRUE(page.fitResult().has_value()) << page.message().toStdString();
+    ASSERT_TRUE(page.exportCoefficients(QString::fromStdString(dir + "/gui2.json")))
+        << page.message().toStdString();
+    ASSERT_EQ(test::runCli({"static-fit", kXsensFile, "--model", "scale-bias", "--loss", "cauchy",
+                            "--gravity", "9.81744", "-o", dir + "/cli2.json"})
+                  .exitCode,
+              0);
+    const std::string gui2 = test::textWithoutCreationTime(dir + "/gui2.json");
+    EXPECT_NE(gui2.find("\"robust_loss\": \"cauchy\""), std::string::npos) << gui2;
+    EXPECT_NE(gui2.find("\"norm_model\": \"scale-bias\""), std::string::npos) << gui2;
+    EXPECT_EQ(gui2, test::textWithoutCreationTime(dir + "/cli2.json"));
 }
 
 TEST(GuiStatic, EdgesMoveAddAndRemoveLikeMakeInterval)

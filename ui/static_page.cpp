@@ -2,16 +2,15 @@
 
 #include "core/model/constants.h"
 
-#include "accelcal_version.h"
 #include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
+#include "core/usecase/gravity_norm_fit.h"
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
 
 #include <QChartView>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -19,7 +18,6 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QJsonArray>
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
@@ -446,6 +444,7 @@ void StaticPage::intervalsChanged()
     if (m_fit)
         m_fitLabel->setText(tr("The intervals changed: fit again."));
     m_fit.reset();
+    m_coefficients.reset();
     if (m_selected >= static_cast<int>(m_intervals.size()))
         m_selected = -1;
     updateIntervalTable();
@@ -568,29 +567,28 @@ void StaticPage::updateEnabled()
 
 bool StaticPage::fit()
 {
-    const GravityNormSettings settings = fitSettings();
-    const std::vector<Vec3> means = poseMeans();
-    GravityNormFit f = fitGravityNorm(means, settings);
-    // Never export a wrong calibration (as static-fit): not converged, a sensitivity far from the
-    // poses' own scale, or poses that disagree.
-    m_notValid.clear();
-    if (f.status != GravityNormFit::Status::NotDetermined)
-        for (const std::string &w :
-             gravityNormInconsistencies(f, settings.gravity, 0.0, "counts", {}, &means, &settings))
-            m_notValid += (m_notValid.isEmpty() ? QString() : QStringLiteral("; ")) +
-                          QString::fromStdString(w);
+    // As static-fit: the same use case checks and refuses a wrong calibration (not converged, a
+    // sensitivity far from the poses' own scale, or poses that disagree) and builds the file.
+    GravityNormRequest request;
+    request.fit = fitSettings();
+    request.sensorId = QFileInfo(m_fileName).completeBaseName();
+    GravityNormOutcome out =
+        runGravityNormFit(m_intervals, medianTimeStep(m_samples.t, 0, m_samples.size()), request);
+    m_notValid = QString::fromStdString(out.notValid);
     m_forceBox->setChecked(false);
     m_forceBox->setVisible(!m_notValid.isEmpty());
-    if (f.status == GravityNormFit::Status::NotDetermined) {
+    if (!out.refusal.empty()) {
         m_fit.reset();
+        m_coefficients.reset();
         updateParameterTable();
         updateIntervalTable();
         updateEnabled();
         m_fitLabel->setText(tr("Not determined."));
-        setMessage(tr("The fit was refused: %1").arg(QString::fromStdString(f.message)), true);
+        setMessage(tr("The fit was refused: %1").arg(QString::fromStdString(out.refusal)), true);
         return false;
     }
-    m_fit = std::move(f);
+    m_fit = std::move(out.fit);
+    m_coefficients = std::move(out.coefficients);
     updateParameterTable();
     updateIntervalTable();
     updateEnabled();
@@ -614,7 +612,7 @@ bool StaticPage::fit()
 
 bool StaticPage::exportCoefficients(const QString &fileName)
 {
-    if (!m_fit) {
+    if (!m_fit || !m_coefficients) {
         setMessage(tr("There is no fit to export: fit first."), true);
         return false;
     }
@@ -624,34 +622,13 @@ bool StaticPage::exportCoefficients(const QString &fileName)
                    true);
         return false;
     }
-    CoefficientsFile c;
-    c.forced = m_notValid; // non-empty only when forced: the file says so on its first line
-    c.sensorId = QFileInfo(m_fileName).completeBaseName();
-    c.units = QStringLiteral("counts");
-    c.model = m_fit->sensor;
-    c.sigma = m_fit->sigma;
-    QJsonArray spans;
-    for (const StaticInterval &iv : m_intervals)
-        spans.append(QJsonArray{iv.tBegin, iv.tEnd});
-    c.fit = QJsonObject{
-        {QStringLiteral("method"), QStringLiteral("gravity-norm")},
-        {QStringLiteral("norm_model"), QString::fromStdString(toString(m_fit->model))},
-        {QStringLiteral("gauge"), QStringLiteral("upper-triangular T, positive diagonal")},
-        {QStringLiteral("trials"), static_cast<int>(m_fit->residuals.size())},
-        {QStringLiteral("poses"), static_cast<int>(m_fit->residuals.size())},
-        {QStringLiteral("gravity_mps2"), m_gravity->value()},
-        {QStringLiteral("condition"), m_fit->condition},
-        {QStringLiteral("rms_static_mps2"), m_fit->rms},
-        {QStringLiteral("raw_norm_spread_mps2"), m_fit->rawNormSpread},
-        {QStringLiteral("static_intervals_s"), spans}};
-    c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    // The file runGravityNormFit() made, marked when forced: `static-fit -o` writes the same.
     QString error;
-    if (!writeCoefficientsFile(fileName, c, error)) {
+    if (!writeCoefficientsFile(fileName, *m_coefficients, error)) {
         setMessage(tr("Cannot write the coefficients: %1").arg(error), true);
         return false;
     }
-    if (!c.forced.isEmpty()) {
+    if (!m_coefficients->forced.isEmpty()) {
         setMessage(tr("Written to %1, marked NOT A VALID CALIBRATION.")
                        .arg(QFileInfo(fileName).fileName()),
                    true);

@@ -9,6 +9,7 @@
 /// Every action has a programmatic twin for tests; failures return false with message().
 
 #include "core/calib/gravity_norm.h"
+#include "core/formats/coefficients_json.h"
 #include "core/signal/allan.h"
 
 #include <QString>
@@ -125,6 +126,7 @@ private:
     int m_selected = -1;
     PoseDiagnosis m_diagnosis;
     std::optional<GravityNormFit> m_fit;
+    std::optional<CoefficientsFile> m_coefficients; ///< what Export writes (runGravityNormFit())
     std::optional<AllanResult> m_allan;
     bool m_updatingTable = false;
 };

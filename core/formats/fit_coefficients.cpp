@@ -81,6 +81,12 @@ QJsonObject fitInfoJson(const FitResult &f)
     return o;
 }
 
+void stampCoefficients(CoefficientsFile &c)
+{
+    c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+}
+
 CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info)
 {
     CoefficientsFile c;
@@ -89,8 +95,7 @@ CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info
     c.model = f.model;
     c.sigma = f.sigma;
     c.fit = fitInfoJson(f);
-    c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    stampCoefficients(c);
     return c;
 }
 

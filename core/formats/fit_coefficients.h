@@ -14,6 +14,9 @@ namespace accelcal {
 /// compatible extensions (variant, chi2, dof, sigma_scaled_by_chi2, fixture_precision_deg).
 QJsonObject fitInfoJson(const FitResult &f);
 
+/// Sets c.createdUtc to the current UTC time (ISO 8601) and c.software to this build's name.
+void stampCoefficients(CoefficientsFile &c);
+
 /// The whole file for a determined fit of `info`'s session, stamped with the current UTC time.
 CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info);
 

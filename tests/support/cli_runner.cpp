@@ -69,4 +69,14 @@ std::string readText(const std::string &path)
     return ss.str();
 }
 
+std::string textWithoutCreationTime(const std::string &path)
+{
+    std::istringstream in(readText(path));
+    std::string out;
+    for (std::string line; std::getline(in, line);)
+        if (line.find("\"created_utc\"") == std::string::npos)
+            out += line + '\n';
+    return out;
+}
+
 } // namespace accelcal::test

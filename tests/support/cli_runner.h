@@ -24,4 +24,8 @@ std::string scratchDir();
 void writeText(const std::string &path, const std::string &text);
 std::string readText(const std::string &path);
 
+/// A coefficients or training file's text without its "created_utc" line: two files written
+/// from one result differ only there.
+std::string textWithoutCreationTime(const std::string &path);
+
 } // namespace accelcal::test
