@@ -1,13 +1,10 @@
 // accelcal train-nn: trains the MLP calibration model (docs/physics.md §3) on a session's table
 // experiments (raw output → table reference specific force) and writes accelcal-mlp JSON.
-#include "accelcal_version.h"
 #include "app/cli.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/table_data.h"
 #include "core/nn/train.h"
-
-#include <QDateTime>
-#include <QJsonArray>
+#include "core/usecase/mlp_training.h"
 
 #include <chrono>
 #include <cmath>
@@ -18,57 +15,10 @@ namespace {
 
 const QString kVerb = QStringLiteral("train-nn");
 
-/// Every `stride`-th pair, so training cost stays bounded (the windows hold many near-repeats).
-void decimate(const PairedSeries &all, Eigen::Index maxSamples, nn::MatrixXd &x, nn::MatrixXd &t)
-{
-    const Eigen::Index stride =
-        std::max<Eigen::Index>(1, (all.size() + maxSamples - 1) / maxSamples);
-    const Eigen::Index n = (all.size() + stride - 1) / stride;
-    x.resize(3, n);
-    t.resize(3, n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        x.col(i) = all.raw.row(i * stride).transpose();
-        t.col(i) = all.reference.row(i * stride).transpose();
-    }
-}
-
-QJsonArray vec3(const Eigen::Vector3d &v)
-{
-    return QJsonArray{v.x(), v.y(), v.z()};
-}
-
-/// Physical-unit metrics of the trained network on one subset.
-QJsonObject splitMetrics(const nn::Mlp &net, const nn::MatrixXd &x, const nn::MatrixXd &t,
-                         const std::vector<nn::Index> &idx, const QString &name, QString &line)
-{
-    if (idx.empty()) {
-        line += QStringLiteral("  %1: no samples\n").arg(name, -10);
-        return QJsonObject{{QStringLiteral("samples"), 0}};
-    }
-    nn::MatrixXd xs(3, static_cast<nn::Index>(idx.size())), ts = xs;
-    for (std::size_t i = 0; i < idx.size(); ++i) {
-        xs.col(static_cast<nn::Index>(i)) = x.col(idx[i]);
-        ts.col(static_cast<nn::Index>(i)) = t.col(idx[i]);
-    }
-    const ForceSeries pred = net.predict(xs).transpose(), ref = ts.transpose();
-    const ComparisonMetrics m = compareSeries(pred, ref);
-    line += QStringLiteral("  %1 %2 samples  R %3  MSE x %4  y %5  z %6 (m/s²)²\n")
-                .arg(name + QLatin1Char(':'), -11)
-                .arg(idx.size(), 6)
-                .arg(m.rOverall, 0, 'f', 6)
-                .arg(m.mse.x(), 0, 'e', 3)
-                .arg(m.mse.y(), 0, 'e', 3)
-                .arg(m.mse.z(), 0, 'e', 3);
-    return QJsonObject{{QStringLiteral("samples"), static_cast<qint64>(idx.size())},
-                       {QStringLiteral("mse"), vec3(m.mse)},
-                       {QStringLiteral("r"), vec3(m.r)},
-                       {QStringLiteral("r_overall"), m.rOverall}};
-}
-
 struct Settings
 {
     nn::TrainOptions train;
-    long long maxSamples = 1000;
+    long long maxSamples = kDefaultTrainingSamples;
     bool quiet = false;
 };
 
@@ -88,7 +38,7 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
                 .arg(p.value(QStringLiteral("hidden")));
         return false;
     }
-    long long seed = 1, epochs = s.train.trainer == nn::Trainer::LevenbergMarquardt ? 1000 : 20000;
+    long long seed = 1, epochs = defaultEpochs(s.train.trainer);
     if (!cli::intOption(p, QStringLiteral("seed"), 0, 4294967295LL, seed, error) ||
         !cli::intOption(p, QStringLiteral("epochs"), 0, 10000000, epochs, error) ||
         !cli::intOption(p, QStringLiteral("max-samples"), 10, 1000000, s.maxSamples, error) ||
@@ -155,7 +105,7 @@ int run(const QStringList &args)
     QString sensorId, units;
     try {
         const LoadedSession session = loadSession(manifest);
-        decimate(loadTablePairs(session, manifest.toStdString()), s.maxSamples, x, t);
+        decimatePairs(loadTablePairs(session, manifest.toStdString()), s.maxSamples, x, t);
         sensorId = QString::fromStdString(session.info.sensorId);
         units = QString::fromStdString(session.info.units);
     } catch (const InputError &e) {
@@ -192,31 +142,22 @@ int run(const QStringList &args)
             .arg(r.epochs)
             .arg(r.bestEpoch)
             .arg(seconds, 0, 'f', 2);
-    QJsonObject splits{
-        {QStringLiteral("train"),
-         splitMetrics(r.net, x, t, r.division.train, QStringLiteral("train"), lines)},
-        {QStringLiteral("validation"),
-         splitMetrics(r.net, x, t, r.division.validation, QStringLiteral("validation"), lines)},
-        {QStringLiteral("test"),
-         splitMetrics(r.net, x, t, r.division.test, QStringLiteral("test"), lines)}};
+    for (const SplitMetrics &m : splitMetrics(r.net, x, t, r.division)) {
+        const QString name = QString::fromStdString(m.name);
+        if (m.samples == 0) {
+            lines += QStringLiteral("  %1: no samples\n").arg(name, -10);
+            continue;
+        }
+        lines += QStringLiteral("  %1 %2 samples  R %3  MSE x %4  y %5  z %6 (m/s²)²\n")
+                     .arg(name + QLatin1Char(':'), -11)
+                     .arg(m.samples, 6)
+                     .arg(m.metrics.rOverall, 0, 'f', 6)
+                     .arg(m.metrics.mse.x(), 0, 'e', 3)
+                     .arg(m.metrics.mse.y(), 0, 'e', 3)
+                     .arg(m.metrics.mse.z(), 0, 'e', 3);
+    }
     cli::out(lines);
-    MlpFile f;
-    f.sensorId = sensorId;
-    f.units = units;
-    f.net = r.net;
-    f.training = QJsonObject{
-        {QStringLiteral("trainer"), QString::fromStdString(nn::toString(s.train.trainer))},
-        {QStringLiteral("seed"), static_cast<qint64>(s.train.seed)},
-        {QStringLiteral("epochs"), r.epochs},
-        {QStringLiteral("best_epoch"), r.bestEpoch},
-        {QStringLiteral("stop"), QString::fromStdString(nn::toString(r.reason))},
-        {QStringLiteral("samples"), static_cast<qint64>(x.cols())},
-        {QStringLiteral("division"),
-         QJsonArray{s.train.trainRatio, s.train.validationRatio, s.train.testRatio}},
-        {QStringLiteral("splits"), splits},
-        {QStringLiteral("session"), manifest}};
-    f.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    f.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    const MlpFile f = mlpFileFromTraining(r, s.train, x, t, sensorId, units, manifest);
     if (!writeMlpFile(p.value(QStringLiteral("output")), f, error))
         return cli::fail(kVerb, error, cli::Failure);
     return cli::Ok;

@@ -7,6 +7,7 @@
 #include "core/formats/mlp_json.h"
 #include "core/formats/noise_json.h"
 #include "core/formats/table_data.h"
+#include "core/usecase/mlp_training.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -167,11 +168,7 @@ int run(const QStringList &args)
         coeffs = readCoefficientsFile(p.value(QStringLiteral("coefficients")));
         if (p.isSet(QStringLiteral("nn"))) {
             mlp = readMlpFile(p.value(QStringLiteral("nn")));
-            if (mlp->net.inputs() != 3 || mlp->net.outputs() != 3)
-                throw InputError(p.value(QStringLiteral("nn")).toStdString(),
-                                 "the network maps " + std::to_string(mlp->net.inputs()) +
-                                     " inputs to " + std::to_string(mlp->net.outputs()) +
-                                     " outputs; a calibration maps 3 to 3");
+            checkCalibrationNetwork(mlp->net, p.value(QStringLiteral("nn")).toStdString());
         }
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);

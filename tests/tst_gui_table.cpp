@@ -200,6 +200,17 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     ASSERT_TRUE(page.exportNetwork(nnFile)) << page.message().toStdString();
     ASSERT_TRUE(page.exportTable(csvFile)) << page.message().toStdString();
     EXPECT_EQ(readMlpFile(nnFile).net.predict(ver.raw.transpose()), mlpOut.transpose());
+    // `train-nn` with the page's options writes the same file, training record and per-split
+    // metrics included (the page's had no splits), but for the time it was made.
+    const std::string cliNn = dir.toStdString() + "/cli_nn.json";
+    const test::CliResult trained =
+        test::runCli({"train-nn", session().toStdString(), "--trainer", "lm", "--hidden", "6,6",
+                      "--seed", "3", "--epochs", "25", "--max-samples", "600", "--regularization",
+                      "2e-4", "--quiet", "-o", cliNn});
+    ASSERT_EQ(trained.exitCode, 0) << trained.err;
+    const std::string guiNn = test::textWithoutCreationTime(nnFile.toStdString());
+    EXPECT_NE(guiNn.find("\"splits\""), std::string::npos);
+    EXPECT_EQ(guiNn, test::textWithoutCreationTime(cliNn));
     const test::CliResult v =
         test::runCli({"verify", session().toStdString(), "--coefficients", slide().toStdString(),
                       "--nn", nnFile.toStdString(), "--json"});

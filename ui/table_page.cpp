@@ -1,15 +1,14 @@
 #include "ui/table_page.h"
 
-#include "accelcal_version.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/table_data.h"
+#include "core/usecase/mlp_training.h"
 #include "ui/charts/charts.h"
 #include "ui/train_runner.h"
 
 #include <QChartView>
 #include <QComboBox>
-#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -17,7 +16,6 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QJsonArray>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
@@ -37,10 +35,6 @@
 namespace accelcal::ui {
 
 namespace {
-
-constexpr int kLmEpochs = 1000; // train-nn's defaults
-constexpr int kGdmEpochs = 20000;
-constexpr int kDefaultMaxSamples = 1000;
 
 QChartView *newChartView()
 {
@@ -153,10 +147,10 @@ QWidget *TablePage::buildControls()
     m_seed->setValue(1);
     m_epochs = new QSpinBox;
     m_epochs->setRange(1, 10000000);
-    m_epochs->setValue(kLmEpochs);
+    m_epochs->setValue(defaultEpochs(nn::Trainer::LevenbergMarquardt));
     m_maxSamples = new QSpinBox;
     m_maxSamples->setRange(10, 1000000);
-    m_maxSamples->setValue(kDefaultMaxSamples);
+    m_maxSamples->setValue(static_cast<int>(kDefaultTrainingSamples));
     m_maxSamples->setToolTip(tr("Every k-th table sample is used so at most this many are."));
     m_regularization = new QDoubleSpinBox;
     m_regularization->setDecimals(6);
@@ -178,7 +172,7 @@ QWidget *TablePage::buildControls()
     m_progress = new QProgressBar;
     // Qt 6.4's Fusion style draws no text on a partly filled right-to-left bar.
     m_progress->setLayoutDirection(Qt::LeftToRight);
-    m_progress->setRange(0, kLmEpochs);
+    m_progress->setRange(0, defaultEpochs(nn::Trainer::LevenbergMarquardt));
     m_progress->setValue(0);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_train);
@@ -321,11 +315,7 @@ bool TablePage::loadNetwork(const QString &fileName)
     }
     try {
         MlpFile f = readMlpFile(fileName);
-        if (f.net.inputs() != 3 || f.net.outputs() != 3)
-            throw InputError(fileName.toStdString(),
-                             "the network maps " + std::to_string(f.net.inputs()) + " inputs to " +
-                                 std::to_string(f.net.outputs()) +
-                                 " outputs; a calibration maps 3 to 3");
+        checkCalibrationNetwork(f.net, fileName.toStdString());
         m_net = std::move(f.net);
         m_networkFile = QFileInfo(fileName).fileName();
     } catch (const std::exception &e) {
@@ -343,23 +333,15 @@ bool TablePage::loadNetwork(const QString &fileName)
 void TablePage::decimateTable()
 {
     // Every k-th pair, as `train-nn --max-samples` does (the windows hold many near-repeats).
-    const Eigen::Index all = m_table.size();
-    const Eigen::Index maxSamples = m_maxSamples->value();
-    const Eigen::Index stride = std::max<Eigen::Index>(1, (all + maxSamples - 1) / maxSamples);
-    const Eigen::Index n = (all + stride - 1) / stride;
-    m_x.resize(3, n);
-    m_t.resize(3, n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        m_x.col(i) = m_table.raw.row(i * stride).transpose();
-        m_t.col(i) = m_table.reference.row(i * stride).transpose();
-    }
+    decimatePairs(m_table, m_maxSamples->value(), m_x, m_t);
 }
 
 void TablePage::onTrainerChanged()
 {
     // Gradient descent needs thousands of epochs where LM needs tens: train-nn's defaults.
-    const bool lm = m_trainer->currentData().toString() == QStringLiteral("lm");
-    m_epochs->setValue(lm ? kLmEpochs : kGdmEpochs);
+    nn::Trainer trainer = nn::Trainer::LevenbergMarquardt;
+    nn::parseTrainer(m_trainer->currentData().toString().toStdString(), trainer);
+    m_epochs->setValue(defaultEpochs(trainer));
 }
 
 bool TablePage::trainOptions(nn::TrainOptions &options, QString &error) const
@@ -614,23 +596,17 @@ bool TablePage::exportNetwork(const QString &fileName)
         setMessage(tr("There is no network to export: train one first."), true);
         return false;
     }
+    // A trained network carries its training record, as `train-nn` writes it; a network that
+    // was opened from a file is written without one.
     MlpFile f;
-    f.sensorId = m_sensorId;
-    f.units = m_units;
-    f.net = *m_net;
-    if (m_result)
-        f.training = QJsonObject{
-            {QStringLiteral("trainer"), QString::fromStdString(nn::toString(m_running.trainer))},
-            {QStringLiteral("seed"), static_cast<qint64>(m_running.seed)},
-            {QStringLiteral("epochs"), m_result->epochs},
-            {QStringLiteral("best_epoch"), m_result->bestEpoch},
-            {QStringLiteral("stop"), QString::fromStdString(nn::toString(m_result->reason))},
-            {QStringLiteral("samples"), static_cast<qint64>(m_x.cols())},
-            {QStringLiteral("division"),
-             QJsonArray{m_running.trainRatio, m_running.validationRatio, m_running.testRatio}},
-            {QStringLiteral("session"), m_manifest}};
-    f.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    f.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    if (m_result) {
+        f = mlpFileFromTraining(*m_result, m_running, m_x, m_t, m_sensorId, m_units, m_manifest);
+    } else {
+        f.sensorId = m_sensorId;
+        f.units = m_units;
+        f.net = *m_net;
+        stampMlpFile(f);
+    }
     QString error;
     if (!writeMlpFile(fileName, f, error)) {
         setMessage(tr("Cannot write the network: %1").arg(error), true);

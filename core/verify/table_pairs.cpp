@@ -73,4 +73,18 @@ PairedSeries pairWithReference(const SampleSeries &samples, const SampleSeries &
     return p;
 }
 
+void decimatePairs(const PairedSeries &all, Eigen::Index maxSamples, Eigen::MatrixXd &x,
+                   Eigen::MatrixXd &t)
+{
+    const Eigen::Index stride = std::max<Eigen::Index>(
+        1, (all.size() + maxSamples - 1) / std::max<Eigen::Index>(1, maxSamples));
+    const Eigen::Index n = (all.size() + stride - 1) / stride;
+    x.resize(3, n);
+    t.resize(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        x.col(i) = all.raw.row(i * stride).transpose();
+        t.col(i) = all.reference.row(i * stride).transpose();
+    }
+}
+
 } // namespace accelcal

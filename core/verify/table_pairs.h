@@ -35,4 +35,10 @@ PairedSeries pairWithReference(const SampleSeries &samples, const SampleSeries &
                                const std::vector<TimeWindow> &windows,
                                const std::string &referenceName, double maxGapS = 0.05);
 
+/// Every k-th pair of `all`, k = ⌈n / maxSamples⌉ (≥ 1), so that at most `maxSamples` (> 0)
+/// remain (the windows hold many near-repeats): x the raw outputs (3 × N, device units), t the
+/// references (3 × N, m/s²), as the MLP trainer takes them.
+void decimatePairs(const PairedSeries &all, Eigen::Index maxSamples, Eigen::MatrixXd &x,
+                   Eigen::MatrixXd &t);
+
 } // namespace accelcal

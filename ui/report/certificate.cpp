@@ -11,6 +11,7 @@
 #include "core/formats/table_data.h"
 #include "core/formats/trial_overlap.h"
 #include "core/io/input_error.h"
+#include "core/usecase/mlp_training.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -391,15 +392,6 @@ VerificationRow verificationRow(const TableComparison &c)
 
 /// The paper's Table 1 on the session's verification run (as `accelcal verify`), with the
 /// curves for the overlay charts. Throws InputError.
-/// Throws InputError naming `where` unless `net` maps 3 raw outputs to 3 forces.
-void checkCalibrationNet(const nn::Mlp &net, const QString &where)
-{
-    if (net.inputs() != 3 || net.outputs() != 3)
-        throw InputError(where.toStdString(), "the network maps " + std::to_string(net.inputs()) +
-                                                  " inputs to " + std::to_string(net.outputs()) +
-                                                  " outputs; a calibration maps 3 to 3");
-}
-
 CertificateVerification verificationOf(const LoadedSession &session, const QString &sessionPath,
                                        const SensorModel &model, const nn::Mlp *net)
 {
@@ -444,7 +436,7 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
     if (nnPath.isEmpty())
         return loadCertificateInput(sessionPath, coefficientsPath, nullptr, {}, allowOverlap);
     const MlpFile f = readMlpFile(nnPath);
-    checkCalibrationNet(f.net, nnPath);
+    checkCalibrationNetwork(f.net, nnPath.toStdString());
     return loadCertificateInput(sessionPath, coefficientsPath, &f.net, QFileInfo(nnPath).fileName(),
                                 allowOverlap);
 }
@@ -458,7 +450,7 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
         checkTrialOverlaps(session.info, session.samples, sessionPath.toStdString(), allowOverlap);
     in.coefficients = readCoefficientsFile(coefficientsPath);
     if (net)
-        checkCalibrationNet(*net, nnName);
+        checkCalibrationNetwork(*net, nnName.toStdString());
     if (session.info.verification) {
         in.verification = verificationOf(session, sessionPath, in.coefficients.model, net);
         in.nnFile = net ? nnName : QString();
