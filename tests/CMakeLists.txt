@@ -104,6 +104,7 @@ accelcal_test(table_sim accelcal_core)
 accelcal_test(joint accelcal_core)
 accelcal_test(noise_model accelcal_core)
 accelcal_test(accuracy accelcal_core)
+accelcal_test(trial_sequencer accelcal_core)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

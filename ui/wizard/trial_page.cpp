@@ -28,16 +28,6 @@
 
 namespace accelcal::ui {
 
-namespace {
-constexpr double kRestS = 1.0; ///< the lamp turns green after this much rest (issue: ≥ 1 s)
-/// Rest asked for before and after a slide. At MPU-6050 noise the segmentation's hysteresis can
-/// stretch a detected motion by a few tenths of a second into the rests, and it keeps
-/// SegmentOptions::minRestS + padS of rest on each side: 1.5 s leaves a margin for both.
-constexpr double kRestBeforeSlideS = 1.5;
-constexpr double kRestAfterS = 1.5;
-constexpr double kMaxRestBeforeS = 3; ///< longest rest kept before the slide
-} // namespace
-
 TrialPage::TrialPage(WizardContext &ctx, QWidget *parent)
     : QWizardPage(parent), m_ctx(ctx), m_noData(std::make_unique<QElapsedTimer>())
 {
@@ -225,8 +215,6 @@ bool TrialPage::eventFilter(QObject *watched, QEvent *event)
 void TrialPage::setStep(Step step, const QString &text)
 {
     m_step = step;
-    m_stepSince = m_ctx.acq->now();
-    m_hinted = false;
     m_message->setText(text);
     const bool caliper = step == Step::Caliper || step == Step::Confirm;
     m_start->setEnabled(step == Step::Ready && current());
@@ -246,6 +234,8 @@ void TrialPage::setStep(Step step, const QString &text)
 
 void TrialPage::pickNext()
 {
+    m_seq.cancel();
+    m_poseToken = -1;
     m_currentId.clear();
     if (!m_redoId.empty()) {
         m_currentId = m_redoId;
@@ -304,7 +294,7 @@ void TrialPage::startTrial()
         m_poseToken = sim->posesApplied();
         sim->setPose(t->placement.R);
     }
-    m_restStart = m_ctx.acq->now();
+    m_seq.start(t->kind, t->durationS, m_ctx.acq->now());
     setStep(Step::WaitStill, tr("Hold still…"));
 }
 
@@ -315,7 +305,7 @@ void TrialPage::onSamples()
         m_ctx.acq->source()->state() == acquire::SourceState::Streaming)
         m_fault->setText(tr("Data flow again."));
     const StillnessDetector &s = m_ctx.acq->stillness();
-    const bool green = s.known() && s.isStill() && s.stillForS() >= kRestS;
+    const bool green = m_seq.lampStill(s);
     m_lamp->setText(!s.known()    ? tr("waiting for data")
                     : green       ? tr("STILL  (%1 s)").arg(s.stillForS(), 0, 'f', 1)
                     : s.isStill() ? tr("settling…")
@@ -323,70 +313,47 @@ void TrialPage::onSamples()
     m_lamp->setStyleSheet(green ? QStringLiteral("background:#2ca02c;color:white;font-weight:bold")
                           : s.isStill() ? QStringLiteral("background:#f2c200;font-weight:bold")
                                         : QStringLiteral("background:#ff7f0e;font-weight:bold"));
-    const PlannedTrial *t = current();
-    if (!t || !s.known())
+    if (!current() || !m_seq.running())
         return;
-    const double now = m_ctx.acq->now();
-    const bool inTrial = m_step == Step::WaitStill || m_step == Step::SlideNow ||
-                         m_step == Step::Sliding || m_step == Step::HoldStill;
-    if (inTrial && windowHasGap()) {
+    const std::vector<double> &gaps = m_ctx.acq->gapTimes();
+    if (!gaps.empty() && m_seq.gap(gaps.back())) {
         abortTrial(tr("Samples were lost during this trial (the connection dropped); it has "
                       "to be redone. Every other trial is kept."));
         return;
     }
-    if (m_step == Step::WaitStill && m_poseToken >= 0) {
+    if (m_poseToken >= 0) {
         // The simulator mounts the pose on its own clock: rest counts from then on.
         const acquire::SimSource *sim = m_ctx.acq->simulator();
-        if (!sim || sim->posesApplied() <= m_poseToken || now < sim->lastPoseT())
+        if (!sim || sim->posesApplied() <= m_poseToken || m_ctx.acq->now() < sim->lastPoseT())
             return;
-        m_restStart = std::max(m_restStart, sim->lastPoseT());
+        m_seq.restCountsFrom(sim->lastPoseT());
         m_poseToken = -1;
     }
-    // Only rest after Start counts: before it the fixture was being mounted.
-    const double restFor = s.isStill() ? std::min(s.stillForS(), now - m_restStart) : 0.0;
-    switch (m_step) {
-    case Step::WaitStill:
-        if (t->kind == TrialKind::Static) {
-            if (restFor >= t->durationS + 0.3) {
-                m_tBegin = now - t->durationS;
-                m_tEnd = now;
-                acceptStatic();
-            }
-        } else if (restFor >= kRestBeforeSlideS) {
-            m_tBegin = std::max(now - restFor + 0.2, now - kMaxRestBeforeS);
+    for (const TrialEvent &e : m_seq.update(s)) {
+        switch (e.kind) {
+        case TrialEvent::Kind::SlideNow:
             setStep(Step::SlideNow, tr("Slide now: push the carriage smoothly to the right "
                                        "stop."));
             if (acquire::SimSource *sim = m_ctx.acq->simulator(); sim && m_simulate->isChecked())
-                sim->startSlide(t->distanceMm, t->durationS);
-        }
-        break;
-    case Step::SlideNow:
-        if (s.lastMotionT() > m_stepSince)
+                sim->startSlide(current()->distanceMm, current()->durationS);
+            break;
+        case TrialEvent::Kind::SlideDetected:
+        case TrialEvent::Kind::Resumed:
             setStep(Step::Sliding, tr("Sliding…"));
-        break;
-    case Step::Sliding:
-        if (s.isStill())
+            break;
+        case TrialEvent::Kind::Stopped:
             setStep(Step::HoldStill, tr("Hold still at the stop…"));
-        break;
-    case Step::HoldStill:
-        if (!s.isStill())
-            setStep(Step::Sliding, tr("Sliding…"));
-        else if (s.stillForS() >= kRestAfterS) {
-            m_tEnd = now;
-            finishWindow();
+            break;
+        case TrialEvent::Kind::WindowComplete:
+            if (current()->kind == TrialKind::Static)
+                acceptStatic();
+            else
+                finishWindow();
+            break;
+        case TrialEvent::Kind::Rejected:
+            break; // gap() and interrupt() report these
         }
-        break;
-    default:
-        break;
     }
-}
-
-bool TrialPage::windowHasGap() const
-{
-    for (double g : m_ctx.acq->gapTimes())
-        if (g > m_restStart) // samples of this trial precede the gap
-            return true;
-    return false;
 }
 
 void TrialPage::onState()
@@ -402,8 +369,7 @@ void TrialPage::onState()
                              : tr("The sensor connection failed; connect it again in the main "
                                   "window."));
         m_fault->show();
-        if (m_step == Step::WaitStill || m_step == Step::SlideNow || m_step == Step::Sliding ||
-            m_step == Step::HoldStill)
+        if (m_seq.interrupt("the connection was lost"))
             abortTrial(tr("The connection was lost during this trial; redo it when the data "
                           "flow again. Every other trial is kept."));
     } else if (st == acquire::SourceState::Streaming && m_fault->isVisible()) {
@@ -487,8 +453,8 @@ Trial TrialPage::windowTrial() const
     t.id = p->id;
     t.kind = p->kind;
     t.placement = p->placement;
-    t.tBegin = m_tBegin;
-    t.tEnd = m_tEnd;
+    t.tBegin = m_seq.tBegin();
+    t.tEnd = m_seq.tEnd();
     return t;
 }
 
@@ -634,18 +600,15 @@ void TrialPage::checkTimeouts()
                              .arg(quiet / 1000));
         m_fault->show();
     }
-    if (m_hinted)
-        return;
-    const double waited = m_ctx.acq->now() - m_stepSince;
+    const std::optional<TrialStep> due = m_seq.hintDue(m_ctx.acq->now());
     QString hint;
-    if (m_step == Step::WaitStill && waited > 15.0)
+    if (due == TrialStep::WaitStill)
         hint = tr("Still waiting for rest: make sure nothing touches the fixture or the rail.");
-    else if (m_step == Step::SlideNow && waited > 30.0)
+    else if (due == TrialStep::SlideNow)
         hint = tr("No slide detected yet: push the carriage to the right stop, or Redo.");
-    else if (m_step == Step::Sliding && waited > 20.0)
+    else if (due == TrialStep::Sliding)
         hint = tr("The motion goes on: let the carriage rest against the stop.");
     if (!hint.isEmpty()) {
-        m_hinted = true;
         m_message->setText(m_message->text() + QLatin1Char(' ') + hint);
     }
 }

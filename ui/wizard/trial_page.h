@@ -2,14 +2,15 @@
 /// \file trial_page.h
 /// Step 3: the trials, one after the other: instructions for the placement → "hold still"
 /// (green after ≥ 1 s of rest detected from the data) → "slide now" (motion start and end
-/// detected) → "hold still" → caliper entry (0.01 mm, 1–2000 mm, checked against the
-/// displacement integrated with the nominal scale). Static trials are held still for their
-/// duration. Every accepted trial is written to the session at once and shows its quality;
-/// any trial can be redone or deleted. Timeouts only ever add a hint; nothing waits blocking,
-/// so Cancel works at once.
+/// detected; the sequence is core/signal/trial_sequencer.h's) → "hold still" → caliper entry (0.01
+/// mm, 1–2000 mm, checked against the displacement integrated with the nominal scale). Static
+/// trials are held still for their duration. Every accepted trial is written to the session at once
+/// and shows its quality; any trial can be redone or deleted. Timeouts only ever add a hint;
+/// nothing waits blocking, so Cancel works at once.
 
 #include "core/calib/plan.h"
 #include "core/signal/segment.h"
+#include "core/signal/trial_sequencer.h"
 
 #include <QWizardPage>
 
@@ -88,7 +89,6 @@ private:
     void abortTrial(const QString &why);
     void refreshTable();
     void checkTimeouts();
-    bool windowHasGap() const;
     void showTrialChart(const SampleSeries &series, const Segmentation &seg, const Trial &t,
                         double k);
     std::optional<Segmentation> segmentWindow(const Trial &t, double &integratedMm,
@@ -98,12 +98,9 @@ private:
     Step m_step = Step::Ready;
     std::string m_currentId;
     std::string m_redoId;
-    double m_tBegin = 0.0, m_tEnd = 0.0;
-    double m_stepSince = 0.0; ///< device time the current step began
-    double m_restStart = 0.0; ///< device time the current rest began
+    TrialSequencer m_seq; ///< rest → slide → rest (or the static hold) from the stillness
     double m_integratedMm = 0.0;
     double m_plausibleTolMm = 0.0;
-    bool m_hinted = false;
     int m_poseToken = -1; ///< simulator: poses applied before this trial's (−1: not waiting)
     QString m_pendingQuality;
     PlacementView *m_view = nullptr;
