@@ -1399,10 +1399,6 @@ rejected %1: %2</source>
 <context>
     <name>accelcal::ui::LiveChart</name>
     <message>
-        <source>device time (s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Live sensor output; the newest sample is at the right edge</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1532,6 +1528,18 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>PNG images (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>s before the newest sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The x axis counts back from the newest sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>newest sample at device time %1 s</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

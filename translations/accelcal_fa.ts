@@ -1404,10 +1404,6 @@ rejected %1: %2</source>
 <context>
     <name>accelcal::ui::LiveChart</name>
     <message>
-        <source>device time (s)</source>
-        <translation>زمان دستگاه (s)</translation>
-    </message>
-    <message>
         <source>Live sensor output; the newest sample is at the right edge</source>
         <translation>خروجی زندهٔ حسگر؛ جدیدترین نمونه در لبهٔ راست است</translation>
     </message>
@@ -1538,6 +1534,18 @@ rejected %1: %2</source>
     <message>
         <source>PNG images (*.png)</source>
         <translation>تصاویر PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>s before the newest sample</source>
+        <translation>ثانیه پیش از تازه‌ترین نمونه</translation>
+    </message>
+    <message>
+        <source>The x axis counts back from the newest sample</source>
+        <translation>محور x از تازه‌ترین نمونه به عقب می‌شمارد</translation>
+    </message>
+    <message>
+        <source>newest sample at device time %1 s</source>
+        <translation>تازه‌ترین نمونه در زمان دستگاه %1 ثانیه</translation>
     </message>
 </context>
 <context>

@@ -10,10 +10,12 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QGraphicsItem>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
+#include <QPainter>
 #include <QPushButton>
 #include <QStandardItemModel>
 #include <QToolButton>
@@ -27,9 +29,122 @@ namespace accelcal::ui {
 
 namespace {
 const char *const kAxisNames[3] = {"x", "y", "z"};
+/// 20 frames a second: smooth to the eye, and two thirds of the cost of 30 (README, live
+/// monitor); the baseline path redraws at the 30 it had.
+constexpr int kFrameMs = 50;
+constexpr int kBaselineFrameMs = 33;
 const QColor kAxisColors[3] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
                                QColor(0x1f, 0x77, 0xb4)};
+struct NiceRange
+{
+    double lo, hi;
+    int ticks;
+};
+
+/// [lo, hi] widened to multiples of a step of 1, 2 or 5 × 10ⁿ that gives about `ticks` ticks.
+NiceRange niceRange(double lo, double hi, int ticks)
+{
+    if (!(hi > lo))
+        hi = lo + 1.0;
+    const double raw = (hi - lo) / std::max(1, ticks - 1);
+    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = 10.0 * mag;
+    for (double m : {1.0, 2.0, 5.0})
+        if (m * mag >= raw) {
+            step = m * mag;
+            break;
+        }
+    const double a = std::floor(lo / step) * step, b = std::ceil(hi / step) * step;
+    return {a, b, static_cast<int>(std::lround((b - a) / step)) + 1};
+}
+
+void setRangeIfChanged(QValueAxis *axis, double lo, double hi)
+{
+    if (axis->min() != lo || axis->max() != hi)
+        axis->setRange(lo, hi);
+}
+
 } // namespace
+
+/// The three traces as polylines over the chart's plot area, in the axes' coordinates: cosmetic
+/// pens of width 1, clipped to the plot area, no shape for the mouse (the live chart has no
+/// point to pick). The legend keeps the (empty) series' markers in the same colours.
+class TraceItem : public QGraphicsItem
+{
+public:
+    TraceItem(QChart *chart, QValueAxis *x, QValueAxis *y)
+        : QGraphicsItem(chart), m_chart(chart), m_x(x), m_y(y)
+    {
+        setZValue(100.0); // above the grid and the series
+        // clip in paint()
+    }
+
+    void setPoints(int k, const QList<QPointF> &points)
+    {
+        m_points[k] = points;
+        update();
+    }
+    void clear()
+    {
+        for (QList<QPointF> &p : m_points)
+            p.clear();
+        update();
+    }
+    void plotAreaChanged()
+    {
+        prepareGeometryChange();
+        m_rect = m_chart->plotArea();
+    }
+
+    QRectF boundingRect() const override { return m_rect; }
+    QPainterPath shape() const override
+    {
+        QPainterPath p;
+        p.addRect(m_rect);
+        return p;
+    }
+
+    void paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *) override
+    {
+        const double x0 = m_x->min(), x1 = m_x->max(), y0 = m_y->min(), y1 = m_y->max();
+        if (!(x1 > x0) || !(y1 > y0) || m_rect.isEmpty())
+            return;
+        const double sx = m_rect.width() / (x1 - x0), sy = m_rect.height() / (y1 - y0);
+        painter->setClipRect(m_rect);
+        for (int k = 0; k < 3; ++k) {
+            // In pixels, without the points that draw nothing: repeats, and the middle of a
+            // horizontal or vertical run (a quiet trace is mostly such runs).
+            const QList<QPointF> &pts = m_points[k];
+            m_pixels.clear();
+            for (const QPointF &p : pts) {
+                const QPoint q(qRound(m_rect.left() + (p.x() - x0) * sx),
+                               qRound(m_rect.bottom() - (p.y() - y0) * sy));
+                const qsizetype n = m_pixels.size();
+                if (n > 0 && m_pixels[n - 1] == q)
+                    continue;
+                if (n > 1 &&
+                    ((m_pixels[n - 2].y() == m_pixels[n - 1].y() && m_pixels[n - 1].y() == q.y()) ||
+                     (m_pixels[n - 2].x() == m_pixels[n - 1].x() && m_pixels[n - 1].x() == q.x() &&
+                      (m_pixels[n - 1].y() - m_pixels[n - 2].y()) * (q.y() - m_pixels[n - 1].y()) >
+                          0)))
+                    m_pixels[n - 1] = q; // extends the run
+                else
+                    m_pixels.append(q);
+            }
+            QPen pen(kAxisColors[k], 0.0); // cosmetic: one pixel at any scale
+            painter->setPen(pen);
+            painter->drawPolyline(m_pixels.constData(), static_cast<int>(m_pixels.size()));
+        }
+    }
+
+private:
+    QChart *m_chart;
+    QValueAxis *m_x;
+    QValueAxis *m_y;
+    QRectF m_rect;
+    QList<QPointF> m_points[3];
+    QList<QPoint> m_pixels;
+};
 
 LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
 {
@@ -37,7 +152,7 @@ LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
     m_chart->legend()->setAlignment(Qt::AlignTop);
     m_chart->setMargins(QMargins(4, 4, 4, 4));
     m_axisX = new QValueAxis;
-    m_axisX->setTitleText(tr("device time (s)"));
+    m_axisX->setTitleText(tr("s before the newest sample"));
     m_axisX->setLabelFormat(QStringLiteral("%.1f"));
     m_axisY = new QValueAxis;
     m_axisY->setLabelFormat(QStringLiteral("%.6g"));
@@ -52,15 +167,24 @@ LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
         m_series[k]->attachAxis(m_axisX);
         m_series[k]->attachAxis(m_axisY);
     }
+    m_traces = new TraceItem(m_chart, m_axisX, m_axisY);
+    connect(m_chart, &QChart::plotAreaChanged, this, [this] { m_traces->plotAreaChanged(); });
     m_view3 = new QChartView(m_chart);
     m_view3->setRenderHint(QPainter::Antialiasing, false);
+    // The chart's own background is a rounded rectangle, filled as a path on every frame; the
+    // view's background in the theme's colour looks the same and is a plain fill.
+    m_view3->setBackgroundBrush(m_chart->backgroundBrush());
+    m_chart->setBackgroundVisible(false);
     m_view3->setMinimumSize(480, 260);
     m_view3->setToolTip(tr("Live sensor output; the newest sample is at the right edge"));
     buildControls();
-    m_timer.setInterval(33);
+    m_timer.setInterval(kFrameMs);
     connect(&m_timer, &QTimer::timeout, this, [this] {
-        if (isVisible())
+        // Nothing new since the last frame (disconnected, or a slow source): nothing to draw.
+        if (isVisible() && m_history && m_history->lastT() != m_drawnT)
             refresh();
+        else
+            updateStillness();
     });
     m_timer.start();
     setView(View::Raw);
@@ -137,6 +261,9 @@ void LiveChart::buildControls()
             if (c > 0)
                 m_statCells[k][c - 1] = l;
         }
+    m_newest = new QLabel;
+    m_newest->setToolTip(tr("The x axis counts back from the newest sample"));
+    stats->addWidget(m_newest, 0, 6, Qt::AlignRight);
     stats->setColumnStretch(5, 1);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -247,6 +374,11 @@ void LiveChart::refresh()
     const SampleHistory &h = *m_history;
     const double t1 = h.lastT();
     const double t0 = t1 - m_window->value();
+    m_drawnT = t1;
+    // The baseline of the benchmark draws as the monitor did before: device time on a moving
+    // axis, and the series handed to Qt Charts.
+    const bool baseline = m_renderer == Renderer::QtChartsSeries;
+    const double tRef = baseline ? 0.0 : t1;
     const std::size_t i0 = h.lowerBound(t0), i1 = h.size();
     const int base = m_view == View::Raw ? 0 : 3;
     const double scale = viewScale();
@@ -260,32 +392,61 @@ void LiveChart::refresh()
         m_points.resize(static_cast<qsizetype>(m_scratch.size()));
         for (std::size_t i = 0; i < m_scratch.size(); ++i) {
             const double v = m_scratch[i].v * scale;
-            m_points[static_cast<qsizetype>(i)] = QPointF(m_scratch[i].t, v);
+            // Time before the newest sample: the axis stays put, only the traces move, so Qt
+            // Charts does not lay its labels out again every frame.
+            m_points[static_cast<qsizetype>(i)] = QPointF(m_scratch[i].t - tRef, v);
             if (first || v < lo)
                 lo = v;
             if (first || v > hi)
                 hi = v;
             first = false;
         }
-        m_series[k]->replace(m_points);
+        if (m_renderer == Renderer::Polyline)
+            m_traces->setPoints(k, m_points);
+        else
+            m_series[k]->replace(m_points);
         m_lastPoints += static_cast<int>(m_points.size());
     }
-    m_axisX->setRange(t0, t1);
-    if (m_fixedY->isChecked()) {
-        m_axisY->setRange(m_yMin->value(), m_yMax->value());
+    const bool fixedY = m_fixedY->isChecked();
+    const double pad = std::max((hi - lo) * 0.05, 1e-6 + std::abs(hi) * 1e-3);
+    if (baseline) {
+        m_axisX->setRange(t0, t1);
+        if (!fixedY) {
+            m_axisY->setRange(lo - pad, hi + pad);
+            m_axisY->applyNiceNumbers();
+        }
     } else {
-        const double pad = std::max((hi - lo) * 0.05, 1e-6 + std::abs(hi) * 1e-3);
-        m_axisY->setRange(lo - pad, hi + pad);
-        m_axisY->applyNiceNumbers(); // round tick values
+        setRangeIfChanged(m_axisX, -m_window->value(), 0.0);
+        if (!fixedY) {
+            const NiceRange r = niceRange(lo - pad, hi + pad, 6);
+            if (m_axisY->tickCount() != r.ticks)
+                m_axisY->setTickCount(r.ticks);
+            setRangeIfChanged(m_axisY, r.lo, r.hi); // round tick values, set once per change
+        }
     }
+    if (fixedY)
+        setRangeIfChanged(m_axisY, m_yMin->value(), m_yMax->value());
     if (!m_statsClock.isValid() || m_statsClock.elapsed() >= 250) {
         m_statsClock.start(); // numbers that change 30 times a second cannot be read anyway
         updateStats(i0, i1);
+        m_newest->setText(
+            tr("newest sample at device time %1 s").arg(QLocale().toString(t1, 'f', 1)));
     }
+}
+
+void LiveChart::setRenderer(Renderer renderer)
+{
+    m_renderer = renderer;
+    m_timer.setInterval(renderer == Renderer::Polyline ? kFrameMs : kBaselineFrameMs);
+    m_traces->clear();
+    for (QLineSeries *series : m_series)
+        series->clear();
+    refresh();
 }
 
 void LiveChart::drawRawForBenchmark(const QList<QPointF> points[3])
 {
+    m_traces->clear();
     double t0 = 0, t1 = 1;
     for (int k = 0; k < 3; ++k) {
         m_series[k]->replace(points[k]);

@@ -1,11 +1,15 @@
 #pragma once
 /// \file live_chart.h
-/// The live monitor: three traces (x, y, z) on device time, drawn with Qt Charts from the
-/// decimated history (min/max per pixel column: the cost of a frame does not grow with the
-/// history; Qt Charts is never handed the raw samples). Refreshed on a ~30 Hz timer with
-/// QXYSeries::replace(). Window length, pause (the acquisition and the recording go on), Y
-/// auto/fixed, raw or calibrated view (m/s² or g) when a model is loaded, per-axis statistics
-/// of the visible window, a stillness indicator, and save-as-PNG. GUI thread only.
+/// The live monitor: three traces (x, y, z) on device time, from the decimated history (min/max
+/// per pixel column: the cost of a frame does not grow with the history). Qt Charts draws the
+/// axes, grid and legend; the traces are one polyline per axis in an item of the chart's own
+/// (Renderer::Polyline), refreshed on a 20 Hz timer. Handing the points to
+/// QLineSeries::replace() instead (Renderer::QtChartsSeries, the earlier path and the
+/// benchmark's baseline) costs about 10 times as much: Qt Charts strokes every series point
+/// for its mouse shape, several atan2 per point. Window length, pause (the acquisition and the
+/// recording go on), Y auto/fixed, raw or calibrated view (m/s² or g) when a model is loaded,
+/// per-axis statistics of the visible window, a stillness indicator, and save-as-PNG. GUI thread
+/// only.
 
 #include "core/signal/sample_history.h"
 
@@ -35,6 +39,7 @@ class LiveChart : public QWidget
     Q_OBJECT
 public:
     enum class View { Raw, MetresPerSecond2, G };
+    enum class Renderer { Polyline, QtChartsSeries };
 
     explicit LiveChart(QWidget *parent = nullptr);
 
@@ -53,11 +58,15 @@ public:
     /// Call when the history's model changed (enables the calibrated views).
     void modelChanged();
 
-    /// Redraws from the history now (the timer calls this every 33 ms while visible).
+    /// Redraws from the history now (the timer calls this every 50 ms while visible and new
+    /// samples have arrived).
     void refresh();
     /// Draws `raw` points per trace directly, bypassing decimation: the benchmark baseline.
     void drawRawForBenchmark(const QList<QPointF> points[3]);
-    /// Points handed to Qt Charts in the last refresh, over all three traces.
+    /// How the traces are drawn (default Polyline).
+    void setRenderer(Renderer renderer);
+    Renderer renderer() const { return m_renderer; }
+    /// Points drawn in the last refresh, over all three traces.
     int lastPointCount() const { return m_lastPoints; }
     /// Per-axis statistics of the visible window in the view's units (as last shown).
     const RangeStats &lastStats(int axis) const { return m_stats[axis]; }
@@ -79,6 +88,8 @@ private:
     QChart *m_chart = nullptr;
     QChartView *m_view3 = nullptr;
     QLineSeries *m_series[3] = {};
+    class TraceItem *m_traces = nullptr;
+    Renderer m_renderer = Renderer::Polyline;
     QValueAxis *m_axisX = nullptr;
     QValueAxis *m_axisY = nullptr;
     QDoubleSpinBox *m_window = nullptr;
@@ -90,11 +101,13 @@ private:
     QPushButton *m_save = nullptr;
     QLabel *m_statCells[3][4] = {}; ///< per axis: mean, σ, min, max
     QLabel *m_still = nullptr;
+    QLabel *m_newest = nullptr; ///< the device time of the newest sample (x = 0)
     QTimer m_timer;
     std::vector<ChartPoint> m_scratch;
     QList<QPointF> m_points;
     RangeStats m_stats[3];
     int m_lastPoints = 0;
+    double m_drawnT = -1e300; ///< device time of the newest sample drawn
     int m_stillState = -1;
     QElapsedTimer m_statsClock;
 };

@@ -1,8 +1,9 @@
 // Live chart refresh cost against the length of the history (1 k, 100 k, 600 k samples per
 // axis, the whole history in view), decimated (what the application does) against handing Qt
 // Charts the raw points (the baseline the issue names), in the same run; and the GUI process's
-// CPU while streaming the simulator at 1 kHz. Each frame is replace() plus a synchronous render
-// of the chart widget (QWidget::grab), offscreen.
+// CPU while streaming the simulator at 1 kHz, with the traces drawn as the application draws
+// them and, as the baseline, handed to Qt Charts' series. Each frame is replace() plus a
+// synchronous render of the chart widget (QWidget::grab), offscreen.
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"
@@ -106,6 +107,10 @@ void BM_StreamingCpu1kHz(benchmark::State &state)
     w.connectionPanel()->setKind(ConnectionPanel::Kind::Simulator);
     // 1 kHz simulated sensor in real time; the live chart redraws at 30 Hz.
     w.connectionPanel()->setSimulatorRate(1000.0);
+    // Arg 1: 0 the application's polylines, 1 the traces handed to Qt Charts' series (the path
+    // before, the baseline), in the same run.
+    w.liveChart()->setRenderer(state.range(1) == 0 ? LiveChart::Renderer::Polyline
+                                                   : LiveChart::Renderer::QtChartsSeries);
     for (auto _ : state) {
         w.connectSource();
         QTest::qWait(1000); // settle
@@ -124,5 +129,9 @@ void BM_StreamingCpu1kHz(benchmark::State &state)
 
 BENCHMARK(BM_RefreshDecimated)->Arg(1000)->Arg(100000)->Arg(600000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RefreshRawPoints)->Arg(1000)->Arg(100000)->Arg(600000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StreamingCpu1kHz)->Arg(10000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StreamingCpu1kHz)
+    ->Args({10000, 0})
+    ->Args({10000, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
