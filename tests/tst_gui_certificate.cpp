@@ -192,10 +192,7 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     englishGui();
     const QString dir = QString::fromStdString(test::scratchDir());
     guitest::WizardRig rig(dir, QStringLiteral("CERT-SIM-1"), QStringLiteral("faces"));
-    ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
-    ASSERT_TRUE(rig.next(CalibrationWizard::Trials));
-    ASSERT_TRUE(rig.runAllTrials());
-    ASSERT_TRUE(rig.toFit());
+    ASSERT_TRUE(rig.recordAllAndFit());
     ASSERT_TRUE(rig.wiz->context().fit->determined) << rig.wiz->context().fit->refusal;
     ASSERT_TRUE(rig.next(CalibrationWizard::Export));
     ExportPage *page = rig.wiz->exportPage();

@@ -29,10 +29,7 @@ TEST(GuiJoint, JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior)
     const QString scratch = QString::fromStdString(test::scratchDir());
     guitest::WizardRig rig(scratch, QStringLiteral("JOINT-1"), QStringLiteral("faces"));
     CalibrationWizard *wiz = rig.wiz;
-    ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
-    ASSERT_TRUE(rig.next(CalibrationWizard::Trials));
-    ASSERT_TRUE(rig.runAllTrials());
-    ASSERT_TRUE(rig.toFit());
+    ASSERT_TRUE(rig.recordAllAndFit());
     FitPage *page = wiz->fitPage();
 
     // First the plain fit: joint mode is off by default and no sensitivity is shown.
@@ -115,10 +112,7 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     const QString scratch = QString::fromStdString(test::scratchDir());
     guitest::WizardRig rig(scratch, QStringLiteral("OPTIONS-1"), QStringLiteral("faces"));
     CalibrationWizard *wiz = rig.wiz;
-    ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
-    ASSERT_TRUE(rig.next(CalibrationWizard::Trials));
-    ASSERT_TRUE(rig.runAllTrials());
-    ASSERT_TRUE(rig.toFit());
+    ASSERT_TRUE(rig.recordAllAndFit());
     FitPage *page = wiz->fitPage();
     const FitResult plain = *wiz->context().fit;
     ASSERT_TRUE(plain.determined) << plain.refusal;

@@ -94,6 +94,13 @@ struct WizardRig
     }
 
     /// From the trial page (all done) to the fit page, waiting for the fit.
+    /// From the session page: the plan, every trial, and the fit page with its first fit done.
+    bool recordAllAndFit()
+    {
+        return next(ui::CalibrationWizard::Plan) && next(ui::CalibrationWizard::Trials) &&
+               runAllTrials() && toFit();
+    }
+
     bool toFit()
     {
         if (!next(ui::CalibrationWizard::Fit))
