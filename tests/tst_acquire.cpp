@@ -122,7 +122,7 @@ SerialSettings serialFor(const std::string &path, double rateHz)
 
 /// A fake device at 200 Hz recorded through a SerialSource into `csv`: after start(), the source
 /// streams and has received the first second; replugAndStop() plugs the device in again, streams
-/// 1.5 s, waits for the reconnect and closes the recording.
+/// 1.5 s (before or after the reconnect), and closes the recording.
 struct RecordedFakeDevice
 {
     explicit RecordedFakeDevice(const std::string &name)
@@ -145,12 +145,27 @@ struct RecordedFakeDevice
         dev.stream(1.0);
         return QTest::qWaitFor([&] { return src.health().parser.samples >= 199; }, 5000);
     }
-    bool replugAndStop()
+    /// `streamAfterReconnect`: the device streams only once the source has the port open again,
+    /// so every line of it is read however long the reopening took on a loaded machine;
+    /// otherwise it streams at once, and what it sends before the port is read is lost.
+    bool replugAndStop(bool streamAfterReconnect = false)
     {
         dev.plug();
-        dev.stream(1.5);
-        const bool reconnected =
-            QTest::qWaitFor([&] { return src.health().reconnects == 1; }, 5000);
+        const auto reconnect = [&] {
+            return QTest::qWaitFor([&] { return src.health().reconnects == 1; }, 5000);
+        };
+        bool reconnected = false;
+        if (streamAfterReconnect) {
+            reconnected = reconnect();
+            dev.stream(1.5);
+            // Until the parser has every line but the possible fragment at the reopening.
+            EXPECT_TRUE(
+                QTest::qWaitFor([&] { return src.health().parser.samples >= 199 + 299; }, 5000))
+                << src.health().parser.samples << " samples parsed";
+        } else {
+            dev.stream(1.5);
+            reconnected = reconnect();
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         src.stop();
         rec.close();
@@ -467,7 +482,7 @@ TEST(SerialSource, UnplugReplugReportsOnceReconnectsAndMarksOneGap)
     d.dev.unplug();
     ASSERT_TRUE(QTest::qWaitFor([&] { return d.src.state() == SourceState::Reconnecting; }, 5000));
     d.dev.skip(2.0);
-    ASSERT_TRUE(d.replugAndStop());
+    ASSERT_TRUE(d.replugAndStop(true));
     const SourceHealth h = d.src.health();
     EXPECT_EQ(faults, 1);
     EXPECT_EQ(h.faults, 1u);
@@ -476,7 +491,11 @@ TEST(SerialSource, UnplugReplugReportsOnceReconnectsAndMarksOneGap)
     const CsvReadResult file = readSamplesCsv(d.csv);
     ASSERT_EQ(file.samples.gaps.size(), 1u);
     expectContiguous(file.samples.t, 0.005, 1);
-    EXPECT_GT(file.samples.size(), 199u + 100u); // both sides of the outage are there
+    // Both sides of the outage are there, whole: the first second, and the 1.5 s streamed
+    // after the reconnect (less the line the reopening may have cut).
+    const std::size_t after = file.samples.lowerBound(file.samples.gaps[0] + 1e-9);
+    EXPECT_GE(after, 199u);
+    EXPECT_GE(file.samples.size() - after, 299u);
 }
 
 TEST(SerialSource, ADeviceRestartedDuringAnOutageKeepsTheOutagesLengthOnTheTimeAxis)
