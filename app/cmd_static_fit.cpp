@@ -2,6 +2,7 @@
 // with an initial rest and many static poses (issue 6).
 
 #include "app/cli.h"
+#include "core/calib/datasheet_figures.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"
 #include "core/formats/coefficients_json.h"
@@ -293,8 +294,8 @@ void printParameters(const GravityNormFit &f, const Options &o)
              .arg(o.units, num(o.gravity * Ti.row(0).norm(), 7),
                   num(o.gravity * Ti.row(1).norm(), 7), num(o.gravity * Ti.row(2).norm(), 7)));
     const auto skew = [&](int i, int j) {
-        const double c = Ti.row(i).normalized().dot(Ti.row(j).normalized());
-        return num(90.0 - std::acos(c) / kDegToRad, 4);
+        return num(nonOrthogonalityRad(Ti.row(i).transpose(), Ti.row(j).transpose()) / kDegToRad,
+                   4);
     };
     text(QStringLiteral("sensing-axis non-orthogonality [deg]: xy %1, xz %2, yz %3\n")
              .arg(skew(0, 1), skew(0, 2), skew(1, 2)));

@@ -311,3 +311,13 @@ TEST(DatasheetFigures, PinnedModelCarriesItsSphereConventionIntoOffsetAndNonline
     ASSERT_TRUE(l.determined);
     EXPECT_TRUE(figuresCovariance(l) == l.covariance);
 }
+
+TEST(DatasheetFigures, NonOrthogonalityIsNinetyDegreesMinusTheAngleBetweenTheAxes)
+{
+    const double delta = 0.01; // rad
+    const Vec3 x(2.0, 0.0, 0.0), y(std::sin(delta), std::cos(delta), 0.0);
+    EXPECT_NEAR(nonOrthogonalityRad(x, 3.0 * y), delta, 1e-15); // lengths do not matter
+    EXPECT_NEAR(nonOrthogonalityRad(x, Vec3(-std::sin(delta), std::cos(delta), 0.0)), -delta,
+                1e-15); // wider than 90°: negative
+    EXPECT_DOUBLE_EQ(nonOrthogonalityRad(x, Vec3::UnitZ()), 0.0);
+}

@@ -1,6 +1,7 @@
 #include "ui/live_chart.h"
 
 #include "core/model/constants.h"
+#include "core/signal/trial_sequencer.h"
 
 #include "ui/acquisition.h"
 
@@ -483,7 +484,8 @@ void LiveChart::updateStillness()
     QString text = tr("no data");
     if (m_acq && m_acq->stillness().known()) {
         const StillnessDetector &s = m_acq->stillness();
-        if (s.isStill() && s.stillForS() >= 1.0) {
+        // Green after the rest the wizard's lamp asks for (core/signal/trial_sequencer.h).
+        if (s.isStill() && s.stillForS() >= TrialTiming{}.lampRestS) {
             state = 1;
             text = tr("still for %1 s").arg(s.stillForS(), 0, 'f', 0);
         } else if (s.isStill()) {

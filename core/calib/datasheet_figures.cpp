@@ -96,8 +96,8 @@ bool compute(const SensorModel &m, double g, double nominal, Values &v, std::str
     }
     for (int p = 0; p < 3; ++p) {
         const int i = p, j = (p + 1) % 3;
-        const double c = M.row(i).dot(M.row(j)) / (M.row(i).norm() * M.row(j).norm());
-        v[idx::nonOrth + p] = 1000.0 * std::asin(std::clamp(c, -1.0, 1.0));
+        v[idx::nonOrth + p] =
+            1000.0 * nonOrthogonalityRad(M.row(i).transpose(), M.row(j).transpose());
     }
     return v.allFinite();
 }
@@ -119,6 +119,11 @@ void check(Figure &f, double limit)
 }
 
 } // namespace
+
+double nonOrthogonalityRad(const Vec3 &a, const Vec3 &b)
+{
+    return std::asin(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
 
 DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covariance, double gravity,
                                   double nominalScale, const std::optional<DatasheetLimits> &limits)

@@ -86,6 +86,11 @@ struct DatasheetFigures
     std::vector<std::string> outside;
 };
 
+/// Non-orthogonality of two sensing axes whose sensitive directions are `a` and `b` (rows of
+/// the model's raw-per-force matrix M = T⁻¹, any units): 90° minus the angle between them, in
+/// radians, asin(â·b̂); positive when they are closer than 90° (docs/physics.md §6).
+double nonOrthogonalityRad(const Vec3 &a, const Vec3 &b);
+
 /// The figures of `model` (raw units → m/s²) whose vec(Θ) (column-major) has covariance
 /// `covariance`; `gravity` in m/s², `nominalScale` in raw units per g (0 = not given: no
 /// deviation). σ: first-order propagation, J·Σ·Jᵀ with J the Jacobian of the figures with respect
