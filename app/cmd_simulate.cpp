@@ -4,11 +4,11 @@
 #include "app/cli.h"
 #include "app/sim_part_options.h"
 #include "core/formats/coefficients_json.h"
+#include "core/formats/fit_coefficients.h"
 #include "core/formats/session_json.h"
 #include "core/sim/session_sim.h"
 #include "core/sim/table_sim.h"
 
-#include <QDateTime>
 #include <QDir>
 
 #include <optional>
@@ -135,8 +135,7 @@ int run(const QStringList &args)
     truth.units = QStringLiteral("counts");
     truth.model = s.truth.model;
     truth.fit = QJsonObject{{QStringLiteral("method"), QStringLiteral("simulation truth")}};
-    truth.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    truth.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    stampCoefficients(truth);
     if (!writeCoefficientsFile(dir.filePath(QStringLiteral("truth.json")), truth, error))
         return cli::fail(QStringLiteral("simulate"), error, cli::Failure);
     cli::out(QStringLiteral("wrote %1 samples, %2 trials (plan %3, sensor %4, operator %5) to %6\n")

@@ -122,8 +122,8 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     EXPECT_DOUBLE_EQ(page->caliperSpin()->value(), 0.02);
     EXPECT_TRUE(page->noiseFile()->text().isEmpty());
 
-    // A noise file that is not one: the page says which file and what is wrong, and keeps the
-    // fit it shows.
+    // A noise file that is not one: the page says which file and what is wrong, and fits
+    // nothing with options it cannot read.
     const QString noise = scratch + QStringLiteral("/noise.json");
     {
         QFile f(noise);

@@ -1388,10 +1388,6 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>unknown model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>No datasheet figures: the fit is not determined.</source>
         <translation type="unfinished"></translation>
     </message>

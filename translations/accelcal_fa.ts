@@ -1396,10 +1396,6 @@ rejected %1: %2</source>
         <source>Not fitted: %1</source>
         <translation>برازش نشد: %1</translation>
     </message>
-    <message>
-        <source>unknown model</source>
-        <translation>مدل ناشناخته</translation>
-    </message>
 </context>
 <context>
     <name>accelcal::ui::LiveChart</name>

@@ -77,7 +77,6 @@ public:
         : QGraphicsItem(chart), m_chart(chart), m_x(x), m_y(y)
     {
         setZValue(100.0); // above the grid and the series
-        // clip in paint()
     }
 
     void setPoints(int k, const QList<QPointF> &points)
@@ -98,12 +97,6 @@ public:
     }
 
     QRectF boundingRect() const override { return m_rect; }
-    QPainterPath shape() const override
-    {
-        QPainterPath p;
-        p.addRect(m_rect);
-        return p;
-    }
 
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *) override
     {

@@ -94,9 +94,7 @@ QString ExportPage::reproduceCommand() const
     const FitOptions &opt = m_ctx.request.fit;
     QString command = QStringLiteral("accelcal fit \"%1\"").arg(m_ctx.store.manifestPath());
     if (opt.model != defaults.model)
-        command += QStringLiteral(" --model %1")
-                       .arg(opt.model == ModelChoice::Linear ? QStringLiteral("linear")
-                                                             : QStringLiteral("quadratic"));
+        command += QStringLiteral(" --model %1").arg(QString::fromStdString(toString(opt.model)));
     if (opt.robust)
         command += QStringLiteral(" --robust");
     if (opt.caliperSigmaMm != defaults.caliperSigmaMm)

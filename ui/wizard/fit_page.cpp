@@ -110,9 +110,11 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_sensitivity->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_sensitivity->hide();
     m_model = new QComboBox;
-    m_model->addItem(tr("richest determined"), QStringLiteral("auto"));
-    m_model->addItem(tr("linear"), QStringLiteral("linear"));
-    m_model->addItem(tr("quadratic"), QStringLiteral("quadratic"));
+    // Item data: the --model names (toString(ModelChoice)), as the settings keep them.
+    for (const auto &[choice, label] : {std::pair{ModelChoice::Auto, tr("richest determined")},
+                                        std::pair{ModelChoice::Linear, tr("linear")},
+                                        std::pair{ModelChoice::Quadratic, tr("quadratic")}})
+        m_model->addItem(label, QString::fromStdString(toString(choice)));
     m_model->setToolTip(tr("Which model to fit (accelcal fit --model)"));
     m_robust = new QCheckBox(tr("R&obust"));
     m_robust->setToolTip(tr("Down-weight trials with large residuals (accelcal fit --robust)"));
@@ -135,7 +137,7 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_jointBox->setChecked(setting("fit/joint", false).toBool());
     m_prior->setValue(setting("fit/fixturePrecisionDeg", 0.1).toDouble());
     m_model->setCurrentIndex(
-        std::max(0, m_model->findData(setting("fit/model", QStringLiteral("auto")))));
+        std::max(0, m_model->findData(setting("fit/model", m_model->itemData(0)))));
     m_robust->setChecked(setting("fit/robust", defaults.robust).toBool());
     m_caliper->setValue(setting("fit/caliperMm", defaults.caliperSigmaMm).toDouble());
     m_noise->setText(setting("fit/noiseModel", QString()).toString());
@@ -254,7 +256,6 @@ void FitPage::startFit()
         Q_EMIT completeChanged();
         return;
     }
-    m_fitPriorDeg = request.jointPriorDeg.value_or(0.0);
     m_ctx.request = request;
     m_ctx.noiseFile = m_noise->text().trimmed();
     m_runner->start(m_ctx.store.manifestPath(), request);
@@ -264,10 +265,8 @@ void FitPage::startFit()
 bool FitPage::request(SessionFitRequest &out, QString &error) const
 {
     out = SessionFitRequest{};
-    if (!parseModelChoice(m_model->currentData().toString().toStdString(), out.fit.model)) {
-        error = tr("unknown model");
-        return false;
-    }
+    // The items hold the names parseModelChoice() reads: it cannot fail here.
+    parseModelChoice(m_model->currentData().toString().toStdString(), out.fit.model);
     out.fit.robust = m_robust->isChecked();
     out.fit.caliperSigmaMm = m_caliper->value();
     const QString noise = m_noise->text().trimmed();
@@ -419,7 +418,7 @@ void FitPage::showSensitivity(const JointResult &j)
     m_sensitivity->setText(
         tr("Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide rows; "
            "gravity-norm rms %5 m/s².")
-            .arg(m_fitPriorDeg, 0, 'g', 3)
+            .arg(m_ctx.request.jointPriorDeg.value_or(0.0), 0, 'g', 3)
             .arg(j.normRows)
             .arg(j.orientationRows)
             .arg(j.slideRows)

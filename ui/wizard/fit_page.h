@@ -102,7 +102,6 @@ private:
     QLineEdit *m_noise;
     QPushButton *m_noiseBrowse;
     QLabel *m_sensitivity;
-    double m_fitPriorDeg = 0.0; ///< the prior of the joint fit running or shown
 };
 
 } // namespace accelcal::ui

@@ -36,11 +36,10 @@ void FitRunner::start(const QString &manifest, const SessionFitRequest &request)
         clock.start();
         try {
             const LoadedSession s = loadSession(manifest);
-            outcome->loaded = true;
             static_cast<SessionFitOutcome &>(*outcome) =
                 runSessionFit(s, manifest.toStdString(), request);
+            outcome->loaded = true;
         } catch (const InputError &e) {
-            outcome->loaded = false;
             outcome->error = QString::fromStdString(e.what());
         }
         outcome->seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;

@@ -18,8 +18,8 @@ namespace accelcal::ui {
 
 struct FitOutcome : SessionFitOutcome
 {
-    bool loaded = false;
-    QString error; ///< the manifest or samples could not be read, or two trials are one
+    bool loaded = false; ///< the session was read and runSessionFit() returned
+    QString error;       ///< the manifest or samples could not be read, or two trials are one
     double seconds = 0.0;
 };
 
