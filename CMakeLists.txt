@@ -18,6 +18,16 @@ option(ACCELCAL_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz-
 # The Qt-free numerics alone: accelcal_core, the tests that use nothing else, and the
 # benchmarks on it. No Qt package is looked for (tests/core_only_test.sh checks that).
 option(ACCELCAL_CORE_ONLY "Build only accelcal_core and its tests, without Qt" OFF)
+# The sanitizer build links the project's libraries as shared objects: each of the ~45 test
+# executables then refers to one copy instead of carrying its own (2.1 GB of build tree with
+# static ASan libraries, which ran a CI machine out of disk). The release build and the .deb
+# stay static.
+option(ACCELCAL_SHARED_LIBS "Build the project's libraries as shared libraries" OFF)
+if(ACCELCAL_SHARED_LIBS)
+    set(ACCELCAL_LIBRARY_TYPE SHARED)
+else()
+    set(ACCELCAL_LIBRARY_TYPE STATIC)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(NOT ACCELCAL_CORE_ONLY)

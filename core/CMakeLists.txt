@@ -1,5 +1,5 @@
 # accelcal_core: Qt-free numerics on Eigen. Each sub-folder adds its sources with target_sources().
-add_library(accelcal_core STATIC)
+add_library(accelcal_core ${ACCELCAL_LIBRARY_TYPE})
 target_include_directories(accelcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(accelcal_core PUBLIC Eigen3::Eigen PRIVATE accelcal_warnings)
 target_compile_definitions(accelcal_core PUBLIC EIGEN_MPL2_ONLY)
@@ -19,7 +19,7 @@ if(ACCELCAL_CORE_ONLY)
     return()
 endif()
 # accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
-add_library(accelcal_qtio STATIC)
+add_library(accelcal_qtio ${ACCELCAL_LIBRARY_TYPE})
 target_link_libraries(accelcal_qtio PUBLIC accelcal_core Qt6::Core PRIVATE accelcal_warnings)
 add_subdirectory(formats)
 add_subdirectory(acquire)
