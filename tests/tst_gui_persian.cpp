@@ -8,10 +8,13 @@
 #include "support/screenshot.h"
 #include "support/wizard_rig.h"
 
+#include "core/acquire/session_store.h"
+#include "core/acquire/sim_source.h"
 #include "ui/i18n/language.h"
 #include "ui/wizard/export_page.h"
 
 #include <QAbstractButton>
+#include <QDir>
 #include <QFile>
 #include <QHash>
 #include <QXmlStreamReader>
@@ -134,5 +137,38 @@ TEST(GuiPersian, WizardPagesAreTranslatedAndRightToLeft)
     checkPage(wiz, fa, QStringLiteral("Export"), QStringLiteral("wizard_5_export_fa"));
     // Persian digits where Qt's locale formats numbers.
     EXPECT_EQ(QLocale().toString(60), QString::fromUtf8("۶۰"));
+    installLanguage(QStringLiteral("en"));
+}
+
+// The messages of the QtCore layer (core/acquire: the sources, the session store) reach the
+// Persian GUI translated: lupdate reads core/acquire, and each class's context is the one its
+// tr() looks up. Before, the sources' status texts were English in a Persian window.
+TEST(GuiPersian, MessagesOfTheSourcesAndTheSessionStoreAreTranslated)
+{
+    guitest::guiApp();
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    const Catalogue fa = persianCatalogue();
+
+    acquire::SimSourceSettings settings;
+    settings.rateHz = 200;
+    const acquire::SimSource sim(settings);
+    const QString expected = fa.byContext.value(
+        QStringLiteral("accelcal::acquire::SimSource|simulated sensor at %1 Hz"));
+    ASSERT_FALSE(expected.isEmpty());
+    EXPECT_EQ(sim.describe(), expected.arg(settings.rateHz)) << sim.describe().toStdString();
+
+    const QString dir = QString::fromStdString(test::scratchDir());
+    acquire::SessionStore first, second;
+    QString error;
+    SessionInfo info;
+    info.sensorId = "FA-STORE-1";
+    ASSERT_TRUE(first.create(dir, info, QStringLiteral("faces"), error)) << error.toStdString();
+    first.close();
+    ASSERT_FALSE(second.create(dir, info, QStringLiteral("faces"), error));
+    const QString refusal = fa.byContext.value(QStringLiteral(
+        "accelcal::acquire::SessionStore|%1 already holds a session; choose an empty folder or "
+        "resume it"));
+    ASSERT_FALSE(refusal.isEmpty());
+    EXPECT_EQ(error, refusal.arg(QDir(dir).absolutePath())) << error.toStdString();
     installLanguage(QStringLiteral("en"));
 }

@@ -11,7 +11,7 @@
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/main_window.h"
-#include "ui/session_store.h"
+#include "core/acquire/session_store.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/session_page.h"
 #include "ui/wizard/trial_page.h"
@@ -206,7 +206,7 @@ TEST(GuiSession, CancelMidTrialClosesAtOnceAndLeavesAResumableSession)
     rig.wiz->reject(); // Cancel
     EXPECT_FALSE(rig.wiz->isVisible());
     EXPECT_EQ(rig.w.acquisition()->recorder(), nullptr);
-    EXPECT_TRUE(SessionStore::isUnfinished(dir + QStringLiteral("/session")));
+    EXPECT_TRUE(acquire::SessionStore::isUnfinished(dir + QStringLiteral("/session")));
     EXPECT_EQ(rig.settings.value(QStringLiteral("session/open")).toString(),
               QDir(dir + QStringLiteral("/session")).absolutePath());
     EXPECT_TRUE(QTest::qWaitFor([&] { return rig.w.wizard() == nullptr; }, 2000));
@@ -282,7 +282,7 @@ TEST(GuiSession, CrashThenResumeKeepsEveryCompletedTrial)
     child.waitForFinished();
 
     const QString folder = dir + QStringLiteral("/session");
-    ASSERT_TRUE(SessionStore::isUnfinished(folder));
+    ASSERT_TRUE(acquire::SessionStore::isUnfinished(folder));
     const SessionInfo crashed = readSessionFile(folder + QStringLiteral("/session.json"));
     ASSERT_EQ(crashed.trials.size(), 2u);
 

@@ -220,7 +220,7 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     const QString manifest = wiz->context().store.manifestPath();
     QTest::keyClick(wiz, Qt::Key_Return); // Finish
     ASSERT_TRUE(QTest::qWaitFor([&] { return w.wizard() == nullptr; }, 5000));
-    EXPECT_FALSE(SessionStore::isUnfinished(scratch + QStringLiteral("/session")));
+    EXPECT_FALSE(acquire::SessionStore::isUnfinished(scratch + QStringLiteral("/session")));
 
     // Against the truth: every coefficient within 4σ, and f on every rest pose within 4σ.
     const CoefficientsFile c = readCoefficientsFile(coeffPath);

@@ -713,6 +713,45 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied (or the port is in use). Add yourself to the serial-port group and log in again: sudo usermod -aG dialout $USER</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open %1: no such device (is it plugged in? typed paths such as /dev/pts/N or symlinks are accepted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>accelcal</name>
     <message>
         <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
@@ -720,6 +759,89 @@
     </message>
     <message>
         <source>Use this ini file for the settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::ReplaySource</name>
+    <message>
+        <source>replay of %1 at %2× real time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>replay of %1 as fast as possible</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SerialSource</name>
+    <message>
+        <source>serial %1 at %2 baud</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SerialWorker</name>
+    <message>
+        <source>cannot configure %1 (%2 baud): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>device clock in %1 (detected: %2 ticks per second of arrival time)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2; the port was closed, reopening every %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: reconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SessionStore</name>
+    <message>
+        <source>%1: cannot create the session folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already holds a session; choose an empty folder or resume it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot move the previous recording aside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SimSource</name>
+    <message>
+        <source>simulated sensor plugged in again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated sensor unplugged: no data for %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>waiting for the simulated sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated sensor at %1 Hz, %2× real time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated sensor at %1 Hz</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1984,32 +2106,9 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>accelcal::ui::SessionStore</name>
+    <name>accelcal::ui::StaticIntervalModel</name>
     <message>
-        <source>%1: cannot create the session folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 already holds a session; choose an empty folder or resume it</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot move the previous recording aside</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot write (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>accelcal::ui::StaticPage</name>
-    <message>
-        <source>Recording and static intervals</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Allan deviation</source>
+        <source>%1 (rest)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2046,6 +2145,17 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Residual (m/s²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::StaticPage</name>
+    <message>
+        <source>Recording and static intervals</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allan deviation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2249,10 +2359,6 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The intervals changed: fit again.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (rest)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

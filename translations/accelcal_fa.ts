@@ -712,6 +712,45 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>stopped</source>
+        <translation>متوقف</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>در حال اتصال</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>در حال دریافت داده</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>در حال اتصال دوباره</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>پایان یافت</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>ناموفق</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied (or the port is in use). Add yourself to the serial-port group and log in again: sudo usermod -aG dialout $USER</source>
+        <translation>%1 باز نمی‌شود: اجازهٔ دسترسی نیست (یا درگاه در حال استفاده است). خود را به گروه درگاه سریال اضافه کنید و دوباره وارد شوید: sudo usermod -aG dialout $USER</translation>
+    </message>
+    <message>
+        <source>cannot open %1: no such device (is it plugged in? typed paths such as /dev/pts/N or symlinks are accepted)</source>
+        <translation>%1 باز نمی‌شود: چنین دستگاهی نیست (آیا وصل است؟ مسیرهای تایپ‌شده مانند /dev/pts/N یا symlink پذیرفته می‌شوند)</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>%1 باز نمی‌شود: %2</translation>
+    </message>
+</context>
+<context>
     <name>accelcal</name>
     <message>
         <source>Calibrate a three-axis accelerometer with a rail, a caliper and gravity.</source>
@@ -720,6 +759,89 @@
     <message>
         <source>Use this ini file for the settings.</source>
         <translation>از این فایل ini برای تنظیمات استفاده شود.</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::ReplaySource</name>
+    <message>
+        <source>replay of %1 at %2× real time</source>
+        <translation>پخش دوبارهٔ %1 با %2× زمان واقعی</translation>
+    </message>
+    <message>
+        <source>replay of %1 as fast as possible</source>
+        <translation>پخش دوبارهٔ %1 با بیشترین سرعت ممکن</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SerialSource</name>
+    <message>
+        <source>serial %1 at %2 baud</source>
+        <translation>درگاه سریال %1 با %2 باود</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SerialWorker</name>
+    <message>
+        <source>cannot configure %1 (%2 baud): %3</source>
+        <translation>%1 پیکربندی نمی‌شود (%2 باود): %3</translation>
+    </message>
+    <message>
+        <source>device clock in %1 (detected: %2 ticks per second of arrival time)</source>
+        <translation>ساعت دستگاه بر حسب %1 (تشخیص‌داده‌شده: %2 تیک در هر ثانیه از زمان رسیدن)</translation>
+    </message>
+    <message>
+        <source>unknown error</source>
+        <translation>خطای ناشناخته</translation>
+    </message>
+    <message>
+        <source>%1: %2; the port was closed, reopening every %3 s</source>
+        <translation>%1: %2؛ درگاه بسته شد، هر %3 ثانیه دوباره باز می‌شود</translation>
+    </message>
+    <message>
+        <source>%1: reconnected</source>
+        <translation>%1: دوباره وصل شد</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SessionStore</name>
+    <message>
+        <source>%1: cannot create the session folder</source>
+        <translation>%1: پوشهٔ نشست ایجاد نمی‌شود</translation>
+    </message>
+    <message>
+        <source>%1 already holds a session; choose an empty folder or resume it</source>
+        <translation>%1 از قبل یک نشست دارد؛ یک پوشهٔ خالی انتخاب کنید یا همان نشست را ادامه دهید</translation>
+    </message>
+    <message>
+        <source>%1: cannot move the previous recording aside</source>
+        <translation>%1: ضبط قبلی را نمی‌توان کنار گذاشت</translation>
+    </message>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation>%1: نوشتن ممکن نیست (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::acquire::SimSource</name>
+    <message>
+        <source>simulated sensor plugged in again</source>
+        <translation>حسگر شبیه‌سازی‌شده دوباره وصل شد</translation>
+    </message>
+    <message>
+        <source>simulated sensor unplugged: no data for %1 s</source>
+        <translation>حسگر شبیه‌سازی‌شده جدا شد: %1 ثانیه بدون داده</translation>
+    </message>
+    <message>
+        <source>waiting for the simulated sensor</source>
+        <translation>در انتظار حسگر شبیه‌سازی‌شده</translation>
+    </message>
+    <message>
+        <source>simulated sensor at %1 Hz, %2× real time</source>
+        <translation>حسگر شبیه‌سازی‌شده با %1 هرتز، %2× زمان واقعی</translation>
+    </message>
+    <message>
+        <source>simulated sensor at %1 Hz</source>
+        <translation>حسگر شبیه‌سازی‌شده با %1 هرتز</translation>
     </message>
 </context>
 <context>
@@ -1989,33 +2111,10 @@ rejected %1: %2</source>
     </message>
 </context>
 <context>
-    <name>accelcal::ui::SessionStore</name>
+    <name>accelcal::ui::StaticIntervalModel</name>
     <message>
-        <source>%1: cannot create the session folder</source>
-        <translation>%1: پوشهٔ نشست ایجاد نمی‌شود</translation>
-    </message>
-    <message>
-        <source>%1 already holds a session; choose an empty folder or resume it</source>
-        <translation>%1 از قبل یک نشست دارد؛ یک پوشهٔ خالی انتخاب کنید یا همان نشست را ادامه دهید</translation>
-    </message>
-    <message>
-        <source>%1: cannot move the previous recording aside</source>
-        <translation>%1: ضبط قبلی را نمی‌توان کنار گذاشت</translation>
-    </message>
-    <message>
-        <source>%1: cannot write (%2)</source>
-        <translation>%1: نوشتن ممکن نیست (%2)</translation>
-    </message>
-</context>
-<context>
-    <name>accelcal::ui::StaticPage</name>
-    <message>
-        <source>Recording and static intervals</source>
-        <translation>ضبط و بازه‌های ایستا</translation>
-    </message>
-    <message>
-        <source>Allan deviation</source>
-        <translation>انحراف آلن</translation>
+        <source>%1 (rest)</source>
+        <translation>%1 (سکون)</translation>
     </message>
     <message>
         <source>#</source>
@@ -2052,6 +2151,17 @@ rejected %1: %2</source>
     <message>
         <source>Residual (m/s²)</source>
         <translation>باقیمانده (m/s²)</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::StaticPage</name>
+    <message>
+        <source>Recording and static intervals</source>
+        <translation>ضبط و بازه‌های ایستا</translation>
+    </message>
+    <message>
+        <source>Allan deviation</source>
+        <translation>انحراف آلن</translation>
     </message>
     <message>
         <source>Parameter</source>
@@ -2254,10 +2364,6 @@ rejected %1: %2</source>
     <message>
         <source>The intervals changed: fit again.</source>
         <translation>بازه‌ها تغییر کردند: دوباره برازش کنید.</translation>
-    </message>
-    <message>
-        <source>%1 (rest)</source>
-        <translation>%1 (سکون)</translation>
     </message>
     <message>
         <source>Gravity norms cannot determine the quadratic model: use the linear model, or add known-orientation and slide trials (accelcal fit).</source>

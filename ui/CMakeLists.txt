@@ -3,13 +3,12 @@ add_subdirectory(i18n)   # accelcal_i18n: language choice, translations compiled
 add_subdirectory(charts) # accelcal_charts: QChart builders shared by the GUI and the report
 add_subdirectory(report) # accelcal_report: the PDF calibration certificate
 
-add_library(accelcal_ui STATIC
+add_library(accelcal_ui ${ACCELCAL_LIBRARY_TYPE}
     gui_main.h gui_main.cpp
     main_window.h main_window.cpp
     connection_panel.h connection_panel.cpp
     acquisition.h acquisition.cpp
     live_chart.h live_chart.cpp
-    session_store.h session_store.cpp
     certificate_runner.h certificate_runner.cpp
     wizard/calibration_wizard.h wizard/calibration_wizard.cpp
     wizard/placement_view.h wizard/placement_view.cpp

@@ -1,6 +1,7 @@
 #include "ui/main_window.h"
 
 #include "core/acquire/recorder.h"
+#include "core/acquire/session_store.h"
 #include "core/formats/coefficients_json.h"
 #include "core/io/input_error.h"
 #include "core/parse/clock_unit.h"
@@ -8,7 +9,6 @@
 #include "ui/certificate_runner.h"
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"
-#include "ui/session_store.h"
 #include "ui/static_page.h"
 #include "ui/table_page.h"
 #include "ui/wizard/calibration_wizard.h"
@@ -285,7 +285,7 @@ CalibrationWizard *MainWindow::openWizard()
 CalibrationWizard *MainWindow::offerResume(const std::function<bool(const QString &)> &ask)
 {
     const QString folder = m_settings->value(QStringLiteral("session/open")).toString();
-    if (!SessionStore::isUnfinished(folder) || m_wizard)
+    if (!acquire::SessionStore::isUnfinished(folder) || m_wizard)
         return nullptr;
     const bool yes =
         ask ? ask(folder)

@@ -4,11 +4,11 @@
 /// class per step, all sharing a WizardContext (the acquisition, the session folder, the plan,
 /// the fit). Cancel closes at once; the session stays on disk, unfinished, to be resumed.
 
+#include "core/acquire/session_store.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
 #include "core/usecase/session_fit.h"
-#include "ui/session_store.h"
 
 #include <QWizard>
 
@@ -39,7 +39,7 @@ struct WizardContext
 {
     Acquisition *acq = nullptr;
     QSettings *settings = nullptr;
-    SessionStore store;
+    acquire::SessionStore store;
     std::vector<PlannedTrial> plan;
     std::set<std::string> skipped; ///< planned trials the user deleted
     std::map<std::string, TrialQuality> quality;

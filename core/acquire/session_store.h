@@ -6,19 +6,23 @@
 /// side file accelcal-gui.json keeps what the manifest format has no place for (the plan, and
 /// whether the session was finished). Resuming after a crash keeps every completed trial: the
 /// samples recorded so far are copied into a fresh samples.csv and the new stream continues
-/// after them on the same clock (Recorder::beginContinuation). GUI thread only.
+/// after them on the same clock (Recorder::beginContinuation). QtCore only (the wizard uses it;
+/// a headless recorder could); one thread, the one that owns the Recorder's caller.
 
 #include "core/acquire/recorder.h"
 #include "core/model/session.h"
 
+#include <QCoreApplication>
 #include <QString>
 
 #include <memory>
 
-namespace accelcal::ui {
+namespace accelcal::acquire {
 
 class SessionStore
 {
+    Q_DECLARE_TR_FUNCTIONS(accelcal::acquire::SessionStore)
+
 public:
     static QString manifestName() { return QStringLiteral("session.json"); }
     static QString samplesName() { return QStringLiteral("samples.csv"); }
@@ -39,7 +43,7 @@ public:
     QString samplesPath() const;
     const SessionInfo &info() const { return m_info; }
     const QString &planName() const { return m_plan; }
-    acquire::Recorder *recorder() { return &m_recorder; }
+    Recorder *recorder() { return &m_recorder; }
 
     /// Adds or replaces (same id) a trial, fsyncs the samples and rewrites the manifest.
     bool putTrial(const Trial &trial, QString &error);
@@ -59,7 +63,7 @@ private:
     QString m_folder;
     QString m_plan;
     SessionInfo m_info;
-    acquire::Recorder m_recorder;
+    Recorder m_recorder;
 };
 
-} // namespace accelcal::ui
+} // namespace accelcal::acquire

@@ -1,4 +1,4 @@
-#include "ui/session_store.h"
+#include "core/acquire/session_store.h"
 
 #include "accelcal_version.h"
 #include "core/formats/session_json.h"
@@ -13,14 +13,9 @@
 
 #include <algorithm>
 
-namespace accelcal::ui {
+namespace accelcal::acquire {
 
 namespace {
-
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("accelcal::ui::SessionStore", text);
-}
 
 QJsonObject readState(const QString &folder)
 {
@@ -207,4 +202,4 @@ bool SessionStore::writeState(bool finished, QString &error)
     return true;
 }
 
-} // namespace accelcal::ui
+} // namespace accelcal::acquire
