@@ -22,6 +22,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
 
 #include <gtest/gtest.h>
@@ -102,11 +103,11 @@ TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
         EXPECT_EQ(page.intervals()[k].end, det.intervals[k].end) << k;
         EXPECT_EQ(page.intervals()[k].mean, det.intervals[k].mean) << k;
     }
-    EXPECT_EQ(page.intervalTable()->rowCount(), static_cast<int>(det.intervals.size()));
+    EXPECT_EQ(page.intervalTable()->model()->rowCount(), static_cast<int>(det.intervals.size()));
     EXPECT_TRUE(page.diagnosis().sufficient);
 
     QTest::mouseClick(page.fitButton(), Qt::LeftButton);
-    ASSERT_TRUE(page.fitResult().has_value()) << page.message().toStdString();
+    ASSERT_NE(page.fitResult(), nullptr) << page.message().toStdString();
     std::vector<Vec3> means;
     for (const StaticInterval &iv : det.intervals)
         means.push_back(iv.mean);
@@ -117,7 +118,9 @@ TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
     EXPECT_EQ(page.fitResult()->sensor.theta, core.sensor.theta);
     EXPECT_EQ(page.fitResult()->rms, core.rms);
     EXPECT_EQ(page.parameterTable()->rowCount(), 9); // 6 upper-triangular T entries and 3 b
-    EXPECT_FALSE(page.intervalTable()->item(1, 8)->text().isEmpty()); // residual per pose
+    EXPECT_FALSE(
+        page.intervalTable()->model()->index(1, 8).data().toString().isEmpty()); // residual per
+                                                                                 // pose
     EXPECT_TRUE(page.fitLabel()->text().contains(QStringLiteral("residual RMS")));
 
     // The export reads back as the fitted model, and is the file static-fit writes, byte for
@@ -142,7 +145,7 @@ TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
     page.modelCombo()->setCurrentIndex(
         page.modelCombo()->findData(static_cast<int>(NormModel::ScaleBias)));
     QTest::mouseClick(page.fitButton(), Qt::LeftButton);
-    ASSERT_TRUE(page.fitResult().has_value()) << page.message().toStdString();
+    ASSERT_NE(page.fitResult(), nullptr) << page.message().toStdString();
     ASSERT_TRUE(page.exportCoefficients(QString::fromStdString(dir + "/gui2.json")))
         << page.message().toStdString();
     ASSERT_EQ(test::runCli({"static-fit", kXsensFile, "--model", "scale-bias", "--loss", "cauchy",
@@ -176,7 +179,7 @@ TEST(GuiStatic, EdgesMoveAddAndRemoveLikeMakeInterval)
     EXPECT_EQ(page.intervals()[4].begin, expected.begin);
     EXPECT_EQ(page.intervals()[4].end, expected.end);
     EXPECT_EQ(page.intervals()[4].mean, expected.mean);
-    EXPECT_FALSE(page.fitResult().has_value()); // the old fit no longer applies
+    EXPECT_EQ(page.fitResult(), nullptr); // the old fit no longer applies
 
     // Overlapping a neighbour, an empty span and a reversed span are refused with a message.
     EXPECT_FALSE(page.moveSelectedEdges(bs, page.intervals()[5].tBegin + 0.1));
@@ -198,6 +201,28 @@ TEST(GuiStatic, EdgesMoveAddAndRemoveLikeMakeInterval)
               makeInterval(xsens(), firstAtOrAfter(gapBegin), firstAfter(gapEnd)).mean);
     QTest::mouseClick(button(page, QStringLiteral("&Remove")), Qt::LeftButton);
     EXPECT_EQ(page.intervals().size(), n);
+
+    // The table is the intervals' model: a click on row 2 selects interval 2 (its edges go to the
+    // spin boxes), the page's own selection shows in the table, and an edit updates the row.
+    page.show();
+    QTableView *table = page.intervalTable();
+    ASSERT_EQ(table->model()->rowCount(), static_cast<int>(n));
+    const QRect cell = table->visualRect(table->model()->index(2, 1));
+    ASSERT_TRUE(cell.isValid());
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    EXPECT_EQ(page.selectedInterval(), 2);
+    EXPECT_DOUBLE_EQ(page.beginSpin()->value(),
+                     std::round(page.intervals()[2].tBegin * 1000.0) / 1000.0);
+    page.selectInterval(3);
+    EXPECT_EQ(table->selectionModel()->currentIndex().row(), 3);
+    ASSERT_TRUE(page.moveSelectedEdges(page.intervals()[3].tBegin + 0.2, page.intervals()[3].tEnd))
+        << page.message().toStdString();
+    EXPECT_EQ(table->model()->index(3, 1).data().toString(),
+              QLocale().toString(page.intervals()[3].tBegin, 'f', 3));
+    EXPECT_EQ(table->model()->index(3, 4).data().toString(),
+              QString::number(page.intervals()[3].count()));
+    EXPECT_EQ(table->selectionModel()->currentIndex().row(), 3);
+    page.hide();
 
     // Remove the last pose while the linear model (9 unknowns) is determined: the first pose
     // that makes it undetermined leaves 9 distinct orientations, which still determine the
@@ -353,7 +378,7 @@ TEST(GuiStatic, AWrongCalibrationIsRefusedUnlessExportedAnywayAndThenMarked)
         << page.message().toStdString();
     ASSERT_EQ(page.intervals().size(), 17u);
     EXPECT_FALSE(page.fit());
-    ASSERT_TRUE(page.fitResult().has_value()); // shown, but not a valid calibration
+    ASSERT_NE(page.fitResult(), nullptr); // shown, but not a valid calibration
     EXPECT_TRUE(page.message().startsWith(QStringLiteral("Not a valid calibration: pose 5 "
                                                          "disagrees with the others")))
         << page.message().toStdString();

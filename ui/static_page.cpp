@@ -7,6 +7,7 @@
 #include "core/usecase/gravity_norm_fit.h"
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
+#include "ui/static_interval_model.h"
 
 #include <QChartView>
 #include <QCheckBox>
@@ -23,6 +24,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -63,18 +65,20 @@ StaticPage::StaticPage(QWidget *parent) : QWidget(parent)
     m_tabs->addTab(m_recordingView, tr("Recording and static intervals"));
     m_tabs->addTab(m_allanView, tr("Allan deviation"));
 
-    m_table = new QTableWidget(0, 9);
-    m_table->setHorizontalHeaderLabels({tr("#"), tr("Begin (s)"), tr("End (s)"), tr("Duration (s)"),
-                                        tr("Samples"), tr("Mean x"), tr("Mean y"), tr("Mean z"),
-                                        tr("Residual (m/s²)")});
+    m_intervalModel = new StaticIntervalModel(this);
+    m_table = new QTableView;
+    m_table->setModel(m_intervalModel);
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-    connect(m_table, &QTableWidget::currentCellChanged, this, [this](int row) {
-        if (!m_updatingTable)
-            selectInterval(row);
-    });
+    // The user's click selects the interval; the page's own selectInterval() sets the same row,
+    // which comes back here as no change.
+    connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex &current) {
+                if (current.row() != m_selected)
+                    selectInterval(current.row());
+            });
     m_params = new QTableWidget(0, 3);
     m_params->setHorizontalHeaderLabels({tr("Parameter"), tr("Value"), tr("1σ")});
     m_params->verticalHeader()->hide();
@@ -341,44 +345,42 @@ void StaticPage::selectInterval(int index)
         m_begin->setValue(iv.tBegin);
         m_end->setValue(iv.tEnd);
     }
-    m_updatingTable = true;
     if (m_selected >= 0)
         m_table->selectRow(m_selected);
     else
-        m_table->clearSelection();
-    m_updatingTable = false;
+        m_table->selectionModel()->clear();
     updateRecordingChart();
     updateEnabled();
 }
 
-bool StaticPage::spanToIndices(double tBegin, double tEnd, std::size_t &begin, std::size_t &end,
-                               int ignore)
+bool StaticPage::editMade(const SpanCheck &check, double tBegin, double tEnd)
 {
-    if (!(tBegin < tEnd)) {
+    switch (check.problem) {
+    case SpanProblem::None:
+        return true;
+    case SpanProblem::EndNotAfterBegin:
         setMessage(tr("The interval's begin (%1 s) must be before its end (%2 s).")
                        .arg(number(tBegin), number(tEnd)),
                    true);
         return false;
-    }
-    const auto &t = m_samples.t;
-    begin = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), tBegin) - t.begin());
-    end = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tEnd) - t.begin());
-    if (end < begin + 2) {
+    case SpanProblem::FewerThanTwoSamples:
         setMessage(tr("%1 s to %2 s holds fewer than 2 samples.").arg(number(tBegin), number(tEnd)),
                    true);
         return false;
+    case SpanProblem::Overlaps: {
+        const StaticInterval &o = m_intervals[check.overlapped];
+        setMessage(tr("%1 s to %2 s overlaps interval %3 (%4 s to %5 s).")
+                       .arg(number(tBegin), number(tEnd))
+                       .arg(check.overlapped)
+                       .arg(number(o.tBegin), number(o.tEnd)),
+                   true);
+        return false;
     }
-    for (std::size_t k = 0; k < m_intervals.size(); ++k)
-        if (static_cast<int>(k) != ignore && begin < m_intervals[k].end &&
-            m_intervals[k].begin < end) {
-            setMessage(tr("%1 s to %2 s overlaps interval %3 (%4 s to %5 s).")
-                           .arg(number(tBegin), number(tEnd))
-                           .arg(k)
-                           .arg(number(m_intervals[k].tBegin), number(m_intervals[k].tEnd)),
-                       true);
-            return false;
-        }
-    return true;
+    case SpanProblem::NoInterval:
+        break;
+    }
+    setMessage(tr("Select an interval to move its edges."), true);
+    return false;
 }
 
 bool StaticPage::moveSelectedEdges(double tBegin, double tEnd)
@@ -387,16 +389,14 @@ bool StaticPage::moveSelectedEdges(double tBegin, double tEnd)
         setMessage(tr("Select an interval to move its edges."), true);
         return false;
     }
-    std::size_t b = 0, e = 0;
-    if (!spanToIndices(tBegin, tEnd, b, e, m_selected))
-        return false;
-    StaticInterval &iv = m_intervals[static_cast<std::size_t>(m_selected)];
-    const bool rest = iv.initialRest;
-    iv = makeInterval(m_samples, b, e);
-    iv.initialRest = rest;
     const int selected = m_selected;
+    if (!editMade(moveIntervalEdges(m_samples, m_intervals, static_cast<std::size_t>(selected),
+                                    tBegin, tEnd),
+                  tBegin, tEnd))
+        return false;
     intervalsChanged(); // order is kept: the interval cannot cross a neighbour
     selectInterval(selected);
+    const StaticInterval &iv = m_intervals[static_cast<std::size_t>(selected)];
     setMessage(tr("Interval %1 now spans %2 s to %3 s (%4 samples).")
                    .arg(selected)
                    .arg(number(iv.tBegin), number(iv.tEnd))
@@ -411,17 +411,14 @@ bool StaticPage::addInterval(double tBegin, double tEnd)
         setMessage(tr("Open a recording first."), true);
         return false;
     }
-    std::size_t b = 0, e = 0;
-    if (!spanToIndices(tBegin, tEnd, b, e, -1))
+    std::size_t at = 0;
+    if (!editMade(insertInterval(m_samples, m_intervals, tBegin, tEnd, at), tBegin, tEnd))
         return false;
-    const StaticInterval iv = makeInterval(m_samples, b, e);
-    const auto at = std::find_if(m_intervals.begin(), m_intervals.end(),
-                                 [&](const StaticInterval &o) { return o.begin > b; });
-    const int index = static_cast<int>(at - m_intervals.begin());
-    m_intervals.insert(at, iv);
+    const int index = static_cast<int>(at);
     intervalsChanged();
     selectInterval(index);
-    setMessage(tr("Interval %1 added (%2 samples).").arg(index).arg(iv.count()), false);
+    setMessage(tr("Interval %1 added (%2 samples).").arg(index).arg(m_intervals[at].count()),
+               false);
     return true;
 }
 
@@ -441,10 +438,9 @@ bool StaticPage::removeSelected()
 
 void StaticPage::intervalsChanged()
 {
-    if (m_fit)
+    if (m_outcome)
         m_fitLabel->setText(tr("The intervals changed: fit again."));
-    m_fit.reset();
-    m_coefficients.reset();
+    m_outcome.reset();
     if (m_selected >= static_cast<int>(m_intervals.size()))
         m_selected = -1;
     updateIntervalTable();
@@ -456,31 +452,11 @@ void StaticPage::intervalsChanged()
 
 void StaticPage::updateIntervalTable()
 {
-    m_updatingTable = true;
-    m_table->setRowCount(static_cast<int>(m_intervals.size()));
-    for (std::size_t k = 0; k < m_intervals.size(); ++k) {
-        const StaticInterval &iv = m_intervals[k];
-        const bool fitted = m_fit && k < m_fit->residuals.size();
-        const QStringList cells{iv.initialRest ? tr("%1 (rest)").arg(k) : QString::number(k),
-                                QLocale().toString(iv.tBegin, 'f', 3),
-                                QLocale().toString(iv.tEnd, 'f', 3),
-                                QLocale().toString(iv.duration(), 'f', 2),
-                                QString::number(iv.count()),
-                                number(iv.mean.x(), 8),
-                                number(iv.mean.y(), 8),
-                                number(iv.mean.z(), 8),
-                                fitted ? number(m_fit->residuals[k], 3) : QString()};
-        for (int c = 0; c < cells.size(); ++c) {
-            auto *item = new QTableWidgetItem(cells[c]);
-            if (c > 0)
-                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            m_table->setItem(static_cast<int>(k), c, item);
-        }
-    }
+    m_intervalModel->setIntervals(m_intervals,
+                                  m_outcome ? m_outcome->fit.residuals : std::vector<double>{});
     m_table->resizeColumnsToContents();
     if (m_selected >= 0)
         m_table->selectRow(m_selected);
-    m_updatingTable = false;
 }
 
 void StaticPage::updateDiagnosis()
@@ -521,10 +497,11 @@ void StaticPage::updateDiagnosis()
 void StaticPage::updateParameterTable()
 {
     m_params->setRowCount(0);
-    if (!m_fit)
+    if (!m_outcome)
         return;
-    const Mat3 T = m_fit->sensor.T();
-    const Vec3 b = m_fit->sensor.b();
+    const GravityNormFit &fit = m_outcome->fit;
+    const Mat3 T = fit.sensor.T();
+    const Vec3 b = fit.sensor.b();
     struct Row
     {
         QString name;
@@ -534,10 +511,10 @@ void StaticPage::updateParameterTable()
     for (int r = 0; r < 3; ++r)
         for (int c = r; c < 3; ++c) // upper triangular gauge: the rest is zero by definition
             rows.push_back({QStringLiteral("T%1%2").arg(r + 1).arg(c + 1), T(r, c),
-                            m_fit->sigma(r, theta_cols::T + c)});
+                            fit.sigma(r, theta_cols::T + c)});
     for (int r = 0; r < 3; ++r)
         rows.push_back({QStringLiteral("b%1 (m/s²)").arg(QLatin1Char(static_cast<char>('x' + r))),
-                        b(r), m_fit->sigma(r, theta_cols::b)});
+                        b(r), fit.sigma(r, theta_cols::b)});
     m_params->setRowCount(static_cast<int>(rows.size()));
     for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
         const Row &row = rows[static_cast<std::size_t>(i)];
@@ -562,7 +539,12 @@ void StaticPage::updateEnabled()
     m_removeButton->setEnabled(m_selected >= 0);
     m_allanButton->setEnabled(m_selected >= 0);
     m_fitButton->setEnabled(!m_intervals.empty());
-    m_exportButton->setEnabled(m_fit.has_value());
+    m_exportButton->setEnabled(m_outcome.has_value());
+}
+
+QString StaticPage::notValid() const
+{
+    return m_outcome ? QString::fromStdString(m_outcome->notValid) : QString();
 }
 
 bool StaticPage::fit()
@@ -574,35 +556,31 @@ bool StaticPage::fit()
     request.sensorId = QFileInfo(m_fileName).completeBaseName();
     GravityNormOutcome out =
         runGravityNormFit(m_intervals, medianTimeStep(m_samples.t, 0, m_samples.size()), request);
-    m_notValid = QString::fromStdString(out.notValid);
+    m_outcome.reset();
+    if (out.refusal.empty())
+        m_outcome = std::move(out);
     m_forceBox->setChecked(false);
-    m_forceBox->setVisible(!m_notValid.isEmpty());
-    if (!out.refusal.empty()) {
-        m_fit.reset();
-        m_coefficients.reset();
-        updateParameterTable();
-        updateIntervalTable();
-        updateEnabled();
+    m_forceBox->setVisible(!notValid().isEmpty());
+    updateParameterTable();
+    updateIntervalTable();
+    updateEnabled();
+    if (!m_outcome) {
         m_fitLabel->setText(tr("Not determined."));
         setMessage(tr("The fit was refused: %1").arg(QString::fromStdString(out.refusal)), true);
         return false;
     }
-    m_fit = std::move(out.fit);
-    m_coefficients = std::move(out.coefficients);
-    updateParameterTable();
-    updateIntervalTable();
-    updateEnabled();
+    const GravityNormFit &f = m_outcome->fit;
     m_fitLabel->setText(tr("%1 model: residual RMS %2 m/s² over %3 poses (uncalibrated spread %4 "
                            "m/s²), condition %5, %6 iterations.")
-                            .arg(QString::fromStdString(toString(m_fit->model)))
-                            .arg(number(m_fit->rms, 4))
-                            .arg(m_fit->residuals.size())
-                            .arg(number(m_fit->rawNormSpread, 4), number(m_fit->condition, 3))
-                            .arg(m_fit->iterations));
-    if (!m_notValid.isEmpty()) {
+                            .arg(QString::fromStdString(toString(f.model)))
+                            .arg(number(f.rms, 4))
+                            .arg(f.residuals.size())
+                            .arg(number(f.rawNormSpread, 4), number(f.condition, 3))
+                            .arg(f.iterations));
+    if (!notValid().isEmpty()) {
         setMessage(tr("Not a valid calibration: %1. Export is refused; redo those poses, or tick "
                       "“Export anyway” to write it marked as not valid.")
-                       .arg(m_notValid),
+                       .arg(notValid()),
                    true);
         return false;
     }
@@ -612,23 +590,24 @@ bool StaticPage::fit()
 
 bool StaticPage::exportCoefficients(const QString &fileName)
 {
-    if (!m_fit || !m_coefficients) {
+    if (!m_outcome || !m_outcome->coefficients) {
         setMessage(tr("There is no fit to export: fit first."), true);
         return false;
     }
-    if (!m_notValid.isEmpty() && !m_forceBox->isChecked()) {
+    if (!notValid().isEmpty() && !m_forceBox->isChecked()) {
         setMessage(tr("Refused: not a valid calibration: %1. Nothing was written to %2.")
-                       .arg(m_notValid, QFileInfo(fileName).fileName()),
+                       .arg(notValid(), QFileInfo(fileName).fileName()),
                    true);
         return false;
     }
     // The file runGravityNormFit() made, marked when forced: `static-fit -o` writes the same.
+    const CoefficientsFile &file = *m_outcome->coefficients;
     QString error;
-    if (!writeCoefficientsFile(fileName, *m_coefficients, error)) {
+    if (!writeCoefficientsFile(fileName, file, error)) {
         setMessage(tr("Cannot write the coefficients: %1").arg(error), true);
         return false;
     }
-    if (!m_coefficients->forced.isEmpty()) {
+    if (!file.forced.isEmpty()) {
         setMessage(tr("Written to %1, marked NOT A VALID CALIBRATION.")
                        .arg(QFileInfo(fileName).fileName()),
                    true);

@@ -9,8 +9,9 @@
 /// Every action has a programmatic twin for tests; failures return false with message().
 
 #include "core/calib/gravity_norm.h"
-#include "core/formats/coefficients_json.h"
+#include "core/calib/interval_edit.h"
 #include "core/signal/allan.h"
+#include "core/usecase/gravity_norm_fit.h"
 
 #include <QString>
 #include <QWidget>
@@ -24,10 +25,13 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
+class QTableView;
 class QTableWidget;
 class QTabWidget;
 
 namespace accelcal::ui {
+
+class StaticIntervalModel;
 
 class StaticPage : public QWidget
 {
@@ -58,7 +62,8 @@ public:
     const std::vector<StaticInterval> &intervals() const { return m_intervals; }
     std::vector<Vec3> poseMeans() const;
     const PoseDiagnosis &diagnosis() const { return m_diagnosis; }
-    const std::optional<GravityNormFit> &fitResult() const { return m_fit; }
+    /// The fit shown, or nullptr (nothing fitted, or the intervals changed since).
+    const GravityNormFit *fitResult() const { return m_outcome ? &m_outcome->fit : nullptr; }
     const std::optional<AllanResult> &allan() const { return m_allan; }
     /// The settings in the form.
     StaticDetectionSettings detectionSettings() const;
@@ -79,8 +84,8 @@ public:
     /// marked NOT A VALID CALIBRATION on the file's first line.
     QCheckBox *forceBox() const { return m_forceBox; }
     /// Why the current fit is not a valid calibration (gravityNormInconsistencies); empty if it is.
-    const QString &notValid() const { return m_notValid; }
-    QTableWidget *intervalTable() const { return m_table; }
+    QString notValid() const;
+    QTableView *intervalTable() const { return m_table; }
     QTableWidget *parameterTable() const { return m_params; }
     QLabel *diagnosisLabel() const { return m_diagnosisLabel; }
     QLabel *fitLabel() const { return m_fitLabel; }
@@ -95,8 +100,8 @@ private:
     void setMessage(const QString &text, bool error);
     void open();
     void save();
-    bool spanToIndices(double tBegin, double tEnd, std::size_t &begin, std::size_t &end,
-                       int ignore);
+    /// True if the edit was made; else says why (as the page's message).
+    bool editMade(const SpanCheck &check, double tBegin, double tEnd);
     void intervalsChanged();
     void updateIntervalTable();
     void updateDiagnosis();
@@ -111,11 +116,12 @@ private:
                    *m_end = nullptr;
     QComboBox *m_model = nullptr, *m_loss = nullptr;
     QCheckBox *m_forceBox = nullptr;
-    QString m_notValid;
     QPushButton *m_detectButton = nullptr, *m_applyEdges = nullptr, *m_addButton = nullptr,
                 *m_removeButton = nullptr, *m_fitButton = nullptr, *m_exportButton = nullptr,
                 *m_allanButton = nullptr;
-    QTableWidget *m_table = nullptr, *m_params = nullptr;
+    QTableView *m_table = nullptr;
+    StaticIntervalModel *m_intervalModel = nullptr;
+    QTableWidget *m_params = nullptr; ///< read-only: the parameters ± 1σ
     QTabWidget *m_tabs = nullptr;
     QChartView *m_recordingView = nullptr, *m_allanView = nullptr;
 
@@ -125,10 +131,10 @@ private:
     std::vector<StaticInterval> m_intervals;
     int m_selected = -1;
     PoseDiagnosis m_diagnosis;
-    std::optional<GravityNormFit> m_fit;
-    std::optional<CoefficientsFile> m_coefficients; ///< what Export writes (runGravityNormFit())
+    /// The last fit of the current intervals that fitted something (runGravityNormFit(): the
+    /// fit, why it is not valid, and the file Export writes).
+    std::optional<GravityNormOutcome> m_outcome;
     std::optional<AllanResult> m_allan;
-    bool m_updatingTable = false;
 };
 
 } // namespace accelcal::ui
