@@ -8,6 +8,7 @@
 #include "core/formats/noise_json.h"
 #include "core/formats/table_data.h"
 #include "core/usecase/mlp_training.h"
+#include "core/usecase/verification_csv.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -131,6 +132,10 @@ int run(const QStringList &args)
                    QStringLiteral("Noise model from accelcal noise --json (raw units) for the "
                                   "noise floor; default: measured on the session's rests."),
                    QStringLiteral("NOISE.json")},
+                  {QStringLiteral("csv"),
+                   QStringLiteral("Also write the table as CSV (the GUI's Export table; "
+                                  "docs/formats.md)."),
+                   QStringLiteral("FILE.csv")},
                   {QStringLiteral("json"), QStringLiteral("Print one JSON object on stdout.")}});
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
@@ -193,6 +198,11 @@ int run(const QStringList &args)
                                                      : p.value(QStringLiteral("nn")),
                          QString::fromStdString(c.id)),
                 cli::BadInput);
+    }
+    if (p.isSet(QStringLiteral("csv"))) {
+        QString error;
+        if (!writeVerificationCsv(p.value(QStringLiteral("csv")), rows, error))
+            return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject comparisons;

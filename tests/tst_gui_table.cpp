@@ -211,10 +211,13 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     const std::string guiNn = test::textWithoutCreationTime(nnFile.toStdString());
     EXPECT_NE(guiNn.find("\"splits\""), std::string::npos);
     EXPECT_EQ(guiNn, test::textWithoutCreationTime(cliNn));
+    const std::string cliCsv = dir.toStdString() + "/cli_table.csv";
     const test::CliResult v =
         test::runCli({"verify", session().toStdString(), "--coefficients", slide().toStdString(),
-                      "--nn", nnFile.toStdString(), "--json"});
+                      "--nn", nnFile.toStdString(), "--csv", cliCsv, "--json"});
     ASSERT_EQ(v.exitCode, 0) << v.err;
+    // The page's table is the file `verify --csv` writes, byte for byte (one writer).
+    EXPECT_EQ(test::readText(csvFile.toStdString()), test::readText(cliCsv));
     const QJsonObject cmp = parseObject(v.out)[QStringLiteral("comparisons")].toObject();
     QFile csv(csvFile);
     ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
@@ -225,6 +228,7 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     for (int row = 0; row < 3; ++row) {
         const QStringList cells = lines[row + 1].split(QLatin1Char(','));
         ASSERT_EQ(cells.size(), 24) << lines[row + 1].toStdString();
+        EXPECT_EQ(cells[0], QLatin1String(keys[row])); // the id, not the page's translated name
         const QJsonArray mse =
             cmp[QLatin1String(keys[row])].toObject()[QStringLiteral("mse")].toArray();
         for (int k = 0; k < 3; ++k)

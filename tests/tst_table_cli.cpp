@@ -315,6 +315,37 @@ TEST(TableCli, VerifyReportsTheNoiseFloorOfAnMpu6050ClassSensor)
                      .toObject()
                      .contains(QStringLiteral("noise_floor")));
     EXPECT_EQ(none.out.find("null"), std::string::npos) << none.out;
+    // The CSV of a run without a noise estimate: the id, the metrics, and six empty floor cells.
+    ASSERT_EQ(runCli({"verify", d + "/none.json", "--coefficients", d + "/truth.json", "--csv",
+                      d + "/none.csv"})
+                  .exitCode,
+              0);
+    const std::string csv = test::readText(d + "/none.csv");
+    const std::size_t line2 = csv.find('\n') + 1;
+    EXPECT_EQ(csv.compare(line2, 19, "slide_vs_reference,"), 0) << csv;
+    EXPECT_EQ(csv.substr(csv.size() - 10), ",,,,,,,,,\n") << csv; // 9 floor columns, all empty
+}
+
+TEST(TableCli, VerifyCsvToAPlaceThatCannotBeWrittenIsAClearFailureAndKeepsTheOldFile)
+{
+    const std::string d = copyCampaign();
+    // A directory where the file belongs, and a folder that does not exist.
+    std::filesystem::create_directory(d + "/table.csv");
+    test::CliResult r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json",
+                                "--csv", d + "/table.csv"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("accelcal verify: " + d + "/table.csv"), std::string::npos) << r.err;
+    r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--csv",
+                d + "/missing/table.csv"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find(d + "/missing/table.csv"), std::string::npos) << r.err;
+    // An old file stays whole when the new one cannot be written (here: the comparison is
+    // refused before anything is written).
+    test::writeText(d + "/old.csv", "old\n");
+    const std::string bad = test::writeOverflowingCoefficients(d + "/overflow.json");
+    r = runCli({"verify", d + "/session.json", "--coefficients", bad, "--csv", d + "/old.csv"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(test::readText(d + "/old.csv"), "old\n");
 }
 
 TEST(TableCli, VerifyRefusesCoefficientsWhoseComparisonIsNotFinite)

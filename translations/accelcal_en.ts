@@ -2737,10 +2737,6 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Table written to %1.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2834,6 +2830,10 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 ± %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write the table: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2741,10 +2741,6 @@ rejected %1: %2</source>
         <translation>چیزی برای صدور وجود ندارد: نشستی با اجرای راستی‌آزمایی و یک کالیبراسیون یا شبکه بارگذاری کنید.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>نوشتن %1 ممکن نیست: %2</translation>
-    </message>
-    <message>
         <source>Table written to %1.</source>
         <translation>جدول در %1 نوشته شد.</translation>
     </message>
@@ -2839,6 +2835,10 @@ rejected %1: %2</source>
     <message>
         <source>%1 ± %2</source>
         <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <source>Cannot write the table: %1</source>
+        <translation>جدول نوشته نمی‌شود: %1</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 #include "core/formats/mlp_json.h"
 #include "core/formats/table_data.h"
 #include "core/usecase/mlp_training.h"
+#include "core/usecase/verification_csv.h"
 #include "ui/charts/charts.h"
 #include "ui/train_runner.h"
 
@@ -21,7 +22,6 @@
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTabWidget>
@@ -47,11 +47,6 @@ QChartView *newChartView()
 QString formatNumber(double v, char format, int precision)
 {
     return std::isfinite(v) ? QLocale().toString(v, format, precision) : QStringLiteral("–");
-}
-
-QString csvNumber(double v)
-{
-    return std::isfinite(v) ? QString::number(v, 'g', 10) : QString();
 }
 
 } // namespace
@@ -474,7 +469,7 @@ void TablePage::updateComparisons()
             const QString name = c.id == "slide_vs_reference" ? tr("Slide calibration vs table")
                                  : c.id == "mlp_vs_reference" ? tr("MLP vs table")
                                                               : tr("Slide calibration vs MLP");
-            m_rows.push_back({name, c.metrics, c.floor});
+            m_rows.push_back({c, name});
         }
     }
     updateTableWidget();
@@ -633,30 +628,10 @@ bool TablePage::exportTable(const QString &fileName)
                    true);
         return false;
     }
-    QString text = QStringLiteral("comparison,samples,mse_x,mse_y,mse_z,rms_x,rms_y,rms_z,"
-                                  "max_x,max_y,max_z,r_x,r_y,r_z,r_overall,floor_x,floor_y,"
-                                  "floor_z,mse_minus_floor_x,mse_minus_floor_y,mse_minus_floor_z,"
-                                  "mse_minus_floor_sigma_x,mse_minus_floor_sigma_y,"
-                                  "mse_minus_floor_sigma_z\n");
-    for (const ComparisonRow &row : m_rows) {
-        const ComparisonMetrics &m = row.metrics;
-        QStringList cells{QLatin1Char('"') + row.name + QLatin1Char('"'),
-                          QString::number(m.samples)};
-        for (const Eigen::Vector3d *v : {&m.mse, &m.rms, &m.maxError, &m.r})
-            for (int k = 0; k < 3; ++k)
-                cells << csvNumber((*v)(k));
-        cells << csvNumber(m.rOverall);
-        for (int part = 0; part < 3; ++part) // empty cells without a noise floor
-            for (int k = 0; k < 3; ++k)
-                cells << (row.floor ? csvNumber((part == 0   ? row.floor->floor
-                                                 : part == 1 ? row.floor->excess
-                                                             : row.floor->excessSigma)(k))
-                                    : QString());
-        text += cells.join(QLatin1Char(',')) + QLatin1Char('\n');
-    }
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly) || file.write(text.toUtf8()) < 0 || !file.commit()) {
-        setMessage(tr("Cannot write %1: %2").arg(fileName, file.errorString()), true);
+    // The file `verify --csv` writes: the rows by id, whatever the page's language.
+    QString error;
+    if (!writeVerificationCsv(fileName, {m_rows.begin(), m_rows.end()}, error)) {
+        setMessage(tr("Cannot write the table: %1").arg(error), true);
         return false;
     }
     setMessage(tr("Table written to %1.").arg(QFileInfo(fileName).fileName()), false);

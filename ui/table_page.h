@@ -35,12 +35,11 @@ namespace accelcal::ui {
 
 class TrainRunner;
 
-/// One row of the comparison table: `a` against `b` on the verification run.
-struct ComparisonRow
+/// One row of the comparison table: the core's row (its id, metrics and noise floor, absent
+/// when the session has no rests to measure) and its name as the page shows it.
+struct ComparisonRow : TableComparison
 {
     QString name;
-    ComparisonMetrics metrics;
-    std::optional<NoiseFloor> floor; ///< absent when the session has no rests to measure
 };
 
 class TablePage : public QWidget
@@ -62,6 +61,7 @@ public:
     void cancelTraining();
     bool isTraining() const;
     bool exportNetwork(const QString &fileName);
+    /// Writes the comparison table as `accelcal verify --csv` does (verificationCsv()).
     bool exportTable(const QString &fileName);
 
     QString message() const;
