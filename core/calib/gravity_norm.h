@@ -16,6 +16,7 @@
 /// Coefficients are returned in raw units (T = R/s, b_raw = b − R·c/s) in a SensorModel.
 
 #include "core/calib/noise_model.h"
+#include "core/calib/robust_lm.h"
 #include "core/calib/static_intervals.h"
 #include "core/model/constants.h"
 
@@ -38,8 +39,6 @@ int parameterCount(NormModel m);
 
 /// Why norm constraints cannot determine the quadratic model.
 extern const char *const kQuadraticNormRefusal;
-
-enum class RobustLoss { None, Huber, Cauchy };
 
 struct GravityNormSettings
 {

@@ -1,0 +1,297 @@
+// gravity_norm_selection.cpp
+// What the gravity-norm fit is judged by, apart from the fit itself (core/calib/gravity_norm.h):
+// leave-one-out cross-validation and the advice when the poses cannot support it, the model
+// choice (cv, AIC, BIC), the most outlying pose, and the checks that refuse a fit as a
+// calibration (gravityNormInconsistencies). Each calls fitGravityNorm() and nothing private.
+
+#include "core/calib/gravity_norm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace accelcal {
+
+namespace {
+
+double leaveOneOutRms(const std::vector<Vec3> &poses, const GravityNormSettings &s, bool &ok)
+{
+    double sum = 0.0;
+    ok = true;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        std::vector<Vec3> rest;
+        GravityNormSettings si = s;
+        si.poseSigma.clear();
+        rest.reserve(poses.size() - 1);
+        for (std::size_t j = 0; j < poses.size(); ++j)
+            if (j != i) {
+                rest.push_back(poses[j]);
+                if (!s.poseSigma.empty())
+                    si.poseSigma.push_back(s.poseSigma[j]);
+            }
+        const GravityNormFit f = fitGravityNorm(rest, si);
+        if (!f.ok()) {
+            ok = false;
+            return 0.0;
+        }
+        const double r = calibratedNorm(f.sensor, poses[i]) - s.gravity;
+        sum += r * r;
+    }
+    return std::sqrt(sum / static_cast<double>(poses.size()));
+}
+
+const char *axisLetter(const Vec3 &a)
+{
+    Eigen::Index k = 0;
+    a.cwiseAbs().maxCoeff(&k);
+    return k == 0 ? "X" : (k == 1 ? "Y" : "Z");
+}
+
+double criterionValue(const ModelSelectionRow &row, SelectionCriterion c)
+{
+    return c == SelectionCriterion::Aic ? row.aic
+                                        : (c == SelectionCriterion::Bic ? row.bic : row.cvRms);
+}
+
+} // namespace
+
+CrossValidationAdvice crossValidationAdvice(const std::vector<Vec3> &poseMeans, NormModel model,
+                                            bool looFailed)
+{
+    CrossValidationAdvice a;
+    a.model = model;
+    a.parameters = parameterCount(model);
+    a.poses = static_cast<int>(poseMeans.size());
+    a.required = a.parameters + 2;
+    const PoseDiagnosis all = diagnosePoses(poseMeans, a.parameters);
+    a.distinctOrientations = all.distinctOrientations;
+    bool looShort = looFailed || !all.sufficient;
+    for (std::size_t i = 0; i < poseMeans.size() && !looShort; ++i) {
+        std::vector<Vec3> rest = poseMeans;
+        rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+        looShort = !diagnosePoses(rest, a.parameters).sufficient;
+    }
+    if (!looShort)
+        return a;
+    a.needed = true;
+    const bool planar = all.planarity < 0.01;
+    a.morePoses = std::max(1, a.required - a.distinctOrientations);
+    if (planar)
+        a.morePoses = std::max(a.morePoses, 2);
+    std::ostringstream m;
+    m << "The " << toString(model) << " model (" << a.parameters << " unknowns) ";
+    if (all.sufficient)
+        m << "fits these " << a.poses << " poses in " << a.distinctOrientations
+          << " distinct orientations but cannot be cross-validated: each leave-one-out fit keeps "
+          << a.poses - 1 << " poses and needs " << a.parameters + 1
+          << " distinct orientations, so the poses need " << a.required << ". ";
+    else
+        m << "needs " << a.parameters + 1 << " distinct orientations to be fitted and "
+          << a.required << " to be cross-validated; these " << a.poses << " poses have "
+          << a.distinctOrientations << ". ";
+    if (planar)
+        m << "All poses lie near one plane (rotations about sensor axis "
+          << axisLetter(all.weakAxis) << "): add " << a.morePoses
+          << " more poses with the sensor's " << axisLetter(all.weakAxis)
+          << " axis pointing up or down, or tilted 30 deg or more out of that plane";
+    else
+        m << "Add " << a.morePoses
+          << (a.morePoses == 1 ? " more pose with a new orientation"
+                               : " more poses with new orientations")
+          << " (other faces up: +X, -X, +Y, -Y, +Z, -Z, or tilts of about 45 deg between them), "
+             "each held still for a few seconds";
+    m << "; until then the model selection cannot compare the " << toString(model)
+      << " model with the simpler ones and uses the best one it can cross-validate.";
+    a.message = m.str();
+    return a;
+}
+
+ModelSelection selectNormModel(const std::vector<Vec3> &poseMeans, const GravityNormSettings &base,
+                               SelectionCriterion criterion)
+{
+    ModelSelection sel;
+    sel.criterion = criterion;
+    double best = std::numeric_limits<double>::infinity();
+    for (NormModel m :
+         {NormModel::Bias, NormModel::ScaleBias, NormModel::Linear, NormModel::Quadratic}) {
+        ModelSelectionRow row;
+        row.model = m;
+        row.parameters = parameterCount(m);
+        GravityNormSettings s = base;
+        s.model = m;
+        const GravityNormFit f = fitGravityNorm(poseMeans, s);
+        row.determined = f.ok();
+        if (!row.determined) {
+            row.note =
+                m == NormModel::Quadratic ? "refused: not determined by norms" : "not determined";
+            sel.rows.push_back(row);
+            continue;
+        }
+        const double n = static_cast<double>(poseMeans.size());
+        const double rss = std::max(f.rms * f.rms * n, 1e-300);
+        row.rms = f.rms;
+        row.aic = n * std::log(rss / n) + 2.0 * row.parameters;
+        row.bic = n * std::log(rss / n) + row.parameters * std::log(n);
+        bool cvOk = false;
+        row.cvRms = leaveOneOutRms(poseMeans, s, cvOk);
+        if (!cvOk) {
+            row.cvRms = std::numeric_limits<double>::quiet_NaN();
+            row.note = "a leave-one-out fit was not determined";
+        }
+        const double v = criterionValue(row, criterion);
+        if (std::isfinite(v) && v < best) {
+            best = v;
+            sel.chosen = m;
+            sel.anyDetermined = true;
+        }
+        sel.rows.push_back(row);
+    }
+    for (const ModelSelectionRow &row : sel.rows)
+        if (row.model == NormModel::Linear && !(row.determined && std::isfinite(row.cvRms)))
+            sel.advice = crossValidationAdvice(poseMeans, NormModel::Linear, row.determined);
+    return sel;
+}
+
+std::string formatSelectionTable(const ModelSelection &selection)
+{
+    const char *crit = selection.criterion == SelectionCriterion::Aic
+                           ? "AIC"
+                           : (selection.criterion == SelectionCriterion::Bic ? "BIC" : "CV");
+    std::ostringstream out;
+    char line[200];
+    std::snprintf(line, sizeof line, "%-11s %3s %13s %10s %10s %13s  %s\n", "model", "k",
+                  "rms [m/s^2]", "AIC", "BIC", "LOO-CV [m/s^2]", "");
+    out << line;
+    for (const ModelSelectionRow &r : selection.rows) {
+        const bool chosen = selection.anyDetermined && r.model == selection.chosen;
+        if (r.determined)
+            std::snprintf(line, sizeof line, "%-11s %3d %13.6g %10.2f %10.2f %13.6g  %s\n",
+                          toString(r.model).c_str(), r.parameters, r.rms, r.aic, r.bic, r.cvRms,
+                          chosen ? "<- chosen" : r.note.c_str());
+        else
+            std::snprintf(line, sizeof line, "%-11s %3d %13s %10s %10s %13s  %s\n",
+                          toString(r.model).c_str(), r.parameters, "-", "-", "-", "-",
+                          r.note.c_str());
+        out << line;
+    }
+    out << "criterion: " << crit << " (smallest wins)\n";
+    return out.str();
+}
+
+PoseOutlier outlyingPose(const std::vector<Vec3> &poseMeans, const GravityNormSettings &settings,
+                         const GravityNormFit &fit, const GravityNormLimits &limits)
+{
+    PoseOutlier worst;
+    const std::size_t n = poseMeans.size();
+    // The fit without a pose must keep enough poses beyond its parameters for its residuals to
+    // say how well the others agree.
+    const std::size_t k = static_cast<std::size_t>(parameterCount(settings.model));
+    if (fit.status == GravityNormFit::Status::NotDetermined || n < limits.minPosesForOutlierTest ||
+        n < k + 1 + limits.minSparePoses || fit.residuals.size() != n)
+        return worst;
+    // σ of one pose's residual from the others' RMS, with their degrees of freedom.
+    const double dofScale = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n - 1 - k));
+    const double floor = limits.outlierFloorG * settings.gravity;
+    double worstRatio = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i < fit.weights.size() && fit.weights[i] < 0.5)
+            continue; // the robust loss already set it aside
+        std::vector<Vec3> others;
+        GravityNormSettings s = settings;
+        s.poseSigma.clear();
+        for (std::size_t j = 0; j < n; ++j)
+            if (j != i) {
+                others.push_back(poseMeans[j]);
+                if (j < settings.poseSigma.size())
+                    s.poseSigma.push_back(settings.poseSigma[j]);
+            }
+        if (s.poseSigma.size() != others.size())
+            s.poseSigma.clear();
+        const GravityNormFit loo = fitGravityNorm(others, s);
+        if (!loo.ok())
+            continue;
+        const double error = calibratedNorm(loo.sensor, poseMeans[i]) - settings.gravity;
+        const double sigma = loo.rms * dofScale;
+        const double ratio = std::abs(error) / std::max(sigma, 1e-300);
+        if (std::abs(error) > floor && ratio > limits.outlierRatio && ratio > worstRatio) {
+            worstRatio = ratio;
+            worst = {true, i, error, sigma};
+        }
+    }
+    return worst;
+}
+
+std::vector<std::string> gravityNormInconsistencies(const GravityNormFit &fit, double gravity,
+                                                    double nominalScale, const std::string &units,
+                                                    const GravityNormLimits &limits,
+                                                    const std::vector<Vec3> *poseMeans,
+                                                    const GravityNormSettings *settings)
+{
+    std::vector<std::string> why;
+    char buf[400];
+    if (fit.status == GravityNormFit::Status::NotConverged)
+        why.push_back(fit.message.empty() ? "the gravity-norm fit did not converge" : fit.message);
+    const bool given = nominalScale > 0.0;
+    const double nominal = given ? nominalScale : fit.normalisation.scale;
+    const Mat3 T = fit.sensor.T();
+    const char *const axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const double ratio = T(k, k) * nominal / gravity;
+        if (std::isfinite(ratio) && std::abs(ratio - 1.0) <= limits.maxScaleDeviation)
+            continue;
+        std::snprintf(buf, sizeof buf,
+                      "the sensitivity of %s (T_%s%s x nominal / g = %.3g) is %.0f %% from the "
+                      "%s %.6g %s per g (limit %.0f %%)",
+                      axes[k], axes[k], axes[k], ratio, 100.0 * std::abs(ratio - 1.0),
+                      given ? "nominal" : "poses' own scale, about", nominal, units.c_str(),
+                      100.0 * limits.maxScaleDeviation);
+        why.emplace_back(buf);
+    }
+    double sw = 0.0, swr2 = 0.0;
+    for (std::size_t i = 0; i < fit.residuals.size(); ++i) {
+        const double w = i < fit.weights.size() ? fit.weights[i] : 1.0;
+        sw += w;
+        swr2 += w * fit.residuals[i] * fit.residuals[i];
+    }
+    const double rms = sw > 0.0 ? std::sqrt(swr2 / sw) : 0.0;
+    if (poseMeans && settings) {
+        const PoseOutlier odd = outlyingPose(*poseMeans, *settings, fit, limits);
+        if (odd.found) {
+            std::snprintf(
+                buf, sizeof buf,
+                "pose %zu disagrees with the others: fitted without it, the others "
+                "agree to %.2g m/s^2 (1 sigma) but predict its norm %+.3g m/s^2 off "
+                "(%.0f times that, limit %.0f times and %.1f %% of g); redo that pose, held "
+                "still, and check that the sensor was not touched during it",
+                odd.pose, odd.othersSigma, odd.predictionError,
+                std::abs(odd.predictionError) / std::max(odd.othersSigma, 1e-300),
+                limits.outlierRatio, 100.0 * limits.outlierFloorG);
+            why.emplace_back(buf);
+        }
+    }
+    if (!(rms <= limits.maxRmsG * gravity)) {
+        std::vector<std::size_t> order(fit.residuals.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return std::abs(fit.residuals[a]) > std::abs(fit.residuals[b]);
+        });
+        std::string worst;
+        for (std::size_t j = 0; j < std::min<std::size_t>(3, order.size()); ++j) {
+            std::snprintf(buf, sizeof buf, "%spose %zu (%+.3g m/s^2)", j ? ", " : "", order[j],
+                          fit.residuals[order[j]]);
+            worst += buf;
+        }
+        std::snprintf(buf, sizeof buf,
+                      "the gravity-norm residual RMS %.3g m/s^2 is %.1f %% of g (limit %.0f %%): "
+                      "the poses do not agree on one calibration; largest residuals: %s; redo "
+                      "those poses, held still, and check the recording",
+                      rms, 100.0 * rms / gravity, 100.0 * limits.maxRmsG, worst.c_str());
+        why.emplace_back(buf);
+    }
+    return why;
+}
+
+} // namespace accelcal
