@@ -2,14 +2,17 @@
 // translations/accelcal_fa.ts is one the code looks strings up under (a QObject's
 // metaObject()->className(), which carries its namespace, or a Q_DECLARE_TR_FUNCTIONS name),
 // and a widget built after installLanguage("fa") shows the .qm's text, not the English source.
+#include "core/acquire/sim_source.h"
 #include "support/gui_support.h"
 #include "ui/certificate_runner.h"
 #include "ui/connection_panel.h"
 #include "ui/i18n/language.h"
 #include "ui/live_chart.h"
 #include "ui/main_window.h"
+#include "ui/static_interval_model.h"
 #include "ui/static_page.h"
 #include "ui/table_page.h"
+#include "ui/verification_view.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/fit_page.h"
@@ -63,9 +66,11 @@ TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
 {
     guitest::guiApp();
     std::set<QString> used{
-        QStringLiteral("Certificate"), QStringLiteral("DatasheetText"),
-        QStringLiteral("ChartText"),   QStringLiteral("AnalysisChartText"),
-        QStringLiteral("accelcal"),    QStringLiteral("accelcal::ui::SessionStore")};
+        QStringLiteral("Certificate"), QStringLiteral("DatasheetText"), QStringLiteral("ChartText"),
+        QStringLiteral("AnalysisChartText"), QStringLiteral("accelcal"),
+        // Q_DECLARE_TR_FUNCTIONS classes and a worker private to its .cpp: no meta-object.
+        QStringLiteral("accelcal::acquire::SessionStore"),
+        QStringLiteral("accelcal::acquire::SerialWorker")};
     for (const QMetaObject *m :
          {&ui::MainWindow::staticMetaObject, &ui::ConnectionPanel::staticMetaObject,
           &ui::LiveChart::staticMetaObject, &ui::StaticPage::staticMetaObject,
@@ -73,7 +78,10 @@ TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
           &ui::ExportPage::staticMetaObject, &ui::FitPage::staticMetaObject,
           &ui::PlacementView::staticMetaObject, &ui::PlanPage::staticMetaObject,
           &ui::SessionPage::staticMetaObject, &ui::TrialPage::staticMetaObject,
-          &ui::CertificateRunner::staticMetaObject})
+          &ui::CertificateRunner::staticMetaObject, &ui::StaticIntervalModel::staticMetaObject,
+          &ui::VerificationView::staticMetaObject, &acquire::SimSource::staticMetaObject,
+          &acquire::SerialSource::staticMetaObject, &acquire::ReplaySource::staticMetaObject,
+          &QObject::staticMetaObject})
         used.insert(QString::fromLatin1(m->className()));
     const auto ts = readTs(kTs);
     ASSERT_GT(ts.size(), 10u);

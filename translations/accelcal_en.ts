@@ -2469,66 +2469,6 @@ rejected %1: %2</source>
 <context>
     <name>accelcal::ui::TablePage</name>
     <message>
-        <source>Training loss</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Regression</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Verification %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Comparison</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE y</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE z</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>RMS x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>RMS y</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>RMS z</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>R x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>R y</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>R z</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>R all</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Verification run against the table (paper Table 1): MSE in (m/s²)², RMS in m/s², correlation R per axis and pooled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Open a session with table experiments (simulate one with &quot;accelcal simulate --table&quot;).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2697,30 +2637,6 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Slide calibration vs table</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MLP vs table</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Slide calibration vs MLP</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>table reference</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>slide calibration</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MLP</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>There is no network to export: train one first.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2778,58 +2694,6 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>trained on the table verification page, not saved</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Noise floor x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Noise floor y</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Noise floor z</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE − floor x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE − floor y</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE − floor z</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MSE, noise floor and MSE − floor (± 1σ) in (m/s²)², RMS in m/s², on the verification run.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No noise floor: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>a noise model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 table tilt holds (%2 samples)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 static trials (%2 samples)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Noise floor: the MSE the sensor&apos;s noise alone gives, raw σ %1, %2, %3 %4 per sample measured on %5, through the calibration&apos;s Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor (± 1σ) is the calibration error; it may be negative within the noise.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 ± %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -3141,6 +3005,145 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Trial %1: not rest → one slide → rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::VerificationView</name>
+    <message>
+        <source>Training loss</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Regression</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verification %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise floor x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise floor y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise floor z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE − floor x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE − floor y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE − floor z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MSE, noise floor and MSE − floor (± 1σ) in (m/s²)², RMS in m/s², on the verification run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verification run against the table (paper Table 1): MSE in (m/s²)², RMS in m/s², correlation R per axis and pooled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slide calibration vs table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MLP vs table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slide calibration vs MLP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>table reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MLP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ± %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No noise floor: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a noise model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 table tilt holds (%2 samples)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 static trials (%2 samples)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise floor: the MSE the sensor&apos;s noise alone gives, raw σ %1, %2, %3 %4 per sample measured on %5, through the calibration&apos;s Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor (± 1σ) is the calibration error; it may be negative within the noise.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -2473,66 +2473,6 @@ rejected %1: %2</source>
 <context>
     <name>accelcal::ui::TablePage</name>
     <message>
-        <source>Training loss</source>
-        <translation>زیان آموزش</translation>
-    </message>
-    <message>
-        <source>Regression</source>
-        <translation>رگرسیون</translation>
-    </message>
-    <message>
-        <source>Verification %1</source>
-        <translation>راستی‌آزمایی %1</translation>
-    </message>
-    <message>
-        <source>Comparison</source>
-        <translation>مقایسه</translation>
-    </message>
-    <message>
-        <source>MSE x</source>
-        <translation>MSE محور x</translation>
-    </message>
-    <message>
-        <source>MSE y</source>
-        <translation>MSE محور y</translation>
-    </message>
-    <message>
-        <source>MSE z</source>
-        <translation>MSE محور z</translation>
-    </message>
-    <message>
-        <source>RMS x</source>
-        <translation>RMS محور x</translation>
-    </message>
-    <message>
-        <source>RMS y</source>
-        <translation>RMS محور y</translation>
-    </message>
-    <message>
-        <source>RMS z</source>
-        <translation>RMS محور z</translation>
-    </message>
-    <message>
-        <source>R x</source>
-        <translation>R محور x</translation>
-    </message>
-    <message>
-        <source>R y</source>
-        <translation>R محور y</translation>
-    </message>
-    <message>
-        <source>R z</source>
-        <translation>R محور z</translation>
-    </message>
-    <message>
-        <source>R all</source>
-        <translation>R کل</translation>
-    </message>
-    <message>
-        <source>Verification run against the table (paper Table 1): MSE in (m/s²)², RMS in m/s², correlation R per axis and pooled.</source>
-        <translation>اجرای راستی‌آزمایی در برابر میز (جدول 1 مقاله): MSE بر حسب (m/s²)²، RMS بر حسب m/s²، همبستگی R برای هر محور و به‌صورت تجمیعی.</translation>
-    </message>
-    <message>
         <source>Open a session with table experiments (simulate one with &quot;accelcal simulate --table&quot;).</source>
         <translation>یک نشست با آزمایش‌های میز باز کنید (با «accelcal simulate --table» یکی شبیه‌سازی کنید).</translation>
     </message>
@@ -2701,30 +2641,6 @@ rejected %1: %2</source>
         <translation>آموزش‌دیده: %1 پس از %2 دوره (بهترین %3)، %4 ثانیه.</translation>
     </message>
     <message>
-        <source>Slide calibration vs table</source>
-        <translation>کالیبراسیون لغزش در برابر میز</translation>
-    </message>
-    <message>
-        <source>MLP vs table</source>
-        <translation>MLP در برابر میز</translation>
-    </message>
-    <message>
-        <source>Slide calibration vs MLP</source>
-        <translation>کالیبراسیون لغزش در برابر MLP</translation>
-    </message>
-    <message>
-        <source>table reference</source>
-        <translation>مرجع میز</translation>
-    </message>
-    <message>
-        <source>slide calibration</source>
-        <translation>کالیبراسیون لغزش</translation>
-    </message>
-    <message>
-        <source>MLP</source>
-        <translation>MLP</translation>
-    </message>
-    <message>
         <source>There is no network to export: train one first.</source>
         <translation>شبکه‌ای برای صدور وجود ندارد: ابتدا یکی آموزش دهید.</translation>
     </message>
@@ -2783,58 +2699,6 @@ rejected %1: %2</source>
     <message>
         <source>trained on the table verification page, not saved</source>
         <translation>آموزش‌دیده در صفحهٔ راستی‌آزمایی با میز، ذخیره‌نشده</translation>
-    </message>
-    <message>
-        <source>Noise floor x</source>
-        <translation>کف نوفه x</translation>
-    </message>
-    <message>
-        <source>Noise floor y</source>
-        <translation>کف نوفه y</translation>
-    </message>
-    <message>
-        <source>Noise floor z</source>
-        <translation>کف نوفه z</translation>
-    </message>
-    <message>
-        <source>MSE − floor x</source>
-        <translation>MSE − کف x</translation>
-    </message>
-    <message>
-        <source>MSE − floor y</source>
-        <translation>MSE − کف y</translation>
-    </message>
-    <message>
-        <source>MSE − floor z</source>
-        <translation>MSE − کف z</translation>
-    </message>
-    <message>
-        <source>MSE, noise floor and MSE − floor (± 1σ) in (m/s²)², RMS in m/s², on the verification run.</source>
-        <translation>MSE، کف نوفه و MSE − کف (± ۱σ) بر حسب (m/s²)²، RMS بر حسب m/s²، روی اجرای راستی‌آزمایی.</translation>
-    </message>
-    <message>
-        <source>No noise floor: %1</source>
-        <translation>کف نوفه در دست نیست: %1</translation>
-    </message>
-    <message>
-        <source>a noise model</source>
-        <translation>یک مدل نوفه</translation>
-    </message>
-    <message>
-        <source>%1 table tilt holds (%2 samples)</source>
-        <translation>%1 توقف میز در زاویهٔ ثابت (%2 نمونه)</translation>
-    </message>
-    <message>
-        <source>%1 static trials (%2 samples)</source>
-        <translation>%1 آزمون ایستا (%2 نمونه)</translation>
-    </message>
-    <message>
-        <source>Noise floor: the MSE the sensor&apos;s noise alone gives, raw σ %1, %2, %3 %4 per sample measured on %5, through the calibration&apos;s Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor (± 1σ) is the calibration error; it may be negative within the noise.</source>
-        <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، با σ خام %1، %2، %3 %4 در هر نمونه که روی %5 اندازه‌گیری شده و از راه ژاکوبین کالیبراسیون (≈ T·diag(σ²)·Tᵀ) منتقل شده است. MSE − کف (± ۱σ) خطای کالیبراسیون است؛ در حد نوفه ممکن است منفی شود.</translation>
-    </message>
-    <message>
-        <source>%1 ± %2</source>
-        <translation>%1 ± %2</translation>
     </message>
     <message>
         <source>Cannot write the table: %1</source>
@@ -3146,6 +3010,145 @@ rejected %1: %2</source>
     <message>
         <source>Trial %1: not rest → one slide → rest</source>
         <translation>آزمایش %1: نه سکون ← یک لغزش ← سکون</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::VerificationView</name>
+    <message>
+        <source>Training loss</source>
+        <translation>زیان آموزش</translation>
+    </message>
+    <message>
+        <source>Regression</source>
+        <translation>رگرسیون</translation>
+    </message>
+    <message>
+        <source>Verification %1</source>
+        <translation>راستی‌آزمایی %1</translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation>مقایسه</translation>
+    </message>
+    <message>
+        <source>MSE x</source>
+        <translation>MSE محور x</translation>
+    </message>
+    <message>
+        <source>MSE y</source>
+        <translation>MSE محور y</translation>
+    </message>
+    <message>
+        <source>MSE z</source>
+        <translation>MSE محور z</translation>
+    </message>
+    <message>
+        <source>Noise floor x</source>
+        <translation>کف نوفه x</translation>
+    </message>
+    <message>
+        <source>Noise floor y</source>
+        <translation>کف نوفه y</translation>
+    </message>
+    <message>
+        <source>Noise floor z</source>
+        <translation>کف نوفه z</translation>
+    </message>
+    <message>
+        <source>MSE − floor x</source>
+        <translation>MSE − کف x</translation>
+    </message>
+    <message>
+        <source>MSE − floor y</source>
+        <translation>MSE − کف y</translation>
+    </message>
+    <message>
+        <source>MSE − floor z</source>
+        <translation>MSE − کف z</translation>
+    </message>
+    <message>
+        <source>RMS x</source>
+        <translation>RMS محور x</translation>
+    </message>
+    <message>
+        <source>RMS y</source>
+        <translation>RMS محور y</translation>
+    </message>
+    <message>
+        <source>RMS z</source>
+        <translation>RMS محور z</translation>
+    </message>
+    <message>
+        <source>R x</source>
+        <translation>R محور x</translation>
+    </message>
+    <message>
+        <source>R y</source>
+        <translation>R محور y</translation>
+    </message>
+    <message>
+        <source>R z</source>
+        <translation>R محور z</translation>
+    </message>
+    <message>
+        <source>R all</source>
+        <translation>R کل</translation>
+    </message>
+    <message>
+        <source>MSE, noise floor and MSE − floor (± 1σ) in (m/s²)², RMS in m/s², on the verification run.</source>
+        <translation>MSE، کف نوفه و MSE − کف (± ۱σ) بر حسب (m/s²)²، RMS بر حسب m/s²، روی اجرای راستی‌آزمایی.</translation>
+    </message>
+    <message>
+        <source>Verification run against the table (paper Table 1): MSE in (m/s²)², RMS in m/s², correlation R per axis and pooled.</source>
+        <translation>اجرای راستی‌آزمایی در برابر میز (جدول 1 مقاله): MSE بر حسب (m/s²)²، RMS بر حسب m/s²، همبستگی R برای هر محور و به‌صورت تجمیعی.</translation>
+    </message>
+    <message>
+        <source>Slide calibration vs table</source>
+        <translation>کالیبراسیون لغزش در برابر میز</translation>
+    </message>
+    <message>
+        <source>MLP vs table</source>
+        <translation>MLP در برابر میز</translation>
+    </message>
+    <message>
+        <source>Slide calibration vs MLP</source>
+        <translation>کالیبراسیون لغزش در برابر MLP</translation>
+    </message>
+    <message>
+        <source>table reference</source>
+        <translation>مرجع میز</translation>
+    </message>
+    <message>
+        <source>slide calibration</source>
+        <translation>کالیبراسیون لغزشی</translation>
+    </message>
+    <message>
+        <source>MLP</source>
+        <translation>MLP</translation>
+    </message>
+    <message>
+        <source>%1 ± %2</source>
+        <translation>%1 ± %2</translation>
+    </message>
+    <message>
+        <source>No noise floor: %1</source>
+        <translation>کف نوفه در دست نیست: %1</translation>
+    </message>
+    <message>
+        <source>a noise model</source>
+        <translation>یک مدل نوفه</translation>
+    </message>
+    <message>
+        <source>%1 table tilt holds (%2 samples)</source>
+        <translation>%1 توقف میز در زاویهٔ ثابت (%2 نمونه)</translation>
+    </message>
+    <message>
+        <source>%1 static trials (%2 samples)</source>
+        <translation>%1 آزمون ایستا (%2 نمونه)</translation>
+    </message>
+    <message>
+        <source>Noise floor: the MSE the sensor&apos;s noise alone gives, raw σ %1, %2, %3 %4 per sample measured on %5, through the calibration&apos;s Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor (± 1σ) is the calibration error; it may be negative within the noise.</source>
+        <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، با σ خام %1، %2، %3 %4 در هر نمونه که روی %5 اندازه‌گیری شده و از راه ژاکوبین کالیبراسیون (≈ T·diag(σ²)·Tᵀ) منتقل شده است. MSE − کف (± ۱σ) خطای کالیبراسیون است؛ در حد نوفه ممکن است منفی شود.</translation>
     </message>
 </context>
 </TS>

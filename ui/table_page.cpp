@@ -8,7 +8,6 @@
 #include "ui/charts/charts.h"
 #include "ui/train_runner.h"
 
-#include <QChartView>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -16,16 +15,13 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -34,67 +30,12 @@
 
 namespace accelcal::ui {
 
-namespace {
-
-QChartView *newChartView()
-{
-    auto *v = new QChartView;
-    v->setRenderHint(QPainter::Antialiasing);
-    v->setMinimumSize(420, 300);
-    return v;
-}
-
-QString formatNumber(double v, char format, int precision)
-{
-    return std::isfinite(v) ? QLocale().toString(v, format, precision) : QStringLiteral("–");
-}
-
-} // namespace
-
 TablePage::TablePage(QWidget *parent) : QWidget(parent), m_runner(new TrainRunner(this))
 {
-    m_tabs = new QTabWidget;
-    m_lossView = newChartView();
-    m_scatterView = newChartView();
-    m_tabs->addTab(m_lossView, tr("Training loss"));
-    m_tabs->addTab(m_scatterView, tr("Regression"));
-    for (int axis = 0; axis < 3; ++axis) {
-        m_overlayViews[axis] = newChartView();
-        m_tabs->addTab(m_overlayViews[axis],
-                       tr("Verification %1").arg(QLatin1Char(static_cast<char>('x' + axis))));
-    }
-    m_metrics = new QTableWidget(0, 17);
-    m_metrics->setHorizontalHeaderLabels(
-        {tr("Comparison"), tr("MSE x"), tr("MSE y"), tr("MSE z"), tr("Noise floor x"),
-         tr("Noise floor y"), tr("Noise floor z"), tr("MSE − floor x"), tr("MSE − floor y"),
-         tr("MSE − floor z"), tr("RMS x"), tr("RMS y"), tr("RMS z"), tr("R x"), tr("R y"),
-         tr("R z"), tr("R all")});
-    m_metrics->setToolTip(tr("MSE, noise floor and MSE − floor (± 1σ) in (m/s²)², RMS in m/s², "
-                             "on the verification run."));
-    m_metrics->verticalHeader()->hide();
-    m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_metrics->setMinimumHeight(120);
-    auto *caption = new QLabel(tr("Verification run against the table (paper Table 1): MSE in "
-                                  "(m/s²)², RMS in m/s², correlation R per axis and pooled."));
-    caption->setWordWrap(true);
-    auto *bottom = new QWidget;
-    auto *bl = new QVBoxLayout(bottom);
-    bl->setContentsMargins(0, 0, 0, 0);
-    m_noiseLabel = new QLabel;
-    m_noiseLabel->setWordWrap(true);
-    m_noiseLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    bl->addWidget(caption);
-    bl->addWidget(m_noiseLabel);
-    bl->addWidget(m_metrics);
-
-    auto *right = new QSplitter(Qt::Vertical);
-    right->addWidget(m_tabs);
-    right->addWidget(bottom);
-    right->setStretchFactor(0, 3);
-    right->setStretchFactor(1, 1);
+    m_view = new VerificationView;
     auto *layout = new QHBoxLayout(this);
     layout->addWidget(buildControls());
-    layout->addWidget(right, 1);
+    layout->addWidget(m_view, 1);
 
     m_lossTimer = new QTimer(this);
     m_lossTimer->setInterval(200);
@@ -453,124 +394,26 @@ void TablePage::onTrainingFinished()
     Q_EMIT trainingFinished();
 }
 
-ForceSeries TablePage::mlpOutput(const Eigen::Matrix<double, Eigen::Dynamic, 3> &raw) const
-{
-    return m_net->predict(raw.transpose()).transpose();
-}
-
 void TablePage::updateComparisons()
 {
     m_rows.clear();
-    if (m_verification.size() > 0) {
-        const std::vector<TableComparison> rows =
+    if (m_verification.size() > 0)
+        m_rows = VerificationView::namedRows(
             verifyAgainstTable(m_verification, m_slide ? &*m_slide : nullptr,
-                               m_net ? &*m_net : nullptr, m_noise ? &*m_noise : nullptr);
-        for (const TableComparison &c : rows) {
-            const QString name = c.id == "slide_vs_reference" ? tr("Slide calibration vs table")
-                                 : c.id == "mlp_vs_reference" ? tr("MLP vs table")
-                                                              : tr("Slide calibration vs MLP");
-            m_rows.push_back({c, name});
-        }
-    }
-    updateTableWidget();
-    updateNoiseLabel();
-}
-
-void TablePage::updateNoiseLabel()
-{
-    if (m_verification.size() == 0) {
-        m_noiseLabel->clear();
-        return;
-    }
-    if (!m_noise) {
-        m_noiseLabel->setText(tr("No noise floor: %1").arg(m_noiseProblem));
-        return;
-    }
-    const RawNoise &n = *m_noise;
-    const QString where =
-        n.origin == NoiseOrigin::Model
-            ? tr("a noise model")
-            : (n.origin == NoiseOrigin::TableHolds ? tr("%1 table tilt holds (%2 samples)")
-                                                   : tr("%1 static trials (%2 samples)"))
-                  .arg(n.windows)
-                  .arg(QLocale().toString(n.samples));
-    const Vec3 s = n.sigma();
-    m_noiseLabel->setText(
-        tr("Noise floor: the MSE the sensor's noise alone gives, raw σ %1, %2, %3 %4 per sample "
-           "measured on %5, through the calibration's Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor "
-           "(± 1σ) is the calibration error; it may be negative within the noise.")
-            .arg(formatNumber(s(0), 'g', 3), formatNumber(s(1), 'g', 3), formatNumber(s(2), 'g', 3),
-                 m_units, where));
-}
-
-void TablePage::updateTableWidget()
-{
-    m_metrics->setRowCount(static_cast<int>(m_rows.size()));
-    for (int r = 0; r < static_cast<int>(m_rows.size()); ++r) {
-        const ComparisonMetrics &m = m_rows[static_cast<std::size_t>(r)].metrics;
-        QStringList cells{m_rows[static_cast<std::size_t>(r)].name};
-        for (int k = 0; k < 3; ++k)
-            cells << formatNumber(m.mse(k), 'e', 3);
-        const std::optional<NoiseFloor> &floor = m_rows[static_cast<std::size_t>(r)].floor;
-        for (int k = 0; k < 3; ++k)
-            cells << (floor ? formatNumber(floor->floor(k), 'e', 3) : QStringLiteral("–"));
-        for (int k = 0; k < 3; ++k)
-            cells << (floor ? tr("%1 ± %2").arg(formatNumber(floor->excess(k), 'e', 2),
-                                                formatNumber(floor->excessSigma(k), 'e', 1))
-                            : QStringLiteral("–"));
-        for (int k = 0; k < 3; ++k)
-            cells << formatNumber(m.rms(k), 'f', 5);
-        for (int k = 0; k < 3; ++k)
-            cells << formatNumber(m.r(k), 'f', 6);
-        cells << formatNumber(m.rOverall, 'f', 6);
-        for (int c = 0; c < cells.size(); ++c) {
-            auto *item = new QTableWidgetItem(cells[c]);
-            if (c > 0)
-                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            m_metrics->setItem(r, c, item);
-        }
-    }
-    m_metrics->resizeColumnsToContents();
+                               m_net ? &*m_net : nullptr, m_noise ? &*m_noise : nullptr));
+    m_view->showComparisons(m_rows, m_verification.size() > 0, m_noise, m_noiseProblem, m_units);
 }
 
 void TablePage::updateCharts()
 {
-    if (m_net && m_x.cols() > 0) {
-        const ForceSeries pred = m_net->predict(m_x).transpose();
-        const ForceSeries ref = m_t.transpose();
-        replaceChart(m_scatterView,
-                     regressionScatterChart(pred, ref, compareSeries(pred, ref).rOverall));
-    } else {
-        replaceChart(m_scatterView,
-                     regressionScatterChart(ForceSeries(0, 3), ForceSeries(0, 3), std::nan("")));
-    }
-    std::vector<OverlayCurve> curves[3];
-    if (m_verification.size() > 0) {
-        std::vector<std::pair<QString, ForceSeries>> series{
-            {tr("table reference"), m_verification.reference}};
-        if (m_slide) {
-            Eigen::Matrix<double, Eigen::Dynamic, 3> out;
-            applyModel(*m_slide, m_verification.raw, out);
-            series.emplace_back(tr("slide calibration"), out);
-        }
-        if (m_net)
-            series.emplace_back(tr("MLP"), mlpOutput(m_verification.raw));
-        for (int axis = 0; axis < 3; ++axis)
-            for (const auto &[name, f] : series) {
-                const Eigen::VectorXd column = f.col(axis);
-                curves[axis].push_back(
-                    {name, std::vector<double>(column.data(), column.data() + column.size())});
-            }
-    }
-    for (int axis = 0; axis < 3; ++axis)
-        replaceChart(m_overlayViews[axis],
-                     verificationOverlayChart(axis, m_verification.t, curves[axis]));
+    m_view->showRegression(m_net ? &*m_net : nullptr, m_x, m_t);
+    m_view->showOverlay(m_verification, m_slide ? &*m_slide : nullptr, m_net ? &*m_net : nullptr);
 }
 
 void TablePage::updateLossChart()
 {
     m_lossDirty = false;
-    replaceChart(m_lossView, lossCurveChart(m_loss));
+    m_view->showLoss(m_loss);
 }
 
 void TablePage::updateEnabled()

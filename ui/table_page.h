@@ -12,6 +12,7 @@
 #include "core/verify/noise_floor.h"
 #include "core/verify/table_pairs.h"
 #include "ui/charts/analysis_charts.h"
+#include "ui/verification_view.h"
 
 #include <QString>
 #include <QWidget>
@@ -19,7 +20,6 @@
 #include <optional>
 #include <vector>
 
-class QChartView;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -34,13 +34,6 @@ class QTimer;
 namespace accelcal::ui {
 
 class TrainRunner;
-
-/// One row of the comparison table: the core's row (its id, metrics and noise floor, absent
-/// when the session has no rests to measure) and its name as the page shows it.
-struct ComparisonRow : TableComparison
-{
-    QString name;
-};
 
 class TablePage : public QWidget
 {
@@ -83,7 +76,7 @@ public:
     const std::vector<ComparisonRow> &comparisons() const { return m_rows; }
     /// The raw noise the floors come from (none: the session has no rests).
     const std::optional<RawNoise> &noise() const { return m_noise; }
-    QLabel *noiseLabel() const { return m_noiseLabel; }
+    QLabel *noiseLabel() const { return m_view->noiseLabel(); }
     const std::vector<LossPoint> &lossHistory() const { return m_loss; }
 
     QLineEdit *hiddenEdit() const { return m_hidden; }
@@ -95,8 +88,8 @@ public:
     QPushButton *trainButton() const { return m_train; }
     QPushButton *cancelButton() const { return m_cancel; }
     QProgressBar *progressBar() const { return m_progress; }
-    QTableWidget *metricsTable() const { return m_metrics; }
-    QTabWidget *chartTabs() const { return m_tabs; }
+    QTableWidget *metricsTable() const { return m_view->metricsTable(); }
+    QTabWidget *chartTabs() const { return m_view->tabs(); }
 
 Q_SIGNALS:
     void trainingFinished();
@@ -114,17 +107,13 @@ private:
     void onTrainingFinished();
     void decimateTable();
     void updateComparisons();
-    void updateTableWidget();
-    void updateNoiseLabel();
     void updateCharts();
     void updateLossChart();
     void updateEnabled();
-    ForceSeries mlpOutput(const Eigen::Matrix<double, Eigen::Dynamic, 3> &raw) const;
 
     TrainRunner *m_runner;
     QLabel *m_summary = nullptr;
     QLabel *m_message = nullptr;
-    QLabel *m_noiseLabel = nullptr;
     QLineEdit *m_hidden = nullptr;
     QComboBox *m_trainer = nullptr;
     QSpinBox *m_seed = nullptr, *m_epochs = nullptr, *m_maxSamples = nullptr;
@@ -132,9 +121,7 @@ private:
     QPushButton *m_train = nullptr, *m_cancel = nullptr, *m_exportNet = nullptr,
                 *m_exportTable = nullptr;
     QProgressBar *m_progress = nullptr;
-    QTableWidget *m_metrics = nullptr;
-    QTabWidget *m_tabs = nullptr;
-    QChartView *m_lossView = nullptr, *m_scatterView = nullptr, *m_overlayViews[3] = {};
+    VerificationView *m_view = nullptr; ///< the charts and the comparison table
     QTimer *m_lossTimer = nullptr;
     bool m_lossDirty = false;
 
