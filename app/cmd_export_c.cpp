@@ -79,7 +79,7 @@ int run(const QStringList &args)
     info.sensorId = c.sensorId.toStdString();
     info.units = c.units.toStdString();
     info.createdUtc = c.createdUtc.toStdString();
-    info.software = "accelcal " ACCELCAL_VERSION;
+    info.software = ACCELCAL_SOFTWARE;
     info.source = QFileInfo(input).fileName().toStdString();
     const std::string text = cHeader(c.model, info);
     if (!p.isSet(QStringLiteral("output"))) {

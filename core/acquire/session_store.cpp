@@ -132,7 +132,7 @@ bool SessionStore::openRecorder(QString &error)
 {
     std::string why;
     if (!m_recorder.open(samplesPath().toStdString(), why,
-                         {"accelcal " ACCELCAL_VERSION " session " + m_info.sensorId})) {
+                         {ACCELCAL_SOFTWARE " session " + m_info.sensorId})) {
         error = QString::fromStdString(why);
         return false;
     }

@@ -84,7 +84,7 @@ QJsonObject fitInfoJson(const FitResult &f)
 void stampCoefficients(CoefficientsFile &c)
 {
     c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    c.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    c.software = QStringLiteral(ACCELCAL_SOFTWARE);
 }
 
 CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info)

@@ -50,7 +50,7 @@ QJsonArray vec3(const Eigen::Vector3d &v)
 void stampMlpFile(MlpFile &f)
 {
     f.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-    f.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    f.software = QStringLiteral(ACCELCAL_SOFTWARE);
 }
 
 MlpFile mlpFileFromTraining(const nn::TrainResult &result, const nn::TrainOptions &options,

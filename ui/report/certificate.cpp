@@ -492,7 +492,7 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
     }
     in.flagThreshold = opt.flagThreshold;
     in.issuedUtc = QDateTime::currentDateTimeUtc();
-    in.software = QStringLiteral("accelcal " ACCELCAL_VERSION);
+    in.software = QStringLiteral(ACCELCAL_SOFTWARE);
     return in;
 }
 
