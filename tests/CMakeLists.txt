@@ -62,6 +62,10 @@ if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE)
     set_tests_properties(check_deps PROPERTIES TIMEOUT 300)
 endif()
 
+# scripts/test stops before building when the disk has no room for the builds.
+add_test(NAME disk_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_check_test.sh)
+set_tests_properties(disk_check PROPERTIES TIMEOUT 30)
+
 # ACCELCAL_CORE_ONLY configures without Qt (a configure-only check, a few seconds).
 if(NOT ACCELCAL_CORE_ONLY)
     add_test(NAME core_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.sh)
