@@ -50,6 +50,10 @@ MainWindow::MainWindow(QSettings *settings, QWidget *parent)
                        "#e0c36c;"));
     m_banner->hide();
     m_tabs = new QTabWidget;
+    // No frame around the pages: Fusion paints that frame as one large fill, spread over Qt's
+    // raster thread pool, each time anything transparent on the live monitor changes (a few
+    // times a second while streaming).
+    m_tabs->setDocumentMode(true);
     auto *central = new QWidget;
     auto *layout = new QVBoxLayout(central);
     layout->setContentsMargins(4, 4, 4, 4);
