@@ -1,19 +1,10 @@
 #include "ui/static_interval_model.h"
 
+#include "ui/number_text.h"
+
 #include <QLocale>
 
-#include <cmath>
-
 namespace accelcal::ui {
-
-namespace {
-
-QString number(double v, int precision)
-{
-    return std::isfinite(v) ? QLocale().toString(v, 'g', precision) : QStringLiteral("–");
-}
-
-} // namespace
 
 StaticIntervalModel::StaticIntervalModel(QObject *parent) : QAbstractTableModel(parent) {}
 
@@ -61,9 +52,9 @@ QVariant StaticIntervalModel::data(const QModelIndex &index, int role) const
     case MeanX:
     case MeanY:
     case MeanZ:
-        return number(iv.mean(index.column() - MeanX), 8);
+        return localNumber(iv.mean(index.column() - MeanX), 'g', 8);
     case Residual:
-        return k < m_residuals.size() ? number(m_residuals[k], 3) : QString();
+        return k < m_residuals.size() ? localNumber(m_residuals[k], 'g', 3) : QString();
     default:
         return {};
     }

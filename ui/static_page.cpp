@@ -7,6 +7,7 @@
 #include "core/usecase/gravity_norm_fit.h"
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
+#include "ui/number_text.h"
 #include "ui/static_interval_model.h"
 
 #include <QChartView>
@@ -48,7 +49,7 @@ QDoubleSpinBox *spin(double lo, double hi, double value, int decimals, const QSt
 
 QString number(double v, int precision = 6)
 {
-    return std::isfinite(v) ? QLocale().toString(v, 'g', precision) : QStringLiteral("–");
+    return localNumber(v, 'g', precision);
 }
 
 } // namespace

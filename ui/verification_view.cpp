@@ -2,6 +2,7 @@
 
 #include "core/verify/metrics.h"
 #include "ui/charts/charts.h"
+#include "ui/number_text.h"
 
 #include <QChartView>
 #include <QHeaderView>
@@ -24,11 +25,6 @@ QChartView *newChartView()
     v->setRenderHint(QPainter::Antialiasing);
     v->setMinimumSize(420, 300);
     return v;
-}
-
-QString formatNumber(double v, char format, int precision)
-{
-    return std::isfinite(v) ? QLocale().toString(v, format, precision) : QStringLiteral("–");
 }
 
 } // namespace
@@ -150,18 +146,18 @@ void VerificationView::showComparisons(const std::vector<ComparisonRow> &rows,
         const ComparisonMetrics &m = row.metrics;
         QStringList cells{row.name};
         for (int k = 0; k < 3; ++k)
-            cells << formatNumber(m.mse(k), 'e', 3);
+            cells << localNumber(m.mse(k), 'e', 3);
         for (int k = 0; k < 3; ++k)
-            cells << (row.floor ? formatNumber(row.floor->floor(k), 'e', 3) : QStringLiteral("–"));
+            cells << (row.floor ? localNumber(row.floor->floor(k), 'e', 3) : QStringLiteral("–"));
         for (int k = 0; k < 3; ++k)
-            cells << (row.floor ? tr("%1 ± %2").arg(formatNumber(row.floor->excess(k), 'e', 2),
-                                                    formatNumber(row.floor->excessSigma(k), 'e', 1))
+            cells << (row.floor ? tr("%1 ± %2").arg(localNumber(row.floor->excess(k), 'e', 2),
+                                                    localNumber(row.floor->excessSigma(k), 'e', 1))
                                 : QStringLiteral("–"));
         for (int k = 0; k < 3; ++k)
-            cells << formatNumber(m.rms(k), 'f', 5);
+            cells << localNumber(m.rms(k), 'f', 5);
         for (int k = 0; k < 3; ++k)
-            cells << formatNumber(m.r(k), 'f', 6);
-        cells << formatNumber(m.rOverall, 'f', 6);
+            cells << localNumber(m.r(k), 'f', 6);
+        cells << localNumber(m.rOverall, 'f', 6);
         for (int c = 0; c < cells.size(); ++c) {
             auto *item = new QTableWidgetItem(cells[c]);
             if (c > 0)
@@ -192,7 +188,7 @@ void VerificationView::showComparisons(const std::vector<ComparisonRow> &rows,
         tr("Noise floor: the MSE the sensor's noise alone gives, raw σ %1, %2, %3 %4 per sample "
            "measured on %5, through the calibration's Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor "
            "(± 1σ) is the calibration error; it may be negative within the noise.")
-            .arg(formatNumber(s(0), 'g', 3), formatNumber(s(1), 'g', 3), formatNumber(s(2), 'g', 3),
+            .arg(localNumber(s(0), 'g', 3), localNumber(s(1), 'g', 3), localNumber(s(2), 'g', 3),
                  units, where));
 }
 
