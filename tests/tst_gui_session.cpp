@@ -6,12 +6,12 @@
 #include "support/gui_support.h"
 #include "support/screenshot.h"
 
+#include "core/acquire/session_store.h"
 #include "core/acquire/sim_source.h"
 #include "core/formats/session_json.h"
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/main_window.h"
-#include "core/acquire/session_store.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/session_page.h"
 #include "ui/wizard/trial_page.h"
