@@ -116,9 +116,9 @@ int run(const QStringList &args)
                          QStringLiteral("cannot create folder '%1'").arg(dir.path()), cli::Failure);
     std::string werr;
     if (!writeSamplesCsv(dir.filePath(QStringLiteral("samples.csv")).toStdString(), s.samples, werr,
-                         {"simulated by " ACCELCAL_SOFTWARE ", plan " +
-                          planName.toStdString() + ", sensor " + part.sensor + ", operator " +
-                          sim::operatorName(opt.op) + ", seed " + std::to_string(seed)}))
+                         {"simulated by " ACCELCAL_SOFTWARE ", plan " + planName.toStdString() +
+                          ", sensor " + part.sensor + ", operator " + sim::operatorName(opt.op) +
+                          ", seed " + std::to_string(seed)}))
         return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr), cli::Failure);
     if (table &&
         (!sim::writeReferenceCsv(
