@@ -16,22 +16,31 @@ namespace accelcal {
 
 namespace {
 
+/// The fit of every pose but pose `left` (their σ with them when each pose has one).
+GravityNormFit fitWithout(const std::vector<Vec3> &poses, const GravityNormSettings &settings,
+                          std::size_t left)
+{
+    std::vector<Vec3> others;
+    others.reserve(poses.size() - 1);
+    GravityNormSettings s = settings;
+    s.poseSigma.clear();
+    for (std::size_t j = 0; j < poses.size(); ++j)
+        if (j != left) {
+            others.push_back(poses[j]);
+            if (j < settings.poseSigma.size())
+                s.poseSigma.push_back(settings.poseSigma[j]);
+        }
+    if (s.poseSigma.size() != others.size())
+        s.poseSigma.clear();
+    return fitGravityNorm(others, s);
+}
+
 double leaveOneOutRms(const std::vector<Vec3> &poses, const GravityNormSettings &s, bool &ok)
 {
     double sum = 0.0;
     ok = true;
     for (std::size_t i = 0; i < poses.size(); ++i) {
-        std::vector<Vec3> rest;
-        GravityNormSettings si = s;
-        si.poseSigma.clear();
-        rest.reserve(poses.size() - 1);
-        for (std::size_t j = 0; j < poses.size(); ++j)
-            if (j != i) {
-                rest.push_back(poses[j]);
-                if (!s.poseSigma.empty())
-                    si.poseSigma.push_back(s.poseSigma[j]);
-            }
-        const GravityNormFit f = fitGravityNorm(rest, si);
+        const GravityNormFit f = fitWithout(poses, s, i);
         if (!f.ok()) {
             ok = false;
             return 0.0;
@@ -198,18 +207,7 @@ PoseOutlier outlyingPose(const std::vector<Vec3> &poseMeans, const GravityNormSe
     for (std::size_t i = 0; i < n; ++i) {
         if (i < fit.weights.size() && fit.weights[i] < 0.5)
             continue; // the robust loss already set it aside
-        std::vector<Vec3> others;
-        GravityNormSettings s = settings;
-        s.poseSigma.clear();
-        for (std::size_t j = 0; j < n; ++j)
-            if (j != i) {
-                others.push_back(poseMeans[j]);
-                if (j < settings.poseSigma.size())
-                    s.poseSigma.push_back(settings.poseSigma[j]);
-            }
-        if (s.poseSigma.size() != others.size())
-            s.poseSigma.clear();
-        const GravityNormFit loo = fitGravityNorm(others, s);
+        const GravityNormFit loo = fitWithout(poseMeans, settings, i);
         if (!loo.ok())
             continue;
         const double error = calibratedNorm(loo.sensor, poseMeans[i]) - settings.gravity;
