@@ -169,17 +169,7 @@ LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
     // view's background in the theme's colour looks the same and is a plain fill.
     m_view3->setBackgroundBrush(m_chart->backgroundBrush());
     m_chart->setBackgroundVisible(false);
-    // That background covers every pixel of the viewport, so Qt need not paint what lies beneath
-    // it before each frame.
-    m_view3->viewport()->setAttribute(Qt::WA_OpaquePaintEvent);
-    // Filling that background every frame was a large fill, which Qt's raster engine spreads
-    // over its thread pool (some 7 thread wake-ups a frame); a cached background is one blit.
-    m_view3->setCacheMode(QGraphicsView::CacheBackground);
-    // The statistics labels are transparent: each of their updates (4 a second) had Qt paint
-    // what lies beneath them, up to the main window's tab pane (Fusion's frame, filled in
-    // segments on Qt's raster thread pool, which woke its threads some 250 times a second).
-    // The monitor fills its own background, so their updates stop here, as small fills.
-    setAutoFillBackground(true);
+    usePaintingOf(m_renderer);
     m_view3->setMinimumSize(480, 260);
     m_view3->setToolTip(tr("Live sensor output; the newest sample is at the right edge"));
     buildControls();
@@ -443,16 +433,29 @@ void LiveChart::setRenderer(Renderer renderer)
 {
     m_renderer = renderer;
     m_timer.setInterval(renderer == Renderer::Polyline ? kFrameMs : kBaselineFrameMs);
-    // The baseline is the path as it was: what lies beneath the view and the labels painted
-    // with them, the background filled every frame.
-    const bool now = renderer == Renderer::Polyline;
-    m_view3->viewport()->setAttribute(Qt::WA_OpaquePaintEvent, now);
-    m_view3->setCacheMode(now ? QGraphicsView::CacheBackground : QGraphicsView::CacheNone);
-    setAutoFillBackground(now);
+    usePaintingOf(renderer);
     m_traces->clear();
     for (QLineSeries *series : m_series)
         series->clear();
     refresh();
+}
+
+void LiveChart::usePaintingOf(Renderer renderer)
+{
+    // The baseline (QtChartsSeries) is the path as it was: what lies beneath the view and the
+    // labels painted with them, the background filled every frame.
+    const bool polyline = renderer == Renderer::Polyline;
+    // The view's background covers every pixel of the viewport, so Qt need not paint what lies
+    // beneath it before each frame.
+    m_view3->viewport()->setAttribute(Qt::WA_OpaquePaintEvent, polyline);
+    // Filling that background every frame was a large fill, which Qt's raster engine spreads
+    // over its thread pool (some 7 thread wake-ups a frame); a cached background is one blit.
+    m_view3->setCacheMode(polyline ? QGraphicsView::CacheBackground : QGraphicsView::CacheNone);
+    // The statistics labels are transparent: each of their updates (4 a second) had Qt paint
+    // what lies beneath them, up to the main window's tab pane (Fusion's frame, filled in
+    // segments on Qt's raster thread pool, which woke its threads some 250 times a second).
+    // The monitor fills its own background, so their updates stop here, as small fills.
+    setAutoFillBackground(polyline);
 }
 
 void LiveChart::drawRawForBenchmark(const QList<QPointF> points[3])

@@ -75,6 +75,9 @@ public:
     QChartView *chartView() const { return m_view3; }
 
 private:
+    /// How the monitor paints for `renderer`: opaque view and page and a cached background for
+    /// the polylines; the earlier painting for the baseline.
+    void usePaintingOf(Renderer renderer);
     void buildControls();
     void updateStats(std::size_t i0, std::size_t i1);
     void updateStillness();
