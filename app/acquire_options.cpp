@@ -22,9 +22,10 @@ bool readColumns(const QString &text, parse::ParserOptions &out, QString &error)
         return true;
     }
     const QStringList parts = text.split(QLatin1Char(','));
-    int idx[4];
-    bool ok = parts.size() == 4;
-    for (int i = 0; ok && i < 4; ++i) {
+    int idx[5] = {0, 0, 0, 0, -1};
+    const int n = static_cast<int>(parts.size());
+    bool ok = n == 4 || n == 5;
+    for (int i = 0; ok && i < n; ++i) {
         if (i == 0 && parts[0].trimmed() == QLatin1String("-")) {
             idx[0] = -1;
             continue;
@@ -34,7 +35,8 @@ bool readColumns(const QString &text, parse::ParserOptions &out, QString &error)
     }
     if (!ok) {
         error = QStringLiteral("--columns: expected 'auto' or four field indices t,ex,ey,ez "
-                               "such as 0,1,2,3 (t '-' for none), got '%1'")
+                               "such as 0,1,2,3 (t '-' for none), or five with the temperature "
+                               "(°C) last such as 0,1,2,3,4, got '%1'")
                     .arg(text);
         return false;
     }
@@ -43,6 +45,7 @@ bool readColumns(const QString &text, parse::ParserOptions &out, QString &error)
     out.colEx = idx[1];
     out.colEy = idx[2];
     out.colEz = idx[3];
+    out.colTemp = idx[4];
     return true;
 }
 
@@ -55,9 +58,10 @@ void addParserOptions(QCommandLineParser &parser)
                          "or binary (framed).",
                          "csv|binary", "csv"));
     parser.addOption(opt("columns",
-                         "Which numeric fields are t,ex,ey,ez: 'auto' (4 fields: t first; 3: no "
-                         "time) or indices like 0,1,2,3 or -,0,1,2.",
-                         "auto|T,X,Y,Z", "auto"));
+                         "Which numeric fields are t,ex,ey,ez[,temp_c]: 'auto' (5 fields: t first, "
+                         "temperature in °C last; 4: t first; 3: no time) or indices like "
+                         "0,1,2,3 or -,0,1,2 or 0,1,2,3,4.",
+                         "auto|T,X,Y,Z[,C]", "auto"));
     parser.addOption(opt("time-unit",
                          "Unit of the device timestamp: s, ms or us (32-bit counters are "
                          "unwrapped), or detect: from how fast the timestamps advance as the "
@@ -70,6 +74,9 @@ void addParserOptions(QCommandLineParser &parser)
     parser.addOption(opt("byte-order", "Binary: le or be.", "le|be", "le"));
     parser.addOption(opt("checksum", "Binary: none, sum8 or crc16.", "none|sum8|crc16", "crc16"));
     parser.addOption(opt("no-timestamp", "Binary: frames carry no u32 timestamp."));
+    parser.addOption(opt("binary-temp",
+                         "Binary: frames carry an int16 temperature register after the time "
+                         "(°C = raw/340 + 36.53, the MPU-6050's)."));
 }
 
 bool readParserOptions(const QCommandLineParser &parser, parse::ParserOptions &out, QString &error,
@@ -126,6 +133,7 @@ bool readParserOptions(const QCommandLineParser &parser, parse::ParserOptions &o
         return false;
     }
     out.binaryTimestamp = !parser.isSet(QStringLiteral("no-timestamp"));
+    out.binaryTemperature = parser.isSet(QStringLiteral("binary-temp"));
     const bool noTime = out.format == parse::WireFormat::Binary
                             ? !out.binaryTimestamp
                             : (!out.autoColumns && out.colT < 0);

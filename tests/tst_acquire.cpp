@@ -265,8 +265,9 @@ TEST(Recorder, FlushesOnceTheIntervalHasPassedAndNotBefore)
     rec.setClock([&] { return now; });
     std::string error;
     ASSERT_TRUE(rec.open(path, error)) << error;
-    std::string expected = "t,ex,ey,ez\n";
-    EXPECT_EQ(test::readText(path), expected); // the header is written at once
+    // The header waits for the first sample, which says whether it has a temperature.
+    std::string expected;
+    EXPECT_EQ(test::readText(path), expected);
     std::vector<Sample> s(7);
     std::vector<std::string> line(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -279,9 +280,9 @@ TEST(Recorder, FlushesOnceTheIntervalHasPassedAndNotBefore)
     rec.append(&s[1], 1);
     rec.flushIfDue();
     EXPECT_EQ(test::readText(path), expected) << "written before the interval had passed";
-    now += milliseconds(1); // 0.25 s after the header: due, and the process could die now
+    now += milliseconds(1); // 0.25 s after the open: due, and the process could die now
     rec.flushIfDue();
-    expected += line[0] + line[1];
+    expected += "t,ex,ey,ez\n" + line[0] + line[1];
     EXPECT_EQ(test::readText(path), expected);
     // The interval starts again at each write; an append that finds it passed writes too.
     now += milliseconds(200);
@@ -323,17 +324,52 @@ TEST(Recorder, WritesAFullBufferWithoutWaitingForTheInterval)
     std::string error;
     ASSERT_TRUE(rec.open(path, error)) << error;
     const std::string header = "t,ex,ey,ez\n";
-    std::string pending;
+    std::string pending = header; // written with the first sample
     Sample x;
     for (int i = 0; pending.size() < Recorder::kFlushBytes; ++i) {
-        ASSERT_EQ(std::filesystem::file_size(path), header.size())
+        ASSERT_EQ(std::filesystem::file_size(path), 0u)
             << "written after " << i << " lines, " << pending.size() << " bytes";
         x.t = 0.001 * i;
         x.e = Vec3(i % 1000, -(i % 7), 16384);
         pending += formatSampleLine(x.t, x.e) + "\n";
         rec.append(&x, 1);
     }
-    EXPECT_EQ(test::readText(path), header + pending);
+    EXPECT_EQ(test::readText(path), pending);
+}
+
+TEST(Recorder, WritesTheTemperatureColumnWhenTheFirstSampleHasOne)
+{
+    // A stream with temperatures gets `t,ex,ey,ez,temp_c`; a later sample without one keeps its
+    // line with an empty field (nothing recorded is lost), and the reader takes both back.
+    const std::string path = test::scratchDir() + "/rec_temp.csv";
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(path, error, {"unit test"})) << error;
+    std::vector<Sample> s(3);
+    for (int i = 0; i < 3; ++i) {
+        s[static_cast<std::size_t>(i)].t = 0.01 * i;
+        s[static_cast<std::size_t>(i)].e = Vec3(i, 2, 16384);
+    }
+    s[0].temp = 24.5;
+    s[2].temp = 24.75;
+    rec.append(s.data(), s.size());
+    rec.close();
+    const std::string text = test::readText(path);
+    EXPECT_EQ(text, "# unit test\nt,ex,ey,ez,temp_c\n0,0,2,16384,24.5\n0.01,1,2,16384,\n"
+                    "0.02,2,2,16384,24.75\n");
+    const CsvReadResult r = readSamplesCsv(path);
+    ASSERT_TRUE(r.samples.hasTemperature());
+    EXPECT_EQ(r.samples.temp[0], 24.5);
+    EXPECT_TRUE(std::isnan(r.samples.temp[1]));
+    EXPECT_EQ(r.samples.temp[2], 24.75);
+    EXPECT_DOUBLE_EQ(meanTemperature(r.samples, 0, 3), 24.625);
+
+    // A stream without temperature keeps the four columns; a file closed before any sample
+    // still has its header.
+    Recorder plain;
+    ASSERT_TRUE(plain.open(path, error)) << error;
+    plain.close();
+    EXPECT_EQ(test::readText(path), "t,ex,ey,ez\n");
 }
 
 TEST(Recorder, UnwritablePathIsReportedWithThePath)

@@ -86,7 +86,7 @@ TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
     EXPECT_LE(pages, 8);
     for (const char *s :
          {"Accelerometer calibration certificate", "SIM-0001", "accelcal " ACCELCAL_VERSION,
-          "Environment", "9.80665 m/s²", "23.0 °C", "Method", "slide+static", "Trials",
+          "Environment", "9.80665 m/s²", "25.0 °C", "Method", "slide+static", "Trials",
           "Coefficients (raw units → m/s², fixture frame), ± 1σ",
           "What the trials do not determine", "Verification against the table",
           "Normalised residual per trial", "page 1", "session.json", "C.json"})
@@ -164,9 +164,9 @@ TEST(Report, PersianCertificateIsTranslatedWithPersianDigits)
                           "ضرایب", "راستی‌آزمایی", "لغزش", "ایستا"})
         EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s).remove(QChar(0x200C)).left(4))) << s;
     EXPECT_FALSE(text.contains(QStringLiteral("Accelerometer calibration certificate")));
-    // Numbers through QLocale: the 60 trials used are "۶۰", the temperature "۲۳٫۰".
-    EXPECT_TRUE(text.contains(QString::fromUtf8("۲۳٫۰"))) << text.left(400).toStdString();
-    EXPECT_FALSE(text.contains(QStringLiteral("23.0 °C")));
+    // Numbers through QLocale: the 60 trials used are "۶۰", the temperature "۲۵٫۰".
+    EXPECT_TRUE(text.contains(QString::fromUtf8("۲۵٫۰"))) << text.left(400).toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("25.0 °C")));
 }
 
 TEST(Report, BadInputIsRefusedWithTheReason)

@@ -1,6 +1,7 @@
 #include "core/acquire/recorder.h"
 
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -76,11 +77,12 @@ bool Recorder::open(const std::string &path, std::string &error,
     m_haveLast = false;
     m_continuationPending = false;
     m_offset = 0.0;
+    m_headerWritten = false;
+    m_temperature = false;
     m_buf.clear();
     m_buf.reserve(kFlushBytes + 4096);
     for (const std::string &c : comments)
         m_buf += "# " + c + "\n";
-    m_buf += "t,ex,ey,ez\n";
     if (!flushLocked()) {
         error = m_error;
         return false;
@@ -111,8 +113,17 @@ void Recorder::appendGap(const parse::Sample &s)
     ++m_gaps;
 }
 
+void Recorder::appendHeader(bool temperature)
+{
+    m_headerWritten = true;
+    m_temperature = temperature;
+    m_buf += temperature ? "t,ex,ey,ez,temp_c\n" : "t,ex,ey,ez\n";
+}
+
 void Recorder::appendLine(const parse::Sample &in)
 {
+    if (!m_headerWritten)
+        appendHeader(std::isfinite(in.temp));
     parse::Sample s = in;
     if (m_continuationPending) {
         m_continuationPending = false;
@@ -130,6 +141,11 @@ void Recorder::appendLine(const parse::Sample &in)
     for (int i = 0; i < 3; ++i) {
         m_buf += ',';
         putNumber(m_buf, s.e[i], false);
+    }
+    if (m_temperature) {
+        m_buf += ',';
+        if (std::isfinite(s.temp)) // else an empty field: this sample came without one
+            putNumber(m_buf, s.temp, false);
     }
     m_buf += '\n';
     m_lastT = s.t;
@@ -197,6 +213,11 @@ bool Recorder::sync()
 
 void Recorder::close()
 {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        if (m_fd >= 0 && !m_headerWritten)
+            appendHeader(false); // no sample came: still a samples file, with no samples
+    }
     sync();
     std::lock_guard<std::mutex> lock(m_mutex);
     if (m_fd >= 0)

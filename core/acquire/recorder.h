@@ -1,7 +1,9 @@
 #pragma once
 /// \file recorder.h
-/// Crash-safe samples CSV writer (docs/formats.md, issue 3). The header `t,ex,ey,ez` is written on
-/// open; every sample becomes one line as writeSamplesCsv() would write it; a gap before a
+/// Crash-safe samples CSV writer (docs/formats.md, issue 3). `# comment` lines are written on open,
+/// the header with the first sample: `t,ex,ey,ez,temp_c` when it carries a temperature (then a
+/// later sample without one gets an empty temp_c field), else `t,ex,ey,ez` (later temperatures
+/// are not recorded), or on close if none came. Every sample becomes one line as writeSamplesCsv() would write it; a gap before a
 /// sample becomes the comment line `# gap after t=<seconds> <reason>` (which readSamplesCsv()
 /// parses into SampleSeries::gaps). Buffered lines reach the kernel at the first append() or
 /// flushIfDue() once flushInterval (default 0.25 s) has passed since the last write, and
@@ -83,6 +85,7 @@ private:
     std::chrono::steady_clock::time_point nowLocked() const;
     void appendLine(const parse::Sample &s);
     void appendGap(const parse::Sample &s);
+    void appendHeader(bool temperature);
 
     mutable std::mutex m_mutex;
     std::string m_path;
@@ -95,6 +98,8 @@ private:
     std::uint64_t m_samples = 0;
     std::uint64_t m_gaps = 0;
     bool m_haveLast = false;
+    bool m_headerWritten = false;
+    bool m_temperature = false; ///< the header has temp_c
     double m_lastT = 0.0;
     bool m_continuationPending = false;
     double m_offset = 0.0;

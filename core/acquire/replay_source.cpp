@@ -66,6 +66,8 @@ private:
         Sample s;
         s.t = m_series.t[i];
         s.e = m_series.e[i];
+        if (m_series.hasTemperature())
+            s.temp = m_series.temp[i];
         // A marker "gap after t" belongs before the first sample later than t.
         while (m_gap < m_series.gaps.size() && m_series.gaps[m_gap] < s.t) {
             if (i > 0 && m_series.gaps[m_gap] >= m_series.t[i - 1])

@@ -111,6 +111,8 @@ bool SessionStore::resume(const QString &folder, QString &error)
         parse::Sample s;
         s.t = old.t[i];
         s.e = old.e[i];
+        if (old.hasTemperature())
+            s.temp = old.temp[i];
         while (gap < old.gaps.size() && old.gaps[gap] < s.t) {
             if (i > 0)
                 s.gap = parse::GapReason::Interval;

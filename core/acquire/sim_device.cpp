@@ -22,7 +22,7 @@ bool parseSimFormat(std::string_view text, SimFormat &out)
     return true;
 }
 
-parse::ParserOptions parserOptionsFor(SimFormat format, double rateHz)
+parse::ParserOptions parserOptionsFor(SimFormat format, double rateHz, bool temperature)
 {
     parse::ParserOptions o;
     o.format = format == SimFormat::Binary ? parse::WireFormat::Binary : parse::WireFormat::Text;
@@ -31,6 +31,7 @@ parse::ParserOptions parserOptionsFor(SimFormat format, double rateHz)
     o.byteOrder = parse::ByteOrder::Little;
     o.checksum = parse::Checksum::Crc16Ccitt;
     o.binaryTimestamp = true;
+    o.binaryTemperature = temperature;
     return o;
 }
 
@@ -40,7 +41,8 @@ SimDevice::SimDevice(const SimDeviceOptions &options) : m_opt(options)
         sim::drawBench(m_opt.truth, m_opt.bench, m_opt.rateHz, m_opt.startTimeS, m_opt.seed);
     m_truth = d.truth;
     m_bench = std::move(d.bench);
-    m_binary = parserOptionsFor(SimFormat::Binary, m_opt.rateHz);
+    m_binary = parserOptionsFor(SimFormat::Binary, m_opt.rateHz,
+                                m_truth.thermal.reportsTemperature);
     m_scratch.reserve(4096);
 }
 
@@ -70,13 +72,19 @@ std::int16_t clamp16(double v)
 void SimDevice::format(std::string &out)
 {
     static const char *const labels[3] = {" ax:", " ay:", " az:"};
+    const bool temp = m_scratch.hasTemperature();
     for (std::size_t i = 0; i < m_scratch.size(); ++i) {
         const std::uint32_t t = micros(m_scratch.t[i]);
         const Vec3 &e = m_scratch.e[i];
         if (m_opt.format == SimFormat::Binary) {
             const std::int16_t raw[3] = {clamp16(e.x()), clamp16(e.y()), clamp16(e.z())};
             std::uint8_t frame[32];
-            parse::encodeBinaryFrame(m_binary, raw, t, frame);
+            // The MPU-6050's TEMP_OUT register: °C = raw/340 + 36.53.
+            const std::int16_t tempRaw =
+                temp ? clamp16((m_scratch.temp[i] - m_binary.binaryTempOffsetC) /
+                               m_binary.binaryTempScale)
+                     : 0;
+            parse::encodeBinaryFrame(m_binary, raw, t, frame, tempRaw);
             out.append(reinterpret_cast<const char *>(frame), parse::binaryFrameSize(m_binary));
             continue;
         }
@@ -88,10 +96,15 @@ void SimDevice::format(std::string &out)
             out += arduino ? labels[k] : ",";
             putInt(out, e[k]);
         }
+        if (temp) { // as a sketch prints a float: two decimals
+            char buf[32];
+            const int n = std::snprintf(buf, sizeof buf, "%s%.2f", arduino ? " temp:" : ",",
+                                        m_scratch.temp[i]);
+            out.append(buf, static_cast<std::size_t>(n));
+        }
         out += '\n';
     }
-    m_scratch.t.clear();
-    m_scratch.e.clear();
+    m_scratch.clear();
 }
 
 void SimDevice::produce(double untilS, std::string &out)
@@ -103,8 +116,7 @@ void SimDevice::produce(double untilS, std::string &out)
 void SimDevice::discard(double untilS)
 {
     m_bench->generate(untilS, m_scratch);
-    m_scratch.t.clear();
-    m_scratch.e.clear();
+    m_scratch.clear();
 }
 
 SimDevice::Reply SimDevice::command(std::string_view line)

@@ -5,9 +5,12 @@
 /// it, and scripted with text commands. No Qt, no I/O: callers move the bytes.
 ///
 /// Output formats (device time is a 32-bit `micros()` counter, so it wraps after 71.6 min):
-///   csv      `t_us,ex,ey,ez`            (record with --time-unit us)
-///   arduino  `t:t_us ax:ex ay:ey az:ez` (Arduino serial-plotter pairs)
-///   binary   sync A5 5A, int16 ex ey ez, u32 t_us, CRC-16/CCITT, little-endian
+///   csv      `t_us,ex,ey,ez,temp_c`            (record with --time-unit us)
+///   arduino  `t:t_us ax:ex ay:ey az:ez temp:C` (Arduino serial-plotter pairs)
+///   binary   sync A5 5A, int16 ex ey ez, u32 t_us, int16 TEMP_OUT (°C = raw/340 + 36.53),
+///            CRC-16/CCITT, little-endian (record with --binary-temp)
+/// The temperature (°C, two decimals) is left out when the part has no temperature sensor
+/// (the ADXL345).
 /// Commands (one per line): `pose up=+z along=+x`, `slide MM [SECONDS]` (SECONDS is kept by the
 /// plan operator only: a hand takes its own time), `still`, `unplug S`.
 
@@ -35,8 +38,9 @@ struct SimDeviceOptions
     sim::BenchOptions bench = sim::handBuiltBench();  ///< rateHz is overwritten by rateHz above
 };
 
-/// Parser options that read `format` back (for `record` and the tests).
-parse::ParserOptions parserOptionsFor(SimFormat format, double rateHz);
+/// Parser options that read `format` back (for `record` and the tests); `temperature`: binary
+/// frames carry the temperature register (a part with a temperature sensor).
+parse::ParserOptions parserOptionsFor(SimFormat format, double rateHz, bool temperature = true);
 
 class SimDevice
 {

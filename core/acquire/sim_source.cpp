@@ -46,6 +46,8 @@ protected:
             Sample s;
             s.t = m_scratch.t[i];
             s.e = m_scratch.e[i];
+            if (m_scratch.hasTemperature())
+                s.temp = m_scratch.temp[i];
             if (m_gapNext) {
                 s.gap = parse::GapReason::Reconnect;
                 ++m_parser.gaps;
@@ -54,8 +56,7 @@ protected:
             m_batch.push_back(s);
         }
         m_parser.samples += m_scratch.size();
-        m_scratch.t.clear();
-        m_scratch.e.clear();
+        m_scratch.clear();
         deliver(m_batch);
         flushRecorder(false);
         publish(m_parser);

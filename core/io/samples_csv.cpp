@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 
 namespace accelcal {
@@ -38,12 +39,39 @@ double meanSampleRateHz(const SampleSeries &s, double fallback)
     return static_cast<double>(s.size() - 1) / (s.t.back() - s.t.front());
 }
 
+double meanTemperature(const SampleSeries &s, std::size_t begin, std::size_t end)
+{
+    end = std::min(end, s.size());
+    if (!s.hasTemperature() || end <= begin)
+        return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = begin; i < end; ++i)
+        if (std::isfinite(s.temp[i])) {
+            sum += s.temp[i];
+            ++n;
+        }
+    return n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
 namespace {
 
 std::string headerText(const CsvColumns &cols)
 {
     return std::string(cols.names[0]) + "," + cols.names[1] + "," + cols.names[2] + "," +
            cols.names[3];
+}
+
+const char *columnName(const CsvColumns &cols, int col)
+{
+    return col < 4 ? cols.names[col] : cols.optional;
+}
+
+/// "4 columns (t,ex,ey,ez)" or "5 columns (t,ex,ey,ez,temp_c)".
+std::string columnsText(const CsvColumns &cols, int n)
+{
+    return std::to_string(n) + " columns (" + headerText(cols) +
+           (n == 5 ? std::string(",") + cols.optional : std::string()) + ")";
 }
 
 bool isSpace(char c)
@@ -60,25 +88,27 @@ std::string_view trim(std::string_view s)
     return s;
 }
 
-/// Splits one data line into exactly four numbers. Returns an empty string on success, else the
-/// reason (without location).
+/// Splits one data line into exactly `want` numbers (4, or 5 with the optional column). Returns
+/// an empty string on success, else the reason (without location).
 std::string parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols,
-                      double out[4])
+                      int want, double out[5])
 {
     const char *p = line.data();
     const char *const end = line.data() + line.size();
     int col = 0;
+    bool afterComma = false;
     while (true) {
         while (p < end && isSpace(*p))
             ++p;
         if (p == end)
             break;
-        if (col == 4) {
+        afterComma = false;
+        if (col == want) {
             int extra = 1;
             for (const char *q = p; q < end; ++q)
                 extra += (*q == (commaSeparated ? ',' : ' ')) ? 1 : 0;
-            return "expected 4 columns (" + headerText(cols) + "), found " +
-                   std::to_string(4 + extra);
+            return "expected " + columnsText(cols, want) + ", found " +
+                   std::to_string(want + extra);
         }
         const char *start = p;
         if (*p == '+')
@@ -87,23 +117,27 @@ std::string parseLine(std::string_view line, bool commaSeparated, const CsvColum
         const auto res = std::from_chars(p, end, v);
         const char *fieldEnd = res.ptr;
         if (res.ec == std::errc::result_out_of_range)
-            return std::string("column ") + cols.names[col] + ": value " +
+            return std::string("column ") + columnName(cols, col) + ": value " +
                    quoteInput(std::string_view(start, static_cast<std::size_t>(end - start))) +
                    " is out of range";
         if (res.ec != std::errc() || (fieldEnd < end && !isSpace(*fieldEnd) && *fieldEnd != ',')) {
             const char *stop = start;
             while (stop < end && *stop != ',' && !isSpace(*stop))
                 ++stop;
-            return std::string("column ") + cols.names[col] + ": " +
+            return std::string("column ") + columnName(cols, col) + ": " +
                    quoteInput(std::string_view(start, static_cast<std::size_t>(stop - start))) +
                    " is not a number";
         }
         if (!std::isfinite(v))
-            return std::string("column ") + cols.names[col] + ": value is " +
+            return std::string("column ") + columnName(cols, col) + ": value is " +
                    (std::isnan(v) ? "NaN" : "infinite") + ", which no sensor reports";
-        if (std::abs(v) > kMaxRawValue)
+        if (col < 4 && std::abs(v) > kMaxRawValue)
             return strformat("column %s: value %g is beyond ±%g, which no sensor reports",
                              cols.names[col], v, kMaxRawValue);
+        if (col == 4 && !plausibleTemperature(v))
+            return strformat("column %s: %g °C is outside %g…%g °C, which no accelerometer "
+                             "reports (a wrong column, or a raw register not converted to °C?)",
+                             cols.optional, v, kMinTempC, kMaxTempC);
         out[col++] = v;
         p = fieldEnd;
         while (p < end && isSpace(*p))
@@ -112,23 +146,43 @@ std::string parseLine(std::string_view line, bool commaSeparated, const CsvColum
             if (!commaSeparated)
                 return "mixed separators: commas in a whitespace-separated file";
             ++p;
-            if (col == 4) {
+            afterComma = true;
+            if (col == want) {
                 while (p < end && isSpace(*p))
                     ++p;
                 if (p == end)
                     return "trailing comma after the last column";
             }
-        } else if (commaSeparated && p < end && col < 4) {
-            return "expected a comma after column " + std::string(cols.names[col - 1]);
+        } else if (commaSeparated && p < end && col < want) {
+            return "expected a comma after column " + std::string(columnName(cols, col - 1));
         }
     }
-    if (col < 4)
-        return "expected 4 columns (" + headerText(cols) + "), found " + std::to_string(col);
+    if (col == 4 && want == 5 && afterComma) { // `t,ex,ey,ez,`: no temperature for this one
+        out[4] = std::numeric_limits<double>::quiet_NaN();
+        return {};
+    }
+    if (col < want)
+        return "expected " + columnsText(cols, want) + ", found " + std::to_string(col);
     return {};
 }
 
-bool parseHeader(std::string_view line, const CsvColumns &cols, std::string &why)
+/// Number of fields of a headerless line (separators as parseLine takes them).
+int countFields(std::string_view line, bool commaSeparated)
 {
+    if (commaSeparated)
+        return 1 + static_cast<int>(std::count(line.begin(), line.end(), ','));
+    int n = 0;
+    for (std::size_t i = 0; i < line.size(); ++i)
+        if (!isSpace(line[i]) && (i == 0 || isSpace(line[i - 1])))
+            ++n;
+    return n;
+}
+
+/// Parses the header; `withOptional` is set when it names the optional fifth column.
+bool parseHeader(std::string_view line, const CsvColumns &cols, bool &withOptional,
+                 std::string &why)
+{
+    withOptional = false;
     std::string_view rest = line;
     for (int col = 0; col < 4; ++col) {
         const std::size_t comma = rest.find(',');
@@ -145,7 +199,16 @@ bool parseHeader(std::string_view line, const CsvColumns &cols, std::string &why
             }
             rest.remove_prefix(comma + 1);
         } else if (comma != std::string_view::npos) {
-            why = "the header has more than the 4 columns " + headerText(cols);
+            rest.remove_prefix(comma + 1);
+            const std::string_view extra = trim(rest);
+            if (cols.optional != nullptr && extra == cols.optional) {
+                withOptional = true;
+                return true;
+            }
+            why = cols.optional != nullptr
+                      ? "the header has more than the 4 columns " + headerText(cols) +
+                            " and the optional " + cols.optional
+                      : "the header has more than the 4 columns " + headerText(cols);
             return false;
         }
     }
@@ -196,15 +259,20 @@ public:
             const bool numeric = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
             if (!numeric) {
                 std::string why;
-                if (!parseHeader(trimmed, m_columns, why))
+                bool optional = false;
+                if (!parseHeader(trimmed, m_columns, optional, why))
                     throw InputError(fileLine(m_name, m_lineNo), why);
+                m_want = optional ? 5 : 4;
                 return true;
             }
             m_result.headerless = true;
             m_comma = trimmed.find(',') != std::string_view::npos;
+            // A headerless file with five fields carries the optional column (t x y z temp).
+            if (m_columns.optional != nullptr && countFields(trimmed, m_comma) == 5)
+                m_want = 5;
         }
-        double v[4];
-        const std::string why = parseLine(line, m_comma, m_columns, v);
+        double v[5];
+        const std::string why = parseLine(line, m_comma, m_columns, m_want, v);
         if (!why.empty() || !terminated) {
             if (!terminated) {
                 m_result.notes.push_back(fileLine(m_name, m_lineNo) +
@@ -223,7 +291,10 @@ public:
                           v[0], kind.c_str(), m_prevT, m_prevLine);
             throw InputError(fileLine(m_name, m_lineNo), buf);
         }
-        s.push(v[0], Vec3(v[1], v[2], v[3]));
+        if (m_want == 5)
+            s.push(v[0], Vec3(v[1], v[2], v[3]), v[4]);
+        else
+            s.push(v[0], Vec3(v[1], v[2], v[3]));
         m_prevT = v[0];
         m_prevLine = m_lineNo;
         ++m_count;
@@ -246,6 +317,7 @@ private:
     CsvReadResult &m_result;
     State m_state = State::Header;
     bool m_comma = true;
+    int m_want = 4; ///< columns per line: 5 with the optional one
     long long m_lineNo = 0;
     long long m_prevLine = 0;
     double m_prevT = 0.0;
@@ -315,6 +387,7 @@ readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
         block.samples.t.clear();
         block.samples.e.clear();
         block.samples.gaps.clear();
+        block.samples.temp.clear();
     };
     std::vector<char> chunk(kChunkBytes);
     std::string carry; // a line straddling two chunks
@@ -358,7 +431,7 @@ CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns)
     return parseSamplesCsv(buffer, path, columns);
 }
 
-std::string formatSampleLine(double t, const Vec3 &e)
+std::string formatSampleLine(double t, const Vec3 &e, double tempC)
 {
     char buf[160];
     char *p = buf;
@@ -374,6 +447,10 @@ std::string formatSampleLine(double t, const Vec3 &e)
         *p++ = ',';
         put(e[i], false);
     }
+    if (std::isfinite(tempC)) {
+        *p++ = ',';
+        put(tempC, false);
+    }
     return std::string(buf, static_cast<std::size_t>(p - buf));
 }
 
@@ -387,11 +464,13 @@ bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::
     }
     for (const std::string &c : comments)
         out << "# " << c << '\n';
-    out << "t,ex,ey,ez\n";
+    const bool temp = samples.hasTemperature();
+    out << (temp ? "t,ex,ey,ez,temp_c\n" : "t,ex,ey,ez\n");
     std::string chunk;
     chunk.reserve(1 << 16);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-        chunk += formatSampleLine(samples.t[i], samples.e[i]);
+        chunk += formatSampleLine(samples.t[i], samples.e[i],
+                                  temp ? samples.temp[i] : std::numeric_limits<double>::quiet_NaN());
         chunk += '\n';
         if (chunk.size() > (1 << 16) - 200) {
             out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));

@@ -12,6 +12,7 @@
 #include "core/io/samples.h"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,13 +27,17 @@ struct CsvReadResult
 };
 
 /// The four column names of a file: {"t","ex","ey","ez"} for samples, {"t","fx","fy","fz"} for
-/// table reference files (specific force, m/s², fixture frame). Same rules for both.
+/// table reference files (specific force, m/s², fixture frame). Same rules for both. Samples
+/// files may have a fifth column `temp_c` (the sensor's temperature, °C, within
+/// kMinTempC…kMaxTempC): named in the header, or as the fifth field of a headerless file. An
+/// empty fifth field (`t,ex,ey,ez,`) is a sample without temperature (NaN).
 struct CsvColumns
 {
     const char *names[4];
+    const char *optional = nullptr; ///< the optional fifth column, nullptr: none
 };
-constexpr CsvColumns kSampleColumns{{"t", "ex", "ey", "ez"}};
-constexpr CsvColumns kReferenceColumns{{"t", "fx", "fy", "fz"}};
+constexpr CsvColumns kSampleColumns{{"t", "ex", "ey", "ez"}, "temp_c"};
+constexpr CsvColumns kReferenceColumns{{"t", "fx", "fy", "fz"}, nullptr};
 
 /// Parses a whole samples file held in memory. `name` is used in messages.
 /// Throws InputError on malformed content.
@@ -51,12 +56,15 @@ readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
                      const std::function<void(const SampleSeries &)> &onBlock,
                      const CsvColumns &columns = kSampleColumns);
 
-/// Writes `t,ex,ey,ez` with full precision (17 significant digits for t, shortest round-trip for
-/// the values). Returns false with `error` set if the file cannot be written.
+/// Writes `t,ex,ey,ez` (and `temp_c` when the series has temperatures) with full precision (17
+/// significant digits for t, shortest round-trip for the values). Returns false with `error` set
+/// if the file cannot be written.
 bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::string &error,
                      const std::vector<std::string> &comments = {});
 
-/// Formats one sample line (no newline) exactly as writeSamplesCsv does.
-std::string formatSampleLine(double t, const Vec3 &e);
+/// Formats one sample line (no newline) exactly as writeSamplesCsv does; a finite `tempC` (°C)
+/// becomes the fifth field.
+std::string formatSampleLine(double t, const Vec3 &e,
+                             double tempC = std::numeric_limits<double>::quiet_NaN());
 
 } // namespace accelcal

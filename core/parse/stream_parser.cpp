@@ -155,6 +155,12 @@ std::size_t checksumSize(Checksum c)
 
 std::size_t payloadSize(const ParserOptions &o)
 {
+    return 6 + (o.binaryTimestamp ? 4 : 0) + (o.binaryTemperature ? 2 : 0);
+}
+
+/// Offset of the temperature register in the payload.
+std::size_t tempOffset(const ParserOptions &o)
+{
     return 6 + (o.binaryTimestamp ? 4 : 0);
 }
 
@@ -178,7 +184,7 @@ std::size_t binaryFrameSize(const ParserOptions &options)
 }
 
 void encodeBinaryFrame(const ParserOptions &o, const std::int16_t e[3], std::uint32_t t,
-                       std::uint8_t *out)
+                       std::uint8_t *out, std::int16_t tempRaw)
 {
     out[0] = o.sync0;
     out[1] = o.sync1;
@@ -186,6 +192,8 @@ void encodeBinaryFrame(const ParserOptions &o, const std::int16_t e[3], std::uin
         put16(out + 2 + 2 * i, static_cast<std::uint16_t>(e[i]), o.byteOrder);
     if (o.binaryTimestamp)
         put32(out + 8, t, o.byteOrder);
+    if (o.binaryTemperature)
+        put16(out + 2 + tempOffset(o), static_cast<std::uint16_t>(tempRaw), o.byteOrder);
     const std::size_t n = payloadSize(o);
     std::uint8_t *ck = out + 2 + n;
     if (o.checksum == Checksum::Sum8) {
@@ -384,8 +392,9 @@ void StreamParser::parseLine(const char *p, const char *end, std::vector<Sample>
 bool StreamParser::countUsable(int n) const
 {
     if (m_opt.autoColumns)
-        return n == 3 || n == 4;
-    const int need = std::max({m_opt.colT, m_opt.colEx, m_opt.colEy, m_opt.colEz}) + 1;
+        return n >= 3 && n <= 5;
+    const int need =
+        std::max({m_opt.colT, m_opt.colEx, m_opt.colEy, m_opt.colEz, m_opt.colTemp}) + 1;
     return n >= need;
 }
 
@@ -394,10 +403,11 @@ void StreamParser::lockColumns(int n)
     m_lockedFields = n;
     m_health.columns = n;
     if (m_opt.autoColumns) {
-        m_opt.colT = n == 4 ? 0 : -1;
-        m_opt.colEx = n == 4 ? 1 : 0;
+        m_opt.colT = n >= 4 ? 0 : -1;
+        m_opt.colEx = n >= 4 ? 1 : 0;
         m_opt.colEy = m_opt.colEx + 1;
         m_opt.colEz = m_opt.colEx + 2;
+        m_opt.colTemp = n == 5 ? 4 : -1;
         m_health.hostClock = n == 3;
     }
 }
@@ -436,9 +446,17 @@ void StreamParser::emitFields(const double *v, std::vector<Sample> &out)
             error(ErrorKind::NonFinite);
             return;
         }
+    double temp = std::numeric_limits<double>::quiet_NaN();
+    if (m_opt.colTemp >= 0) {
+        temp = v[m_opt.colTemp];
+        if (!plausibleTemperature(temp)) {
+            error(ErrorKind::NonFinite);
+            return;
+        }
+    }
     const bool hasT = m_opt.colT >= 0;
     emit(hasT ? v[m_opt.colT] : 0.0, hasT, Vec3(v[m_opt.colEx], v[m_opt.colEy], v[m_opt.colEz]),
-         out);
+         temp, out);
 }
 
 // ---- binary -------------------------------------------------------------------------------
@@ -479,7 +497,13 @@ void StreamParser::feedBinary(const char *p, const char *end, std::vector<Sample
                      static_cast<std::int16_t>(get16(f + 2, m_opt.byteOrder)),
                      static_cast<std::int16_t>(get16(f + 4, m_opt.byteOrder)));
         const double t = m_opt.binaryTimestamp ? get32(f + 6, m_opt.byteOrder) : 0.0;
-        emit(t, m_opt.binaryTimestamp, e, out);
+        const double temp =
+            m_opt.binaryTemperature
+                ? static_cast<std::int16_t>(get16(f + tempOffset(m_opt), m_opt.byteOrder)) *
+                          m_opt.binaryTempScale +
+                      m_opt.binaryTempOffsetC
+                : std::numeric_limits<double>::quiet_NaN();
+        emit(t, m_opt.binaryTimestamp, e, temp, out);
         i += frame;
     }
     m_bin.erase(m_bin.begin(), m_bin.begin() + static_cast<std::ptrdiff_t>(i));
@@ -487,10 +511,12 @@ void StreamParser::feedBinary(const char *p, const char *end, std::vector<Sample
 
 // ---- timeline -----------------------------------------------------------------------------
 
-void StreamParser::emit(double rawT, bool hasT, const Vec3 &e, std::vector<Sample> &out)
+void StreamParser::emit(double rawT, bool hasT, const Vec3 &e, double tempC,
+                        std::vector<Sample> &out)
 {
     Sample s;
     s.e = e;
+    s.temp = tempC;
     if (!placeInTime(rawT, hasT, s))
         return;
     if (s.gap != GapReason::None)

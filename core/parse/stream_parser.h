@@ -7,12 +7,14 @@
 /// Text protocol: lines end in CR, LF or CRLF; fields are separated by any run of commas,
 /// semicolons, tabs or spaces; Arduino `label:value` tokens and `label:` tokens are accepted
 /// (the label is ignored, the numbers are taken in order); integers or decimals.
-/// Which numeric field is t, ex, ey, ez is configurable, or auto-detected: 4 fields are
-/// `t ex ey ez`, 3 fields are `ex ey ez` without a timestamp. The field count is locked once two
+/// Which numeric field is t, ex, ey, ez (and the temperature) is configurable, or auto-detected:
+/// 5 fields are `t ex ey ez temp_c` (°C), 4 fields are `t ex ey ez`, 3 fields are `ex ey ez`
+/// without a timestamp. A temperature outside kMinTempC…kMaxTempC skips the line as NonFinite. The field count is locked once two
 /// consecutive lines agree; later lines with fewer fields are torn, with more a column error.
 ///
 /// Binary framed mode: sync word (2 bytes, first byte first), three int16 ex ey ez, optional u32
-/// timestamp, optional checksum over everything after the sync word (sum mod 256: 1 byte;
+/// timestamp, optional int16 temperature register (°C = raw·scale + offset: the MPU-6050's
+/// raw/340 + 36.53 by default), optional checksum over everything after the sync word (sum mod 256: 1 byte;
 /// CRC-16/CCITT-FALSE, poly 0x1021, init 0xFFFF: 2 bytes). Multi-byte fields use the configured
 /// byte order. After a bad frame the parser resynchronises on the next sync word.
 ///
@@ -51,6 +53,8 @@ struct Sample
     double t = 0.0;                  ///< s, device clock (unwrapped), strictly increasing
     Vec3 e = Vec3::Zero();           ///< raw output, device units
     GapReason gap = GapReason::None; ///< a gap lies between the previous sample and this one
+    /// Sensor temperature, °C; NaN when the stream carries none.
+    double temp = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Everything the parser skips, by kind. Each skipped line or frame counts exactly once.
@@ -85,9 +89,10 @@ struct ParserOptions
     WireFormat format = WireFormat::Text;
 
     // Text columns: indices among the numeric fields of a line.
-    bool autoColumns = true; ///< 4 fields: t ex ey ez; 3 fields: ex ey ez (no timestamp)
+    bool autoColumns = true; ///< 5: t ex ey ez temp_c; 4: t ex ey ez; 3: ex ey ez (no timestamp)
     int colT = 0;            ///< -1: no timestamp column (only when !autoColumns)
     int colEx = 1, colEy = 2, colEz = 3;
+    int colTemp = -1; ///< temperature (°C) column, -1: none (only when !autoColumns)
     std::size_t maxLineBytes = 4096; ///< longer lines are skipped as Overlong
     /// Lines with an ex, ey or ez beyond ± this (no sensor produces it: a glitch, or fields that
     /// ran together) are skipped as NonFinite. Device time is not limited by it.
@@ -105,6 +110,9 @@ struct ParserOptions
     std::uint8_t sync0 = 0xA5, sync1 = 0x5A;
     ByteOrder byteOrder = ByteOrder::Little;
     bool binaryTimestamp = true; ///< u32 device time after the three int16
+    bool binaryTemperature = false;        ///< int16 temperature register after the time
+    double binaryTempScale = 1.0 / 340.0;  ///< °C per LSB of that register (MPU-6050)
+    double binaryTempOffsetC = 36.53;      ///< °C at register value 0 (MPU-6050)
     Checksum checksum = Checksum::Crc16Ccitt;
 
     /// True if the stream carries device time (text: resolved after the column lock).
@@ -178,7 +186,7 @@ private:
     void lockColumns(int n);
     bool countUsable(int n) const;
     void emitFields(const double *v, std::vector<Sample> &out);
-    void emit(double rawT, bool hasT, const Vec3 &e, std::vector<Sample> &out);
+    void emit(double rawT, bool hasT, const Vec3 &e, double tempC, std::vector<Sample> &out);
     bool placeInTime(double rawT, bool hasT, Sample &s);
     double unwrap(double rawT);
     void learnPeriod(double dt);
@@ -218,8 +226,9 @@ private:
 std::size_t binaryFrameSize(const ParserOptions &options);
 
 /// Encodes one binary frame into `out` (binaryFrameSize() bytes); for the simulator and tests.
+/// `tempRaw` is written when options.binaryTemperature is set.
 void encodeBinaryFrame(const ParserOptions &options, const std::int16_t e[3], std::uint32_t t,
-                       std::uint8_t *out);
+                       std::uint8_t *out, std::int16_t tempRaw = 0);
 
 /// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final xor).
 std::uint16_t crc16Ccitt(const std::uint8_t *data, std::size_t n);

@@ -123,7 +123,12 @@ void Bench::generate(double untilTime, SampleSeries &out)
         double t = m_nextNominal + (m_opt.jitter > 0.0 && m_index > 0 ? jitter(m_rng) : 0.0);
         if (!out.empty() && t <= out.t.back())
             t = out.t.back() + 1e-9;
-        out.push(t, m_sensor.raw(specificForce(t)));
+        const double c = m_opt.temperature.at(t);
+        const Vec3 e = m_sensor.raw(specificForce(t), c);
+        if (m_sensor.truth().thermal.reportsTemperature)
+            out.push(t, e, m_sensor.reportedTemperature(c));
+        else
+            out.push(t, e);
         ++m_index;
         m_nextNominal = m_opt.startTime + static_cast<double>(m_index) * period;
     }

@@ -12,11 +12,31 @@
 #include "core/sim/operator.h"
 #include "core/sim/virtual_sensor.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
 
 namespace accelcal::sim {
+
+/// The sensor's temperature over device time: an exponential approach from startC to endC with
+/// time constant tauS (s), as a part warms up after power-on or soaks in a warm box:
+///     T(t) = endC + (startC − endC)·exp(−(t − t0)/tauS),  t ≥ t0.
+/// The default is a bench at the datasheets' 25 °C whose part has already warmed up (constant).
+struct TemperatureProfile
+{
+    double startC = 25.0;
+    double endC = 25.0;
+    double tauS = 600.0;
+    double t0 = 0.0; ///< device time (s) the approach starts
+    double at(double t) const
+    {
+        if (startC == endC || !(tauS > 0.0))
+            return endC;
+        return endC + (startC - endC) * std::exp(-std::max(0.0, t - t0) / tauS);
+    }
+};
 
 struct BenchOptions
 {
@@ -28,6 +48,7 @@ struct BenchOptions
     double caliperSigmaMm = 0.0;       ///< 1σ of the caliper reading (readings round to 0.01 mm)
     double wiggle = 0.15;              ///< hand-push imperfection of the slide profile (0 = none)
     double startTime = 0.0;            ///< device time of the first sample, s
+    TemperatureProfile temperature;    ///< the sensor's temperature, °C
 };
 
 /// A bench as built by hand (the defaults of `accelcal simulate` and the live simulated sources):
@@ -55,7 +76,8 @@ public:
     /// Adds a zero-net oscillation along the rail outside any slide (hand tremor at rest).
     void addOscillation(const Oscillation &o);
 
-    /// Appends every sample with nominal time <= `untilTime` (device clock, s) to `out`.
+    /// Appends every sample with nominal time <= `untilTime` (device clock, s) to `out`, with
+    /// the temperature the part reports when it has a temperature sensor.
     void generate(double untilTime, SampleSeries &out);
 
     double now() const { return m_nextNominal; }             ///< nominal time of the next sample

@@ -39,6 +39,17 @@ std::vector<SensorPreset> makePresets()
         t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.005, 2.0);
         t.noise = 0.004 * 16384.0;
         t.quantum = 1.0;
+        // Same, §6.2: zero-g level change vs. temperature ±35 mg (X, Y) and ±60 mg (Z) over
+        // 0…70 °C, sensitivity change vs. temperature ±0.02 %/°C; §6.3: temperature sensor
+        // 340 LSB/°C (°C = raw/340 + 36.53), so a resolution of 1/340 °C. The change is drawn
+        // as d1·ΔT + d2·ΔT² about 25 °C with 70 % of the budget linear and 30 % curved, so that
+        // |d(ΔT)| stays within the datasheet's figure over 0…70 °C (|ΔT| ≤ 45 °C).
+        const Vec3 changeG(0.035, 0.035, 0.060);
+        t.offsetDriftTolGPerC = 0.7 * changeG / 45.0;
+        t.offsetDriftQuadTolGPerC2 = 0.3 * changeG / (45.0 * 45.0);
+        t.sensitivityDriftTolPerC = 0.0002;
+        t.reportsTemperature = true;
+        t.tempQuantumC = 1.0 / 340.0;
         v.push_back(p);
     }
     {
@@ -60,6 +71,11 @@ std::vector<SensorPreset> makePresets()
         t.noise = 0.75;
         t.noiseZRatio = 1.1 / 0.75;
         t.quantum = 1.0;
+        // Same, Table 1: 0 g offset vs. temperature ±0.8 mg/°C (X, Y) and ±4.5 mg/°C (Z),
+        // sensitivity change due to temperature ±0.01 %/°C. The part has no temperature sensor.
+        t.offsetDriftTolGPerC = Vec3(0.0008, 0.0008, 0.0045);
+        t.sensitivityDriftTolPerC = 0.0001;
+        t.reportsTemperature = false;
         v.push_back(p);
     }
     {
@@ -80,6 +96,12 @@ std::vector<SensorPreset> makePresets()
         t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.001, 2.048);
         t.noise = 25e-6 * std::sqrt(1.57 * 25.0) * 256000.0;
         t.quantum = 1.0;
+        // Same, Table 1: offset temperature coefficient ±0.15 mg/°C, sensitivity change due to
+        // temperature ±0.01 %/°C; temperature sensor −9.05 LSB/°C (a resolution of 0.11 °C).
+        t.offsetDriftTolGPerC = Vec3(0.00015, 0.00015, 0.00015);
+        t.sensitivityDriftTolPerC = 0.0001;
+        t.reportsTemperature = true;
+        t.tempQuantumC = 1.0 / 9.05;
         v.push_back(p);
     }
     {
@@ -100,6 +122,12 @@ std::vector<SensorPreset> makePresets()
         t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.005, 2.0);
         t.noise = 220e-6 * std::sqrt(1.57 * 50.0) * 1000.0;
         t.quantum = 1.0;
+        // Same, Table 4: zero-g level change vs. temperature ±0.5 mg/°C, sensitivity change vs.
+        // temperature ±0.01 %/°C; its temperature sensor reads 1 digit/°C.
+        t.offsetDriftTolGPerC = Vec3(0.0005, 0.0005, 0.0005);
+        t.sensitivityDriftTolPerC = 0.0001;
+        t.reportsTemperature = true;
+        t.tempQuantumC = 1.0;
         v.push_back(p);
     }
     {
@@ -113,6 +141,9 @@ std::vector<SensorPreset> makePresets()
         t.noise = 0.0;
         t.quantum = 0.0;
         t.quadratic = false;
+        t.offsetDriftTolGPerC = t.offsetDriftQuadTolGPerC2 = Vec3::Zero();
+        t.sensitivityDriftTolPerC = 0.0;
+        t.reportsTemperature = false;
         v.push_back(p);
     }
     return v;

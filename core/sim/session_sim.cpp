@@ -9,6 +9,7 @@ SessionSimOptions noiseFreeOptions()
     SessionSimOptions o;
     o.truth.noise = 0.0;
     o.truth.quantum = 0.0;
+    o.truth.tempQuantumC = 0.0;
     o.bench.jitter = 0.0;
     o.bench.placementErrorDeg = 0.0;
     o.bench.wobbleDeg = 0.0;
@@ -29,7 +30,7 @@ SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
     s.info.nominalScale = opt.truth.unitsPerG;
     s.info.part = opt.truth.part;
     s.info.gravity = opt.bench.gravity;
-    s.info.temperatureC = 23.0;
+    s.info.temperatureC = opt.bench.temperature.at(opt.bench.startTime);
     s.samples.reserve(
         static_cast<std::size_t>(static_cast<double>(plan.size()) * 8.0 * opt.bench.rateHz));
 

@@ -36,6 +36,16 @@ SensorTruth randomTruth(const TruthOptions &opt, std::uint64_t seed)
     t.unitsPerG = s;
     t.noiseSigma = Vec3(opt.noise, opt.noise, opt.noise * opt.noiseZRatio);
     t.quantum = opt.quantum;
+    // A stream of its own, so that the thermal figures leave every other draw as it was.
+    std::mt19937_64 thermalRng(seed ^ 0x7e3a9c41d2b5f086ULL);
+    for (int r = 0; r < 3; ++r) {
+        t.thermal.offsetPerC[r] = opt.offsetDriftTolGPerC[r] * opt.gravity * u(thermalRng);
+        t.thermal.offsetPerC2[r] = opt.offsetDriftQuadTolGPerC2[r] * opt.gravity * u(thermalRng);
+        t.thermal.sensitivityPerC[r] = opt.sensitivityDriftTolPerC * u(thermalRng);
+    }
+    t.thermal.refC = opt.referenceTempC;
+    t.thermal.reportsTemperature = opt.reportsTemperature;
+    t.thermal.tempQuantumC = opt.tempQuantumC;
     return t;
 }
 
@@ -50,6 +60,17 @@ Vec3 VirtualSensor::rawExact(const Vec3 &f) const
     if (!invertModel(m_truth.model, f, e, 1e-13 * (1.0 + f.norm())))
         throw std::runtime_error("virtual sensor: the true model is not invertible at this force");
     return e;
+}
+
+Vec3 VirtualSensor::raw(const Vec3 &f, double tempC)
+{
+    return raw(m_truth.thermal.apparent(f, tempC));
+}
+
+double VirtualSensor::reportedTemperature(double tempC) const
+{
+    const double q = m_truth.thermal.tempQuantumC;
+    return q > 0.0 ? q * std::round(tempC / q) : tempC;
 }
 
 Vec3 VirtualSensor::raw(const Vec3 &f)

@@ -17,12 +17,34 @@
 
 namespace accelcal::sim {
 
+/// How the part's output moves with its temperature (docs/physics.md, "Temperature"). With
+/// ΔT = T − refC, the output the calibration at refC sees is that of the specific force
+///     f_seen = (1 + s·ΔT) ⊙ f + d1·ΔT + d2·ΔT²        (m/s², fixture frame, per axis),
+/// so a compensation in calibrated units, f = (f_ref − d(ΔT)) ⊘ (1 + s(ΔT)), undoes it exactly.
+struct ThermalTruth
+{
+    double refC = 25.0;                     ///< °C: the datasheet's reference; the model holds here
+    Vec3 offsetPerC = Vec3::Zero();         ///< d1, m/s² per °C
+    Vec3 offsetPerC2 = Vec3::Zero();        ///< d2, m/s² per °C²
+    Vec3 sensitivityPerC = Vec3::Zero();    ///< s, relative change per °C
+    bool reportsTemperature = false;        ///< the part has a temperature sensor
+    double tempQuantumC = 0.0;              ///< its resolution, °C (0: none)
+
+    /// d(ΔT) + s·ΔT ⊙ f for specific force f (m/s²) at temperature c (°C).
+    Vec3 apparent(const Vec3 &f, double c) const
+    {
+        const double dt = c - refC;
+        return f + dt * sensitivityPerC.cwiseProduct(f) + dt * offsetPerC + dt * dt * offsetPerC2;
+    }
+};
+
 struct SensorTruth
 {
-    SensorModel model;          ///< true calibration, raw units → m/s² (quadratic in general)
+    SensorModel model;          ///< true calibration at thermal.refC, raw units → m/s²
     double unitsPerG = 16384.0; ///< nominal scale (raw units per g)
     Vec3 noiseSigma = Vec3::Zero(); ///< white noise, raw units, per axis
     double quantum = 0.0;           ///< output resolution in raw units (1 for counts), 0 = none
+    ThermalTruth thermal;
 };
 
 /// A part's datasheet figures, from which a random part is drawn. The defaults are the
@@ -45,6 +67,17 @@ struct TruthOptions
     double quantum = 1.0;     ///< raw resolution; 0 = none
     double gravity = kStandardGravity;
     bool quadratic = true; ///< false: A = S = 0
+
+    // Temperature (sensor_presets.cpp cites each figure). Drawn per part, like the tolerances:
+    // d1 uniform in ±offsetDriftTolGPerC, d2 in ±offsetDriftQuadTolGPerC2, s in ±.
+    // Defaults: the MPU-6050's (its zero-g change of ±35/35/60 mg over 0…70 °C, 70 % of it
+    // linear and 30 % curved about 25 °C; ±0.02 %/°C; a sensor with 1/340 °C resolution).
+    Vec3 offsetDriftTolGPerC = 0.7 * Vec3(0.035, 0.035, 0.060) / 45.0; ///< zero-g change, g/°C
+    Vec3 offsetDriftQuadTolGPerC2 = 0.3 * Vec3(0.035, 0.035, 0.060) / 2025.0; ///< g per °C²
+    double sensitivityDriftTolPerC = 0.0002; ///< relative sensitivity change per °C
+    double referenceTempC = 25.0;            ///< where the tolerances above are specified
+    bool reportsTemperature = true;          ///< the part has a temperature sensor
+    double tempQuantumC = 1.0 / 340.0;       ///< its resolution, °C
 };
 
 /// Draws a true sensor from `opt`, deterministic per seed.
@@ -55,8 +88,13 @@ class VirtualSensor
 public:
     VirtualSensor(SensorTruth truth, std::uint64_t seed);
 
-    /// Raw output for specific force `f` (m/s², fixture frame), with noise and quantisation.
+    /// Raw output for specific force `f` (m/s², fixture frame), with noise and quantisation, at
+    /// the reference temperature.
     Vec3 raw(const Vec3 &f);
+    /// The same at sensor temperature `tempC` (°C): the thermal truth applied first.
+    Vec3 raw(const Vec3 &f, double tempC);
+    /// What the part's temperature sensor reports at true temperature `tempC` (quantised).
+    double reportedTemperature(double tempC) const;
     /// Raw output without noise or quantisation (the model's exact inverse).
     Vec3 rawExact(const Vec3 &f) const;
 

@@ -1,0 +1,99 @@
+#pragma once
+/// \file thermal.h
+/// Temperature and the calibration (docs/physics.md §7, "Temperature"):
+///  - the temperature span a fit was made over (the rests it used), which says where the
+///    calibration is valid;
+///  - the thermal model, drift of the calibrated output as polynomials in ΔT = T − T_ref,
+///        f_ref(E, T) = (1 + s(ΔT)) ⊙ f + d(ΔT),  d(ΔT) = Σₖ dₖ ΔTᵏ,  s(ΔT) = Σₖ sₖ ΔTᵏ,
+///    (k = 1 … order, so d = s = 0 at T_ref where the base calibration holds; f_ref = Θ·φ(E) is
+///    the base calibration's output, m/s², fixture frame) and its compensation, clamped to the
+///    range fitted over as PX4 does:
+///        f = (f_ref − d(ΔT_c)) ⊘ (1 + s(ΔT_c)),  ΔT_c = clamp(T, T_min, T_max) − T_ref;
+///  - its fit from a soak recording (the sensor still in one or a few poses while its
+///    temperature changes), by weighted least squares on block means, with the order chosen by
+///    cross-validation and refused when the swing cannot determine it.
+
+#include "core/calib/estimator.h"
+#include "core/io/samples.h"
+#include "core/model/sensor_model.h"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace accelcal {
+
+/// The temperature of the rests a fit used (°C): min, max and mean of each used trial's rest
+/// means (both rests of a slide, the whole window of a static trial). None when the samples have
+/// no temperature ("temperature not recorded") or no trial was used.
+std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
+                                                  const SampleSeries &samples);
+
+/// "temperature 24.9–25.3 °C (mean 25.1 °C) over the rests used" or "temperature not recorded".
+std::string temperatureSpanText(const std::optional<TemperatureSpan> &span);
+
+/// How far (°C) outside the span an uncompensated calibration is still taken as valid by the
+/// warnings of apply, the live view and the C header: the MPU-6050's zero-g change reaches
+/// ~2.7 mg in 5 °C (docs/physics.md §7), twice what a good slide fit states.
+constexpr double kTemperatureMarginC = 5.0;
+
+struct ThermalModel
+{
+    double refC = 25.0; ///< T_ref, °C
+    double minC = 25.0; ///< the range fitted over, °C: applied clamped to it
+    double maxC = 25.0;
+    /// Column k−1 holds dₖ (m/s² per °Cᵏ) per output axis; order = cols() (1…3).
+    Eigen::Matrix<double, 3, Eigen::Dynamic> offset;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> offsetSigma; ///< 1σ, same layout
+    /// Column k−1 holds sₖ (relative, per °Cᵏ); empty (0 columns) when not fitted.
+    Eigen::Matrix<double, 3, Eigen::Dynamic> sensitivity;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> sensitivitySigma;
+
+    int order() const { return static_cast<int>(offset.cols()); }
+    bool hasSensitivity() const { return sensitivity.cols() > 0; }
+    double clamp(double c) const { return c < minC ? minC : (c > maxC ? maxC : c); }
+    /// d(ΔT_c) at sensor temperature c (°C), m/s².
+    Vec3 offsetAt(double c) const;
+    /// s(ΔT_c) at sensor temperature c (°C), relative.
+    Vec3 sensitivityAt(double c) const;
+    /// The compensated specific force (m/s², fixture frame) from the base calibration's output
+    /// f_ref at sensor temperature c (°C); c outside [minC, maxC] is clamped.
+    Vec3 compensate(const Vec3 &fRef, double c) const;
+};
+
+struct ThermalFitOptions
+{
+    int order = 0;             ///< 1…3; 0: chosen by cross-validation among what the swing allows
+    bool sensitivity = false;  ///< also fit sₖ (needs poses that load each axis differently)
+    double refC = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the soak's mean temperature
+    double blockSeconds = 10.0;       ///< averaging block within a still stretch, s
+    double minSwingPerOrderC = 5.0;   ///< order p needs a swing of at least p × this, °C
+    double initialRestSeconds = 20.0; ///< still time at the start (static detection), s
+};
+
+struct ThermalFitOutcome
+{
+    bool ok = false;
+    std::string refusal; ///< when !ok: why, in words, and what to do
+    ThermalModel model;
+    std::vector<double> cvRms; ///< per order tried (1, 2, …): cross-validated RMS, m/s²
+    int poses = 0;             ///< still stretches used
+    std::size_t blocks = 0;    ///< block means fitted
+    double swingC = 0.0;       ///< max − min of the block temperatures, °C
+    double chi2PerDof = 0.0;   ///< of the chosen fit; σ are scaled by √ of it when above 1
+    /// Per axis over the soak's blocks, m/s²: RMS of the drift removed (d̂ and ŝ at each block,
+    /// the error an uncompensated calibration makes there) and of what is left after it.
+    Vec3 driftRms = Vec3::Zero();
+    Vec3 residualRms = Vec3::Zero();
+    std::vector<std::string> notes;
+};
+
+/// Fits the thermal model of docs/physics.md §7 to `soak` (raw units with temperatures) through
+/// the base calibration `base`. Never throws; refusals are in the outcome.
+ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
+                             const ThermalFitOptions &options);
+
+} // namespace accelcal
