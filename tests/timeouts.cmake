@@ -76,3 +76,6 @@ accelcal_case_timeout(tst_acquire
     RecordVerb.KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile 2210) # 70
 accelcal_case_timeout(tst_gui_certificate
     GuiCertificate.MenuCertifiesTheTablePageWithItsNetwork 2328) # 70
+accelcal_case_timeout(tst_expanded_uncertainty
+    ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds 1850 70000) # 210
+accelcal_case_timeout(tst_thermal Thermal.SoakRecoversTheOffsetDriftWithinItsSigma 1300 50000) # 150

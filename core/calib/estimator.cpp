@@ -7,6 +7,7 @@
 #include "core/calib/observations.h"
 #include "core/io/strformat.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -251,6 +252,62 @@ double sphereSigma(const MatrixXd &cov30)
     return worst;
 }
 
+/// FitResult::covarianceBySource (docs/physics.md §7): each trial's row covariance C is split by
+/// source by building its rows again with that source off (C is a sum of one term per source, so
+/// the difference is that term, exactly); the sensor noise is what remains. `cov30` is the
+/// solution's covariance of vec(Θ_u) (normalised, unscaled), `nm` and `weight` those of the solve;
+/// `scale` the χ²/dof factor applied to the covariance (1: none).
+CovarianceBySource splitCovariance(const std::vector<TrialObservation> &obs,
+                                   const std::vector<RowNoise> &nm,
+                                   const std::vector<double> &weight, const MatrixXd &cov30,
+                                   const Normalization &norm, double scale)
+{
+    enum { Fixture, Caliper, Integration, Model, Noise, Count };
+    std::vector<MatrixXd> H(Count, MatrixXd::Zero(30, 30));
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+        const RowBlock full = buildRows(obs[k], nm[k]);
+        std::vector<MatrixXd> part(Count);
+        RowNoise off = nm[k];
+        off.placementSigmaRad = 0.0;
+        part[Fixture] = full.C - buildRows(obs[k], off).C;
+        off = nm[k];
+        off.caliperSigmaM = 0.0;
+        part[Caliper] = full.C - buildRows(obs[k], off).C;
+        off = nm[k];
+        off.staticModelSigma = 0.0;
+        part[Model] = full.C - buildRows(obs[k], off).C;
+        TrialObservation exact = obs[k];
+        exact.quadratureV.setZero();
+        exact.quadratureD.setZero();
+        part[Integration] = full.C - buildRows(exact, nm[k]).C;
+        part[Noise] = full.C - part[Fixture] - part[Caliper] - part[Model] - part[Integration];
+        // As lsq::whiten: Z = L⁻¹X with C = LLᵀ; then Xᵀ C⁻¹ C_s C⁻¹ X = Zᵀ (L⁻¹ C_s L⁻ᵀ) Z.
+        const Eigen::LLT<MatrixXd> llt(full.C);
+        const MatrixXd Z = llt.matrixL().solve(full.X);
+        for (int s = 0; s < Count; ++s) {
+            const MatrixXd LiC = llt.matrixL().solve(part[s]);
+            const MatrixXd W = llt.matrixL().solve(LiC.transpose()); // L⁻¹ C_s L⁻ᵀ (symmetric)
+            H[s].noalias() += weight[k] * (Z.transpose() * W * Z);
+        }
+    }
+    const Mat30 K = norm.vecMap();
+    const auto raw = [&](const MatrixXd &h) {
+        const Mat30 c = K * (cov30 * h * cov30) * K.transpose();
+        return Mat30((c + c.transpose()) / 2.0);
+    };
+    CovarianceBySource out;
+    out.available = true;
+    out.noise = raw(H[Noise]);
+    out.fixture = raw(H[Fixture]);
+    out.caliper = raw(H[Caliper]);
+    out.integration = raw(H[Integration]);
+    out.modelError = raw(H[Model]);
+    if (scale != 1.0)
+        out.excess = (scale - 1.0) *
+                     (out.noise + out.fixture + out.caliper + out.integration + out.modelError);
+    return out;
+}
+
 /// The linear model from the rests alone, at known orientations: the iteration's start and the
 /// reference the final fit is compared with. False when the rests do not determine it.
 bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions &opt,
@@ -355,12 +412,16 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     // weights; until nothing changes by more than 1e-4 relative.
     const MatrixXd P = variantMap(res.variant);
     Solution sol;
+    std::vector<RowNoise> solvedNoise; // the rows' noise and weights of the last solve
+    std::vector<double> solvedWeight;
     res.converged = false;
     for (int iter = 0; iter < opt.maxIterations; ++iter) {
         res.iterations = iter + 1;
         const std::vector<RowNoise> nm = rowNoise(obs, current, st, opt, norm, g);
         design = whiten(obs, nm, weight);
         sol = lsq::solve(design, P);
+        solvedNoise = nm;
+        solvedWeight = weight;
         SensorModel next;
         next.kind = res.variant == ModelVariant::Linear ? ModelKind::Linear : ModelKind::Quadratic;
         next.theta = norm.toRaw(unvec(sol.theta30));
@@ -417,6 +478,10 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     res.model.kind = res.variant == ModelVariant::Linear ? ModelKind::Linear : ModelKind::Quadratic;
     res.model.theta = norm.toRaw(thetaU);
     lsq::finishCovariance(res, sol, design, P, norm);
+    if (!solvedNoise.empty())
+        res.covarianceBySource =
+            splitCovariance(obs, solvedNoise, solvedWeight, sol.cov30, norm,
+                            res.covarianceScaled ? res.chi2 / static_cast<double>(res.dof) : 1.0);
 
     const double scale = lsq::robustScale(res.trials);
     double ss = 0.0, sd = 0.0;

@@ -104,6 +104,28 @@ struct Undetermined
     double sigma = 0.0; ///< its 1σ in m/s² at 1 g (inf when not seen at all)
 };
 
+/// The parameter covariance of a fit split by what put the noise into its rows (docs/physics.md §7,
+/// "Expanded uncertainty (GUM, k = 2)"). Each part is a covariance of vec(Θ_raw) (column-major,
+/// raw units, like FitResult::covariance); the parts add up to FitResult::covariance (to
+/// rounding, whatever the weights). With the last solve's row covariance C_k = Σ_s C_k,s per
+/// trial and its robust weights w_k, part s is K·G·(Σ_k w_k·X_kᵀC_k⁻¹·C_k,s·C_k⁻¹X_k)·G·Kᵀ, with
+/// G the solution's unscaled covariance of vec(Θ_u) (normalised units) and K the map to raw units
+/// (normalization.h): the sandwich of weighted least squares. When every w_k = 1 each part is
+/// that source's own covariance of the estimate; with robust weights below 1 (whose sandwich
+/// would have w_k²) the parts split the reported covariance, which is not that sandwich either.
+/// A covariance scaled by χ²/dof keeps these parts unscaled and states the scaling as `excess`:
+/// no source is blamed for it.
+struct CovarianceBySource
+{
+    bool available = false;            ///< false: not split (fit --joint, or no fit)
+    Mat30 noise = Mat30::Zero();       ///< sensor noise (rest means, integrals, bias floor)
+    Mat30 fixture = Mat30::Zero();     ///< placement error σ_p (static and displacement rows)
+    Mat30 caliper = Mat30::Zero();     ///< caliper σ (displacement rows)
+    Mat30 integration = Mat30::Zero(); ///< the trapezoid rule's error in the slides' integrals
+    Mat30 modelError = Mat30::Zero();  ///< static model error σ_m in the static rows
+    Mat30 excess = Mat30::Zero();      ///< (χ²/dof − 1) × the sum of the others when scaled
+};
+
 struct FitResult
 {
     bool determined = false; ///< false: nothing may be exported
@@ -111,6 +133,8 @@ struct FitResult
     SensorModel model;                ///< raw units → m/s², fixture frame
     Theta sigma = Theta::Zero();      ///< 1σ of every entry of Θ (raw units)
     Mat30 covariance = Mat30::Zero(); ///< of vec(Θ_raw), column-major
+    /// `covariance` split by source (available for fitSession's fits, not for fit --joint).
+    CovarianceBySource covarianceBySource;
     Normalization normalization;
     double condition = 0.0; ///< of the whitened, column-scaled design
     double chi2 = 0.0;
