@@ -104,6 +104,7 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s)
     for (const std::string &i : f.redo)
         redo.append(QString::fromStdString(i));
     o[QStringLiteral("redo")] = redo;
+    o[QStringLiteral("temperature")] = temperatureJson(fitTemperatureSpan(f, s.samples));
     if (f.determined)
         o[QStringLiteral("datasheet_figures")] =
             datasheetFiguresJson(datasheetFigures(f.model, figuresCovariance(f), s.info));
@@ -153,6 +154,8 @@ QString summary(const FitResult &f, const LoadedSession &session)
                  .arg(f.fixturePrecisionEstimated ? QStringLiteral("estimated")
                                                   : QStringLiteral("given"))
                  .arg(f.staticModelErrorMps2, 0, 'g', 2);
+        t += QString::fromStdString(temperatureSpanText(fitTemperatureSpan(f, samples))) +
+             QLatin1Char('\n');
         t += QStringLiteral(
             "per trial (static |r| m/s², displacement along rail mm, normalised; rests and "
             "integration window in s, integrated distance mm):\n");

@@ -111,6 +111,8 @@ accelcal_test(joint accelcal_core)
 accelcal_test(noise_model accelcal_core)
 accelcal_test(accuracy accelcal_core)
 accelcal_test(trial_sequencer accelcal_core)
+accelcal_test(expanded_uncertainty accelcal_core)
+accelcal_test(thermal accelcal_core)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

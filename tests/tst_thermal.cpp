@@ -1,4 +1,4 @@
-// The thermal model and its fit from a soak (core/calib/thermal.h, docs/physics.md §7), on
+// The thermal model and its fit from a soak (core/calib/thermal.h, docs/physics.md §8), on
 // simulated soaks of MPU-6050 parts drawn within their datasheet's temperature figures.
 #include "core/calib/thermal.h"
 #include "core/sim/soak.h"

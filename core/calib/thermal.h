@@ -1,6 +1,6 @@
 #pragma once
 /// \file thermal.h
-/// Temperature and the calibration (docs/physics.md §7, "Temperature"):
+/// Temperature and the calibration (docs/physics.md §8, "Temperature"):
 ///  - the temperature span a fit was made over (the rests it used), which says where the
 ///    calibration is valid;
 ///  - the thermal model, drift of the calibrated output as polynomials in ΔT = T − T_ref,
@@ -37,7 +37,7 @@ std::string temperatureSpanText(const std::optional<TemperatureSpan> &span);
 
 /// How far (°C) outside the span an uncompensated calibration is still taken as valid by the
 /// warnings of apply, the live view and the C header: the MPU-6050's zero-g change reaches
-/// ~2.7 mg in 5 °C (docs/physics.md §7), twice what a good slide fit states.
+/// ~2.7 mg in 5 °C (docs/physics.md §8), twice what a good slide fit states.
 constexpr double kTemperatureMarginC = 5.0;
 
 struct ThermalModel
@@ -91,7 +91,7 @@ struct ThermalFitOutcome
     std::vector<std::string> notes;
 };
 
-/// Fits the thermal model of docs/physics.md §7 to `soak` (raw units with temperatures) through
+/// Fits the thermal model of docs/physics.md §8 to `soak` (raw units with temperatures) through
 /// the base calibration `base`. Never throws; refusals are in the outcome.
 ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
                              const ThermalFitOptions &options);

@@ -11,6 +11,109 @@ namespace accelcal {
 
 using namespace json;
 
+std::optional<TemperatureSpan> CoefficientsFile::validRange() const
+{
+    if (thermal)
+        return TemperatureSpan{thermal->minC, thermal->maxC, thermal->refC};
+    return temperature;
+}
+
+namespace {
+
+QJsonArray rowsToJson(const Eigen::Matrix<double, 3, Eigen::Dynamic> &m)
+{
+    QJsonArray rows;
+    for (int r = 0; r < 3; ++r) {
+        QJsonArray row;
+        for (Eigen::Index k = 0; k < m.cols(); ++k)
+            row.append(m(r, k));
+        rows.append(row);
+    }
+    return rows;
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> rowsFromJson(const QJsonObject &o, const QString &key,
+                                                      const Path &p, int cols)
+{
+    const QJsonArray rows = requireArray(o, key, p);
+    const Path pk = p.key(key);
+    if (rows.size() != 3)
+        pk.fail("expected 3 rows (x, y, z), found " + std::to_string(rows.size()));
+    Eigen::Matrix<double, 3, Eigen::Dynamic> m(3, cols);
+    for (int r = 0; r < 3; ++r) {
+        if (!rows[r].isArray() || rows[r].toArray().size() != cols)
+            pk.index(r).fail("expected an array of " + std::to_string(cols) +
+                             " coefficients (one per power of ΔT, the order)");
+        const QJsonArray row = rows[r].toArray();
+        for (int k = 0; k < cols; ++k)
+            m(r, k) = numberAt(row, k, pk.index(r));
+    }
+    return m;
+}
+
+QJsonObject thermalToJson(const ThermalModel &m)
+{
+    QJsonObject o{{QStringLiteral("model"),
+                   QStringLiteral("f = (f_ref - d(dT)) / (1 + s(dT)), dT = clamp(T, min_c, "
+                                  "max_c) - reference_c, d and s polynomials without constant")},
+                  {QStringLiteral("reference_c"), m.refC},
+                  {QStringLiteral("min_c"), m.minC},
+                  {QStringLiteral("max_c"), m.maxC},
+                  {QStringLiteral("order"), m.order()},
+                  {QStringLiteral("offset_mps2"), rowsToJson(m.offset)},
+                  {QStringLiteral("offset_sigma_mps2"), rowsToJson(m.offsetSigma)}};
+    if (m.hasSensitivity()) {
+        o[QStringLiteral("sensitivity")] = rowsToJson(m.sensitivity);
+        o[QStringLiteral("sensitivity_sigma")] = rowsToJson(m.sensitivitySigma);
+    }
+    return o;
+}
+
+ThermalModel thermalFromJson(const QJsonObject &o, const Path &p)
+{
+    ThermalModel m;
+    m.refC = requireNumber(o, QStringLiteral("reference_c"), p);
+    m.minC = requireNumber(o, QStringLiteral("min_c"), p);
+    m.maxC = requireNumber(o, QStringLiteral("max_c"), p);
+    for (const double c : {m.refC, m.minC, m.maxC})
+        if (!plausibleTemperature(c))
+            p.fail("temperatures must lie within " + std::to_string(int(kMinTempC)) + "…" +
+                   std::to_string(int(kMaxTempC)) + " °C");
+    if (!(m.minC <= m.maxC))
+        p.key(QStringLiteral("min_c")).fail("min_c is above max_c");
+    const double order = requireNumber(o, QStringLiteral("order"), p);
+    if (order != 1.0 && order != 2.0 && order != 3.0)
+        p.key(QStringLiteral("order")).fail("the order must be 1, 2 or 3");
+    const int n = static_cast<int>(order);
+    m.offset = rowsFromJson(o, QStringLiteral("offset_mps2"), p, n);
+    m.offsetSigma = rowsFromJson(o, QStringLiteral("offset_sigma_mps2"), p, n);
+    if (o.contains(QStringLiteral("sensitivity"))) {
+        m.sensitivity = rowsFromJson(o, QStringLiteral("sensitivity"), p, n);
+        m.sensitivitySigma = o.contains(QStringLiteral("sensitivity_sigma"))
+                                 ? rowsFromJson(o, QStringLiteral("sensitivity_sigma"), p, n)
+                                 : Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
+        // 1 + s(ΔT) must stay far from 0 over the range, or the compensation divides by ~0.
+        for (const double c : {m.minC, m.maxC})
+            if ((Vec3::Ones() + m.sensitivityAt(c)).minCoeff() < 0.5)
+                p.key(QStringLiteral("sensitivity"))
+                    .fail("the sensitivity drift changes the scale by more than half over the "
+                          "range: not a physical part");
+    }
+    return m;
+}
+
+} // namespace
+
+QJsonObject temperatureJson(const std::optional<TemperatureSpan> &span)
+{
+    if (!span)
+        return QJsonObject{{QStringLiteral("recorded"), false}};
+    return QJsonObject{{QStringLiteral("recorded"), true},
+                       {QStringLiteral("min_c"), span->minC},
+                       {QStringLiteral("max_c"), span->maxC},
+                       {QStringLiteral("mean_c"), span->meanC}};
+}
+
 QJsonObject toJson(const CoefficientsFile &c)
 {
     QJsonObject o;
@@ -37,6 +140,10 @@ QJsonObject toJson(const CoefficientsFile &c)
     o[QStringLiteral("software")] = c.software;
     if (!c.forced.isEmpty())
         o[QStringLiteral("forced")] = c.forced;
+    if (c.temperature || c.temperatureRecorded)
+        o[QStringLiteral("temperature")] = temperatureJson(c.temperature);
+    if (c.thermal)
+        o[QStringLiteral("thermal")] = thermalToJson(*c.thermal);
     return o;
 }
 
@@ -93,6 +200,26 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
         if (c.forced.isEmpty())
             c.forced = QStringLiteral("(no reason recorded)");
     }
+    if (o.contains(QStringLiteral("temperature"))) {
+        const QJsonObject t = requireObject(o, QStringLiteral("temperature"), p);
+        const Path pt = p.key(QStringLiteral("temperature"));
+        c.temperatureRecorded = true;
+        if (t.value(QStringLiteral("recorded")).toBool(true)) {
+            TemperatureSpan span;
+            span.minC = requireNumber(t, QStringLiteral("min_c"), pt);
+            span.maxC = requireNumber(t, QStringLiteral("max_c"), pt);
+            span.meanC = requireNumber(t, QStringLiteral("mean_c"), pt);
+            if (!plausibleTemperature(span.minC) || !plausibleTemperature(span.maxC) ||
+                !(span.minC <= span.meanC && span.meanC <= span.maxC))
+                pt.fail("expected min_c ≤ mean_c ≤ max_c within " +
+                        std::to_string(int(kMinTempC)) + "…" + std::to_string(int(kMaxTempC)) +
+                        " °C");
+            c.temperature = span;
+        }
+    }
+    if (o.contains(QStringLiteral("thermal")))
+        c.thermal = thermalFromJson(requireObject(o, QStringLiteral("thermal"), p),
+                                    p.key(QStringLiteral("thermal")));
     return c;
 }
 

@@ -3,6 +3,8 @@
 /// The `accelcal-coefficients` v1 file (docs/formats.md): the model in raw units, its 1σ, and how
 /// it was obtained. Other tools read this file: key names and the E12/E2 ordering are fixed.
 
+#include "core/calib/thermal.h"
+#include "core/io/samples.h"
 #include "core/model/sensor_model.h"
 
 #include <QJsonObject>
@@ -24,6 +26,17 @@ struct CoefficientsFile
     /// Non-empty: exported with --force although the fit is not a valid calibration; why. The
     /// file then says so on its first line ("forced"), and report / export-c carry it on.
     QString forced;
+    /// The temperature of the rests the fit used (`temperature`: min_c, max_c, mean_c); none:
+    /// the session recorded no temperature (`"temperature": {"recorded": false}`), or a file
+    /// from before temperatures were kept (no member).
+    std::optional<TemperatureSpan> temperature;
+    bool temperatureRecorded = false; ///< the file says whether temperature was recorded
+    /// The thermal compensation (`thermal`, docs/formats.md), from `accelcal thermal-fit`.
+    std::optional<ThermalModel> thermal;
+
+    /// The range over which the calibration holds, °C: the thermal model's when there is one
+    /// (compensated and clamped over it), else the fit's rests'. None when unknown.
+    std::optional<TemperatureSpan> validRange() const;
 };
 
 /// The first line of everything made from a forced file.
@@ -32,6 +45,8 @@ QString forcedBanner(const QString &reason);
 constexpr int kCoefficientsVersion = 1;
 
 QJsonObject toJson(const CoefficientsFile &c);
+/// `{"recorded": true, "min_c", "max_c", "mean_c"}`, or `{"recorded": false}` for none.
+QJsonObject temperatureJson(const std::optional<TemperatureSpan> &span);
 /// Throws InputError naming the file and JSON path of anything wrong.
 CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &fileName);
 CoefficientsFile readCoefficientsFile(const QString &fileName);

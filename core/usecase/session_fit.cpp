@@ -26,11 +26,14 @@ SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string 
     } else {
         out.fit = fitSession(session.info, session.samples, request.fit);
     }
+    out.temperature = fitTemperatureSpan(out.fit, session.samples);
     if (out.fit.determined) {
         out.coefficients = out.joint ? coefficientsFromJointFit(*out.joint, session.info)
                                      : coefficientsFromFit(out.fit, session.info);
         if (!out.fit.exportable())
             out.coefficients->forced = QString::fromStdString(out.fit.whyNotExportable());
+        out.coefficients->temperature = out.temperature;
+        out.coefficients->temperatureRecorded = true;
     }
     if (!out.fit.undetermined.empty())
         out.next = rankNextForSession(out.fit, session);

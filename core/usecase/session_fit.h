@@ -8,6 +8,7 @@
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/calib/planner.h"
+#include "core/calib/thermal.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/session_json.h"
 
@@ -43,6 +44,8 @@ struct SessionFitOutcome
     /// The candidate placements ranked by information gain, when the fit leaves something
     /// undetermined (empty otherwise).
     std::vector<RankedPlacement> next;
+    /// The temperature of the rests used; none: "temperature not recorded" (thermal.h).
+    std::optional<TemperatureSpan> temperature;
 };
 
 /// Fits `session` (read from `manifest`, named in messages) as `request` says. Throws
