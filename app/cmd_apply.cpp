@@ -5,6 +5,8 @@
 
 #include <QSaveFile>
 
+#include <limits>
+
 using namespace accelcal;
 
 namespace {
@@ -13,12 +15,20 @@ int run(const QStringList &args)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
-        "Apply coefficients to a samples file; writes t,fx,fy,fz (m/s², fixture frame)."));
+        "Apply coefficients to a samples file; writes t,fx,fy,fz (m/s², fixture frame), and "
+        "temp_c when the samples have it. With a thermal model in the coefficients each sample "
+        "is compensated at its temperature (clamped to the fitted range). Samples outside the "
+        "range the calibration holds over, by more than the margin, are counted in a warning."));
     p.addPositionalArgument(QStringLiteral("COEFFS"), QStringLiteral("Coefficients JSON."));
-    p.addPositionalArgument(QStringLiteral("SAMPLES"), QStringLiteral("Samples CSV (t,ex,ey,ez)."));
+    p.addPositionalArgument(QStringLiteral("SAMPLES"),
+                            QStringLiteral("Samples CSV (t,ex,ey,ez[,temp_c])."));
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")},
                  QStringLiteral("Output CSV."),
                  QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("temp-margin"),
+                 QStringLiteral("°C outside the calibration's temperature range before a sample "
+                                "is counted in the warning (default 5)."),
+                 QStringLiteral("C")});
     int code = 0;
     const QString verb = QStringLiteral("apply");
     if (!cli::parseArgs(p, verb, args, code))
@@ -27,12 +37,18 @@ int run(const QStringList &args)
         return cli::fail(verb,
                          QStringLiteral("usage: accelcal apply COEFFS.json SAMPLES.csv -o OUT.csv"),
                          cli::BadInput);
+    double margin = kTemperatureMarginC;
+    QString error;
+    if (!cli::realOption(p, QStringLiteral("temp-margin"), {0.0, 100.0}, margin, error))
+        return cli::fail(verb, error, cli::BadInput);
     CoefficientsFile c;
     try {
         c = readCoefficientsFile(p.positionalArguments().at(0));
     } catch (const InputError &e) {
         return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
     }
+    TemperatureRangeCheck range(c.validRange(), margin);
+    bool withTemp = false;
     // Streamed block by block (memory does not grow with the file) into a temporary beside the
     // output, renamed over it only once the whole input was read: a bad line anywhere leaves no
     // output, and an earlier file of that name as it was.
@@ -41,22 +57,29 @@ int run(const QStringList &args)
         return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
                          cli::Failure);
     constexpr std::size_t kBlockSamples = 1 << 16;
-    std::string text = "t,fx,fy,fz\n";
-    text.reserve(kBlockSamples * 64);
+    std::string text;
+    text.reserve(kBlockSamples * 72);
     std::size_t written = 0;
     std::vector<std::string> notes;
     try {
         notes = readSamplesCsvBlocks(
             p.positionalArguments().at(1).toStdString(), kBlockSamples,
             [&](const SampleSeries &block) {
+                if (written == 0) {
+                    withTemp = block.hasTemperature();
+                    text += withTemp ? "t,fx,fy,fz,temp_c\n" : "t,fx,fy,fz\n";
+                }
                 for (std::size_t i = 0; i < block.size(); ++i) {
-                    const Vec3 f = c.model.apply(block.e[i]);
+                    const double temp =
+                        withTemp ? block.temp[i] : std::numeric_limits<double>::quiet_NaN();
+                    range.add(block.t[i], temp);
+                    const Vec3 f = c.calibrate(block.e[i], temp);
                     if (!f.allFinite()) // never write inf or nan
                         throw InputError(
                             {}, cli::nonFiniteCalibration(p.positionalArguments().at(1), block.t[i],
                                                           p.positionalArguments().at(0))
                                     .toStdString());
-                    text += formatSampleLine(block.t[i], f);
+                    text += formatSampleLine(block.t[i], f, temp);
                     text += '\n';
                 }
                 out.write(text.data(), static_cast<qint64>(text.size()));
@@ -69,6 +92,23 @@ int run(const QStringList &args)
     }
     for (const std::string &n : notes)
         cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+    const QString samplesName = p.positionalArguments().at(1);
+    if (!withTemp && c.thermal)
+        cli::err(QStringLiteral("warning: %1 has no temperature: the thermal model of %2 was not "
+                                "applied (the output is the calibration at %3 °C)\n")
+                     .arg(samplesName, p.positionalArguments().at(0))
+                     .arg(c.thermal->refC, 0, 'f', 1));
+    else if (withTemp && !c.validRange())
+        cli::err(QStringLiteral("note: %1 does not record the temperature it was calibrated at: "
+                                "the samples' temperature cannot be checked against it\n")
+                     .arg(p.positionalArguments().at(0)));
+    if (withTemp && range.missing() > 0)
+        cli::err(QStringLiteral("warning: %1 of %2 samples have no temperature%3\n")
+                     .arg(range.missing())
+                     .arg(range.seen())
+                     .arg(c.thermal ? QStringLiteral(" and were not compensated") : QString()));
+    if (const std::string w = range.warning(c.thermal.has_value()); !w.empty())
+        cli::err(QStringLiteral("warning: %1\n").arg(QString::fromStdString(w)));
     if (!out.commit())
         return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
                          cli::Failure);

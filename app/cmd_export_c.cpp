@@ -81,6 +81,12 @@ int run(const QStringList &args)
     info.createdUtc = c.createdUtc.toStdString();
     info.software = ACCELCAL_SOFTWARE;
     info.source = QFileInfo(input).fileName().toStdString();
+    info.validRange = c.validRange();
+    info.thermal = c.thermal;
+    if (c.thermal)
+        cli::err(QStringLiteral("note: %1 has a thermal model: %2_apply(e, temp_c, f) takes the "
+                                "sensor temperature in °C\n")
+                     .arg(QFileInfo(input).fileName(), QString::fromStdString(info.prefix)));
     const std::string text = cHeader(c.model, info);
     if (!p.isSet(QStringLiteral("output"))) {
         cli::out(QString::fromStdString(text));

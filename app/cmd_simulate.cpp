@@ -7,10 +7,12 @@
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/session_json.h"
 #include "core/sim/session_sim.h"
+#include "core/sim/soak.h"
 #include "core/sim/table_sim.h"
 
 #include <QDir>
 
+#include <algorithm>
 #include <optional>
 
 using namespace accelcal;
@@ -56,6 +58,17 @@ int run(const QStringList &args)
         {QStringLiteral("table"),
          QStringLiteral("Also run the table campaign (24 experiments and a periodic verification "
                         "run) and write table_reference.csv and verification_reference.csv.")},
+        {QStringLiteral("soak"),
+         QStringLiteral("Also write soak.csv: the same part lying still while it warms from FROM "
+                        "towards TO °C (time constant 10 min), for thermal-fit; truth.json then "
+                        "holds the part's true thermal model."),
+         QStringLiteral("FROM:TO")},
+        {QStringLiteral("soak-minutes"), QStringLiteral("Length of the soak (default 40)."),
+         QStringLiteral("MIN")},
+        {QStringLiteral("soak-poses"),
+         QStringLiteral("1 (z up) or 6 (each axis up and down, for the sensitivity drift); "
+                        "default 1."),
+         QStringLiteral("N")},
     });
     int code = 0;
     if (!cli::parseArgs(p, QStringLiteral("simulate"), args, code))
@@ -101,6 +114,43 @@ int run(const QStringList &args)
                          QStringLiteral("unknown plan '%1' (expected %2)").arg(planName, plans),
                          cli::BadInput);
 
+    std::optional<sim::SoakOptions> soakOpt;
+    if (p.isSet(QStringLiteral("soak"))) {
+        const QStringList ft = p.value(QStringLiteral("soak")).split(QLatin1Char(':'));
+        bool ok1 = false, ok2 = false;
+        sim::SoakOptions so;
+        so.truth = opt.truth;
+        so.rateHz = opt.bench.rateHz;
+        so.placementErrorDeg = opt.bench.placementErrorDeg;
+        if (ft.size() == 2) {
+            so.temperature.startC = ft[0].toDouble(&ok1);
+            so.temperature.endC = ft[1].toDouble(&ok2);
+        }
+        if (!ok1 || !ok2 || !plausibleTemperature(so.temperature.startC) ||
+            !plausibleTemperature(so.temperature.endC))
+            return cli::fail(QStringLiteral("simulate"),
+                             QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
+                                 .arg(p.value(QStringLiteral("soak"))),
+                             cli::BadInput);
+        double minutes = 40.0;
+        long long poses = 1;
+        if (!cli::realOption(p, QStringLiteral("soak-minutes"), {2.0, 600.0}, minutes, error) ||
+            !cli::intOption(p, QStringLiteral("soak-poses"), 1, 6, poses, error))
+            return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
+        if (poses != 1 && poses != 6)
+            return cli::fail(QStringLiteral("simulate"),
+                             QStringLiteral("--soak-poses: expected 1 or 6, got %1").arg(poses),
+                             cli::BadInput);
+        so.durationS = 60.0 * minutes;
+        if (poses == 6)
+            so.poses = sim::sixUpDownPoses();
+        soakOpt = so;
+    } else if (p.isSet(QStringLiteral("soak-minutes")) || p.isSet(QStringLiteral("soak-poses"))) {
+        return cli::fail(QStringLiteral("simulate"),
+                         QStringLiteral("--soak-minutes and --soak-poses need --soak FROM:TO"),
+                         cli::BadInput);
+    }
+
     sim::SimulatedSession s = sim::simulateSession(plan, opt, static_cast<std::uint64_t>(seed));
     std::optional<sim::TableCampaign> table;
     if (p.isSet(QStringLiteral("table"))) {
@@ -135,6 +185,37 @@ int run(const QStringList &args)
     truth.units = QStringLiteral("counts");
     truth.model = s.truth.model;
     truth.fit = QJsonObject{{QStringLiteral("method"), QStringLiteral("simulation truth")}};
+    if (soakOpt) {
+        // The same part (randomTruth of the same options and seed) on the same bench settings.
+        const sim::SimulatedSoak soak = sim::simulateSoak(*soakOpt, static_cast<std::uint64_t>(seed));
+        if (!writeSamplesCsv(dir.filePath(QStringLiteral("soak.csv")).toStdString(), soak.samples,
+                             werr,
+                             {"simulated soak by " ACCELCAL_SOFTWARE ", sensor " + part.sensor +
+                              ", seed " + std::to_string(seed)}))
+            return cli::fail(QStringLiteral("simulate"), QString::fromStdString(werr),
+                             cli::Failure);
+        const sim::ThermalTruth &th = soak.truth.thermal;
+        ThermalModel m;
+        m.refC = th.refC;
+        const double first = soakOpt->temperature.at(0.0);
+        const double last = soakOpt->temperature.at(soakOpt->durationS);
+        const double lo = std::min(first, last), hi = std::max(first, last);
+        m.minC = lo;
+        m.maxC = hi;
+        m.offset.resize(3, 2);
+        m.offset << th.offsetPerC, th.offsetPerC2;
+        m.offsetSigma.setZero(3, 2);
+        m.sensitivity.setZero(3, 2);
+        m.sensitivity.col(0) = th.sensitivityPerC;
+        m.sensitivitySigma.setZero(3, 2);
+        truth.thermal = m;
+        cli::out(QStringLiteral("soak: %1 samples, %2 pose(s), %3 → %4 °C over %5 min\n")
+                     .arg(soak.samples.size())
+                     .arg(soakOpt->poses.empty() ? 1 : soakOpt->poses.size())
+                     .arg(lo, 0, 'f', 1)
+                     .arg(hi, 0, 'f', 1)
+                     .arg(soakOpt->durationS / 60.0, 0, 'f', 0));
+    }
     stampCoefficients(truth);
     if (!writeCoefficientsFile(dir.filePath(QStringLiteral("truth.json")), truth, error))
         return cli::fail(QStringLiteral("simulate"), error, cli::Failure);

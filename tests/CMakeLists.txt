@@ -131,6 +131,7 @@ if(NOT ACCELCAL_CORE_ONLY)
     accelcal_test(static_fit_cli accelcal_qtio)
     accelcal_test(noise_cli accelcal_qtio)
     accelcal_test(export_c accelcal_qtio)
+    accelcal_test(thermal_cli accelcal_qtio)
     accelcal_test(report accelcal_report accelcal_i18n)
     accelcal_test(gui_wizard accelcal_ui Qt6::Test)
     # GuiSession.CrashChild is the process CrashThenResumeKeepsEveryCompletedTrial kills.

@@ -89,6 +89,43 @@ Vec3 ThermalModel::compensate(const Vec3 &fRef, double c) const
     return (fRef - offsetAt(c)).cwiseQuotient(Vec3::Ones() + s);
 }
 
+// ---- range check ----------------------------------------------------------------------------
+
+bool TemperatureRangeCheck::add(double t, double c)
+{
+    ++m_seen;
+    if (!std::isfinite(c)) {
+        ++m_missing;
+        return false;
+    }
+    if (!m_range || m_range->contains(c, m_margin))
+        return false;
+    if (m_outside == 0) {
+        m_tFirst = t;
+        m_cMin = m_cMax = c;
+    }
+    m_tLast = t;
+    m_cMin = std::min(m_cMin, c);
+    m_cMax = std::max(m_cMax, c);
+    ++m_outside;
+    return true;
+}
+
+std::string TemperatureRangeCheck::warning(bool compensated) const
+{
+    if (m_outside == 0)
+        return {};
+    return strformat(
+        "%zu of %zu samples (t %.3f–%.3f s) were at %.1f–%.1f °C, outside the %.1f–%.1f °C the "
+        "calibration holds over by more than %g °C: %s",
+        m_outside, m_seen, m_tFirst, m_tLast, m_cMin, m_cMax, m_range->minC, m_range->maxC,
+        m_margin,
+        compensated ? "the thermal compensation was clamped at the end of its range, so they may "
+                      "be off by the drift beyond it; extend the soak to cover them"
+                    : "they may be off by the sensor's drift (mg per °C); calibrate near that "
+                      "temperature, or learn the drift with thermal-fit");
+}
+
 // ---- the fit ----------------------------------------------------------------------------------
 
 namespace {

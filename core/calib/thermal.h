@@ -64,6 +64,32 @@ struct ThermalModel
     Vec3 compensate(const Vec3 &fRef, double c) const;
 };
 
+/// Watches the temperature of samples against the range a calibration holds over (apply, the
+/// live view): counts those outside it by more than a margin, and those without a temperature.
+class TemperatureRangeCheck
+{
+public:
+    /// `range`: the calibration's (none: unknown, nothing is counted outside); margin in °C.
+    TemperatureRangeCheck(std::optional<TemperatureSpan> range, double marginC)
+        : m_range(range), m_margin(marginC)
+    {
+    }
+    /// One sample at device time t (s) and temperature c (°C, NaN: none). True if outside.
+    bool add(double t, double c);
+    std::size_t outside() const { return m_outside; }
+    std::size_t missing() const { return m_missing; }
+    std::size_t seen() const { return m_seen; }
+    /// "1200 of 5000 samples (t 10.0–22.0 s) were at 40.1–45.0 °C, outside the 24.0–26.0 °C the
+    /// calibration holds over by more than 5 °C; ..." or empty when none was.
+    std::string warning(bool compensated) const;
+
+private:
+    std::optional<TemperatureSpan> m_range;
+    double m_margin;
+    std::size_t m_outside = 0, m_missing = 0, m_seen = 0;
+    double m_tFirst = 0.0, m_tLast = 0.0, m_cMin = 0.0, m_cMax = 0.0;
+};
+
 struct ThermalFitOptions
 {
     int order = 0;             ///< 1…3; 0: chosen by cross-validation among what the swing allows

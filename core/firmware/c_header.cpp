@@ -63,14 +63,63 @@ void matrix(std::ostringstream &o, const std::string &real, const std::string &n
     o << "};\n";
 }
 
+/// `name[3][order]`: one row per output axis, one column per power of dT.
+void polynomialRows(std::ostringstream &o, const std::string &real, const std::string &name,
+                    const Eigen::Matrix<double, 3, Eigen::Dynamic> &m, const char *what)
+{
+    o << "/* " << what << " */\n";
+    o << "static const " << real << " " << name << "[3][" << m.cols() << "] = {\n";
+    for (int r = 0; r < 3; ++r) {
+        o << "    {";
+        for (Eigen::Index k = 0; k < m.cols(); ++k)
+            o << (k ? ", " : "") << number(m(r, k));
+        o << "}" << (r < 2 ? "," : "") << "\n";
+    }
+    o << "};\n";
+}
+
+void temperatureBlock(std::ostringstream &o, const std::string &p, const std::string &P,
+                      const std::string &real, const CHeaderInfo &info)
+{
+    if (info.validRange) {
+        o << "/* Temperature, deg C: the calibration holds over " << P << "_TEMP_MIN_C.."
+          << P << "_TEMP_MAX_C" << (info.thermal ? " (the thermal model's range)" : "")
+          << ".\n * Readings more than " << P
+          << "_TEMP_MARGIN_C outside it may be off by the sensor's drift. */\n";
+        o << "#define " << P << "_TEMP_MIN_C " << number(info.validRange->minC) << "\n";
+        o << "#define " << P << "_TEMP_MAX_C " << number(info.validRange->maxC) << "\n";
+        o << "#define " << P << "_TEMP_MARGIN_C " << number(info.marginC) << "\n";
+        o << "/* 1 if temp_c (deg C) lies within the range, widened by the margin; else 0. */\n";
+        o << "static inline int " << p << "_temperature_ok(" << real << " temp_c)\n{\n"
+          << "    return temp_c >= " << P << "_TEMP_MIN_C - " << P << "_TEMP_MARGIN_C && temp_c <= "
+          << P << "_TEMP_MAX_C + " << P << "_TEMP_MARGIN_C;\n}\n\n";
+    }
+    o << "#define " << P << "_THERMAL " << (info.thermal ? 1 : 0) << "\n";
+    if (!info.thermal)
+        return;
+    const ThermalModel &m = *info.thermal;
+    o << "/* Thermal model: f = (f_ref - d(dT)) / (1 + s(dT)), dT = clamp(temp_c, "
+      << number(m.minC) << ", " << number(m.maxC) << ") - " << P
+      << "_TEMP_REF_C,\n * d = sum_k d[i][k-1]*dT^k (m/s^2), s = sum_k s[i][k-1]*dT^k. */\n";
+    o << "#define " << P << "_TEMP_REF_C " << number(m.refC) << "\n";
+    o << "#define " << P << "_THERMAL_ORDER " << m.order() << "\n";
+    polynomialRows(o, real, p + "_d", m.offset, "d: offset drift, m/s^2 per deg C^k");
+    if (m.hasSensitivity())
+        polynomialRows(o, real, p + "_s", m.sensitivity, "s: sensitivity drift, per deg C^k");
+    o << "\n";
+}
+
 void applyFunction(std::ostringstream &o, const std::string &p, const std::string &real,
-                   bool quadratic)
+                   bool quadratic, const std::optional<ThermalModel> &thermal)
 {
     o << "/* f = T*E" << (quadratic ? " + A*E12 + S*E2" : "") << " + b: raw output e[3] ("
-      << "device units)\n * to specific force f[3] (m/s^2, fixture frame). f must not alias e. "
-         "*/\n";
-    o << "static inline void " << p << "_apply(const " << real << " e[3], " << real
-      << " f[3])\n{\n";
+      << "device units)\n * to specific force f[3] (m/s^2, fixture frame)"
+      << (thermal ? ", compensated at the sensor\n * temperature temp_c (deg C, a number; "
+                    "clamped to the fitted range)"
+                  : "")
+      << ". f must not alias e. */\n";
+    o << "static inline void " << p << "_apply(const " << real << " e[3], "
+      << (thermal ? real + " temp_c, " : std::string()) << real << " f[3])\n{\n";
     if (quadratic) {
         o << "    const " << real << " e12[3] = {e[0] * e[1], e[1] * e[2], e[2] * e[0]};\n";
         o << "    const " << real << " e2[3] = {e[0] * e[0], e[1] * e[1], e[2] * e[2]};\n";
@@ -84,7 +133,27 @@ void applyFunction(std::ostringstream &o, const std::string &p, const std::strin
         o << "        f[i] += " << p << "_S[i][0] * e2[0] + " << p << "_S[i][1] * e2[1] + " << p
           << "_S[i][2] * e2[2];\n";
     }
-    o << "    }\n}\n";
+    o << "    }\n";
+    if (thermal) {
+        const std::string lo = number(thermal->minC), hi = number(thermal->maxC);
+        o << "    {\n"
+          << "        const " << real << " tc = temp_c < " << lo << " ? " << lo << " : (temp_c > "
+          << hi << " ? " << hi << " : temp_c);\n"
+          << "        const " << real << " dt = tc - " << number(thermal->refC) << ";\n"
+          << "        int k;\n"
+          << "        for (i = 0; i < 3; ++i) {\n"
+          << "            " << real << " d = 0, s = 0, pw = 1;\n"
+          << "            for (k = 0; k < " << thermal->order() << "; ++k) {\n"
+          << "                pw *= dt;\n"
+          << "                d += " << p << "_d[i][k] * pw;\n";
+        if (thermal->hasSensitivity())
+            o << "                s += " << p << "_s[i][k] * pw;\n";
+        o << "            }\n"
+          << "            f[i] = (f[i] - d) / (1 + s);\n"
+          << "        }\n"
+          << "    }\n";
+    }
+    o << "}\n";
 }
 
 } // namespace
@@ -135,7 +204,8 @@ std::string cHeader(const SensorModel &model, const CHeaderInfo &info)
     o << "/* b: bias, m/s^2 */\n";
     o << "static const " << real << " " << p << "_b[3] = {" << number(b.x()) << ", "
       << number(b.y()) << ", " << number(b.z()) << "};\n\n";
-    applyFunction(o, p, real, quadratic);
+    temperatureBlock(o, p, P, real, info);
+    applyFunction(o, p, real, quadratic, info.thermal);
     o << "\n#endif /* " << P << "_CALIBRATION_H */\n";
     return o.str();
 }

@@ -6,6 +6,7 @@
 /// header is C99, has no includes, and works with float instead of double when the user defines
 /// `<PREFIX>_REAL` before including it.
 
+#include "core/calib/thermal.h"
 #include "core/model/sensor_model.h"
 
 #include <string>
@@ -24,6 +25,14 @@ struct CHeaderInfo
     /// text (forcedBanner) is then the header's first line, as a comment, and
     /// <PREFIX>_CALIBRATION_NOT_VALID is 1 (else 0), so firmware can static-assert on it.
     std::string notValid;
+    /// The range (°C) the calibration holds over: <PREFIX>_TEMP_MIN_C / _MAX_C / _MARGIN_C and
+    /// <prefix>_temperature_ok(temp_c), which firmware uses to flag readings outside it.
+    std::optional<TemperatureSpan> validRange;
+    double marginC = kTemperatureMarginC;
+    /// The thermal model (docs/physics.md §8): <prefix>_apply then takes the sensor temperature
+    /// (°C) as its second argument and compensates, clamped to the fitted range; <PREFIX>_THERMAL
+    /// is 1 (else 0).
+    std::optional<ThermalModel> thermal;
 };
 
 /// True if `s` can prefix C identifiers: [A-Za-z][A-Za-z0-9_]*, at most 40 characters, no
@@ -34,7 +43,8 @@ bool isCPrefix(const std::string &s);
 /// Numbers are written with 17 significant digits, so a double round-trips exactly. For a
 /// Linear model A and S are left out (they are zero) and the function does 12 multiply-adds.
 /// Free text (sensor id, file name) goes into a comment with anything that could end it or
-/// break a line replaced.
+/// break a line replaced. With a thermal model the function is
+/// `<prefix>_apply(const REAL e[3], REAL temp_c, REAL f[3])`.
 std::string cHeader(const SensorModel &model, const CHeaderInfo &info);
 
 } // namespace accelcal

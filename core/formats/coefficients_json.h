@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <cmath>
 #include <optional>
 
 namespace accelcal {
@@ -37,6 +38,14 @@ struct CoefficientsFile
     /// The range over which the calibration holds, °C: the thermal model's when there is one
     /// (compensated and clamped over it), else the fit's rests'. None when unknown.
     std::optional<TemperatureSpan> validRange() const;
+    /// The calibrated specific force (m/s², fixture frame) of raw output e (device units) at
+    /// sensor temperature tempC (°C): the model, then the thermal compensation when the file
+    /// has one and tempC is finite (clamped to its range).
+    Vec3 calibrate(const Vec3 &e, double tempC) const
+    {
+        const Vec3 f = model.apply(e);
+        return thermal && std::isfinite(tempC) ? thermal->compensate(f, tempC) : f;
+    }
 };
 
 /// The first line of everything made from a forced file.

@@ -38,6 +38,8 @@ struct CsvColumns
 };
 constexpr CsvColumns kSampleColumns{{"t", "ex", "ey", "ez"}, "temp_c"};
 constexpr CsvColumns kReferenceColumns{{"t", "fx", "fy", "fz"}, nullptr};
+/// What `accelcal apply` writes: calibrated specific force (m/s², fixture frame), and temp_c.
+constexpr CsvColumns kCalibratedColumns{{"t", "fx", "fy", "fz"}, "temp_c"};
 
 /// Parses a whole samples file held in memory. `name` is used in messages.
 /// Throws InputError on malformed content.
