@@ -2,12 +2,15 @@
 // used last time is present or a USB serial device is. Offscreen, with empty settings in a
 // temporary folder and a machine-like port list (a legacy ttyS0 with no device behind it).
 
+#include "core/formats/coefficients_json.h"
+#include "core/model/constants.h"
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
 #include "support/screenshot.h"
 
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
+#include "ui/live_chart.h"
 #include "ui/main_window.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/session_page.h"
@@ -248,5 +251,63 @@ TEST_F(GuiSource, TheSimulatorIsAnMpu6050ByDefaultAndThePanelChoosesThePartAndTh
     ASSERT_NE(wiz, nullptr);
     EXPECT_EQ(wiz->sessionPage()->nominalScale()->value(), 256.0);
     wiz->reject();
+    w.disconnectSource();
+}
+
+TEST_F(GuiSource, TheLiveMonitorShowsTheTemperatureAndWarnsOutsideTheCalibrationsRange)
+{
+    // The simulated MPU-6050 reports its die temperature (25 °C on the default bench); a
+    // calibration made at 40–45 °C is flagged while the part is at 25 °C, one made at 24–26 °C
+    // is not, and a thermal model is applied in the calibrated view.
+    usePorts({});
+    MainWindow w(settings.get());
+    w.resize(1200, 800);
+    w.show();
+    w.connectionPanel()->setSimulatorSpeed(20.0);
+    ASSERT_TRUE(w.connectSource());
+    const SampleHistory &h = w.acquisition()->history();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return h.size() > 200; }, 20000));
+    EXPECT_NEAR(h.lastTemperature(), 25.0, 0.01);
+    LiveChart *chart = w.liveChart();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return chart->temperatureText().contains("25.0 °C"); },
+                                5000))
+        << chart->temperatureText().toStdString();
+
+    CoefficientsFile c;
+    c.sensorId = QStringLiteral("SIM-0001");
+    c.units = QStringLiteral("counts");
+    c.model = SensorModel::ideal(16384.0, kStandardGravity);
+    c.createdUtc = QStringLiteral("2026-12-17T08:00:00Z");
+    c.software = QStringLiteral("accelcal test");
+    c.temperature = TemperatureSpan{40.0, 45.0, 42.0};
+    const QString hot = dir + QStringLiteral("/hot.json");
+    QString error;
+    ASSERT_TRUE(writeCoefficientsFile(hot, c, error)) << error.toStdString();
+    ASSERT_TRUE(w.loadCoefficients(hot, error)) << error.toStdString();
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return chart->temperatureText().contains("outside 40.0–45.0 °C"); }, 5000))
+        << chart->temperatureText().toStdString();
+    guitest::screenshot(&w, QStringLiteral("live_temperature_outside"));
+
+    // A thermal model about 20 °C with 1 mg/°C on z: at 25 °C the calibrated z drops by 5 mg.
+    c.temperature = TemperatureSpan{24.0, 26.0, 25.0};
+    ThermalModel m;
+    m.refC = 20.0;
+    m.minC = 15.0;
+    m.maxC = 30.0;
+    m.offset = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 1);
+    m.offset(2, 0) = 1e-3 * kStandardGravity;
+    m.offsetSigma = m.offset * 0.01;
+    c.thermal = m;
+    const QString mild = dir + QStringLiteral("/mild.json");
+    ASSERT_TRUE(writeCoefficientsFile(mild, c, error)) << error.toStdString();
+    ASSERT_TRUE(w.loadCoefficients(mild, error)) << error.toStdString();
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return !chart->temperatureText().contains("outside"); }, 5000))
+        << chart->temperatureText().toStdString();
+    const std::size_t i = h.size() - 1;
+    const Vec3 plain = c.model.apply(h.raw(i));
+    EXPECT_NEAR(h.channel(5).value(i), plain.z() - 5e-3 * kStandardGravity, 1e-9);
+    EXPECT_NEAR(h.channel(3).value(i), plain.x(), 1e-12);
     w.disconnectSource();
 }

@@ -84,7 +84,7 @@ void Acquisition::poll()
         const double t = s.t + offset;
         if (s.gap != parse::GapReason::None && !m_history.empty())
             m_gaps.push_back(m_history.lastT());
-        m_history.append(t, s.e);
+        m_history.append(t, s.e, s.temp);
     }
     m_still.update(m_history);
     Q_EMIT samplesArrived();

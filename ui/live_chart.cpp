@@ -1,5 +1,7 @@
 #include "ui/live_chart.h"
 
+#include "core/calib/thermal.h"
+
 #include "core/model/constants.h"
 #include "core/signal/trial_sequencer.h"
 
@@ -259,6 +261,10 @@ void LiveChart::buildControls()
     m_newest = new QLabel;
     m_newest->setToolTip(tr("The x axis counts back from the newest sample"));
     stats->addWidget(m_newest, 0, 6, Qt::AlignRight);
+    m_temperature = new QLabel;
+    m_temperature->setToolTip(tr("The sensor's temperature as it reports it, and whether the "
+                                 "loaded calibration holds there"));
+    stats->addWidget(m_temperature, 1, 6, Qt::AlignRight);
     stats->setColumnStretch(5, 1);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -319,9 +325,15 @@ void LiveChart::setYRange(bool fixed, double lo, double hi)
     m_fixedY->setChecked(fixed);
 }
 
-void LiveChart::modelChanged()
+QString LiveChart::temperatureText() const
+{
+    return m_temperature->text();
+}
+
+void LiveChart::modelChanged(const std::optional<TemperatureSpan> &range)
 {
     const bool model = m_history && m_history->hasModel();
+    m_validRange = model ? range : std::nullopt;
     if (auto *items = qobject_cast<QStandardItemModel *>(m_viewBox->model()))
         for (int i = 1; i < 3; ++i)
             items->item(i)->setEnabled(model);
@@ -426,6 +438,20 @@ void LiveChart::refresh()
         updateStats(i0, i1);
         m_newest->setText(
             tr("newest sample at device time %1 s").arg(QLocale().toString(t1, 'f', 1)));
+        const double c = m_history->lastTemperature();
+        QString text = std::isfinite(c)
+                           ? tr("sensor at %1 °C").arg(QLocale().toString(c, 'f', 1))
+                           : tr("temperature not reported");
+        const bool outside = std::isfinite(c) && m_validRange &&
+                             !m_validRange->contains(c, kTemperatureMarginC);
+        if (outside)
+            text += QLatin1Char(' ') +
+                    tr("— outside %1–%2 °C, where the calibration holds")
+                        .arg(QLocale().toString(m_validRange->minC, 'f', 1),
+                             QLocale().toString(m_validRange->maxC, 'f', 1));
+        m_temperature->setText(text);
+        m_temperature->setStyleSheet(outside ? QStringLiteral("color: #c0392b; font-weight: bold;")
+                                             : QString());
     }
 }
 

@@ -11,6 +11,7 @@
 /// per-axis statistics of the visible window, a stillness indicator, and save-as-PNG. GUI thread
 /// only.
 
+#include "core/io/samples.h"
 #include "core/signal/sample_history.h"
 
 #include <QElapsedTimer>
@@ -18,6 +19,8 @@
 #include <QPointF>
 #include <QTimer>
 #include <QWidget>
+
+#include <optional>
 
 class QChart;
 class QChartView;
@@ -55,8 +58,12 @@ public:
     void setYRange(bool fixed, double lo, double hi);
     void setView(View view);
     View view() const { return m_view; }
-    /// Call when the history's model changed (enables the calibrated views).
-    void modelChanged();
+    /// Call when the history's model changed (enables the calibrated views). `range`: the
+    /// temperatures (°C) the calibration holds over (coefficients_json.h validRange()); the
+    /// temperature label warns while the sensor is more than kTemperatureMarginC outside it.
+    void modelChanged(const std::optional<TemperatureSpan> &range = std::nullopt);
+    /// The text of the temperature label (for tests).
+    QString temperatureText() const;
 
     /// Redraws from the history now (the timer calls this every 50 ms while visible and new
     /// samples have arrived).
@@ -105,6 +112,8 @@ private:
     QLabel *m_statCells[3][4] = {}; ///< per axis: mean, σ, min, max
     QLabel *m_still = nullptr;
     QLabel *m_newest = nullptr; ///< the device time of the newest sample (x = 0)
+    QLabel *m_temperature = nullptr; ///< the newest sample's temperature, and the range warning
+    std::optional<TemperatureSpan> m_validRange;
     QTimer m_timer;
     std::vector<ChartPoint> m_scratch;
     QList<QPointF> m_points;

@@ -318,8 +318,8 @@ bool MainWindow::loadCoefficients(const QString &fileName, QString &error)
 {
     try {
         const CoefficientsFile c = readCoefficientsFile(fileName);
-        m_acq->history().setModel(c.model);
-        m_chart->modelChanged();
+        m_acq->history().setModel(c.model, c.thermal);
+        m_chart->modelChanged(c.validRange());
         m_chart->setView(LiveChart::View::MetresPerSecond2);
         return true;
     } catch (const InputError &e) {

@@ -16,6 +16,7 @@
 #include "core/calib/estimator.h"
 #include "core/io/samples.h"
 #include "core/model/sensor_model.h"
+#include "core/model/thermal_model.h"
 
 #include <Eigen/Core>
 
@@ -40,29 +41,6 @@ std::string temperatureSpanText(const std::optional<TemperatureSpan> &span);
 /// ~2.7 mg in 5 °C (docs/physics.md §8), twice what a good slide fit states.
 constexpr double kTemperatureMarginC = 5.0;
 
-struct ThermalModel
-{
-    double refC = 25.0; ///< T_ref, °C
-    double minC = 25.0; ///< the range fitted over, °C: applied clamped to it
-    double maxC = 25.0;
-    /// Column k−1 holds dₖ (m/s² per °Cᵏ) per output axis; order = cols() (1…3).
-    Eigen::Matrix<double, 3, Eigen::Dynamic> offset;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> offsetSigma; ///< 1σ, same layout
-    /// Column k−1 holds sₖ (relative, per °Cᵏ); empty (0 columns) when not fitted.
-    Eigen::Matrix<double, 3, Eigen::Dynamic> sensitivity;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> sensitivitySigma;
-
-    int order() const { return static_cast<int>(offset.cols()); }
-    bool hasSensitivity() const { return sensitivity.cols() > 0; }
-    double clamp(double c) const { return c < minC ? minC : (c > maxC ? maxC : c); }
-    /// d(ΔT_c) at sensor temperature c (°C), m/s².
-    Vec3 offsetAt(double c) const;
-    /// s(ΔT_c) at sensor temperature c (°C), relative.
-    Vec3 sensitivityAt(double c) const;
-    /// The compensated specific force (m/s², fixture frame) from the base calibration's output
-    /// f_ref at sensor temperature c (°C); c outside [minC, maxC] is clamped.
-    Vec3 compensate(const Vec3 &fRef, double c) const;
-};
 
 /// Watches the temperature of samples against the range a calibration holds over (apply, the
 /// live view): counts those outside it by more than a margin, and those without a temperature.

@@ -184,21 +184,34 @@ SampleHistory::SampleHistory(std::size_t capacity)
 void SampleHistory::clear()
 {
     m_t.clear();
+    m_temp.clear();
     for (MinMaxChannel &c : m_ch)
         c.clear();
 }
 
-void SampleHistory::append(double t, const Vec3 &raw)
+Vec3 SampleHistory::calibrated(const Vec3 &raw, double tempC) const
+{
+    const Vec3 f = m_model->apply(raw);
+    return m_thermal && std::isfinite(tempC) ? m_thermal->compensate(f, tempC) : f;
+}
+
+double SampleHistory::lastTemperature() const
+{
+    return m_temp.empty() ? std::numeric_limits<double>::quiet_NaN() : m_temp.back();
+}
+
+void SampleHistory::append(double t, const Vec3 &raw, double tempC)
 {
     if (!m_t.empty() && !(t > m_t.back()))
         clear();
     if (m_t.size() >= m_capacity)
         dropOldest();
     m_t.push_back(t);
+    m_temp.push_back(tempC);
     for (int k = 0; k < 3; ++k)
         m_ch[k].append(raw[k]);
     if (m_model) {
-        const Vec3 f = m_model->apply(raw);
+        const Vec3 f = calibrated(raw, tempC);
         for (int k = 0; k < 3; ++k)
             m_ch[3 + k].append(f[k]);
     }
@@ -214,15 +227,17 @@ std::size_t SampleHistory::lowerBound(double t) const
     return static_cast<std::size_t>(std::lower_bound(m_t.begin(), m_t.end(), t) - m_t.begin());
 }
 
-void SampleHistory::setModel(const std::optional<SensorModel> &model)
+void SampleHistory::setModel(const std::optional<SensorModel> &model,
+                             const std::optional<ThermalModel> &thermal)
 {
     m_model = model;
+    m_thermal = model ? thermal : std::nullopt;
     for (int k = 3; k < 6; ++k)
         m_ch[k].clear();
     if (!m_model)
         return;
     for (std::size_t i = 0; i < m_t.size(); ++i) {
-        const Vec3 f = m_model->apply(raw(i));
+        const Vec3 f = calibrated(raw(i), m_temp[i]);
         for (int k = 0; k < 3; ++k)
             m_ch[3 + k].append(f[k]);
     }
@@ -232,6 +247,7 @@ void SampleHistory::dropOldest()
 {
     const std::size_t drop = m_t.size() / 2;
     m_t.erase(m_t.begin(), m_t.begin() + static_cast<std::ptrdiff_t>(drop));
+    m_temp.erase(m_temp.begin(), m_temp.begin() + static_cast<std::ptrdiff_t>(drop));
     const int channels = m_model ? 6 : 3;
     std::vector<double> keep;
     for (int k = 0; k < channels; ++k) {

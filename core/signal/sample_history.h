@@ -7,8 +7,10 @@
 /// Qt-free; not thread-safe (the GUI feeds it from its own thread).
 
 #include "core/model/sensor_model.h"
+#include "core/model/thermal_model.h"
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -74,7 +76,8 @@ public:
 
     /// Appends one sample (t strictly increasing; an earlier t clears the history first: a new
     /// timeline, e.g. another device).
-    void append(double t, const Vec3 &raw);
+    void append(double t, const Vec3 &raw,
+                double tempC = std::numeric_limits<double>::quiet_NaN());
     void clear();
     std::size_t size() const { return m_t.size(); }
     bool empty() const { return m_t.empty(); }
@@ -86,8 +89,14 @@ public:
     /// Number of samples dropped from the front since construction (for index bookkeeping).
     std::uint64_t dropped() const { return m_dropped; }
 
-    /// Loads a model: channels 3..5 hold f(E) in m/s² for the whole history from now on.
-    void setModel(const std::optional<SensorModel> &model);
+    /// Loads a model: channels 3..5 hold f(E) in m/s² for the whole history from now on, with
+    /// the thermal compensation at each sample's temperature when `thermal` is given.
+    void setModel(const std::optional<SensorModel> &model,
+                  const std::optional<ThermalModel> &thermal = std::nullopt);
+    /// Sensor temperature of sample i, °C (NaN: none reported).
+    double temperature(std::size_t i) const { return m_temp[i]; }
+    /// The newest sample's temperature, °C (NaN: none).
+    double lastTemperature() const;
     bool hasModel() const { return m_model.has_value(); }
     const std::optional<SensorModel> &model() const { return m_model; }
 
@@ -100,7 +109,11 @@ private:
     std::size_t m_capacity;
     std::vector<double> m_t;
     MinMaxChannel m_ch[6];
+    Vec3 calibrated(const Vec3 &raw, double tempC) const;
+
     std::optional<SensorModel> m_model;
+    std::optional<ThermalModel> m_thermal;
+    std::vector<double> m_temp; ///< °C per sample, NaN when none was reported
     std::uint64_t m_dropped = 0;
 };
 
