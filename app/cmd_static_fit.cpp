@@ -5,6 +5,7 @@
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"
+#include "core/calib/thermal.h"
 #include "core/formats/coefficients_json.h"
 #include "core/formats/noise_json.h"
 #include "core/io/samples_csv.h"
@@ -256,6 +257,9 @@ void printIntervals(const StaticDetection &det)
                  .arg(iv.mean.z(), 15, 'g', 9)
                  .arg(iv.initialRest ? QStringLiteral("  (initial rest)") : QString()));
     }
+    text(QString::fromStdString(
+             temperatureSpanText(intervalsTemperatureSpan(det.intervals), "the poses")) +
+         QLatin1Char('\n'));
 }
 
 QString withSigma(double v, double s)

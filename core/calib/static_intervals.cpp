@@ -104,6 +104,7 @@ StaticInterval makeInterval(const SampleSeries &samples, std::size_t begin, std:
     for (std::size_t i = begin; i < end; ++i)
         ss += (samples.e[i] - iv.mean).cwiseAbs2();
     iv.variance = ss / (n - 1.0);
+    iv.meanTempC = meanTemperature(samples, begin, end);
     return iv;
 }
 

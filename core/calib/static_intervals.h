@@ -14,6 +14,7 @@
 
 #include "core/io/samples.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,8 @@ struct StaticInterval
     Vec3 mean = Vec3::Zero();     ///< raw units
     Vec3 variance = Vec3::Zero(); ///< raw units², per axis, unbiased
     bool initialRest = false;     ///< the interval holding the initial rest
+    /// Mean sensor temperature, °C; NaN when the recording has none.
+    double meanTempC = std::numeric_limits<double>::quiet_NaN();
 
     std::size_t count() const { return end - begin; }
     double duration() const { return tEnd - tBegin; }

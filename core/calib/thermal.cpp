@@ -14,6 +14,31 @@ namespace accelcal {
 
 // ---- the span a fit was made over -----------------------------------------------------------
 
+namespace {
+
+std::optional<TemperatureSpan> spanOf(const std::vector<double> &means)
+{
+    if (means.empty())
+        return std::nullopt;
+    TemperatureSpan span;
+    span.minC = *std::min_element(means.begin(), means.end());
+    span.maxC = *std::max_element(means.begin(), means.end());
+    span.meanC =
+        std::accumulate(means.begin(), means.end(), 0.0) / static_cast<double>(means.size());
+    return span;
+}
+
+} // namespace
+
+std::optional<TemperatureSpan> intervalsTemperatureSpan(const std::vector<StaticInterval> &poses)
+{
+    std::vector<double> means;
+    for (const StaticInterval &iv : poses)
+        if (std::isfinite(iv.meanTempC))
+            means.push_back(iv.meanTempC);
+    return spanOf(means);
+}
+
 std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
                                                   const SampleSeries &samples)
 {
@@ -37,22 +62,16 @@ std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
             add(t.segmentation.restAfter);
         }
     }
-    if (means.empty())
-        return std::nullopt;
-    TemperatureSpan span;
-    span.minC = *std::min_element(means.begin(), means.end());
-    span.maxC = *std::max_element(means.begin(), means.end());
-    span.meanC =
-        std::accumulate(means.begin(), means.end(), 0.0) / static_cast<double>(means.size());
-    return span;
+    return spanOf(means);
 }
 
-std::string temperatureSpanText(const std::optional<TemperatureSpan> &span)
+std::string temperatureSpanText(const std::optional<TemperatureSpan> &span,
+                                const std::string &over)
 {
     if (!span)
         return "temperature not recorded";
-    return strformat("temperature %.1f–%.1f °C (mean %.1f °C) over the rests used", span->minC,
-                     span->maxC, span->meanC);
+    return strformat("temperature %.1f–%.1f °C (mean %.1f °C) over %s", span->minC, span->maxC,
+                     span->meanC, over.c_str());
 }
 
 // ---- range check ----------------------------------------------------------------------------

@@ -14,6 +14,7 @@
 ///    cross-validation and refused when the swing cannot determine it.
 
 #include "core/calib/estimator.h"
+#include "core/calib/static_intervals.h"
 #include "core/io/samples.h"
 #include "core/model/sensor_model.h"
 #include "core/model/thermal_model.h"
@@ -33,8 +34,13 @@ namespace accelcal {
 std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
                                                   const SampleSeries &samples);
 
+/// The same for static poses: min, max and mean of the intervals' mean temperatures (none when
+/// the recording has no temperature).
+std::optional<TemperatureSpan> intervalsTemperatureSpan(const std::vector<StaticInterval> &poses);
+
 /// "temperature 24.9–25.3 °C (mean 25.1 °C) over the rests used" or "temperature not recorded".
-std::string temperatureSpanText(const std::optional<TemperatureSpan> &span);
+std::string temperatureSpanText(const std::optional<TemperatureSpan> &span,
+                                const std::string &over = "the rests used");
 
 /// How far (°C) outside the span an uncompensated calibration is still taken as valid by the
 /// warnings of apply, the live view and the C header: the MPU-6050's zero-g change reaches

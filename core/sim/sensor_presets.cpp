@@ -74,6 +74,7 @@ std::vector<SensorPreset> makePresets()
         // Same, Table 1: 0 g offset vs. temperature ±0.8 mg/°C (X, Y) and ±4.5 mg/°C (Z),
         // sensitivity change due to temperature ±0.01 %/°C. The part has no temperature sensor.
         t.offsetDriftTolGPerC = Vec3(0.0008, 0.0008, 0.0045);
+        t.offsetDriftQuadTolGPerC2 = Vec3::Zero(); // a coefficient per °C: linear
         t.sensitivityDriftTolPerC = 0.0001;
         t.reportsTemperature = false;
         v.push_back(p);
@@ -99,6 +100,7 @@ std::vector<SensorPreset> makePresets()
         // Same, Table 1: offset temperature coefficient ±0.15 mg/°C, sensitivity change due to
         // temperature ±0.01 %/°C; temperature sensor −9.05 LSB/°C (a resolution of 0.11 °C).
         t.offsetDriftTolGPerC = Vec3(0.00015, 0.00015, 0.00015);
+        t.offsetDriftQuadTolGPerC2 = Vec3::Zero(); // a coefficient per °C: linear
         t.sensitivityDriftTolPerC = 0.0001;
         t.reportsTemperature = true;
         t.tempQuantumC = 1.0 / 9.05;
@@ -125,6 +127,7 @@ std::vector<SensorPreset> makePresets()
         // Same, Table 4: zero-g level change vs. temperature ±0.5 mg/°C, sensitivity change vs.
         // temperature ±0.01 %/°C; its temperature sensor reads 1 digit/°C.
         t.offsetDriftTolGPerC = Vec3(0.0005, 0.0005, 0.0005);
+        t.offsetDriftQuadTolGPerC2 = Vec3::Zero(); // a coefficient per °C: linear
         t.sensitivityDriftTolPerC = 0.0001;
         t.reportsTemperature = true;
         t.tempQuantumC = 1.0;

@@ -105,6 +105,8 @@ GravityNormOutcome runGravityNormFit(const std::vector<StaticInterval> &interval
     c.model = out.fit.sensor;
     c.sigma = out.fit.sigma;
     c.fit = gravityNormFitInfoJson(out, intervals, request);
+    c.temperatureRecorded = true;
+    c.temperature = intervalsTemperatureSpan(intervals);
     stampCoefficients(c);
     out.coefficients = std::move(c);
     return out;

@@ -23,3 +23,6 @@ set_target_properties(bench_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 add_executable(bench_displacement bench_displacement.cpp)
 target_link_libraries(bench_displacement PRIVATE accelcal_core accelcal_warnings)
 set_target_properties(bench_displacement PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+add_executable(bench_thermal bench_thermal.cpp)
+target_link_libraries(bench_thermal PRIVATE accelcal_core accelcal_warnings)
+set_target_properties(bench_thermal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
