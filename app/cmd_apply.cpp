@@ -79,7 +79,8 @@ int run(const QStringList &args)
                             {}, cli::nonFiniteCalibration(p.positionalArguments().at(1), block.t[i],
                                                           p.positionalArguments().at(0))
                                     .toStdString());
-                    text += formatSampleLine(block.t[i], f, temp);
+                    text += withTemp ? formatSampleLine(block.t[i], f, temp)
+                                     : formatSampleLine(block.t[i], f);
                     text += '\n';
                 }
                 out.write(text.data(), static_cast<qint64>(text.size()));

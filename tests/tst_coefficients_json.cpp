@@ -151,3 +151,72 @@ TEST(CoefficientsJson, FitOptionsRoundTripAndBadOnesAreNamed)
               std::string::npos)
         << message(QJsonObject{{QStringLiteral("noise_model"), badNoise}});
 }
+
+TEST(CoefficientsJson, TemperatureAndThermalModelRoundTripAndBadOnesAreNamed)
+{
+    CoefficientsFile c = sample();
+    c.temperature = TemperatureSpan{24.25, 26.5, 25.125};
+    c.temperatureRecorded = true;
+    ThermalModel m;
+    m.refC = 25.125;
+    m.minC = 15.5;
+    m.maxC = 44.25;
+    m.offset.resize(3, 2);
+    m.offset << 1e-3, 2e-5, -3e-3, 0.0, 4e-4, -1e-6;
+    m.offsetSigma = m.offset.cwiseAbs() * 0.05;
+    m.sensitivity.resize(3, 2);
+    m.sensitivity << 2e-4, 0, -1e-4, 0, 5e-5, 1e-7;
+    m.sensitivitySigma = m.sensitivity.cwiseAbs() * 0.1;
+    c.thermal = m;
+    const std::string path = test::scratchDir() + "/c.json";
+    QString error;
+    ASSERT_TRUE(writeCoefficientsFile(QString::fromStdString(path), c, error));
+    const CoefficientsFile back = readCoefficientsFile(QString::fromStdString(path));
+    ASSERT_TRUE(back.temperature && back.thermal);
+    EXPECT_EQ(back.temperature->minC, 24.25);
+    EXPECT_EQ(back.temperature->meanC, 25.125);
+    EXPECT_EQ(back.thermal->offset, m.offset);
+    EXPECT_EQ(back.thermal->sensitivitySigma, m.sensitivitySigma);
+    EXPECT_EQ(back.thermal->maxC, 44.25);
+    // The range it holds over is the thermal model's; calibrate() compensates with it.
+    EXPECT_EQ(back.validRange()->minC, 15.5);
+    const Vec3 e(100, -200, 16384);
+    EXPECT_EQ(back.calibrate(e, 30.0), m.compensate(c.model.apply(e), 30.0));
+    EXPECT_EQ(back.calibrate(e, std::nan("")), c.model.apply(e));
+
+    // "Not recorded" survives a round trip too, and a file from before has neither.
+    CoefficientsFile none = sample();
+    none.temperatureRecorded = true;
+    const QJsonObject notRecorded{{QStringLiteral("recorded"), false}};
+    EXPECT_EQ(toJson(none).value(QStringLiteral("temperature")).toObject(), notRecorded);
+    EXPECT_FALSE(toJson(sample()).contains(QStringLiteral("temperature")));
+
+    QJsonObject good = toJson(c);
+    auto withThermal = [&](const char *key, const QJsonValue &v) {
+        QJsonObject o = good;
+        QJsonObject t = o.value(QStringLiteral("thermal")).toObject();
+        t[QLatin1String(key)] = v;
+        o[QStringLiteral("thermal")] = t;
+        return QJsonDocument(o).toJson();
+    };
+    EXPECT_EQ(rejection(withThermal("order", 4)), "c.json: thermal.order: the order must be 1, 2 or 3");
+    EXPECT_EQ(rejection(withThermal("offset_mps2", QJsonArray{QJsonArray{1, 2}, QJsonArray{1, 2}})),
+              "c.json: thermal.offset_mps2: expected 3 rows (x, y, z), found 2");
+    EXPECT_EQ(rejection(withThermal("offset_mps2",
+                                    QJsonArray{QJsonArray{1, 2}, QJsonArray{1}, QJsonArray{1, 2}})),
+              "c.json: thermal.offset_mps2[1]: expected an array of 2 coefficients (one per "
+              "power of ΔT, the order)");
+    EXPECT_EQ(rejection(withThermal("min_c", 50)), "c.json: thermal.min_c: min_c is above max_c");
+    EXPECT_EQ(rejection(withThermal("max_c", 900)),
+              "c.json: thermal: temperatures must lie within -60…150 °C");
+    EXPECT_EQ(rejection(withThermal("sensitivity", QJsonArray{QJsonArray{-0.1, 0}, QJsonArray{0, 0},
+                                                              QJsonArray{0, 0}})),
+              "c.json: thermal.sensitivity: the sensitivity drift changes the scale by more than "
+              "half over the range: not a physical part");
+    QJsonObject hot = good;
+    hot[QStringLiteral("temperature")] = QJsonObject{{QStringLiteral("min_c"), 30},
+                                                     {QStringLiteral("max_c"), 20},
+                                                     {QStringLiteral("mean_c"), 25}};
+    EXPECT_EQ(rejection(QJsonDocument(hot).toJson()),
+              "c.json: temperature: expected min_c ≤ mean_c ≤ max_c within -60…150 °C");
+}

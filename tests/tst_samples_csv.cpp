@@ -229,3 +229,46 @@ TEST(SampleSeries, MedianTimeStepIgnoresAGapAndJitterAndTakesASubrange)
     EXPECT_EQ(accelcal::medianTimeStep(t, 3, 4), 0.0);
     EXPECT_EQ(accelcal::medianTimeStep({}, 0, 0), 0.0);
 }
+
+TEST(SamplesCsv, TheOptionalTemperatureColumnIsReadWrittenAndChecked)
+{
+    // Header, headerless five fields, an empty field for a sample without one.
+    CsvReadResult r = parseSamplesCsv("t,ex,ey,ez,temp_c\n0,1,2,3,24.5\n0.01,1,2,3,\n", "s.csv");
+    ASSERT_TRUE(r.samples.hasTemperature());
+    EXPECT_EQ(r.samples.temp[0], 24.5);
+    EXPECT_TRUE(std::isnan(r.samples.temp[1]));
+    r = parseSamplesCsv("0 1 2 3 31.25\n0.01 4 5 6 31.5\n", "s.txt");
+    ASSERT_TRUE(r.samples.hasTemperature());
+    EXPECT_EQ(r.samples.temp[1], 31.5);
+    EXPECT_EQ(r.samples.e[1], Vec3(4, 5, 6));
+    r = parseSamplesCsv("t,ex,ey,ez\n0,1,2,3\n", "s.csv");
+    EXPECT_FALSE(r.samples.hasTemperature());
+    // Written back with the column, byte for byte the same values.
+    const std::string path = test::scratchDir() + "/t.csv";
+    SampleSeries s;
+    s.push(0.0, Vec3(1, 2, 3), 25.000294117647058);
+    s.push(0.01, Vec3(1, 2, 4), std::nan(""));
+    std::string error;
+    ASSERT_TRUE(writeSamplesCsv(path, s, error)) << error;
+    EXPECT_EQ(test::readText(path), "t,ex,ey,ez,temp_c\n0,1,2,3,25.00029411764706\n0.01,1,2,4,\n");
+    const SampleSeries back = readSamplesCsv(path).samples;
+    EXPECT_EQ(back.temp[0], s.temp[0]); // shortest round-trip form
+    EXPECT_TRUE(std::isnan(back.temp[1]));
+    // Wrong: a temperature no part reports, a sixth column, a header naming another column,
+    // NaN, four fields in a five-column file.
+    EXPECT_EQ(errorOf("t,ex,ey,ez,temp_c\n0,1,2,3,900\n"),
+              "s.csv:2: column temp_c: 900 °C is outside -60…150 °C, which no accelerometer "
+              "reports (a wrong column, or a raw register not converted to °C?)");
+    EXPECT_EQ(errorOf("t,ex,ey,ez,temp_c\n0,1,2,3,25,7\n"),
+              "s.csv:2: expected 5 columns (t,ex,ey,ez,temp_c), found 6");
+    EXPECT_EQ(errorOf("t,ex,ey,ez,pressure\n0,1,2,3,25\n"),
+              "s.csv:1: the header has more than the 4 columns t,ex,ey,ez and the optional "
+              "temp_c");
+    EXPECT_EQ(errorOf("t,ex,ey,ez,temp_c\n0,1,2,3,nan\n"),
+              "s.csv:2: column temp_c: value is NaN, which no sensor reports");
+    EXPECT_EQ(errorOf("t,ex,ey,ez,temp_c\n0,1,2,3\n"),
+              "s.csv:2: expected 5 columns (t,ex,ey,ez,temp_c), found 4");
+    // Reference files (table) have no optional column.
+    EXPECT_THROW(parseSamplesCsv("t,fx,fy,fz,temp_c\n0,1,2,3,25\n", "r.csv", kReferenceColumns),
+                 InputError);
+}

@@ -288,6 +288,50 @@ TEST(StreamParser, ValuesAndAutoColumns)
     EXPECT_EQ(r3.health.columns, 3);
 }
 
+TEST(StreamParser, AFifthFieldIsTheTemperatureAndImplausibleOnesAreSkipped)
+{
+    const Result r = run(text(), "\n0.5,-16384,12,350,25.25\n0.51,-16384,12,351,25.5\n"
+                                 "0.52,-16384,12,352,900\n0.53,-16384,12,353,25.75\n",
+                         64);
+    ASSERT_EQ(r.samples.size(), 3u);
+    EXPECT_EQ(r.health.columns, 5);
+    EXPECT_EQ(r.samples[0].temp, 25.25);
+    EXPECT_EQ(r.samples[2].temp, 25.75);
+    EXPECT_EQ(r.samples[2].e, Vec3(-16384, 12, 353));
+    EXPECT_EQ(r.health.count(ErrorKind::NonFinite), 1u) << "900 °C is no sensor's";
+    // Arduino pairs, and four fields: no temperature.
+    const Result a = run(text(), "\nt:1 ax:1 ay:2 az:3 temp:24.1\nt:2 ax:1 ay:2 az:3 temp:24.2\n",
+                         64);
+    ASSERT_EQ(a.samples.size(), 2u);
+    EXPECT_EQ(a.samples[1].temp, 24.2);
+    const Result f = run(text(), "\n0.5,1,2,3\n0.6,1,2,3\n", 64);
+    ASSERT_EQ(f.samples.size(), 2u);
+    EXPECT_TRUE(std::isnan(f.samples[0].temp));
+}
+
+TEST(StreamParser, BinaryFramesCarryTheTemperatureRegister)
+{
+    ParserOptions o;
+    o.format = WireFormat::Binary;
+    o.binaryTemperature = true;
+    std::vector<std::uint8_t> bytes;
+    const std::int16_t regs[2] = {-3920, 1700}; // 25.0 and 41.53 °C: raw/340 + 36.53
+    for (int k = 0; k < 2; ++k) {
+        const std::int16_t e[3] = {1, 2, static_cast<std::int16_t>(16384 + k)};
+        std::uint8_t frame[32];
+        encodeBinaryFrame(o, e, static_cast<std::uint32_t>(1000 * (k + 1)), frame, regs[k]);
+        bytes.insert(bytes.end(), frame, frame + binaryFrameSize(o));
+    }
+    EXPECT_EQ(binaryFrameSize(o), 2u + 12u + 2u);
+    StreamParser p(o);
+    std::vector<Sample> out;
+    p.feed(std::string_view(reinterpret_cast<const char *>(bytes.data()), bytes.size()), out);
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_NEAR(out[0].temp, -3920.0 / 340.0 + 36.53, 1e-12);
+    EXPECT_NEAR(out[1].temp, 1700.0 / 340.0 + 36.53, 1e-12);
+    EXPECT_EQ(out[1].e, Vec3(1, 2, 16385));
+}
+
 TEST(StreamParser, TheLimitOnValuesIsAnOption)
 {
     ParserOptions o;

@@ -431,6 +431,11 @@ CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns)
     return parseSamplesCsv(buffer, path, columns);
 }
 
+std::string formatSampleLine(double t, const Vec3 &e)
+{
+    return formatSampleLine(t, e, std::numeric_limits<double>::infinity());
+}
+
 std::string formatSampleLine(double t, const Vec3 &e, double tempC)
 {
     char buf[160];
@@ -447,9 +452,10 @@ std::string formatSampleLine(double t, const Vec3 &e, double tempC)
         *p++ = ',';
         put(e[i], false);
     }
-    if (std::isfinite(tempC)) {
+    if (!std::isinf(tempC)) { // infinity: the four-column form
         *p++ = ',';
-        put(tempC, false);
+        if (!std::isnan(tempC))
+            put(tempC, false);
     }
     return std::string(buf, static_cast<std::size_t>(p - buf));
 }
@@ -469,8 +475,8 @@ bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::
     std::string chunk;
     chunk.reserve(1 << 16);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-        chunk += formatSampleLine(samples.t[i], samples.e[i],
-                                  temp ? samples.temp[i] : std::numeric_limits<double>::quiet_NaN());
+        chunk += temp ? formatSampleLine(samples.t[i], samples.e[i], samples.temp[i])
+                      : formatSampleLine(samples.t[i], samples.e[i]);
         chunk += '\n';
         if (chunk.size() > (1 << 16) - 200) {
             out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));

@@ -64,9 +64,9 @@ readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
 bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::string &error,
                      const std::vector<std::string> &comments = {});
 
-/// Formats one sample line (no newline) exactly as writeSamplesCsv does; a finite `tempC` (°C)
-/// becomes the fifth field.
-std::string formatSampleLine(double t, const Vec3 &e,
-                             double tempC = std::numeric_limits<double>::quiet_NaN());
+/// Formats one sample line (no newline) exactly as writeSamplesCsv does.
+std::string formatSampleLine(double t, const Vec3 &e);
+/// The same with the fifth field `temp_c` (°C), empty when tempC is NaN.
+std::string formatSampleLine(double t, const Vec3 &e, double tempC);
 
 } // namespace accelcal
