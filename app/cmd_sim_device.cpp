@@ -140,6 +140,10 @@ int runSimDevice(const QStringList &args)
          QStringLiteral("S"), QStringLiteral("0")},
         {QStringLiteral("jitter"), QStringLiteral("1-sigma sample-time jitter, s (default 5e-6)."),
          QStringLiteral("S"), QStringLiteral("5e-6")},
+        {QStringLiteral("soak"),
+         QStringLiteral("The part warms from FROM towards TO °C (time constant 10 min) instead of "
+                        "sitting at 25 °C."),
+         QStringLiteral("FROM:TO")},
     });
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
@@ -163,6 +167,20 @@ int runSimDevice(const QStringList &args)
         return cli::fail(kVerb, why, cli::BadInput);
     opt.truth = part.truth;
     opt.op = part.op;
+    if (p.isSet(QStringLiteral("soak"))) {
+        const QStringList ft = p.value(QStringLiteral("soak")).split(QLatin1Char(':'));
+        bool ok1 = false, ok2 = false;
+        if (ft.size() == 2) {
+            opt.bench.temperature.startC = ft[0].toDouble(&ok1);
+            opt.bench.temperature.endC = ft[1].toDouble(&ok2);
+        }
+        if (!ok1 || !ok2 || !plausibleTemperature(opt.bench.temperature.startC) ||
+            !plausibleTemperature(opt.bench.temperature.endC))
+            return cli::fail(kVerb,
+                             QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
+                                 .arg(p.value(QStringLiteral("soak"))),
+                             cli::BadInput);
+    }
     acquire::SimDevice dev(opt);
     DeviceLoop loop(dev, p.value(QStringLiteral("link")).toStdString());
     std::signal(SIGINT, onStop);

@@ -7,6 +7,7 @@
 #include "core/acquire/sample_source.h"
 #include "core/acquire/sim_device.h"
 #include "core/io/samples_csv.h"
+#include "core/sim/sensor_presets.h"
 #include "support/cli_runner.h"
 
 #include <QCoreApplication>
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cctype>
 #include <chrono>
@@ -697,7 +699,31 @@ TEST(SimDevice, EveryFormatParsesBackToTheSameSamples)
         EXPECT_NEAR(out.back().t, 1.0, 1e-4);
         // About 1 g: an MPU-6050 may be 3 % off in sensitivity and 80 mg in z offset.
         EXPECT_NEAR(out[10].e.z(), 8000, 0.12 * 8000) << "+z up at rest reads about 1 g";
+        // The part's temperature comes along in every format (two decimals in text, the
+        // MPU-6050's register in binary frames): 25 °C on the default bench.
+        EXPECT_NEAR(out[10].temp, 25.0, 0.01);
     }
+    // A warming part, printed as a sketch prints it; a part without a sensor prints none.
+    SimDeviceOptions warm;
+    warm.bench.temperature = sim::TemperatureProfile{20.0, 40.0, 60.0, 0.0};
+    SimDevice dev(warm);
+    std::string bytes;
+    dev.produce(120.0, bytes);
+    EXPECT_EQ(bytes.substr(0, bytes.find('\n')).substr(bytes.find_last_of(',', bytes.find('\n'))),
+              ",20.00");
+    const std::string last = bytes.substr(bytes.rfind('\n', bytes.size() - 2) + 1);
+    EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), 40.0 - 20.0 * std::exp(-2.0), 0.01)
+        << last;
+    SimDeviceOptions adxl;
+    sim::SensorPreset preset;
+    ASSERT_TRUE(sim::sensorPreset("adxl345", preset));
+    adxl.truth = preset.truth;
+    SimDevice quiet(adxl);
+    bytes.clear();
+    quiet.produce(0.05, bytes);
+    EXPECT_EQ(std::count(bytes.begin(), bytes.begin() + static_cast<long>(bytes.find('\n')), ','),
+              3)
+        << bytes.substr(0, bytes.find('\n'));
 }
 
 TEST(SimDevice, CommandsAreCheckedAndSlidesReportTheCaliper)
