@@ -10,6 +10,7 @@
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"
 #include "ui/static_page.h"
+#include "ui/thermal_page.h"
 #include "ui/table_page.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/export_page.h"
@@ -68,6 +69,7 @@ MainWindow::MainWindow(QSettings *settings, QWidget *parent)
     addPage(m_chart, tr("&Live monitor"));
     addPage(m_tablePage, tr("&Table verification"));
     addPage(new StaticPage, tr("&Static calibration"));
+    addPage(new ThermalPage, tr("T&hermal"));
 
     buildActions();
     buildStatusBar();

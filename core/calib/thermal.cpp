@@ -460,13 +460,19 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
             }
         }
     Vec3 drift = Vec3::Zero(), resid = Vec3::Zero();
-    for (const Block &b : blocks)
+    for (const Block &b : blocks) {
+        ThermalFitOutcome::Point pt;
+        pt.tempC = b.tempC;
         for (int a = 0; a < 3; ++a) {
             const double level = fits[a].theta(b.pose);
             const double predicted = predict(d, fits[a], b);
             drift[a] += (predicted - level) * (predicted - level);
             resid[a] += (b.f[a] - predicted) * (b.f[a] - predicted);
+            pt.drift[a] = b.f[a] - level;
+            pt.fitted[a] = predicted - level;
         }
+        out.points.push_back(pt);
+    }
     const double nb = static_cast<double>(blocks.size());
     out.driftRms = (drift / nb).cwiseSqrt();
     out.residualRms = (resid / nb).cwiseSqrt();

@@ -98,6 +98,15 @@ struct ThermalFitOutcome
     /// the error an uncompensated calibration makes there) and of what is left after it.
     Vec3 driftRms = Vec3::Zero();
     Vec3 residualRms = Vec3::Zero();
+    /// Per block mean, for charts: its temperature (°C), what the output drifted from its pose's
+    /// level at T_ref, and what the model says it drifts (both m/s², fixture frame).
+    struct Point
+    {
+        double tempC = 0.0;
+        Vec3 drift = Vec3::Zero();
+        Vec3 fitted = Vec3::Zero();
+    };
+    std::vector<Point> points;
     std::vector<std::string> notes;
 };
 

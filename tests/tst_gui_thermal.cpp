@@ -1,0 +1,98 @@
+// The Thermal page drives the same thermal fit as `accelcal thermal-fit`: the file it saves is
+// the command line's byte for byte (but the creation time), a narrow soak is refused in words
+// with nothing to save, bad files are named, and the chart shows each axis's drift. Offscreen.
+#include "support/cli_runner.h"
+#include "support/gui_support.h"
+#include "support/screenshot.h"
+
+#include "ui/thermal_page.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QPushButton>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+namespace {
+
+/// A simulated session fitted at 25 °C and its part's soak (FROM:TO °C) in `dir`.
+void prepare(const std::string &dir, const std::string &soak)
+{
+    test::CliResult r = test::runCli({"simulate", "--out", dir, "--seed", "3", "--soak", soak});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = test::runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+}
+
+} // namespace
+
+TEST(GuiThermal, FitsAsTheCommandLineDoesAndSavesTheSameFile)
+{
+    guitest::guiApp();
+    const std::string dir = test::scratchDir();
+    prepare(dir, "15:45");
+    const test::CliResult cli = test::runCli(
+        {"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/cli.json"});
+    ASSERT_EQ(cli.exitCode, 0) << cli.err;
+
+    ThermalPage page;
+    page.resize(1000, 760);
+    page.show();
+    auto *save = page.findChild<QPushButton *>(QString(), Qt::FindChildrenRecursively);
+    ASSERT_NE(save, nullptr);
+    EXPECT_FALSE(page.fit()) << "nothing opened yet";
+    EXPECT_TRUE(page.message().contains("Open a calibration"));
+    ASSERT_TRUE(page.loadCoefficients(QString::fromStdString(dir + "/c.json")))
+        << page.message().toStdString();
+    EXPECT_TRUE(page.message().contains("calibrated at 25.0–25.0 °C"));
+    ASSERT_TRUE(page.loadSoak(QString::fromStdString(dir + "/soak.csv")));
+    ASSERT_TRUE(page.fit()) << page.message().toStdString();
+    EXPECT_TRUE(page.resultText().contains("thermal model: order 2 about 25.00 °C"))
+        << page.resultText().toStdString();
+    EXPECT_TRUE(page.resultText().contains("z offset drift  +0.06016 ± 0.0025 mg/°C"))
+        << page.resultText().toStdString();
+    const QString out = QString::fromStdString(dir + "/gui.json");
+    ASSERT_TRUE(page.save(out)) << page.message().toStdString();
+    EXPECT_EQ(test::textWithoutCreationTime(out.toStdString()),
+              test::textWithoutCreationTime(dir + "/cli.json"));
+    // The chart: per axis the block means and the fitted curve.
+    const QChart *chart = page.findChild<QChartView *>()->chart();
+    ASSERT_NE(chart, nullptr);
+    EXPECT_EQ(chart->series().size(), 6);
+    guitest::screenshot(&page, QStringLiteral("thermal_fit"));
+
+    // Sensitivity from one pose is refused in words; nothing to save.
+    page.setSensitivity(true);
+    EXPECT_FALSE(page.fit());
+    EXPECT_TRUE(page.message().contains("sensitivity drift on axis x needs poses"))
+        << page.message().toStdString();
+    EXPECT_FALSE(page.save(QString::fromStdString(dir + "/none.json")));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/none.json"));
+}
+
+TEST(GuiThermal, NarrowSoakAndBadFilesAreRefusedInWords)
+{
+    guitest::guiApp();
+    const std::string dir = test::scratchDir();
+    prepare(dir, "24:26");
+    ThermalPage page;
+    ASSERT_TRUE(page.loadCoefficients(QString::fromStdString(dir + "/c.json")));
+    ASSERT_TRUE(page.loadSoak(QString::fromStdString(dir + "/soak.csv")));
+    EXPECT_FALSE(page.fit());
+    EXPECT_TRUE(page.message().contains("covers only")) << page.message().toStdString();
+    EXPECT_TRUE(page.message().contains("warm up from cold")) << page.message().toStdString();
+
+    test::writeText(dir + "/bad.json", "{\"format\": \"accelcal-coefficients\"");
+    EXPECT_FALSE(page.loadCoefficients(QString::fromStdString(dir + "/bad.json")));
+    EXPECT_TRUE(page.message().contains("bad.json")) << page.message().toStdString();
+    EXPECT_FALSE(page.loadSoak(QString::fromStdString(dir)));
+    EXPECT_TRUE(page.message().contains("is a folder")) << page.message().toStdString();
+    test::writeText(dir + "/plain.csv", "t,ex,ey,ez\n0,1,2,3\n");
+    EXPECT_TRUE(page.loadSoak(QString::fromStdString(dir + "/plain.csv")));
+    EXPECT_TRUE(page.message().contains("has no temperature column"));
+}
