@@ -3,6 +3,7 @@
 // and exit codes, so it is a mode of this verb rather than a verb of its own.
 #include "app/cli.h"
 #include "core/calib/estimator.h"
+#include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
 #include "core/calib/static_intervals.h"
 #include "core/formats/coefficients_json.h"
@@ -42,7 +43,37 @@ QJsonArray vec(const Vec3 &v)
     return json::toJson(v);
 }
 
-QJsonObject resultJson(const FitResult &f, const LoadedSession &s)
+/// expandedUncertaintyRecords() as JSON: one object per range ("1g", "session") and output axis,
+/// units in the key names (m/s², mg = 1e-3 g of the session, variances in (m/s²)²).
+QJsonArray uncertaintyJson(const ExpandedUncertainty &u)
+{
+    QJsonArray out;
+    for (const ExpandedUncertaintyRecord &r : expandedUncertaintyRecords(u)) {
+        QJsonArray budget;
+        for (const UncertaintyBudgetEntry &b : r.budget)
+            budget.append(QJsonObject{{QStringLiteral("source"), QString::fromStdString(b.source)},
+                                      {QStringLiteral("variance_mps2_squared"), b.variance},
+                                      {QStringLiteral("fraction"), b.fraction}});
+        out.append(
+            QJsonObject{{QStringLiteral("range"), QString::fromStdString(r.range)},
+                        {QStringLiteral("axis"), QString::fromStdString(r.axis)},
+                        {QStringLiteral("min_g"), r.minG},
+                        {QStringLiteral("max_g"), r.maxG},
+                        {QStringLiteral("coverage_factor"), r.coverageFactor},
+                        {QStringLiteral("points"), r.points},
+                        {QStringLiteral("worst_mps2"), r.worstMps2},
+                        {QStringLiteral("rms_mps2"), r.rmsMps2},
+                        {QStringLiteral("worst_mg"), r.worstMg},
+                        {QStringLiteral("rms_mg"), r.rmsMg},
+                        {QStringLiteral("sample_noise_sigma_mps2"), r.sampleNoiseSigmaMps2},
+                        {QStringLiteral("sample_expanded_worst_mps2"), r.sampleExpandedWorstMps2},
+                        {QStringLiteral("budget"), budget}});
+    }
+    return out;
+}
+
+QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
+                       const std::optional<ExpandedUncertainty> &unc)
 {
     const SampleSeries *times = &s.samples;
     QJsonArray trials;
@@ -108,10 +139,18 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s)
     if (f.determined)
         o[QStringLiteral("datasheet_figures")] =
             datasheetFiguresJson(datasheetFigures(f.model, figuresCovariance(f), s.info));
+    if (unc) {
+        // Empty, with the reason, when no expanded uncertainty can be stated.
+        o[QStringLiteral("expanded_uncertainty")] = uncertaintyJson(*unc);
+        if (!unc->valid)
+            o[QStringLiteral("expanded_uncertainty_refusal")] =
+                QString::fromStdString(unc->refusal);
+    }
     return o;
 }
 
-QString summary(const FitResult &f, const LoadedSession &session)
+QString summary(const FitResult &f, const LoadedSession &session,
+                const std::optional<ExpandedUncertainty> &unc)
 {
     const SampleSeries &samples = session.samples;
     QString t;
@@ -154,8 +193,20 @@ QString summary(const FitResult &f, const LoadedSession &session)
                  .arg(f.fixturePrecisionEstimated ? QStringLiteral("estimated")
                                                   : QStringLiteral("given"))
                  .arg(f.staticModelErrorMps2, 0, 'g', 2);
-        t += QString::fromStdString(temperatureSpanText(fitTemperatureSpan(f, samples))) +
-             QLatin1Char('\n');
+        // The expanded uncertainty, then the temperatures it holds over (the rests').
+        const std::optional<TemperatureSpan> span = fitTemperatureSpan(f, samples);
+        const QString temperature = QString::fromStdString(temperatureSpanText(span));
+        if (unc)
+            for (const std::string &line : describeExpandedUncertainty(*unc))
+                t += QString::fromStdString(line) + QLatin1Char('\n');
+        if (unc && unc->valid)
+            t += (span ? QStringLiteral("U(k=%1) holds over %2\n")
+                       : QStringLiteral("U(k=%1) holds at the temperature of the calibration, "
+                                        "which is not known: %2\n"))
+                     .arg(unc->coverageFactor)
+                     .arg(temperature);
+        else
+            t += temperature + QLatin1Char('\n');
         t += QStringLiteral(
             "per trial (static |r| m/s², displacement along rail mm, normalised; rests and "
             "integration window in s, integrated distance mm):\n");
@@ -320,7 +371,8 @@ std::vector<RestPose> readPoses(const Request &r)
 }
 
 int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QString &text,
-           const QJsonObject &extra, const LoadedSession &s)
+           const QJsonObject &extra, const LoadedSession &s,
+           const std::optional<ExpandedUncertainty> &unc)
 {
     const FitResult &f = o.fit;
     const bool force = p.isSet(QStringLiteral("force"));
@@ -334,7 +386,7 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
             return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject o2 = resultJson(f, s);
+        QJsonObject o2 = resultJson(f, s, unc);
         if (o.coefficients && (exportable || force))
             o2[QStringLiteral("coefficients")] = toJson(*o.coefficients);
         for (auto it = extra.begin(); it != extra.end(); ++it)
@@ -361,9 +413,10 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
 }
 
 /// The summary text: the fit's, the joint mode's prior sensitivity, the next placements.
-QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s)
+QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s,
+                    const std::optional<ExpandedUncertainty> &unc)
 {
-    QString text = summary(o.fit, s);
+    QString text = summary(o.fit, s, unc);
     if (o.joint && !o.joint->sensitivity.rows.empty())
         text += QStringLiteral("dependence on the fixture prior (refits against the stated "
                                "%1°):\n")
@@ -416,7 +469,11 @@ int run(const QStringList &args)
         QJsonObject extra;
         if (o.joint && o.joint->fit.determined)
             extra[QStringLiteral("joint")] = jointFitInfoJson(*o.joint);
-        return finish(p, o, outcomeText(o, r, s), extra, s);
+        // The expanded uncertainty of a determined fit, for the summary and the JSON alike.
+        std::optional<ExpandedUncertainty> u;
+        if (o.fit.determined)
+            u = expandedUncertainty(o.fit, s.samples);
+        return finish(p, o, outcomeText(o, r, s, u), extra, s, u);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }

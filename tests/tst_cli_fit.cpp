@@ -86,7 +86,7 @@ TEST(CliFit, SimulateFitApplyRoundTrip)
     while (std::getline(raw, lr) && lr[0] == '#') {
     }
     std::getline(cal, lc);
-    EXPECT_EQ(lc, "t,fx,fy,fz");
+    EXPECT_EQ(lc, "t,fx,fy,fz,temp_c"); // the simulated MPU-6050 reports its temperature
     auto row = [](const std::string &line) {
         std::vector<double> v;
         std::stringstream ss(line);
@@ -724,4 +724,172 @@ TEST(CliFit, ARangeSettingMistakeIsFlaggedAgainstTheDatasheet)
     EXPECT_EQ(n.exitCode, 0) << n.err;
     EXPECT_NE(n.out.find("datasheet figures (per sensor axis, ± 1σ):"), std::string::npos) << n.out;
     EXPECT_EQ(n.out.find("OUTSIDE"), std::string::npos);
+}
+
+namespace {
+
+/// The line of `text` that starts with `prefix` (empty when none does).
+std::string lineStartingWith(const std::string &text, const std::string &prefix)
+{
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0)
+            return line;
+    return {};
+}
+
+/// mg as the fit output prints them: 2 decimals below 10 mg, else 1.
+std::string mgText(double mg)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, mg < 10.0 ? "%.2f mg" : "%.1f mg", mg);
+    return buf;
+}
+
+/// Rewrites the temp_c column of `dir`/samples.csv: `temp(t)` (°C) for every sample, or no
+/// column at all (a four-column file) when `temp` is empty.
+void rewriteTemperatures(const std::string &dir, const std::function<double(double)> &temp)
+{
+    accelcal::SampleSeries s = accelcal::readSamplesCsv(dir + "/samples.csv").samples;
+    ASSERT_TRUE(s.hasTemperature()); // `simulate` writes one
+    s.temp.clear();
+    if (temp)
+        for (double t : s.t)
+            s.temp.push_back(temp(t));
+    std::string error;
+    ASSERT_TRUE(accelcal::writeSamplesCsv(dir + "/samples.csv", s, error)) << error;
+}
+
+} // namespace
+
+TEST(CliFit, TheExpandedUncertaintyIsStatedPerAxisWithItsBudgetAndTheTemperatureItHoldsOver)
+{
+    const std::string dir = simulate("recommended", "3", "uncertainty");
+    // The rests at 24–26.4 °C: the sensor warms by 0.5 °C a minute of the ~5 min session.
+    rewriteTemperatures(dir, [](double t) { return 24.0 + t / 120.0; });
+    const CliResult text = runCli({"fit", dir + "/session.json"});
+    ASSERT_EQ(text.exitCode, 0) << text.err;
+    const CliResult js = runCli({"fit", dir + "/session.json", "--json"});
+    ASSERT_EQ(js.exitCode, 0) << js.err;
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(js.out)).object();
+    EXPECT_NE(text.out.find("Expanded uncertainty of the calibrated output, U = 2 u_c (GUM, k = 2, "
+                            "about 95 % coverage), per fixture axis"),
+              std::string::npos)
+        << text.out;
+    // Six records, 1 g then the session's range, x, y, z, every number finite and positive.
+    const QJsonArray records = o["expanded_uncertainty"].toArray();
+    ASSERT_EQ(records.size(), 6) << js.out.substr(0, 400);
+    const double g = 9.80665; // the simulated session's
+    const char *const axes[3] = {"x", "y", "z"};
+    for (int k = 0; k < 6; ++k) {
+        const QJsonObject r = records[k].toObject();
+        const std::string axis = axes[k % 3];
+        SCOPED_TRACE(r["range"].toString().toStdString() + " " + axis);
+        EXPECT_EQ(r["range"].toString(), k < 3 ? "1g" : "session");
+        EXPECT_EQ(r["axis"].toString().toStdString(), axis);
+        EXPECT_EQ(r["coverage_factor"].toDouble(), 2.0);
+        EXPECT_GE(r["points"].toInt(), 1000);
+        for (const char *key : {"worst_mps2", "rms_mps2", "worst_mg", "rms_mg", "min_g", "max_g",
+                                "sample_noise_sigma_mps2", "sample_expanded_worst_mps2"}) {
+            const double v = r[QLatin1String(key)].toDouble(-1.0);
+            EXPECT_TRUE(std::isfinite(v) && v > 0.0) << key << " " << v;
+        }
+        const double worst = r["worst_mps2"].toDouble(), rms = r["rms_mps2"].toDouble();
+        EXPECT_GE(worst, rms);
+        EXPECT_NEAR(r["worst_mg"].toDouble(), worst / (1e-3 * g), 1e-9);
+        EXPECT_NEAR(r["rms_mg"].toDouble(), rms / (1e-3 * g), 1e-9);
+        // An MPU-6050 on the recommended plan: about 3 mg (docs/physics.md §7).
+        EXPECT_GT(r["worst_mg"].toDouble(), 1.0);
+        EXPECT_LT(r["worst_mg"].toDouble(), 10.0);
+        EXPECT_LE(r["min_g"].toDouble(), 1.0);
+        EXPECT_GE(r["max_g"].toDouble(), 1.0);
+        // The budget: the split sources, whose variances add up to (RMS U / k)², fractions to 1.
+        double variance = 0.0, fraction = 0.0;
+        std::vector<std::string> sources;
+        for (const QJsonValue &bv : r["budget"].toArray()) {
+            const QJsonObject b = bv.toObject();
+            sources.push_back(b["source"].toString().toStdString());
+            EXPECT_GE(b["variance_mps2_squared"].toDouble(-1.0), 0.0);
+            variance += b["variance_mps2_squared"].toDouble();
+            fraction += b["fraction"].toDouble();
+        }
+        EXPECT_EQ(sources, (std::vector<std::string>{"noise", "fixture", "caliper", "integration",
+                                                     "model", "excess"}));
+        EXPECT_NEAR(variance, rms * rms / 4.0, 1e-9 * variance);
+        EXPECT_NEAR(fraction, 1.0, 1e-9);
+    }
+    // The text says the same, to the digits printed.
+    for (int a = 0; a < 3; ++a) {
+        const QJsonObject one = records[a].toObject(), ses = records[a + 3].toObject();
+        const std::string line =
+            lineStartingWith(text.out, std::string(axes[a]) + ": U(k=2) at 1 g");
+        ASSERT_FALSE(line.empty()) << axes[a] << "\n" << text.out;
+        char range[64];
+        std::snprintf(range, sizeof range,
+                      "over the session's %.3f-%.3f g: ", ses["min_g"].toDouble(),
+                      ses["max_g"].toDouble());
+        const std::string expected = std::string(axes[a]) +
+                                     ": U(k=2) at 1 g = " + mgText(one["worst_mg"].toDouble()) +
+                                     " worst, " + mgText(one["rms_mg"].toDouble()) + " RMS over " +
+                                     std::to_string(one["points"].toInt()) + " orientations; " +
+                                     range + mgText(ses["worst_mg"].toDouble()) + " worst, " +
+                                     mgText(ses["rms_mg"].toDouble()) + " RMS";
+        EXPECT_EQ(line, expected);
+        const std::string budget =
+            lineStartingWith(text.out, std::string(axes[a]) + " budget (share of u_c² at 1 g): ");
+        ASSERT_FALSE(budget.empty()) << text.out;
+        for (const char *s : {"sensor noise ", "fixture placement ", "caliper ", "model error "})
+            EXPECT_NE(budget.find(s), std::string::npos) << s << " in " << budget;
+        // The fixture's share, as a whole percent (it dominates at a hand-built fixture).
+        for (const QJsonValue &bv : one["budget"].toArray())
+            if (bv.toObject()["source"].toString() == "fixture") {
+                const std::string share = "fixture placement " +
+                                          std::to_string(static_cast<int>(std::lround(
+                                              100.0 * bv.toObject()["fraction"].toDouble()))) +
+                                          " %";
+                EXPECT_NE(budget.find(share), std::string::npos) << share << " in " << budget;
+            }
+        EXPECT_FALSE(lineStartingWith(text.out, std::string(axes[a]) + ": one raw sample also has ")
+                         .empty());
+    }
+    // The temperature the statement holds over: the rests', as in the JSON.
+    const QJsonObject temp = o["temperature"].toObject();
+    ASSERT_TRUE(temp["recorded"].toBool());
+    const double lo = temp["min_c"].toDouble(), hi = temp["max_c"].toDouble();
+    EXPECT_GE(lo, 24.0);
+    EXPECT_LE(hi, 24.0 + 600.0 / 120.0);
+    EXPECT_GT(hi - lo, 1.0);
+    char holds[160];
+    std::snprintf(holds, sizeof holds,
+                  "U(k=2) holds over temperature %.1f–%.1f °C (mean %.1f °C) over the rests used",
+                  lo, hi, temp["mean_c"].toDouble());
+    EXPECT_EQ(lineStartingWith(text.out, "U(k=2) holds "), holds) << text.out;
+    // After the residuals, before the per-trial table.
+    EXPECT_LT(text.out.find("residuals: static rms"), text.out.find("x: U(k=2) at 1 g"));
+    EXPECT_LT(text.out.find(holds), text.out.find("per trial ("));
+
+    // Without a temp_c column: the same U, and "temperature not recorded".
+    rewriteTemperatures(dir, {});
+    ASSERT_EQ(readText(dir + "/samples.csv").find("temp_c"), std::string::npos);
+    const CliResult none = runCli({"fit", dir + "/session.json"});
+    ASSERT_EQ(none.exitCode, 0) << none.err;
+    EXPECT_EQ(lineStartingWith(none.out, "U(k=2) holds "),
+              "U(k=2) holds at the temperature of the calibration, which is not known: "
+              "temperature not recorded")
+        << none.out;
+    EXPECT_EQ(lineStartingWith(none.out, "x: U(k=2) at 1 g"),
+              lineStartingWith(text.out, "x: U(k=2) at 1 g"));
+    const CliResult noneJs = runCli({"fit", dir + "/session.json", "--json"});
+    ASSERT_EQ(noneJs.exitCode, 0) << noneJs.err;
+    const QJsonObject n = QJsonDocument::fromJson(QByteArray::fromStdString(noneJs.out)).object();
+    EXPECT_FALSE(n["temperature"].toObject()["recorded"].toBool(true));
+    EXPECT_EQ(n["expanded_uncertainty"].toArray().size(), 6);
+
+    // An undetermined fit states no U (and the JSON has no records).
+    const std::string one = simulate("one-rail", "3", "uncertainty-one-rail");
+    const CliResult und = runCli({"fit", one + "/session.json", "--json"});
+    EXPECT_EQ(und.exitCode, 3);
+    const QJsonObject u = QJsonDocument::fromJson(QByteArray::fromStdString(und.out)).object();
+    EXPECT_FALSE(u["determined"].toBool(true));
+    EXPECT_FALSE(u.contains("expanded_uncertainty"));
 }

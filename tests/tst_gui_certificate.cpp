@@ -261,6 +261,18 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
         << text.toStdString();
     const double expected = rig.wiz->context().store.info().gravity * c.model.T().inverse()(0, 0);
     EXPECT_NEAR(sx, expected, 0.5 * std::pow(10.0, -decimals) + 1e-9 * expected);
+    // The expanded uncertainty (k = 2) of the refit with its budget, the temperature of the
+    // rests it holds over and the range covered; a fit that is not a valid calibration says so
+    // beside its U.
+    const QString flat = text.simplified();
+    for (const char *s :
+         {"Expanded uncertainty (k = 2)", "U (k = 2) at 1 g, worst", "U (k = 2) at 1 g, RMS",
+          "U (k = 2) over the session's", "Budget at 1 g: sensor noise",
+          "Budget at 1 g: fixture placement", "Budget at 1 g: caliper",
+          "Temperature of the rests used: ", "Temperature range", "Range covered: "})
+        EXPECT_TRUE(test::pdfHas(flat, QString::fromUtf8(s))) << s;
+    EXPECT_EQ(test::pdfHas(flat, QStringLiteral("These figures are for information only.")),
+              !valid);
     const std::string manifest = rig.wiz->context().store.manifestPath().toStdString();
     std::vector<std::string> args{manifest, "--coefficients", coefficients.toStdString()};
     if (!valid)

@@ -12,6 +12,7 @@
 #include "ui/static_interval_model.h"
 #include "ui/static_page.h"
 #include "ui/table_page.h"
+#include "ui/thermal_page.h"
 #include "ui/verification_view.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/export_page.h"
@@ -66,22 +67,23 @@ TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
 {
     guitest::guiApp();
     std::set<QString> used{
-        QStringLiteral("Certificate"), QStringLiteral("DatasheetText"), QStringLiteral("ChartText"),
+        QStringLiteral("Certificate"), QStringLiteral("DatasheetText"),
+        QStringLiteral("UncertaintyText"), QStringLiteral("ChartText"),
         QStringLiteral("AnalysisChartText"), QStringLiteral("accelcal"),
         // Q_DECLARE_TR_FUNCTIONS classes and a worker private to its .cpp: no meta-object.
         QStringLiteral("accelcal::acquire::SessionStore"),
         QStringLiteral("accelcal::acquire::SerialWorker")};
     for (const QMetaObject *m :
-         {&ui::MainWindow::staticMetaObject, &ui::ConnectionPanel::staticMetaObject,
-          &ui::LiveChart::staticMetaObject, &ui::StaticPage::staticMetaObject,
-          &ui::TablePage::staticMetaObject, &ui::CalibrationWizard::staticMetaObject,
-          &ui::ExportPage::staticMetaObject, &ui::FitPage::staticMetaObject,
-          &ui::PlacementView::staticMetaObject, &ui::PlanPage::staticMetaObject,
-          &ui::SessionPage::staticMetaObject, &ui::TrialPage::staticMetaObject,
+         {&ui::MainWindow::staticMetaObject,        &ui::ConnectionPanel::staticMetaObject,
+          &ui::LiveChart::staticMetaObject,         &ui::StaticPage::staticMetaObject,
+          &ui::TablePage::staticMetaObject,         &ui::CalibrationWizard::staticMetaObject,
+          &ui::ExportPage::staticMetaObject,        &ui::FitPage::staticMetaObject,
+          &ui::PlacementView::staticMetaObject,     &ui::PlanPage::staticMetaObject,
+          &ui::SessionPage::staticMetaObject,       &ui::TrialPage::staticMetaObject,
           &ui::CertificateRunner::staticMetaObject, &ui::StaticIntervalModel::staticMetaObject,
-          &ui::VerificationView::staticMetaObject, &acquire::SimSource::staticMetaObject,
-          &acquire::SerialSource::staticMetaObject, &acquire::ReplaySource::staticMetaObject,
-          &QObject::staticMetaObject})
+          &ui::VerificationView::staticMetaObject,  &ui::ThermalPage::staticMetaObject,
+          &acquire::SimSource::staticMetaObject,    &acquire::SerialSource::staticMetaObject,
+          &acquire::ReplaySource::staticMetaObject, &QObject::staticMetaObject})
         used.insert(QString::fromLatin1(m->className()));
     const auto ts = readTs(kTs);
     ASSERT_GT(ts.size(), 10u);

@@ -24,6 +24,9 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -35,8 +38,10 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <map>
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -212,6 +217,47 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     fp->resultTabs()->setCurrentIndex(1);
     guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_raw"));
     EXPECT_EQ(fp->coefficients()->item(0, 0)->text().split(QStringLiteral(" ± ")).size(), 2);
+    // The expanded uncertainty (k = 2), the third tab: per axis at 1 g and over the session's
+    // range, its budget by source and the temperature it holds over; checked below against
+    // `accelcal fit --json` on the exported session. The worst at 1 g heads the summary too.
+    fp->resultTabs()->setCurrentIndex(2);
+    guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_uncertainty"));
+    const QTableWidget *ut = fp->uncertainty();
+    ASSERT_EQ(ut->columnCount(), 4);
+    ASSERT_GE(ut->rowCount(), 9);
+    EXPECT_TRUE(ut->isVisible());
+    auto cell = [&](int r, int c) { return ut->item(r, c) ? ut->item(r, c)->text() : QString(); };
+    EXPECT_EQ(cell(0, 0), QStringLiteral("U (k = 2) at 1 g, worst"));
+    EXPECT_EQ(cell(1, 0), QStringLiteral("U (k = 2) at 1 g, RMS"));
+    EXPECT_TRUE(cell(2, 0).startsWith(QStringLiteral("U (k = 2) over the session's ")))
+        << cell(2, 0).toStdString();
+    EXPECT_TRUE(cell(2, 0).endsWith(QStringLiteral(" g, worst")));
+    std::map<QString, int> budgetRow;
+    for (int r = 0; r < ut->rowCount(); ++r)
+        if (cell(r, 0).startsWith(QStringLiteral("Budget at 1 g: ")))
+            budgetRow[cell(r, 0).mid(15)] = r;
+    for (const char *source : {"sensor noise", "fixture placement", "caliper", "model error"})
+        EXPECT_TRUE(budgetRow.count(QLatin1String(source))) << source;
+    const QString summaryText = fp->summary()->text();
+    const QString uncertaintyNotes = fp->uncertaintyNotes()->text();
+    EXPECT_FALSE(fp->uncertaintyWarning()->isVisible()); // a valid calibration
+    EXPECT_TRUE(summaryText.contains(
+        QStringLiteral("Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. ")
+            .arg(cell(0, 1), cell(0, 2), cell(0, 3))))
+        << summaryText.toStdString();
+    EXPECT_TRUE(summaryText.contains(QStringLiteral("Temperature of the rests used: ")));
+    EXPECT_TRUE(uncertaintyNotes.contains(
+        QStringLiteral("Expanded uncertainty of the calibrated output per fixture axis")));
+    EXPECT_TRUE(uncertaintyNotes.contains(QStringLiteral("Temperature of the rests used: ")));
+    // What the page shows, to compare with `fit --json` once the session is exported.
+    std::vector<std::array<QString, 3>> shownRows;
+    for (int r = 0; r < 4; ++r)
+        shownRows.push_back({cell(r, 1), cell(r, 2), cell(r, 3)});
+    std::array<QString, 3> shownFixture{};
+    if (budgetRow.count(QStringLiteral("fixture placement")))
+        for (int a = 0; a < 3; ++a)
+            shownFixture[static_cast<std::size_t>(a)] =
+                cell(budgetRow[QStringLiteral("fixture placement")], a + 1);
     fp->resultTabs()->setCurrentIndex(0);
     wiz->next();
     ASSERT_EQ(wiz->currentId(), CalibrationWizard::Export);
@@ -291,6 +337,48 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
     EXPECT_EQ(cc.model.kind, c.model.kind);
     EXPECT_TRUE(cc.model.theta == c.model.theta);
     EXPECT_TRUE(*cc.sigma == *c.sigma);
+
+    // The expanded uncertainty the fit page showed is the one `accelcal fit --json` states, to
+    // the digits shown; and so is the temperature of the rests.
+    const test::CliResult js = test::runCli({"fit", manifest.toStdString(), "--json"});
+    ASSERT_EQ(js.exitCode, 0) << js.err;
+    const QJsonObject jo = QJsonDocument::fromJson(QByteArray::fromStdString(js.out)).object();
+    const QJsonArray records = jo[QStringLiteral("expanded_uncertainty")].toArray();
+    ASSERT_EQ(records.size(), 6);
+    const char *const keys[4][2] = {
+        {"1g", "worst_mg"}, {"1g", "rms_mg"}, {"session", "worst_mg"}, {"session", "rms_mg"}};
+    for (int row = 0; row < 4; ++row)
+        for (int a = 0; a < 3; ++a) {
+            const QJsonObject rec = records[(row < 2 ? 0 : 3) + a].toObject();
+            ASSERT_EQ(rec[QStringLiteral("range")].toString(), QLatin1String(keys[row][0]));
+            const double mg = rec[QLatin1String(keys[row][1])].toDouble();
+            EXPECT_EQ(shownRows[static_cast<std::size_t>(row)][static_cast<std::size_t>(a)],
+                      QString::number(mg, 'f', mg < 10.0 ? 2 : 1))
+                << "row " << row << " axis " << a;
+            if (row != 0)
+                continue;
+            for (const QJsonValue &b : rec[QStringLiteral("budget")].toArray())
+                if (b[QStringLiteral("source")].toString() == QStringLiteral("fixture")) {
+                    const double share = b[QStringLiteral("fraction")].toDouble();
+                    EXPECT_EQ(shownFixture[static_cast<std::size_t>(a)],
+                              share < 0.005
+                                  ? QStringLiteral("<1 %")
+                                  : QStringLiteral("%1 %").arg(std::lround(100.0 * share)))
+                        << "axis " << a;
+                }
+        }
+    const QJsonObject temp = jo[QStringLiteral("temperature")].toObject();
+    const QString expectedTemperature =
+        temp[QStringLiteral("recorded")].toBool()
+            ? QStringLiteral("Temperature of the rests used: %1–%2 °C (mean %3 °C); U holds over "
+                             "this range.")
+                  .arg(temp[QStringLiteral("min_c")].toDouble(), 0, 'f', 1)
+                  .arg(temp[QStringLiteral("max_c")].toDouble(), 0, 'f', 1)
+                  .arg(temp[QStringLiteral("mean_c")].toDouble(), 0, 'f', 1)
+            : QStringLiteral("Temperature of the rests used: temperature not recorded");
+    EXPECT_TRUE(summaryText.contains(expectedTemperature)) << summaryText.toStdString();
+    EXPECT_TRUE(uncertaintyNotes.contains(expectedTemperature.toHtmlEscaped()))
+        << uncertaintyNotes.toStdString();
 }
 
 namespace {

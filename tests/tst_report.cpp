@@ -3,8 +3,11 @@
 // the verification section from given metrics; the chart builders; the language choice; and
 // every bad input of `accelcal report`.
 #include "accelcal_version.h"
+#include "core/calib/expanded_uncertainty.h"
+#include "core/calib/thermal.h"
 #include "core/formats/json_util.h"
 #include "core/formats/session_json.h"
+#include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/pdf_text.h"
 #include "support/shared_folder.h"
@@ -21,6 +24,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineSeries>
+#include <QRegularExpression>
 #include <QSettings>
 
 #include <sys/wait.h>
@@ -29,6 +33,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 using namespace accelcal;
 using namespace accelcal::test;
@@ -39,6 +45,40 @@ int pdfPages(const std::string &pdf)
 {
     const QString text = pdfText(pdf);
     return static_cast<int>(text.count(QLatin1Char('\f')));
+}
+
+/// `text` without any white space: pdftotext puts a table's cells on lines of their own and
+/// sometimes drops the space before a narrow glyph ("4%"), so rows are compared without it.
+QString compact(const QString &text)
+{
+    QString s = text;
+    s.remove(QRegularExpression(QStringLiteral("\\s")));
+    return s;
+}
+
+/// The 1-based page of `pdf` whose text contains `s` (0: none).
+int pageWith(const std::string &pdf, const QString &s)
+{
+    const QStringList pages = pdfText(pdf).split(QLatin1Char('\f'));
+    for (int i = 0; i < pages.size(); ++i)
+        if (pdfHas(pages[i], s))
+            return i + 1;
+    return 0;
+}
+
+/// mg as the certificate prints them (English): 2 decimals below 10 mg, else 1.
+QString mgCell(double mps2, double g)
+{
+    const double v = mps2 / (1e-3 * g);
+    return QString::number(v, 'f', v < 10.0 ? 2 : 1);
+}
+
+/// A share as the certificate prints it (English): whole percent, "<1 %" for a small one.
+QString shareCell(double fraction)
+{
+    if (fraction > 0.0 && fraction < 0.005)
+        return QStringLiteral("<1 %");
+    return QStringLiteral("%1 %").arg(QString::number(100.0 * fraction, 'f', 0));
 }
 
 struct Campaign
@@ -139,6 +179,91 @@ TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
     for (const QJsonValue &u : c.fit.value(QStringLiteral("undetermined")).toArray())
         EXPECT_TRUE(pdfHas(text, u.toObject().value(QStringLiteral("what")).toString().left(12)));
 
+    // The expanded uncertainty (k = 2): each row of the table as expandedUncertainty() gives it
+    // for the same fit, made here from the session (the coefficients were fitted with the
+    // default options), to the digits printed; and the same as `fit --json` states it.
+    const LoadedSession session = loadSession(QString::fromStdString(c.session));
+    const FitResult fit = fitSession(session.info, session.samples, FitOptions{});
+    ASSERT_TRUE(fit.determined) << fit.refusal;
+    const ExpandedUncertainty u = expandedUncertainty(fit, session.samples);
+    ASSERT_TRUE(u.valid) << u.refusal;
+    ASSERT_TRUE(u.budgetSplit);
+    ASSERT_TRUE(u.sessionRangeMeasured);
+    const double g = session.info.gravity;
+    const QString flat = compact(text);
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Expanded uncertainty (k = 2)")));
+    EXPECT_TRUE(pdfHas(text.simplified(),
+                       QStringLiteral("U = 2·u_c (GUM, k = 2, about 95 % coverage), from the "
+                                      "parameter covariance and the model error, worst and RMS "
+                                      "over 1000 orientations")));
+    const QString range = QStringLiteral("over the session's %1–%2 g")
+                              .arg(u.session.minG, 0, 'f', 3)
+                              .arg(u.session.maxG, 0, 'f', 3);
+    auto row = [&](const QString &name, const std::function<QString(int)> &value) {
+        QString cells = name;
+        for (int a = 0; a < 3; ++a)
+            cells += value(a);
+        EXPECT_TRUE(pdfHas(flat, compact(cells))) << cells.toStdString();
+    };
+    auto axis = [](const UncertaintyShell &s, int a) -> const AxisUncertainty & {
+        return s.axis[static_cast<std::size_t>(a)];
+    };
+    row(QStringLiteral("U (k = 2) at 1 g, worst"),
+        [&](int a) { return mgCell(axis(u.oneG, a).worstMps2, g); });
+    row(QStringLiteral("U (k = 2) at 1 g, RMS"),
+        [&](int a) { return mgCell(axis(u.oneG, a).rmsMps2, g); });
+    row(QStringLiteral("U (k = 2) %1, worst").arg(range),
+        [&](int a) { return mgCell(axis(u.session, a).worstMps2, g); });
+    row(QStringLiteral("U (k = 2) %1, RMS").arg(range),
+        [&](int a) { return mgCell(axis(u.session, a).rmsMps2, g); });
+    for (const auto &[source, name] : {std::pair{UncertaintySource::Noise, "sensor noise"},
+                                       std::pair{UncertaintySource::Fixture, "fixture placement"},
+                                       std::pair{UncertaintySource::Caliper, "caliper"},
+                                       std::pair{UncertaintySource::Model, "model error"}})
+        row(QStringLiteral("Budget at 1 g: %1").arg(QLatin1String(name)),
+            [&, src = source](int a) { return shareCell(axis(u.oneG, a).share(src)); });
+    row(QStringLiteral("One raw sample's noise, 1σ (not in U)"),
+        [&](int a) { return mgCell(u.sampleNoiseSigma[a], g); });
+    // `fit --json` (another process, the fit `accelcal fit` made the file with) agrees.
+    const QJsonArray records = c.fit.value(QStringLiteral("expanded_uncertainty")).toArray();
+    ASSERT_EQ(records.size(), 6);
+    for (int k = 0; k < 6; ++k) {
+        const QJsonObject rec = records[k].toObject();
+        const UncertaintyShell &sh = k < 3 ? u.oneG : u.session;
+        EXPECT_NEAR(rec.value(QStringLiteral("worst_mps2")).toDouble(), axis(sh, k % 3).worstMps2,
+                    1e-9);
+        EXPECT_NEAR(rec.value(QStringLiteral("rms_mps2")).toDouble(), axis(sh, k % 3).rmsMps2,
+                    1e-9);
+    }
+    // The temperature of the rests used (the session records one), over which U holds, as in
+    // `fit --json`; and the range covered, without a thermal compensation.
+    const QJsonObject temp = c.fit.value(QStringLiteral("temperature")).toObject();
+    ASSERT_TRUE(temp.value(QStringLiteral("recorded")).toBool());
+    const std::optional<TemperatureSpan> rests = fitTemperatureSpan(fit, session.samples);
+    ASSERT_TRUE(rests.has_value());
+    EXPECT_DOUBLE_EQ(rests->minC, temp.value(QStringLiteral("min_c")).toDouble());
+    EXPECT_DOUBLE_EQ(rests->maxC, temp.value(QStringLiteral("max_c")).toDouble());
+    EXPECT_TRUE(pdfHas(text.simplified(),
+                       QStringLiteral("Temperature of the rests used: %1–%2 °C (mean %3 °C); U "
+                                      "holds over this range.")
+                           .arg(rests->minC, 0, 'f', 1)
+                           .arg(rests->maxC, 0, 'f', 1)
+                           .arg(rests->meanC, 0, 'f', 1)))
+        << text.toStdString();
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Temperature range")));
+    EXPECT_TRUE(pdfHas(text.simplified(),
+                       QStringLiteral("Range covered: %1–%2 °C, the temperature of the rests "
+                                      "used. The coefficients file has no thermal compensation.")
+                           .arg(rests->minC, 0, 'f', 1)
+                           .arg(rests->maxC, 0, 'f', 1)));
+    EXPECT_FALSE(pdfHas(text, QStringLiteral("temperature not recorded")));
+    // The page with the section, rasterised for a look (scratch folder, uncertainty-N.png).
+    const int uPage = pageWith(pdf, QStringLiteral("Expanded uncertainty (k = 2)"));
+    ASSERT_GT(uPage, 0);
+    ASSERT_EQ(shell("pdftoppm -r 80 -png -f " + std::to_string(uPage) + " -l " +
+                    std::to_string(uPage) + " '" + pdf + "' '" + scratchDir() + "/uncertainty'"),
+              0);
+
     // A rasterised page: A4 at 50 dpi, with ink on it (text and the residual chart's bars).
     ASSERT_EQ(shell("pdftoppm -r 50 -png -f 1 -l 1 '" + pdf + "' '" + scratchDir() + "/page'"), 0);
     QImage page(QString::fromStdString(scratchDir() + "/page-1.png"));
@@ -150,6 +275,91 @@ TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
         for (int x = 0; x < page.width(); ++x)
             dark += qGray(page.pixel(x, y)) < 128;
     EXPECT_GT(dark, 2000);
+}
+
+TEST(Report, WithoutTemperaturesItSaysSoAndAThermalCompensationIsPrintedWithItsRange)
+{
+    // The campaign's session with its temp_c column taken out, fitted again.
+    const Campaign &c = campaign();
+    const std::string dir = scratchDir();
+    std::filesystem::copy_file(c.session, dir + "/session.json");
+    SampleSeries samples = readSamplesCsv(c.dir + "/samples.csv").samples;
+    ASSERT_TRUE(samples.hasTemperature());
+    samples.temp.clear();
+    std::string error;
+    ASSERT_TRUE(writeSamplesCsv(dir + "/samples.csv", samples, error)) << error;
+    const std::string session = dir + "/session.json", plain = dir + "/C.json";
+    ASSERT_EQ(runCli({"fit", session, "-o", plain}).exitCode, 0);
+    std::string pdf = dir + "/plain.pdf";
+    CliResult r = runCli({"report", session, "--coefficients", plain, "-o", pdf, "--lang", "en"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    QString text = pdfText(pdf).simplified();
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Expanded uncertainty (k = 2)")));
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Temperature of the rests used: temperature not "
+                                            "recorded (the samples have no temp_c column), so "
+                                            "the range of temperature over which U holds is not "
+                                            "known.")))
+        << text.toStdString();
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Range covered: not known (temperature not "
+                                            "recorded). The coefficients file has no thermal "
+                                            "compensation.")));
+    EXPECT_FALSE(pdfHas(text, QStringLiteral("U holds over this range")));
+
+    // The same coefficients with a thermal compensation (as `thermal-fit` adds it): order 2 with
+    // sensitivity drift, fitted over 15–40 °C about 25 °C. Its coefficients are given here in mg
+    // and ppm per °Cᵏ and printed ± 1σ to the σ's second digit.
+    const double g = 9.80665, mg = 1e-3 * g; // the session's gravity
+    const double d[3][2] = {{0.300, 0.0040}, {-0.125, -0.0021}, {0.064, 0.0008}}; // mg/°Cᵏ
+    const double ds[3][2] = {{0.012, 0.0011}, {0.012, 0.0011}, {0.015, 0.0012}};  // 1σ
+    const double sp[3][2] = {{120.0, 1.50}, {-45.0, -0.80}, {30.0, 0.40}};        // ppm/°Cᵏ
+    const double ss[3][2] = {{8.5, 0.60}, {8.5, 0.60}, {9.0, 0.70}};              // 1σ
+    auto rows = [](const double(&v)[3][2], double unit) {
+        QJsonArray a;
+        for (const auto &axisRow : v)
+            a.append(QJsonArray{axisRow[0] * unit, axisRow[1] * unit});
+        return a;
+    };
+    QJsonObject o = json::readObjectFile(QString::fromStdString(plain));
+    o[QStringLiteral("thermal")] =
+        QJsonObject{{QStringLiteral("model"), QStringLiteral("f = (f_ref - d(dT)) / (1 + s(dT))")},
+                    {QStringLiteral("reference_c"), 25.0},
+                    {QStringLiteral("min_c"), 15.0},
+                    {QStringLiteral("max_c"), 40.0},
+                    {QStringLiteral("order"), 2},
+                    {QStringLiteral("offset_mps2"), rows(d, mg)},
+                    {QStringLiteral("offset_sigma_mps2"), rows(ds, mg)},
+                    {QStringLiteral("sensitivity"), rows(sp, 1e-6)},
+                    {QStringLiteral("sensitivity_sigma"), rows(ss, 1e-6)}};
+    const std::string thermal = dir + "/thermal.json";
+    QString qerror;
+    ASSERT_TRUE(json::writeObjectFile(QString::fromStdString(thermal), o, qerror));
+    pdf = dir + "/thermal.pdf";
+    r = runCli({"report", session, "--coefficients", thermal, "-o", pdf, "--lang", "en"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    text = pdfText(pdf).simplified();
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Range covered: 15.0–40.0 °C, with the thermal "
+                                            "compensation of the coefficients file (order 2, "
+                                            "reference temperature 25.0 °C)")))
+        << text.toStdString();
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("ΔT = clamp(T, 15.0 °C, 40.0 °C) − 25.0 °C")));
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Outside the range it was fitted over, the "
+                                            "compensation is clamped to its ends.")));
+    const QString flat = compact(text);
+    for (const char *row :
+         {"Zero-g drift d1 (mg/°C) 0.300 ± 0.012 -0.125 ± 0.012 0.064 ± 0.015",
+          "Zero-g drift d2 (mg/°C²) 0.0040 ± 0.0011 -0.0021 ± 0.0011 0.0008 ± 0.0012",
+          "Sensitivity drift s1 (ppm/°C) 120.0 ± 8.5 -45.0 ± 8.5 30.0 ± 9.0",
+          "Sensitivity drift s2 (ppm/°C²) 1.50 ± 0.60 -0.80 ± 0.60 0.40 ± 0.70"})
+        EXPECT_TRUE(pdfHas(flat, compact(QString::fromUtf8(row)))) << row << "\n"
+                                                                   << text.toStdString();
+    // The rests' temperature is still not recorded: the U statement says so.
+    EXPECT_TRUE(pdfHas(text, QStringLiteral("Temperature of the rests used: temperature not "
+                                            "recorded")));
+    const int page = pageWith(pdf, QStringLiteral("Temperature range"));
+    ASSERT_GT(page, 0);
+    ASSERT_EQ(shell("pdftoppm -r 80 -png -f " + std::to_string(page) + " -l " +
+                    std::to_string(page) + " '" + pdf + "' '" + dir + "/thermal'"),
+              0);
 }
 
 TEST(Report, PersianCertificateIsTranslatedWithPersianDigits)
@@ -164,6 +374,12 @@ TEST(Report, PersianCertificateIsTranslatedWithPersianDigits)
                           "ضرایب", "راستی‌آزمایی", "لغزش", "ایستا"})
         EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s).remove(QChar(0x200C)).left(4))) << s;
     EXPECT_FALSE(text.contains(QStringLiteral("Accelerometer calibration certificate")));
+    // The expanded uncertainty's section and its table (UncertaintyText) are translated too.
+    for (const char *s : {"بسط‌یافته", "بودجه", "جای‌گذاری"})
+        EXPECT_TRUE(pdfHas(text, QString::fromUtf8(s).remove(QChar(0x200C)).left(4))) << s;
+    for (const char *s : {"Expanded uncertainty", "Budget at 1 g", "Temperature of the rests used",
+                          "Range covered"})
+        EXPECT_FALSE(text.contains(QLatin1String(s))) << s;
     // Numbers through QLocale: the 60 trials used are "۶۰", the temperature "۲۵٫۰".
     EXPECT_TRUE(text.contains(QString::fromUtf8("۲۵٫۰"))) << text.left(400).toStdString();
     EXPECT_FALSE(text.contains(QStringLiteral("25.0 °C")));

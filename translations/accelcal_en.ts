@@ -573,6 +573,38 @@
         <source>Results in datasheet units</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Expanded uncertainty (k = 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range covered: %1–%2 °C, the temperature of the rests used. The coefficients file has no thermal compensation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range covered: not known (temperature not recorded). The coefficients file has no thermal compensation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range covered: %1–%2 °C, with the thermal compensation of the coefficients file (order %3, reference temperature %4 °C): f = (f_ref − d(ΔT)) / (1 + s(ΔT)), ΔT = clamp(T, %1 °C, %2 °C) − %4 °C, d and s polynomials in ΔT without a constant term. Outside the range it was fitted over, the compensation is clamped to its ends. Coefficients per output axis (fixture frame), ± 1σ (k = 1); mg = 10⁻³ g.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zero-g drift d%1 (mg/%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensitivity drift s%1 (ppm/%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coefficient (± 1σ)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>
@@ -748,6 +780,109 @@
     </message>
     <message>
         <source>cannot open %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>UncertaintyText</name>
+    <message>
+        <source>&lt;%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensor noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fixture placement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>caliper</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slide integration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unexplained scatter (χ²/dof scaling)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameters (not split by source)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature of the rests used: temperature not recorded (the samples have no temp_c column), so the range of temperature over which U holds is not known.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature of the rests used: %1–%2 °C (mean %3 °C); U holds over this range.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity (mg; budget: % of u_c²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No expanded uncertainty can be stated: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expanded uncertainty of the calibrated output per fixture axis: U = %1·u_c (GUM, k = %1, about 95 % coverage), from the parameter covariance and the model error, worst and RMS over %2 orientations; mg = 10⁻³ g with g = %3 m/s². U covers the calibration, not the noise of the reading itself. Budget: each source&apos;s share of u_c² at 1 g.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not a valid calibration: %1. These figures are for information only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = %1) at 1 g, worst</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = %1) at 1 g, RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>over the session&apos;s %1–%2 g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>over the session&apos;s range (no trial data: 1 g only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = %1) %2, worst</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = %1) %2, RMS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Budget at 1 g: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One raw sample&apos;s noise, 1σ (not in U)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>U (k = %1) of a single-sample reading, worst</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A reading made from one raw sample also carries the sensor&apos;s noise, which U leaves out: how much of it remains depends on the rate and averaging of the readings, not on the calibration.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1513,6 +1648,26 @@ rejected %1: %2</source>
         <source>No datasheet figures: the fit is not determined.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The expanded uncertainty (k = 2, GUM) of the calibrated output per fixture axis, in mg, from the parameter covariance and the model error; the budget: each source&apos;s share of u_c² at 1 g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Uncertainty (k = 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No expanded uncertainty: the fit is not determined.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: x %2 mg, y %3 mg, z %4 mg.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::LiveChart</name>
@@ -1658,6 +1813,22 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>newest sample at device time %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sensor&apos;s temperature as it reports it, and whether the loaded calibration holds there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensor at %1 °C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>temperature not reported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>— outside %1–%2 °C, where the calibration holds</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1869,6 +2040,10 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The certificate could not be written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>T&amp;hermal</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2145,6 +2320,10 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Residual (m/s²)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature (°C)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2698,6 +2877,129 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot write the table: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::ThermalPage</name>
+    <message>
+        <source>the calibration to compensate (coefficients JSON)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the sensor lying still while it warms or cools (samples CSV with temp_c)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;calibration…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open s&amp;oak…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chosen by cross-validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Polynomial order in (T − T_ref); each order needs 5 °C of swing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>also the sensitivity drift (needs each axis up and down)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save coefficients…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Soak</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coefficients (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Soak recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples (*.csv *.txt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save coefficients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>calibrated at %1–%2 °C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this calibration does not record its temperature: the soak&apos;s mean becomes the reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 samples with temperature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has no temperature column: record the soak from a sensor that reports its temperature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a calibration and a soak recording first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>drift over the soak (RMS): x %1, y %2, z %3 mg; left after compensation: x %4, y %5, z %6 mg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitted: order %1 over %2–%3 °C from %4 still stretch(es). Save the coefficients to use the compensation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sensor temperature (°C)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>drift of the calibrated output (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 block means</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to save: fit first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -572,6 +572,38 @@
         <source>Results in datasheet units</source>
         <translation>نتایج به یکاهای برگهٔ مشخصات</translation>
     </message>
+    <message>
+        <source>Expanded uncertainty (k = 2)</source>
+        <translation>عدم‌قطعیت بسط‌یافته (k = 2)</translation>
+    </message>
+    <message>
+        <source>Temperature range</source>
+        <translation>بازهٔ دما</translation>
+    </message>
+    <message>
+        <source>Range covered: %1–%2 °C, the temperature of the rests used. The coefficients file has no thermal compensation.</source>
+        <translation>بازهٔ پوشش‌داده‌شده: %1–%2 °C، دمای حالت‌های سکونِ به‌کاررفته. پروندهٔ ضرایب جبران‌سازی دمایی ندارد.</translation>
+    </message>
+    <message>
+        <source>Range covered: not known (temperature not recorded). The coefficients file has no thermal compensation.</source>
+        <translation>بازهٔ پوشش‌داده‌شده: نامعلوم (دما ثبت نشده است). پروندهٔ ضرایب جبران‌سازی دمایی ندارد.</translation>
+    </message>
+    <message>
+        <source>Range covered: %1–%2 °C, with the thermal compensation of the coefficients file (order %3, reference temperature %4 °C): f = (f_ref − d(ΔT)) / (1 + s(ΔT)), ΔT = clamp(T, %1 °C, %2 °C) − %4 °C, d and s polynomials in ΔT without a constant term. Outside the range it was fitted over, the compensation is clamped to its ends. Coefficients per output axis (fixture frame), ± 1σ (k = 1); mg = 10⁻³ g.</source>
+        <translation>بازهٔ پوشش‌داده‌شده: %1–%2 °C، با جبران‌سازی دمایی پروندهٔ ضرایب (مرتبهٔ %3، دمای مرجع %4 °C): f = (f_ref − d(ΔT)) / (1 + s(ΔT))، ΔT = clamp(T, %1 °C, %2 °C) − %4 °C، که در آن d و s چندجمله‌ای‌هایی از ΔT بدون جملهٔ ثابت‌اند. بیرون از بازه‌ای که جبران‌سازی بر آن برازش شده است، مقدار آن به دو سر بازه محدود می‌شود. ضرایب برای هر محور خروجی (چارچوب نگهدارنده)، ± ۱σ (k = 1)؛ mg = 10⁻³ g.</translation>
+    </message>
+    <message>
+        <source>Zero-g drift d%1 (mg/%2)</source>
+        <translation>رانش صفر g، d%1 (mg/%2)</translation>
+    </message>
+    <message>
+        <source>Sensitivity drift s%1 (ppm/%2)</source>
+        <translation>رانش حساسیت، s%1 (ppm/%2)</translation>
+    </message>
+    <message>
+        <source>Coefficient (± 1σ)</source>
+        <translation>ضریب (± ۱σ)</translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>
@@ -748,6 +780,109 @@
     <message>
         <source>cannot open %1: %2</source>
         <translation>%1 باز نمی‌شود: %2</translation>
+    </message>
+</context>
+<context>
+    <name>UncertaintyText</name>
+    <message>
+        <source>&lt;%1 %</source>
+        <translation>&lt;%1 %</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>sensor noise</source>
+        <translation>نوفهٔ حسگر</translation>
+    </message>
+    <message>
+        <source>fixture placement</source>
+        <translation>جای‌گذاری در نگهدارنده</translation>
+    </message>
+    <message>
+        <source>caliper</source>
+        <translation>کولیس</translation>
+    </message>
+    <message>
+        <source>slide integration</source>
+        <translation>انتگرال‌گیری لغزش</translation>
+    </message>
+    <message>
+        <source>model error</source>
+        <translation>خطای مدل</translation>
+    </message>
+    <message>
+        <source>unexplained scatter (χ²/dof scaling)</source>
+        <translation>پراکندگی توضیح‌داده‌نشده (مقیاس‌بندی χ²/dof)</translation>
+    </message>
+    <message>
+        <source>parameters (not split by source)</source>
+        <translation>پارامترها (بدون تفکیک بر پایهٔ منبع)</translation>
+    </message>
+    <message>
+        <source>Temperature of the rests used: temperature not recorded (the samples have no temp_c column), so the range of temperature over which U holds is not known.</source>
+        <translation>دمای حالت‌های سکونِ به‌کاررفته: دما ثبت نشده است (نمونه‌ها ستون temp_c ندارند)، پس بازهٔ دمایی که U در آن برقرار است معلوم نیست.</translation>
+    </message>
+    <message>
+        <source>Temperature of the rests used: %1–%2 °C (mean %3 °C); U holds over this range.</source>
+        <translation>دمای حالت‌های سکونِ به‌کاررفته: %1–%2 °C (میانگین %3 °C)؛ U در این بازه برقرار است.</translation>
+    </message>
+    <message>
+        <source>Quantity (mg; budget: % of u_c²)</source>
+        <translation>کمیت (mg؛ بودجه: % از u_c²)</translation>
+    </message>
+    <message>
+        <source>No expanded uncertainty can be stated: %1.</source>
+        <translation>هیچ عدم‌قطعیت بسط‌یافته‌ای نمی‌توان اعلام کرد: %1.</translation>
+    </message>
+    <message>
+        <source>Expanded uncertainty of the calibrated output per fixture axis: U = %1·u_c (GUM, k = %1, about 95 % coverage), from the parameter covariance and the model error, worst and RMS over %2 orientations; mg = 10⁻³ g with g = %3 m/s². U covers the calibration, not the noise of the reading itself. Budget: each source&apos;s share of u_c² at 1 g.</source>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی کالیبره‌شده برای هر محور نگهدارنده: U = %1·u_c (GUM، k = %1، پوشش حدود ۹۵ %)، از کوواریانس پارامترها و خطای مدل، بدترین مقدار و RMS روی %2 جهت‌گیری؛ mg = 10⁻³ g با g = %3 m/s². U کالیبراسیون را پوشش می‌دهد، نه نوفهٔ خودِ خوانش را. بودجه: سهم هر منبع از u_c² در 1 g.</translation>
+    </message>
+    <message>
+        <source>Not a valid calibration: %1. These figures are for information only.</source>
+        <translation>کالیبراسیون معتبری نیست: %1. این ارقام فقط برای آگاهی‌اند.</translation>
+    </message>
+    <message>
+        <source>U (k = %1) at 1 g, worst</source>
+        <translation>U (k = %1) در 1 g، بدترین</translation>
+    </message>
+    <message>
+        <source>U (k = %1) at 1 g, RMS</source>
+        <translation>U (k = %1) در 1 g، RMS</translation>
+    </message>
+    <message>
+        <source>over the session&apos;s %1–%2 g</source>
+        <translation>در بازهٔ %1–%2 g نشست</translation>
+    </message>
+    <message>
+        <source>over the session&apos;s range (no trial data: 1 g only)</source>
+        <translation>در بازهٔ نشست (بدون دادهٔ آزمون: فقط 1 g)</translation>
+    </message>
+    <message>
+        <source>U (k = %1) %2, worst</source>
+        <translation>U (k = %1) %2، بدترین</translation>
+    </message>
+    <message>
+        <source>U (k = %1) %2, RMS</source>
+        <translation>U (k = %1) %2، RMS</translation>
+    </message>
+    <message>
+        <source>Budget at 1 g: %1</source>
+        <translation>بودجه در 1 g: %1</translation>
+    </message>
+    <message>
+        <source>One raw sample&apos;s noise, 1σ (not in U)</source>
+        <translation>نوفهٔ یک نمونهٔ خام، 1σ (بیرون از U)</translation>
+    </message>
+    <message>
+        <source>U (k = %1) of a single-sample reading, worst</source>
+        <translation>U (k = %1) خوانش تک‌نمونه‌ای، بدترین</translation>
+    </message>
+    <message>
+        <source>A reading made from one raw sample also carries the sensor&apos;s noise, which U leaves out: how much of it remains depends on the rate and averaging of the readings, not on the calibration.</source>
+        <translation>خوانشی که از یک نمونهٔ خام ساخته شود نوفهٔ حسگر را نیز با خود دارد که U آن را کنار می‌گذارد: اینکه چه اندازه از آن بماند به نرخ و میانگین‌گیری خوانش‌ها بستگی دارد، نه به کالیبراسیون.</translation>
     </message>
 </context>
 <context>
@@ -1518,6 +1653,26 @@ rejected %1: %2</source>
         <source>Not fitted: %1</source>
         <translation>برازش نشد: %1</translation>
     </message>
+    <message>
+        <source>The expanded uncertainty (k = 2, GUM) of the calibrated output per fixture axis, in mg, from the parameter covariance and the model error; the budget: each source&apos;s share of u_c² at 1 g</source>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ (k = 2، GUM) خروجی کالیبره‌شده برای هر محور فیکسچر، بر حسب mg، از کوواریانس پارامترها و خطای مدل؛ بودجه: سهم هر منبع از u_c² در 1 g</translation>
+    </message>
+    <message>
+        <source>&amp;Uncertainty (k = 2)</source>
+        <translation>&amp;عدم‌قطعیت (k = 2)</translation>
+    </message>
+    <message>
+        <source>No expanded uncertainty: the fit is not determined.</source>
+        <translation>بدون عدم‌قطعیت بسط‌یافته: برازش تعیین‌شده نیست.</translation>
+    </message>
+    <message>
+        <source>%1: x %2 mg, y %3 mg, z %4 mg.</source>
+        <translation>%1: x %2 mg، y %3 mg، z %4 mg.</translation>
+    </message>
+    <message>
+        <source>Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ U (k = 2) در 1 g، بدترین مقدار: x %1 mg، y %2 mg، z %3 mg. %4</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::LiveChart</name>
@@ -1664,6 +1819,22 @@ rejected %1: %2</source>
     <message>
         <source>newest sample at device time %1 s</source>
         <translation>تازه‌ترین نمونه در زمان دستگاه %1 ثانیه</translation>
+    </message>
+    <message>
+        <source>The sensor&apos;s temperature as it reports it, and whether the loaded calibration holds there</source>
+        <translation>دمای حسگر، آن‌گونه که خودش گزارش می‌دهد، و اینکه کالیبراسیون بارشده در آن دما برقرار است یا نه</translation>
+    </message>
+    <message>
+        <source>sensor at %1 °C</source>
+        <translation>حسگر در %1 °C</translation>
+    </message>
+    <message>
+        <source>temperature not reported</source>
+        <translation>دما گزارش نشده است</translation>
+    </message>
+    <message>
+        <source>— outside %1–%2 °C, where the calibration holds</source>
+        <translation>— بیرون از %1–%2 °C، بازه‌ای که کالیبراسیون در آن برقرار است</translation>
     </message>
 </context>
 <context>
@@ -1875,6 +2046,10 @@ rejected %1: %2</source>
     <message>
         <source>The certificate could not be written: %1</source>
         <translation>نوشتن گواهی ممکن نشد: %1</translation>
+    </message>
+    <message>
+        <source>T&amp;hermal</source>
+        <translation>&amp;دمایی</translation>
     </message>
 </context>
 <context>
@@ -2151,6 +2326,10 @@ rejected %1: %2</source>
     <message>
         <source>Residual (m/s²)</source>
         <translation>باقیمانده (m/s²)</translation>
+    </message>
+    <message>
+        <source>Temperature (°C)</source>
+        <translation>دما (°C)</translation>
     </message>
 </context>
 <context>
@@ -2703,6 +2882,129 @@ rejected %1: %2</source>
     <message>
         <source>Cannot write the table: %1</source>
         <translation>جدول نوشته نمی‌شود: %1</translation>
+    </message>
+</context>
+<context>
+    <name>accelcal::ui::ThermalPage</name>
+    <message>
+        <source>the calibration to compensate (coefficients JSON)</source>
+        <translation>کالیبراسیونی که باید جبران شود (JSON ضرایب)</translation>
+    </message>
+    <message>
+        <source>the sensor lying still while it warms or cools (samples CSV with temp_c)</source>
+        <translation>حسگرِ بی‌حرکت در حالی که گرم یا سرد می‌شود (CSV نمونه‌ها با temp_c)</translation>
+    </message>
+    <message>
+        <source>Open &amp;calibration…</source>
+        <translation>باز کردن &amp;کالیبراسیون…</translation>
+    </message>
+    <message>
+        <source>Open s&amp;oak…</source>
+        <translation>باز کردن &amp;ضبط دمایی…</translation>
+    </message>
+    <message>
+        <source>chosen by cross-validation</source>
+        <translation>انتخاب‌شده با اعتبارسنجی متقابل</translation>
+    </message>
+    <message>
+        <source>Polynomial order in (T − T_ref); each order needs 5 °C of swing</source>
+        <translation>مرتبهٔ چندجمله‌ای بر حسب (T − T_ref)؛ هر مرتبه ۵ °C تغییر دما لازم دارد</translation>
+    </message>
+    <message>
+        <source>also the sensitivity drift (needs each axis up and down)</source>
+        <translation>رانش حساسیت نیز (هر محور باید رو به بالا و رو به پایین باشد)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation>&amp;برازش</translation>
+    </message>
+    <message>
+        <source>&amp;Save coefficients…</source>
+        <translation>&amp;ذخیرهٔ ضرایب…</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>کالیبراسیون</translation>
+    </message>
+    <message>
+        <source>Soak</source>
+        <translation>ضبط دمایی</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>مرتبه</translation>
+    </message>
+    <message>
+        <source>Coefficients (*.json)</source>
+        <translation>ضرایب (*.json)</translation>
+    </message>
+    <message>
+        <source>Soak recording</source>
+        <translation>ضبط دمایی</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv *.txt)</source>
+        <translation>نمونه‌ها (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <source>Save coefficients</source>
+        <translation>ذخیرهٔ ضرایب</translation>
+    </message>
+    <message>
+        <source>calibrated at %1–%2 °C</source>
+        <translation>کالیبره‌شده در %1–%2 °C</translation>
+    </message>
+    <message>
+        <source>this calibration does not record its temperature: the soak&apos;s mean becomes the reference</source>
+        <translation>این کالیبراسیون دمای خود را ثبت نکرده است: میانگین دمای ضبط دمایی مرجع می‌شود</translation>
+    </message>
+    <message>
+        <source>%1 samples with temperature</source>
+        <translation>%1 نمونه با دما</translation>
+    </message>
+    <message>
+        <source>%1 has no temperature column: record the soak from a sensor that reports its temperature</source>
+        <translation>%1 ستون دما ندارد: ضبط دمایی را از حسگری انجام دهید که دمای خود را گزارش می‌کند</translation>
+    </message>
+    <message>
+        <source>Open a calibration and a soak recording first.</source>
+        <translation>ابتدا یک کالیبراسیون و یک ضبط دمایی باز کنید.</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>رد شد: %1</translation>
+    </message>
+    <message>
+        <source>drift over the soak (RMS): x %1, y %2, z %3 mg; left after compensation: x %4, y %5, z %6 mg</source>
+        <translation>رانش در طول ضبط دمایی (RMS): x %1، y %2، z %3 mg؛ باقی‌مانده پس از جبران: x %4، y %5، z %6 mg</translation>
+    </message>
+    <message>
+        <source>Fitted: order %1 over %2–%3 °C from %4 still stretch(es). Save the coefficients to use the compensation.</source>
+        <translation>برازش شد: مرتبهٔ %1 در %2–%3 °C از %4 بازهٔ بی‌حرکتی. برای به‌کاربردن جبران‌سازی، ضرایب را ذخیره کنید.</translation>
+    </message>
+    <message>
+        <source>sensor temperature (°C)</source>
+        <translation>دمای حسگر (°C)</translation>
+    </message>
+    <message>
+        <source>drift of the calibrated output (mg)</source>
+        <translation>رانش خروجی کالیبره‌شده (mg)</translation>
+    </message>
+    <message>
+        <source>%1 block means</source>
+        <translation>میانگین‌های بلوکی %1</translation>
+    </message>
+    <message>
+        <source>%1 fitted</source>
+        <translation>%1 برازش‌شده</translation>
+    </message>
+    <message>
+        <source>Nothing to save: fit first.</source>
+        <translation>چیزی برای ذخیره نیست: ابتدا برازش کنید.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 ذخیره شد</translation>
     </message>
 </context>
 <context>

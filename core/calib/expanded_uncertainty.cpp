@@ -150,8 +150,8 @@ std::string percent(double fraction)
     return strformat("%.0f %%", 100.0 * fraction);
 }
 
-/// The sources a fit's budget states: split, or the whole parameter covariance and the model
-/// error's own terms.
+} // namespace
+
 std::vector<UncertaintySource> statedSources(const ExpandedUncertainty &u)
 {
     if (u.budgetSplit)
@@ -160,8 +160,6 @@ std::vector<UncertaintySource> statedSources(const ExpandedUncertainty &u)
                 UncertaintySource::Model,   UncertaintySource::Excess};
     return {UncertaintySource::Parameters, UncertaintySource::Model};
 }
-
-} // namespace
 
 std::string sourceKey(UncertaintySource s)
 {

@@ -153,6 +153,10 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
 /// with mg = 1e-3·g (g the session's gravity). A refusal gives one line saying why.
 std::vector<std::string> describeExpandedUncertainty(const ExpandedUncertainty &u);
 
+/// The sources a budget states, in the order it states them: split by source, or (a joint fit)
+/// the whole parameter covariance and the model error's own terms.
+std::vector<UncertaintySource> statedSources(const ExpandedUncertainty &u);
+
 /// One entry of a record's budget.
 struct UncertaintyBudgetEntry
 {

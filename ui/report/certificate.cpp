@@ -2,9 +2,11 @@
 
 #include "ui/report/datasheet_table.h"
 #include "ui/report/page_layout.h"
+#include "ui/report/uncertainty_table.h"
 
 #include "accelcal_version.h"
 #include "core/calib/joint.h"
+#include "core/calib/thermal.h"
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/session_json.h"
@@ -22,6 +24,7 @@
 #include <QPdfWriter>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -271,6 +274,95 @@ void datasheet(PageLayout &page, const CertificateInput &in)
     }
 }
 
+void uncertaintySection(PageLayout &page, const CertificateInput &in)
+{
+    const UncertaintyTable t = uncertaintyTable(in.uncertainty, in.restTemperature, QLocale());
+    page.need(60.0);
+    page.heading(Certificate::tr("Expanded uncertainty (k = 2)"));
+    page.paragraph(t.caption);
+    if (!t.notValid.isEmpty())
+        page.warning(t.notValid);
+    if (t.valid) {
+        std::vector<QStringList> rows = t.rows;
+        rows.insert(rows.end(), t.readingRows.begin(), t.readingRows.end());
+        page.table(t.header, rows, {3.4, 1.0, 1.0, 1.0});
+        page.paragraph(t.sampleNoise);
+    }
+    page.paragraph(t.temperature);
+}
+
+/// "°C", "°C²", "°C³": the unit of a coefficient of ΔTᵏ.
+QString perDegree(int k)
+{
+    static const char *const powers[3] = {"", "²", "³"};
+    return QStringLiteral("°C") + QString::fromUtf8(powers[std::clamp(k, 1, 3) - 1]);
+}
+
+/// value ± σ (k = 1), both to the σ's second significant digit.
+QString thermalCell(double value, double sigma)
+{
+    if (!(sigma > 0.0) || !std::isfinite(sigma))
+        return num(value, 3);
+    const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(sigma))), 0, 6);
+    return Certificate::tr("%1 ± %2").arg(fixed(value, decimals), fixed(sigma, decimals));
+}
+
+QString celsius(double c)
+{
+    QLocale loc;
+    loc.setNumberOptions(loc.numberOptions() | QLocale::OmitGroupSeparator);
+    return loc.toString(c, 'f', 1);
+}
+
+void temperatureRange(PageLayout &page, const CertificateInput &in)
+{
+    const CoefficientsFile &c = in.coefficients;
+    page.need(40.0);
+    page.heading(Certificate::tr("Temperature range"));
+    if (!c.thermal) {
+        // The file's rests when it records them, else the refit's.
+        const std::optional<TemperatureSpan> rests =
+            c.temperatureRecorded ? c.temperature : in.restTemperature;
+        page.paragraph(
+            rests ? Certificate::tr("Range covered: %1–%2 °C, the temperature of the rests used. "
+                                    "The coefficients file has no thermal compensation.")
+                        .arg(celsius(rests->minC), celsius(rests->maxC))
+                  : Certificate::tr("Range covered: not known (temperature not recorded). The "
+                                    "coefficients file has no thermal compensation."));
+        return;
+    }
+    const ThermalModel &m = *c.thermal;
+    page.paragraph(
+        Certificate::tr("Range covered: %1–%2 °C, with the thermal compensation of the "
+                        "coefficients file (order %3, reference temperature %4 °C): "
+                        "f = (f_ref − d(ΔT)) / (1 + s(ΔT)), ΔT = clamp(T, %1 °C, %2 °C) − %4 °C, "
+                        "d and s polynomials in ΔT without a constant term. Outside the range it "
+                        "was fitted over, the compensation is clamped to its ends. Coefficients "
+                        "per output axis (fixture frame), ± 1σ (k = 1); mg = 10⁻³ g.")
+            .arg(celsius(m.minC), celsius(m.maxC), QLocale().toString(m.order()), celsius(m.refC)));
+    const double mg = 1e-3 * in.session.gravity;
+    std::vector<QStringList> rows;
+    for (int k = 1; k <= m.order(); ++k) {
+        QStringList row{
+            Certificate::tr("Zero-g drift d%1 (mg/%2)").arg(QLocale().toString(k), perDegree(k))};
+        for (int r = 0; r < 3; ++r)
+            row << thermalCell(m.offset(r, k - 1) / mg, m.offsetSigma(r, k - 1) / mg);
+        rows.push_back(row);
+    }
+    if (m.hasSensitivity())
+        for (int k = 1; k <= m.order(); ++k) {
+            QStringList row{Certificate::tr("Sensitivity drift s%1 (ppm/%2)")
+                                .arg(QLocale().toString(k), perDegree(k))};
+            for (int r = 0; r < 3; ++r)
+                row << thermalCell(1e6 * m.sensitivity(r, k - 1),
+                                   1e6 * m.sensitivitySigma(r, k - 1));
+            rows.push_back(row);
+        }
+    page.table({Certificate::tr("Coefficient (± 1σ)"), QStringLiteral("x"), QStringLiteral("y"),
+                QStringLiteral("z")},
+               rows, {2.2, 1.3, 1.3, 1.3});
+}
+
 void undetermined(PageLayout &page, const CertificateInput &in)
 {
     page.heading(Certificate::tr("What the trials do not determine"));
@@ -490,6 +582,8 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
                                                                     : ModelChoice::Quadratic;
         in.refit = refit(opt);
     }
+    in.uncertainty = expandedUncertainty(in.refit, session.samples);
+    in.restTemperature = fitTemperatureSpan(in.refit, session.samples);
     in.flagThreshold = opt.flagThreshold;
     in.issuedUtc = QDateTime::currentDateTimeUtc();
     in.software = QStringLiteral(ACCELCAL_SOFTWARE);
@@ -571,6 +665,8 @@ bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QS
         trials(page, in);
         coefficients(page, in);
         datasheet(page, in);
+        uncertaintySection(page, in);
+        temperatureRange(page, in);
         undetermined(page, in);
         verification(page, in);
         painter.end();

@@ -2,11 +2,14 @@
 /// \file certificate.h
 /// The calibration certificate (PDF): who and what was calibrated, when, with which software
 /// and environment, the method and every trial with its residual, the coefficients with 1σ,
-/// what the trials do not determine, the verification against the table (when the session has
-/// one) and the charts of ui/charts. Text goes through tr(): the certificate comes out in the
-/// installed language (Persian is laid out right to left, numbers in the locale's digits).
+/// the expanded uncertainty (k = 2) with its budget and the temperature it holds over, the
+/// thermal compensation when the coefficients file has one, what the trials do not determine,
+/// the verification against the table (when the session has one) and the charts of ui/charts.
+/// Text goes through tr(): the certificate comes out in the installed language (Persian is laid
+/// out right to left, numbers in the locale's digits).
 
 #include "core/calib/estimator.h"
+#include "core/calib/expanded_uncertainty.h"
 #include "core/formats/coefficients_json.h"
 #include "core/model/session.h"
 #include "core/nn/mlp.h"
@@ -56,6 +59,12 @@ struct CertificateInput
     /// fitSession() of the session with the coefficients' model: per-trial residuals and
     /// what is undetermined.
     FitResult refit;
+    /// expandedUncertainty() of the refit on the session's samples (docs/physics.md §7): the
+    /// certificate's "Expanded uncertainty (k = 2)".
+    ExpandedUncertainty uncertainty;
+    /// fitTemperatureSpan() of the refit: the temperature of the rests used, over which U holds
+    /// (none: the samples have no temperature).
+    std::optional<TemperatureSpan> restTemperature;
     double flagThreshold = 3.0;
     QString nnFile; ///< the MLP used in the verification, if any
     std::optional<CertificateVerification> verification;

@@ -2,6 +2,7 @@
 
 #include "ui/i18n/language.h"
 #include "ui/report/datasheet_table.h"
+#include "ui/report/uncertainty_table.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
 #include "ui/wizard/refusal_panel.h"
@@ -74,9 +75,35 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_datasheetNotes = new QLabel;
     m_datasheetNotes->setWordWrap(true);
     m_datasheetNotes->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_uncertainty = new QTableWidget(0, 4);
+    // The quantities in the room the numbers leave: every row on one line, all in view.
+    m_uncertainty->setWordWrap(true);
+    m_uncertainty->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_uncertainty->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    m_uncertainty->verticalHeader()->hide();
+    m_uncertainty->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_uncertainty->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_uncertainty->setToolTip(
+        tr("The expanded uncertainty (k = 2, GUM) of the calibrated output per fixture axis, in "
+           "mg, from the parameter covariance and the model error; the budget: each source's "
+           "share of u_c² at 1 g"));
+    m_uncertaintyWarning = new QLabel;
+    m_uncertaintyWarning->setWordWrap(true);
+    m_uncertaintyWarning->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_uncertaintyWarning->setStyleSheet(QStringLiteral("color:#d62728; font-weight:bold"));
+    m_uncertaintyWarning->hide();
+    m_uncertaintyNotes = new QLabel;
+    m_uncertaintyNotes->setWordWrap(true);
+    m_uncertaintyNotes->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *uncertaintyTab = new QWidget;
+    auto *uncertaintyLayout = new QVBoxLayout(uncertaintyTab);
+    uncertaintyLayout->setContentsMargins(0, 0, 0, 0);
+    uncertaintyLayout->addWidget(m_uncertainty, 1);
+    uncertaintyLayout->addWidget(m_uncertaintyWarning);
     m_tabs = new QTabWidget;
     m_tabs->addTab(m_datasheet, tr("&Datasheet units"));
     m_tabs->addTab(m_table, tr("Ra&w coefficients"));
+    m_tabs->addTab(uncertaintyTab, tr("&Uncertainty (k = 2)"));
     auto *chart = new QChart;
     chart->setTitle(tr("Normalised residual per trial (flagged above 3)"));
     chart->legend()->setAlignment(Qt::AlignBottom);
@@ -180,6 +207,7 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     auto *notesLayout = new QVBoxLayout(notes);
     notesLayout->setContentsMargins(0, 0, 0, 0);
     notesLayout->addWidget(m_datasheetNotes);
+    notesLayout->addWidget(m_uncertaintyNotes);
     notesLayout->addWidget(m_sensitivity);
     notesLayout->addWidget(m_undetermined);
     notesLayout->addStretch(1);
@@ -243,6 +271,10 @@ void FitPage::startFit()
     m_undetermined->clear();
     m_datasheet->setRowCount(0);
     m_datasheetNotes->clear();
+    m_uncertainty->setRowCount(0);
+    m_uncertaintyWarning->clear();
+    m_uncertaintyWarning->hide();
+    m_uncertaintyNotes->clear();
     m_sensitivity->clear();
     m_sensitivity->hide();
     m_refit->setEnabled(false);
@@ -334,6 +366,17 @@ void FitPage::showResult()
         }
     for (const std::string &w : o.warnings) // as `accelcal fit` warns on stderr
         rejectedText += QStringLiteral("\n") + leftToRight(QString::fromStdString(w));
+    // The headline of the expanded uncertainty (the table is on its tab) and the temperature
+    // it holds over.
+    QString uncertaintyText;
+    if (o.uncertainty && o.uncertainty->valid)
+        uncertaintyText =
+            QStringLiteral("\n") +
+            tr("Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4")
+                .arg(leftToRight(worstAtOneG(*o.uncertainty, 0, QLocale::c())),
+                     leftToRight(worstAtOneG(*o.uncertainty, 1, QLocale::c())),
+                     leftToRight(worstAtOneG(*o.uncertainty, 2, QLocale::c())),
+                     restTemperatureText(o.temperature, QLocale::c()));
     if (f.determined)
         m_summary->setText(
             tr("Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms "
@@ -344,7 +387,7 @@ void FitPage::showResult()
                 .arg(f.rmsStaticMps2, 0, 'g', 3)
                 .arg(f.rmsDisplacementMm, 0, 'g', 3)
                 .arg(f.dof > 0 ? f.chi2 / f.dof : 0.0, 0, 'f', 2) +
-            rejectedText);
+            uncertaintyText + rejectedText);
     else
         m_summary->setText(tr("NOT DETERMINED: %1 Nothing can be exported yet.")
                                .arg(leftToRight(QString::fromStdString(f.refusal))) +
@@ -365,6 +408,7 @@ void FitPage::showResult()
     }
     fillTable();
     fillDatasheet();
+    fillUncertainty(o);
     fillChart();
     // The trials to redo first can be redone from the list, like the flagged ones.
     for (const std::string &id : f.redo) {
@@ -499,6 +543,47 @@ void FitPage::fillDatasheet()
                     .arg(n.toHtmlEscaped());
     m_datasheetNotes->setTextFormat(Qt::RichText);
     m_datasheetNotes->setText(html);
+}
+
+void FitPage::fillUncertainty(const FitOutcome &o)
+{
+    m_uncertainty->setRowCount(0);
+    m_uncertaintyWarning->clear();
+    m_uncertaintyWarning->hide();
+    if (!o.fit.determined) {
+        m_uncertaintyNotes->setText(tr("No expanded uncertainty: the fit is not determined."));
+        return;
+    }
+    // The function the certificate uses; numbers as on the datasheet tab.
+    const UncertaintyTable t = uncertaintyTable(
+        o.uncertainty ? *o.uncertainty : ExpandedUncertainty{}, o.temperature, QLocale::c());
+    m_uncertainty->setHorizontalHeaderLabels(t.header);
+    m_uncertainty->setRowCount(static_cast<int>(t.rows.size()));
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+        for (int c = 0; c < t.rows[r].size(); ++c)
+            m_uncertainty->setItem(
+                static_cast<int>(r), c,
+                new QTableWidgetItem(c >= 1 ? leftToRight(t.rows[r][c]) : t.rows[r][c]));
+    if (!t.notValid.isEmpty()) {
+        m_uncertaintyWarning->setText(t.notValid);
+        m_uncertaintyWarning->show();
+    }
+    QString html = QStringLiteral("<p>%1</p>").arg(t.caption.toHtmlEscaped());
+    html += QStringLiteral("<p>%1</p>").arg(t.temperature.toHtmlEscaped());
+    if (t.valid) {
+        // One raw sample's noise and a single-sample reading's U: not part of U, so here rather
+        // than in the table.
+        QStringList reading;
+        for (const QStringList &row : t.readingRows)
+            reading << tr("%1: x %2 mg, y %3 mg, z %4 mg.")
+                           .arg(row[0], leftToRight(row[1]), leftToRight(row[2]),
+                                leftToRight(row[3]));
+        html +=
+            QStringLiteral("<p>%1 %2</p>")
+                .arg(reading.join(QLatin1Char(' ')).toHtmlEscaped(), t.sampleNoise.toHtmlEscaped());
+    }
+    m_uncertaintyNotes->setTextFormat(Qt::RichText);
+    m_uncertaintyNotes->setText(html);
 }
 
 void FitPage::fillChart()

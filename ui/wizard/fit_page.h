@@ -2,8 +2,9 @@
 /// \file fit_page.h
 /// Step 4: the fit, off the GUI thread with progress: the results in datasheet units (sensitivity,
 /// zero-g offset, cross-axis, nonlinearity ± 1σ against the part's datasheet limits, as
-/// `accelcal fit` prints them) next to T, A, S, b ± 1σ, residuals per trial on a chart, flagged
-/// trials with Redo, what is still undetermined and which placement to add.
+/// `accelcal fit` prints them) next to T, A, S, b ± 1σ, the expanded uncertainty (k = 2) per
+/// output axis with its budget and the temperature it holds over, residuals per trial on a
+/// chart, flagged trials with Redo, what is still undetermined and which placement to add.
 
 #include <QWizardPage>
 
@@ -26,6 +27,7 @@ class QTimer;
 namespace accelcal::ui {
 
 struct WizardContext;
+struct FitOutcome;
 class FitRunner;
 
 class FitPage : public QWizardPage
@@ -42,7 +44,19 @@ public:
     QTableWidget *datasheet() const { return m_datasheet; }
     /// Under it: non-orthogonality, what is outside the datasheet and the advice.
     QLabel *datasheetNotes() const { return m_datasheetNotes; }
-    /// "Datasheet units" and "Raw coefficients".
+    /// The expanded uncertainty (ui/report/uncertainty_table.h): rows U (k = 2) at 1 g and over
+    /// the session's range, worst and RMS, the budget's shares at 1 g by source and one raw
+    /// sample's noise; columns x, y, z of the fixture frame (mg, %).
+    QTableWidget *uncertainty() const { return m_uncertainty; }
+    /// Under it, shown only when the fit is not a valid calibration: why (the figures are then
+    /// for information only).
+    QLabel *uncertaintyWarning() const { return m_uncertaintyWarning; }
+    /// In the notes under the results: what U is and covers (or why none can be stated), the
+    /// temperature of the rests used, over which U holds ("temperature not recorded" when the
+    /// samples have none), and the noise of one raw sample, which U leaves out. The summary
+    /// states the worst U at 1 g per axis with the same temperature sentence.
+    QLabel *uncertaintyNotes() const { return m_uncertaintyNotes; }
+    /// "Datasheet units", "Raw coefficients" and "Uncertainty (k = 2)".
     QTabWidget *resultTabs() const { return m_tabs; }
     QListWidget *flagged() const { return m_flagged; }
     QLabel *summary() const { return m_summary; }
@@ -76,6 +90,7 @@ private:
     void showSensitivity(const JointResult &j);
     void fillTable();
     void fillDatasheet();
+    void fillUncertainty(const FitOutcome &o);
     void fillChart();
 
     WizardContext &m_ctx;
@@ -87,6 +102,9 @@ private:
     QTableWidget *m_table;
     QTableWidget *m_datasheet;
     QLabel *m_datasheetNotes;
+    QTableWidget *m_uncertainty;
+    QLabel *m_uncertaintyWarning;
+    QLabel *m_uncertaintyNotes;
     QTabWidget *m_tabs;
     QChartView *m_chart;
     QListWidget *m_flagged;
