@@ -176,10 +176,11 @@ int runSimDevice(const QStringList &args)
         }
         if (!ok1 || !ok2 || !plausibleTemperature(opt.bench.temperature.startC) ||
             !plausibleTemperature(opt.bench.temperature.endC))
-            return cli::fail(kVerb,
-                             QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
-                                 .arg(p.value(QStringLiteral("soak"))),
-                             cli::BadInput);
+            return cli::fail(
+                kVerb,
+                QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
+                    .arg(p.value(QStringLiteral("soak"))),
+                cli::BadInput);
     }
     acquire::SimDevice dev(opt);
     DeviceLoop loop(dev, p.value(QStringLiteral("link")).toStdString());

@@ -128,10 +128,11 @@ int run(const QStringList &args)
         }
         if (!ok1 || !ok2 || !plausibleTemperature(so.temperature.startC) ||
             !plausibleTemperature(so.temperature.endC))
-            return cli::fail(QStringLiteral("simulate"),
-                             QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
-                                 .arg(p.value(QStringLiteral("soak"))),
-                             cli::BadInput);
+            return cli::fail(
+                QStringLiteral("simulate"),
+                QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
+                    .arg(p.value(QStringLiteral("soak"))),
+                cli::BadInput);
         double minutes = 40.0;
         long long poses = 1;
         if (!cli::realOption(p, QStringLiteral("soak-minutes"), {2.0, 600.0}, minutes, error) ||
@@ -187,7 +188,8 @@ int run(const QStringList &args)
     truth.fit = QJsonObject{{QStringLiteral("method"), QStringLiteral("simulation truth")}};
     if (soakOpt) {
         // The same part (randomTruth of the same options and seed) on the same bench settings.
-        const sim::SimulatedSoak soak = sim::simulateSoak(*soakOpt, static_cast<std::uint64_t>(seed));
+        const sim::SimulatedSoak soak =
+            sim::simulateSoak(*soakOpt, static_cast<std::uint64_t>(seed));
         if (!writeSamplesCsv(dir.filePath(QStringLiteral("soak.csv")).toStdString(), soak.samples,
                              werr,
                              {"simulated soak by " ACCELCAL_SOFTWARE ", sensor " + part.sensor +

@@ -60,11 +60,10 @@ int run(const QStringList &args)
     long long order = 0;
     QString error;
     if (!cli::intOption(p, QStringLiteral("order"), 1, 3, order, error) ||
-        !cli::realOption(p, QStringLiteral("reference"), {kMinTempC, kMaxTempC}, opt.refC,
-                         error) ||
+        !cli::realOption(p, QStringLiteral("reference"), {kMinTempC, kMaxTempC}, opt.refC, error) ||
         !cli::realOption(p, QStringLiteral("block"), {1.0, 600.0}, opt.blockSeconds, error) ||
-        !cli::realOption(p, QStringLiteral("init-static"), {2.0, 3600.0},
-                         opt.initialRestSeconds, error))
+        !cli::realOption(p, QStringLiteral("init-static"), {2.0, 3600.0}, opt.initialRestSeconds,
+                         error))
         return cli::fail(kVerb, error, cli::BadInput);
     opt.order = static_cast<int>(order);
     opt.sensitivity = p.isSet(QStringLiteral("sensitivity"));

@@ -199,7 +199,8 @@ TEST(CoefficientsJson, TemperatureAndThermalModelRoundTripAndBadOnesAreNamed)
         o[QStringLiteral("thermal")] = t;
         return QJsonDocument(o).toJson();
     };
-    EXPECT_EQ(rejection(withThermal("order", 4)), "c.json: thermal.order: the order must be 1, 2 or 3");
+    EXPECT_EQ(rejection(withThermal("order", 4)),
+              "c.json: thermal.order: the order must be 1, 2 or 3");
     EXPECT_EQ(rejection(withThermal("offset_mps2", QJsonArray{QJsonArray{1, 2}, QJsonArray{1, 2}})),
               "c.json: thermal.offset_mps2: expected 3 rows (x, y, z), found 2");
     EXPECT_EQ(rejection(withThermal("offset_mps2",

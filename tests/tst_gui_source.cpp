@@ -269,8 +269,7 @@ TEST_F(GuiSource, TheLiveMonitorShowsTheTemperatureAndWarnsOutsideTheCalibration
     ASSERT_TRUE(QTest::qWaitFor([&] { return h.size() > 200; }, 20000));
     EXPECT_NEAR(h.lastTemperature(), 25.0, 0.01);
     LiveChart *chart = w.liveChart();
-    ASSERT_TRUE(QTest::qWaitFor([&] { return chart->temperatureText().contains("25.0 °C"); },
-                                5000))
+    ASSERT_TRUE(QTest::qWaitFor([&] { return chart->temperatureText().contains("25.0 °C"); }, 5000))
         << chart->temperatureText().toStdString();
 
     CoefficientsFile c;
@@ -302,8 +301,8 @@ TEST_F(GuiSource, TheLiveMonitorShowsTheTemperatureAndWarnsOutsideTheCalibration
     const QString mild = dir + QStringLiteral("/mild.json");
     ASSERT_TRUE(writeCoefficientsFile(mild, c, error)) << error.toStdString();
     ASSERT_TRUE(w.loadCoefficients(mild, error)) << error.toStdString();
-    ASSERT_TRUE(QTest::qWaitFor(
-        [&] { return !chart->temperatureText().contains("outside"); }, 5000))
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return !chart->temperatureText().contains("outside"); }, 5000))
         << chart->temperatureText().toStdString();
     const std::size_t i = h.size() - 1;
     const Vec3 plain = c.model.apply(h.raw(i));

@@ -36,8 +36,8 @@ TEST(GuiThermal, FitsAsTheCommandLineDoesAndSavesTheSameFile)
     guitest::guiApp();
     const std::string dir = test::scratchDir();
     prepare(dir, "15:45");
-    const test::CliResult cli = test::runCli(
-        {"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/cli.json"});
+    const test::CliResult cli =
+        test::runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/cli.json"});
     ASSERT_EQ(cli.exitCode, 0) << cli.err;
 
     ThermalPage page;

@@ -290,8 +290,9 @@ TEST(StreamParser, ValuesAndAutoColumns)
 
 TEST(StreamParser, AFifthFieldIsTheTemperatureAndImplausibleOnesAreSkipped)
 {
-    const Result r = run(text(), "\n0.5,-16384,12,350,25.25\n0.51,-16384,12,351,25.5\n"
-                                 "0.52,-16384,12,352,900\n0.53,-16384,12,353,25.75\n",
+    const Result r = run(text(),
+                         "\n0.5,-16384,12,350,25.25\n0.51,-16384,12,351,25.5\n"
+                         "0.52,-16384,12,352,900\n0.53,-16384,12,353,25.75\n",
                          64);
     ASSERT_EQ(r.samples.size(), 3u);
     EXPECT_EQ(r.health.columns, 5);
@@ -300,8 +301,8 @@ TEST(StreamParser, AFifthFieldIsTheTemperatureAndImplausibleOnesAreSkipped)
     EXPECT_EQ(r.samples[2].e, Vec3(-16384, 12, 353));
     EXPECT_EQ(r.health.count(ErrorKind::NonFinite), 1u) << "900 °C is no sensor's";
     // Arduino pairs, and four fields: no temperature.
-    const Result a = run(text(), "\nt:1 ax:1 ay:2 az:3 temp:24.1\nt:2 ax:1 ay:2 az:3 temp:24.2\n",
-                         64);
+    const Result a =
+        run(text(), "\nt:1 ax:1 ay:2 az:3 temp:24.1\nt:2 ax:1 ay:2 az:3 temp:24.2\n", 64);
     ASSERT_EQ(a.samples.size(), 2u);
     EXPECT_EQ(a.samples[1].temp, 24.2);
     const Result f = run(text(), "\n0.5,1,2,3\n0.6,1,2,3\n", 64);
@@ -313,6 +314,7 @@ TEST(StreamParser, BinaryFramesCarryTheTemperatureRegister)
 {
     ParserOptions o;
     o.format = WireFormat::Binary;
+    o.timeUnit = TimeUnit::Milliseconds; // t = 1000, 2000 ms: one sample a second
     o.binaryTemperature = true;
     std::vector<std::uint8_t> bytes;
     const std::int16_t regs[2] = {-3920, 1700}; // 25.0 and 41.53 °C: raw/340 + 36.53

@@ -84,12 +84,11 @@ TEST(Thermal, SixPosesSeparateSensitivityFromOffsetDrift)
         EXPECT_EQ(r.poses, 6);
         const ThermalTruth &th = s.truth.thermal;
         for (int a = 0; a < 3; ++a) {
-            for (const double z : {(r.model.offset(a, 0) - th.offsetPerC[a]) /
-                                       r.model.offsetSigma(a, 0),
-                                   (r.model.offset(a, 1) - th.offsetPerC2[a]) /
-                                       r.model.offsetSigma(a, 1),
-                                   (r.model.sensitivity(a, 0) - th.sensitivityPerC[a]) /
-                                       r.model.sensitivitySigma(a, 0)}) {
+            for (const double z :
+                 {(r.model.offset(a, 0) - th.offsetPerC[a]) / r.model.offsetSigma(a, 0),
+                  (r.model.offset(a, 1) - th.offsetPerC2[a]) / r.model.offsetSigma(a, 1),
+                  (r.model.sensitivity(a, 0) - th.sensitivityPerC[a]) /
+                      r.model.sensitivitySigma(a, 0)}) {
                 EXPECT_LT(std::abs(z), 4.5) << "seed " << seed << " axis " << a;
                 z2 += z * z;
                 ++n;

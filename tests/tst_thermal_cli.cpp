@@ -63,13 +63,14 @@ TEST(ThermalCli, SoakThroughThermalFitAndApplyReproducesTheTruth)
 {
     const std::string dir = scratchDir();
     simulateAndFit(dir, "15:45", "3");
-    const CliResult r = runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o",
-                                dir + "/ct.json"});
+    const CliResult r =
+        runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/ct.json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("reference temperature 25.00 °C"), std::string::npos) << r.err;
     EXPECT_NE(r.out.find("(chosen)"), std::string::npos) << r.out;
     const CoefficientsFile fitted = readCoefficientsFile(QString::fromStdString(dir + "/ct.json"));
-    const CoefficientsFile truth = readCoefficientsFile(QString::fromStdString(dir + "/truth.json"));
+    const CoefficientsFile truth =
+        readCoefficientsFile(QString::fromStdString(dir + "/truth.json"));
     ASSERT_TRUE(fitted.thermal && truth.thermal);
     ASSERT_GE(fitted.thermal->order(), 2);
     EXPECT_NEAR(fitted.thermal->refC, 25.0, 1e-9);
@@ -175,8 +176,8 @@ TEST(ThermalCli, NarrowSwingAndMissingTemperatureAreRefusedAndNothingIsWritten)
 {
     const std::string dir = scratchDir();
     simulateAndFit(dir, "24:26", "7");
-    CliResult r = runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o",
-                          dir + "/ct.json"});
+    CliResult r =
+        runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/ct.json"});
     EXPECT_EQ(r.exitCode, 3) << r.err;
     EXPECT_NE(r.err.find("covers only"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("nothing was written"), std::string::npos) << r.err;

@@ -439,16 +439,14 @@ void LiveChart::refresh()
         m_newest->setText(
             tr("newest sample at device time %1 s").arg(QLocale().toString(t1, 'f', 1)));
         const double c = m_history->lastTemperature();
-        QString text = std::isfinite(c)
-                           ? tr("sensor at %1 °C").arg(QLocale().toString(c, 'f', 1))
-                           : tr("temperature not reported");
-        const bool outside = std::isfinite(c) && m_validRange &&
-                             !m_validRange->contains(c, kTemperatureMarginC);
+        QString text = std::isfinite(c) ? tr("sensor at %1 °C").arg(QLocale().toString(c, 'f', 1))
+                                        : tr("temperature not reported");
+        const bool outside =
+            std::isfinite(c) && m_validRange && !m_validRange->contains(c, kTemperatureMarginC);
         if (outside)
-            text += QLatin1Char(' ') +
-                    tr("— outside %1–%2 °C, where the calibration holds")
-                        .arg(QLocale().toString(m_validRange->minC, 'f', 1),
-                             QLocale().toString(m_validRange->maxC, 'f', 1));
+            text += QLatin1Char(' ') + tr("— outside %1–%2 °C, where the calibration holds")
+                                           .arg(QLocale().toString(m_validRange->minC, 'f', 1),
+                                                QLocale().toString(m_validRange->maxC, 'f', 1));
         m_temperature->setText(text);
         m_temperature->setStyleSheet(outside ? QStringLiteral("color: #c0392b; font-weight: bold;")
                                              : QString());

@@ -111,7 +111,7 @@ private:
     QPushButton *m_save = nullptr;
     QLabel *m_statCells[3][4] = {}; ///< per axis: mean, σ, min, max
     QLabel *m_still = nullptr;
-    QLabel *m_newest = nullptr; ///< the device time of the newest sample (x = 0)
+    QLabel *m_newest = nullptr;      ///< the device time of the newest sample (x = 0)
     QLabel *m_temperature = nullptr; ///< the newest sample's temperature, and the range warning
     std::optional<TemperatureSpan> m_validRange;
     QTimer m_timer;

@@ -10,8 +10,8 @@
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"
 #include "ui/static_page.h"
-#include "ui/thermal_page.h"
 #include "ui/table_page.h"
+#include "ui/thermal_page.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/export_page.h"
 

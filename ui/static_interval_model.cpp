@@ -4,6 +4,8 @@
 
 #include <QLocale>
 
+#include <cmath>
+
 namespace accelcal::ui {
 
 StaticIntervalModel::StaticIntervalModel(QObject *parent) : QAbstractTableModel(parent) {}
@@ -53,6 +55,9 @@ QVariant StaticIntervalModel::data(const QModelIndex &index, int role) const
     case MeanY:
     case MeanZ:
         return localNumber(iv.mean(index.column() - MeanX), 'g', 8);
+    case Temperature:
+        return std::isfinite(iv.meanTempC) ? locale.toString(iv.meanTempC, 'f', 1)
+                                           : QStringLiteral("—");
     case Residual:
         return k < m_residuals.size() ? localNumber(m_residuals[k], 'g', 3) : QString();
     default:
@@ -81,6 +86,8 @@ QVariant StaticIntervalModel::headerData(int section, Qt::Orientation orientatio
         return tr("Mean y");
     case MeanZ:
         return tr("Mean z");
+    case Temperature:
+        return tr("Temperature (°C)");
     case Residual:
         return tr("Residual (m/s²)");
     default:

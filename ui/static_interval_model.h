@@ -18,7 +18,19 @@ class StaticIntervalModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Index, Begin, End, Duration, Samples, MeanX, MeanY, MeanZ, Residual, Columns };
+    enum Column {
+        Index,
+        Begin,
+        End,
+        Duration,
+        Samples,
+        MeanX,
+        MeanY,
+        MeanZ,
+        Temperature, ///< mean sensor temperature, °C (— when not recorded)
+        Residual,
+        Columns
+    };
 
     explicit StaticIntervalModel(QObject *parent = nullptr);
 

@@ -18,8 +18,8 @@
 #include <QLineSeries>
 #include <QPushButton>
 #include <QScatterSeries>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 
 #include <algorithm>
 
@@ -169,7 +169,8 @@ bool ThermalPage::loadSoak(const QString &fileName)
     m_soakPath->setText(fileName);
     m_run.reset();
     m_message = m_soak->hasTemperature()
-                    ? tr("%1 samples with temperature").arg(localNumber(static_cast<double>(m_soak->size()), 'f', 0))
+                    ? tr("%1 samples with temperature")
+                          .arg(localNumber(static_cast<double>(m_soak->size()), 'f', 0))
                     : tr("%1 has no temperature column: record the soak from a sensor that "
                          "reports its temperature")
                           .arg(QFileInfo(fileName).fileName());
@@ -204,8 +205,8 @@ void ThermalPage::showResult()
     const ThermalFitOutcome &o = m_run->outcome;
     if (!o.ok) {
         m_message = tr("Refused: %1").arg(QString::fromStdString(o.refusal));
-        m_status->setText(QStringLiteral("<span style='color:#c0392b'>%1</span>")
-                              .arg(m_message.toHtmlEscaped()));
+        m_status->setText(
+            QStringLiteral("<span style='color:#c0392b'>%1</span>").arg(m_message.toHtmlEscaped()));
         m_result->clear();
         return;
     }
@@ -215,14 +216,14 @@ void ThermalPage::showResult()
         text += QString::fromStdString(n) + QLatin1Char('\n');
     for (const std::string &l : describeThermalModel(o.model, kStandardGravity))
         text += QString::fromStdString(l) + QLatin1Char('\n');
-    text += tr("drift over the soak (RMS): x %1, y %2, z %3 mg; left after compensation: x %4, "
-               "y %5, z %6 mg")
-                .arg(localNumber(o.driftRms.x() / mg, 'f', 3),
-                     localNumber(o.driftRms.y() / mg, 'f', 3),
-                     localNumber(o.driftRms.z() / mg, 'f', 3),
-                     localNumber(o.residualRms.x() / mg, 'f', 3),
-                     localNumber(o.residualRms.y() / mg, 'f', 3),
-                     localNumber(o.residualRms.z() / mg, 'f', 3));
+    text +=
+        tr("drift over the soak (RMS): x %1, y %2, z %3 mg; left after compensation: x %4, "
+           "y %5, z %6 mg")
+            .arg(localNumber(o.driftRms.x() / mg, 'f', 3), localNumber(o.driftRms.y() / mg, 'f', 3),
+                 localNumber(o.driftRms.z() / mg, 'f', 3),
+                 localNumber(o.residualRms.x() / mg, 'f', 3),
+                 localNumber(o.residualRms.y() / mg, 'f', 3),
+                 localNumber(o.residualRms.z() / mg, 'f', 3));
     m_result->setText(text.trimmed());
     m_message = tr("Fitted: order %1 over %2–%3 °C from %4 still stretch(es). Save the "
                    "coefficients to use the compensation.")

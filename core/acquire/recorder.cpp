@@ -1,8 +1,8 @@
 #include "core/acquire/recorder.h"
 
 #include <cerrno>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 

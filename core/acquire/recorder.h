@@ -3,16 +3,16 @@
 /// Crash-safe samples CSV writer (docs/formats.md, issue 3). `# comment` lines are written on open,
 /// the header with the first sample: `t,ex,ey,ez,temp_c` when it carries a temperature (then a
 /// later sample without one gets an empty temp_c field), else `t,ex,ey,ez` (later temperatures
-/// are not recorded), or on close if none came. Every sample becomes one line as writeSamplesCsv() would write it; a gap before a
-/// sample becomes the comment line `# gap after t=<seconds> <reason>` (which readSamplesCsv()
-/// parses into SampleSeries::gaps). Buffered lines reach the kernel at the first append() or
-/// flushIfDue() once flushInterval (default 0.25 s) has passed since the last write, and
-/// whenever the buffer reaches kFlushBytes; the source workers call flushIfDue() periodically
-/// (the serial one every 100 ms), so a kill -9 loses about the last interval. sync() also
-/// fsyncs them to the disk and is meant for every completed trial. Lines are only ever written
-/// whole, so the file is readable at any moment except possibly for a torn last line, which the
-/// reader ignores with a note. The interval is measured on an injectable clock (setClock;
-/// std::chrono::steady_clock by default), so the policy can be checked without waiting.
+/// are not recorded), or on close if none came. Every sample becomes one line as writeSamplesCsv()
+/// would write it; a gap before a sample becomes the comment line `# gap after t=<seconds>
+/// <reason>` (which readSamplesCsv() parses into SampleSeries::gaps). Buffered lines reach the
+/// kernel at the first append() or flushIfDue() once flushInterval (default 0.25 s) has passed
+/// since the last write, and whenever the buffer reaches kFlushBytes; the source workers call
+/// flushIfDue() periodically (the serial one every 100 ms), so a kill -9 loses about the last
+/// interval. sync() also fsyncs them to the disk and is meant for every completed trial. Lines are
+/// only ever written whole, so the file is readable at any moment except possibly for a torn last
+/// line, which the reader ignores with a note. The interval is measured on an injectable clock
+/// (setClock; std::chrono::steady_clock by default), so the policy can be checked without waiting.
 /// Thread-safe: the worker appends while the owner calls sync(). Plain POSIX I/O, no Qt.
 
 #include "core/parse/stream_parser.h"

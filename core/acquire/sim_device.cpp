@@ -41,8 +41,8 @@ SimDevice::SimDevice(const SimDeviceOptions &options) : m_opt(options)
         sim::drawBench(m_opt.truth, m_opt.bench, m_opt.rateHz, m_opt.startTimeS, m_opt.seed);
     m_truth = d.truth;
     m_bench = std::move(d.bench);
-    m_binary = parserOptionsFor(SimFormat::Binary, m_opt.rateHz,
-                                m_truth.thermal.reportsTemperature);
+    m_binary =
+        parserOptionsFor(SimFormat::Binary, m_opt.rateHz, m_truth.thermal.reportsTemperature);
     m_scratch.reserve(4096);
 }
 

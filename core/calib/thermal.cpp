@@ -39,8 +39,7 @@ std::optional<TemperatureSpan> intervalsTemperatureSpan(const std::vector<Static
     return spanOf(means);
 }
 
-std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
-                                                  const SampleSeries &samples)
+std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit, const SampleSeries &samples)
 {
     if (!samples.hasTemperature())
         return std::nullopt;
@@ -65,8 +64,7 @@ std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
     return spanOf(means);
 }
 
-std::string temperatureSpanText(const std::optional<TemperatureSpan> &span,
-                                const std::string &over)
+std::string temperatureSpanText(const std::optional<TemperatureSpan> &span, const std::string &over)
 {
     if (!span)
         return "temperature not recorded";
@@ -283,8 +281,8 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
         return out;
     }
     if (opt.order < 0 || opt.order > 3) {
-        out.refusal = strformat("the order must be 1, 2 or 3 (or 0 to choose it), not %d",
-                                opt.order);
+        out.refusal =
+            strformat("the order must be 1, 2 or 3 (or 0 to choose it), not %d", opt.order);
         return out;
     }
     StaticDetectionSettings sd;
@@ -294,8 +292,8 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
     try {
         det = detectStaticIntervals(soak, sd);
     } catch (const InputError &e) {
-        out.refusal = std::string("the soak recording cannot be read as still stretches: ") +
-                      e.what();
+        out.refusal =
+            std::string("the soak recording cannot be read as still stretches: ") + e.what();
         return out;
     }
     int poses = 0;
@@ -316,7 +314,8 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
         sum += b.tempC;
     }
     out.swingC = hi - lo;
-    const int allowed = std::min(3, static_cast<int>(std::floor(out.swingC / opt.minSwingPerOrderC)));
+    const int allowed =
+        std::min(3, static_cast<int>(std::floor(out.swingC / opt.minSwingPerOrderC)));
     const std::string coldHot =
         "let the sensor warm up from cold while it lies still (e.g. after 30 minutes in a "
         "refrigerator, or in a warm box), and record the whole warm-up";
@@ -346,8 +345,8 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
         for (int a = 0; a < 3; ++a) {
             double mn = 1e300, mx = -1e300;
             for (int p = 0; p < poses; ++p) {
-                const double v = level[static_cast<std::size_t>(p)][a] /
-                                 count[static_cast<std::size_t>(p)];
+                const double v =
+                    level[static_cast<std::size_t>(p)][a] / count[static_cast<std::size_t>(p)];
                 mn = std::min(mn, v);
                 mx = std::max(mx, v);
             }
@@ -357,8 +356,8 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
                     "different gravity (its levels span %.2f g over %d pose%s): soak the sensor "
                     "in at least two poses, e.g. with %c up and %c down, or fit the offset drift "
                     "only",
-                    "xyz"[a], (mx - mn) / kStandardGravity, poses, poses == 1 ? "" : "s",
-                    "xyz"[a], "xyz"[a]);
+                    "xyz"[a], (mx - mn) / kStandardGravity, poses, poses == 1 ? "" : "s", "xyz"[a],
+                    "xyz"[a]);
                 return out;
             }
         }
@@ -415,10 +414,10 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
         }
     if (opt.order == 0)
         for (int order = lowest; order <= highest; ++order)
-            out.notes.push_back(strformat("order %d: cross-validated RMS %.3g mg%s", order,
-                                          1e3 * out.cvRms[static_cast<std::size_t>(order - lowest)] /
-                                              kStandardGravity,
-                                          order == chosen ? " (chosen)" : ""));
+            out.notes.push_back(strformat(
+                "order %d: cross-validated RMS %.3g mg%s", order,
+                1e3 * out.cvRms[static_cast<std::size_t>(order - lowest)] / kStandardGravity,
+                order == chosen ? " (chosen)" : ""));
 
     d.order = chosen;
     AxisFit fits[3];

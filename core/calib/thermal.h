@@ -47,7 +47,6 @@ std::string temperatureSpanText(const std::optional<TemperatureSpan> &span,
 /// ~2.7 mg in 5 °C (docs/physics.md §8), twice what a good slide fit states.
 constexpr double kTemperatureMarginC = 5.0;
 
-
 /// Watches the temperature of samples against the range a calibration holds over (apply, the
 /// live view): counts those outside it by more than a margin, and those without a temperature.
 class TemperatureRangeCheck
@@ -76,8 +75,8 @@ private:
 
 struct ThermalFitOptions
 {
-    int order = 0;             ///< 1…3; 0: chosen by cross-validation among what the swing allows
-    bool sensitivity = false;  ///< also fit sₖ (needs poses that load each axis differently)
+    int order = 0;            ///< 1…3; 0: chosen by cross-validation among what the swing allows
+    bool sensitivity = false; ///< also fit sₖ (needs poses that load each axis differently)
     double refC = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the soak's mean temperature
     double blockSeconds = 10.0;       ///< averaging block within a still stretch, s
     double minSwingPerOrderC = 5.0;   ///< order p needs a swing of at least p × this, °C

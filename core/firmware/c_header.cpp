@@ -82,8 +82,8 @@ void temperatureBlock(std::ostringstream &o, const std::string &p, const std::st
                       const std::string &real, const CHeaderInfo &info)
 {
     if (info.validRange) {
-        o << "/* Temperature, deg C: the calibration holds over " << P << "_TEMP_MIN_C.."
-          << P << "_TEMP_MAX_C" << (info.thermal ? " (the thermal model's range)" : "")
+        o << "/* Temperature, deg C: the calibration holds over " << P << "_TEMP_MIN_C.." << P
+          << "_TEMP_MAX_C" << (info.thermal ? " (the thermal model's range)" : "")
           << ".\n * Readings more than " << P
           << "_TEMP_MARGIN_C outside it may be off by the sensor's drift. */\n";
         o << "#define " << P << "_TEMP_MIN_C " << number(info.validRange->minC) << "\n";
@@ -91,8 +91,9 @@ void temperatureBlock(std::ostringstream &o, const std::string &p, const std::st
         o << "#define " << P << "_TEMP_MARGIN_C " << number(info.marginC) << "\n";
         o << "/* 1 if temp_c (deg C) lies within the range, widened by the margin; else 0. */\n";
         o << "static inline int " << p << "_temperature_ok(" << real << " temp_c)\n{\n"
-          << "    return temp_c >= " << P << "_TEMP_MIN_C - " << P << "_TEMP_MARGIN_C && temp_c <= "
-          << P << "_TEMP_MAX_C + " << P << "_TEMP_MARGIN_C;\n}\n\n";
+          << "    return temp_c >= " << P << "_TEMP_MIN_C - " << P
+          << "_TEMP_MARGIN_C && temp_c <= " << P << "_TEMP_MAX_C + " << P
+          << "_TEMP_MARGIN_C;\n}\n\n";
     }
     o << "#define " << P << "_THERMAL " << (info.thermal ? 1 : 0) << "\n";
     if (!info.thermal)

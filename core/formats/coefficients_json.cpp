@@ -211,9 +211,8 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
             span.meanC = requireNumber(t, QStringLiteral("mean_c"), pt);
             if (!plausibleTemperature(span.minC) || !plausibleTemperature(span.maxC) ||
                 !(span.minC <= span.meanC && span.meanC <= span.maxC))
-                pt.fail("expected min_c ≤ mean_c ≤ max_c within " +
-                        std::to_string(int(kMinTempC)) + "…" + std::to_string(int(kMaxTempC)) +
-                        " °C");
+                pt.fail("expected min_c ≤ mean_c ≤ max_c within " + std::to_string(int(kMinTempC)) +
+                        "…" + std::to_string(int(kMaxTempC)) + " °C");
             c.temperature = span;
         }
     }

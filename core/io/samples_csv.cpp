@@ -90,8 +90,8 @@ std::string_view trim(std::string_view s)
 
 /// Splits one data line into exactly `want` numbers (4, or 5 with the optional column). Returns
 /// an empty string on success, else the reason (without location).
-std::string parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols,
-                      int want, double out[5])
+std::string parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols, int want,
+                      double out[5])
 {
     const char *p = line.data();
     const char *const end = line.data() + line.size();

@@ -9,14 +9,15 @@
 /// (the label is ignored, the numbers are taken in order); integers or decimals.
 /// Which numeric field is t, ex, ey, ez (and the temperature) is configurable, or auto-detected:
 /// 5 fields are `t ex ey ez temp_c` (°C), 4 fields are `t ex ey ez`, 3 fields are `ex ey ez`
-/// without a timestamp. A temperature outside kMinTempC…kMaxTempC skips the line as NonFinite. The field count is locked once two
-/// consecutive lines agree; later lines with fewer fields are torn, with more a column error.
+/// without a timestamp. A temperature outside kMinTempC…kMaxTempC skips the line as NonFinite. The
+/// field count is locked once two consecutive lines agree; later lines with fewer fields are torn,
+/// with more a column error.
 ///
 /// Binary framed mode: sync word (2 bytes, first byte first), three int16 ex ey ez, optional u32
 /// timestamp, optional int16 temperature register (°C = raw·scale + offset: the MPU-6050's
-/// raw/340 + 36.53 by default), optional checksum over everything after the sync word (sum mod 256: 1 byte;
-/// CRC-16/CCITT-FALSE, poly 0x1021, init 0xFFFF: 2 bytes). Multi-byte fields use the configured
-/// byte order. After a bad frame the parser resynchronises on the next sync word.
+/// raw/340 + 36.53 by default), optional checksum over everything after the sync word (sum mod 256:
+/// 1 byte; CRC-16/CCITT-FALSE, poly 0x1021, init 0xFFFF: 2 bytes). Multi-byte fields use the
+/// configured byte order. After a bad frame the parser resynchronises on the next sync word.
 ///
 /// Timestamps (both modes): device time in s, ms or µs; 32-bit `millis()`/`micros()` counters
 /// are unwrapped. A sample whose time goes backwards or jumps forward by more than maxJumpS is
@@ -109,10 +110,10 @@ struct ParserOptions
     // Binary frames.
     std::uint8_t sync0 = 0xA5, sync1 = 0x5A;
     ByteOrder byteOrder = ByteOrder::Little;
-    bool binaryTimestamp = true; ///< u32 device time after the three int16
-    bool binaryTemperature = false;        ///< int16 temperature register after the time
-    double binaryTempScale = 1.0 / 340.0;  ///< °C per LSB of that register (MPU-6050)
-    double binaryTempOffsetC = 36.53;      ///< °C at register value 0 (MPU-6050)
+    bool binaryTimestamp = true;          ///< u32 device time after the three int16
+    bool binaryTemperature = false;       ///< int16 temperature register after the time
+    double binaryTempScale = 1.0 / 340.0; ///< °C per LSB of that register (MPU-6050)
+    double binaryTempOffsetC = 36.53;     ///< °C at register value 0 (MPU-6050)
     Checksum checksum = Checksum::Crc16Ccitt;
 
     /// True if the stream carries device time (text: resolved after the column lock).

@@ -76,8 +76,7 @@ public:
 
     /// Appends one sample (t strictly increasing; an earlier t clears the history first: a new
     /// timeline, e.g. another device).
-    void append(double t, const Vec3 &raw,
-                double tempC = std::numeric_limits<double>::quiet_NaN());
+    void append(double t, const Vec3 &raw, double tempC = std::numeric_limits<double>::quiet_NaN());
     void clear();
     std::size_t size() const { return m_t.size(); }
     bool empty() const { return m_t.empty(); }

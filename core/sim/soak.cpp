@@ -32,8 +32,8 @@ SimulatedSoak simulateSoak(const SoakOptions &opt, std::uint64_t seed)
     b.temperature = opt.temperature;
     s.truth = randomTruth(opt.truth, seed);
     Bench bench(VirtualSensor(s.truth, seed * 7919 + 1), b, seed * 104729 + 3);
-    const std::vector<Mat3> poses = opt.poses.empty() ? std::vector<Mat3>{Mat3::Identity()}
-                                                      : opt.poses;
+    const std::vector<Mat3> poses =
+        opt.poses.empty() ? std::vector<Mat3>{Mat3::Identity()} : opt.poses;
     const double each = opt.durationS / static_cast<double>(poses.size());
     for (std::size_t p = 0; p < poses.size(); ++p) {
         bench.setPose(poses[p]);

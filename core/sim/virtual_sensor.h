@@ -23,12 +23,12 @@ namespace accelcal::sim {
 /// so a compensation in calibrated units, f = (f_ref − d(ΔT)) ⊘ (1 + s(ΔT)), undoes it exactly.
 struct ThermalTruth
 {
-    double refC = 25.0;                     ///< °C: the datasheet's reference; the model holds here
-    Vec3 offsetPerC = Vec3::Zero();         ///< d1, m/s² per °C
-    Vec3 offsetPerC2 = Vec3::Zero();        ///< d2, m/s² per °C²
-    Vec3 sensitivityPerC = Vec3::Zero();    ///< s, relative change per °C
-    bool reportsTemperature = false;        ///< the part has a temperature sensor
-    double tempQuantumC = 0.0;              ///< its resolution, °C (0: none)
+    double refC = 25.0;                  ///< °C: the datasheet's reference; the model holds here
+    Vec3 offsetPerC = Vec3::Zero();      ///< d1, m/s² per °C
+    Vec3 offsetPerC2 = Vec3::Zero();     ///< d2, m/s² per °C²
+    Vec3 sensitivityPerC = Vec3::Zero(); ///< s, relative change per °C
+    bool reportsTemperature = false;     ///< the part has a temperature sensor
+    double tempQuantumC = 0.0;           ///< its resolution, °C (0: none)
 
     /// d(ΔT) + s·ΔT ⊙ f for specific force f (m/s²) at temperature c (°C).
     Vec3 apparent(const Vec3 &f, double c) const
@@ -40,8 +40,8 @@ struct ThermalTruth
 
 struct SensorTruth
 {
-    SensorModel model;          ///< true calibration at thermal.refC, raw units → m/s²
-    double unitsPerG = 16384.0; ///< nominal scale (raw units per g)
+    SensorModel model;              ///< true calibration at thermal.refC, raw units → m/s²
+    double unitsPerG = 16384.0;     ///< nominal scale (raw units per g)
     Vec3 noiseSigma = Vec3::Zero(); ///< white noise, raw units, per axis
     double quantum = 0.0;           ///< output resolution in raw units (1 for counts), 0 = none
     ThermalTruth thermal;

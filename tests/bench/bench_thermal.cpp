@@ -46,8 +46,8 @@ int main(int argc, char **argv)
     const double mg = 1e-3 * kStandardGravity;
     std::printf("%-8s %5s %6s | %-22s | %-22s | %-22s\n", "sensor", "parts", "order",
                 "RMS over range, mg", "worst in range, mg", "10 °C above range, mg");
-    std::printf("%-8s %5s %6s | %10s %11s | %10s %11s | %10s %11s\n", "", "", "", "before",
-                "after", "before", "after", "before", "after");
+    std::printf("%-8s %5s %6s | %10s %11s | %10s %11s | %10s %11s\n", "", "", "", "before", "after",
+                "before", "after", "before", "after");
     for (const char *name : {"mpu6050", "adxl355", "lis3dh"}) {
         SensorPreset preset;
         sensorPreset(name, preset);
