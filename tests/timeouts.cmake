@@ -77,5 +77,5 @@ accelcal_case_timeout(tst_acquire
 accelcal_case_timeout(tst_gui_certificate
     GuiCertificate.MenuCertifiesTheTablePageWithItsNetwork 2328) # 70
 accelcal_case_timeout(tst_expanded_uncertainty
-    ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds 1850 70000) # 210
-accelcal_case_timeout(tst_thermal Thermal.SoakRecoversTheOffsetDriftWithinItsSigma 1300 50000) # 150
+    ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds 1850 33300) # 100
+accelcal_case_timeout(tst_thermal Thermal.SoakRecoversTheOffsetDriftWithinItsSigma 1200 22300) # 70
