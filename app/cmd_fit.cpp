@@ -209,7 +209,7 @@ QString summary(const FitResult &f, const LoadedSession &session,
             t += temperature + QLatin1Char('\n');
         t += QStringLiteral(
             "per trial (static |r| m/s², displacement along rail mm, normalised; rests and "
-            "integration window in s, integrated distance mm):\n");
+            "integration window in s, integrated distance mm, rest temperature °C):\n");
         for (const TrialFit &tr : f.trials) {
             if (!tr.used)
                 continue;
@@ -227,6 +227,14 @@ QString summary(const FitResult &f, const LoadedSession &session,
                                range(g.restAfter))
                           .arg(tr.integratedMm, 0, 'f', 1)
                     : QStringLiteral("  rest %1").arg(range(g.restBefore));
+            // The trial's temperature: the mean of its rests (of its window, static).
+            const double c =
+                tr.kind == TrialKind::Slide
+                    ? 0.5 * (meanTemperature(samples, g.restBefore.begin, g.restBefore.end) +
+                             meanTemperature(samples, g.restAfter.begin, g.restAfter.end))
+                    : meanTemperature(samples, g.window.begin, g.window.end);
+            const QString temp =
+                std::isfinite(c) ? QStringLiteral(", %1 °C").arg(c, 0, 'f', 1) : QString();
             t +=
                 QStringLiteral("  %1 %2 %3 %4%5%6\n")
                     .arg(QString::fromStdString(tr.id), -6)
@@ -236,7 +244,7 @@ QString summary(const FitResult &f, const LoadedSession &session,
                              : QStringLiteral("-"),
                          9)
                     .arg(tr.normalisedResidual, 7, 'f', 2)
-                    .arg(windows)
+                    .arg(windows + temp)
                     .arg(tr.flagged
                              ? QStringLiteral(
                                    "  FLAGGED: residual over 3σ, redo or check the caliper reading")
