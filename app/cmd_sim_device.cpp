@@ -167,21 +167,9 @@ int runSimDevice(const QStringList &args)
         return cli::fail(kVerb, why, cli::BadInput);
     opt.truth = part.truth;
     opt.op = part.op;
-    if (p.isSet(QStringLiteral("soak"))) {
-        const QStringList ft = p.value(QStringLiteral("soak")).split(QLatin1Char(':'));
-        bool ok1 = false, ok2 = false;
-        if (ft.size() == 2) {
-            opt.bench.temperature.startC = ft[0].toDouble(&ok1);
-            opt.bench.temperature.endC = ft[1].toDouble(&ok2);
-        }
-        if (!ok1 || !ok2 || !plausibleTemperature(opt.bench.temperature.startC) ||
-            !plausibleTemperature(opt.bench.temperature.endC))
-            return cli::fail(
-                kVerb,
-                QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
-                    .arg(p.value(QStringLiteral("soak"))),
-                cli::BadInput);
-    }
+    if (p.isSet(QStringLiteral("soak")) &&
+        !cli::readSoakRange(p.value(QStringLiteral("soak")), opt.bench.temperature, why))
+        return cli::fail(kVerb, why, cli::BadInput);
     acquire::SimDevice dev(opt);
     DeviceLoop loop(dev, p.value(QStringLiteral("link")).toStdString());
     std::signal(SIGINT, onStop);

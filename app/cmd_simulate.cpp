@@ -116,23 +116,12 @@ int run(const QStringList &args)
 
     std::optional<sim::SoakOptions> soakOpt;
     if (p.isSet(QStringLiteral("soak"))) {
-        const QStringList ft = p.value(QStringLiteral("soak")).split(QLatin1Char(':'));
-        bool ok1 = false, ok2 = false;
         sim::SoakOptions so;
         so.truth = opt.truth;
         so.rateHz = opt.bench.rateHz;
         so.placementErrorDeg = opt.bench.placementErrorDeg;
-        if (ft.size() == 2) {
-            so.temperature.startC = ft[0].toDouble(&ok1);
-            so.temperature.endC = ft[1].toDouble(&ok2);
-        }
-        if (!ok1 || !ok2 || !plausibleTemperature(so.temperature.startC) ||
-            !plausibleTemperature(so.temperature.endC))
-            return cli::fail(
-                QStringLiteral("simulate"),
-                QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'")
-                    .arg(p.value(QStringLiteral("soak"))),
-                cli::BadInput);
+        if (!cli::readSoakRange(p.value(QStringLiteral("soak")), so.temperature, error))
+            return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
         double minutes = 40.0;
         long long poses = 1;
         if (!cli::realOption(p, QStringLiteral("soak-minutes"), {2.0, 600.0}, minutes, error) ||

@@ -42,4 +42,22 @@ bool readSimPart(const QCommandLineParser &p, double rateHz, SimPart &out, QStri
     return true;
 }
 
+bool readSoakRange(const QString &text, sim::TemperatureProfile &out, QString &error)
+{
+    const QStringList ft = text.split(QLatin1Char(':'));
+    bool ok1 = false, ok2 = false;
+    double from = 0.0, to = 0.0;
+    if (ft.size() == 2) {
+        from = ft[0].toDouble(&ok1);
+        to = ft[1].toDouble(&ok2);
+    }
+    if (!ok1 || !ok2 || !plausibleTemperature(from) || !plausibleTemperature(to)) {
+        error = QStringLiteral("--soak: expected FROM:TO in °C such as 15:45, got '%1'").arg(text);
+        return false;
+    }
+    out.startC = from;
+    out.endC = to;
+    return true;
+}
+
 } // namespace accelcal::cli

@@ -4,6 +4,7 @@
 /// (`simulate`, `sim-device`): the part from its datasheet (core/sim/sensor_presets.h) and who
 /// performs the slides (core/sim/operator.h).
 
+#include "core/sim/bench.h"
 #include "core/sim/operator.h"
 #include "core/sim/virtual_sensor.h"
 
@@ -25,5 +26,9 @@ QList<QCommandLineOption> simPartOptions();
 /// Reads them (mpu6050 and gentle when absent), the preset's truth taken at `rateHz`. False with
 /// `error` naming the unknown value and the choices.
 bool readSimPart(const QCommandLineParser &p, double rateHz, SimPart &out, QString &error);
+
+/// Reads `--soak FROM:TO` (°C, each within the plausible range) into the profile's start and end;
+/// false with "--soak: expected FROM:TO in °C such as 15:45, got '...'" otherwise.
+bool readSoakRange(const QString &text, sim::TemperatureProfile &out, QString &error);
 
 } // namespace accelcal::cli

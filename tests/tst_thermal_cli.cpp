@@ -194,6 +194,15 @@ TEST(ThermalCli, NarrowSwingAndMissingTemperatureAreRefusedAndNothingIsWritten)
     EXPECT_NE(r.err.find("hot.csv:3: column temp_c: 900 °C is outside"), std::string::npos)
         << r.err;
     // Bad options.
+    for (const char *soak : {"15:x", "900:20", "15", "15:45:600"}) {
+        r = runCli({"simulate", "--out", dir + "/bad", "--soak", soak});
+        EXPECT_EQ(r.exitCode, 2) << soak;
+        EXPECT_NE(r.err.find("--soak: expected FROM:TO in °C such as 15:45"), std::string::npos)
+            << r.err;
+    }
+    r = runCli({"simulate", "--out", dir + "/bad", "--soak-poses", "6"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("need --soak FROM:TO"), std::string::npos) << r.err;
     r = runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/ct.json",
                 "--order", "4"});
     EXPECT_EQ(r.exitCode, 2) << r.err;
