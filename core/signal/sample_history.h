@@ -69,9 +69,9 @@ private:
 class SampleHistory
 {
 public:
-    /// Holds up to `capacity` samples (default 2^21: 35 min at 1 kHz, about 190 MB with the
-    /// calibrated channels); beyond that the oldest half is dropped. The recording on disk is
-    /// complete regardless.
+    /// Holds up to `capacity` samples (default 2^21: 35 min at 1 kHz, about 207 MB with the
+    /// calibrated channels and the temperatures); beyond that the oldest half is dropped. The
+    /// recording on disk is complete regardless.
     explicit SampleHistory(std::size_t capacity = std::size_t(1) << 21);
 
     /// Appends one sample (t strictly increasing; an earlier t clears the history first: a new
