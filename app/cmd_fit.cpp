@@ -73,7 +73,8 @@ QJsonArray uncertaintyJson(const ExpandedUncertainty &u)
 }
 
 QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
-                       const std::optional<ExpandedUncertainty> &unc)
+                       const std::optional<ExpandedUncertainty> &unc,
+                       const std::optional<TemperatureSpan> &rests)
 {
     const SampleSeries *times = &s.samples;
     QJsonArray trials;
@@ -135,7 +136,7 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
     for (const std::string &i : f.redo)
         redo.append(QString::fromStdString(i));
     o[QStringLiteral("redo")] = redo;
-    o[QStringLiteral("temperature")] = temperatureJson(fitTemperatureSpan(f, s.samples));
+    o[QStringLiteral("temperature")] = temperatureJson(rests);
     if (f.determined)
         o[QStringLiteral("datasheet_figures")] =
             datasheetFiguresJson(datasheetFigures(f.model, figuresCovariance(f), s.info));
@@ -150,7 +151,8 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
 }
 
 QString summary(const FitResult &f, const LoadedSession &session,
-                const std::optional<ExpandedUncertainty> &unc)
+                const std::optional<ExpandedUncertainty> &unc,
+                const std::optional<TemperatureSpan> &span)
 {
     const SampleSeries &samples = session.samples;
     QString t;
@@ -194,7 +196,6 @@ QString summary(const FitResult &f, const LoadedSession &session,
                                                   : QStringLiteral("given"))
                  .arg(f.staticModelErrorMps2, 0, 'g', 2);
         // The expanded uncertainty, then the temperatures it holds over (the rests').
-        const std::optional<TemperatureSpan> span = fitTemperatureSpan(f, samples);
         const QString temperature = QString::fromStdString(temperatureSpanText(span));
         if (unc)
             for (const std::string &line : describeExpandedUncertainty(*unc))
@@ -227,12 +228,7 @@ QString summary(const FitResult &f, const LoadedSession &session,
                                range(g.restAfter))
                           .arg(tr.integratedMm, 0, 'f', 1)
                     : QStringLiteral("  rest %1").arg(range(g.restBefore));
-            // The trial's temperature: the mean of its rests (of its window, static).
-            const double c =
-                tr.kind == TrialKind::Slide
-                    ? 0.5 * (meanTemperature(samples, g.restBefore.begin, g.restBefore.end) +
-                             meanTemperature(samples, g.restAfter.begin, g.restAfter.end))
-                    : meanTemperature(samples, g.window.begin, g.window.end);
+            const double c = trialTemperature(tr, samples);
             const QString temp =
                 std::isfinite(c) ? QStringLiteral(", %1 °C").arg(c, 0, 'f', 1) : QString();
             t +=
@@ -394,7 +390,7 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
             return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject o2 = resultJson(f, s, unc);
+        QJsonObject o2 = resultJson(f, s, unc, o.temperature);
         if (o.coefficients && (exportable || force))
             o2[QStringLiteral("coefficients")] = toJson(*o.coefficients);
         for (auto it = extra.begin(); it != extra.end(); ++it)
@@ -424,7 +420,7 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
 QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s,
                     const std::optional<ExpandedUncertainty> &unc)
 {
-    QString text = summary(o.fit, s, unc);
+    QString text = summary(o.fit, s, unc, o.temperature);
     if (o.joint && !o.joint->sensitivity.rows.empty())
         text += QStringLiteral("dependence on the fixture prior (refits against the stated "
                                "%1°):\n")

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace accelcal {
@@ -39,28 +40,41 @@ std::optional<TemperatureSpan> intervalsTemperatureSpan(const std::vector<Static
     return spanOf(means);
 }
 
-std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit, const SampleSeries &samples)
+std::vector<double> restTemperatures(const TrialFit &trial, const SampleSeries &samples)
 {
-    if (!samples.hasTemperature())
-        return std::nullopt;
-    std::vector<double> means;
+    std::vector<double> out;
     const auto add = [&](const Span &s) {
         if (s.size() == 0)
             return;
         const double m = meanTemperature(samples, s.begin, s.end);
         if (std::isfinite(m))
-            means.push_back(m);
+            out.push_back(m);
     };
-    for (const TrialFit &t : fit.trials) {
-        if (!t.used)
-            continue;
-        if (t.kind == TrialKind::Static) {
-            add(t.segmentation.window);
-        } else {
-            add(t.segmentation.restBefore);
-            add(t.segmentation.restAfter);
-        }
+    if (trial.kind == TrialKind::Static) {
+        add(trial.segmentation.window);
+    } else {
+        add(trial.segmentation.restBefore);
+        add(trial.segmentation.restAfter);
     }
+    return out;
+}
+
+double trialTemperature(const TrialFit &trial, const SampleSeries &samples)
+{
+    const std::vector<double> m = restTemperatures(trial, samples);
+    return m.empty() ? std::numeric_limits<double>::quiet_NaN()
+                     : std::accumulate(m.begin(), m.end(), 0.0) / static_cast<double>(m.size());
+}
+
+std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit, const SampleSeries &samples)
+{
+    if (!samples.hasTemperature())
+        return std::nullopt;
+    std::vector<double> means;
+    for (const TrialFit &t : fit.trials)
+        if (t.used)
+            for (const double m : restTemperatures(t, samples))
+                means.push_back(m);
     return spanOf(means);
 }
 

@@ -34,6 +34,12 @@ namespace accelcal {
 std::optional<TemperatureSpan> fitTemperatureSpan(const FitResult &fit,
                                                   const SampleSeries &samples);
 
+/// The mean temperatures (°C) of a trial's rests: both rests of a slide, the whole window of a
+/// static trial; empty when the samples have no temperature there.
+std::vector<double> restTemperatures(const TrialFit &trial, const SampleSeries &samples);
+/// A trial's temperature (°C): the mean of restTemperatures(); NaN when there is none.
+double trialTemperature(const TrialFit &trial, const SampleSeries &samples);
+
 /// The same for static poses: min, max and mean of the intervals' mean temperatures (none when
 /// the recording has no temperature).
 std::optional<TemperatureSpan> intervalsTemperatureSpan(const std::vector<StaticInterval> &poses);
