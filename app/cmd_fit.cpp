@@ -136,6 +136,13 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
     for (const std::string &i : f.redo)
         redo.append(QString::fromStdString(i));
     o[QStringLiteral("redo")] = redo;
+    o[QStringLiteral("mounts")] = f.mounts;
+    if (f.fixturePrecisionEstimated)
+        o[QStringLiteral("fixture_precision_dof")] = f.fixturePrecisionDof;
+    if (!f.tableOneComparison.empty())
+        o[QStringLiteral("table_1_comparison")] = QString::fromStdString(f.tableOneComparison);
+    if (!f.precisionShortfall.empty())
+        o[QStringLiteral("precision_shortfall")] = QString::fromStdString(f.precisionShortfall);
     o[QStringLiteral("temperature")] = temperatureJson(rests);
     if (f.determined)
         o[QStringLiteral("datasheet_figures")] =
@@ -253,10 +260,14 @@ QString summary(const FitResult &f, const LoadedSession &session,
                       QString::fromStdString(u.advice));
     for (const std::string &n : f.notes)
         t += QStringLiteral("note: %1\n").arg(QString::fromStdString(n));
+    if (!f.tableOneComparison.empty())
+        t += QStringLiteral("accuracy: %1\n").arg(QString::fromStdString(f.tableOneComparison));
     for (const std::string &n : f.inconsistencies)
         t += QStringLiteral("INCONSISTENT: %1\n").arg(QString::fromStdString(n));
     if (!f.advice.empty())
         t += QStringLiteral("what to do: %1\n").arg(QString::fromStdString(f.advice));
+    if (!f.precisionShortfall.empty())
+        t += QStringLiteral("IMPRECISE: %1\n").arg(QString::fromStdString(f.precisionShortfall));
     return t;
 }
 
@@ -311,6 +322,12 @@ void addOptions(QCommandLineParser &p)
          QStringLiteral("Export even a fit that disagrees with its own data, did not converge "
                         "or is far from the nominal scale (experts only): the file then says "
                         "NOT A VALID CALIBRATION on its first line.")},
+        {QStringLiteral("require-u"),
+         QStringLiteral("A precision target: refuse (exit 3) a fit whose expanded uncertainty "
+                        "U(k=2) at 1 g is above MG milli-g on any axis in its worst orientation, "
+                        "saying what would reach it (default: none; a consistent fit is "
+                        "exported with its U)."),
+         QStringLiteral("MG")},
         cli::allowOverlapOption(),
     });
 }
@@ -337,6 +354,9 @@ bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
     r.joint = p.isSet(QStringLiteral("joint"));
     if (!cli::realOption(p, QStringLiteral("caliper-resolution"), {0.0, 10.0, true, true},
                          r.opt.caliperSigmaMm, error))
+        return false;
+    if (!cli::realOption(p, QStringLiteral("require-u"), {0.0, 1e4, true, true}, r.opt.requireUMg,
+                         error))
         return false;
     if (r.joint) {
         r.priorGiven = p.isSet(QStringLiteral("fixture-precision"));

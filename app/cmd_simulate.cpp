@@ -13,6 +13,7 @@
 #include <QDir>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 using namespace accelcal;
@@ -49,6 +50,10 @@ int run(const QStringList &args)
          QStringLiteral("DEG")},
         {QStringLiteral("caliper-sigma"), QStringLiteral("Caliper error, mm 1σ (default 0.02)."),
          QStringLiteral("MM")},
+        {QStringLiteral("slides-per-mount"),
+         QStringLiteral("Slide each planned slide N times without remounting, sharing one "
+                        "placement error (default 1: every slide a fresh mount)."),
+         QStringLiteral("N")},
         {QStringLiteral("rate"), QStringLiteral("Sample rate, Hz (default 100)."),
          QStringLiteral("HZ")},
         {QStringLiteral("noise-free"),
@@ -104,6 +109,16 @@ int run(const QStringList &args)
         !cli::realOption(p, QStringLiteral("caliper-sigma"), {0, 10}, opt.bench.caliperSigmaMm,
                          error))
         return cli::fail(QStringLiteral("simulate"), error, cli::BadInput);
+    double slidesPerMount = 1.0;
+    if (!cli::realOption(p, QStringLiteral("slides-per-mount"), {1, 10}, slidesPerMount, error) ||
+        slidesPerMount != std::floor(slidesPerMount))
+        return cli::fail(QStringLiteral("simulate"),
+                         error.isEmpty() ? QStringLiteral("--slides-per-mount '%1' must be a whole "
+                                                          "number from 1 to 10")
+                                               .arg(p.value(QStringLiteral("slides-per-mount")))
+                                         : error,
+                         cli::BadInput);
+    opt.slidesPerMount = static_cast<int>(slidesPerMount);
     opt.truth.quadratic = !p.isSet(QStringLiteral("linear-truth"));
     std::vector<PlannedTrial> plan;
     const QString planName = p.value(QStringLiteral("plan")).isEmpty()

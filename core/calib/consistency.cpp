@@ -13,7 +13,8 @@ const char *const kAxis[3] = {"x", "y", "z"};
 } // namespace
 
 void assessConsistency(FitResult &res, const SessionInfo &info, const ConsistencyLimits &lim,
-                       const SensorModel *startModel, double startSphereSigmaMps2)
+                       const SensorModel *startModel, double startSphereSigmaMps2,
+                       double flagThreshold)
 {
     if (!res.determined)
         return;
@@ -52,13 +53,14 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
         out.push_back(strformat("the placements disagree with the rests by more than a fixture "
                                 "allows (estimated precision ran into its %.1f° limit)",
                                 res.fixturePrecisionDeg));
-    const bool imprecise = !(res.fixturePrecisionDeg <= lim.maxFixturePrecisionDeg);
-    if (imprecise && !res.fixturePrecisionAtBound)
-        out.push_back(strformat(
-            "the fixture places the sensor to %.2f° (1σ%s), more than the %.2f° within which "
-            "the stated uncertainty holds: beyond it the calibration is off by more than it "
-            "says. Use a fixture with hard stops (a face pressed against a bracket places to "
-            "about 0.3°), or add the shims that stop it rocking, and redo the session",
+    // A fixture beyond the range where the stated U was shown to hold (docs/accuracy.md) is
+    // imprecise, not wrong: the calibration is exported, with that said.
+    if (!(res.fixturePrecisionDeg <= lim.maxFixturePrecisionDeg) && !res.fixturePrecisionAtBound)
+        res.notes.push_back(strformat(
+            "the fixture places the sensor to %.2f° (1σ%s), beyond the %.2f° up to which the "
+            "stated uncertainty was checked on simulated sessions: a fixture with hard stops (a "
+            "face pressed against a bracket places to about 0.3°) makes the calibration more "
+            "precise",
             res.fixturePrecisionDeg,
             res.fixturePrecisionEstimated ? ", estimated from the rests" : "",
             lim.maxFixturePrecisionDeg));
@@ -93,14 +95,17 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
         }
         if (count > 0)
             res.predictedMse = sum / count;
+        // Against the paper's Table 1: a line of the output, not a refusal (an imprecise
+        // calibration is exported with its uncertainty; --require-u makes precision a gate).
+        bool within = true;
         for (int i = 0; i < 3; ++i)
-            if (res.predictedMse[i] > lim.maxPredictedMse[i])
-                out.push_back(strformat(
-                    "the calibration's own uncertainty is too large: the predicted MSE of the "
-                    "%s output is %.3g (m/s²)², above the %.3g the method promises (the fixture "
-                    "precision is %.2f°: a more precise fixture, more placements, or fit --joint)",
-                    kAxis[i], res.predictedMse[i], lim.maxPredictedMse[i],
-                    res.fixturePrecisionDeg));
+            within = within && res.predictedMse[i] <= lim.maxPredictedMse[i];
+        res.tableOneComparison = strformat(
+            "predicted MSE x / y / z over the 0.9–1.1 g shell: %.3g / %.3g / %.3g (m/s²)²: %s the "
+            "paper's Table 1 (%.3g / %.3g / %.3g)",
+            res.predictedMse[0], res.predictedMse[1], res.predictedMse[2],
+            within ? "within" : "above", lim.maxPredictedMse[0], lim.maxPredictedMse[1],
+            lim.maxPredictedMse[2]);
     }
     if (out.empty())
         return;
@@ -112,23 +117,21 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
     std::sort(used.begin(), used.end(), [](const TrialFit *a, const TrialFit *b) {
         return a->normalisedResidual > b->normalisedResidual;
     });
+    // Only what disagrees is blamed: a trial beyond the flag threshold.
     std::string worst;
-    for (std::size_t i = 0; i < used.size() && i < 5; ++i) {
-        if (used[i]->normalisedResidual < 2.0 && i > 0)
+    for (std::size_t i = 0; i < used.size() && res.redo.size() < 5; ++i) {
+        if (!(used[i]->normalisedResidual > flagThreshold))
             break;
         res.redo.push_back(used[i]->id);
         worst += strformat("%s%s (%.1fσ)", worst.empty() ? "" : ", ", used[i]->id.c_str(),
                            used[i]->normalisedResidual);
     }
-    if (imprecise && out.size() == 1) {
-        // Only the fixture: no trial is to blame, and redoing some would not help.
-        res.advice = "--force exports anyway, marked as not a valid calibration";
-        return;
-    }
     res.advice = "check that the session's placements and caliper readings belong to this "
                  "recording";
     if (!worst.empty())
         res.advice += "; the trials that disagree most are " + worst + ": redo them";
+    else
+        res.advice += strformat("; no single trial disagrees by more than %.0fσ", flagThreshold);
     res.advice += "; --force exports anyway, marked as not a valid calibration";
 }
 

@@ -11,7 +11,10 @@
 ///  - the estimated fixture precision ran into its upper bound;
 ///  - the fit moved further from the rests-only linear solution than that solution's own
 ///    uncertainty allows (the slides pull the scale away from what gravity says).
-/// Each finding is a sentence; `redo` names the trials to redo first.
+/// Each finding is a sentence; `redo` names the trials to redo first: only those whose
+/// normalised residual exceeds `blameSigma` (none: the advice says no single trial disagrees).
+/// Imprecision is not inconsistency: the predicted MSE against the paper's Table 1 becomes
+/// res.tableOneComparison, and a fixture beyond ConsistencyLimits::maxFixturePrecisionDeg a note.
 
 #include "core/calib/estimator.h"
 
@@ -21,6 +24,7 @@ namespace accelcal {
 /// `startModel` / `startSphereSigmaMps2`: the rests-only linear solution and its largest 1σ on the
 /// 1 g sphere (skip the comparison with sigma ≤ 0).
 void assessConsistency(FitResult &res, const SessionInfo &info, const ConsistencyLimits &lim,
-                       const SensorModel *startModel = nullptr, double startSphereSigmaMps2 = 0.0);
+                       const SensorModel *startModel = nullptr, double startSphereSigmaMps2 = 0.0,
+                       double blameSigma = 3.0);
 
 } // namespace accelcal

@@ -3,6 +3,7 @@
 #include "core/model/constants.h"
 
 #include "core/calib/consistency.h"
+#include "core/calib/expanded_uncertainty.h"
 #include "core/calib/lsq.h"
 #include "core/calib/observations.h"
 #include "core/io/strformat.h"
@@ -27,6 +28,9 @@ constexpr double kMinPlacementRad = 1e-3 * kDegToRad;
 constexpr double kMaxPlacementRad = 3.0 * kDegToRad;
 /// Upper bound of the static model error, m/s² (half a g: far beyond any consistent fit).
 constexpr double kMaxModelErrorMps2 = 4.9;
+/// Largest leverage a rest's residual is corrected for (r²/(1 − h)): a rest the fit takes almost
+/// wholly tells almost nothing about the variance components.
+constexpr double kMaxLeverage = 0.95;
 const char *const kTerm[10] = {"x", "y", "z", "xy", "yz", "zx", "xx", "yy", "zz", ""};
 
 using Eigen::MatrixXd;
@@ -44,10 +48,30 @@ std::vector<RowBlock> rowBlocks(const std::vector<TrialObservation> &obs,
     return blocks;
 }
 
+/// The whitened design with one block per mount (lsq::mergeMounts): a mount's trials share
+/// their placement error.
 Design whiten(const std::vector<TrialObservation> &obs, const std::vector<RowNoise> &noise,
-              const std::vector<double> &weight)
+              const std::vector<double> &weight, const std::vector<int> &mountOf)
 {
-    return lsq::whiten(rowBlocks(obs, noise), weight);
+    const double sp = noise.empty() ? 0.0 : noise.front().placementSigmaRad;
+    const std::vector<RowBlock> merged =
+        lsq::mergeMounts(rowBlocks(obs, noise), mountOf, sp * sp, weight);
+    return lsq::whiten(merged, std::vector<double>(merged.size(), 1.0));
+}
+
+/// √(χ²/rows) of each trial's own rows at vec(Θ_u) = theta30, whitened by the trial's own
+/// covariance (its marginal one: what it shares with its mount's other trials included).
+std::vector<double> normalisedResiduals(const std::vector<TrialObservation> &obs,
+                                        const std::vector<RowNoise> &noise, const VectorXd &theta30)
+{
+    std::vector<double> out;
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+        const RowBlock rb = buildRows(obs[k], noise[k]);
+        const Eigen::LLT<MatrixXd> llt(rb.C);
+        const VectorXd z = llt.matrixL().solve(rb.y - rb.X * theta30);
+        out.push_back(std::sqrt(z.squaredNorm() / static_cast<double>(z.size())));
+    }
+    return out;
 }
 
 using lsq::undeterminedDirections;
@@ -161,6 +185,8 @@ std::string FitResult::whyNotExportable() const
         why += (why.empty() ? "" : "; ") + i;
     if (!why.empty() && !advice.empty())
         why += ". What to do: " + advice;
+    if (!precisionShortfall.empty())
+        why += (why.empty() ? "" : ". ") + precisionShortfall;
     return why;
 }
 
@@ -196,13 +222,22 @@ std::vector<RowNoise> rowNoise(const std::vector<TrialObservation> &obs, const S
 /// Moment estimates of the variance components from the static residuals (docs/physics.md,
 /// "Variance components"): the magnitude |f| − g shows what the model cannot explain (σ_m²,
 /// isotropic), as a rotation leaves it unchanged; across gravity they show that plus the
-/// placement error (2·g²·σ_p² for two tilt axes).
+/// placement error (2·g²·σ_p² for two tilt axes). Each residual's expected square is its rows'
+/// variance less what the fit takes of it, E[r·rᵀ] = C − X·Σ·Xᵀ (Σ = `cov30`, the solution's
+/// covariance of vec(Θ_u)): each squared residual is divided by 1 − h, h its leverage (the share
+/// of its variance the fit takes, per rest, along and across gravity), so that the estimates are
+/// unbiased on any plan (a global rows/(rows − params) factor is not: the rests carry more of the
+/// fit's leverage than the slides' rows). Sets `dofSp` to the degrees of freedom of σ_p².
 NoiseState varianceComponents(const std::vector<TrialObservation> &obs,
                               const std::vector<RowNoise> &nm, const std::vector<double> &weight,
-                              const Theta &thetaU, double g, double rows, double params,
-                              bool estimateSp, const NoiseState &current)
+                              const Theta &thetaU, const MatrixXd &cov30,
+                              const std::vector<int> &mountOf, double g, bool estimateSp,
+                              const NoiseState &current, double *dofSp = nullptr)
 {
     double numPar = 0.0, numPerp = 0.0, wsum = 0.0;
+    const int mounts = mountOf.empty() ? 0 : *std::max_element(mountOf.begin(), mountOf.end()) + 1;
+    std::vector<double> kept(static_cast<std::size_t>(mounts), 0.0), members(kept);
+    const double sp2 = current.sp * current.sp, sm2 = current.sm * current.sm;
     for (std::size_t k = 0; k < obs.size(); ++k) {
         const Vec3 fk = thetaU * obs[k].phiBar;
         const Vec3 rs = fk - obs[k].R.transpose() * Vec3(0.0, 0.0, g);
@@ -212,20 +247,41 @@ NoiseState varianceComponents(const std::vector<TrialObservation> &obs,
         const Vec3 fl = obs[k].restMeanFloorRaw;
         const Vec3 meanVar = sig.cwiseProduct(sig) / obs[k].restCount + fl.cwiseProduct(fl);
         const Mat3 sn = nm[k].jacobian * meanVar.asDiagonal() * nm[k].jacobian.transpose();
+        // X·Σ·Xᵀ of the rest's three rows Θ·φ̄ (nominal frame).
+        Mat3 V = Mat3::Zero();
+        for (int a = 0; a < 10; ++a)
+            for (int b = 0; b < 10; ++b)
+                V += obs[k].phiBar[a] * obs[k].phiBar[b] * cov30.block<3, 3>(3 * a, 3 * b);
         const double par = fk.norm() - g;
         const Vec3 along = fk.normalized();
-        numPar += weight[k] * (par * par - along.dot(sn * along));
-        numPerp += weight[k] * ((perp * rs).squaredNorm() - (perp * sn).trace());
+        // The leverage of the rest's rows along and across gravity: the share of their variance
+        // the fit takes, h = (X·Σ·Xᵀ) / C projected; the residual keeps 1 − h of it.
+        const double parC = along.dot(sn * along) + sm2;
+        const double perpC = (perp * sn).trace() + 2.0 * g * g * sp2 + 2.0 * sm2;
+        const double hPar =
+            parC > 0.0 ? std::clamp(along.dot(V * along) / parC, 0.0, kMaxLeverage) : 0.0;
+        const double hPerp =
+            perpC > 0.0 ? std::clamp((perp * V * perp).trace() / perpC, 0.0, kMaxLeverage) : 0.0;
+        numPar += weight[k] * (par * par / (1.0 - hPar) - along.dot(sn * along));
+        numPerp += weight[k] * ((perp * rs).squaredNorm() / (1.0 - hPerp) - (perp * sn).trace());
         wsum += weight[k];
+        const std::size_t m = static_cast<std::size_t>(mountOf[k]);
+        kept[m] += 1.0 - hPerp;
+        members[m] += 1.0;
     }
-    const double dofCorrection = rows / std::max(1.0, rows - params);
-    const double sm2 = std::max(0.0, numPar / wsum * dofCorrection);
+    const double sm2Next = std::max(0.0, numPar / wsum);
     NoiseState next = current;
-    next.sm = std::min(std::sqrt(sm2), kMaxModelErrorMps2);
+    next.sm = std::min(std::sqrt(sm2Next), kMaxModelErrorMps2);
     if (estimateSp) {
-        const double sp2 =
-            std::max(0.0, (numPerp / wsum * dofCorrection - 2.0 * sm2) / (2.0 * g * g));
-        next.sp = std::clamp(std::sqrt(sp2), kMinPlacementRad, kMaxPlacementRad);
+        const double sp2Next = std::max(0.0, (numPerp / wsum - 2.0 * sm2Next) / (2.0 * g * g));
+        next.sp = std::clamp(std::sqrt(sp2Next), kMinPlacementRad, kMaxPlacementRad);
+    }
+    if (dofSp) {
+        // Two components across gravity per mount (its trials repeat one δ), less the leverage.
+        *dofSp = 0.0;
+        for (std::size_t m = 0; m < kept.size(); ++m)
+            if (members[m] > 0.0)
+                *dofSp += 2.0 * kept[m] / members[m];
     }
     return next;
 }
@@ -252,42 +308,62 @@ double sphereSigma(const MatrixXd &cov30)
     return worst;
 }
 
-/// FitResult::covarianceBySource (docs/physics.md §7): each trial's row covariance C is split by
-/// source by building its rows again with that source off (C is a sum of one term per source, so
-/// the difference is that term, exactly); the sensor noise is what remains. `cov30` is the
-/// solution's covariance of vec(Θ_u) (normalised, unscaled), `nm` and `weight` those of the solve;
-/// `scale` the χ²/dof factor applied to the covariance (1: none).
+/// FitResult::covarianceBySource (docs/physics.md §7): each mount's row covariance C (its trials'
+/// rows, lsq::mergeMounts) is split by source by building its rows again with that source off (C
+/// is a sum of one term per source, so the difference is that term, exactly); the sensor noise is
+/// what remains. `cov30` is the solution's covariance of vec(Θ_u) (normalised, unscaled), `nm`,
+/// `weight` and `mountOf` those of the solve; `scale` the χ²/dof factor applied to the covariance
+/// (1: none).
 CovarianceBySource splitCovariance(const std::vector<TrialObservation> &obs,
                                    const std::vector<RowNoise> &nm,
-                                   const std::vector<double> &weight, const MatrixXd &cov30,
+                                   const std::vector<double> &weight,
+                                   const std::vector<int> &mountOf, const MatrixXd &cov30,
                                    const Normalization &norm, double scale)
 {
     enum { Fixture, Caliper, Integration, Model, Noise, Count };
+    const double sp2 =
+        nm.empty() ? 0.0 : nm.front().placementSigmaRad * nm.front().placementSigmaRad;
+    // Every mount's rows with source `off` switched off (Count: none).
+    const auto mountRows = [&](int off) {
+        std::vector<RowBlock> blocks;
+        for (std::size_t k = 0; k < obs.size(); ++k) {
+            RowNoise n = nm[k];
+            TrialObservation o = obs[k];
+            if (off == Fixture)
+                n.placementSigmaRad = 0.0;
+            if (off == Caliper)
+                n.caliperSigmaM = 0.0;
+            if (off == Model)
+                n.staticModelSigma = 0.0;
+            if (off == Integration) {
+                o.quadratureV.setZero();
+                o.quadratureD.setZero();
+            }
+            blocks.push_back(buildRows(o, n));
+        }
+        return lsq::mergeMounts(blocks, mountOf, off == Fixture ? 0.0 : sp2, weight);
+    };
+    const std::vector<RowBlock> full = mountRows(Count);
+    std::vector<std::vector<RowBlock>> without(Noise);
+    for (int s = 0; s < Noise; ++s)
+        without[static_cast<std::size_t>(s)] = mountRows(s);
     std::vector<MatrixXd> H(Count, MatrixXd::Zero(30, 30));
-    for (std::size_t k = 0; k < obs.size(); ++k) {
-        const RowBlock full = buildRows(obs[k], nm[k]);
+    for (std::size_t m = 0; m < full.size(); ++m) {
         std::vector<MatrixXd> part(Count);
-        RowNoise off = nm[k];
-        off.placementSigmaRad = 0.0;
-        part[Fixture] = full.C - buildRows(obs[k], off).C;
-        off = nm[k];
-        off.caliperSigmaM = 0.0;
-        part[Caliper] = full.C - buildRows(obs[k], off).C;
-        off = nm[k];
-        off.staticModelSigma = 0.0;
-        part[Model] = full.C - buildRows(obs[k], off).C;
-        TrialObservation exact = obs[k];
-        exact.quadratureV.setZero();
-        exact.quadratureD.setZero();
-        part[Integration] = full.C - buildRows(exact, nm[k]).C;
-        part[Noise] = full.C - part[Fixture] - part[Caliper] - part[Model] - part[Integration];
-        // As lsq::whiten: Z = L⁻¹X with C = LLᵀ; then Xᵀ C⁻¹ C_s C⁻¹ X = Zᵀ (L⁻¹ C_s L⁻ᵀ) Z.
-        const Eigen::LLT<MatrixXd> llt(full.C);
-        const MatrixXd Z = llt.matrixL().solve(full.X);
+        part[Noise] = full[m].C;
+        for (int s = 0; s < Noise; ++s) {
+            part[static_cast<std::size_t>(s)] =
+                full[m].C - without[static_cast<std::size_t>(s)][m].C;
+            part[Noise] -= part[static_cast<std::size_t>(s)];
+        }
+        // As lsq::whiten: Z = L⁻¹X with C = LLᵀ; then Xᵀ C⁻¹ C_s C⁻¹ X = Zᵀ (L⁻¹ C_s L⁻ᵀ) Z (the
+        // rows carry √weight already).
+        const Eigen::LLT<MatrixXd> llt(full[m].C);
+        const MatrixXd Z = llt.matrixL().solve(full[m].X);
         for (int s = 0; s < Count; ++s) {
-            const MatrixXd LiC = llt.matrixL().solve(part[s]);
+            const MatrixXd LiC = llt.matrixL().solve(part[static_cast<std::size_t>(s)]);
             const MatrixXd W = llt.matrixL().solve(LiC.transpose()); // L⁻¹ C_s L⁻ᵀ (symmetric)
-            H[s].noalias() += weight[k] * (Z.transpose() * W * Z);
+            H[static_cast<std::size_t>(s)].noalias() += Z.transpose() * W * Z;
         }
     }
     const Mat30 K = norm.vecMap();
@@ -310,9 +386,9 @@ CovarianceBySource splitCovariance(const std::vector<TrialObservation> &obs,
 
 /// The linear model from the rests alone, at known orientations: the iteration's start and the
 /// reference the final fit is compared with. False when the rests do not determine it.
-bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions &opt,
-                     const Normalization &norm, double g, SensorModel &model, double &sigma,
-                     double &modelError)
+bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const std::vector<int> &mountOf,
+                     const FitOptions &opt, const Normalization &norm, double g, SensorModel &model,
+                     double &sigma, double &modelError)
 {
     std::vector<TrialObservation> rests(obs);
     for (TrialObservation &o : rests)
@@ -327,7 +403,7 @@ bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions 
     SensorModel current = nominal;
     Solution sol;
     for (int iter = 0; iter < 2; ++iter) {
-        const Design d = whiten(rests, rowNoise(rests, current, st, opt, norm, g), weight);
+        const Design d = whiten(rests, rowNoise(rests, current, st, opt, norm, g), weight, mountOf);
         std::vector<double> sig;
         if (undeterminedDirections(d, P, opt.determinationTolMps2, sig).cols() > 0)
             return false;
@@ -339,16 +415,15 @@ bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const FitOptions 
     }
     // Placement error is the main error of a rests-only fit: scale its covariance by χ²/dof so
     // the comparison allows what the fixture really does.
-    const Design d = whiten(rests, rowNoise(rests, current, st, opt, norm, g), weight);
+    const Design d = whiten(rests, rowNoise(rests, current, st, opt, norm, g), weight, mountOf);
     const double dof = static_cast<double>(d.A.rows()) - 12.0;
     const double chi2 = (d.A * sol.theta30 - d.y).squaredNorm();
     const double scale = dof > 0.0 ? std::max(1.0, chi2 / dof) : 1.0;
     model = current;
     sigma = sphereSigma(sol.cov30 * scale);
-    modelError =
-        varianceComponents(rests, rowNoise(rests, current, st, opt, norm, g), weight,
-                           unvec(sol.theta30), g, static_cast<double>(d.A.rows()), 12.0, true, st)
-            .sm;
+    modelError = varianceComponents(rests, rowNoise(rests, current, st, opt, norm, g), weight,
+                                    unvec(sol.theta30), sol.cov30, mountOf, g, true, st)
+                     .sm;
     return true;
 }
 
@@ -371,7 +446,10 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
                                 Mat3::Zero(), Mat3::Zero(), -(g / norm.scale) * norm.centre);
     SensorModel start;
     double startSigma = 0.0, linearModelError = 0.0;
-    const bool haveStart = restsOnlyLinear(obs, opt, norm, g, start, startSigma, linearModelError);
+    const std::vector<int> &mountOf = prep.mountOf;
+    res.mounts = prep.mounts;
+    const bool haveStart =
+        restsOnlyLinear(obs, mountOf, opt, norm, g, start, startSigma, linearModelError);
     if (haveStart)
         current = start;
     // A combination is worth fitting when its noise is below the error that leaving it out
@@ -388,7 +466,7 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     std::vector<double> weight(obs.size(), 1.0);
 
     // Choose the model: the richest that the trials determine (or the one asked for).
-    Design design = whiten(obs, rowNoise(obs, current, st, opt, norm, g), weight);
+    Design design = whiten(obs, rowNoise(obs, current, st, opt, norm, g), weight, mountOf);
     const bool chosen = lsq::chooseVariant(design, chooseOpt, res);
     res.noiseG = lsq::medianNoiseG(obs, norm);
     if (!chosen) {
@@ -418,7 +496,7 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     for (int iter = 0; iter < opt.maxIterations; ++iter) {
         res.iterations = iter + 1;
         const std::vector<RowNoise> nm = rowNoise(obs, current, st, opt, norm, g);
-        design = whiten(obs, nm, weight);
+        design = whiten(obs, nm, weight, mountOf);
         sol = lsq::solve(design, P);
         solvedNoise = nm;
         solvedWeight = weight;
@@ -429,16 +507,12 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
             break; // not converged: refused below
         const double thetaChange = (next.theta - current.theta).norm() / current.theta.norm();
         current = next;
-        const VectorXd r = design.A * sol.theta30 - design.y;
-        for (std::size_t k = 0; k < obs.size(); ++k) {
-            TrialFit &tf = res.trials[used[k]];
-            tf.normalisedResidual =
-                std::sqrt(r.segment(design.start[k], design.count[k]).squaredNorm() /
-                          static_cast<double>(design.count[k]) / weight[k]);
-        }
-        const NoiseState ns = varianceComponents(obs, nm, weight, unvec(sol.theta30), g,
-                                                 static_cast<double>(design.A.rows()),
-                                                 static_cast<double>(P.cols()), estimateSp, st);
+        const std::vector<double> zk = normalisedResiduals(obs, nm, sol.theta30);
+        for (std::size_t k = 0; k < obs.size(); ++k)
+            res.trials[used[k]].normalisedResidual = zk[k];
+        const NoiseState ns =
+            varianceComponents(obs, nm, weight, unvec(sol.theta30), sol.cov30, mountOf, g,
+                               estimateSp, st, &res.fixturePrecisionDof);
         double change = thetaChange;
         change = std::max(change, std::abs(ns.sp - st.sp) / std::max(st.sp, kMinPlacementRad));
         change = std::max(change, std::abs(ns.sm - st.sm) / std::max(st.sm, 1e-4));
@@ -459,6 +533,8 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     }
     res.fixturePrecisionDeg = st.sp / kDegToRad;
     res.fixturePrecisionEstimated = estimateSp;
+    if (!estimateSp)
+        res.fixturePrecisionDof = 0.0;
     res.fixturePrecisionAtBound = estimateSp && st.sp >= kMaxPlacementRad * (1.0 - 1e-9);
     res.staticModelErrorMps2 = st.sm;
     if (res.variant == ModelVariant::QuadraticSpherePinned)
@@ -480,7 +556,7 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     lsq::finishCovariance(res, sol, design, P, norm);
     if (!solvedNoise.empty())
         res.covarianceBySource =
-            splitCovariance(obs, solvedNoise, solvedWeight, sol.cov30, norm,
+            splitCovariance(obs, solvedNoise, solvedWeight, mountOf, sol.cov30, norm,
                             res.covarianceScaled ? res.chi2 / static_cast<double>(res.dof) : 1.0);
 
     const double scale = lsq::robustScale(res.trials);
@@ -509,16 +585,67 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     // The rests-only fit is linear: it differs from a richer final fit by the model error too.
     assessConsistency(
         res, info, opt.consistency, haveStart ? &start : nullptr,
-        std::sqrt(startSigma * startSigma + 3.0 * linearModelError * linearModelError));
+        std::sqrt(startSigma * startSigma + 3.0 * linearModelError * linearModelError),
+        opt.flagThreshold);
     return res;
 }
 
 } // namespace
 
+void checkPrecisionTarget(FitResult &res, double requireUMg)
+{
+    res.precisionShortfall.clear();
+    if (!(requireUMg > 0.0) || !res.determined)
+        return;
+    const ExpandedUncertainty u = expandedUncertainty(res, SampleSeries{});
+    if (!u.valid) {
+        res.precisionShortfall = strformat("the precision target of %.3g mg cannot be checked: %s",
+                                           requireUMg, u.refusal.c_str());
+        return;
+    }
+    int worst = 0;
+    for (int r = 1; r < 3; ++r)
+        if (u.oneG.axis[r].worstMps2 > u.oneG.axis[worst].worstMps2)
+            worst = r;
+    const AxisUncertainty &ax = u.oneG.axis[worst];
+    const double mg = 1e-3 * u.gravity;
+    const double reached = ax.worstMps2 / mg;
+    if (reached <= requireUMg)
+        return;
+    // From the fit's own budget: U² falls about as 1/mounts with more mounts of the kinds made;
+    // the fixture's share of u_c² falls as σ_p².
+    const double ratio2 = (reached / requireUMg) * (reached / requireUMg);
+    const int mountsNeeded = static_cast<int>(std::ceil(std::max(1, res.mounts) * ratio2));
+    std::string how = strformat("about %d mounts in all (now %d) of the kinds already made, as U "
+                                "falls with 1/√mounts",
+                                mountsNeeded, res.mounts);
+    const double f = ax.share(UncertaintySource::Fixture);
+    const double rest2 = (1.0 - f) * reached * reached, target2 = requireUMg * requireUMg;
+    if (f > 0.0 && rest2 < target2)
+        how += strformat("; or, on the same trials, a fixture that places to %.2f° (now %.2f°: "
+                         "%.0f %% of u_c²)",
+                         res.fixturePrecisionDeg *
+                             std::sqrt((target2 - rest2) / (f * reached * reached)),
+                         res.fixturePrecisionDeg, 100.0 * f);
+    else if (f > 0.0)
+        how += strformat("; a better fixture alone cannot reach it (the fixture is %.0f %% of "
+                         "u_c²)",
+                         100.0 * f);
+    res.precisionShortfall = strformat(
+        "precision target not reached: U(k=%.2g) = %.3g mg worst at 1 g (%s axis), above the "
+        "%.3g mg required (--require-u). To reach it: %s",
+        u.coverageFactor, reached,
+        worst == 0   ? "x"
+        : worst == 1 ? "y"
+                     : "z",
+        requireUMg, how.c_str());
+}
+
 FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const FitOptions &opt)
 {
     FitResult res = fitWith(info, samples, opt);
     res.options = opt;
+    checkPrecisionTarget(res, opt.requireUMg);
     return res;
 }
 

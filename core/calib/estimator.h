@@ -40,15 +40,14 @@ struct ConsistencyLimits
     double maxModelErrorG = 0.01;    ///< estimated static model error above this × g
     double startChangeSigma = 8.0;   ///< change from the rests-only fit above this × its 1σ ...
     double startChangeFloorG = 0.01; ///< ... and above this × g
-    /// Predicted MSE per output axis over the 0.9–1.1 g shell ((m/s²)², from outputSigma) above
-    /// this: the calibration is not accurate enough to be worth exporting. Default: the paper's
-    /// Table 1 (what the method promises) over 2: the stated σ is itself an estimate, and at
-    /// placement errors near 1° the matrix shows it up to 1.4× low (README, "Accuracy").
+    /// The paper's Table 1 (what the method promises, over 2), (m/s²)² per output axis: the
+    /// predicted MSE over the 0.9–1.1 g shell is compared with it in one line of the output
+    /// (FitResult::tableOneComparison), not refused: a less precise calibration is exported with
+    /// its uncertainty.
     Vec3 maxPredictedMse = Vec3(0.00145, 0.00576, 0.0315) / 2.0;
-    /// Fixture precision (1σ per axis, estimated or given) above which the stated uncertainty is
-    /// not trusted (docs/physics.md, "Validity of the stated σ"). Measured within 1σ / 2σ, gentle
-    /// operator, 30 seeds: mpu6050 and lis3dh 67 % / 94–95 % from 0.3° to 1.5°; the quiet
-    /// adxl355 73 % / 96–97 % to 0.5°, but 63 % / 83 % at 0.8°.
+    /// Fixture precision (1σ per axis, estimated or given) up to which the stated uncertainty was
+    /// checked on sessions of both generators (docs/accuracy.md). Beyond it the fit is exported
+    /// with a note saying so.
     double maxFixturePrecisionDeg = 0.5;
 };
 
@@ -77,6 +76,9 @@ struct FitOptions
     /// Default: 0.5 % nonlinearity at ±2 g (MPU-6050 class, core/sim/sensor_presets.cpp).
     double nonlinearityBoundMps2PerG2 = 0.049;
     int maxIterations = 60; ///< of the variance-component fixed point; not converged: refused
+    /// A precision target (`--require-u`): the largest U (k as stated, mg = 1e-3·g) of any
+    /// output axis over the 1 g orientations that the fit may have to be exported; 0: none.
+    double requireUMg = 0.0;
 };
 
 struct TrialFit
@@ -143,7 +145,12 @@ struct FitResult
     double fixturePrecisionDeg = 0.0;
     bool fixturePrecisionEstimated = false;
     bool fixturePrecisionAtBound = false; ///< the estimate ran into its upper limit
-    double staticModelErrorMps2 = 0.0;    ///< σ of what the model cannot explain at static poses
+    /// Degrees of freedom of the estimated fixture precision (docs/physics.md, "Variance
+    /// components"): about two per mount (the two components across gravity of its rests), less
+    /// what the fit itself takes of them (their leverage). 0 when σ_p was given, not estimated.
+    double fixturePrecisionDof = 0.0;
+    int mounts = 0; ///< mounts of the used trials (mounts.h); a mount's trials share one δ
+    double staticModelErrorMps2 = 0.0; ///< σ of what the model cannot explain at static poses
     /// Pinned model: 1σ (m/s² per g²) of the isotropic part of S that the convention sets to 0;
     /// the output at magnitude |u| (g) is uncertain by this × | |u|² − 1 |, |u| the calibrated
     /// magnitude |f(e)|/g (not the normalised raw output, which is off by the part's sensitivity
@@ -166,8 +173,13 @@ struct FitResult
     /// Why the fit disagrees with its own data or the sensor's nominal figures (consistency.h);
     /// empty when consistent.
     std::vector<std::string> inconsistencies;
-    std::vector<std::string> redo;       ///< trial ids to redo first, worst first
-    std::string advice;                  ///< what to do about the inconsistencies, in words
+    std::vector<std::string> redo; ///< trial ids to redo first, worst first
+    std::string advice;            ///< what to do about the inconsistencies, in words
+    /// The predicted MSE against the paper's Table 1, one line ("... within the paper's Table 1").
+    std::string tableOneComparison;
+    /// Set when FitOptions::requireUMg is not reached: the U reached, the target, and what would
+    /// reach it. Not an inconsistency, but it stops the export like one (exportable()).
+    std::string precisionShortfall;
     double staticStartChangeMps2 = -1.0; ///< largest change on the 1 g sphere from the rests-only
                                          ///< linear fit (−1: not compared)
     /// 1σ of the calibrated output f(e) per axis (m/s², fixture frame) at raw reading `e`: the
@@ -175,7 +187,10 @@ struct FitResult
     /// explain, isotropic) in quadrature.
     Vec3 outputSigma(const Vec3 &e) const;
     /// Only such a fit may be written, certified or turned into a header (without --force).
-    bool exportable() const { return determined && converged && inconsistencies.empty(); }
+    bool exportable() const
+    {
+        return determined && converged && inconsistencies.empty() && precisionShortfall.empty();
+    }
     /// Why not exportable, in one paragraph (empty when exportable).
     std::string whyNotExportable() const;
     /// Fisher information of vec(Θ_u) (30×30, normalised units) of the final weighted design,
@@ -197,6 +212,12 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
 
 /// 30 × p map from the variant's free parameters to vec(Θ_u).
 Eigen::MatrixXd variantMap(ModelVariant v);
+
+/// Sets res.precisionShortfall when the largest U at 1 g (expanded_uncertainty.h) exceeds
+/// `requireUMg` (mg; ≤ 0: no target), saying from the fit's own budget what would reach it: how
+/// many mounts, or what fixture precision. fitSession calls it with FitOptions::requireUMg; the
+/// joint fit calls it too.
+void checkPrecisionTarget(FitResult &res, double requireUMg);
 
 /// Names of the entries of vec(Θ): "T[x,y]", "A[z,xy]", "b[y]", ...
 std::string parameterName(int vecIndex);

@@ -527,6 +527,7 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
     ConsistencyLimits limits = opt.fit.consistency;
     limits.maxFixturePrecisionDeg = std::numeric_limits<double>::infinity();
     assessConsistency(jr.fit, info, limits);
+    checkPrecisionTarget(jr.fit, opt.fit.requireUMg);
     if (opt.sensitivity && opt.orientationRows)
         jr.sensitivity = sensitivityStudy(c, sv);
     return jr;

@@ -1,5 +1,6 @@
 #include "core/calib/lsq.h"
 
+#include "core/calib/mounts.h"
 #include "core/io/strformat.h"
 
 #include <Eigen/Cholesky>
@@ -44,6 +45,58 @@ Design whiten(const std::vector<RowBlock> &blocks, const std::vector<double> &we
         r += m;
     }
     return d;
+}
+
+std::vector<RowBlock> mergeMounts(const std::vector<RowBlock> &blocks,
+                                  const std::vector<int> &mountOf, double sp2,
+                                  const std::vector<double> &weight,
+                                  std::vector<std::pair<Index, Index>> *rowsOf)
+{
+    const int mounts = mountOf.empty() ? 0 : *std::max_element(mountOf.begin(), mountOf.end()) + 1;
+    std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(mounts));
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+        members[static_cast<std::size_t>(mountOf[k])].push_back(k);
+    if (rowsOf)
+        rowsOf->assign(blocks.size(), {0, 0});
+    std::vector<RowBlock> out;
+    Index first = 0; // of the mount's rows in the whitened design
+    for (const std::vector<std::size_t> &ks : members) {
+        if (ks.empty())
+            continue;
+        Index rows = 0;
+        for (std::size_t k : ks)
+            rows += blocks[k].X.rows();
+        RowBlock m;
+        m.X.resize(rows, 30);
+        m.y.resize(rows);
+        m.C.setZero(rows, rows);
+        m.G.resize(rows, 3);
+        Index r = 0;
+        std::vector<Index> at;
+        for (std::size_t k : ks) {
+            const RowBlock &b = blocks[k];
+            const double w = std::sqrt(weight[k]);
+            const Index n = b.X.rows();
+            m.X.middleRows(r, n) = w * b.X;
+            m.y.segment(r, n) = w * b.y;
+            m.C.block(r, r, n, n) = b.C;
+            m.G.middleRows(r, n) = b.G;
+            if (rowsOf)
+                (*rowsOf)[k] = {first + r, n};
+            at.push_back(r);
+            r += n;
+        }
+        for (std::size_t i = 0; i < ks.size(); ++i)
+            for (std::size_t j = i + 1; j < ks.size(); ++j) {
+                const RowBlock &a = blocks[ks[i]], &b = blocks[ks[j]];
+                const MatrixXd c = sp2 * a.G * b.G.transpose();
+                m.C.block(at[i], at[j], c.rows(), c.cols()) = c;
+                m.C.block(at[j], at[i], c.cols(), c.rows()) = c.transpose();
+            }
+        first += rows;
+        out.push_back(std::move(m));
+    }
+    return out;
 }
 
 void appendRows(Design &d, const MatrixXd &A, const VectorXd &y)
@@ -339,6 +392,19 @@ bool prepareTrials(const SessionInfo &info, const SampleSeries &samples, const F
         res.refusal = strformat("only %zu usable trial(s) of %zu: nothing can be determined",
                                 out.used.size(), info.trials.size());
         return false;
+    }
+    {
+        std::vector<const Trial *> trials;
+        std::vector<const Segmentation *> seg;
+        for (std::size_t k : out.used) {
+            trials.push_back(&info.trials[k]);
+            seg.push_back(&res.trials[k].segmentation);
+        }
+        const MountAssignment mounts = assignMounts(trials, seg, samples);
+        out.mountOf = mounts.mountOf;
+        out.mounts = mounts.count;
+        if (!mounts.note.empty())
+            res.notes.push_back(mounts.note);
     }
     restMeans.insert(restMeans.end(), extraMeans.begin(), extraMeans.end());
     out.norm = Normalization::fromPoseMeans(restMeans, info.nominalScale);

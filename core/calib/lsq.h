@@ -35,6 +35,15 @@ struct Solution
 
 /// Whitens each block by the Cholesky factor of its covariance, times √weight[k].
 Design whiten(const std::vector<RowBlock> &blocks, const std::vector<double> &weight);
+/// One block per mount (mounts.h): the blocks of the trials on mount m (mountOf[k] = m, in
+/// order) stacked, with the covariance σ_p²·G_i·G_jᵀ between trials i and j of the same mount
+/// that their shared placement error puts there (`sp2` = σ_p², rad²), and each trial's rows
+/// scaled by √weight[k] (so that whitening the result equals whitening C/w per trial).
+/// `rowsOf[k]` receives trial k's first row in the stacked rows and its count.
+std::vector<RowBlock>
+mergeMounts(const std::vector<RowBlock> &blocks, const std::vector<int> &mountOf, double sp2,
+            const std::vector<double> &weight,
+            std::vector<std::pair<Eigen::Index, Eigen::Index>> *rowsOf = nullptr);
 /// Appends already whitened rows that belong to no trial (e.g. a gauge convention).
 void appendRows(Design &d, const Eigen::MatrixXd &A, const Eigen::VectorXd &y);
 /// Least squares for the parameters of `P` (30 × p: vec(Θ_u) = P·θ) by SVD of the column-scaled
@@ -80,6 +89,10 @@ struct PreparedTrials
     std::vector<std::size_t> used; ///< indices into info.trials
     std::vector<TrialObservation> obs;
     Normalization norm;
+    /// mountOf[k]: the mount of obs[k] (mounts.h); every used trial its own when the session
+    /// states none and the recording shows handling between trials.
+    std::vector<int> mountOf;
+    int mounts = 0;
 };
 
 /// Segments every trial into res.trials; false (with res.refusal) when fewer than two are usable.

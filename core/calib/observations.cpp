@@ -119,6 +119,7 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
     rb.X.setZero(m, 30);
     rb.y.setZero(m);
     rb.C.setZero(m, m);
+    rb.G.setZero(m, 3);
     const Vec3 ug = o.R.transpose() * Vec3(0.0, 0.0, nm.gravity); // gravity reaction, fixture
     putRegressor(rb.X, 0, o.phiBar);
     const double sp2 = nm.placementSigmaRad * nm.placementSigmaRad;
@@ -133,6 +134,7 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
     const Mat3 Ps = skew(ug);
     const Vec3 fl = o.restMeanFloorRaw;
     const Mat3 cFloor = nm.jacobian * fl.cwiseProduct(fl).asDiagonal() * nm.jacobian.transpose();
+    rb.G.topRows(3) = Ps;
     rb.C.block<3, 3>(0, 0) = cMean + cFloor + sp2 * Ps * Ps.transpose() +
                              sp2 * sp2 * ug * ug.transpose() +
                              nm.staticModelSigma * nm.staticModelSigma * Mat3::Identity();
@@ -158,6 +160,8 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
             cMean + cFloor + nm.staticModelSigma * nm.staticModelSigma * Mat3::Identity();
         rb.C.block<3, 3>(0, 0) = B * cNoise * B.transpose();
         rb.C.block<2, 2>(1, 1) += sp2 * ug.squaredNorm() * Eigen::Matrix2d::Identity();
+        rb.G.row(0).setZero();
+        rb.G.middleRows(1, 2) = across * Ps;
     }
     if (o.slide) {
         const Vec3 uL = o.R.transpose() * Vec3(o.distanceM, 0.0, 0.0);
@@ -166,6 +170,7 @@ RowBlock buildRows(const TrialObservation &o, const RowNoise &nm)
         putRegressor(rb.X, 3, o.V);
         putRegressor(rb.X, 6, o.D);
         rb.y.segment<3>(6) = uL;
+        rb.G.middleRows(6, 3) = Pd;
         // e_s = n̄ + P_s δ;  e_V = m_V − τ n̄;  e_D = m_D − W_D n̄ + P_D δ − c·a_L
         // The trapezoid's own error (Richardson estimate, in m/s and m): one draw, used as its
         // expected square, shared by the velocity and displacement rows.

@@ -76,6 +76,10 @@ struct RowBlock
     Eigen::MatrixXd X;
     Eigen::VectorXd y;
     Eigen::MatrixXd C;
+    /// How the rows move with the placement error δ (a small rotation of the fixture, rad,
+    /// fixture frame): their error holds G·δ, and C holds σ_p²·G·Gᵀ. Trials of one mount share
+    /// δ, so their rows are correlated by σ_p²·G_i·G_jᵀ (lsq::mergeMounts).
+    Eigen::MatrixXd G;
 };
 
 RowBlock buildRows(const TrialObservation &obs, const RowNoise &noise);

@@ -16,6 +16,7 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace accelcal {
@@ -89,6 +90,11 @@ Trial trialFromJson(const QJsonObject &o, const Path &p)
                 .fail("caliper reading " + std::to_string(t.distanceMm) +
                       " mm is impossible: slides are between 1 and 2000 mm");
     }
+    if (o.contains(QStringLiteral("mount"))) {
+        t.mount = requireString(o, QStringLiteral("mount"), p).toStdString();
+        if (t.mount.empty())
+            p.key(QStringLiteral("mount")).fail("must not be empty (leave the key out instead)");
+    }
     return t;
 }
 
@@ -113,6 +119,8 @@ QJsonObject toJson(const SessionInfo &s)
                       {QStringLiteral("t_end"), t.tEnd}};
         if (t.kind == TrialKind::Slide)
             o[QStringLiteral("distance_mm")] = t.distanceMm;
+        if (!t.mount.empty())
+            o[QStringLiteral("mount")] = QString::fromStdString(t.mount);
         trials.append(o);
     }
     QJsonObject o{{QStringLiteral("format"), QStringLiteral("accelcal-session")},
@@ -169,6 +177,7 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName)
     s.samples = requireString(o, QStringLiteral("samples"), p).toStdString();
     const QJsonArray trials = requireArray(o, QStringLiteral("trials"), p);
     std::set<std::string> ids;
+    std::map<std::string, std::size_t> mountFirst; // mount id → its first trial
     for (qsizetype i = 0; i < trials.size(); ++i) {
         const Path pt = p.key(QStringLiteral("trials")).index(i);
         if (!trials.at(i).isObject())
@@ -176,6 +185,17 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName)
         Trial t = trialFromJson(trials.at(i).toObject(), pt);
         if (!ids.insert(t.id).second)
             pt.key(QStringLiteral("id")).fail("duplicate trial id " + quoteInput(t.id));
+        // One mount is one placement: a trial of it placed otherwise was remounted.
+        if (!t.mount.empty()) {
+            const auto first = mountFirst.emplace(t.mount, s.trials.size()).first->second;
+            const Trial &other = first < s.trials.size() ? s.trials[first] : t;
+            if (!(other.placement.R - t.placement.R).isZero(1e-6))
+                pt.key(QStringLiteral("mount"))
+                    .fail("mount " + quoteInput(t.mount) + " is placed differently in trial " +
+                          quoteInput(other.id) +
+                          ": the trials of one mount share its placement (give the remounted "
+                          "trial a mount id of its own)");
+        }
         s.trials.push_back(std::move(t));
     }
     if (o.contains(QStringLiteral("table"))) {

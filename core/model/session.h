@@ -32,6 +32,11 @@ struct Trial
     double tBegin = 0.0;     ///< s, samples' clock
     double tEnd = 0.0;       ///< s
     double distanceMm = 0.0; ///< caliper reading along rail +x (slides only)
+    /// The mount this trial was made on (docs/formats.md, `trials[].mount`): trials with the same
+    /// non-empty id were made without remounting the sensor, so they share one placement error
+    /// (docs/physics.md, "Mounts"). Empty: not stated (the fit infers it from the recording,
+    /// mounts.h).
+    std::string mount;
 };
 
 struct TableExperiment

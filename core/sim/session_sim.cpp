@@ -1,6 +1,8 @@
 #include "core/sim/session_sim.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace accelcal::sim {
 
@@ -42,39 +44,45 @@ SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
         bench.setPose(p.placement.R);
         t += opt.handlingS;
         bench.generate(t, s.samples);
-        Trial trial;
-        trial.id = p.id;
-        trial.kind = p.kind;
-        trial.placement = p.placement;
-        trial.tBegin = std::ceil(bench.now() * 1000.0) / 1000.0;
-        if (p.kind == TrialKind::Slide) {
-            const PerformedSlide ps = performSlide(opt.op, p.distanceMm, p.durationS, bench.now(),
-                                                   opt.restBeforeS, opt.bench.wiggle, opRng);
-            for (const Oscillation &o : ps.restTremor)
-                bench.addOscillation(o);
-            t += ps.restBeforeS;
-            bench.generate(t, s.samples);
-            bench.startSlide(ps.profile);
-            s.trueDistanceMm.push_back(ps.profile.distance() * 1e3);
-            s.trueMotion.emplace_back(ps.profile.begin(), ps.profile.end());
-            t += ps.profile.duration();
-            bench.generate(t, s.samples);
-            t += opt.op == OperatorKind::Plan ? opt.restAfterS : ps.restAfterS;
-            bench.generate(t, s.samples);
-            trial.distanceMm = bench.lastCaliperMm();
-        } else {
-            for (const Oscillation &o :
-                 holdTremor(opt.op, bench.now(), bench.now() + p.durationS, opRng))
-                bench.addOscillation(o);
-            s.trueDistanceMm.push_back(0.0);
-            s.trueMotion.emplace_back(bench.now(), bench.now());
-            t += p.durationS;
-            bench.generate(t, s.samples);
+        const int repeats = p.kind == TrialKind::Slide ? std::max(1, opt.slidesPerMount) : 1;
+        for (int rep = 0; rep < repeats; ++rep) {
+            Trial trial;
+            trial.id = rep == 0 ? p.id : p.id + "-" + std::to_string(rep + 1);
+            trial.mount = p.id;
+            trial.kind = p.kind;
+            trial.placement = p.placement;
+            trial.tBegin = std::ceil(bench.now() * 1000.0) / 1000.0;
+            if (p.kind == TrialKind::Slide) {
+                const PerformedSlide ps =
+                    performSlide(opt.op, p.distanceMm, p.durationS, bench.now(), opt.restBeforeS,
+                                 opt.bench.wiggle, opRng);
+                for (const Oscillation &o : ps.restTremor)
+                    bench.addOscillation(o);
+                t += ps.restBeforeS;
+                bench.generate(t, s.samples);
+                bench.startSlide(ps.profile);
+                s.trueDistanceMm.push_back(ps.profile.distance() * 1e3);
+                s.trueMotion.emplace_back(ps.profile.begin(), ps.profile.end());
+                t += ps.profile.duration();
+                bench.generate(t, s.samples);
+                t += opt.op == OperatorKind::Plan ? opt.restAfterS : ps.restAfterS;
+                bench.generate(t, s.samples);
+                trial.distanceMm = bench.lastCaliperMm();
+            } else {
+                for (const Oscillation &o :
+                     holdTremor(opt.op, bench.now(), bench.now() + p.durationS, opRng))
+                    bench.addOscillation(o);
+                s.trueDistanceMm.push_back(0.0);
+                s.trueMotion.emplace_back(bench.now(), bench.now());
+                t += p.durationS;
+                bench.generate(t, s.samples);
+            }
+            // Windows on whole milliseconds, inside the samples of this pose (jitter-proof); the
+            // next slide on the mount starts a millisecond later, so windows never overlap.
+            trial.tEnd = std::floor(s.samples.t.back() * 1000.0) / 1000.0;
+            s.info.trials.push_back(trial);
+            s.trueR.push_back(bench.truePose());
         }
-        // Windows on whole milliseconds, inside the samples of this pose (jitter-proof).
-        trial.tEnd = std::floor(s.samples.t.back() * 1000.0) / 1000.0;
-        s.info.trials.push_back(trial);
-        s.trueR.push_back(bench.truePose());
     }
     // A little rest after the last trial so its window ends before the recording does.
     bench.generate(t + 0.5, s.samples);

@@ -21,6 +21,10 @@ struct SessionSimOptions
     double restBeforeS = 2.0; ///< rest before each slide (≥ 1 s), OperatorKind::Plan only
     double restAfterS = 2.0;  ///< rest after each slide, OperatorKind::Plan only
     double handlingS = 1.0;   ///< time between trials (re-mounting), outside every window
+    /// Slides made on each mount (≥ 1): each planned slide is slid this many times without
+    /// remounting (the same placement error), as trials "<id>", "<id>-2", ...; static holds stay
+    /// one per mount. Every trial names its mount (the planned trial's id).
+    int slidesPerMount = 1;
     std::string sensorId = "SIM-0001";
 };
 
