@@ -160,3 +160,31 @@ if(NOT ACCELCAL_CORE_ONLY)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timeouts_test.sh ${PROJECT_BINARY_DIR})
     set_tests_properties(timeouts_apply PROPERTIES TIMEOUT 120)
 endif()
+
+# foreign_coverage (tests/coverage, docs/accuracy.md): fit's expanded uncertainty judged on
+# sessions from a second, independent generator (Python + numpy, written from the physical
+# description, sharing no code with core/sim). The smoke matrix: 6 cells × 4 fixed seeds (about
+# 15 s), no wrong export, RMS err/u_c per axis within 0.25..2.5, and a noise-free session
+# recovered. It runs two fits at a time (PROCESSORS 2). The interpreter is the first python3
+# (PATH, then /usr/bin) that imports numpy: a pyenv python3 first on PATH often has none.
+if(NOT ACCELCAL_CORE_ONLY)
+    find_program(ACCELCAL_PYTHON3 NAMES python3)
+    set(ACCELCAL_NUMPY_PYTHON "")
+    foreach(candidate ${ACCELCAL_PYTHON3} /usr/bin/python3)
+        if(NOT ACCELCAL_NUMPY_PYTHON AND EXISTS "${candidate}")
+            execute_process(COMMAND "${candidate}" -c "import numpy"
+                            RESULT_VARIABLE numpy_missing OUTPUT_QUIET ERROR_QUIET)
+            if(numpy_missing EQUAL 0)
+                set(ACCELCAL_NUMPY_PYTHON "${candidate}")
+            endif()
+        endif()
+    endforeach()
+    if(ACCELCAL_NUMPY_PYTHON)
+        add_test(NAME foreign_coverage
+                 COMMAND ${ACCELCAL_NUMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage_bench.py
+                         --matrix smoke --accelcal $<TARGET_FILE:accelcal> --check)
+        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2)
+    else()
+        message(WARNING "no python3 with numpy: the foreign_coverage test is not added")
+    endif()
+endif()
