@@ -242,7 +242,7 @@ def raw_from_truth(truth, f_mps2):
 # ----------------------------------------------------------------------------------------------
 
 class PlacementModel:
-    def __init__(self, kind, deg, rng, machined_gauss_deg=0.02):
+    def __init__(self, kind, deg, rng, machined_gauss_deg=0.02, face_rng=None):
         self.kind, self.x, self.rng = kind, deg * DEG, rng
         self.gauss_small = machined_gauss_deg * DEG
         self.face_error = {}
@@ -251,7 +251,7 @@ class PlacementModel:
             # angle X about a random axis lying in that face (per session).
             for face in FACES:
                 n = axis_vec(face)
-                v = rng.standard_normal(3)
+                v = (face_rng or rng).standard_normal(3)
                 v = unit(v - v.dot(n) * n)
                 self.face_error[face] = self.x * v
 
@@ -466,12 +466,12 @@ def generate(outdir, seed=1, sensor="mpu6050", range_g=4, placement="axisangle",
     rate = float(rate or p["rate"])
     # Independent streams: changing the plan or the placement model leaves the sensor's draw.
     ss = np.random.SeedSequence([20261221, int(seed)])
-    r_sensor, r_place, r_kin, r_noise, r_cal = (np.random.Generator(np.random.PCG64(s))
-                                                for s in ss.spawn(5))
+    r_sensor, r_place, r_kin, r_noise, r_cal, r_face = (
+        np.random.Generator(np.random.PCG64(s)) for s in ss.spawn(6))
     if ideal:
         placement_deg, wobble_deg, caliper_mm = 0.0, 0.0, 0.0
     sen = Sensor(sensor, range_g, rate, r_sensor, ideal=ideal, linear=linear_truth)
-    pm = PlacementModel(placement, placement_deg, r_place, machined_gauss_deg)
+    pm = PlacementModel(placement, placement_deg, r_place, machined_gauss_deg, r_face)
     wob = wobble_deg * DEG
 
     # The mounts: (nominal R, json placement, [trial kinds]) in order.
