@@ -420,7 +420,9 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
         cli::out(text);
     }
     if (!f.determined)
-        return f.usedTrials < 2 ? cli::BadInput : cli::NotDetermined;
+        return cli::fail(
+            kVerb, QStringLiteral("not determined: %1").arg(QString::fromStdString(f.refusal)),
+            f.usedTrials < 2 ? cli::BadInput : cli::NotDetermined);
     if (!exportable) {
         if (force) {
             cli::err(QStringLiteral("warning: %1\n").arg(forcedBanner(why)));

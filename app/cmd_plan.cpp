@@ -77,8 +77,9 @@ int run(const QStringList &args)
         return cli::fail(verb, QStringLiteral("unknown plan '%1'").arg(name), cli::BadInput);
     cli::out(
         QStringLiteral(
-            "Plan '%1': %2 trials. Each slide: hold still ≥ 1 s, slide the carriage to the stop, "
-            "hold still ≥ 1 s, type the caliper reading.\n")
+            "Plan '%1': %2 trials on %2 mounts (remount the sensor before each: the placement "
+            "error averages down only with the number of mounts). Each slide: hold still ≥ 1 s, "
+            "slide the carriage to the stop, hold still ≥ 1 s, type the caliper reading.\n")
             .arg(name)
             .arg(plan.size()));
     for (const PlannedTrial &t : plan)

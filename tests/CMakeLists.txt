@@ -14,6 +14,17 @@ if(EXISTS ${ACCELCAL_XSENS_ARCHIVE})
 else()
     message(WARNING "${ACCELCAL_XSENS_ARCHIVE} is missing: the tests reading the Xsens recording will fail")
 endif()
+# imucal's example (tests/data/imucal/README.md): the samples unpacked beside the manifest.
+set(ACCELCAL_IMUCAL_ARCHIVE ${CMAKE_CURRENT_SOURCE_DIR}/data/imucal/samples.tar.xz)
+if(EXISTS ${ACCELCAL_IMUCAL_ARCHIVE})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ACCELCAL_IMUCAL_ARCHIVE})
+    file(ARCHIVE_EXTRACT INPUT ${ACCELCAL_IMUCAL_ARCHIVE} DESTINATION ${ACCELCAL_TEST_DATA_DIR}/imucal)
+    foreach(f session.json expected.csv)
+        configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/imucal/${f} ${ACCELCAL_TEST_DATA_DIR}/imucal/${f} COPYONLY)
+    endforeach()
+else()
+    message(WARNING "${ACCELCAL_IMUCAL_ARCHIVE} is missing: the test reading imucal's example will fail")
+endif()
 
 include(GoogleTest)
 

@@ -21,11 +21,8 @@ TEST(Accuracy, NoCellOfTheDefaultPartExportsAWrongCalibration)
                              std::to_string(seed));
                 EXPECT_FALSE(o.wrong) << o.why;
                 EXPECT_TRUE(o.determined) << o.why;
-                // Beyond 0.5° the stated σ is not trusted, and the fit says so; at 0.1° and
-                // 0.3° the fixture is never the reason.
-                EXPECT_EQ(place > 0.5,
-                          o.why.find("the fixture places the sensor") != std::string::npos)
-                    << o.why;
+                // An imprecise fixture is no reason to refuse (docs/physics.md, "Consistency").
+                EXPECT_EQ(o.why.find("the fixture places the sensor"), std::string::npos) << o.why;
                 if (op == OperatorKind::Gentle) {
                     accepted += o.accepted;
                     trials += o.trials;

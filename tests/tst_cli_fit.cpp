@@ -5,6 +5,7 @@
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"
+#include "support/test_data.h"
 
 #include <gtest/gtest.h>
 
@@ -112,47 +113,100 @@ TEST(CliFit, SimulateFitApplyRoundTrip)
     }
 }
 
-TEST(CliFit, AFixtureBeyondTheLimitOfTheStatedUncertaintyIsRefusedWithoutBlamingATrial)
+TEST(CliFit, AnImpreciseFixtureIsExportedWithItsUncertaintyAndWithoutBlamingATrial)
 {
-    // At 0.8° placement error the stated σ of a quiet sensor is optimistic (docs/physics.md,
-    // "Validity of the stated σ"): the fit refuses, names the fixture and no trial, and writes
-    // nothing.
+    // At 0.8° placement error the calibration is less precise, not wrong: it is exported with
+    // its U and a note about the fixture, and no trial is blamed.
     const std::string dir = scratchDir() + "/sim-imprecise";
     CliResult r = runCli({"simulate", "--out", dir, "--seed", "5", "--operator", "brisk",
                           "--placement-error", "0.8"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     r = runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"});
-    EXPECT_EQ(r.exitCode, 3) << r.out;
-    EXPECT_NE(r.err.find("the fixture places the sensor to 0.7"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("(1σ, estimated from the rests)"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("more than the 0.50°"), std::string::npos) << r.err;
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("note: the fixture places the sensor to 0.7"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(1σ, estimated from the rests)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("U(k=2) at 1 g = "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("redo them"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("INCONSISTENT"), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/c.json"));
+    // A precision target it does not reach is a gate: refused, with what would reach it.
+    r = runCli({"fit", dir + "/session.json", "--require-u", "1", "-o", dir + "/c1.json"});
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("precision target not reached: U(k=2) = "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("above the 1 mg required (--require-u)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("mounts in all (now 84)"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("IMPRECISE: "), std::string::npos) << r.out;
     EXPECT_EQ(r.err.find("redo them"), std::string::npos) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
-    // Told the fixture's precision, the fit refuses the same way.
-    r = runCli({"fit", dir + "/session.json", "--fixture-precision", "0.8", "-o", dir + "/c.json"});
-    EXPECT_EQ(r.exitCode, 3) << r.out;
-    EXPECT_NE(r.err.find("the fixture places the sensor to 0.80° (1σ)"), std::string::npos)
-        << r.err;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
-    // With the default gentle operator the given 0.8° leaves even the linear model undetermined:
-    // the refusal says that the fixture, not more faces, is what is missing.
+    EXPECT_FALSE(std::filesystem::exists(dir + "/c1.json"));
+    // One it reaches is no obstacle.
+    r = runCli({"fit", dir + "/session.json", "--require-u", "50", "-o", dir + "/c50.json"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/c50.json"));
+    for (const char *bad : {"0", "-1", "abc", "nan"}) {
+        r = runCli({"fit", dir + "/session.json", "--require-u", bad});
+        EXPECT_EQ(r.exitCode, 2) << bad;
+        EXPECT_NE(r.err.find("--require-u"), std::string::npos) << r.err;
+    }
+    // Told the fixture's precision, 0.8°, the gentle operator's session is exported too: the
+    // linear model is determined (each combination to better than 0.1 m/s²), and its U says how
+    // well.
     const std::string gentle = scratchDir() + "/sim-imprecise-gentle";
     ASSERT_EQ(
         runCli({"simulate", "--out", gentle, "--seed", "1", "--placement-error", "0.8"}).exitCode,
         0);
     r = runCli(
         {"fit", gentle + "/session.json", "--fixture-precision", "0.8", "-o", gentle + "/c.json"});
-    EXPECT_EQ(r.exitCode, 3) << r.out;
-    EXPECT_NE(r.out.find("NOT DETERMINED"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("more placements will not help"), std::string::npos) << r.out;
-    EXPECT_FALSE(std::filesystem::exists(gentle + "/c.json"));
-    // The same bench at 0.3° is exported.
-    const std::string good = scratchDir() + "/sim-precise";
-    ASSERT_EQ(runCli({"simulate", "--out", good, "--seed", "5", "--operator", "brisk"}).exitCode,
-              0);
-    r = runCli({"fit", good + "/session.json", "-o", good + "/c.json"});
-    EXPECT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.err.find("the fixture places"), std::string::npos) << r.err;
+    EXPECT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("note: the fixture places the sensor to 0.80° (1σ)"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("U(k=2) at 1 g = "), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(gentle + "/c.json"));
+}
+
+TEST(CliFit, ImucalExampleExportsWithItsUncertaintyAndMatchesImucal)
+{
+    // A real IMU in six static poses (tests/data/imucal): the linear calibration is less precise
+    // than the paper's Table 1, which is said in a line, and is exported with its U; applied to
+    // the first 50 samples it reproduces imucal's own calibrated output.
+    const std::string dir = imucalDir();
+    ASSERT_TRUE(dataFileReadable(dir + "/samples.csv"));
+    const std::string out = scratchDir() + "/imucal";
+    std::filesystem::create_directories(out);
+    CliResult r =
+        runCli({"fit", dir + "/session.json", "--model", "linear", "-o", out + "/c.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("above the paper's Table 1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("x: U(k="), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("redo them"), std::string::npos) << r.out;
+    r = runCli({"apply", out + "/c.json", dir + "/samples.csv", "-o", out + "/cal.csv"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::istringstream cal(readText(out + "/cal.csv")), want(readText(dir + "/expected.csv"));
+    std::string lc, lw;
+    std::getline(want, lw); // header
+    const auto fields = [](const std::string &line) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        std::string f;
+        while (std::getline(ss, f, ','))
+            v.push_back(std::stod(f));
+        return v;
+    };
+    double sum = 0.0;
+    int n = 0;
+    while (std::getline(cal, lc)) {
+        if (lc.empty() || lc[0] == '#' || lc[0] == 't')
+            continue;
+        if (!std::getline(want, lw))
+            break;
+        const std::vector<double> c = fields(lc), w = fields(lw);
+        ASSERT_GE(c.size(), 4u);
+        ASSERT_EQ(w.size(), 7u);
+        for (int k = 0; k < 3; ++k)
+            sum += (c[1 + k] - w[4 + k]) * (c[1 + k] - w[4 + k]);
+        n += 3;
+    }
+    ASSERT_EQ(n, 150);
+    EXPECT_LT(std::sqrt(sum / n), 1e-3);
 }
 
 TEST(CliFit, JsonOutputAndExitCodesForUndeterminedModels)
@@ -162,26 +216,37 @@ TEST(CliFit, JsonOutputAndExitCodesForUndeterminedModels)
     EXPECT_EQ(r.exitCode, 3);
     EXPECT_NE(r.out.find("NOT DETERMINED"), std::string::npos);
     EXPECT_NE(r.out.find("A (cross-product terms)"), std::string::npos);
-    // Six faces at MPU-6050 noise and 0.3° placement error: the linear model is determined, but
-    // its own uncertainty is above what the method promises, so it is refused and nothing is
-    // written; --force writes it, marked on the file's first line. (Readings ×10 are refused
-    // already by the manifest reader: over 2000 mm is no slide.)
+    // Six faces at MPU-6050 noise and 0.3° placement error: the linear model is determined and
+    // consistent, only less precise than the paper's Table 1: exported with its U, and the
+    // comparison is a line of the output. --force marks even such a file on its first line.
     r = runCli({"fit", faces + "/session.json", "--json", "-o", faces + "/c.json"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(faces + "/c.json"));
+    {
+        const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+        EXPECT_TRUE(o["exportable"].toBool());
+        EXPECT_NE(o["table_1_comparison"].toString().indexOf("the paper's Table 1"), -1);
+        EXPECT_FALSE(o["expanded_uncertainty"].toArray().isEmpty());
+    }
+    r = runCli(
+        {"fit", faces + "/session.json", "--json", "--require-u", "0.5", "-o", faces + "/c2.json"});
     EXPECT_EQ(r.exitCode, 3) << r.err;
     EXPECT_NE(r.err.find("refused: not a valid calibration"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("(nothing was written)"), std::string::npos) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(faces + "/c.json"));
-    r = runCli({"fit", faces + "/session.json", "--json", "--force", "-o", faces + "/c.json"});
+    EXPECT_FALSE(std::filesystem::exists(faces + "/c2.json"));
+    r = runCli({"fit", faces + "/session.json", "--json", "--require-u", "0.5", "--force", "-o",
+                faces + "/c2.json"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("warning: NOT A VALID CALIBRATION"), std::string::npos) << r.err;
-    const std::string file = readText(faces + "/c.json");
+    const std::string file = readText(faces + "/c2.json");
     EXPECT_EQ(file.substr(0, file.find('\n')).find("{ \"forced\": \"NOT A VALID CALIBRATION"), 0u)
         << file.substr(0, 200);
-    EXPECT_FALSE(
-        accelcal::readCoefficientsFile(QString::fromStdString(faces + "/c.json")).forced.isEmpty());
+    EXPECT_FALSE(accelcal::readCoefficientsFile(QString::fromStdString(faces + "/c2.json"))
+                     .forced.isEmpty());
     const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
     EXPECT_TRUE(o["determined"].toBool());
     EXPECT_FALSE(o["exportable"].toBool());
+    EXPECT_NE(o["precision_shortfall"].toString().indexOf("precision target not reached"), -1);
     EXPECT_EQ(o["coefficients"].toObject()["model"].toString(), "linear");
     EXPECT_FALSE(o["undetermined"].toArray().isEmpty());
     const std::string one = simulate("one-rail");
@@ -892,4 +957,94 @@ TEST(CliFit, TheExpandedUncertaintyIsStatedPerAxisWithItsBudgetAndTheTemperature
     const QJsonObject u = QJsonDocument::fromJson(QByteArray::fromStdString(und.out)).object();
     EXPECT_FALSE(u["determined"].toBool(true));
     EXPECT_FALSE(u.contains("expanded_uncertainty"));
+}
+
+TEST(CliFit, SlidesOnOneMountShareItsPlacementErrorStatedOrInferred)
+{
+    // simulate --slides-per-mount 2: each planned slide twice without remounting; every trial
+    // names its mount, and the fit gives a mount one placement error.
+    const std::string dir = scratchDir() + "/sim-two-per-mount";
+    CliResult r = runCli({"simulate", "--out", dir, "--seed", "3", "--slides-per-mount", "2"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    QJsonObject session = readJson(dir + "/session.json");
+    const QJsonArray trials = session["trials"].toArray();
+    ASSERT_EQ(trials.size(), 132); // 48 slides twice, 36 static holds once
+    EXPECT_EQ(trials[0].toObject()["mount"].toString(), "s01");
+    EXPECT_EQ(trials[1].toObject()["id"].toString(), "s01-2");
+    EXPECT_EQ(trials[1].toObject()["mount"].toString(), "s01");
+    r = runCli({"fit", dir + "/session.json", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QJsonObject stated = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+    EXPECT_EQ(stated["mounts"].toInt(), 84);
+    EXPECT_GT(stated["fixture_precision_dof"].toDouble(), 100.0);
+    EXPECT_LT(stated["fixture_precision_dof"].toDouble(), 2.0 * 84);
+
+    // Without mount ids (a version-1 file of another program) the mounts are inferred from the
+    // recording: the same 84, said in a note, and the same stated U.
+    QJsonArray bare;
+    for (const QJsonValue &t : trials) {
+        QJsonObject o = t.toObject();
+        o.remove("mount");
+        bare.append(o);
+    }
+    QJsonObject unstated = session;
+    unstated["trials"] = bare;
+    writeJson(dir + "/bare.json", unstated);
+    r = runCli({"fit", dir + "/bare.json", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QJsonObject inferred = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+    EXPECT_EQ(inferred["mounts"].toInt(), 84);
+    bool said = false;
+    for (const QJsonValue &n : inferred["notes"].toArray())
+        said =
+            said || n.toString().contains("84 mounts for 132 trials, inferred from the recording");
+    EXPECT_TRUE(said);
+    const auto uRms = [](const QJsonObject &o) {
+        for (const QJsonValue &e : o["expanded_uncertainty"].toArray())
+            if (e.toObject()["range"].toString() == "1g" && e.toObject()["axis"].toString() == "x")
+                return e.toObject()["rms_mps2"].toDouble();
+        return 0.0;
+    };
+    EXPECT_GT(uRms(stated), 0.0);
+    EXPECT_NEAR(uRms(inferred), uRms(stated), 1e-3 * uRms(stated));
+
+    // Told that every trial was remounted, the same data state a U about √2 too small at the
+    // fixture's share: the mount is what makes it honest.
+    QJsonArray own;
+    for (const QJsonValue &t : trials) {
+        QJsonObject o = t.toObject();
+        o["mount"] = o["id"];
+        own.append(o);
+    }
+    QJsonObject independent = session;
+    independent["trials"] = own;
+    writeJson(dir + "/own.json", independent);
+    r = runCli({"fit", dir + "/own.json", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QJsonObject each = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+    EXPECT_EQ(each["mounts"].toInt(), 132);
+    EXPECT_LT(uRms(each), 0.9 * uRms(stated));
+}
+
+TEST(CliFit, BadMountsAreRefusedWithPathAndReason)
+{
+    const std::string dir = simulate("recommended", "3", "mounts");
+    struct Case
+    {
+        std::function<void(QJsonObject &)> edit;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {[](QJsonObject &o) { o = setTrialKey(o, 0, "mount", ""); },
+         "trials[0].mount: must not be empty"},
+        {[](QJsonObject &o) { o = setTrialKey(o, 0, "mount", 7); }, "trials[0].mount"},
+        // s01 and s02 lie on different faces: one mount cannot hold both.
+        {[](QJsonObject &o) { o = setTrialKey(o, 1, "mount", "s01"); },
+         "trials[1].mount: mount 's01' is placed differently in trial 's01'"},
+    };
+    for (const Case &c : cases) {
+        const CliResult r = fitEdited(dir, c.edit);
+        EXPECT_EQ(r.exitCode, 2) << c.message << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    }
 }

@@ -7,7 +7,9 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace accelcal;
 
@@ -270,4 +272,105 @@ TEST(Estimator, RejectedTrialsAreReportedAndTheRestIsUsed)
     EXPECT_FALSE(f.trials[0].used);
     EXPECT_NE(f.trials[0].rejectReason.find("touches the start"), std::string::npos);
     EXPECT_EQ(f.usedTrials, 83);
+}
+
+namespace {
+
+/// Mean over seeds of σ̂_p²/σ_p² (the estimated fixture precision against the simulator's, 0.3°
+/// per axis) and of the RMS over the 1 g sphere of err/u_c per axis, for `plan` with
+/// `slidesPerMount` slides on each mount.
+struct PlanFigures
+{
+    double sp2Ratio = 0.0, errOverUc = 0.0;
+    int exported = 0;
+};
+
+PlanFigures figuresOverSeeds(const std::vector<PlannedTrial> &plan, int slidesPerMount,
+                             std::uint64_t first, int n, bool linearTruth)
+{
+    sim::SessionSimOptions o;
+    o.bench = sim::handBuiltBench(); // as `accelcal simulate`: 0.3° placement error
+    o.slidesPerMount = slidesPerMount;
+    o.truth.quadratic = !linearTruth;
+    PlanFigures out;
+    double ratio2 = 0.0;
+    int points = 0;
+    for (std::uint64_t seed = first; seed < first + static_cast<std::uint64_t>(n); ++seed) {
+        const sim::SimulatedSession s = sim::simulateSession(plan, o, seed);
+        FitOptions fo;
+        const FitResult f = fitSession(s.info, s.samples, fo);
+        EXPECT_TRUE(f.exportable()) << "seed " << seed << ": " << f.whyNotExportable();
+        if (!f.exportable())
+            continue;
+        ++out.exported;
+        const double sp = f.fixturePrecisionDeg / o.bench.placementErrorDeg;
+        out.sp2Ratio += sp * sp;
+        // err/u_c at 200 directions of the 1 g sphere, all three axes.
+        for (int i = 0; i < 200; ++i) {
+            const double z = 1.0 - 2.0 * (i + 0.5) / 200;
+            const double r = std::sqrt(1.0 - z * z);
+            const Vec3 u(r * std::cos(2.399963 * i), r * std::sin(2.399963 * i), z);
+            Vec3 e;
+            if (!invertModel(s.truth.model, u * s.info.gravity, e, 1e-12))
+                continue;
+            const Vec3 err = f.model.apply(e) - u * s.info.gravity;
+            const Vec3 uc = f.outputSigma(e);
+            ratio2 += err.cwiseQuotient(uc).squaredNorm();
+            points += 3;
+        }
+    }
+    out.sp2Ratio /= std::max(1, out.exported);
+    out.errOverUc = std::sqrt(ratio2 / std::max(1, points));
+    return out;
+}
+
+} // namespace
+
+TEST(Estimator, VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlans)
+{
+    // The fixture precision's moment estimate, leverage-corrected per rest (docs/physics.md,
+    // "Variance components"), and the stated u_c, on six and twelve static poses, 24 face slides,
+    // and the recommended plan with one and two slides per mount (the mount's trials share one
+    // placement error: "Mounts"). 10 seeds each (measured σ̂_p²/σ_p² on a linear part 0.82, 1.04,
+    // 1.02, 0.99, 0.93; RMS err/u_c on the datasheet's quadratic part 0.89, 0.84, 0.89, 1.02,
+    // 0.98): the bands allow for 10 seeds.
+    const std::vector<PlannedTrial> recommended = recommendedPlan();
+    std::vector<PlannedTrial> static12 = facesPlan();
+    for (const PlannedTrial &t : recommended)
+        if (t.kind == TrialKind::Static && static12.size() < 12)
+            static12.push_back(t);
+    const std::vector<PlannedTrial> slides24(recommended.begin(), recommended.begin() + 24);
+    struct Case
+    {
+        const char *name;
+        std::vector<PlannedTrial> plan;
+        int slidesPerMount;
+        double sp2Lo, sp2Hi;
+    };
+    const std::vector<Case> cases = {
+        {"6 static poses", facesPlan(), 1, 0.5, 1.5},
+        {"12 static poses", static12, 1, 0.7, 1.3},
+        {"24 face slides", slides24, 1, 0.75, 1.25},
+        {"recommended", recommended, 1, 0.8, 1.2},
+        {"recommended, 2 slides per mount", recommended, 2, 0.8, 1.2},
+    };
+    for (const Case &c : cases) {
+        // σ_p on a linear part: a quadratic part's terms that a linear fit leaves out show across
+        // gravity too, and σ_p then absorbs them (over-cautious, not biased low).
+        const PlanFigures lin = figuresOverSeeds(c.plan, c.slidesPerMount, 300, 10, true);
+        const PlanFigures quad = figuresOverSeeds(c.plan, c.slidesPerMount, 300, 10, false);
+        std::printf("%s: linear part: mean sp^2 ratio %.3f, RMS err/u_c %.3f; quadratic part: "
+                    "sp^2 ratio %.3f, RMS err/u_c %.3f\n",
+                    c.name, lin.sp2Ratio, lin.errOverUc, quad.sp2Ratio, quad.errOverUc);
+        EXPECT_EQ(lin.exported, 10) << c.name;
+        EXPECT_EQ(quad.exported, 10) << c.name;
+        EXPECT_GT(lin.sp2Ratio, c.sp2Lo) << c.name;
+        EXPECT_LT(lin.sp2Ratio, c.sp2Hi) << c.name;
+        // u_c holds on the part with the datasheet's nonlinearity; on a perfectly linear part
+        // the linear model's Type B allowance for that nonlinearity makes it cautious.
+        EXPECT_GT(quad.errOverUc, 0.7) << c.name;
+        EXPECT_LT(quad.errOverUc, 1.3) << c.name;
+        EXPECT_GT(lin.errOverUc, 0.3) << c.name;
+        EXPECT_LT(lin.errOverUc, 1.3) << c.name;
+    }
 }

@@ -266,10 +266,10 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
     // beside its U.
     const QString flat = text.simplified();
     for (const char *s :
-         {"Expanded uncertainty (k = 2)", "U (k = 2) at 1 g, worst", "U (k = 2) at 1 g, RMS",
-          "U (k = 2) over the session's", "Budget at 1 g: sensor noise",
-          "Budget at 1 g: fixture placement", "Budget at 1 g: caliper",
-          "Temperature of the rests used: ", "Temperature range", "Range covered: "})
+         {"Expanded uncertainty (k = 2)", "U (k = ", ") at 1 g, worst", ") at 1 g, RMS",
+          ") over the session's", "Budget at 1 g: sensor noise", "Budget at 1 g: fixture placement",
+          "Budget at 1 g: caliper", "Temperature of the rests used: ", "Temperature range",
+          "Range covered: "})
         EXPECT_TRUE(test::pdfHas(flat, QString::fromUtf8(s))) << s;
     EXPECT_EQ(test::pdfHas(flat, QStringLiteral("These figures are for information only.")),
               !valid);

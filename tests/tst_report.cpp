@@ -430,12 +430,12 @@ TEST(Report, BadInputIsRefusedWithTheReason)
 
 TEST(Report, AnInvalidCalibrationIsRefusedUnlessForcedAndThenSaysSoFirst)
 {
-    // Six faces at MPU-6050 noise: determined, but not a valid calibration (`fit` refuses it);
-    // `fit --force` writes it marked "forced".
+    // Six faces at MPU-6050 noise against a precision target they do not reach: `fit` refuses
+    // it, and `fit --force` writes it marked "forced".
     const std::string dir = scratchDir();
     ASSERT_EQ(runCli({"simulate", "--out", dir, "--plan", "faces", "--seed", "3"}).exitCode, 0);
     const std::string session = dir + "/session.json", forced = dir + "/forced.json";
-    ASSERT_EQ(runCli({"fit", session, "--force", "-o", forced}).exitCode, 0);
+    ASSERT_EQ(runCli({"fit", session, "--require-u", "0.5", "--force", "-o", forced}).exitCode, 0);
     const std::string pdf = dir + "/report.pdf";
     CliResult r = runCli({"report", session, "--coefficients", forced, "-o", pdf, "--lang", "en"});
     EXPECT_EQ(r.exitCode, 3) << r.err;

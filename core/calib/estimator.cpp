@@ -156,16 +156,34 @@ MatrixXd variantMap(ModelVariant v)
     return {};
 }
 
+Vec3 FitResult::unmodelledQuadraticVariance(const Vec3 &u) const
+{
+    const double s2 = unmodelledQuadraticSigma * unmodelledQuadraticSigma;
+    if (!(s2 > 0.0))
+        return Vec3::Zero();
+    const Regressor phi = regressor(u);
+    if (unmodelledLeak.rows() != 30 || unmodelledLeak.cols() != 18)
+        return Vec3::Constant(s2 * phi.segment<6>(3).squaredNorm());
+    Vec3 v;
+    for (int r = 0; r < 3; ++r) {
+        Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(18);
+        for (int a = 0; a < 10; ++a)
+            g += phi[a] * unmodelledLeak.row(3 * a + r);
+        v[r] = s2 * g.squaredNorm();
+    }
+    return v;
+}
+
 Vec3 FitResult::outputSigma(const Vec3 &e) const
 {
     const Regressor phi = regressor(e);
     const Vec3 u = normalization.normalise(e);
     const double magnitude2 = (model.apply(e) / gravity).squaredNorm();
     const double off = sphereConventionSigma * std::abs(magnitude2 - 1.0);
-    const double quad = unmodelledQuadraticSigma * regressor(u).segment<6>(3).norm();
+    const Vec3 quad2 = unmodelledQuadraticVariance(u);
     Vec3 out;
     for (int r = 0; r < 3; ++r) {
-        double v = staticModelErrorMps2 * staticModelErrorMps2 + off * off + quad * quad;
+        double v = staticModelErrorMps2 * staticModelErrorMps2 + off * off + quad2[r];
         for (int a = 0; a < 10; ++a)
             for (int b = 0; b < 10; ++b)
                 v += phi[a] * phi[b] * covariance(3 * a + r, 3 * b + r);
@@ -384,6 +402,20 @@ CovarianceBySource splitCovariance(const std::vector<TrialObservation> &obs,
     return out;
 }
 
+/// FitResult::unmodelledLeak from the information F of vec(Θ_u) (normalised units).
+MatrixXd unmodelledLeak(const MatrixXd &F)
+{
+    const MatrixXd L = variantMap(ModelVariant::Linear);
+    MatrixXd Q = MatrixXd::Zero(30, 18);
+    for (int k = 0; k < 18; ++k)
+        Q(9 + k, k) = 1.0; // A and S: vec(Θ_u) entries 9 … 26
+    const MatrixXd LFL = L.transpose() * F * L;
+    const Eigen::LDLT<MatrixXd> ldlt(LFL);
+    if (ldlt.info() != Eigen::Success)
+        return {};
+    return Q - L * ldlt.solve(L.transpose() * F * Q);
+}
+
 /// The linear model from the rests alone, at known orientations: the iteration's start and the
 /// reference the final fit is compared with. False when the rests do not determine it.
 bool restsOnlyLinear(const std::vector<TrialObservation> &obs, const std::vector<int> &mountOf,
@@ -579,6 +611,8 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
         tf.flagged = tf.normalisedResidual / scale > opt.flagThreshold;
     }
     res.information = design.A.transpose() * design.A;
+    if (res.variant == ModelVariant::Linear)
+        res.unmodelledLeak = unmodelledLeak(res.information);
     res.rmsStaticMps2 = std::sqrt(ss / static_cast<double>(obs.size()));
     res.rmsDisplacementMm = nd > 0 ? std::sqrt(sd / nd) : 0.0;
     res.determined = true;

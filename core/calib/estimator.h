@@ -161,6 +161,17 @@ struct FitResult
     /// ‖φ_quad(u)‖ (the six products and squares of u). Conservative: the linear terms absorb part
     /// of it at the poses, and the rests show only its along-gravity share (σ_m).
     double unmodelledQuadraticSigma = 0.0;
+    /// Linear model: how the 18 left-out quadratic coefficients θ_q (A and S, normalised units,
+    /// vec order) reach the calibrated output through the fit, M = Q − L·(LᵀFL)⁻¹·LᵀF·Q (30×18;
+    /// F the final information, L and Q the linear and quadratic columns of vec(Θ_u)): the fit
+    /// absorbs into T and b what its data cannot tell from a linear response, so the output at u
+    /// is off by Σ_a φ_a(u)·M[3a + r, ·]·θ_q on axis r, not by φ_quad(u)·θ_q (docs/physics.md,
+    /// "Model choice"). Empty: not computed (the plain φ_quad form is used).
+    Eigen::MatrixXd unmodelledLeak;
+    /// Variance per output axis, (m/s²)², of the unmodelled quadratic terms at normalised
+    /// reading u: unmodelledQuadraticSigma² × ‖Σ_a φ_a(u)·M[3a + r, ·]‖² (or × ‖φ_quad(u)‖²
+    /// without M); zero for the quadratic models.
+    Vec3 unmodelledQuadraticVariance(const Vec3 &u) const;
     double rmsStaticMps2 = 0.0;
     double rmsDisplacementMm = 0.0;
     int usedTrials = 0;

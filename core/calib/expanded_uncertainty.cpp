@@ -233,12 +233,11 @@ OutputBudget outputBudget(const FitResult &fit, const Vec3 &raw)
     const Vec3 u = fit.normalization.normalise(raw);
     const double magnitude2 = (fit.model.apply(raw) / fit.gravity).squaredNorm();
     const double off = fit.sphereConventionSigma * std::abs(magnitude2 - 1.0);
-    const double quad = fit.unmodelledQuadraticSigma * regressor(u).segment<6>(3).norm();
-    const double direct =
-        fit.staticModelErrorMps2 * fit.staticModelErrorMps2 + off * off + quad * quad;
+    const Vec3 quad2 = fit.unmodelledQuadraticVariance(u);
+    const double direct = fit.staticModelErrorMps2 * fit.staticModelErrorMps2 + off * off;
     const CovarianceBySource &c = fit.covarianceBySource;
     for (int r = 0; r < 3; ++r) {
-        b.variance[index(UncertaintySource::Model)][r] = direct;
+        b.variance[index(UncertaintySource::Model)][r] = direct + quad2[r];
         if (!c.available) {
             b.variance[index(UncertaintySource::Parameters)][r] =
                 outputVariance(fit.covariance, phi, r);
@@ -255,12 +254,41 @@ OutputBudget outputBudget(const FitResult &fit, const Vec3 &raw)
     return b;
 }
 
+namespace {
+
+double effectiveDof(const FitResult &fit)
+{
+    if (!fit.fixturePrecisionEstimated || !(fit.fixturePrecisionDof > 0.0) ||
+        !fit.covarianceBySource.available)
+        return kInf;
+    // Welch–Satterthwaite (JCGM 100:2008 G.4.1) with every source but the estimated fixture
+    // precision known to many degrees of freedom; the worst axis over the 1 g directions decides.
+    constexpr int n = 500;
+    Vec3 total = Vec3::Zero(), fixture = Vec3::Zero();
+    Vec3 e;
+    for (int i = 0; i < n; ++i) {
+        if (!invertModel(fit.model, fit.gravity * fibonacciDirection(i, n), e, 1e-9 * fit.gravity))
+            continue;
+        const OutputBudget b = outputBudget(fit, e);
+        total += b.total();
+        fixture += b.variance[static_cast<std::size_t>(UncertaintySource::Fixture)];
+    }
+    double dof = kInf;
+    for (int r = 0; r < 3; ++r)
+        if (fixture[r] > 0.0)
+            dof = std::min(dof, fit.fixturePrecisionDof * (total[r] / fixture[r]) *
+                                    (total[r] / fixture[r]));
+    return dof;
+}
+
+} // namespace
+
 Vec3 expandedUncertaintyAt(const FitResult &fit, const Vec3 &raw)
 {
     if (!fit.determined || !fit.covariance.allFinite())
         return Vec3::Constant(kInf);
     const Vec3 v = outputBudget(fit, raw).total();
-    return 2.0 * v.cwiseMax(0.0).cwiseSqrt();
+    return coverageFactorFor(effectiveDof(fit)) * v.cwiseMax(0.0).cwiseSqrt();
 }
 
 std::string uncertaintyRefusal(const FitResult &fit)
@@ -284,6 +312,30 @@ std::string uncertaintyRefusal(const FitResult &fit)
     return {};
 }
 
+double coverageFactorFor(double dof)
+{
+    // JCGM 100:2008 Table G.2, p = 95.45 % (k = 2 for a normal distribution), interpolated
+    // linearly in 1/ν.
+    static const double nu[] = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13,
+                                14, 15, 16, 17, 18, 19, 20, 25, 30, 35, 40, 45, 50};
+    static const double t[] = {13.97, 4.53, 3.31, 2.87, 2.65, 2.52, 2.43, 2.37, 2.32,
+                               2.28,  2.25, 2.23, 2.21, 2.20, 2.18, 2.17, 2.16, 2.15,
+                               2.14,  2.13, 2.11, 2.09, 2.07, 2.06, 2.06, 2.05};
+    if (!(dof > 0.0))
+        return 2.0;
+    if (dof <= nu[0])
+        return t[0];
+    // From 50 degrees of freedom on, k = 2 (t is then within 2.5 % of it: JCGM 100:2008 G.6.6
+    // allows k = 2 when ν_eff is large).
+    if (dof >= 50.0)
+        return 2.0;
+    int i = 1;
+    while (nu[i] < dof)
+        ++i;
+    const double a = 1.0 / nu[i - 1], b = 1.0 / nu[i], x = 1.0 / dof;
+    return t[i - 1] + (t[i] - t[i - 1]) * (x - a) / (b - a);
+}
+
 ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries &samples,
                                         const ExpandedUncertaintyOptions &opt)
 {
@@ -300,6 +352,8 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
     };
     if (const std::string why = uncertaintyRefusal(fit); !why.empty())
         return refuse(why);
+    out.effectiveDof = effectiveDof(fit);
+    out.coverageFactor = coverageFactorFor(out.effectiveDof);
     const double k = out.coverageFactor;
     const double g = fit.gravity;
     const int n = std::max(opt.directions, 500);
@@ -366,6 +420,12 @@ std::vector<std::string> describeExpandedUncertainty(const ExpandedUncertainty &
         "coverage), per fixture axis; mg = 1e-3 g with g = %.5f m/s². U covers the calibration "
         "(parameters and model error), not the noise of the reading itself.",
         u.coverageFactor, u.coverageFactor, g));
+    if (u.coverageFactor != 2.0)
+        lines.push_back(strformat(
+            "k = %.3g, not 2: the fixture precision is estimated from few mounts, and u_c has "
+            "%.1f effective degrees of freedom (Welch–Satterthwaite; k is Student's t for 95.45 "
+            "%%)",
+            u.coverageFactor, u.effectiveDof));
     if (!u.exportable)
         lines.push_back("Not a valid calibration: " + u.notExportable +
                         ". The figures below are for information only.");

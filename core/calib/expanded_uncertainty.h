@@ -79,9 +79,14 @@ struct OutputBudget
 /// rounding). Does not check the fit (see expandedUncertainty's refusals).
 OutputBudget outputBudget(const FitResult &fit, const Vec3 &raw);
 
-/// U = 2·u_c per output axis (m/s², fixture frame) at raw reading `raw`: the k = 2 interval of the
-/// calibrated output f̂(raw). +inf on every axis when the fit is not determined or its covariance
-/// is not finite; the full checks are expandedUncertainty's.
+/// The coverage factor for ν effective degrees of freedom at 95.45 % (JCGM 100:2008 Table G.2,
+/// interpolated in 1/ν): 13.97 at ν = 1, 2.28 at 10, 2.13 at 20; 2 from ν = 50 on (and for
+/// ν ≤ 0: no estimate).
+double coverageFactorFor(double dof);
+
+/// U = k·u_c per output axis (m/s², fixture frame) at raw reading `raw` (k as expandedUncertainty
+/// states it): the interval of the calibrated output f̂(raw). +inf on every axis when the fit is not
+/// determined or its covariance is not finite; the full checks are expandedUncertainty's.
 Vec3 expandedUncertaintyAt(const FitResult &fit, const Vec3 &raw);
 
 /// Why no expanded uncertainty can be stated for `fit` (empty when it can): not determined, not
@@ -123,8 +128,14 @@ struct ExpandedUncertaintyOptions
 struct ExpandedUncertainty
 {
     bool valid = false;
-    std::string refusal;               ///< when !valid: why, in one sentence
-    double coverageFactor = 2.0;       ///< k
+    std::string refusal; ///< when !valid: why, in one sentence
+    /// k: 2 (95.45 % for a normal error) when every source is known to many degrees of freedom;
+    /// with σ_p estimated from few mounts, Student's t for the effective degrees of freedom
+    /// (coverageFactorFor(effectiveDof)).
+    double coverageFactor = 2.0;
+    /// Welch–Satterthwaite ν_eff of u_c (JCGM 100:2008 G.4.1): ν_p·(u_c²/u_fixture²)² for the
+    /// worst axis at 1 g, ν_p = FitResult::fixturePrecisionDof; +inf when σ_p was given.
+    double effectiveDof = std::numeric_limits<double>::infinity();
     double gravity = kStandardGravity; ///< m/s², the session's (1 g, and mg = 1e-3·g)
     int directions = 0;                ///< per magnitude
     UncertaintyShell oneG;             ///< |f| = 1 g

@@ -316,7 +316,12 @@ bool chooseVariant(const Design &d, const FitOptions &opt, FitResult &res,
     std::vector<Undetermined> simplestMissing;
     for (ModelVariant v : ladder) {
         std::vector<double> sig;
-        const MatrixXd U = undeterminedDirections(d, variantMap(v), tol, sig);
+        // The relative tolerance keeps faint terms out of a richer model; the linear model is
+        // the simplest there is, and determined when each combination is known to the ceiling:
+        // its U then says how precisely (more poses that sharpen some combinations must not
+        // make the others count as undetermined).
+        const double tolV = v == ModelVariant::Linear ? opt.determinationTolMps2 : tol;
+        const MatrixXd U = undeterminedDirections(d, variantMap(v), tolV, sig);
         if (U.cols() == 0 || (accept && accept(U, sig))) {
             res.variant = v;
             chosen = true;
@@ -333,7 +338,7 @@ bool chooseVariant(const Design &d, const FitOptions &opt, FitResult &res,
         simplestMissing = missing;
         res.notes.push_back(strformat("%s model not determined: %zu parameter combination(s) "
                                       "with 1σ above %.3g m/s²",
-                                      describe(v).c_str(), sig.size(), tol));
+                                      describe(v).c_str(), sig.size(), tolV));
     }
     res.information = d.A.transpose() * d.A;
     res.toleranceMps2 = tol;

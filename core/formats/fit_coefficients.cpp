@@ -17,6 +17,8 @@ QJsonObject fitOptionsJson(const FitOptions &opt)
                   {QStringLiteral("robust"), opt.robust}};
     if (opt.fixturePrecisionDeg >= 0.0)
         o[QStringLiteral("fixture_precision_deg")] = opt.fixturePrecisionDeg;
+    if (opt.requireUMg > 0.0)
+        o[QStringLiteral("require_u_mg")] = opt.requireUMg;
     return o;
 }
 
@@ -53,6 +55,8 @@ FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileNam
         positive(QStringLiteral("caliper_resolution_mm"), 10.0, opt.caliperSigmaMm);
     if (o.contains(QStringLiteral("fixture_precision_deg")))
         opt.fixturePrecisionDeg = positive(QStringLiteral("fixture_precision_deg"), 10.0, 0.0);
+    if (o.contains(QStringLiteral("require_u_mg")))
+        opt.requireUMg = positive(QStringLiteral("require_u_mg"), 1e4, 0.0);
     if (o.contains(QStringLiteral("robust"))) {
         const QJsonValue r = o.value(QStringLiteral("robust"));
         if (!r.isBool())

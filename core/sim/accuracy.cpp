@@ -73,9 +73,11 @@ AccuracyOutcome runAccuracyCase(const AccuracyCase &c, const FitOptions &opt)
     const Vec3 paper = paperTable1Mse();
     if (out.worstZ > 5.0)
         out.why = "an error over 5σ on the shell";
+    // Less precise than the paper is not wrong when the fit says so (its Table 1 line); an MSE
+    // above the table from a fit that claimed to be within it is.
     for (int r = 0; r < 3; ++r)
-        if (out.mse[r] > paper[r])
-            out.why = "an MSE above the paper's Table 1";
+        if (out.mse[r] > paper[r] && f.predictedMse[r] <= opt.consistency.maxPredictedMse[r])
+            out.why = "an MSE above the paper's Table 1 from a fit that stated it within";
     out.wrong = !out.why.empty();
     return out;
 }

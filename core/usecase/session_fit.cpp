@@ -2,6 +2,10 @@
 
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/trial_overlap.h"
+#include "core/io/strformat.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace accelcal {
 
@@ -9,6 +13,30 @@ std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const Load
 {
     return rankNextPlacements(fit, candidatePlacements(), session.info.gravity,
                               meanSampleRateHz(session.samples));
+}
+
+void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double priorDeg)
+{
+    if (!joint.determined || !plain.determined || !plain.fixturePrecisionEstimated ||
+        !(plain.fixturePrecisionDof > 0.0))
+        return;
+    // σ̂ from ν degrees of freedom: relative 1σ about 1/√(2ν); the 2σ interval.
+    const double est = plain.fixturePrecisionDeg;
+    const double rel = 2.0 / std::sqrt(2.0 * plain.fixturePrecisionDof);
+    const double lo = est * std::max(0.0, 1.0 - rel), hi = est * (1.0 + rel);
+    if (priorDeg >= lo && priorDeg <= hi)
+        return;
+    const std::string which = strformat(
+        "the stated fixture prior, %.3g°, is %s the %.2g° that the plain fit estimates from "
+        "these rests (%.2g–%.2g°, 2σ, from %d mounts): the prior is what is wrong, not the "
+        "trials; refit with --fixture-precision %.2g",
+        priorDeg, priorDeg < lo ? "below" : "above", est, lo, hi, plain.mounts, est);
+    joint.notes.push_back(which);
+    if (!joint.inconsistencies.empty()) {
+        // The trials are not to blame for a prior that does not fit them.
+        joint.redo.clear();
+        joint.advice = which + "; --force exports anyway, marked as not a valid calibration";
+    }
 }
 
 SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
@@ -23,6 +51,8 @@ SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string 
         jo.fixturePrecisionDeg = *request.jointPriorDeg;
         out.joint = fitJoint(session.info, session.samples, request.poses, jo);
         out.fit = out.joint->fit;
+        comparePriorWithEstimate(out.fit, fitSession(session.info, session.samples, request.fit),
+                                 *request.jointPriorDeg);
     } else {
         out.fit = fitSession(session.info, session.samples, request.fit);
     }

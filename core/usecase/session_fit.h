@@ -53,6 +53,12 @@ struct SessionFitOutcome
 SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
                                 const SessionFitRequest &request);
 
+/// Joint mode: when the stated fixture prior `priorDeg` lies outside the 2σ interval of the
+/// fixture precision that the plain fit `plain` estimates (σ̂·(1 ± 2/√(2ν)), ν its degrees of
+/// freedom), says so in a note of `joint`, and, when `joint` is inconsistent, makes that the
+/// advice instead of blaming trials.
+void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double priorDeg);
+
 /// The candidate placements (candidatePlacements()) ranked for `fit` of `session`, at the
 /// session's mean sample rate (Hz).
 std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const LoadedSession &session);

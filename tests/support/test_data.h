@@ -16,6 +16,13 @@ inline const char *xsensFile()
     return ACCELCAL_TEST_DATA_DIR "/xsens/xsens_acc.txt";
 }
 
+/// imucal's Ferraris example (tests/data/imucal/README.md): a session of six static trials in
+/// m/s² at 102.4 Hz, and imucal's own calibrated output of its first 50 samples.
+inline std::string imucalDir()
+{
+    return ACCELCAL_TEST_DATA_DIR "/imucal";
+}
+
 /// Success when `path` can be opened for reading; otherwise a failure that names the file and
 /// where it comes from. Use as ASSERT_TRUE(test::dataFileReadable(path)).
 inline ::testing::AssertionResult dataFileReadable(const std::string &path)

@@ -453,6 +453,9 @@ Trial TrialPage::windowTrial() const
     t.id = p->id;
     t.kind = p->kind;
     t.placement = p->placement;
+    // The wizard asks for a fresh mount before every planned trial (and a redo is mounted
+    // again): each is a mount of its own, named by the planned trial (docs/physics.md, "Mounts").
+    t.mount = p->id;
     t.tBegin = m_seq.tBegin();
     t.tEnd = m_seq.tEnd();
     return t;
