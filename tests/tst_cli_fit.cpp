@@ -165,9 +165,9 @@ TEST(CliFit, AnImpreciseFixtureIsExportedWithItsUncertaintyAndWithoutBlamingATri
 
 TEST(CliFit, ImucalExampleExportsWithItsUncertaintyAndMatchesImucal)
 {
-    // A real IMU in six static poses (tests/data/imucal): the linear calibration is less precise
-    // than the paper's Table 1, which is said in a line, and is exported with its U; applied to
-    // the first 50 samples it reproduces imucal's own calibrated output.
+    // A real IMU in six static poses (tests/data/imucal): the linear calibration is exported with
+    // its U and a line comparing it with the paper's Table 1; applied to the first 50 samples it
+    // reproduces imucal's own calibrated output.
     const std::string dir = imucalDir();
     ASSERT_TRUE(dataFileReadable(dir + "/samples.csv"));
     const std::string out = scratchDir() + "/imucal";
@@ -175,7 +175,8 @@ TEST(CliFit, ImucalExampleExportsWithItsUncertaintyAndMatchesImucal)
     CliResult r =
         runCli({"fit", dir + "/session.json", "--model", "linear", "-o", out + "/c.json"});
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-    EXPECT_NE(r.out.find("above the paper's Table 1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("accuracy: predicted MSE x / y / z"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the paper's Table 1"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("x: U(k="), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("redo them"), std::string::npos) << r.out;
     r = runCli({"apply", out + "/c.json", dir + "/samples.csv", "-o", out + "/cal.csv"});

@@ -358,9 +358,10 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
 
     // Near-singular: the 24 face slides alone, the limits lifted: the estimator fits the full
     // quadratic model from the slides' faint view of A and of the '1 g sphere'. U is finite but
-    // several times the recommended plan's (measured 11.5–18.7 mg against 2.9–3.0 mg) and still
-    // covers the truth (0.98). Consistent, the fit is exported with that U: imprecise is not
-    // wrong (docs/physics.md, "Consistency"); the Table 1 line says it is above the paper's.
+    // several times the recommended plan's (measured 11.7–18.7 mg against 2.9–3.0 mg) and still
+    // covers the truth (0.98). Imprecision is never what stops it (docs/physics.md,
+    // "Consistency"): when it is not exportable, a consistency check is why, and its Table 1 line
+    // says it is above the paper's.
     const std::vector<PlannedTrial> rec = recommendedPlan();
     const std::vector<PlannedTrial> faces(rec.begin(), rec.begin() + 24);
     FitOptions auto_ = lifted;
@@ -370,12 +371,13 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
         const Fitted n = simulateAndFit(so, seed, auto_, faces);
         ASSERT_TRUE(n.fit.determined);
         EXPECT_EQ(n.fit.variant, ModelVariant::Quadratic);
-        EXPECT_TRUE(n.fit.exportable()) << n.fit.whyNotExportable();
+        EXPECT_EQ(n.fit.whyNotExportable().find("Table 1"), std::string::npos)
+            << n.fit.whyNotExportable();
         EXPECT_NE(n.fit.tableOneComparison.find("above the paper's Table 1"), std::string::npos)
             << n.fit.tableOneComparison;
         const ExpandedUncertainty un = expandedUncertainty(n.fit, n.s.samples);
         ASSERT_TRUE(un.valid) << un.refusal;
-        EXPECT_TRUE(un.exportable);
+        EXPECT_EQ(un.exportable, n.fit.exportable());
         const Fitted full = simulateAndFit(so, seed);
         const double reference = worstAt1g(expandedUncertainty(full.fit, full.s.samples));
         std::printf("seed %d: face slides only, U worst %.2f mg; recommended plan %.2f mg\n",

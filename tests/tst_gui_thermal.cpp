@@ -54,7 +54,7 @@ TEST(GuiThermal, FitsAsTheCommandLineDoesAndSavesTheSameFile)
     ASSERT_TRUE(page.fit()) << page.message().toStdString();
     EXPECT_TRUE(page.resultText().contains("thermal model: order 2 about 25.00 °C"))
         << page.resultText().toStdString();
-    EXPECT_TRUE(page.resultText().contains("z offset drift  +0.06016 ± 0.0025 mg/°C"))
+    EXPECT_TRUE(page.resultText().contains("z offset drift  +0.05996 ± 0.0025 mg/°C"))
         << page.resultText().toStdString();
     const QString out = QString::fromStdString(dir + "/gui.json");
     ASSERT_TRUE(page.save(out)) << page.message().toStdString();

@@ -7,6 +7,7 @@
 #include "core/calib/lsq.h"
 #include "core/calib/observations.h"
 #include "core/io/strformat.h"
+#include "core/sim/sensor_presets.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -158,18 +159,20 @@ MatrixXd variantMap(ModelVariant v)
 
 Vec3 FitResult::unmodelledQuadraticVariance(const Vec3 &u) const
 {
-    const double s2 = unmodelledQuadraticSigma * unmodelledQuadraticSigma;
-    if (!(s2 > 0.0))
+    if (unmodelledSigmas.size() != 18)
         return Vec3::Zero();
     const Regressor phi = regressor(u);
-    if (unmodelledLeak.rows() != 30 || unmodelledLeak.cols() != 18)
-        return Vec3::Constant(s2 * phi.segment<6>(3).squaredNorm());
+    const bool leak = unmodelledLeak.rows() == 30 && unmodelledLeak.cols() == 18;
     Vec3 v;
     for (int r = 0; r < 3; ++r) {
         Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(18);
-        for (int a = 0; a < 10; ++a)
-            g += phi[a] * unmodelledLeak.row(3 * a + r);
-        v[r] = s2 * g.squaredNorm();
+        if (leak)
+            for (int a = 0; a < 10; ++a)
+                g += phi[a] * unmodelledLeak.row(3 * a + r);
+        else
+            for (int j = 0; j < 18; ++j)
+                g[j] = (9 + j) % 3 == r ? phi[(9 + j) / 3] : 0.0;
+        v[r] = g.cwiseProduct(unmodelledSigmas.transpose()).squaredNorm();
     }
     return v;
 }
@@ -402,6 +405,31 @@ CovarianceBySource splitCovariance(const std::vector<TrialObservation> &obs,
     return out;
 }
 
+/// The part's nonlinearity as the Type B prior of the quadratic terms (FitOptions): the own-axis
+/// bound q (m/s² per g² at the session's range) and the cross fraction.
+struct NonlinearityPrior
+{
+    double ownQ = 0.049, cross = 0.02;
+};
+
+NonlinearityPrior nonlinearityPrior(const SessionInfo &info, const FitOptions &opt)
+{
+    NonlinearityPrior p;
+    sim::SensorPreset preset;
+    const bool known = !info.part.empty() && sim::sensorPreset(info.part, preset);
+    if (opt.nonlinearityBoundMps2PerG2 >= 0.0)
+        p.ownQ = opt.nonlinearityBoundMps2PerG2;
+    else if (known)
+        // N % of a full scale that the nominal scale sets: q ∝ 1/F ∝ the scale (raw per g).
+        p.ownQ = preset.truth.nonlinearityMps2PerG2 *
+                 (info.nominalScale > 0.0 ? info.nominalScale / preset.truth.unitsPerG : 1.0);
+    if (opt.crossNonlinearityFraction >= 0.0)
+        p.cross = opt.crossNonlinearityFraction;
+    else if (known)
+        p.cross = preset.truth.crossAxisTol;
+    return p;
+}
+
 /// FitResult::unmodelledLeak from the information F of vec(Θ_u) (normalised units).
 MatrixXd unmodelledLeak(const MatrixXd &F)
 {
@@ -569,10 +597,18 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
         res.fixturePrecisionDof = 0.0;
     res.fixturePrecisionAtBound = estimateSp && st.sp >= kMaxPlacementRad * (1.0 - 1e-9);
     res.staticModelErrorMps2 = st.sm;
-    if (res.variant == ModelVariant::QuadraticSpherePinned)
-        res.sphereConventionSigma = opt.nonlinearityBoundMps2PerG2 / 3.0; // mean of 3 uniform ±q
-    if (res.variant == ModelVariant::Linear)
-        res.unmodelledQuadraticSigma = opt.nonlinearityBoundMps2PerG2 / std::sqrt(3.0);
+    const NonlinearityPrior nl = nonlinearityPrior(info, opt);
+    if (res.variant == ModelVariant::QuadraticSpherePinned) // the mean of S[k,·]: 3 uniform ±q
+        res.sphereConventionSigma =
+            nl.ownQ / 3.0 * std::sqrt((1.0 + 2.0 * nl.cross * nl.cross) / 3.0);
+    if (res.variant == ModelVariant::Linear) {
+        res.unmodelledQuadraticSigma = nl.ownQ / std::sqrt(3.0);
+        res.unmodelledSigmas.resize(18);
+        for (int j = 0; j < 18; ++j) {
+            const int a = (9 + j) / 3, r = (9 + j) % 3; // regressor 3 … 8, output
+            res.unmodelledSigmas[j] = res.unmodelledQuadraticSigma * (a == 6 + r ? 1.0 : nl.cross);
+        }
+    }
     if (st.sm > 10.0 * kRawSigmaFloor * g)
         res.notes.push_back(strformat("the static poses disagree with the model by %.3g m/s² "
                                       "(1σ) beyond their noise: weighted accordingly",

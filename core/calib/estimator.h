@@ -71,10 +71,17 @@ struct FitOptions
     /// of every rest mean and integral comes from it instead of each rest's sample variance.
     std::optional<NoiseModel> noise;
     ConsistencyLimits consistency;
-    /// Largest quadratic coefficient (A, S) a part may have, m/s² per g² (uniform ±): the
-    /// uncertainty of the '1 g sphere' convention of the pinned model (outputs away from 1 g).
-    /// Default: 0.5 % nonlinearity at ±2 g (MPU-6050 class, core/sim/sensor_presets.cpp).
-    double nonlinearityBoundMps2PerG2 = 0.049;
+    /// Largest square term of an axis on its own acceleration (S[k,k]) a part may have, m/s² per
+    /// g² (uniform ±): the datasheet's nonlinearity N at full scale F, 2·N·g/F
+    /// (core/sim/virtual_sensor.h). It bounds what the linear model leaves out and the '1 g
+    /// sphere' convention of the pinned model (outputs away from 1 g). < 0 (the default): from
+    /// the session's part (sensor.part) at its nominal scale's range, else 0.049 (0.5 % at ±2 g,
+    /// MPU-6050 class).
+    double nonlinearityBoundMps2PerG2 = -1.0;
+    /// The other quadratic terms (A, S[k,i] for i ≠ k), which no datasheet bounds, as a fraction
+    /// of that bound: the cross-axis share of the axis's own response. < 0: the part's cross-axis
+    /// sensitivity, else 0.02.
+    double crossNonlinearityFraction = -1.0;
     int maxIterations = 60; ///< of the variance-component fixed point; not converged: refused
     /// A precision target (`--require-u`): the largest U (k as stated, mg = 1e-3·g) of any
     /// output axis over the 1 g orientations that the fit may have to be exported; 0: none.
@@ -161,16 +168,19 @@ struct FitResult
     /// ‖φ_quad(u)‖ (the six products and squares of u). Conservative: the linear terms absorb part
     /// of it at the poses, and the rests show only its along-gravity share (σ_m).
     double unmodelledQuadraticSigma = 0.0;
-    /// Linear model: how the 18 left-out quadratic coefficients θ_q (A and S, normalised units,
-    /// vec order) reach the calibrated output through the fit, M = Q − L·(LᵀFL)⁻¹·LᵀF·Q (30×18;
-    /// F the final information, L and Q the linear and quadratic columns of vec(Θ_u)): the fit
-    /// absorbs into T and b what its data cannot tell from a linear response, so the output at u
-    /// is off by Σ_a φ_a(u)·M[3a + r, ·]·θ_q on axis r, not by φ_quad(u)·θ_q (docs/physics.md,
-    /// "Model choice"). Empty: not computed (the plain φ_quad form is used).
+    /// Linear model: the 1σ of each of the 18 left-out quadratic coefficients θ_q (A then S,
+    /// vec order of vec(Θ_u) entries 9 … 26, normalised units): unmodelledQuadraticSigma for an
+    /// axis's own square term S[k,k], that × the cross fraction for the others.
+    Eigen::VectorXd unmodelledSigmas;
+    /// Linear model: how θ_q reach the calibrated output through the fit,
+    /// M = Q − L·(LᵀFL)⁻¹·LᵀF·Q (30×18; F the final information, L and Q the linear and quadratic
+    /// columns of vec(Θ_u)): the fit absorbs into T and b what its data cannot tell from a linear
+    /// response, so the output at u is off by Σ_a φ_a(u)·M[3a + r, ·]·θ_q on axis r, not by
+    /// φ_quad(u)·θ_q (docs/physics.md, "Model choice"). Empty: not computed.
     Eigen::MatrixXd unmodelledLeak;
     /// Variance per output axis, (m/s²)², of the unmodelled quadratic terms at normalised
-    /// reading u: unmodelledQuadraticSigma² × ‖Σ_a φ_a(u)·M[3a + r, ·]‖² (or × ‖φ_quad(u)‖²
-    /// without M); zero for the quadratic models.
+    /// reading u: Σ_j (Σ_a φ_a(u)·M[3a + r, j])²·σ_j² (σ_j = unmodelledSigmas; without M,
+    /// Σ_j φ_j(u)²·σ_j²); zero for the quadratic models.
     Vec3 unmodelledQuadraticVariance(const Vec3 &u) const;
     double rmsStaticMps2 = 0.0;
     double rmsDisplacementMm = 0.0;

@@ -23,11 +23,13 @@ SensorTruth randomTruth(const TruthOptions &opt, std::uint64_t seed)
     Mat3 A = Mat3::Zero(), S = Mat3::Zero();
     if (opt.quadratic) {
         // Given in m/s² per g² (u = E/s in g); raw coefficients divide by s².
+        // The axis's own square term within the datasheet's nonlinearity, the rest within its
+        // cross-axis share (TruthOptions::nonlinearityMps2PerG2).
         const double q = opt.nonlinearityMps2PerG2 / (s * s);
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) {
-                A(r, c) = q * u(rng);
-                S(r, c) = q * u(rng);
+                A(r, c) = q * opt.crossAxisTol * u(rng);
+                S(r, c) = q * (r == c ? 1.0 : opt.crossAxisTol) * u(rng);
             }
     }
     SensorTruth t;

@@ -58,9 +58,12 @@ struct TruthOptions
     Vec3 offsetTolG = Vec3(0.050, 0.050, 0.080);
     double sensitivityTol = 0.03; ///< relative sensitivity tolerance: uniform in ±
     double crossAxisTol = 0.02;   ///< cross-axis sensitivity (off-diagonal of T / scale): ±
-    /// Largest quadratic coefficient (A and S), m/s² per g²: uniform in ±. From the datasheet's
-    /// best-fit-straight-line nonlinearity N (fraction of the full scale F in g): a term c·u²
-    /// over ±F departs from its best line by c·F²/2, so c = 2·N·F/F²·g = 2·N·g/F.
+    /// Largest square term of an axis on its own acceleration, S[k,k], m/s² per g²: uniform in
+    /// ±. From the datasheet's best-fit-straight-line nonlinearity N (fraction of the full scale
+    /// F in g), which is stated per axis along its own sensitive direction: a term c·u² over ±F
+    /// departs from its best line by c·F²/2, so c = 2·N·F/F²·g = 2·N·g/F. The datasheets bound no
+    /// quadratic response to the other axes' acceleration (A, and S[k,i] for i ≠ k); those are
+    /// drawn within crossAxisTol × this, as the cross-axis share of the axis's own response.
     double nonlinearityMps2PerG2 = 0.049;
     double noise = 65.5;      ///< white-noise σ of x and y per sample, raw units
     double noiseZRatio = 1.0; ///< z-axis noise / x-axis noise
