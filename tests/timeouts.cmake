@@ -79,3 +79,4 @@ accelcal_case_timeout(tst_gui_certificate
 accelcal_case_timeout(tst_expanded_uncertainty
     ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds 1850 33300) # 100
 accelcal_case_timeout(tst_thermal Thermal.SoakRecoversTheOffsetDriftWithinItsSigma 1200 22300) # 70
+accelcal_case_timeout(tst_estimator Estimator.VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlans 4020) # 130

@@ -73,11 +73,12 @@ AccuracyOutcome runAccuracyCase(const AccuracyCase &c, const FitOptions &opt)
     const Vec3 paper = paperTable1Mse();
     if (out.worstZ > 5.0)
         out.why = "an error over 5σ on the shell";
-    // Less precise than the paper is not wrong when the fit says so (its Table 1 line); an MSE
-    // above the table from a fit that claimed to be within it is.
+    // Less precise than the paper is not wrong when the fit states it: one session's MSE
+    // scatters about the predicted one (twice it is not rare at 0.8°), so an MSE above the table
+    // is wrong only when it is also over 4 times what the fit predicted (its σ 2 times too small).
     for (int r = 0; r < 3; ++r)
-        if (out.mse[r] > paper[r] && f.predictedMse[r] <= opt.consistency.maxPredictedMse[r])
-            out.why = "an MSE above the paper's Table 1 from a fit that stated it within";
+        if (out.mse[r] > paper[r] && out.mse[r] > 4.0 * f.predictedMse[r])
+            out.why = "an MSE above the paper's Table 1 and over 4 times the predicted one";
     out.wrong = !out.why.empty();
     return out;
 }

@@ -6,8 +6,9 @@
 /// the truth over the 0.9–1.1 g shell (m/s², fixture frame); the coverage of the reported 1σ
 /// (the fraction of |error|/σ within 1 and 2, σ from the parameter covariance); whether the fit
 /// refused to export; and whether an exported fit is wrong (an error over 5σ somewhere on the
-/// shell, or an MSE above the paper's Table 1, 0.00145, 0.00576, 0.0315 (m/s²)², from a fit
-/// whose own Table 1 line said it was within; one that says it is above is imprecise, not wrong).
+/// shell, or an MSE above the paper's Table 1, 0.00145, 0.00576, 0.0315 (m/s²)², that is also
+/// over 4 times the MSE the fit predicted: a fit less precise than the paper that says so is
+/// imprecise, not wrong).
 
 #include "core/calib/estimator.h"
 #include "core/sim/operator.h"

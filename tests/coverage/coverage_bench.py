@@ -95,10 +95,12 @@ MATRICES = {
     "full": (list(CELLS), 30),
 }
 
-# --check bands (smoke matrix): RMS err/u_c per axis inside, no wrong export.
-# The lower bound is 0.25, not 0.4: on the binary of 21 Dec 2026 the linear-model cells sit at
-# 0.37-0.51 because a Type B model term makes up ~90 % of u_c² (docs/accuracy.md).
-CHECK_BAND = (0.25, 2.5)
+# --check bands (smoke matrix): RMS err/u_c per axis inside, no wrong export. The smoke cells sit
+# at 0.71-1.10 over their 4 seeds (30 seeds: 0.77-1.06, docs/accuracy.md); 4 seeds of 3 axes
+# scatter by about ±25 %, and the band is wider still so that only a real change fails it: an
+# estimator that ignored the mounts stated 1.7-1.8, one whose Type B terms were 2-2.5 times too
+# large 0.4.
+CHECK_BAND = (0.55, 1.5)
 
 
 def directions(n=1000, seed=977):
