@@ -14,6 +14,7 @@ option(ACCELCAL_WERROR "Treat compiler warnings as errors" OFF)
 option(ACCELCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACCELCAL_BUILD_TESTS "Build the test suite" ON)
 option(ACCELCAL_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(ACCELCAL_BUILD_GUI_TESTS "Build the widgets' tests (with ACCELCAL_BUILD_TESTS)" ON)
 option(ACCELCAL_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz-smoke)" OFF)
 # The Qt-free numerics alone: accelcal_core, the tests that use nothing else, and the
 # benchmarks on it. No Qt package is looked for (tests/core_only_test.sh checks that).

@@ -8,6 +8,12 @@ status=0
 for entry in TableCli.SlideCalibrationAndMlpMeetTheTargets=450 \
              GuiWizard.FullRecommendedPlanOverPtyMatchesTruthAndTheCli=140; do
     name=${entry%=*} want=${entry#*=}
+    # The sanitizer pass builds no widget tests (ACCELCAL_BUILD_GUI_TESTS OFF): nothing to check.
+    if [[ $name == Gui* ]] && ! ctest --test-dir "$build" -N -R "^${name//./\\.}\$" 2>/dev/null |
+        grep -q "Total Tests: 1"; then
+        echo "skipped: $name is not built in $build"
+        continue
+    fi
     json=$(ctest --test-dir "$build" -R "^${name//./\\.}\$" --show-only=json-v1 2>/dev/null |
            tr -d ' \n')
     if ! grep -q "\"name\":\"TIMEOUT\",\"value\":${want}\(\.0\)\?[,}]" <<<"$json"; then

@@ -120,6 +120,7 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     EXPECT_EQ(page->modelBox()->currentData().toString(), QStringLiteral("auto"));
     EXPECT_FALSE(page->robustBox()->isChecked());
     EXPECT_DOUBLE_EQ(page->caliperSpin()->value(), 0.02);
+    EXPECT_DOUBLE_EQ(page->targetSpin()->value(), 0.0); // no precision target
     EXPECT_TRUE(page->noiseFile()->text().isEmpty());
 
     // A noise file that is not one: the page says which file and what is wrong, and fits
@@ -150,6 +151,22 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     page->caliperSpin()->selectAll();
     QTest::keyClicks(page->caliperSpin(), QLocale().toString(0.05, 'f', 3));
     ASSERT_DOUBLE_EQ(page->caliperSpin()->value(), 0.05);
+    // A precision target the six faces cannot reach: refused, saying what would reach it.
+    page->targetSpin()->selectAll();
+    QTest::keyClicks(page->targetSpin(), QLocale().toString(0.5, 'f', 2));
+    ASSERT_DOUBLE_EQ(page->targetSpin()->value(), 0.5);
+    QTest::mouseClick(page->refitButton(), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return !page->isRunning() && wiz->context().fit.has_value(); }, 60000));
+    EXPECT_FALSE(wiz->context().fit->exportable());
+    EXPECT_NE(wiz->context().fit->precisionShortfall.find("above the 0.5 mg required"),
+              std::string::npos)
+        << wiz->context().fit->precisionShortfall;
+    guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_target"));
+    // One it reaches.
+    page->targetSpin()->selectAll();
+    QTest::keyClicks(page->targetSpin(), QLocale().toString(50.0, 'f', 2));
+    ASSERT_DOUBLE_EQ(page->targetSpin()->value(), 50.0);
     QTest::mouseClick(page->refitButton(), Qt::LeftButton);
     ASSERT_TRUE(QTest::qWaitFor(
         [&] { return !page->isRunning() && wiz->context().fit.has_value(); }, 60000));
@@ -168,7 +185,7 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     const QString manifest = wiz->context().store.manifestPath();
     const QString expectedCommand =
         QStringLiteral("accelcal fit \"%1\" --model linear --robust --caliper-resolution 0.05 "
-                       "--noise \"%2\" -o coefficients.json")
+                       "--require-u 50 --noise \"%2\" -o coefficients.json")
             .arg(manifest, noise);
     bool commandShown = false;
     for (const QLabel *l : wiz->exportPage()->findChildren<QLabel *>())
@@ -184,6 +201,8 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
                                      "--robust",
                                      "--caliper-resolution",
                                      "0.05",
+                                     "--require-u",
+                                     "50",
                                      "--noise",
                                      noise.toStdString(),
                                      "-o",
@@ -202,5 +221,6 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     EXPECT_EQ(rig.settings.value(QStringLiteral("fit/model")).toString(), QStringLiteral("linear"));
     EXPECT_TRUE(rig.settings.value(QStringLiteral("fit/robust")).toBool());
     EXPECT_DOUBLE_EQ(rig.settings.value(QStringLiteral("fit/caliperMm")).toDouble(), 0.05);
+    EXPECT_DOUBLE_EQ(rig.settings.value(QStringLiteral("fit/requireUMg")).toDouble(), 50.0);
     EXPECT_EQ(rig.settings.value(QStringLiteral("fit/noiseModel")).toString(), noise);
 }

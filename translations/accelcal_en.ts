@@ -1370,6 +1370,22 @@ The session %2 is complete; %3 gives the same coefficients.</source>
 <context>
     <name>accelcal::ui::FitPage</name>
     <message>
+        <source> mg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A precision target: the largest expanded uncertainty U (k = 2) at 1 g the calibration may have to be exported, in milli-g (accelcal fit --require-u). None: a consistent calibration is exported with its U, whatever it is</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Target U:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Fit</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1665,7 +1681,7 @@ rejected %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
+        <source>Expanded uncertainty U (k = %5) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1372,6 +1372,22 @@ The session %2 is complete; %3 gives the same coefficients.</source>
 <context>
     <name>accelcal::ui::FitPage</name>
     <message>
+        <source> mg</source>
+        <translation> mg</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>هیچ</translation>
+    </message>
+    <message>
+        <source>A precision target: the largest expanded uncertainty U (k = 2) at 1 g the calibration may have to be exported, in milli-g (accelcal fit --require-u). None: a consistent calibration is exported with its U, whatever it is</source>
+        <translation>هدف دقت: بزرگ‌ترین عدم‌قطعیت بسط‌یافتهٔ U (k = 2) در 1 g که کالیبراسیون برای صادر شدن می‌تواند داشته باشد، بر حسب میلی‌g (accelcal fit --require-u). هیچ: کالیبراسیونِ سازگار با U خودش صادر می‌شود، هر چه باشد</translation>
+    </message>
+    <message>
+        <source>&amp;Target U:</source>
+        <translation>&amp;هدف U:</translation>
+    </message>
+    <message>
         <source>Fit</source>
         <translation>برازش</translation>
     </message>
@@ -1670,8 +1686,8 @@ rejected %1: %2</source>
         <translation>%1: x %2 mg، y %3 mg، z %4 mg.</translation>
     </message>
     <message>
-        <source>Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
-        <translation>عدم‌قطعیت بسط‌یافتهٔ U (k = 2) در 1 g، بدترین مقدار: x %1 mg، y %2 mg، z %3 mg. %4</translation>
+        <source>Expanded uncertainty U (k = %5) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ U (k = %5) در 1 g، بدترین مقدار: x %1 mg، y %2 mg، z %3 mg. %4</translation>
     </message>
 </context>
 <context>

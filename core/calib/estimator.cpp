@@ -530,14 +530,14 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
     const bool chosen = lsq::chooseVariant(design, chooseOpt, res);
     res.noiseG = lsq::medianNoiseG(obs, norm);
     if (!chosen) {
-        // At a fixture precision beyond the validity of the stated σ even a full plan leaves
-        // combinations undetermined: the fixture, not the placements, is what is missing.
+        // At a fixture precision beyond what the stated σ was checked at, even a full plan may
+        // leave combinations undetermined: the fixture, not the placements, is what is missing.
         if (!estimateSp && opt.fixturePrecisionDeg > opt.consistency.maxFixturePrecisionDeg)
             res.refusal += strformat(
-                "; but with the fixture precision given, %.2f°, above the %.2f° within which the "
-                "stated uncertainty holds, more placements will not help: a fixture with hard "
-                "stops (about 0.3°) will",
-                opt.fixturePrecisionDeg, opt.consistency.maxFixturePrecisionDeg);
+                "; but with the fixture precision given, %.2f°, more placements help only "
+                "slowly (U falls with 1/√mounts): a fixture with hard stops (about 0.3°) helps "
+                "more",
+                opt.fixturePrecisionDeg);
         return res;
     }
     if (chooseOpt.determinationFloorMps2 > opt.determinationFloorMps2)

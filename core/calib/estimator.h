@@ -40,11 +40,11 @@ struct ConsistencyLimits
     double maxModelErrorG = 0.01;    ///< estimated static model error above this × g
     double startChangeSigma = 8.0;   ///< change from the rests-only fit above this × its 1σ ...
     double startChangeFloorG = 0.01; ///< ... and above this × g
-    /// The paper's Table 1 (what the method promises, over 2), (m/s²)² per output axis: the
-    /// predicted MSE over the 0.9–1.1 g shell is compared with it in one line of the output
+    /// The paper's Table 1 (what the method promises), (m/s²)² per output axis: the predicted
+    /// MSE over the 0.9–1.1 g shell is compared with it in one line of the output
     /// (FitResult::tableOneComparison), not refused: a less precise calibration is exported with
     /// its uncertainty.
-    Vec3 maxPredictedMse = Vec3(0.00145, 0.00576, 0.0315) / 2.0;
+    Vec3 maxPredictedMse = Vec3(0.00145, 0.00576, 0.0315);
     /// Fixture precision (1σ per axis, estimated or given) up to which the stated uncertainty was
     /// checked on sessions of both generators (docs/accuracy.md). Beyond it the fit is exported
     /// with a note saying so.

@@ -99,6 +99,8 @@ QString ExportPage::reproduceCommand() const
         command += QStringLiteral(" --robust");
     if (opt.caliperSigmaMm != defaults.caliperSigmaMm)
         command += QStringLiteral(" --caliper-resolution %1").arg(opt.caliperSigmaMm, 0, 'g', 6);
+    if (opt.requireUMg > 0.0)
+        command += QStringLiteral(" --require-u %1").arg(opt.requireUMg, 0, 'g', 6);
     if (!m_ctx.noiseFile.isEmpty())
         command += QStringLiteral(" --noise \"%1\"").arg(m_ctx.noiseFile);
     if (m_ctx.request.jointPriorDeg)

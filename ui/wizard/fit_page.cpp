@@ -153,6 +153,16 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_caliper->setToolTip(tr("The caliper's resolution, used as its 1σ (accelcal fit "
                              "--caliper-resolution)"));
     m_noise = new QLineEdit;
+    m_target = new QDoubleSpinBox;
+    m_target->setRange(0.0, 1000.0);
+    m_target->setDecimals(2);
+    m_target->setSingleStep(0.5);
+    m_target->setSuffix(tr(" mg"));
+    m_target->setSpecialValueText(tr("none"));
+    m_target->setToolTip(tr("A precision target: the largest expanded uncertainty U (k = 2) at 1 g "
+                            "the calibration may have to be exported, in milli-g (accelcal fit "
+                            "--require-u). None: a consistent calibration is exported with its "
+                            "U, whatever it is"));
     m_noise->setPlaceholderText(tr("none: each rest's own variance"));
     m_noise->setToolTip(tr("A noise model from accelcal noise --json (raw units): the rest means' "
                            "and integrals' σ come from it (accelcal fit --noise)"));
@@ -167,6 +177,7 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
         std::max(0, m_model->findData(setting("fit/model", m_model->itemData(0)))));
     m_robust->setChecked(setting("fit/robust", defaults.robust).toBool());
     m_caliper->setValue(setting("fit/caliperMm", defaults.caliperSigmaMm).toDouble());
+    m_target->setValue(setting("fit/requireUMg", 0.0).toDouble());
     m_noise->setText(setting("fit/noiseModel", QString()).toString());
     m_prior->setEnabled(m_jointBox->isChecked());
     auto *mode = new QHBoxLayout;
@@ -185,6 +196,10 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     caliperLabel->setBuddy(m_caliper);
     options->addWidget(caliperLabel);
     options->addWidget(m_caliper);
+    auto *targetLabel = new QLabel(tr("&Target U:"));
+    targetLabel->setBuddy(m_target);
+    options->addWidget(targetLabel);
+    options->addWidget(m_target);
     auto *noiseLabel = new QLabel(tr("&Noise model:"));
     noiseLabel->setBuddy(m_noise);
     options->addWidget(noiseLabel);
@@ -301,6 +316,7 @@ bool FitPage::request(SessionFitRequest &out, QString &error) const
     parseModelChoice(m_model->currentData().toString().toStdString(), out.fit.model);
     out.fit.robust = m_robust->isChecked();
     out.fit.caliperSigmaMm = m_caliper->value();
+    out.fit.requireUMg = m_target->value();
     const QString noise = m_noise->text().trimmed();
     if (!noise.isEmpty()) {
         try {
@@ -324,6 +340,7 @@ void FitPage::saveOptions() const
     m_ctx.settings->setValue(QStringLiteral("fit/model"), m_model->currentData());
     m_ctx.settings->setValue(QStringLiteral("fit/robust"), m_robust->isChecked());
     m_ctx.settings->setValue(QStringLiteral("fit/caliperMm"), m_caliper->value());
+    m_ctx.settings->setValue(QStringLiteral("fit/requireUMg"), m_target->value());
     m_ctx.settings->setValue(QStringLiteral("fit/noiseModel"), m_noise->text().trimmed());
 }
 
@@ -372,11 +389,12 @@ void FitPage::showResult()
     if (o.uncertainty && o.uncertainty->valid)
         uncertaintyText =
             QStringLiteral("\n") +
-            tr("Expanded uncertainty U (k = 2) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4")
+            tr("Expanded uncertainty U (k = %5) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4")
                 .arg(leftToRight(worstAtOneG(*o.uncertainty, 0, QLocale::c())),
                      leftToRight(worstAtOneG(*o.uncertainty, 1, QLocale::c())),
                      leftToRight(worstAtOneG(*o.uncertainty, 2, QLocale::c())),
-                     restTemperatureText(o.temperature, QLocale::c()));
+                     restTemperatureText(o.temperature, QLocale::c()),
+                     QString::number(o.uncertainty->coverageFactor, 'g', 3));
     if (f.determined)
         m_summary->setText(
             tr("Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms "

@@ -74,6 +74,8 @@ public:
     QComboBox *modelBox() const { return m_model; }
     QCheckBox *robustBox() const { return m_robust; }
     QDoubleSpinBox *caliperSpin() const { return m_caliper; }
+    /// The precision target, mg (0: none), as `accelcal fit --require-u`.
+    QDoubleSpinBox *targetSpin() const { return m_target; }
     QLineEdit *noiseFile() const { return m_noise; }
     QLabel *sensitivity() const { return m_sensitivity; }
 
@@ -117,6 +119,7 @@ private:
     QComboBox *m_model;
     QCheckBox *m_robust;
     QDoubleSpinBox *m_caliper;
+    QDoubleSpinBox *m_target;
     QLineEdit *m_noise;
     QPushButton *m_noiseBrowse;
     QLabel *m_sensitivity;
