@@ -329,7 +329,11 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
     const sim::SessionSimOptions so = defaultSession();
     FitOptions linear;
     linear.model = ModelChoice::Linear;
-    FitOptions lifted = linear; // every combination counts as determined, however faint
+    // Every combination counts as determined, however faint. (Built, not copied from `linear`:
+    // GCC 12 at -O1 with ASan takes the copy of its empty std::optional for a read of
+    // uninitialised memory, -Wmaybe-uninitialized.)
+    FitOptions lifted;
+    lifted.model = ModelChoice::Linear;
     lifted.determinationTolMps2 = 1e9;
     lifted.determinationFloorMps2 = 1e9;
 
@@ -364,7 +368,9 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
     // says it is above the paper's.
     const std::vector<PlannedTrial> rec = recommendedPlan();
     const std::vector<PlannedTrial> faces(rec.begin(), rec.begin() + 24);
-    FitOptions auto_ = lifted;
+    FitOptions auto_;
+    auto_.determinationTolMps2 = 1e9;
+    auto_.determinationFloorMps2 = 1e9;
     auto_.model = ModelChoice::Auto;
     int covered = 0, points = 0;
     for (std::uint64_t seed = 2; seed <= 5; ++seed) {
