@@ -715,6 +715,8 @@ FitResult fitSession(const SessionInfo &info, const SampleSeries &samples, const
 {
     FitResult res = fitWith(info, samples, opt);
     res.options = opt;
+    if (res.determined && uncertaintyRefusal(res).empty())
+        res.effectiveDof = effectiveDegreesOfFreedom(res);
     checkPrecisionTarget(res, opt.requireUMg);
     return res;
 }

@@ -13,6 +13,7 @@
 #include "core/model/session.h"
 #include "core/signal/segment.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -157,6 +158,9 @@ struct FitResult
     /// what the fit itself takes of them (their leverage). 0 when σ_p was given, not estimated.
     double fixturePrecisionDof = 0.0;
     int mounts = 0; ///< mounts of the used trials (mounts.h); a mount's trials share one δ
+    /// Effective degrees of freedom of u_c (effectiveDegreesOfFreedom(), set by fitSession);
+    /// +inf: k = 2.
+    double effectiveDof = std::numeric_limits<double>::infinity();
     double staticModelErrorMps2 = 0.0; ///< σ of what the model cannot explain at static poses
     /// Pinned model: 1σ (m/s² per g²) of the isotropic part of S that the convention sets to 0;
     /// the output at magnitude |u| (g) is uncertain by this × | |u|² − 1 |, |u| the calibrated

@@ -254,9 +254,7 @@ OutputBudget outputBudget(const FitResult &fit, const Vec3 &raw)
     return b;
 }
 
-namespace {
-
-double effectiveDof(const FitResult &fit)
+double effectiveDegreesOfFreedom(const FitResult &fit)
 {
     if (!fit.fixturePrecisionEstimated || !(fit.fixturePrecisionDof > 0.0) ||
         !fit.covarianceBySource.available)
@@ -281,14 +279,12 @@ double effectiveDof(const FitResult &fit)
     return dof;
 }
 
-} // namespace
-
 Vec3 expandedUncertaintyAt(const FitResult &fit, const Vec3 &raw)
 {
     if (!fit.determined || !fit.covariance.allFinite())
         return Vec3::Constant(kInf);
     const Vec3 v = outputBudget(fit, raw).total();
-    return coverageFactorFor(effectiveDof(fit)) * v.cwiseMax(0.0).cwiseSqrt();
+    return coverageFactorFor(fit.effectiveDof) * v.cwiseMax(0.0).cwiseSqrt();
 }
 
 std::string uncertaintyRefusal(const FitResult &fit)
@@ -352,7 +348,7 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
     };
     if (const std::string why = uncertaintyRefusal(fit); !why.empty())
         return refuse(why);
-    out.effectiveDof = effectiveDof(fit);
+    out.effectiveDof = fit.effectiveDof;
     out.coverageFactor = coverageFactorFor(out.effectiveDof);
     const double k = out.coverageFactor;
     const double g = fit.gravity;

@@ -84,6 +84,11 @@ OutputBudget outputBudget(const FitResult &fit, const Vec3 &raw);
 /// ν ≤ 0: no estimate).
 double coverageFactorFor(double dof);
 
+/// ν_eff of the fit's u_c (ExpandedUncertainty::effectiveDof), from its budget over 500
+/// directions at 1 g; +inf when σ_p was given or the covariance is not split by source.
+/// fitSession stores it in FitResult::effectiveDof, which the functions here read.
+double effectiveDegreesOfFreedom(const FitResult &fit);
+
 /// U = k·u_c per output axis (m/s², fixture frame) at raw reading `raw` (k as expandedUncertainty
 /// states it): the interval of the calibrated output f̂(raw). +inf on every axis when the fit is not
 /// determined or its covariance is not finite; the full checks are expandedUncertainty's.
