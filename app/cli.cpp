@@ -1,5 +1,7 @@
 #include "app/cli.h"
 
+#include "core/io/output_file.h"
+
 #include <QTextStream>
 
 #include <algorithm>
@@ -49,6 +51,28 @@ bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringLis
         exitCode = Ok;
         return false;
     }
+    // An option given twice is a mistake to name, not a last value to take silently.
+    QStringList seen;
+    for (const QString &o : parser.optionNames()) {
+        const QStringList values = parser.values(o);
+        if (values.size() > 1 && !seen.contains(o)) {
+            exitCode = fail(name,
+                            QStringLiteral("%1%2 is given %3 times ('%4'): give it once")
+                                .arg(o.size() == 1 ? QStringLiteral("-") : QStringLiteral("--"), o)
+                                .arg(values.size())
+                                .arg(values.join(QStringLiteral("', '"))),
+                            BadInput);
+            return false;
+        }
+        seen << o;
+    }
+    // Every file output (-o/--output, verify's --csv) is checked before any work is done: a
+    // folder, a socket or a disk named as the output is refused at once (core/io/output_file.h).
+    for (const QString &o : parser.optionNames())
+        if (o == QStringLiteral("o") || o == QStringLiteral("output") ||
+            o == QStringLiteral("csv"))
+            if (!checkOutput(name, parser.value(o), exitCode))
+                return false;
     return true;
 }
 
@@ -152,6 +176,16 @@ QCommandLineOption allowOverlapOption()
     return {QStringLiteral("allow-overlap"),
             QStringLiteral("Use trials whose windows hold the same samples (each overlap is "
                            "still named on stderr); without it such a session is refused.")};
+}
+
+bool checkOutput(const QString &verb, const QString &path, int &code)
+{
+    OutputTarget target;
+    std::string why;
+    if (resolveOutput(path.toStdString(), target, why))
+        return true;
+    code = fail(verb, QString::fromStdString(why), BadInput);
+    return false;
 }
 
 } // namespace accelcal::cli

@@ -82,6 +82,11 @@ int fail(const QString &verb, const QString &message, int code);
 /// (COEFFS does not fit this sensor's output)".
 QString nonFiniteCalibration(const QString &samplesFile, double t, const QString &coefficientsFile);
 
+/// Checks before any work that `path` names an output AccelCal may write (core/io/output_file.h:
+/// a new or regular file, a link to one, a character device or a FIFO). False with `code` =
+/// BadInput after "accelcal VERB: path: why" on stderr.
+bool checkOutput(const QString &verb, const QString &path, int &code);
+
 /// Prints each of `warnings` as "warning: W" on stderr.
 void warnAll(const std::vector<std::string> &warnings);
 

@@ -3,7 +3,7 @@
 #include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 
-#include <QSaveFile>
+#include "core/io/output_file.h"
 
 #include <limits>
 
@@ -52,10 +52,12 @@ int run(const QStringList &args)
     // Streamed block by block (memory does not grow with the file) into a temporary beside the
     // output, renamed over it only once the whole input was read: a bad line anywhere leaves no
     // output, and an earlier file of that name as it was.
-    QSaveFile out(p.value(QStringLiteral("output")));
-    if (!out.open(QIODevice::WriteOnly))
-        return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
-                         cli::Failure);
+    const QString outName = p.value(QStringLiteral("output"));
+    OutputFile out;
+    std::string werr;
+    if (!out.open(outName.toStdString(), werr))
+        return cli::fail(verb, QString::fromStdString(werr),
+                         out.refused() ? cli::BadInput : cli::Failure);
     constexpr std::size_t kBlockSamples = 1 << 16;
     std::string text;
     text.reserve(kBlockSamples * 72);
@@ -83,12 +85,12 @@ int run(const QStringList &args)
                                      : formatSampleLine(block.t[i], f);
                     text += '\n';
                 }
-                out.write(text.data(), static_cast<qint64>(text.size()));
+                out.write(text);
                 text.clear();
                 written += block.size();
             });
     } catch (const InputError &e) {
-        out.cancelWriting();
+        out.cancel();
         return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
     }
     for (const std::string &n : notes)
@@ -110,10 +112,9 @@ int run(const QStringList &args)
                      .arg(c.thermal ? QStringLiteral(" and were not compensated") : QString()));
     if (const std::string w = range.warning(c.thermal.has_value()); !w.empty())
         cli::err(QStringLiteral("warning: %1\n").arg(QString::fromStdString(w)));
-    if (!out.commit())
-        return cli::fail(verb, out.fileName() + QStringLiteral(": ") + out.errorString(),
-                         cli::Failure);
-    cli::out(QStringLiteral("wrote %1 samples to %2\n").arg(written).arg(out.fileName()));
+    if (!out.commit(werr))
+        return cli::fail(verb, QString::fromStdString(werr), cli::Failure);
+    cli::out(QStringLiteral("wrote %1 samples to %2\n").arg(written).arg(outName));
     return cli::Ok;
 }
 

@@ -7,7 +7,7 @@
 #include "core/io/input_error.h"
 
 #include <QFileInfo>
-#include <QSaveFile>
+#include "core/io/output_file.h"
 
 using namespace accelcal;
 
@@ -92,15 +92,14 @@ int run(const QStringList &args)
         cli::out(QString::fromStdString(text));
         return cli::Ok;
     }
-    QSaveFile out(p.value(QStringLiteral("output")));
-    if (!out.open(QIODevice::WriteOnly) ||
-        out.write(text.data(), static_cast<qint64>(text.size())) !=
-            static_cast<qint64>(text.size()) ||
-        !out.commit())
-        return cli::fail(kVerb, out.fileName() + QStringLiteral(": ") + out.errorString(),
-                         cli::Failure);
+    const QString outName = p.value(QStringLiteral("output"));
+    std::string werr;
+    bool refused = false;
+    if (!writeOutputFile(outName.toStdString(), text, werr, &refused))
+        return cli::fail(kVerb, QString::fromStdString(werr),
+                         refused ? cli::BadInput : cli::Failure);
     cli::out(QStringLiteral("wrote %1 (%2 model, prefix %3)\n")
-                 .arg(out.fileName(), QString::fromStdString(toString(c.model.kind)),
+                 .arg(outName, QString::fromStdString(toString(c.model.kind)),
                       QString::fromStdString(info.prefix)));
     return cli::Ok;
 }

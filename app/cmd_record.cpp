@@ -4,6 +4,7 @@
 
 #include "core/acquire/recorder.h"
 #include "core/acquire/sample_source.h"
+#include "core/io/output_file.h"
 #include "core/parse/clock_unit.h"
 
 #include <QCoreApplication>
@@ -14,6 +15,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <limits>
 
 using namespace accelcal;
 
@@ -120,8 +122,9 @@ int runRecord(const QStringList &args)
     cli::addSerialOptions(parser);
     cli::addParserOptions(parser);
     parser.addOption(QCommandLineOption(QStringLiteral("seconds"),
-                                        QStringLiteral("How long to record (device clock not "
-                                                       "needed; host time)."),
+                                        QStringLiteral("How long to record, host time (at most "
+                                                       "30 days). Without it: until Ctrl-C or "
+                                                       "SIGTERM, which finish the file cleanly."),
                                         QStringLiteral("S")));
     parser.addOption(QCommandLineOption(QStringList{QStringLiteral("o"), QStringLiteral("output")},
                                         QStringLiteral("The samples CSV to write."),
@@ -136,27 +139,37 @@ int runRecord(const QStringList &args)
     if (!cli::readSerialOptions(parser, settings, why) ||
         !cli::readParserOptions(parser, settings.parser, why, &settings.detectTimeUnit))
         return cli::fail(kVerb, why, cli::BadInput);
-    bool ok = false;
-    const double seconds = parser.value(QStringLiteral("seconds")).toDouble(&ok);
-    if (!ok || !(seconds > 0.0))
-        return cli::fail(kVerb, QStringLiteral("--seconds: expected a positive duration"),
-                         cli::BadInput);
-    const QString output = parser.value(QStringLiteral("output"));
-    if (output.isEmpty())
+    constexpr double kMaxSeconds = 30.0 * 86400.0;
+    double seconds = std::numeric_limits<double>::infinity(); // until Ctrl-C or SIGTERM
+    if (!cli::realOption(parser, QStringLiteral("seconds"), {0.0, kMaxSeconds, true, false},
+                         seconds, why))
+        return cli::fail(kVerb, why, cli::BadInput);
+    if (!parser.isSet(QStringLiteral("output")))
         return cli::fail(kVerb, QStringLiteral("-o FILE is required"), cli::BadInput);
+    const QString output = parser.value(QStringLiteral("output"));
 
-    // Written beside the output and moved into place at the first sample: a port that does not
-    // open or a device that sends nothing never costs an earlier recording of the same name.
-    const std::string target = output.toStdString();
-    const std::string partial = target + ".part";
-    acquire::Recorder recorder;
+    // A file is written beside its target (a link's target: the link stays) and moved into place
+    // at the first sample: a port that does not open or a device that sends nothing never costs
+    // an earlier recording of the same name, which also keeps its mode. A device or FIFO named
+    // as the output is written directly (core/io/output_file.h).
+    OutputTarget where;
     std::string error;
-    if (!recorder.open(partial, error, {"accelcal record from " + settings.port.toStdString()}))
+    if (!resolveOutput(output.toStdString(), where, error))
+        return cli::fail(kVerb, QString::fromStdString(error), cli::BadInput);
+    const bool stream = where.kind == OutputTarget::Kind::Stream;
+    const std::string target = where.path;
+    const std::string partial = stream ? target : target + ".part";
+    acquire::Recorder recorder;
+    const int keepMode =
+        where.kind == OutputTarget::Kind::RegularFile ? static_cast<int>(where.mode) : -1;
+    if (!recorder.open(partial, error, {"accelcal record from " + settings.port.toStdString()},
+                       keepMode))
         return cli::fail(kVerb, QString::fromStdString(error), cli::Failure);
-    bool inPlace = false;
+    bool inPlace = stream;
     const auto discardPartial = [&] {
         recorder.close();
-        std::remove(partial.c_str());
+        if (!stream)
+            std::remove(partial.c_str());
     };
 
     acquire::SerialSource source(settings);
@@ -195,7 +208,7 @@ int runRecord(const QStringList &args)
         }
         const qint64 ms = clock.elapsed();
         if (source.state() == acquire::SourceState::Failed || g_interrupted ||
-            ms >= static_cast<qint64>(seconds * 1000.0)) {
+            static_cast<double>(ms) >= seconds * 1000.0) {
             loop.quit();
             return;
         }

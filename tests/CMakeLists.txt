@@ -132,6 +132,7 @@ endif()
 # The rest: the QtCore layer, the CLI (samples_csv runs `accelcal noise` once) and the GUI.
 if(NOT ACCELCAL_CORE_ONLY)
     accelcal_test(samples_csv accelcal_core)
+    accelcal_test(output_file accelcal_core)
     accelcal_test(coefficients_json accelcal_qtio)
     accelcal_test(json_input accelcal_qtio)
     accelcal_test(cli_fit accelcal_qtio)

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace accelcal::acquire {
@@ -61,15 +62,17 @@ bool Recorder::moveTo(const std::string &path, std::string &error)
 }
 
 bool Recorder::open(const std::string &path, std::string &error,
-                    const std::vector<std::string> &comments)
+                    const std::vector<std::string> &comments, int mode)
 {
     close();
     std::lock_guard<std::mutex> lock(m_mutex);
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOCTTY, 0644);
     if (fd < 0) {
         error = path + ": cannot open for writing (" + std::strerror(errno) + ")";
         return false;
     }
+    if (mode >= 0)
+        ::fchmod(fd, static_cast<mode_t>(mode));
     m_fd = fd;
     m_path = path;
     m_error.clear();

@@ -38,10 +38,11 @@ public:
     Recorder(const Recorder &) = delete;
     Recorder &operator=(const Recorder &) = delete;
 
-    /// Creates (truncates) `path` and writes `# comment` lines and the header. Returns false
-    /// with `error` ("path: what") if it cannot.
+    /// Creates (truncates) `path` and writes `# comment` lines and the header. `mode` ≥ 0: the
+    /// file gets these permission bits (those of the recording it will replace); else 0644 less
+    /// the umask. Returns false with `error` ("path: what") if it cannot.
     bool open(const std::string &path, std::string &error,
-              const std::vector<std::string> &comments = {});
+              const std::vector<std::string> &comments = {}, int mode = -1);
     bool isOpen() const;
     /// Renames the open file to `path` (in the same folder rename() is atomic); appending goes
     /// on into the same file. `record` writes beside its output and moves the file into place

@@ -1,6 +1,7 @@
 #include "core/acquire/session_store.h"
 
 #include "accelcal_version.h"
+#include "core/formats/json_util.h"
 #include "core/formats/session_json.h"
 #include "core/io/samples_csv.h"
 
@@ -9,7 +10,6 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <algorithm>
 
@@ -195,13 +195,8 @@ bool SessionStore::writeManifest(QString &error)
 
 bool SessionStore::writeState(bool finished, QString &error)
 {
-    QSaveFile f(QDir(m_folder).filePath(stateName()));
     const QJsonObject o{{QStringLiteral("plan"), m_plan}, {QStringLiteral("finished"), finished}};
-    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
-        error = tr("%1: cannot write (%2)").arg(f.fileName(), f.errorString());
-        return false;
-    }
-    return true;
+    return json::writeObjectFile(QDir(m_folder).filePath(stateName()), o, error);
 }
 
 } // namespace accelcal::acquire

@@ -1,9 +1,10 @@
 #include "core/formats/json_util.h"
 
+#include "core/io/output_file.h"
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonParseError>
-#include <QSaveFile>
 
 #include <charconv>
 #include <cmath>
@@ -64,14 +65,11 @@ bool writeObjectFile(const QString &fileName, const QJsonObject &obj, QString &e
 
 bool writeBytesFile(const QString &fileName, const QByteArray &bytes, QString &error)
 {
-    QSaveFile f(fileName);
-    if (!f.open(QIODevice::WriteOnly)) {
-        error = fileName + ": " + f.errorString();
-        return false;
-    }
-    f.write(bytes);
-    if (!f.commit()) {
-        error = fileName + ": " + f.errorString();
+    std::string why;
+    if (!writeOutputFile(fileName.toStdString(),
+                         std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                         why)) {
+        error = QString::fromStdString(why);
         return false;
     }
     return true;

@@ -1,5 +1,6 @@
 #include "core/io/samples_csv.h"
 
+#include "core/io/output_file.h"
 #include "core/io/strformat.h"
 
 #include <algorithm>
@@ -7,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -463,33 +463,26 @@ std::string formatSampleLine(double t, const Vec3 &e, double tempC)
 bool writeSamplesCsv(const std::string &path, const SampleSeries &samples, std::string &error,
                      const std::vector<std::string> &comments)
 {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        error = path + ": cannot open for writing";
+    OutputFile out;
+    if (!out.open(path, error))
         return false;
-    }
-    for (const std::string &c : comments)
-        out << "# " << c << '\n';
-    const bool temp = samples.hasTemperature();
-    out << (temp ? "t,ex,ey,ez,temp_c\n" : "t,ex,ey,ez\n");
     std::string chunk;
     chunk.reserve(1 << 16);
+    for (const std::string &c : comments)
+        chunk += "# " + c + '\n';
+    const bool temp = samples.hasTemperature();
+    chunk += temp ? "t,ex,ey,ez,temp_c\n" : "t,ex,ey,ez\n";
     for (std::size_t i = 0; i < samples.size(); ++i) {
         chunk += temp ? formatSampleLine(samples.t[i], samples.e[i], samples.temp[i])
                       : formatSampleLine(samples.t[i], samples.e[i]);
         chunk += '\n';
         if (chunk.size() > (1 << 16) - 200) {
-            out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+            out.write(chunk);
             chunk.clear();
         }
     }
-    out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-    out.flush();
-    if (!out) {
-        error = path + ": write failed (disk full?)";
-        return false;
-    }
-    return true;
+    out.write(chunk);
+    return out.commit(error);
 }
 
 } // namespace accelcal

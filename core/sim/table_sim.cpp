@@ -2,11 +2,11 @@
 
 #include "core/model/constants.h"
 
+#include "core/io/output_file.h"
 #include "core/io/samples_csv.h"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <random>
 
 namespace accelcal::sim {
@@ -210,21 +210,12 @@ TableCampaign addTableCampaign(SimulatedSession &session, const TableCampaignOpt
 
 bool writeReferenceCsv(const std::string &path, const SampleSeries &reference, std::string &error)
 {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        error = path + ": cannot open for writing";
-        return false;
-    }
-    out << "# specific force applied by the table, fixture frame, m/s^2, samples' clock\n";
-    out << "t,fx,fy,fz\n";
+    std::string text = "# specific force applied by the table, fixture frame, m/s^2, samples' "
+                       "clock\nt,fx,fy,fz\n";
+    text.reserve(text.size() + reference.size() * 64);
     for (std::size_t i = 0; i < reference.size(); ++i)
-        out << formatSampleLine(reference.t[i], reference.e[i]) << '\n';
-    out.flush();
-    if (!out) {
-        error = path + ": write failed (disk full?)";
-        return false;
-    }
-    return true;
+        text += formatSampleLine(reference.t[i], reference.e[i]) + '\n';
+    return writeOutputFile(path, text, error);
 }
 
 } // namespace accelcal::sim

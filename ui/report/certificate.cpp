@@ -8,6 +8,7 @@
 #include "core/calib/joint.h"
 #include "core/calib/thermal.h"
 #include "core/formats/fit_coefficients.h"
+#include "core/formats/json_util.h"
 #include "core/formats/mlp_json.h"
 #include "core/formats/session_json.h"
 #include "core/formats/table_data.h"
@@ -22,7 +23,7 @@
 #include <QLocale>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
+#include <QBuffer>
 
 #include <algorithm>
 #include <cmath>
@@ -636,11 +637,10 @@ bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QS
                     .arg(fileName, refusal);
         return false;
     }
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly)) {
-        error = fileName + QStringLiteral(": ") + file.errorString();
-        return false;
-    }
+    // Painted into memory, then written by the one output writer (core/io/output_file.h): a
+    // device, FIFO or link named as the output is treated as every verb treats it.
+    QBuffer file;
+    file.open(QIODevice::WriteOnly);
     {
         QPdfWriter writer(&file);
         writer.setPageSize(QPageSize(QPageSize::A4));
@@ -671,11 +671,7 @@ bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QS
         verification(page, in);
         painter.end();
     }
-    if (!file.commit()) {
-        error = fileName + QStringLiteral(": ") + file.errorString();
-        return false;
-    }
-    return true;
+    return json::writeBytesFile(fileName, file.data(), error);
 }
 
 } // namespace accelcal::ui
