@@ -69,8 +69,7 @@ bool parseArgs(QCommandLineParser &parser, const QString &name, const QStringLis
     // Every file output (-o/--output, verify's --csv) is checked before any work is done: a
     // folder, a socket or a disk named as the output is refused at once (core/io/output_file.h).
     for (const QString &o : parser.optionNames())
-        if (o == QStringLiteral("o") || o == QStringLiteral("output") ||
-            o == QStringLiteral("csv"))
+        if (o == QStringLiteral("o") || o == QStringLiteral("output") || o == QStringLiteral("csv"))
             if (!checkOutput(name, parser.value(o), exitCode))
                 return false;
     return true;
@@ -186,6 +185,28 @@ bool checkOutput(const QString &verb, const QString &path, int &code)
         return true;
     code = fail(verb, QString::fromStdString(why), BadInput);
     return false;
+}
+
+QCommandLineOption forceCoefficientsOption()
+{
+    return QCommandLineOption(
+        QStringLiteral("force"),
+        QStringLiteral("Use coefficients exported with --force (not a valid calibration): each "
+                       "use warns, and what is made with them says so."));
+}
+
+bool acceptCoefficients(const QString &verb, const CoefficientsFile &c, const QString &fileName,
+                        bool force, int &code)
+{
+    const QString message = forcedUse(c, fileName, force);
+    if (message.isEmpty())
+        return true;
+    if (!force) {
+        code = fail(verb, message, NotDetermined);
+        return false;
+    }
+    err(message + QStringLiteral("\n"));
+    return true;
 }
 
 } // namespace accelcal::cli

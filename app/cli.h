@@ -4,6 +4,7 @@
 /// (without the program name and the verb) and returning the process exit code:
 ///   0 ok, 1 failure at run time, 2 bad input or usage, 3 fit not determined.
 
+#include "core/formats/coefficients_json.h"
 #include <QCommandLineParser>
 #include <QStringList>
 
@@ -86,6 +87,15 @@ QString nonFiniteCalibration(const QString &samplesFile, double t, const QString
 /// a new or regular file, a link to one, a character device or a FIFO). False with `code` =
 /// BadInput after "accelcal VERB: path: why" on stderr.
 bool checkOutput(const QString &verb, const QString &path, int &code);
+
+/// --force of a verb that reads coefficients: use a file exported with --force.
+QCommandLineOption forceCoefficientsOption();
+
+/// The one policy for a forced coefficients file (forcedUse()): false with `code` =
+/// NotDetermined after the refusal on stderr; true after the warning (`force`), or silently when
+/// the file is not forced.
+bool acceptCoefficients(const QString &verb, const CoefficientsFile &c, const QString &fileName,
+                        bool force, int &code);
 
 /// Prints each of `warnings` as "warning: W" on stderr.
 void warnAll(const std::vector<std::string> &warnings);

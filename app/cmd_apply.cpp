@@ -25,6 +25,7 @@ int run(const QStringList &args)
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")},
                  QStringLiteral("Output CSV."),
                  QStringLiteral("FILE")});
+    p.addOption(cli::forceCoefficientsOption());
     p.addOption({QStringLiteral("temp-margin"),
                  QStringLiteral("°C outside the calibration's temperature range before a sample "
                                 "is counted in the warning (default 5)."),
@@ -47,6 +48,9 @@ int run(const QStringList &args)
     } catch (const InputError &e) {
         return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
     }
+    if (!cli::acceptCoefficients(verb, c, p.positionalArguments().at(0),
+                                 p.isSet(QStringLiteral("force")), code))
+        return code;
     TemperatureRangeCheck range(c.validRange(), margin);
     bool withTemp = false;
     // Streamed block by block (memory does not grow with the file) into a temporary beside the
@@ -69,6 +73,8 @@ int run(const QStringList &args)
             [&](const SampleSeries &block) {
                 if (written == 0) {
                     withTemp = block.hasTemperature();
+                    if (!c.forced.isEmpty()) // the output's first line says what it was made with
+                        text += "# " + forcedBanner(c.forced).toStdString() + "\n";
                     text += withTemp ? "t,fx,fy,fz,temp_c\n" : "t,fx,fy,fz\n";
                 }
                 for (std::size_t i = 0; i < block.size(); ++i) {

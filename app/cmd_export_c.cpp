@@ -6,8 +6,8 @@
 #include "core/formats/coefficients_json.h"
 #include "core/io/input_error.h"
 
-#include <QFileInfo>
 #include "core/io/output_file.h"
+#include <QFileInfo>
 
 using namespace accelcal;
 
@@ -61,21 +61,10 @@ int run(const QStringList &args)
         return cli::fail(kVerb, input + QStringLiteral(": coefficients are not all finite"),
                          cli::BadInput);
     // Never put a wrong calibration into firmware (unless forced, and then the header says so).
-    if (!c.forced.isEmpty()) {
-        const QString why =
-            QStringLiteral("%1 was exported with --force although it is not a valid calibration: "
-                           "%2")
-                .arg(QFileInfo(input).fileName(), c.forced);
-        if (!p.isSet(QStringLiteral("force")))
-            return cli::fail(
-                kVerb,
-                QStringLiteral("refused: not a valid calibration: %1 (nothing was written)")
-                    .arg(why),
-                cli::NotDetermined);
+    if (!cli::acceptCoefficients(kVerb, c, input, p.isSet(QStringLiteral("force")), code))
+        return code;
+    if (!c.forced.isEmpty())
         info.notValid = forcedBanner(c.forced).toStdString();
-        cli::err(QStringLiteral("warning: %1 (from %2)\n")
-                     .arg(forcedBanner(c.forced), QFileInfo(input).fileName()));
-    }
     info.sensorId = c.sensorId.toStdString();
     info.units = c.units.toStdString();
     info.createdUtc = c.createdUtc.toStdString();

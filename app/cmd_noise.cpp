@@ -121,8 +121,13 @@ int run(const QCommandLineParser &p)
     if (!readRange(p, range, error))
         return cli::fail(kVerb, error, cli::BadInput);
     std::optional<CoefficientsFile> coeff;
-    if (p.isSet(QStringLiteral("coefficients")))
+    if (p.isSet(QStringLiteral("coefficients"))) {
         coeff = readCoefficientsFile(p.value(QStringLiteral("coefficients")));
+        int code = 0;
+        if (!cli::acceptCoefficients(kVerb, *coeff, p.value(QStringLiteral("coefficients")),
+                                     p.isSet(QStringLiteral("force")), code))
+            return code;
+    }
     // Only the three axes of the samples in range are kept (24 B a sample), read block by
     // block; the median period is counted over the distinct intervals as they come, and y
     // becomes the Allan sums in place.
@@ -166,11 +171,19 @@ int run(const QCommandLineParser &p)
                              cli::BadInput);
     const QString units = coeff ? QStringLiteral("m/s^2") : QStringLiteral("raw units");
     const AllanResult r = allanDeviationInPlace(y, period.median());
-    if (p.isSet(QStringLiteral("json")))
-        cli::out(
-            QString::fromUtf8(QJsonDocument(toJson(r, units)).toJson(QJsonDocument::Indented)));
-    else
+    // Made with a forced file: the result says so first, as every output of one does.
+    const QString banner =
+        coeff && !coeff->forced.isEmpty() ? forcedBanner(coeff->forced) : QString();
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject o = toJson(r, units);
+        if (!banner.isEmpty())
+            o[QStringLiteral("forced")] = banner;
+        cli::out(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
+    } else {
+        if (!banner.isEmpty())
+            cli::out(banner + QStringLiteral("\n"));
         printText(r, units);
+    }
     return cli::Ok;
 }
 
@@ -189,6 +202,7 @@ int noise(const QStringList &args)
          QStringLiteral("Calibrate first (coefficients JSON): results in m/s^2."),
          QStringLiteral("C.json")},
     });
+    parser.addOption(cli::forceCoefficientsOption());
     int code = 0;
     if (!cli::parseArgs(parser, kVerb, args, code))
         return code;

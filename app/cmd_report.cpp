@@ -60,15 +60,17 @@ int run(const QStringList &args)
     }
     cli::warnAll(in.overlapWarnings);
     // Never certify a wrong calibration (unless forced, and then the certificate says so first).
-    const QString refusal = ui::certificateRefusal(in);
     in.force = p.isSet(QStringLiteral("force"));
+    if (!cli::acceptCoefficients(kVerb, in.coefficients, coefficients, in.force, code))
+        return code;
+    const QString refusal = ui::certificateRefusal(in);
     if (!refusal.isEmpty() && !in.force)
         return cli::fail(
             kVerb,
             QStringLiteral("refused: not a valid calibration: %1 (nothing was written)")
                 .arg(refusal),
             cli::NotDetermined);
-    if (!refusal.isEmpty())
+    if (!refusal.isEmpty() && in.coefficients.forced.isEmpty()) // else warned above
         cli::err(QStringLiteral("warning: %1\n").arg(ui::certificateBanner(in)));
     QString error;
     if (!ui::writeCertificatePdf(in, p.value(QStringLiteral("output")), error))

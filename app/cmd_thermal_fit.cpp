@@ -79,13 +79,8 @@ int run(const QStringList &args)
     }
     for (const std::string &n : soak.notes)
         cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
-    if (!base.forced.isEmpty() && !p.isSet(QStringLiteral("force")))
-        return cli::fail(kVerb,
-                         QStringLiteral("refused: %1 is not a valid calibration (%2); a thermal "
-                                        "model on top of it would be wrong too (nothing was "
-                                        "written)")
-                             .arg(QFileInfo(coeffs).fileName(), base.forced),
-                         cli::NotDetermined);
+    if (!cli::acceptCoefficients(kVerb, base, coeffs, p.isSet(QStringLiteral("force")), code))
+        return code;
     const ThermalFitRun r = runThermalFit(base, soak.samples, opt);
     for (const std::string &n : r.notes)
         cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));

@@ -137,6 +137,7 @@ int run(const QStringList &args)
                                   "docs/formats.md)."),
                    QStringLiteral("FILE.csv")},
                   {QStringLiteral("json"), QStringLiteral("Print one JSON object on stdout.")}});
+    p.addOption(cli::forceCoefficientsOption());
     int code = 0;
     if (!cli::parseArgs(p, kVerb, args, code))
         return code;
@@ -171,6 +172,9 @@ int run(const QStringList &args)
             }
         }
         coeffs = readCoefficientsFile(p.value(QStringLiteral("coefficients")));
+        if (!cli::acceptCoefficients(kVerb, coeffs, p.value(QStringLiteral("coefficients")),
+                                     p.isSet(QStringLiteral("force")), code))
+            return code;
         if (p.isSet(QStringLiteral("nn"))) {
             mlp = readMlpFile(p.value(QStringLiteral("nn")));
             checkCalibrationNetwork(mlp->net, p.value(QStringLiteral("nn")).toStdString());
@@ -211,8 +215,12 @@ int run(const QStringList &args)
         QJsonObject top{{QStringLiteral("comparisons"), comparisons}};
         if (noise)
             top[QStringLiteral("noise")] = toJson(*noise);
+        if (!coeffs.forced.isEmpty()) // made with a forced file: the result says so
+            top[QStringLiteral("forced")] = forcedBanner(coeffs.forced);
         cli::out(QString::fromUtf8(QJsonDocument(top).toJson(QJsonDocument::Compact) + '\n'));
     } else {
+        if (!coeffs.forced.isEmpty())
+            cli::out(forcedBanner(coeffs.forced) + QStringLiteral("\n"));
         cli::out(tableText(rows, ver));
         if (noise)
             cli::out(floorText(rows, *noise, units));

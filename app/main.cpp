@@ -7,7 +7,9 @@
 #include <QApplication>
 #include <QCoreApplication>
 
+#include <cstdio>
 #include <cstring>
+#include <new>
 
 #if __has_include("ui/gui_main.h")
 #include "ui/gui_main.h"
@@ -34,6 +36,22 @@ QString usage()
     return text;
 }
 
+/// Runs a verb; running out of memory is reported (exit 1), never an abort: the readers keep
+/// memory bounded, and what is left (a fit of an enormous session) says what happened.
+int runVerb(const cli::Verb &verb, const QStringList &args)
+{
+    try {
+        return verb.run(args);
+    } catch (const std::bad_alloc &) {
+        std::fputs(("accelcal " + verb.name.toStdString() +
+                    ": out of memory: the input is larger than this machine can hold (nothing "
+                    "was written)\n")
+                       .c_str(),
+                   stderr);
+        return cli::Failure;
+    }
+}
+
 /// A verb that paints gets a QApplication and speaks the chosen language (ui/i18n/language.h).
 /// It opens no window, so it uses the offscreen platform unless QT_QPA_PLATFORM says otherwise:
 /// it works the same over ssh, in CI and with a dead $DISPLAY.
@@ -50,7 +68,7 @@ int runGuiVerb(const cli::Verb &verb, int argc, char **argv)
         cli::err(QStringLiteral("accelcal %1: note: %2\n").arg(verb.name, note));
     QStringList args = QCoreApplication::arguments();
     args.remove(0, 2);
-    return verb.run(args);
+    return runVerb(verb, args);
 }
 
 const cli::Verb *findVerb(const QString &name)
@@ -75,7 +93,7 @@ int main(int argc, char **argv)
         const QString verb = args.value(1);
         args.remove(0, 2);
         if (const cli::Verb *v = findVerb(verb))
-            return v->run(args);
+            return runVerb(*v, args);
         cli::err(QStringLiteral("accelcal: unknown verb '%1'\n\n").arg(verb) + usage());
         return cli::BadInput;
     }

@@ -625,9 +625,13 @@ TEST(RecordVerb, KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile)
 
 TEST(RecordVerb, UsageAndMissingPortErrors)
 {
-    const auto bad = test::runCli({"record", "--port", "/dev/null", "-o", "x.csv"});
-    EXPECT_EQ(bad.exitCode, 2);
-    EXPECT_NE(bad.err.find("accelcal record: --seconds"), std::string::npos) << bad.err;
+    // A duration that is no duration (it used to stop at once and replace the output).
+    for (const char *seconds : {"inf", "1e16", "0", "-1", "nan"}) {
+        const auto bad =
+            test::runCli({"record", "--port", "/dev/null", "--seconds", seconds, "-o", "x.csv"});
+        EXPECT_EQ(bad.exitCode, 2) << seconds;
+        EXPECT_NE(bad.err.find("accelcal record: --seconds"), std::string::npos) << bad.err;
+    }
     const auto cols = test::runCli(
         {"record", "--port", "p", "--seconds", "1", "--columns", "1,2", "-o", "x.csv"});
     EXPECT_EQ(cols.exitCode, 2);

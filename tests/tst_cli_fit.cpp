@@ -354,7 +354,8 @@ TEST(CliFit, BadSampleFilesAndJsonAreRefusedWithFileAndLine)
     EXPECT_NE(r.err.find("malformed JSON"), std::string::npos);
     r = runCli({"fit", dir + "/missing.json"});
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("missing.json: cannot open for reading"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("missing.json: cannot open the JSON file for reading"), std::string::npos)
+        << r.err;
 }
 
 TEST(CliFit, TrialsThatBreakTheProtocolAreRejectedWithTheReason)
@@ -511,12 +512,10 @@ TEST(CliFit, ApplyNeverWritesInfOrNan)
     writeText(dir + "/s.csv", "t,ex,ey,ez\n0,0,0,0\n0.01,1,2,3\n0.02,40000,2,3\n");
     const CliResult r = runCli({"apply", coefficients, dir + "/s.csv", "-o", dir + "/f.csv"});
     EXPECT_EQ(r.exitCode, 2) << r.out;
-    EXPECT_NE(r.err.find("accelcal apply: " + dir +
-                         "/s.csv: the sample at t = 0.02 s calibrates "
-                         "to a value that is not finite (" +
-                         coefficients + " does not fit this sensor's output)"),
-              std::string::npos)
+    // Refused when read, by the one validator every verb uses (a raw unit worth 1e305 m/s²).
+    EXPECT_NE(r.err.find("accelcal apply: " + coefficients + ": T: T's scale"), std::string::npos)
         << r.err;
+    EXPECT_NE(r.err.find("is that of no sensor"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/f.csv")) << "a file with inf was written";
     EXPECT_EQ(r.out, "");
 }

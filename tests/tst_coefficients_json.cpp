@@ -2,10 +2,14 @@
 #include "core/formats/fit_coefficients.h"
 #include "core/formats/json_util.h"
 #include "support/cli_runner.h"
+#include "support/verb_inputs.h"
 
 #include <QJsonDocument>
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
 
 using namespace accelcal;
 
@@ -84,7 +88,20 @@ TEST(CoefficientsJson, RejectsBadFilesNamingThePath)
               "c.json: T[2][1]: expected a number, found a string");
     EXPECT_EQ(rejection(with(
                   "T", QJsonArray{QJsonArray{0, 0, 0}, QJsonArray{0, 0, 0}, QJsonArray{0, 0, 0}})),
-              "c.json: T: T is singular: no sensor can be calibrated with it");
+              "c.json: T: T is singular or nearly so (singular values 0 and 0, a ratio of 0): its "
+              "rows are not three independent sensing axes");
+    // Two equal rows of a normal scale (det ≈ 1e-29 where a real one is ≈ 1e-10): singular too.
+    const double k = 9.80665 / 16384.0;
+    EXPECT_NE(rejection(with("T", QJsonArray{QJsonArray{k, 0, 0}, QJsonArray{k, 0, 0},
+                                             QJsonArray{0, 0, k}}))
+                  .find("c.json: T: T is singular or nearly so"),
+              std::string::npos);
+    // A scale no sensor has: 1e308 per raw unit overflows any output (export-c wrote -nan).
+    EXPECT_NE(rejection(with("T", QJsonArray{QJsonArray{1e308, 0, 0}, QJsonArray{0, 1e308, 0},
+                                             QJsonArray{0, 0, 1e308}}))
+                  .find("c.json: T: T's scale (1e+308 to 1e+308 m/s² per raw unit) is that of no "
+                        "sensor"),
+              std::string::npos);
     EXPECT_EQ(rejection("[1,2]"), "c.json: expected a JSON object at the top level");
     QJsonObject lin = good;
     lin[QStringLiteral("model")] = QStringLiteral("linear");
@@ -212,12 +229,136 @@ TEST(CoefficientsJson, TemperatureAndThermalModelRoundTripAndBadOnesAreNamed)
               "c.json: thermal: temperatures must lie within -60…150 °C");
     EXPECT_EQ(rejection(withThermal("sensitivity", QJsonArray{QJsonArray{-0.1, 0}, QJsonArray{0, 0},
                                                               QJsonArray{0, 0}})),
-              "c.json: thermal.sensitivity: the sensitivity drift changes the scale by more than "
-              "half over the range: not a physical part");
+              "c.json: thermal.sensitivity: the sensitivity drift reaches 96 % at 15.5 °C: MEMS "
+              "parts drift by a few % over their whole range, and a reader refuses more than 10 %");
+    // ×3 at the top of the range (it used to pass: only "by half" downwards was checked).
+    EXPECT_NE(rejection(withThermal("sensitivity", QJsonArray{QJsonArray{0.1, 0}, QJsonArray{0, 0},
+                                                              QJsonArray{0, 0}}))
+                  .find("c.json: thermal.sensitivity: the sensitivity drift reaches"),
+              std::string::npos);
     QJsonObject hot = good;
     hot[QStringLiteral("temperature")] = QJsonObject{{QStringLiteral("min_c"), 30},
                                                      {QStringLiteral("max_c"), 20},
                                                      {QStringLiteral("mean_c"), 25}};
     EXPECT_EQ(rejection(QJsonDocument(hot).toJson()),
               "c.json: temperature: expected min_c ≤ mean_c ≤ max_c within -60…150 °C");
+}
+
+namespace {
+
+/// c.json of the shared inputs with `edit` applied, written as `name`.
+std::string editedCoefficients(const std::string &name,
+                               const std::function<void(QJsonObject &)> &edit)
+{
+    const std::string d = test::inputs().dir;
+    QJsonObject o = json::readObjectFile(QString::fromStdString(d + "/c.json"));
+    edit(o);
+    const std::string path = d + "/" + name;
+    QString error;
+    EXPECT_TRUE(json::writeObjectFile(QString::fromStdString(path), o, error))
+        << error.toStdString();
+    return path;
+}
+
+/// Every verb that reads coefficients, with C where they go.
+std::vector<std::vector<std::string>> coefficientReaders(const std::string &out)
+{
+    const std::string d = test::inputs().dir;
+    return {
+        {"apply", "C", d + "/T/samples.csv", "-o", out + "/f.csv"},
+        {"export-c", "C", "-o", out + "/c.h"},
+        {"verify", d + "/T/session.json", "--coefficients", "C"},
+        {"report", d + "/T/session.json", "--coefficients", "C", "-o", out + "/r.pdf"},
+        {"noise", d + "/W/soak.csv", "--coefficients", "C"},
+        {"thermal-fit", "C", d + "/W/soak.csv", "-o", out + "/t.json"},
+    };
+}
+
+test::CliResult runWith(std::vector<std::string> args, const std::string &c,
+                        const std::vector<std::string> &extra = {})
+{
+    for (std::string &a : args)
+        if (a == "C")
+            a = c;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::runCli(args);
+}
+
+} // namespace
+
+TEST(CoefficientsCli, EveryVerbRefusesWhatTheValidatorRefusesWithTheSameWords)
+{
+    const QJsonArray sameRows{QJsonArray{6e-4, 0, 0}, QJsonArray{6e-4, 0, 0},
+                              QJsonArray{0, 0, 6e-4}};
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {editedCoefficients("singular.json",
+                            [&](QJsonObject &o) { o[QStringLiteral("T")] = sameRows; }),
+         "singular.json: T: T is singular or nearly so"},
+        {editedCoefficients("huge.json",
+                            [](QJsonObject &o) {
+                                o[QStringLiteral("T")] =
+                                    QJsonArray{QJsonArray{1e308, 0, 0}, QJsonArray{0, 1e308, 0},
+                                               QJsonArray{0, 0, 1e308}};
+                            }),
+         "huge.json: T: T's scale (1e+308 to 1e+308 m/s² per raw unit) is that of no sensor"},
+        {editedCoefficients("thermal3.json",
+                            [](QJsonObject &o) {
+                                const QJsonArray zero{QJsonArray{0}, QJsonArray{0}, QJsonArray{0}};
+                                o[QStringLiteral("thermal")] =
+                                    QJsonObject{{QStringLiteral("reference_c"), 25},
+                                                {QStringLiteral("min_c"), 15},
+                                                {QStringLiteral("max_c"), 45},
+                                                {QStringLiteral("order"), 1},
+                                                {QStringLiteral("offset_mps2"), zero},
+                                                {QStringLiteral("offset_sigma_mps2"), zero},
+                                                {QStringLiteral("sensitivity"),
+                                                 QJsonArray{QJsonArray{0.1}, QJsonArray{0},
+                                                            QJsonArray{-0.025}}},
+                                                {QStringLiteral("sensitivity_sigma"), zero}};
+                            }),
+         "thermal3.json: thermal.sensitivity: the sensitivity drift reaches 100 % at 15.0 °C"},
+    };
+    const std::string out = test::scratchDir() + "/out";
+    std::filesystem::create_directories(out);
+    for (const auto &[file, message] : bad)
+        for (const auto &verb : coefficientReaders(out)) {
+            SCOPED_TRACE(verb.front() + " " + file);
+            const test::CliResult r = runWith(verb, file);
+            EXPECT_EQ(r.exitCode, 2) << r.err;
+            EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+            EXPECT_EQ(r.out, "");
+        }
+    EXPECT_TRUE(std::filesystem::is_empty(out));
+}
+
+TEST(CoefficientsCli, AForcedFileIsRefusedByEveryVerbUnlessForcedAndThenEachUseWarns)
+{
+    const std::string forced = editedCoefficients("forced.json", [](QJsonObject &o) {
+        o[QStringLiteral("forced")] = QStringLiteral("the test says so");
+    });
+    const std::string out = test::scratchDir() + "/out";
+    std::filesystem::create_directories(out);
+    for (const auto &verb : coefficientReaders(out)) {
+        SCOPED_TRACE(verb.front());
+        const test::CliResult refused = runWith(verb, forced);
+        EXPECT_EQ(refused.exitCode, 3) << refused.err;
+        EXPECT_NE(refused.err.find("accelcal " + verb.front() +
+                                   ": refused: not a valid calibration: forced.json was exported "
+                                   "with --force although it is not a valid calibration: the test "
+                                   "says so (nothing was written; give --force to use it anyway)"),
+                  std::string::npos)
+            << refused.err;
+        EXPECT_TRUE(std::filesystem::is_empty(out));
+        const test::CliResult used = runWith(verb, forced, {"--force"});
+        EXPECT_NE(
+            used.err.find("warning: NOT A VALID CALIBRATION: exported with --force although "
+                          "the test says so (from forced.json); what is made with it says so"),
+            std::string::npos)
+            << used.err;
+        if (verb.front() == "thermal-fit")
+            continue; // whether the soak supports a drift fit is another question
+        EXPECT_EQ(used.exitCode, 0) << used.err;
+        std::filesystem::remove_all(out);
+        std::filesystem::create_directories(out);
+    }
 }

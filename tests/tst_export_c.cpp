@@ -293,7 +293,7 @@ TEST(ExportC, BadInputIsRefusedWithTheReason)
     EXPECT_NE(r.err.find("--prefix '9lives' is not a C identifier"), std::string::npos) << r.err;
 
     r = runCli({"export-c", good, "-o", dir + "/no/such/folder/c.h"});
-    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.exitCode, 2); // the user named a folder that does not exist
     EXPECT_NE(r.err.find("no/such/folder/c.h"), std::string::npos) << r.err;
 
     r = runCli({"export-c", good, "--bogus"});

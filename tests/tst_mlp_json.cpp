@@ -172,7 +172,8 @@ TEST(MlpJson, RefusesBadNormalisation)
 
 TEST(MlpJson, RefusesGarbageAndTruncatedFiles)
 {
-    EXPECT_NE(rejection(QByteArray("\x89PNG\r\n\x1a\n\0\0garbage", 17)).find("malformed JSON"),
+    EXPECT_NE(rejection(QByteArray("\x89PNG\r\n\x1a\n\0\0garbage", 17))
+                  .find("binary content (a NUL byte at byte 8): this is not a JSON file"),
               std::string::npos);
     QByteArray full = QJsonDocument(sampleJson()).toJson();
     full.truncate(full.size() / 2);

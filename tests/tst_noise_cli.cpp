@@ -139,9 +139,7 @@ TEST(NoiseCli, CalibratedValuesThatOverflowAreRefusedNotPrintedAsNull)
         const auto r = test::runCli(args);
         EXPECT_EQ(r.exitCode, 2) << r.out;
         EXPECT_EQ(r.out, "");
-        EXPECT_NE(r.err.find("accelcal noise: " + file +
-                             ": the sample at t = 0 s calibrates to a "
-                             "value that is not finite"),
+        EXPECT_NE(r.err.find("accelcal noise: " + coefficients + ": T: T's scale"),
                   std::string::npos)
             << r.err;
     }

@@ -3,6 +3,7 @@
 // nodes are private ones made with mknod in the test's own folder, never the system's.
 #include "core/io/output_file.h"
 #include "support/cli_runner.h"
+#include "support/verb_inputs.h"
 
 #include <gtest/gtest.h>
 
@@ -187,33 +188,6 @@ TEST(OutputFile, AFifoIsWrittenDirectly)
 
 namespace {
 
-/// One folder with a session (and its table campaign), its coefficients and a soak, made once.
-struct Inputs
-{
-    std::string dir;
-    Inputs()
-    {
-        dir = ACCELCAL_TEST_TMP "/output_file_inputs";
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-        run({"simulate", "--out", dir + "/T", "--table", "--seed", "3"});
-        run({"fit", dir + "/T/session.json", "-o", dir + "/c.json"});
-        run({"simulate", "--out", dir + "/W", "--seed", "4", "--soak", "15:35", "--soak-minutes",
-             "25", "--soak-poses", "6"});
-    }
-    static void run(const std::vector<std::string> &args)
-    {
-        const CliResult r = runCli(args);
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-    }
-};
-
-const Inputs &inputs()
-{
-    static const Inputs in;
-    return in;
-}
-
 /// Every verb that writes a file, with OUT where its output goes.
 std::vector<std::vector<std::string>> writingVerbs()
 {
@@ -226,8 +200,8 @@ std::vector<std::vector<std::string>> writingVerbs()
         {"thermal-fit", d + "/c.json", d + "/W/soak.csv", "-o", "OUT"},
         {"verify", d + "/T/session.json", "--coefficients", d + "/c.json", "--csv", "OUT"},
         {"report", d + "/T/session.json", "--coefficients", d + "/c.json", "-o", "OUT"},
-        {"train-nn", d + "/T/session.json", "--max-samples", "60", "--epochs", "2", "--quiet",
-         "-o", "OUT"},
+        {"train-nn", d + "/T/session.json", "--max-samples", "60", "--epochs", "2", "--quiet", "-o",
+         "OUT"},
     };
 }
 
@@ -300,8 +274,8 @@ TEST(OutputFileCli, ARepeatedOptionIsNamedNotSilentlyTakenLast)
     const std::string d = inputs().dir;
     const std::string out = scratchDir() + "/out";
     fs::create_directories(out);
-    const CliResult r = runCli({"fit", d + "/T/session.json", "-o", out + "/a.json", "--output",
-                                out + "/b.json"});
+    const CliResult r =
+        runCli({"fit", d + "/T/session.json", "-o", out + "/a.json", "--output", out + "/b.json"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("is given 2 times"), std::string::npos) << r.err;
     EXPECT_TRUE(namesIn(out).empty());

@@ -424,7 +424,8 @@ TEST(Report, BadInputIsRefusedWithTheReason)
         << r.err;
     r = runCli(
         {"report", c.session, "--coefficients", c.coefficients, "-o", dir + "/no/such/dir/x.pdf"});
-    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.exitCode, 2); // the user named a folder that does not exist
+    EXPECT_NE(r.err.find("its folder"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no/such/dir/x.pdf"), std::string::npos) << r.err;
 }
 

@@ -128,15 +128,71 @@ TEST(SamplesCsv, AByteOrderMarkIsSkipped)
 
 TEST(SamplesCsv, ControlBytesInBadInputAreShownEscaped)
 {
-    // A NUL used to cut the message short ("column t: '14"); an ESC could drive the terminal.
+    // A NUL is binary content, named by line and byte; an ESC could drive the terminal.
     EXPECT_EQ(errorOf(bytes("t,ex,ey,ez\n14\0,1,2,3\n")),
-              "s.csv:2: column t: '14\\x00' is not a number");
+              "s.csv:2: binary content (a NUL byte at byte 13): this is not a samples text file");
     EXPECT_EQ(errorOf("t,ex,ey,ez\n0,\x1b[2J,2,3\n"),
               "s.csv:2: column ex: '\\x1b[2J' is not a number");
     EXPECT_EQ(errorOf(bytes("t,\0x,ey,ez\n")),
-              "s.csv:1: expected the header 't,ex,ey,ez', found 't,\\x00x,ey,ez'");
+              "s.csv:1: binary content (a NUL byte at byte 2): this is not a samples text file");
     // UTF-8 text is shown as it is.
     EXPECT_EQ(errorOf("t,ex,ey,ez\n0,1,2,σ\n"), "s.csv:2: column ez: 'σ' is not a number");
+}
+
+TEST(SamplesCsv, BinaryContentAndEndlessLinesStopAtOnceNamingLineAndByte)
+{
+    // Zeros after whole lines (what a power cut can leave): the lines before them are named.
+    EXPECT_EQ(errorOf(bytes("t,ex,ey,ez\n0,1,2,3\n\0\0\0\0")),
+              "s.csv:3: binary content (a NUL byte at byte 19): this is not a samples text file; "
+              "if a power cut left zeros at the end of a recording, keep the lines before them "
+              "(truncate -s 19 s.csv) and read it again");
+    // A line without end: refused at the limit, not read into memory for ever.
+    EXPECT_EQ(errorOf("t,ex,ey,ez\n" + std::string(kMaxLineBytes + 1, '1')),
+              "s.csv:2: a line longer than 4096 bytes: this is not a samples file (a samples line "
+              "is under 200 bytes, a comment under 4096)");
+    EXPECT_NE(errorOf("# " + std::string(5000, 'c') + "\nt,ex,ey,ez\n0,1,2,3\n")
+                  .find("s.csv:1: a line longer"),
+              std::string::npos);
+    // A long comment within the limit is still a comment.
+    const CsvReadResult r =
+        parseSamplesCsv("# " + std::string(4000, 'c') + "\nt,ex,ey,ez\n0,1,2,3\n", "s.csv");
+    EXPECT_EQ(r.samples.size(), 1u);
+}
+
+TEST(SamplesCsv, TheFileReaderAppliesTheSameLimitsAcrossItsChunks)
+{
+    const std::string dir = test::scratchDir();
+    // The endless line straddles many 64 KiB chunks; the NUL comes after a megabyte of samples.
+    std::string lines = "t,ex,ey,ez\n";
+    for (int i = 0; lines.size() < (1u << 20); ++i)
+        lines += std::to_string(i) + ",1,2,3\n";
+    test::writeText(dir + "/zeros.csv", lines + std::string(1 << 18, '\0'));
+    try {
+        readSamplesCsv(dir + "/zeros.csv");
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError &e) {
+        EXPECT_NE(
+            std::string(e.what()).find("(a NUL byte at byte " + std::to_string(lines.size()) + ")"),
+            std::string::npos)
+            << e.what();
+    }
+    test::writeText(dir + "/endless.csv", "t,ex,ey,ez\n" + std::string(1 << 20, '7'));
+    EXPECT_THROW(readSamplesCsvBlocks(dir + "/endless.csv", 16, [](const SampleSeries &) {}),
+                 InputError);
+}
+
+TEST(SamplesCsv, AFifoThatNobodyWritesIsRefusedNotWaitedOn)
+{
+    const std::string fifo = test::scratchDir() + "/samples.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    try {
+        readSamplesCsv(fifo);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError &e) {
+        EXPECT_NE(std::string(e.what()).find("is a FIFO that no program wrote to in 5 s"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(QuoteInput, EscapesControlAndInvalidBytesAndShortens)
@@ -173,7 +229,8 @@ TEST(SamplesCsv, MissingFileIsNamed)
         readSamplesCsv("/nonexistent/x.csv");
         FAIL() << "accepted a missing file";
     } catch (const InputError &e) {
-        EXPECT_STREQ(e.what(), "/nonexistent/x.csv: cannot open the samples file for reading");
+        EXPECT_STREQ(e.what(), "/nonexistent/x.csv: cannot open the samples file for reading (No "
+                               "such file or directory)");
     }
 }
 

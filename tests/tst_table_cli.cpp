@@ -333,11 +333,11 @@ TEST(TableCli, VerifyCsvToAPlaceThatCannotBeWrittenIsAClearFailureAndKeepsTheOld
     std::filesystem::create_directory(d + "/table.csv");
     test::CliResult r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json",
                                 "--csv", d + "/table.csv"});
-    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.exitCode, 2); // refused before any work: the user named a folder
     EXPECT_NE(r.err.find("accelcal verify: " + d + "/table.csv"), std::string::npos) << r.err;
     r = runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--csv",
                 d + "/missing/table.csv"});
-    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find(d + "/missing/table.csv"), std::string::npos) << r.err;
     // An old file stays whole when the new one cannot be written (here: the comparison is
     // refused before anything is written).
@@ -361,9 +361,7 @@ TEST(TableCli, VerifyRefusesCoefficientsWhoseComparisonIsNotFinite)
         const test::CliResult r = runCli(args);
         EXPECT_EQ(r.exitCode, 2) << r.out;
         EXPECT_EQ(r.out, "");
-        EXPECT_NE(r.err.find("accelcal verify: " + bad +
-                             ": the slide_vs_reference comparison is not finite"),
-                  std::string::npos)
+        EXPECT_NE(r.err.find("accelcal verify: " + bad + ": T: T's scale"), std::string::npos)
             << r.err;
     }
 }

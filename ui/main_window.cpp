@@ -320,6 +320,12 @@ bool MainWindow::loadCoefficients(const QString &fileName, QString &error)
 {
     try {
         const CoefficientsFile c = readCoefficientsFile(fileName);
+        // The one policy for a forced file (forcedUse): the window does not use one.
+        if (const QString refusal = forcedUse(c, QFileInfo(fileName).fileName(), false);
+            !refusal.isEmpty()) {
+            error = refusal;
+            return false;
+        }
         m_acq->history().setModel(c.model, c.thermal);
         m_chart->modelChanged(c.validRange());
         m_chart->setView(LiveChart::View::MetresPerSecond2);

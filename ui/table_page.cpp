@@ -228,7 +228,14 @@ bool TablePage::load(const QString &manifest)
 bool TablePage::loadCoefficients(const QString &fileName)
 {
     try {
-        m_slide = readCoefficientsFile(fileName).model;
+        const CoefficientsFile c = readCoefficientsFile(fileName);
+        // The one policy for a forced file (forcedUse): the window does not use one.
+        if (const QString refusal = forcedUse(c, QFileInfo(fileName).fileName(), false);
+            !refusal.isEmpty()) {
+            setMessage(refusal, true);
+            return false;
+        }
+        m_slide = c.model;
     } catch (const std::exception &e) {
         setMessage(tr("Cannot read the coefficients: %1").arg(QString::fromStdString(e.what())),
                    true);

@@ -135,6 +135,10 @@ bool ThermalPage::loadCoefficients(const QString &fileName)
 {
     try {
         m_base = readCoefficientsFile(fileName);
+        // The one policy for a forced file (forcedUse): the window does not use one.
+        if (const QString refusal = forcedUse(*m_base, QFileInfo(fileName).fileName(), false);
+            !refusal.isEmpty())
+            throw InputError(fileName.toStdString(), refusal.toStdString());
     } catch (const InputError &e) {
         m_base.reset();
         m_message = QString::fromStdString(e.what());

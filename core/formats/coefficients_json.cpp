@@ -1,5 +1,9 @@
 #include "core/formats/coefficients_json.h"
 
+#include "core/model/model_validity.h"
+
+#include <QFileInfo>
+
 #include "core/formats/json_util.h"
 
 #include <QJsonArray>
@@ -92,12 +96,7 @@ ThermalModel thermalFromJson(const QJsonObject &o, const Path &p)
         m.sensitivitySigma = o.contains(QStringLiteral("sensitivity_sigma"))
                                  ? rowsFromJson(o, QStringLiteral("sensitivity_sigma"), p, n)
                                  : Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
-        // 1 + s(ΔT) must stay far from 0 over the range, or the compensation divides by ~0.
-        for (const double c : {m.minC, m.maxC})
-            if ((Vec3::Ones() + m.sensitivityAt(c)).minCoeff() < 0.5)
-                p.key(QStringLiteral("sensitivity"))
-                    .fail("the sensitivity drift changes the scale by more than half over the "
-                          "range: not a physical part");
+        // How far the drift may go is judged with the whole model (model_validity.h).
     }
     return m;
 }
@@ -174,8 +173,6 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
     if (c.model.kind == ModelKind::Linear && (!A.isZero(0.0) || !S.isZero(0.0)))
         p.key(QStringLiteral("A"))
             .fail("a linear model must have zero A and S; this file has non-zero terms");
-    if (std::abs(T.determinant()) < 1e-300)
-        p.key(QStringLiteral("T")).fail("T is singular: no sensor can be calibrated with it");
     c.model = SensorModel::fromBlocks(c.model.kind, T, A, S, b);
     if (o.contains(QStringLiteral("sigma"))) {
         const QJsonObject so = requireObject(o, QStringLiteral("sigma"), p);
@@ -219,7 +216,25 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
     if (o.contains(QStringLiteral("thermal")))
         c.thermal = thermalFromJson(requireObject(o, QStringLiteral("thermal"), p),
                                     p.key(QStringLiteral("thermal")));
+    // The one judgement every verb and page applies (core/model/model_validity.h).
+    if (const auto problem =
+            calibrationModelProblem(c.model, c.thermal ? &*c.thermal : nullptr, c.forced.isEmpty()))
+        throw InputError(fileName, problem->member + ": " + problem->what);
     return c;
+}
+
+QString forcedUse(const CoefficientsFile &c, const QString &fileName, bool force)
+{
+    if (c.forced.isEmpty())
+        return {};
+    const QString name = QFileInfo(fileName).fileName();
+    if (force)
+        return QStringLiteral("warning: %1 (from %2); what is made with it says so")
+            .arg(forcedBanner(c.forced), name);
+    return QStringLiteral("refused: not a valid calibration: %1 was exported with --force although "
+                          "it is not a valid calibration: %2 (nothing was written; give --force to "
+                          "use it anyway)")
+        .arg(name, c.forced);
 }
 
 CoefficientsFile readCoefficientsFile(const QString &fileName)
@@ -229,8 +244,12 @@ CoefficientsFile readCoefficientsFile(const QString &fileName)
 
 bool writeCoefficientsFile(const QString &fileName, const CoefficientsFile &c, QString &error)
 {
-    if (!c.model.theta.allFinite()) {
-        error = fileName + QStringLiteral(": refusing to write non-finite coefficients");
+    // Never write what every reader would refuse.
+    if (const auto problem = calibrationModelProblem(c.model, c.thermal ? &*c.thermal : nullptr,
+                                                     c.forced.isEmpty())) {
+        error = fileName + QStringLiteral(": refusing to write these coefficients: %1: %2")
+                               .arg(QString::fromStdString(problem->member),
+                                    QString::fromStdString(problem->what));
         return false;
     }
     if (c.forced.isEmpty())

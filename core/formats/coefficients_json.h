@@ -48,6 +48,12 @@ struct CoefficientsFile
     }
 };
 
+/// The one policy for a file exported with --force (not a valid calibration), for every verb and
+/// page that reads coefficients: it is refused unless the user forces its use too, and then each
+/// use warns and marks what it makes. Empty when `c` is not forced; else the refusal ("refused:
+/// FILE is not a valid calibration: …", `force` false) or the warning ("warning: …").
+QString forcedUse(const CoefficientsFile &c, const QString &fileName, bool force);
+
 /// The first line of everything made from a forced file.
 QString forcedBanner(const QString &reason);
 

@@ -1,8 +1,8 @@
 #include "core/formats/json_util.h"
 
+#include "core/io/input_file.h"
 #include "core/io/output_file.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonParseError>
 
@@ -28,11 +28,12 @@ void Path::fail(const std::string &what) const
 
 QJsonObject readObjectFile(const QString &fileName)
 {
-    QFile f(fileName);
+    // Bounded (a device or an endless pipe named as a JSON file stops at the size limit or at
+    // its first NUL byte) and never blocked by a FIFO that nobody writes.
     const std::string name = fileName.toStdString();
-    if (!f.open(QIODevice::ReadOnly))
-        throw InputError(name, "cannot open for reading: " + f.errorString().toStdString());
-    return parseObject(f.readAll(), name);
+    const std::string text = readSmallTextFile(name, kMaxJsonBytes, "JSON file");
+    return parseObject(QByteArray::fromRawData(text.data(), static_cast<qsizetype>(text.size())),
+                       name);
 }
 
 QJsonObject parseObject(const QByteArray &bytes, const std::string &name)
@@ -66,9 +67,9 @@ bool writeObjectFile(const QString &fileName, const QJsonObject &obj, QString &e
 bool writeBytesFile(const QString &fileName, const QByteArray &bytes, QString &error)
 {
     std::string why;
-    if (!writeOutputFile(fileName.toStdString(),
-                         std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                         why)) {
+    if (!writeOutputFile(
+            fileName.toStdString(),
+            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), why)) {
         error = QString::fromStdString(why);
         return false;
     }

@@ -118,7 +118,8 @@ bool resolveOutput(const std::string &path, OutputTarget &target, std::string &e
     if (S_ISDIR(st.st_mode))
         error = why(shown, "is a folder, not a file: name a file inside it");
     else if (S_ISSOCK(st.st_mode))
-        error = why(shown, "is a socket, not a file: AccelCal writes only files, devices and FIFOs");
+        error =
+            why(shown, "is a socket, not a file: AccelCal writes only files, devices and FIFOs");
     else if (S_ISBLK(st.st_mode))
         error = why(shown, "is a block device (a disk), not a file: AccelCal does not write to it");
     else
@@ -143,7 +144,7 @@ bool OutputFile::open(const std::string &path, std::string &error)
     if (m_target.kind == OutputTarget::Kind::Stream) {
         m_fd = ::open(m_target.path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
         if (m_fd < 0) {
-            error = why(path, std::string("cannot open for writing (") + std::strerror(errno) + ")");
+            error = why(path, std::string("cannot open for writing: ") + std::strerror(errno));
             return false;
         }
         return true;
@@ -162,8 +163,8 @@ bool OutputFile::open(const std::string &path, std::string &error)
             break;
         }
         if (errno != EEXIST) {
-            error = why(path, std::string("cannot create a file in ") + folder + " (" +
-                                  std::strerror(errno) + ")");
+            error = why(path, std::string("cannot create a file in ") + folder + ": " +
+                                  std::strerror(errno));
             return false;
         }
     }
@@ -206,8 +207,8 @@ bool OutputFile::commit(std::string &error)
     }
     const bool isFile = !m_temp.empty();
     if (isFile && ::fsync(m_fd) != 0) {
-        error = why(m_target.path, std::string("cannot write to the disk (") +
-                                       std::strerror(errno) + ")");
+        error =
+            why(m_target.path, std::string("cannot write to the disk: ") + std::strerror(errno));
         cancel();
         return false;
     }
@@ -222,8 +223,8 @@ bool OutputFile::commit(std::string &error)
     }
     if (isFile) {
         if (::rename(m_temp.c_str(), m_target.path.c_str()) != 0) {
-            error = why(m_target.path, std::string("cannot put the file in place (") +
-                                           std::strerror(errno) + ")");
+            error = why(m_target.path,
+                        std::string("cannot put the file in place: ") + std::strerror(errno));
             ::unlink(m_temp.c_str());
             m_temp.clear();
             return false;

@@ -1,5 +1,6 @@
 #include "core/io/samples_csv.h"
 
+#include "core/io/input_file.h"
 #include "core/io/output_file.h"
 #include "core/io/strformat.h"
 
@@ -7,7 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -324,31 +325,96 @@ private:
     std::size_t m_count = 0;
 };
 
-using File = std::unique_ptr<std::FILE, int (*)(std::FILE *)>;
-
-File openSamplesFile(const std::string &path)
+/// Splits text, given in chunks of any size, into lines for a LineReader, in bounded memory: a
+/// line longer than kMaxLineBytes, or a NUL byte anywhere, stops the reading at once with the
+/// line and byte named (a device, a binary file, or zeros a power cut left at a file's end).
+class LineSplitter
 {
-    // A folder opens for reading on Linux and then reports a size that is no size at all.
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, "is a folder, not a samples file");
-    File f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f)
-        throw InputError(path, "cannot open the samples file for reading");
-    return f;
-}
+public:
+    LineSplitter(const std::string &name, LineReader &reader) : m_name(name), m_reader(reader) {}
 
-/// Reads the next chunk (pipes and FIFOs have no size: read as a stream). False at the end.
-bool readChunk(std::FILE *f, const std::string &path, char *chunk, std::size_t size,
-               std::size_t &got)
-{
-    got = std::fread(chunk, 1, size, f);
-    if (got < size && std::ferror(f))
-        throw InputError(path, "read error: the file could not be read completely");
-    return got == size;
-}
+    /// Feeds the next chunk; `afterLine` runs after every complete line.
+    template <typename AfterLine> void feed(std::string_view chunk, AfterLine &&afterLine)
+    {
+        const void *nul = std::memchr(chunk.data(), 0, chunk.size());
+        const std::size_t usable =
+            nul ? static_cast<std::size_t>(static_cast<const char *>(nul) - chunk.data())
+                : chunk.size();
+        std::string_view rest = chunk.substr(0, usable);
+        for (std::size_t nl; !m_done && (nl = rest.find('\n')) != std::string_view::npos;) {
+            std::string_view line = rest.substr(0, nl);
+            if (!m_carry.empty()) {
+                checkLength(m_carry.size() + line.size());
+                m_carry.append(line);
+                line = m_carry;
+            } else {
+                checkLength(line.size());
+            }
+            ++m_lines;
+            if (!m_reader.line(line, true))
+                m_done = true;
+            m_carry.clear();
+            rest.remove_prefix(nl + 1);
+            afterLine();
+        }
+        checkLength(m_carry.size() + rest.size());
+        m_carry.append(rest);
+        if (nul) {
+            // Zeros after complete lines are what a power cut can leave at a recording's end.
+            const unsigned long long at = m_offset + usable;
+            const bool afterLines = m_lines > 0 && m_carry.empty();
+            throw InputError(fileLine(m_name, m_lines + 1),
+                             binaryContentMessage(
+                                 at, "samples text file",
+                                 afterLines
+                                     ? "if a power cut left zeros at the end of a "
+                                       "recording, keep the lines before them (truncate -s " +
+                                           std::to_string(at) + " " + m_name + ") and read it again"
+                                     : std::string()));
+        }
+        m_offset += chunk.size();
+    }
+
+    /// After the last chunk: the unterminated last line, then the end-of-file checks.
+    void finish()
+    {
+        if (!m_done && !m_carry.empty())
+            m_reader.line(m_carry, false);
+        m_reader.finish();
+    }
+
+private:
+    void checkLength(std::size_t bytes) const
+    {
+        if (bytes > kMaxLineBytes)
+            throw InputError(fileLine(m_name, m_lines + 1),
+                             "a line longer than " + std::to_string(kMaxLineBytes) +
+                                 " bytes: this is not a samples file (a samples line is under 200 "
+                                 "bytes, a comment under " +
+                                 std::to_string(kMaxLineBytes) + ")");
+    }
+
+    const std::string &m_name;
+    LineReader &m_reader;
+    std::string m_carry; // a line straddling two chunks
+    unsigned long long m_offset = 0;
+    long long m_lines = 0;
+    bool m_done = false;
+};
 
 constexpr std::size_t kChunkBytes = 1 << 16;
+
+/// Reads a samples file chunk by chunk into `reader`.
+template <typename AfterLine>
+void readSamplesFile(const std::string &path, LineReader &reader, AfterLine &&afterLine)
+{
+    InputFile in(path, "samples file");
+    LineSplitter split(path, reader);
+    std::vector<char> chunk(kChunkBytes);
+    for (std::size_t got; (got = in.read(chunk.data(), chunk.size())) > 0;)
+        split.feed(std::string_view(chunk.data(), got), afterLine);
+    split.finish();
+}
 
 } // namespace
 
@@ -358,17 +424,9 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
     CsvReadResult result;
     result.samples.reserve(text.size() / 28 + 16);
     LineReader reader(name, columns, result);
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t nl = text.find('\n', pos);
-        const bool terminated = nl != std::string_view::npos;
-        if (!terminated)
-            nl = text.size();
-        if (!reader.line(text.substr(pos, nl - pos), terminated))
-            break;
-        pos = nl + 1;
-    }
-    reader.finish();
+    LineSplitter split(name, reader);
+    split.feed(text, [] {});
+    split.finish();
     return result;
 }
 
@@ -378,7 +436,6 @@ readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
                      const CsvColumns &columns)
 {
     blockSamples = std::max<std::size_t>(blockSamples, 1);
-    const File f = openSamplesFile(path);
     CsvReadResult block;
     block.samples.reserve(blockSamples);
     LineReader reader(path, columns, block);
@@ -389,30 +446,10 @@ readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
         block.samples.gaps.clear();
         block.samples.temp.clear();
     };
-    std::vector<char> chunk(kChunkBytes);
-    std::string carry; // a line straddling two chunks
-    bool more = true;
-    while (more) {
-        std::size_t got = 0;
-        more = readChunk(f.get(), path, chunk.data(), chunk.size(), got);
-        std::string_view rest(chunk.data(), got);
-        for (std::size_t nl; (nl = rest.find('\n')) != std::string_view::npos;) {
-            std::string_view line = rest.substr(0, nl);
-            if (!carry.empty()) {
-                carry.append(line);
-                line = carry;
-            }
-            reader.line(line, true);
-            carry.clear();
-            rest.remove_prefix(nl + 1);
-            if (block.samples.size() >= blockSamples)
-                deliver();
-        }
-        carry.append(rest);
-    }
-    if (!carry.empty())
-        reader.line(carry, false);
-    reader.finish();
+    readSamplesFile(path, reader, [&] {
+        if (block.samples.size() >= blockSamples)
+            deliver();
+    });
     if (!block.samples.empty())
         deliver();
     return block.notes;
@@ -420,15 +457,10 @@ readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
 
 CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns)
 {
-    const File f = openSamplesFile(path);
-    std::string buffer;
-    std::vector<char> chunk(kChunkBytes);
-    for (bool more = true; more;) {
-        std::size_t got = 0;
-        more = readChunk(f.get(), path, chunk.data(), chunk.size(), got);
-        buffer.append(chunk.data(), got);
-    }
-    return parseSamplesCsv(buffer, path, columns);
+    CsvReadResult result;
+    LineReader reader(path, columns, result);
+    readSamplesFile(path, reader, [] {});
+    return result;
 }
 
 std::string formatSampleLine(double t, const Vec3 &e)

@@ -41,6 +41,11 @@ constexpr CsvColumns kReferenceColumns{{"t", "fx", "fy", "fz"}, nullptr};
 /// What `accelcal apply` writes: calibrated specific force (m/s², fixture frame), and temp_c.
 constexpr CsvColumns kCalibratedColumns{{"t", "fx", "fy", "fz"}, "temp_c"};
 
+/// The longest line a samples file may have, bytes (a samples line is under 200; comments are
+/// longer). Longer lines, and NUL bytes, are refused at once: memory stays bounded whatever the
+/// input (a device, /dev/zero, a binary file).
+constexpr std::size_t kMaxLineBytes = 4096;
+
 /// Parses a whole samples file held in memory. `name` is used in messages.
 /// Throws InputError on malformed content.
 CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,

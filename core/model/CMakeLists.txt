@@ -1,1 +1,1 @@
-target_sources(accelcal_core PRIVATE sensor_model.cpp session.cpp gravity.cpp thermal_model.cpp)
+target_sources(accelcal_core PRIVATE sensor_model.cpp session.cpp gravity.cpp thermal_model.cpp model_validity.cpp)

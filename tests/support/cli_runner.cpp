@@ -23,9 +23,14 @@ static std::string quote(const std::string &s)
 
 CliResult runCli(const std::vector<std::string> &args)
 {
+    return runCommand(ACCELCAL_EXE, args);
+}
+
+CliResult runCommand(const std::string &program, const std::vector<std::string> &args)
+{
     const std::string dir = scratchDir() + "/.cli";
     fs::create_directories(dir);
-    std::string cmd = quote(ACCELCAL_EXE);
+    std::string cmd = quote(program);
     for (const std::string &a : args)
         cmd += " " + quote(a);
     cmd += " >" + quote(dir + "/out") + " 2>" + quote(dir + "/err") + " </dev/null";

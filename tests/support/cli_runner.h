@@ -17,6 +17,9 @@ struct CliResult
 /// Runs `accelcal ARGS...` (each argument shell-quoted) and waits for it.
 CliResult runCli(const std::vector<std::string> &args);
 
+/// The same for any program (e.g. `timeout 60 accelcal ...`).
+CliResult runCommand(const std::string &program, const std::vector<std::string> &args);
+
 /// A fresh, empty folder under the build tree, named after the running test.
 std::string scratchDir();
 

@@ -2,6 +2,7 @@
 // Coefficients files for CLI tests of what the verbs do with them.
 
 #include "core/formats/coefficients_json.h"
+#include "core/formats/json_util.h"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +19,9 @@ inline std::string writeOverflowingCoefficients(const std::string &path)
     c.units = QStringLiteral("counts");
     c.model = SensorModel::fromBlocks(ModelKind::Linear, Mat3::Identity() * 1e305, Mat3::Zero(),
                                       Mat3::Zero(), Vec3::Zero());
+    // Written as JSON directly: writeCoefficientsFile refuses what every reader refuses.
     QString error;
-    EXPECT_TRUE(writeCoefficientsFile(QString::fromStdString(path), c, error))
+    EXPECT_TRUE(json::writeObjectFile(QString::fromStdString(path), toJson(c), error))
         << error.toStdString();
     return path;
 }

@@ -16,6 +16,7 @@
 #include "core/io/input_error.h"
 #include "core/usecase/mlp_training.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -23,7 +24,6 @@
 #include <QLocale>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QBuffer>
 
 #include <algorithm>
 #include <cmath>
