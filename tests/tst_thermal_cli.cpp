@@ -208,3 +208,35 @@ TEST(ThermalCli, NarrowSwingAndMissingTemperatureAreRefusedAndNothingIsWritten)
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/ct.json"));
 }
+
+TEST(ThermalCli, AReferenceOrASoakOutsideWhatWasMeasuredIsRefused)
+{
+    // The drift is pinned to zero at the reference: at -40 °C, 60 °C below a 20–45 °C soak, the
+    // result moved the 25 °C output by up to 29 mg, with exit 0 and no warning.
+    const std::string dir = scratchDir();
+    simulateAndFit(dir, "20:45", "5");
+    CliResult r = runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/ct.json",
+                          "--reference", "-40"});
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("the reference temperature -40.0 °C is outside the soak's"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/ct.json"));
+    // Within the soak it is fitted.
+    r = runCli({"thermal-fit", dir + "/c.json", dir + "/soak.csv", "-o", dir + "/ct.json",
+                "--reference", "30"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    // A soak no supported part operates at (the MPU-6050's datasheet: −40…85 °C).
+    for (const char *soak : {"120:145", "-60:-35"}) {
+        const std::string hot = dir + "/" + soak;
+        r = runCli({"simulate", "--out", hot, "--seed", "5", "--soak", soak});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        r = runCli({"thermal-fit", dir + "/c.json", hot + "/soak.csv", "-o", hot + "/ct.json",
+                    "--reference", soak[0] == '-' ? "-50" : "130"});
+        EXPECT_EQ(r.exitCode, 3) << soak << r.err;
+        EXPECT_NE(r.err.find("is outside -40…125 °C, the widest operating range"),
+                  std::string::npos)
+            << r.err;
+        EXPECT_FALSE(std::filesystem::exists(hot + "/ct.json"));
+    }
+}

@@ -343,6 +343,27 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
         return out;
     }
 
+    // A soak no supported part survives, or a reference where nothing was measured: the drift
+    // would be extrapolated (and pinned to zero at the reference) far from the data.
+    if (lo < kSoakOperatingMinC || hi > kSoakOperatingMaxC) {
+        out.refusal = strformat(
+            "the soak's temperature (%.1f–%.1f °C) is outside %.0f…%.0f °C, the widest operating "
+            "range of the supported parts' datasheets: a drift measured there does not describe "
+            "the part in use; soak it within its operating range",
+            lo, hi, kSoakOperatingMinC, kSoakOperatingMaxC);
+        return out;
+    }
+    if (std::isfinite(opt.refC) &&
+        (opt.refC < lo - kTemperatureMarginC || opt.refC > hi + kTemperatureMarginC)) {
+        out.refusal = strformat(
+            "the reference temperature %.1f °C is outside the soak's %.1f–%.1f °C (by more than "
+            "%.0f °C): the drift would be pinned to zero where it was not measured and "
+            "extrapolated to the soak; record a soak that spans the temperature the base "
+            "calibration was made at, or give --reference within the soak",
+            opt.refC, lo, hi, kTemperatureMarginC);
+        return out;
+    }
+
     Design d;
     d.poses = poses;
     d.sensitivity = opt.sensitivity;

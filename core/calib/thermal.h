@@ -48,6 +48,11 @@ std::optional<TemperatureSpan> intervalsTemperatureSpan(const std::vector<Static
 std::string temperatureSpanText(const std::optional<TemperatureSpan> &span,
                                 const std::string &over = "the rests used");
 
+/// The widest operating range among the supported parts' datasheets, °C (ADXL355: −40…125;
+/// MPU-6050, ADXL345, LIS3DH: −40…85). A soak outside it is refused.
+constexpr double kSoakOperatingMinC = -40.0;
+constexpr double kSoakOperatingMaxC = 125.0;
+
 /// How far (°C) outside the span an uncompensated calibration is still taken as valid by the
 /// warnings of apply, the live view and the C header: the MPU-6050's zero-g change reaches
 /// ~2.7 mg in 5 °C (docs/physics.md §8), twice what a good slide fit states.
