@@ -2,6 +2,7 @@
 // including every kind of bad input with its message and exit code.
 #include "accelcal_version.h"
 #include "core/formats/coefficients_json.h"
+#include "core/formats/trial_overlap.h"
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"
@@ -1047,4 +1048,51 @@ TEST(CliFit, BadMountsAreRefusedWithPathAndReason)
         EXPECT_EQ(r.exitCode, 2) << c.message << "\n" << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     }
+}
+
+TEST(TrialOverlapCheck, ManyOverlappingTrialsCostNLogNAndAreCountedNotAllListed)
+{
+    using namespace accelcal;
+    // 100,000 trials: the pairwise check took 20 s and 2.3 GB before its refusal.
+    SampleSeries samples;
+    for (int i = 0; i < 2000; ++i)
+        samples.push(0.01 * i, Vec3(0, 0, 16384));
+    SessionInfo s;
+    const std::size_t n = 100000;
+    for (std::size_t i = 0; i < n; ++i) {
+        Trial t;
+        t.id = "t" + std::to_string(i);
+        t.tBegin = 1.0 + 1e-5 * static_cast<double>(i % 7); // all overlap, few are duplicates
+        t.tEnd = 10.0 + 0.01 * static_cast<double>(i % 5);
+        s.trials.push_back(t);
+    }
+    try {
+        checkTrialOverlaps(s, samples, "s.json", false);
+        ADD_FAILURE() << "duplicates accepted";
+    } catch (const InputError &e) {
+        // The lowest pair with the same samples: t0 and t35 (i ≡ 0 mod 7 and mod 5).
+        EXPECT_NE(std::string(e.what()).find("s.json: trials[35]: trials 't0' and 't35' use the "
+                                             "same samples window"),
+                  std::string::npos)
+            << e.what();
+    }
+    const std::vector<std::string> w = checkTrialOverlaps(s, samples, "s.json", true);
+    ASSERT_EQ(w.size(), kMaxDescribedOverlaps + 1);
+    const std::size_t pairs = n * (n - 1) / 2;
+    EXPECT_EQ(w.back(), "... and " + std::to_string(pairs - kMaxDescribedOverlaps) +
+                            " more overlapping pairs of trials");
+    // Windows that only touch share nothing, and an empty window overlaps nothing.
+    SessionInfo touching;
+    for (int i = 0; i < 10; ++i) {
+        Trial t;
+        t.id = "a" + std::to_string(i);
+        t.tBegin = 1.0 + i;
+        t.tEnd = 2.0 + i;
+        touching.trials.push_back(t);
+    }
+    Trial empty;
+    empty.id = "empty";
+    empty.tBegin = empty.tEnd = 3.5;
+    touching.trials.push_back(empty);
+    EXPECT_TRUE(checkTrialOverlaps(touching, samples, "s.json", false).empty());
 }

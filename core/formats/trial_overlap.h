@@ -7,6 +7,7 @@
 #include "core/io/samples.h"
 #include "core/model/session.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,14 +22,24 @@ struct TrialOverlap
     bool duplicate = false; ///< both windows hold exactly the same samples
 };
 
-/// Every pair of trials whose windows [t_begin, t_end) share samples, ordered by (first, second).
-/// Windows that only touch (one ends where the next begins) share none.
-std::vector<TrialOverlap> findTrialOverlaps(const SessionInfo &s, const SampleSeries &samples);
+/// The pairs of trials whose windows [t_begin, t_end) share samples. Windows that only touch (one
+/// ends where the next begins) share none. O(n log n) in the trials, whatever the overlaps.
+struct TrialOverlaps
+{
+    std::vector<TrialOverlap> pairs; ///< at most maxPairs of them, ordered by (first, second)
+    std::size_t total = 0;           ///< how many pairs overlap in all
+    /// The exact duplicate with the lowest (first, second), if any (it need not be in pairs).
+    std::optional<TrialOverlap> firstDuplicate;
+};
+constexpr std::size_t kMaxDescribedOverlaps = 50;
+TrialOverlaps findTrialOverlaps(const SessionInfo &s, const SampleSeries &samples,
+                                std::size_t maxPairs = kMaxDescribedOverlaps);
 
 /// The one check of all trial-reading paths. An exact duplicate (the same samples window under
 /// two trial ids) throws InputError naming the manifest and both trials, unless `allowOverlap`.
 /// Returns one warning per overlapping pair (duplicates included once allowed), each naming both
-/// trials and the overlap in seconds: "trials 'a' and 'b' overlap by 1.250 s ...".
+/// trials and the overlap in seconds: "trials 'a' and 'b' overlap by 1.250 s ...", for the first
+/// kMaxDescribedOverlaps pairs, then one line counting the rest.
 std::vector<std::string> checkTrialOverlaps(const SessionInfo &s, const SampleSeries &samples,
                                             const std::string &fileName, bool allowOverlap);
 
