@@ -15,6 +15,8 @@ QCommandLineOption opt(const char *name, const char *help, const char *value = n
     return o;
 }
 
+const char *const kColumnNames[5] = {"t", "ex", "ey", "ez", "temp_c"};
+
 bool readColumns(const QString &text, parse::ParserOptions &out, QString &error)
 {
     if (text == QLatin1String("auto")) {
@@ -40,6 +42,17 @@ bool readColumns(const QString &text, parse::ParserOptions &out, QString &error)
                     .arg(text);
         return false;
     }
+    // One field is one quantity: t = ex = ey = ez was written for 0,0,0,0.
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (idx[i] >= 0 && idx[i] == idx[j]) {
+                error = QStringLiteral("--columns '%1': field %2 is named twice (%3 and %4); each "
+                                       "quantity needs its own field")
+                            .arg(text)
+                            .arg(idx[i])
+                            .arg(QLatin1String(kColumnNames[i]), QLatin1String(kColumnNames[j]));
+                return false;
+            }
     out.autoColumns = false;
     out.colT = idx[0];
     out.colEx = idx[1];
@@ -110,8 +123,11 @@ bool readParserOptions(const QCommandLineParser &parser, parse::ParserOptions &o
     }
     bool ok = false;
     out.nominalRateHz = parser.value(QStringLiteral("rate")).toDouble(&ok);
-    if (!ok || !(out.nominalRateHz >= 0.0) || out.nominalRateHz > 1e6) {
-        error = QStringLiteral("--rate: expected a rate in Hz between 0 and 1e6, got '%1'")
+    // Given, it is a sample rate: 0 (the default's "none") or 1e-9 Hz would write times that
+    // the readers refuse.
+    const double minRate = parser.isSet(QStringLiteral("rate")) ? 0.1 : 0.0;
+    if (!ok || !(out.nominalRateHz >= minRate) || out.nominalRateHz > 1e6) {
+        error = QStringLiteral("--rate: expected a rate in Hz from 0.1 to 1e6, got '%1'")
                     .arg(parser.value(QStringLiteral("rate")));
         return false;
     }

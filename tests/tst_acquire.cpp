@@ -632,6 +632,26 @@ TEST(RecordVerb, UsageAndMissingPortErrors)
         EXPECT_EQ(bad.exitCode, 2) << seconds;
         EXPECT_NE(bad.err.find("accelcal record: --seconds"), std::string::npos) << bad.err;
     }
+    // A rate that is no rate, and one field for every quantity (t = ex = ey = ez was written).
+    for (const char *rate : {"0", "1e-9"}) {
+        const auto r = test::runCli(
+            {"record", "--port", "p", "--seconds", "1", "--rate", rate, "-o", "x.csv"});
+        EXPECT_EQ(r.exitCode, 2) << rate;
+        EXPECT_NE(r.err.find("--rate: expected a rate in Hz from 0.1 to 1e6"), std::string::npos)
+            << r.err;
+    }
+    const auto same = test::runCli(
+        {"record", "--port", "p", "--seconds", "1", "--columns", "0,0,0,0", "-o", "x.csv"});
+    EXPECT_EQ(same.exitCode, 2);
+    EXPECT_NE(same.err.find("field 0 is named twice (t and ex)"), std::string::npos) << same.err;
+    // A regular file named as the port is named as such (it said "no such device").
+    const std::string regular = test::scratchDir() + "/port.txt";
+    test::writeText(regular, "t,ex,ey,ez\n");
+    const auto file = test::runCli(
+        {"record", "--port", regular, "--seconds", "1", "-o", test::scratchDir() + "/r.csv"});
+    EXPECT_EQ(file.exitCode, 1);
+    EXPECT_NE(file.err.find("it is a regular file, not a serial port"), std::string::npos)
+        << file.err;
     const auto cols = test::runCli(
         {"record", "--port", "p", "--seconds", "1", "--columns", "1,2", "-o", "x.csv"});
     EXPECT_EQ(cols.exitCode, 2);

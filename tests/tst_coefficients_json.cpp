@@ -236,6 +236,11 @@ TEST(CoefficientsJson, TemperatureAndThermalModelRoundTripAndBadOnesAreNamed)
                                                               QJsonArray{0, 0}}))
                   .find("c.json: thermal.sensitivity: the sensitivity drift reaches"),
               std::string::npos);
+    QJsonObject yes = good;
+    yes[QStringLiteral("temperature")] =
+        QJsonObject{{QStringLiteral("recorded"), QStringLiteral("yes")}};
+    EXPECT_EQ(rejection(QJsonDocument(yes).toJson()),
+              "c.json: temperature.recorded: expected true or false, found a string");
     QJsonObject hot = good;
     hot[QStringLiteral("temperature")] = QJsonObject{{QStringLiteral("min_c"), 30},
                                                      {QStringLiteral("max_c"), 20},

@@ -365,3 +365,29 @@ TEST(TableCli, VerifyRefusesCoefficientsWhoseComparisonIsNotFinite)
             << r.err;
     }
 }
+
+TEST(TableCli, DuplicateTableExperimentIdsAreRefusedByVerifyAndTrainNn)
+{
+    const std::string d = copyCampaign();
+    QJsonObject o = json::readObjectFile(QString::fromStdString(d + "/session.json"));
+    QJsonObject table = o[QStringLiteral("table")].toObject();
+    QJsonArray ex = table[QStringLiteral("experiments")].toArray();
+    ASSERT_GE(ex.size(), 2);
+    QJsonObject second = ex[1].toObject();
+    second[QStringLiteral("id")] = ex[0].toObject()[QStringLiteral("id")];
+    ex[1] = second;
+    table[QStringLiteral("experiments")] = ex;
+    o[QStringLiteral("table")] = table;
+    QString error;
+    ASSERT_TRUE(json::writeObjectFile(QString::fromStdString(d + "/dup.json"), o, error));
+    const std::string id = ex[0].toObject()[QStringLiteral("id")].toString().toStdString();
+    for (const auto &r : {runCli({"verify", d + "/dup.json", "--coefficients", d + "/truth.json"}),
+                          trainSmall(d + "/dup.json", d + "/nn.json")}) {
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+        EXPECT_NE(r.err.find("dup.json: table.experiments[1].id: duplicate table experiment id '" +
+                             id + "'"),
+                  std::string::npos)
+            << r.err;
+    }
+    EXPECT_FALSE(fs::exists(d + "/nn.json"));
+}

@@ -3,6 +3,7 @@
 #include "core/acquire/source_worker.h"
 #include "core/parse/clock_unit.h"
 
+#include <QFileInfo>
 #include <QSerialPortInfo>
 #include <QTimer>
 
@@ -57,6 +58,15 @@ double SerialSettings::bitsPerCharacter() const
 QString openFailureMessage(const QString &path, QSerialPort::SerialPortError error,
                            const QString &systemText)
 {
+    // What the path is, when it is there but is no serial port (QSerialPort says "no such
+    // device" for a regular file, and "inappropriate ioctl" for /dev/null).
+    const QFileInfo info(path);
+    if (info.exists() && info.isDir())
+        return QObject::tr("cannot open %1: it is a folder, not a serial port").arg(path);
+    if (info.exists() && info.isFile())
+        return QObject::tr("cannot open %1: it is a regular file, not a serial port (to read a "
+                           "recording, use it as a samples file)")
+            .arg(path);
     switch (error) {
     case QSerialPort::PermissionError:
         return QObject::tr("cannot open %1: permission denied (or the port is in use). "

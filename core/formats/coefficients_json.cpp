@@ -201,7 +201,11 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
         const QJsonObject t = requireObject(o, QStringLiteral("temperature"), p);
         const Path pt = p.key(QStringLiteral("temperature"));
         c.temperatureRecorded = true;
-        if (t.value(QStringLiteral("recorded")).toBool(true)) {
+        const QJsonValue recorded = t.value(QStringLiteral("recorded"));
+        if (!recorded.isUndefined() && !recorded.isBool())
+            pt.key(QStringLiteral("recorded"))
+                .fail("expected true or false, found " + typeName(recorded).toStdString());
+        if (recorded.toBool(true)) {
             TemperatureSpan span;
             span.minC = requireNumber(t, QStringLiteral("min_c"), pt);
             span.maxC = requireNumber(t, QStringLiteral("max_c"), pt);

@@ -209,6 +209,13 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName)
             const QJsonObject eo = ex.at(i).toObject();
             TableExperiment e;
             e.id = requireString(eo, QStringLiteral("id"), pi).toStdString();
+            if (e.id.empty())
+                pi.key(QStringLiteral("id")).fail("must not be empty");
+            for (const TableExperiment &earlier : sec.experiments)
+                if (earlier.id == e.id)
+                    pi.key(QStringLiteral("id"))
+                        .fail("duplicate table experiment id " + quoteInput(e.id) +
+                              ": each experiment needs its own id");
             e.tBegin = requireNumber(eo, QStringLiteral("t_begin"), pi);
             e.tEnd = requireNumber(eo, QStringLiteral("t_end"), pi);
             checkWindow(e.tBegin, e.tEnd, pi);
