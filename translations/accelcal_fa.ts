@@ -774,6 +774,14 @@
         <translation>%1 باز نمی‌شود: اجازهٔ دسترسی نیست (یا درگاه در حال استفاده است). خود را به گروه درگاه سریال اضافه کنید و دوباره وارد شوید: sudo usermod -aG dialout $USER</translation>
     </message>
     <message>
+        <source>cannot open %1: it is a folder, not a serial port</source>
+        <translation>%1 باز نمی‌شود: یک پوشه است، نه درگاه سریال</translation>
+    </message>
+    <message>
+        <source>cannot open %1: it is a regular file, not a serial port (to read a recording, use it as a samples file)</source>
+        <translation>%1 باز نمی‌شود: یک فایل معمولی است، نه درگاه سریال (برای خواندن یک ضبط، آن را به‌عنوان فایل نمونه‌ها به کار ببرید)</translation>
+    </message>
+    <message>
         <source>cannot open %1: no such device (is it plugged in? typed paths such as /dev/pts/N or symlinks are accepted)</source>
         <translation>%1 باز نمی‌شود: چنین دستگاهی نیست (آیا وصل است؟ مسیرهای تایپ‌شده مانند /dev/pts/N یا symlink پذیرفته می‌شوند)</translation>
     </message>
