@@ -4,7 +4,9 @@
 #include "core/io/samples_csv.h"
 
 #include "core/io/output_file.h"
+#include "core/model/constants.h"
 
+#include <algorithm>
 #include <limits>
 
 using namespace accelcal;
@@ -52,6 +54,11 @@ int run(const QStringList &args)
                                  p.isSet(QStringLiteral("force")), code))
         return code;
     TemperatureRangeCheck range(c.validRange(), margin);
+    // No supported part measures beyond ±16 g (ADXL345's widest range): an output far beyond
+    // it says the coefficients are not this sensor's, even when every value is finite.
+    constexpr double kImplausibleMps2 = 2.0 * 16.0 * kStandardGravity;
+    std::size_t implausible = 0;
+    double firstImplausibleT = 0.0, largest = 0.0;
     bool withTemp = false;
     // Streamed block by block (memory does not grow with the file) into a temporary beside the
     // output, renamed over it only once the whole input was read: a bad line anywhere leaves no
@@ -87,6 +94,11 @@ int run(const QStringList &args)
                             {}, cli::nonFiniteCalibration(p.positionalArguments().at(1), block.t[i],
                                                           p.positionalArguments().at(0))
                                     .toStdString());
+                    if (f.norm() > kImplausibleMps2) {
+                        if (implausible++ == 0)
+                            firstImplausibleT = block.t[i];
+                        largest = std::max(largest, f.norm());
+                    }
                     text += withTemp ? formatSampleLine(block.t[i], f, temp)
                                      : formatSampleLine(block.t[i], f);
                     text += '\n';
@@ -110,6 +122,16 @@ int run(const QStringList &args)
     else if (withTemp && !c.validRange())
         cli::err(QStringLiteral("note: %1 does not record the temperature it was calibrated at: "
                                 "the samples' temperature cannot be checked against it\n")
+                     .arg(p.positionalArguments().at(0)));
+    if (implausible > 0)
+        cli::err(QStringLiteral("warning: %1 of %2 samples calibrate to more than 32 g (the first "
+                                "at t = %3 s, the largest %4 m/s²); no supported part measures "
+                                "beyond ±16 g: are %5 this sensor's coefficients, and its "
+                                "samples in the units they expect?\n")
+                     .arg(implausible)
+                     .arg(written)
+                     .arg(firstImplausibleT, 0, 'f', 3)
+                     .arg(largest, 0, 'g', 3)
                      .arg(p.positionalArguments().at(0)));
     if (withTemp && range.missing() > 0)
         cli::err(QStringLiteral("warning: %1 of %2 samples have no temperature%3\n")

@@ -19,7 +19,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+// The sanitizer pass: ASan's shadow memory and its quarantine of freed blocks count in RSS too.
+constexpr long kMaxRssKb = 400 * 1024;
+#else
 constexpr long kMaxRssKb = 100 * 1024;
+#endif
 
 struct Fixture
 {

@@ -506,6 +506,27 @@ TEST(CliFit, ASessionWithoutTrialsSaysSoOnStderrAndNothingOnStdout)
     }
 }
 
+TEST(CliFit, ApplyWarnsAboutOutputBeyondAnySupportedPartsRange)
+{
+    // A valid model for a sensor whose raw unit is 0.6 m/s², applied to counts: finite, absurd.
+    using namespace accelcal;
+    const std::string dir = scratchDir();
+    CoefficientsFile c;
+    c.sensorId = QStringLiteral("test");
+    c.units = QStringLiteral("counts");
+    c.model = SensorModel::fromBlocks(ModelKind::Linear, Mat3::Identity() * 0.6, Mat3::Zero(),
+                                      Mat3::Zero(), Vec3::Zero());
+    QString error;
+    ASSERT_TRUE(writeCoefficientsFile(QString::fromStdString(dir + "/c.json"), c, error));
+    writeText(dir + "/s.csv", "t,ex,ey,ez\n0,0,0,10\n0.01,0,0,16384\n0.02,0,0,16384\n");
+    const CliResult r = runCli({"apply", dir + "/c.json", dir + "/s.csv", "-o", dir + "/f.csv"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: 2 of 3 samples calibrate to more than 32 g (the first at t = "
+                         "0.010 s, the largest 9.83e+03 m/s²)"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST(CliFit, ApplyNeverWritesInfOrNan)
 {
     const std::string dir = scratchDir();
