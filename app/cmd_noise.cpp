@@ -1,5 +1,5 @@
 // accelcal noise: overlapping Allan deviation of a static recording per axis, with the white-
-// noise density and bias instability read off it (issue 6).
+// noise density and bias instability read off it.
 
 #include "app/cli.h"
 #include "core/formats/coefficients_json.h"

@@ -1,5 +1,5 @@
 // accelcal static-fit: orientation-free (gravity-norm) calibration from one continuous recording
-// with an initial rest and many static poses (issue 6).
+// with an initial rest and many static poses.
 
 #include "app/cli.h"
 #include "core/calib/datasheet_figures.h"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ctest core_only: -DACCELCAL_CORE_ONLY=ON configures the Qt-free core and its tests without
 # looking for any Qt package, and generates no Qt target (the GUI, the CLI, the QtCore layer).
-# Configure only (a few seconds); the build itself was checked by hand (README, "Layout").
+# Configure only (a few seconds); the build itself was checked by hand (docs/development.md, "Dependencies and layout").
 set -uo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
 dir=$(mktemp -d)

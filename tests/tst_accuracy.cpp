@@ -1,7 +1,7 @@
 // The accuracy matrix's properties (core/sim/accuracy.h) on a few seeds per cell of the default
 // part, the MPU-6050: no wrong export in any cell, most gentle trials accepted, and the stated σ
 // covering the truth. The full matrix, 30 seeds per cell and every part, is the benchmark
-// bench_accuracy (README, "Sensors, operators and the accuracy matrix").
+// bench_accuracy (docs/guide.md, "Sensors, operators and the accuracy matrix").
 #include "core/sim/accuracy.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Live acquisition (issue 3): recorder, ring, replay, and the serial source end to end over a
+// Live acquisition: recorder, ring, replay, and the serial source end to end over a
 // pty made in-process with openpty (no socat): zero loss at 1 kHz, unplug/replug with one
 // report and one marked gap, the recorder's flush policy on a clock of the test's own, kill -9
 // of a recording process.

@@ -1,4 +1,4 @@
-// The README's one command-line reference against the program itself: every verb that
+// The one command-line reference (docs/cli.md) against the program itself: every verb that
 // `accelcal --help` lists has a row, no row names a verb that does not exist, and the options a
 // verb's rows name are exactly the long options its `accelcal VERB --help` prints.
 #include "support/cli_runner.h"
@@ -16,9 +16,9 @@ using namespace accelcal::test;
 
 namespace {
 
-std::string readmeText()
+std::string referenceText()
 {
-    std::ifstream in(ACCELCAL_SOURCE_DIR "/README.md");
+    std::ifstream in(ACCELCAL_SOURCE_DIR "/docs/cli.md");
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
@@ -64,11 +64,11 @@ std::set<std::string> longOptions(const std::string &text)
 }
 
 /// verb → the long options named in its rows of the table under "## Command-line reference".
-std::map<std::string, std::set<std::string>> referenceTable(const std::string &readme, int &tables)
+std::map<std::string, std::set<std::string>> referenceTable(const std::string &text, int &tables)
 {
     std::map<std::string, std::set<std::string>> rows;
     tables = 0;
-    std::istringstream in(readme);
+    std::istringstream in(text);
     std::string line;
     bool inSection = false;
     while (std::getline(in, line)) {
@@ -147,20 +147,21 @@ std::string join(const std::set<std::string> &s)
 
 } // namespace
 
-TEST(CliReference, TheReadmeHasOneTableAndItMatchesEveryVerbsHelp)
+TEST(CliReference, TheReferenceHasOneTableAndItMatchesEveryVerbsHelp)
 {
     int tables = 0;
-    const auto table = referenceTable(readmeText(), tables);
-    EXPECT_EQ(tables, 1) << "the README should have one command-line reference, not " << tables;
+    const auto table = referenceTable(referenceText(), tables);
+    EXPECT_EQ(tables, 1) << "docs/cli.md should have one command-line reference, not " << tables;
     const CliResult top = runCli({"--help"});
     ASSERT_EQ(top.exitCode, 0) << top.err;
     const std::set<std::string> verbs = helpVerbs(top.out);
     ASSERT_GE(verbs.size(), 10u) << top.out;
     for (const std::string &verb : verbs)
-        EXPECT_TRUE(table.count(verb)) << "README: no row for `accelcal " << verb << "`";
+        EXPECT_TRUE(table.count(verb)) << "docs/cli.md: no row for `accelcal " << verb << "`";
     for (const auto &[verb, opts] : table) {
         if (!verbs.count(verb)) {
-            ADD_FAILURE() << "README: a row for `" << verb << "`, which accelcal --help does not "
+            ADD_FAILURE() << "docs/cli.md: a row for `" << verb
+                          << "`, which accelcal --help does not "
                           << "list";
             continue;
         }
@@ -180,8 +181,8 @@ TEST(CliReference, TheReadmeHasOneTableAndItMatchesEveryVerbsHelp)
             if (!known.count(o))
                 extra.insert(o);
         EXPECT_TRUE(missing.empty())
-            << "README, `" << verb << "`: leaves out " << join(missing) << " (in its --help)";
-        EXPECT_TRUE(extra.empty())
-            << "README, `" << verb << "`: names " << join(extra) << ", which its --help does not";
+            << "docs/cli.md, `" << verb << "`: leaves out " << join(missing) << " (in its --help)";
+        EXPECT_TRUE(extra.empty()) << "docs/cli.md, `" << verb << "`: names " << join(extra)
+                                   << ", which its --help does not";
     }
 }

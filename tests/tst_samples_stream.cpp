@@ -1,4 +1,4 @@
-// readSamplesCsvBlocks (issue 13): a samples file read block by block gives exactly what
+// readSamplesCsvBlocks: a samples file read block by block gives exactly what
 // readSamplesCsv gives, with the same errors naming the same lines, whichever block they are in.
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"

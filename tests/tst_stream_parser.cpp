@@ -1,4 +1,4 @@
-// Stream parser (issue 3), data-driven: every format and every malformed case with exact
+// Stream parser, data-driven: every format and every malformed case with exact
 // counts, fed whole and in every small chunking (the result must not depend on how the bytes
 // arrive).
 #include "core/parse/clock_unit.h"
@@ -383,7 +383,7 @@ TEST(StreamParser, AClockResetKeepsTheHostTimeThatPassed)
 {
     // (device time, host arrival time) pairs at 100 Hz: 1 s of samples, 3 s of host time with
     // nothing, then the device's clock restarted (unplugged or not) or jumped far ahead. The
-    // recording's time must go on by the 3 s that passed, not by one period (issue 13).
+    // recording's time must go on by the 3 s that passed, not by one period.
     enum class How { RestartWhileUnplugged, ResetOnTheLine, JumpForward };
     for (const How how : {How::RestartWhileUnplugged, How::ResetOnTheLine, How::JumpForward}) {
         SCOPED_TRACE(static_cast<int>(how));

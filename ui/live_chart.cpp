@@ -32,8 +32,8 @@ namespace accelcal::ui {
 
 namespace {
 const char *const kAxisNames[3] = {"x", "y", "z"};
-/// 20 frames a second: smooth to the eye, and two thirds of the cost of 30 (README, live
-/// monitor); the baseline path redraws at the 30 it had.
+/// 20 frames a second: smooth to the eye, and two thirds of the cost of 30 (docs/guide.md, the live
+/// monitor in "The application in detail"); the baseline path redraws at the 30 it had.
 constexpr int kFrameMs = 50;
 constexpr int kBaselineFrameMs = 33;
 const QColor kAxisColors[3] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),

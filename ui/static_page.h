@@ -1,6 +1,6 @@
 #pragma once
 /// \file static_page.h
-/// "Static calibration" page (issue 6): loads one continuous recording (CSV `t,ex,ey,ez` or
+/// "Static calibration" page: loads one continuous recording (CSV `t,ex,ey,ez` or
 /// headerless `t x y z`), detects its static intervals, shows them over the recording, lets the
 /// user add, remove and move interval edges (spin boxes: edges snap to samples), shows whether
 /// the poses can determine the chosen model (diagnosePoses), fits the gravity-norm model with

@@ -1,6 +1,6 @@
 #pragma once
 /// \file table_page.h
-/// "Table verification" page (issue 5, docs/physics.md §3): imports a session with table
+/// "Table verification" page (docs/physics.md §3): imports a session with table
 /// experiments and a verification run, trains the MLP off the GUI thread (progress, live loss
 /// curve, Cancel; the defaults of `accelcal train-nn`), shows the regression scatter with R, the
 /// verification overlay per axis (reference, slide calibration, MLP) and the Table-1 comparison

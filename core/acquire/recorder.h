@@ -1,6 +1,6 @@
 #pragma once
 /// \file recorder.h
-/// Crash-safe samples CSV writer (docs/formats.md, issue 3). `# comment` lines are written on open,
+/// Crash-safe samples CSV writer (docs/formats.md). `# comment` lines are written on open,
 /// the header with the first sample: `t,ex,ey,ez,temp_c` when it carries a temperature (then a
 /// later sample without one gets an empty temp_c field), else `t,ex,ey,ez` (later temperatures
 /// are not recorded), or on close if none came. Every sample becomes one line as writeSamplesCsv()

@@ -1,6 +1,6 @@
 #pragma once
 /// \file sample_source.h
-/// Live sample sources (issue 3): one SampleSource abstraction, usable from the GUI and from the
+/// Live sample sources: one SampleSource abstraction, usable from the GUI and from the
 /// command line without Widgets, with a serial, a file-replay and (sim_source.h) a simulator
 /// implementation.
 ///

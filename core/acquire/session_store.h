@@ -1,6 +1,6 @@
 #pragma once
 /// \file session_store.h
-/// The session folder while a calibration runs (issue 4, "nothing lost"): the samples are
+/// The session folder while a calibration runs ("nothing lost"): the samples are
 /// streamed into samples.csv by the Recorder (on the acquisition worker), and the manifest
 /// session.json is rewritten atomically (QSaveFile) after every change to the trials. A small
 /// side file accelcal-gui.json keeps what the manifest format has no place for (the plan, and

@@ -1,6 +1,6 @@
 #pragma once
 /// \file gravity_norm.h
-/// Orientation-free calibration from static poses (issue 6, imu_tk-style): find the model f(E)
+/// Orientation-free calibration from static poses (imu_tk-style): find the model f(E)
 /// whose output has the norm of local gravity at every static pose,
 ///     r_i(θ) = ‖f(E_i)‖ − g = 0,    f(E) = R·u + b,   u = (E − c)/s   (normalised, docs/physics.md
 ///     §1)
@@ -105,7 +105,7 @@ inline double calibratedNorm(const SensorModel &m, const Vec3 &e)
     return m.apply(e).norm();
 }
 
-/// When a gravity-norm fit is not a valid calibration (issue 11, "never export a wrong
+/// When a gravity-norm fit is not a valid calibration ("never export a wrong
 /// calibration"; the static-fit counterpart of ConsistencyLimits).
 struct GravityNormLimits
 {

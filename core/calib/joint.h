@@ -1,6 +1,6 @@
 #pragma once
 /// \file joint.h
-/// Joint mode for uncertain fixtures (issue 6): one weighted least-squares fit of a session with
+/// Joint mode for uncertain fixtures: one weighted least-squares fit of a session with
 ///   - gravity-norm rows at every rest (static trials, slide rests, optional extra poses):
 ///         ‖Θ·φ̄‖ = g,                       independent of the orientation;
 ///   - slide rows: velocity Θ·∫Δφ dt = 0 (fixture frame, independent of the orientation) and the

@@ -2,7 +2,7 @@
 /// \file noise_model.h
 /// A sensor's noise as read off its Allan deviation (core/signal/allan.h, `accelcal noise`):
 /// white noise of density N_d and a bias-instability floor, per axis, in raw units. The
-/// estimators use it instead of each rest's own sample variance (issue 6).
+/// estimators use it instead of each rest's own sample variance.
 ///
 /// White noise: for samples at rate fs with per-sample variance σ_s², the Allan variance is
 /// σ²(τ) = σ_s²/(fs·τ) (IEEE Std 952-1997 annex C), and the density is defined by σ(τ) = N_d/√τ,

@@ -137,7 +137,7 @@ std::vector<PlannedTrial> recommendedPlan()
     // Static holds on the wedge, each a fresh mount: leaning forward, backward and sideways, so
     // that every cube edge is held with both signs. At a hand-built fixture's 0.3° the placement
     // error, not the sensor's noise, limits the calibration, and it averages down only with the
-    // number of mounts (README, "Accuracy"): 12 holds gave a per-axis MSE of 1.6–2.0e-4 (m/s²)²
+    // number of mounts (docs/accuracy.md): 12 holds gave a per-axis MSE of 1.6–2.0e-4 (m/s²)²
     // for an MPU-6050 at 0.3°, these 36 give 1.15–1.22e-4, for 24 more remounts of a 3 s hold each.
     struct Lean
     {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file static_intervals.h
-/// Static-interval detection on one continuous recording (issue 6) and the check that the poses
+/// Static-interval detection on one continuous recording and the check that the poses
 /// found can determine a gravity-norm fit.
 ///
 /// Method: the centred moving total variance v_i (core/signal/window_stats.h, rotation

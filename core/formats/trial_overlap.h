@@ -1,6 +1,6 @@
 #pragma once
 /// \file trial_overlap.h
-/// Data counted twice (issue 13): trials whose windows share samples. Every path that fits a
+/// Data counted twice: trials whose windows share samples. Every path that fits a
 /// session's trials (fit, fit --joint, plan --session, report, the wizard) calls
 /// checkTrialOverlaps() once after loading, so all of them warn and refuse alike. Qt-free.
 

@@ -73,7 +73,8 @@ struct TrainOptions
     /// ρ of F(w) above (0: plain MSE). Both trainers minimise F; reports and early stopping
     /// use the unregularised E. The default keeps a 3-50-50-3 network (2903 weights) trained on
     /// ~1000 samples of 24 table experiments smooth in the gaps between them: on the simulated
-    /// campaign it lowers the verification MSE 40× (README, "Table verification").
+    /// campaign it lowers the verification MSE 40× (docs/guide.md, "Table verification and the
+    /// MLP").
     double regularization = 1e-5;
     // Gradient descent with momentum (paper): α and δ.
     double learningRate = 0.01;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file stream_parser.h
-/// The tolerant device-stream parser (issue 3): turns the bytes a microcontroller sketch prints
+/// The tolerant device-stream parser: turns the bytes a microcontroller sketch prints
 /// into timestamped raw samples, skipping and counting everything that is not a valid sample.
 /// Qt-free; one parser per stream; not thread-safe (the acquisition worker owns it).
 ///

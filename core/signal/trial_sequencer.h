@@ -21,7 +21,7 @@ namespace accelcal {
 /// How long each part of a trial must last (device seconds).
 struct TrialTiming
 {
-    /// The still lamp turns green after this much rest (issue 4: ≥ 1 s).
+    /// The still lamp turns green after this much rest (≥ 1 s).
     double lampRestS = 1.0;
     /// Rest asked for before and after a slide. At MPU-6050 noise the segmentation's hysteresis
     /// can stretch a detected motion by a few tenths of a second into the rests, and it keeps

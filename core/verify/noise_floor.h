@@ -1,6 +1,6 @@
 #pragma once
 /// \file noise_floor.h
-/// The noise floor of a table verification (issue 11, item 6): how much of a per-axis MSE
+/// The noise floor of a table verification: how much of a per-axis MSE
 /// against the table is the sensor's own noise, and the calibration error with it removed.
 /// One function, verifyAgainstTable(), computes the comparisons of `accelcal verify`, the GUI's
 /// table page and the certificate.

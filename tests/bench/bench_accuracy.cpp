@@ -1,6 +1,6 @@
 // The accuracy matrix (core/sim/accuracy.h): sensor × operator × placement error × seeds, each a
 // simulated session of the recommended plan fitted as `accelcal fit` does. Prints one row per
-// cell. Not a timed test: run it by hand (README, "Accuracy"):
+// cell. Not a timed test: run it by hand (docs/accuracy.md):
 //   build/release/bench/bench_accuracy [--seeds N] [--sensor NAME] [--operator NAME]
 //                                      [--placement DEG] [--first-seed S]
 #include "core/sim/accuracy.h"

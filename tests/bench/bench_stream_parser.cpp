@@ -1,4 +1,4 @@
-// Stream parser throughput (issue 3) against the naive line parser people write first:
+// Stream parser throughput against the naive line parser people write first:
 // QString::split on the separator + toDouble per field, in the same run on the same bytes.
 #include "core/parse/stream_parser.h"
 

@@ -1,6 +1,6 @@
 // The residual offset error over a soak's temperature range, before and after the thermal
 // compensation (docs/physics.md §8), over many simulated parts. A plain program that prints a
-// table; run it by hand (README, "Temperature"):
+// table; run it by hand (docs/guide.md, "Temperature"):
 //   build/release/bench/bench_thermal [--seeds N]
 // For each part: a 40-minute soak from 15 °C towards 45 °C, fitted by fitThermal through the
 // part's true calibration at 25 °C; the error is the true drift of the output at the soak's pose

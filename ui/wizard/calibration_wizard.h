@@ -1,6 +1,6 @@
 #pragma once
 /// \file calibration_wizard.h
-/// The slide-trial wizard (issue 4): session → plan → trials → fit → export, one QWizardPage
+/// The slide-trial wizard: session → plan → trials → fit → export, one QWizardPage
 /// class per step, all sharing a WizardContext (the acquisition, the session folder, the plan,
 /// the fit). Cancel closes at once; the session stays on disk, unfinished, to be resumed.
 
