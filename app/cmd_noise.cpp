@@ -1,9 +1,9 @@
 // accelcal noise: overlapping Allan deviation of a static recording per axis, with the white-
 // noise density and bias instability read off it.
 
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/json_util.h"
 #include "app/cli.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/json_util.h"
 #include "core/io/samples_csv.h"
 #include "core/signal/allan.h"
 
@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 using namespace accelcal;
@@ -23,8 +24,8 @@ const QString kVerb = QStringLiteral("noise");
 
 struct Range
 {
-    double begin = -INFINITY;
-    double end = INFINITY;
+    double begin = -std::numeric_limits<double>::infinity();
+    double end = std::numeric_limits<double>::infinity();
 };
 
 bool readRange(const QCommandLineParser &p, Range &r, QString &error)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -104,7 +105,7 @@ TEST(Allan, BiasInstabilityIsTheFloorOverPointSixSixFour)
         v += walk;
     }
     const AllanResult r = allanDeviation(y, 0.01);
-    double minX = INFINITY;
+    double minX = std::numeric_limits<double>::infinity();
     for (const AllanPoint &p : r.points)
         minX = std::min(minX, p.deviation.x());
     EXPECT_NEAR(r.biasInstability.x(), minX / 0.6643, 1e-3 * minX);

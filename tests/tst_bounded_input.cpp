@@ -19,8 +19,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-// The sanitizer pass: ASan's shadow memory and its quarantine of freed blocks count in RSS too.
+// The sanitizer pass (gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature): ASan's
+// shadow memory and its quarantine of freed blocks count in RSS too.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ACCELCAL_TEST_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(ACCELCAL_TEST_UNDER_ASAN)
 constexpr long kMaxRssKb = 400 * 1024;
 #else
 constexpr long kMaxRssKb = 100 * 1024;

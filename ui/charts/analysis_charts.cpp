@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace accelcal::ui {
 
@@ -78,7 +79,8 @@ std::unique_ptr<QChart> lossCurveChart(const std::vector<LossPoint> &points, int
     const std::size_t stride = std::max<std::size_t>(
         1, (points.size() + static_cast<std::size_t>(std::max(2, maxPoints)) - 1) /
                static_cast<std::size_t>(std::max(2, maxPoints)));
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = std::numeric_limits<double>::infinity(),
+           hi = -std::numeric_limits<double>::infinity();
     QList<QPointF> tp, vp;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (i % stride != 0 && i + 1 != points.size())
@@ -115,7 +117,8 @@ std::unique_ptr<QChart> regressionScatterChart(const ForceSeries &predicted,
                         : AnalysisChartText::tr("MLP against table reference: R undefined"));
     const Eigen::Index n = std::min(predicted.rows(), reference.rows());
     const Eigen::Index stride = std::max<Eigen::Index>(1, (n + maxPoints - 1) / maxPoints);
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = std::numeric_limits<double>::infinity(),
+           hi = -std::numeric_limits<double>::infinity();
     for (int axis = 0; axis < 3; ++axis) {
         auto *s = new QScatterSeries;
         s->setName(AnalysisChartText::tr("f%1").arg(axisLetter(axis)));
@@ -159,7 +162,10 @@ std::unique_ptr<QChart> allanDeviationChart(const AllanResult &allan, const QStr
     auto chart =
         styledChart(allan.points.empty() ? AnalysisChartText::tr("Allan deviation: no span chosen")
                                          : AnalysisChartText::tr("Overlapping Allan deviation"));
-    double tlo = INFINITY, thi = -INFINITY, lo = INFINITY, hi = -INFINITY;
+    double tlo = std::numeric_limits<double>::infinity(),
+           thi = -std::numeric_limits<double>::infinity(),
+           lo = std::numeric_limits<double>::infinity(),
+           hi = -std::numeric_limits<double>::infinity();
     for (int axis = 0; axis < 3; ++axis) {
         auto *line = new QLineSeries;
         line->setName(AnalysisChartText::tr("axis %1").arg(axisLetter(axis)));
@@ -257,7 +263,8 @@ std::unique_ptr<QChart> staticIntervalsChart(const SampleSeries &samples,
         samples.empty() ? AnalysisChartText::tr("No recording loaded")
                         : AnalysisChartText::tr("Recording with %n static interval(s)", nullptr,
                                                 static_cast<int>(intervals.size())));
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = std::numeric_limits<double>::infinity(),
+           hi = -std::numeric_limits<double>::infinity();
     std::vector<QLineSeries *> lines;
     for (int axis = 0; axis < 3; ++axis) {
         std::vector<double> v(samples.size());

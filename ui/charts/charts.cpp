@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace accelcal::ui {
 
@@ -154,7 +155,8 @@ std::unique_ptr<QChart> verificationOverlayChart(int axis, const std::vector<dou
     std::unique_ptr<QChart> chart(
         styledChart(ChartText::tr("Verification run, axis %1").arg(axisLetter(axis))));
     const QColor colours[] = {QColor(0x30, 0x30, 0x30), kSlide, kFlagged, kStatic};
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = std::numeric_limits<double>::infinity(),
+           hi = -std::numeric_limits<double>::infinity();
     for (std::size_t c = 0; c < curves.size(); ++c) {
         auto *line = new QLineSeries;
         line->setName(curves[c].name);
