@@ -44,19 +44,46 @@ target_compile_options(accelcal_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 if(ACCELCAL_WERROR)
     target_compile_options(accelcal_warnings INTERFACE -Werror)
 endif()
-if(ACCELCAL_SANITIZE OR ACCELCAL_FUZZ)
-    # The fuzzers instrument the libraries they test with ASan as well.
-    if(ACCELCAL_FUZZ)
-        add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-        add_link_options(-fsanitize=address,undefined)
-    endif()
-endif()
 if(ACCELCAL_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
     add_link_options(-fsanitize=address,undefined)
 endif()
+# The fuzzers (tests/fuzz) are built in the sanitizer tree (the asan preset uses clang): the
+# libraries they read with get libFuzzer's coverage instrumentation there (accelcal_fuzzed()),
+# the rest of the tree none. Without ACCELCAL_SANITIZE they get ASan + UBSan of their own.
+if(ACCELCAL_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "ACCELCAL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    if(NOT ACCELCAL_SANITIZE)
+        add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+        add_link_options(-fsanitize=address,undefined)
+    endif()
+endif()
+# accelcal_fuzzed(TARGET REGEX): the sources of TARGET whose path matches REGEX get libFuzzer's
+# coverage instrumentation (the readers and parsers the fuzzers drive); the numerics the tests
+# spend their time in get none. Call it after the target's sources are added.
+function(accelcal_fuzzed target regex)
+    if(ACCELCAL_FUZZ)
+        get_target_property(sources ${target} SOURCES)
+        list(FILTER sources INCLUDE REGEX "${regex}")
+        # Without the target's precompiled headers: clang refuses a PCH built without the flag.
+        set_source_files_properties(${sources} TARGET_DIRECTORY ${target}
+                                    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+                                               SKIP_PRECOMPILE_HEADERS ON)
+    endif()
+endfunction()
 
 add_compile_definitions(QT_NO_KEYWORDS)
+# Precompiled headers: the standard library and Eigen parsed once per target, not once per file
+# (and Qt's for the Qt layers). accelcal_precompile(TARGET [HEADER...]).
+set(ACCELCAL_PCH_STD <algorithm> <cmath> <cstdio> <filesystem> <functional> <limits> <memory>
+                     <optional> <random> <string> <vector>)
+set(ACCELCAL_PCH_EIGEN <Eigen/Dense>)
+set(ACCELCAL_PCH_QT <QString> <QStringList> <QJsonDocument> <QJsonObject> <QJsonArray> <QFileInfo>)
+function(accelcal_precompile target)
+    target_precompile_headers(${target} PRIVATE ${ACCELCAL_PCH_STD} ${ACCELCAL_PCH_EIGEN} ${ARGN})
+endfunction()
 # ACCELCAL_VERSION comes from a generated header, not a global define (which recompiled
 # everything when the version changed).
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/accelcal_version.h @ONLY)
@@ -64,6 +91,7 @@ include_directories(${PROJECT_BINARY_DIR}/generated)
 
 add_subdirectory(core)
 if(NOT ACCELCAL_CORE_ONLY)
+    add_subdirectory(adapters)
     add_subdirectory(ui)
     add_subdirectory(app)
 endif()

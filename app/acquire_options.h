@@ -3,7 +3,7 @@
 /// Command-line options shared by the verbs that talk to a device stream (record, sim-device):
 /// wire format, columns, time unit and the serial line settings.
 
-#include "core/acquire/sample_source.h"
+#include "adapters/acquire/sample_source.h"
 
 #include <QCommandLineParser>
 

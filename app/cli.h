@@ -4,7 +4,7 @@
 /// (without the program name and the verb) and returning the process exit code:
 ///   0 ok, 1 failure at run time, 2 bad input or usage, 3 fit not determined.
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include <QCommandLineParser>
 #include <QStringList>
 

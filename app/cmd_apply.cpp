@@ -1,6 +1,6 @@
 // accelcal apply: raw samples → calibrated specific force (m/s², fixture frame).
+#include "adapters/formats/coefficients_json.h"
 #include "app/cli.h"
-#include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 
 #include "core/io/output_file.h"

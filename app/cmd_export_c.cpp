@@ -1,10 +1,10 @@
 // accelcal export-c: a C header with the coefficients and a static inline function applying the
 // model, for firmware (docs/physics.md §1 ordering of E12 and E2).
 #include "accelcal_version.h"
+#include "adapters/formats/coefficients_json.h"
 #include "app/cli.h"
+#include "core/base/input_error.h"
 #include "core/firmware/c_header.h"
-#include "core/formats/coefficients_json.h"
-#include "core/io/input_error.h"
 
 #include "core/io/output_file.h"
 #include <QFileInfo>

@@ -1,18 +1,18 @@
 // accelcal fit: slide + static calibration of a session (docs/physics.md §2); with --joint, the
 // joint mode for uncertain fixtures (core/calib/joint.h): the same session, the same summary, JSON
 // and exit codes, so it is a mode of this verb rather than a verb of its own.
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/fit_coefficients.h"
+#include "adapters/formats/json_util.h"
+#include "adapters/formats/noise_json.h"
+#include "adapters/formats/session_json.h"
+#include "adapters/usecase/session_fit.h"
 #include "app/cli.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
 #include "core/calib/static_intervals.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/fit_coefficients.h"
-#include "core/formats/json_util.h"
-#include "core/formats/noise_json.h"
-#include "core/formats/session_json.h"
 #include "core/io/samples_csv.h"
-#include "core/usecase/session_fit.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -23,8 +23,6 @@
 using namespace accelcal;
 
 namespace {
-
-const char *const kAxis[3] = {"x", "y", "z"};
 
 QString matrixText(const char *name, const Mat3 &m, const Mat3 &s)
 {

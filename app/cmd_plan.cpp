@@ -1,6 +1,6 @@
 // accelcal plan: the recommended trial plan, or, for a session so far, the next best placements.
+#include "adapters/usecase/session_fit.h"
 #include "app/cli.h"
-#include "core/usecase/session_fit.h"
 
 using namespace accelcal;
 

@@ -2,8 +2,8 @@
 #include "app/acquire_options.h"
 #include "app/cli.h"
 
-#include "core/acquire/recorder.h"
-#include "core/acquire/sample_source.h"
+#include "adapters/acquire/recorder.h"
+#include "adapters/acquire/sample_source.h"
 #include "core/io/output_file.h"
 #include "core/parse/clock_unit.h"
 

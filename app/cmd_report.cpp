@@ -1,6 +1,6 @@
 // accelcal report: the calibration certificate (PDF) of a session and its coefficients.
 #include "app/cli.h"
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 #include "ui/i18n/language.h"
 #include "ui/report/certificate.h"
 

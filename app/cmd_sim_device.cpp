@@ -3,8 +3,8 @@
 #include "app/cli.h"
 #include "app/sim_part_options.h"
 
-#include "core/acquire/pty_endpoint.h"
-#include "core/acquire/sim_device.h"
+#include "adapters/acquire/pty_endpoint.h"
+#include "adapters/acquire/sim_device.h"
 
 #include <QElapsedTimer>
 

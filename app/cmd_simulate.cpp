@@ -1,11 +1,11 @@
 // accelcal simulate: a simulated session with known truth (samples.csv, session.json,
 // truth.json), deterministic per seed.
 #include "accelcal_version.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/fit_coefficients.h"
+#include "adapters/formats/session_json.h"
 #include "app/cli.h"
 #include "app/sim_part_options.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/fit_coefficients.h"
-#include "core/formats/session_json.h"
 #include "core/sim/session_sim.h"
 #include "core/sim/soak.h"
 #include "core/sim/table_sim.h"

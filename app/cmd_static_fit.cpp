@@ -1,17 +1,17 @@
 // accelcal static-fit: orientation-free (gravity-norm) calibration from one continuous recording
 // with an initial rest and many static poses.
 
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/noise_json.h"
+#include "adapters/usecase/gravity_norm_fit.h"
 #include "app/cli.h"
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/static_intervals.h"
 #include "core/calib/thermal.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/noise_json.h"
 #include "core/io/samples_csv.h"
 #include "core/model/constants.h"
 #include "core/model/gravity.h"
-#include "core/usecase/gravity_norm_fit.h"
 
 #include <Eigen/LU>
 

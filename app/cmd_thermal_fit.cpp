@@ -1,10 +1,10 @@
 // accelcal thermal-fit: learn the offset (and optionally sensitivity) drift with temperature from
 // a soak recording, and add it to a coefficients file (docs/physics.md §8).
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/usecase/thermal_fit.h"
 #include "app/cli.h"
-#include "core/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 #include "core/model/constants.h"
-#include "core/usecase/thermal_fit.h"
 
 #include <QFileInfo>
 

@@ -1,10 +1,10 @@
 // accelcal train-nn: trains the MLP calibration model (docs/physics.md §3) on a session's table
 // experiments (raw output → table reference specific force) and writes accelcal-mlp JSON.
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/table_data.h"
+#include "adapters/usecase/mlp_training.h"
 #include "app/cli.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/table_data.h"
 #include "core/nn/train.h"
-#include "core/usecase/mlp_training.h"
 
 #include <chrono>
 #include <cmath>

@@ -2,13 +2,13 @@
 // output and (optionally) the MLP against the table reference, and against each other:
 // per-axis MSE, RMS, R and the pooled R; next to each MSE the noise floor (the MSE the sensor's
 // noise alone gives, core/verify/noise_floor.h) and the MSE with the floor removed.
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/noise_json.h"
+#include "adapters/formats/table_data.h"
+#include "adapters/usecase/mlp_training.h"
+#include "adapters/usecase/verification_csv.h"
 #include "app/cli.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/noise_json.h"
-#include "core/formats/table_data.h"
-#include "core/usecase/mlp_training.h"
-#include "core/usecase/verification_csv.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>

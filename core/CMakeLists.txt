@@ -3,8 +3,12 @@ add_library(accelcal_core ${ACCELCAL_LIBRARY_TYPE})
 target_include_directories(accelcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(accelcal_core PUBLIC Eigen3::Eigen PRIVATE accelcal_warnings)
 target_compile_definitions(accelcal_core PUBLIC EIGEN_MPL2_ONLY)
+accelcal_precompile(accelcal_core)
+set_target_properties(accelcal_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF) # no Qt here
 
+add_subdirectory(base)
 add_subdirectory(model)
+add_subdirectory(parts)
 add_subdirectory(io)
 add_subdirectory(signal)
 add_subdirectory(parse)
@@ -14,13 +18,5 @@ add_subdirectory(firmware)
 add_subdirectory(table)
 add_subdirectory(nn)
 add_subdirectory(verify)
-
-if(ACCELCAL_CORE_ONLY)
-    return()
-endif()
-# accelcal_qtio: the thin QtCore layer (file formats, journal) that the CLI uses without Widgets.
-add_library(accelcal_qtio ${ACCELCAL_LIBRARY_TYPE})
-target_link_libraries(accelcal_qtio PUBLIC accelcal_core Qt6::Core PRIVATE accelcal_warnings)
-add_subdirectory(formats)
-add_subdirectory(acquire)
-add_subdirectory(usecase)
+# What the fuzzers read with: the readers, the stream parser and the segmentation (tests/fuzz).
+accelcal_fuzzed(accelcal_core "/core/(base|model|io|parse|signal)/[^/]*\\.cpp$")

@@ -28,20 +28,32 @@ endif()
 
 include(GoogleTest)
 
-# accelcal_test(NAME [RUN_SERIAL] [FILTER PATTERN] LIBS...): tests/tst_NAME.cpp, a GoogleTest
-# executable whose cases are ctest tests of their own, named Suite.Case (run one with
-# `ctest --preset release -R '^Suite\.Case$'`). The cases are listed by running the executable
-# with --gtest_list_tests when ctest starts (DISCOVERY_MODE PRE_TEST), again only after it was
-# rebuilt, not at build time: the ASan pass builds without running every binary. Every case runs
+# accelcal_test(NAME [RUN_SERIAL] [FILTER PATTERN] SOURCES FILE... LIBS LIB...): one GoogleTest
+# executable tst_NAME per layer (core, cli, acquire, report, gui) built from the files
+# tests/tst_FILE.cpp; one executable per file linked and listed 52 of them, twice per gate. Each
+# case is a ctest test of its own, named Suite.Case (run one with
+# `ctest --preset release -R '^Suite\.Case$'`, or `build/release/tests/tst_core
+# --gtest_filter='Suite.*'`), in a process of its own, so the files of a layer share no state.
+# The cases are listed by running the executable with --gtest_list_tests when ctest starts
+# (DISCOVERY_MODE PRE_TEST), again only after it was rebuilt, not at build time. Every case runs
 # with QT_QPA_PLATFORM=offscreen and knows where the accelcal executable is; its timeout is the
 # 60 s floor unless tests/timeouts.cmake gives it more (the rule is there). RUN_SERIAL: each
 # case runs alone, none beside it, and they run first. FILTER: a --gtest_filter for the cases
-# ctest lists (to leave out a helper that only another case of the executable runs).
+# ctest lists (to leave out a helper that only another case of the executable runs). QT_FREE:
+# no moc step (the executable uses no Qt).
+# The common headers (GoogleTest, Eigen, the standard library, Qt for the Qt layers) are
+# precompiled once per executable.
 function(accelcal_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "")
-    add_executable(tst_${name} tst_${name}.cpp)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL;QT_FREE" "FILTER" "SOURCES;LIBS;PCH")
+    list(TRANSFORM arg_SOURCES PREPEND tst_)
+    list(TRANSFORM arg_SOURCES APPEND .cpp)
+    add_executable(tst_${name} ${arg_SOURCES})
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
-                                              ${arg_UNPARSED_ARGUMENTS} accelcal_warnings)
+                                              ${arg_LIBS} accelcal_warnings)
+    accelcal_precompile(tst_${name} <gtest/gtest.h> ${arg_PCH})
+    if(arg_QT_FREE)
+        set_target_properties(tst_${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+    endif()
     if(TARGET accelcal)
         add_dependencies(tst_${name} accelcal)
     endif()
@@ -65,20 +77,30 @@ function(accelcal_test name)
         PROPERTIES ${properties})
 endfunction()
 
+# The checks of the scripts and the configuration (check_deps, disk_check, core_only) run once,
+# in the release pass: the sanitizers add nothing to a shell script.
 # scripts/check-deps refuses a package list without libqt6opengl6-dev (Debian only: dpkg, apt-cache).
 find_program(ACCELCAL_DPKG dpkg)
 find_program(ACCELCAL_APT_CACHE apt-cache)
-if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE)
+if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE AND NOT ACCELCAL_SANITIZE)
     add_test(NAME check_deps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_deps_test.sh)
     set_tests_properties(check_deps PROPERTIES TIMEOUT 300)
 endif()
 
 # scripts/test stops before building when the disk has no room for the builds.
-add_test(NAME disk_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_check_test.sh)
-set_tests_properties(disk_check PROPERTIES TIMEOUT 30)
+if(NOT ACCELCAL_SANITIZE)
+    add_test(NAME disk_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_check_test.sh)
+    set_tests_properties(disk_check PROPERTIES TIMEOUT 30)
+endif()
+
+# scripts/check-layers keeps the layers of docs/architecture.md and names what breaks them.
+if(NOT ACCELCAL_SANITIZE)
+    add_test(NAME check_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh)
+    set_tests_properties(check_layers PROPERTIES TIMEOUT 60)
+endif()
 
 # ACCELCAL_CORE_ONLY configures without Qt (a configure-only check, a few seconds).
-if(NOT ACCELCAL_CORE_ONLY)
+if(NOT ACCELCAL_CORE_ONLY AND NOT ACCELCAL_SANITIZE)
     add_test(NAME core_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.sh)
     set_tests_properties(core_only PROPERTIES TIMEOUT 120)
 endif()
@@ -91,6 +113,7 @@ else()
     set(ACCELCAL_EXE_PATH "") # ACCELCAL_CORE_ONLY: no executable, and no test runs one
 endif()
 add_library(accelcal_test_support STATIC support/cli_runner.cpp)
+set_target_properties(accelcal_test_support PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 target_link_libraries(accelcal_test_support PUBLIC GTest::gtest PRIVATE accelcal_warnings)
 target_include_directories(accelcal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(accelcal_test_support PUBLIC
@@ -100,72 +123,36 @@ target_compile_definitions(accelcal_test_support PUBLIC
     ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 # The tests of accelcal_core alone (all that ACCELCAL_CORE_ONLY builds).
-accelcal_test(sensor_model accelcal_core)
-accelcal_test(datasheet_figures accelcal_core)
-accelcal_test(samples_stream accelcal_core)
-accelcal_test(segment accelcal_core)
-accelcal_test(window_stats accelcal_core)
-accelcal_test(estimator accelcal_core)
-accelcal_test(stream_parser accelcal_core)
-accelcal_test(gravity accelcal_core)
-accelcal_test(static_intervals accelcal_core)
-accelcal_test(interval_edit accelcal_core)
-accelcal_test(gravity_norm accelcal_core)
-accelcal_test(robust_lm accelcal_core)
-accelcal_test(allan accelcal_core)
-accelcal_test(table_kinematics accelcal_core)
-accelcal_test(mlp accelcal_core)
-accelcal_test(verify_metrics accelcal_core)
-accelcal_test(noise_floor accelcal_core)
-accelcal_test(table_sim accelcal_core)
-accelcal_test(joint accelcal_core)
-accelcal_test(noise_model accelcal_core)
-accelcal_test(accuracy accelcal_core)
-accelcal_test(trial_sequencer accelcal_core)
-accelcal_test(expanded_uncertainty accelcal_core)
-accelcal_test(thermal accelcal_core)
+accelcal_test(core QT_FREE LIBS accelcal_core SOURCES
+    sensor_model datasheet_figures samples_stream segment window_stats estimator stream_parser
+    gravity static_intervals interval_edit gravity_norm robust_lm allan table_kinematics mlp
+    verify_metrics noise_floor table_sim joint noise_model accuracy trial_sequencer
+    expanded_uncertainty thermal)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
 
-# The rest: the QtCore layer, the CLI (samples_csv runs `accelcal noise` once) and the GUI.
+# The rest: the readers and writers, the command line, acquisition, the certificate and the GUI.
 if(NOT ACCELCAL_CORE_ONLY)
-    accelcal_test(samples_csv accelcal_core)
-    accelcal_test(output_file accelcal_core)
-    accelcal_test(bounded_input accelcal_core)
-    accelcal_test(coefficients_json accelcal_qtio)
-    accelcal_test(json_input accelcal_qtio)
-    accelcal_test(cli_fit accelcal_qtio)
-    accelcal_test(cli_reference accelcal_core)
+    set(qt_core_pch ${ACCELCAL_PCH_QT})
+    accelcal_test(cli LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES
+        samples_csv output_file bounded_input coefficients_json json_input mlp_json cli_fit
+        cli_reference xsens_static static_fit_cli noise_cli export_c thermal_cli table_cli
+        cli_joint)
     # Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
-    accelcal_test(acquire RUN_SERIAL accelcal_qtio)
-    accelcal_test(xsens_static accelcal_qtio)
-    accelcal_test(static_fit_cli accelcal_qtio)
-    accelcal_test(noise_cli accelcal_qtio)
-    accelcal_test(export_c accelcal_qtio)
-    accelcal_test(thermal_cli accelcal_qtio)
-    accelcal_test(report accelcal_report accelcal_i18n)
-    accelcal_test(mlp_json accelcal_qtio)
-    accelcal_test(table_cli accelcal_qtio)
-    accelcal_test(cli_joint accelcal_qtio)
+    accelcal_test(acquire RUN_SERIAL LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES acquire)
+    # Its own main(): a QApplication for the painter.
+    accelcal_test(report LIBS accelcal_report accelcal_i18n PCH ${qt_core_pch} SOURCES report)
     # The widgets' tests. The sanitizer pass leaves them out (ACCELCAL_BUILD_GUI_TESTS OFF in the
     # asan preset): Qt itself is not instrumented, so they gain little there and cost a third of
     # that pass; the release pass runs them all.
+    # GuiSession.CrashChild is the process CrashThenResumeKeepsEveryCompletedTrial kills.
     if(ACCELCAL_BUILD_GUI_TESTS)
-        accelcal_test(gui_wizard accelcal_ui Qt6::Test)
-        # GuiSession.CrashChild is the process CrashThenResumeKeepsEveryCompletedTrial kills.
-        accelcal_test(gui_session FILTER "-GuiSession.CrashChild" accelcal_ui Qt6::Test)
-        accelcal_test(live_history accelcal_ui)
-        accelcal_test(gui_table accelcal_ui Qt6::Test)
-        accelcal_test(gui_static accelcal_ui Qt6::Test)
-        accelcal_test(gui_thermal accelcal_ui Qt6::Test)
-        accelcal_test(gui_language accelcal_ui Qt6::Test)
-        accelcal_test(gui_certificate accelcal_ui Qt6::Test)
-        accelcal_test(gui_persian accelcal_ui Qt6::Test)
-        accelcal_test(gui_joint accelcal_ui Qt6::Test)
-        accelcal_test(gui_source accelcal_ui Qt6::Test)
-        accelcal_test(gui_refusal accelcal_ui Qt6::Test)
+        accelcal_test(gui FILTER "-GuiSession.CrashChild" LIBS accelcal_ui Qt6::Test
+            PCH ${qt_core_pch} <QtWidgets> <QTest> SOURCES
+            gui_wizard gui_session live_history gui_table gui_static gui_thermal gui_language
+            gui_certificate gui_persian gui_joint gui_source gui_refusal)
     endif()
 endif()
 
@@ -201,7 +188,7 @@ if(NOT ACCELCAL_CORE_ONLY)
         add_test(NAME foreign_coverage
                  COMMAND ${ACCELCAL_NUMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage_bench.py
                          --matrix smoke --accelcal $<TARGET_FILE:accelcal> --check)
-        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2)
+        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS statistics)
     else()
         message(WARNING "no python3 with numpy: the foreign_coverage test is not added")
     endif()

@@ -14,10 +14,10 @@ if grep -q 'find_package(Qt6' "$dir/trace.log"; then
     fail "the core-only configure looked for Qt6"
 fi
 targets=$(cmake --build "$dir" --target help 2>/dev/null)
-for t in accelcal_core tst_estimator tst_accuracy; do
+for t in accelcal_core tst_core; do
     grep -qw "$t" <<<"$targets" || fail "no target $t in the core-only build"
 done
-for t in accelcal accelcal_ui accelcal_qtio tst_gui_wizard tst_cli_fit; do
+for t in accelcal accelcal_ui accelcal_adapters tst_gui tst_cli; do
     ! grep -qw "$t" <<<"$targets" || fail "the core-only build has the Qt target $t"
 done
 echo "PASS: the core-only configure needs no Qt and builds only accelcal_core and its tests"

@@ -36,47 +36,76 @@ function(accelcal_case_timeout target case release_ms)
 endfunction()
 
 # Timeout (s) by the rule at the end of each line.
-accelcal_case_timeout(tst_table_cli TableCli.SlideCalibrationAndMlpMeetTheTargets 14767) # 450
+accelcal_case_timeout(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets 14767) # 450
 accelcal_case_timeout(tst_acquire
     SimDeviceVerb.OneKilohertzTenSecondsIntoSerialSourceLosesNothing 10057) # 310
-accelcal_case_timeout(tst_noise_model
+accelcal_case_timeout(tst_core
     NoiseModel.FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds 7450) # 230
 accelcal_case_timeout(tst_acquire
     SerialSource.UnplugReplugReportsOnceReconnectsAndMarksOneGap 4730) # 150
 accelcal_case_timeout(tst_acquire
     SerialSource.ADeviceRestartedDuringAnOutageKeepsTheOutagesLengthOnTheTimeAxis 4720) # 150
-accelcal_case_timeout(tst_gui_wizard
+accelcal_case_timeout(tst_gui
     GuiWizard.FullRecommendedPlanOverPtyMatchesTruthAndTheCli 34548 43531) # 140
 accelcal_case_timeout(tst_acquire
     RecordVerb.WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample 4100) # 130
 accelcal_case_timeout(tst_acquire
     SimDeviceVerb.UnplugCommandGivesOneReportAReconnectAndOneMarkedGap 3995) # 120
-accelcal_case_timeout(tst_accuracy
+accelcal_case_timeout(tst_core
     Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration 3780) # 120
 # ASan 26.3 s measured (CI run of 16 Dec, beside other work); the quiet part's case by the
 # same ratio (38) from its 1.13 s in release.
-accelcal_case_timeout(tst_estimator Estimator.UncertaintiesAreHonestOverManySeeds 690 26330) # 80
-accelcal_case_timeout(tst_estimator
+accelcal_case_timeout(tst_core Estimator.UncertaintiesAreHonestOverManySeeds 690 26330) # 80
+accelcal_case_timeout(tst_core
     Estimator.UncertaintiesOfAQuietPartAreHonestAtAHandBuiltFixture 1125 43000) # 130
 accelcal_case_timeout(tst_acquire SerialSource.PtyEndToEndExactCounterLosesNothing 3060) # 100
 accelcal_case_timeout(tst_acquire
     RecordVerb.KeepingFewerThanHalfTheSamplesFailsWithTheReasonAndTheFix 3150) # 100
-accelcal_case_timeout(tst_gui_static GuiStatic.EdgesMoveAddAndRemoveLikeMakeInterval 3130) # 100
-accelcal_case_timeout(tst_gui_persian GuiPersian.WizardPagesAreTranslatedAndRightToLeft 3176) # 100
-accelcal_case_timeout(tst_gui_certificate
+accelcal_case_timeout(tst_gui GuiStatic.EdgesMoveAddAndRemoveLikeMakeInterval 3130) # 100
+accelcal_case_timeout(tst_gui GuiPersian.WizardPagesAreTranslatedAndRightToLeft 3176) # 100
+accelcal_case_timeout(tst_gui
     GuiCertificate.ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadOnlyFolder 3116) # 100
-accelcal_case_timeout(tst_mlp
+accelcal_case_timeout(tst_core
     Train.RegularisationKeepsTheNetworkSmoothBetweenClusteredExperiments 2678 27700) # 90
-accelcal_case_timeout(tst_gui_table
+accelcal_case_timeout(tst_gui
     GuiTable.TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli 2844) # 90
-accelcal_case_timeout(tst_gui_joint
+accelcal_case_timeout(tst_gui
     GuiJoint.JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior 2744) # 90
 accelcal_case_timeout(tst_acquire SerialSource.DetectedTimeUnitLosesNoSample 2040) # 70
 accelcal_case_timeout(tst_acquire
     RecordVerb.KillNineKeepsWhatTheIntervalWroteAndLeavesAReadableFile 2210) # 70
-accelcal_case_timeout(tst_gui_certificate
+accelcal_case_timeout(tst_gui
     GuiCertificate.MenuCertifiesTheTablePageWithItsNetwork 2328) # 70
-accelcal_case_timeout(tst_expanded_uncertainty
+accelcal_case_timeout(tst_core
     ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds 1850 33300) # 100
-accelcal_case_timeout(tst_thermal Thermal.SoakRecoversTheOffsetDriftWithinItsSigma 1200 22300) # 70
-accelcal_case_timeout(tst_estimator Estimator.VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlans 4020) # 130
+accelcal_case_timeout(tst_core Thermal.SoakRecoversTheOffsetDriftWithinItsSigma 1200 22300) # 70
+accelcal_case_timeout(tst_core Estimator.VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlans 4020) # 130
+
+# Statistical cases: a figure judged over many seeds, cells or a long training, which repeat the
+# same code many times. They carry the label "statistics"; the release pass runs them and the
+# sanitizer pass (the asan test preset) leaves them out: it looks for memory and undefined-
+# behaviour errors, which the other cases find on the same code, and these took half of its time
+# (520 of 1070 s of its cases' time, measured 21 Dec 2026). foreign_coverage carries the label too
+# (tests/CMakeLists.txt).
+function(accelcal_statistics_case target case)
+    if(NOT DEFINED ${target}_TESTS)
+        return()
+    endif()
+    list(FIND ${target}_TESTS "${case}" index)
+    if(index EQUAL -1)
+        message(FATAL_ERROR "tests/timeouts.cmake: ${target} has no case ${case} (renamed?)")
+    endif()
+    set_tests_properties(${case} PROPERTIES LABELS statistics)
+endfunction()
+
+foreach(case
+        Estimator.UncertaintiesAreHonestOverManySeeds
+        Estimator.UncertaintiesOfAQuietPartAreHonestAtAHandBuiltFixture
+        Estimator.VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlans
+        NoiseModel.FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds
+        ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds
+        Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration
+        Thermal.SoakRecoversTheOffsetDriftWithinItsSigma)
+    accelcal_statistics_case(tst_core ${case})
+endforeach()
+accelcal_statistics_case(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets)

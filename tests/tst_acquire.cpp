@@ -2,10 +2,10 @@
 // pty made in-process with openpty (no socat): zero loss at 1 kHz, unplug/replug with one
 // report and one marked gap, the recorder's flush policy on a clock of the test's own, kill -9
 // of a recording process.
-#include "core/acquire/pty_endpoint.h"
-#include "core/acquire/recorder.h"
-#include "core/acquire/sample_source.h"
-#include "core/acquire/sim_device.h"
+#include "adapters/acquire/pty_endpoint.h"
+#include "adapters/acquire/recorder.h"
+#include "adapters/acquire/sample_source.h"
+#include "adapters/acquire/sim_device.h"
 #include "core/io/samples_csv.h"
 #include "core/sim/sensor_presets.h"
 #include "support/cli_runner.h"

@@ -1,8 +1,8 @@
 // accelcal simulate / fit / apply / plan driven through the command line, as a user would,
 // including every kind of bad input with its message and exit code.
 #include "accelcal_version.h"
-#include "core/formats/coefficients_json.h"
-#include "core/formats/trial_overlap.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/trial_overlap.h"
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"

@@ -1,6 +1,6 @@
-#include "core/formats/coefficients_json.h"
-#include "core/formats/fit_coefficients.h"
-#include "core/formats/json_util.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/fit_coefficients.h"
+#include "adapters/formats/json_util.h"
 #include "support/cli_runner.h"
 #include "support/verb_inputs.h"
 

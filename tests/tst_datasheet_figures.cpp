@@ -201,7 +201,7 @@ TEST(DatasheetFigures, PropagatedSigmaMatchesMonteCarloOfTheFitCovariance)
 TEST(DatasheetFigures, RangeSettingMistakeIsFlaggedAgainstTheDatasheet)
 {
     // The part set to ±1 g-equivalent (32768 LSB/g) while the session says 16384: +100 %.
-    const auto limits = sim::datasheetLimits("mpu6050");
+    const auto limits = datasheetLimits("mpu6050");
     ASSERT_TRUE(limits.has_value());
     const DatasheetFigures d =
         datasheetFigures(SensorModel::ideal(32768.0, kG), Mat30::Zero(), kG, 16384.0, limits);
@@ -222,13 +222,13 @@ TEST(DatasheetFigures, RangeSettingMistakeIsFlaggedAgainstTheDatasheet)
 
 TEST(DatasheetFigures, PartInsideItsLimitsIsNotFlaggedAndEachLimitIsChecked)
 {
-    const auto limits = sim::datasheetLimits("adxl345");
+    const auto limits = datasheetLimits("adxl345");
     ASSERT_TRUE(limits.has_value());
     EXPECT_DOUBLE_EQ(limits->sensitivityTol, 0.10);
     EXPECT_DOUBLE_EQ(limits->offsetTolMg.z(), 250.0);
     EXPECT_DOUBLE_EQ(limits->crossAxisTol, 0.01);
-    EXPECT_FALSE(sim::datasheetLimits("ideal").has_value());
-    EXPECT_FALSE(sim::datasheetLimits("no-such-part").has_value());
+    EXPECT_FALSE(datasheetLimits("ideal").has_value());
+    EXPECT_FALSE(datasheetLimits("no-such-part").has_value());
 
     // At 90 % of every limit: nothing outside; then one figure at a time past its limit.
     const Vec3 s = Vec3::Constant(256.0 * 1.09);
@@ -320,4 +320,41 @@ TEST(DatasheetFigures, NonOrthogonalityIsNinetyDegreesMinusTheAngleBetweenTheAxe
     EXPECT_NEAR(nonOrthogonalityRad(x, Vec3(-std::sin(delta), std::cos(delta), 0.0)), -delta,
                 1e-15); // wider than 90°: negative
     EXPECT_DOUBLE_EQ(nonOrthogonalityRad(x, Vec3::UnitZ()), 0.0);
+}
+
+TEST(PartCatalogue, EverySimulatedPartIsDrawnInsideTheCataloguesFigures)
+{
+    // The calibration judges a result by the catalogue (core/parts/parts.h) and the simulator
+    // draws its parts from it: the two must hold the same figures, part for part.
+    std::vector<std::string> presets;
+    for (const sim::SensorPreset &p : sim::sensorPresets())
+        presets.push_back(p.name);
+    ASSERT_EQ(presets.size(), partCatalogue().size() + 1); // and "ideal", which is no part
+    EXPECT_EQ(presets.back(), "ideal");
+    EXPECT_EQ(partCatalogue().front().name, "mpu6050"); // the default first
+    for (const PartDatasheet &part : partCatalogue()) {
+        SCOPED_TRACE(part.name);
+        sim::SensorPreset p;
+        ASSERT_TRUE(sim::sensorPreset(part.name, p));
+        EXPECT_EQ(p.truth.unitsPerG, part.unitsPerG);
+        EXPECT_EQ(p.truth.offsetTolG, part.offsetTolG);
+        EXPECT_EQ(p.truth.sensitivityTol, part.sensitivityTol);
+        EXPECT_EQ(p.truth.crossAxisTol, part.crossAxisTol);
+        EXPECT_EQ(p.truth.nonlinearityMps2PerG2, part.nonlinearityMps2PerG2);
+        EXPECT_EQ(p.truth.noise, part.noise);
+        EXPECT_EQ(p.truth.offsetDriftTolGPerC, part.offsetDriftTolGPerC);
+        EXPECT_EQ(p.truth.reportsTemperature, part.reportsTemperature);
+        EXPECT_EQ(findPart(part.name), &part);
+        const auto limits = datasheetLimits(part.name);
+        ASSERT_TRUE(limits.has_value());
+        EXPECT_EQ(limits->offsetTolMg, 1000.0 * part.offsetTolG);
+        EXPECT_GT(limits->quadraticTolPerG, 0.0);
+    }
+    // The MPU-6050's figures as its datasheet states them (rev. 3.4, §6.2).
+    const PartDatasheet *mpu = findPart("mpu6050");
+    ASSERT_NE(mpu, nullptr);
+    EXPECT_EQ(mpu->unitsPerG, 16384.0);
+    EXPECT_NEAR(mpu->noise, 65.536, 1e-9); // 4 mg rms at 100 Hz
+    EXPECT_EQ(mpu->offsetTolG, Vec3(0.050, 0.050, 0.080));
+    EXPECT_EQ(findPart("ideal"), nullptr);
 }

@@ -1,8 +1,8 @@
 // accelcal export-c: the header compiles with the system C compiler (cc) as C99 with warnings as
 // errors, and its function reproduces SensorModel::apply on raw vectors, in double and float,
 // for quadratic and linear models, with two prefixes in one program; bad input is refused.
+#include "adapters/formats/coefficients_json.h"
 #include "core/firmware/c_header.h"
-#include "core/formats/coefficients_json.h"
 #include "support/cli_runner.h"
 
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 #include "support/pdf_text.h"
 #include "support/wizard_rig.h"
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include "ui/certificate_runner.h"
 #include "ui/i18n/language.h"
 #include "ui/table_page.h"

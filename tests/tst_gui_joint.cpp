@@ -8,7 +8,7 @@
 #include "support/wizard_rig.h"
 #include "ui/wizard/export_page.h"
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 
 #include <QCheckBox>
 #include <QComboBox>

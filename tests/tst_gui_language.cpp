@@ -2,7 +2,7 @@
 // translations/accelcal_fa.ts is one the code looks strings up under (a QObject's
 // metaObject()->className(), which carries its namespace, or a Q_DECLARE_TR_FUNCTIONS name),
 // and a widget built after installLanguage("fa") shows the .qm's text, not the English source.
-#include "core/acquire/sim_source.h"
+#include "adapters/acquire/sim_source.h"
 #include "support/gui_support.h"
 #include "ui/certificate_runner.h"
 #include "ui/connection_panel.h"

@@ -8,8 +8,8 @@
 #include "support/screenshot.h"
 #include "support/wizard_rig.h"
 
-#include "core/acquire/session_store.h"
-#include "core/acquire/sim_source.h"
+#include "adapters/acquire/session_store.h"
+#include "adapters/acquire/sim_source.h"
 #include "ui/i18n/language.h"
 #include "ui/wizard/export_page.h"
 
@@ -23,14 +23,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-
-// libfontconfig keeps one cache allocation for the life of the process (text in grab()); it is
-// the library's, not ours, so only it is exempt from the leak check.
-extern "C" const char *__lsan_default_suppressions();
-extern "C" const char *__lsan_default_suppressions()
-{
-    return "leak:libfontconfig.so";
-}
 
 namespace {
 
@@ -140,8 +132,8 @@ TEST(GuiPersian, WizardPagesAreTranslatedAndRightToLeft)
     installLanguage(QStringLiteral("en"));
 }
 
-// The messages of the QtCore layer (core/acquire: the sources, the session store) reach the
-// Persian GUI translated: lupdate reads core/acquire, and each class's context is the one its
+// The messages of the QtCore layer (adapters/acquire: the sources, the session store) reach the
+// Persian GUI translated: lupdate reads adapters/acquire, and each class's context is the one its
 // tr() looks up. Before, the sources' status texts were English in a Persian window.
 TEST(GuiPersian, MessagesOfTheSourcesAndTheSessionStoreAreTranslated)
 {

@@ -9,7 +9,7 @@
 #include "support/pdf_text.h"
 #include "support/screenshot.h"
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include "ui/acquisition.h"
 #include "ui/certificate_runner.h"
 #include "ui/connection_panel.h"
@@ -36,13 +36,6 @@
 
 using namespace accelcal;
 using namespace accelcal::ui;
-
-// libfontconfig keeps one cache allocation for the life of the process (text in grab()).
-extern "C" const char *__lsan_default_suppressions();
-extern "C" const char *__lsan_default_suppressions()
-{
-    return "leak:libfontconfig.so";
-}
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include "support/gui_support.h"
 #include "support/screenshot.h"
 
-#include "core/acquire/session_store.h"
-#include "core/acquire/sim_source.h"
-#include "core/formats/session_json.h"
+#include "adapters/acquire/session_store.h"
+#include "adapters/acquire/sim_source.h"
+#include "adapters/formats/session_json.h"
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/main_window.h"

@@ -2,7 +2,7 @@
 // used last time is present or a USB serial device is. Offscreen, with empty settings in a
 // temporary folder and a machine-like port list (a legacy ttyS0 with no device behind it).
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include "core/model/constants.h"
 #include "support/cli_runner.h"
 #include "support/gui_support.h"

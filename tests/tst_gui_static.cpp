@@ -9,7 +9,7 @@
 #include "support/static_sim.h"
 #include "support/test_data.h"
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 #include "ui/main_window.h"
 #include "ui/static_page.h"
@@ -35,14 +35,6 @@ using namespace accelcal;
 using namespace accelcal::ui;
 
 namespace fs = std::filesystem;
-
-// libfontconfig keeps one cache allocation for the life of the process (text in grab()); it is
-// the library's, not ours, so only it is exempt from the leak check.
-extern "C" const char *__lsan_default_suppressions();
-extern "C" const char *__lsan_default_suppressions()
-{
-    return "leak:libfontconfig.so";
-}
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include "support/screenshot.h"
 #include "support/shared_folder.h"
 
-#include "core/formats/coefficients_json.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/table_data.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/table_data.h"
 #include "ui/table_page.h"
 
 #include <QComboBox>
@@ -39,14 +39,6 @@ using namespace accelcal;
 using namespace accelcal::ui;
 
 namespace fs = std::filesystem;
-
-// libfontconfig keeps one cache allocation for the life of the process (text in grab()); it is
-// the library's, not ours, so only it is exempt from the leak check.
-extern "C" const char *__lsan_default_suppressions();
-extern "C" const char *__lsan_default_suppressions()
-{
-    return "leak:libfontconfig.so";
-}
 
 namespace {
 

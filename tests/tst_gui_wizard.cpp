@@ -8,8 +8,8 @@
 #include "support/gui_support.h"
 #include "support/screenshot.h"
 
-#include "core/formats/coefficients_json.h"
-#include "core/formats/session_json.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/session_json.h"
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/live_chart.h"

@@ -1,8 +1,8 @@
 // Joint mode (norm rows + slides + orientation rows with a stated prior, core/calib/joint.h) on
 // simulated sessions with known truth: every comparison is against the simulator's true sensor.
+#include "core/base/strformat.h"
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
-#include "core/io/strformat.h"
 #include "core/sim/session_sim.h"
 #include "core/sim/virtual_sensor.h"
 

@@ -1,10 +1,10 @@
 // Bad values in every JSON file AccelCal reads (session, coefficients, MLP, noise) are refused
 // in words: versions that are not whole numbers in range (1e10 used to be reported as "version
 // -2147483648 is newer"), and strings holding NUL or control bytes (shown escaped, not cut).
-#include "core/formats/coefficients_json.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/noise_json.h"
-#include "core/formats/session_json.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/noise_json.h"
+#include "adapters/formats/session_json.h"
 #include "support/cli_runner.h"
 
 #include <gtest/gtest.h>

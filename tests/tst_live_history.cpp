@@ -4,7 +4,7 @@
 #include "core/signal/sample_history.h"
 #include "core/signal/stillness.h"
 
-#include "core/acquire/recorder.h"
+#include "adapters/acquire/recorder.h"
 #include "core/io/samples_csv.h"
 #include "core/model/session.h"
 #include "core/sim/bench.h"

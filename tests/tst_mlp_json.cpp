@@ -1,6 +1,6 @@
 // accelcal-mlp v1: exact round trip, and every kind of damaged file refused with its JSON path.
-#include "core/formats/json_util.h"
-#include "core/formats/mlp_json.h"
+#include "adapters/formats/json_util.h"
+#include "adapters/formats/mlp_json.h"
 #include "support/cli_runner.h"
 
 #include <QJsonArray>

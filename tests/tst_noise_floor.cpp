@@ -3,7 +3,7 @@
 // removed leaves the calibration error it should, and the MLP's Jacobian is the network's.
 #include "core/verify/noise_floor.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <Eigen/LU>
 

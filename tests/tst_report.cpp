@@ -3,10 +3,10 @@
 // the verification section from given metrics; the chart builders; the language choice; and
 // every bad input of `accelcal report`.
 #include "accelcal_version.h"
+#include "adapters/formats/json_util.h"
+#include "adapters/formats/session_json.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/thermal.h"
-#include "core/formats/json_util.h"
-#include "core/formats/session_json.h"
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/pdf_text.h"

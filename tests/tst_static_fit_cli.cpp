@@ -1,4 +1,4 @@
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/static_sim.h"

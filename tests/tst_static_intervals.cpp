@@ -1,5 +1,5 @@
+#include "core/base/input_error.h"
 #include "core/calib/static_intervals.h"
-#include "core/io/input_error.h"
 #include "support/static_sim.h"
 
 #include <gtest/gtest.h>

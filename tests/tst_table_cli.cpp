@@ -1,6 +1,6 @@
 // accelcal simulate --table, train-nn and verify driven through the CLI the way a user runs
 // them: the targets on the simulated campaign, the --json keys, and bad input refused.
-#include "core/formats/mlp_json.h"
+#include "adapters/formats/mlp_json.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"
 #include "support/shared_folder.h"

@@ -1,6 +1,6 @@
 // The simulated table campaign: smooth motion, constant windows, ±1.5 g on every axis, samples
 // and reference on one clock; and the pairing of samples with a reference file.
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 #include "core/sim/table_sim.h"
 #include "core/verify/table_pairs.h"
 

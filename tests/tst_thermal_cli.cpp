@@ -1,7 +1,7 @@
 // The thermal path a user runs (docs/physics.md §8): `simulate --soak` → `fit` → `thermal-fit` →
 // `apply` and `export-c`, checked against the simulator's truth; the refusals and the
 // temperature-range warnings.
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 #include "core/io/samples_csv.h"
 #include "core/model/constants.h"
 #include "support/cli_runner.h"

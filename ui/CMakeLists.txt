@@ -24,5 +24,6 @@ add_library(accelcal_ui ${ACCELCAL_LIBRARY_TYPE}
     static_page.h static_page.cpp thermal_page.h thermal_page.cpp
     static_interval_model.h static_interval_model.cpp)
 target_include_directories(accelcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(accelcal_ui PUBLIC accelcal_qtio accelcal_i18n accelcal_charts
+target_link_libraries(accelcal_ui PUBLIC accelcal_adapters accelcal_i18n accelcal_charts
                       accelcal_report Qt6::Widgets Qt6::Charts PRIVATE accelcal_warnings)
+accelcal_precompile(accelcal_ui ${ACCELCAL_PCH_QT} <QtWidgets>)

@@ -1,7 +1,7 @@
 #include "ui/acquisition.h"
 
-#include "core/acquire/recorder.h"
-#include "core/acquire/sim_source.h"
+#include "adapters/acquire/recorder.h"
+#include "adapters/acquire/sim_source.h"
 
 namespace accelcal::ui {
 

@@ -6,7 +6,7 @@
 /// be attached; the source is restarted for that (SampleSource takes it before start()).
 /// GUI thread only.
 
-#include "core/acquire/sample_source.h"
+#include "adapters/acquire/sample_source.h"
 #include "core/signal/sample_history.h"
 #include "core/signal/stillness.h"
 

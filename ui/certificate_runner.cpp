@@ -1,6 +1,6 @@
 #include "ui/certificate_runner.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 #include "ui/report/certificate.h"
 
 #include <QDir>

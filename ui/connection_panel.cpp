@@ -1,6 +1,6 @@
 #include "ui/connection_panel.h"
 
-#include "core/acquire/sim_device.h"
+#include "adapters/acquire/sim_device.h"
 #include "core/sim/sensor_presets.h"
 
 #include <QCheckBox>

@@ -7,8 +7,8 @@
 /// behind it, which is no reason to start on "Serial port". Builds the SampleSource; remembers
 /// its choices in QSettings. GUI thread only.
 
-#include "core/acquire/sample_source.h"
-#include "core/acquire/sim_source.h"
+#include "adapters/acquire/sample_source.h"
+#include "adapters/acquire/sim_source.h"
 
 #include <QWidget>
 

@@ -1,9 +1,9 @@
 #include "ui/main_window.h"
 
-#include "core/acquire/recorder.h"
-#include "core/acquire/session_store.h"
-#include "core/formats/coefficients_json.h"
-#include "core/io/input_error.h"
+#include "adapters/acquire/recorder.h"
+#include "adapters/acquire/session_store.h"
+#include "adapters/formats/coefficients_json.h"
+#include "core/base/input_error.h"
 #include "core/parse/clock_unit.h"
 #include "ui/acquisition.h"
 #include "ui/certificate_runner.h"

@@ -8,7 +8,7 @@
 /// the table verification tab, its session, slide calibration and network; elsewhere, the
 /// wizard's session (from its Export page, or the last one it exported).
 
-#include "core/acquire/sample_source.h"
+#include "adapters/acquire/sample_source.h"
 
 #include <QMainWindow>
 

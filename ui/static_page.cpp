@@ -2,9 +2,9 @@
 
 #include "core/model/constants.h"
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/usecase/gravity_norm_fit.h"
 #include "core/io/samples_csv.h"
-#include "core/usecase/gravity_norm_fit.h"
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
 #include "ui/number_text.h"

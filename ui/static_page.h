@@ -8,10 +8,10 @@
 /// `accelcal static-fit` does, and draws the Allan deviation of the selected static span.
 /// Every action has a programmatic twin for tests; failures return false with message().
 
+#include "adapters/usecase/gravity_norm_fit.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/interval_edit.h"
 #include "core/signal/allan.h"
-#include "core/usecase/gravity_norm_fit.h"
 
 #include <QString>
 #include <QWidget>

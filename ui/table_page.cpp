@@ -1,10 +1,10 @@
 #include "ui/table_page.h"
 
-#include "core/formats/coefficients_json.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/table_data.h"
-#include "core/usecase/mlp_training.h"
-#include "core/usecase/verification_csv.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/table_data.h"
+#include "adapters/usecase/mlp_training.h"
+#include "adapters/usecase/verification_csv.h"
 #include "ui/charts/charts.h"
 #include "ui/train_runner.h"
 

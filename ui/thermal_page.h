@@ -3,13 +3,13 @@
 /// "Thermal" page (docs/physics.md §8): the GUI's path to `accelcal thermal-fit`. The user opens
 /// the base calibration (coefficients JSON) and a soak recording (samples CSV with temp_c),
 /// chooses the order (or cross-validation) and whether to fit the sensitivity drift, fits with
-/// the same use case as the command line (core/usecase/thermal_fit.h), sees the coefficients ± 1σ
-/// in datasheet units or the refusal in words, a chart of each axis's drift against temperature
+/// the same use case as the command line (adapters/usecase/thermal_fit.h), sees the coefficients ±
+/// 1σ in datasheet units or the refusal in words, a chart of each axis's drift against temperature
 /// with the fitted curve, and saves the coefficients with their thermal model. Every action has
 /// a programmatic twin for tests; failures return false with message().
 
+#include "adapters/usecase/thermal_fit.h"
 #include "core/io/samples.h"
-#include "core/usecase/thermal_fit.h"
 
 #include <QString>
 #include <QWidget>

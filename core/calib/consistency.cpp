@@ -1,7 +1,7 @@
 #include "core/calib/consistency.h"
 
+#include "core/base/strformat.h"
 #include "core/calib/joint.h"
-#include "core/io/strformat.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,7 @@
 // Datasheet figures from the fitted model (docs/physics.md §6).
 #include "core/calib/datasheet_figures.h"
 
-#include "core/io/strformat.h"
-#include "core/sim/sensor_presets.h"
+#include "core/base/strformat.h"
 
 #include <Eigen/LU>
 
@@ -254,7 +253,7 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
                                   const SessionInfo &session)
 {
     return datasheetFigures(model, covariance, session.gravity, session.nominalScale,
-                            sim::datasheetLimits(session.part));
+                            datasheetLimits(session.part));
 }
 
 std::string formatDatasheetFigures(const DatasheetFigures &d)

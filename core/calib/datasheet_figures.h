@@ -19,6 +19,7 @@
 #include "core/model/constants.h"
 #include "core/model/sensor_model.h"
 #include "core/model/session.h"
+#include "core/parts/parts.h"
 
 #include <Eigen/Core>
 
@@ -28,17 +29,6 @@
 #include <vector>
 
 namespace accelcal {
-
-/// A part's datasheet limits (±, symmetric about the nominal), as sensor_presets.cpp cites them.
-struct DatasheetLimits
-{
-    std::string part;                ///< preset name, e.g. "mpu6050"
-    double sensitivityTol = 0.0;     ///< |sensitivity / nominal − 1| limit (fraction)
-    Vec3 offsetTolMg = Vec3::Zero(); ///< |zero-g offset| limit per axis, mg
-    double crossAxisTol = 0.0;       ///< |cross-axis sensitivity| limit (fraction)
-    /// |on-axis quadratic coefficient| limit, g per g² (1/g); 0 = no limit given.
-    double quadraticTolPerG = 0.0;
-};
 
 /// One figure with its 1σ and, when a datasheet limit applies, the limit and whether the value is
 /// outside it (|value| > limit; the σ is not used: it is printed for the reader to judge).
@@ -100,8 +90,8 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
                                   const std::optional<DatasheetLimits> &limits = std::nullopt);
 
 /// The same for a calibration of `session`: its gravity, nominal scale and, when `session.part`
-/// names a known part (sim::datasheetLimits), that part's limits. What `accelcal fit`, the fit
-/// page and the certificate call.
+/// names a known part (datasheetLimits(), core/parts/parts.h), that part's limits. What `accelcal
+/// fit`, the fit page and the certificate call.
 DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covariance,
                                   const SessionInfo &session);
 

@@ -2,12 +2,12 @@
 
 #include "core/model/constants.h"
 
+#include "core/base/strformat.h"
 #include "core/calib/consistency.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/lsq.h"
 #include "core/calib/observations.h"
-#include "core/io/strformat.h"
-#include "core/sim/sensor_presets.h"
+#include "core/parts/parts.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -415,18 +415,17 @@ struct NonlinearityPrior
 NonlinearityPrior nonlinearityPrior(const SessionInfo &info, const FitOptions &opt)
 {
     NonlinearityPrior p;
-    sim::SensorPreset preset;
-    const bool known = !info.part.empty() && sim::sensorPreset(info.part, preset);
+    const PartDatasheet *part = info.part.empty() ? nullptr : findPart(info.part);
     if (opt.nonlinearityBoundMps2PerG2 >= 0.0)
         p.ownQ = opt.nonlinearityBoundMps2PerG2;
-    else if (known)
+    else if (part)
         // N % of a full scale that the nominal scale sets: q ∝ 1/F ∝ the scale (raw per g).
-        p.ownQ = preset.truth.nonlinearityMps2PerG2 *
-                 (info.nominalScale > 0.0 ? info.nominalScale / preset.truth.unitsPerG : 1.0);
+        p.ownQ = part->nonlinearityMps2PerG2 *
+                 (info.nominalScale > 0.0 ? info.nominalScale / part->unitsPerG : 1.0);
     if (opt.crossNonlinearityFraction >= 0.0)
         p.cross = opt.crossNonlinearityFraction;
-    else if (known)
-        p.cross = preset.truth.crossAxisTol;
+    else if (part)
+        p.cross = part->crossAxisTol;
     return p;
 }
 

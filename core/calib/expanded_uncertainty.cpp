@@ -1,6 +1,6 @@
 #include "core/calib/expanded_uncertainty.h"
 
-#include "core/io/strformat.h"
+#include "core/base/strformat.h"
 
 #include <Eigen/Eigenvalues>
 

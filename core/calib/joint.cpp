@@ -2,10 +2,10 @@
 
 #include "core/model/constants.h"
 
+#include "core/base/strformat.h"
 #include "core/calib/consistency.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/lsq.h"
-#include "core/io/strformat.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>

@@ -1,7 +1,7 @@
 #include "core/calib/lsq.h"
 
+#include "core/base/strformat.h"
 #include "core/calib/mounts.h"
-#include "core/io/strformat.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

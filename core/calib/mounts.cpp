@@ -1,6 +1,6 @@
 #include "core/calib/mounts.h"
 
-#include "core/io/strformat.h"
+#include "core/base/strformat.h"
 #include "core/model/constants.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "core/calib/observations.h"
 
-#include "core/sim/motion.h"
+#include "core/model/motion.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -209,7 +209,7 @@ TrialObservation syntheticObservation(const Mat3 &R, bool slide, double distance
     if (slide) {
         std::mt19937_64 rng(1);
         const double pad = 0.3;
-        const sim::SlideProfile prof(o.distanceM, durationS, pad, 0.0, rng);
+        const SlideProfile prof(o.distanceM, durationS, pad, 0.0, rng);
         const std::size_t n = static_cast<std::size_t>((durationS + 2 * pad) * rateHz) + 1;
         // The noise-free output at sample k, in g (this observation's raw unit).
         const auto rawAt = [&](std::size_t k) {

@@ -2,7 +2,7 @@
 
 #include "core/model/constants.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 #include "core/signal/window_stats.h"
 
 #include <Eigen/Eigenvalues>

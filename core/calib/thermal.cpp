@@ -1,8 +1,8 @@
 #include "core/calib/thermal.h"
 
+#include "core/base/input_error.h"
+#include "core/base/strformat.h"
 #include "core/calib/static_intervals.h"
-#include "core/io/input_error.h"
-#include "core/io/strformat.h"
 
 #include <Eigen/Dense>
 

@@ -1,6 +1,6 @@
 #include "core/io/input_file.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <cerrno>
 #include <cstring>

@@ -1,8 +1,8 @@
 #include "core/io/samples_csv.h"
 
+#include "core/base/strformat.h"
 #include "core/io/input_file.h"
 #include "core/io/output_file.h"
-#include "core/io/strformat.h"
 
 #include <algorithm>
 #include <charconv>

@@ -8,7 +8,7 @@
 /// including NaN, infinities and any value (t too) beyond ±kMaxRawValue. A UTF-8 byte-order mark
 /// at the start is skipped.
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 #include "core/io/samples.h"
 
 #include <functional>

@@ -1,1 +1,2 @@
-target_sources(accelcal_core PRIVATE sensor_model.cpp session.cpp gravity.cpp thermal_model.cpp model_validity.cpp)
+target_sources(accelcal_core PRIVATE sensor_model.cpp session.cpp gravity.cpp thermal_model.cpp model_validity.cpp
+                                     motion.cpp)

@@ -1,6 +1,6 @@
 #include "core/model/model_validity.h"
 
-#include "core/io/strformat.h"
+#include "core/base/strformat.h"
 #include "core/model/constants.h"
 
 #include <Eigen/SVD>

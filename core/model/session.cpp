@@ -1,6 +1,6 @@
 #include "core/model/session.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>

@@ -1,6 +1,6 @@
 #include "core/signal/segment.h"
 
-#include "core/io/strformat.h"
+#include "core/base/strformat.h"
 #include "core/signal/window_stats.h"
 
 #include <algorithm>

@@ -1,3 +1,3 @@
-target_sources(accelcal_core PRIVATE virtual_sensor.cpp motion.cpp bench.cpp session_sim.cpp
+target_sources(accelcal_core PRIVATE virtual_sensor.cpp bench.cpp session_sim.cpp
                                      sensor_presets.cpp operator.cpp accuracy.cpp soak.cpp)
 target_sources(accelcal_core PRIVATE table_sim.cpp)

@@ -8,7 +8,7 @@
 
 #include "core/io/samples.h"
 #include "core/model/constants.h"
-#include "core/sim/motion.h"
+#include "core/model/motion.h"
 #include "core/sim/operator.h"
 #include "core/sim/virtual_sensor.h"
 

@@ -13,7 +13,7 @@
 ///    rests: exactly integrable, for tests of the algebra.
 /// Physical displacement stays exact: every disturbance is a zero-net position oscillation.
 
-#include "core/sim/motion.h"
+#include "core/model/motion.h"
 
 #include <random>
 #include <string>

@@ -9,130 +9,37 @@ namespace accelcal::sim {
 
 namespace {
 
-constexpr double kG = kStandardGravity;
-
-/// c = 2·N·g / F (virtual_sensor.h): nonlinearity N (fraction of full scale), full scale F in g.
-constexpr double quadraticFromNonlinearity(double fractionOfFullScale, double fullScaleG)
+/// A virtual part drawn inside `part`'s datasheet figures (core/parts/parts.cpp cites them).
+SensorPreset presetOf(const PartDatasheet &part)
 {
-    return 2.0 * fractionOfFullScale * kG / fullScaleG;
+    SensorPreset p;
+    p.name = part.name;
+    p.description = part.description;
+    p.datasheetRateHz = part.datasheetRateHz;
+    TruthOptions &t = p.truth;
+    t.part = part.name;
+    t.unitsPerG = part.unitsPerG;
+    t.offsetTolG = part.offsetTolG;
+    t.sensitivityTol = part.sensitivityTol;
+    t.crossAxisTol = part.crossAxisTol;
+    t.nonlinearityMps2PerG2 = part.nonlinearityMps2PerG2;
+    t.noise = part.noise;
+    t.noiseZRatio = part.noiseZRatio;
+    t.quantum = part.quantum;
+    t.offsetDriftTolGPerC = part.offsetDriftTolGPerC;
+    t.offsetDriftQuadTolGPerC2 = part.offsetDriftQuadTolGPerC2;
+    t.sensitivityDriftTolPerC = part.sensitivityDriftTolPerC;
+    t.reportsTemperature = part.reportsTemperature;
+    if (part.reportsTemperature)
+        t.tempQuantumC = part.tempQuantumC;
+    return p;
 }
 
 std::vector<SensorPreset> makePresets()
 {
     std::vector<SensorPreset> v;
-    {
-        // InvenSense MPU-6000/MPU-6050 Product Specification, rev. 3.4, §6.2 (accelerometer),
-        // AFS_SEL = 0 (±2 g): sensitivity 16384 LSB/g, initial calibration tolerance ±3 %,
-        // cross-axis sensitivity ±2 %, nonlinearity 0.5 % (best-fit straight line), zero-g
-        // initial calibration tolerance ±50 mg (X, Y) and ±80 mg (Z), total RMS noise 4 mg-rms
-        // with DLPFCFG = 2 (100 Hz), power spectral density 400 µg/√Hz. A real MPU-6050 at
-        // 100 Hz shows 50–77 counts of standard deviation at rest; 4 mg is 65.5 counts.
-        SensorPreset p;
-        p.name = "mpu6050";
-        p.description = "InvenSense MPU-6050, ±2 g, 16384 LSB/g, 4 mg rms at 100 Hz";
-        TruthOptions &t = p.truth;
-        t.part = p.name;
-        t.unitsPerG = 16384.0;
-        t.offsetTolG = Vec3(0.050, 0.050, 0.080);
-        t.sensitivityTol = 0.03;
-        t.crossAxisTol = 0.02;
-        t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.005, 2.0);
-        t.noise = 0.004 * 16384.0;
-        t.quantum = 1.0;
-        // Same, §6.2: zero-g level change vs. temperature ±35 mg (X, Y) and ±60 mg (Z) over
-        // 0…70 °C, sensitivity change vs. temperature ±0.02 %/°C; §6.3: temperature sensor
-        // 340 LSB/°C (°C = raw/340 + 36.53), so a resolution of 1/340 °C. The change is drawn
-        // as d1·ΔT + d2·ΔT² about 25 °C with 70 % of the budget linear and 30 % curved, so that
-        // |d(ΔT)| stays within the datasheet's figure over 0…70 °C (|ΔT| ≤ 45 °C).
-        const Vec3 changeG(0.035, 0.035, 0.060);
-        t.offsetDriftTolGPerC = 0.7 * changeG / 45.0;
-        t.offsetDriftQuadTolGPerC2 = 0.3 * changeG / (45.0 * 45.0);
-        t.sensitivityDriftTolPerC = 0.0002;
-        t.reportsTemperature = true;
-        t.tempQuantumC = 1.0 / 340.0;
-        v.push_back(p);
-    }
-    {
-        // Analog Devices ADXL345 data sheet, rev. E, Table 1, full resolution (256 LSB/g,
-        // 3.9 mg/LSB; limits 230–282 LSB/g, i.e. ±10 %), cross-axis sensitivity ±1 %,
-        // nonlinearity ±0.5 % of full scale (±2 g), 0 g output ±150 mg (X, Y) and ±250 mg (Z)
-        // limits; noise at 100 Hz ODR 0.75 LSB rms (X, Y) and 1.1 LSB rms (Z); "Noise
-        // performance": noise rises by about √2 per doubling of the data rate above 100 Hz.
-        SensorPreset p;
-        p.name = "adxl345";
-        p.description = "Analog Devices ADXL345, full resolution, 256 LSB/g, 0.75 LSB rms";
-        TruthOptions &t = p.truth;
-        t.part = p.name;
-        t.unitsPerG = 256.0;
-        t.offsetTolG = Vec3(0.150, 0.150, 0.250);
-        t.sensitivityTol = 0.10;
-        t.crossAxisTol = 0.01;
-        t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.005, 2.0);
-        t.noise = 0.75;
-        t.noiseZRatio = 1.1 / 0.75;
-        t.quantum = 1.0;
-        // Same, Table 1: 0 g offset vs. temperature ±0.8 mg/°C (X, Y) and ±4.5 mg/°C (Z),
-        // sensitivity change due to temperature ±0.01 %/°C. The part has no temperature sensor.
-        t.offsetDriftTolGPerC = Vec3(0.0008, 0.0008, 0.0045);
-        t.offsetDriftQuadTolGPerC2 = Vec3::Zero(); // a coefficient per °C: linear
-        t.sensitivityDriftTolPerC = 0.0001;
-        t.reportsTemperature = false;
-        v.push_back(p);
-    }
-    {
-        // Analog Devices ADXL354/ADXL355 data sheet, rev. B, Table 1, ADXL355 at ±2.048 g:
-        // 256000 LSB/g (3.9 µg/LSB, 20 bits), noise density 25 µg/√Hz, 0 g offset ±25 mg,
-        // cross-axis sensitivity ±1 %, nonlinearity ±0.1 % of full scale. The sensitivity
-        // tolerance is not a datasheet limit; ±1 % is assumed. At ODR 100 Hz the digital filter's
-        // bandwidth is ODR/4: σ = 25 µg/√Hz · √(1.57 · 25 Hz) ≈ 0.16 mg.
-        SensorPreset p;
-        p.name = "adxl355";
-        p.description = "Analog Devices ADXL355, ±2 g, 256000 LSB/g, 25 µg/√Hz";
-        TruthOptions &t = p.truth;
-        t.part = p.name;
-        t.unitsPerG = 256000.0;
-        t.offsetTolG = Vec3(0.025, 0.025, 0.025);
-        t.sensitivityTol = 0.01;
-        t.crossAxisTol = 0.01;
-        t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.001, 2.048);
-        t.noise = 25e-6 * std::sqrt(1.57 * 25.0) * 256000.0;
-        t.quantum = 1.0;
-        // Same, Table 1: offset temperature coefficient ±0.15 mg/°C, sensitivity change due to
-        // temperature ±0.01 %/°C; temperature sensor −9.05 LSB/°C (a resolution of 0.11 °C).
-        t.offsetDriftTolGPerC = Vec3(0.00015, 0.00015, 0.00015);
-        t.offsetDriftQuadTolGPerC2 = Vec3::Zero(); // a coefficient per °C: linear
-        t.sensitivityDriftTolPerC = 0.0001;
-        t.reportsTemperature = true;
-        t.tempQuantumC = 1.0 / 9.05;
-        v.push_back(p);
-    }
-    {
-        // STMicroelectronics LIS3DH data sheet, DocID17530 rev. 2, Table 4, high-resolution
-        // mode at ±2 g: 1 mg/digit (12-bit output, raw counts right-justified: 1000 per g),
-        // zero-g level offset accuracy ±40 mg, noise density 220 µg/√Hz (normal mode; ODR/2
-        // bandwidth at 100 Hz: σ ≈ 220 µg · √(1.57 · 50) ≈ 1.9 mg). The data sheet gives no
-        // sensitivity or cross-axis limits; ±2 % and ±1 % are assumed, and 0.5 % nonlinearity.
-        SensorPreset p;
-        p.name = "lis3dh";
-        p.description = "ST LIS3DH, ±2 g high resolution, 1 mg/digit, 220 µg/√Hz";
-        TruthOptions &t = p.truth;
-        t.part = p.name;
-        t.unitsPerG = 1000.0;
-        t.offsetTolG = Vec3(0.040, 0.040, 0.040);
-        t.sensitivityTol = 0.02;
-        t.crossAxisTol = 0.01;
-        t.nonlinearityMps2PerG2 = quadraticFromNonlinearity(0.005, 2.0);
-        t.noise = 220e-6 * std::sqrt(1.57 * 50.0) * 1000.0;
-        t.quantum = 1.0;
-        // Same, Table 4: zero-g level change vs. temperature ±0.5 mg/°C, sensitivity change vs.
-        // temperature ±0.01 %/°C; its temperature sensor reads 1 digit/°C.
-        t.offsetDriftTolGPerC = Vec3(0.0005, 0.0005, 0.0005);
-        t.offsetDriftQuadTolGPerC2 = Vec3::Zero(); // a coefficient per °C: linear
-        t.sensitivityDriftTolPerC = 0.0001;
-        t.reportsTemperature = true;
-        t.tempQuantumC = 1.0;
-        v.push_back(p);
-    }
+    for (const PartDatasheet &part : partCatalogue())
+        v.push_back(presetOf(part));
     {
         // No noise, no quantisation, a linear part with MPU-6050 tolerances: for tests that
         // check the algebra, never for accuracy figures.
@@ -175,20 +82,6 @@ TruthOptions presetTruth(const SensorPreset &p, double rateHz)
     TruthOptions t = p.truth;
     t.noise *= std::sqrt(std::max(1.0, rateHz / p.datasheetRateHz));
     return t;
-}
-
-std::optional<DatasheetLimits> datasheetLimits(const std::string &name)
-{
-    SensorPreset p;
-    if (name == "ideal" || !sensorPreset(name, p))
-        return std::nullopt;
-    DatasheetLimits l;
-    l.part = p.name;
-    l.sensitivityTol = p.truth.sensitivityTol;
-    l.offsetTolMg = 1000.0 * p.truth.offsetTolG;
-    l.crossAxisTol = p.truth.crossAxisTol;
-    l.quadraticTolPerG = p.truth.quadratic ? p.truth.nonlinearityMps2PerG2 / kG : 0.0;
-    return l;
 }
 
 std::string sensorPresetNames()

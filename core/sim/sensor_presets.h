@@ -1,11 +1,12 @@
 #pragma once
 /// \file sensor_presets.h
-/// Datasheet figures of the accelerometers AccelCal is used with, as TruthOptions for the
-/// simulator (`accelcal simulate --sensor NAME`, the GUI's simulated source). Each figure's
-/// source is cited in sensor_presets.cpp. Per-sample noise is given at `rateHz`; white noise
-/// scales with √(rate / datasheet rate) when the part's low-pass filter follows the data rate.
+/// The simulator's parts (`accelcal simulate --sensor NAME`, the GUI's simulated source): every
+/// part of the catalogue (core/parts/parts.h, which cites each figure) as TruthOptions, and
+/// "ideal", a noise-free linear part for tests of the algebra. Per-sample noise is given at
+/// `rateHz`; white noise scales with √(rate / datasheet rate) when the part's low-pass filter
+/// follows the data rate.
 
-#include "core/calib/datasheet_figures.h"
+#include "core/parts/parts.h"
 #include "core/sim/virtual_sensor.h"
 
 #include <optional>
@@ -30,11 +31,6 @@ bool sensorPreset(const std::string &name, SensorPreset &out);
 /// The preset's truth options for sampling at `rateHz` (noise scaled with √(rate/datasheet rate),
 /// never below the datasheet figure: slower output is filtered no further than the datasheet's).
 TruthOptions presetTruth(const SensorPreset &p, double rateHz);
-/// The datasheet limits of the part called `name` (a preset other than "ideal", which is no
-/// part): sensitivity, zero-g offset and cross-axis tolerances, and the largest on-axis quadratic
-/// coefficient the nonlinearity figure allows (TruthOptions::nonlinearityMps2PerG2 / g). None for
-/// an unknown name.
-std::optional<DatasheetLimits> datasheetLimits(const std::string &name);
 /// "mpu6050|adxl345|..."
 std::string sensorPresetNames();
 

@@ -1,6 +1,6 @@
 #include "core/verify/noise_floor.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@ target_compile_definitions(bench_static_fit PRIVATE ACCELCAL_TEST_DATA_DIR="${AC
 accelcal_benchmark(fit accelcal_core)
 accelcal_benchmark(mlp accelcal_core)
 if(NOT ACCELCAL_CORE_ONLY)
-    accelcal_benchmark(stream_parser accelcal_qtio)
+    accelcal_benchmark(stream_parser accelcal_adapters)
     accelcal_benchmark(live_chart accelcal_ui Qt6::Test)
 endif()
 # The accuracy matrix: a plain program that prints a table (core/sim/accuracy.h).

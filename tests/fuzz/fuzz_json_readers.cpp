@@ -1,12 +1,12 @@
-// libFuzzer target for the JSON readers (core/formats): the first byte picks the reader
+// libFuzzer target for the JSON readers (adapters/formats): the first byte picks the reader
 // (session, coefficients, MLP, noise model); the rest is the file, parsed as readObjectFile does.
 // Invariants: no crash, no leak (ASan), no undefined behaviour (UBSan: e.g. a version of 1e10
 // converted to int); bad input is refused only with an InputError whose message names the file.
-#include "core/formats/coefficients_json.h"
-#include "core/formats/json_util.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/noise_json.h"
-#include "core/formats/session_json.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/json_util.h"
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/noise_json.h"
+#include "adapters/formats/session_json.h"
 
 #include <cstdint>
 #include <cstdlib>

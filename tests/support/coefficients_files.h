@@ -1,8 +1,8 @@
 #pragma once
 // Coefficients files for CLI tests of what the verbs do with them.
 
-#include "core/formats/coefficients_json.h"
-#include "core/formats/json_util.h"
+#include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/json_util.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // Support for the GUI tests: one QApplication for the process (the tests wait on its event loop
 // with QTest::qWaitFor), and the virtual serial device (core SimDevice behind an in-process pty)
 // run faster than real time.
-#include "core/acquire/pty_endpoint.h"
-#include "core/acquire/sim_device.h"
+#include "adapters/acquire/pty_endpoint.h"
+#include "adapters/acquire/sim_device.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

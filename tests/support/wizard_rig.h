@@ -4,7 +4,7 @@
 // placements and slides; the test types what its caliper reads).
 #include "support/gui_support.h"
 
-#include "core/acquire/sim_source.h"
+#include "adapters/acquire/sim_source.h"
 #include "ui/acquisition.h"
 #include "ui/connection_panel.h"
 #include "ui/main_window.h"

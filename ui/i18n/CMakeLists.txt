@@ -4,7 +4,7 @@ add_library(accelcal_i18n ${ACCELCAL_LIBRARY_TYPE} language.cpp language.h)
 target_link_libraries(accelcal_i18n PUBLIC Qt6::Gui PRIVATE accelcal_warnings)
 target_include_directories(accelcal_i18n PUBLIC ${PROJECT_SOURCE_DIR})
 
-# lupdate reads every user-visible string of the application: pass ui/, app/ and core/acquire/
+# lupdate reads every user-visible string of the application: pass ui/, app/ and adapters/acquire/
 # (the QtCore sources, serial and simulated sources and the session store, whose messages the
 # GUI shows) explicitly (Qt 6.4 only scans the target's own sources otherwise). lupdate also needs the include root (this
 # target's include directories, which the generated project file carries; scripts/check-
@@ -15,7 +15,7 @@ target_include_directories(accelcal_i18n PUBLIC ${PROJECT_SOURCE_DIR})
 file(GLOB_RECURSE ACCELCAL_TR_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h ${PROJECT_SOURCE_DIR}/ui/*.ui
      ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.h
-     ${PROJECT_SOURCE_DIR}/core/acquire/*.cpp ${PROJECT_SOURCE_DIR}/core/acquire/*.h)
+     ${PROJECT_SOURCE_DIR}/adapters/acquire/*.cpp ${PROJECT_SOURCE_DIR}/adapters/acquire/*.h)
 qt_add_translations(accelcal_i18n
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/accelcal_en.ts
              ${PROJECT_SOURCE_DIR}/translations/accelcal_fa.ts

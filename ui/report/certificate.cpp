@@ -5,16 +5,16 @@
 #include "ui/report/uncertainty_table.h"
 
 #include "accelcal_version.h"
+#include "adapters/formats/fit_coefficients.h"
+#include "adapters/formats/json_util.h"
+#include "adapters/formats/mlp_json.h"
+#include "adapters/formats/session_json.h"
+#include "adapters/formats/table_data.h"
+#include "adapters/formats/trial_overlap.h"
+#include "adapters/usecase/mlp_training.h"
+#include "core/base/input_error.h"
 #include "core/calib/joint.h"
 #include "core/calib/thermal.h"
-#include "core/formats/fit_coefficients.h"
-#include "core/formats/json_util.h"
-#include "core/formats/mlp_json.h"
-#include "core/formats/session_json.h"
-#include "core/formats/table_data.h"
-#include "core/formats/trial_overlap.h"
-#include "core/io/input_error.h"
-#include "core/usecase/mlp_training.h"
 
 #include <QBuffer>
 #include <QCoreApplication>

@@ -8,9 +8,9 @@
 /// Text goes through tr(): the certificate comes out in the installed language (Persian is laid
 /// out right to left, numbers in the locale's digits).
 
+#include "adapters/formats/coefficients_json.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
-#include "core/formats/coefficients_json.h"
 #include "core/model/session.h"
 #include "core/nn/mlp.h"
 #include "core/verify/noise_floor.h"

@@ -4,11 +4,11 @@
 /// class per step, all sharing a WizardContext (the acquisition, the session folder, the plan,
 /// the fit). Cancel closes at once; the session stays on disk, unfinished, to be resumed.
 
-#include "core/acquire/session_store.h"
+#include "adapters/acquire/session_store.h"
+#include "adapters/usecase/session_fit.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
-#include "core/usecase/session_fit.h"
 
 #include <QWizard>
 

@@ -5,7 +5,7 @@
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/refusal_panel.h"
 
-#include "core/formats/coefficients_json.h"
+#include "adapters/formats/coefficients_json.h"
 
 #include <QCheckBox>
 #include <QDateTime>

@@ -6,8 +6,8 @@
 /// A fit that is not a valid calibration (FitResult::exportable()) is refused with the diagnosis
 /// unless "Export anyway" is ticked, as `accelcal fit --force`: the file is then marked forced.
 
+#include "adapters/formats/coefficients_json.h"
 #include "core/calib/estimator.h"
-#include "core/formats/coefficients_json.h"
 
 #include <QWizardPage>
 

@@ -7,8 +7,8 @@
 #include "ui/wizard/fit_runner.h"
 #include "ui/wizard/refusal_panel.h"
 
-#include "core/formats/noise_json.h"
-#include "core/io/input_error.h"
+#include "adapters/formats/noise_json.h"
+#include "core/base/input_error.h"
 
 #include <QChart>
 #include <QChartView>

@@ -8,7 +8,7 @@
 
 #include <QWizardPage>
 
-#include "core/usecase/session_fit.h"
+#include "adapters/usecase/session_fit.h"
 
 class QChartView;
 class QCheckBox;

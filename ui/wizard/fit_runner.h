@@ -1,11 +1,11 @@
 #pragma once
 /// \file fit_runner.h
-/// Runs loadSession() + runSessionFit() (core/usecase/session_fit.h) on a worker thread, the
+/// Runs loadSession() + runSessionFit() (adapters/usecase/session_fit.h) on a worker thread, the
 /// function `accelcal fit` calls on the same manifest, then the expanded uncertainty of the fit,
 /// and reports back on the GUI thread. One run at a time; the destructor waits.
 
 #include "core/calib/expanded_uncertainty.h"
-#include "core/usecase/session_fit.h"
+#include "adapters/usecase/session_fit.h"
 
 #include <QObject>
 #include <QString>

@@ -1,9 +1,9 @@
 #include "ui/wizard/session_page.h"
 
 #include "core/model/constants.h"
+#include "core/parts/parts.h"
 
-#include "core/acquire/sim_source.h"
-#include "core/sim/sensor_presets.h"
+#include "adapters/acquire/sim_source.h"
 #include "ui/acquisition.h"
 #include "ui/wizard/calibration_wizard.h"
 
@@ -64,19 +64,17 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
                            "the plausibility check of caliper readings"));
     m_part = new QComboBox;
     m_part->addItem(tr("not given"), QString());
-    for (const sim::SensorPreset &p : sim::sensorPresets())
-        if (sim::datasheetLimits(p.name)) {
-            m_part->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
-            m_part->setItemData(m_part->count() - 1, QString::fromStdString(p.description),
-                                Qt::ToolTipRole);
-        }
+    for (const PartDatasheet &p : partCatalogue()) {
+        m_part->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
+        m_part->setItemData(m_part->count() - 1, QString::fromStdString(p.description),
+                            Qt::ToolTipRole);
+    }
     m_part->setToolTip(tr("The part, if it is one AccelCal knows: the fit and the certificate "
                           "compare the results with its datasheet limits. Choosing one sets its "
                           "nominal scale."));
     connect(m_part, &QComboBox::activated, this, [this](int index) {
-        sim::SensorPreset p;
-        if (sim::sensorPreset(m_part->itemData(index).toString().toStdString(), p))
-            m_scale->setValue(p.truth.unitsPerG);
+        if (const PartDatasheet *p = findPart(m_part->itemData(index).toString().toStdString()))
+            m_scale->setValue(p->unitsPerG);
     });
     m_gravity = new QDoubleSpinBox;
     m_gravity->setRange(9.76, 9.84);

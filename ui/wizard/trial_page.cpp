@@ -1,7 +1,7 @@
 #include "ui/wizard/trial_page.h"
 
-#include "core/acquire/sim_source.h"
-#include "core/formats/session_json.h"
+#include "adapters/acquire/sim_source.h"
+#include "adapters/formats/session_json.h"
 #include "core/signal/rail_displacement.h"
 #include "ui/acquisition.h"
 #include "ui/charts/analysis_charts.h"

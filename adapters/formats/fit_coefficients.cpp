@@ -1,0 +1,215 @@
+#include "adapters/formats/fit_coefficients.h"
+
+#include "accelcal_version.h"
+#include "adapters/formats/json_util.h"
+#include "adapters/formats/noise_json.h"
+#include "core/base/strformat.h"
+
+#include <QDateTime>
+#include <QJsonArray>
+
+namespace accelcal {
+
+QJsonObject fitOptionsJson(const FitOptions &opt)
+{
+    QJsonObject o{{QStringLiteral("model"), QString::fromStdString(toString(opt.model))},
+                  {QStringLiteral("caliper_resolution_mm"), opt.caliperSigmaMm},
+                  {QStringLiteral("robust"), opt.robust}};
+    if (opt.fixturePrecisionDeg >= 0.0)
+        o[QStringLiteral("fixture_precision_deg")] = opt.fixturePrecisionDeg;
+    if (opt.requireUMg > 0.0)
+        o[QStringLiteral("require_u_mg")] = opt.requireUMg;
+    return o;
+}
+
+FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileName)
+{
+    FitOptions opt;
+    const json::Path p = json::Path(fileName).key(QStringLiteral("fit"));
+    if (fit.contains(QStringLiteral("noise_model"))) {
+        const QJsonValue v = fit.value(QStringLiteral("noise_model"));
+        if (!v.isObject())
+            p.key(QStringLiteral("noise_model"))
+                .fail("expected an object, found " + json::typeName(v).toStdString());
+        opt.noise = noiseTermsFromJson(v.toObject(), fileName, "fit.noise_model");
+    }
+    if (!fit.contains(QStringLiteral("options")))
+        return opt;
+    const QJsonObject o = json::requireObject(fit, QStringLiteral("options"), p);
+    const json::Path po = p.key(QStringLiteral("options"));
+    if (o.contains(QStringLiteral("model"))) {
+        const QString m = json::requireString(o, QStringLiteral("model"), po);
+        if (!parseModelChoice(m.toStdString(), opt.model))
+            po.key(QStringLiteral("model"))
+                .fail("expected \"auto\", \"linear\" or \"quadratic\", found " +
+                      quoteInput(m.toStdString()));
+    }
+    // The ranges `accelcal fit` accepts for the same options.
+    const auto positive = [&](const QString &key, double max, double fallback) {
+        const double x = json::optionalNumber(o, key, po, fallback);
+        if (!(x > 0.0 && x <= max))
+            po.key(key).fail(strformat("expected a number in (0, %g], found %g", max, x));
+        return x;
+    };
+    opt.caliperSigmaMm =
+        positive(QStringLiteral("caliper_resolution_mm"), 10.0, opt.caliperSigmaMm);
+    if (o.contains(QStringLiteral("fixture_precision_deg")))
+        opt.fixturePrecisionDeg = positive(QStringLiteral("fixture_precision_deg"), 10.0, 0.0);
+    if (o.contains(QStringLiteral("require_u_mg")))
+        opt.requireUMg = positive(QStringLiteral("require_u_mg"), 1e4, 0.0);
+    if (o.contains(QStringLiteral("robust"))) {
+        const QJsonValue r = o.value(QStringLiteral("robust"));
+        if (!r.isBool())
+            po.key(QStringLiteral("robust"))
+                .fail("expected true or false, found " + json::typeName(r).toStdString());
+        opt.robust = r.toBool();
+    }
+    return opt;
+}
+
+QJsonObject fitInfoJson(const FitResult &f)
+{
+    QJsonObject o{{QStringLiteral("method"), QStringLiteral("slide+static")},
+                  {QStringLiteral("trials"), f.usedTrials},
+                  {QStringLiteral("condition"), f.condition},
+                  {QStringLiteral("rms_static_mps2"), f.rmsStaticMps2},
+                  {QStringLiteral("rms_displacement_mm"), f.rmsDisplacementMm},
+                  {QStringLiteral("variant"), QString::fromStdString(describe(f.variant))},
+                  {QStringLiteral("chi2"), f.chi2},
+                  {QStringLiteral("dof"), f.dof},
+                  {QStringLiteral("sigma_scaled_by_chi2"), f.covarianceScaled},
+                  {QStringLiteral("fixture_precision_deg"), f.fixturePrecisionDeg},
+                  {QStringLiteral("options"), fitOptionsJson(f.options)}};
+    if (f.options.noise)
+        o[QStringLiteral("noise_model")] = noiseModelJson(*f.options.noise);
+    return o;
+}
+
+void stampCoefficients(CoefficientsFile &c)
+{
+    c.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    c.software = QStringLiteral(ACCELCAL_SOFTWARE);
+}
+
+CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info)
+{
+    CoefficientsFile c;
+    c.sensorId = QString::fromStdString(info.sensorId);
+    c.units = QString::fromStdString(info.units);
+    c.model = f.model;
+    c.sigma = f.sigma;
+    c.fit = fitInfoJson(f);
+    stampCoefficients(c);
+    return c;
+}
+
+namespace {
+
+QJsonObject figureJson(const Figure &f)
+{
+    QJsonObject o{{QStringLiteral("value"), f.value}, {QStringLiteral("sigma"), f.sigma}};
+    if (f.limit > 0.0) {
+        o[QStringLiteral("limit")] = f.limit;
+        o[QStringLiteral("outside")] = f.outside;
+    }
+    return o;
+}
+
+} // namespace
+
+QJsonObject datasheetFiguresJson(const DatasheetFigures &d)
+{
+    if (!d.valid)
+        return QJsonObject{{QStringLiteral("available"), false},
+                           {QStringLiteral("problem"), QString::fromStdString(d.problem)}};
+    static const char *const axis[3] = {"x", "y", "z"};
+    QJsonArray axes;
+    for (int i = 0; i < 3; ++i) {
+        const AxisFigures &a = d.axis[static_cast<std::size_t>(i)];
+        QJsonObject o{{QStringLiteral("axis"), QLatin1String(axis[i])},
+                      {QStringLiteral("sensitivity_lsb_per_g"), figureJson(a.sensitivity)},
+                      {QStringLiteral("zero_g_offset_counts"), figureJson(a.offsetCounts)},
+                      {QStringLiteral("zero_g_offset_mg"), figureJson(a.offsetMg)}};
+        if (d.hasNominal)
+            o[QStringLiteral("sensitivity_deviation_pct")] = figureJson(a.deviationPct);
+        QJsonArray cross;
+        for (std::size_t k = 0; k < 2; ++k)
+            cross.append(QJsonObject{{QStringLiteral("to"), QLatin1String(axis[a.crossTo[k]])},
+                                     {QStringLiteral("mrad"), figureJson(a.crossMrad[k])},
+                                     {QStringLiteral("pct"), figureJson(a.crossPct[k])}});
+        o[QStringLiteral("cross_axis")] = cross;
+        if (d.quadratic)
+            o[QStringLiteral("nonlinearity_ug_per_g2")] = figureJson(a.nonlinearityUgPerG2);
+        axes.append(o);
+    }
+    QJsonObject o{{QStringLiteral("available"), true},
+                  {QStringLiteral("definitions"), QStringLiteral("docs/physics.md §6")},
+                  {QStringLiteral("axes"), axes},
+                  {QStringLiteral("non_orthogonality_mrad"),
+                   QJsonObject{{QStringLiteral("xy"), figureJson(d.nonOrthogonalityMrad[0])},
+                               {QStringLiteral("yz"), figureJson(d.nonOrthogonalityMrad[1])},
+                               {QStringLiteral("zx"), figureJson(d.nonOrthogonalityMrad[2])}}}};
+    if (d.hasNominal)
+        o[QStringLiteral("nominal_scale")] = d.nominalScale;
+    if (d.limits) {
+        o[QStringLiteral("part")] = QString::fromStdString(d.limits->part);
+        QJsonArray outside;
+        for (const std::string &s : d.outside)
+            outside.append(QString::fromStdString(s));
+        o[QStringLiteral("outside")] = outside;
+        if (!d.outside.empty())
+            o[QStringLiteral("advice")] = QLatin1String(kDatasheetAdvice);
+    }
+    return o;
+}
+
+QJsonObject jointFitInfoJson(const JointResult &j)
+{
+    QJsonObject o = fitInfoJson(j.fit);
+    o[QStringLiteral("method")] = QStringLiteral("joint");
+    o[QStringLiteral("fixture_prior_deg")] = j.fit.fixturePrecisionDeg;
+    o[QStringLiteral("norm_rows")] = j.normRows;
+    o[QStringLiteral("orientation_rows")] = j.orientationRows;
+    o[QStringLiteral("slide_rows")] = j.slideRows;
+    o[QStringLiteral("poses")] = j.poses;
+    o[QStringLiteral("rms_norm_mps2")] = j.rmsNormMps2;
+    o[QStringLiteral("gauss_newton_iterations")] = j.iterations;
+    if (j.sensitivity.rows.empty())
+        return o;
+    QJsonArray rows;
+    for (const PriorSensitivityRow &r : j.sensitivity.rows) {
+        QJsonObject row{{QStringLiteral("label"), QString::fromStdString(r.label)},
+                        {QStringLiteral("scale"), r.scale},
+                        {QStringLiteral("determined"), r.determined}};
+        if (r.scale > 0.0)
+            row[QStringLiteral("prior_deg")] = r.priorDeg;
+        if (r.determined) {
+            row[QStringLiteral("max_output_change_mps2")] = r.maxOutputChangeMps2;
+            row[QStringLiteral("max_parameter_change_sigma")] = r.maxParameterChangeSigma;
+            row[QStringLiteral("parameter")] = QString::fromStdString(r.worstParameter);
+        }
+        if (!r.note.empty())
+            row[QStringLiteral("note")] = QString::fromStdString(r.note);
+        rows.append(row);
+    }
+    o[QStringLiteral("prior_sensitivity")] = rows;
+    o[QStringLiteral("prior_dependence")] =
+        j.sensitivity.strong ? QStringLiteral("strong") : QStringLiteral("weak");
+    return o;
+}
+
+CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInfo &info)
+{
+    CoefficientsFile c = coefficientsFromFit(j.fit, info);
+    c.fit = jointFitInfoJson(j);
+    return c;
+}
+
+QJsonObject noiseModelJson(const NoiseModel &m)
+{
+    return QJsonObject{{QStringLiteral("units"), QStringLiteral("raw units")},
+                       {QStringLiteral("white_noise_density"), json::toJson(m.whiteNoiseDensity)},
+                       {QStringLiteral("bias_instability"), json::toJson(m.biasInstability)}};
+}
+
+} // namespace accelcal

@@ -1,0 +1,53 @@
+#pragma once
+/// \file fit_coefficients.h
+/// The coefficients file a slide + static fit exports (docs/formats.md), built in one place so that
+/// `accelcal fit` and the GUI wizard write exactly the same file.
+
+#include "adapters/formats/coefficients_json.h"
+#include "core/calib/datasheet_figures.h"
+#include "core/calib/estimator.h"
+#include "core/calib/joint.h"
+
+namespace accelcal {
+
+/// The `fit` object: method, trials, condition, rms_static_mps2, rms_displacement_mm and the
+/// compatible extensions (variant, chi2, dof, sigma_scaled_by_chi2, fixture_precision_deg).
+QJsonObject fitInfoJson(const FitResult &f);
+
+/// Sets c.createdUtc to the current UTC time (ISO 8601) and c.software to this build's name.
+void stampCoefficients(CoefficientsFile &c);
+
+/// The whole file for a determined fit of `info`'s session, stamped with the current UTC time.
+CoefficientsFile coefficientsFromFit(const FitResult &f, const SessionInfo &info);
+
+/// The `fit` object of a joint fit: fitInfoJson's keys with method "joint", plus the stated
+/// prior (fixture_prior_deg), the row counts, rms_norm_mps2, prior_dependence ("weak" /
+/// "strong") and the prior_sensitivity table — new keys only, readers of v1 are unaffected.
+QJsonObject jointFitInfoJson(const JointResult &j);
+
+/// The whole file for a determined joint fit.
+CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInfo &info);
+
+/// The datasheet figures (core/calib/datasheet_figures.h) as the `datasheet_figures` object of
+/// `accelcal fit --json`: per axis {"value", "sigma"[, "limit", "outside"]} for each figure, the
+/// part and its flags; {"available": false, "problem": ...} when the model does not invert.
+QJsonObject datasheetFiguresJson(const DatasheetFigures &d);
+
+/// {"white_noise_density": [..], "bias_instability": [..], "units": "raw units"}: recorded in
+/// the `fit` object (key "noise_model") when the fit used one.
+QJsonObject noiseModelJson(const NoiseModel &m);
+
+/// The options a fit was made with that a user can set (`fit --model`, `--caliper-resolution`,
+/// `--fixture-precision`, `--robust`), as the `fit` object records them (key "options"):
+/// {"model": "auto", "caliper_resolution_mm": 0.02, "robust": false} plus
+/// "fixture_precision_deg" when it was given rather than estimated. The noise model has its own
+/// key (noise_model).
+QJsonObject fitOptionsJson(const FitOptions &opt);
+
+/// The FitOptions to refit a session with the way its coefficients were fitted: fit.options and
+/// fit.noise_model of a coefficients file's `fit` object; the defaults for what a file made
+/// before these keys existed does not say. Strict: throws InputError naming `fileName` and the
+/// JSON path (e.g. "fit.options.caliper_resolution_mm") of anything wrong.
+FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileName);
+
+} // namespace accelcal

@@ -1,0 +1,97 @@
+#include "adapters/usecase/mlp_training.h"
+
+#include "accelcal_version.h"
+
+#include "core/base/input_error.h"
+
+#include <QDateTime>
+#include <QJsonArray>
+
+namespace accelcal {
+
+int defaultEpochs(nn::Trainer trainer)
+{
+    return trainer == nn::Trainer::LevenbergMarquardt ? 1000 : 20000;
+}
+
+std::vector<SplitMetrics> splitMetrics(const nn::Mlp &net, const Eigen::MatrixXd &x,
+                                       const Eigen::MatrixXd &t, const nn::Division &division)
+{
+    std::vector<SplitMetrics> out;
+    for (const auto &[name, idx] :
+         {std::pair{"train", &division.train}, std::pair{"validation", &division.validation},
+          std::pair{"test", &division.test}}) {
+        SplitMetrics s;
+        s.name = name;
+        s.samples = idx->size();
+        if (!idx->empty()) {
+            Eigen::MatrixXd xs(3, static_cast<Eigen::Index>(idx->size())), ts = xs;
+            for (std::size_t i = 0; i < idx->size(); ++i) {
+                xs.col(static_cast<Eigen::Index>(i)) = x.col((*idx)[i]);
+                ts.col(static_cast<Eigen::Index>(i)) = t.col((*idx)[i]);
+            }
+            const ForceSeries pred = net.predict(xs).transpose(), ref = ts.transpose();
+            s.metrics = compareSeries(pred, ref);
+        }
+        out.push_back(s);
+    }
+    return out;
+}
+
+namespace {
+
+QJsonArray vec3(const Eigen::Vector3d &v)
+{
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+} // namespace
+
+void stampMlpFile(MlpFile &f)
+{
+    f.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    f.software = QStringLiteral(ACCELCAL_SOFTWARE);
+}
+
+MlpFile mlpFileFromTraining(const nn::TrainResult &result, const nn::TrainOptions &options,
+                            const Eigen::MatrixXd &x, const Eigen::MatrixXd &t,
+                            const QString &sensorId, const QString &units, const QString &manifest)
+{
+    QJsonObject splits;
+    for (const SplitMetrics &s : splitMetrics(result.net, x, t, result.division)) {
+        QJsonObject o{{QStringLiteral("samples"), static_cast<qint64>(s.samples)}};
+        if (s.samples > 0) {
+            o[QStringLiteral("mse")] = vec3(s.metrics.mse);
+            o[QStringLiteral("r")] = vec3(s.metrics.r);
+            o[QStringLiteral("r_overall")] = s.metrics.rOverall;
+        }
+        splits[QString::fromStdString(s.name)] = o;
+    }
+    MlpFile f;
+    f.sensorId = sensorId;
+    f.units = units;
+    f.net = result.net;
+    f.training = QJsonObject{
+        {QStringLiteral("trainer"), QString::fromStdString(nn::toString(options.trainer))},
+        {QStringLiteral("seed"), static_cast<qint64>(options.seed)},
+        {QStringLiteral("epochs"), result.epochs},
+        {QStringLiteral("best_epoch"), result.bestEpoch},
+        {QStringLiteral("stop"), QString::fromStdString(nn::toString(result.reason))},
+        {QStringLiteral("samples"), static_cast<qint64>(x.cols())},
+        {QStringLiteral("division"),
+         QJsonArray{options.trainRatio, options.validationRatio, options.testRatio}},
+        {QStringLiteral("splits"), splits},
+        {QStringLiteral("session"), manifest}};
+    stampMlpFile(f);
+    return f;
+}
+
+void checkCalibrationNetwork(const nn::Mlp &net, const std::string &where)
+{
+    if (net.inputs() != 3 || net.outputs() != 3)
+        throw InputError(where, "the network maps " + std::to_string(net.inputs()) + " inputs to " +
+                                    std::to_string(net.outputs()) +
+                                    " outputs; a calibration maps 3 to 3");
+}
+
+} // namespace accelcal

@@ -1,0 +1,73 @@
+#include "adapters/usecase/session_fit.h"
+
+#include "adapters/formats/fit_coefficients.h"
+#include "adapters/formats/trial_overlap.h"
+#include "core/base/strformat.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelcal {
+
+std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const LoadedSession &session)
+{
+    return rankNextPlacements(fit, candidatePlacements(), session.info.gravity,
+                              meanSampleRateHz(session.samples));
+}
+
+void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double priorDeg)
+{
+    if (!joint.determined || !plain.determined || !plain.fixturePrecisionEstimated ||
+        !(plain.fixturePrecisionDof > 0.0))
+        return;
+    // σ̂ from ν degrees of freedom: relative 1σ about 1/√(2ν); the 2σ interval.
+    const double est = plain.fixturePrecisionDeg;
+    const double rel = 2.0 / std::sqrt(2.0 * plain.fixturePrecisionDof);
+    const double lo = est * std::max(0.0, 1.0 - rel), hi = est * (1.0 + rel);
+    if (priorDeg >= lo && priorDeg <= hi)
+        return;
+    const std::string which = strformat(
+        "the stated fixture prior, %.3g°, is %s the %.2g° that the plain fit estimates from "
+        "these rests (%.2g–%.2g°, 2σ, from %d mounts): the prior is what is wrong, not the "
+        "trials; refit with --fixture-precision %.2g",
+        priorDeg, priorDeg < lo ? "below" : "above", est, lo, hi, plain.mounts, est);
+    joint.notes.push_back(which);
+    if (!joint.inconsistencies.empty()) {
+        // The trials are not to blame for a prior that does not fit them.
+        joint.redo.clear();
+        joint.advice = which + "; --force exports anyway, marked as not a valid calibration";
+    }
+}
+
+SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
+                                const SessionFitRequest &request)
+{
+    SessionFitOutcome out;
+    out.warnings =
+        checkTrialOverlaps(session.info, session.samples, manifest, request.allowOverlap);
+    if (request.jointPriorDeg) {
+        JointOptions jo;
+        jo.fit = request.fit;
+        jo.fixturePrecisionDeg = *request.jointPriorDeg;
+        out.joint = fitJoint(session.info, session.samples, request.poses, jo);
+        out.fit = out.joint->fit;
+        comparePriorWithEstimate(out.fit, fitSession(session.info, session.samples, request.fit),
+                                 *request.jointPriorDeg);
+    } else {
+        out.fit = fitSession(session.info, session.samples, request.fit);
+    }
+    out.temperature = fitTemperatureSpan(out.fit, session.samples);
+    if (out.fit.determined) {
+        out.coefficients = out.joint ? coefficientsFromJointFit(*out.joint, session.info)
+                                     : coefficientsFromFit(out.fit, session.info);
+        if (!out.fit.exportable())
+            out.coefficients->forced = QString::fromStdString(out.fit.whyNotExportable());
+        out.coefficients->temperature = out.temperature;
+        out.coefficients->temperatureRecorded = true;
+    }
+    if (!out.fit.undetermined.empty())
+        out.next = rankNextForSession(out.fit, session);
+    return out;
+}
+
+} // namespace accelcal

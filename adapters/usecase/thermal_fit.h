@@ -1,0 +1,34 @@
+#pragma once
+/// \file thermal_fit.h
+/// The thermal fit as `accelcal thermal-fit` runs it (docs/physics.md §8): the soak through the
+/// base calibration, the drift polynomials, and the coefficients file with its `thermal` object.
+/// Units: temperatures °C, offsets m/s² (fixture frame), sensitivity relative.
+
+#include "adapters/formats/coefficients_json.h"
+#include "core/calib/thermal.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace accelcal {
+
+struct ThermalFitRun
+{
+    ThermalFitOutcome outcome;
+    /// The base file with the thermal model added, when the fit succeeded.
+    std::optional<CoefficientsFile> coefficients;
+    std::vector<std::string> notes; ///< where T_ref came from, ...
+};
+
+/// Fits `soak` (raw samples with temperatures) through `base`. T_ref is options.refC when set,
+/// else the mean temperature of the base fit's rests (the calibration holds there), else the
+/// soak's mean (with a note).
+ThermalFitRun runThermalFit(const CoefficientsFile &base, const SampleSeries &soak,
+                            ThermalFitOptions options);
+
+/// The fitted model in words and datasheet units: order, reference, range, per axis the offset
+/// drift (mg/°C, mg/°C², ...) and the sensitivity drift (ppm/°C, ...) with ±1σ.
+std::vector<std::string> describeThermalModel(const ThermalModel &m, double gravity);
+
+} // namespace accelcal

@@ -1,0 +1,1 @@
+target_sources(accelcal_core PRIVATE input_error.cpp strformat.cpp)
