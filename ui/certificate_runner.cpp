@@ -6,51 +6,33 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileDialog>
-#include <QThread>
 
 namespace accelcal::ui {
 
-CertificateRunner::CertificateRunner(QObject *parent) : QObject(parent) {}
-
-CertificateRunner::~CertificateRunner()
-{
-    if (m_thread) {
-        m_thread->wait();
-        delete m_thread;
-    }
-}
+CertificateRunner::CertificateRunner(QObject *parent) : QObject(parent), m_job(this) {}
 
 bool CertificateRunner::start(const CertificateRequest &request)
 {
-    if (m_running)
+    if (isRunning())
         return false;
-    if (m_thread) {
-        m_thread->wait();
-        delete m_thread;
-    }
-    m_running = true;
     m_output = request.output;
     auto input = std::make_shared<CertificateInput>();
     auto error = std::make_shared<QString>();
-    auto seconds = std::make_shared<double>(0.0);
-    m_thread = QThread::create([request, input, error, seconds] {
-        QElapsedTimer clock;
-        clock.start();
-        try {
-            *input = loadCertificateInput(request.manifest, request.coefficients,
-                                          request.net ? &*request.net : nullptr, request.netName);
-            input->force = request.force;
-        } catch (const std::exception &e) { // InputError, or bad_alloc on a huge file
-            *error = QString::fromStdString(e.what());
-        }
-        *seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
-    });
-    connect(m_thread, &QThread::finished, this, [this, input, error, seconds] {
-        m_loadSeconds = *seconds;
-        write(input, *error);
-    });
-    m_thread->start();
-    return true;
+    return m_job.start(
+        [request, input, error] {
+            try {
+                *input =
+                    loadCertificateInput(request.manifest, request.coefficients,
+                                         request.net ? &*request.net : nullptr, request.netName);
+                input->force = request.force;
+            } catch (const std::exception &e) { // InputError, or bad_alloc on a huge file
+                *error = QString::fromStdString(e.what());
+            }
+        },
+        [this, input, error](double seconds) {
+            m_loadSeconds = seconds;
+            write(input, *error);
+        });
 }
 
 void CertificateRunner::write(const std::shared_ptr<CertificateInput> &in, const QString &loadError)
@@ -60,7 +42,6 @@ void CertificateRunner::write(const std::shared_ptr<CertificateInput> &in, const
     m_error = loadError;
     m_ok = loadError.isEmpty() && writeCertificatePdf(*in, m_output, m_error);
     m_writeSeconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
-    m_running = false;
     Q_EMIT finished();
 }
 

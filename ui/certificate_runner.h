@@ -8,6 +8,7 @@
 /// the destructor waits for the worker and drops the result.
 
 #include "core/nn/mlp.h"
+#include "ui/background_job.h"
 
 #include <QObject>
 #include <QString>
@@ -16,7 +17,6 @@
 #include <memory>
 #include <optional>
 
-class QThread;
 class QWidget;
 
 namespace accelcal::ui {
@@ -41,11 +41,10 @@ class CertificateRunner : public QObject
     Q_OBJECT
 public:
     explicit CertificateRunner(QObject *parent = nullptr);
-    ~CertificateRunner() override;
 
     /// Starts writing `request.output`; false if a run is in progress.
     bool start(const CertificateRequest &request);
-    bool isRunning() const { return m_running; }
+    bool isRunning() const { return m_job.isRunning(); }
 
     /// Of the last finished run: success, and the reason it failed ("where: what").
     bool ok() const { return m_ok; }
@@ -60,8 +59,7 @@ Q_SIGNALS:
 private:
     void write(const std::shared_ptr<CertificateInput> &in, const QString &loadError);
 
-    QThread *m_thread = nullptr;
-    bool m_running = false;
+    BackgroundJob m_job;
     bool m_ok = false;
     QString m_error, m_output;
     double m_loadSeconds = 0.0, m_writeSeconds = 0.0;

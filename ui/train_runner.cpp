@@ -1,29 +1,14 @@
 #include "ui/train_runner.h"
 
-#include <QElapsedTimer>
 #include <QMetaObject>
-#include <QThread>
 
 namespace accelcal::ui {
 
 TrainRunner::TrainRunner(QObject *parent)
     : QObject(parent), m_cancel(std::make_shared<std::atomic<bool>>(false)),
-      m_result(std::make_shared<nn::TrainResult>())
+      m_result(std::make_shared<nn::TrainResult>()), m_job(this)
 {
-}
-
-TrainRunner::~TrainRunner()
-{
-    if (m_thread) {
-        m_cancel->store(true);
-        m_thread->wait();
-        delete m_thread;
-    }
-}
-
-bool TrainRunner::isRunning() const
-{
-    return m_thread && m_thread->isRunning();
+    m_job.setCancel([this] { m_cancel->store(true); });
 }
 
 void TrainRunner::cancel()
@@ -36,16 +21,11 @@ bool TrainRunner::start(const nn::MatrixXd &inputs, const nn::MatrixXd &targets,
 {
     if (isRunning())
         return false;
-    if (m_thread) {
-        m_thread->wait();
-        delete m_thread;
-    }
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     auto result = std::make_shared<nn::TrainResult>();
-    auto seconds = std::make_shared<double>(0.0);
     nn::TrainOptions opt = options;
     opt.cancel = m_cancel.get();
-    // The runner outlives the thread (the destructor waits); reports still queued when it is
+    // The runner outlives the thread (its job waits); reports still queued when it is
     // destroyed are dropped with it.
     opt.progress = [this](const nn::EpochReport &e) {
         QMetaObject::invokeMethod(
@@ -53,19 +33,13 @@ bool TrainRunner::start(const nn::MatrixXd &inputs, const nn::MatrixXd &targets,
         return true;
     };
     auto cancelFlag = m_cancel; // keeps the flag alive for the thread
-    m_thread = QThread::create([inputs, targets, opt, result, seconds, cancelFlag] {
-        QElapsedTimer clock;
-        clock.start();
-        *result = nn::train(inputs, targets, opt);
-        *seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
-    });
-    connect(m_thread, &QThread::finished, this, [this, result, seconds] {
-        m_result = result;
-        m_seconds = *seconds;
-        Q_EMIT finished();
-    });
-    m_thread->start();
-    return true;
+    return m_job.start(
+        [inputs, targets, opt, result, cancelFlag] { *result = nn::train(inputs, targets, opt); },
+        [this, result](double seconds) {
+            m_result = result;
+            m_seconds = seconds;
+            Q_EMIT finished();
+        });
 }
 
 } // namespace accelcal::ui

@@ -7,13 +7,12 @@
 /// waits. One run at a time.
 
 #include "core/nn/train.h"
+#include "ui/background_job.h"
 
 #include <QObject>
 
 #include <atomic>
 #include <memory>
-
-class QThread;
 
 namespace accelcal::ui {
 
@@ -22,7 +21,6 @@ class TrainRunner : public QObject
     Q_OBJECT
 public:
     explicit TrainRunner(QObject *parent = nullptr);
-    ~TrainRunner() override;
 
     /// Trains on `inputs` → `targets` (raw units, one sample per column) with `options`
     /// (its progress and cancel members are replaced). False if a run is in progress.
@@ -30,7 +28,7 @@ public:
                const nn::TrainOptions &options);
     /// Asks the running training to stop after the current epoch.
     void cancel();
-    bool isRunning() const;
+    bool isRunning() const { return m_job.isRunning(); }
     /// The last finished run (valid after finished()).
     const nn::TrainResult &result() const { return *m_result; }
     double seconds() const { return m_seconds; }
@@ -40,10 +38,10 @@ Q_SIGNALS:
     void finished();
 
 private:
-    QThread *m_thread = nullptr;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::shared_ptr<nn::TrainResult> m_result;
     double m_seconds = 0.0;
+    BackgroundJob m_job; // last: destroyed (cancelled and waited for) first
 };
 
 } // namespace accelcal::ui

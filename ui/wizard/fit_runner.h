@@ -4,16 +4,16 @@
 /// function `accelcal fit` calls on the same manifest, then the expanded uncertainty of the fit,
 /// and reports back on the GUI thread. One run at a time; the destructor waits.
 
-#include "core/calib/expanded_uncertainty.h"
 #include "adapters/usecase/session_fit.h"
+#include "core/calib/expanded_uncertainty.h"
+
+#include "ui/background_job.h"
 
 #include <QObject>
 #include <QString>
 
 #include <memory>
 #include <optional>
-
-class QThread;
 
 namespace accelcal::ui {
 
@@ -31,17 +31,16 @@ class FitRunner : public QObject
     Q_OBJECT
 public:
     explicit FitRunner(QObject *parent = nullptr);
-    ~FitRunner() override;
     /// Starts a fit of `manifest`; ignored while one runs.
     void start(const QString &manifest, const SessionFitRequest &request);
-    bool isRunning() const;
+    bool isRunning() const { return m_job.isRunning(); }
     const FitOutcome &outcome() const { return *m_outcome; }
 
 Q_SIGNALS:
     void finished();
 
 private:
-    QThread *m_thread = nullptr;
+    BackgroundJob m_job;
     std::shared_ptr<FitOutcome> m_outcome;
 };
 
