@@ -70,10 +70,11 @@ QJsonArray uncertaintyJson(const ExpandedUncertainty &u)
     return out;
 }
 
-QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
-                       const std::optional<ExpandedUncertainty> &unc,
-                       const std::optional<TemperatureSpan> &rests)
+QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
 {
+    const FitResult &f = outcome.fit;
+    const std::optional<ExpandedUncertainty> &unc = outcome.uncertainty;
+    const std::optional<TemperatureSpan> &rests = outcome.temperature;
     const SampleSeries *times = &s.samples;
     QJsonArray trials;
     for (const TrialFit &t : f.trials) {
@@ -142,9 +143,8 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
     if (!f.precisionShortfall.empty())
         o[QStringLiteral("precision_shortfall")] = QString::fromStdString(f.precisionShortfall);
     o[QStringLiteral("temperature")] = temperatureJson(rests);
-    if (f.determined)
-        o[QStringLiteral("datasheet_figures")] =
-            datasheetFiguresJson(datasheetFigures(f.model, figuresCovariance(f), s.info));
+    if (outcome.figures)
+        o[QStringLiteral("datasheet_figures")] = datasheetFiguresJson(*outcome.figures);
     if (unc) {
         // Empty, with the reason, when no expanded uncertainty can be stated.
         o[QStringLiteral("expanded_uncertainty")] = uncertaintyJson(*unc);
@@ -155,10 +155,11 @@ QJsonObject resultJson(const FitResult &f, const LoadedSession &s,
     return o;
 }
 
-QString summary(const FitResult &f, const LoadedSession &session,
-                const std::optional<ExpandedUncertainty> &unc,
-                const std::optional<TemperatureSpan> &span)
+QString summary(const SessionFitOutcome &outcome, const LoadedSession &session)
 {
+    const FitResult &f = outcome.fit;
+    const std::optional<ExpandedUncertainty> &unc = outcome.uncertainty;
+    const std::optional<TemperatureSpan> &span = outcome.temperature;
     const SampleSeries &samples = session.samples;
     QString t;
     int rejected = 0;
@@ -188,8 +189,9 @@ QString summary(const FitResult &f, const LoadedSession &session,
             t += QStringLiteral("%1 ± %2   ")
                      .arg(f.model.b()[i], 0, 'g', 8)
                      .arg(f.sigma(i, 9), 0, 'g', 2);
-        t += QLatin1Char('\n') + QString::fromStdString(formatDatasheetFigures(datasheetFigures(
-                                     f.model, figuresCovariance(f), session.info)));
+        if (outcome.figures)
+            t += QLatin1Char('\n') +
+                 QString::fromStdString(formatDatasheetFigures(*outcome.figures));
         t += QStringLiteral("residuals: static rms %1 m/s², displacement rms %2 mm, χ²/dof %3 "
                             "(%4 dof), fixture precision %5° (%6), static model error %7 m/s²\n")
                  .arg(f.rmsStaticMps2, 0, 'g', 3)
@@ -393,8 +395,7 @@ std::vector<RestPose> readPoses(const Request &r)
 }
 
 int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QString &text,
-           const QJsonObject &extra, const LoadedSession &s,
-           const std::optional<ExpandedUncertainty> &unc)
+           const QJsonObject &extra, const LoadedSession &s)
 {
     const FitResult &f = o.fit;
     const bool force = p.isSet(QStringLiteral("force"));
@@ -408,7 +409,7 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
             return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject o2 = resultJson(f, s, unc, o.temperature);
+        QJsonObject o2 = resultJson(o, s);
         if (o.coefficients && (exportable || force))
             o2[QStringLiteral("coefficients")] = toJson(*o.coefficients);
         for (auto it = extra.begin(); it != extra.end(); ++it)
@@ -437,10 +438,9 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
 }
 
 /// The summary text: the fit's, the joint mode's prior sensitivity, the next placements.
-QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s,
-                    const std::optional<ExpandedUncertainty> &unc)
+QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s)
 {
-    QString text = summary(o.fit, s, unc, o.temperature);
+    QString text = summary(o, s);
     if (o.joint && !o.joint->sensitivity.rows.empty())
         text += QStringLiteral("dependence on the fixture prior (refits against the stated "
                                "%1°):\n")
@@ -493,11 +493,7 @@ int run(const QStringList &args)
         QJsonObject extra;
         if (o.joint && o.joint->fit.determined)
             extra[QStringLiteral("joint")] = jointFitInfoJson(*o.joint);
-        // The expanded uncertainty of a determined fit, for the summary and the JSON alike.
-        std::optional<ExpandedUncertainty> u;
-        if (o.fit.determined)
-            u = expandedUncertainty(o.fit, s.samples);
-        return finish(p, o, outcomeText(o, r, s, u), extra, s, u);
+        return finish(p, o, outcomeText(o, r, s), extra, s);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }

@@ -64,6 +64,8 @@ SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string 
             out.coefficients->forced = QString::fromStdString(out.fit.whyNotExportable());
         out.coefficients->temperature = out.temperature;
         out.coefficients->temperatureRecorded = true;
+        out.uncertainty = expandedUncertainty(out.fit, session.samples);
+        out.figures = datasheetFigures(out.fit.model, figuresCovariance(out.fit), session.info);
     }
     if (!out.fit.undetermined.empty())
         out.next = rankNextForSession(out.fit, session);

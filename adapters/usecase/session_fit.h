@@ -7,7 +7,9 @@
 
 #include "adapters/formats/coefficients_json.h"
 #include "adapters/formats/session_json.h"
+#include "core/calib/datasheet_figures.h"
 #include "core/calib/estimator.h"
+#include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
 #include "core/calib/planner.h"
 #include "core/calib/thermal.h"
@@ -46,6 +48,11 @@ struct SessionFitOutcome
     std::vector<RankedPlacement> next;
     /// The temperature of the rests used; none: "temperature not recorded" (thermal.h).
     std::optional<TemperatureSpan> temperature;
+    /// Of a determined fit: its expanded uncertainty (k = 2) made from the session's samples,
+    /// and the result in datasheet units, judged against the session's part's limits. What
+    /// `accelcal fit`, the wizard's fit page and the certificate state; none otherwise.
+    std::optional<ExpandedUncertainty> uncertainty;
+    std::optional<DatasheetFigures> figures;
 };
 
 /// Fits `session` (read from `manifest`, named in messages) as `request` says. Throws

@@ -425,7 +425,7 @@ void FitPage::showResult()
         m_refusalScroll->show();
     }
     fillTable();
-    fillDatasheet();
+    fillDatasheet(o);
     fillUncertainty(o);
     fillChart();
     // The trials to redo first can be redone from the list, like the flagged ones.
@@ -523,18 +523,16 @@ void FitPage::fillTable()
                                                   : QStringLiteral("—")));
 }
 
-void FitPage::fillDatasheet()
+void FitPage::fillDatasheet(const FitOutcome &o)
 {
-    const FitResult &f = *m_ctx.fit;
     m_datasheet->setRowCount(0);
-    if (!f.determined) {
+    if (!o.figures) {
         m_datasheetNotes->setText(tr("No datasheet figures: the fit is not determined."));
         return;
     }
-    // The function `accelcal fit` and the certificate use, with the session's nominal scale,
-    // gravity and part.
-    const DatasheetTable t = datasheetTable(
-        datasheetFigures(f.model, figuresCovariance(f), m_ctx.store.info()), QLocale::c());
+    // What `accelcal fit` and the certificate state, with the session's nominal scale, gravity
+    // and part (runSessionFit()).
+    const DatasheetTable t = datasheetTable(*o.figures, QLocale::c());
     m_datasheet->setHorizontalHeaderLabels(t.header);
     m_datasheet->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
     m_datasheet->setColumnWidth(0, m_datasheet->fontMetrics().horizontalAdvance(QLatin1Char('x')) *

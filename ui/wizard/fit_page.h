@@ -91,7 +91,7 @@ private:
     void showResult();
     void showSensitivity(const JointResult &j);
     void fillTable();
-    void fillDatasheet();
+    void fillDatasheet(const FitOutcome &o);
     void fillUncertainty(const FitOutcome &o);
     void fillChart();
 

@@ -16,8 +16,6 @@ void FitRunner::start(const QString &manifest, const SessionFitRequest &request)
                 const LoadedSession s = loadSession(manifest);
                 static_cast<SessionFitOutcome &>(*outcome) =
                     runSessionFit(s, manifest.toStdString(), request);
-                if (outcome->fit.determined)
-                    outcome->uncertainty = expandedUncertainty(outcome->fit, s.samples);
                 outcome->loaded = true;
             } catch (const InputError &e) {
                 outcome->error = QString::fromStdString(e.what());

@@ -1,11 +1,10 @@
 #pragma once
 /// \file fit_runner.h
-/// Runs loadSession() + runSessionFit() (adapters/usecase/session_fit.h) on a worker thread, the
-/// function `accelcal fit` calls on the same manifest, then the expanded uncertainty of the fit,
-/// and reports back on the GUI thread. One run at a time; the destructor waits.
+/// Runs loadSession() + runSessionFit() (adapters/usecase/session_fit.h: the fit, its expanded
+/// uncertainty and datasheet figures) on a worker thread, the function `accelcal fit` calls on the
+/// same manifest, and reports back on the GUI thread. One run at a time; the destructor waits.
 
 #include "adapters/usecase/session_fit.h"
-#include "core/calib/expanded_uncertainty.h"
 
 #include "ui/background_job.h"
 
@@ -21,8 +20,6 @@ struct FitOutcome : SessionFitOutcome
 {
     bool loaded = false; ///< the session was read and runSessionFit() returned
     QString error;       ///< the manifest or samples could not be read, or two trials are one
-    /// expandedUncertainty() of a determined fit on the session's samples (as `accelcal fit`).
-    std::optional<ExpandedUncertainty> uncertainty;
     double seconds = 0.0;
 };
 
