@@ -99,21 +99,12 @@ bool realOption(const QCommandLineParser &p, const QString &name, const Range &r
         return true;
     bool ok = false;
     const double v = p.value(name).toDouble(&ok);
-    const bool aboveLo = range.loOpen ? v > range.lo : v >= range.lo;
-    const bool belowHi = range.hiOpen ? v < range.hi : v <= range.hi;
-    if (ok && std::isfinite(v) && aboveLo && belowHi) {
+    if (ok && range.contains(v)) {
         value = v;
         return true;
     }
-    // "from 0 to 10", "from 0 to below 1", "above 0 and at most 1000", "above 0 and below 1".
-    const QString lo =
-        (range.loOpen ? QStringLiteral("above %1 and") : QStringLiteral("from %1 to"))
-            .arg(range.lo);
-    const QString hi = (range.hiOpen   ? QStringLiteral("below %1")
-                        : range.loOpen ? QStringLiteral("at most %1")
-                                       : QStringLiteral("%1"))
-                           .arg(range.hi);
-    error = QStringLiteral("--%1 '%2' must be a number %3 %4").arg(name, p.value(name), lo, hi);
+    error = QStringLiteral("--%1 '%2' must be a number %3")
+                .arg(name, p.value(name), QString::fromStdString(range.describe()));
     return false;
 }
 
@@ -133,6 +124,12 @@ bool intOption(const QCommandLineParser &p, const QString &name, long long lo, l
                 .arg(lo)
                 .arg(hi);
     return false;
+}
+
+bool intOption(const QCommandLineParser &p, const QString &name, const WholeRange &range,
+               long long &value, QString &error)
+{
+    return intOption(p, name, range.lo, range.hi, value, error);
 }
 
 void out(const QString &text)

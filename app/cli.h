@@ -5,6 +5,7 @@
 ///   0 ok, 1 failure at run time, 2 bad input or usage, 3 fit not determined.
 
 #include "adapters/formats/coefficients_json.h"
+#include "core/base/number_range.h"
 #include <QCommandLineParser>
 #include <QStringList>
 
@@ -54,12 +55,8 @@ struct RequiredOption
 bool checkArgs(const QCommandLineParser &p, const QString &verb, const QString &positional,
                const std::vector<RequiredOption> &required, int &exitCode);
 
-/// The range a numeric option must lie in; an open end excludes its bound.
-struct Range
-{
-    double lo = 0.0, hi = 0.0;
-    bool loOpen = false, hiOpen = false;
-};
+/// The range a numeric option must lie in; an open end excludes its bound (core/base).
+using Range = NumberRange;
 
 /// Reads option `name` as a finite number inside `range` into `value`, which is left as it is
 /// when the option is not given. Otherwise returns false with `error` = "--NAME 'TEXT' must be a
@@ -67,8 +64,10 @@ struct Range
 bool realOption(const QCommandLineParser &p, const QString &name, const Range &range, double &value,
                 QString &error);
 
-/// The same for a whole number in [lo, hi].
+/// The same for a whole number in [lo, hi] ("must be a whole number from LO to HI").
 bool intOption(const QCommandLineParser &p, const QString &name, long long lo, long long hi,
+               long long &value, QString &error);
+bool intOption(const QCommandLineParser &p, const QString &name, const WholeRange &range,
                long long &value, QString &error);
 
 /// Writes to stdout / stderr (UTF-8, flushed).

@@ -352,21 +352,22 @@ bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
     }
     r.opt.robust = p.isSet(QStringLiteral("robust"));
     r.joint = p.isSet(QStringLiteral("joint"));
-    if (!cli::realOption(p, QStringLiteral("caliper-resolution"), {0.0, 10.0, true, true},
+    if (!cli::realOption(p, QStringLiteral("caliper-resolution"), fit_ranges::caliperMm,
                          r.opt.caliperSigmaMm, error))
         return false;
-    if (!cli::realOption(p, QStringLiteral("require-u"), {0.0, 1e4, true, true}, r.opt.requireUMg,
+    if (!cli::realOption(p, QStringLiteral("require-u"), fit_ranges::requireUMg, r.opt.requireUMg,
                          error))
         return false;
     if (r.joint) {
         r.priorGiven = p.isSet(QStringLiteral("fixture-precision"));
         // The stated prior (degrees): above 0, as a perfect fixture would make the
         // orientation rows exact.
-        if (!cli::realOption(p, QStringLiteral("fixture-precision"), {0.0, 10.0, true, true},
+        if (!cli::realOption(p, QStringLiteral("fixture-precision"), fit_ranges::jointPriorDeg,
                              r.priorDeg, error))
             return false;
-    } else if (!cli::realOption(p, QStringLiteral("fixture-precision"), {0.0, 10.0, false, true},
-                                r.opt.fixturePrecisionDeg, error)) {
+    } else if (!cli::realOption(p, QStringLiteral("fixture-precision"),
+                                fit_ranges::fixturePrecisionDeg, r.opt.fixturePrecisionDeg,
+                                error)) {
         return false;
     }
     for (const char *name : {"poses", "poses-init-static"})

@@ -39,14 +39,14 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
         return false;
     }
     long long seed = 1, epochs = defaultEpochs(s.train.trainer);
-    if (!cli::intOption(p, QStringLiteral("seed"), 0, 4294967295LL, seed, error) ||
-        !cli::intOption(p, QStringLiteral("epochs"), 0, 10000000, epochs, error) ||
-        !cli::intOption(p, QStringLiteral("max-samples"), 10, 1000000, s.maxSamples, error) ||
-        !cli::realOption(p, QStringLiteral("learning-rate"), {0.0, 1e3, true, true},
-                         s.train.learningRate, error) ||
-        !cli::realOption(p, QStringLiteral("momentum"), {0.0, 1.0, false, true}, s.train.momentum,
+    namespace r = nn::train_ranges; // the table page's ranges too
+    if (!cli::intOption(p, QStringLiteral("seed"), r::seed, seed, error) ||
+        !cli::intOption(p, QStringLiteral("epochs"), r::epochs, epochs, error) ||
+        !cli::intOption(p, QStringLiteral("max-samples"), r::maxSamples, s.maxSamples, error) ||
+        !cli::realOption(p, QStringLiteral("learning-rate"), r::learningRate, s.train.learningRate,
                          error) ||
-        !cli::realOption(p, QStringLiteral("regularization"), {0.0, 1.0, false, true},
+        !cli::realOption(p, QStringLiteral("momentum"), r::momentum, s.train.momentum, error) ||
+        !cli::realOption(p, QStringLiteral("regularization"), r::regularization,
                          s.train.regularization, error))
         return false;
     s.train.seed = static_cast<std::uint64_t>(seed);

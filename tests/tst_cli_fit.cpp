@@ -3,6 +3,7 @@
 #include "accelcal_version.h"
 #include "adapters/formats/coefficients_json.h"
 #include "adapters/formats/trial_overlap.h"
+#include "adapters/usecase/session_fit.h"
 #include "core/io/samples_csv.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"
@@ -1116,4 +1117,35 @@ TEST(TrialOverlapCheck, ManyOverlappingTrialsCostNLogNAndAreCountedNotAllListed)
     empty.tBegin = empty.tEnd = 3.5;
     touching.trials.push_back(empty);
     EXPECT_TRUE(checkTrialOverlaps(touching, samples, "s.json", false).empty());
+}
+
+TEST(SessionFitRequest, ValidateNamesTheFirstChoiceOutsideTheRangesTheCliAndTheWizardTake)
+{
+    using namespace accelcal;
+    SessionFitRequest r;
+    EXPECT_EQ(r.validate(), ""); // the defaults: caliper 0.02 mm, no target, precision estimated
+    r.fit.caliperSigmaMm = 10.0;
+    EXPECT_EQ(r.validate(), "the caliper resolution 10 mm must be a number above 0 and below 10");
+    r.fit.caliperSigmaMm = std::nan("");
+    EXPECT_NE(r.validate().find("caliper resolution"), std::string::npos);
+    r = {};
+    r.fit.requireUMg = -1.0;
+    EXPECT_EQ(r.validate(), "the precision target -1 mg must be a number above 0 and below "
+                            "10000 (or 0: none)");
+    r = {};
+    r.fit.fixturePrecisionDeg = 12.0;
+    EXPECT_NE(r.validate().find("fixture precision 12°"), std::string::npos) << r.validate();
+    r.fit.fixturePrecisionDeg = 0.0; // a perfect fixture stated: allowed outside the joint mode
+    EXPECT_EQ(r.validate(), "");
+    r.jointPriorDeg = 0.0; // but not as the joint mode's prior
+    EXPECT_EQ(r.validate(), "the fixture prior 0° must be a number above 0 and below 10");
+    r.jointPriorDeg = 0.3;
+    EXPECT_EQ(r.validate(), "");
+    // The command line takes the same ranges, in the same words.
+    const CliResult cli = runCli({"fit", "x.json", "--caliper-resolution", "10"});
+    EXPECT_EQ(cli.exitCode, 2);
+    EXPECT_NE(cli.err.find("--caliper-resolution '10' must be a number " +
+                           fit_ranges::caliperMm.describe()),
+              std::string::npos)
+        << cli.err;
 }

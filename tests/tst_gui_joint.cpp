@@ -21,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace accelcal;
 using namespace accelcal::ui;
 
@@ -122,6 +124,18 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     EXPECT_DOUBLE_EQ(page->caliperSpin()->value(), 0.02);
     EXPECT_DOUBLE_EQ(page->targetSpin()->value(), 0.0); // no precision target
     EXPECT_TRUE(page->noiseFile()->text().isEmpty());
+    // The ranges are `accelcal fit`'s (fit_ranges): its open ends one shown decimal inside.
+    EXPECT_DOUBLE_EQ(page->caliperSpin()->minimum(), 0.001);
+    EXPECT_DOUBLE_EQ(page->caliperSpin()->maximum(), 9.999);
+    EXPECT_DOUBLE_EQ(page->targetSpin()->minimum(), 0.0); // "none"
+    EXPECT_DOUBLE_EQ(page->targetSpin()->maximum(), 9999.99);
+    EXPECT_DOUBLE_EQ(page->priorSpin()->minimum(), 0.01);
+    EXPECT_DOUBLE_EQ(page->priorSpin()->maximum(), 9.99);
+    for (const double v : {page->caliperSpin()->minimum(), page->caliperSpin()->maximum()})
+        EXPECT_TRUE(fit_ranges::caliperMm.contains(v)) << v;
+    for (const double v : {page->priorSpin()->minimum(), page->priorSpin()->maximum()})
+        EXPECT_TRUE(fit_ranges::jointPriorDeg.contains(v)) << v;
+    EXPECT_TRUE(fit_ranges::requireUMg.contains(page->targetSpin()->maximum()));
 
     // A noise file that is not one: the page says which file and what is wrong, and fits
     // nothing with options it cannot read.
@@ -187,30 +201,52 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
         QStringLiteral("accelcal fit \"%1\" --model linear --robust --caliper-resolution 0.05 "
                        "--require-u 50 --noise \"%2\" -o coefficients.json")
             .arg(manifest, noise);
+    // The command the page shows (in its status line, after the export).
+    const QString shown = wiz->exportPage()->reproduceCommand();
     bool commandShown = false;
     for (const QLabel *l : wiz->exportPage()->findChildren<QLabel *>())
-        commandShown = commandShown || l->text().contains(expectedCommand);
-    EXPECT_TRUE(commandShown) << expectedCommand.toStdString();
+        commandShown = commandShown || l->text().contains(shown);
+    EXPECT_TRUE(commandShown) << shown.toStdString();
+    EXPECT_TRUE(shown.startsWith(expectedCommand)) << shown.toStdString();
 
-    // The same options on the command line write the same file, byte for byte.
+    // The command the page shows, run as shown (words split as a shell splits them, -o pointed
+    // into the scratch folder), writes the same file byte for byte.
     const std::string cliOut = test::scratchDir() + "/cli.json";
-    std::vector<std::string> args = {"fit",
-                                     manifest.toStdString(),
-                                     "--model",
-                                     "linear",
-                                     "--robust",
-                                     "--caliper-resolution",
-                                     "0.05",
-                                     "--require-u",
-                                     "50",
-                                     "--noise",
-                                     noise.toStdString(),
-                                     "-o",
-                                     cliOut};
-    if (!valid)
-        args.push_back("--force");
+    std::vector<std::string> args;
+    {
+        std::string word;
+        bool quoted = false, inWord = false;
+        for (const QChar c : shown) {
+            if (c == QLatin1Char('"')) {
+                quoted = !quoted;
+                inWord = true;
+            } else if (c == QLatin1Char(' ') && !quoted) {
+                if (inWord)
+                    args.push_back(word);
+                word.clear();
+                inWord = false;
+            } else {
+                word += QString(c).toStdString();
+                inWord = true;
+            }
+        }
+        if (inWord)
+            args.push_back(word);
+    }
+    ASSERT_GE(args.size(), 4u);
+    ASSERT_EQ(args.front(), "accelcal");
+    args.erase(args.begin());
+    const auto o = std::find(args.begin(), args.end(), "-o");
+    ASSERT_NE(o, args.end());
+    ASSERT_NE(o + 1, args.end());
+    EXPECT_EQ(*(o + 1), "coefficients.json");
+    *(o + 1) = cliOut;
+    EXPECT_EQ(std::count(args.begin(), args.end(), "--force"), valid ? 0 : 1);
+    std::string argsText;
+    for (const std::string &a : args)
+        argsText += " [" + a + "]";
     const test::CliResult cli = test::runCli(args);
-    ASSERT_EQ(cli.exitCode, 0) << cli.err;
+    ASSERT_EQ(cli.exitCode, 0) << cli.err << "\nthe words:" << argsText;
     const std::string gui =
         test::textWithoutCreationTime(wiz->exportPage()->path()->text().toStdString());
     EXPECT_NE(gui.find("\"robust\": true"), std::string::npos) << gui;

@@ -144,6 +144,15 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
         << page.noiseLabel()->text().toStdString();
 
     EXPECT_EQ(page.regularizationSpin()->value(), nn::TrainOptions{}.regularization);
+    // The ranges are `accelcal train-nn`'s (nn::train_ranges).
+    EXPECT_EQ(page.seedSpin()->minimum(), nn::train_ranges::seed.lo);
+    EXPECT_EQ(page.seedSpin()->maximum(), nn::train_ranges::seed.hi);
+    EXPECT_EQ(page.epochsSpin()->minimum(), nn::train_ranges::epochs.lo);
+    EXPECT_EQ(page.epochsSpin()->maximum(), nn::train_ranges::epochs.hi);
+    EXPECT_EQ(page.maxSamplesSpin()->minimum(), nn::train_ranges::maxSamples.lo);
+    EXPECT_EQ(page.maxSamplesSpin()->maximum(), nn::train_ranges::maxSamples.hi);
+    EXPECT_DOUBLE_EQ(page.regularizationSpin()->minimum(), 0.0);
+    EXPECT_DOUBLE_EQ(page.regularizationSpin()->maximum(), 0.999999); // below 1
     setSmallNetwork(page, QStringLiteral("lm"), 25);
     QSignalSpy finished(&page, &TablePage::trainingFinished);
     // The click starts the training and returns (QTest delivers it without running the event

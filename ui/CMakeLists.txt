@@ -10,6 +10,7 @@ add_library(accelcal_ui ${ACCELCAL_LIBRARY_TYPE}
     acquisition.h acquisition.cpp
     live_chart.h live_chart.cpp
     background_job.h background_job.cpp
+    spin_range.h spin_range.cpp
     certificate_runner.h certificate_runner.cpp
     wizard/calibration_wizard.h wizard/calibration_wizard.cpp
     wizard/placement_view.h wizard/placement_view.cpp

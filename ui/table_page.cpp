@@ -6,6 +6,7 @@
 #include "adapters/usecase/mlp_training.h"
 #include "adapters/usecase/verification_csv.h"
 #include "ui/charts/charts.h"
+#include "ui/spin_range.h"
 #include "ui/train_runner.h"
 
 #include <QComboBox>
@@ -79,18 +80,18 @@ QWidget *TablePage::buildControls()
     m_trainer->addItem(tr("Levenberg–Marquardt"), QStringLiteral("lm"));
     m_trainer->addItem(tr("GD with momentum"), QStringLiteral("gdm"));
     m_seed = new QSpinBox;
-    m_seed->setRange(0, 2147483647);
+    setSpinRange(m_seed, nn::train_ranges::seed); // as accelcal train-nn takes them
     m_seed->setValue(1);
     m_epochs = new QSpinBox;
-    m_epochs->setRange(1, 10000000);
+    setSpinRange(m_epochs, nn::train_ranges::epochs);
     m_epochs->setValue(defaultEpochs(nn::Trainer::LevenbergMarquardt));
     m_maxSamples = new QSpinBox;
-    m_maxSamples->setRange(10, 1000000);
+    setSpinRange(m_maxSamples, nn::train_ranges::maxSamples);
     m_maxSamples->setValue(static_cast<int>(kDefaultTrainingSamples));
     m_maxSamples->setToolTip(tr("Every k-th table sample is used so at most this many are."));
     m_regularization = new QDoubleSpinBox;
     m_regularization->setDecimals(6);
-    m_regularization->setRange(0.0, 0.5);
+    setSpinRange(m_regularization, nn::train_ranges::regularization);
     m_regularization->setSingleStep(1e-5);
     m_regularization->setValue(nn::TrainOptions{}.regularization);
     m_regularization->setToolTip(

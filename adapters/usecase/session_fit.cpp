@@ -2,6 +2,7 @@
 
 #include "adapters/formats/fit_coefficients.h"
 #include "adapters/formats/trial_overlap.h"
+#include "core/base/input_error.h"
 #include "core/base/strformat.h"
 
 #include <algorithm>
@@ -39,9 +40,32 @@ void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double p
     }
 }
 
+std::string SessionFitRequest::validate() const
+{
+    const auto outside = [](const char *what, double value, const char *unit,
+                            const NumberRange &range) {
+        return strformat("the %s %g%s must be a number ", what, value, unit) + range.describe();
+    };
+    if (!fit_ranges::caliperMm.contains(fit.caliperSigmaMm))
+        return outside("caliper resolution", fit.caliperSigmaMm, " mm", fit_ranges::caliperMm);
+    if (fit.requireUMg != 0.0 && !fit_ranges::requireUMg.contains(fit.requireUMg))
+        return outside("precision target", fit.requireUMg, " mg", fit_ranges::requireUMg) +
+               " (or 0: none)";
+    if (!jointPriorDeg && !(fit.fixturePrecisionDeg < 0.0) &&
+        !fit_ranges::fixturePrecisionDeg.contains(fit.fixturePrecisionDeg))
+        return outside("fixture precision", fit.fixturePrecisionDeg, "°",
+                       fit_ranges::fixturePrecisionDeg) +
+               " (or below 0: estimated)";
+    if (jointPriorDeg && !fit_ranges::jointPriorDeg.contains(*jointPriorDeg))
+        return outside("fixture prior", *jointPriorDeg, "°", fit_ranges::jointPriorDeg);
+    return {};
+}
+
 SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
                                 const SessionFitRequest &request)
 {
+    if (const std::string problem = request.validate(); !problem.empty())
+        throw InputError("the fit's options", problem);
     SessionFitOutcome out;
     out.warnings =
         checkTrialOverlaps(session.info, session.samples, manifest, request.allowOverlap);

@@ -32,6 +32,11 @@ struct SessionFitRequest
     std::vector<RestPose> poses;
     /// Fit even when two trials hold exactly the same samples (`--allow-overlap`).
     bool allowOverlap = false;
+
+    /// Empty if every choice lies in its range (fit_ranges, core/calib/estimator.h: the ranges
+    /// `accelcal fit` and the wizard's fit page take), otherwise the first that does not, in
+    /// words naming it and its range. runSessionFit() refuses such a request.
+    std::string validate() const;
 };
 
 struct SessionFitOutcome
@@ -56,7 +61,8 @@ struct SessionFitOutcome
 };
 
 /// Fits `session` (read from `manifest`, named in messages) as `request` says. Throws
-/// InputError when two trials hold the same samples (and request.allowOverlap is false).
+/// InputError when two trials hold the same samples (and request.allowOverlap is false), or when
+/// request.validate() says what is out of range.
 SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
                                 const SessionFitRequest &request);
 

@@ -7,6 +7,7 @@
 /// information: a parameter combination whose 1σ would exceed `determinationTolMps2` (its effect
 /// on f at 1 g, m/s²) is undetermined and is named in words.
 
+#include "core/base/number_range.h"
 #include "core/calib/noise_model.h"
 #include "core/calib/normalization.h"
 #include "core/model/constants.h"
@@ -51,6 +52,18 @@ struct ConsistencyLimits
     /// with a note saying so.
     double maxFixturePrecisionDeg = 0.5;
 };
+
+/// The ranges of what a user chooses for a fit: one set for `accelcal fit`, the wizard's fit page
+/// and SessionFitRequest::validate() (adapters/usecase/session_fit.h).
+namespace fit_ranges {
+inline constexpr NumberRange caliperMm{0.0, 10.0, true, true}; ///< FitOptions::caliperSigmaMm
+inline constexpr NumberRange requireUMg{0.0, 1e4, true, true}; ///< FitOptions::requireUMg (0: none)
+/// FitOptions::fixturePrecisionDeg, degrees (< 0: estimated from the data).
+inline constexpr NumberRange fixturePrecisionDeg{0.0, 10.0, false, true};
+/// The joint mode's stated fixture prior, degrees: above 0 (a perfect fixture would make the
+/// orientation rows exact).
+inline constexpr NumberRange jointPriorDeg{0.0, 10.0, true, true};
+} // namespace fit_ranges
 
 struct FitOptions
 {

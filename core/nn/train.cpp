@@ -78,12 +78,19 @@ std::string checkTrainOptions(const TrainOptions &o)
             return "every hidden layer needs at least one unit";
     if (!(o.trainRatio > 0.0) || !(o.validationRatio >= 0.0) || !(o.testRatio >= 0.0))
         return "the division ratios must be ≥ 0, with a positive training share";
-    if (!(o.regularization >= 0.0 && o.regularization < 1.0))
-        return "the regularization ratio must be from 0 to below 1";
-    if (o.maxEpochs < 0 || o.maxValidationFailures < 1)
-        return "the epoch limit must be ≥ 0 and the validation failures ≥ 1";
-    if (!(o.learningRate > 0.0) || !(o.momentum >= 0.0 && o.momentum < 1.0))
-        return "the learning rate must be > 0 and the momentum in [0, 1)";
+    // The user's choices, in the ranges the command line and the table page take (train_ranges).
+    if (!train_ranges::regularization.contains(o.regularization))
+        return "the regularization ratio must be " + train_ranges::regularization.describe();
+    if (o.seed > static_cast<std::uint64_t>(train_ranges::seed.hi))
+        return "the seed must be a whole number " + train_ranges::seed.describe();
+    if (!train_ranges::epochs.contains(o.maxEpochs))
+        return "the epoch limit must be a whole number " + train_ranges::epochs.describe();
+    if (!train_ranges::learningRate.contains(o.learningRate))
+        return "the learning rate must be " + train_ranges::learningRate.describe();
+    if (!train_ranges::momentum.contains(o.momentum))
+        return "the momentum must be " + train_ranges::momentum.describe();
+    if (o.maxValidationFailures < 1)
+        return "the validation failures must be at least 1";
     if (!(o.mu > 0.0) || !(o.muDecrease > 0.0 && o.muDecrease < 1.0) || !(o.muIncrease > 1.0) ||
         !(o.muMax > o.mu))
         return "mu must be > 0, its decrease in (0, 1), its increase > 1 and its maximum > mu";

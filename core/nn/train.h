@@ -14,6 +14,7 @@
 ///    that does; stops when μ exceeds μ_max.
 /// Everything is deterministic for a given seed.
 
+#include "core/base/number_range.h"
 #include "core/nn/mlp.h"
 
 #include <atomic>
@@ -58,6 +59,18 @@ struct EpochReport
     double mu = 0.0;       ///< LM only
     double gradient = 0.0; ///< |∂E/∂w|
 };
+
+/// The ranges of what a user chooses for a training: one set for `accelcal train-nn`, the table
+/// page and TrainOptions::validate().
+namespace train_ranges {
+inline constexpr WholeRange seed{0, 2147483647};     ///< TrainOptions::seed
+inline constexpr WholeRange epochs{1, 10000000};     ///< TrainOptions::maxEpochs
+inline constexpr WholeRange maxSamples{10, 1000000}; ///< training pairs kept (every k-th sample)
+inline constexpr NumberRange learningRate{0.0, 1e3, true, true}; ///< TrainOptions::learningRate
+inline constexpr NumberRange momentum{0.0, 1.0, false, true};    ///< TrainOptions::momentum
+inline constexpr NumberRange regularization{0.0, 1.0, false,
+                                            true}; ///< TrainOptions::regularization
+} // namespace train_ranges
 
 struct TrainOptions
 {

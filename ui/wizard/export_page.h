@@ -45,6 +45,9 @@ public:
     /// writes the coefficients marked `forced` and the certificate says so on its first line.
     QCheckBox *forceBox() const { return m_force; }
     bool exported() const { return m_exported; }
+    /// The `accelcal fit` command that gives the same coefficients from the session files, as
+    /// the page shows it.
+    QString reproduceCommand() const;
 
 Q_SIGNALS:
     /// The coefficients of the session `manifest` were written to `coefficients`.
@@ -53,8 +56,6 @@ Q_SIGNALS:
     void certificateFinished(bool ok, const QString &message);
 
 private:
-    /// The `accelcal fit` command that gives the same coefficients from the session files.
-    QString reproduceCommand() const;
     void certificateDone();
 
     WizardContext &m_ctx;

@@ -3,6 +3,7 @@
 #include "ui/i18n/language.h"
 #include "ui/report/datasheet_table.h"
 #include "ui/report/uncertainty_table.h"
+#include "ui/spin_range.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
 #include "ui/wizard/refusal_panel.h"
@@ -126,8 +127,8 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
            "do not depend on how well the fixture is placed, and states the fixture's precision "
            "as a prior instead of estimating it; reports how much the result depends on it."));
     m_prior = new QDoubleSpinBox;
-    m_prior->setRange(0.01, 10.0);
     m_prior->setDecimals(2);
+    setSpinRange(m_prior, fit_ranges::jointPriorDeg); // as accelcal fit --joint takes it
     m_prior->setSingleStep(0.05);
     m_prior->setSuffix(tr(" °"));
     m_prior->setToolTip(tr("How well the fixture places the sensor: 1σ per axis, in degrees"));
@@ -146,16 +147,17 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_robust = new QCheckBox(tr("R&obust"));
     m_robust->setToolTip(tr("Down-weight trials with large residuals (accelcal fit --robust)"));
     m_caliper = new QDoubleSpinBox;
-    m_caliper->setRange(0.001, 10.0);
     m_caliper->setDecimals(3);
+    setSpinRange(m_caliper, fit_ranges::caliperMm);
     m_caliper->setSingleStep(0.01);
     m_caliper->setSuffix(tr(" mm"));
     m_caliper->setToolTip(tr("The caliper's resolution, used as its 1σ (accelcal fit "
                              "--caliper-resolution)"));
     m_noise = new QLineEdit;
     m_target = new QDoubleSpinBox;
-    m_target->setRange(0.0, 1000.0);
     m_target->setDecimals(2);
+    setSpinRange(m_target, fit_ranges::requireUMg);
+    m_target->setMinimum(0.0); // "none"
     m_target->setSingleStep(0.5);
     m_target->setSuffix(tr(" mg"));
     m_target->setSpecialValueText(tr("none"));
