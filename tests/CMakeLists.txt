@@ -77,32 +77,28 @@ function(accelcal_test name)
         PROPERTIES ${properties})
 endfunction()
 
-# The checks of the scripts and the configuration (check_deps, disk_check, core_only) run once,
-# in the release pass: the sanitizers add nothing to a shell script.
-# scripts/check-deps refuses a package list without libqt6opengl6-dev (Debian only: dpkg, apt-cache).
-find_program(ACCELCAL_DPKG dpkg)
-find_program(ACCELCAL_APT_CACHE apt-cache)
-if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE AND NOT ACCELCAL_SANITIZE)
-    add_test(NAME check_deps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_deps_test.sh)
-    set_tests_properties(check_deps PROPERTIES TIMEOUT 300)
-endif()
-
-# scripts/test stops before building when the disk has no room for the builds.
+# The checks of the scripts and the configuration run once, in the release pass: the sanitizers
+# add nothing to a shell script.
 if(NOT ACCELCAL_SANITIZE)
+    # scripts/check-deps refuses a package list without libqt6opengl6-dev (Debian only: dpkg,
+    # apt-cache).
+    find_program(ACCELCAL_DPKG dpkg)
+    find_program(ACCELCAL_APT_CACHE apt-cache)
+    if(ACCELCAL_DPKG AND ACCELCAL_APT_CACHE)
+        add_test(NAME check_deps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_deps_test.sh)
+        set_tests_properties(check_deps PROPERTIES TIMEOUT 300)
+    endif()
+    # scripts/test stops before building when the disk has no room for the builds.
     add_test(NAME disk_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_check_test.sh)
     set_tests_properties(disk_check PROPERTIES TIMEOUT 30)
-endif()
-
-# scripts/check-layers keeps the layers of docs/architecture.md and names what breaks them.
-if(NOT ACCELCAL_SANITIZE)
+    # scripts/check-layers keeps the layers of docs/architecture.md and names what breaks them.
     add_test(NAME check_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh)
     set_tests_properties(check_layers PROPERTIES TIMEOUT 60)
-endif()
-
-# ACCELCAL_CORE_ONLY configures without Qt (a configure-only check, a few seconds).
-if(NOT ACCELCAL_CORE_ONLY AND NOT ACCELCAL_SANITIZE)
-    add_test(NAME core_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.sh)
-    set_tests_properties(core_only PROPERTIES TIMEOUT 120)
+    # ACCELCAL_CORE_ONLY configures without Qt (a configure-only check, a few seconds).
+    if(NOT ACCELCAL_CORE_ONLY)
+        add_test(NAME core_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.sh)
+        set_tests_properties(core_only PROPERTIES TIMEOUT 120)
+    endif()
 endif()
 
 # tests/support: compiled once for all the executables (it was compiled into each, 43 times);
