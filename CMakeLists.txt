@@ -26,6 +26,10 @@ option(ACCELCAL_CORE_ONLY "Build only accelcal_core and its tests, without Qt" O
 option(ACCELCAL_SHARED_LIBS "Build the project's libraries as shared libraries" OFF)
 if(ACCELCAL_SHARED_LIBS)
     set(ACCELCAL_LIBRARY_TYPE SHARED)
+    # Each library calls its own copies of the inline and template functions it was compiled
+    # with, not those of the executable that loads it: a test built at -O0 (ACCELCAL_TEST_OPTIONS)
+    # otherwise lends the library its unoptimised Eigen kernels (a thermal case took 7× longer).
+    add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY>:-Wl,-Bsymbolic-functions>)
 else()
     set(ACCELCAL_LIBRARY_TYPE STATIC)
 endif()
@@ -74,6 +78,11 @@ function(accelcal_fuzzed target regex)
     endif()
 endfunction()
 
+# The tests and the widgets do little arithmetic of their own: compiled at a lower optimisation
+# level they build in about half the time, and the numerics they call keep the build type's
+# (docs/development.md). The presets set these; empty: the build type's flags.
+set(ACCELCAL_TEST_OPTIONS "" CACHE STRING "Extra compile options for tests/ (e.g. -O1)")
+set(ACCELCAL_UI_OPTIONS "" CACHE STRING "Extra compile options for ui/ (e.g. -O0)")
 add_compile_definitions(QT_NO_KEYWORDS)
 # Precompiled headers: the standard library and Eigen parsed once per target, not once per file
 # (and Qt's for the Qt layers). accelcal_precompile(TARGET [HEADER...]).

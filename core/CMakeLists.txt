@@ -18,5 +18,8 @@ add_subdirectory(firmware)
 add_subdirectory(table)
 add_subdirectory(nn)
 add_subdirectory(verify)
-# What the fuzzers read with: the readers, the stream parser and the segmentation (tests/fuzz).
-accelcal_fuzzed(accelcal_core "/core/(base|model|io|parse|signal)/[^/]*\\.cpp$")
+# What the fuzzers read with (tests/fuzz): the readers, the stream parser and the segmentation,
+# not the model or the window statistics. The coverage hooks cost a call per comparison, and
+# those two sit in every simulated sample's and every fit's inner loop (a thermal case ran 2.4
+# times longer with them instrumented).
+accelcal_fuzzed(accelcal_core "/core/(base|io|parse)/[^/]*\\.cpp$|/core/signal/(segment|stillness)\\.cpp$")
