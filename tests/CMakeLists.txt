@@ -51,6 +51,7 @@ function(accelcal_test name)
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
                                               ${arg_LIBS} accelcal_warnings)
     accelcal_precompile(tst_${name} <gtest/gtest.h> ${arg_PCH})
+    target_compile_options(tst_${name} PRIVATE ${ACCELCAL_TEST_OPTIONS})
     if(arg_QT_FREE)
         set_target_properties(tst_${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
     endif()
@@ -111,6 +112,7 @@ endif()
 add_library(accelcal_test_support STATIC support/cli_runner.cpp)
 set_target_properties(accelcal_test_support PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 target_link_libraries(accelcal_test_support PUBLIC GTest::gtest PRIVATE accelcal_warnings)
+target_compile_options(accelcal_test_support PRIVATE ${ACCELCAL_TEST_OPTIONS})
 target_include_directories(accelcal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(accelcal_test_support PUBLIC
     ACCELCAL_EXE="${ACCELCAL_EXE_PATH}"
