@@ -6,13 +6,13 @@
 #include "adapters/formats/json_util.h"
 #include "adapters/formats/noise_json.h"
 #include "adapters/formats/session_json.h"
-#include "adapters/usecase/session_fit.h"
 #include "app/cli.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
 #include "core/calib/static_intervals.h"
 #include "core/io/samples_csv.h"
+#include "core/usecase/session_fit.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -402,17 +402,18 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
     const bool force = p.isSet(QStringLiteral("force"));
     const bool exportable = f.exportable();
     const QString why = QString::fromStdString(f.whyNotExportable());
+    const std::optional<CoefficientsFile> coefficients = coefficientsOf(o, s.info);
     // Export before printing, so that a closed stdout (`| head`) cannot lose the file; never a
     // calibration that disagrees with its own data (unless forced, and then marked).
-    if (o.coefficients && p.isSet(QStringLiteral("output")) && (exportable || force)) {
+    if (coefficients && p.isSet(QStringLiteral("output")) && (exportable || force)) {
         QString error;
-        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *o.coefficients, error))
+        if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *coefficients, error))
             return cli::fail(kVerb, error, cli::Failure);
     }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o2 = resultJson(o, s);
-        if (o.coefficients && (exportable || force))
-            o2[QStringLiteral("coefficients")] = toJson(*o.coefficients);
+        if (coefficients && (exportable || force))
+            o2[QStringLiteral("coefficients")] = toJson(*coefficients);
         for (auto it = extra.begin(); it != extra.end(); ++it)
             o2[it.key()] = it.value();
         cli::out(QString::fromUtf8(QJsonDocument(o2).toJson(QJsonDocument::Indented)));
@@ -489,7 +490,8 @@ int run(const QStringList &args)
                         .arg(r.priorDeg));
             request.poses = readPoses(r);
         }
-        const SessionFitOutcome o = runSessionFit(s, manifest.toStdString(), request);
+        const SessionFitOutcome o =
+            runSessionFit(s.info, s.samples, manifest.toStdString(), request);
         cli::warnAll(o.warnings);
         QJsonObject extra;
         if (o.joint && o.joint->fit.determined)

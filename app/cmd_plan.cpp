@@ -1,6 +1,7 @@
 // accelcal plan: the recommended trial plan, or, for a session so far, the next best placements.
-#include "adapters/usecase/session_fit.h"
+#include "adapters/formats/session_json.h"
 #include "app/cli.h"
+#include "core/usecase/session_fit.h"
 
 using namespace accelcal;
 
@@ -47,14 +48,14 @@ int run(const QStringList &args)
             s = loadSession(manifest);
             SessionFitRequest request;
             request.allowOverlap = p.isSet(QStringLiteral("allow-overlap"));
-            o = runSessionFit(s, manifest.toStdString(), request);
+            o = runSessionFit(s.info, s.samples, manifest.toStdString(), request);
             cli::warnAll(o.warnings);
         } catch (const InputError &e) {
             return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
         }
         const FitResult &f = o.fit;
         // Ranked even when everything is determined: what would help most next.
-        const auto ranked = o.next.empty() ? rankNextForSession(f, s) : o.next;
+        const auto ranked = o.next.empty() ? rankNextForSession(f, s.info, s.samples) : o.next;
         const int top = p.isSet(QStringLiteral("top")) ? p.value(QStringLiteral("top")).toInt() : 5;
         cli::out(
             QStringLiteral("%1 trials so far; model %2. Next best placements (information gain):\n")

@@ -2,8 +2,8 @@
 // with an initial rest and many static poses.
 
 #include "adapters/formats/coefficients_json.h"
+#include "adapters/formats/gravity_norm_coefficients.h"
 #include "adapters/formats/noise_json.h"
-#include "adapters/usecase/gravity_norm_fit.h"
 #include "app/cli.h"
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/gravity_norm.h"
@@ -313,8 +313,8 @@ int runFit(const Options &o)
     request.autoModel = o.autoModel;
     request.criterion = o.criterion;
     request.nominalScale = o.nominalScale;
-    request.sensorId = o.sensorId;
-    request.units = o.units;
+    request.sensorId = o.sensorId.toStdString();
+    request.units = o.units.toStdString();
     if (!o.noiseFile.isEmpty())
         request.noise = readNoiseModelFile(o.noiseFile);
     const CsvReadResult csv = readSamplesCsv(o.input.toStdString());
@@ -343,6 +343,8 @@ int runFit(const Options &o)
     if (!out.refusal.empty())
         return cli::fail(kVerb, QString::fromStdString(out.refusal), cli::NotDetermined);
     const GravityNormFit &f = out.fit;
+    const std::optional<CoefficientsFile> coefficients =
+        gravityNormCoefficientsOf(out, det.intervals, request);
     text(QStringLiteral("model: %1\n").arg(QString::fromStdString(toString(f.model))));
     printParameters(f, o);
     for (const std::string &n : f.notes)
@@ -360,12 +362,12 @@ int runFit(const Options &o)
         cli::err(QStringLiteral("warning: %1\n").arg(forcedBanner(why)));
     if (!o.output.isEmpty()) {
         QString error;
-        if (!writeCoefficientsFile(o.output, *out.coefficients, error))
+        if (!writeCoefficientsFile(o.output, *coefficients, error))
             return cli::fail(kVerb, error, cli::Failure);
         text(QStringLiteral("wrote %1\n").arg(o.output));
     }
     if (o.json) {
-        QJsonObject j = out.coefficients->fit;
+        QJsonObject j = coefficients->fit;
         if (out.selection) {
             QJsonArray rows;
             for (const ModelSelectionRow &r : out.selection->rows) {

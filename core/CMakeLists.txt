@@ -18,6 +18,7 @@ add_subdirectory(firmware)
 add_subdirectory(table)
 add_subdirectory(nn)
 add_subdirectory(verify)
+add_subdirectory(usecase)
 # What the fuzzers read with (tests/fuzz): the readers, the stream parser and the segmentation,
 # not the model or the window statistics. The coverage hooks cost a call per comparison, and
 # those two sit in every simulated sample's and every fit's inner loop (a thermal case ran 2.4

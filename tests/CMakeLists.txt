@@ -39,12 +39,11 @@ include(GoogleTest)
 # with QT_QPA_PLATFORM=offscreen and knows where the accelcal executable is; its timeout is the
 # 60 s floor unless tests/timeouts.cmake gives it more (the rule is there). RUN_SERIAL: each
 # case runs alone, none beside it, and they run first. FILTER: a --gtest_filter for the cases
-# ctest lists (to leave out a helper that only another case of the executable runs). QT_FREE:
-# no moc step (the executable uses no Qt).
+# ctest lists (to leave out a helper that only another case of the executable runs).
 # The common headers (GoogleTest, Eigen, the standard library, Qt for the Qt layers) are
 # precompiled once per executable.
 function(accelcal_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL;QT_FREE" "FILTER" "SOURCES;LIBS;PCH")
+    cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "SOURCES;LIBS;PCH")
     list(TRANSFORM arg_SOURCES PREPEND tst_)
     list(TRANSFORM arg_SOURCES APPEND .cpp)
     add_executable(tst_${name} ${arg_SOURCES})
@@ -52,9 +51,8 @@ function(accelcal_test name)
                                               ${arg_LIBS} accelcal_warnings)
     accelcal_precompile(tst_${name} <gtest/gtest.h> ${arg_PCH})
     target_compile_options(tst_${name} PRIVATE ${ACCELCAL_TEST_OPTIONS})
-    if(arg_QT_FREE)
-        set_target_properties(tst_${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
-    endif()
+    # No test declares a QObject: no moc step for any of them.
+    set_target_properties(tst_${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
     if(TARGET accelcal)
         add_dependencies(tst_${name} accelcal)
     endif()
@@ -121,11 +119,11 @@ target_compile_definitions(accelcal_test_support PUBLIC
     ACCELCAL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 # The tests of accelcal_core alone (all that ACCELCAL_CORE_ONLY builds).
-accelcal_test(core QT_FREE LIBS accelcal_core SOURCES
+accelcal_test(core LIBS accelcal_core SOURCES
     sensor_model datasheet_figures samples_stream segment window_stats estimator stream_parser
     gravity static_intervals interval_edit gravity_norm robust_lm allan table_kinematics mlp
     verify_metrics noise_floor table_sim joint noise_model accuracy trial_sequencer
-    expanded_uncertainty thermal)
+    expanded_uncertainty thermal session_fit)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)

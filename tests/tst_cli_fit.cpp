@@ -2,9 +2,9 @@
 // including every kind of bad input with its message and exit code.
 #include "accelcal_version.h"
 #include "adapters/formats/coefficients_json.h"
-#include "adapters/formats/trial_overlap.h"
-#include "adapters/usecase/session_fit.h"
 #include "core/io/samples_csv.h"
+#include "core/usecase/session_fit.h"
+#include "core/usecase/trial_overlap.h"
 #include "support/cli_runner.h"
 #include "support/coefficients_files.h"
 #include "support/test_data.h"

@@ -3,7 +3,6 @@
 #include "core/model/constants.h"
 
 #include "adapters/formats/coefficients_json.h"
-#include "adapters/usecase/gravity_norm_fit.h"
 #include "core/io/samples_csv.h"
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
@@ -554,10 +553,11 @@ bool StaticPage::fit()
     // sensitivity far from the poses' own scale, or poses that disagree) and builds the file.
     GravityNormRequest request;
     request.fit = fitSettings();
-    request.sensorId = QFileInfo(m_fileName).completeBaseName();
+    request.sensorId = QFileInfo(m_fileName).completeBaseName().toStdString();
     GravityNormOutcome out =
         runGravityNormFit(m_intervals, medianTimeStep(m_samples.t, 0, m_samples.size()), request);
     m_outcome.reset();
+    m_coefficients = gravityNormCoefficientsOf(out, m_intervals, request);
     if (out.refusal.empty())
         m_outcome = std::move(out);
     m_forceBox->setChecked(false);
@@ -591,7 +591,7 @@ bool StaticPage::fit()
 
 bool StaticPage::exportCoefficients(const QString &fileName)
 {
-    if (!m_outcome || !m_outcome->coefficients) {
+    if (!m_outcome || !m_coefficients) {
         setMessage(tr("There is no fit to export: fit first."), true);
         return false;
     }
@@ -602,7 +602,7 @@ bool StaticPage::exportCoefficients(const QString &fileName)
         return false;
     }
     // The file runGravityNormFit() made, marked when forced: `static-fit -o` writes the same.
-    const CoefficientsFile &file = *m_outcome->coefficients;
+    const CoefficientsFile &file = *m_coefficients;
     QString error;
     if (!writeCoefficientsFile(fileName, file, error)) {
         setMessage(tr("Cannot write the coefficients: %1").arg(error), true);

@@ -8,7 +8,7 @@
 /// `accelcal static-fit` does, and draws the Allan deviation of the selected static span.
 /// Every action has a programmatic twin for tests; failures return false with message().
 
-#include "adapters/usecase/gravity_norm_fit.h"
+#include "adapters/formats/gravity_norm_coefficients.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/interval_edit.h"
 #include "core/signal/allan.h"
@@ -134,6 +134,7 @@ private:
     /// The last fit of the current intervals that fitted something (runGravityNormFit(): the
     /// fit, why it is not valid, and the file Export writes).
     std::optional<GravityNormOutcome> m_outcome;
+    std::optional<CoefficientsFile> m_coefficients; ///< of m_outcome (gravityNormCoefficientsOf())
     std::optional<AllanResult> m_allan;
 };
 

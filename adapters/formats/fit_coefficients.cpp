@@ -205,6 +205,19 @@ CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInf
     return c;
 }
 
+std::optional<CoefficientsFile> coefficientsOf(const SessionFitOutcome &o, const SessionInfo &info)
+{
+    if (!o.fit.determined)
+        return std::nullopt;
+    CoefficientsFile c =
+        o.joint ? coefficientsFromJointFit(*o.joint, info) : coefficientsFromFit(o.fit, info);
+    if (!o.fit.exportable())
+        c.forced = QString::fromStdString(o.fit.whyNotExportable());
+    c.temperature = o.temperature;
+    c.temperatureRecorded = true;
+    return c;
+}
+
 QJsonObject noiseModelJson(const NoiseModel &m)
 {
     return QJsonObject{{QStringLiteral("units"), QStringLiteral("raw units")},

@@ -7,6 +7,9 @@
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
+#include "core/usecase/session_fit.h"
+
+#include <optional>
 
 namespace accelcal {
 
@@ -27,6 +30,12 @@ QJsonObject jointFitInfoJson(const JointResult &j);
 
 /// The whole file for a determined joint fit.
 CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInfo &info);
+
+/// The file to export from a session fit of `info`'s session (runSessionFit()), stamped now;
+/// none when the fit is not determined. When the fit is not exportable its `forced` says why:
+/// write it only when the user forces the export. What `accelcal fit -o` and the wizard's export
+/// page write.
+std::optional<CoefficientsFile> coefficientsOf(const SessionFitOutcome &o, const SessionInfo &info);
 
 /// The datasheet figures (core/calib/datasheet_figures.h) as the `datasheet_figures` object of
 /// `accelcal fit --json`: per axis {"value", "sigma"[, "limit", "outside"]} for each figure, the

@@ -54,7 +54,7 @@ struct ConsistencyLimits
 };
 
 /// The ranges of what a user chooses for a fit: one set for `accelcal fit`, the wizard's fit page
-/// and SessionFitRequest::validate() (adapters/usecase/session_fit.h).
+/// and SessionFitRequest::validate() (core/usecase/session_fit.h).
 namespace fit_ranges {
 inline constexpr NumberRange caliperMm{0.0, 10.0, true, true}; ///< FitOptions::caliperSigmaMm
 inline constexpr NumberRange requireUMg{0.0, 1e4, true, true}; ///< FitOptions::requireUMg (0: none)

@@ -10,11 +10,11 @@
 #include "adapters/formats/mlp_json.h"
 #include "adapters/formats/session_json.h"
 #include "adapters/formats/table_data.h"
-#include "adapters/formats/trial_overlap.h"
 #include "adapters/usecase/mlp_training.h"
 #include "core/base/input_error.h"
 #include "core/calib/joint.h"
 #include "core/calib/thermal.h"
+#include "core/usecase/trial_overlap.h"
 
 #include <QBuffer>
 #include <QCoreApplication>

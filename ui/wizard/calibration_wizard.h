@@ -5,10 +5,11 @@
 /// the fit). Cancel closes at once; the session stays on disk, unfinished, to be resumed.
 
 #include "adapters/acquire/session_store.h"
-#include "adapters/usecase/session_fit.h"
+#include "adapters/formats/coefficients_json.h"
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
+#include "core/usecase/session_fit.h"
 
 #include <QWizard>
 

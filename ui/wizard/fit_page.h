@@ -8,7 +8,8 @@
 
 #include <QWizardPage>
 
-#include "adapters/usecase/session_fit.h"
+#include "adapters/formats/coefficients_json.h"
+#include "core/usecase/session_fit.h"
 
 class QChartView;
 class QCheckBox;

@@ -1,5 +1,7 @@
 #include "ui/wizard/fit_runner.h"
 
+#include "adapters/formats/session_json.h"
+
 namespace accelcal::ui {
 
 FitRunner::FitRunner(QObject *parent)
@@ -15,7 +17,8 @@ void FitRunner::start(const QString &manifest, const SessionFitRequest &request)
             try {
                 const LoadedSession s = loadSession(manifest);
                 static_cast<SessionFitOutcome &>(*outcome) =
-                    runSessionFit(s, manifest.toStdString(), request);
+                    runSessionFit(s.info, s.samples, manifest.toStdString(), request);
+                outcome->coefficients = coefficientsOf(*outcome, s.info);
                 outcome->loaded = true;
             } catch (const InputError &e) {
                 outcome->error = QString::fromStdString(e.what());

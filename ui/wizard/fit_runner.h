@@ -1,10 +1,12 @@
 #pragma once
 /// \file fit_runner.h
-/// Runs loadSession() + runSessionFit() (adapters/usecase/session_fit.h: the fit, its expanded
-/// uncertainty and datasheet figures) on a worker thread, the function `accelcal fit` calls on the
-/// same manifest, and reports back on the GUI thread. One run at a time; the destructor waits.
+/// Runs loadSession() + runSessionFit() (core/usecase/session_fit.h: the fit, its expanded
+/// uncertainty and datasheet figures) and coefficientsOf() on a worker thread, the functions
+/// `accelcal fit` calls on the same manifest, and reports back on the GUI thread. One run at a
+/// time; the destructor waits.
 
-#include "adapters/usecase/session_fit.h"
+#include "adapters/formats/fit_coefficients.h"
+#include "core/usecase/session_fit.h"
 
 #include "ui/background_job.h"
 
@@ -19,7 +21,9 @@ namespace accelcal::ui {
 struct FitOutcome : SessionFitOutcome
 {
     bool loaded = false; ///< the session was read and runSessionFit() returned
-    QString error;       ///< the manifest or samples could not be read, or two trials are one
+    /// The file the export page writes (coefficientsOf()): set when the fit is determined.
+    std::optional<CoefficientsFile> coefficients;
+    QString error; ///< the manifest or samples could not be read, or two trials are one
     double seconds = 0.0;
 };
 

@@ -1,10 +1,10 @@
 #pragma once
 /// \file gravity_norm_fit.h
 /// The orientation-free (gravity-norm) calibration from static poses as `accelcal static-fit`
-/// and the GUI's static page run it (docs/physics.md §4): the model choice, the fit, the checks
-/// that refuse a wrong calibration, and the coefficients file, in one place.
+/// and the GUI's static page run it (docs/physics.md §4): the model choice, the fit and the
+/// checks that refuse a wrong calibration, in one place. Plain C++ in and out: the coefficients
+/// file is made from the outcome at the edge (adapters/formats/gravity_norm_coefficients.h).
 
-#include "adapters/formats/coefficients_json.h"
 #include "core/calib/gravity_norm.h"
 #include "core/calib/noise_model.h"
 #include "core/calib/static_intervals.h"
@@ -24,8 +24,8 @@ struct GravityNormRequest
     SelectionCriterion criterion = SelectionCriterion::CrossValidation;
     std::optional<NoiseModel> noise; ///< raw units: pose weights and σ from it
     double nominalScale = 0.0;       ///< raw units per g (datasheet); 0: the poses' own scale
-    QString sensorId;                ///< for the coefficients file
-    QString units = QStringLiteral("counts"); ///< the raw output's units
+    std::string sensorId;            ///< for the coefficients file
+    std::string units = "counts";    ///< the raw output's units
 };
 
 struct GravityNormOutcome
@@ -41,23 +41,11 @@ struct GravityNormOutcome
     /// The fit is not a valid calibration (gravityNormInconsistencies()), joined with "; ";
     /// empty when it is.
     std::string notValid;
-    /// The file to export when something was fitted; `forced` set to notValid.
-    std::optional<CoefficientsFile> coefficients;
 };
 
 /// Fits the poses `intervals` (raw units; samplePeriod in s, to apply the noise model) as
 /// `request` says. Never throws on the poses; the refusal says what is missing.
 GravityNormOutcome runGravityNormFit(const std::vector<StaticInterval> &intervals,
                                      double samplePeriod, const GravityNormRequest &request);
-
-/// The `fit` object of a gravity-norm coefficients file (docs/formats.md): method, norm_model,
-/// gauge, poses, gravity, condition, residual RMS, raw norm spread, robust_loss, the intervals
-/// used (s), and the noise model and cross-validation advice when there are.
-QJsonObject gravityNormFitInfoJson(const GravityNormOutcome &o,
-                                   const std::vector<StaticInterval> &intervals,
-                                   const GravityNormRequest &request);
-
-/// "none", "huber" or "cauchy".
-QString robustLossName(RobustLoss loss);
 
 } // namespace accelcal

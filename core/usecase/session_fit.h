@@ -1,18 +1,20 @@
 #pragma once
 /// \file session_fit.h
 /// The slide + static fit of a session as `accelcal fit`, `accelcal plan --session` and the
-/// wizard's fit page run it: the trial-overlap check, the plain or joint fit, the coefficients
-/// file and the next-placement ranking, in one place so that the three cannot drift apart.
-/// Units and frames are those of FitResult: raw units → m/s², fixture frame (docs/physics.md §2).
+/// wizard's fit page run it: the trial-overlap check, the plain or joint fit, its expanded
+/// uncertainty and datasheet figures, and the next-placement ranking, in one place so that the
+/// three cannot drift apart. Plain C++ in and out: the coefficients file is made from the outcome
+/// at the edge (coefficientsOf(), adapters/formats/fit_coefficients.h). Units and frames are
+/// those of FitResult: raw units → m/s², fixture frame (docs/physics.md §2).
 
-#include "adapters/formats/coefficients_json.h"
-#include "adapters/formats/session_json.h"
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
 #include "core/calib/planner.h"
 #include "core/calib/thermal.h"
+#include "core/io/samples.h"
+#include "core/model/session.h"
 
 #include <optional>
 #include <string>
@@ -45,9 +47,6 @@ struct SessionFitOutcome
     std::vector<std::string> warnings;
     FitResult fit;                    ///< the plain fit, or joint->fit in joint mode
     std::optional<JointResult> joint; ///< set in joint mode
-    /// The file to export, set when the fit is determined. When the fit is not exportable its
-    /// `forced` says why: write it only when the user forces the export.
-    std::optional<CoefficientsFile> coefficients;
     /// The candidate placements ranked by information gain, when the fit leaves something
     /// undetermined (empty otherwise).
     std::vector<RankedPlacement> next;
@@ -60,11 +59,11 @@ struct SessionFitOutcome
     std::optional<DatasheetFigures> figures;
 };
 
-/// Fits `session` (read from `manifest`, named in messages) as `request` says. Throws
-/// InputError when two trials hold the same samples (and request.allowOverlap is false), or when
-/// request.validate() says what is out of range.
-SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
-                                const SessionFitRequest &request);
+/// Fits the trials of `info` over `samples` (read from the manifest `manifest`, named in
+/// messages) as `request` says. Throws InputError when two trials hold the same samples (and
+/// request.allowOverlap is false), or when request.validate() says what is out of range.
+SessionFitOutcome runSessionFit(const SessionInfo &info, const SampleSeries &samples,
+                                const std::string &manifest, const SessionFitRequest &request);
 
 /// Joint mode: when the stated fixture prior `priorDeg` lies outside the 2σ interval of the
 /// fixture precision that the plain fit `plain` estimates (σ̂·(1 ± 2/√(2ν)), ν its degrees of
@@ -72,8 +71,9 @@ SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string 
 /// advice instead of blaming trials.
 void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double priorDeg);
 
-/// The candidate placements (candidatePlacements()) ranked for `fit` of `session`, at the
-/// session's mean sample rate (Hz).
-std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const LoadedSession &session);
+/// The candidate placements (candidatePlacements()) ranked for `fit` of a session with `info`,
+/// at the mean sample rate (Hz) of its `samples`.
+std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const SessionInfo &info,
+                                                const SampleSeries &samples);
 
 } // namespace accelcal

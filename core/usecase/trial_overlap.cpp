@@ -1,4 +1,4 @@
-#include "adapters/formats/trial_overlap.h"
+#include "core/usecase/trial_overlap.h"
 
 #include "core/base/input_error.h"
 #include "core/base/strformat.h"

@@ -1,4 +1,4 @@
-#include "adapters/usecase/gravity_norm_fit.h"
+#include "adapters/formats/gravity_norm_coefficients.h"
 
 #include "adapters/formats/fit_coefficients.h"
 
@@ -63,53 +63,23 @@ QJsonObject gravityNormFitInfoJson(const GravityNormOutcome &o,
     return info;
 }
 
-GravityNormOutcome runGravityNormFit(const std::vector<StaticInterval> &intervals,
-                                     double samplePeriod, const GravityNormRequest &request)
+std::optional<CoefficientsFile>
+gravityNormCoefficientsOf(const GravityNormOutcome &o, const std::vector<StaticInterval> &intervals,
+                          const GravityNormRequest &request)
 {
-    GravityNormOutcome out;
-    std::vector<Vec3> means;
-    std::vector<double> counts;
-    for (const StaticInterval &iv : intervals) {
-        means.push_back(iv.mean);
-        counts.push_back(static_cast<double>(iv.count()));
-    }
-    GravityNormSettings &s = out.settings;
-    s = request.fit;
-    if (request.noise && samplePeriod > 0.0)
-        s.poseSigma = poseNormSigmas(means, counts, *request.noise, 1.0 / samplePeriod, s.gravity);
-    if (request.autoModel) {
-        out.selection = selectNormModel(means, s, request.criterion);
-        if (!out.selection->anyDetermined) {
-            out.refusal = diagnosePoses(means, 4).message;
-            return out;
-        }
-        s.model = out.selection->chosen;
-        out.advice = out.selection->advice;
-    } else if (s.model != NormModel::Quadratic) {
-        out.advice = crossValidationAdvice(means, s.model);
-    }
-    out.fit = fitGravityNorm(means, s);
-    if (out.fit.status == GravityNormFit::Status::NotDetermined) {
-        out.refusal = out.fit.message;
-        return out;
-    }
-    // Never export a wrong calibration: not converged, a sensitivity far from nominal, or poses
-    // that disagree (unless forced, and then the file says so on its first line).
-    for (const std::string &w : gravityNormInconsistencies(
-             out.fit, s.gravity, request.nominalScale, request.units.toStdString(), {}, &means, &s))
-        out.notValid += (out.notValid.empty() ? "" : "; ") + w;
+    if (!o.refusal.empty())
+        return std::nullopt;
     CoefficientsFile c;
-    c.forced = QString::fromStdString(out.notValid);
-    c.sensorId = request.sensorId;
-    c.units = request.units;
-    c.model = out.fit.sensor;
-    c.sigma = out.fit.sigma;
-    c.fit = gravityNormFitInfoJson(out, intervals, request);
+    c.forced = QString::fromStdString(o.notValid);
+    c.sensorId = QString::fromStdString(request.sensorId);
+    c.units = QString::fromStdString(request.units);
+    c.model = o.fit.sensor;
+    c.sigma = o.fit.sigma;
+    c.fit = gravityNormFitInfoJson(o, intervals, request);
     c.temperatureRecorded = true;
     c.temperature = intervalsTemperatureSpan(intervals);
     stampCoefficients(c);
-    out.coefficients = std::move(c);
-    return out;
+    return c;
 }
 
 } // namespace accelcal

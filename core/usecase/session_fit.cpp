@@ -1,19 +1,18 @@
-#include "adapters/usecase/session_fit.h"
+#include "core/usecase/session_fit.h"
 
-#include "adapters/formats/fit_coefficients.h"
-#include "adapters/formats/trial_overlap.h"
 #include "core/base/input_error.h"
 #include "core/base/strformat.h"
+#include "core/usecase/trial_overlap.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace accelcal {
 
-std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const LoadedSession &session)
+std::vector<RankedPlacement> rankNextForSession(const FitResult &fit, const SessionInfo &info,
+                                                const SampleSeries &samples)
 {
-    return rankNextPlacements(fit, candidatePlacements(), session.info.gravity,
-                              meanSampleRateHz(session.samples));
+    return rankNextPlacements(fit, candidatePlacements(), info.gravity, meanSampleRateHz(samples));
 }
 
 void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double priorDeg)
@@ -61,38 +60,31 @@ std::string SessionFitRequest::validate() const
     return {};
 }
 
-SessionFitOutcome runSessionFit(const LoadedSession &session, const std::string &manifest,
-                                const SessionFitRequest &request)
+SessionFitOutcome runSessionFit(const SessionInfo &info, const SampleSeries &samples,
+                                const std::string &manifest, const SessionFitRequest &request)
 {
     if (const std::string problem = request.validate(); !problem.empty())
         throw InputError("the fit's options", problem);
     SessionFitOutcome out;
-    out.warnings =
-        checkTrialOverlaps(session.info, session.samples, manifest, request.allowOverlap);
+    out.warnings = checkTrialOverlaps(info, samples, manifest, request.allowOverlap);
     if (request.jointPriorDeg) {
         JointOptions jo;
         jo.fit = request.fit;
         jo.fixturePrecisionDeg = *request.jointPriorDeg;
-        out.joint = fitJoint(session.info, session.samples, request.poses, jo);
+        out.joint = fitJoint(info, samples, request.poses, jo);
         out.fit = out.joint->fit;
-        comparePriorWithEstimate(out.fit, fitSession(session.info, session.samples, request.fit),
+        comparePriorWithEstimate(out.fit, fitSession(info, samples, request.fit),
                                  *request.jointPriorDeg);
     } else {
-        out.fit = fitSession(session.info, session.samples, request.fit);
+        out.fit = fitSession(info, samples, request.fit);
     }
-    out.temperature = fitTemperatureSpan(out.fit, session.samples);
+    out.temperature = fitTemperatureSpan(out.fit, samples);
     if (out.fit.determined) {
-        out.coefficients = out.joint ? coefficientsFromJointFit(*out.joint, session.info)
-                                     : coefficientsFromFit(out.fit, session.info);
-        if (!out.fit.exportable())
-            out.coefficients->forced = QString::fromStdString(out.fit.whyNotExportable());
-        out.coefficients->temperature = out.temperature;
-        out.coefficients->temperatureRecorded = true;
-        out.uncertainty = expandedUncertainty(out.fit, session.samples);
-        out.figures = datasheetFigures(out.fit.model, figuresCovariance(out.fit), session.info);
+        out.uncertainty = expandedUncertainty(out.fit, samples);
+        out.figures = datasheetFigures(out.fit.model, figuresCovariance(out.fit), info);
     }
     if (!out.fit.undetermined.empty())
-        out.next = rankNextForSession(out.fit, session);
+        out.next = rankNextForSession(out.fit, info, samples);
     return out;
 }
 
