@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_accuracy {
+
 using namespace accelcal;
 using namespace accelcal::sim;
 
@@ -58,3 +62,5 @@ TEST(Accuracy, AJudgeOfAPerfectFitFindsNoError)
     EXPECT_NEAR(w.mse.x(), 1e-4, 1e-9);
     EXPECT_NEAR(w.worstZ, 10.0, 1e-6);
 }
+
+} // namespace tst_accuracy

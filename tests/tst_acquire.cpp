@@ -29,11 +29,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_acquire {
+
 using namespace accelcal;
 using namespace accelcal::acquire;
 using Clock = std::chrono::steady_clock;
-
-namespace {
 
 void ensureApp()
 {
@@ -205,8 +207,6 @@ void expectContiguous(const std::vector<double> &t, double period, std::size_t g
     }
     EXPECT_EQ(jumps, gaps);
 }
-
-} // namespace
 
 TEST(SampleRing, BoundedFifoKeepsOrderAndRefusesOverflow)
 {
@@ -666,8 +666,6 @@ TEST(RecordVerb, UsageAndMissingPortErrors)
         << missing.err;
 }
 
-namespace {
-
 /// Starts `accelcal ARGS...` with stdout and stderr to `outPath`; returns its pid.
 pid_t spawnCli(const std::vector<std::string> &args, const std::string &outPath)
 {
@@ -696,8 +694,6 @@ bool linkExists(const std::string &path)
 {
     return std::filesystem::exists(std::filesystem::symlink_status(path));
 }
-
-} // namespace
 
 TEST(SimDevice, EveryFormatParsesBackToTheSameSamples)
 {
@@ -866,8 +862,6 @@ TEST(SimDeviceVerb, UnplugCommandGivesOneReportAReconnectAndOneMarkedGap)
     EXPECT_NE(log.find("slide 100.00 mm"), std::string::npos) << log;
 }
 
-namespace {
-
 /// `accelcal sim-device` with no options but --link, for the record tests below.
 class SimDeviceProcess
 {
@@ -886,8 +880,6 @@ public:
 private:
     pid_t m_pid;
 };
-
-} // namespace
 
 TEST(RecordVerb, WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample)
 {
@@ -1004,3 +996,5 @@ TEST(SerialSource, DetectedTimeUnitLosesNoSample)
     EXPECT_EQ(h.parser.samples, 999u) << h.parser.errorSummary();
     EXPECT_EQ(h.parser.errorTotal(), 1u) << h.parser.errorSummary(); // the first fragment
 }
+
+} // namespace tst_acquire

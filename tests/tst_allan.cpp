@@ -7,9 +7,11 @@
 #include <random>
 #include <stdexcept>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_allan {
 
-namespace {
+using namespace accelcal;
 
 std::vector<Vec3> whiteNoise(std::size_t n, const Vec3 &sd, unsigned seed, double offset = 0.0)
 {
@@ -40,8 +42,6 @@ double directAdev(const std::vector<Vec3> &y, std::size_t m, int axis)
     }
     return std::sqrt(acc / (2.0 * static_cast<double>(count)));
 }
-
-} // namespace
 
 TEST(Allan, MatchesTheDefinitionComputedDirectly)
 {
@@ -159,3 +159,5 @@ TEST(IntervalMedian, IsTheMedianOfAllIntervalsInFewDistinctValuesOrMany)
         }
     }
 }
+
+} // namespace tst_allan

@@ -11,6 +11,10 @@
 #include <atomic>
 #include <memory>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_background_job {
+
 using namespace accelcal;
 using accelcal::guitest::guiApp;
 
@@ -75,3 +79,5 @@ TEST(BackgroundJob, TheDestructorCancelsAndWaitsAndDropsTheCompletion)
     QCoreApplication::processEvents();
     EXPECT_FALSE(done);
 }
+
+} // namespace tst_background_job

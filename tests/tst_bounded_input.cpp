@@ -14,10 +14,12 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_bounded_input {
+
 using namespace accelcal::test;
 namespace fs = std::filesystem;
-
-namespace {
 
 // The sanitizer pass (gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature): ASan's
 // shadow memory and its quarantine of freed blocks count in RSS too.
@@ -118,8 +120,6 @@ std::vector<Case> readers()
     };
 }
 
-} // namespace
-
 TEST(BoundedInput, EveryReaderAnswersEndlessInputWithExit2InBoundedMemory)
 {
     const std::string d = fixture().dir;
@@ -148,3 +148,5 @@ TEST(BoundedInput, EveryReaderAnswersEndlessInputWithExit2InBoundedMemory)
     std::printf("peak RSS of any reader: %.1f MB\n", static_cast<double>(peak) / 1024.0);
     EXPECT_LT(peak, kMaxRssKb);
 }
+
+} // namespace tst_bounded_input

@@ -23,9 +23,11 @@
 #include <functional>
 #include <sstream>
 
-using namespace accelcal::test;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_cli_fit {
 
-namespace {
+using namespace accelcal::test;
 
 std::string simulate(const std::string &plan = "recommended", const std::string &seed = "3",
                      const std::string &name = "")
@@ -64,8 +66,6 @@ QJsonObject setTrialKey(QJsonObject o, int index, const char *key, const QJsonVa
     o["trials"] = trials;
     return o;
 }
-
-} // namespace
 
 TEST(CliFit, SimulateFitApplyRoundTrip)
 {
@@ -418,8 +418,6 @@ TEST(CliFit, HelpVersionAndUsageErrors)
     EXPECT_NE(r.out.find("84 trials"), std::string::npos);
 }
 
-namespace {
-
 /// Rewrites the session manifest at `path` with `change` applied to its trials array.
 void editTrials(const std::string &path, const std::function<void(QJsonArray &)> &change)
 {
@@ -429,8 +427,6 @@ void editTrials(const std::string &path, const std::function<void(QJsonArray &)>
     o["trials"] = trials;
     writeText(path, QJsonDocument(o).toJson().toStdString());
 }
-
-} // namespace
 
 TEST(CliFit, GarbageSessionsAreRefusedAndNothingIsWritten)
 {
@@ -543,8 +539,6 @@ TEST(CliFit, ApplyNeverWritesInfOrNan)
     EXPECT_EQ(r.out, "");
 }
 
-namespace {
-
 /// Appends a copy of trial 0 under the id `id`, its window moved by `shiftS` at the start.
 std::string appendCopyOfFirstTrial(const std::string &manifest, const std::string &id,
                                    double shiftS)
@@ -565,8 +559,6 @@ double firstTrialLength(const std::string &manifest)
     const QJsonObject t = readJson(manifest)["trials"].toArray()[0].toObject();
     return t["t_end"].toDouble() - t["t_begin"].toDouble();
 }
-
-} // namespace
 
 TEST(CliFit, TheSameWindowUnderTwoTrialIdsIsRefusedByEveryVerbUnlessAllowed)
 {
@@ -627,8 +619,6 @@ TEST(CliFit, OverlappingTrialWindowsAreWarnedAboutWithBothIdsAndTheOverlap)
     EXPECT_EQ(r.err.find("overlap by"), r.err.rfind("overlap by")) << r.err;
 }
 
-namespace {
-
 /// A samples file of `n` lines (more than apply's block of samples), with a gap marker.
 std::string bigSamplesText(std::size_t n)
 {
@@ -665,8 +655,6 @@ std::vector<std::string> filesIn(const std::string &dir)
     std::sort(names.begin(), names.end());
     return names;
 }
-
-} // namespace
 
 TEST(CliApply, AFileOfManyBlocksGivesTheSameBytesAsTheModel)
 {
@@ -710,8 +698,6 @@ TEST(CliApply, ABadLineInALaterBlockIsNamedAndLeavesNoHalfWrittenOutput)
     EXPECT_EQ(filesIn(outDir), std::vector<std::string>{"f.csv"});
 }
 
-namespace {
-
 /// Raw reading for input `a` (g) along fixture axis `axis` of the model in `c`, by Newton on
 /// the model itself (independent of the datasheet figures' own algebra).
 accelcal::Vec3 rawAtG(const accelcal::SensorModel &m, int axis, double a, double g)
@@ -720,8 +706,6 @@ accelcal::Vec3 rawAtG(const accelcal::SensorModel &m, int axis, double a, double
     EXPECT_TRUE(accelcal::invertModel(m, g * a * accelcal::Vec3::Unit(axis), e, 1e-11));
     return e;
 }
-
-} // namespace
 
 TEST(CliFit, DatasheetFiguresArePrintedAndInTheJsonAndMatchTheModel)
 {
@@ -814,8 +798,6 @@ TEST(CliFit, ARangeSettingMistakeIsFlaggedAgainstTheDatasheet)
     EXPECT_EQ(n.out.find("OUTSIDE"), std::string::npos);
 }
 
-namespace {
-
 /// The line of `text` that starts with `prefix` (empty when none does).
 std::string lineStartingWith(const std::string &text, const std::string &prefix)
 {
@@ -847,8 +829,6 @@ void rewriteTemperatures(const std::string &dir, const std::function<double(doub
     std::string error;
     ASSERT_TRUE(accelcal::writeSamplesCsv(dir + "/samples.csv", s, error)) << error;
 }
-
-} // namespace
 
 TEST(CliFit, TheExpandedUncertaintyIsStatedPerAxisWithItsBudgetAndTheTemperatureItHoldsOver)
 {
@@ -1149,3 +1129,5 @@ TEST(SessionFitRequest, ValidateNamesTheFirstChoiceOutsideTheRangesTheCliAndTheW
               std::string::npos)
         << cli.err;
 }
+
+} // namespace tst_cli_fit

@@ -10,9 +10,11 @@
 
 #include <filesystem>
 
-using namespace accelcal::test;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_cli_joint {
 
-namespace {
+using namespace accelcal::test;
 
 std::string simulate(const std::string &name, const std::vector<std::string> &extra)
 {
@@ -36,8 +38,6 @@ bool contains(const std::string &text, const std::string &what)
 
 const char *const kWhiteNoise = R"({"format": "accelcal-noise", "version": 1,
   "units": "raw units", "white_noise_density": [0.4, 0.4, 0.4], "bias_instability": [0, 0, 0]})";
-
-} // namespace
 
 TEST(CliJoint, UnderStatedPriorShowsStrongDependenceAndTheFileRecordsIt)
 {
@@ -227,3 +227,5 @@ TEST(CliJoint, BadInputIsRefusedClearly)
     EXPECT_EQ(sf.exitCode, 2);
     EXPECT_TRUE(contains(sf.err, "white_noise_density[1]")) << sf.err;
 }
+
+} // namespace tst_cli_joint

@@ -12,9 +12,11 @@
 #include <sstream>
 #include <string>
 
-using namespace accelcal::test;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_cli_reference {
 
-namespace {
+using namespace accelcal::test;
 
 std::string referenceText()
 {
@@ -145,8 +147,6 @@ std::string join(const std::set<std::string> &s)
     return out;
 }
 
-} // namespace
-
 TEST(CliReference, TheReferenceHasOneTableAndItMatchesEveryVerbsHelp)
 {
     int tables = 0;
@@ -186,3 +186,5 @@ TEST(CliReference, TheReferenceHasOneTableAndItMatchesEveryVerbsHelp)
                                    << ", which its --help does not";
     }
 }
+
+} // namespace tst_cli_reference

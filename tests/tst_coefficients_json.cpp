@@ -11,9 +11,11 @@
 #include <filesystem>
 #include <functional>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_coefficients_json {
 
-namespace {
+using namespace accelcal;
 
 CoefficientsFile sample()
 {
@@ -44,8 +46,6 @@ std::string rejection(const QByteArray &json)
     }
     return "(accepted)";
 }
-
-} // namespace
 
 TEST(CoefficientsJson, RoundTripsExactlyAndUsesDesignKeys)
 {
@@ -249,8 +249,6 @@ TEST(CoefficientsJson, TemperatureAndThermalModelRoundTripAndBadOnesAreNamed)
               "c.json: temperature: expected min_c ≤ mean_c ≤ max_c within -60…150 °C");
 }
 
-namespace {
-
 /// c.json of the shared inputs with `edit` applied, written as `name`.
 std::string editedCoefficients(const std::string &name,
                                const std::function<void(QJsonObject &)> &edit)
@@ -288,8 +286,6 @@ test::CliResult runWith(std::vector<std::string> args, const std::string &c,
     args.insert(args.end(), extra.begin(), extra.end());
     return test::runCli(args);
 }
-
-} // namespace
 
 TEST(CoefficientsCli, EveryVerbRefusesWhatTheValidatorRefusesWithTheSameWords)
 {
@@ -367,3 +363,5 @@ TEST(CoefficientsCli, AForcedFileIsRefusedByEveryVerbUnlessForcedAndThenEachUseW
         std::filesystem::create_directories(out);
     }
 }
+
+} // namespace tst_coefficients_json

@@ -3,6 +3,7 @@
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/estimator.h"
 #include "core/calib/planner.h"
+#include "core/model/constants.h"
 #include "core/sim/sensor_presets.h"
 #include "core/sim/session_sim.h"
 
@@ -13,17 +14,17 @@
 #include <cmath>
 #include <random>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_datasheet_figures {
+
 using namespace accelcal;
-
-namespace {
-
-constexpr double kG = 9.80665;
 
 /// A linear part built forward from its datasheet figures: E = E₀ + M·(f/g), rows of M the
 /// sensitive directions times the sensitivity; returned as the calibration f = T·E + b.
 SensorModel partFromFigures(const Mat3 &M, const Vec3 &e0)
 {
-    const Mat3 T = kG * M.inverse();
+    const Mat3 T = kStandardGravity * M.inverse();
     return SensorModel::fromBlocks(ModelKind::Linear, T, Mat3::Zero(), Mat3::Zero(), -T * e0);
 }
 
@@ -31,11 +32,9 @@ SensorModel partFromFigures(const Mat3 &M, const Vec3 &e0)
 Vec3 rawAt(const SensorModel &m, int axis, double a)
 {
     Vec3 e;
-    EXPECT_TRUE(invertModel(m, kG * a * Vec3::Unit(axis), e, 1e-11));
+    EXPECT_TRUE(invertModel(m, kStandardGravity * a * Vec3::Unit(axis), e, 1e-11));
     return e;
 }
-
-} // namespace
 
 TEST(DatasheetFigures, LinearPartBuiltFromKnownFiguresIsRecovered)
 {
@@ -50,7 +49,8 @@ TEST(DatasheetFigures, LinearPartBuiltFromKnownFiguresIsRecovered)
     n.row(2) = Vec3(r1, r2, 1.0);
     const Mat3 M = s.asDiagonal() * n;
     const Vec3 e0 = offsetG.cwiseProduct(s);
-    const DatasheetFigures d = datasheetFigures(partFromFigures(M, e0), Mat30::Zero(), kG, 16384.0);
+    const DatasheetFigures d =
+        datasheetFigures(partFromFigures(M, e0), Mat30::Zero(), kStandardGravity, 16384.0);
     ASSERT_TRUE(d.valid) << d.problem;
     EXPECT_FALSE(d.quadratic);
     for (int i = 0; i < 3; ++i) {
@@ -83,7 +83,8 @@ TEST(DatasheetFigures, QuadraticPartMatchesTheModelSampledAlongEachAxis)
     // against finite differences of the model's inverse at ±1 g along each fixture axis.
     const sim::SensorTruth truth = sim::randomTruth(sim::TruthOptions{}, 7);
     ASSERT_EQ(truth.model.kind, ModelKind::Quadratic);
-    const DatasheetFigures d = datasheetFigures(truth.model, Mat30::Zero(), kG, 16384.0);
+    const DatasheetFigures d =
+        datasheetFigures(truth.model, Mat30::Zero(), kStandardGravity, 16384.0);
     ASSERT_TRUE(d.valid) << d.problem;
     ASSERT_TRUE(d.quadratic);
     Vec3 e0;
@@ -104,8 +105,6 @@ TEST(DatasheetFigures, QuadraticPartMatchesTheModelSampledAlongEachAxis)
     }
 }
 
-namespace {
-
 /// The covariance of a real fit (simulated MPU-6050 session), then θ ~ N(θ̂, Σ): the sample σ of
 /// every figure against the propagated one. Returns the worst ratio.
 double monteCarloRatio(ModelChoice choice, ModelKind expected)
@@ -120,7 +119,7 @@ double monteCarloRatio(ModelChoice choice, ModelKind expected)
     const FitResult f = fitSession(s.info, s.samples, fo);
     EXPECT_TRUE(f.determined) << f.refusal;
     EXPECT_EQ(f.model.kind, expected);
-    const DatasheetFigures d = datasheetFigures(f.model, f.covariance, kG, 16384.0);
+    const DatasheetFigures d = datasheetFigures(f.model, f.covariance, kStandardGravity, 16384.0);
     EXPECT_TRUE(d.valid) << d.problem;
     if (!f.determined || !d.valid)
         return 0.0;
@@ -161,7 +160,7 @@ double monteCarloRatio(ModelChoice choice, ModelKind expected)
             z[j] = n01(rng);
         SensorModel m = f.model;
         Eigen::Map<Eigen::Matrix<double, 30, 1>>(m.theta.data()) += root * z;
-        const DatasheetFigures x = datasheetFigures(m, Mat30::Zero(), kG, 16384.0);
+        const DatasheetFigures x = datasheetFigures(m, Mat30::Zero(), kStandardGravity, 16384.0);
         EXPECT_TRUE(x.valid);
         const std::vector<double> v = flat(x);
         for (std::size_t j = 0; j < v.size(); ++j) {
@@ -190,8 +189,6 @@ double monteCarloRatio(ModelChoice choice, ModelKind expected)
     return worst;
 }
 
-} // namespace
-
 TEST(DatasheetFigures, PropagatedSigmaMatchesMonteCarloOfTheFitCovariance)
 {
     EXPECT_NEAR(monteCarloRatio(ModelChoice::Auto, ModelKind::Quadratic), 1.0, 0.10);
@@ -203,8 +200,8 @@ TEST(DatasheetFigures, RangeSettingMistakeIsFlaggedAgainstTheDatasheet)
     // The part set to ±1 g-equivalent (32768 LSB/g) while the session says 16384: +100 %.
     const auto limits = datasheetLimits("mpu6050");
     ASSERT_TRUE(limits.has_value());
-    const DatasheetFigures d =
-        datasheetFigures(SensorModel::ideal(32768.0, kG), Mat30::Zero(), kG, 16384.0, limits);
+    const DatasheetFigures d = datasheetFigures(SensorModel::ideal(32768.0, kStandardGravity),
+                                                Mat30::Zero(), kStandardGravity, 16384.0, limits);
     ASSERT_TRUE(d.valid);
     for (const AxisFigures &a : d.axis) {
         EXPECT_NEAR(a.deviationPct.value, 100.0, 1e-9);
@@ -238,7 +235,7 @@ TEST(DatasheetFigures, PartInsideItsLimitsIsNotFlaggedAndEachLimitIsChecked)
         return partFromFigures(M, Vec3(0.0, 0.0, offZmg / 1000.0 * s.z()));
     };
     auto fig = [&](const SensorModel &m) {
-        return datasheetFigures(m, Mat30::Zero(), kG, 256.0, limits);
+        return datasheetFigures(m, Mat30::Zero(), kStandardGravity, 256.0, limits);
     };
     const DatasheetFigures inside = fig(build(225.0, 0.009));
     ASSERT_TRUE(inside.valid);
@@ -252,17 +249,17 @@ TEST(DatasheetFigures, PartInsideItsLimitsIsNotFlaggedAndEachLimitIsChecked)
     ASSERT_EQ(cross.outside.size(), 1u);
     EXPECT_TRUE(cross.axis[0].crossPct[0].outside);
     // Without a nominal scale there is no deviation to check.
-    const DatasheetFigures noNominal =
-        datasheetFigures(SensorModel::ideal(512.0, kG), Mat30::Zero(), kG, 0.0, limits);
+    const DatasheetFigures noNominal = datasheetFigures(
+        SensorModel::ideal(512.0, kStandardGravity), Mat30::Zero(), kStandardGravity, 0.0, limits);
     EXPECT_FALSE(noNominal.hasNominal);
     EXPECT_TRUE(noNominal.outside.empty());
 }
 
 TEST(DatasheetFigures, SingularModelIsNotValid)
 {
-    SensorModel m = SensorModel::ideal(16384.0, kG);
+    SensorModel m = SensorModel::ideal(16384.0, kStandardGravity);
     m.theta(2, 2) = 0.0;
-    const DatasheetFigures d = datasheetFigures(m, Mat30::Zero(), kG, 16384.0);
+    const DatasheetFigures d = datasheetFigures(m, Mat30::Zero(), kStandardGravity, 16384.0);
     EXPECT_FALSE(d.valid);
     EXPECT_NE(formatDatasheetFigures(d).find("not available"), std::string::npos);
 }
@@ -280,20 +277,22 @@ TEST(DatasheetFigures, PinnedModelCarriesItsSphereConventionIntoOffsetAndNonline
     ASSERT_TRUE(f.determined) << f.refusal;
     ASSERT_EQ(f.variant, ModelVariant::QuadraticSpherePinned);
     ASSERT_GT(f.sphereConventionSigma, 0.0);
-    const DatasheetFigures bare = datasheetFigures(f.model, f.covariance, kG, 16384.0);
-    const DatasheetFigures full = datasheetFigures(f.model, figuresCovariance(f), kG, 16384.0);
+    const DatasheetFigures bare =
+        datasheetFigures(f.model, f.covariance, kStandardGravity, 16384.0);
+    const DatasheetFigures full =
+        datasheetFigures(f.model, figuresCovariance(f), kStandardGravity, 16384.0);
     ASSERT_TRUE(bare.valid && full.valid);
     const double c = f.sphereConventionSigma;
     for (std::size_t i = 0; i < 3; ++i) {
         const Vec3 u0 = f.normalization.normalise(Vec3(bare.axis[0].offsetCounts.value,
                                                        bare.axis[1].offsetCounts.value,
                                                        bare.axis[2].offsetCounts.value));
-        const double extraMg = 1000.0 * c / kG * (1.0 - u0.squaredNorm());
+        const double extraMg = 1000.0 * c / kStandardGravity * (1.0 - u0.squaredNorm());
         const double s0 = bare.axis[i].offsetMg.sigma;
         EXPECT_NEAR(full.axis[i].offsetMg.sigma, std::hypot(s0, extraMg),
                     0.05 * full.axis[i].offsetMg.sigma)
             << "axis " << i;
-        const double extraK = 1e6 * c / kG;
+        const double extraK = 1e6 * c / kStandardGravity;
         const double k0 = bare.axis[i].nonlinearityUgPerG2.sigma;
         EXPECT_NEAR(full.axis[i].nonlinearityUgPerG2.sigma, std::hypot(k0, extraK),
                     0.05 * full.axis[i].nonlinearityUgPerG2.sigma)
@@ -358,3 +357,5 @@ TEST(PartCatalogue, EverySimulatedPartIsDrawnInsideTheCataloguesFigures)
     EXPECT_EQ(mpu->offsetTolG, Vec3(0.050, 0.050, 0.080));
     EXPECT_EQ(findPart("ideal"), nullptr);
 }
+
+} // namespace tst_datasheet_figures

@@ -11,9 +11,11 @@
 #include <cmath>
 #include <cstdio>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_estimator {
 
-namespace {
+using namespace accelcal;
 
 double relError(const Mat3 &a, const Mat3 &b)
 {
@@ -52,8 +54,6 @@ sim::SessionSimOptions noisy()
     o.bench.caliperSigmaMm = 0.02;
     return o;
 }
-
-} // namespace
 
 TEST(Estimator, NoiseFreeLinearModelIsRecoveredTo1e9)
 {
@@ -148,8 +148,6 @@ TEST(Estimator, RailOnlyNoisyPlanReportsTheSphereAndPinsIt)
     EXPECT_LT(worst, 0.02); // m/s², with 0.1° placement error
 }
 
-namespace {
-
 /// Mean coverage (within 1σ, within 2σ) of the stated σ of the calibrated output against the
 /// truth over the 0.9–1.1 g shell, over seeds [first, first + n) of `sensor` with the gentle
 /// operator at 0.3°; every seed must export and none wrongly.
@@ -168,8 +166,6 @@ std::pair<double, double> coverageOverSeeds(const std::string &sensor, std::uint
     ::testing::Test::RecordProperty("within2sigma", std::to_string(in2 / n));
     return {in1 / n, in2 / n};
 }
-
-} // namespace
 
 TEST(Estimator, UncertaintiesAreHonestOverManySeeds)
 {
@@ -274,8 +270,6 @@ TEST(Estimator, RejectedTrialsAreReportedAndTheRestIsUsed)
     EXPECT_EQ(f.usedTrials, 83);
 }
 
-namespace {
-
 /// Mean over seeds of σ̂_p²/σ_p² (the estimated fixture precision against the simulator's, 0.3°
 /// per axis) and of the RMS over the 1 g sphere of err/u_c per axis, for `plan` with
 /// `slidesPerMount` slides on each mount.
@@ -323,8 +317,6 @@ PlanFigures figuresOverSeeds(const std::vector<PlannedTrial> &plan, int slidesPe
     out.errOverUc = std::sqrt(ratio2 / std::max(1, points));
     return out;
 }
-
-} // namespace
 
 TEST(Estimator, VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlans)
 {
@@ -374,3 +366,5 @@ TEST(Estimator, VarianceComponentsAndTheStatedUncertaintyHoldOnSmallAndLargePlan
         EXPECT_LT(lin.errOverUc, 1.3) << c.name;
     }
 }
+
+} // namespace tst_estimator

@@ -13,9 +13,11 @@
 #include <cstdio>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_expanded_uncertainty {
 
-namespace {
+using namespace accelcal;
 
 constexpr double kMg = 1e-3 * kStandardGravity; // m/s² per mg at the simulator's gravity
 
@@ -73,8 +75,6 @@ double relDiff(double a, double b)
 {
     return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300});
 }
-
-} // namespace
 
 TEST(ExpandedUncertainty, TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds)
 {
@@ -405,3 +405,5 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
                 static_cast<double>(covered) / points);
     EXPECT_GT(static_cast<double>(covered) / points, 0.9);
 }
+
+} // namespace tst_expanded_uncertainty

@@ -16,10 +16,12 @@
 #include <random>
 #include <sstream>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_export_c {
+
 using namespace accelcal;
 using namespace accelcal::test;
-
-namespace {
 
 /// A plausible MPU6050-like calibration (16384 counts per g) with every term non-zero.
 SensorModel trueModel(ModelKind kind, unsigned seed)
@@ -123,8 +125,6 @@ void expectMatches(const std::string &output, const std::vector<SensorModel> &mo
     std::string rest;
     EXPECT_FALSE(in >> rest) << "unexpected extra output: " << rest;
 }
-
-} // namespace
 
 TEST(ExportC, QuadraticHeaderMatchesSensorModelInDoubleAndFloat)
 {
@@ -300,3 +300,5 @@ TEST(ExportC, BadInputIsRefusedWithTheReason)
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
 }
+
+} // namespace tst_export_c

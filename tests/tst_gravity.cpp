@@ -5,6 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gravity {
+
 using namespace accelcal;
 
 // Published WGS-84 values (NIMA TR8350.2, table 3.4): γe and γp at the equator and poles.
@@ -44,3 +48,5 @@ TEST(NormalGravity, ImpossiblePositionsAreRefused)
     EXPECT_THROW(normalGravity(45.0, std::nan("")), std::invalid_argument);
     EXPECT_THROW(normalGravityOnEllipsoid(-91.0), std::invalid_argument);
 }
+
+} // namespace tst_gravity

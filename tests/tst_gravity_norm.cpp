@@ -1,4 +1,5 @@
 #include "core/calib/gravity_norm.h"
+#include "core/model/constants.h"
 #include "support/static_sim.h"
 
 #include <Eigen/LU>
@@ -6,18 +7,18 @@
 
 #include <gtest/gtest.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gravity_norm {
+
 using namespace accelcal;
-
-namespace {
-
-constexpr double kG = 9.80665;
 
 GravityNormSettings settings(NormModel m, RobustLoss loss = RobustLoss::None)
 {
     GravityNormSettings s;
     s.model = m;
     s.loss = loss;
-    s.gravity = kG;
+    s.gravity = kStandardGravity;
     return s;
 }
 
@@ -41,14 +42,12 @@ SensorModel upperTriangularForm(const SensorModel &truth)
 std::vector<Vec3> simulatedMeans(const SensorModel &truth, int poses, double noise, unsigned seed)
 {
     std::mt19937 rng(seed);
-    return test::poseMeans(truth, test::randomRotations(poses, rng), kG, noise, rng);
+    return test::poseMeans(truth, test::randomRotations(poses, rng), kStandardGravity, noise, rng);
 }
-
-} // namespace
 
 TEST(GravityNorm, LinearFitRecoversTheGaugeFixedTruth)
 {
-    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel truth = test::typicalTruth(kStandardGravity);
     const GravityNormFit f =
         fitGravityNorm(simulatedMeans(truth, 30, 0.05, 1), settings(NormModel::Linear));
     ASSERT_TRUE(f.ok()) << f.message;
@@ -74,7 +73,7 @@ TEST(GravityNorm, SignedOutputInGWorksToo)
     mis(0, 1) = 0.01;
     mis(2, 0) = -0.008;
     const SensorModel truth =
-        test::truthModel(Vec3(1.02, 0.97, 1.01), mis, Vec3(0.02, -0.015, 0.03), kG);
+        test::truthModel(Vec3(1.02, 0.97, 1.01), mis, Vec3(0.02, -0.015, 0.03), kStandardGravity);
     const GravityNormFit f =
         fitGravityNorm(simulatedMeans(truth, 24, 2e-5, 2), settings(NormModel::Linear));
     ASSERT_TRUE(f.ok()) << f.message;
@@ -84,7 +83,7 @@ TEST(GravityNorm, SignedOutputInGWorksToo)
 
 TEST(GravityNorm, SigmaMatchesTheScatterOverRepeatedExperiments)
 {
-    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel truth = test::typicalTruth(kStandardGravity);
     const SensorModel expect = upperTriangularForm(truth);
     double z2 = 0.0;
     int n = 0;
@@ -107,26 +106,27 @@ TEST(GravityNorm, SigmaMatchesTheScatterOverRepeatedExperiments)
 
 TEST(GravityNorm, NestedModelsRecoverTruthsOfTheirOwnForm)
 {
-    const SensorModel scaleBias = test::truthModel(Vec3(4010.0, 3950.0, 4075.0), Mat3::Zero(),
-                                                   Vec3(32900.0, 32700.0, 32800.0), kG);
+    const SensorModel scaleBias =
+        test::truthModel(Vec3(4010.0, 3950.0, 4075.0), Mat3::Zero(),
+                         Vec3(32900.0, 32700.0, 32800.0), kStandardGravity);
     const GravityNormFit sb =
         fitGravityNorm(simulatedMeans(scaleBias, 20, 0.05, 3), settings(NormModel::ScaleBias));
     ASSERT_TRUE(sb.ok()) << sb.message;
     EXPECT_LT(((sb.sensor.theta - scaleBias.theta).cwiseAbs() - 5.0 * sb.sigma).maxCoeff(), 1e-15);
     EXPECT_EQ(sb.sensor.T()(0, 1), 0.0);
-    const SensorModel bias =
-        test::truthModel(Vec3::Constant(4000.0), Mat3::Zero(), Vec3(32900.0, 32700.0, 32800.0), kG);
+    const SensorModel bias = test::truthModel(Vec3::Constant(4000.0), Mat3::Zero(),
+                                              Vec3(32900.0, 32700.0, 32800.0), kStandardGravity);
     const GravityNormFit b =
         fitGravityNorm(simulatedMeans(bias, 12, 0.05, 4), settings(NormModel::Bias));
     ASSERT_TRUE(b.ok()) << b.message;
     EXPECT_LT(((b.sensor.theta - bias.theta).cwiseAbs() - 5.0 * b.sigma).maxCoeff(), 1e-15);
-    EXPECT_NEAR(b.sensor.T()(0, 0), kG / 4000.0, 1e-7);
+    EXPECT_NEAR(b.sensor.T()(0, 0), kStandardGravity / 4000.0, 1e-7);
     EXPECT_EQ(b.sensor.T()(1, 1), b.sensor.T()(0, 0));
 }
 
 TEST(GravityNorm, RobustLossResistsABadPose)
 {
-    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel truth = test::typicalTruth(kStandardGravity);
     std::vector<Vec3> m = simulatedMeans(truth, 30, 0.3, 5);
     m[7] += Vec3(60.0, -40.0, 25.0); // the sensor was touched during that pose
     const SensorModel expect = upperTriangularForm(truth);
@@ -146,20 +146,21 @@ TEST(GravityNorm, RobustLossResistsABadPose)
 
 TEST(GravityNorm, HeldOutPosesAgreeWithGravity)
 {
-    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel truth = test::typicalTruth(kStandardGravity);
     const GravityNormFit f =
         fitGravityNorm(simulatedMeans(truth, 20, 0.3, 6), settings(NormModel::Linear));
     ASSERT_TRUE(f.ok());
     for (const Vec3 &e : simulatedMeans(truth, 10, 0.0, 77))
-        EXPECT_NEAR(calibratedNorm(f.sensor, e), kG, 2e-3);
+        EXPECT_NEAR(calibratedNorm(f.sensor, e), kStandardGravity, 2e-3);
 }
 
 // ---- near-singular and refused cases ----------------------------------------------------------
 
 TEST(GravityNorm, TooFewPosesAreRefusedWithWhatToAdd)
 {
-    const GravityNormFit f = fitGravityNorm(simulatedMeans(test::typicalTruth(kG), 7, 0.3, 8),
-                                            settings(NormModel::Linear));
+    const GravityNormFit f =
+        fitGravityNorm(simulatedMeans(test::typicalTruth(kStandardGravity), 7, 0.3, 8),
+                       settings(NormModel::Linear));
     EXPECT_EQ(f.status, GravityNormFit::Status::NotDetermined);
     EXPECT_NE(f.message.find("Add 3 more poses"), std::string::npos) << f.message;
     const GravityNormFit none = fitGravityNorm({}, settings(NormModel::Bias));
@@ -173,7 +174,8 @@ TEST(GravityNorm, AllPosesAboutOneAxisAreRefused)
         r.push_back(test::rotationAbout(Vec3::UnitX(), M_PI / 2) *
                     test::rotationAbout(Vec3::UnitZ(), 2.0 * M_PI * k / 30.0));
     std::mt19937 rng(9);
-    const auto m = test::poseMeans(test::typicalTruth(kG), r, kG, 0.3, rng);
+    const auto m =
+        test::poseMeans(test::typicalTruth(kStandardGravity), r, kStandardGravity, 0.3, rng);
     for (NormModel model : {NormModel::Bias, NormModel::ScaleBias, NormModel::Linear}) {
         const GravityNormFit f = fitGravityNorm(m, settings(model));
         EXPECT_EQ(f.status, GravityNormFit::Status::NotDetermined) << toString(model);
@@ -186,14 +188,15 @@ TEST(GravityNorm, RankDeficientJacobianIsRefused)
 {
     GravityNormSettings s = settings(NormModel::Linear);
     s.rankTolerance = 0.9; // demands a perfectly isotropic design: no real design meets it
-    const GravityNormFit f = fitGravityNorm(simulatedMeans(test::typicalTruth(kG), 20, 0.3, 10), s);
+    const GravityNormFit f =
+        fitGravityNorm(simulatedMeans(test::typicalTruth(kStandardGravity), 20, 0.3, 10), s);
     EXPECT_EQ(f.status, GravityNormFit::Status::NotDetermined);
     EXPECT_NE(f.message.find("rank deficient"), std::string::npos);
 }
 
 TEST(GravityNorm, QuadraticModelIsRefusedAndTheReasonHolds)
 {
-    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel truth = test::typicalTruth(kStandardGravity);
     const auto m = simulatedMeans(truth, 30, 0.0, 11);
     const GravityNormFit q = fitGravityNorm(m, settings(NormModel::Quadratic));
     EXPECT_EQ(q.status, GravityNormFit::Status::NotDetermined);
@@ -201,25 +204,26 @@ TEST(GravityNorm, QuadraticModelIsRefusedAndTheReasonHolds)
     // The stated reason, checked numerically: Q(E) = ‖f(E)‖²/g² is quadratic in E, Q − 1 = 0 at
     // every pose; adding c·(Q − 1) to one output changes no pose norm but the output at 0.5 g.
     const auto deformed = [&](const Vec3 &e) {
-        const double Q = truth.apply(e).squaredNorm() / (kG * kG);
+        const double Q = truth.apply(e).squaredNorm() / (kStandardGravity * kStandardGravity);
         return Vec3(truth.apply(e) + Vec3(0.0, 0.0, 0.4 * (Q - 1.0)));
     };
     for (const Vec3 &e : m)
-        EXPECT_NEAR(deformed(e).norm(), kG, 1e-9);
-    const Vec3 halfG = test::rawFor(truth, Vec3(0.0, 0.0, 0.5 * kG));
+        EXPECT_NEAR(deformed(e).norm(), kStandardGravity, 1e-9);
+    const Vec3 halfG = test::rawFor(truth, Vec3(0.0, 0.0, 0.5 * kStandardGravity));
     EXPECT_GT((deformed(halfG) - truth.apply(halfG)).norm(), 0.25);
 }
 
 TEST(ModelSelection, PicksTheTruthsFormAndPrintsTheTable)
 {
-    const SensorModel scaleBias = test::truthModel(Vec3(4010.0, 3950.0, 4075.0), Mat3::Zero(),
-                                                   Vec3(32900.0, 32700.0, 32800.0), kG);
+    const SensorModel scaleBias =
+        test::truthModel(Vec3(4010.0, 3950.0, 4075.0), Mat3::Zero(),
+                         Vec3(32900.0, 32700.0, 32800.0), kStandardGravity);
     const ModelSelection a = selectNormModel(simulatedMeans(scaleBias, 30, 0.5, 12),
                                              settings(NormModel::Linear), SelectionCriterion::Bic);
     EXPECT_TRUE(a.anyDetermined);
     EXPECT_EQ(a.chosen, NormModel::ScaleBias);
     const ModelSelection b =
-        selectNormModel(simulatedMeans(test::typicalTruth(kG), 30, 0.5, 13),
+        selectNormModel(simulatedMeans(test::typicalTruth(kStandardGravity), 30, 0.5, 13),
                         settings(NormModel::Linear), SelectionCriterion::CrossValidation);
     EXPECT_EQ(b.chosen, NormModel::Linear);
     ASSERT_EQ(b.rows.size(), 4u);
@@ -238,9 +242,10 @@ TEST(GravityNorm, TenPosesSayHowManyMoreTheLinearModelNeedsToBeCrossValidated)
 {
     // 10 poses: the linear model (9 unknowns) fits, but every leave-one-out fit has 9 poses for
     // 9 unknowns, so the selection cannot choose it; it must say what to add.
-    const SensorModel truth = test::typicalTruth(kG);
+    const SensorModel truth = test::typicalTruth(kStandardGravity);
     std::mt19937 rng(3);
-    const std::vector<Vec3> ten = test::poseMeans(truth, test::spreadRotations(10), kG, 0.05, rng);
+    const std::vector<Vec3> ten =
+        test::poseMeans(truth, test::spreadRotations(10), kStandardGravity, 0.05, rng);
     const GravityNormFit fit10 = fitGravityNorm(ten, settings(NormModel::Linear));
     ASSERT_TRUE(fit10.ok()) << fit10.message;
     const ModelSelection sel = selectNormModel(ten, settings(NormModel::Linear));
@@ -270,7 +275,8 @@ TEST(GravityNorm, TenPosesSayHowManyMoreTheLinearModelNeedsToBeCrossValidated)
     EXPECT_NE(a7.message.find("Add 4 more poses with"), std::string::npos) << a7.message;
 
     // Enough poses: the linear model is cross-validated and chosen, and nothing is said.
-    const std::vector<Vec3> many = test::poseMeans(truth, test::spreadRotations(14), kG, 0.05, rng);
+    const std::vector<Vec3> many =
+        test::poseMeans(truth, test::spreadRotations(14), kStandardGravity, 0.05, rng);
     const ModelSelection ok = selectNormModel(many, settings(NormModel::Linear));
     EXPECT_EQ(ok.chosen, NormModel::Linear);
     EXPECT_FALSE(ok.advice.needed);
@@ -280,15 +286,15 @@ TEST(GravityNorm, TenPosesSayHowManyMoreTheLinearModelNeedsToBeCrossValidated)
 
 TEST(GravityNorm, InconsistenciesSayWhyAFitIsNotAValidCalibration)
 {
-    const SensorModel truth = test::typicalTruth(kG); // about 4000 counts per g
+    const SensorModel truth = test::typicalTruth(kStandardGravity); // about 4000 counts per g
     const std::vector<Vec3> good = simulatedMeans(truth, 30, 0.3, 6);
     const GravityNormFit f = fitGravityNorm(good, settings(NormModel::Linear));
     ASSERT_TRUE(f.ok()) << f.message;
     // A good fit passes, against its own scale or a nominal within 20 %.
-    EXPECT_TRUE(gravityNormInconsistencies(f, kG, 0.0).empty());
-    EXPECT_TRUE(gravityNormInconsistencies(f, kG, 4096.0).empty());
+    EXPECT_TRUE(gravityNormInconsistencies(f, kStandardGravity, 0.0).empty());
+    EXPECT_TRUE(gravityNormInconsistencies(f, kStandardGravity, 4096.0).empty());
     // A nominal scale far off: each axis's sensitivity is named, with the nominal.
-    const std::vector<std::string> scale = gravityNormInconsistencies(f, kG, 16384.0);
+    const std::vector<std::string> scale = gravityNormInconsistencies(f, kStandardGravity, 16384.0);
     ASSERT_EQ(scale.size(), 3u);
     EXPECT_NE(scale[0].find("the sensitivity of x"), std::string::npos) << scale[0];
     EXPECT_NE(scale[2].find("from the nominal 16384 counts per g (limit 20 %)"), std::string::npos)
@@ -298,19 +304,21 @@ TEST(GravityNorm, InconsistenciesSayWhyAFitIsNotAValidCalibration)
     const Vec3 zeroG = test::rawFor(truth, Vec3::Zero());
     bad[11] = zeroG + 0.8 * (bad[11] - zeroG);
     const GravityNormFit g = fitGravityNorm(bad, settings(NormModel::Linear));
-    const std::vector<std::string> rms = gravityNormInconsistencies(g, kG, 0.0);
+    const std::vector<std::string> rms = gravityNormInconsistencies(g, kStandardGravity, 0.0);
     ASSERT_EQ(rms.size(), 1u);
     EXPECT_EQ(rms[0].rfind("the gravity-norm residual RMS", 0), 0u) << rms[0];
     EXPECT_NE(rms[0].find("largest residuals: pose 11 ("), std::string::npos) << rms[0];
     // The robust loss sets that pose aside: its weighted RMS is within the limit again.
     const GravityNormFit h = fitGravityNorm(bad, settings(NormModel::Linear, RobustLoss::Cauchy));
-    EXPECT_TRUE(gravityNormInconsistencies(h, kG, 0.0).empty());
+    EXPECT_TRUE(gravityNormInconsistencies(h, kStandardGravity, 0.0).empty());
     // Not converged is never a valid calibration, whatever else holds.
     GravityNormSettings once = settings(NormModel::Linear);
     once.maxIterations = 1;
     const GravityNormFit n = fitGravityNorm(good, once);
     ASSERT_EQ(n.status, GravityNormFit::Status::NotConverged) << n.message;
-    const std::vector<std::string> nc = gravityNormInconsistencies(n, kG, 0.0);
+    const std::vector<std::string> nc = gravityNormInconsistencies(n, kStandardGravity, 0.0);
     ASSERT_FALSE(nc.empty());
     EXPECT_NE(nc[0].find("did not converge"), std::string::npos) << nc[0];
 }
+
+} // namespace tst_gravity_norm

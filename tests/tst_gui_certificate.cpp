@@ -33,10 +33,12 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_certificate {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 /// A folder nobody may write to, for the duration of the scope: mode 0555 and, when the tests
 /// run as root (who ignores the mode), CAP_DAC_OVERRIDE cleared from this thread's effective
@@ -184,8 +186,6 @@ bool valueAfter(const QString &text, const QString &label, double &value, int &d
     decimals = static_cast<int>(m.captured(2).size());
     return true;
 }
-
-} // namespace
 
 TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadOnlyFolder)
 {
@@ -404,3 +404,5 @@ TEST(GuiCertificate, MenuCertifiesTheTablePageWithItsNetwork)
         test::scratchDir() + "/cli.pdf");
     EXPECT_EQ(withoutTimes(text), withoutTimes(cli));
 }
+
+} // namespace tst_gui_certificate

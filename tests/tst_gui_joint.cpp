@@ -23,6 +23,10 @@
 
 #include <algorithm>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_joint {
+
 using namespace accelcal;
 using namespace accelcal::ui;
 
@@ -260,3 +264,5 @@ TEST(GuiFit, EveryOptionOfTheFitPageReachesTheFileTheCliWritesWithTheSameOptions
     EXPECT_DOUBLE_EQ(rig.settings.value(QStringLiteral("fit/requireUMg")).toDouble(), 50.0);
     EXPECT_EQ(rig.settings.value(QStringLiteral("fit/noiseModel")).toString(), noise);
 }
+
+} // namespace tst_gui_joint

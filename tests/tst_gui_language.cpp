@@ -31,9 +31,11 @@
 #include <map>
 #include <set>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_language {
 
-namespace {
+using namespace accelcal;
 
 /// Context → (source → finished translation) of the committed Persian .ts file.
 std::map<QString, std::map<QString, QString>> readTs(const QString &path)
@@ -60,8 +62,6 @@ std::map<QString, std::map<QString, QString>> readTs(const QString &path)
 }
 
 const QString kTs = QStringLiteral(ACCELCAL_SOURCE_DIR "/translations/accelcal_fa.ts");
-
-} // namespace
 
 TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
 {
@@ -122,3 +122,5 @@ TEST(GuiLanguage, AWidgetBuiltInPersianShowsPersian)
     EXPECT_EQ(english.trainButton()->text(), QStringLiteral("&Train"));
     EXPECT_EQ(english.layoutDirection(), Qt::LeftToRight);
 }
+
+} // namespace tst_gui_language

@@ -21,10 +21,12 @@
 
 #include <gtest/gtest.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_persian {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 /// translations/accelcal_fa.ts: source → Persian, and "context|source" → Persian.
 struct Catalogue
@@ -98,8 +100,6 @@ void checkPage(CalibrationWizard *wiz, const Catalogue &fa, const QString &title
     }
 }
 
-} // namespace
-
 TEST(GuiPersian, WizardPagesAreTranslatedAndRightToLeft)
 {
     guitest::guiApp();
@@ -164,3 +164,5 @@ TEST(GuiPersian, MessagesOfTheSourcesAndTheSessionStoreAreTranslated)
     EXPECT_EQ(error, refusal.arg(QDir(dir).absolutePath())) << error.toStdString();
     installLanguage(QStringLiteral("en"));
 }
+
+} // namespace tst_gui_persian

@@ -34,10 +34,12 @@
 
 #include <filesystem>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_refusal {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 /// `accelcal simulate` into `folder`, then placements swapped between trials i and i + 7.
 void corruptedSession(const std::string &folder)
@@ -70,8 +72,6 @@ class ChooserReset
 public:
     ~ChooserReset() { setCertificateFileChooser({}); }
 };
-
-} // namespace
 
 TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenTicked)
 {
@@ -185,3 +185,5 @@ TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenT
         << runner.error().toStdString();
     EXPECT_FALSE(QFile::exists(request.output));
 }
+
+} // namespace tst_gui_refusal

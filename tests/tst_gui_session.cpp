@@ -33,10 +33,12 @@
 #include <cstdio>
 #include <cstdlib>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_session {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 constexpr double kSpeed = 20.0;
 
@@ -102,8 +104,6 @@ struct Rig
     CalibrationWizard *wiz = nullptr;
     TrialPage *tp = nullptr;
 };
-
-} // namespace
 
 TEST(GuiSession, CaliperFieldIsRangeCheckedAndFarOffReadingsAskToConfirm)
 {
@@ -313,3 +313,5 @@ TEST(GuiSession, CrashThenResumeKeepsEveryCompletedTrial)
     for (const Trial &t : s.info.trials)
         EXPECT_TRUE(segmentTrial(s.samples, t).ok) << t.id;
 }
+
+} // namespace tst_gui_session

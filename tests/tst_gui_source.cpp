@@ -23,10 +23,12 @@
 
 #include <gtest/gtest.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_source {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 acquire::PortInfo legacyTtyS0()
 {
@@ -87,8 +89,6 @@ protected:
     QString dir;
     std::unique_ptr<QSettings> settings;
 };
-
-} // namespace
 
 TEST_F(GuiSource, FirstStartWithALegacyTtyS0StreamsTheSimulator)
 {
@@ -310,3 +310,5 @@ TEST_F(GuiSource, TheLiveMonitorShowsTheTemperatureAndWarnsOutsideTheCalibration
     EXPECT_NEAR(h.channel(3).value(i), plain.x(), 1e-12);
     w.disconnectSource();
 }
+
+} // namespace tst_gui_source

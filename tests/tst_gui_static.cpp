@@ -31,12 +31,14 @@
 #include <filesystem>
 #include <fstream>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_static {
+
 using namespace accelcal;
 using namespace accelcal::ui;
 
 namespace fs = std::filesystem;
-
-namespace {
 
 constexpr double kXsensGravity = 9.81744; // m/s², from the recording's README
 const char *const kXsensFile = test::xsensFile();
@@ -76,8 +78,6 @@ QPushButton *button(QWidget &page, const QString &text)
     ADD_FAILURE() << "no button " << text.toStdString();
     return nullptr;
 }
-
-} // namespace
 
 TEST(GuiStatic, XsensDetectFitAndExportMatchTheCoreAndTheCli)
 {
@@ -397,3 +397,5 @@ TEST(GuiStatic, AWrongCalibrationIsRefusedUnlessExportedAnywayAndThenMarked)
     EXPECT_TRUE(page.notValid().isEmpty());
     EXPECT_FALSE(page.forceBox()->isVisible());
 }
+
+} // namespace tst_gui_static

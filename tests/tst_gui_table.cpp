@@ -35,12 +35,14 @@
 #include <fstream>
 #include <string>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_table {
+
 using namespace accelcal;
 using namespace accelcal::ui;
 
 namespace fs = std::filesystem;
-
-namespace {
 
 const std::string &campaign()
 {
@@ -101,8 +103,6 @@ void setSmallNetwork(TablePage &page, const QString &trainer, int epochs)
     page.maxSamplesSpin()->setValue(600);
     page.regularizationSpin()->setValue(2e-4);
 }
-
-} // namespace
 
 TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
 {
@@ -354,3 +354,5 @@ TEST(GuiTable, BadFilesGiveAMessageAndKeepTheLoadedData)
     EXPECT_FALSE(page.exportNetwork(QString::fromStdString(dir + "/out.json")));
     EXPECT_FALSE(fs::exists(dir + "/out.json"));
 }
+
+} // namespace tst_gui_table

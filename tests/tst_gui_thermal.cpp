@@ -15,10 +15,12 @@
 
 #include <filesystem>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_thermal {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 /// A simulated session fitted at 25 °C and its part's soak (FROM:TO °C) in `dir`.
 void prepare(const std::string &dir, const std::string &soak)
@@ -28,8 +30,6 @@ void prepare(const std::string &dir, const std::string &soak)
     r = test::runCli({"fit", dir + "/session.json", "-o", dir + "/c.json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
 }
-
-} // namespace
 
 TEST(GuiThermal, FitsAsTheCommandLineDoesAndSavesTheSameFile)
 {
@@ -96,3 +96,5 @@ TEST(GuiThermal, NarrowSoakAndBadFilesAreRefusedInWords)
     EXPECT_TRUE(page.loadSoak(QString::fromStdString(dir + "/plain.csv")));
     EXPECT_TRUE(page.message().contains("has no temperature column"));
 }
+
+} // namespace tst_gui_thermal

@@ -43,10 +43,12 @@
 #include <iostream>
 #include <map>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_gui_wizard {
+
 using namespace accelcal;
 using namespace accelcal::ui;
-
-namespace {
 
 /// σ of f_r(E) from the covariance of vec(Θ) (column-major: index = col·3 + row).
 double outputSigma(const FitResult &f, const Vec3 &e, int r)
@@ -58,8 +60,6 @@ double outputSigma(const FitResult &f, const Vec3 &e, int r)
             v += phi[j] * phi[k] * f.covariance(j * 3 + r, k * 3 + r);
     return std::sqrt(std::max(0.0, v));
 }
-
-} // namespace
 
 TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
 {
@@ -381,8 +381,6 @@ TEST(GuiWizard, FullRecommendedPlanOverPtyMatchesTruthAndTheCli)
         << uncertaintyNotes.toStdString();
 }
 
-namespace {
-
 /// The wizard's fit of `manifest`, as the fit page starts it.
 FitOutcome runFit(const QString &manifest)
 {
@@ -393,8 +391,6 @@ FitOutcome runFit(const QString &manifest)
     EXPECT_TRUE(QTest::qWaitFor([&] { return done; }, 60000));
     return runner.outcome();
 }
-
-} // namespace
 
 TEST(GuiWizard, TheFitRefusesAWindowUnderTwoTrialIdsAndNamesOverlaps)
 {
@@ -423,3 +419,5 @@ TEST(GuiWizard, TheFitRefusesAWindowUnderTwoTrialIdsAndNamesOverlaps)
               std::string::npos)
         << o.error.toStdString();
 }
+
+} // namespace tst_gui_wizard

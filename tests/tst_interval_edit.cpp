@@ -8,9 +8,11 @@
 #include <cmath>
 #include <limits>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_interval_edit {
 
-namespace {
+using namespace accelcal;
 
 /// 10 s at 100 Hz; sample i reads (i, 2i, −i) raw units, so a mean names its samples.
 SampleSeries ramp()
@@ -39,8 +41,6 @@ bool sameIntervals(const std::vector<StaticInterval> &a, const std::vector<Stati
             return false;
     return true;
 }
-
-} // namespace
 
 TEST(IntervalEdit, ASpanSnapsToTheSamplesInsideItsEdges)
 {
@@ -129,3 +129,5 @@ TEST(IntervalEdit, AnEmptyRecordingHasNoSpan)
     EXPECT_EQ(insertInterval(empty, v, 0.0, 1.0, index).problem, SpanProblem::FewerThanTwoSamples);
     EXPECT_TRUE(v.empty());
 }
+
+} // namespace tst_interval_edit

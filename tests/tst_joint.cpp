@@ -13,9 +13,11 @@
 #include <cstdio>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_joint {
 
-namespace {
+using namespace accelcal;
 
 sim::SessionSimOptions linearSensorWithPlacementError(double deg)
 {
@@ -96,8 +98,6 @@ std::vector<PlannedTrial> staticOnly()
         t.kind = TrialKind::Static;
     return plan;
 }
-
-} // namespace
 
 TEST(Joint, NoiseFreeLinearSensorIsRecoveredExactly)
 {
@@ -293,3 +293,5 @@ TEST(Joint, SensitivityTableColumnsLineUpInCharactersNotBytes)
     EXPECT_EQ(padLeft("σ", 3), "  σ");
     EXPECT_EQ(padRight("toolong", 3), "toolong");
 }
+
+} // namespace tst_joint

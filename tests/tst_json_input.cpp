@@ -11,9 +11,11 @@
 
 #include <functional>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_json_input {
 
-namespace {
+using namespace accelcal;
 
 struct Reader
 {
@@ -50,8 +52,6 @@ std::string header(const Reader &r, const std::string &version)
 {
     return std::string("{\"format\": \"") + r.format + "\", \"version\": " + version + "}";
 }
-
-} // namespace
 
 TEST(JsonInput, VersionsThatAreNotWholeNumbersInRangeAreRefusedInWords)
 {
@@ -99,3 +99,5 @@ TEST(JsonInput, ControlBytesInStringsAreShownEscaped)
               "f.json: units: the estimators need the noise in raw units, found 'g\\x00\\n' (run "
               "accelcal noise without --coefficients)");
 }
+
+} // namespace tst_json_input

@@ -15,9 +15,11 @@
 #include <cmath>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_live_history {
 
-namespace {
+using namespace accelcal;
 
 SampleHistory noisyHistory(std::size_t n, unsigned seed = 3)
 {
@@ -30,8 +32,6 @@ SampleHistory noisyHistory(std::size_t n, unsigned seed = 3)
     }
     return h;
 }
-
-} // namespace
 
 TEST(LiveHistory, DecimationKeepsEveryExtremeOfEveryColumn)
 {
@@ -154,8 +154,6 @@ TEST(LiveHistory, CalibratedChannelsApplyTheModelToTheWholeHistory)
     EXPECT_EQ(h.channel(5).size(), 0u);
 }
 
-namespace {
-
 /// The live lamp on a simulated bench fed in GUI-sized batches, with the trial page's rules:
 /// "still for ≥ 1.2 s" after a slide ends the trial window.
 struct LiveBench
@@ -191,8 +189,6 @@ struct LiveBench
     SampleHistory h;
     StillnessDetector still;
 };
-
-} // namespace
 
 TEST(LiveStillness, SeesEverySlideOfEveryOperatorAtMpu6050NoiseAndNeverEndsOneEarly)
 {
@@ -291,3 +287,5 @@ TEST(RecorderContinuation, AStreamWhoseClockRestartedContinuesAfterTheOldSamples
     rec2.append(fresh.data(), fresh.size());
     EXPECT_EQ(rec2.timeOffset(), 0.0);
 }
+
+} // namespace tst_live_history

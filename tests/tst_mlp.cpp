@@ -12,9 +12,11 @@
 #include <random>
 #include <set>
 
-using namespace accelcal::nn;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_mlp {
 
-namespace {
+using namespace accelcal::nn;
 
 MatrixXd randomMatrix(Index rows, Index cols, unsigned seed, double scale = 1.0)
 {
@@ -46,8 +48,6 @@ MatrixXd truth(const MatrixXd &x)
     }
     return t;
 }
-
-} // namespace
 
 TEST(MinMax, MapsRangeToMinusOneOneAndBack)
 {
@@ -447,8 +447,6 @@ TEST(LmSystem, RepeatedSamplesMakeTheDualSystemSingularAndTrainingCopes)
     EXPECT_LT(r.history.back().train, 1e-3 * r.history.front().train) << toString(r.reason);
 }
 
-namespace {
-
 /// `count` points on the great circle of radius `radius` in the plane spanned by unit vectors
 /// u and v: what a table experiment at constant rate sweeps through the sensor's input space.
 MatrixXd circle(const Eigen::Vector3d &u, const Eigen::Vector3d &v, double radius, Index count)
@@ -465,8 +463,6 @@ double rmsOn(const Mlp &net, const MatrixXd &x)
 {
     return std::sqrt((net.predict(x) - truth(x)).squaredNorm() / static_cast<double>(x.size()));
 }
-
-} // namespace
 
 TEST(Train, RegularisationKeepsTheNetworkSmoothBetweenClusteredExperiments)
 {
@@ -519,3 +515,5 @@ TEST(Train, RegularisationRatioIsChecked)
     o.regularization = 0.5;
     EXPECT_EQ(checkTrainOptions(o), "");
 }
+
+} // namespace tst_mlp

@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_mlp_json {
 
-namespace {
+using namespace accelcal;
 
 MlpFile sample()
 {
@@ -61,8 +63,6 @@ QJsonObject withLayerKey(QJsonObject o, int l, const char *key, const QJsonValue
     o[QStringLiteral("layers")] = layers;
     return o;
 }
-
-} // namespace
 
 TEST(MlpJson, RoundTripsExactly)
 {
@@ -180,3 +180,5 @@ TEST(MlpJson, RefusesGarbageAndTruncatedFiles)
     EXPECT_NE(rejection(full).find("malformed JSON"), std::string::npos);
     EXPECT_EQ(rejection(QByteArray("[1, 2]")), "nn.json: expected a JSON object at the top level");
 }
+
+} // namespace tst_mlp_json

@@ -12,9 +12,11 @@
 #include <functional>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_noise_cli {
 
-namespace {
+using namespace accelcal;
 
 std::string whiteNoiseFile(std::size_t n, double sd)
 {
@@ -28,8 +30,6 @@ std::string whiteNoiseFile(std::size_t n, double sd)
     EXPECT_TRUE(writeSamplesCsv(path, s, error)) << error;
     return path;
 }
-
-} // namespace
 
 TEST(NoiseCli, JsonHoldsTheCurveAndTheNoiseTerms)
 {
@@ -81,8 +81,6 @@ TEST(NoiseCli, BadInputIsRefusedClearly)
     }
 }
 
-namespace {
-
 /// `n` samples at 100 Hz, each axis from `axis(i, a)`.
 std::string seriesFile(const std::string &name, std::size_t n,
                        const std::function<double(std::size_t, int)> &axis)
@@ -95,8 +93,6 @@ std::string seriesFile(const std::string &name, std::size_t n,
     EXPECT_TRUE(writeSamplesCsv(path, s, error)) << error;
     return path;
 }
-
-} // namespace
 
 TEST(NoiseCli, NoNoiseToMeasureIsRefusedNotPrintedAsZeroOrNull)
 {
@@ -144,3 +140,5 @@ TEST(NoiseCli, CalibratedValuesThatOverflowAreRefusedNotPrintedAsNull)
             << r.err;
     }
 }
+
+} // namespace tst_noise_cli

@@ -1,6 +1,7 @@
 // The noise floor of a table verification (core/verify/noise_floor.h) on synthetic data with a
 // known sensor and known noise: the floor measured on rests matches diag(T·Σ·Tᵀ), the floor
 // removed leaves the calibration error it should, and the MLP's Jacobian is the network's.
+#include "core/model/constants.h"
 #include "core/verify/noise_floor.h"
 
 #include "core/base/input_error.h"
@@ -12,11 +13,12 @@
 #include <cmath>
 #include <random>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_noise_floor {
+
 using namespace accelcal;
 
-namespace {
-
-constexpr double kG = 9.80665;
 constexpr double kScale = 16384.0; // counts per g (MPU-6050 at ±2 g)
 
 /// The true sensor: f = T·E + b, T ≈ g/scale with 1-2 % scale error and small misalignment.
@@ -26,7 +28,7 @@ SensorModel truth()
     T << 1.01, 0.004, -0.003, //
         0.002, 0.985, 0.006,  //
         -0.005, 0.001, 1.02;
-    T *= kG / kScale;
+    T *= kStandardGravity / kScale;
     return SensorModel::fromBlocks(ModelKind::Linear, T, Mat3::Zero(), Mat3::Zero(),
                                    Vec3(0.3, -0.2, 0.5));
 }
@@ -56,7 +58,8 @@ Synthetic synthetic(const Vec3 &sigma, std::uint64_t seed)
                          -Vec3::UnitY(), Vec3::UnitZ(),  -Vec3::UnitZ()};
     for (int w = 0; w < 12; ++w) {
         const Vec3 f =
-            kG * (ups[w % 6] + (w >= 6 ? Vec3(0.3 * ups[(w + 2) % 6]) : Vec3::Zero())).normalized();
+            kStandardGravity *
+            (ups[w % 6] + (w >= 6 ? Vec3(0.3 * ups[(w + 2) % 6]) : Vec3::Zero())).normalized();
         s.rests.push_back({"p" + std::to_string(w), t, t + 9.995});
         for (int i = 0; i < 1000; ++i, t += 0.01) {
             s.samples.t.push_back(t);
@@ -69,7 +72,7 @@ Synthetic synthetic(const Vec3 &sigma, std::uint64_t seed)
     s.verification.reference.resize(n, 3);
     for (int i = 0; i < n; ++i, t += 0.01) {
         const Vec3 f(3.0 * std::sin(1.3 * t), 4.0 * std::cos(0.7 * t),
-                     kG + 5.0 * std::sin(0.9 * t + 0.4));
+                     kStandardGravity + 5.0 * std::sin(0.9 * t + 0.4));
         s.verification.t.push_back(t);
         s.verification.raw.row(i) = rawFor(m, f, sigma, rng).transpose();
         s.verification.reference.row(i) = f.transpose();
@@ -83,15 +86,14 @@ Vec3 analyticFloor(const Vec3 &sigma)
     return (T * sigma.cwiseProduct(sigma).asDiagonal() * T.transpose()).diagonal();
 }
 
-} // namespace
-
 TEST(NoiseFloor, RestsRecoverTheFloorOfTheTrueNoiseOverSeveralSeeds)
 {
     const Vec3 sigma(60.0, 65.0, 75.0); // counts: MPU-6050 class
     const Vec3 expected = analyticFloor(sigma);
     // The rule of thumb of the header: (g/scale·σ)² to the scale error of T.
     for (int k = 0; k < 3; ++k)
-        EXPECT_NEAR(expected(k), std::pow(kG / kScale * sigma(k), 2), 0.05 * expected(k));
+        EXPECT_NEAR(expected(k), std::pow(kStandardGravity / kScale * sigma(k), 2),
+                    0.05 * expected(k));
     const SensorModel model = truth();
     for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
         const Synthetic s = synthetic(sigma, seed);
@@ -194,3 +196,5 @@ TEST(NoiseFloor, MlpJacobianIsTheNetworksAndCancelsAgainstTheSameMap)
         EXPECT_LT(rows[2].floor->floor(k), 1e-12 * rows[0].floor->floor(k));
     }
 }
+
+} // namespace tst_noise_floor

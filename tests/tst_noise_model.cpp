@@ -15,9 +15,11 @@
 #include <cstdio>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_noise_model {
 
-namespace {
+using namespace accelcal;
 
 /// The model an Allan analysis of the simulator's white noise gives (no bias instability).
 NoiseModel whiteModel(const sim::SimulatedSession &s, double rateHz, double factor = 1.0)
@@ -47,8 +49,6 @@ sim::SessionSimOptions noiseOnly()
     o.bench.caliperSigmaMm = 0.02;
     return o;
 }
-
-} // namespace
 
 TEST(NoiseModel, RestMeanSigmaFollowsTheDensityAndTheFloor)
 {
@@ -187,3 +187,5 @@ TEST(NoiseModel, GravityNormWeightsFromTheModelGiveChiSquareNearOne)
     // The weights are the model's: the residuals agree with them (mean χ²/dof over 10 fits).
     EXPECT_NEAR(chi2 / fits, 1.0, 0.3);
 }
+
+} // namespace tst_noise_model

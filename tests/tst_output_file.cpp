@@ -20,11 +20,13 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_output_file {
+
 using namespace accelcal;
 using namespace accelcal::test;
 namespace fs = std::filesystem;
-
-namespace {
 
 mode_t modeOf(const std::string &path)
 {
@@ -49,8 +51,6 @@ std::vector<std::string> namesIn(const std::string &dir)
     std::sort(names.begin(), names.end());
     return names;
 }
-
-} // namespace
 
 TEST(OutputFile, ANewFileGetsTheUmaskAndNoTemporaryStays)
 {
@@ -186,8 +186,6 @@ TEST(OutputFile, AFifoIsWrittenDirectly)
     EXPECT_TRUE(S_ISFIFO(modeOf(fifo)));
 }
 
-namespace {
-
 /// Every verb that writes a file, with OUT where its output goes.
 std::vector<std::vector<std::string>> writingVerbs()
 {
@@ -212,8 +210,6 @@ CliResult runWithOutput(std::vector<std::string> args, const std::string &out)
             a = out;
     return runCli(args);
 }
-
-} // namespace
 
 TEST(OutputFileCli, EveryVerbWritesThroughALinkAndKeepsTheFilesMode)
 {
@@ -280,3 +276,5 @@ TEST(OutputFileCli, ARepeatedOptionIsNamedNotSilentlyTakenLast)
     EXPECT_NE(r.err.find("is given 2 times"), std::string::npos) << r.err;
     EXPECT_TRUE(namesIn(out).empty());
 }
+
+} // namespace tst_output_file

@@ -36,10 +36,12 @@
 #include <functional>
 #include <optional>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_report {
+
 using namespace accelcal;
 using namespace accelcal::test;
-
-namespace {
 
 int pdfPages(const std::string &pdf)
 {
@@ -110,8 +112,6 @@ const Campaign &campaign()
     }();
     return c;
 }
-
-} // namespace
 
 TEST(Report, EnglishCertificateHasEverySectionAndTheFitsNumbers)
 {
@@ -577,8 +577,6 @@ TEST(Report, TableVerificationMatchesAccelcalVerify)
     EXPECT_NE(bad.err.find("C.json"), std::string::npos) << bad.err;
 }
 
-namespace {
-
 ui::CertificateInput certificateInput()
 {
     const Campaign &c = campaign();
@@ -589,8 +587,6 @@ ui::CertificateInput certificateInput()
     in.issuedUtc = QDateTime(QDate(2026, 12, 12), QTime(10, 0), Qt::UTC);
     return in;
 }
-
-} // namespace
 
 TEST(Report, VerificationSectionShowsTheMetricsAndOverlays)
 {
@@ -787,6 +783,8 @@ TEST(Language, ChoiceFromEnvironmentAndInstall)
     EXPECT_EQ(QCoreApplication::translate("Certificate", "Sensor"), QStringLiteral("Sensor"));
     EXPECT_EQ(QLocale().toString(23), QStringLiteral("23"));
 }
+
+} // namespace tst_report
 
 int main(int argc, char **argv)
 {

@@ -10,11 +10,13 @@
 #include <cmath>
 #include <random>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_robust_lm {
+
 using namespace accelcal;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-
-namespace {
 
 /// r_i = a·exp(b·x_i) − y_i.
 ResidualFunction exponential(const VectorXd &x, const VectorXd &y)
@@ -41,8 +43,6 @@ ResidualFunction line(const VectorXd &x, const VectorXd &y)
         J.col(1) = x;
     };
 }
-
-} // namespace
 
 TEST(RobustLm, RecoversANonlinearModelFromExactData)
 {
@@ -127,3 +127,5 @@ TEST(RobustLm, ARobustLossIgnoresAGrossOutlierThatPullsThePlainFit)
         }
     }
 }
+
+} // namespace tst_robust_lm

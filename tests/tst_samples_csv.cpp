@@ -9,9 +9,11 @@
 
 #include <sys/stat.h>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_samples_csv {
 
-namespace {
+using namespace accelcal;
 
 std::string errorOf(const std::string &text)
 {
@@ -28,8 +30,6 @@ template <std::size_t N> std::string bytes(const char (&text)[N])
 {
     return std::string(text, N - 1);
 }
-
-} // namespace
 
 TEST(SamplesCsv, ReadsHeaderCommentsAndValues)
 {
@@ -329,3 +329,5 @@ TEST(SamplesCsv, TheOptionalTemperatureColumnIsReadWrittenAndChecked)
     EXPECT_THROW(parseSamplesCsv("t,fx,fy,fz,temp_c\n0,1,2,3,25\n", "r.csv", kReferenceColumns),
                  InputError);
 }
+
+} // namespace tst_samples_csv

@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_samples_stream {
 
-namespace {
+using namespace accelcal;
 
 /// `n` samples at 100 Hz with comments, a gap marker and blank lines among them.
 std::string fileText(std::size_t n)
@@ -57,8 +59,6 @@ std::string errorOf(const std::function<void()> &read)
     }
     return "(accepted)";
 }
-
-} // namespace
 
 TEST(SamplesStream, BlocksAreTheWholeFileInOrder)
 {
@@ -124,3 +124,5 @@ TEST(SamplesStream, AnErrorInALaterBlockNamesTheSameLineAsTheWholeFileReader)
               }).find("is a folder"),
               std::string::npos);
 }
+
+} // namespace tst_samples_stream

@@ -9,9 +9,11 @@
 #include <iostream>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_segment {
 
-namespace {
+using namespace accelcal;
 
 /// 100 Hz stream, +z up, noise 4 counts: `script` is a list of (seconds, slide?) steps.
 struct Stream
@@ -54,8 +56,6 @@ struct Stream
         return t;
     }
 };
-
-} // namespace
 
 TEST(Segment, FindsRestMotionRestAndTheRestNoise)
 {
@@ -274,3 +274,5 @@ TEST(RailDisplacement, TheLiveCheckCoversEveryHonestSlideOfAnMpu6050AndCatchesWr
     std::cout << slides << " slides, " << within2Sigma << " within 2σ + 3 %, worst |err|/σ "
               << worstZ << ", wrong readings caught " << wrongCaught << "/" << wrongTried << "\n";
 }
+
+} // namespace tst_segment

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_sensor_model {
+
 using namespace accelcal;
 
 TEST(SensorModel, RegressorOrderingMatchesDesign)
@@ -70,3 +74,5 @@ TEST(SensorModel, ModelKindNames)
     EXPECT_FALSE(parseModelKind("cubic", k));
     EXPECT_EQ(toString(ModelKind::Quadratic), "quadratic");
 }
+
+} // namespace tst_sensor_model

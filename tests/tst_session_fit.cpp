@@ -13,9 +13,11 @@
 
 #include <string>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_session_fit {
 
-namespace {
+using namespace accelcal;
 
 std::string refusalOf(const sim::SimulatedSession &s, const SessionFitRequest &r)
 {
@@ -26,8 +28,6 @@ std::string refusalOf(const sim::SimulatedSession &s, const SessionFitRequest &r
     }
     return {};
 }
-
-} // namespace
 
 TEST(SessionFit, ANoiseFreeSessionIsRecoveredWithItsUncertaintyAndFiguresAsTheirOwnFunctionsGive)
 {
@@ -103,3 +103,5 @@ TEST(SessionFit, ABadRequestAndATrialCountedTwiceAreRefusedInWords)
     ASSERT_EQ(o.warnings.size(), 1u);
     EXPECT_NE(o.warnings.front().find(copy.id), std::string::npos) << o.warnings.front();
 }
+
+} // namespace tst_session_fit

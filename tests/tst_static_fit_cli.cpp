@@ -12,9 +12,11 @@
 #include <filesystem>
 #include <sstream>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_static_fit_cli {
 
-namespace {
+using namespace accelcal;
 
 const std::string kXsens = test::xsensFile();
 
@@ -47,8 +49,6 @@ std::string simulatedFile(int poses, unsigned seed)
     std::mt19937 rng(seed);
     return simulatedFile(test::randomRotations(poses, rng), rng);
 }
-
-} // namespace
 
 TEST(StaticFitCli, FitsTheXsensRecordingAndWritesCoefficients)
 {
@@ -248,8 +248,6 @@ TEST(StaticFitCli, TenPosesSayWhatTheLinearModelNeedsOnStderrAndInJson)
     EXPECT_FALSE(jm.contains(QStringLiteral("cross_validation_advice")));
 }
 
-namespace {
-
 /// simulatedFile(16, 4)'s recording with the raw output of hold `corrupt` (0: none) scaled by
 /// `factor` (×0.8: a sensor that read 20 % low during that pose) about the zero-g output. (Much
 /// larger factors drag the poses' centre estimate so far that the poses are refused as not
@@ -277,8 +275,6 @@ std::string corruptedFile(int corrupt, const std::string &name, double factor = 
     EXPECT_TRUE(writeSamplesCsv(path, s, error)) << error;
     return path;
 }
-
-} // namespace
 
 TEST(StaticFitCli, AWrongCalibrationIsRefusedUnlessForcedAndThenMarked)
 {
@@ -345,3 +341,5 @@ TEST(StaticFitCli, AWrongCalibrationIsRefusedUnlessForcedAndThenMarked)
     r = test::runCli({"export-c", out});
     EXPECT_EQ(r.exitCode, 3) << r.err;
 }
+
+} // namespace tst_static_fit_cli

@@ -1,14 +1,15 @@
 #include "core/base/input_error.h"
 #include "core/calib/static_intervals.h"
+#include "core/model/constants.h"
 #include "support/static_sim.h"
 
 #include <gtest/gtest.h>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_static_intervals {
+
 using namespace accelcal;
-
-namespace {
-
-constexpr double kG = 9.80665;
 
 struct Sim
 {
@@ -20,8 +21,9 @@ Sim simulate(int poses, const test::RecordingPlan &plan, unsigned seed = 7)
 {
     std::mt19937 rng(seed);
     Sim s;
-    s.samples = test::simulateRecording(test::typicalTruth(kG), test::randomRotations(poses, rng),
-                                        kG, plan, rng, s.holds);
+    s.samples = test::simulateRecording(test::typicalTruth(kStandardGravity),
+                                        test::randomRotations(poses, rng), kStandardGravity, plan,
+                                        rng, s.holds);
     return s;
 }
 
@@ -41,8 +43,6 @@ std::string refusal(const SampleSeries &s, const StaticDetectionSettings &set)
     }
     return "(accepted)";
 }
-
-} // namespace
 
 TEST(StaticIntervals, FindsEveryPoseInsideItsTrueHold)
 {
@@ -145,15 +145,12 @@ TEST(StaticIntervals, ImpossibleSettingsAreRefusedWithTheReason)
 
 // ---- pose diagnosis ---------------------------------------------------------------------------
 
-namespace {
-
 std::vector<Vec3> means(const std::vector<Mat3> &rotations)
 {
     std::mt19937 rng(1);
-    return test::poseMeans(test::typicalTruth(kG), rotations, kG, 0.3, rng);
+    return test::poseMeans(test::typicalTruth(kStandardGravity), rotations, kStandardGravity, 0.3,
+                           rng);
 }
-
-} // namespace
 
 TEST(PoseDiagnosis, EnoughVariedPosesAreSufficient)
 {
@@ -220,10 +217,12 @@ TEST(RawNormalisation, FindsTheZeroOfOffsetBinaryAndSignedOutputs)
     const RawNormalisation off = RawNormalisation::fromPoses(means(rot));
     EXPECT_LT((off.centre - Vec3(32978, 32628, 32863)).norm(), 40.0);
     EXPECT_NEAR(off.scale, 4000.0, 100.0);
-    const SensorModel signedTruth =
-        test::truthModel(Vec3(1.0, 1.02, 0.98), Mat3::Zero(), Vec3(0.01, -0.02, 0.0), kG);
+    const SensorModel signedTruth = test::truthModel(Vec3(1.0, 1.02, 0.98), Mat3::Zero(),
+                                                     Vec3(0.01, -0.02, 0.0), kStandardGravity);
     const RawNormalisation sg =
-        RawNormalisation::fromPoses(test::poseMeans(signedTruth, rot, kG, 1e-4, rng));
+        RawNormalisation::fromPoses(test::poseMeans(signedTruth, rot, kStandardGravity, 1e-4, rng));
     EXPECT_LT(sg.centre.norm(), 0.05);
     EXPECT_NEAR(sg.scale, 1.0, 0.05);
 }
+
+} // namespace tst_static_intervals

@@ -12,10 +12,12 @@
 #include <string>
 #include <vector>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_stream_parser {
+
 using namespace accelcal;
 using namespace accelcal::parse;
-
-namespace {
 
 struct Result
 {
@@ -263,8 +265,6 @@ void check(const Case &c, const Result &r, const std::string &how)
     }
 }
 
-} // namespace
-
 TEST(StreamParser, EveryCaseWholeAndChunked)
 {
     for (const Case &c : cases()) {
@@ -489,8 +489,6 @@ TEST(StreamParser, ErrorSummaryNamesKinds)
 
 // ---- binary -------------------------------------------------------------------------------
 
-namespace {
-
 std::string frames(const ParserOptions &o, int n, std::uint32_t t0, std::uint32_t dt)
 {
     std::string s;
@@ -515,8 +513,6 @@ ParserOptions binary(ByteOrder order, Checksum ck, bool ts = true)
     o.nominalRateHz = 1000;
     return o;
 }
-
-} // namespace
 
 TEST(StreamParser, Crc16CcittCheckValue)
 {
@@ -590,8 +586,6 @@ TEST(StreamParser, GarbageNeverCrashesAndKeepsTimeIncreasing)
     }
 }
 
-namespace {
-
 /// Lines `t ex ey ez` at `rateHz` with a device clock of `ticksPerSecond`, fed to a probe ten
 /// lines per chunk, each chunk arriving when its last sample is due (plus a few ms of jitter).
 ClockUnitProbe probeStream(double ticksPerSecond, double rateHz, double seconds)
@@ -612,8 +606,6 @@ ClockUnitProbe probeStream(double ticksPerSecond, double rateHz, double seconds)
     }
     return probe;
 }
-
-} // namespace
 
 TEST(ClockUnitProbe, TellsMicrosMillisAndSecondsFromTheArrivalRate)
 {
@@ -660,3 +652,5 @@ TEST(ClockUnitProbe, NearestUnitIsByDecadesAndSaysWhenNoneFits)
     ClockUnitProbe::nearestUnit(3.2e4, plausible); // a 32 kHz tick: none of the three
     EXPECT_FALSE(plausible);
 }
+
+} // namespace tst_stream_parser

@@ -13,12 +13,14 @@
 
 #include <filesystem>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_table_cli {
+
 using namespace accelcal;
 using test::runCli;
 
 namespace fs = std::filesystem;
-
-namespace {
 
 /// One campaign shared by every test (simulating it is the slow part); tests copy it to modify.
 const std::string &campaign()
@@ -58,8 +60,6 @@ QJsonObject parseObject(const std::string &text)
     EXPECT_EQ(e.error, QJsonParseError::NoError) << text;
     return d.object();
 }
-
-} // namespace
 
 TEST(TableCli, SimulateWritesReferencesAndManifestSections)
 {
@@ -391,3 +391,5 @@ TEST(TableCli, DuplicateTableExperimentIdsAreRefusedByVerifyAndTrainNn)
     }
     EXPECT_FALSE(fs::exists(d + "/nn.json"));
 }
+
+} // namespace tst_table_cli

@@ -1,6 +1,7 @@
 // The simulated table campaign: smooth motion, constant windows, ±1.5 g on every axis, samples
 // and reference on one clock; and the pairing of samples with a reference file.
 #include "core/base/input_error.h"
+#include "core/model/constants.h"
 #include "core/sim/table_sim.h"
 #include "core/verify/table_pairs.h"
 
@@ -8,12 +9,12 @@
 
 #include <cmath>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_table_sim {
+
 using namespace accelcal;
 using namespace accelcal::sim;
-
-namespace {
-
-constexpr double kG = 9.80665;
 
 SensorTruth quietTruth()
 {
@@ -22,8 +23,6 @@ SensorTruth quietTruth()
     o.quantum = 0.0;
     return randomTruth(o, 3);
 }
-
-} // namespace
 
 TEST(TableSim, MotionIsContinuousAndWindowsAreConstantConditions)
 {
@@ -84,9 +83,9 @@ TEST(TableSim, CampaignSpansOnePointFiveGOnEveryAxisAndSharesTheClock)
         ASSERT_LT((back - f).norm(), 1e-9) << "sample " << i;
     }
     for (int k = 0; k < 3; ++k) {
-        EXPECT_LT(lo(k), -1.5 * kG) << k;
-        EXPECT_GT(hi(k), 1.5 * kG) << k;
-        EXPECT_LT(hi(k), 1.6 * kG) << k;
+        EXPECT_LT(lo(k), -1.5 * kStandardGravity) << k;
+        EXPECT_GT(hi(k), 1.5 * kStandardGravity) << k;
+        EXPECT_LT(hi(k), 1.6 * kStandardGravity) << k;
     }
     // Verification: a periodic acceleration on all three axes.
     const PairedSeries v =
@@ -94,7 +93,7 @@ TEST(TableSim, CampaignSpansOnePointFiveGOnEveryAxisAndSharesTheClock)
                           {{"verification", c.verification.tBegin, c.verification.tEnd}}, "ver");
     for (int k = 0; k < 3; ++k) {
         const double spread = v.reference.col(k).maxCoeff() - v.reference.col(k).minCoeff();
-        EXPECT_GT(spread, 0.5 * kG) << k;
+        EXPECT_GT(spread, 0.5 * kStandardGravity) << k;
     }
 }
 
@@ -162,3 +161,5 @@ TEST(TablePairs, ExactInterpolatedAndRefusedTimes)
     EXPECT_NE(message({{"w", 0.0, 0.08}}, SampleSeries{}, 0.05).find("the reference has no rows"),
               std::string::npos);
 }
+
+} // namespace tst_table_sim

@@ -7,10 +7,12 @@
 
 #include <cmath>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_thermal {
+
 using namespace accelcal;
 using namespace accelcal::sim;
-
-namespace {
 
 /// The drift the soak's pose p shows on each axis at ΔT (m/s²): d1·ΔT + d2·ΔT² + s·ΔT·f_p.
 Vec3 trueDrift(const SimulatedSoak &s, std::size_t p, double dt)
@@ -28,8 +30,6 @@ ThermalFitOptions at25(int order, bool sensitivity = false)
     o.refC = 25.0; // the truth's reference
     return o;
 }
-
-} // namespace
 
 TEST(Thermal, SoakRecoversTheOffsetDriftWithinItsSigma)
 {
@@ -192,3 +192,5 @@ TEST(Thermal, RecordingWithoutTemperatureIsRefused)
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.refusal.find("no temperature"), std::string::npos) << r.refusal;
 }
+
+} // namespace tst_thermal

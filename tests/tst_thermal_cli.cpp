@@ -15,10 +15,12 @@
 #include <filesystem>
 #include <sstream>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_thermal_cli {
+
 using namespace accelcal;
 using namespace accelcal::test;
-
-namespace {
 
 int shell(const std::string &cmd)
 {
@@ -56,8 +58,6 @@ double spread(const std::vector<double> &v)
 {
     return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
 }
-
-} // namespace
 
 TEST(ThermalCli, SoakThroughThermalFitAndApplyReproducesTheTruth)
 {
@@ -240,3 +240,5 @@ TEST(ThermalCli, AReferenceOrASoakOutsideWhatWasMeasuredIsRefused)
         EXPECT_FALSE(std::filesystem::exists(hot + "/ct.json"));
     }
 }
+
+} // namespace tst_thermal_cli

@@ -12,9 +12,11 @@
 
 #include <functional>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_trial_sequencer {
 
-namespace {
+using namespace accelcal;
 
 struct Rig
 {
@@ -84,8 +86,6 @@ struct Rig
     std::function<void(const TrialEvent &)> react;
     double movingFrom = 1e300, movingUntil = -1e300;
 };
-
-} // namespace
 
 TEST(TrialSequencer, ASlideOfEveryOperatorGivesAWindowTheSegmentationAccepts)
 {
@@ -274,3 +274,5 @@ TEST(TrialSequencer, TheTimingIsTheCallersToChoose)
     lamp.run(8.0);
     EXPECT_TRUE(lamp.seq.lampStill(lamp.still));
 }
+
+} // namespace tst_trial_sequencer

@@ -5,6 +5,10 @@
 
 #include <cmath>
 
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_verify_metrics {
+
 using namespace accelcal;
 
 TEST(VerifyMetrics, HandComputedErrorsAndCorrelation)
@@ -64,3 +68,5 @@ TEST(VerifyMetrics, ConstantAxisHasUndefinedCorrelation)
     EXPECT_TRUE(std::isfinite(m.rOverall));
     EXPECT_TRUE(std::isnan(compareSeries(est.topRows(1), ref.topRows(1)).r(0))); // one sample
 }
+
+} // namespace tst_verify_metrics

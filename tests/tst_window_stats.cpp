@@ -8,9 +8,11 @@
 #include <cmath>
 #include <random>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_window_stats {
 
-namespace {
+using namespace accelcal;
 
 /// A still sensor in offset-binary counts: 33100 ± 3 counts of noise per axis.
 std::vector<Vec3> cleanSeries(std::size_t n)
@@ -28,8 +30,6 @@ void expectNear(const Vec3 &got, const Vec3 &want, double relTol, const std::str
     for (int a = 0; a < 3; ++a)
         EXPECT_NEAR(got[a], want[a], relTol * std::abs(want[a])) << what << " axis " << a;
 }
-
-} // namespace
 
 TEST(WindowStats, MatchesDirectSums)
 {
@@ -95,3 +95,5 @@ TEST(WindowStats, AGlitchStaysInTheWindowsThatHoldIt)
         }
     }
 }
+
+} // namespace tst_window_stats

@@ -13,9 +13,11 @@
 
 #include <fstream>
 
-using namespace accelcal;
+// This file's helpers and cases, in a namespace of its own: the test executables are unity
+// builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
+namespace tst_xsens_static {
 
-namespace {
+using namespace accelcal;
 
 constexpr double kXsensGravity = 9.81744; // m/s², from the recording's README
 const char *const kXsensFile = test::xsensFile();
@@ -55,8 +57,6 @@ protected:
         ASSERT_FALSE(xsens().empty()) << kXsensFile << ": no samples read";
     }
 };
-
-} // namespace
 
 TEST_F(Xsens, FindsThePosesAndFitsWellBelowTheRawSpread)
 {
@@ -145,3 +145,5 @@ TEST_F(Xsens, LinearModelIsSelectedOverTheSimplerOnes)
     EXPECT_EQ(sel.chosen, NormModel::Linear);
     EXPECT_LT(sel.rows[2].cvRms, 0.2 * sel.rows[1].cvRms);
 }
+
+} // namespace tst_xsens_static
