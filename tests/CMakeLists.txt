@@ -40,13 +40,12 @@ include(GoogleTest)
 # 60 s floor unless tests/timeouts.cmake gives it more (the rule is there). RUN_SERIAL: each
 # case runs alone, none beside it, and they run first. FILTER: a --gtest_filter for the cases
 # ctest lists (to leave out a helper that only another case of the executable runs).
-# The common headers (GoogleTest, Eigen, the standard library, Qt for the Qt layers) are
-# precompiled once per executable.
-# Each executable is a unity build: its files compiled six to a translation unit, so that the
+# Each executable is a unity build: its files compiled twelve to a translation unit, so that the
 # headers, GoogleTest's and Eigen's templates are instantiated and optimised once per batch (the
 # tests built in about half the time). Each file keeps its helpers and cases in a namespace named
 # after it (tst_FILE), so that the files of a batch cannot collide. -DACCELCAL_UNITY_TESTS=OFF
-# compiles them one by one (to find which file an error message means, say).
+# compiles them one by one (to find which file an error message means, say), with the common
+# headers (GoogleTest, Eigen, the standard library, Qt for the Qt layers) precompiled instead.
 option(ACCELCAL_UNITY_TESTS "Build the test executables as unity builds" ON)
 function(accelcal_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "SOURCES;LIBS;PCH")
@@ -55,7 +54,11 @@ function(accelcal_test name)
     add_executable(tst_${name} ${arg_SOURCES})
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
                                               ${arg_LIBS} accelcal_warnings)
-    accelcal_precompile(tst_${name} <gtest/gtest.h> ${arg_PCH})
+    # A unity batch parses the common headers once already: a precompiled header would only add a
+    # step before the batches start (one or two per executable).
+    if(NOT ACCELCAL_UNITY_TESTS)
+        accelcal_precompile(tst_${name} <gtest/gtest.h> ${arg_PCH})
+    endif()
     target_compile_options(tst_${name} PRIVATE ${ACCELCAL_TEST_OPTIONS})
     # No test declares a QObject: no moc step for any of them.
     set_target_properties(tst_${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF

@@ -32,6 +32,14 @@ function(accelcal_case_timeout target case release_ms)
     if(seconds LESS 60)
         set(seconds 60)
     endif()
+    # Its cost, the time it is expected to take: a clean build tree has no times of its own yet
+    # and ctest starts the costliest cases first, so a long case does not start last and leave
+    # the other core idle while it finishes. The acquisition cases keep theirs (they run alone,
+    # first: tests/CMakeLists.txt).
+    if(NOT target STREQUAL "tst_acquire")
+        math(EXPR cost "${asan_ms} / 1000")
+        set_tests_properties(${case} PROPERTIES COST ${cost})
+    endif()
     set_tests_properties(${case} PROPERTIES TIMEOUT ${seconds})
 endfunction()
 
@@ -87,7 +95,12 @@ accelcal_case_timeout(tst_core Estimator.VarianceComponentsAndTheStatedUncertain
 # behaviour errors, which the other cases find on the same code, and these took half of its time
 # (520 of 1070 s of its cases' time, measured 21 Dec 2026). foreign_coverage carries the label too
 # (tests/CMakeLists.txt).
-function(accelcal_statistics_case target case)
+# Long real-time cases carry the label "realtime": seconds of a pty streaming at its real rate,
+# whose code the shorter acquisition cases run too (the unplug, restart and kill cases stay in
+# both passes). The sanitizer pass leaves them out as well: they run alone (RUN_SERIAL), so their
+# 14 s were 14 s of its wall time with a core idle.
+# accelcal_labelled_case(TARGET CASE LABEL)
+function(accelcal_labelled_case target case label)
     if(NOT DEFINED ${target}_TESTS)
         return()
     endif()
@@ -95,7 +108,7 @@ function(accelcal_statistics_case target case)
     if(index EQUAL -1)
         message(FATAL_ERROR "tests/timeouts.cmake: ${target} has no case ${case} (renamed?)")
     endif()
-    set_tests_properties(${case} PROPERTIES LABELS statistics)
+    set_tests_properties(${case} PROPERTIES LABELS ${label})
 endfunction()
 
 foreach(case
@@ -106,6 +119,10 @@ foreach(case
         ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds
         Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration
         Thermal.SoakRecoversTheOffsetDriftWithinItsSigma)
-    accelcal_statistics_case(tst_core ${case})
+    accelcal_labelled_case(tst_core ${case} statistics)
 endforeach()
-accelcal_statistics_case(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets)
+accelcal_labelled_case(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets statistics)
+accelcal_labelled_case(tst_acquire SimDeviceVerb.OneKilohertzTenSecondsIntoSerialSourceLosesNothing
+                       realtime)
+accelcal_labelled_case(tst_acquire RecordVerb.WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample
+                       realtime)
