@@ -44,9 +44,18 @@ include(GoogleTest)
 # headers, GoogleTest's and Eigen's templates are instantiated and optimised once per batch (the
 # tests built in about half the time). Each file keeps its helpers and cases in a namespace named
 # after it (tst_FILE), so that the files of a batch cannot collide. -DACCELCAL_UNITY_TESTS=OFF
-# compiles them one by one (to find which file an error message means, say), with the common
-# headers (GoogleTest, Eigen, the standard library, Qt for the Qt layers) precompiled instead.
+# compiles them one by one (to find which file an error message means, say). The common headers
+# (GoogleTest, Eigen, the standard library, Qt for the Qt layers) are precompiled per executable
+# where ACCELCAL_TEST_PCH says.
 option(ACCELCAL_UNITY_TESTS "Build the test executables as unity builds" ON)
+# A unity batch parses the common headers once already, so at -O1 their precompiled header only
+# adds a step before the batches start (the release tree built 26 s faster without); at -O0,
+# where parsing is most of a batch's time, it still pays (the sanitizer tree, 16 s). The presets
+# choose; without a unity build the headers are always precompiled.
+option(ACCELCAL_TEST_PCH "Precompile the tests' common headers" ON)
+if(NOT ACCELCAL_UNITY_TESTS)
+    set(ACCELCAL_TEST_PCH ON)
+endif()
 function(accelcal_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "SOURCES;LIBS;PCH")
     list(TRANSFORM arg_SOURCES PREPEND tst_)
@@ -54,9 +63,7 @@ function(accelcal_test name)
     add_executable(tst_${name} ${arg_SOURCES})
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
                                               ${arg_LIBS} accelcal_warnings)
-    # A unity batch parses the common headers once already: a precompiled header would only add a
-    # step before the batches start (one or two per executable).
-    if(NOT ACCELCAL_UNITY_TESTS)
+    if(ACCELCAL_TEST_PCH)
         accelcal_precompile(tst_${name} <gtest/gtest.h> ${arg_PCH})
     endif()
     target_compile_options(tst_${name} PRIVATE ${ACCELCAL_TEST_OPTIONS})
