@@ -441,6 +441,7 @@ void StaticPage::intervalsChanged()
     if (m_outcome)
         m_fitLabel->setText(tr("The intervals changed: fit again."));
     m_outcome.reset();
+    m_coefficients.reset();
     if (m_selected >= static_cast<int>(m_intervals.size()))
         m_selected = -1;
     updateIntervalTable();
