@@ -7,6 +7,7 @@
 #include "adapters/formats/noise_json.h"
 #include "adapters/formats/session_json.h"
 #include "app/cli.h"
+#include "app/session_target.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
@@ -328,6 +329,7 @@ void addOptions(QCommandLineParser &p)
                         "saying what would reach it (default: none; a consistent fit is "
                         "exported with its U)."),
          QStringLiteral("MG")},
+        cli::targetUOption(),
         cli::allowOverlapOption(),
     });
 }
@@ -340,6 +342,8 @@ struct Request
     double priorDeg = 0.1;
     QString poses;
     double posesInitStatic = 50.0;
+    SessionTarget target;
+    bool targetGiven = false;
 };
 
 bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
@@ -357,6 +361,9 @@ bool readRequest(const QCommandLineParser &p, Request &r, QString &error)
         return false;
     if (!cli::realOption(p, QStringLiteral("require-u"), fit_ranges::requireUMg, r.opt.requireUMg,
                          error))
+        return false;
+    r.targetGiven = p.isSet(QStringLiteral("target-u"));
+    if (!cli::readTarget(p, r.target, error))
         return false;
     if (r.joint) {
         r.priorGiven = p.isSet(QStringLiteral("fixture-precision"));
@@ -440,7 +447,8 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
 }
 
 /// The summary text: the fit's, the joint mode's prior sensitivity, the next placements.
-QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s)
+QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSession &s,
+                    const std::optional<SessionProgress> &progress)
 {
     QString text = summary(o, s);
     if (o.joint && !o.joint->sensitivity.rows.empty())
@@ -448,6 +456,8 @@ QString outcomeText(const SessionFitOutcome &o, const Request &r, const LoadedSe
                                "%1°):\n")
                     .arg(r.priorDeg) +
                 QString::fromStdString(formatSensitivityTable(o.joint->sensitivity));
+    if (progress)
+        return text + cli::progressText(*progress, s.info, true, 3);
     return text + nextPlacements(o.next);
 }
 
@@ -494,9 +504,14 @@ int run(const QStringList &args)
             runSessionFit(s.info, s.samples, manifest.toStdString(), request);
         cli::warnAll(o.warnings);
         QJsonObject extra;
+        std::optional<SessionProgress> progress;
+        if (r.targetGiven) {
+            progress = assessSession(o, s.info, s.samples, r.target);
+            extra[QStringLiteral("session")] = cli::progressJson(*progress, s.info, true, 3);
+        }
         if (o.joint && o.joint->fit.determined)
             extra[QStringLiteral("joint")] = jointFitInfoJson(*o.joint);
-        return finish(p, o, outcomeText(o, r, s), extra, s);
+        return finish(p, o, outcomeText(o, r, s, progress), extra, s);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }

@@ -1,7 +1,10 @@
 // accelcal plan: the recommended trial plan, or, for a session so far, the next best placements.
 #include "adapters/formats/session_json.h"
 #include "app/cli.h"
+#include "app/session_target.h"
 #include "core/usecase/session_fit.h"
+
+#include <QJsonDocument>
 
 using namespace accelcal;
 
@@ -25,21 +28,30 @@ int run(const QStringList &args)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
-        "Print a trial plan, or with --session rank the placements that would help most next."));
+        "Print a trial plan, or with --session say where the session stands against its target "
+        "accuracy and which trials would help most next."));
     p.addOptions({
         {QStringLiteral("plan"),
          QStringLiteral("recommended (default), faces, one-rail or dynamic."),
          QStringLiteral("NAME")},
-        {QStringLiteral("session"), QStringLiteral("Rank next placements for this session so far."),
+        {QStringLiteral("session"),
+         QStringLiteral("The session so far: is its target reached, and which trial next?"),
          QStringLiteral("FILE")},
         {QStringLiteral("top"), QStringLiteral("How many ranked placements to print (default 5)."),
          QStringLiteral("N")},
+        {QStringLiteral("json"), QStringLiteral("With --session: print where the session stands "
+                                                "as JSON.")},
+        cli::targetUOption(),
         cli::allowOverlapOption(),
     });
     int code = 0;
     const QString verb = QStringLiteral("plan");
     if (!cli::parseArgs(p, verb, args, code))
         return code;
+    SessionTarget target;
+    QString error;
+    if (!cli::readTarget(p, target, error))
+        return cli::fail(verb, error, cli::BadInput);
     if (p.isSet(QStringLiteral("session"))) {
         LoadedSession s;
         SessionFitOutcome o;
@@ -53,21 +65,22 @@ int run(const QStringList &args)
         } catch (const InputError &e) {
             return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
         }
-        const FitResult &f = o.fit;
-        // Ranked even when everything is determined: what would help most next.
-        const auto ranked = o.next.empty() ? rankNextForSession(f, s.info, s.samples) : o.next;
-        const int top = p.isSet(QStringLiteral("top")) ? p.value(QStringLiteral("top")).toInt() : 5;
-        cli::out(
-            QStringLiteral("%1 trials so far; model %2. Next best placements (information gain):\n")
-                .arg(s.info.trials.size())
-                .arg(f.determined ? QString::fromStdString(describe(f.variant))
-                                  : QStringLiteral("not determined")));
-        for (int i = 0; i < top && i < static_cast<int>(ranked.size()); ++i)
-            cli::out(QStringLiteral("  %1. %2  (gain %3)\n")
-                         .arg(i + 1)
-                         .arg(QString::fromStdString(
-                             ranked[static_cast<std::size_t>(i)].trial.instruction))
-                         .arg(ranked[static_cast<std::size_t>(i)].gain, 0, 'f', 2));
+        long long topN = 5;
+        if (!cli::intOption(p, QStringLiteral("top"), 1, 1000, topN, error))
+            return cli::fail(verb, error, cli::BadInput);
+        const int top = static_cast<int>(topN);
+        const SessionProgress progress = assessSession(o, s.info, s.samples, target);
+        const bool given = p.isSet(QStringLiteral("target-u"));
+        if (p.isSet(QStringLiteral("json"))) {
+            cli::out(QString::fromUtf8(
+                QJsonDocument(cli::progressJson(progress, s.info, given, top)).toJson()));
+            return cli::Ok;
+        }
+        cli::out(QStringLiteral("%1 trials so far; model %2.\n")
+                     .arg(s.info.trials.size())
+                     .arg(o.fit.determined ? QString::fromStdString(describe(o.fit.variant))
+                                           : QStringLiteral("not determined")));
+        cli::out(cli::progressText(progress, s.info, given, top));
         return cli::Ok;
     }
     const QString name = p.value(QStringLiteral("plan")).isEmpty()

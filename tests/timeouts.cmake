@@ -118,7 +118,8 @@ foreach(case
         NoiseModel.FitUncertaintiesFromTheModelCoverTheSpreadOverSeeds
         ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds
         Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration
-        Thermal.SoakRecoversTheOffsetDriftWithinItsSigma)
+        Thermal.SoakRecoversTheOffsetDriftWithinItsSigma
+        SessionDesign.TargetDrivenSessionsStopAtTheTargetAndTheirUHolds)
     accelcal_labelled_case(tst_core ${case} statistics)
 endforeach()
 accelcal_labelled_case(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets statistics)

@@ -58,6 +58,8 @@ struct ConsistencyLimits
 namespace fit_ranges {
 inline constexpr NumberRange caliperMm{0.0, 10.0, true, true}; ///< FitOptions::caliperSigmaMm
 inline constexpr NumberRange requireUMg{0.0, 1e4, true, true}; ///< FitOptions::requireUMg (0: none)
+/// SessionTarget::targetUMg (core/usecase/session_design.h), mg: above 0.
+inline constexpr NumberRange targetUMg{0.0, 1e4, true, false};
 /// FitOptions::fixturePrecisionDeg, degrees (< 0: estimated from the data).
 inline constexpr NumberRange fixturePrecisionDeg{0.0, 10.0, false, true};
 /// The joint mode's stated fixture prior, degrees: above 0 (a perfect fixture would make the

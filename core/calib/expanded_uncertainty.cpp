@@ -30,15 +30,6 @@ double outputVariance(const Mat30 &c, const Regressor &phi, int r)
     return v;
 }
 
-/// Direction i of n on the Fibonacci sphere (unit vector).
-Vec3 fibonacciDirection(int i, int n)
-{
-    const double z = 1.0 - 2.0 * (i + 0.5) / n;
-    const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
-    const double a = kGoldenAngle * i;
-    return Vec3(rho * std::cos(a), rho * std::sin(a), z);
-}
-
 /// Accumulates the points of one shell.
 struct ShellSum
 {
@@ -151,6 +142,14 @@ std::string percent(double fraction)
 }
 
 } // namespace
+
+Vec3 fibonacciDirection(int i, int n)
+{
+    const double z = 1.0 - 2.0 * (i + 0.5) / n;
+    const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double a = kGoldenAngle * i;
+    return Vec3(rho * std::cos(a), rho * std::sin(a), z);
+}
 
 std::vector<UncertaintySource> statedSources(const ExpandedUncertainty &u)
 {

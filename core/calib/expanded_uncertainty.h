@@ -66,6 +66,9 @@ std::string sourceKey(UncertaintySource s);
 /// In words for the fit output: "sensor noise", "fixture placement", ...
 std::string describe(UncertaintySource s);
 
+/// Direction i of n on the Fibonacci sphere (unit vector): the orientations U is evaluated at.
+Vec3 fibonacciDirection(int i, int n);
+
 /// u_c² of the calibrated output at one raw reading, split by source.
 struct OutputBudget
 {

@@ -8,6 +8,9 @@
 #include "core/sim/bench.h"
 #include "core/sim/operator.h"
 
+#include <memory>
+#include <random>
+
 namespace accelcal::sim {
 
 struct SessionSimOptions
@@ -40,9 +43,37 @@ struct SimulatedSession
     std::vector<std::pair<double, double>> trueMotion;
 };
 
-/// Runs `plan` on a fresh bench; deterministic per seed.
+/// Runs `plan` on a fresh bench; deterministic per seed. The same as a SessionSimulator given
+/// the plan's trials one by one, then finish().
 SimulatedSession simulateSession(const std::vector<PlannedTrial> &plan,
                                  const SessionSimOptions &opt, std::uint64_t seed);
+
+/// A session performed one trial at a time, as a sequential design chooses them: the trials so
+/// far are a SimulatedSession at every step (the samples end with the last trial's window).
+/// Deterministic per seed and order: the first n trials' data do not depend on what follows.
+class SessionSimulator
+{
+public:
+    SessionSimulator(const SessionSimOptions &opt, std::uint64_t seed);
+    ~SessionSimulator();
+    SessionSimulator(const SessionSimulator &) = delete;
+    SessionSimulator &operator=(const SessionSimulator &) = delete;
+
+    /// Mounts `p.placement` (a fresh placement error) and performs it: one static hold, or
+    /// SessionSimOptions::slidesPerMount slides.
+    void perform(const PlannedTrial &p);
+    /// The session so far.
+    const SimulatedSession &session() const { return m_s; }
+    /// Ends the recording with a short rest (simulateSession's last step) and returns it.
+    SimulatedSession finish();
+
+private:
+    SessionSimOptions m_opt;
+    SimulatedSession m_s;
+    std::unique_ptr<Bench> m_bench;
+    std::mt19937_64 m_opRng;
+    double m_t = 0.0;
+};
 
 /// Options with every error source off (no noise, quantisation, jitter, placement error,
 /// wobble, caliper error, hand wiggle) and the exactly integrable plan operator: the data are
