@@ -165,7 +165,7 @@ if(NOT ACCELCAL_CORE_ONLY)
         accelcal_test(gui FILTER "-GuiSession.CrashChild" LIBS accelcal_ui Qt6::Test
             PCH ${qt_core_pch} <QtWidgets> <QTest> SOURCES
             gui_wizard gui_session live_history gui_table gui_static gui_thermal gui_language
-            gui_certificate gui_persian gui_joint gui_source gui_refusal background_job)
+            gui_certificate gui_persian gui_joint gui_source gui_refusal background_job gui_target)
     endif()
 endif()
 

@@ -3,6 +3,7 @@
 // on the simulated bench judged against the simulator's truth.
 #include "core/calib/expanded_uncertainty.h"
 #include "core/calib/planner.h"
+#include "core/sim/accuracy.h"
 #include "core/sim/sensor_presets.h"
 #include "core/sim/sequential_session.h"
 #include "core/usecase/session_design.h"
@@ -40,28 +41,6 @@ double worstAt1gMg(const ExpandedUncertainty &u)
     return std::max(
                {u.oneG.axis[0].worstMps2, u.oneG.axis[1].worstMps2, u.oneG.axis[2].worstMps2}) /
            (1e-3 * u.gravity);
-}
-
-/// The fraction of (orientation, axis) pairs at 1 g whose true error exceeds the stated U there.
-double fractionOutsideU(const sim::SimulatedSession &s, const FitResult &fit, std::uint64_t seed,
-                        int points = 300)
-{
-    std::mt19937_64 rng(seed * 7727 + 3);
-    std::normal_distribution<double> n(0.0, 1.0);
-    int outside = 0, count = 0;
-    for (int i = 0; i < points; ++i) {
-        const Vec3 f = Vec3(n(rng), n(rng), n(rng)).normalized() * s.info.gravity;
-        Vec3 raw;
-        if (!invertModel(s.truth.model, f, raw, 1e-9))
-            continue;
-        const Vec3 err = (fit.model.apply(raw) - f).cwiseAbs();
-        const Vec3 U = expandedUncertaintyAt(fit, raw);
-        for (int a = 0; a < 3; ++a) {
-            outside += err[a] > U[a];
-            ++count;
-        }
-    }
-    return count > 0 ? static_cast<double>(outside) / count : 1.0;
 }
 
 TEST(SessionDesign, APartsDefaultTargetIsATenthOfItsZeroGTolerance)
@@ -215,7 +194,8 @@ TEST(SessionDesign, TargetDrivenSessionsStopAtTheTargetAndTheirUHolds)
         EXPECT_TRUE(r.fit.fit.exportable()) << r.fit.fit.whyNotExportable();
         trials.push_back(r.progress.trials);
         bench.push_back(r.benchS);
-        outside.push_back(fractionOutsideU(r.session, r.fit.fit, seed));
+        outside.push_back(
+            sim::fractionOutsideU(r.fit.fit, r.session.truth.model, r.session.info.gravity, seed));
         std::printf("seed %2d: %s; bench %.1f min, outside U %.3f; %s, nu_p %.1f, sp %.2f\n",
                     static_cast<int>(seed), r.progress.summary.c_str(), r.benchS / 60.0,
                     outside.back(), describe(r.fit.fit.variant).c_str(),

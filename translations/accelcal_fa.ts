@@ -2153,6 +2153,30 @@ rejected %1: %2</source>
 <context>
     <name>accelcal::ui::SessionPage</name>
     <message>
+        <source>Target-driven: each next trial chosen, stops at the target accuracy</source>
+        <translation>هدف‌محور: هر آزمون بعدی انتخاب می‌شود و با رسیدن به دقت هدف پایان می‌یابد</translation>
+    </message>
+    <message>
+        <source> mg</source>
+        <translation> mg</translation>
+    </message>
+    <message>
+        <source>The accuracy the session should reach: the expanded uncertainty U (k = 2) of the calibrated output at 1 g, in its worst orientation. The session stops when it is reached, or says that this fixture cannot reach it.</source>
+        <translation>دقتی که جلسه باید به آن برسد: عدم‌قطعیت گسترش‌یافتهٔ U (k = 2) خروجی کالیبره‌شده در 1 g، در بدترین جهت. جلسه با رسیدن به آن متوقف می‌شود، یا می‌گوید که این فیکسچر به آن نمی‌رسد.</translation>
+    </message>
+    <message>
+        <source>%1 % of the %2&apos;s ±%3 mg zero-g tolerance</source>
+        <translation>%1 % از رواداری ±%3 mg صفر-g قطعهٔ %2</translation>
+    </message>
+    <message>
+        <source>no datasheet tolerance to compare with (part not given)</source>
+        <translation>رواداری دیتاشیتی برای مقایسه نیست (قطعه داده نشده)</translation>
+    </message>
+    <message>
+        <source>Target &amp;accuracy</source>
+        <translation>&amp;دقت هدف</translation>
+    </message>
+    <message>
         <source>Session</source>
         <translation>جلسه</translation>
     </message>
@@ -3033,6 +3057,88 @@ rejected %1: %2</source>
 </context>
 <context>
     <name>accelcal::ui::TrialPage</name>
+    <message>
+        <source>The expanded uncertainty U (k = 2) at 1 g, worst orientation, after each trial, and the target</source>
+        <translation>عدم‌قطعیت گسترش‌یافتهٔ U (k = 2) در 1 g، بدترین جهت، پس از هر آزمون، و هدف</translation>
+    </message>
+    <message>
+        <source>The next trial could not be chosen: %1</source>
+        <translation>آزمون بعدی انتخاب نشد: %1</translation>
+    </message>
+    <message>
+        <source>Choosing the next trial…</source>
+        <translation>انتخاب آزمون بعدی…</translation>
+    </message>
+    <message>
+        <source>target %1 mg</source>
+        <translation>هدف %1 mg</translation>
+    </message>
+    <message>
+        <source>Target reached: %1 (%2).</source>
+        <translation>به هدف رسید: %1 (%2).</translation>
+    </message>
+    <message>
+        <source>Press Next to fit and export the calibration.</source>
+        <translation>برای برازش و صدور کالیبراسیون «بعدی» را بزنید.</translation>
+    </message>
+    <message>
+        <source>%1 of recording.</source>
+        <translation>%1 ضبط.</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> دقیقه</translation>
+    </message>
+    <message>
+        <source>This fixture cannot reach the target: %1 (%2).</source>
+        <translation>این فیکسچر به هدف نمی‌رسد: %1 (%2).</translation>
+    </message>
+    <message>
+        <source>Within %1 trials U cannot fall below %2 mg with a %3° fixture. Press Next to fit and export what it gives.</source>
+        <translation>در %1 آزمون، U با فیکسچر %3 درجه از %2 mg پایین‌تر نمی‌آید. برای برازش و صدور آنچه می‌دهد «بعدی» را بزنید.</translation>
+    </message>
+    <message>
+        <source>The trials disagree with each other: %1.</source>
+        <translation>آزمون‌ها با هم ناسازگارند: %1.</translation>
+    </message>
+    <message>
+        <source>Press Next: the fit page names the trials to redo.</source>
+        <translation>«بعدی» را بزنید: صفحهٔ برازش آزمون‌هایی را که باید تکرار شوند نام می‌برد.</translation>
+    </message>
+    <message>
+        <source>%1, %2: this trial is expected to leave U = %3 mg.</source>
+        <translation>%1، %2: انتظار می‌رود پس از این آزمون U = %3 mg شود.</translation>
+    </message>
+    <message>
+        <source>%1, %2: this trial adds most of what the model still needs.</source>
+        <translation>%1، %2: این آزمون بیشترین چیزی را که مدل هنوز لازم دارد می‌افزاید.</translation>
+    </message>
+    <message>
+        <source>trials</source>
+        <translation>آزمون‌ها</translation>
+    </message>
+    <message>
+        <source>U, mg</source>
+        <translation>U، mg</translation>
+    </message>
+    <message numerus="yes">
+        <source>Refitting the %n trial(s) so far to find the one that lowers the uncertainty most.</source>
+        <translation>
+            <numerusform>برازش دوبارهٔ %n آزمون تا کنون، برای یافتن آزمونی که عدم‌قطعیت را بیشتر از همه کاهش می‌دهد.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>U = %1 mg after %n trial(s)</source>
+        <translation>
+            <numerusform>U = %1 mg پس از %n آزمون</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>not determined yet after %n trial(s)</source>
+        <translation>
+            <numerusform>پس از %n آزمون هنوز تعیین نشده</numerusform>
+        </translation>
+    </message>
     <message>
         <source>Trials</source>
         <translation>آزمون‌ها</translation>

@@ -1,5 +1,7 @@
 #include "core/sim/accuracy.h"
 
+#include "core/calib/expanded_uncertainty.h"
+
 #include "core/calib/plan.h"
 #include "core/sim/sensor_presets.h"
 #include "core/sim/session_sim.h"
@@ -81,6 +83,27 @@ AccuracyOutcome runAccuracyCase(const AccuracyCase &c, const FitOptions &opt)
             out.why = "an MSE above the paper's Table 1 and over 4 times the predicted one";
     out.wrong = !out.why.empty();
     return out;
+}
+
+double fractionOutsideU(const FitResult &fit, const SensorModel &truth, double gravity,
+                        std::uint64_t seed, int points)
+{
+    std::mt19937_64 rng(seed * 7727 + 3);
+    std::normal_distribution<double> n(0.0, 1.0);
+    int outside = 0, count = 0;
+    for (int i = 0; i < points; ++i) {
+        const Vec3 f = Vec3(n(rng), n(rng), n(rng)).normalized() * gravity;
+        Vec3 raw;
+        if (!invertModel(truth, f, raw, 1e-9))
+            continue;
+        const Vec3 err = (fit.model.apply(raw) - f).cwiseAbs();
+        const Vec3 U = expandedUncertaintyAt(fit, raw);
+        for (int a = 0; a < 3; ++a) {
+            outside += err[a] > U[a];
+            ++count;
+        }
+    }
+    return count > 0 ? static_cast<double>(outside) / count : 1.0;
 }
 
 } // namespace accelcal::sim

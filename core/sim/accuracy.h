@@ -47,4 +47,10 @@ AccuracyOutcome runAccuracyCase(const AccuracyCase &c, const FitOptions &opt = {
 AccuracyOutcome judgeAgainstTruth(const FitResult &fit, const SensorModel &truth, double gravity,
                                   std::uint64_t seed, int points = 600);
 
+/// The fraction of (orientation, output axis) pairs over `points` random orientations at 1 g
+/// (`gravity`, m/s²) whose true error |f̂(E) − f| exceeds the U the fit states there
+/// (expandedUncertaintyAt(), k as stated), E the true sensor's raw reading for f.
+double fractionOutsideU(const FitResult &fit, const SensorModel &truth, double gravity,
+                        std::uint64_t seed, int points = 300);
+
 } // namespace accelcal::sim

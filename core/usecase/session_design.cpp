@@ -133,6 +133,18 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         return p;
     }
     p.uMg = worstAt1gMps2(*o.uncertainty) / mg;
+    const int left = std::max(0, target.maxTrials - p.trials);
+    if (f.inconsistencies.empty() && !f.converged && left > 0) {
+        // The variance components' fixed point did not settle on these few trials: more data
+        // usually settles it, so carry on with the trial that adds most information.
+        p.state = SessionState::Continue;
+        p.ranked = byGain(f, candidates, g, rate);
+        p.summary = strformat("U = %.2g mg %s, target %.3g mg; the fit did not converge on "
+                              "these trials: next, the trial that adds most information: %s",
+                              p.uMg, after.c_str(), p.targetUMg,
+                              what(p.ranked.front().trial).c_str());
+        return p;
+    }
     if (!f.converged || !f.inconsistencies.empty()) {
         p.state = SessionState::Inconsistent;
         p.advice = f.advice.empty() ? f.whyNotExportable() : f.advice;
@@ -149,7 +161,6 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         return p;
     }
 
-    const int left = std::max(0, target.maxTrials - p.trials);
     // A linear fit whose quadratic terms the trials do not yet determine: its model floor (the
     // left-out quadratic terms, about 5 mg for an MPU-6050) falls once they are, so the next
     // trial is the one that adds most information, and only the budget makes the target

@@ -26,3 +26,7 @@ set_target_properties(bench_displacement PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_executable(bench_thermal bench_thermal.cpp)
 target_link_libraries(bench_thermal PRIVATE accelcal_core accelcal_warnings)
 set_target_properties(bench_thermal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# Target-driven sessions against the fixed plan: a plain program that prints a table.
+add_executable(bench_session_target bench_session_target.cpp)
+target_link_libraries(bench_session_target PRIVATE accelcal_core accelcal_warnings)
+set_target_properties(bench_session_target PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -57,6 +57,14 @@ struct WizardRig
     {
         ui::TrialPage *tp = wiz->trialPage();
         for (int guard = 0; tp->step() != ui::TrialPage::Step::AllDone; ++guard) {
+            // A target-driven session refits before it proposes the next trial.
+            if (!QTest::qWaitFor([&] { return tp->step() != ui::TrialPage::Step::Choosing; },
+                                 60000)) {
+                ADD_FAILURE() << "no next trial proposed: " << tp->title()->text().toStdString();
+                return false;
+            }
+            if (tp->step() == ui::TrialPage::Step::AllDone)
+                break;
             if (guard > 100 || tp->step() != ui::TrialPage::Step::Ready) {
                 ADD_FAILURE() << "trial page: " << tp->message()->text().toStdString();
                 return false;

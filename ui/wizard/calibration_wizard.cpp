@@ -71,8 +71,24 @@ bool CalibrationWizard::resume(const QString &folder, QString &error)
 {
     if (!m_ctx.store.resume(folder, error))
         return false;
-    if (!planByName(m_ctx.store.planName().toStdString(), m_ctx.plan))
+    if (m_ctx.store.planName() == QLatin1String(kTargetPlan)) {
+        // The trials so far are the plan; the next is proposed on the trial page.
+        m_ctx.targetDriven = true;
+        m_ctx.plan.clear();
+        for (const Trial &t : m_ctx.store.info().trials) {
+            PlannedTrial p;
+            p.id = t.id;
+            p.kind = t.kind;
+            p.placement = t.placement;
+            p.instruction = t.placement.up.empty()
+                                ? std::string("as recorded")
+                                : "fixture face " + t.placement.up + " up, axis " +
+                                      t.placement.along + " along the rail";
+            m_ctx.plan.push_back(p);
+        }
+    } else if (!planByName(m_ctx.store.planName().toStdString(), m_ctx.plan)) {
         m_ctx.plan = recommendedPlan();
+    }
     attachRecording();
     m_session->showResumed();
     setStartId(Trials);

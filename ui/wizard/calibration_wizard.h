@@ -9,6 +9,7 @@
 #include "core/calib/estimator.h"
 #include "core/calib/joint.h"
 #include "core/calib/plan.h"
+#include "core/usecase/session_design.h"
 #include "core/usecase/session_fit.h"
 
 #include <QWizard>
@@ -36,6 +37,9 @@ struct TrialQuality
     double integratedMm = 0.0;
 };
 
+/// The session store's plan name of a target-driven session.
+inline constexpr const char *kTargetPlan = "target";
+
 struct WizardContext
 {
     Acquisition *acq = nullptr;
@@ -50,6 +54,13 @@ struct WizardContext
     std::optional<CoefficientsFile> coefficients;
     SessionFitRequest request; ///< the options the last fit was started with
     QString noiseFile;         ///< the noise model file request.fit.noise was read from, or empty
+    /// A target-driven session (plan "target", core/usecase/session_design.h): the plan grows by
+    /// the trial proposed after each accepted one, until the target is reached or found out of
+    /// this fixture's reach.
+    bool targetDriven = false;
+    SessionTarget target;
+    std::optional<SessionProgress> progress;       ///< the last assessment
+    std::vector<std::pair<int, double>> uByTrials; ///< (trials, U in mg) of each assessment
 
     void clearFit()
     {

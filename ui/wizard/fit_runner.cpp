@@ -9,16 +9,19 @@ FitRunner::FitRunner(QObject *parent)
 {
 }
 
-void FitRunner::start(const QString &manifest, const SessionFitRequest &request)
+void FitRunner::start(const QString &manifest, const SessionFitRequest &request,
+                      const std::optional<SessionTarget> &target)
 {
     auto outcome = std::make_shared<FitOutcome>();
     m_job.start(
-        [outcome, manifest, request] {
+        [outcome, manifest, request, target] {
             try {
                 const LoadedSession s = loadSession(manifest);
                 static_cast<SessionFitOutcome &>(*outcome) =
                     runSessionFit(s.info, s.samples, manifest.toStdString(), request);
                 outcome->coefficients = coefficientsOf(*outcome, s.info);
+                if (target)
+                    outcome->progress = assessSession(*outcome, s.info, s.samples, *target);
                 outcome->loaded = true;
             } catch (const InputError &e) {
                 outcome->error = QString::fromStdString(e.what());

@@ -5,6 +5,7 @@
 
 #include "adapters/acquire/sim_source.h"
 #include "ui/acquisition.h"
+#include "ui/number_text.h"
 #include "ui/wizard/calibration_wizard.h"
 
 #include <QComboBox>
@@ -108,6 +109,8 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     m_temperature->setSuffix(tr(" °C"));
     m_temperature->setToolTip(tr("Temperature of the sensor during the session"));
     m_plan = new QComboBox;
+    m_plan->addItem(tr("Target-driven: each next trial chosen, stops at the target accuracy"),
+                    QLatin1String(kTargetPlan));
     m_plan->addItem(tr("Recommended (84 trials: faces, wedge slides, wedge holds)"),
                     QStringLiteral("recommended"));
     m_plan->addItem(tr("Dynamic (recommended with brisk pushes: full quadratic model)"),
@@ -117,6 +120,39 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     m_plan->addItem(tr("One rail direction (6 slides: a quick check, not a calibration)"),
                     QStringLiteral("one-rail"));
     m_plan->setToolTip(tr("Which trials to perform"));
+    m_target = new QDoubleSpinBox;
+    m_target->setRange(0.1, 1000.0);
+    m_target->setDecimals(1);
+    m_target->setSingleStep(0.5);
+    m_target->setSuffix(tr(" mg"));
+    m_target->setToolTip(tr("The accuracy the session should reach: the expanded uncertainty "
+                            "U (k = 2) of the calibrated output at 1 g, in its worst "
+                            "orientation. The session stops when it is reached, or says that "
+                            "this fixture cannot reach it."));
+    m_targetNote = new QLabel;
+    m_targetNote->setWordWrap(true);
+    const auto showTarget = [this] {
+        const std::string part = m_part->currentData().toString().toStdString();
+        const double tol = zeroGToleranceMg(part);
+        m_targetNote->setText(tol > 0.0
+                                  ? tr("%1 % of the %2's ±%3 mg zero-g tolerance")
+                                        .arg(localNumber(100.0 * m_target->value() / tol, 'g', 2))
+                                        .arg(QString::fromStdString(part))
+                                        .arg(localNumber(tol, 'g', 3))
+                                  : tr("no datasheet tolerance to compare with (part not given)"));
+    };
+    connect(m_part, &QComboBox::currentIndexChanged, this, [this, showTarget] {
+        m_target->setValue(defaultTargetUMg(m_part->currentData().toString().toStdString()));
+        showTarget();
+    });
+    connect(m_target, &QDoubleSpinBox::valueChanged, this, showTarget);
+    connect(m_plan, &QComboBox::currentIndexChanged, this, [this] {
+        const bool target = m_plan->currentData().toString() == QLatin1String(kTargetPlan);
+        m_target->setEnabled(target);
+        m_targetNote->setEnabled(target);
+    });
+    m_target->setValue(defaultTargetUMg(m_part->currentData().toString().toStdString()));
+    showTarget();
     m_folder = new QLineEdit;
     const QString base =
         m_ctx.settings
@@ -153,6 +189,12 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     form->addRow(latLabel, gRow);
     form->addRow(tr("&Temperature"), m_temperature);
     form->addRow(tr("&Plan"), m_plan);
+    auto *targetRow = new QHBoxLayout;
+    targetRow->addWidget(m_target);
+    targetRow->addWidget(m_targetNote, 1);
+    auto *targetLabel = new QLabel(tr("Target &accuracy"));
+    targetLabel->setBuddy(m_target);
+    form->addRow(targetLabel, targetRow);
     auto *folderLabel = new QLabel(tr("&Folder"));
     folderLabel->setBuddy(m_folder);
     form->addRow(folderLabel, fRow);
@@ -204,7 +246,13 @@ bool SessionPage::validatePage()
     info.gravity = m_gravity->value();
     info.temperatureC = m_temperature->value();
     const QString planName = m_plan->currentData().toString();
-    if (!planByName(planName.toStdString(), m_ctx.plan)) {
+    m_ctx.targetDriven = planName == QLatin1String(kTargetPlan);
+    m_ctx.target.targetUMg = m_target->value();
+    m_ctx.progress.reset();
+    m_ctx.uByTrials.clear();
+    if (m_ctx.targetDriven) {
+        m_ctx.plan.clear(); // each trial is proposed on the trial page
+    } else if (!planByName(planName.toStdString(), m_ctx.plan)) {
         m_error->setText(tr("Unknown plan '%1'.").arg(planName));
         return false;
     }

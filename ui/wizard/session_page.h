@@ -33,6 +33,9 @@ public:
     QLineEdit *sensorId() const { return m_sensor; }
     QLineEdit *folder() const { return m_folder; }
     QComboBox *planBox() const { return m_plan; }
+    /// The target-driven plan's target: U(k=2) at 1 g, worst orientation, mg.
+    QDoubleSpinBox *targetU() const { return m_target; }
+    QLabel *targetNote() const { return m_targetNote; }
     QDoubleSpinBox *nominalScale() const { return m_scale; }
     /// The part (a sensor preset name, data ""; not given): the fit page and the certificate
     /// check the datasheet figures against its limits. A simulated source selects its own.
@@ -51,6 +54,8 @@ private:
     QDoubleSpinBox *m_temperature;
     QLineEdit *m_folder;
     QComboBox *m_plan;
+    QDoubleSpinBox *m_target;
+    QLabel *m_targetNote;
     QLabel *m_error;
 };
 

@@ -7,7 +7,9 @@
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
 #include "ui/i18n/language.h"
+#include "ui/number_text.h"
 #include "ui/wizard/calibration_wizard.h"
+#include "ui/wizard/fit_runner.h"
 #include "ui/wizard/placement_view.h"
 
 #include <QChartView>
@@ -19,10 +21,12 @@
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLineSeries>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <QValueAxis>
 
 #include <cmath>
 
@@ -111,6 +115,25 @@ void TrialPage::build()
     m_deleteSelected = new QPushButton(tr("De&lete selected"));
     m_deleteSelected->setToolTip(tr("Remove the selected trial from the session"));
     m_progress = new QLabel;
+    m_design = new QLabel;
+    m_design->setWordWrap(true);
+    m_design->setVisible(false);
+    m_uChart = new QChartView;
+    m_uChart->setMinimumHeight(160);
+    m_uChart->setRenderHint(QPainter::Antialiasing);
+    m_uChart->setToolTip(tr("The expanded uncertainty U (k = 2) at 1 g, worst orientation, after "
+                            "each trial, and the target"));
+    m_uChart->setVisible(false);
+    m_designRunner = new FitRunner(this);
+    connect(m_designRunner, &FitRunner::finished, this, [this] {
+        const FitOutcome &o = m_designRunner->outcome();
+        if (!o.progress) {
+            m_design->setText(tr("The next trial could not be chosen: %1").arg(o.error));
+            setStep(Step::AllDone, QString());
+            return;
+        }
+        designDone(*o.progress);
+    });
     m_trialChart = new QChartView;
     m_trialChart->setMinimumHeight(280);
     m_trialChart->setRenderHint(QPainter::Antialiasing);
@@ -140,6 +163,8 @@ void TrialPage::build()
     tableButtons->addWidget(m_deleteSelected);
     auto *right = new QVBoxLayout;
     right->addWidget(m_progress);
+    right->addWidget(m_design);
+    right->addWidget(m_uChart);
     right->addWidget(m_trialChart);
     right->addWidget(m_table, 1);
     right->addLayout(tableButtons);
@@ -256,6 +281,12 @@ void TrialPage::pickNext()
                             .arg(m_ctx.doneCount())
                             .arg(m_ctx.plan.size())
                             .arg(m_ctx.skipped.size()));
+    m_design->setVisible(m_ctx.targetDriven);
+    m_uChart->setVisible(m_ctx.targetDriven);
+    if (!t && m_ctx.targetDriven) {
+        requestDesign();
+        return;
+    }
     if (!t) {
         m_title->setText(tr("All planned trials are recorded."));
         m_instruction->setText(tr("Press Next to fit the calibration."));
@@ -278,6 +309,129 @@ void TrialPage::pickNext()
                   .arg(leftToRight(QString::fromStdString(t->instruction)))
                   .arg(t->durationS, 0, 'f', 0));
     setStep(Step::Ready, tr("Press Start (Enter) when the fixture is mounted."));
+}
+
+void TrialPage::requestDesign()
+{
+    const int trials = static_cast<int>(m_ctx.store.info().trials.size());
+    const std::optional<SessionProgress> &last = m_ctx.progress;
+    if (last && last->trials == trials &&
+        (last->state == SessionState::Reached || last->state == SessionState::Unreachable ||
+         last->state == SessionState::Inconsistent)) {
+        designDone(*last); // the stop stands until a trial is added, redone or deleted
+        return;
+    }
+    m_title->setText(tr("Choosing the next trial…"));
+    m_instruction->setText(tr("Refitting the %n trial(s) so far to find the one that lowers "
+                              "the uncertainty most.",
+                              nullptr, trials));
+    setStep(Step::Choosing, QString());
+    if (trials == 0) {
+        designDone(assessSession({}, m_ctx.store.info(), SampleSeries{}, m_ctx.target));
+        return;
+    }
+    if (!m_designRunner->isRunning())
+        m_designRunner->start(m_ctx.store.manifestPath(), m_ctx.request, m_ctx.target);
+}
+
+void TrialPage::designDone(const SessionProgress &p)
+{
+    m_ctx.progress = p;
+    auto &u = m_ctx.uByTrials;
+    while (!u.empty() && u.back().first >= p.trials)
+        u.pop_back();
+    if (std::isfinite(p.uMg))
+        u.emplace_back(p.trials, p.uMg);
+    showUChart();
+    const QString uNow =
+        std::isfinite(p.uMg)
+            ? tr("U = %1 mg after %n trial(s)", nullptr, p.trials).arg(localNumber(p.uMg, 'g', 2))
+            : tr("not determined yet after %n trial(s)", nullptr, p.trials);
+    const QString target = tr("target %1 mg").arg(localNumber(p.targetUMg, 'g', 3));
+    switch (p.state) {
+    case SessionState::Reached:
+        m_title->setText(tr("Target reached: %1 (%2).").arg(uNow, target));
+        m_instruction->setText(tr("Press Next to fit and export the calibration."));
+        m_design->setText(
+            tr("%1 of recording.").arg(localNumber(p.recordedS / 60.0, 'f', 1) + tr(" min")));
+        setStep(Step::AllDone, QString());
+        return;
+    case SessionState::Unreachable:
+        m_title->setText(tr("This fixture cannot reach the target: %1 (%2).").arg(uNow, target));
+        m_instruction->setText(tr("Within %1 trials U cannot fall below %2 mg with a %3° "
+                                  "fixture. Press Next to fit and export what it gives.")
+                                   .arg(m_ctx.target.maxTrials)
+                                   .arg(localNumber(p.floorMg, 'g', 2))
+                                   .arg(localNumber(p.fixturePrecisionDeg, 'g', 2)));
+        m_design->setText(QString::fromStdString(p.advice));
+        setStep(Step::AllDone, QString());
+        return;
+    case SessionState::Inconsistent:
+        m_title->setText(tr("The trials disagree with each other: %1.").arg(uNow));
+        m_instruction->setText(tr("Press Next: the fit page names the trials to redo."));
+        m_design->setText(QString::fromStdString(p.advice));
+        setStep(Step::AllDone, QString());
+        return;
+    case SessionState::Continue:
+    case SessionState::Undetermined:
+        break;
+    }
+    if (p.ranked.empty()) {
+        setStep(Step::AllDone, QString());
+        return;
+    }
+    PlannedTrial next = p.ranked.front().trial;
+    int n = static_cast<int>(m_ctx.plan.size()) + 1;
+    auto idOf = [](int k) { return QStringLiteral("q%1").arg(k, 2, 10, QLatin1Char('0')); };
+    while (m_ctx.planned(idOf(n).toStdString()) || m_ctx.done(idOf(n).toStdString()))
+        ++n;
+    next.id = idOf(n).toStdString();
+    m_ctx.plan.push_back(next);
+    const double mg = 1e-3 * m_ctx.store.info().gravity;
+    m_design->setText(
+        std::isfinite(p.ranked.front().uMps2)
+            ? tr("%1, %2: this trial is expected to leave U = %3 mg.")
+                  .arg(uNow, target, localNumber(p.ranked.front().uMps2 / mg, 'g', 2))
+            : tr("%1, %2: this trial adds most of what the model still needs.").arg(uNow, target));
+    pickNext();
+}
+
+void TrialPage::showUChart()
+{
+    auto *chart = new QChart;
+    chart->legend()->hide();
+    auto *series = new QLineSeries;
+    double top = m_ctx.target.targetUMg * 2.0;
+    int last = 1;
+    for (const auto &[trials, u] : m_ctx.uByTrials) {
+        series->append(trials, u);
+        top = std::max(top, std::min(u * 1.1, m_ctx.target.targetUMg * 6.0));
+        last = std::max(last, trials);
+    }
+    auto *target = new QLineSeries;
+    QPen dashed(Qt::darkGreen);
+    dashed.setStyle(Qt::DashLine);
+    target->setPen(dashed);
+    target->append(0, m_ctx.target.targetUMg);
+    target->append(last + 1, m_ctx.target.targetUMg);
+    chart->addSeries(series);
+    chart->addSeries(target);
+    auto *x = new QValueAxis;
+    x->setTitleText(tr("trials"));
+    x->setRange(0, last + 1);
+    x->setLabelFormat(QStringLiteral("%d"));
+    auto *y = new QValueAxis;
+    y->setTitleText(tr("U, mg"));
+    y->setRange(0.0, top);
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (QLineSeries *s : {series, target}) {
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+    QChart *old = m_uChart->chart();
+    m_uChart->setChart(chart);
+    delete old;
 }
 
 void TrialPage::startTrial()
@@ -540,6 +694,7 @@ bool TrialPage::commit(Trial trial, const TrialQuality &q)
     m_ctx.quality[trial.id] = q;
     m_ctx.skipped.erase(trial.id);
     m_ctx.clearFit();
+    m_ctx.progress.reset();
     refreshTable();
     Q_EMIT trialAccepted(QString::fromStdString(trial.id));
     pickNext();
@@ -567,6 +722,7 @@ void TrialPage::deleteTrial(const std::string &id)
     m_ctx.skipped.insert(id);
     m_ctx.quality.erase(id);
     m_ctx.clearFit();
+    m_ctx.progress.reset();
     refreshTable();
     const bool wasCurrent = m_currentId == id;
     if (wasCurrent || m_step == Step::AllDone || m_step == Step::Ready)

@@ -11,6 +11,7 @@
 #include "core/calib/plan.h"
 #include "core/signal/segment.h"
 #include "core/signal/trial_sequencer.h"
+#include "core/usecase/session_design.h"
 
 #include <QWizardPage>
 
@@ -34,7 +35,18 @@ class TrialPage : public QWizardPage
 {
     Q_OBJECT
 public:
-    enum class Step { Ready, WaitStill, SlideNow, Sliding, HoldStill, Caliper, Confirm, AllDone };
+    /// Choosing: a target-driven session is refitted to propose the next trial.
+    enum class Step {
+        Ready,
+        WaitStill,
+        SlideNow,
+        Sliding,
+        HoldStill,
+        Caliper,
+        Confirm,
+        AllDone,
+        Choosing
+    };
     Q_ENUM(Step)
 
     explicit TrialPage(WizardContext &ctx, QWidget *parent = nullptr);
@@ -60,6 +72,11 @@ public:
     QChartView *trialChart() const { return m_trialChart; }
     QLabel *message() const { return m_message; }
     QLabel *faultLabel() const { return m_fault; }
+    QLabel *title() const { return m_title; }
+    /// A target-driven session: U (mg) against the trials, with the target line.
+    QChartView *uChart() const { return m_uChart; }
+    /// A target-driven session: the design's last word (progress, the expected U, the stop).
+    QLabel *designLabel() const { return m_design; }
     double integratedMm() const { return m_integratedMm; }
 
     /// Tolerance of the last plausibility check (caliper vs integrated), mm:
@@ -88,6 +105,10 @@ private:
     bool commit(Trial trial, const TrialQuality &q);
     void abortTrial(const QString &why);
     void refreshTable();
+    /// Target-driven: refits (in the background) and proposes the next trial, or stops.
+    void requestDesign();
+    void designDone(const SessionProgress &p);
+    void showUChart();
     void checkTimeouts();
     void showTrialChart(const SampleSeries &series, const Segmentation &seg, const Trial &t,
                         double k);
@@ -118,6 +139,9 @@ private:
     QPushButton *m_redo = nullptr;
     QTableWidget *m_table = nullptr;
     QChartView *m_trialChart = nullptr;
+    QChartView *m_uChart = nullptr;
+    QLabel *m_design = nullptr;
+    class FitRunner *m_designRunner = nullptr;
     QPushButton *m_redoSelected = nullptr;
     QPushButton *m_deleteSelected = nullptr;
     QLabel *m_progress = nullptr;
