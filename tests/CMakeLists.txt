@@ -140,7 +140,7 @@ accelcal_test(core LIBS accelcal_core SOURCES
     sensor_model datasheet_figures samples_stream segment window_stats estimator stream_parser
     gravity static_intervals interval_edit gravity_norm robust_lm allan table_kinematics mlp
     verify_metrics noise_floor table_sim joint noise_model accuracy trial_sequencer
-    expanded_uncertainty thermal session_fit)
+    expanded_uncertainty thermal session_fit calibration_change)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)
