@@ -41,35 +41,6 @@ QJsonArray vec(const Vec3 &v)
     return json::toJson(v);
 }
 
-/// expandedUncertaintyRecords() as JSON: one object per range ("1g", "session") and output axis,
-/// units in the key names (m/s², mg = 1e-3 g of the session, variances in (m/s²)²).
-QJsonArray uncertaintyJson(const ExpandedUncertainty &u)
-{
-    QJsonArray out;
-    for (const ExpandedUncertaintyRecord &r : expandedUncertaintyRecords(u)) {
-        QJsonArray budget;
-        for (const UncertaintyBudgetEntry &b : r.budget)
-            budget.append(QJsonObject{{QStringLiteral("source"), QString::fromStdString(b.source)},
-                                      {QStringLiteral("variance_mps2_squared"), b.variance},
-                                      {QStringLiteral("fraction"), b.fraction}});
-        out.append(
-            QJsonObject{{QStringLiteral("range"), QString::fromStdString(r.range)},
-                        {QStringLiteral("axis"), QString::fromStdString(r.axis)},
-                        {QStringLiteral("min_g"), r.minG},
-                        {QStringLiteral("max_g"), r.maxG},
-                        {QStringLiteral("coverage_factor"), r.coverageFactor},
-                        {QStringLiteral("points"), r.points},
-                        {QStringLiteral("worst_mps2"), r.worstMps2},
-                        {QStringLiteral("rms_mps2"), r.rmsMps2},
-                        {QStringLiteral("worst_mg"), r.worstMg},
-                        {QStringLiteral("rms_mg"), r.rmsMg},
-                        {QStringLiteral("sample_noise_sigma_mps2"), r.sampleNoiseSigmaMps2},
-                        {QStringLiteral("sample_expanded_worst_mps2"), r.sampleExpandedWorstMps2},
-                        {QStringLiteral("budget"), budget}});
-    }
-    return out;
-}
-
 QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
 {
     const FitResult &f = outcome.fit;
@@ -147,7 +118,7 @@ QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
         o[QStringLiteral("datasheet_figures")] = datasheetFiguresJson(*outcome.figures);
     if (unc) {
         // Empty, with the reason, when no expanded uncertainty can be stated.
-        o[QStringLiteral("expanded_uncertainty")] = uncertaintyJson(*unc);
+        o[QStringLiteral("expanded_uncertainty")] = expandedUncertaintyJson(*unc);
         if (!unc->valid)
             o[QStringLiteral("expanded_uncertainty_refusal")] =
                 QString::fromStdString(unc->refusal);

@@ -256,8 +256,13 @@ bool writeCoefficientsFile(const QString &fileName, const CoefficientsFile &c, Q
                                     QString::fromStdString(problem->what));
         return false;
     }
+    return writeBytesFile(fileName, coefficientsFileBytes(c), error);
+}
+
+QByteArray coefficientsFileBytes(const CoefficientsFile &c)
+{
     if (c.forced.isEmpty())
-        return writeObjectFile(fileName, toJson(c), error);
+        return QJsonDocument(toJson(c)).toJson(QJsonDocument::Indented);
     // A forced file says so on its first line: the "forced" member goes first, whatever the
     // JSON writer's key order.
     QJsonObject o = toJson(c);
@@ -267,7 +272,7 @@ bool writeCoefficientsFile(const QString &fileName, const CoefficientsFile &c, Q
         QJsonDocument(QJsonArray{forcedBanner(c.forced)}).toJson(QJsonDocument::Compact);
     quoted = quoted.mid(1, quoted.size() - 2); // ["…"] → "…"
     text.insert(1, " \"forced\": " + quoted + ",");
-    return writeBytesFile(fileName, text, error);
+    return text;
 }
 
 } // namespace accelcal

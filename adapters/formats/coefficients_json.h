@@ -66,5 +66,8 @@ QJsonObject temperatureJson(const std::optional<TemperatureSpan> &span);
 CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &fileName);
 CoefficientsFile readCoefficientsFile(const QString &fileName);
 bool writeCoefficientsFile(const QString &fileName, const CoefficientsFile &c, QString &error);
+/// The bytes writeCoefficientsFile() writes (a forced file's "forced" member first), without
+/// its check of the model.
+QByteArray coefficientsFileBytes(const CoefficientsFile &c);
 
 } // namespace accelcal

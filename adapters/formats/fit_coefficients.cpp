@@ -215,7 +215,195 @@ std::optional<CoefficientsFile> coefficientsOf(const SessionFitOutcome &o, const
         c.forced = QString::fromStdString(o.fit.whyNotExportable());
     c.temperature = o.temperature;
     c.temperatureRecorded = true;
+    // What comparing this calibration with a later one needs (accelcal compare, history).
+    if (o.figures)
+        c.fit[QStringLiteral("datasheet_figures")] = datasheetFiguresJson(*o.figures);
+    if (o.uncertainty)
+        c.fit[QStringLiteral("expanded_uncertainty")] = expandedUncertaintyJson(*o.uncertainty);
     return c;
+}
+
+QJsonArray expandedUncertaintyJson(const ExpandedUncertainty &u)
+{
+    QJsonArray out;
+    for (const ExpandedUncertaintyRecord &r : expandedUncertaintyRecords(u)) {
+        QJsonArray budget;
+        for (const UncertaintyBudgetEntry &b : r.budget)
+            budget.append(QJsonObject{{QStringLiteral("source"), QString::fromStdString(b.source)},
+                                      {QStringLiteral("variance_mps2_squared"), b.variance},
+                                      {QStringLiteral("fraction"), b.fraction}});
+        out.append(
+            QJsonObject{{QStringLiteral("range"), QString::fromStdString(r.range)},
+                        {QStringLiteral("axis"), QString::fromStdString(r.axis)},
+                        {QStringLiteral("min_g"), r.minG},
+                        {QStringLiteral("max_g"), r.maxG},
+                        {QStringLiteral("coverage_factor"), r.coverageFactor},
+                        {QStringLiteral("points"), r.points},
+                        {QStringLiteral("worst_mps2"), r.worstMps2},
+                        {QStringLiteral("rms_mps2"), r.rmsMps2},
+                        {QStringLiteral("worst_mg"), r.worstMg},
+                        {QStringLiteral("rms_mg"), r.rmsMg},
+                        {QStringLiteral("sample_noise_sigma_mps2"), r.sampleNoiseSigmaMps2},
+                        {QStringLiteral("sample_expanded_worst_mps2"), r.sampleExpandedWorstMps2},
+                        {QStringLiteral("budget"), budget}});
+    }
+    return out;
+}
+
+namespace {
+
+Figure figureFromJson(const QJsonObject &o, const QString &key, const json::Path &p)
+{
+    const QJsonObject f = json::requireObject(o, key, p);
+    const json::Path pf = p.key(key);
+    Figure r;
+    r.value = json::requireNumber(f, QStringLiteral("value"), pf);
+    r.sigma = json::requireNumber(f, QStringLiteral("sigma"), pf);
+    if (r.sigma < 0.0)
+        pf.key(QStringLiteral("sigma")).fail("a 1σ must not be negative");
+    if (f.contains(QStringLiteral("limit"))) {
+        r.limit = json::requireNumber(f, QStringLiteral("limit"), pf);
+        const QJsonValue out = f.value(QStringLiteral("outside"));
+        if (!out.isBool())
+            pf.key(QStringLiteral("outside"))
+                .fail("expected true or false, found " + json::typeName(out).toStdString());
+        r.outside = out.toBool();
+    }
+    return r;
+}
+
+int axisIndex(const QString &name)
+{
+    return name == QLatin1String("x")   ? 0
+           : name == QLatin1String("y") ? 1
+           : name == QLatin1String("z") ? 2
+                                        : -1;
+}
+
+} // namespace
+
+std::optional<DatasheetFigures> datasheetFiguresFromJson(const QJsonObject &fit,
+                                                         const std::string &fileName)
+{
+    if (!fit.contains(QStringLiteral("datasheet_figures")))
+        return std::nullopt;
+    const json::Path pfit = json::Path(fileName).key(QStringLiteral("fit"));
+    const QJsonObject o = json::requireObject(fit, QStringLiteral("datasheet_figures"), pfit);
+    const json::Path p = pfit.key(QStringLiteral("datasheet_figures"));
+    DatasheetFigures d;
+    const QJsonValue available = o.value(QStringLiteral("available"));
+    if (!available.isBool())
+        p.key(QStringLiteral("available"))
+            .fail("expected true or false, found " + json::typeName(available).toStdString());
+    if (!available.toBool()) {
+        d.valid = false;
+        d.problem = json::requireString(o, QStringLiteral("problem"), p).toStdString();
+        return d;
+    }
+    d.valid = true;
+    d.hasNominal = o.contains(QStringLiteral("nominal_scale"));
+    if (d.hasNominal) {
+        d.nominalScale = json::requireNumber(o, QStringLiteral("nominal_scale"), p);
+        if (!(d.nominalScale > 0.0))
+            p.key(QStringLiteral("nominal_scale")).fail("expected a scale above 0 LSB/g");
+    }
+    const QJsonArray axes = json::requireArray(o, QStringLiteral("axes"), p);
+    const json::Path pa = p.key(QStringLiteral("axes"));
+    if (axes.size() != 3)
+        pa.fail("expected 3 axes (x, y, z), found " + std::to_string(axes.size()));
+    for (qsizetype i = 0; i < 3; ++i) {
+        const json::Path pi = pa.index(i);
+        if (!axes.at(i).isObject())
+            pi.fail("expected an object, found " + json::typeName(axes.at(i)).toStdString());
+        const QJsonObject ax = axes.at(i).toObject();
+        if (axisIndex(json::requireString(ax, QStringLiteral("axis"), pi)) != i)
+            pi.key(QStringLiteral("axis")).fail(std::string("expected \"") + "xyz"[i] + "\"");
+        AxisFigures &a = d.axis[static_cast<std::size_t>(i)];
+        a.sensitivity = figureFromJson(ax, QStringLiteral("sensitivity_lsb_per_g"), pi);
+        a.offsetCounts = figureFromJson(ax, QStringLiteral("zero_g_offset_counts"), pi);
+        a.offsetMg = figureFromJson(ax, QStringLiteral("zero_g_offset_mg"), pi);
+        if (d.hasNominal)
+            a.deviationPct = figureFromJson(ax, QStringLiteral("sensitivity_deviation_pct"), pi);
+        // Nonlinearity: on every axis (a quadratic model) or on none.
+        const bool quadratic = ax.contains(QStringLiteral("nonlinearity_ug_per_g2"));
+        if (i == 0)
+            d.quadratic = quadratic;
+        else if (quadratic != d.quadratic)
+            pi.fail(quadratic ? "a nonlinearity here but not on axis x"
+                              : "no nonlinearity_ug_per_g2 here but one on axis x");
+        if (quadratic)
+            a.nonlinearityUgPerG2 =
+                figureFromJson(ax, QStringLiteral("nonlinearity_ug_per_g2"), pi);
+        const QJsonArray cross = json::requireArray(ax, QStringLiteral("cross_axis"), pi);
+        const json::Path pc = pi.key(QStringLiteral("cross_axis"));
+        if (cross.size() != 2)
+            pc.fail("expected 2 entries (the two other axes), found " +
+                    std::to_string(cross.size()));
+        for (qsizetype k = 0; k < 2; ++k) {
+            const json::Path pk = pc.index(k);
+            if (!cross.at(k).isObject())
+                pk.fail("expected an object, found " + json::typeName(cross.at(k)).toStdString());
+            const QJsonObject c = cross.at(k).toObject();
+            const int to = axisIndex(json::requireString(c, QStringLiteral("to"), pk));
+            // The other two axes, in x, y, z order (datasheet_figures.h).
+            const int expected = static_cast<int>(k == 0 ? (i == 0 ? 1 : 0) : (i == 2 ? 1 : 2));
+            if (to != expected)
+                pk.key(QStringLiteral("to"))
+                    .fail(std::string("expected \"") + "xyz"[expected] + "\"");
+            a.crossTo[static_cast<std::size_t>(k)] = to;
+            a.crossMrad[static_cast<std::size_t>(k)] =
+                figureFromJson(c, QStringLiteral("mrad"), pk);
+            a.crossPct[static_cast<std::size_t>(k)] = figureFromJson(c, QStringLiteral("pct"), pk);
+        }
+    }
+    const QJsonObject no = json::requireObject(o, QStringLiteral("non_orthogonality_mrad"), p);
+    const json::Path pn = p.key(QStringLiteral("non_orthogonality_mrad"));
+    const char *const pairs[3] = {"xy", "yz", "zx"};
+    for (std::size_t k = 0; k < 3; ++k)
+        d.nonOrthogonalityMrad[k] = figureFromJson(no, QLatin1String(pairs[k]), pn);
+    if (o.contains(QStringLiteral("outside"))) {
+        const QJsonArray outside = json::requireArray(o, QStringLiteral("outside"), p);
+        for (qsizetype k = 0; k < outside.size(); ++k) {
+            if (!outside.at(k).isString())
+                p.key(QStringLiteral("outside"))
+                    .index(k)
+                    .fail("expected a string, found " +
+                          json::typeName(outside.at(k)).toStdString());
+            d.outside.push_back(outside.at(k).toString().toStdString());
+        }
+    }
+    return d;
+}
+
+std::optional<WorstUncertainty> worstUncertaintyFromJson(const QJsonObject &fit,
+                                                         const std::string &fileName)
+{
+    if (!fit.contains(QStringLiteral("expanded_uncertainty")))
+        return std::nullopt;
+    const json::Path pfit = json::Path(fileName).key(QStringLiteral("fit"));
+    const QJsonArray records =
+        json::requireArray(fit, QStringLiteral("expanded_uncertainty"), pfit);
+    const json::Path p = pfit.key(QStringLiteral("expanded_uncertainty"));
+    std::optional<WorstUncertainty> worst;
+    for (qsizetype i = 0; i < records.size(); ++i) {
+        const json::Path pi = p.index(i);
+        if (!records.at(i).isObject())
+            pi.fail("expected an object, found " + json::typeName(records.at(i)).toStdString());
+        const QJsonObject r = records.at(i).toObject();
+        if (json::requireString(r, QStringLiteral("range"), pi) != QLatin1String("1g"))
+            continue;
+        WorstUncertainty u;
+        u.mg = json::requireNumber(r, QStringLiteral("worst_mg"), pi);
+        u.coverageFactor = json::requireNumber(r, QStringLiteral("coverage_factor"), pi);
+        u.axis = json::requireString(r, QStringLiteral("axis"), pi).toStdString();
+        if (!(u.mg >= 0.0))
+            pi.key(QStringLiteral("worst_mg")).fail("an uncertainty must not be negative");
+        if (!(u.coverageFactor > 0.0))
+            pi.key(QStringLiteral("coverage_factor")).fail("expected a coverage factor above 0");
+        if (!worst || u.mg > worst->mg)
+            worst = u;
+    }
+    return worst;
 }
 
 QJsonObject noiseModelJson(const NoiseModel &m)

@@ -4,10 +4,14 @@
 /// `accelcal fit` and the GUI wizard write exactly the same file.
 
 #include "adapters/formats/coefficients_json.h"
+#include "core/calib/calibration_change.h"
 #include "core/calib/datasheet_figures.h"
 #include "core/calib/estimator.h"
+#include "core/calib/expanded_uncertainty.h"
 #include "core/calib/joint.h"
 #include "core/usecase/session_fit.h"
+
+#include <QJsonArray>
 
 #include <optional>
 
@@ -34,13 +38,37 @@ CoefficientsFile coefficientsFromJointFit(const JointResult &j, const SessionInf
 /// The file to export from a session fit of `info`'s session (runSessionFit()), stamped now;
 /// none when the fit is not determined. When the fit is not exportable its `forced` says why:
 /// write it only when the user forces the export. What `accelcal fit -o` and the wizard's export
-/// page write.
+/// page write. Its `fit` object carries what a later comparison needs (`accelcal compare`):
+/// `datasheet_figures` (datasheetFiguresJson()) and `expanded_uncertainty`
+/// (expandedUncertaintyJson()), when the outcome has them.
 std::optional<CoefficientsFile> coefficientsOf(const SessionFitOutcome &o, const SessionInfo &info);
 
 /// The datasheet figures (core/calib/datasheet_figures.h) as the `datasheet_figures` object of
 /// `accelcal fit --json`: per axis {"value", "sigma"[, "limit", "outside"]} for each figure, the
 /// part and its flags; {"available": false, "problem": ...} when the model does not invert.
 QJsonObject datasheetFiguresJson(const DatasheetFigures &d);
+
+/// The datasheet_figures object of a coefficients file's `fit` object, read back: none when the
+/// file has none (exported before it was kept there); valid = false with the problem when it
+/// says {"available": false}. Each figure's value, sigma, limit and outside flag are read;
+/// hasNominal and quadratic from whether nominal_scale and the nonlinearity are there (on every
+/// axis or none); the part's limits and the gravity are not. Strict: throws InputError naming
+/// `fileName` and the JSON path (e.g. "fit.datasheet_figures.axes[1].zero_g_offset_mg.sigma").
+std::optional<DatasheetFigures> datasheetFiguresFromJson(const QJsonObject &fit,
+                                                         const std::string &fileName);
+
+/// expandedUncertaintyRecords() as JSON: one object per range ("1g", "session") and output axis,
+/// units in the key names (m/s², mg = 1e-3 g of the session, variances in (m/s²)²); empty when
+/// no expanded uncertainty can be stated. The `expanded_uncertainty` of `accelcal fit --json` and
+/// of the file's `fit` object.
+QJsonArray expandedUncertaintyJson(const ExpandedUncertainty &u);
+
+/// The worst U at 1 g of a coefficients file's `fit` object: the largest worst_mg of the
+/// expanded_uncertainty records whose range is "1g", with its coverage factor and axis. None when
+/// the file has no such records (none stated, or a file from before they were kept). Strict:
+/// throws InputError naming `fileName` and the JSON path of anything wrong.
+std::optional<WorstUncertainty> worstUncertaintyFromJson(const QJsonObject &fit,
+                                                         const std::string &fileName);
 
 /// {"white_noise_density": [..], "bias_instability": [..], "units": "raw units"}: recorded in
 /// the `fit` object (key "noise_model") when the fit used one.
