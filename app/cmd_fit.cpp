@@ -6,6 +6,7 @@
 #include "adapters/formats/json_util.h"
 #include "adapters/formats/noise_json.h"
 #include "adapters/formats/session_json.h"
+#include "adapters/usecase/calibration_history.h"
 #include "app/cli.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
@@ -300,6 +301,13 @@ void addOptions(QCommandLineParser &p)
                         "exported with its U)."),
          QStringLiteral("MG")},
         cli::allowOverlapOption(),
+        {QStringLiteral("no-history"),
+         QStringLiteral("Do not keep the exported file in the sensor's calibration history "
+                        "(accelcal history).")},
+        {QStringLiteral("store"),
+         QStringLiteral("The calibration history's folder (default: $ACCELCAL_STORE, else "
+                        "accelcal/calibrations in the user's data folder)."),
+         QStringLiteral("DIR")},
     });
 }
 
@@ -380,6 +388,17 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
         QString error;
         if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *coefficients, error))
             return cli::fail(kVerb, error, cli::Failure);
+        // Kept in the sensor's calibration history too; the user's file is written whatever
+        // happens there.
+        if (!p.isSet(QStringLiteral("no-history"))) {
+            const HistoryAddition h = addToCalibrationHistory(
+                *coefficients, p.value(QStringLiteral("output")), p.value(QStringLiteral("store")));
+            for (const std::string &n : h.notes)
+                cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+            cli::err(h.ok ? QStringLiteral("note: %1\n").arg(h.note())
+                          : QStringLiteral("warning: not kept in the calibration history: %1\n")
+                                .arg(h.error));
+        }
     }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o2 = resultJson(o, s);

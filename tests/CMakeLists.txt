@@ -60,7 +60,9 @@ function(accelcal_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "SOURCES;LIBS;PCH")
     list(TRANSFORM arg_SOURCES PREPEND tst_)
     list(TRANSFORM arg_SOURCES APPEND .cpp)
-    add_executable(tst_${name} ${arg_SOURCES})
+    # support/test_store.cpp: the calibration history of what the tests export goes under the
+    # build tree (ACCELCAL_STORE), never into the user's data folder.
+    add_executable(tst_${name} ${arg_SOURCES} support/test_store.cpp)
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
                                               ${arg_LIBS} accelcal_warnings)
     if(ACCELCAL_TEST_PCH)
@@ -152,7 +154,7 @@ if(NOT ACCELCAL_CORE_ONLY)
     accelcal_test(cli LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES
         samples_csv output_file bounded_input coefficients_json json_input mlp_json cli_fit
         cli_reference xsens_static static_fit_cli noise_cli export_c thermal_cli table_cli
-        cli_joint)
+        cli_joint calibration_history)
     # Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
     accelcal_test(acquire RUN_SERIAL LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES acquire)
     # Its own main(): a QApplication for the painter.

@@ -1376,6 +1376,14 @@ The session %2 is complete; %3 gives the same coefficients.</source>
         <source>Export refused: not a valid calibration (why: above). Nothing was written to %1.</source>
         <translation>صدور رد شد: کالیبراسیون معتبری نیست (چرایی: بالا). چیزی در %1 نوشته نشد.</translation>
     </message>
+    <message>
+        <source>Kept in the calibration history of %1 (calibrations kept: %2): %3</source>
+        <translation>در تاریخچهٔ کالیبراسیون %1 نگه داشته شد (کالیبراسیون‌های نگه‌داشته: %2): %3</translation>
+    </message>
+    <message>
+        <source>Warning: not kept in the calibration history: %1</source>
+        <translation>هشدار: در تاریخچهٔ کالیبراسیون نگه داشته نشد: %1</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::FitPage</name>

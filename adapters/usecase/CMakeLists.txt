@@ -1,4 +1,5 @@
 # The use cases the command line and the GUI share: one function per operation, one request
 # struct in, one outcome struct out, which the file writers take.
 target_sources(accelcal_adapters PRIVATE mlp_training.cpp
-                                         verification_csv.cpp thermal_fit.cpp)
+                                         verification_csv.cpp thermal_fit.cpp
+                                         calibration_history.cpp)

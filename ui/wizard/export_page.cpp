@@ -6,6 +6,7 @@
 #include "ui/wizard/refusal_panel.h"
 
 #include "adapters/formats/coefficients_json.h"
+#include "adapters/usecase/calibration_history.h"
 
 #include <QCheckBox>
 #include <QDateTime>
@@ -140,12 +141,23 @@ bool ExportPage::exportNow(QString &error)
     }
     m_ctx.settings->remove(QStringLiteral("session/open"));
     m_exported = true;
+    // Kept in the sensor's calibration history too, as `accelcal fit -o` does; a failure there
+    // is a warning, the file is written.
+    const HistoryAddition kept = addToCalibrationHistory(*m_ctx.coefficients, m_path->text());
+    const QString history =
+        kept.ok
+            ? tr("Kept in the calibration history of %1 (calibrations kept: %2): %3")
+                  .arg(leftToRight(kept.sensorId))
+                  .arg(kept.count)
+                  .arg(leftToRight(kept.storedPath))
+            : tr("Warning: not kept in the calibration history: %1").arg(leftToRight(kept.error));
     m_status->setText((valid ? QString()
                              : tr("NOT A VALID CALIBRATION: written with “Export anyway”; the file "
                                   "says so on its first line.\n")) +
                       tr("Written %1.\nThe session %2 is complete; %3 gives the same coefficients.")
                           .arg(leftToRight(m_path->text()), leftToRight(m_ctx.store.manifestPath()),
-                               leftToRight(reproduceCommand())));
+                               leftToRight(reproduceCommand())) +
+                      QStringLiteral("\n") + history);
     m_exportedPath = m_path->text();
     Q_EMIT coefficientsExported(m_ctx.store.manifestPath(), m_exportedPath);
     return true;
