@@ -154,7 +154,7 @@ if(NOT ACCELCAL_CORE_ONLY)
     accelcal_test(cli LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES
         samples_csv output_file bounded_input coefficients_json json_input mlp_json cli_fit
         cli_reference xsens_static static_fit_cli noise_cli export_c thermal_cli table_cli
-        cli_joint calibration_history)
+        cli_joint calibration_history cli_history)
     # Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
     accelcal_test(acquire RUN_SERIAL LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES acquire)
     # Its own main(): a QApplication for the painter.
@@ -167,7 +167,8 @@ if(NOT ACCELCAL_CORE_ONLY)
         accelcal_test(gui FILTER "-GuiSession.CrashChild" LIBS accelcal_ui Qt6::Test
             PCH ${qt_core_pch} <QtWidgets> <QTest> SOURCES
             gui_wizard gui_session live_history gui_table gui_static gui_thermal gui_language
-            gui_certificate gui_persian gui_joint gui_source gui_refusal background_job)
+            gui_certificate gui_persian gui_joint gui_source gui_refusal background_job
+            gui_history)
     endif()
 endif()
 
