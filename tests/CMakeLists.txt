@@ -204,7 +204,10 @@ if(NOT ACCELCAL_CORE_ONLY)
         add_test(NAME foreign_coverage
                  COMMAND ${ACCELCAL_NUMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage_bench.py
                          --matrix smoke --accelcal $<TARGET_FILE:accelcal> --check)
-        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS statistics)
+        # Its fits' exports are kept in a calibration history under the build tree, not the
+        # user's (support/test_store.cpp does the same for the GoogleTest executables).
+        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS statistics
+            ENVIRONMENT "ACCELCAL_STORE=${CMAKE_CURRENT_BINARY_DIR}/tmp/calibration-store")
     else()
         message(WARNING "no python3 with numpy: the foreign_coverage test is not added")
     endif()
