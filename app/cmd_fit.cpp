@@ -6,6 +6,7 @@
 #include "adapters/formats/json_util.h"
 #include "adapters/formats/noise_json.h"
 #include "adapters/formats/session_json.h"
+#include "adapters/usecase/calibration_history.h"
 #include "app/cli.h"
 #include "app/session_target.h"
 #include "core/calib/estimator.h"
@@ -40,35 +41,6 @@ QString matrixText(const char *name, const Mat3 &m, const Mat3 &s)
 QJsonArray vec(const Vec3 &v)
 {
     return json::toJson(v);
-}
-
-/// expandedUncertaintyRecords() as JSON: one object per range ("1g", "session") and output axis,
-/// units in the key names (m/s², mg = 1e-3 g of the session, variances in (m/s²)²).
-QJsonArray uncertaintyJson(const ExpandedUncertainty &u)
-{
-    QJsonArray out;
-    for (const ExpandedUncertaintyRecord &r : expandedUncertaintyRecords(u)) {
-        QJsonArray budget;
-        for (const UncertaintyBudgetEntry &b : r.budget)
-            budget.append(QJsonObject{{QStringLiteral("source"), QString::fromStdString(b.source)},
-                                      {QStringLiteral("variance_mps2_squared"), b.variance},
-                                      {QStringLiteral("fraction"), b.fraction}});
-        out.append(
-            QJsonObject{{QStringLiteral("range"), QString::fromStdString(r.range)},
-                        {QStringLiteral("axis"), QString::fromStdString(r.axis)},
-                        {QStringLiteral("min_g"), r.minG},
-                        {QStringLiteral("max_g"), r.maxG},
-                        {QStringLiteral("coverage_factor"), r.coverageFactor},
-                        {QStringLiteral("points"), r.points},
-                        {QStringLiteral("worst_mps2"), r.worstMps2},
-                        {QStringLiteral("rms_mps2"), r.rmsMps2},
-                        {QStringLiteral("worst_mg"), r.worstMg},
-                        {QStringLiteral("rms_mg"), r.rmsMg},
-                        {QStringLiteral("sample_noise_sigma_mps2"), r.sampleNoiseSigmaMps2},
-                        {QStringLiteral("sample_expanded_worst_mps2"), r.sampleExpandedWorstMps2},
-                        {QStringLiteral("budget"), budget}});
-    }
-    return out;
 }
 
 QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
@@ -148,7 +120,7 @@ QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
         o[QStringLiteral("datasheet_figures")] = datasheetFiguresJson(*outcome.figures);
     if (unc) {
         // Empty, with the reason, when no expanded uncertainty can be stated.
-        o[QStringLiteral("expanded_uncertainty")] = uncertaintyJson(*unc);
+        o[QStringLiteral("expanded_uncertainty")] = expandedUncertaintyJson(*unc);
         if (!unc->valid)
             o[QStringLiteral("expanded_uncertainty_refusal")] =
                 QString::fromStdString(unc->refusal);
@@ -331,6 +303,13 @@ void addOptions(QCommandLineParser &p)
          QStringLiteral("MG")},
         cli::targetUOption(),
         cli::allowOverlapOption(),
+        {QStringLiteral("no-history"),
+         QStringLiteral("Do not keep the exported file in the sensor's calibration history "
+                        "(accelcal history).")},
+        {QStringLiteral("store"),
+         QStringLiteral("The calibration history's folder (default: $ACCELCAL_STORE, else "
+                        "accelcal/calibrations in the user's data folder)."),
+         QStringLiteral("DIR")},
     });
 }
 
@@ -416,6 +395,17 @@ int finish(const QCommandLineParser &p, const SessionFitOutcome &o, const QStrin
         QString error;
         if (!writeCoefficientsFile(p.value(QStringLiteral("output")), *coefficients, error))
             return cli::fail(kVerb, error, cli::Failure);
+        // Kept in the sensor's calibration history too; the user's file is written whatever
+        // happens there.
+        if (!p.isSet(QStringLiteral("no-history"))) {
+            const HistoryAddition h = addToCalibrationHistory(
+                *coefficients, p.value(QStringLiteral("output")), p.value(QStringLiteral("store")));
+            for (const std::string &n : h.notes)
+                cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+            cli::err(h.ok ? QStringLiteral("note: %1\n").arg(h.note())
+                          : QStringLiteral("warning: not kept in the calibration history: %1\n")
+                                .arg(h.error));
+        }
     }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o2 = resultJson(o, s);

@@ -60,7 +60,9 @@ function(accelcal_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "FILTER" "SOURCES;LIBS;PCH")
     list(TRANSFORM arg_SOURCES PREPEND tst_)
     list(TRANSFORM arg_SOURCES APPEND .cpp)
-    add_executable(tst_${name} ${arg_SOURCES})
+    # support/test_store.cpp: the calibration history of what the tests export goes under the
+    # build tree (ACCELCAL_STORE), never into the user's data folder.
+    add_executable(tst_${name} ${arg_SOURCES} support/test_store.cpp)
     target_link_libraries(tst_${name} PRIVATE accelcal_test_support GTest::gtest_main
                                               ${arg_LIBS} accelcal_warnings)
     if(ACCELCAL_TEST_PCH)
@@ -140,7 +142,7 @@ accelcal_test(core LIBS accelcal_core SOURCES
     sensor_model datasheet_figures samples_stream segment window_stats estimator stream_parser
     gravity static_intervals interval_edit gravity_norm robust_lm allan table_kinematics mlp
     verify_metrics noise_floor table_sim joint noise_model accuracy trial_sequencer
-    expanded_uncertainty thermal session_fit session_design)
+    expanded_uncertainty thermal session_fit session_design calibration_change)
 
 if(ACCELCAL_BUILD_BENCHMARKS)
     add_subdirectory(bench)
@@ -152,7 +154,7 @@ if(NOT ACCELCAL_CORE_ONLY)
     accelcal_test(cli LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES
         samples_csv output_file bounded_input coefficients_json json_input mlp_json cli_fit
         cli_reference xsens_static static_fit_cli noise_cli export_c thermal_cli table_cli
-        cli_joint)
+        cli_joint calibration_history cli_history)
     # Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
     accelcal_test(acquire RUN_SERIAL LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES acquire)
     # Its own main(): a QApplication for the painter.
@@ -165,7 +167,8 @@ if(NOT ACCELCAL_CORE_ONLY)
         accelcal_test(gui FILTER "-GuiSession.CrashChild" LIBS accelcal_ui Qt6::Test
             PCH ${qt_core_pch} <QtWidgets> <QTest> SOURCES
             gui_wizard gui_session live_history gui_table gui_static gui_thermal gui_language
-            gui_certificate gui_persian gui_joint gui_source gui_refusal background_job gui_target)
+            gui_certificate gui_persian gui_joint gui_source gui_refusal background_job
+            gui_target gui_history)
     endif()
 endif()
 
@@ -201,7 +204,10 @@ if(NOT ACCELCAL_CORE_ONLY)
         add_test(NAME foreign_coverage
                  COMMAND ${ACCELCAL_NUMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/coverage/coverage_bench.py
                          --matrix smoke --accelcal $<TARGET_FILE:accelcal> --check)
-        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS statistics)
+        # Its fits' exports are kept in a calibration history under the build tree, not the
+        # user's (support/test_store.cpp does the same for the GoogleTest executables).
+        set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS statistics
+            ENVIRONMENT "ACCELCAL_STORE=${CMAKE_CURRENT_BINARY_DIR}/tmp/calibration-store")
     else()
         message(WARNING "no python3 with numpy: the foreign_coverage test is not added")
     endif()

@@ -139,10 +139,10 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         // usually settles it, so carry on with the trial that adds most information.
         p.state = SessionState::Continue;
         p.ranked = byGain(f, candidates, g, rate);
-        p.summary = strformat("U = %.2g mg %s, target %.3g mg; the fit did not converge on "
-                              "these trials: next, the trial that adds most information: %s",
-                              p.uMg, after.c_str(), p.targetUMg,
-                              what(p.ranked.front().trial).c_str());
+        p.summary =
+            strformat("U = %.2g mg %s, target %.3g mg; the fit did not converge on "
+                      "these trials: next, the trial that adds most information: %s",
+                      p.uMg, after.c_str(), p.targetUMg, what(p.ranked.front().trial).c_str());
         return p;
     }
     if (!f.converged || !f.inconsistencies.empty()) {
