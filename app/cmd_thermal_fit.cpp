@@ -1,5 +1,5 @@
 // accelcal thermal-fit: learn the offset (and optionally sensitivity) drift with temperature from
-// a soak recording, and add it to a coefficients file (docs/physics.md §8).
+// a soak recording, and add it to a coefficients file (docs/physics.md §9).
 #include "adapters/formats/coefficients_json.h"
 #include "adapters/usecase/thermal_fit.h"
 #include "app/cli.h"

@@ -1,6 +1,6 @@
 #pragma once
 /// \file thermal_page.h
-/// "Thermal" page (docs/physics.md §8): the GUI's path to `accelcal thermal-fit`. The user opens
+/// "Thermal" page (docs/physics.md §9): the GUI's path to `accelcal thermal-fit`. The user opens
 /// the base calibration (coefficients JSON) and a soak recording (samples CSV with temp_c),
 /// chooses the order (or cross-validation) and whether to fit the sensitivity drift, fits with
 /// the same use case as the command line (adapters/usecase/thermal_fit.h), sees the coefficients ±

@@ -28,7 +28,7 @@ std::vector<RankedPlacement> rankNextPlacements(const FitResult &current,
 Eigen::MatrixXd predictedInformation(const PlannedTrial &t, double noiseG, double placementDeg,
                                      double gravity, double rateHz);
 
-/// The expanded uncertainty a fit would state with more information (docs/physics.md §8,
+/// The expanded uncertainty a fit would state with more information (docs/physics.md §9,
 /// "Sequential design"): the worst U = k·u_c over Fibonacci directions at 1 g, m/s², of the
 /// calibrated output, if the Fisher information of vec(Θ_u) (normalised units,
 /// FitResult::information) grew from F to F + ΔF. At each direction and output axis the

@@ -55,7 +55,7 @@ constexpr double kSoakOperatingMaxC = 125.0;
 
 /// How far (°C) outside the span an uncompensated calibration is still taken as valid by the
 /// warnings of apply, the live view and the C header: the MPU-6050's zero-g change reaches
-/// ~2.7 mg in 5 °C (docs/physics.md §8), twice what a good slide fit states.
+/// ~2.7 mg in 5 °C (docs/physics.md §9), twice what a good slide fit states.
 constexpr double kTemperatureMarginC = 5.0;
 
 /// Watches the temperature of samples against the range a calibration holds over (apply, the

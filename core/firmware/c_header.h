@@ -29,7 +29,7 @@ struct CHeaderInfo
     /// <prefix>_temperature_ok(temp_c), which firmware uses to flag readings outside it.
     std::optional<TemperatureSpan> validRange;
     double marginC = kTemperatureMarginC;
-    /// The thermal model (docs/physics.md §8): <prefix>_apply then takes the sensor temperature
+    /// The thermal model (docs/physics.md §9): <prefix>_apply then takes the sensor temperature
     /// (°C) as its second argument and compensates, clamped to the fitted range; <PREFIX>_THERMAL
     /// is 1 (else 0).
     std::optional<ThermalModel> thermal;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file sequential_session.h
-/// A target-driven session on the simulated bench (docs/physics.md §8, "Sequential design"): the
+/// A target-driven session on the simulated bench (docs/physics.md §9, "Sequential design"): the
 /// trials chosen one at a time by assessSession() (core/usecase/session_design.h) and performed
 /// by the simulated operator, refitted after each, until the target is reached, found
 /// unreachable, or the trial budget is spent; with the bench time each trial costs the operator

@@ -1,6 +1,6 @@
 #pragma once
 /// \file soak.h
-/// A simulated thermal soak with known truth (docs/physics.md §8): the drawn part lies still in
+/// A simulated thermal soak with known truth (docs/physics.md §9): the drawn part lies still in
 /// one or a few poses on the bench while its temperature follows a warm-up profile, each pose
 /// held for an equal share of the time. What `accelcal simulate --soak` writes and the thermal
 /// tests and benchmark fit.

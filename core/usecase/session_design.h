@@ -1,6 +1,6 @@
 #pragma once
 /// \file session_design.h
-/// A session that stops at a stated accuracy (docs/physics.md §8, "Sequential design"): after each
+/// A session that stops at a stated accuracy (docs/physics.md §9, "Sequential design"): after each
 /// accepted trial the session is refitted (runSessionFit()), and this says where it stands against
 /// the user's target, the expanded uncertainty U (k as the fit states it, about 95 %) of the
 /// calibrated output at 1 g in its worst orientation, in mg (1e-3 × the session's g):
