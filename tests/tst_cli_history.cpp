@@ -3,6 +3,7 @@
 // incompatible pair naming the difference. Run as a user would, on simulated sessions.
 #include "adapters/formats/coefficients_json.h"
 #include "support/cli_runner.h"
+#include "support/pdf_text.h"
 
 #include <gtest/gtest.h>
 
@@ -272,6 +273,40 @@ TEST(CliCompare, AnIncompatiblePairIsRefusedNamingTheDifference)
     EXPECT_EQ(count(r.out, "σ): not significant\n"), 18u) << r.out;
     EXPECT_NE(r.out.find("18 figures: 18 not significant, 0 possibly changed, 0 changed"),
               std::string::npos);
+}
+
+} // namespace tst_cli_history
+
+namespace tst_cli_history {
+
+TEST(CliHistory, TheCertificateStatesTheChangeSinceThePreviousCalibration)
+{
+    // The second calibration's certificate compares it with the first, figure by figure; the
+    // first's says the history holds none before it.
+    QTemporaryDir tmp;
+    const std::string store = tmp.path().toStdString() + "/store";
+    const auto [a, b] = twoFits(store);
+    const std::string second = QFileInfo(QString::fromStdString(b)).absolutePath().toStdString();
+    const std::string pdf = second + "/cert.pdf";
+    const CliResult r =
+        runCommand("env", {"ACCELCAL_STORE=" + store, ACCELCAL_EXE, "report",
+                           second + "/session.json", "--coefficients", b, "-o", pdf});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QString text = accelcal::test::pdfText(pdf);
+    EXPECT_TRUE(
+        accelcal::test::pdfHas(text, QStringLiteral("Change since the previous calibration")));
+    EXPECT_TRUE(accelcal::test::pdfHas(text, QStringLiteral("Compared with the previous")))
+        << text.toStdString();
+    EXPECT_TRUE(accelcal::test::pdfHas(text, QStringLiteral("zero-g offset x: ")))
+        << text.toStdString();
+    const std::string first = QFileInfo(QString::fromStdString(a)).absolutePath().toStdString();
+    const std::string empty = tmp.path().toStdString() + "/empty-store";
+    const CliResult r1 = runCommand("env", {"ACCELCAL_STORE=" + empty, ACCELCAL_EXE, "report",
+                                            first + "/session.json", "--coefficients", a, "-o",
+                                            first + "/cert.pdf"});
+    ASSERT_EQ(r1.exitCode, 0) << r1.err;
+    EXPECT_TRUE(accelcal::test::pdfHas(accelcal::test::pdfText(first + "/cert.pdf"),
+                                       QStringLiteral("holds no earlier")));
 }
 
 } // namespace tst_cli_history

@@ -2,6 +2,7 @@
 // `accelcal fit -o` does, and says so in its status text; `accelcal history` then lists it.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/store_environment.h"
 #include "support/wizard_rig.h"
 
 #include "adapters/usecase/calibration_history.h"
@@ -21,32 +22,13 @@ namespace tst_gui_history {
 using namespace accelcal;
 using namespace accelcal::ui;
 
-/// ACCELCAL_STORE set for the scope, then as it was.
-struct StoreEnvironment
-{
-    explicit StoreEnvironment(const QString &dir)
-        : saved(qgetenv("ACCELCAL_STORE")), wasSet(qEnvironmentVariableIsSet("ACCELCAL_STORE"))
-    {
-        qputenv("ACCELCAL_STORE", dir.toLocal8Bit());
-    }
-    ~StoreEnvironment()
-    {
-        if (wasSet)
-            qputenv("ACCELCAL_STORE", saved);
-        else
-            qunsetenv("ACCELCAL_STORE");
-    }
-    QByteArray saved;
-    bool wasSet;
-};
-
 TEST(GuiHistory, TheExportPageKeepsTheFileInTheCalibrationHistoryAndSaysSo)
 {
     guitest::guiApp();
     ASSERT_TRUE(installLanguage(QStringLiteral("en")));
     QTemporaryDir store;
     ASSERT_TRUE(store.isValid());
-    const StoreEnvironment env(store.path());
+    const test::StoreEnvironment env(store.path());
     const QString dir = QString::fromStdString(test::scratchDir());
     guitest::WizardRig rig(dir, QStringLiteral("GUI-HIST-1"), QStringLiteral("faces"));
     ASSERT_TRUE(rig.recordAllAndFit());

@@ -69,7 +69,8 @@ TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
     std::set<QString> used{
         QStringLiteral("Certificate"), QStringLiteral("DatasheetText"),
         QStringLiteral("UncertaintyText"), QStringLiteral("ChartText"),
-        QStringLiteral("AnalysisChartText"), QStringLiteral("accelcal"),
+        QStringLiteral("ChangeWords"), QStringLiteral("AnalysisChartText"),
+        QStringLiteral("accelcal"),
         // Q_DECLARE_TR_FUNCTIONS classes and a worker private to its .cpp: no meta-object.
         QStringLiteral("accelcal::acquire::SessionStore"),
         QStringLiteral("accelcal::acquire::SerialWorker")};

@@ -4,6 +4,7 @@
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
 #include "support/screenshot.h"
+#include "support/store_environment.h"
 #include "support/test_data.h"
 #include "support/wizard_rig.h"
 
@@ -17,6 +18,8 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineSeries>
+#include <QTabWidget>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -47,7 +50,17 @@ TEST(GuiTarget, TheDefaultPlanIsTargetDrivenWithThePartsTarget)
 TEST(GuiTarget, ASessionRunsToItsTargetProposingEachTrialWithTheUExpectedAfterIt)
 {
     const QString dir = QString::fromStdString(test::scratchDir());
-    guitest::WizardRig rig(dir, QStringLiteral("TARGET-1"), QLatin1String(kTargetPlan));
+    // An earlier calibration of the same sensor in a store of this case's own, to compare with.
+    QTemporaryDir store;
+    ASSERT_TRUE(store.isValid());
+    const test::StoreEnvironment env(store.path());
+    const std::string earlier = dir.toStdString() + "/earlier";
+    ASSERT_EQ(test::runCli({"simulate", "--out", earlier, "--seed", "3"}).exitCode, 0);
+    const test::CliResult kept =
+        test::runCli({"fit", earlier + "/session.json", "-o", earlier + "/c.json", "--store",
+                      store.path().toStdString()});
+    ASSERT_EQ(kept.exitCode, 0) << kept.err;
+    guitest::WizardRig rig(dir, QStringLiteral("SIM-0001"), QLatin1String(kTargetPlan));
     SessionPage *sp = rig.wiz->sessionPage();
     // A target a little looser than the part's 5 mg, so that the session ends in fewer trials.
     sp->targetU()->setValue(6.0);
@@ -104,6 +117,17 @@ TEST(GuiTarget, ASessionRunsToItsTargetProposingEachTrialWithTheUExpectedAfterIt
     ASSERT_TRUE(ctx.fit);
     EXPECT_TRUE(ctx.fit->exportable()) << ctx.fit->whyNotExportable();
     EXPECT_TRUE(rig.wiz->fitPage()->isComplete());
+    // Its History tab compares it with the earlier calibration of SIM-0001, figure by figure.
+    const QString history = rig.wiz->fitPage()->history()->text();
+    EXPECT_TRUE(history.startsWith(QStringLiteral("Compared with the previous calibration of "
+                                                  "SIM-0001 (")))
+        << history.toStdString();
+    EXPECT_TRUE(history.contains(QStringLiteral("\nzero-g offset x: "))) << history.toStdString();
+    EXPECT_TRUE(history.contains(QStringLiteral(" figures: "))) << history.toStdString();
+    auto *tabs = rig.wiz->fitPage()->findChild<QTabWidget *>();
+    ASSERT_TRUE(tabs);
+    tabs->setCurrentIndex(tabs->count() - 1);
+    guitest::screenshot(rig.wiz, QStringLiteral("wizard_4_fit_history"));
 }
 
 } // namespace tst_gui_target

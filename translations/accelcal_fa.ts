@@ -129,6 +129,10 @@
 <context>
     <name>Certificate</name>
     <message>
+        <source>Change since the previous calibration</source>
+        <translation>تغییر از کالیبراسیون پیشین</translation>
+    </message>
+    <message>
         <source>%1 up, %2 along the rail</source>
         <translation>%1 رو به بالا، %2 در امتداد ریل</translation>
     </message>
@@ -1387,6 +1391,14 @@ The session %2 is complete; %3 gives the same coefficients.</source>
 </context>
 <context>
     <name>accelcal::ui::FitPage</name>
+    <message>
+        <source>&amp;History</source>
+        <translation>&amp;تاریخچه</translation>
+    </message>
+    <message>
+        <source>No calibration to compare: the fit is not determined.</source>
+        <translation>کالیبراسیونی برای مقایسه نیست: برازش تعیین نشده است.</translation>
+    </message>
     <message>
         <source> mg</source>
         <translation> mg</translation>
@@ -3589,6 +3601,73 @@ rejected %1: %2</source>
     <message>
         <source>Noise floor: the MSE the sensor&apos;s noise alone gives, raw σ %1, %2, %3 %4 per sample measured on %5, through the calibration&apos;s Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor (± 1σ) is the calibration error; it may be negative within the noise.</source>
         <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، با σ خام %1، %2، %3 %4 در هر نمونه که روی %5 اندازه‌گیری شده و از راه ژاکوبین کالیبراسیون (≈ T·diag(σ²)·Tᵀ) منتقل شده است. MSE − کف (± ۱σ) خطای کالیبراسیون است؛ در حد نوفه ممکن است منفی شود.</translation>
+    </message>
+</context>
+<context>
+    <name>ChangeWords</name>
+    <message>
+        <source>sensitivity</source>
+        <translation>حساسیت</translation>
+    </message>
+    <message>
+        <source>sensitivity deviation</source>
+        <translation>انحراف حساسیت</translation>
+    </message>
+    <message>
+        <source>zero-g offset</source>
+        <translation>آفست صفر-g</translation>
+    </message>
+    <message>
+        <source>cross-axis</source>
+        <translation>محور متقاطع</translation>
+    </message>
+    <message>
+        <source>nonlinearity</source>
+        <translation>غیرخطی بودن</translation>
+    </message>
+    <message>
+        <source>not significant</source>
+        <translation>معنادار نیست</translation>
+    </message>
+    <message>
+        <source>possibly changed</source>
+        <translation>شاید تغییر کرده</translation>
+    </message>
+    <message>
+        <source>the part has changed</source>
+        <translation>قطعه تغییر کرده است</translation>
+    </message>
+    <message>
+        <source>The calibration history holds no earlier calibration of %1.</source>
+        <translation>در تاریخچهٔ کالیبراسیون، کالیبراسیون پیشینی از %1 نیست.</translation>
+    </message>
+    <message>
+        <source>%1, made %2</source>
+        <translation>%1، ساخته‌شده در %2</translation>
+    </message>
+    <message>
+        <source>The previous calibration of %1 (%2) cannot be compared with this one: %3</source>
+        <translation>کالیبراسیون پیشین %1 (%2) با این یکی مقایسه‌پذیر نیست: %3</translation>
+    </message>
+    <message>
+        <source>Compared with the previous calibration of %1 (%2): each change is this calibration minus the previous one ± the 1σ of the change; below 2σ it is not significant, from 3σ the part has changed.</source>
+        <translation>در مقایسه با کالیبراسیون پیشین %1 (%2): هر تغییر برابر این کالیبراسیون منهای پیشین ± 1σ تغییر است؛ زیر 2σ معنادار نیست و از 3σ به بالا قطعه تغییر کرده است.</translation>
+    </message>
+    <message>
+        <source>The previous calibration was exported with --force: not a valid calibration.</source>
+        <translation>کالیبراسیون پیشین با --force صادر شده بود: کالیبراسیون معتبری نیست.</translation>
+    </message>
+    <message>
+        <source>%1 %2: %3 ± %4 %5 (%6σ): %7</source>
+        <translation>%1 %2: %3 ± %4 %5 (%6σ): %7</translation>
+    </message>
+    <message>
+        <source>U (k = 2) at 1 g, worst: %1 mg before, %2 mg now.</source>
+        <translation>U (k = 2) در 1 g، بدترین: پیش‌تر %1 mg، اکنون %2 mg.</translation>
+    </message>
+    <message>
+        <source>%1 figures: %2 not significant, %3 possibly changed, %4 changed.</source>
+        <translation>%1 شاخص: %2 بی‌معنا، %3 شاید تغییرکرده، %4 تغییرکرده.</translation>
     </message>
 </context>
 </TS>

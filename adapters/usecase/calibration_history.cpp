@@ -429,8 +429,12 @@ HistoryAddition addToCalibrationHistory(const CoefficientsFile &c, const QString
 
 CalibrationRecord readCalibrationRecord(const QString &fileName, const QString &shownName)
 {
-    const CoefficientsFile c = readCoefficientsFile(fileName);
-    const std::string name = fileName.toStdString();
+    return calibrationRecordOf(readCoefficientsFile(fileName), shownName);
+}
+
+CalibrationRecord calibrationRecordOf(const CoefficientsFile &c, const QString &shownName)
+{
+    const std::string name = shownName.toStdString();
     CalibrationRecord r;
     r.name = shownName.toStdString();
     r.sensorId = c.sensorId.toStdString();
@@ -439,6 +443,33 @@ CalibrationRecord readCalibrationRecord(const QString &fileName, const QString &
     r.figures = datasheetFiguresFromJson(c.fit, name);
     r.worstU = worstUncertaintyFromJson(c.fit, name);
     return r;
+}
+
+std::optional<PreviousComparison> compareWithPrevious(const CoefficientsFile &c,
+                                                      const QString &root)
+{
+    const std::optional<CalibrationHistory> h =
+        readCalibrationHistory(calibrationStoreRoot(root), c.sensorId);
+    if (!h)
+        return std::nullopt;
+    for (auto it = h->entries.rbegin(); it != h->entries.rend(); ++it) {
+        if (!c.createdUtc.isEmpty() && it->createdUtc == c.createdUtc)
+            continue; // this calibration itself, already kept
+        PreviousComparison p;
+        p.previous = *it;
+        p.previousPath = h->path(*it);
+        try {
+            p.a = readCalibrationRecord(p.previousPath, it->file);
+            p.b = calibrationRecordOf(c, QStringLiteral("this calibration"));
+            p.why = whyNotComparable(p.a, p.b);
+            if (p.why.empty())
+                p.change = compareCalibrations(p.a, p.b);
+        } catch (const InputError &e) {
+            p.why = e.what();
+        }
+        return p;
+    }
+    return std::nullopt;
 }
 
 namespace {

@@ -104,6 +104,27 @@ QJsonObject calibrationEntryJson(const CalibrationEntry &e);
 /// and JSON path of anything wrong.
 CalibrationRecord readCalibrationRecord(const QString &fileName, const QString &shownName);
 
+/// What a comparison needs of the coefficients `c` (a file not yet written, or read), named
+/// `shownName` in messages. Throws InputError when its datasheet figures cannot be read.
+CalibrationRecord calibrationRecordOf(const CoefficientsFile &c, const QString &shownName);
+
+/// A calibration set against the sensor's previous one in the store: what the wizard's fit page
+/// shows before the export (and `history` shows for the last two).
+struct PreviousComparison
+{
+    CalibrationEntry previous;               ///< the store's latest other calibration of the sensor
+    QString previousPath;                    ///< its file in the store
+    std::optional<CalibrationChange> change; ///< none: `why` says why they cannot be compared
+    std::string why;
+    CalibrationRecord a, b; ///< the previous and the current, as compared
+};
+
+/// `c` against the latest calibration of its sensor in the store at calibrationStoreRoot(`root`)
+/// that is not `c` itself (same created_utc). None when the store holds no other calibration of
+/// the sensor. Never throws: an unreadable previous file is a `why`.
+std::optional<PreviousComparison> compareWithPrevious(const CoefficientsFile &c,
+                                                      const QString &root = {});
+
 /// A comparison as JSON (`accelcal compare --json`, the "change" of `accelcal history --json`):
 /// {"a", "b": {"file", "forced"}, "sigma", "figures": [{"figure", "key", "axis", "unit", "a",
 /// "sigma_a", "b", "sigma_b", "change", "sigma", "z", "verdict", "verdict_text"}],

@@ -15,6 +15,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Mounts' worth of degrees of freedom of the fixture precision below which its estimate is too
 /// rough to call a target unreachable (a 2σ band of about ±45 % of σ_p at 10).
 constexpr double kMinFixtureDof = 20.0;
+/// byGain(): how close to the best gain a cheaper candidate may be to go first.
+constexpr double kNearBestGain = 0.95;
+/// A linear fit is ranked by predicted U when its model floor is below this share of the target.
+constexpr double kLinearFloorShare = 0.8;
 
 std::string minutes(double s)
 {
@@ -43,15 +47,27 @@ std::string what(const PlannedTrial &t)
     return (t.kind == TrialKind::Slide ? "slide, " : "static hold, ") + t.instruction;
 }
 
-/// Ranked by information gain, uMps2 = +inf. Not per second of bench time: a hold is the cheaper
-/// trial and adds information too, but holds alone never determine what the slides do (the
-/// scale along the rail, the quadratic terms), which the gain of a single trial does not see.
-std::vector<PredictedPlacement>
-byGain(const FitResult &f, const std::vector<PlannedTrial> &candidates, double g, double rate)
+/// Ranked by information gain, uMps2 = +inf; of the candidates within kNearBestGain of the best
+/// gain, the one with the most gain per second of bench time goes first. Not by gain per second
+/// alone: a hold is the cheaper trial and adds information too, but holds alone leave the model
+/// the session needs undetermined, which the gain of a single trial does not see (a session
+/// ranked so took 84 holds to 17 mg).
+std::vector<PredictedPlacement> byGain(const FitResult &f,
+                                       const std::vector<PlannedTrial> &candidates, double g,
+                                       double rate, const BenchTimeline &bt)
 {
     std::vector<PredictedPlacement> out;
     for (const RankedPlacement &r : rankNextPlacements(f, candidates, g, rate))
         out.push_back({r.trial, kInf, r.gain});
+    if (out.empty())
+        return out;
+    std::size_t pick = 0;
+    for (std::size_t i = 1; i < out.size() && out[i].gain >= kNearBestGain * out[0].gain; ++i)
+        if (out[i].gain / benchCostS(out[i].trial, bt) >
+            out[pick].gain / benchCostS(out[pick].trial, bt))
+            pick = i;
+    std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(pick),
+                out.begin() + static_cast<std::ptrdiff_t>(pick) + 1);
     return out;
 }
 
@@ -125,7 +141,7 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
     const bool haveU = f.determined && o.uncertainty && o.uncertainty->valid;
     if (!haveU) {
         p.state = SessionState::Undetermined;
-        p.ranked = byGain(f, candidates, g, rate);
+        p.ranked = byGain(f, candidates, g, rate, target.timeline);
         p.summary = strformat("not determined yet %s: next, the trial that adds most "
                               "information: %s",
                               after.c_str(),
@@ -138,7 +154,7 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         // The variance components' fixed point did not settle on these few trials: more data
         // usually settles it, so carry on with the trial that adds most information.
         p.state = SessionState::Continue;
-        p.ranked = byGain(f, candidates, g, rate);
+        p.ranked = byGain(f, candidates, g, rate, target.timeline);
         p.summary =
             strformat("U = %.2g mg %s, target %.3g mg; the fit did not converge on "
                       "these trials: next, the trial that adds most information: %s",
@@ -161,13 +177,18 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         return p;
     }
 
+    const UncertaintyPredictor predictor(f);
+    p.modelFloorMg = predictor.valid() ? predictor.modelFloorMps2() / mg : 0.0;
     // A linear fit whose quadratic terms the trials do not yet determine: its model floor (the
-    // left-out quadratic terms, about 5 mg for an MPU-6050) falls once they are, so the next
-    // trial is the one that adds most information, and only the budget makes the target
-    // unreachable.
-    if (f.variant == ModelVariant::Linear && !f.undetermined.empty() && left > 0) {
+    // left-out quadratic terms, about 5 mg for an MPU-6050) falls once they are. When that floor
+    // is near or above the target, the next trial is the one that adds most information (and
+    // only the budget makes the target unreachable); below it, the linear model can reach the
+    // target, and the trials are ranked by the U predicted after them like any other.
+    const bool richerModel = f.variant == ModelVariant::Linear && !f.undetermined.empty();
+    if (richerModel && left > 0 &&
+        (!predictor.valid() || p.modelFloorMg >= kLinearFloorShare * p.targetUMg)) {
         p.state = SessionState::Continue;
-        p.ranked = byGain(f, candidates, g, rate);
+        p.ranked = byGain(f, candidates, g, rate, target.timeline);
         p.summary =
             strformat("U = %.2g mg %s, target %.3g mg; the linear model leaves the "
                       "quadratic terms out: next, the trial that adds most information: "
@@ -175,8 +196,6 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
                       p.uMg, after.c_str(), p.targetUMg, what(p.ranked.front().trial).c_str());
         return p;
     }
-    const UncertaintyPredictor predictor(f);
-    p.modelFloorMg = predictor.valid() ? predictor.modelFloorMps2() / mg : 0.0;
     // The floor: the rest of the budget spent on the recommended plan's mix (a new mount each).
     if (predictor.valid()) {
         const std::vector<PlannedTrial> plan = recommendedPlan();
@@ -192,7 +211,7 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
             predictor.currentMps2() > 0.0 ? p.uMg * mg / predictor.currentMps2() : 1.0;
         p.floorMg = std::min(p.uMg, scale * predictor.worstMps2(mix, left) / mg);
     }
-    if ((left == 0 || (trusted && p.floorMg > p.targetUMg))) {
+    if (left == 0 || (trusted && !richerModel && p.floorMg > p.targetUMg)) {
         p.state = SessionState::Unreachable;
         const double share = fixtureShare(*o.uncertainty);
         const double floor = left == 0 ? p.uMg : p.floorMg;

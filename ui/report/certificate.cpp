@@ -1,5 +1,6 @@
 #include "ui/report/certificate.h"
 
+#include "ui/report/change_text.h"
 #include "ui/report/datasheet_table.h"
 #include "ui/report/page_layout.h"
 #include "ui/report/uncertainty_table.h"
@@ -293,6 +294,18 @@ void uncertaintySection(PageLayout &page, const CertificateInput &in)
 }
 
 /// "°C", "°C²", "°C³": the unit of a coefficient of ΔTᵏ.
+void previousCalibration(PageLayout &page, const CertificateInput &in)
+{
+    page.heading(Certificate::tr("Change since the previous calibration"));
+    const ChangeText t = previousCalibrationText(in.previous, in.coefficients.sensorId);
+    page.paragraph(t.headline);
+    if (!t.lines.isEmpty())
+        page.paragraph(t.lines.join(QLatin1Char('\n')));
+    for (const QString &s : {t.worstU, t.counts})
+        if (!s.isEmpty())
+            page.paragraph(s);
+}
+
 QString perDegree(int k)
 {
     static const char *const powers[3] = {"", "²", "³"};
@@ -585,6 +598,7 @@ CertificateInput loadCertificateInput(const QString &sessionPath, const QString 
     }
     in.uncertainty = expandedUncertainty(in.refit, session.samples);
     in.restTemperature = fitTemperatureSpan(in.refit, session.samples);
+    in.previous = compareWithPrevious(in.coefficients);
     in.flagThreshold = opt.flagThreshold;
     in.issuedUtc = QDateTime::currentDateTimeUtc();
     in.software = QStringLiteral(ACCELCAL_SOFTWARE);
@@ -666,6 +680,7 @@ bool writeCertificatePdf(const CertificateInput &in, const QString &fileName, QS
         coefficients(page, in);
         datasheet(page, in);
         uncertaintySection(page, in);
+        previousCalibration(page, in);
         temperatureRange(page, in);
         undetermined(page, in);
         verification(page, in);

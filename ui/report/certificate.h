@@ -9,6 +9,7 @@
 /// out right to left, numbers in the locale's digits).
 
 #include "adapters/formats/coefficients_json.h"
+#include "adapters/usecase/calibration_history.h"
 #include "core/calib/estimator.h"
 #include "core/calib/expanded_uncertainty.h"
 #include "core/model/session.h"
@@ -75,6 +76,9 @@ struct CertificateInput
     bool force = false;
     /// checkTrialOverlaps() of the session: trials that share samples, one line per pair.
     std::vector<std::string> overlapWarnings;
+    /// The coefficients against the previous calibration of the same sensor id in the
+    /// calibration store (compareWithPrevious()); none: the store holds no other.
+    std::optional<PreviousComparison> previous;
 };
 
 /// Why these coefficients must not be certified, in words naming the file (empty: they may be):

@@ -1,6 +1,10 @@
 #include "ui/wizard/fit_page.h"
 
+#include "adapters/usecase/calibration_history.h"
+#include "ui/report/change_text.h"
+
 #include "ui/i18n/language.h"
+#include "ui/number_text.h"
 #include "ui/report/datasheet_table.h"
 #include "ui/report/uncertainty_table.h"
 #include "ui/spin_range.h"
@@ -105,6 +109,14 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     m_tabs->addTab(m_datasheet, tr("&Datasheet units"));
     m_tabs->addTab(m_table, tr("Ra&w coefficients"));
     m_tabs->addTab(uncertaintyTab, tr("&Uncertainty (k = 2)"));
+    m_history = new QLabel;
+    m_history->setWordWrap(true);
+    m_history->setAlignment(Qt::AlignTop | Qt::AlignLeading);
+    m_history->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *historyScroll = new QScrollArea;
+    historyScroll->setWidgetResizable(true);
+    historyScroll->setWidget(m_history);
+    m_tabs->addTab(historyScroll, tr("&History"));
     auto *chart = new QChart;
     chart->setTitle(tr("Normalised residual per trial (flagged above 3)"));
     chart->legend()->setAlignment(Qt::AlignBottom);
@@ -430,6 +442,7 @@ void FitPage::showResult()
     fillDatasheet(o);
     fillUncertainty(o);
     fillChart();
+    fillHistory(o);
     // The trials to redo first can be redone from the list, like the flagged ones.
     for (const std::string &id : f.redo) {
         const auto it = std::find_if(f.trials.begin(), f.trials.end(),
@@ -602,6 +615,23 @@ void FitPage::fillUncertainty(const FitOutcome &o)
     }
     m_uncertaintyNotes->setTextFormat(Qt::RichText);
     m_uncertaintyNotes->setText(html);
+}
+
+void FitPage::fillHistory(const FitOutcome &o)
+{
+    if (!o.coefficients) {
+        m_history->setText(tr("No calibration to compare: the fit is not determined."));
+        return;
+    }
+    const ChangeText t =
+        previousCalibrationText(compareWithPrevious(*o.coefficients), o.coefficients->sensorId);
+    QString text = t.headline;
+    if (!t.lines.isEmpty())
+        text += QStringLiteral("\n\n") + t.lines.join(QLatin1Char('\n'));
+    for (const QString &s : {t.worstU, t.counts})
+        if (!s.isEmpty())
+            text += QStringLiteral("\n\n") + s;
+    m_history->setText(text);
 }
 
 void FitPage::fillChart()

@@ -79,6 +79,9 @@ public:
     QDoubleSpinBox *targetSpin() const { return m_target; }
     QLineEdit *noiseFile() const { return m_noise; }
     QLabel *sensitivity() const { return m_sensitivity; }
+    /// The "History" tab: this calibration against the previous one of the same sensor id in
+    /// the calibration store (adapters/usecase/calibration_history.h).
+    QLabel *history() const { return m_history; }
 
 Q_SIGNALS:
     void fitFinished();
@@ -95,6 +98,7 @@ private:
     void fillDatasheet(const FitOutcome &o);
     void fillUncertainty(const FitOutcome &o);
     void fillChart();
+    void fillHistory(const FitOutcome &o);
 
     WizardContext &m_ctx;
     FitRunner *m_runner;
@@ -124,6 +128,7 @@ private:
     QLineEdit *m_noise;
     QPushButton *m_noiseBrowse;
     QLabel *m_sensitivity;
+    QLabel *m_history;
 };
 
 } // namespace accelcal::ui
