@@ -8,6 +8,7 @@
 #include "core/base/input_error.h"
 #include "core/calib/datasheet_figures.h"
 #include "core/model/constants.h"
+#include "support/read_only_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -17,11 +18,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
-
-#include <linux/capability.h>
-#include <sys/stat.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 // This file's helpers and cases, in a namespace of its own: the test executables are unity
 // builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
@@ -89,44 +85,6 @@ std::string joined(const std::vector<std::string> &notes)
         t += n + "\n";
     return t;
 }
-
-/// A folder nobody may write to for the duration of the scope: mode 0555 and, when the tests run
-/// as root (who ignores the mode), CAP_DAC_OVERRIDE cleared from this thread's effective
-/// capabilities (the store writes on this thread) and restored afterwards.
-class ReadOnlyFolder
-{
-public:
-    explicit ReadOnlyFolder(const QString &path) : m_path(path)
-    {
-        ::chmod(path.toLocal8Bit().constData(), 0555);
-        if (::geteuid() == 0 && syscall(SYS_capget, &m_header, m_saved) == 0) {
-            __user_cap_data_struct lowered[2] = {m_saved[0], m_saved[1]};
-            lowered[0].effective &= ~(1u << CAP_DAC_OVERRIDE);
-            m_lowered = syscall(SYS_capset, &m_header, lowered) == 0;
-        }
-    }
-    ~ReadOnlyFolder()
-    {
-        if (m_lowered)
-            syscall(SYS_capset, &m_header, m_saved);
-        ::chmod(m_path.toLocal8Bit().constData(), 0755);
-    }
-    /// True if a file really cannot be created in it (else the test would prove nothing).
-    bool isReadOnly() const
-    {
-        QFile probe(m_path + QStringLiteral("/probe"));
-        const bool opened = probe.open(QIODevice::WriteOnly);
-        if (opened)
-            probe.remove();
-        return !opened;
-    }
-
-private:
-    QString m_path;
-    __user_cap_header_struct m_header{_LINUX_CAPABILITY_VERSION_3, 0};
-    __user_cap_data_struct m_saved[2] = {};
-    bool m_lowered = false;
-};
 
 TEST(CalibrationHistory, AddedCalibrationsAreListedOldestFirstWithTheirFigures)
 {
@@ -309,7 +267,7 @@ TEST(CalibrationHistory, AFailedWriteLeavesTheStoreAndItsIndexAsTheyWere)
     const QStringList before =
         QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
     {
-        const ReadOnlyFolder readOnly(folder);
+        const test::ReadOnlyFolder readOnly(folder);
         ASSERT_TRUE(readOnly.isReadOnly());
         const HistoryAddition a = addToCalibrationHistory(
             calibration(id, QStringLiteral("2026-03-02T09:30:00Z"), 3.0), QString(), store.path());

@@ -8,6 +8,7 @@
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
 #include "support/pdf_text.h"
+#include "support/read_only_folder.h"
 #include "support/wizard_rig.h"
 
 #include "adapters/formats/coefficients_json.h"
@@ -28,56 +29,12 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include <linux/capability.h>
-#include <sys/stat.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 // This file's helpers and cases, in a namespace of its own: the test executables are unity
 // builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
 namespace tst_gui_certificate {
 
 using namespace accelcal;
 using namespace accelcal::ui;
-
-/// A folder nobody may write to, for the duration of the scope: mode 0555 and, when the tests
-/// run as root (who ignores the mode), CAP_DAC_OVERRIDE cleared from this thread's effective
-/// capabilities (the thread the GUI writes the PDF on) and restored afterwards.
-class ReadOnlyFolder
-{
-public:
-    explicit ReadOnlyFolder(const QString &path) : m_path(path)
-    {
-        QDir().mkpath(path);
-        ::chmod(path.toLocal8Bit().constData(), 0555);
-        if (::geteuid() == 0 && syscall(SYS_capget, &m_header, m_saved) == 0) {
-            __user_cap_data_struct lowered[2] = {m_saved[0], m_saved[1]};
-            lowered[0].effective &= ~(1u << CAP_DAC_OVERRIDE);
-            m_lowered = syscall(SYS_capset, &m_header, lowered) == 0;
-        }
-    }
-    ~ReadOnlyFolder()
-    {
-        if (m_lowered)
-            syscall(SYS_capset, &m_header, m_saved);
-        ::chmod(m_path.toLocal8Bit().constData(), 0755);
-    }
-    /// True if a file really cannot be created in it (else the test would prove nothing).
-    bool isReadOnly() const
-    {
-        QFile probe(m_path + QStringLiteral("/probe"));
-        const bool opened = probe.open(QIODevice::WriteOnly);
-        if (opened)
-            probe.remove();
-        return !opened;
-    }
-
-private:
-    QString m_path;
-    __user_cap_header_struct m_header{_LINUX_CAPABILITY_VERSION_3, 0};
-    __user_cap_data_struct m_saved[2] = {};
-    bool m_lowered = false;
-};
 
 /// What the save dialog showed when it opened.
 struct DialogSeen
@@ -283,7 +240,7 @@ TEST(GuiCertificate, ExportPageButtonWritesTheReportOfTheSessionAndRefusesAReadO
 
     // A folder that cannot be written: the reason and the path on the page, no file.
     {
-        ReadOnlyFolder ro(session + QStringLiteral("/locked"));
+        test::ReadOnlyFolder ro(session + QStringLiteral("/locked"));
         ASSERT_TRUE(ro.isReadOnly());
         const QString denied = session + QStringLiteral("/locked/cert.pdf");
         DialogSeen again;
