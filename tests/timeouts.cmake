@@ -119,7 +119,9 @@ foreach(case
         ExpandedUncertainty.TheK2IntervalCoversAbout95PercentOfTheTrueErrorsOverSeeds
         Accuracy.NoCellOfTheDefaultPartExportsAWrongCalibration
         Thermal.SoakRecoversTheOffsetDriftWithinItsSigma
-        SessionDesign.TargetDrivenSessionsStopAtTheTargetAndTheirUHolds)
+        SessionDesign.TargetDrivenSessionsStopAtTheTargetAndTheirUHolds
+        Train.RegularisationKeepsTheNetworkSmoothBetweenClusteredExperiments
+        RailDisplacement.TheLiveCheckCoversEveryHonestSlideOfAnMpu6050AndCatchesWrongReadings)
     accelcal_labelled_case(tst_core ${case} statistics)
 endforeach()
 accelcal_labelled_case(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets statistics)
