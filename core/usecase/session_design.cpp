@@ -257,6 +257,11 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
     p.summary =
         strformat("U = %.2g mg %s, target %.3g mg: next %s (U expected %.2g mg after it)", p.uMg,
                   after.c_str(), p.targetUMg, what(best.trial).c_str(), best.uMps2 / mg);
+    if (p.uMg <= p.targetUMg)
+        p.summary += strformat("; U is below the target, but the fixture precision it rests on "
+                               "has %.0f degrees of freedom, fewer than the %.0f a stop needs "
+                               "(more mounts)",
+                               f.fixturePrecisionDof, kMinFixtureDof);
     return p;
 }
 
