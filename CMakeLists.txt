@@ -19,6 +19,7 @@ option(ACCELCAL_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz-
 # The Qt-free numerics alone: accelcal_core, the tests that use nothing else, and the
 # benchmarks on it. No Qt package is looked for (tests/core_only_test.sh checks that).
 option(ACCELCAL_CORE_ONLY "Build only accelcal_core and its tests, without Qt" OFF)
+option(ACCELCAL_UNITY_LIBS "Build the libraries (core, adapters, ui) in unity batches (core/CMakeLists.txt)" ON)
 # The sanitizer build links the project's libraries as shared objects: each of the ~45 test
 # executables then refers to one copy instead of carrying its own (2.1 GB of build tree with
 # static ASan libraries, which ran a CI machine out of disk). The release build and the .deb
@@ -64,6 +65,14 @@ if(ACCELCAL_FUZZ)
         add_link_options(-fsanitize=address,undefined)
     endif()
 endif()
+# accelcal_unity(TARGET N): TARGET's sources compiled in batches of N per translation unit when
+# ACCELCAL_UNITY_LIBS is on (the default: it shortens a build by a fifth; off, each file alone).
+function(accelcal_unity target n)
+    if(ACCELCAL_UNITY_LIBS)
+        set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${n})
+    endif()
+endfunction()
+
 # accelcal_fuzzed(TARGET REGEX): the sources of TARGET whose path matches REGEX get libFuzzer's
 # coverage instrumentation (the readers and parsers the fuzzers drive); the numerics the tests
 # spend their time in get none. Call it after the target's sources are added.
@@ -71,10 +80,12 @@ function(accelcal_fuzzed target regex)
     if(ACCELCAL_FUZZ)
         get_target_property(sources ${target} SOURCES)
         list(FILTER sources INCLUDE REGEX "${regex}")
-        # Without the target's precompiled headers: clang refuses a PCH built without the flag.
+        # Without the target's precompiled headers (clang refuses a PCH built without the flag)
+        # and out of its unity batches, which share one set of options.
         set_source_files_properties(${sources} TARGET_DIRECTORY ${target}
                                     PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
-                                               SKIP_PRECOMPILE_HEADERS ON)
+                                               SKIP_PRECOMPILE_HEADERS ON
+                                               SKIP_UNITY_BUILD_INCLUSION ON)
     endif()
 endfunction()
 

@@ -4,6 +4,7 @@
 add_library(accelcal_adapters ${ACCELCAL_LIBRARY_TYPE})
 target_link_libraries(accelcal_adapters PUBLIC accelcal_core Qt6::Core PRIVATE accelcal_warnings)
 accelcal_precompile(accelcal_adapters ${ACCELCAL_PCH_QT})
+accelcal_unity(accelcal_adapters 6)
 add_subdirectory(formats)
 add_subdirectory(acquire)
 add_subdirectory(usecase)

@@ -24,3 +24,8 @@ add_subdirectory(usecase)
 # those two sit in every simulated sample's and every fit's inner loop (a thermal case ran 2.4
 # times longer with them instrumented).
 accelcal_fuzzed(accelcal_core "/core/(base|io|parse)/[^/]*\\.cpp$|/core/signal/(segment|stillness)\\.cpp$")
+# Unity batches (ACCELCAL_UNITY_LIBS): most of a file's compile time is instantiating the same
+# Eigen kernels, which a batch does once (186 s of CPU for this library file by file, 136 s in
+# batches of 8). The fuzzed sources keep their own units (their per-file options keep them out of
+# a batch).
+accelcal_unity(accelcal_core 6)

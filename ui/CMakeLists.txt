@@ -29,6 +29,7 @@ target_include_directories(accelcal_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(accelcal_ui PUBLIC accelcal_adapters accelcal_i18n accelcal_charts
                       accelcal_report Qt6::Widgets Qt6::Charts PRIVATE accelcal_warnings)
 accelcal_precompile(accelcal_ui ${ACCELCAL_PCH_QT} <QtWidgets>)
+accelcal_unity(accelcal_ui 6)
 foreach(target accelcal_ui accelcal_i18n accelcal_charts accelcal_report)
     target_compile_options(${target} PRIVATE ${ACCELCAL_UI_OPTIONS})
 endforeach()

@@ -11,8 +11,6 @@ namespace accelcal {
 
 namespace {
 
-const char *const kAxis[3] = {"x", "y", "z"};
-
 /// Decimals that show `sigma` to two significant digits (3 when it is 0 or not finite).
 int decimalsFor(double sigma)
 {
@@ -136,7 +134,7 @@ CalibrationChange compareCalibrations(const CalibrationRecord &a, const Calibrat
     c.worstB = b.worstU;
     for (std::size_t i = 0; i < 3; ++i) {
         const AxisFigures &xa = fa.axis[i], &xb = fb.axis[i];
-        const std::string axis = kAxis[i];
+        const std::string axis = kAxisName[i];
         c.figures.push_back(figureChange("sensitivity", "sensitivity_lsb_per_g", axis, "LSB/g",
                                          xa.sensitivity, xb.sensitivity));
         if (fa.hasNominal)
@@ -147,7 +145,7 @@ CalibrationChange compareCalibrations(const CalibrationRecord &a, const Calibrat
         for (std::size_t k = 0; k < 2; ++k)
             c.figures.push_back(
                 figureChange("cross-axis", "cross_axis_pct",
-                             axis + "→" + kAxis[static_cast<std::size_t>(xa.crossTo[k])], "%",
+                             axis + "→" + kAxisName[static_cast<std::size_t>(xa.crossTo[k])], "%",
                              xa.crossPct[k], xb.crossPct[k]));
         if (c.nonlinearityCompared)
             c.figures.push_back(figureChange("nonlinearity", "nonlinearity_ug_per_g2", axis,

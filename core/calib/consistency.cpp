@@ -9,7 +9,6 @@
 namespace accelcal {
 
 namespace {
-const char *const kAxis[3] = {"x", "y", "z"};
 } // namespace
 
 void assessConsistency(FitResult &res, const SessionInfo &info, const ConsistencyLimits &lim,
@@ -38,7 +37,8 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
                     "the %s sensitivity is %.4g units per g, %+.0f %% from the nominal %.6g: no "
                     "part is that far off its datasheet (a wrong range setting, wrong caliper "
                     "readings or wrong placements)",
-                    kAxis[i], info.nominalScale / k, 100.0 * (1.0 / k - 1.0), info.nominalScale));
+                    kAxisName[i], info.nominalScale / k, 100.0 * (1.0 / k - 1.0),
+                    info.nominalScale));
         }
     if (!(res.rmsStaticMps2 <= lim.maxStaticRmsG * g))
         out.push_back(strformat("the rests disagree with the fitted model by %.3g m/s² RMS "

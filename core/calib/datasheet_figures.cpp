@@ -15,7 +15,6 @@ const char *const kDatasheetAdvice =
 
 namespace {
 
-const char *const kAxis[3] = {"x", "y", "z"};
 const char *const kPair[3] = {"xy", "yz", "zx"};
 
 /// "value ± σ", both to the σ's second significant digit (at most 9 decimals).
@@ -192,14 +191,14 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
                 d.outside.push_back(strformat(
                     "%s sensitivity %.6g LSB/g is %+.1f %% from the nominal %.6g LSB/g, outside "
                     "the %s datasheet's ±%.3g %%",
-                    kAxis[i], a.sensitivity.value, a.deviationPct.value, nominalScale,
+                    kAxisName[i], a.sensitivity.value, a.deviationPct.value, nominalScale,
                     l.part.c_str(), 100.0 * l.sensitivityTol));
         }
         check(a.offsetMg, l.offsetTolMg[i]);
         if (a.offsetMg.outside)
             d.outside.push_back(strformat("%s zero-g offset %.1f mg is outside the %s datasheet's "
                                           "±%.3g mg",
-                                          kAxis[i], a.offsetMg.value, l.part.c_str(),
+                                          kAxisName[i], a.offsetMg.value, l.part.c_str(),
                                           l.offsetTolMg[i]));
         for (std::size_t k = 0; k < 2; ++k) {
             check(a.crossPct[k], 100.0 * l.crossAxisTol);
@@ -207,7 +206,7 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
                 d.outside.push_back(strformat(
                     "%s cross-axis sensitivity to %s %.2f %% is outside the %s datasheet's "
                     "±%.3g %%",
-                    kAxis[i], kAxis[a.crossTo[k]], a.crossPct[k].value, l.part.c_str(),
+                    kAxisName[i], kAxisName[a.crossTo[k]], a.crossPct[k].value, l.part.c_str(),
                     100.0 * l.crossAxisTol));
         }
         if (d.quadratic) {
@@ -215,7 +214,7 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
             if (a.nonlinearityUgPerG2.outside)
                 d.outside.push_back(strformat(
                     "%s nonlinearity %.0f µg/g² is outside the %s datasheet's ±%.0f µg/g²",
-                    kAxis[i], a.nonlinearityUgPerG2.value, l.part.c_str(),
+                    kAxisName[i], a.nonlinearityUgPerG2.value, l.part.c_str(),
                     1e6 * l.quadraticTolPerG));
         }
     }
@@ -270,23 +269,23 @@ std::string formatDatasheetFigures(const DatasheetFigures &d)
                   : std::string("):\n");
     for (int i = 0; i < 3; ++i) {
         const AxisFigures &a = d.axis[static_cast<std::size_t>(i)];
-        t += strformat("  %s sensitivity %s LSB/g", kAxis[i], pm(a.sensitivity).c_str());
+        t += strformat("  %s sensitivity %s LSB/g", kAxisName[i], pm(a.sensitivity).c_str());
         if (d.hasNominal)
             t += strformat(", %s %% from the nominal %g", pm(a.deviationPct).c_str(),
                            d.nominalScale) +
                  lim(a.deviationPct, "%");
         t += "\n";
-        t += strformat("  %s zero-g offset %s counts = %s mg", kAxis[i], pm(a.offsetCounts).c_str(),
-                       pm(a.offsetMg).c_str()) +
+        t += strformat("  %s zero-g offset %s counts = %s mg", kAxisName[i],
+                       pm(a.offsetCounts).c_str(), pm(a.offsetMg).c_str()) +
              lim(a.offsetMg, "mg") + "\n";
-        t += strformat("  %s cross-axis", kAxis[i]);
+        t += strformat("  %s cross-axis", kAxisName[i]);
         for (std::size_t k = 0; k < 2; ++k)
-            t += strformat("%s to %s %s mrad (%.3f %%)", k ? "," : "", kAxis[a.crossTo[k]],
+            t += strformat("%s to %s %s mrad (%.3f %%)", k ? "," : "", kAxisName[a.crossTo[k]],
                            pm(a.crossMrad[k]).c_str(), a.crossPct[k].value) +
                  lim(a.crossPct[k], "%");
         t += "\n";
         if (d.quadratic)
-            t += strformat("  %s nonlinearity %s µg/g²", kAxis[i],
+            t += strformat("  %s nonlinearity %s µg/g²", kAxisName[i],
                            pm(a.nonlinearityUgPerG2).c_str()) +
                  lim(a.nonlinearityUgPerG2, "µg/g²") + "\n";
     }

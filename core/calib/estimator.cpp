@@ -18,7 +18,6 @@
 namespace accelcal {
 
 namespace {
-const char *const kAxis[3] = {"x", "y", "z"};
 // Floors of the noise model, so that noise-free or heavily quantised data do not make
 // combinations look determined that a real bench could never resolve: 1e-4 g per sample and
 // 0.001° of placement error are better than any MEMS sensor and fixture.
@@ -119,12 +118,12 @@ std::string parameterName(int i)
 {
     const int col = i / 3, row = i % 3;
     if (col < 3)
-        return strformat("T[%s,%s]", kAxis[row], kTerm[col]);
+        return strformat("T[%s,%s]", kAxisName[row], kTerm[col]);
     if (col < 6)
-        return strformat("A[%s,%s]", kAxis[row], kTerm[col]);
+        return strformat("A[%s,%s]", kAxisName[row], kTerm[col]);
     if (col < 9)
-        return strformat("S[%s,%s]", kAxis[row], kTerm[col]);
-    return strformat("b[%s]", kAxis[row]);
+        return strformat("S[%s,%s]", kAxisName[row], kTerm[col]);
+    return strformat("b[%s]", kAxisName[row]);
 }
 
 MatrixXd variantMap(ModelVariant v)

@@ -13,7 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kGoldenAngle = 2.39996322972865332; // π·(3 − √5), rad
-const char *const kAxis[3] = {"x", "y", "z"};
 
 int index(UncertaintySource s)
 {
@@ -433,7 +432,7 @@ std::vector<std::string> describeExpandedUncertainty(const ExpandedUncertainty &
         const AxisUncertainty &a = u.oneG.axis[r], &s = u.session.axis[r];
         lines.push_back(strformat("%s: U(k=%g) at 1 g = %s worst, %s RMS over %d orientations; "
                                   "%s: %s worst, %s RMS",
-                                  kAxis[r], u.coverageFactor, mg(a.worstMps2, g).c_str(),
+                                  kAxisName[r], u.coverageFactor, mg(a.worstMps2, g).c_str(),
                                   mg(a.rmsMps2, g).c_str(), u.oneG.points, range.c_str(),
                                   mg(s.worstMps2, g).c_str(), mg(s.rmsMps2, g).c_str()));
         std::string budget;
@@ -443,11 +442,11 @@ std::vector<std::string> describeExpandedUncertainty(const ExpandedUncertainty &
                 continue;
             budget += (budget.empty() ? "" : ", ") + describe(src) + " " + percent(a.share(src));
         }
-        lines.push_back(strformat("%s budget (share of u_c² at 1 g): ", kAxis[r]) + budget);
+        lines.push_back(strformat("%s budget (share of u_c² at 1 g): ", kAxisName[r]) + budget);
         lines.push_back(strformat("%s: one raw sample also has %s of noise (1σ, not in U); "
                                   "a single-sample reading: U(k=%g) = %s worst",
-                                  kAxis[r], mg(u.sampleNoiseSigma[r], g).c_str(), u.coverageFactor,
-                                  mg(u.sampleExpandedWorst[r], g).c_str()));
+                                  kAxisName[r], mg(u.sampleNoiseSigma[r], g).c_str(),
+                                  u.coverageFactor, mg(u.sampleExpandedWorst[r], g).c_str()));
     }
     return lines;
 }
@@ -466,7 +465,7 @@ std::vector<ExpandedUncertaintyRecord> expandedUncertaintyRecords(const Expanded
             const AxisUncertainty &a = shell->axis[r];
             ExpandedUncertaintyRecord rec;
             rec.range = name;
-            rec.axis = kAxis[r];
+            rec.axis = kAxisName[r];
             rec.minG = shell->minG;
             rec.maxG = shell->maxG;
             rec.coverageFactor = u.coverageFactor;

@@ -21,7 +21,6 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-const char *const kAxis[3] = {"x", "y", "z"};
 } // namespace
 
 Design whiten(const std::vector<RowBlock> &blocks, const std::vector<double> &weight)
@@ -237,7 +236,7 @@ std::vector<Undetermined> describeUndetermined(MatrixXd U, const std::vector<dou
         const VectorXd z = sphereDirection(k);
         const VectorXd c = U.transpose() * z;
         if (c.norm() > 0.95) {
-            outputs += outputs.empty() ? kAxis[k] : std::string(", ") + kAxis[k];
+            outputs += outputs.empty() ? kAxisName[k] : std::string(", ") + kAxisName[k];
             // Remove that direction from the basis before naming the rest.
             const VectorXd proj = U * c;
             const VectorXd zn = proj.normalized();

@@ -10,5 +10,7 @@ constexpr double kStandardGravity = 9.80665;
 constexpr double kPi = 3.14159265358979323846;
 /// Degrees to radians.
 constexpr double kDegToRad = kPi / 180.0;
+/// The names of the axes x, y, z (index 0, 1, 2), for messages and files.
+inline constexpr const char *kAxisName[3] = {"x", "y", "z"};
 
 } // namespace accelcal
