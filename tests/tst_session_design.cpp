@@ -154,6 +154,39 @@ TEST(SessionDesign, ATargetBelowWhatTheFixtureGivesIsUnreachableAndTheFloorIsNam
     EXPECT_NE(q.summary.find("U expected"), std::string::npos) << q.summary;
 }
 
+TEST(SessionDesign, AUBelowTheTargetOnTooFewMountsDoesNotStopTheSession)
+{
+    // The first determined fit of a target-driven session (a few trials): its U is below a loose
+    // target, but its fixture precision rests on fewer than 20 degrees of freedom (a stop then
+    // would be optional stopping on a lucky σ̂_p).
+    sim::SequentialOptions opt;
+    opt.sim = benchSession();
+    SessionFitOutcome o;
+    sim::SimulatedSession s;
+    sim::runSequentialSession(opt, 7,
+                              [&](const sim::SimulatedSession &now, const SessionFitOutcome &fit,
+                                  const SessionProgress &) {
+                                  if (!fit.fit.determined || !fit.uncertainty ||
+                                      !fit.uncertainty->valid)
+                                      return true;
+                                  o = fit;
+                                  s = now;
+                                  return false;
+                              });
+    ASSERT_TRUE(o.fit.determined);
+    ASSERT_TRUE(o.fit.fixturePrecisionEstimated);
+    ASSERT_LT(o.fit.fixturePrecisionDof, 20.0);
+    SessionTarget t;
+    t.targetUMg = 1000.0;
+    const SessionProgress p = assessSession(o, s.info, s.samples, t);
+    EXPECT_EQ(p.state, SessionState::Continue) << p.summary;
+    EXPECT_LE(p.uMg, 1000.0);
+    EXPECT_NE(p.summary.find("U is below the target, but the fixture precision it rests on has"),
+              std::string::npos)
+        << p.summary;
+    EXPECT_FALSE(p.ranked.empty());
+}
+
 TEST(SessionDesign, TheBenchTimeModelAddsRemountsAndCaliperEntries)
 {
     SessionInfo info;

@@ -177,6 +177,13 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         return p;
     }
 
+    // Below the target on too few mounts: why the session goes on.
+    const std::string heldBack =
+        p.uMg <= p.targetUMg
+            ? strformat("; U is below the target, but the fixture precision it rests on has %.0f "
+                        "degrees of freedom, fewer than the %.0f a stop needs (more mounts)",
+                        f.fixturePrecisionDof, kMinFixtureDof)
+            : std::string();
     const UncertaintyPredictor predictor(f);
     p.modelFloorMg = predictor.valid() ? predictor.modelFloorMps2() / mg : 0.0;
     // A linear fit whose quadratic terms the trials do not yet determine: its model floor (the
@@ -193,7 +200,8 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
             strformat("U = %.2g mg %s, target %.3g mg; the linear model leaves the "
                       "quadratic terms out: next, the trial that adds most information: "
                       "%s",
-                      p.uMg, after.c_str(), p.targetUMg, what(p.ranked.front().trial).c_str());
+                      p.uMg, after.c_str(), p.targetUMg, what(p.ranked.front().trial).c_str()) +
+            heldBack;
         return p;
     }
     // The floor: the rest of the budget spent on the recommended plan's mix (a new mount each).
@@ -257,11 +265,7 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
     p.summary =
         strformat("U = %.2g mg %s, target %.3g mg: next %s (U expected %.2g mg after it)", p.uMg,
                   after.c_str(), p.targetUMg, what(best.trial).c_str(), best.uMps2 / mg);
-    if (p.uMg <= p.targetUMg)
-        p.summary += strformat("; U is below the target, but the fixture precision it rests on "
-                               "has %.0f degrees of freedom, fewer than the %.0f a stop needs "
-                               "(more mounts)",
-                               f.fixturePrecisionDof, kMinFixtureDof);
+    p.summary += heldBack;
     return p;
 }
 
