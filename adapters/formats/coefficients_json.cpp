@@ -103,6 +103,21 @@ ThermalModel thermalFromJson(const QJsonObject &o, const Path &p)
 
 } // namespace
 
+std::optional<TemperatureSpan> temperatureFromJson(const QJsonObject &t, const json::Path &pt)
+{
+    if (!json::optionalBool(t, QStringLiteral("recorded"), pt, true))
+        return std::nullopt;
+    TemperatureSpan span;
+    span.minC = json::requireNumber(t, QStringLiteral("min_c"), pt);
+    span.maxC = json::requireNumber(t, QStringLiteral("max_c"), pt);
+    span.meanC = json::requireNumber(t, QStringLiteral("mean_c"), pt);
+    if (!plausibleTemperature(span.minC) || !plausibleTemperature(span.maxC) ||
+        !(span.minC <= span.meanC && span.meanC <= span.maxC))
+        pt.fail("expected min_c ≤ mean_c ≤ max_c within " + std::to_string(int(kMinTempC)) + "…" +
+                std::to_string(int(kMaxTempC)) + " °C");
+    return span;
+}
+
 QJsonObject temperatureJson(const std::optional<TemperatureSpan> &span)
 {
     if (!span)
@@ -198,24 +213,9 @@ CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &f
             c.forced = QStringLiteral("(no reason recorded)");
     }
     if (o.contains(QStringLiteral("temperature"))) {
-        const QJsonObject t = requireObject(o, QStringLiteral("temperature"), p);
-        const Path pt = p.key(QStringLiteral("temperature"));
         c.temperatureRecorded = true;
-        const QJsonValue recorded = t.value(QStringLiteral("recorded"));
-        if (!recorded.isUndefined() && !recorded.isBool())
-            pt.key(QStringLiteral("recorded"))
-                .fail("expected true or false, found " + typeName(recorded).toStdString());
-        if (recorded.toBool(true)) {
-            TemperatureSpan span;
-            span.minC = requireNumber(t, QStringLiteral("min_c"), pt);
-            span.maxC = requireNumber(t, QStringLiteral("max_c"), pt);
-            span.meanC = requireNumber(t, QStringLiteral("mean_c"), pt);
-            if (!plausibleTemperature(span.minC) || !plausibleTemperature(span.maxC) ||
-                !(span.minC <= span.meanC && span.meanC <= span.maxC))
-                pt.fail("expected min_c ≤ mean_c ≤ max_c within " + std::to_string(int(kMinTempC)) +
-                        "…" + std::to_string(int(kMaxTempC)) + " °C");
-            c.temperature = span;
-        }
+        c.temperature = temperatureFromJson(requireObject(o, QStringLiteral("temperature"), p),
+                                            p.key(QStringLiteral("temperature")));
     }
     if (o.contains(QStringLiteral("thermal")))
         c.thermal = thermalFromJson(requireObject(o, QStringLiteral("thermal"), p),

@@ -3,6 +3,7 @@
 /// The `accelcal-coefficients` v1 file (docs/formats.md): the model in raw units, its 1σ, and how
 /// it was obtained. Other tools read this file: key names and the E12/E2 ordering are fixed.
 
+#include "adapters/formats/json_util.h"
 #include "core/calib/thermal.h"
 #include "core/io/samples.h"
 #include "core/model/sensor_model.h"
@@ -62,6 +63,9 @@ constexpr int kCoefficientsVersion = 1;
 QJsonObject toJson(const CoefficientsFile &c);
 /// `{"recorded": true, "min_c", "max_c", "mean_c"}`, or `{"recorded": false}` for none.
 QJsonObject temperatureJson(const std::optional<TemperatureSpan> &span);
+/// The inverse: none for `{"recorded": false}`; the span otherwise (a missing "recorded" means
+/// recorded), checked to be plausible and ordered. Throws InputError naming `pt` and the key.
+std::optional<TemperatureSpan> temperatureFromJson(const QJsonObject &t, const json::Path &pt);
 /// Throws InputError naming the file and JSON path of anything wrong.
 CoefficientsFile coefficientsFromJson(const QJsonObject &o, const std::string &fileName);
 CoefficientsFile readCoefficientsFile(const QString &fileName);

@@ -57,13 +57,7 @@ FitOptions fitOptionsFromJson(const QJsonObject &fit, const std::string &fileNam
         opt.fixturePrecisionDeg = positive(QStringLiteral("fixture_precision_deg"), 10.0, 0.0);
     if (o.contains(QStringLiteral("require_u_mg")))
         opt.requireUMg = positive(QStringLiteral("require_u_mg"), 1e4, 0.0);
-    if (o.contains(QStringLiteral("robust"))) {
-        const QJsonValue r = o.value(QStringLiteral("robust"));
-        if (!r.isBool())
-            po.key(QStringLiteral("robust"))
-                .fail("expected true or false, found " + json::typeName(r).toStdString());
-        opt.robust = r.toBool();
-    }
+    opt.robust = json::optionalBool(o, QStringLiteral("robust"), po, opt.robust);
     return opt;
 }
 
@@ -263,11 +257,7 @@ Figure figureFromJson(const QJsonObject &o, const QString &key, const json::Path
         pf.key(QStringLiteral("sigma")).fail("a 1σ must not be negative");
     if (f.contains(QStringLiteral("limit"))) {
         r.limit = json::requireNumber(f, QStringLiteral("limit"), pf);
-        const QJsonValue out = f.value(QStringLiteral("outside"));
-        if (!out.isBool())
-            pf.key(QStringLiteral("outside"))
-                .fail("expected true or false, found " + json::typeName(out).toStdString());
-        r.outside = out.toBool();
+        r.outside = json::requireBool(f, QStringLiteral("outside"), pf);
     }
     return r;
 }
@@ -291,11 +281,7 @@ std::optional<DatasheetFigures> datasheetFiguresFromJson(const QJsonObject &fit,
     const QJsonObject o = json::requireObject(fit, QStringLiteral("datasheet_figures"), pfit);
     const json::Path p = pfit.key(QStringLiteral("datasheet_figures"));
     DatasheetFigures d;
-    const QJsonValue available = o.value(QStringLiteral("available"));
-    if (!available.isBool())
-        p.key(QStringLiteral("available"))
-            .fail("expected true or false, found " + json::typeName(available).toStdString());
-    if (!available.toBool()) {
+    if (!json::requireBool(o, QStringLiteral("available"), p)) {
         d.valid = false;
         d.problem = json::requireString(o, QStringLiteral("problem"), p).toStdString();
         return d;

@@ -130,6 +130,19 @@ double requireNumber(const QJsonObject &o, const QString &k, const Path &p)
     return checkedNumber(require(o, k, p, tmp), p.key(k));
 }
 
+bool requireBool(const QJsonObject &o, const QString &k, const Path &p)
+{
+    const QJsonValue v = o.value(k);
+    if (!v.isBool())
+        p.key(k).fail("expected true or false, found " + typeName(v).toStdString());
+    return v.toBool();
+}
+
+bool optionalBool(const QJsonObject &o, const QString &k, const Path &p, bool fallback)
+{
+    return o.contains(k) ? requireBool(o, k, p) : fallback;
+}
+
 double optionalNumber(const QJsonObject &o, const QString &k, const Path &p, double fallback)
 {
     const QJsonValue v = o.value(k);

@@ -45,6 +45,11 @@ QString typeName(const QJsonValue &v);
 const QJsonValue &require(const QJsonObject &o, const QString &k, const Path &p, QJsonValue &tmp);
 QString requireString(const QJsonObject &o, const QString &k, const Path &p);
 double requireNumber(const QJsonObject &o, const QString &k, const Path &p);
+/// o[k] as true or false; anything else (a missing key too) fails "expected true or false,
+/// found TYPE".
+bool requireBool(const QJsonObject &o, const QString &k, const Path &p);
+/// The same, `fallback` when o has no key k.
+bool optionalBool(const QJsonObject &o, const QString &k, const Path &p, bool fallback);
 double optionalNumber(const QJsonObject &o, const QString &k, const Path &p, double fallback);
 QJsonObject requireObject(const QJsonObject &o, const QString &k, const Path &p);
 QJsonArray requireArray(const QJsonObject &o, const QString &k, const Path &p);

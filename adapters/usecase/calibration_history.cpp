@@ -41,12 +41,23 @@ QByteArray bytesOf(const std::string &s)
     return QByteArray(s.data(), static_cast<qsizetype>(s.size()));
 }
 
+/// A stored calibration file, read within kMaxStoredFileBytes, and its size in bytes. Throws
+/// InputError naming the file.
+CoefficientsFile readStoredCoefficients(const QString &path, qint64 *bytes = nullptr)
+{
+    const std::string name = path.toStdString();
+    const std::string text = readStored(path, "calibration file");
+    if (bytes)
+        *bytes = static_cast<qint64>(text.size());
+    return coefficientsFromJson(json::parseObject(bytesOf(text), name), name);
+}
+
 /// The entry of one stored file, from its contents. Throws InputError naming the file.
 CalibrationEntry entryOf(const QString &path, const QString &sensorId)
 {
     const std::string name = path.toStdString();
-    const std::string text = readStored(path, "calibration file");
-    const CoefficientsFile c = coefficientsFromJson(json::parseObject(bytesOf(text), name), name);
+    qint64 bytes = 0;
+    const CoefficientsFile c = readStoredCoefficients(path, &bytes);
     if (c.sensorId != sensorId)
         throw InputError(name, "is a calibration of sensor " +
                                    quoteInput(c.sensorId.toStdString()) + ", not of " +
@@ -54,7 +65,7 @@ CalibrationEntry entryOf(const QString &path, const QString &sensorId)
                                    " (a file put in another sensor's folder)");
     CalibrationEntry e;
     e.file = QFileInfo(path).fileName();
-    e.bytes = static_cast<qint64>(text.size());
+    e.bytes = bytes;
     e.createdUtc = c.createdUtc;
     e.temperature = c.temperature;
     const json::Path pfit = json::Path(name).key(QStringLiteral("fit"));
@@ -96,13 +107,8 @@ CalibrationEntry entryFromJson(const QJsonObject &o, const json::Path &p)
     e.file = json::requireString(o, QStringLiteral("file"), p);
     e.bytes = static_cast<qint64>(json::requireNumber(o, QStringLiteral("bytes"), p));
     e.createdUtc = json::requireString(o, QStringLiteral("created_utc"), p);
-    const QJsonObject t = json::requireObject(o, QStringLiteral("temperature"), p);
-    if (t.value(QStringLiteral("recorded")).toBool()) {
-        const json::Path pt = p.key(QStringLiteral("temperature"));
-        e.temperature = TemperatureSpan{json::requireNumber(t, QStringLiteral("min_c"), pt),
-                                        json::requireNumber(t, QStringLiteral("max_c"), pt),
-                                        json::requireNumber(t, QStringLiteral("mean_c"), pt)};
-    }
+    e.temperature = temperatureFromJson(json::requireObject(o, QStringLiteral("temperature"), p),
+                                        p.key(QStringLiteral("temperature")));
     if (o.contains(QStringLiteral("fixture_precision_deg")))
         e.fixturePrecisionDeg = json::requireNumber(o, QStringLiteral("fixture_precision_deg"), p);
     if (o.contains(QStringLiteral("worst_u_1g_mg")))
@@ -110,10 +116,7 @@ CalibrationEntry entryFromJson(const QJsonObject &o, const json::Path &p)
             json::requireNumber(o, QStringLiteral("worst_u_1g_mg"), p),
             json::requireNumber(o, QStringLiteral("coverage_factor"), p),
             json::requireString(o, QStringLiteral("worst_u_axis"), p).toStdString()};
-    const QJsonValue forced = o.value(QStringLiteral("forced"));
-    if (!forced.isBool())
-        p.key(QStringLiteral("forced")).fail("expected true or false");
-    e.forced = forced.toBool();
+    e.forced = json::requireBool(o, QStringLiteral("forced"), p);
     e.method = json::requireString(o, QStringLiteral("method"), p);
     e.source = json::requireString(o, QStringLiteral("source"), p);
     return e;
@@ -349,13 +352,7 @@ QStringList storedSensorIds(const QString &root)
             // No index: the first stored file that reads says whose folder it is.
             for (const auto &[file, bytes] : storedFiles(folder)) {
                 try {
-                    const std::string name = folder.filePath(file).toStdString();
-                    id = coefficientsFromJson(
-                             json::parseObject(
-                                 bytesOf(readStored(folder.filePath(file), "calibration file")),
-                                 name),
-                             name)
-                             .sensorId;
+                    id = readStoredCoefficients(folder.filePath(file)).sensorId;
                     break;
                 } catch (const InputError &) {
                 }
@@ -436,7 +433,7 @@ CalibrationRecord calibrationRecordOf(const CoefficientsFile &c, const QString &
 {
     const std::string name = shownName.toStdString();
     CalibrationRecord r;
-    r.name = shownName.toStdString();
+    r.name = name;
     r.sensorId = c.sensorId.toStdString();
     r.units = c.units.toStdString();
     r.forced = !c.forced.isEmpty();

@@ -186,6 +186,11 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
             : std::string();
     const UncertaintyPredictor predictor(f);
     p.modelFloorMg = predictor.valid() ? predictor.modelFloorMps2() / mg : 0.0;
+    // The predictor's own U with nothing added differs from the stated one by the direction
+    // sampling: its predictions are put on the stated U's scale.
+    const double scale = predictor.valid() && predictor.currentMps2() > 0.0
+                             ? p.uMg * mg / predictor.currentMps2()
+                             : 1.0;
     // A linear fit whose quadratic terms the trials do not yet determine: its model floor (the
     // left-out quadratic terms, about 5 mg for an MPU-6050) falls once they are. When that floor
     // is near or above the target, the next trial is the one that adds most information (and
@@ -213,10 +218,6 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         for (const PlannedTrial &t : plan)
             mix += predictedInformation(t, noise, sp, g, rate);
         mix *= static_cast<double>(left) / static_cast<double>(plan.size());
-        // The predictor's own U with nothing added differs from the stated one by the
-        // direction sampling: state the floor on the stated U's scale.
-        const double scale =
-            predictor.currentMps2() > 0.0 ? p.uMg * mg / predictor.currentMps2() : 1.0;
         p.floorMg = std::min(p.uMg, scale * predictor.worstMps2(mix, left) / mg);
     }
     if (left == 0 || (trusted && !richerModel && p.floorMg > p.targetUMg)) {
@@ -249,9 +250,6 @@ SessionProgress assessSession(const SessionFitOutcome &o, const SessionInfo &inf
         return p;
     }
     p.state = SessionState::Continue;
-    const double scale = predictor.valid() && predictor.currentMps2() > 0.0
-                             ? p.uMg * mg / predictor.currentMps2()
-                             : 1.0;
     p.ranked = rankByPredictedU(f, predictor, candidates, g, rate);
     const double now2 = (p.uMg * mg) * (p.uMg * mg);
     for (PredictedPlacement &r : p.ranked)
