@@ -5,7 +5,9 @@
 // the same run on the same seeds, the fixed recommended plan's bench time and U. Not a timed
 // test: run it by hand (docs/accuracy.md, "Target-driven sessions"):
 //   build/release/bench/bench_session_target [--seeds N] [--sensor NAME] [--operator NAME]
-//                                            [--placement DEG]
+//                                            [--placement DEG] [--trace 1]
+// --trace 1 prints each session's steps (trials, U, the U expected after the proposed trial,
+// state, bench minutes), to see where a cell's time goes.
 #include "core/sim/accuracy.h"
 #include "core/sim/sensor_presets.h"
 #include "core/sim/sequential_session.h"
@@ -63,7 +65,7 @@ int main(int argc, char **argv)
     std::vector<std::string> sensors = {"mpu6050", "adxl345", "adxl355", "lis3dh"};
     std::vector<OperatorKind> ops = {OperatorKind::Gentle, OperatorKind::Brisk};
     std::vector<double> placements = {0.1, 0.3};
-    bool sensorGiven = false, opGiven = false, placementGiven = false;
+    bool sensorGiven = false, opGiven = false, placementGiven = false, trace = false;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string k = argv[i], v = argv[i + 1];
         if (k == "--seeds") {
@@ -83,6 +85,8 @@ int main(int argc, char **argv)
                 ops.clear();
             opGiven = true;
             ops.push_back(o);
+        } else if (k == "--trace") {
+            trace = v != "0";
         } else if (k == "--placement") {
             if (!placementGiven)
                 placements.clear();
@@ -124,6 +128,12 @@ int main(int argc, char **argv)
                         opt.target.targetUMg = target;
                         const SequentialOutcome r =
                             runSequentialSession(opt, static_cast<std::uint64_t>(s));
+                        if (trace)
+                            for (const SequentialStep &st : r.steps)
+                                std::printf("  seed %d  %2d trials  U %7.2f mg  next %7.2f mg  "
+                                            "%-12s %5.1f min\n",
+                                            s, st.trials, st.uMg, st.expectedUMg,
+                                            stateKey(st.state).c_str(), st.benchS / 60.0);
                         minutes.push_back(r.benchS / 60.0);
                         trials.push_back(r.progress.trials);
                         if (r.progress.state == SessionState::Reached) {
