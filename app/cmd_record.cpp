@@ -112,6 +112,13 @@ QString summary(const QString &path, double seconds, const acquire::SourceHealth
     s += clockLine(h);
     s += QStringLiteral("gaps: %1 (marked in the file)\n").arg(rec.gapsWritten());
     s += QStringLiteral("errors: %1\n").arg(errorsLine(h.parser));
+    const parse::DeviceStatus &d = h.parser.device;
+    if (d.identified)
+        s += QStringLiteral("device: %1\n").arg(QString::fromStdString(d.identity.describe()));
+    if (d.droppedTotal > 0)
+        s += QStringLiteral("dropped by the device: %1 samples (it could not send them in "
+                            "time: a lower rate or a higher baud keeps up)\n")
+                 .arg(d.droppedTotal);
     s += QStringLiteral("port faults: %1, reconnects: %2\n").arg(h.faults).arg(h.reconnects);
     return s;
 }
@@ -231,6 +238,14 @@ int runRecord(const QStringList &args)
         discardPartial();
         if (h.state == acquire::SourceState::Failed)
             return cli::Failure; // the fault was reported; the output was not touched
+        if (h.parser.device.errorLines > 0)
+            return cli::fail(kVerb,
+                             QStringLiteral("no valid sample from %1 in %2 s: the device says: "
+                                            "%3; %4 was not touched")
+                                 .arg(settings.port)
+                                 .arg(elapsed, 0, 'f', 1)
+                                 .arg(QString::fromStdString(h.parser.device.lastError), output),
+                             cli::Failure);
         return cli::fail(kVerb,
                          QStringLiteral("no valid sample from %1 in %2 s (%3 lines, errors: %4); "
                                         "%5 was not touched. Is the device printing, at %6 baud?")

@@ -60,6 +60,8 @@ public:
         ASSERT_TRUE(m_pty.open(m_link, error)) << error;
     }
     void unplug() { m_pty.close(); }
+    /// Prints `text` as it is (a firmware's own lines).
+    void say(const std::string &text) { m_pty.write(text.data(), text.size()); }
     /// Streams for `seconds` (blocking); the counter keeps running while unplugged.
     void stream(double seconds)
     {
@@ -880,6 +882,83 @@ public:
 private:
     pid_t m_pid;
 };
+
+TEST(SerialSource, TheFirmwaresLinesIdentifyTheDeviceInTheRecordingAndReportItsErrorsOnce)
+{
+    ensureApp();
+    const std::string link = test::scratchDir() + "/dev-identified";
+    const std::string csv = test::scratchDir() + "/identified.csv";
+    FakeDevice dev(link, 200.0);
+    dev.plug();
+    Recorder rec;
+    std::string error;
+    ASSERT_TRUE(rec.open(csv, error)) << error;
+    SerialSource src(serialFor(link, 200.0));
+    src.setRecorder(&rec);
+    QStringList states, faults;
+    QObject::connect(&src, &SampleSource::stateChanged, &src,
+                     [&](SourceState, const QString &m) { states << m; });
+    QObject::connect(&src, &SampleSource::faultReported, &src,
+                     [&](const QString &m) { faults << m; });
+    src.start();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Streaming; }, 10000));
+    const std::string id = "#accelcal-id part=adxl345 range_g=16 lsb_per_g=256 odr_hz=200 "
+                           "fw=1.0.0 columns=t_us,ex,ey,ez\n";
+    std::thread device([&] {
+        // An error, repeated as the firmware does until the part answers, then the start.
+        for (int i = 0; i < 3; ++i)
+            dev.say("#accelcal-error no ADXL345 at I2C address 0x53: DEVID (0x00) read 0x00, "
+                    "expected 0xE5\n");
+        dev.say("#accelcal-id part=adxl345 lsb_per_g=oops odr_hz=200\n");
+        dev.say(id);
+        dev.stream(0.5);
+        dev.say(id); // repeated for a late listener: announced once
+        dev.say("#accelcal-dropped total=4\n");
+        dev.stream(0.5);
+    });
+    device.join();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples >= 199; }, 5000));
+    // The worker's signals arrive queued: let them.
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] { return faults.size() >= 2 && !states.filter(QStringLiteral("device: ")).isEmpty(); },
+        5000));
+    QTest::qWait(50);
+    src.stop();
+    rec.close();
+    const SourceHealth h = src.health();
+    ASSERT_TRUE(h.parser.device.identified);
+    EXPECT_EQ(h.parser.device.identity.part, "adxl345");
+    EXPECT_EQ(h.parser.device.identityLines, 2u);
+    EXPECT_EQ(h.parser.device.errorLines, 3u);
+    EXPECT_EQ(h.parser.device.droppedTotal, 4u);
+    EXPECT_EQ(h.parser.errorTotal(), 0u) << h.parser.errorSummary(); // device lines are no errors
+    EXPECT_EQ(states.filter(QStringLiteral("device: ")).size(), 1)
+        << states.join('|').toStdString();
+    EXPECT_TRUE(states.contains(
+        QStringLiteral("device: adxl345, ±16 g, 256 counts/g, 200 Hz, firmware 1.0.0")))
+        << states.join('|').toStdString();
+    EXPECT_EQ(faults.filter(QStringLiteral("the device says: no ADXL345")).size(), 1)
+        << faults.join('|').toStdString();
+    EXPECT_EQ(faults
+                  .filter(QStringLiteral("a line from the device could not be read: "
+                                         "identification line: lsb_per_g: must be a number"))
+                  .size(),
+              1)
+        << faults.join('|').toStdString();
+    // The recording keeps the identification before the samples that followed it.
+    const std::string text = test::readText(csv);
+    const std::size_t comment =
+        text.find("# device part=adxl345 range_g=16 lsb_per_g=256 odr_hz=200 fw=1.0.0 "
+                  "columns=t_us,ex,ey,ez\n");
+    ASSERT_NE(comment, std::string::npos) << text.substr(0, 300);
+    EXPECT_LT(comment, text.find("t,ex,ey,ez\n"));
+    EXPECT_EQ(text.find("# device", comment + 1), std::string::npos) << "announced twice";
+    const CsvReadResult file = readSamplesCsv(csv);
+    ASSERT_TRUE(file.device.has_value());
+    EXPECT_EQ(file.device->lsbPerG, 256.0);
+    EXPECT_EQ(file.device->odrHz, 200.0);
+    EXPECT_EQ(file.samples.size(), h.parser.samples);
+}
 
 TEST(RecordVerb, WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample)
 {

@@ -428,6 +428,44 @@ void editTrials(const std::string &path, const std::function<void(QJsonArray &)>
     writeText(path, QJsonDocument(o).toJson().toStdString());
 }
 
+TEST(CliFit, ASessionThatContradictsItsDevicesOwnIdentificationIsRefused)
+{
+    // The recording keeps what the firmware said it is (`record` writes it); a session whose
+    // sensor says otherwise has the wrong units or the wrong range: refused, naming both.
+    const std::string dir = simulate("faces", "4", "device-says");
+    const std::string samples = readText(dir + "/samples.csv");
+    writeText(dir + "/samples.csv",
+              "# device part=mpu6050 range_g=2 lsb_per_g=16384 odr_hz=100\n" + samples);
+    CliResult ok = runCli({"fit", dir + "/session.json", "--force", "-o", dir + "/c.json"});
+    EXPECT_EQ(ok.err.find("identification"), std::string::npos) << ok.err;
+    EXPECT_TRUE(dataFileReadable(dir + "/c.json")) << ok.err;
+    writeText(dir + "/samples.csv",
+              "# device part=adxl345 range_g=16 lsb_per_g=256 odr_hz=100\n" + samples);
+    const CliResult r = runCli({"fit", dir + "/session.json", "-o", dir + "/wrong.json"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("sensor.nominal_scale: 16384 counts per g, but the recording "
+                         "'samples.csv' holds the device's own identification: adxl345, ±16 g, "
+                         "256 counts/g, 100 Hz; correct the session's sensor to match the "
+                         "device"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/wrong.json"));
+    // The same scale with another part.
+    writeText(dir + "/samples.csv",
+              "# device part=icm20602 lsb_per_g=16384 odr_hz=100\n" + samples);
+    const CliResult part = runCli({"fit", dir + "/session.json", "-o", dir + "/wrong.json"});
+    EXPECT_EQ(part.exitCode, 2) << part.err;
+    EXPECT_NE(part.err.find("sensor.part: 'mpu6050' but the recording"), std::string::npos)
+        << part.err;
+    // A device comment that cannot be read is a note, not a refusal.
+    writeText(dir + "/samples.csv", "# device part=mpu6050 lsb_per_g=x odr_hz=100\n" + samples);
+    const CliResult note = runCli({"fit", dir + "/session.json", "--force", "-o", dir + "/n.json"});
+    EXPECT_NE(note.err.find("samples.csv:1: the device comment could not be read (lsb_per_g: must "
+                            "be a number above 0"),
+              std::string::npos)
+        << note.err << note.out;
+}
+
 TEST(CliFit, GarbageSessionsAreRefusedAndNothingIsWritten)
 {
     // A realistic session (the default MPU-6050 and gentle operator) fits and exports...

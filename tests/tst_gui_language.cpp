@@ -73,7 +73,8 @@ TEST(GuiLanguage, EveryTsContextIsOneTheCodeTranslatesUnder)
         QStringLiteral("accelcal"),
         // Q_DECLARE_TR_FUNCTIONS classes and a worker private to its .cpp: no meta-object.
         QStringLiteral("accelcal::acquire::SessionStore"),
-        QStringLiteral("accelcal::acquire::SerialWorker")};
+        QStringLiteral("accelcal::acquire::SerialWorker"),
+        QStringLiteral("accelcal::acquire::SourceWorker")};
     for (const QMetaObject *m :
          {&ui::MainWindow::staticMetaObject,        &ui::ConnectionPanel::staticMetaObject,
           &ui::LiveChart::staticMetaObject,         &ui::StaticPage::staticMetaObject,

@@ -2,6 +2,7 @@
 // used last time is present or a USB serial device is. Offscreen, with empty settings in a
 // temporary folder and a machine-like port list (a legacy ttyS0 with no device behind it).
 
+#include "adapters/acquire/pty_endpoint.h"
 #include "adapters/formats/coefficients_json.h"
 #include "core/model/constants.h"
 #include "support/cli_runner.h"
@@ -18,6 +19,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSettings>
 #include <QStandardPaths>
 
@@ -250,6 +252,55 @@ TEST_F(GuiSource, TheSimulatorIsAnMpu6050ByDefaultAndThePanelChoosesThePartAndTh
     CalibrationWizard *wiz = w.openWizard();
     ASSERT_NE(wiz, nullptr);
     EXPECT_EQ(wiz->sessionPage()->nominalScale()->value(), 256.0);
+    wiz->reject();
+    w.disconnectSource();
+}
+
+TEST_F(GuiSource, AFirmwaresIdentificationFillsTheSessionAndItsErrorReachesTheBanner)
+{
+    usePorts({});
+    MainWindow w(settings.get());
+    w.show();
+    acquire::PtyEndpoint pty;
+    std::string error;
+    ASSERT_TRUE(pty.open({}, error)) << error;
+    acquire::SerialSettings serial;
+    serial.port = QString::fromStdString(pty.slavePath());
+    serial.parser.timeUnit = parse::TimeUnit::Microseconds;
+    w.acquisition()->connectSource(std::make_unique<acquire::SerialSource>(serial));
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return w.acquisition()->source()->state() == acquire::SourceState::Streaming; },
+        10000));
+    const auto say = [&](const std::string &text) {
+        ASSERT_EQ(pty.write(text.data(), text.size()), text.size());
+    };
+    // The firmware cannot find its part first: the banner says what it said.
+    say("#accelcal-error no ADXL345 at I2C address 0x53: the I2C bus does not answer (no ACK); "
+        "check VCC, GND, SDA=A4, SCL=A5\n");
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return w.banner()->text().contains(QStringLiteral("the device says: no ADXL345")); },
+        5000))
+        << w.banner()->text().toStdString();
+    CalibrationWizard *wiz = w.openWizard();
+    ASSERT_NE(wiz, nullptr);
+    SessionPage *page = wiz->sessionPage();
+    EXPECT_FALSE(page->deviceNote()->isVisible());
+    EXPECT_EQ(page->nominalScale()->value(), 16384.0); // the default until the device says
+    // Wired up, it starts: the session page takes what it is, with nothing to type.
+    say("#accelcal-id part=adxl345 range_g=16 lsb_per_g=256 odr_hz=100 fw=1.0.0 "
+        "columns=t_us,ex,ey,ez\n");
+    std::string lines;
+    for (int k = 1; k <= 50; ++k)
+        lines += std::to_string(k * 10000) + ",1,-2,256\n";
+    say(lines);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return page->deviceNote()->isVisible(); }, 5000));
+    EXPECT_EQ(page->nominalScale()->value(), 256.0);
+    EXPECT_EQ(page->part()->currentData().toString(), QStringLiteral("adxl345"));
+    EXPECT_EQ(page->units()->currentText(), QStringLiteral("counts"));
+    EXPECT_TRUE(page->deviceNote()->text().contains(
+        QStringLiteral("adxl345, ±16 g, 256 counts/g, 100 Hz, firmware 1.0.0")))
+        << page->deviceNote()->text().toStdString();
+    guitest::screenshot(wiz, QStringLiteral("wizard_1_session_from_device"));
     wiz->reject();
     w.disconnectSource();
 }

@@ -653,4 +653,120 @@ TEST(ClockUnitProbe, NearestUnitIsByDecadesAndSaysWhenNoneFits)
     EXPECT_FALSE(plausible);
 }
 
+// ---- The firmware's device lines (core/parse/device_line.h) --------------------------------
+
+const char *const kIdLine = "#accelcal-id part=mpu6050 range_g=2 lsb_per_g=16384 odr_hz=100 "
+                            "filter=dlpf2_94hz fw=1.0.0 columns=t_us,ex,ey,ez,temp_c";
+
+TEST(DeviceLine, TheIdentificationAsTheFirstLineIsReadInEveryChunkingAndCountsNoError)
+{
+    const std::string bytes = std::string(kIdLine) + "\r\n" +
+                              "1000000,10,-20,16384,25.5\r\n1010000,11,-21,16385,25.5\r\n"
+                              "1020000,12,-22,16386,25.6\r\n";
+    ParserOptions o;
+    o.timeUnit = TimeUnit::Microseconds;
+    for (std::size_t chunk : {std::size_t{1}, std::size_t{3}, std::size_t{17}, bytes.size()}) {
+        SCOPED_TRACE(chunk);
+        const Result r = run(o, bytes, chunk);
+        ASSERT_TRUE(r.health.device.identified);
+        const DeviceIdentity &id = r.health.device.identity;
+        EXPECT_EQ(id.part, "mpu6050");
+        EXPECT_EQ(id.rangeG, 2.0);
+        EXPECT_EQ(id.lsbPerG, 16384.0);
+        EXPECT_EQ(id.odrHz, 100.0);
+        EXPECT_EQ(id.filter, "dlpf2_94hz");
+        EXPECT_EQ(id.firmware, "1.0.0");
+        EXPECT_EQ(id.columns, "t_us,ex,ey,ez,temp_c");
+        EXPECT_EQ(r.health.device.identityLines, 1u);
+        EXPECT_EQ(r.health.errorTotal(), 0u) << r.health.errorSummary();
+        // The id line took the place of the skipped first fragment: every sample is kept.
+        ASSERT_EQ(r.samples.size(), 3u);
+        EXPECT_DOUBLE_EQ(r.samples[0].t, 1.0);
+        EXPECT_EQ(r.samples[2].e, Vec3(12, -22, 16386));
+    }
+}
+
+TEST(DeviceLine, ErrorAndDropLinesAreKeptAsTheDeviceSaidThem)
+{
+    std::string bytes = "junk\n#accelcal-error no MPU-6050 at I2C address 0x68: WHO_AM_I read "
+                        "0x72\tcheck AD0\n#accelcal-dropped total=3\n#accelcal-dropped total=7\n"
+                        "#accelcal-error second\n";
+    const Result r = run(ParserOptions{}, bytes, 5);
+    EXPECT_EQ(r.health.device.errorLines, 2u);
+    EXPECT_EQ(r.health.device.lastError, "second");
+    EXPECT_EQ(r.health.device.droppedTotal, 7u);
+    EXPECT_FALSE(r.health.device.identified);
+    EXPECT_EQ(r.health.errorTotal(), 1u); // the first fragment only
+
+    const DeviceLine tab = parseDeviceLine("#accelcal-error a\tb\x01"
+                                           "c");
+    EXPECT_EQ(tab.text, "a b c"); // control characters shown as spaces
+    const DeviceLine longOne = parseDeviceLine("#accelcal-error " + std::string(1000, 'x'));
+    EXPECT_EQ(longOne.text.size(), kMaxDeviceTextBytes + 3);
+    EXPECT_EQ(parseDeviceLine("#accelcal-error").text,
+              "(the device reported an error without saying which)");
+}
+
+TEST(DeviceLine, AMalformedDeviceLineSaysWhatIsWrongAndIsNotASample)
+{
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"#accelcal-id part=mpu6050 odr_hz=100", "identification line: lsb_per_g: missing"},
+        {"#accelcal-id part=mpu6050 lsb_per_g=abc odr_hz=100",
+         "identification line: lsb_per_g: must be a number above 0 and at most 1e+07, got 'abc'"},
+        {"#accelcal-id part=mpu6050 lsb_per_g=-5 odr_hz=100",
+         "identification line: lsb_per_g: must be a number above 0 and at most 1e+07, got '-5'"},
+        {"#accelcal-id part=mpu6050 lsb_per_g=nan odr_hz=100",
+         "identification line: lsb_per_g: must be a number above 0 and at most 1e+07, got 'nan'"},
+        {"#accelcal-id part=a part=b lsb_per_g=1 odr_hz=1",
+         "identification line: part: given twice"},
+        {"#accelcal-id part lsb_per_g=1 odr_hz=1",
+         "identification line: 'part' is not a key=value pair"},
+        {"#accelcal-id lsb_per_g=1 odr_hz=1e9",
+         "identification line: odr_hz: must be a number above 0 and at most 100000, got '1e9'"},
+        {"#accelcal-dropped many", "drop line: expected 'total=N', got 'many'"},
+        {"#accelcal-reboot now", "unknown device line '#accelcal-reboot'"},
+    };
+    for (const auto &[line, why] : cases) {
+        SCOPED_TRACE(line);
+        const DeviceLine d = parseDeviceLine(line);
+        EXPECT_EQ(d.kind, DeviceLineKind::Malformed);
+        EXPECT_EQ(d.text, why);
+        const Result r = run(ParserOptions{}, "x\n" + line + "\n", 4);
+        EXPECT_EQ(r.health.device.malformedLines, 1u);
+        EXPECT_EQ(r.health.device.lastMalformed, why);
+        EXPECT_FALSE(r.health.device.identified);
+        EXPECT_TRUE(r.samples.empty());
+    }
+    // Unknown keys are a later firmware's: ignored.
+    DeviceIdentity id;
+    std::string why;
+    EXPECT_TRUE(parseDevicePairs("part=lis3dh lsb_per_g=1000 odr_hz=100 bus=i2c", id, why)) << why;
+    EXPECT_EQ(id.part, "lis3dh");
+}
+
+TEST(DeviceLine, AFragmentThatIsNotTheTagStartIsStillSkippedAndOtherCommentsAreBanners)
+{
+    const Result torn = run(ParserOptions{}, "ccal-id part=mpu6050 lsb_per_g=1 odr_hz=1\n", 64);
+    EXPECT_FALSE(torn.health.device.identified);
+    EXPECT_EQ(torn.health.count(ErrorKind::PartialFirstLine), 1u);
+    const Result banner = run(ParserOptions{}, "x\n# a banner\n#accelcal is great\n", 64);
+    EXPECT_EQ(banner.health.count(ErrorKind::Banner), 2u);
+    EXPECT_EQ(banner.health.device.malformedLines, 0u);
+}
+
+TEST(DeviceLine, ThePairsReadBackAsTheSameIdentity)
+{
+    DeviceIdentity a;
+    std::string why;
+    ASSERT_TRUE(parseDevicePairs(std::string(kIdLine).substr(13), a, why)) << why;
+    DeviceIdentity b;
+    ASSERT_TRUE(parseDevicePairs(a.pairs(), b, why)) << why;
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(a.describe(), "mpu6050, ±2 g, 16384 counts/g, 100 Hz, filter dlpf2_94hz, "
+                            "firmware 1.0.0");
+    DeviceIdentity c;
+    ASSERT_TRUE(parseDevicePairs("part=adxl345 lsb_per_g=256.5 odr_hz=400", c, why)) << why;
+    EXPECT_EQ(c.pairs(), "part=adxl345 lsb_per_g=256.5 odr_hz=400");
+}
+
 } // namespace tst_stream_parser

@@ -950,6 +950,21 @@
     </message>
 </context>
 <context>
+    <name>accelcal::acquire::SourceWorker</name>
+    <message>
+        <source>device: %1</source>
+        <translation>دستگاه: %1</translation>
+    </message>
+    <message>
+        <source>the device says: %1</source>
+        <translation>دستگاه می‌گوید: %1</translation>
+    </message>
+    <message>
+        <source>a line from the device could not be read: %1</source>
+        <translation>یک سطر از دستگاه خوانده نشد: %1</translation>
+    </message>
+</context>
+<context>
     <name>accelcal::acquire::SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
@@ -2351,6 +2366,10 @@ rejected %1: %2</source>
     <message>
         <source>Pa&amp;rt</source>
         <translation>&amp;قطعه</translation>
+    </message>
+    <message>
+        <source>From the device: %1. The units, the nominal scale and the part are its own.</source>
+        <translation>از دستگاه: %1. یکاها، مقیاس اسمی و قطعه را خود دستگاه گفته است.</translation>
     </message>
 </context>
 <context>

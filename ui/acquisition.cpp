@@ -21,6 +21,7 @@ void Acquisition::connectSource(std::unique_ptr<acquire::SampleSource> source)
 {
     disconnectSource();
     m_source = std::move(source);
+    m_seenIdentities = 0;
     if (!m_source)
         return;
     connect(m_source.get(), &acquire::SampleSource::stateChanged, this, &Acquisition::stateChanged);
@@ -70,10 +71,24 @@ acquire::SourceHealth Acquisition::health() const
     return m_source ? m_source->health() : acquire::SourceHealth{};
 }
 
+std::optional<parse::DeviceIdentity> Acquisition::device() const
+{
+    const acquire::SourceHealth h = health();
+    if (!h.parser.device.identified)
+        return std::nullopt;
+    return h.parser.device.identity;
+}
+
 void Acquisition::poll()
 {
     if (!m_source)
         return;
+    if (const std::uint64_t ids = m_source->health().parser.device.identityLines;
+        ids != m_seenIdentities) {
+        m_seenIdentities = ids;
+        if (ids > 0)
+            Q_EMIT deviceIdentified();
+    }
     m_batch.clear();
     m_source->pull(m_batch);
     if (m_batch.empty())

@@ -14,6 +14,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 
 namespace accelcal::acquire {
 class Recorder;
@@ -50,6 +51,8 @@ public:
     /// Device times (recording clock) of gaps seen since the source was connected.
     const std::vector<double> &gapTimes() const { return m_gaps; }
     acquire::SourceHealth health() const;
+    /// What the device said it is (its firmware's identification line); none until it has.
+    std::optional<parse::DeviceIdentity> device() const;
 
     /// Pulls now (the timer does this every 33 ms); for tests that want no wait.
     void poll();
@@ -59,6 +62,8 @@ Q_SIGNALS:
     void sourceChanged();
     void stateChanged(accelcal::acquire::SourceState state, const QString &message);
     void faultReported(const QString &message);
+    /// The device identified itself (again, after a restart): device() holds what it said.
+    void deviceIdentified();
 
 private:
     void attach();
@@ -70,6 +75,7 @@ private:
     QTimer m_timer;
     std::vector<acquire::Sample> m_batch;
     std::vector<double> m_gaps;
+    std::uint64_t m_seenIdentities = 0;
 };
 
 } // namespace accelcal::ui

@@ -170,6 +170,18 @@ void Recorder::append(const parse::Sample *samples, std::size_t n)
         flushLocked();
 }
 
+void Recorder::appendComment(const std::string &text)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_fd < 0)
+        return;
+    std::string line = "# " + text;
+    for (char &c : line)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    m_buf += line + "\n";
+}
+
 void Recorder::flushIfDue()
 {
     std::lock_guard<std::mutex> lock(m_mutex);

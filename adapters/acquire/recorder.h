@@ -53,6 +53,9 @@ public:
     /// Appends samples (strictly increasing t, as the parser delivers them); writes a gap marker
     /// before each sample with a gap reason. Flushes when due.
     void append(const parse::Sample *samples, std::size_t n);
+    /// Appends the comment line `# text` in its place among the samples (line ends in `text`
+    /// become spaces), e.g. the device's identification (`# device part=...`, device_line.h).
+    void appendComment(const std::string &text);
     /// Writes buffered lines if the flush interval has passed since the last write.
     void flushIfDue();
     /// Writes buffered lines now. False once a write has failed (see errorText()).

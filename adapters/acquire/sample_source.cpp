@@ -264,6 +264,31 @@ void SourceWorker::flushRecorder(bool sync)
         m_recorder->flushIfDue();
 }
 
+void SourceWorker::noteDevice(const parse::DeviceStatus &device)
+{
+    // Announced when it is new or differs from the last one (a firmware may repeat its line for
+    // a port opened after its start; a restarted device announces itself the same).
+    if (device.identityLines != m_seenIdentities &&
+        (m_seenIdentities == 0 || device.identity != m_announced)) {
+        m_announced = device.identity;
+        m_lastDeviceError.clear(); // a device that recovered and fails again says so again
+        if (m_recorder)
+            m_recorder->appendComment("device " + device.identity.pairs());
+        setState(m_health.state,
+                 tr("device: %1").arg(QString::fromStdString(device.identity.describe())));
+    }
+    m_seenIdentities = device.identityLines;
+    if (device.errorLines > 0 && device.lastError != m_lastDeviceError) {
+        m_lastDeviceError = device.lastError;
+        reportFault(tr("the device says: %1").arg(QString::fromStdString(device.lastError)));
+    }
+    if (device.malformedLines > 0 && device.lastMalformed != m_lastMalformed) {
+        m_lastMalformed = device.lastMalformed;
+        reportFault(tr("a line from the device could not be read: %1")
+                        .arg(QString::fromStdString(device.lastMalformed)));
+    }
+}
+
 std::size_t SourceWorker::ringRoom() const
 {
     return m_source.m_ring.capacity() - m_source.m_ring.size();

@@ -132,6 +132,7 @@ public:
         if (m_detecting)
             finishDetection(false);
         m_parser.finish(m_batch);
+        noteDevice(m_parser.health().device);
         deliver(m_batch);
         publish(m_parser.health());
         flushRecorder(true);
@@ -201,6 +202,7 @@ private:
         if (m_detecting && (m_probe.verdict() != parse::ClockUnitProbe::Verdict::Undecided ||
                             m_held.size() > kMaxHeldBytes))
             finishDetection(true);
+        noteDevice(m_parser.health().device);
         deliver(m_batch);
         publish(m_parser.health());
     }

@@ -34,6 +34,12 @@ protected:
     void setState(SourceState state, const QString &message = {});
     void reportFault(const QString &message);
     void flushRecorder(bool sync);
+    /// After feeding a parser: what the device's own lines said since the last call. A new (or
+    /// changed) identification goes into the recording as `# device <pairs>` and into a state
+    /// message
+    /// ("device: mpu6050, ±2 g, ..."); a new error sentence, or a device line that cannot be
+    /// read, is reported as a fault once (the firmware repeats its error every few seconds).
+    void noteDevice(const parse::DeviceStatus &device);
     std::size_t ringRoom() const;
 
     SampleSource &m_source;
@@ -45,6 +51,10 @@ private:
     std::uint64_t m_windowBytes = 0;
     std::uint64_t m_windowSamples = 0;
     bool m_windowStarted = false;
+    std::uint64_t m_seenIdentities = 0;
+    parse::DeviceIdentity m_announced;
+    std::string m_lastDeviceError;
+    std::string m_lastMalformed;
 };
 
 /// A worker that drives itself from a periodic timer (replay, simulator).

@@ -281,6 +281,21 @@ void validateTrialsAgainstSamples(SessionInfo &s, const SampleSeries &samples,
     }
 }
 
+void checkSessionAgainstDevice(const SessionInfo &s, const parse::DeviceIdentity &device,
+                               const std::string &fileName, const std::string &samplesName)
+{
+    const Path sensor = Path(fileName).key(QStringLiteral("sensor"));
+    const std::string said = " but the recording " + quoteInput(samplesName) +
+                             " holds the device's own identification: " + device.describe() +
+                             "; correct the session's sensor to match the device";
+    // 1 %: a datasheet's typical sensitivity is exact; a wrong range or part is a factor of 2+.
+    if (s.nominalScale > 0.0 && std::abs(s.nominalScale / device.lsbPerG - 1.0) > 0.01)
+        sensor.key(QStringLiteral("nominal_scale"))
+            .fail(strformat("%g counts per g,", s.nominalScale) + said);
+    if (!s.part.empty() && s.part != device.part)
+        sensor.key(QStringLiteral("part")).fail(quoteInput(s.part) + said);
+}
+
 QString LoadedSession::resolve(const std::string &relative) const
 {
     return QDir(folder).filePath(QString::fromStdString(relative));
@@ -294,6 +309,8 @@ LoadedSession loadSession(const QString &manifestPath)
     CsvReadResult r = readSamplesCsv(ls.resolve(ls.info.samples).toStdString());
     ls.samples = std::move(r.samples);
     ls.notes = std::move(r.notes);
+    if (r.device)
+        checkSessionAgainstDevice(ls.info, *r.device, manifestPath.toStdString(), ls.info.samples);
     validateTrialsAgainstSamples(ls.info, ls.samples, manifestPath.toStdString(), &ls.notes);
     return ls;
 }

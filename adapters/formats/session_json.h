@@ -22,6 +22,12 @@ SessionInfo sessionFromJson(const QJsonObject &o, const std::string &fileName);
 SessionInfo readSessionFile(const QString &fileName);
 bool writeSessionFile(const QString &fileName, const SessionInfo &s, QString &error);
 
+/// Checks the session's sensor against the device's identification kept in its recording
+/// (`samplesName`, as the session names it): a nominal scale more than 1 % from the device's
+/// counts per g, or another part, throws InputError naming sensor.nominal_scale or sensor.part.
+void checkSessionAgainstDevice(const SessionInfo &s, const parse::DeviceIdentity &device,
+                               const std::string &fileName, const std::string &samplesName);
+
 /// Checks the trial windows against the recording: inside it, with enough samples. A window end
 /// within one sample period outside the recording is clipped to it, with a note in `notes`.
 /// Throws InputError naming the trial.

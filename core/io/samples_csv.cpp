@@ -252,6 +252,7 @@ public:
             return true;
         if (trimmed.front() == '#') {
             noteGapMarker(trimmed, s);
+            noteDeviceComment(trimmed);
             return true;
         }
         if (m_state == State::Header) {
@@ -316,6 +317,22 @@ private:
     const std::string &m_name;
     const CsvColumns &m_columns;
     CsvReadResult &m_result;
+
+    /// `# device <pairs>`, as the Recorder writes the firmware's identification.
+    void noteDeviceComment(std::string_view comment)
+    {
+        constexpr std::string_view key = "# device ";
+        if (comment.substr(0, key.size()) != key)
+            return;
+        parse::DeviceIdentity id;
+        std::string why;
+        if (parse::parseDevicePairs(comment.substr(key.size()), id, why))
+            m_result.device = id;
+        else
+            m_result.notes.push_back(fileLine(m_name, m_lineNo) +
+                                     ": the device comment could not be read (" + why +
+                                     ") and was ignored");
+    }
     State m_state = State::Header;
     bool m_comma = true;
     int m_want = 4; ///< columns per line: 5 with the optional one

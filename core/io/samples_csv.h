@@ -9,10 +9,12 @@
 /// at the start is skipped.
 
 #include "core/base/input_error.h"
+#include "core/io/device_line.h"
 #include "core/io/samples.h"
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +26,9 @@ struct CsvReadResult
     SampleSeries samples;
     std::vector<std::string> notes; ///< non-fatal remarks (torn last line, gap markers, ...)
     bool headerless = false;        ///< the file had no `t,ex,ey,ez` header (whitespace import)
+    /// The device's identification as `record` kept it (`# device part=...`, device_line.h):
+    /// the last such comment; none if the file has none (or none that could be read: a note).
+    std::optional<parse::DeviceIdentity> device;
 };
 
 /// The four column names of a file: {"t","ex","ey","ez"} for samples, {"t","fx","fy","fz"} for

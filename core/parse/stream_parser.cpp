@@ -310,6 +310,19 @@ void StreamParser::endLine(const char *p, const char *end, std::vector<Sample> &
     ++m_health.lines;
     const auto n = static_cast<std::size_t>(end - p);
     const bool overlong = m_overlong || m_carry.size() + n > m_opt.maxLineBytes;
+    // A device line is read even as the first line after opening: a fragment cannot start with
+    // its tag unless the cut fell exactly at the line's start.
+    if (!overlong && startsDeviceLine(p, end)) {
+        m_skipNext = false;
+        if (m_carry.empty()) {
+            readDeviceLine(std::string_view(p, n));
+        } else {
+            m_carry.append(p, n);
+            readDeviceLine(m_carry);
+            m_carry.clear();
+        }
+        return;
+    }
     if (m_skipNext) {
         m_skipNext = false;
         m_carry.clear();
@@ -330,6 +343,44 @@ void StreamParser::endLine(const char *p, const char *end, std::vector<Sample> &
         return;
     }
     parseLine(p, end, out);
+}
+
+bool StreamParser::startsDeviceLine(const char *p, const char *end) const
+{
+    constexpr std::size_t kTagBytes = 10; // "#accelcal-"
+    char head[kTagBytes];
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < m_carry.size() && k < kTagBytes; ++i)
+        head[k++] = m_carry[i];
+    for (const char *q = p; q < end && k < kTagBytes; ++q)
+        head[k++] = *q;
+    return isDeviceLine(std::string_view(head, k));
+}
+
+void StreamParser::readDeviceLine(std::string_view line)
+{
+    DeviceStatus &d = m_health.device;
+    DeviceLine l = parseDeviceLine(line);
+    switch (l.kind) {
+    case DeviceLineKind::Identity:
+        d.identified = true;
+        d.identity = std::move(l.identity);
+        ++d.identityLines;
+        break;
+    case DeviceLineKind::Error:
+        d.lastError = std::move(l.text);
+        ++d.errorLines;
+        break;
+    case DeviceLineKind::Dropped:
+        d.droppedTotal = l.dropped;
+        break;
+    case DeviceLineKind::Malformed:
+        d.lastMalformed = std::move(l.text);
+        ++d.malformedLines;
+        break;
+    case DeviceLineKind::None:
+        break;
+    }
 }
 
 void StreamParser::parseLine(const char *p, const char *end, std::vector<Sample> &out)

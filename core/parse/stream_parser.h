@@ -28,6 +28,7 @@
 /// column, t = n / nominalRateHz: host arrival time is not a clock, so none is used
 /// (health().hostClock tells the user).
 
+#include "core/io/device_line.h"
 #include "core/io/samples.h"
 #include "core/model/sensor_model.h"
 
@@ -137,6 +138,9 @@ struct ParserHealth
     bool hostClock = false; ///< no device timestamps: t comes from the nominal rate
     double periodS = 0.0;   ///< nominal sample period in use, 0 until known
     int columns = 0;        ///< locked numeric field count (text), 0 until locked
+    /// What AccelCal's firmware said in its `#accelcal-` lines (text mode; device_line.h). They
+    /// are neither samples nor errors; the first line after opening is read when it is one.
+    DeviceStatus device;
 
     std::uint64_t count(ErrorKind k) const { return errors[static_cast<std::size_t>(k)]; }
     std::uint64_t errorTotal() const;
@@ -183,6 +187,8 @@ private:
     void feedBinary(const char *p, const char *end, std::vector<Sample> &out);
     void endLine(const char *p, const char *end, std::vector<Sample> &out);
     void parseLine(const char *p, const char *end, std::vector<Sample> &out);
+    bool startsDeviceLine(const char *p, const char *end) const;
+    void readDeviceLine(std::string_view line);
     void acceptFields(const double *v, int n, std::vector<Sample> &out);
     void lockColumns(int n);
     bool countUsable(int n) const;

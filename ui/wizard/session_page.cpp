@@ -174,12 +174,17 @@ SessionPage::SessionPage(WizardContext &ctx, QWidget *parent) : QWizardPage(pare
     auto *fRow = new QHBoxLayout;
     fRow->addWidget(m_folder, 1);
     fRow->addWidget(browse);
+    m_deviceNote = new QLabel;
+    m_deviceNote->setWordWrap(true);
+    m_deviceNote->setVisible(false);
+    connect(m_ctx.acq, &Acquisition::deviceIdentified, this, &SessionPage::applyDevice);
     m_error = new QLabel;
     m_error->setWordWrap(true);
     m_error->setStyleSheet(QStringLiteral("color: #b00020;"));
 
     auto *form = new QFormLayout(this);
     form->addRow(tr("Sensor &id"), m_sensor);
+    form->addRow(m_deviceNote);
     form->addRow(tr("&Units"), m_units);
     form->addRow(tr("Pa&rt"), m_part);
     form->addRow(tr("&Nominal scale (per g)"), m_scale);
@@ -228,6 +233,21 @@ void SessionPage::initializePage()
         m_scale->setValue(sim->truth().unitsPerG);
         selectPart(m_part, sim->settings().truth.part);
     }
+    applyDevice();
+}
+
+void SessionPage::applyDevice()
+{
+    const std::optional<parse::DeviceIdentity> d = m_ctx.acq->device();
+    if (!d || m_ctx.store.isOpen())
+        return;
+    m_units->setCurrentText(QStringLiteral("counts"));
+    m_scale->setValue(d->lsbPerG);
+    selectPart(m_part, d->part);
+    m_deviceNote->setText(
+        tr("From the device: %1. The units, the nominal scale and the part are its own.")
+            .arg(QString::fromStdString(d->describe())));
+    m_deviceNote->setVisible(true);
 }
 
 bool SessionPage::validatePage()

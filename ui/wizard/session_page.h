@@ -41,8 +41,15 @@ public:
     /// check the datasheet figures against its limits. A simulated source selects its own.
     QComboBox *part() const { return m_part; }
     QDoubleSpinBox *gravity() const { return m_gravity; }
+    QComboBox *units() const { return m_units; }
+    /// "From the device: ..." once the device identified itself (hidden before).
+    QLabel *deviceNote() const { return m_deviceNote; }
 
 private:
+    /// The device's identification (its firmware's id line), if it gave one, sets the units,
+    /// the nominal scale and the part: nothing to type. Not once the session exists.
+    void applyDevice();
+
     WizardContext &m_ctx;
     QLineEdit *m_sensor;
     QComboBox *m_units;
@@ -56,6 +63,7 @@ private:
     QComboBox *m_plan;
     QDoubleSpinBox *m_target;
     QLabel *m_targetNote;
+    QLabel *m_deviceNote;
     QLabel *m_error;
 };
 
