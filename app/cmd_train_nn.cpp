@@ -19,6 +19,7 @@ struct Settings
 {
     nn::TrainOptions train;
     long long maxSamples = kDefaultTrainingSamples;
+    PairSelection pairs = PairSelection::Averaged;
     bool quiet = false;
 };
 
@@ -36,6 +37,12 @@ bool readSettings(const QCommandLineParser &p, Settings &s, QString &error)
             QStringLiteral("--hidden '%1' must be 1 to 8 comma-separated unit counts (1..1000), "
                            "e.g. 50,50")
                 .arg(p.value(QStringLiteral("hidden")));
+        return false;
+    }
+    if (p.isSet(QStringLiteral("pairs")) &&
+        !parsePairSelection(p.value(QStringLiteral("pairs")).toStdString(), s.pairs)) {
+        error = QStringLiteral("--pairs '%1' must be averaged or decimated")
+                    .arg(p.value(QStringLiteral("pairs")));
         return false;
     }
     long long seed = 1, epochs = defaultEpochs(s.train.trainer);
@@ -72,8 +79,13 @@ void addOptions(QCommandLineParser &p)
          QStringLiteral("Seed of division and initial weights (default 1)."), QStringLiteral("N")},
         {QStringLiteral("epochs"), QStringLiteral("Epoch limit (default 1000 lm, 20000 gdm)."),
          QStringLiteral("N")},
+        {QStringLiteral("pairs"),
+         QStringLiteral("Training pairs: averaged (default: each table state's samples averaged "
+                        "in blocks of up to 0.5 s, so each pair carries a fraction of one "
+                        "sample's noise) or decimated (every k-th raw sample, the paper's way)."),
+         QStringLiteral("HOW")},
         {QStringLiteral("max-samples"),
-         QStringLiteral("Use every k-th table sample so at most N are used (default 1000)."),
+         QStringLiteral("At most N training pairs: every k-th block or sample (default 1000)."),
          QStringLiteral("N")},
         {QStringLiteral("learning-rate"), QStringLiteral("gdm: α (default 0.01)."),
          QStringLiteral("A")},
@@ -105,16 +117,18 @@ int run(const QStringList &args)
     QString sensorId, units;
     try {
         const LoadedSession session = loadSession(manifest);
-        decimatePairs(loadTablePairs(session, manifest.toStdString()), s.maxSamples, x, t);
+        trainingPairs(loadTablePairs(session, manifest.toStdString()), s.pairs, s.maxSamples, x, t);
         sensorId = QString::fromStdString(session.info.sensorId);
         units = QString::fromStdString(session.info.units);
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }
     if (x.cols() < 10)
-        return cli::fail(
-            kVerb, QStringLiteral("only %1 table samples: at least 10 are needed").arg(x.cols()),
-            cli::BadInput);
+        return cli::fail(kVerb,
+                         QStringLiteral("only %1 %2 table pairs: at least 10 are needed")
+                             .arg(x.cols())
+                             .arg(QString::fromLatin1(toString(s.pairs))),
+                         cli::BadInput);
     // LM converges in tens of epochs: show each; gradient descent needs thousands.
     const int every = s.train.trainer == nn::Trainer::LevenbergMarquardt
                           ? 1
@@ -134,9 +148,10 @@ int run(const QStringList &args)
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     QString lines =
-        QStringLiteral("%1 on %2 samples, %3 weights: %4 after %5 epochs (best %6), %7 s\n")
+        QStringLiteral("%1 on %2 %3 pairs, %4 weights: %5 after %6 epochs (best %7), %8 s\n")
             .arg(QString::fromStdString(nn::toString(s.train.trainer)))
             .arg(x.cols())
+            .arg(QString::fromLatin1(toString(s.pairs)))
             .arg(r.net.weightCount())
             .arg(QString::fromStdString(nn::toString(r.reason)))
             .arg(r.epochs)

@@ -169,10 +169,26 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
     ASSERT_TRUE(page.network().has_value());
     ASSERT_TRUE(page.lastTraining().has_value());
 
-    // The samples used: every k-th table pair, at most 600 (train-nn's --max-samples rule).
-    const Eigen::Index stride = (table.size() + 599) / 600;
-    ASSERT_EQ(page.trainingInputs().cols(), (table.size() + stride - 1) / stride);
-    EXPECT_EQ(page.trainingInputs().col(2), table.raw.row(2 * stride).transpose());
+    // The pairs used: the table states' means, at most 600 (train-nn's default rule). The first
+    // is the mean of every sample whose reference shares the first sample's 0.5 m/s² cell,
+    // computed here.
+    Eigen::MatrixXd bx, bt;
+    averagePairs(table, PairAveraging{}, bx, bt);
+    ASSERT_GT(bx.cols(), 10);
+    const Eigen::Index stride = (bx.cols() + 599) / 600;
+    ASSERT_EQ(page.trainingInputs().cols(), (bx.cols() + stride - 1) / stride);
+    const auto cellOf = [&](Eigen::Index i) {
+        return (table.reference.row(i).array() / 0.5).floor().matrix().eval();
+    };
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (Eigen::Index i = 0; i < table.size(); ++i)
+        if (cellOf(i) == cellOf(0)) {
+            sum += table.raw.row(i).transpose();
+            ++n;
+        }
+    const Eigen::Vector3d first = sum / n;
+    EXPECT_LT((page.trainingInputs().col(0) - first).norm(), 1e-9 * first.norm());
     // The same options on the same samples in the core give the same network.
     nn::TrainOptions opt;
     opt.hidden = {6, 6};

@@ -1,9 +1,11 @@
 // Per-axis MSE / RMS / max error / R and the pooled R, against hand-computed values.
 #include "core/verify/metrics.h"
+#include "core/verify/table_pairs.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 // This file's helpers and cases, in a namespace of its own: the test executables are unity
 // builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
@@ -67,6 +69,95 @@ TEST(VerifyMetrics, ConstantAxisHasUndefinedCorrelation)
     EXPECT_DOUBLE_EQ(m.mse(2), 0.0);
     EXPECT_TRUE(std::isfinite(m.rOverall));
     EXPECT_TRUE(std::isnan(compareSeries(est.topRows(1), ref.topRows(1)).r(0))); // one sample
+}
+
+// ---- Training pairs from the table (core/verify/table_pairs.h) -------------------------------
+
+/// Rows of a PairedSeries at 100 Hz from `reference(k)`, raw = 1000·reference + N(0, σ).
+template <class F> PairedSeries pairsOf(int n, double sigma, std::uint64_t seed, F reference)
+{
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, sigma);
+    PairedSeries p;
+    p.raw.resize(n, 3);
+    p.reference.resize(n, 3);
+    for (int k = 0; k < n; ++k) {
+        p.t.push_back(0.01 * k);
+        const Eigen::Vector3d r = reference(k);
+        p.reference.row(k) = r.transpose();
+        for (int a = 0; a < 3; ++a)
+            p.raw(k, a) = 1000.0 * r[a] + noise(rng);
+    }
+    return p;
+}
+
+TEST(TrainingPairs, AStateHeldStillIsOnePairWithTheNoiseOfItsMean)
+{
+    // Two poses held 1.23 s and 0.8 s: two pairs of 123 and 80 samples, whose error is σ/√n
+    // (checked as an RMS over 40 seeds).
+    double sum = 0.0;
+    int terms = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        const PairedSeries p = pairsOf(203, 50.0, seed, [](int k) {
+            return k < 123 ? Eigen::Vector3d(0.0, 0.0, 9.8) : Eigen::Vector3d(0.0, 9.8, 0.0);
+        });
+        Eigen::MatrixXd x, t;
+        std::vector<int> n;
+        averagePairs(p, PairAveraging{}, x, t, &n);
+        ASSERT_EQ(n, (std::vector<int>{123, 80})) << seed;
+        for (Eigen::Index b = 0; b < 2; ++b)
+            for (int axis = 0; axis < 3; ++axis) {
+                const double z = (x(axis, b) - 1000.0 * t(axis, b)) / (50.0 / std::sqrt(n[b]));
+                sum += z * z;
+                ++terms;
+            }
+        EXPECT_LT((t.col(1) - Eigen::Vector3d(0.0, 9.8, 0.0)).norm(), 1e-12);
+    }
+    EXPECT_NEAR(std::sqrt(sum / terms), 1.0, 0.15);
+}
+
+TEST(TrainingPairs, ARateTablePassingTheSameStatesAgainAveragesThemAcrossTurns)
+{
+    // Gravity turning in the x–z plane at 0.78 turns per second for 5 s (a rate-table
+    // experiment), noise-free: every sample lands in one cell, cells gather samples of several
+    // turns, each cell's references lie within the cell, and the linear map holds for the means.
+    const double w = 2.0 * 3.14159265358979 * 0.78;
+    const PairedSeries p = pairsOf(500, 0.0, 1, [w](int k) {
+        return Eigen::Vector3d(9.8 * std::sin(w * 0.01 * k), 0.0, 9.8 * std::cos(w * 0.01 * k));
+    });
+    Eigen::MatrixXd x, t;
+    std::vector<int> n;
+    averagePairs(p, PairAveraging{}, x, t, &n);
+    int total = 0, most = 0;
+    for (int c : n) {
+        total += c;
+        most = std::max(most, c);
+    }
+    EXPECT_EQ(total, 500);
+    EXPECT_GE(most, 4); // about four turns through one cell
+    EXPECT_LT(x.cols(), 250);
+    for (Eigen::Index b = 0; b < x.cols(); ++b)
+        EXPECT_LT((x.col(b) - 1000.0 * t.col(b)).norm(), 1e-9) << b;
+    for (Eigen::Index i = 0; i < p.size(); ++i) {
+        // The sample's cell mean is within one cell diagonal of it.
+        double nearest = 1e9;
+        for (Eigen::Index b = 0; b < t.cols(); ++b)
+            nearest = std::min(nearest, (t.col(b) - p.reference.row(i).transpose()).norm());
+        EXPECT_LT(nearest, 0.5 * std::sqrt(3.0)) << i;
+    }
+    // At most N pairs: every k-th cell; decimated: every k-th raw sample.
+    Eigen::MatrixXd few, fewT;
+    trainingPairs(p, PairSelection::Averaged, 10, few, fewT);
+    const Eigen::Index stride = (x.cols() + 9) / 10;
+    ASSERT_EQ(few.cols(), (x.cols() + stride - 1) / stride);
+    EXPECT_EQ(few.col(1), x.col(stride));
+    trainingPairs(p, PairSelection::Decimated, 100, few, fewT);
+    ASSERT_EQ(few.cols(), 100); // every 5th of 500
+    EXPECT_EQ(few.col(1), p.raw.row(5).transpose());
+    PairSelection s = PairSelection::Decimated;
+    EXPECT_TRUE(parsePairSelection("averaged", s));
+    EXPECT_EQ(s, PairSelection::Averaged);
+    EXPECT_FALSE(parsePairSelection("mean", s));
 }
 
 } // namespace tst_verify_metrics

@@ -2779,8 +2779,8 @@ rejected %1: %2</source>
         <translation>گرادیان کاهشی با تکانه</translation>
     </message>
     <message>
-        <source>Every k-th table sample is used so at most this many are.</source>
-        <translation>از هر k نمونهٔ میز یکی استفاده می‌شود تا حداکثر همین تعداد به کار رود.</translation>
+        <source>At most this many training pairs: each table state's samples are averaged in blocks of up to 0.5 s, and every k-th block is used if there are more.</source>
+        <translation>حداکثر همین تعداد جفت آموزشی: نمونه‌های هر حالت میز در بلوک‌هایی تا ۰٫۵ ثانیه میانگین گرفته می‌شوند و اگر بیشتر باشند از هر k بلوک یکی به کار می‌رود.</translation>
     </message>
     <message>
         <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>

@@ -88,7 +88,9 @@ QWidget *TablePage::buildControls()
     m_maxSamples = new QSpinBox;
     setSpinRange(m_maxSamples, nn::train_ranges::maxSamples);
     m_maxSamples->setValue(static_cast<int>(kDefaultTrainingSamples));
-    m_maxSamples->setToolTip(tr("Every k-th table sample is used so at most this many are."));
+    m_maxSamples->setToolTip(tr("At most this many training pairs: each table state's samples "
+                                "are averaged in blocks of up to 0.5 s, and every k-th block is "
+                                "used if there are more."));
     m_regularization = new QDoubleSpinBox;
     m_regularization->setDecimals(6);
     setSpinRange(m_regularization, nn::train_ranges::regularization);
@@ -209,7 +211,7 @@ bool TablePage::load(const QString &manifest)
     m_networkFile.clear();
     m_result.reset();
     m_loss.clear();
-    decimateTable();
+    selectTrainingPairs();
     m_summary->setText(tr("%1: %2 table samples, verification run of %3 samples.")
                            .arg(QFileInfo(manifest).fileName())
                            .arg(m_table.size())
@@ -274,10 +276,10 @@ bool TablePage::loadNetwork(const QString &fileName)
     return true;
 }
 
-void TablePage::decimateTable()
+void TablePage::selectTrainingPairs()
 {
-    // Every k-th pair, as `train-nn --max-samples` does (the windows hold many near-repeats).
-    decimatePairs(m_table, m_maxSamples->value(), m_x, m_t);
+    // Block means, at most --max-samples of them, as `train-nn` makes them by default.
+    trainingPairs(m_table, PairSelection::Averaged, m_maxSamples->value(), m_x, m_t);
 }
 
 void TablePage::onTrainerChanged()
@@ -326,7 +328,7 @@ bool TablePage::startTraining()
         setMessage(error, true);
         return false;
     }
-    decimateTable();
+    selectTrainingPairs();
     if (m_x.cols() < 10) {
         setMessage(tr("Only %1 table samples: at least 10 are needed.").arg(m_x.cols()), true);
         return false;

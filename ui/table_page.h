@@ -105,7 +105,7 @@ private:
     void onTrainerChanged();
     void onEpoch(const nn::EpochReport &report);
     void onTrainingFinished();
-    void decimateTable();
+    void selectTrainingPairs();
     void updateComparisons();
     void updateCharts();
     void updateLossChart();

@@ -3,7 +3,9 @@
 #include "core/base/input_error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace accelcal {
@@ -73,18 +75,94 @@ PairedSeries pairWithReference(const SampleSeries &samples, const SampleSeries &
     return p;
 }
 
+namespace {
+
+/// Every k-th column of x and t, k = ⌈n / maxSamples⌉ (≥ 1).
+void everyKthPair(const Eigen::MatrixXd &x, const Eigen::MatrixXd &t, Eigen::Index maxSamples,
+                  Eigen::MatrixXd &xOut, Eigen::MatrixXd &tOut)
+{
+    const Eigen::Index stride = std::max<Eigen::Index>(
+        1, (x.cols() + maxSamples - 1) / std::max<Eigen::Index>(1, maxSamples));
+    const Eigen::Index n = (x.cols() + stride - 1) / stride;
+    xOut.resize(3, n);
+    tOut.resize(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        xOut.col(i) = x.col(i * stride);
+        tOut.col(i) = t.col(i * stride);
+    }
+}
+
+} // namespace
+
 void decimatePairs(const PairedSeries &all, Eigen::Index maxSamples, Eigen::MatrixXd &x,
                    Eigen::MatrixXd &t)
 {
-    const Eigen::Index stride = std::max<Eigen::Index>(
-        1, (all.size() + maxSamples - 1) / std::max<Eigen::Index>(1, maxSamples));
-    const Eigen::Index n = (all.size() + stride - 1) / stride;
-    x.resize(3, n);
-    t.resize(3, n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        x.col(i) = all.raw.row(i * stride).transpose();
-        t.col(i) = all.reference.row(i * stride).transpose();
+    everyKthPair(all.raw.transpose(), all.reference.transpose(), maxSamples, x, t);
+}
+
+const char *toString(PairSelection s)
+{
+    return s == PairSelection::Averaged ? "averaged" : "decimated";
+}
+
+bool parsePairSelection(const std::string &text, PairSelection &out)
+{
+    if (text == "averaged")
+        out = PairSelection::Averaged;
+    else if (text == "decimated")
+        out = PairSelection::Decimated;
+    else
+        return false;
+    return true;
+}
+
+void averagePairs(const PairedSeries &all, const PairAveraging &averaging, Eigen::MatrixXd &x,
+                  Eigen::MatrixXd &t, std::vector<int> *counts)
+{
+    struct Cell
+    {
+        Eigen::Vector3d raw = Eigen::Vector3d::Zero(), reference = Eigen::Vector3d::Zero();
+        int n = 0;
+    };
+    std::map<std::array<long long, 3>, std::size_t> index; // cell → its place in `cells`
+    std::vector<Cell> cells;
+    for (Eigen::Index i = 0; i < all.size(); ++i) {
+        const Eigen::Vector3d r = all.reference.row(i).transpose();
+        std::array<long long, 3> key{};
+        for (int a = 0; a < 3; ++a)
+            key[static_cast<std::size_t>(a)] =
+                static_cast<long long>(std::floor(r[a] / averaging.cellMps2));
+        const auto [it, added] = index.emplace(key, cells.size());
+        if (added)
+            cells.emplace_back();
+        Cell &c = cells[it->second];
+        c.raw += all.raw.row(i).transpose();
+        c.reference += r;
+        ++c.n;
     }
+    x.resize(3, static_cast<Eigen::Index>(cells.size()));
+    t.resize(3, static_cast<Eigen::Index>(cells.size()));
+    if (counts)
+        counts->clear();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const auto col = static_cast<Eigen::Index>(k);
+        x.col(col) = cells[k].raw / cells[k].n;
+        t.col(col) = cells[k].reference / cells[k].n;
+        if (counts)
+            counts->push_back(cells[k].n);
+    }
+}
+
+void trainingPairs(const PairedSeries &all, PairSelection selection, Eigen::Index maxSamples,
+                   Eigen::MatrixXd &x, Eigen::MatrixXd &t)
+{
+    if (selection == PairSelection::Decimated) {
+        decimatePairs(all, maxSamples, x, t);
+        return;
+    }
+    Eigen::MatrixXd bx, bt;
+    averagePairs(all, PairAveraging{}, bx, bt);
+    everyKthPair(bx, bt, maxSamples, x, t);
 }
 
 } // namespace accelcal

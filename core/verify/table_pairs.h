@@ -41,4 +41,35 @@ PairedSeries pairWithReference(const SampleSeries &samples, const SampleSeries &
 void decimatePairs(const PairedSeries &all, Eigen::Index maxSamples, Eigen::MatrixXd &x,
                    Eigen::MatrixXd &t);
 
+/// How the table pairs become training pairs (docs/physics.md §3, "Training pairs", eq. 3.1).
+enum class PairSelection {
+    Averaged,  ///< the samples of each table state averaged (default)
+    Decimated, ///< every k-th raw sample, as the paper's toolbox was fed
+};
+/// "averaged" / "decimated".
+const char *toString(PairSelection s);
+bool parsePairSelection(const std::string &text, PairSelection &out);
+
+struct PairAveraging
+{
+    /// Edge of the cubic cells of reference space whose samples are averaged, m/s². Within a
+    /// cell the mean raw output maps to the mean reference through the quadratic model to
+    /// within S·var(E) (about 1e-6 m/s² for a MEMS part's S): far below the noise of the mean.
+    double cellMps2 = 0.5;
+};
+
+/// Cell means of `all`: the pairs whose references fall in the same cell of reference space
+/// (m/s², fixture frame) are one table state, held still (one cell holds all its samples) or
+/// passed through again and again on a rate table; each cell becomes one pair, the means of
+/// its raw outputs (x: 3 × N, device units) and of its references (t: 3 × N, m/s²), in the order
+/// the cells were first reached. `counts` (if given) gets each cell's n: the pair's noise is a
+/// sample's σ/√n.
+void averagePairs(const PairedSeries &all, const PairAveraging &averaging, Eigen::MatrixXd &x,
+                  Eigen::MatrixXd &t, std::vector<int> *counts = nullptr);
+
+/// The training pairs the CLI (`train-nn --pairs`) and the table page use: averaged (then every
+/// k-th cell if more than maxSamples) or decimated to at most maxSamples.
+void trainingPairs(const PairedSeries &all, PairSelection selection, Eigen::Index maxSamples,
+                   Eigen::MatrixXd &x, Eigen::MatrixXd &t);
+
 } // namespace accelcal
