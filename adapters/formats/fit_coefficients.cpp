@@ -8,6 +8,9 @@
 #include <QDateTime>
 #include <QJsonArray>
 
+#include <utility>
+#include <vector>
+
 namespace accelcal {
 
 QJsonObject fitOptionsJson(const FitOptions &opt)
@@ -361,16 +364,20 @@ std::optional<DatasheetFigures> datasheetFiguresFromJson(const QJsonObject &fit,
     return d;
 }
 
-std::optional<WorstUncertainty> worstUncertaintyFromJson(const QJsonObject &fit,
-                                                         const std::string &fileName)
+namespace {
+
+/// The expanded_uncertainty records of a `fit` object whose range is "1g", each with its path,
+/// checked as worstUncertaintyFromJson() states. Empty when the file has none.
+std::vector<std::pair<QJsonObject, json::Path>> recordsAt1g(const QJsonObject &fit,
+                                                            const std::string &fileName)
 {
+    std::vector<std::pair<QJsonObject, json::Path>> out;
     if (!fit.contains(QStringLiteral("expanded_uncertainty")))
-        return std::nullopt;
+        return out;
     const json::Path pfit = json::Path(fileName).key(QStringLiteral("fit"));
     const QJsonArray records =
         json::requireArray(fit, QStringLiteral("expanded_uncertainty"), pfit);
     const json::Path p = pfit.key(QStringLiteral("expanded_uncertainty"));
-    std::optional<WorstUncertainty> worst;
     for (qsizetype i = 0; i < records.size(); ++i) {
         const json::Path pi = p.index(i);
         if (!records.at(i).isObject())
@@ -378,18 +385,58 @@ std::optional<WorstUncertainty> worstUncertaintyFromJson(const QJsonObject &fit,
         const QJsonObject r = records.at(i).toObject();
         if (json::requireString(r, QStringLiteral("range"), pi) != QLatin1String("1g"))
             continue;
-        WorstUncertainty u;
-        u.mg = json::requireNumber(r, QStringLiteral("worst_mg"), pi);
-        u.coverageFactor = json::requireNumber(r, QStringLiteral("coverage_factor"), pi);
-        u.axis = json::requireString(r, QStringLiteral("axis"), pi).toStdString();
-        if (!(u.mg >= 0.0))
+        if (!(json::requireNumber(r, QStringLiteral("worst_mg"), pi) >= 0.0))
             pi.key(QStringLiteral("worst_mg")).fail("an uncertainty must not be negative");
-        if (!(u.coverageFactor > 0.0))
+        if (!(json::requireNumber(r, QStringLiteral("coverage_factor"), pi) > 0.0))
             pi.key(QStringLiteral("coverage_factor")).fail("expected a coverage factor above 0");
+        json::requireString(r, QStringLiteral("axis"), pi);
+        out.emplace_back(r, pi);
+    }
+    return out;
+}
+
+} // namespace
+
+std::optional<WorstUncertainty> worstUncertaintyFromJson(const QJsonObject &fit,
+                                                         const std::string &fileName)
+{
+    std::optional<WorstUncertainty> worst;
+    for (const auto &[r, pi] : recordsAt1g(fit, fileName)) {
+        WorstUncertainty u;
+        u.mg = r.value(QStringLiteral("worst_mg")).toDouble();
+        u.coverageFactor = r.value(QStringLiteral("coverage_factor")).toDouble();
+        u.axis = r.value(QStringLiteral("axis")).toString().toStdString();
         if (!worst || u.mg > worst->mg)
             worst = u;
     }
     return worst;
+}
+
+std::optional<std::array<StoredAxisUncertainty, 3>>
+axisUncertaintyAt1gFromJson(const QJsonObject &fit, const std::string &fileName)
+{
+    std::array<StoredAxisUncertainty, 3> axes;
+    std::array<bool, 3> seen{false, false, false};
+    for (const auto &[r, pi] : recordsAt1g(fit, fileName)) {
+        const QString name = r.value(QStringLiteral("axis")).toString();
+        const int i = name == QLatin1String("x")   ? 0
+                      : name == QLatin1String("y") ? 1
+                      : name == QLatin1String("z") ? 2
+                                                   : -1;
+        if (i < 0)
+            pi.key(QStringLiteral("axis")).fail("expected \"x\", \"y\" or \"z\"");
+        StoredAxisUncertainty &a = axes[static_cast<std::size_t>(i)];
+        a.worstMps2 = json::requireNumber(r, QStringLiteral("worst_mps2"), pi);
+        a.coverageFactor = r.value(QStringLiteral("coverage_factor")).toDouble();
+        a.sampleNoiseSigmaMps2 =
+            json::requireNumber(r, QStringLiteral("sample_noise_sigma_mps2"), pi);
+        if (!(a.worstMps2 >= 0.0) || !(a.sampleNoiseSigmaMps2 >= 0.0))
+            pi.fail("an uncertainty must not be negative");
+        seen[static_cast<std::size_t>(i)] = true;
+    }
+    if (!(seen[0] && seen[1] && seen[2]))
+        return std::nullopt;
+    return axes;
 }
 
 QJsonObject noiseModelJson(const NoiseModel &m)

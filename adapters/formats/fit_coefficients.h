@@ -13,6 +13,7 @@
 
 #include <QJsonArray>
 
+#include <array>
 #include <optional>
 
 namespace accelcal {
@@ -69,6 +70,22 @@ QJsonArray expandedUncertaintyJson(const ExpandedUncertainty &u);
 /// throws InputError naming `fileName` and the JSON path of anything wrong.
 std::optional<WorstUncertainty> worstUncertaintyFromJson(const QJsonObject &fit,
                                                          const std::string &fileName);
+
+/// One output axis of the expanded uncertainty at 1 g (fit.expanded_uncertainty, range "1g"):
+/// U worst over orientations (m/s²), its coverage factor k, and the noise σ of one raw sample
+/// (m/s², not part of U).
+struct StoredAxisUncertainty
+{
+    double worstMps2 = 0.0;
+    double coverageFactor = 2.0;
+    double sampleNoiseSigmaMps2 = 0.0;
+};
+
+/// The "1g" records of axes x, y, z (fixture frame) of a coefficients file's `fit` object; none
+/// when the file does not have one for each axis. Strict as worstUncertaintyFromJson(), and the
+/// records used must hold worst_mps2 and sample_noise_sigma_mps2.
+std::optional<std::array<StoredAxisUncertainty, 3>>
+axisUncertaintyAt1gFromJson(const QJsonObject &fit, const std::string &fileName);
 
 /// {"white_noise_density": [..], "bias_instability": [..], "units": "raw units"}: recorded in
 /// the `fit` object (key "noise_model") when the fit used one.

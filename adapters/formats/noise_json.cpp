@@ -55,4 +55,16 @@ NoiseModel readNoiseModelFile(const QString &fileName)
     return noiseModelFromJson(json::readObjectFile(fileName), fileName.toStdString());
 }
 
+NoiseFile readNoiseFile(const QString &fileName)
+{
+    const QJsonObject o = json::readObjectFile(fileName);
+    const std::string name = fileName.toStdString();
+    NoiseFile f;
+    f.model = noiseModelFromJson(o, name);
+    f.samplePeriodS = json::requireNumber(o, QStringLiteral("sample_period_s"), json::Path(name));
+    if (!(f.samplePeriodS > 0.0) || !std::isfinite(f.samplePeriodS))
+        json::Path(name).key(QStringLiteral("sample_period_s")).fail("expected a positive period");
+    return f;
+}
+
 } // namespace accelcal

@@ -22,4 +22,14 @@ NoiseModel noiseTermsFromJson(const QJsonObject &o, const std::string &fileName,
                               const std::string &path);
 NoiseModel readNoiseModelFile(const QString &fileName);
 
+/// An `accelcal noise --json` file's terms and the sample period they were measured at
+/// (`sample_period_s`, s, positive and finite), e.g. for a tool that needs the rate.
+struct NoiseFile
+{
+    NoiseModel model;
+    double samplePeriodS = 0.0;
+};
+/// Throws InputError ("file: path: what").
+NoiseFile readNoiseFile(const QString &fileName);
+
 } // namespace accelcal
