@@ -416,6 +416,47 @@ TEST(ExportTargets, ImucalCarriesTheWholeLinearPartInItsOwnEquation)
         EXPECT_NEAR(mat("R_a").row(i).norm(), 1.0, 1e-12);
 }
 
+TEST(ExportTargets, ImucalLeavesTheQuadraticTermsAndSaysHowMuch)
+{
+    // A quadratic calibration: imucal's affine correction cannot follow S·E², and the residual
+    // printed is what its own equation leaves on a grid of orientations.
+    Mat3 S = Mat3::Zero();
+    S(0, 0) = 3e-10;
+    S(2, 1) = -4e-10;
+    const SensorModel lin = crossAxis();
+    const SensorModel m =
+        SensorModel::fromBlocks(ModelKind::Quadratic, lin.T(), Mat3::Zero(), S, lin.b());
+    const std::string c = writeCoefficients({m}, "quadratic.json");
+    const std::string out = scratchDir() + "/imucal.json";
+    const CliResult refused = exportTo("imucal", c, out);
+    EXPECT_EQ(refused.exitCode, 3) << refused.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    const CliResult r = exportTo("imucal", c, out, {"--force"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const QJsonObject o =
+        QJsonDocument::fromJson(QByteArray::fromStdString(readText(out))).object();
+    EXPECT_EQ(o["comment"].toString().indexOf(QStringLiteral("FORCED (--force): imucal's")), 0);
+    Mat3 k, rot;
+    Vec3 ba;
+    for (int i = 0; i < 3; ++i) {
+        ba[i] = o["b_a"].toArray()[i].toDouble();
+        for (int j = 0; j < 3; ++j) {
+            k(i, j) = o["K_a"].toArray()[i].toArray()[j].toDouble();
+            rot(i, j) = o["R_a"].toArray()[i].toArray()[j].toDouble();
+        }
+    }
+    double worst = 0.0;
+    for (const Vec3 &u : gridDirections()) {
+        const Vec3 f = kG * u;
+        Vec3 e;
+        ASSERT_TRUE(invertModel(m, f, e));
+        worst = std::max(worst, (rot.inverse() * k.inverse() * (e - ba) - f).norm());
+    }
+    const double mg = worst / (1e-3 * kG);
+    EXPECT_GT(mg, 1.2); // above the U the file states
+    EXPECT_NEAR(printedResidualMg(r.err), mg, 0.03 * mg) << r.err;
+}
+
 TEST(ExportTargets, CrossAxisIsRefusedUnlessForcedAndThenTheFileSaysSo)
 {
     const std::string c = writeCoefficients({crossAxis()}, "c.json");
