@@ -441,6 +441,15 @@ int run(const QStringList &args)
         std::string text;
         switch (t->target) {
         case Target::ArduPilot:
+            // AP_InertialSensor_Params.cpp: ACCOFFS within ±3.5 m/s², ACCSCAL within 0.8…1.2.
+            for (int i = 0; i < 3; ++i)
+                if (std::abs(r.offset[i]) > 3.5 || r.gain(i, i) < 0.8 || r.gain(i, i) > 1.2)
+                    cli::err(QStringLiteral("warning: the %1 axis's INS_ACCOFFS %2 m/s² or "
+                                            "INS_ACCSCAL %3 is outside ArduPilot's range (±3.5, "
+                                            "0.8 to 1.2): is --nominal-scale the driver's?\n")
+                                 .arg(QLatin1Char("xyz"[i]))
+                                 .arg(r.offset[i], 0, 'g', 4)
+                                 .arg(r.gain(i, i), 0, 'g', 4));
             text = ardupilotParams(r, h);
             break;
         case Target::Px4:

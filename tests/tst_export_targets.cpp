@@ -315,6 +315,25 @@ TEST(ExportTargets, ArduPilotAndPx4CarryTheOffsetDriftOverTemperature)
         }
 }
 
+TEST(ExportTargets, ASensitivityDriftIsNotCarriedAndCountsInTheResidual)
+{
+    // ArduPilot and PX4 have offset polynomials only: 1e-4/°C of sensitivity drift over the
+    // 10…50 °C range moves 1 g by up to 2.5 mg at 50 °C, above the 1.2 mg U.
+    Coefficients in = withThermal();
+    in.thermal->sensitivity = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 2);
+    in.thermal->sensitivity(2, 0) = 1e-4;
+    in.thermal->sensitivitySigma = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 2);
+    const std::string c = writeCoefficients(in, "sensitivity.json");
+    const std::string out = scratchDir() + "/ap.param";
+    const CliResult r = exportTo("ardupilot", c, out, {"--nominal-scale", "16384"});
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("over 10.0 to 50.0 °C"), std::string::npos) << r.err;
+    // 1 g along z at 50 °C: the offset drift removed, (1 + 25e-4)·g is read: 2.5 mg left.
+    EXPECT_NEAR(printedResidualMg(r.err), 2.5, 0.005) << r.err;
+    ASSERT_EQ(exportTo("ardupilot", c, out, {"--nominal-scale", "16384", "--force"}).exitCode, 0);
+    EXPECT_NE(readText(out).find("its sensitivity drift is not"), std::string::npos);
+}
+
 TEST(ExportTargets, BetaflightTrimsAreExactWhenTheScaleIsNominal)
 {
     // Betaflight corrects offsets only, in its driver's LSB (acc_1G = 2048 here): a sensor at
