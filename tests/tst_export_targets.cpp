@@ -607,6 +607,32 @@ TEST(ExportTargets, KalibrDensityIsTheCalibratedWhiteNoiseAndTheRestIsTheUsers)
     EXPECT_NE(text.find("\nrostopic: /imu0\n"), std::string::npos);
 }
 
+TEST(ExportTargets, KalibrTakesTheFitsNoiseModelWhenNoNoiseFileIsGiven)
+{
+    Coefficients in{offsetAndScale()};
+    in.noiseModel = QJsonObject{{QStringLiteral("units"), QStringLiteral("raw units")},
+                                {QStringLiteral("white_noise_density"), QJsonArray{2.0, 1.0, 6.0}},
+                                {QStringLiteral("bias_instability"), QJsonArray{0.1, 0.1, 0.1}}};
+    const std::string c = writeCoefficients(in, "c.json");
+    const std::string out = scratchDir() + "/imu.yaml";
+    const std::vector<std::string> user = {"--accel-random-walk",  "1e-4",
+                                           "--gyro-noise-density", "1e-3",
+                                           "--gyro-random-walk",   "1e-5"};
+    const CliResult noRate = exportTo("kalibr", c, out, user);
+    EXPECT_EQ(noRate.exitCode, 2);
+    EXPECT_NE(noRate.err.find("--rate HZ"), std::string::npos) << noRate.err;
+    std::vector<std::string> withRate = user;
+    withRate.insert(withRate.end(), {"--rate", "100", "--rostopic", "/fc/imu"});
+    ASSERT_EQ(exportTo("kalibr", c, out, withRate).exitCode, 0);
+    const std::string text = readText(out);
+    // z is the noisiest: 6 counts/√Hz × 1.004·g/16384.
+    const auto at = text.find("\naccelerometer_noise_density: ");
+    ASSERT_NE(at, std::string::npos) << text;
+    EXPECT_NEAR(std::stod(text.substr(at + 30)), 6.0 * 1.004 * kG / kNominal, 1e-12);
+    EXPECT_NE(text.find("\nupdate_rate: 100 "), std::string::npos) << text;
+    EXPECT_NE(text.find("\nrostopic: /fc/imu\n"), std::string::npos) << text;
+}
+
 TEST(ExportTargets, BadInputIsRefusedWithTheReason)
 {
     const std::string dir = scratchDir();
