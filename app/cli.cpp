@@ -174,6 +174,22 @@ QCommandLineOption allowOverlapOption()
                            "still named on stderr); without it such a session is refused.")};
 }
 
+int writeTextOutput(const QCommandLineParser &p, const QString &verb, const std::string &text,
+                    const QString &what)
+{
+    if (!p.isSet(QStringLiteral("output"))) {
+        out(QString::fromStdString(text));
+        return Ok;
+    }
+    const QString outName = p.value(QStringLiteral("output"));
+    std::string why;
+    bool refused = false;
+    if (!writeOutputFile(outName.toStdString(), text, why, &refused))
+        return fail(verb, QString::fromStdString(why), refused ? BadInput : Failure);
+    out(QStringLiteral("wrote %1 (%2)\n").arg(outName, what));
+    return Ok;
+}
+
 bool checkOutput(const QString &verb, const QString &path, int &code)
 {
     OutputTarget target;

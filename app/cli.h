@@ -87,6 +87,13 @@ QString nonFiniteCalibration(const QString &samplesFile, double t, const QString
 /// BadInput after "accelcal VERB: path: why" on stderr.
 bool checkOutput(const QString &verb, const QString &path, int &code);
 
+/// Writes `text` to -o (core/io/output_file.h: a regular file atomically, a device or FIFO
+/// directly, never a folder) and prints "wrote PATH (what)", or prints it on stdout without -o.
+/// Returns Ok, BadInput (an output AccelCal may not write) or Failure (the write failed), the
+/// message on stderr.
+int writeTextOutput(const QCommandLineParser &p, const QString &verb, const std::string &text,
+                    const QString &what);
+
 /// --force of a verb that reads coefficients: use a file exported with --force.
 QCommandLineOption forceCoefficientsOption();
 

@@ -9,7 +9,6 @@
 #include "core/base/input_error.h"
 #include "core/export/reduced_model.h"
 #include "core/export/target_files.h"
-#include "core/io/output_file.h"
 #include "core/model/constants.h"
 
 #include <QFileInfo>
@@ -211,22 +210,6 @@ double kalibrAccelDensity(const CoefficientsFile &c, const NoiseModel &n)
     return out.maxCoeff();
 }
 
-int writeText(const QCommandLineParser &p, const std::string &text, const TargetInfo &t)
-{
-    if (!p.isSet(QStringLiteral("output"))) {
-        cli::out(QString::fromStdString(text));
-        return cli::Ok;
-    }
-    const QString outName = p.value(QStringLiteral("output"));
-    std::string werr;
-    bool refused = false;
-    if (!writeOutputFile(outName.toStdString(), text, werr, &refused))
-        return cli::fail(kVerb, QString::fromStdString(werr),
-                         refused ? cli::BadInput : cli::Failure);
-    cli::out(QStringLiteral("wrote %1 (%2)\n").arg(outName, QLatin1String(t.name)));
-    return cli::Ok;
-}
-
 int run(const QStringList &args)
 {
     QCommandLineParser p;
@@ -317,7 +300,8 @@ int run(const QStringList &args)
             h.notes.push_back("diagonal: one raw sample's noise variance plus (U/k)^2, U the "
                               "worst over orientations at 1 g, for data calibrated by AccelCal "
                               "(accelcal apply, export-c); axes unknown to each other: 0");
-            return writeText(p, rosCovarianceYaml(cov, h), *t);
+            return cli::writeTextOutput(p, kVerb, rosCovarianceYaml(cov, h),
+                                        QLatin1String(t->name));
         }
         if (t->target == Target::Kalibr) {
             NoiseModel noise;
@@ -361,7 +345,7 @@ int run(const QStringList &args)
                               "through T, the largest axis; for data calibrated by AccelCal "
                               "(Kalibr's imu.yaml carries no calibration). The random walks and "
                               "the gyroscope's figures are the user's");
-            return writeText(p, kalibrImuYaml(n, h), *t);
+            return cli::writeTextOutput(p, kVerb, kalibrImuYaml(n, h), QLatin1String(t->name));
         }
         double k = 1.0;
         if (t->driverScaled) {
@@ -476,7 +460,7 @@ int run(const QStringList &args)
         case Target::Ros:
             break;
         }
-        return writeText(p, text, *t);
+        return cli::writeTextOutput(p, kVerb, text, QLatin1String(t->name));
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     } catch (const std::invalid_argument &e) {

@@ -6,7 +6,6 @@
 #include "core/base/input_error.h"
 #include "core/firmware/c_header.h"
 
-#include "core/io/output_file.h"
 #include <QFileInfo>
 
 using namespace accelcal;
@@ -77,20 +76,10 @@ int run(const QStringList &args)
                                 "sensor temperature in °C\n")
                      .arg(QFileInfo(input).fileName(), QString::fromStdString(info.prefix)));
     const std::string text = cHeader(c.model, info);
-    if (!p.isSet(QStringLiteral("output"))) {
-        cli::out(QString::fromStdString(text));
-        return cli::Ok;
-    }
-    const QString outName = p.value(QStringLiteral("output"));
-    std::string werr;
-    bool refused = false;
-    if (!writeOutputFile(outName.toStdString(), text, werr, &refused))
-        return cli::fail(kVerb, QString::fromStdString(werr),
-                         refused ? cli::BadInput : cli::Failure);
-    cli::out(QStringLiteral("wrote %1 (%2 model, prefix %3)\n")
-                 .arg(outName, QString::fromStdString(toString(c.model.kind)),
-                      QString::fromStdString(info.prefix)));
-    return cli::Ok;
+    return cli::writeTextOutput(p, kVerb, text,
+                                QStringLiteral("%1 model, prefix %2")
+                                    .arg(QString::fromStdString(toString(c.model.kind)),
+                                         QString::fromStdString(info.prefix)));
 }
 
 } // namespace
