@@ -1,5 +1,6 @@
 // accelcal train-nn: trains the MLP calibration model (docs/physics.md §3) on a session's table
 // experiments (raw output → table reference specific force) and writes accelcal-mlp JSON.
+#include "adapters/formats/coefficients_json.h"
 #include "adapters/formats/mlp_json.h"
 #include "adapters/formats/table_data.h"
 #include "adapters/usecase/mlp_training.h"
@@ -8,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 using namespace accelcal;
 
@@ -94,8 +96,17 @@ void addOptions(QCommandLineParser &p)
          QStringLiteral("Weight decay ρ: minimise (1 − ρ)·MSE + ρ·mean squared weight (default "
                         "1e-4; 0: plain MSE)."),
          QStringLiteral("R")},
+        {QStringLiteral("coefficients"),
+         QStringLiteral("The session's 30-parameter calibration (fit -o): the network is compared "
+                        "with it on the held-out validation pairs and is not written unless it is "
+                        "better on every axis (or --force)."),
+         QStringLiteral("C.json")},
         {QStringLiteral("quiet"), QStringLiteral("No per-epoch progress.")},
     });
+    p.addOption(QCommandLineOption(
+        QStringLiteral("force"),
+        QStringLiteral("Write the network even when it does not beat --coefficients on held-out "
+                       "data (and use a --coefficients file exported with --force).")));
 }
 
 int run(const QStringList &args)
@@ -115,7 +126,15 @@ int run(const QStringList &args)
     const QString manifest = p.positionalArguments().front();
     nn::MatrixXd x, t;
     QString sensorId, units;
+    std::optional<CoefficientsFile> coeffs;
+    const bool force = p.isSet(QStringLiteral("force"));
     try {
+        if (p.isSet(QStringLiteral("coefficients"))) {
+            const QString file = p.value(QStringLiteral("coefficients"));
+            coeffs = readCoefficientsFile(file);
+            if (!cli::acceptCoefficients(kVerb, *coeffs, file, force, code))
+                return code;
+        }
         const LoadedSession session = loadSession(manifest);
         trainingPairs(loadTablePairs(session, manifest.toStdString()), s.pairs, s.maxSamples, x, t);
         sensorId = QString::fromStdString(session.info.sensorId);
@@ -172,6 +191,16 @@ int run(const QStringList &args)
                      .arg(m.metrics.mse.z(), 0, 'e', 3);
     }
     cli::out(lines);
+    if (coeffs) {
+        const NetworkVerdict choice = judgeNetwork(r.net, coeffs->model, x, t, r.division);
+        const QString sentence = QString::fromStdString(choice.sentence());
+        if (!choice.networkBetter && !force)
+            return cli::fail(kVerb, sentence + QStringLiteral(": not written (--force writes it)"),
+                             cli::NotDetermined);
+        cli::out(sentence + (choice.networkBetter
+                                 ? QStringLiteral("\n")
+                                 : QStringLiteral("; written because of --force\n")));
+    }
     const MlpFile f = mlpFileFromTraining(r, s.train, x, t, sensorId, units, manifest);
     if (!writeMlpFile(p.value(QStringLiteral("output")), f, error))
         return cli::fail(kVerb, error, cli::Failure);

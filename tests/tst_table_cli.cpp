@@ -77,6 +77,53 @@ TEST(TableCli, SimulateWritesReferencesAndManifestSections)
     EXPECT_NE(test::readText(d + "/table_reference.csv").find("\nt,fx,fy,fz\n"), std::string::npos);
 }
 
+TEST(TableCli, AnMlpThatDoesNotBeatTheSlideCalibrationOnHeldOutPairsIsNotWritten)
+{
+    const std::string d = campaign();
+    const std::string dir = test::scratchDir();
+    const auto train = [&](const std::string &hidden, const std::string &epochs,
+                           std::vector<std::string> extra) {
+        std::vector<std::string> a = {
+            "train-nn", d + "/session.json", "--hidden", hidden, "--epochs", epochs, "--seed", "3",
+            "--quiet"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return runCli(a);
+    };
+    // Three units trained for two epochs are far worse than the session's own slide
+    // calibration: the network is not written, and the command says why with both models'
+    // numbers.
+    const std::string worse = dir + "/worse.json";
+    const test::CliResult r = train("3", "2", {"--coefficients", d + "/slide.json", "-o", worse});
+    EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+    EXPECT_NE(r.err.find("held-out validation pairs the MLP's MSE is x "), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("the 30-parameter model's x "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the MLP does not beat the 30-parameter model on held-out data: not "
+                         "written (--force writes it)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(worse));
+    const test::CliResult forced =
+        train("3", "2", {"--coefficients", d + "/slide.json", "--force", "-o", worse});
+    EXPECT_EQ(forced.exitCode, 0) << forced.err;
+    EXPECT_NE(forced.out.find("written because of --force"), std::string::npos) << forced.out;
+    EXPECT_TRUE(fs::exists(worse));
+    // A trained network beats another sensor's calibration (tens of mg off here): then it is
+    // the better model and is written.
+    const std::string other = dir + "/other";
+    ASSERT_EQ(runCli({"simulate", "--out", other, "--seed", "9", "--plan", "faces"}).exitCode, 0);
+    const test::CliResult o =
+        runCli({"fit", other + "/session.json", "--no-history", "-o", other + "/c.json"});
+    ASSERT_EQ(o.exitCode, 0) << o.err;
+    const std::string better = dir + "/better.json";
+    const test::CliResult b =
+        train("10,10", "60", {"--coefficients", other + "/c.json", "-o", better});
+    EXPECT_EQ(b.exitCode, 0) << b.err;
+    EXPECT_NE(b.out.find("the MLP beats the 30-parameter model on every axis"), std::string::npos)
+        << b.out;
+    EXPECT_TRUE(fs::exists(better));
+}
+
 TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
 {
     const std::string d = campaign();

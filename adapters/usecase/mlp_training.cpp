@@ -3,6 +3,7 @@
 #include "accelcal_version.h"
 
 #include "core/base/input_error.h"
+#include "core/base/strformat.h"
 
 #include <QDateTime>
 #include <QJsonArray>
@@ -46,6 +47,45 @@ QJsonArray vec3(const Eigen::Vector3d &v)
 }
 
 } // namespace
+
+std::string NetworkVerdict::sentence() const
+{
+    if (pairs == 0)
+        return "no validation pairs: the MLP cannot be compared with the 30-parameter model";
+    const auto mse = [](const Eigen::Vector3d &m) {
+        return strformat("x %.2e  y %.2e  z %.2e", m.x(), m.y(), m.z());
+    };
+    return strformat("on %zu held-out validation pairs the MLP's MSE is %s (m/s²)², the "
+                     "30-parameter model's %s: ",
+                     pairs, mse(mseNetwork).c_str(), mse(mseParametric).c_str()) +
+           (networkBetter ? "the MLP beats the 30-parameter model on every axis"
+                          : "the MLP does not beat the 30-parameter model on held-out data");
+}
+
+NetworkVerdict judgeNetwork(const nn::Mlp &net, const SensorModel &model, const Eigen::MatrixXd &x,
+                            const Eigen::MatrixXd &t, const nn::Division &division)
+{
+    NetworkVerdict c;
+    c.pairs = division.validation.size();
+    c.mseNetwork.setZero();
+    c.mseParametric.setZero();
+    if (c.pairs == 0)
+        return c;
+    Eigen::MatrixXd xs(3, static_cast<Eigen::Index>(c.pairs)), ts = xs;
+    for (std::size_t i = 0; i < c.pairs; ++i) {
+        xs.col(static_cast<Eigen::Index>(i)) = x.col(division.validation[i]);
+        ts.col(static_cast<Eigen::Index>(i)) = t.col(division.validation[i]);
+    }
+    const Eigen::MatrixXd yNet = net.predict(xs);
+    for (Eigen::Index i = 0; i < xs.cols(); ++i) {
+        c.mseNetwork += (yNet.col(i) - ts.col(i)).cwiseAbs2();
+        c.mseParametric += (model.apply(xs.col(i)) - ts.col(i)).cwiseAbs2();
+    }
+    c.mseNetwork /= static_cast<double>(c.pairs);
+    c.mseParametric /= static_cast<double>(c.pairs);
+    c.networkBetter = (c.mseNetwork.array() <= c.mseParametric.array()).all();
+    return c;
+}
 
 void stampMlpFile(MlpFile &f)
 {

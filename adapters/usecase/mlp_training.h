@@ -5,6 +5,7 @@
 /// its training record, built in one place so that both write the same file.
 
 #include "adapters/formats/mlp_json.h"
+#include "core/model/sensor_model.h"
 #include "core/nn/train.h"
 #include "core/verify/metrics.h"
 
@@ -34,6 +35,23 @@ struct SplitMetrics
 /// x: raw outputs (3 × N, device units), t: references (3 × N, m/s²), as trained.
 std::vector<SplitMetrics> splitMetrics(const nn::Mlp &net, const Eigen::MatrixXd &x,
                                        const Eigen::MatrixXd &t, const nn::Division &division);
+
+/// The MLP against the 30-parameter model on the same held-out pairs: the validation split, so
+/// that the test split stays unseen by every choice (docs/physics.md §3, "Choosing the model").
+struct NetworkVerdict
+{
+    std::size_t pairs = 0;         ///< validation pairs compared
+    Eigen::Vector3d mseNetwork;    ///< per axis, (m/s²)², the MLP's output against the reference
+    Eigen::Vector3d mseParametric; ///< the same for the 30-parameter model (sensor_model.h)
+    bool networkBetter = false;    ///< lower on every axis
+    /// "on 121 held-out pairs the MLP's MSE is x … y … z … (m/s²)², the 30-parameter model's
+    /// x … y … z …: the MLP does not beat the 30-parameter model on held-out data"
+    std::string sentence() const;
+};
+/// x: raw outputs (3 × N, device units), t: references (3 × N, m/s²), as trained. An empty
+/// validation split compares nothing (pairs 0, networkBetter false).
+NetworkVerdict judgeNetwork(const nn::Mlp &net, const SensorModel &model, const Eigen::MatrixXd &x,
+                            const Eigen::MatrixXd &t, const nn::Division &division);
 
 /// Sets f.createdUtc to the current UTC time (ISO 8601) and f.software to this build's name.
 void stampMlpFile(MlpFile &f);
