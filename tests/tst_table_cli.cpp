@@ -128,12 +128,13 @@ TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
 {
     const std::string d = campaign();
     const std::string nn = test::scratchDir() + "/nn.json";
-    // The default network (3-50-50-3, weight decay ρ = 1e-5, as train-nn ships them) on a third of
-    // the default samples: the targets hold for what a user trains, at a test's cost.
+    // The default network (3-10-10-3 on averaged pairs, weight decay ρ = 1e-5, as train-nn ships
+    // them) on a third of the default pairs: the targets hold for what a user trains, at a
+    // test's cost.
     const test::CliResult t = runCli({"train-nn", d + "/session.json", "-o", nn, "--max-samples",
                                       "300", "--epochs", "150", "--quiet"});
     ASSERT_EQ(t.exitCode, 0) << t.err;
-    EXPECT_NE(t.out.find("2903 weights"), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("averaged pairs, 183 weights"), std::string::npos) << t.out;
     for (const char *split : {"train:", "validation:", "test:"})
         EXPECT_NE(t.out.find(split), std::string::npos) << t.out;
     const test::CliResult v = runCli(

@@ -74,7 +74,7 @@ QWidget *TablePage::buildControls()
     connect(net, &QPushButton::clicked, this, &TablePage::openNetwork);
 
     auto *training = new QGroupBox(tr("MLP training"));
-    m_hidden = new QLineEdit(QStringLiteral("50,50"));
+    m_hidden = new QLineEdit(QStringLiteral("10,10")); // train-nn's default (nn::TrainOptions)
     m_hidden->setToolTip(tr("Units per hidden layer, comma-separated (tansig layers)."));
     m_trainer = new QComboBox;
     m_trainer->addItem(tr("Levenberg–Marquardt"), QStringLiteral("lm"));

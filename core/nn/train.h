@@ -75,7 +75,10 @@ inline constexpr NumberRange regularization{0.0, 1.0, false,
 struct TrainOptions
 {
     Trainer trainer = Trainer::LevenbergMarquardt;
-    std::vector<int> hidden{50, 50};
+    /// 3-10-10-3 (183 weights): on averaged table pairs (table_pairs.h) it beats the paper's
+    /// 3-50-50-3 (2903) on the verification run and trains in under a second (docs/guide.md,
+    /// "Table verification and the MLP"); `--hidden 50,50` is the paper's.
+    std::vector<int> hidden{10, 10};
     std::uint64_t seed = 1;
     double trainRatio = 0.70, validationRatio = 0.15, testRatio = 0.15;
     int maxEpochs = 1000;
@@ -84,9 +87,9 @@ struct TrainOptions
     double validationGoal = 0.0; ///< stop when the normalised validation E ≤ this (0: off)
     double minGradient = 1e-10;
     /// ρ of F(w) above (0: plain MSE). Both trainers minimise F; reports and early stopping
-    /// use the unregularised E. The default keeps a 3-50-50-3 network (2903 weights) trained on
-    /// ~1000 samples of 24 table experiments smooth in the gaps between them: on the simulated
-    /// campaign it lowers the verification MSE 40× (docs/guide.md, "Table verification and the
+    /// use the unregularised E. The default keeps a network trained on the pairs of 24 table
+    /// experiments smooth in the gaps between them: on the simulated campaign it lowered the
+    /// paper's 3-50-50-3's verification MSE 40× (docs/guide.md, "Table verification and the
     /// MLP").
     double regularization = 1e-5;
     // Gradient descent with momentum (paper): α and δ.
