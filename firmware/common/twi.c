@@ -1,0 +1,97 @@
+#include "twi.h"
+
+#include <avr/io.h>
+#include <util/twi.h>
+
+/* Status codes of §22.7 Tables 22-2 (master transmitter) and 22-3 (master receiver), as named
+ * by avr-libc's <util/twi.h>. */
+
+void twi_init(void)
+{
+    /* §22.5.2: SCL = F_CPU / (16 + 2 * TWBR * prescaler). Prescaler 1 (TWPS = 0) and
+     * TWBR = 12 give 16 MHz / 40 = 400 kHz. */
+    TWSR = 0;
+    TWBR = (uint8_t)((F_CPU / 400000UL - 16u) / 2u);
+    /* Arduino boards have 10 kΩ pull-ups on most breakout boards; the weak internal ones
+     * (PORTC4/5) help a bare part. §14.2.1: PORTxn = 1 on an input enables the pull-up. */
+    PORTC |= (uint8_t)((1u << PORTC4) | (1u << PORTC5));
+    TWCR = (uint8_t)(1u << TWEN);
+}
+
+/* Waits for TWINT (the hardware finished a step); 0 if the bus did not move in ~10 ms. */
+static uint8_t twi_wait(void)
+{
+    /* 16 MHz, ~6 cycles a turn: 25000 turns are ~10 ms, ~400 byte times at 400 kHz. */
+    for (uint16_t i = 0; i < 25000u; ++i)
+        if (TWCR & (1u << TWINT))
+            return 1;
+    return 0;
+}
+
+static uint8_t twi_start(uint8_t sla, uint8_t want)
+{
+    TWCR = (uint8_t)((1u << TWINT) | (1u << TWSTA) | (1u << TWEN));
+    if (!twi_wait())
+        return TWI_BUS_ERR;
+    const uint8_t st = TW_STATUS;
+    if (st != TW_START && st != TW_REP_START)
+        return TWI_BUS_ERR;
+    TWDR = sla;
+    TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN));
+    if (!twi_wait())
+        return TWI_BUS_ERR;
+    return TW_STATUS == want ? TWI_OK : TWI_NO_ACK;
+}
+
+static void twi_stop(void)
+{
+    TWCR = (uint8_t)((1u << TWINT) | (1u << TWSTO) | (1u << TWEN));
+    /* TWSTO clears itself once the STOP is on the bus (§22.9.2); the next START waits. */
+    for (uint16_t i = 0; i < 25000u && (TWCR & (1u << TWSTO)); ++i) {
+    }
+}
+
+static uint8_t twi_send(uint8_t byte)
+{
+    TWDR = byte;
+    TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN));
+    if (!twi_wait())
+        return TWI_BUS_ERR;
+    return TW_STATUS == TW_MT_DATA_ACK ? TWI_OK : TWI_BUS_ERR;
+}
+
+uint8_t twi_write_reg(uint8_t addr, uint8_t reg, uint8_t value)
+{
+    uint8_t r = twi_start((uint8_t)(addr << 1), TW_MT_SLA_ACK);
+    if (r == TWI_OK)
+        r = twi_send(reg);
+    if (r == TWI_OK)
+        r = twi_send(value);
+    twi_stop();
+    return r;
+}
+
+uint8_t twi_read_regs(uint8_t addr, uint8_t reg, uint8_t *buf, uint8_t n)
+{
+    uint8_t r = twi_start((uint8_t)(addr << 1), TW_MT_SLA_ACK);
+    if (r == TWI_OK)
+        r = twi_send(reg);
+    if (r == TWI_OK)
+        r = twi_start((uint8_t)((addr << 1) | 1u), TW_MR_SLA_ACK);
+    for (uint8_t i = 0; r == TWI_OK && i < n; ++i) {
+        const uint8_t last = (uint8_t)(i + 1u == n);
+        /* TWEA: ACK every byte but the last, which is NACKed to end the read (§22.7.2). */
+        TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN) | (last ? 0u : (1u << TWEA)));
+        if (!twi_wait()) {
+            r = TWI_BUS_ERR;
+            break;
+        }
+        if (TW_STATUS != (last ? TW_MR_DATA_NACK : TW_MR_DATA_ACK)) {
+            r = TWI_BUS_ERR;
+            break;
+        }
+        buf[i] = TWDR;
+    }
+    twi_stop();
+    return r;
+}
