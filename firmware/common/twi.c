@@ -1,5 +1,6 @@
 #include "twi.h"
 
+#include <avr/interrupt.h>
 #include <avr/io.h>
 #include <util/twi.h>
 
@@ -18,29 +19,58 @@ void twi_init(void)
     TWCR = (uint8_t)(1u << TWEN);
 }
 
-/* Waits for TWINT (the hardware finished a step); 0 if the bus did not move in ~10 ms. */
+/* Set by the TWI interrupt when the hardware finished a step (TWINT rose). The interrupt
+ * only reports: it turns itself off without clearing TWINT (writing 0 to TWINT does nothing,
+ * §22.9.2), and the next step clears TWINT as usual. Waiting on this flag rather than polling
+ * TWINT also works in simavr 1.6, which leaves TWINT set after software writes 1 to it. */
+static volatile uint8_t twi_done;
+
+ISR(TWI_vect)
+{
+    TWCR = (uint8_t)(TWCR & ~((1u << TWIE) | (1u << TWINT)));
+    twi_done = 1;
+}
+
+/* Starts a step: TWCR gets TWINT (clears it: the hardware goes on), TWEN, TWIE and `bits`. */
+static void twi_go(uint8_t bits)
+{
+    twi_done = 0;
+    TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN) | (1u << TWIE) | bits);
+}
+
+/* Waits for the step to finish; 0 if the bus did not move in ~10 ms. */
 static uint8_t twi_wait(void)
 {
     /* 16 MHz, ~6 cycles a turn: 25000 turns are ~10 ms, ~400 byte times at 400 kHz. */
     for (uint16_t i = 0; i < 25000u; ++i)
-        if (TWCR & (1u << TWINT))
+        if (twi_done)
             return 1;
+    TWCR = (uint8_t)(TWCR & ~((1u << TWIE) | (1u << TWINT)));
     return 0;
 }
 
 static uint8_t twi_start(uint8_t sla, uint8_t want)
 {
-    TWCR = (uint8_t)((1u << TWINT) | (1u << TWSTA) | (1u << TWEN));
+    twi_go((uint8_t)(1u << TWSTA));
     if (!twi_wait())
         return TWI_BUS_ERR;
     const uint8_t st = TW_STATUS;
     if (st != TW_START && st != TW_REP_START)
         return TWI_BUS_ERR;
     TWDR = sla;
-    TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN));
+    twi_go(0);
     if (!twi_wait())
         return TWI_BUS_ERR;
-    return TW_STATUS == want ? TWI_OK : TWI_NO_ACK;
+    const uint8_t got = TW_STATUS;
+    if (got == want)
+        return TWI_OK;
+    /* simavr 1.6 (Debian's) reports an acknowledged SLA+W as 0x28 (data ACK) instead of 0x18;
+     * both mean the address was acknowledged, and real hardware never reports 0x28 here. */
+    if (want == TW_MT_SLA_ACK && got == TW_MT_DATA_ACK)
+        return TWI_OK;
+    if (want == TW_MT_SLA_ACK && got == TW_MT_DATA_NACK)
+        return TWI_NO_ACK; /* the same quirk for a NACKed SLA+W */
+    return (got == TW_MT_SLA_NACK || got == TW_MR_SLA_NACK) ? TWI_NO_ACK : TWI_BUS_ERR;
 }
 
 static void twi_stop(void)
@@ -54,7 +84,7 @@ static void twi_stop(void)
 static uint8_t twi_send(uint8_t byte)
 {
     TWDR = byte;
-    TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN));
+    twi_go(0);
     if (!twi_wait())
         return TWI_BUS_ERR;
     return TW_STATUS == TW_MT_DATA_ACK ? TWI_OK : TWI_BUS_ERR;
@@ -81,7 +111,7 @@ uint8_t twi_read_regs(uint8_t addr, uint8_t reg, uint8_t *buf, uint8_t n)
     for (uint8_t i = 0; r == TWI_OK && i < n; ++i) {
         const uint8_t last = (uint8_t)(i + 1u == n);
         /* TWEA: ACK every byte but the last, which is NACKed to end the read (§22.7.2). */
-        TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN) | (last ? 0u : (1u << TWEA)));
+        twi_go(last ? 0u : (uint8_t)(1u << TWEA));
         if (!twi_wait()) {
             r = TWI_BUS_ERR;
             break;
