@@ -103,6 +103,11 @@ void accelcal_run(const struct accelcal_part *p, uint32_t baud)
         uint8_t have_last = 0;
         uint32_t last_us = 0;
         for (;;) {
+            /* Asleep until 3/4 of a period after the last sample, then polling: the bus is
+             * quiet most of the time, and a part whose clock runs up to 25 % fast is still
+             * caught before its next sample (a real part's ODR is within ±10 % or better). */
+            if (have_last)
+                clock_sleep_until(last_us + p->period_us - p->period_us / 4u);
             struct accelcal_sample s;
             const int8_t r = p->poll(&s, err);
             if (r < 0) {

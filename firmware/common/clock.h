@@ -10,7 +10,12 @@
 void clock_init(void);
 /* Microseconds since clock_init, modulo 2^32 (wraps after 71.6 minutes). */
 uint32_t clock_us(void);
-/* Busy-waits ms milliseconds (by clock_us). */
+/* Waits ms milliseconds (by clock_us), asleep. */
 void clock_wait_ms(uint16_t ms);
+/* Sleeps (idle mode: the TWI, UART and timers go on) until clock_us() has passed target_us
+ * (modulo 2^32, at most 2^31 µs ahead), or returns at once if it has. */
+void clock_sleep_until(uint32_t target_us);
+/* Sleeps until the next interrupt (idle mode). */
+void clock_idle(void);
 
 #endif

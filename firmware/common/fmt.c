@@ -40,7 +40,7 @@ uint8_t fmt_centi(char *out, int32_t v)
 
 uint8_t fmt_hex8(char *out, uint8_t v)
 {
-    static const char digits[] = "0123456789abcdef";
+    static const char digits[] = "0123456789ABCDEF";
     out[0] = digits[v >> 4];
     out[1] = digits[v & 0x0Fu];
     return 2;

@@ -11,7 +11,7 @@ uint8_t fmt_u32(char *out, uint32_t v);
 uint8_t fmt_i32(char *out, int32_t v);
 /* v / 100 with two decimals ("-12.05", "0.07"), for centi-units. */
 uint8_t fmt_centi(char *out, int32_t v);
-/* Two hexadecimal digits, lower case ("0x" not included). */
+/* Two hexadecimal digits, upper case ("0x" not included). */
 uint8_t fmt_hex8(char *out, uint8_t v);
 
 #endif

@@ -1,5 +1,7 @@
 #include "twi.h"
 
+#include "clock.h"
+
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <util/twi.h>
@@ -38,15 +40,19 @@ static void twi_go(uint8_t bits)
     TWCR = (uint8_t)((1u << TWINT) | (1u << TWEN) | (1u << TWIE) | bits);
 }
 
-/* Waits for the step to finish; 0 if the bus did not move in ~10 ms. */
+/* Waits, asleep, for the step to finish; 0 if the bus did not move in 10 ms (~400 byte times
+ * at 400 kHz: a stuck bus or a part holding SCL low). */
 static uint8_t twi_wait(void)
 {
-    /* 16 MHz, ~6 cycles a turn: 25000 turns are ~10 ms, ~400 byte times at 400 kHz. */
-    for (uint16_t i = 0; i < 25000u; ++i)
-        if (twi_done)
-            return 1;
-    TWCR = (uint8_t)(TWCR & ~((1u << TWIE) | (1u << TWINT)));
-    return 0;
+    const uint32_t start = clock_us();
+    while (!twi_done) {
+        if ((uint32_t)(clock_us() - start) > 10000u) {
+            TWCR = (uint8_t)(TWCR & ~((1u << TWIE) | (1u << TWINT)));
+            return 0;
+        }
+        clock_idle(); /* the TWI interrupt, or Timer1's overflow at the latest, wakes it */
+    }
+    return 1;
 }
 
 static uint8_t twi_start(uint8_t sla, uint8_t want)

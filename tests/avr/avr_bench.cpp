@@ -657,6 +657,9 @@ int main(int argc, char **argv)
     b.avr->frequency = static_cast<std::uint32_t>(kCpuHz);
     fw.frequency = b.avr->frequency;
     avr_load_firmware(b.avr, &fw);
+    // While the AVR sleeps, simavr skips to its next timer event and by default then sleeps the
+    // host for the skipped time (real-time pacing); here the pty's reader paces the run instead.
+    b.avr->sleep = [](avr_t *, avr_cycle_count_t) {};
 
     // The TWI master's messages come out of TWI_IRQ_OUTPUT; the slave answers on TWI_IRQ_INPUT.
     avr_irq_register_notify(avr_io_getirq(b.avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_OUTPUT),
