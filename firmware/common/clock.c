@@ -5,56 +5,48 @@
 #include <avr/sleep.h>
 #include <util/atomic.h>
 
-static volatile uint32_t overflows; /* 65536 ticks = 32.768 ms each */
+/* Timer1 counts F_CPU / 8 = 2 MHz ticks (0.5 µs) from 0 to 1999 and restarts (CTC mode, TOP =
+ * OCR1A): one compare-A interrupt a millisecond, counted here. A µs time is ms × 1000 + TCNT1 / 2,
+ * modulo 2^32. (A free-running counter extended by its overflow interrupt would do as well on
+ * the chip; simavr 1.6 lets TCNT1 read 0 one instruction before it counts the overflow, so a
+ * timestamp there came out 32.768 ms early. In CTC mode it reads 2000 then, the right time.) */
+#define TICKS_PER_MS 2000u
+static volatile uint32_t ms;
 
-ISR(TIMER1_OVF_vect)
+ISR(TIMER1_COMPA_vect)
 {
-    ++overflows;
+    ++ms;
 }
 
-/* The compare match only wakes the core (clock_sleep_until). */
-ISR(TIMER1_COMPA_vect) {}
+/* Compare B only wakes the core (clock_sleep_until). */
+ISR(TIMER1_COMPB_vect) {}
 
 void clock_init(void)
 {
-    /* §15.11.1-2 TCCR1A/B: WGM13:0 = 0 (normal mode, counts 0..0xFFFF), CS12:0 = 2
-     * (clk/8): 0.5 µs resolution, and a µs count is ticks / 2. */
+    /* §15.11.1-2 TCCR1A/B: WGM13:0 = 0100 (CTC, TOP = OCR1A), CS12:0 = 010 (clk/8). */
     TCCR1A = 0;
-    TCCR1B = (uint8_t)(1u << CS11);
+    TCCR1B = (uint8_t)((1u << WGM12) | (1u << CS11));
+    OCR1A = TICKS_PER_MS - 1u;
     TCNT1 = 0;
-    /* §15.11.8 TIMSK1: TOIE1, the overflow interrupt that counts the high bits. */
-    TIMSK1 = (uint8_t)(1u << TOIE1);
+    /* §15.11.8 TIMSK1: OCIE1A, the millisecond interrupt. */
+    TIMSK1 = (uint8_t)(1u << OCIE1A);
     sei();
 }
 
 uint32_t clock_us(void)
 {
-    uint32_t hi;
-    uint16_t lo;
+    uint32_t m;
+    uint16_t t;
     ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
     {
-        hi = overflows;
-        lo = TCNT1;
-        /* An overflow that happened since interrupts were disabled is pending in TOV1 and
-         * not yet counted: count it here if the low part already wrapped. */
-        if ((TIFR1 & (1u << TOV1)) && lo < 0x8000u)
-            ++hi;
+        m = ms;
+        t = TCNT1;
+        /* A restart since interrupts were disabled is pending in OCF1A and not yet counted:
+         * count it if the counter already restarted. */
+        if ((TIFR1 & (1u << OCF1A)) && t < TICKS_PER_MS / 2u)
+            ++m;
     }
-    /* (hi * 65536 + lo) / 2, modulo 2^32. */
-    return (hi << 15) | (uint32_t)(lo >> 1);
-}
-
-void clock_idle(void)
-{
-    /* §10.1 Table 10-1: idle mode stops the CPU only; any interrupt wakes it. The sleep
-     * instruction right after sei runs before a pending interrupt is taken (§7.7 "Reset and
-     * Interrupt Handling"), so a wake-up that came while setting up is not slept through. */
-    set_sleep_mode(SLEEP_MODE_IDLE);
-    cli();
-    sleep_enable();
-    sei();
-    sleep_cpu();
-    sleep_disable();
+    return m * 1000u + (uint32_t)(t >> 1);
 }
 
 void clock_sleep_until(uint32_t target_us)
@@ -63,23 +55,27 @@ void clock_sleep_until(uint32_t target_us)
         const int32_t left = (int32_t)(target_us - clock_us());
         if (left <= 0)
             return;
-        /* §15.7 / §15.11.5: a compare match on OCR1A at most 30 ms ahead (60000 ticks of the
-         * 65536 the counter holds), its flag cleared first (§15.11.9: written 1). */
-        const uint16_t ticks = left > 30000 ? 60000u : (uint16_t)((uint16_t)left * 2u);
+        /* Idle mode (§10.1 Table 10-1) stops the CPU only; any interrupt wakes it. */
         cli();
-        OCR1A = (uint16_t)(TCNT1 + ticks);
-        TIFR1 = (uint8_t)(1u << OCF1A);
-        TIMSK1 |= (uint8_t)(1u << OCIE1A);
+        /* Within this millisecond: a compare-B match at the target tick (§15.7, OCR1B below
+         * TOP) wakes the core on time; otherwise the millisecond tick does. */
+        const uint16_t now = TCNT1;
+        const uint32_t at = (uint32_t)now + (uint32_t)left * 2u;
+        if (at < TICKS_PER_MS - 1u) {
+            OCR1B = (uint16_t)at;
+            TIFR1 = (uint8_t)(1u << OCF1B); /* §15.11.9: a flag is cleared by writing 1 */
+            TIMSK1 |= (uint8_t)(1u << OCIE1B);
+        }
         set_sleep_mode(SLEEP_MODE_IDLE);
         sleep_enable();
-        sei();
+        sei(); /* sleep right after sei runs before a pending interrupt is taken (§7.7) */
         sleep_cpu();
         sleep_disable();
-        TIMSK1 &= (uint8_t)~(1u << OCIE1A);
+        TIMSK1 &= (uint8_t)~(1u << OCIE1B);
     }
 }
 
-void clock_wait_ms(uint16_t ms)
+void clock_wait_ms(uint16_t n)
 {
-    clock_sleep_until(clock_us() + (uint32_t)ms * 1000u);
+    clock_sleep_until(clock_us() + (uint32_t)n * 1000u);
 }

@@ -4,6 +4,7 @@
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
+#include <avr/sleep.h>
 #include <util/twi.h>
 
 /* Status codes of §22.7 Tables 22-2 (master transmitter) and 22-3 (master receiver), as named
@@ -50,7 +51,18 @@ static uint8_t twi_wait(void)
             TWCR = (uint8_t)(TWCR & ~((1u << TWIE) | (1u << TWINT)));
             return 0;
         }
-        clock_idle(); /* the TWI interrupt, or Timer1's overflow at the latest, wakes it */
+        /* Asleep until the TWI interrupt (or the millisecond tick): the flag is tested with
+         * interrupts off, so an interrupt that came after the test above cannot be slept
+         * through (sleep right after sei runs before it is taken, §7.7). */
+        set_sleep_mode(SLEEP_MODE_IDLE);
+        cli();
+        if (!twi_done) {
+            sleep_enable();
+            sei();
+            sleep_cpu();
+            sleep_disable();
+        }
+        sei();
     }
     return 1;
 }

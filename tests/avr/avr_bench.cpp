@@ -4,7 +4,13 @@
 //
 //   avr_bench --elf FILE --part mpu6050|adxl345|lis3dh --samples CSV --link PATH
 //             [--duration S] [--lead S] [--presented FILE] [--no-sensor] [--wrong-id]
-//             [--hold S]
+//             [--hold S] [--wait S] [--transcript FILE]
+//
+// --presented FILE: one line per sample the firmware read: presented_t and read_t (simulated s
+// at which the part made the sample and the firmware read it), csv_row (0-based data row of the
+// samples CSV), ex,ey,ez in the part's configured counts[, temp_raw: the MPU-6050's TEMP_OUT]. --transcript FILE: every byte the firmware sent. --hold S: after the run, keep the
+// pty open S more wall seconds (or until SIGTERM) for the reader to drain it. The simulation
+// starts when a reader opens the pty (--wait S: at most S wall seconds, default 60).
 //
 // Time: the simulated clock is the AVR's cycle count / 16e6 (s). The CSV's time is the simulated
 // time minus --lead (s, default 0.5): CSV time 0 is presented at simulated time `lead`, and
@@ -142,7 +148,15 @@ public:
     std::array<std::int32_t, 3> shown{};
     std::int32_t shownTemp = 0;
     bool hasTemp = false;
-    std::uint64_t overwritten = 0; // samples replaced before they were read
+    // Samples replaced before they were read, counted from the first read of the outputs on
+    // (the samples a part makes while the firmware still configures it are nobody's loss).
+    std::uint64_t overwritten = 0;
+    bool streaming = false;
+    void noteOverwrite()
+    {
+        if (streaming)
+            noteOverwrite();
+    }
 
     std::uint8_t pointer() const { return m_ptr; }
     void advance()
@@ -219,7 +233,7 @@ public:
         m_reg[0x42] = static_cast<std::uint8_t>(t & 0xFF);
         // The MPU-6050 has no overrun flag outside its FIFO; the bench still counts them.
         if (m_reg[0x3A] & 0x01)
-            ++overwritten;
+            noteOverwrite();
         m_reg[0x3A] = static_cast<std::uint8_t>(m_reg[0x3A] | 0x01);
     }
     void dataWasRead() override {} // DATA_RDY clears when INT_STATUS is read, not the data
@@ -277,7 +291,7 @@ public:
             m_reg[static_cast<std::size_t>(0x33 + 2 * i)] = static_cast<std::uint8_t>(u >> 8);
         }
         if (m_reg[0x30] & 0x80) {
-            ++overwritten;
+            noteOverwrite();
             m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x01); // Overrun
         }
         m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x80); // DATA_READY
@@ -349,7 +363,7 @@ public:
             m_reg[static_cast<std::size_t>(0x29 + 2 * i)] = static_cast<std::uint8_t>(u >> 8);
         }
         if (m_reg[0x27] & 0x08) {
-            ++overwritten;
+            noteOverwrite();
             m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0xF0); // ZYXOR, ZOR, YOR, XOR
         }
         m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0x0F); // ZYXDA, ZDA, YDA, XDA
@@ -380,6 +394,8 @@ struct Bench
     std::FILE *presented = nullptr;
     std::uint64_t presentedCount = 0;
     double firstPresentedS = -1.0;
+    double shownAtS = 0.0;     // simulated s at which the outputs got their sample
+    std::size_t shownRow = 0;  // the CSV row of that sample
 
     avr_irq_t *twiIn = nullptr;
     bool selected = false;  // addressed by the last START
@@ -390,6 +406,7 @@ struct Bench
     std::uint64_t period = 0; // cycles, 0: not measuring
     int master = -1;
     std::string out;        // UART bytes not yet written to the pty
+    std::FILE *transcript = nullptr; // every UART byte, for --transcript
     std::uint64_t uartBytes = 0;
 
     double simSeconds() const { return static_cast<double>(avr->cycle) / kCpuHz; }
@@ -407,15 +424,22 @@ struct Bench
         const double t = simSeconds();
         sensor->present(rowAt(t));
         ++presentedCount;
+        shownAtS = t;
+        shownRow = row;
         if (firstPresentedS < 0.0)
             firstPresentedS = t;
-        if (presented) {
-            std::fprintf(presented, "%.9f,%zu,%d,%d,%d", t, row, sensor->shown[0],
-                         sensor->shown[1], sensor->shown[2]);
-            if (sensor->hasTemp)
-                std::fprintf(presented, ",%d", sensor->shownTemp);
-            std::fputc('\n', presented);
-        }
+    }
+
+    // The firmware read the outputs: one line of --presented for the sample it got.
+    void logRead()
+    {
+        if (!presented)
+            return;
+        std::fprintf(presented, "%.9f,%.9f,%zu,%d,%d,%d", shownAtS, simSeconds(), shownRow,
+                     sensor->shown[0], sensor->shown[1], sensor->shown[2]);
+        if (sensor->hasTemp)
+            std::fprintf(presented, ",%d", sensor->shownTemp);
+        std::fputc('\n', presented);
     }
 
     static avr_cycle_count_t onTick(avr_t *, avr_cycle_count_t when, void *param)
@@ -498,8 +522,11 @@ struct Bench
 
     void endTransaction()
     {
-        if (selected && readDataInTransaction)
+        if (selected && readDataInTransaction) {
             sensor->dataWasRead();
+            sensor->streaming = true;
+            logRead();
+        }
         readDataInTransaction = false;
         selected = false;
         if (pendingPresent) {
@@ -512,6 +539,8 @@ struct Bench
     {
         auto *b = static_cast<Bench *>(param);
         b->out.push_back(static_cast<char>(value & 0xFF));
+        if (b->transcript)
+            std::fputc(static_cast<int>(value & 0xFF), b->transcript);
         ++b->uartBytes;
         if (value == '\n' || b->out.size() >= 256)
             b->flush();
@@ -541,7 +570,7 @@ struct Bench
     }
 };
 
-bool openPty(const std::string &link, int &master, int &slaveKeep, std::string &why)
+bool openPty(const std::string &link, int &master, std::string &why)
 {
     master = ::posix_openpt(O_RDWR | O_NOCTTY);
     if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
@@ -553,17 +582,18 @@ bool openPty(const std::string &link, int &master, int &slaveKeep, std::string &
         why = "ptsname failed";
         return false;
     }
-    // Keep a slave descriptor open so the pty does not hang up between readers, and make it
-    // raw: the bytes reach the reader as the UART sent them.
-    slaveKeep = ::open(name, O_RDWR | O_NOCTTY);
-    if (slaveKeep < 0) {
+    // Raw mode on the slave (the bytes reach the reader as the UART sent them), then close it:
+    // from then on the master reports POLLHUP until a reader opens the slave (waitForReader).
+    const int slave = ::open(name, O_RDWR | O_NOCTTY);
+    if (slave < 0) {
         why = std::string("opening ") + name + ": " + std::strerror(errno);
         return false;
     }
     termios tio{};
-    ::tcgetattr(slaveKeep, &tio);
+    ::tcgetattr(slave, &tio);
     ::cfmakeraw(&tio);
-    ::tcsetattr(slaveKeep, TCSANOW, &tio);
+    ::tcsetattr(slave, TCSANOW, &tio);
+    ::close(slave);
     ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
     if (!link.empty()) {
         const std::string tmp = link + ".tmp";
@@ -576,12 +606,30 @@ bool openPty(const std::string &link, int &master, int &slaveKeep, std::string &
     return true;
 }
 
+// Waits until a reader has the slave open (the master stops reporting POLLHUP), and 200 ms
+// more for it to finish configuring the port (a reader that flushes the port when it opens it
+// would otherwise discard the first lines, the id line among them). False after `timeoutS`.
+bool waitForReader(int master, double timeoutS)
+{
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutS);
+    while (!g_stop && std::chrono::steady_clock::now() < end) {
+        pollfd p{master, POLLOUT, 0};
+        ::poll(&p, 1, 0);
+        if (!(p.revents & POLLHUP)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            return true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+}
+
 int usage(const char *why)
 {
     std::fprintf(stderr,
                  "avr_bench: %s\nusage: avr_bench --elf FILE --part mpu6050|adxl345|lis3dh "
                  "--samples CSV --link PATH [--duration S] [--lead S] [--presented FILE] "
-                 "[--no-sensor] [--wrong-id] [--hold S]\n",
+                 "[--no-sensor] [--wrong-id] [--hold S] [--wait S] [--transcript FILE]\n",
                  why);
     return 2;
 }
@@ -590,8 +638,8 @@ int usage(const char *why)
 
 int main(int argc, char **argv)
 {
-    std::string elf, part, samples, link, presentedPath;
-    double duration = 5.0, lead = 0.5, hold = 0.0;
+    std::string elf, part, samples, link, presentedPath, transcriptPath;
+    double duration = 5.0, lead = 0.5, hold = 0.0, waitS = 60.0;
     bool noSensor = false, wrongId = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -602,7 +650,8 @@ int main(int argc, char **argv)
         else if (a == "--wrong-id")
             wrongId = true;
         else if (a == "--elf" || a == "--part" || a == "--samples" || a == "--link" ||
-                 a == "--presented" || a == "--duration" || a == "--lead" || a == "--hold") {
+                 a == "--presented" || a == "--transcript" || a == "--duration" || a == "--lead" || a == "--hold" ||
+                 a == "--wait") {
             if (!(v = value()))
                 return usage((a + " needs a value").c_str());
             if (a == "--elf")
@@ -615,12 +664,17 @@ int main(int argc, char **argv)
                 link = v;
             else if (a == "--presented")
                 presentedPath = v;
+            else if (a == "--transcript")
+                transcriptPath = v;
             else {
                 char *end = nullptr;
                 const double d = std::strtod(v, &end);
                 if (*end != '\0' || !(d >= 0.0) || d > 1e6)
                     return usage((a + ": not a number of seconds: " + v).c_str());
-                (a == "--duration" ? duration : a == "--lead" ? lead : hold) = d;
+                (a == "--duration" ? duration
+                 : a == "--lead"   ? lead
+                 : a == "--hold"   ? hold
+                                   : waitS) = d;
             }
         } else
             return usage(("unknown option " + a).c_str());
@@ -674,8 +728,7 @@ int main(int argc, char **argv)
     avr_irq_register_notify(avr_io_getirq(b.avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
                             Bench::onUart, &b);
 
-    int slaveKeep = -1;
-    if (!openPty(link, b.master, slaveKeep, why)) {
+    if (!openPty(link, b.master, why)) {
         std::fprintf(stderr, "avr_bench: %s\n", why.c_str());
         return 1;
     }
@@ -683,7 +736,13 @@ int main(int argc, char **argv)
         b.presented = std::fopen(presentedPath.c_str(), "w");
         if (!b.presented)
             return usage(("cannot write " + presentedPath).c_str());
-        std::fprintf(b.presented, "sim_t,csv_row,ex,ey,ez%s\n", b.sensor->hasTemp ? ",temp_raw" : "");
+        std::fprintf(b.presented, "presented_t,read_t,csv_row,ex,ey,ez%s\n",
+                     b.sensor->hasTemp ? ",temp_raw" : "");
+    }
+    if (!transcriptPath.empty()) {
+        b.transcript = std::fopen(transcriptPath.c_str(), "wb");
+        if (!b.transcript)
+            return usage(("cannot write " + transcriptPath).c_str());
     }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -693,6 +752,12 @@ int main(int argc, char **argv)
                 noSensor ? " (no sensor on the bus)" : "", wrongId ? " (wrong id)" : "");
     std::fflush(stdout);
 
+    // The simulation starts when a reader has opened the port, as a real board resets when the
+    // serial port is opened (DTR), so the reader sees the first line after reset.
+    if (!waitForReader(b.master, waitS)) {
+        std::fprintf(stderr, "avr_bench: nobody opened %s in %.0f s\n", link.c_str(), waitS);
+        return 1;
+    }
     const auto wall0 = std::chrono::steady_clock::now();
     const auto endCycle = static_cast<avr_cycle_count_t>(duration * kCpuHz);
     int state = cpu_Running;
@@ -716,6 +781,8 @@ int main(int argc, char **argv)
     std::fflush(stdout);
     if (b.presented)
         std::fclose(b.presented);
+    if (b.transcript)
+        std::fclose(b.transcript);
     if (state == cpu_Crashed) {
         std::fprintf(stderr, "avr_bench: the AVR crashed at pc 0x%x\n",
                      static_cast<unsigned>(b.avr->pc));
@@ -727,7 +794,6 @@ int main(int argc, char **argv)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (!link.empty())
         ::unlink(link.c_str());
-    ::close(slaveKeep);
     ::close(b.master);
     return 0;
 }

@@ -1,0 +1,362 @@
+#!/usr/bin/env python3
+"""End-to-end tests of the firmware in simavr (docs/firmware.md): the virtual sensor's samples
+go through a register model on the TWI bus (avr_bench), the firmware, the UART, a pty and the
+real `accelcal record`, and what record wrote is checked against what was fed.
+
+  avr_e2e.py --accelcal EXE --bench EXE --firmware DIR --work DIR CASE [options]
+
+CASE:
+  record  --part P [--elf NAME] [--odr HZ] [--seconds S]   samples pass through exactly
+  error   --part P (--no-sensor | --wrong-id)               the error line, record fails
+  session --part P [--seed N] [--plan NAME] [--max-rel R]   a recorded session fits as the
+                                                            simulated one does
+Prints its figures; exits 0 when every check passed, 1 with the failed checks listed."""
+import argparse
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+LSB_PER_G = {"mpu6050": 16384, "adxl345": 256, "lis3dh": 1000}
+ID_LINES = {
+    "mpu6050": "#accelcal-id part=mpu6050 range_g=2 lsb_per_g=16384 odr_hz={odr} "
+               "filter=dlpf2_94hz fw=1.0.0 columns=t_us,ex,ey,ez,temp_c",
+    "adxl345": "#accelcal-id part=adxl345 range_g=16 lsb_per_g=256 odr_hz={odr} "
+               "filter=odr2_{bw}hz fw=1.0.0 columns=t_us,ex,ey,ez",
+    "lis3dh": "#accelcal-id part=lis3dh range_g=2 lsb_per_g=1000 odr_hz={odr} "
+              "filter=hr_odr2_50hz fw=1.0.0 columns=t_us,ex,ey,ez",
+}
+ERRORS = {
+    ("mpu6050", "no-sensor"): "#accelcal-error the I2C bus does not answer (no ACK at 0x68): "
+                              "check VCC, GND, SDA=A4, SCL=A5",
+    ("mpu6050", "wrong-id"): "#accelcal-error no MPU-6050 at I2C address 0x68: WHO_AM_I (0x75) "
+                             "read 0x72, expected 0x68; check the part and the AD0 pin",
+    ("adxl345", "no-sensor"): "#accelcal-error the I2C bus does not answer (no ACK at 0x53): "
+                              "check VCC, GND, SDA=A4, SCL=A5",
+    ("adxl345", "wrong-id"): "#accelcal-error no ADXL345 at I2C address 0x53: DEVID (0x00) read "
+                             "0xE6, expected 0xE5; check the part and the SDO/ALT ADDRESS pin "
+                             "(low for 0x53)",
+    ("lis3dh", "no-sensor"): "#accelcal-error the I2C bus does not answer (no ACK at 0x18): "
+                             "check VCC, GND, SDA=A4, SCL=A5",
+    ("lis3dh", "wrong-id"): "#accelcal-error no LIS3DH at I2C address 0x18: WHO_AM_I (0x0F) read "
+                            "0x32, expected 0x33; check the part and the SDO/SA0 pin (low for "
+                            "0x18)",
+}
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def read_csv(path):
+    """(header fields, rows of floats, comment lines) of a samples-like CSV."""
+    header, rows, comments = None, [], []
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\r\n")
+            if not line:
+                continue
+            if line.startswith("#"):
+                comments.append(line)
+            elif header is None and not re.match(r"^[-0-9.]", line):
+                header = line.split(",")
+            else:
+                rows.append([float(x) if x != "" else float("nan") for x in line.split(",")])
+    return header, rows, comments
+
+
+def wait_for(pred, timeout, what):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if pred():
+            return True
+        time.sleep(0.05)
+    check(False, "timed out after %.0f s waiting for %s" % (timeout, what))
+    return False
+
+
+def run_chain(a, elf, part, samples, duration, tag, bench_extra=(), record_extra=()):
+    """Runs avr_bench for `duration` simulated s and `accelcal record` on its pty until the
+    bench is done and the pty drained. Returns a dict of paths, outputs and return codes."""
+    w = os.path.join(a.work, tag)
+    os.makedirs(w, exist_ok=True)
+    r = {k: os.path.join(w, k) for k in ("link", "presented.csv", "transcript.txt",
+                                         "bench.log", "recorded.csv")}
+    for k in ("link", "recorded.csv"):
+        if os.path.lexists(r[k]):
+            os.remove(r[k])
+    t0 = time.monotonic()
+    with open(r["bench.log"], "w") as log:
+        bench = subprocess.Popen([a.bench, "--elf", os.path.join(a.firmware, elf + ".elf"),
+                                  "--part", part, "--samples", samples, "--link", r["link"],
+                                  "--duration", str(duration), "--presented", r["presented.csv"],
+                                  "--transcript", r["transcript.txt"], "--hold", "600",
+                                  *bench_extra], stdout=log, stderr=subprocess.STDOUT)
+    try:
+        wait_for(lambda: os.path.lexists(r["link"]), 20, "the bench's pty link")
+        rec = subprocess.Popen([a.accelcal, "record", "--port", r["link"], "--time-unit", "us",
+                                "--seconds", "900", "--quiet", "-o", r["recorded.csv"],
+                                *record_extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+
+        def bench_done():
+            with open(r["bench.log"]) as f:
+                return "avr_bench: done" in f.read() or bench.poll() is not None
+        wait_for(bench_done, 60 + duration, "the simulation to end")
+        # What the firmware sent is in the pty; record reads it within a few of its 33 ms polls.
+        time.sleep(1.5)
+        rec.send_signal(signal.SIGTERM)
+        r["record_out"], r["record_err"] = rec.communicate(timeout=60)
+        r["record_rc"] = rec.returncode
+    finally:
+        if bench.poll() is None:
+            bench.send_signal(signal.SIGTERM)
+        bench.wait(timeout=30)
+    r["bench_rc"] = bench.returncode
+    r["wall_s"] = time.monotonic() - t0
+    with open(r["bench.log"]) as f:
+        r["bench_log"] = f.read()
+    with open(r["transcript.txt"], "rb") as f:
+        r["transcript"] = f.read().decode("ascii", "replace")
+    m = re.search(r"simulated ([0-9.]+) s in ([0-9.]+) s wall: ([0-9.]+) simulated s per wall s",
+                  r["bench_log"])
+    r["speed"] = float(m.group(3)) if m else 0.0
+    m = re.search(r"offset: csv_t = simulated_t - ([0-9.]+) s", r["bench_log"])
+    r["lead"] = float(m.group(1)) if m else float("nan")
+    m = re.search(r"(\d+) overwritten unread", r["bench_log"])
+    r["overwritten"] = int(m.group(1)) if m else -1
+    print("%s: bench exit %d, record exit %d, %.1f s wall, simavr %.2f simulated s per wall s"
+          % (tag, r["bench_rc"], r["record_rc"], r["wall_s"], r["speed"]))
+    return r
+
+
+def expected_id(part, odr):
+    return ID_LINES[part].format(odr=odr, bw=odr // 2)
+
+
+def case_record(a):
+    part, odr = a.part, a.odr
+    fed_dir = os.path.join(a.work, "fed")
+    subprocess.run([a.accelcal, "simulate", "--out", fed_dir, "--seed", str(a.seed), "--sensor",
+                    part, "--rate", str(odr)], check=True, stdout=subprocess.DEVNULL)
+    fed_csv = os.path.join(fed_dir, "samples.csv")
+    _, fed, _ = read_csv(fed_csv)
+    baud = ["--baud", "1000000"] if odr > 100 else []
+    r = run_chain(a, a.elf or part, part, fed_csv, a.seconds, "record", record_extra=baud)
+    check(r["bench_rc"] == 0, "the bench ran its %.1f simulated s" % a.seconds)
+    check(r["record_rc"] == 0, "record exits 0 (stderr: %s)" % r["record_err"].strip()[-300:])
+    lines = r["transcript"].split("\r\n")
+    check(lines[0] == expected_id(part, odr),
+          "the first line is the id line: %r" % lines[0])
+    check(sum(1 for l in lines if l.startswith("#accelcal-id")) == 1, "one id line only")
+    check(not any(l.startswith("#accelcal-dropped") for l in lines), "no drop line")
+    check(not any(l.startswith("#accelcal-error") for l in lines), "no error line")
+    check(r["overwritten"] == 0, "the part had no sample overwritten unread (%d)" % r["overwritten"])
+    _, shown, _ = read_csv(r["presented.csv"])
+    header, rec, comments = read_csv(r["recorded.csv"]) if os.path.exists(r["recorded.csv"]) \
+        else (None, [], [])
+    has_temp = part == "mpu6050"
+    check(header == (["t", "ex", "ey", "ez", "temp_c"] if has_temp else ["t", "ex", "ey", "ez"]),
+          "the recorded header: %s" % header)
+    expect_n = int(a.seconds * odr) - int(0.5 * odr)
+    check(len(rec) >= expect_n, "%d samples recorded (>= %d)" % (len(rec), expect_n))
+    # The last sample read may still be in the firmware when the simulation stops.
+    check(0 <= len(shown) - len(rec) <= 1,
+          "every sample the firmware read was recorded (%d read, %d recorded)"
+          % (len(shown), len(rec)))
+    n = min(len(rec), len(shown))
+    same = [i for i in range(n) if rec[i][1:4] != shown[i][3:6]]
+    check(not same, "the recorded counts equal the counts the part presented, every sample "
+                    "(first difference at %s)" % (same[0] if same else "-"))
+    fed_same = [i for i in range(n)
+                if [round(v) for v in fed[int(shown[i][2])][1:4]] != shown[i][3:6]]
+    check(not fed_same, "the presented counts are the fed CSV's rows at nominal scale (first "
+                        "difference at %s)" % (fed_same[0] if fed_same else "-"))
+    # The firmware's clock starts after its C start-up (copying .data, clearing .bss: ~0.4 ms
+    # of simulated time) and stamps a sample when it has read it: t = read time - a constant.
+    lat = [rec[i][0] - shown[i][1] for i in range(n)]
+    late = [shown[i][1] - shown[i][0] for i in range(n)]
+    if lat:
+        check(-1e-3 < min(lat) and max(lat) - min(lat) <= 10e-6 and max(lat) <= 0.0,
+              "each sample's t is when the firmware read it, minus %.0f µs (to %.0f µs)"
+              % (-1e6 * max(lat), 1e6 * (max(lat) - min(lat))))
+        check(max(late) < 0.25 / odr, "each sample was read %.0f..%.0f µs after the part made it"
+              % (1e6 * min(late), 1e6 * max(late)))
+    if has_temp and n:
+        dt = max(abs(rec[i][4] - (shown[i][6] / 340.0 + 36.53)) for i in range(n))
+        check(dt <= 0.0051, "temp_c is TEMP_OUT/340 + 36.53 to 0.01 °C (max error %.4f)" % dt)
+        df = max(abs(rec[i][4] - fed[int(shown[i][2])][4]) for i in range(n))
+        check(df <= 0.0066, "temp_c is the fed temperature to its resolution (max error %.4f)" % df)
+    if len(rec) > 1:
+        rate = (len(rec) - 1) / (rec[-1][0] - rec[0][0])
+        check(abs(rate / odr - 1) < 0.005, "rate %.4f Hz, within 0.5 %% of %d Hz" % (rate, odr))
+        print("figure: rate %.4f Hz (%.4f %% from %d Hz), %d samples, simavr %.2f s/s"
+              % (rate, 100 * (rate / odr - 1), odr, len(rec), r["speed"]))
+    # record's figure is the median of the first 15 intervals: it carries the polling jitter of
+    # one interval (a status read, ~110 µs), not the mean rate's accuracy.
+    m = re.search(r"rate: ([0-9.]+) Hz", r["record_out"])
+    check(m is not None and abs(float(m.group(1)) / odr - 1) < 0.02,
+          "record's summary rate within 2 %%: %s" % (m.group(0) if m else r["record_out"]))
+    check_device_report(part, odr, r, comments)
+
+
+def check_device_report(part, odr, r, comments):
+    """What record says about the id line (main's "Device identification line")."""
+    if not a_args.device_report:
+        return
+    rng = {"mpu6050": 2, "adxl345": 16, "lis3dh": 2}[part]
+    filt = expected_id(part, odr).split(" filter=")[1].split(" ")[0]
+    want = "device: %s, ±%d g, %d counts/g, %d Hz, filter %s, firmware 1.0.0" % (
+        part, rng, LSB_PER_G[part], odr, filt)
+    check(want in r["record_err"], "record says %r" % want)
+    line = "# device " + expected_id(part, odr)[len("#accelcal-id "):].rsplit(" columns=", 1)[0]
+    check(line in comments, "the CSV has the comment %r" % line)
+
+
+def case_error(a):
+    kind = "no-sensor" if a.no_sensor else "wrong-id"
+    fed_dir = os.path.join(a.work, "fed")
+    subprocess.run([a.accelcal, "simulate", "--out", fed_dir, "--seed", str(a.seed), "--sensor",
+                    a.part], check=True, stdout=subprocess.DEVNULL)
+    # 4.5 simulated s: the first attempt at 0.1 s and retries at ~2.1 and ~4.1 s.
+    r = run_chain(a, a.part, a.part, os.path.join(fed_dir, "samples.csv"), 4.5, "error",
+                  bench_extra=["--" + kind])
+    want = ERRORS[(a.part, kind)]
+    lines = [l for l in r["transcript"].split("\r\n") if l]
+    check(lines and lines[0] == want, "the firmware's first line is %r (got %r)"
+          % (want, lines[0] if lines else None))
+    check(len(lines) == 3 and all(l == want for l in lines),
+          "it retries every 2 s: %d error lines in 4.5 s" % len(lines))
+    check(not any(l.startswith("#accelcal-id") for l in lines), "no id line")
+    check(r["record_rc"] != 0, "record exits non-zero (%d)" % r["record_rc"])
+    check(not os.path.exists(r["recorded.csv"]), "record left no samples file")
+    check("no valid sample" in r["record_err"], "record says it got no sample: %s"
+          % r["record_err"].strip()[-200:])
+    if a_args.device_report:
+        said = "record: the device says: " + want[len("#accelcal-error "):]
+        check(said in r["record_err"], "record reports %r" % said)
+
+
+def fit(a, session, out):
+    p = subprocess.run([a.accelcal, "fit", session, "-o", out], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, text=True)
+    check(p.returncode == 0, "fit %s exits 0 (%s)" % (session, p.stderr.strip()[-300:]))
+    with open(out) as f:
+        return json.load(f)
+
+
+def case_session(a):
+    part = a.part
+    sim_dir = os.path.join(a.work, "sim")
+    subprocess.run([a.accelcal, "simulate", "--out", sim_dir, "--seed", str(a.seed), "--sensor",
+                    part, "--plan", a.plan], check=True, stdout=subprocess.DEVNULL)
+    samples = os.path.join(sim_dir, "samples.csv")
+    _, fed, _ = read_csv(samples)
+    with open(os.path.join(sim_dir, "session.json")) as f:
+        session = json.load(f)
+    lead = 0.5
+    duration = fed[-1][0] + lead + 0.2
+    r = run_chain(a, part, part, samples, duration, "session")
+    check(r["record_rc"] == 0, "record exits 0 (%s)" % r["record_err"].strip()[-300:])
+    check(r["overwritten"] == 0, "no sample overwritten unread (%d)" % r["overwritten"])
+    check(abs(r["lead"] - lead) < 1e-9, "the bench's offset is %.3f s" % r["lead"])
+    # The recording's t is the firmware's clock: simulated time, which is the CSV's t + lead.
+    shifted = json.loads(json.dumps(session))
+    shifted["samples"] = os.path.abspath(r["recorded.csv"])
+    for t in shifted["trials"]:
+        t["t_begin"] += r["lead"]
+        t["t_end"] += r["lead"]
+    for key in ("table", "verification"):
+        if key in shifted:
+            check(False, "the session has no %s windows to shift" % key)
+    rec_session = os.path.join(a.work, "session", "session.json")
+    with open(rec_session, "w") as f:
+        json.dump(shifted, f, indent=1)
+    fit_sim = fit(a, os.path.join(sim_dir, "session.json"), os.path.join(a.work, "fit_sim.json"))
+    fit_rec = fit(a, rec_session, os.path.join(a.work, "fit_rec.json"))
+    with open(os.path.join(sim_dir, "truth.json")) as f:
+        truth = json.load(f)
+    compare_fits(fit_sim, fit_rec, truth, a.max_rel)
+    print("figure: session of %.1f simulated s through simavr in %.1f s wall (%.2f simulated s "
+          "per wall s)" % (duration, r["wall_s"], r["speed"]))
+
+
+def flat(obj, prefix=""):
+    """The numbers of a JSON object, by dotted path."""
+    out = {}
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            out.update(flat(v, prefix + k + "."))
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            out.update(flat(v, prefix + str(i) + "."))
+    elif isinstance(obj, (int, float)) and not isinstance(obj, bool):
+        out[prefix[:-1]] = float(obj)
+    return out
+
+
+def compare_fits(sim, rec, truth, max_rel):
+    """The model's coefficients of the two fits agree to a small fraction of their stated U,
+    and each is within its U of the truth."""
+    fs, fr = flat(sim.get("model", sim)), flat(rec.get("model", rec))
+    keys = sorted(k for k in fs if k in fr)
+    check(len(keys) > 0, "the fits share %d coefficients" % len(keys))
+    worst = max((abs(fs[k] - fr[k]) / max(abs(fs[k]), 1e-12), k) for k in keys) if keys \
+        else (0, "-")
+    check(worst[0] <= max_rel, "recorded vs simulated fit: largest relative difference %.3g "
+                               "(%s), limit %.3g" % (worst[0], worst[1], max_rel))
+    print("figure: recorded vs simulated fit, largest relative difference %.3g at %s"
+          % worst)
+    for name, f in (("simulated", sim), ("recorded", rec)):
+        v = f.get("verdict_vs_truth")
+        if v is not None:
+            check(bool(v), "%s fit within its U of the truth" % name)
+    _ = truth
+
+
+def main():
+    global a_args
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--accelcal", required=True)
+    p.add_argument("--bench", required=True)
+    p.add_argument("--firmware", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--device-report", action="store_true",
+                   help="also check what record says about the id and error lines")
+    sub = p.add_subparsers(dest="case", required=True)
+    for name in ("record", "error", "session"):
+        s = sub.add_parser(name)
+        s.add_argument("--part", required=True, choices=sorted(LSB_PER_G))
+        s.add_argument("--seed", type=int, default=7)
+        if name == "record":
+            s.add_argument("--elf")
+            s.add_argument("--odr", type=int, default=100)
+            s.add_argument("--seconds", type=float, default=4.0)
+        if name == "error":
+            g = s.add_mutually_exclusive_group(required=True)
+            g.add_argument("--no-sensor", action="store_true")
+            g.add_argument("--wrong-id", action="store_true")
+        if name == "session":
+            s.add_argument("--plan", default="recommended")
+            s.add_argument("--max-rel", type=float, default=1e-3)
+    a_args = p.parse_args()
+    os.makedirs(a_args.work, exist_ok=True)
+    {"record": case_record, "error": case_error, "session": case_session}[a_args.case](a_args)
+    if failures:
+        print("%d checks failed: %s" % (len(failures), "; ".join(failures)))
+    else:
+        print("every check passed")
+    return 1 if failures else 0
+
+
+a_args = None
+if __name__ == "__main__":
+    sys.exit(main())
