@@ -172,6 +172,12 @@ if(NOT ACCELCAL_CORE_ONLY)
     endif()
 endif()
 
+# The firmware in simavr (tests/avr/CMakeLists.txt), in the release pass only: the sanitizers
+# would instrument the simulator, not the firmware.
+if(ACCELCAL_BUILD_FIRMWARE AND NOT ACCELCAL_CORE_ONLY AND NOT ACCELCAL_SANITIZE)
+    add_subdirectory(avr)
+endif()
+
 # Longer timeouts for the slow cases, set when ctest reads the discovered cases. This must come
 # after every accelcal_test: ctest includes these files in order, and an entry whose executable's
 # case list is not defined yet is skipped as "not built" (the ASan pass then hit the 60 s floor).

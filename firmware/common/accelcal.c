@@ -103,18 +103,22 @@ void accelcal_run(const struct accelcal_part *p, uint32_t baud)
         uint8_t have_last = 0;
         uint32_t last_us = 0;
         for (;;) {
-            /* Asleep until 3/4 of a period after the last sample, then polling: the bus is
-             * quiet most of the time, and a part whose clock runs up to 25 % fast is still
-             * caught before its next sample (a real part's ODR is within ±10 % or better). */
+            /* Asleep until 3/4 of a period after the last sample was found, then polling: the
+             * bus is quiet most of the time, and a part whose clock runs up to 25 % fast is
+             * still caught before its next sample (a real part's ODR is within ±10 % or
+             * better). A sample costs a status read, the burst read and its line, ~0.6 ms at
+             * 400 kHz: under the 0.75 ms left at 1 kHz. */
             if (have_last)
                 clock_sleep_until(last_us + p->period_us - p->period_us / 4u);
             struct accelcal_sample s;
+            /* A sample's time is when the status read that found it ready began: at most one
+             * status read (~0.2 ms at 400 kHz) after the part made it. */
+            const uint32_t now = clock_us();
             const int8_t r = p->poll(&s, err);
             if (r < 0) {
                 print_error(err);
                 break;
             }
-            const uint32_t now = clock_us();
             if (r > 0) {
                 uint32_t missed = have_last ? missed_in_gap(now - last_us, p->period_us) : 0u;
                 if (s.overrun && missed == 0u)

@@ -18,9 +18,6 @@ ISR(TIMER1_COMPA_vect)
     ++ms;
 }
 
-/* Compare B only wakes the core (clock_sleep_until). */
-ISR(TIMER1_COMPB_vect) {}
-
 void clock_init(void)
 {
     /* §15.11.1-2 TCCR1A/B: WGM13:0 = 0100 (CTC, TOP = OCR1A), CS12:0 = 010 (clk/8). */
@@ -55,23 +52,17 @@ void clock_sleep_until(uint32_t target_us)
         const int32_t left = (int32_t)(target_us - clock_us());
         if (left <= 0)
             return;
-        /* Idle mode (§10.1 Table 10-1) stops the CPU only; any interrupt wakes it. */
-        cli();
-        /* Within this millisecond: a compare-B match at the target tick (§15.7, OCR1B below
-         * TOP) wakes the core on time; otherwise the millisecond tick does. */
-        const uint16_t now = TCNT1;
-        const uint32_t at = (uint32_t)now + (uint32_t)left * 2u;
-        if (at < TICKS_PER_MS - 1u) {
-            OCR1B = (uint16_t)at;
-            TIFR1 = (uint8_t)(1u << OCF1B); /* §15.11.9: a flag is cleared by writing 1 */
-            TIMSK1 |= (uint8_t)(1u << OCIE1B);
-        }
+        if (left <= 1000)
+            continue; /* the last millisecond busy: no tick would wake the core in time */
+        /* Idle mode (§10.1 Table 10-1) stops the CPU only; the millisecond tick wakes it. (A
+         * compare-B wake-up inside the millisecond would be finer, but simavr 1.6 restarts the
+         * CTC period when OCR1B is written, which lost the clock a millisecond now and then.) */
         set_sleep_mode(SLEEP_MODE_IDLE);
+        cli();
         sleep_enable();
         sei(); /* sleep right after sei runs before a pending interrupt is taken (§7.7) */
         sleep_cpu();
         sleep_disable();
-        TIMSK1 &= (uint8_t)~(1u << OCIE1B);
     }
 }
 

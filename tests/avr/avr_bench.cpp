@@ -148,14 +148,18 @@ public:
     std::array<std::int32_t, 3> shown{};
     std::int32_t shownTemp = 0;
     bool hasTemp = false;
-    // Samples replaced before they were read, counted from the first read of the outputs on
-    // (the samples a part makes while the firmware still configures it are nobody's loss).
+    // Samples replaced in the output registers before the firmware read them, counted from
+    // its first read of the outputs on (the samples a part makes while the firmware still
+    // configures it are nobody's loss), whatever the part's own flags say: an MPU-6050 read
+    // status first and data next gets a newer sample without any flag.
     std::uint64_t overwritten = 0;
     bool streaming = false;
-    void noteOverwrite()
+    bool outputsRead = true; // the sample in the output registers was read
+    void beforePresent()
     {
-        if (streaming)
-            noteOverwrite();
+        if (streaming && !outputsRead)
+            ++overwritten;
+        outputsRead = false;
     }
 
     std::uint8_t pointer() const { return m_ptr; }
@@ -231,9 +235,7 @@ public:
         shownTemp = t;
         m_reg[0x41] = static_cast<std::uint8_t>(t >> 8);
         m_reg[0x42] = static_cast<std::uint8_t>(t & 0xFF);
-        // The MPU-6050 has no overrun flag outside its FIFO; the bench still counts them.
-        if (m_reg[0x3A] & 0x01)
-            noteOverwrite();
+        // The MPU-6050 has no overrun flag outside its FIFO.
         m_reg[0x3A] = static_cast<std::uint8_t>(m_reg[0x3A] | 0x01);
     }
     void dataWasRead() override {} // DATA_RDY clears when INT_STATUS is read, not the data
@@ -290,10 +292,8 @@ public:
             m_reg[static_cast<std::size_t>(0x32 + 2 * i)] = static_cast<std::uint8_t>(u & 0xFF);
             m_reg[static_cast<std::size_t>(0x33 + 2 * i)] = static_cast<std::uint8_t>(u >> 8);
         }
-        if (m_reg[0x30] & 0x80) {
-            noteOverwrite();
+        if (m_reg[0x30] & 0x80)
             m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x01); // Overrun
-        }
         m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x80); // DATA_READY
     }
     void dataWasRead() override
@@ -362,10 +362,8 @@ public:
             m_reg[static_cast<std::size_t>(0x28 + 2 * i)] = static_cast<std::uint8_t>(u & 0xFF);
             m_reg[static_cast<std::size_t>(0x29 + 2 * i)] = static_cast<std::uint8_t>(u >> 8);
         }
-        if (m_reg[0x27] & 0x08) {
-            noteOverwrite();
+        if (m_reg[0x27] & 0x08)
             m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0xF0); // ZYXOR, ZOR, YOR, XOR
-        }
         m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0x0F); // ZYXDA, ZDA, YDA, XDA
     }
     void dataWasRead() override { m_reg[0x27] = 0; }
@@ -422,6 +420,7 @@ struct Bench
     void presentNow()
     {
         const double t = simSeconds();
+        sensor->beforePresent();
         sensor->present(rowAt(t));
         ++presentedCount;
         shownAtS = t;
@@ -525,6 +524,7 @@ struct Bench
         if (selected && readDataInTransaction) {
             sensor->dataWasRead();
             sensor->streaming = true;
+            sensor->outputsRead = true;
             logRead();
         }
         readDataInTransaction = false;
