@@ -38,3 +38,7 @@ accelcal_avr_test(error.no_sensor error --part mpu6050 --no-sensor)
 accelcal_avr_test(error.wrong_id error --part mpu6050 --wrong-id)
 accelcal_avr_test(error.adxl345_wrong_id error --part adxl345 --wrong-id)
 accelcal_avr_test(error.lis3dh_wrong_id error --part lis3dh --wrong-id)
+# The shortest session that fits: the six faces (static, linear model, 25 simulated s, ~4 s
+# wall), recorded through the firmware and fitted as the simulated session is. The slide
+# session of the recommended plan (452 simulated s, ~30 s wall) is scripts/avr-session.
+accelcal_avr_test(session.faces session --part mpu6050 --plan faces)

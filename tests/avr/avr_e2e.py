@@ -8,7 +8,7 @@ real `accelcal record`, and what record wrote is checked against what was fed.
 CASE:
   record  --part P [--elf NAME] [--odr HZ] [--seconds S]   samples pass through exactly
   error   --part P (--no-sensor | --wrong-id)               the error line, record fails
-  session --part P [--seed N] [--plan NAME] [--max-rel R]   a recorded session fits as the
+  session --part P [--seed N] [--plan NAME] [--max-z Z]     a recorded session fits as the
                                                             simulated one does
 Prints its figures; exits 0 when every check passed, 1 with the failed checks listed."""
 import argparse
@@ -254,11 +254,70 @@ def case_error(a):
 
 
 def fit(a, session, out):
+    """Fits `session`; returns (coefficients JSON, {axis: U(k=2) at 1 g worst, mg})."""
+    env = dict(os.environ, ACCELCAL_STORE=os.path.join(a.work, "calibration-store"))
     p = subprocess.run([a.accelcal, "fit", session, "-o", out], stdout=subprocess.PIPE,
-                       stderr=subprocess.PIPE, text=True)
+                       stderr=subprocess.PIPE, text=True, env=env)
     check(p.returncode == 0, "fit %s exits 0 (%s)" % (session, p.stderr.strip()[-300:]))
+    u = {m.group(1): float(m.group(2))
+         for m in re.finditer(r"^([xyz]): U\(k=[0-9.]+\) at 1 g = ([0-9.]+) mg worst",
+                                   p.stdout, re.M)}
+    check(len(u) == 3, "fit states U for x, y, z: %s" % u)
     with open(out) as f:
-        return json.load(f)
+        return json.load(f), u
+
+
+def model_of(c):
+    return ([list(map(float, r)) for r in c["T"]], [list(map(float, r)) for r in c["A"]],
+            [list(map(float, r)) for r in c["S"]], list(map(float, c["b"])))
+
+
+def matvec(m, v):
+    return [sum(m[i][j] * v[j] for j in range(3)) for i in range(3)]
+
+
+def solve3(m, v):
+    """m⁻¹ v by Cramer's rule (3 × 3)."""
+    def det(a):
+        return (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+                - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+                + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]))
+    d = det(m)
+    out = []
+    for k in range(3):
+        mk = [[v[i] if j == k else m[i][j] for j in range(3)] for i in range(3)]
+        out.append(det(mk) / d)
+    return out
+
+
+def apply_model(m, e):
+    """Specific force, m/s², from raw counts e (docs/formats.md: A on [ExEy, EyEz, EzEx], S on
+    [Ex², Ey², Ez²])."""
+    T, A, S, b = m
+    q = [e[0] * e[1], e[1] * e[2], e[2] * e[0]]
+    sq = [x * x for x in e]
+    return [x + y + z + w for x, y, z, w in zip(matvec(T, e), matvec(A, q), matvec(S, sq), b)]
+
+
+def error_at_1g_mg(fitted, truth, n=500):
+    """Per axis, the largest |fitted(e) - f| over n orientations of f = 1 g (a seeded random
+    set), where e is the raw output the true sensor gives for f (the truth model inverted by
+    Newton steps on its linear part), in mg."""
+    import random
+    g = 9.80665
+    rng = random.Random(1)
+    worst = [0.0, 0.0, 0.0]
+    T = truth[0]
+    for _ in range(n):
+        u = [rng.gauss(0.0, 1.0) for _ in range(3)]
+        norm = sum(x * x for x in u) ** 0.5
+        f = [g * x / norm for x in u]
+        e = solve3(T, [x - y for x, y in zip(f, truth[3])])
+        for _ in range(6):
+            r = [x - y for x, y in zip(apply_model(truth, e), f)]
+            e = [x - y for x, y in zip(e, solve3(T, r))]
+        worst = [max(w, abs(x - y)) for w, x, y in zip(worst, apply_model(fitted, e), f)]
+    return {ax: 1e3 * worst[i] / g for i, ax in enumerate("xyz")}
 
 
 def case_session(a):
@@ -288,46 +347,47 @@ def case_session(a):
     rec_session = os.path.join(a.work, "session", "session.json")
     with open(rec_session, "w") as f:
         json.dump(shifted, f, indent=1)
-    fit_sim = fit(a, os.path.join(sim_dir, "session.json"), os.path.join(a.work, "fit_sim.json"))
-    fit_rec = fit(a, rec_session, os.path.join(a.work, "fit_rec.json"))
+    fit_sim, u_sim = fit(a, os.path.join(sim_dir, "session.json"),
+                         os.path.join(a.work, "fit_sim.json"))
+    fit_rec, u_rec = fit(a, rec_session, os.path.join(a.work, "fit_rec.json"))
     with open(os.path.join(sim_dir, "truth.json")) as f:
-        truth = json.load(f)
-    compare_fits(fit_sim, fit_rec, truth, a.max_rel)
+        truth = model_of(json.load(f))
+    # The two fits see the same counts (the firmware passes them through), windows placed to
+    # within the firmware clock's 0.5 ms start offset: they agree to a small part of 1σ.
+    worst, where = 0.0, "-"
+    for key in ("T", "A", "S", "b"):
+        for i, (x, y, sd) in enumerate(zip(flat_list(fit_sim[key]), flat_list(fit_rec[key]),
+                                           flat_list(fit_sim["sigma"][key]))):
+            z = abs(x - y) / sd if sd > 0 else (0.0 if x == y else float("inf"))
+            if z > worst:
+                worst, where = z, "%s[%d]" % (key, i)
+    check(worst <= a.max_z, "recorded vs simulated fit: largest |difference| / σ = %.3g (%s), "
+                            "limit %.3g" % (worst, where, a.max_z))
+    print("figure: recorded vs simulated fit, largest |difference| / 1σ = %.3g at %s"
+          % (worst, where))
+    # Against the truth: the recorded fit is as close to it as the simulated one, and with
+    # --within-u (a session whose model is determined, e.g. the recommended plan) each fit's
+    # largest error at 1 g over 500 orientations is within its stated U (worst orientation).
+    err_sim = error_at_1g_mg(model_of(fit_sim), truth)
+    err_rec = error_at_1g_mg(model_of(fit_rec), truth)
+    for ax in "xyz":
+        check(err_rec[ax] <= 1.01 * err_sim[ax] + 0.01,
+              "%s: the recorded fit's error at 1 g %.3f mg is the simulated fit's %.3f mg"
+              % (ax, err_rec[ax], err_sim[ax]))
+        print("figure: %s error at 1 g vs truth: simulated fit %.3f mg, recorded fit %.3f mg; "
+              "stated U %.2f / %.2f mg" % (ax, err_sim[ax], err_rec[ax], u_sim.get(ax, 0.0),
+                                          u_rec.get(ax, 0.0)))
+        if a.within_u:
+            for name, err, u in (("simulated", err_sim, u_sim), ("recorded", err_rec, u_rec)):
+                check(err[ax] <= u.get(ax, 0.0), "%s fit, %s: largest error at 1 g %.3f mg "
+                                                 "within its U %.2f mg"
+                      % (name, ax, err[ax], u.get(ax, 0.0)))
     print("figure: session of %.1f simulated s through simavr in %.1f s wall (%.2f simulated s "
           "per wall s)" % (duration, r["wall_s"], r["speed"]))
 
 
-def flat(obj, prefix=""):
-    """The numbers of a JSON object, by dotted path."""
-    out = {}
-    if isinstance(obj, dict):
-        for k, v in obj.items():
-            out.update(flat(v, prefix + k + "."))
-    elif isinstance(obj, list):
-        for i, v in enumerate(obj):
-            out.update(flat(v, prefix + str(i) + "."))
-    elif isinstance(obj, (int, float)) and not isinstance(obj, bool):
-        out[prefix[:-1]] = float(obj)
-    return out
-
-
-def compare_fits(sim, rec, truth, max_rel):
-    """The model's coefficients of the two fits agree to a small fraction of their stated U,
-    and each is within its U of the truth."""
-    fs, fr = flat(sim.get("model", sim)), flat(rec.get("model", rec))
-    keys = sorted(k for k in fs if k in fr)
-    check(len(keys) > 0, "the fits share %d coefficients" % len(keys))
-    worst = max((abs(fs[k] - fr[k]) / max(abs(fs[k]), 1e-12), k) for k in keys) if keys \
-        else (0, "-")
-    check(worst[0] <= max_rel, "recorded vs simulated fit: largest relative difference %.3g "
-                               "(%s), limit %.3g" % (worst[0], worst[1], max_rel))
-    print("figure: recorded vs simulated fit, largest relative difference %.3g at %s"
-          % worst)
-    for name, f in (("simulated", sim), ("recorded", rec)):
-        v = f.get("verdict_vs_truth")
-        if v is not None:
-            check(bool(v), "%s fit within its U of the truth" % name)
-    _ = truth
+def flat_list(v):
+    return [x for row in v for x in (row if isinstance(row, list) else [row])]
 
 
 def main():
@@ -354,7 +414,8 @@ def main():
             g.add_argument("--wrong-id", action="store_true")
         if name == "session":
             s.add_argument("--plan", default="recommended")
-            s.add_argument("--max-rel", type=float, default=1e-3)
+            s.add_argument("--max-z", type=float, default=0.1)
+            s.add_argument("--within-u", action="store_true")
     a_args = p.parse_args()
     os.makedirs(a_args.work, exist_ok=True)
     {"record": case_record, "error": case_error, "session": case_session}[a_args.case](a_args)
