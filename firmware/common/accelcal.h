@@ -14,7 +14,8 @@
 #define ACCELCAL_STR(x) ACCELCAL_STR_(x)
 
 /* One sample as the part gave it. */
-struct accelcal_sample {
+struct accelcal_sample
+{
     int16_t e[3];       /* raw counts, x y z, right-justified and sign-extended */
     int16_t temp_centi; /* °C × 100 (MPU-6050 only) */
     uint8_t overrun;    /* the part says an unread sample was overwritten */
@@ -23,10 +24,11 @@ struct accelcal_sample {
 /* The room for an error sentence, NUL included. */
 #define ACCELCAL_ERR_SIZE 160
 
-struct accelcal_part {
-    const char *id_line;  /* "#accelcal-id ..." without the line end, in RAM */
-    uint32_t period_us;   /* the nominal sample period, µs */
-    uint8_t has_temp;     /* prints the temp_c column */
+struct accelcal_part
+{
+    const char *id_line; /* "#accelcal-id ..." without the line end, in RAM */
+    uint32_t period_us;  /* the nominal sample period, µs */
+    uint8_t has_temp;    /* prints the temp_c column */
     /* Checks the identity and configures the part. 1 on success; 0 with a sentence in err. */
     uint8_t (*setup)(char *err);
     /* 1: a new sample is in s; 0: none ready yet; -1: the bus failed (a sentence in err). */

@@ -1,4 +1,5 @@
-/* TWI (I²C) master, one step at a time, the TWI interrupt reporting each step (ATmega328P datasheet §22 "2-wire Serial Interface"). */
+/* TWI (I²C) master, one step at a time, the TWI interrupt reporting each step (ATmega328P datasheet
+ * §22 "2-wire Serial Interface"). */
 #ifndef ACCELCAL_FW_TWI_H
 #define ACCELCAL_FW_TWI_H
 

@@ -28,7 +28,7 @@ void uart_init(uint32_t baud)
 ISR(USART_UDRE_vect)
 {
     if (tx_tail == tx_head) {
-        UCSR0B &= (uint8_t)~(1u << UDRIE0); /* empty: stop until the next byte is queued */
+        UCSR0B &= (uint8_t) ~(1u << UDRIE0); /* empty: stop until the next byte is queued */
         return;
     }
     UDR0 = tx_buf[tx_tail];

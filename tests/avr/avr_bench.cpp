@@ -8,9 +8,10 @@
 //
 // --presented FILE: one line per sample the firmware read: presented_t and read_t (simulated s
 // at which the part made the sample and the firmware read it), csv_row (0-based data row of the
-// samples CSV), ex,ey,ez in the part's configured counts[, temp_raw: the MPU-6050's TEMP_OUT]. --transcript FILE: every byte the firmware sent. --hold S: after the run, keep the
-// pty open S more wall seconds (or until SIGTERM) for the reader to drain it. The simulation
-// starts when a reader opens the pty (--wait S: at most S wall seconds, default 60).
+// samples CSV), ex,ey,ez in the part's configured counts[, temp_raw: the MPU-6050's TEMP_OUT].
+// --transcript FILE: every byte the firmware sent. --hold S: after the run, keep the pty open S
+// more wall seconds (or until SIGTERM) for the reader to drain it. The simulation starts when a
+// reader opens the pty (--wait S: at most S wall seconds, default 60).
 //
 // Time: the simulated clock is the AVR's cycle count / 16e6 (s). The CSV's time is the simulated
 // time minus --lead (s, default 0.5): CSV time 0 is presented at simulated time `lead`, and
@@ -60,9 +61,9 @@ constexpr double kCpuHz = 16e6;
 
 struct Row
 {
-    double t = 0.0;               // s, the CSV's clock
-    std::array<double, 3> e{};    // raw counts at the part's nominal scale
-    double tempC = std::nan("");  // °C, NaN when the CSV has none
+    double t = 0.0;              // s, the CSV's clock
+    std::array<double, 3> e{};   // raw counts at the part's nominal scale
+    double tempC = std::nan(""); // °C, NaN when the CSV has none
 };
 
 bool readSamples(const std::string &path, std::vector<Row> &rows, std::string &why)
@@ -181,13 +182,17 @@ protected:
 class Mpu6050 : public Sensor
 {
 public:
-    explicit Mpu6050(bool wrongId) : m_wrongId(wrongId) { hasTemp = true; reset(); }
+    explicit Mpu6050(bool wrongId) : m_wrongId(wrongId)
+    {
+        hasTemp = true;
+        reset();
+    }
     std::uint8_t address() const override { return 0x68; }
     void reset() override
     {
         m_reg.fill(0);
-        m_reg[0x6B] = 0x40;                       // PWR_MGMT_1: SLEEP
-        m_reg[0x75] = m_wrongId ? 0x72 : 0x68;    // WHO_AM_I
+        m_reg[0x6B] = 0x40;                    // PWR_MGMT_1: SLEEP
+        m_reg[0x75] = m_wrongId ? 0x72 : 0x68; // WHO_AM_I
         periodChanged = true;
     }
     void writeRegister(std::uint8_t reg, std::uint8_t v) override
@@ -294,12 +299,9 @@ public:
         }
         if (m_reg[0x30] & 0x80)
             m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x01); // Overrun
-        m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x80); // DATA_READY
+        m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] | 0x80);     // DATA_READY
     }
-    void dataWasRead() override
-    {
-        m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] & ~0x81);
-    }
+    void dataWasRead() override { m_reg[0x30] = static_cast<std::uint8_t>(m_reg[0x30] & ~0x81); }
 
 private:
     bool m_wrongId;
@@ -336,8 +338,8 @@ public:
     std::uint8_t readRegister(std::uint8_t reg) override { return m_reg[reg]; }
     std::uint64_t periodCycles() const override
     {
-        static const double kHz[16] = {0, 1, 10, 25, 50, 100, 200, 400, 1600, 1344,
-                                       0, 0, 0,  0,  0,  0};
+        static const double kHz[16] = {0,    1,    10, 25, 50, 100, 200, 400,
+                                       1600, 1344, 0,  0,  0,  0,   0,   0};
         const double hz = kHz[m_reg[0x20] >> 4];
         if (hz <= 0.0 || (m_reg[0x20] & 0x07) == 0)
             return 0; // power-down
@@ -364,7 +366,7 @@ public:
         }
         if (m_reg[0x27] & 0x08)
             m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0xF0); // ZYXOR, ZOR, YOR, XOR
-        m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0x0F); // ZYXDA, ZDA, YDA, XDA
+        m_reg[0x27] = static_cast<std::uint8_t>(m_reg[0x27] | 0x0F);     // ZYXDA, ZDA, YDA, XDA
     }
     void dataWasRead() override { m_reg[0x27] = 0; }
 
@@ -392,18 +394,18 @@ struct Bench
     std::FILE *presented = nullptr;
     std::uint64_t presentedCount = 0;
     double firstPresentedS = -1.0;
-    double shownAtS = 0.0;     // simulated s at which the outputs got their sample
-    std::size_t shownRow = 0;  // the CSV row of that sample
+    double shownAtS = 0.0;    // simulated s at which the outputs got their sample
+    std::size_t shownRow = 0; // the CSV row of that sample
 
     avr_irq_t *twiIn = nullptr;
-    bool selected = false;  // addressed by the last START
+    bool selected = false;   // addressed by the last START
     bool firstWrite = false; // the next written byte is the register pointer
     bool readDataInTransaction = false;
     bool pendingPresent = false; // a sample came during a burst read of the outputs (BDU)
 
     std::uint64_t period = 0; // cycles, 0: not measuring
     int master = -1;
-    std::string out;        // UART bytes not yet written to the pty
+    std::string out;                 // UART bytes not yet written to the pty
     std::FILE *transcript = nullptr; // every UART byte, for --transcript
     std::uint64_t uartBytes = 0;
 
@@ -650,8 +652,8 @@ int main(int argc, char **argv)
         else if (a == "--wrong-id")
             wrongId = true;
         else if (a == "--elf" || a == "--part" || a == "--samples" || a == "--link" ||
-                 a == "--presented" || a == "--transcript" || a == "--duration" || a == "--lead" || a == "--hold" ||
-                 a == "--wait") {
+                 a == "--presented" || a == "--transcript" || a == "--duration" || a == "--lead" ||
+                 a == "--hold" || a == "--wait") {
             if (!(v = value()))
                 return usage((a + " needs a value").c_str());
             if (a == "--elf")
