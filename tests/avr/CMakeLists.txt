@@ -34,6 +34,9 @@ foreach(part mpu6050 adxl345 lis3dh)
 endforeach()
 accelcal_avr_test(record.mpu6050_1khz record --part mpu6050 --elf mpu6050_1khz --odr 1000 --seconds 2)
 accelcal_avr_test(record.adxl345_400hz record --part adxl345 --elf adxl345_400hz --odr 400 --seconds 2)
+# A part whose clock runs 1.5 times fast: the firmware loses samples, counts each once, prints
+# the drop line at most once a second, and record's summary gives the count.
+accelcal_avr_test(drops.adxl345 drops --part adxl345 --odr-scale 1.5)
 accelcal_avr_test(error.no_sensor error --part mpu6050 --no-sensor)
 accelcal_avr_test(error.wrong_id error --part mpu6050 --wrong-id)
 accelcal_avr_test(error.adxl345_wrong_id error --part adxl345 --wrong-id)

@@ -4,22 +4,24 @@
 //
 //   avr_bench --elf FILE --part mpu6050|adxl345|lis3dh --samples CSV --link PATH
 //             [--duration S] [--lead S] [--presented FILE] [--no-sensor] [--wrong-id]
-//             [--hold S] [--wait S] [--transcript FILE]
+//             [--hold S] [--wait S] [--transcript FILE] [--odr-scale F]
 //
 // --presented FILE: one line per sample the firmware read: presented_t and read_t (simulated s
 // at which the part made the sample and the firmware read it), csv_row (0-based data row of the
 // samples CSV), ex,ey,ez in the part's configured counts[, temp_raw: the MPU-6050's TEMP_OUT].
 // --transcript FILE: every byte the firmware sent. --hold S: after the run, keep the pty open S
 // more wall seconds (or until SIGTERM) for the reader to drain it. The simulation starts when a
-// reader opens the pty (--wait S: at most S wall seconds, default 60).
+// reader opens the pty (--wait S: at most S wall seconds, default 60). --odr-scale F: the
+// part's clock runs F times its nominal rate (a part out of its ODR tolerance: 1.5 makes samples
+// come faster than the firmware expects, to test its drop count).
 //
 // Time: the simulated clock is the AVR's cycle count / 16e6 (s). The CSV's time is the simulated
 // time minus --lead (s, default 0.5): CSV time 0 is presented at simulated time `lead`, and
-// before it the CSV's first row is in force. The firmware's t_us counts from its own start, a
-// few µs after simulated time 0, so a recorded t (s) is the CSV's t + lead. The value presented
-// at simulated time t is the CSV row in force then (the last with t_csv <= t - lead), in raw
-// counts at the part's nominal scale (mpu6050 16384, adxl345 256, lis3dh 1000 per g), converted
-// to the range/resolution the firmware configured.
+// before it the CSV's first row is in force. The firmware's t_us counts from its own start, about
+// 0.5 ms after simulated time 0 (its C start-up), so a recorded t (s) is the CSV's t + lead. The
+// value presented at simulated time t is the CSV row in force then (the last with t_csv <= t -
+// lead), in raw counts at the part's nominal scale (mpu6050 16384, adxl345 256, lis3dh 1000 per g),
+// converted to the range/resolution the firmware configured.
 //
 // Prints to stdout: "avr_bench: offset: csv_t = simulated_t - LEAD s" at the start, and at the
 // end the samples presented, the ones overwritten unread, and the speed in simulated s per
@@ -389,7 +391,8 @@ struct Bench
     Sensor *sensor = nullptr;
     bool noSensor = false;
     std::vector<Row> rows;
-    double lead = 0.5; // s: csv_t = simulated_t - lead
+    double lead = 0.5;     // s: csv_t = simulated_t - lead
+    double odrScale = 1.0; // the part's clock runs this many times its nominal rate
     std::size_t row = 0;
     std::FILE *presented = nullptr;
     std::uint64_t presentedCount = 0;
@@ -458,7 +461,8 @@ struct Bench
     void rearm()
     {
         sensor->periodChanged = false;
-        const std::uint64_t p = sensor->periodCycles();
+        const std::uint64_t p = static_cast<std::uint64_t>(
+            std::llround(static_cast<double>(sensor->periodCycles()) / odrScale));
         if (p == period)
             return;
         avr_cycle_timer_cancel(avr, onTick, this);
@@ -631,7 +635,8 @@ int usage(const char *why)
     std::fprintf(stderr,
                  "avr_bench: %s\nusage: avr_bench --elf FILE --part mpu6050|adxl345|lis3dh "
                  "--samples CSV --link PATH [--duration S] [--lead S] [--presented FILE] "
-                 "[--no-sensor] [--wrong-id] [--hold S] [--wait S] [--transcript FILE]\n",
+                 "[--no-sensor] [--wrong-id] [--hold S] [--wait S] [--transcript FILE] "
+                 "[--odr-scale F]\n",
                  why);
     return 2;
 }
@@ -641,7 +646,7 @@ int usage(const char *why)
 int main(int argc, char **argv)
 {
     std::string elf, part, samples, link, presentedPath, transcriptPath;
-    double duration = 5.0, lead = 0.5, hold = 0.0, waitS = 60.0;
+    double duration = 5.0, lead = 0.5, hold = 0.0, waitS = 60.0, odrScale = 1.0;
     bool noSensor = false, wrongId = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -653,7 +658,7 @@ int main(int argc, char **argv)
             wrongId = true;
         else if (a == "--elf" || a == "--part" || a == "--samples" || a == "--link" ||
                  a == "--presented" || a == "--transcript" || a == "--duration" || a == "--lead" ||
-                 a == "--hold" || a == "--wait") {
+                 a == "--hold" || a == "--wait" || a == "--odr-scale") {
             if (!(v = value()))
                 return usage((a + " needs a value").c_str());
             if (a == "--elf")
@@ -673,10 +678,13 @@ int main(int argc, char **argv)
                 const double d = std::strtod(v, &end);
                 if (*end != '\0' || !(d >= 0.0) || d > 1e6)
                     return usage((a + ": not a number of seconds: " + v).c_str());
-                (a == "--duration" ? duration
-                 : a == "--lead"   ? lead
-                 : a == "--hold"   ? hold
-                                   : waitS) = d;
+                if (a == "--odr-scale" && !(d >= 0.5 && d <= 2.0))
+                    return usage("--odr-scale: a factor from 0.5 to 2");
+                (a == "--duration"    ? duration
+                 : a == "--lead"      ? lead
+                 : a == "--hold"      ? hold
+                 : a == "--odr-scale" ? odrScale
+                                      : waitS) = d;
             }
         } else
             return usage(("unknown option " + a).c_str());
@@ -686,6 +694,7 @@ int main(int argc, char **argv)
 
     Bench b;
     b.lead = lead;
+    b.odrScale = odrScale;
     b.noSensor = noSensor;
     std::string why;
     if (!readSamples(samples, b.rows, why))

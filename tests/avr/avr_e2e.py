@@ -8,8 +8,9 @@ real `accelcal record`, and what record wrote is checked against what was fed.
 CASE:
   record  --part P [--elf NAME] [--odr HZ] [--seconds S]   samples pass through exactly
   error   --part P (--no-sensor | --wrong-id)               the error line, record fails
-  session --part P [--seed N] [--plan NAME] [--max-z Z]     a recorded session fits as the
-                                                            simulated one does
+  session --part P [--seed N] [--plan NAME] [--max-z Z] [--within-u]
+                                              a recorded session fits as the simulated one does
+  drops   --part P [--odr-scale F] [--seconds S]  a part F times fast: the drops are counted
 Prints its figures; exits 0 when every check passed, 1 with the failed checks listed."""
 import argparse
 import json
@@ -103,7 +104,7 @@ def run_chain(a, elf, part, samples, duration, tag, bench_extra=(), record_extra
     try:
         wait_for(lambda: os.path.lexists(r["link"]), 20, "the bench's pty link")
         rec = subprocess.Popen([a.accelcal, "record", "--port", r["link"], "--time-unit", "us",
-                                "--seconds", "900", "--quiet", "-o", r["recorded.csv"],
+                                "--seconds", "900", "-o", r["recorded.csv"],
                                 *record_extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                text=True)
 
@@ -218,15 +219,15 @@ def case_record(a):
 
 def check_device_report(part, odr, r, comments):
     """What record says about the id line (main's "Device identification line")."""
-    if not a_args.device_report:
-        return
     rng = {"mpu6050": 2, "adxl345": 16, "lis3dh": 2}[part]
     filt = expected_id(part, odr).split(" filter=")[1].split(" ")[0]
     want = "device: %s, ±%d g, %d counts/g, %d Hz, filter %s, firmware 1.0.0" % (
         part, rng, LSB_PER_G[part], odr, filt)
-    check(want in r["record_err"], "record says %r" % want)
-    line = "# device " + expected_id(part, odr)[len("#accelcal-id "):].rsplit(" columns=", 1)[0]
+    check("record: " + want in r["record_err"].splitlines(), "record says %r" % want)
+    check(r["record_err"].count("device: ") == 1, "once")
+    line = "# device " + expected_id(part, odr)[len("#accelcal-id "):]
     check(line in comments, "the CSV has the comment %r" % line)
+    check(want in r["record_out"], "record's summary names the device")
 
 
 def case_error(a):
@@ -248,9 +249,47 @@ def case_error(a):
     check(not os.path.exists(r["recorded.csv"]), "record left no samples file")
     check("no valid sample" in r["record_err"], "record says it got no sample: %s"
           % r["record_err"].strip()[-200:])
-    if a_args.device_report:
-        said = "record: the device says: " + want[len("#accelcal-error "):]
-        check(said in r["record_err"], "record reports %r" % said)
+    said = "the device says: " + want[len("#accelcal-error "):]
+    check(said in r["record_err"], "record reports %r" % said)
+
+
+def case_drops(a):
+    """The part's clock runs --odr-scale times fast: the firmware loses samples, counts them and
+    says so, and record reports the count."""
+    part = a.part
+    fed_dir = os.path.join(a.work, "fed")
+    subprocess.run([a.accelcal, "simulate", "--out", fed_dir, "--seed", str(a.seed), "--sensor",
+                    part], check=True, stdout=subprocess.DEVNULL)
+    r = run_chain(a, part, part, os.path.join(fed_dir, "samples.csv"), a.seconds, "drops",
+                  bench_extra=["--odr-scale", str(a.odr_scale)])
+    check(r["record_rc"] == 0, "record exits 0 (%s)" % r["record_err"].strip()[-300:])
+    lost = r["overwritten"]
+    check(lost > 0, "the part replaced %d samples unread" % lost)
+    lines = r["transcript"].split("\r\n")
+    totals = [int(l.split("=")[1]) for l in lines if l.startswith("#accelcal-dropped total=")]
+    check(len(totals) >= 2 and totals == sorted(set(totals)),
+          "drop lines with growing totals: %s" % totals)
+    # At most once a second: the samples before two drop lines are a second apart or more.
+    at, last_t = [], None
+    for l in lines:
+        if l[:1].isdigit():
+            last_t = int(l.split(",")[0]) * 1e-6
+        elif l.startswith("#accelcal-dropped") and last_t is not None:
+            at.append(last_t)
+    gaps = [y - x for x, y in zip(at, at[1:])]
+    check(gaps and min(gaps) >= 0.99, "a drop line at most once a second (closest %.3f s apart)"
+          % (min(gaps) if gaps else 0.0))
+    # Each loss counted once: the last total is what the bench saw lost by the time of that
+    # line; at most a second's losses (the rate of loss: lost / seconds) come after it.
+    per_s = lost / max(a.seconds - 0.5, 1.0)
+    check(totals and lost - 1.5 * per_s - 1 <= totals[-1] <= lost,
+          "the firmware's count %s is the samples lost, %d (to the last second's %.0f)"
+          % (totals[-1] if totals else None, lost, per_s))
+    m = re.search(r"dropped by the device: (\d+) samples", r["record_out"])
+    check(m is not None and totals and int(m.group(1)) == totals[-1],
+          "record's summary: %s" % (m.group(0) if m else r["record_out"].strip()[-200:]))
+    print("figure: %d samples lost at %.2f x the ODR; the firmware reported %s"
+          % (lost, a.odr_scale, totals[-1] if totals else None))
 
 
 def fit(a, session, out):
@@ -397,10 +436,8 @@ def main():
     p.add_argument("--bench", required=True)
     p.add_argument("--firmware", required=True)
     p.add_argument("--work", required=True)
-    p.add_argument("--device-report", action="store_true",
-                   help="also check what record says about the id and error lines")
     sub = p.add_subparsers(dest="case", required=True)
-    for name in ("record", "error", "session"):
+    for name in ("record", "error", "session", "drops"):
         s = sub.add_parser(name)
         s.add_argument("--part", required=True, choices=sorted(LSB_PER_G))
         s.add_argument("--seed", type=int, default=7)
@@ -412,13 +449,17 @@ def main():
             g = s.add_mutually_exclusive_group(required=True)
             g.add_argument("--no-sensor", action="store_true")
             g.add_argument("--wrong-id", action="store_true")
+        if name == "drops":
+            s.add_argument("--odr-scale", type=float, default=1.5)
+            s.add_argument("--seconds", type=float, default=4.0)
         if name == "session":
             s.add_argument("--plan", default="recommended")
             s.add_argument("--max-z", type=float, default=0.1)
             s.add_argument("--within-u", action="store_true")
     a_args = p.parse_args()
     os.makedirs(a_args.work, exist_ok=True)
-    {"record": case_record, "error": case_error, "session": case_session}[a_args.case](a_args)
+    {"record": case_record, "error": case_error, "session": case_session,
+     "drops": case_drops}[a_args.case](a_args)
     if failures:
         print("%d checks failed: %s" % (len(failures), "; ".join(failures)))
     else:
