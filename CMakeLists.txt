@@ -109,17 +109,23 @@ endfunction()
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/accelcal_version.h @ONLY)
 include_directories(${PROJECT_BINARY_DIR}/generated)
 
-# The sensor firmware (firmware/): built when avr-gcc is found (Debian's gcc-avr + avr-libc).
-find_program(ACCELCAL_AVR_GCC avr-gcc)
-find_program(ACCELCAL_AVR_OBJCOPY avr-objcopy)
-# Not in the sanitizer tree: the sanitizers add nothing to a cross-compiled program.
-if(ACCELCAL_AVR_GCC AND ACCELCAL_AVR_OBJCOPY AND NOT ACCELCAL_SANITIZE)
-    set(avr_found ON)
-else()
-    set(avr_found OFF)
+# The sensor firmware (firmware/, docs/firmware.md), cross-compiled with Debian's gcc-avr +
+# avr-libc. On by default where the tests are built and avr-gcc is found (CI installs it, so CI
+# compiles every program); the app alone (scripts/run, scripts/check-deps --app) does not look
+# for avr-gcc, and neither does the sanitizer tree: the sanitizers add nothing to a
+# cross-compiled program. -DACCELCAL_BUILD_FIRMWARE=ON asks for it anywhere.
+set(avr_default OFF)
+if(ACCELCAL_BUILD_TESTS AND NOT ACCELCAL_SANITIZE AND NOT DEFINED ACCELCAL_BUILD_FIRMWARE)
+    find_program(ACCELCAL_AVR_GCC avr-gcc)
+    find_program(ACCELCAL_AVR_OBJCOPY avr-objcopy)
+    if(ACCELCAL_AVR_GCC AND ACCELCAL_AVR_OBJCOPY)
+        set(avr_default ON)
+    endif()
 endif()
-option(ACCELCAL_BUILD_FIRMWARE "Build the ATmega328P firmware (needs gcc-avr, avr-libc)" ${avr_found})
+option(ACCELCAL_BUILD_FIRMWARE "Build the ATmega328P firmware (needs gcc-avr, avr-libc)" ${avr_default})
 if(ACCELCAL_BUILD_FIRMWARE)
+    find_program(ACCELCAL_AVR_GCC avr-gcc)
+    find_program(ACCELCAL_AVR_OBJCOPY avr-objcopy)
     if(NOT ACCELCAL_AVR_GCC OR NOT ACCELCAL_AVR_OBJCOPY)
         message(FATAL_ERROR "ACCELCAL_BUILD_FIRMWARE needs avr-gcc and avr-objcopy (apt-get install gcc-avr avr-libc binutils-avr)")
     endif()
