@@ -112,8 +112,19 @@ def run_chain(a, elf, part, samples, duration, tag, bench_extra=(), record_extra
             with open(r["bench.log"]) as f:
                 return "avr_bench: done" in f.read() or bench.poll() is not None
         wait_for(bench_done, 60 + duration, "the simulation to end")
-        # What the firmware sent is in the pty; record reads it within a few of its 33 ms polls.
-        time.sleep(1.5)
+        # What the firmware sent is in the pty (the bench waits while it is full): record has
+        # drained it when its file stops growing (it flushes at least once a second).
+        def size():
+            for name in (r["recorded.csv"], r["recorded.csv"] + ".part"):
+                if os.path.exists(name):
+                    return os.path.getsize(name)
+            return -1
+        last, stable_since, end = size(), time.monotonic(), time.monotonic() + 30
+        while time.monotonic() < end and time.monotonic() - stable_since < 2.0:
+            time.sleep(0.1)
+            now = size()
+            if now != last:
+                last, stable_since = now, time.monotonic()
         rec.send_signal(signal.SIGTERM)
         r["record_out"], r["record_err"] = rec.communicate(timeout=60)
         r["record_rc"] = rec.returncode
