@@ -21,7 +21,8 @@
 // 0.5 ms after simulated time 0 (its C start-up), so a recorded t (s) is the CSV's t + lead. The
 // value presented at simulated time t is the CSV row in force then (the last with t_csv <= t -
 // lead), in raw counts at the part's nominal scale (mpu6050 16384, adxl345 256, lis3dh 1000 per g),
-// converted to the range/resolution the firmware configured.
+// converted to the range/resolution the firmware configured. The MPU-6050's TEMP_OUT is
+// (temp_c - 36.53) × 340 of the row's temp_c (25 °C for a CSV without one).
 //
 // Prints to stdout: "avr_bench: offset: csv_t = simulated_t - LEAD s" at the start, and at the
 // end the samples presented, the ones overwritten unread, and the speed in simulated s per
