@@ -37,6 +37,9 @@ accelcal_avr_test(record.adxl345_400hz record --part adxl345 --elf adxl345_400hz
 # A part whose clock runs 1.5 times fast: the firmware loses samples, counts each once, prints
 # the drop line at most once a second, and record's summary gives the count.
 accelcal_avr_test(drops.adxl345 drops --part adxl345 --odr-scale 1.5)
+# The part unpowered for a second mid-stream: the error line, the retry, the part set up again,
+# the id line again, the samples again.
+accelcal_avr_test(recover.mpu6050 recover --part mpu6050)
 accelcal_avr_test(error.no_sensor error --part mpu6050 --no-sensor)
 accelcal_avr_test(error.wrong_id error --part mpu6050 --wrong-id)
 accelcal_avr_test(error.adxl345_wrong_id error --part adxl345 --wrong-id)

@@ -4,7 +4,7 @@
 //
 //   avr_bench --elf FILE --part mpu6050|adxl345|lis3dh --samples CSV --link PATH
 //             [--duration S] [--lead S] [--presented FILE] [--no-sensor] [--wrong-id]
-//             [--hold S] [--wait S] [--transcript FILE] [--odr-scale F]
+//             [--hold S] [--wait S] [--transcript FILE] [--odr-scale F] [--absent FROM:TO]
 //
 // --presented FILE: one line per sample the firmware read: presented_t and read_t (simulated s
 // at which the part made the sample and the firmware read it), csv_row (0-based data row of the
@@ -13,7 +13,8 @@
 // more wall seconds (or until SIGTERM) for the reader to drain it. The simulation starts when a
 // reader opens the pty (--wait S: at most S wall seconds, default 60). --odr-scale F: the
 // part's clock runs F times its nominal rate (a part out of its ODR tolerance: 1.5 makes samples
-// come faster than the firmware expects, to test its drop count).
+// come faster than the firmware expects, to test its drop count). --absent FROM:TO: the part is
+// unpowered from FROM to TO simulated s (no answer, no samples) and comes back reset.
 //
 // Time: the simulated clock is the AVR's cycle count / 16e6 (s). The CSV's time is the simulated
 // time minus --lead (s, default 0.5): CSV time 0 is presented at simulated time `lead`, and
@@ -391,6 +392,23 @@ struct Bench
     avr_t *avr = nullptr;
     Sensor *sensor = nullptr;
     bool noSensor = false;
+    double absentFrom = -1.0, absentTo = -1.0; // s, simulated: the part is unpowered then
+    bool absent = false;
+
+    // Inside [absentFrom, absentTo) the part is unpowered: no samples, no answer. It comes back
+    // as from power-up (its registers at their reset values: the firmware must set it up again).
+    void updatePresence()
+    {
+        const double t = simSeconds();
+        const bool now = t >= absentFrom && t < absentTo;
+        if (now == absent)
+            return;
+        absent = now;
+        sensor->reset();
+        sensor->streaming = false;
+        sensor->outputsRead = true;
+        rearm();
+    }
     std::vector<Row> rows;
     double lead = 0.5;     // s: csv_t = simulated_t - lead
     double odrScale = 1.0; // the part's clock runs this many times its nominal rate
@@ -462,8 +480,10 @@ struct Bench
     void rearm()
     {
         sensor->periodChanged = false;
-        const std::uint64_t p = static_cast<std::uint64_t>(
-            std::llround(static_cast<double>(sensor->periodCycles()) / odrScale));
+        const std::uint64_t p =
+            absent ? 0
+                   : static_cast<std::uint64_t>(
+                         std::llround(static_cast<double>(sensor->periodCycles()) / odrScale));
         if (p == period)
             return;
         avr_cycle_timer_cancel(avr, onTick, this);
@@ -487,7 +507,8 @@ struct Bench
             b->endTransaction();
         if (msg & TWI_COND_START) {
             b->selected = false;
-            if (!b->noSensor && (v.u.twi.addr >> 1) == b->sensor->address()) {
+            b->updatePresence();
+            if (!b->noSensor && !b->absent && (v.u.twi.addr >> 1) == b->sensor->address()) {
                 b->selected = true;
                 b->firstWrite = (v.u.twi.addr & 1) == 0;
                 b->reply(TWI_COND_ACK, v.u.twi.addr, 1);
@@ -637,7 +658,7 @@ int usage(const char *why)
                  "avr_bench: %s\nusage: avr_bench --elf FILE --part mpu6050|adxl345|lis3dh "
                  "--samples CSV --link PATH [--duration S] [--lead S] [--presented FILE] "
                  "[--no-sensor] [--wrong-id] [--hold S] [--wait S] [--transcript FILE] "
-                 "[--odr-scale F]\n",
+                 "[--odr-scale F] [--absent FROM:TO]\n",
                  why);
     return 2;
 }
@@ -649,13 +670,18 @@ int main(int argc, char **argv)
     std::string elf, part, samples, link, presentedPath, transcriptPath;
     double duration = 5.0, lead = 0.5, hold = 0.0, waitS = 60.0, odrScale = 1.0;
     bool noSensor = false, wrongId = false;
+    double absentFrom = -1.0, absentTo = -1.0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto value = [&]() -> const char * { return i + 1 < argc ? argv[++i] : nullptr; };
         const char *v = nullptr;
         if (a == "--no-sensor")
             noSensor = true;
-        else if (a == "--wrong-id")
+        else if (a == "--absent") {
+            if (!(v = value()) || std::sscanf(v, "%lf:%lf", &absentFrom, &absentTo) != 2 ||
+                !(absentFrom >= 0.0 && absentTo > absentFrom))
+                return usage("--absent needs FROM:TO, simulated seconds");
+        } else if (a == "--wrong-id")
             wrongId = true;
         else if (a == "--elf" || a == "--part" || a == "--samples" || a == "--link" ||
                  a == "--presented" || a == "--transcript" || a == "--duration" || a == "--lead" ||
@@ -697,6 +723,8 @@ int main(int argc, char **argv)
     b.lead = lead;
     b.odrScale = odrScale;
     b.noSensor = noSensor;
+    b.absentFrom = absentFrom;
+    b.absentTo = absentTo;
     std::string why;
     if (!readSamples(samples, b.rows, why))
         return usage(why.c_str());

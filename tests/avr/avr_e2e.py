@@ -11,6 +11,7 @@ CASE:
   session --part P [--seed N] [--plan NAME] [--max-z Z] [--within-u]
                                               a recorded session fits as the simulated one does
   drops   --part P [--odr-scale F] [--seconds S]  a part F times fast: the drops are counted
+  recover --part P                              the part gone for 1 s: error, id again, samples
 Prints its figures; exits 0 when every check passed, 1 with the failed checks listed."""
 import argparse
 import json
@@ -303,6 +304,63 @@ def case_drops(a):
           % (lost, a.odr_scale, totals[-1] if totals else None))
 
 
+def case_recover(a):
+    """The part is unpowered from 2 to 3 simulated s (a loose wire): the firmware says so,
+    retries every 2 s, sets the part up again when it answers, prints the id line again and
+    streams on; record reports the error and keeps every sample."""
+    part = a.part
+    fed_dir = os.path.join(a.work, "fed")
+    subprocess.run([a.accelcal, "simulate", "--out", fed_dir, "--seed", str(a.seed), "--sensor",
+                    part], check=True, stdout=subprocess.DEVNULL)
+    fed_csv = os.path.join(fed_dir, "samples.csv")
+    _, fed, _ = read_csv(fed_csv)
+    r = run_chain(a, part, part, fed_csv, 6.0, "recover", bench_extra=["--absent", "2:3"])
+    check(r["record_rc"] == 0, "record exits 0 (%s)" % r["record_err"].strip()[-300:])
+    lines = [l for l in r["transcript"].split("\r\n") if l]
+    kinds = []
+    for l in lines:
+        k = "id" if l.startswith("#accelcal-id") else "error" if l.startswith("#accelcal-err") \
+            else "sample" if l[:1].isdigit() else l
+        if not kinds or kinds[-1] != k:
+            kinds.append(k)
+    check(kinds == ["id", "sample", "error", "id", "sample"],
+          "id, samples, one error, id again, samples: %s" % kinds)
+    errors = [l for l in lines if l.startswith("#accelcal-error")]
+    name = {"mpu6050": "MPU-6050", "adxl345": "ADXL345", "lis3dh": "LIS3DH"}[part]
+    addr = {"mpu6050": "0x68", "adxl345": "0x53", "lis3dh": "0x18"}[part]
+    want = ("#accelcal-error %s at I2C address %s stopped answering during sampling: check the "
+            "wiring" % (name, addr))
+    check(errors == [want], "the error line: %s" % errors)
+    ids = [l for l in lines if l.startswith("#accelcal-id")]
+    check(len(ids) == 2 and ids[0] == ids[1] == expected_id(part, 100), "the same id line twice")
+    t = [int(l.split(",")[0]) * 1e-6 for l in lines if l[:1].isdigit()]
+    gap = max(y - x for x, y in zip(t, t[1:])) if len(t) > 1 else 0.0
+    check(2.0 <= gap <= 2.2, "the stream resumes ~2 s after the error (the retry): a %.3f s gap"
+          % gap)
+    _, shown, _ = read_csv(r["presented.csv"])
+    _, rec, _ = read_csv(r["recorded.csv"]) if os.path.exists(r["recorded.csv"]) else (0, [], 0)
+    # record takes the 2 s jump of the device clock for a clock reset: it refuses the first
+    # sample after it, marks a gap and goes on with times rebased to just after the gap (its
+    # parser's rule for a time jump, core/parse/stream_parser.h). So the counts are checked as
+    # a sequence with at most that one sample missing, not the times.
+    got = [row[1:4] for row in rec]
+    want_rows = [row[3:6] for row in shown]
+    i = j = missing = 0
+    while i < len(got) and j < len(want_rows):
+        if got[i] == want_rows[j]:
+            i += 1
+        else:
+            missing += 1
+        j += 1
+    missing += len(want_rows) - j
+    check(i == len(got) and missing <= 2,
+          "record kept the samples read before and after, in order, with their counts (%d read, "
+          "%d recorded, %d not)" % (len(shown), len(rec), missing))
+    check(r["overwritten"] == 0, "none replaced unread (%d)" % r["overwritten"])
+    said = "the device says: " + want[len("#accelcal-error "):]
+    check(said in r["record_err"], "record reports %r" % said)
+
+
 def fit(a, session, out):
     """Fits `session`; returns (coefficients JSON, {axis: U(k=2) at 1 g worst, mg})."""
     env = dict(os.environ, ACCELCAL_STORE=os.path.join(a.work, "calibration-store"))
@@ -448,7 +506,7 @@ def main():
     p.add_argument("--firmware", required=True)
     p.add_argument("--work", required=True)
     sub = p.add_subparsers(dest="case", required=True)
-    for name in ("record", "error", "session", "drops"):
+    for name in ("record", "error", "session", "drops", "recover"):
         s = sub.add_parser(name)
         s.add_argument("--part", required=True, choices=sorted(LSB_PER_G))
         s.add_argument("--seed", type=int, default=7)
@@ -470,7 +528,7 @@ def main():
     a_args = p.parse_args()
     os.makedirs(a_args.work, exist_ok=True)
     {"record": case_record, "error": case_error, "session": case_session,
-     "drops": case_drops}[a_args.case](a_args)
+     "drops": case_drops, "recover": case_recover}[a_args.case](a_args)
     if failures:
         print("%d checks failed: %s" % (len(failures), "; ".join(failures)))
     else:
