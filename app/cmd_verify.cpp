@@ -99,6 +99,23 @@ QString floorText(const std::vector<TableComparison> &rows, const RawNoise &nois
     return s;
 }
 
+/// "recommended: ..." (physics.md §3, "Choosing the model"); empty without both models.
+QString recommendationText(const ModelRecommendation &r)
+{
+    if (!r.available)
+        return {};
+    const QString what =
+        r.aboveFloor ? QStringLiteral("MSE above the noise floor") : QStringLiteral("MSE");
+    if (r.mlp)
+        return QStringLiteral("recommended: the MLP: its %1 is at or below the slide "
+                              "calibration's on every axis of the verification run\n")
+            .arg(what);
+    return QStringLiteral("recommended: the slide calibration (30 parameters): the MLP's %1 is "
+                          "at or below it on %2 of 3 axes only; the MLP is for comparison\n")
+        .arg(what)
+        .arg(r.mlpLowerAxes);
+}
+
 QString tableText(const std::vector<TableComparison> &rows, const PairedSeries &ver)
 {
     QString s = QStringLiteral("verification run: %1 samples, %2 s to %3 s\n\n")
@@ -217,6 +234,9 @@ int run(const QStringList &args)
             top[QStringLiteral("noise")] = toJson(*noise);
         if (!coeffs.forced.isEmpty()) // made with a forced file: the result says so
             top[QStringLiteral("forced")] = forcedBanner(coeffs.forced);
+        if (const ModelRecommendation r = recommendModel(rows); r.available)
+            top[QStringLiteral("recommended")] =
+                r.mlp ? QStringLiteral("mlp") : QStringLiteral("slide");
         cli::out(QString::fromUtf8(QJsonDocument(top).toJson(QJsonDocument::Compact) + '\n'));
     } else {
         if (!coeffs.forced.isEmpty())
@@ -224,6 +244,7 @@ int run(const QStringList &args)
         cli::out(tableText(rows, ver));
         if (noise)
             cli::out(floorText(rows, *noise, units));
+        cli::out(recommendationText(recommendModel(rows)));
     }
     return cli::Ok;
 }

@@ -168,7 +168,7 @@ if(NOT ACCELCAL_CORE_ONLY)
             PCH ${qt_core_pch} <QtWidgets> <QTest> SOURCES
             gui_wizard gui_session live_history gui_table gui_static gui_thermal gui_language
             gui_certificate gui_persian gui_joint gui_source gui_refusal background_job
-            gui_target gui_history)
+            gui_target gui_history gui_firmware)
     endif()
 endif()
 
@@ -176,6 +176,12 @@ endif()
 # would instrument the simulator, not the firmware.
 if(ACCELCAL_BUILD_FIRMWARE AND NOT ACCELCAL_CORE_ONLY AND NOT ACCELCAL_SANITIZE)
     add_subdirectory(avr)
+    # GuiFirmware: the GUI's serial source on the firmware in simavr (skipped without them).
+    if(TARGET avr_bench AND TARGET tst_gui)
+        target_compile_definitions(tst_gui PRIVATE ACCELCAL_AVR_BENCH="$<TARGET_FILE:avr_bench>"
+                                                   ACCELCAL_FIRMWARE_DIR="${ACCELCAL_FIRMWARE_DIR}")
+        add_dependencies(tst_gui avr_bench)
+    endif()
 endif()
 
 # Longer timeouts for the slow cases, set when ctest reads the discovered cases. This must come

@@ -99,6 +99,12 @@ accelcal_case_timeout(tst_core Estimator.VarianceComponentsAndTheStatedUncertain
 # whose code the shorter acquisition cases run too (the unplug, restart and kill cases stay in
 # both passes). The sanitizer pass leaves them out as well: they run alone (RUN_SERIAL), so their
 # 14 s were 14 s of its wall time with a core idle.
+# Sweeps carry the label "sweep": one kind of output or input (a device, a link, a folder, a
+# forced or refused coefficients file, one window under two ids) tried on every verb as a
+# process, to hold each verb to the same words and exit codes. The code they reach runs under
+# the sanitizers in the in-process cases (OutputFile.*, CoefficientsJson.*, the readers') and in
+# each verb's own CLI cases; the release pass runs the sweeps, the sanitizer pass leaves them out
+# (43 s of its cases' time, 21 s of its wall time, measured 23 Dec 2026).
 # accelcal_labelled_case(TARGET CASE LABEL)
 function(accelcal_labelled_case target case label)
     if(NOT DEFINED ${target}_TESTS)
@@ -125,6 +131,15 @@ foreach(case
     accelcal_labelled_case(tst_core ${case} statistics)
 endforeach()
 accelcal_labelled_case(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets statistics)
+foreach(case
+        OutputFileCli.EveryVerbWritesToADeviceWithoutReplacingIt
+        OutputFileCli.EveryVerbWritesThroughALinkAndKeepsTheFilesMode
+        OutputFileCli.EveryVerbRefusesAFolderAtOnceAndLeavesNothingBehind
+        CoefficientsCli.AForcedFileIsRefusedByEveryVerbUnlessForcedAndThenEachUseWarns
+        CoefficientsCli.EveryVerbRefusesWhatTheValidatorRefusesWithTheSameWords
+        CliFit.TheSameWindowUnderTwoTrialIdsIsRefusedByEveryVerbUnlessAllowed)
+    accelcal_labelled_case(tst_cli ${case} sweep)
+endforeach()
 accelcal_labelled_case(tst_acquire SimDeviceVerb.OneKilohertzTenSecondsIntoSerialSourceLosesNothing
                        realtime)
 accelcal_labelled_case(tst_acquire RecordVerb.WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample

@@ -960,6 +960,46 @@ TEST(SerialSource, TheFirmwaresLinesIdentifyTheDeviceInTheRecordingAndReportItsE
     EXPECT_EQ(file.samples.size(), h.parser.samples);
 }
 
+TEST(SerialSource, WhileTheClockUnitIsDetectedTheDevicesLinesAreNotHeldBack)
+{
+    // The default settings detect the device clock's unit from the first half second of
+    // samples, holding them back meanwhile. A firmware that finds no sensor prints only its
+    // error line: it is reported at once, not after samples that never come. An
+    // identification naming its clock (columns=t_us,...) decides the unit without waiting.
+    ensureApp();
+    const std::string link = test::scratchDir() + "/dev-detect";
+    FakeDevice dev(link, 200.0);
+    dev.plug();
+    SerialSettings settings = serialFor(link, 0.0);
+    settings.detectTimeUnit = true;
+    settings.parser.timeUnit = parse::TimeUnit::Seconds; // what detection replaces
+    SerialSource src(settings);
+    QStringList faults, states;
+    QObject::connect(&src, &SampleSource::faultReported, &src,
+                     [&](const QString &m) { faults << m; });
+    QObject::connect(&src, &SampleSource::stateChanged, &src,
+                     [&](SourceState, const QString &m) { states << m; });
+    src.start();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return src.state() == SourceState::Streaming; }, 10000));
+    dev.say("#accelcal-error no MPU-6050 at I2C address 0x68: the I2C bus does not answer\n");
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !faults.isEmpty(); }, 3000))
+        << "the error line waited for samples";
+    dev.say("#accelcal-id part=mpu6050 lsb_per_g=16384 odr_hz=200 columns=t_us,ex,ey,ez\n");
+    dev.say("1000000,1,2,3\n1005000,1,2,3\n");
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] {
+            return states.contains(QStringLiteral(
+                "device clock in microseconds (the device's identification says so)"));
+        },
+        3000))
+        << states.join('|').toStdString();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return src.health().parser.samples >= 1; }, 3000));
+    src.stop();
+    EXPECT_EQ(src.health().timeUnit, parse::TimeUnit::Microseconds);
+    EXPECT_EQ(faults.filter(QStringLiteral("the device says: no MPU-6050")).size(), 1)
+        << faults.join('|').toStdString();
+}
+
 TEST(RecordVerb, WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample)
 {
     ensureApp();

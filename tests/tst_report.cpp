@@ -563,6 +563,20 @@ TEST(Report, TableVerificationMatchesAccelcalVerify)
         }
     }
 
+    // The recommended model is the one `verify` recommends, in the same words' sense: this 6-6
+    // network trained for 60 epochs is not the better model on every axis, or it is.
+    const QString recommended = QJsonDocument::fromJson(QByteArray::fromStdString(v.out))
+                                    .object()
+                                    .value(QStringLiteral("recommended"))
+                                    .toString();
+    ASSERT_TRUE(recommended == QLatin1String("slide") || recommended == QLatin1String("mlp"))
+        << v.out;
+    EXPECT_TRUE(pdfHas(text, recommended == QLatin1String("mlp")
+                                 ? QStringLiteral("Recommended model: the MLP.")
+                                 : QStringLiteral("Recommended model: the slide calibration (30 "
+                                                  "parameters).")))
+        << recommended.toStdString();
+
     // --nn without a verification run to use it on, and an MLP file that is not one.
     const Campaign &c = campaign();
     CliResult bad = runCli({"report", c.session, "--coefficients", c.coefficients, "--nn",

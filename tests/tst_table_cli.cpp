@@ -162,9 +162,16 @@ TEST(TableCli, SlideCalibrationAndMlpMeetTheTargets)
     ASSERT_EQ(v1.exitCode, 0) << v1.err;
     EXPECT_EQ(parseObject(v1.out).value(QStringLiteral("comparisons")).toObject().keys(),
               QStringList{QStringLiteral("slide_vs_reference")});
+    EXPECT_FALSE(parseObject(v1.out).contains(QStringLiteral("recommended"))); // one model only
     const test::CliResult v2 =
         runCli({"verify", d + "/session.json", "--coefficients", d + "/truth.json", "--nn", nn});
     EXPECT_NE(v2.out.find("mlp_vs_reference"), std::string::npos);
+    // Against the true coefficients (no calibration error at all) the network cannot be the
+    // better model on every axis: the slide model is recommended, with the MLP's count.
+    EXPECT_NE(v2.out.find("recommended: the slide calibration (30 parameters): the MLP's MSE above "
+                          "the noise floor is at or below it on "),
+              std::string::npos)
+        << v2.out;
 }
 
 TEST(TableCli, TrainingIsDeterministicPerSeed)

@@ -1,10 +1,12 @@
 // Per-axis MSE / RMS / max error / R and the pooled R, against hand-computed values.
 #include "core/verify/metrics.h"
+#include "core/verify/noise_floor.h"
 #include "core/verify/table_pairs.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 // This file's helpers and cases, in a namespace of its own: the test executables are unity
@@ -158,6 +160,42 @@ TEST(TrainingPairs, ARateTablePassingTheSameStatesAgainAveragesThemAcrossTurns)
     EXPECT_TRUE(parsePairSelection("averaged", s));
     EXPECT_EQ(s, PairSelection::Averaged);
     EXPECT_FALSE(parsePairSelection("mean", s));
+}
+
+TEST(ModelRecommendation, TheMlpOnlyWhenItsErrorIsAtOrBelowTheSlidesOnEveryAxis)
+{
+    const auto row = [](const char *id, Vec3 mse, std::optional<Vec3> excess) {
+        TableComparison c;
+        c.id = id;
+        c.metrics.mse = mse;
+        if (excess) {
+            NoiseFloor f;
+            f.excess = *excess;
+            f.floor = mse - *excess;
+            c.floor = f;
+        }
+        return c;
+    };
+    // No MLP: nothing to recommend.
+    EXPECT_FALSE(recommendModel({row("slide_vs_reference", Vec3(1, 1, 1), {})}).available);
+    // Lower on every axis (equal counts as not worse): the MLP.
+    ModelRecommendation r = recommendModel(
+        {row("slide_vs_reference", Vec3(2, 2, 2), {}), row("mlp_vs_reference", Vec3(1, 2, 1), {})});
+    EXPECT_TRUE(r.available);
+    EXPECT_TRUE(r.mlp);
+    EXPECT_EQ(r.mlpLowerAxes, 3);
+    EXPECT_FALSE(r.aboveFloor);
+    // Worse on one axis: the slide calibration, and how many axes the MLP won.
+    r = recommendModel(
+        {row("slide_vs_reference", Vec3(2, 2, 2), {}), row("mlp_vs_reference", Vec3(1, 3, 1), {})});
+    EXPECT_FALSE(r.mlp);
+    EXPECT_EQ(r.mlpLowerAxes, 2);
+    // With both floors the calibration errors decide, not the MSEs (which hold the noise).
+    r = recommendModel({row("slide_vs_reference", Vec3(2, 2, 2), Vec3(0.5, 0.5, 0.5)),
+                        row("mlp_vs_reference", Vec3(1, 1, 1), Vec3(0.6, 0.1, 0.1))});
+    EXPECT_TRUE(r.aboveFloor);
+    EXPECT_FALSE(r.mlp);
+    EXPECT_EQ(r.mlpLowerAxes, 2);
 }
 
 } // namespace tst_verify_metrics

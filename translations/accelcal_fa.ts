@@ -608,6 +608,22 @@
         <source>Coefficient (± 1σ)</source>
         <translation>ضریب (± ۱σ)</translation>
     </message>
+    <message>
+        <source>error above the noise floor</source>
+        <translation>خطای بالاتر از کف نویز</translation>
+    </message>
+    <message>
+        <source>mean squared error</source>
+        <translation>میانگین مربع خطا</translation>
+    </message>
+    <message>
+        <source>Recommended model: the MLP. Its %1 is at or below the slide calibration's on every axis of the verification run.</source>
+        <translation>مدل پیشنهادی: MLP. %1 آن در همهٔ محورهای اجرای راستی‌آزمایی برابر با کالیبراسیون لغزشی یا کمتر از آن است.</translation>
+    </message>
+    <message>
+        <source>Recommended model: the slide calibration (30 parameters). The MLP's %1 is at or below it on %2 of 3 axes only; the MLP is shown for comparison and is not recommended.</source>
+        <translation>مدل پیشنهادی: کالیبراسیون لغزشی (۳۰ پارامتر). %1 MLP تنها در %2 محور از ۳ محور برابر با آن یا کمتر از آن است؛ MLP برای مقایسه نشان داده شده و پیشنهاد نمی‌شود.</translation>
+    </message>
 </context>
 <context>
     <name>ChartText</name>
@@ -935,6 +951,10 @@
     <message>
         <source>device clock in %1 (detected: %2 ticks per second of arrival time)</source>
         <translation>ساعت دستگاه بر حسب %1 (تشخیص‌داده‌شده: %2 تیک در هر ثانیه از زمان رسیدن)</translation>
+    </message>
+    <message>
+        <source>device clock in %1 (the device's identification says so)</source>
+        <translation>ساعت دستگاه بر حسب %1 (شناسهٔ خود دستگاه چنین می‌گوید)</translation>
     </message>
     <message>
         <source>unknown error</source>

@@ -268,7 +268,7 @@ void SourceWorker::noteDevice(const parse::DeviceStatus &device)
 {
     // Announced when it is new or differs from the last one (a firmware may repeat its line for
     // a port opened after its start; a restarted device announces itself the same).
-    if (device.identityLines != m_seenIdentities &&
+    if (device.identityLines > m_seenIdentities &&
         (m_seenIdentities == 0 || device.identity != m_announced)) {
         m_announced = device.identity;
         m_lastDeviceError.clear(); // a device that recovered and fails again says so again
@@ -277,16 +277,20 @@ void SourceWorker::noteDevice(const parse::DeviceStatus &device)
         setState(m_health.state,
                  tr("device: %1").arg(QString::fromStdString(device.identity.describe())));
     }
-    m_seenIdentities = device.identityLines;
-    if (device.errorLines > 0 && device.lastError != m_lastDeviceError) {
+    m_seenIdentities = std::max(m_seenIdentities, device.identityLines);
+    // A new line (by count: a parser that reads again what another read, as after the clock
+    // unit's detection, says nothing twice) with another sentence than the last reported.
+    if (device.errorLines > m_seenErrorLines && device.lastError != m_lastDeviceError) {
         m_lastDeviceError = device.lastError;
         reportFault(tr("the device says: %1").arg(QString::fromStdString(device.lastError)));
     }
-    if (device.malformedLines > 0 && device.lastMalformed != m_lastMalformed) {
+    m_seenErrorLines = std::max(m_seenErrorLines, device.errorLines);
+    if (device.malformedLines > m_seenMalformedLines && device.lastMalformed != m_lastMalformed) {
         m_lastMalformed = device.lastMalformed;
         reportFault(tr("a line from the device could not be read: %1")
                         .arg(QString::fromStdString(device.lastMalformed)));
     }
+    m_seenMalformedLines = std::max(m_seenMalformedLines, device.malformedLines);
 }
 
 std::size_t SourceWorker::ringRoom() const

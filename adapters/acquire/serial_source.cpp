@@ -7,6 +7,8 @@
 #include <QSerialPortInfo>
 #include <QTimer>
 
+#include <optional>
+
 namespace accelcal::acquire {
 
 QString PortInfo::label() const
@@ -89,7 +91,7 @@ class SerialWorker final : public SourceWorker
 public:
     SerialWorker(SampleSource &source, Recorder *recorder, const SerialSettings &settings)
         : SourceWorker(source, recorder), m_settings(settings), m_parser(settings.parser),
-          m_probe(settings.parser), m_detecting(settings.detectTimeUnit)
+          m_probe(settings.parser), m_detecting(settings.detectTimeUnit), m_peek(settings.parser)
     {
         m_health.timeUnit = settings.parser.timeUnit;
         m_health.linkBytesPerSecond =
@@ -194,13 +196,27 @@ private:
                 std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
                     .count();
             measureClock(bytes, host);
-            if (m_detecting)
+            if (m_detecting) {
                 m_held.append(bytes);
-            else
+                m_peek.feed(bytes, m_peekOut);
+                m_peekOut.clear();
+            } else {
                 m_parser.feed(bytes, m_batch, host);
+            }
         }
-        if (m_detecting && (m_probe.verdict() != parse::ClockUnitProbe::Verdict::Undecided ||
-                            m_held.size() > kMaxHeldBytes))
+        if (m_detecting) {
+            // The device's own lines are not held back with the samples: an error line must
+            // not wait for samples that may never come. An identification that names its time
+            // column's unit (columns=t_us,...) decides the unit at once.
+            const parse::DeviceStatus &d = m_peek.health().device;
+            noteDevice(d);
+            parse::TimeUnit declared;
+            if (d.identified && parse::timeUnitOfColumns(d.identity.columns, declared))
+                m_declared = declared;
+        }
+        if (m_detecting &&
+            (m_declared || m_probe.verdict() != parse::ClockUnitProbe::Verdict::Undecided ||
+             m_held.size() > kMaxHeldBytes))
             finishDetection(true);
         noteDevice(m_parser.health().device);
         deliver(m_batch);
@@ -225,7 +241,15 @@ private:
     {
         m_detecting = false;
         QString message;
-        if (m_probe.verdict() == parse::ClockUnitProbe::Verdict::Decided) {
+        if (m_declared) {
+            parse::ParserOptions o = m_settings.parser;
+            o.timeUnit = *m_declared;
+            m_parser = parse::StreamParser(o);
+            m_health.timeUnit = o.timeUnit;
+            m_health.timeUnitDetected = true;
+            message = tr("device clock in %1 (the device's identification says so)")
+                          .arg(QString::fromLatin1(parse::longName(o.timeUnit)));
+        } else if (m_probe.verdict() == parse::ClockUnitProbe::Verdict::Decided) {
             parse::ParserOptions o = m_settings.parser;
             o.timeUnit = m_probe.unit();
             m_parser = parse::StreamParser(o);
@@ -238,6 +262,7 @@ private:
         m_parser.feed(m_held, m_batch);
         m_held.clear();
         m_held.shrink_to_fit();
+        m_peek = parse::StreamParser(m_settings.parser);
         if (announce && !message.isEmpty())
             setState(SourceState::Streaming, message);
     }
@@ -289,6 +314,10 @@ private:
     parse::ClockUnitProbe m_probe;
     bool m_detecting;
     std::string m_held; ///< bytes received while detecting the time unit
+    /// Reads the held bytes' device lines while detecting (their samples are dropped).
+    parse::StreamParser m_peek;
+    std::vector<Sample> m_peekOut;
+    std::optional<parse::TimeUnit> m_declared; ///< the unit the device's id line names
     std::unique_ptr<QSerialPort> m_port;
     std::unique_ptr<QTimer> m_retry;
     std::unique_ptr<QTimer> m_tick;

@@ -55,6 +55,8 @@ private:
     parse::DeviceIdentity m_announced;
     std::string m_lastDeviceError;
     std::string m_lastMalformed;
+    std::uint64_t m_seenErrorLines = 0;
+    std::uint64_t m_seenMalformedLines = 0;
 };
 
 /// A worker that drives itself from a periodic timer (replay, simulator).

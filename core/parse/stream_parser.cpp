@@ -34,6 +34,20 @@ const char *toString(ErrorKind kind)
     return i >= 0 && i < kErrorKindCount ? names[i] : "?";
 }
 
+bool timeUnitOfColumns(const std::string &columns, TimeUnit &out)
+{
+    const std::string first = columns.substr(0, columns.find(','));
+    if (first == "t_us")
+        out = TimeUnit::Microseconds;
+    else if (first == "t_ms")
+        out = TimeUnit::Milliseconds;
+    else if (first == "t_s")
+        out = TimeUnit::Seconds;
+    else
+        return false;
+    return true;
+}
+
 double secondsPerUnit(TimeUnit unit)
 {
     switch (unit) {

@@ -85,6 +85,9 @@ enum class ByteOrder { Little, Big };
 
 /// Seconds per device time unit.
 double secondsPerUnit(TimeUnit unit);
+/// The unit a device identification's `columns` names for its time column: the first column
+/// `t_s`, `t_ms` or `t_us` (device_line.h). False for any other (or none).
+bool timeUnitOfColumns(const std::string &columns, TimeUnit &out);
 
 struct ParserOptions
 {

@@ -161,4 +161,26 @@ std::vector<TableComparison> verifyAgainstTable(const PairedSeries &ver, const S
     return rows;
 }
 
+ModelRecommendation recommendModel(const std::vector<TableComparison> &rows)
+{
+    const TableComparison *slide = nullptr, *mlp = nullptr;
+    for (const TableComparison &c : rows) {
+        if (c.id == "slide_vs_reference")
+            slide = &c;
+        else if (c.id == "mlp_vs_reference")
+            mlp = &c;
+    }
+    ModelRecommendation r;
+    if (!slide || !mlp)
+        return r;
+    r.available = true;
+    r.aboveFloor = slide->floor.has_value() && mlp->floor.has_value();
+    const Vec3 es = r.aboveFloor ? slide->floor->excess : slide->metrics.mse;
+    const Vec3 em = r.aboveFloor ? mlp->floor->excess : mlp->metrics.mse;
+    for (int k = 0; k < 3; ++k)
+        r.mlpLowerAxes += em[k] <= es[k];
+    r.mlp = r.mlpLowerAxes == 3;
+    return r;
+}
+
 } // namespace accelcal

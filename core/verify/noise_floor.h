@@ -90,6 +90,20 @@ struct TableComparison
 std::vector<TableComparison> verifyAgainstTable(const PairedSeries &ver, const SensorModel *slide,
                                                 const nn::Mlp *net, const RawNoise *noise);
 
+/// Which model a verification run recommends (docs/physics.md §3, "Choosing the model"): the
+/// MLP only when its error is at or below the slide calibration's on every axis, the error
+/// being MSE − floor when both comparisons have a floor (the calibration error, the sensor's
+/// noise removed) and the MSE otherwise. `available` is false unless both the slide and the MLP
+/// comparison are in `rows`.
+struct ModelRecommendation
+{
+    bool available = false;
+    bool mlp = false;        ///< recommend the MLP (else the 30-parameter slide calibration)
+    int mlpLowerAxes = 0;    ///< axes (0..3) where the MLP's error is at or below the slide's
+    bool aboveFloor = false; ///< the errors compared were MSE − floor
+};
+ModelRecommendation recommendModel(const std::vector<TableComparison> &rows);
+
 /// The floor of a comparison whose error has Jacobians `jacobians` (one per sample, m/s² per
 /// raw unit; see the header comment) and per-axis MSE `mse` over them.
 NoiseFloor noiseFloor(const std::vector<Mat3> &jacobians, const Vec3 &mse, const RawNoise &noise);

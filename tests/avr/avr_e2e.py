@@ -104,7 +104,9 @@ def run_chain(a, elf, part, samples, duration, tag, bench_extra=(), record_extra
                                   *bench_extra], stdout=log, stderr=subprocess.STDOUT)
     try:
         wait_for(lambda: os.path.lexists(r["link"]), 20, "the bench's pty link")
-        rec = subprocess.Popen([a.accelcal, "record", "--port", r["link"], "--time-unit", "us",
+        # record with its defaults (--time-unit detect): the firmware's id line names its clock
+        # (columns=t_us,...), and its error line is shown though no sample follows it.
+        rec = subprocess.Popen([a.accelcal, "record", "--port", r["link"],
                                 "--seconds", "900", "-o", r["recorded.csv"],
                                 *record_extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                text=True)

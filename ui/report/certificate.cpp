@@ -470,6 +470,21 @@ void verification(PageLayout &page, const CertificateInput &in)
                 Certificate::tr("RMS z (m/s²)")},
                errors, {2.2, 1, 1, 1, 1, 1, 1});
     noiseFloorTable(page, v);
+    if (v.recommendation.available) {
+        const QString what = v.recommendation.aboveFloor
+                                 ? Certificate::tr("error above the noise floor")
+                                 : Certificate::tr("mean squared error");
+        page.paragraph(
+            v.recommendation.mlp
+                ? Certificate::tr("Recommended model: the MLP. Its %1 is at or below the slide "
+                                  "calibration's on every axis of the verification run.")
+                      .arg(what)
+                : Certificate::tr("Recommended model: the slide calibration (30 parameters). The "
+                                  "MLP's %1 is at or below it on %2 of 3 axes only; the MLP is "
+                                  "shown for comparison and is not recommended.")
+                      .arg(what)
+                      .arg(QLocale().toString(v.recommendation.mlpLowerAxes)));
+    }
     page.table({Certificate::tr("Comparison"), Certificate::tr("R x"), Certificate::tr("R y"),
                 Certificate::tr("R z"), Certificate::tr("R all")},
                correlations, {2.2, 1, 1, 1, 1});
@@ -518,9 +533,11 @@ CertificateVerification verificationOf(const LoadedSession &session, const QStri
     } catch (const InputError &e) {
         v.noiseProblem = QString::fromStdString(e.what());
     }
-    for (const TableComparison &c :
-         verifyAgainstTable(ver, &model, net, v.noise ? &*v.noise : nullptr))
+    const std::vector<TableComparison> rows =
+        verifyAgainstTable(ver, &model, net, v.noise ? &*v.noise : nullptr);
+    for (const TableComparison &c : rows)
         v.rows.push_back(verificationRow(c));
+    v.recommendation = recommendModel(rows);
     auto column = [](const ForceSeries &s, int k) {
         return std::vector<double>(s.col(k).data(), s.col(k).data() + s.rows());
     };

@@ -49,6 +49,7 @@ struct CertificateVerification
     QString noiseProblem;                          ///< why there is no noise floor
     std::vector<double> t;                         ///< s, for the overlay charts
     std::array<std::vector<OverlayCurve>, 3> axes; ///< per axis: reference first, then outputs
+    ModelRecommendation recommendation;            ///< which model to use (noise_floor.h)
 };
 
 struct CertificateInput
