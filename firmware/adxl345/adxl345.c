@@ -38,30 +38,15 @@ static const char kPart[] = "ADXL345";
 
 static uint8_t write_checked(uint8_t reg, uint8_t value, char *err)
 {
-    if (twi_write_reg(ADDR, reg, value) == TWI_OK)
-        return 1;
-    accelcal_err_bus(err, kPart, ADDR, "configuration");
-    return 0;
+    return accelcal_write_checked(ADDR, kPart, reg, value, err);
 }
 
 static uint8_t setup(char *err)
 {
-    uint8_t id = 0;
-    const uint8_t r = twi_read_regs(ADDR, REG_DEVID, &id, 1);
-    if (r == TWI_NO_ACK) {
-        accelcal_err_no_ack(err, ADDR);
-        return 0;
-    }
-    if (r != TWI_OK) {
-        accelcal_err_bus(err, kPart, ADDR, "identification");
-        return 0;
-    }
     /* DS "Register 0x00—DEVID": a fixed device ID of 0xE5 (octal 345). */
-    if (id != 0xE5u) {
-        accelcal_err_wrong_id(err, kPart, ADDR, "DEVID", REG_DEVID, id, 0xE5u,
-                              "check the part and the SDO/ALT ADDRESS pin (low for 0x53)");
+    if (!accelcal_check_id(ADDR, kPart, "DEVID", REG_DEVID, 0xE5u,
+                           "check the part and the SDO/ALT ADDRESS pin (low for 0x53)", err))
         return 0;
-    }
     /* DS "Register 0x2D—POWER_CTL" = 0x00: standby while the part is configured (the DS
      * recommends configuring in standby; a warm restart may find it measuring). */
     if (!write_checked(REG_POWER_CTL, 0x00u, err))

@@ -48,6 +48,35 @@ void accelcal_err_wrong_id(char *err, const char *part, uint8_t addr, const char
     *p = '\0';
 }
 
+uint8_t accelcal_write_checked(uint8_t addr, const char *part, uint8_t reg, uint8_t value,
+                               char *err)
+{
+    if (twi_write_reg(addr, reg, value) == TWI_OK)
+        return 1;
+    accelcal_err_bus(err, part, addr, "configuration");
+    return 0;
+}
+
+uint8_t accelcal_check_id(uint8_t addr, const char *part, const char *reg_name, uint8_t reg,
+                          uint8_t want, const char *hint, char *err)
+{
+    uint8_t id = 0;
+    const uint8_t r = twi_read_regs(addr, reg, &id, 1);
+    if (r == TWI_NO_ACK) {
+        accelcal_err_no_ack(err, addr);
+        return 0;
+    }
+    if (r != TWI_OK) {
+        accelcal_err_bus(err, part, addr, "identification");
+        return 0;
+    }
+    if (id != want) {
+        accelcal_err_wrong_id(err, part, addr, reg_name, reg, id, want, hint);
+        return 0;
+    }
+    return 1;
+}
+
 void accelcal_err_bus(char *err, const char *part, uint8_t addr, const char *what)
 {
     char *p = put(err, part);

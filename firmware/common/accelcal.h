@@ -40,6 +40,16 @@ struct accelcal_part
  * baud: the UART's bits per second. */
 void accelcal_run(const struct accelcal_part *p, uint32_t baud) __attribute__((noreturn));
 
+/* Writes reg = value on the part at I2C address addr. 1 on success; 0 with the bus sentence
+ * ("<part> ... stopped answering during configuration") in err. */
+uint8_t accelcal_write_checked(uint8_t addr, const char *part, uint8_t reg, uint8_t value,
+                               char *err);
+/* Reads the part's identity register reg (named reg_name) at addr. 1 if it reads want; 0 with
+ * the sentence in err: the bus does not answer, it stopped answering, or another identity (with
+ * `hint`: what to check). */
+uint8_t accelcal_check_id(uint8_t addr, const char *part, const char *reg_name, uint8_t reg,
+                          uint8_t want, const char *hint, char *err);
+
 /* Error sentences shared by the parts; each writes a NUL-terminated sentence into err. */
 /* "the I2C bus does not answer (no ACK at 0x68): check VCC, GND, SDA=A4, SCL=A5" */
 void accelcal_err_no_ack(char *err, uint8_t addr);

@@ -21,30 +21,15 @@ static const char kPart[] = "LIS3DH";
 
 static uint8_t write_checked(uint8_t reg, uint8_t value, char *err)
 {
-    if (twi_write_reg(ADDR, reg, value) == TWI_OK)
-        return 1;
-    accelcal_err_bus(err, kPart, ADDR, "configuration");
-    return 0;
+    return accelcal_write_checked(ADDR, kPart, reg, value, err);
 }
 
 static uint8_t setup(char *err)
 {
-    uint8_t id = 0;
-    const uint8_t r = twi_read_regs(ADDR, REG_WHO_AM_I, &id, 1);
-    if (r == TWI_NO_ACK) {
-        accelcal_err_no_ack(err, ADDR);
-        return 0;
-    }
-    if (r != TWI_OK) {
-        accelcal_err_bus(err, kPart, ADDR, "identification");
-        return 0;
-    }
     /* DS §8.6 WHO_AM_I: 0x33. (The LIS2DH12 answers 0x33 too and is register-compatible.) */
-    if (id != 0x33u) {
-        accelcal_err_wrong_id(err, kPart, ADDR, "WHO_AM_I", REG_WHO_AM_I, id, 0x33u,
-                              "check the part and the SDO/SA0 pin (low for 0x18)");
+    if (!accelcal_check_id(ADDR, kPart, "WHO_AM_I", REG_WHO_AM_I, 0x33u,
+                           "check the part and the SDO/SA0 pin (low for 0x18)", err))
         return 0;
-    }
     /* DS §8.8 CTRL_REG1 = 0x57: ODR3:0 = 0101 (100 Hz, DS Table 25), LPen = 0 (with HR = 1
      * below: high-resolution mode, DS Table 10), Zen = Yen = Xen = 1. */
     if (!write_checked(REG_CTRL_REG1, 0x57u, err))

@@ -39,31 +39,16 @@ static const char kPart[] = "MPU-6050";
 
 static uint8_t write_checked(uint8_t reg, uint8_t value, char *err)
 {
-    if (twi_write_reg(ADDR, reg, value) == TWI_OK)
-        return 1;
-    accelcal_err_bus(err, kPart, ADDR, "configuration");
-    return 0;
+    return accelcal_write_checked(ADDR, kPart, reg, value, err);
 }
 
 static uint8_t setup(char *err)
 {
-    uint8_t id = 0;
-    const uint8_t r = twi_read_regs(ADDR, REG_WHO_AM_I, &id, 1);
-    if (r == TWI_NO_ACK) {
-        accelcal_err_no_ack(err, ADDR);
-        return 0;
-    }
-    if (r != TWI_OK) {
-        accelcal_err_bus(err, kPart, ADDR, "identification");
-        return 0;
-    }
     /* RM §4.32 WHO_AM_I: bits 6:1 of the address, 0x68, whatever AD0 is. Clones that answer
      * 0x70, 0x72 or 0x98 are other parts (MPU-6500, MPU-9250...) with other register maps. */
-    if (id != 0x68u) {
-        accelcal_err_wrong_id(err, kPart, ADDR, "WHO_AM_I", REG_WHO_AM_I, id, 0x68u,
-                              "check the part and the AD0 pin");
+    if (!accelcal_check_id(ADDR, kPart, "WHO_AM_I", REG_WHO_AM_I, 0x68u,
+                           "check the part and the AD0 pin", err))
         return 0;
-    }
     /* RM §4.28 PWR_MGMT_1 = 0x80: DEVICE_RESET, every register to its reset value (a warm
      * restart of the Arduino leaves the part as the last run configured it). */
     if (!write_checked(REG_PWR_MGMT_1, 0x80u, err))
