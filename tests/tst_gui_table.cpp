@@ -12,6 +12,7 @@
 #include "adapters/formats/coefficients_json.h"
 #include "adapters/formats/mlp_json.h"
 #include "adapters/formats/table_data.h"
+#include "adapters/usecase/mlp_training.h"
 #include "ui/table_page.h"
 
 #include <QComboBox>
@@ -189,6 +190,18 @@ TEST(GuiTable, TrainsOffTheGuiThreadAndMatchesTheCoreAndTheCli)
         }
     const Eigen::Vector3d first = sum / n;
     EXPECT_LT((page.trainingInputs().col(0) - first).norm(), 1e-9 * first.norm());
+    // With the slide calibration loaded the page judges the network as `train-nn
+    // --coefficients` does, on the same held-out pairs, and says which to use.
+    const NetworkVerdict verdict =
+        judgeNetwork(page.network().value(), readCoefficientsFile(slide()).model,
+                     page.trainingInputs(), page.trainingTargets(), page.lastTraining()->division);
+    ASSERT_GT(verdict.pairs, 0u);
+    EXPECT_TRUE(page.message().contains(
+        verdict.networkBetter
+            ? QStringLiteral("held-out pairs the MLP beats the slide calibration on every axis")
+            : QStringLiteral("held-out pairs the MLP does not beat the slide calibration on "
+                             "every axis")))
+        << page.message().toStdString();
     // The same options on the same samples in the core give the same network.
     nn::TrainOptions opt;
     opt.hidden = {6, 6};

@@ -2990,6 +2990,14 @@ rejected %1: %2</source>
         <source>Cannot write the table: %1</source>
         <translation>جدول نوشته نمی‌شود: %1</translation>
     </message>
+    <message>
+        <source>On %1 held-out pairs the MLP beats the slide calibration on every axis (MSE %2 against %3 (m/s²)²).</source>
+        <translation>روی %1 جفت کنارگذاشته، MLP در همهٔ محورها از کالیبراسیون لغزشی بهتر است (MSE %2 در برابر %3 (m/s²)²).</translation>
+    </message>
+    <message>
+        <source>On %1 held-out pairs the MLP does not beat the slide calibration on every axis (MSE %2 against %3 (m/s²)²): use the slide calibration.</source>
+        <translation>روی %1 جفت کنارگذاشته، MLP در همهٔ محورها از کالیبراسیون لغزشی بهتر نیست (MSE %2 در برابر %3 (m/s²)²): از کالیبراسیون لغزشی استفاده کنید.</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::ThermalPage</name>

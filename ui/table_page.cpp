@@ -396,12 +396,34 @@ void TablePage::onTrainingFinished()
                    false);
     else
         setMessage(tr("Trained: %1 after %2 epochs (best %3), %4 s.")
-                       .arg(QString::fromStdString(nn::toString(r.reason)))
-                       .arg(r.epochs)
-                       .arg(r.bestEpoch)
-                       .arg(seconds),
+                           .arg(QString::fromStdString(nn::toString(r.reason)))
+                           .arg(r.epochs)
+                           .arg(r.bestEpoch)
+                           .arg(seconds) +
+                       heldOutVerdict(),
                    false);
     Q_EMIT trainingFinished();
+}
+
+QString TablePage::heldOutVerdict() const
+{
+    // `train-nn --coefficients`'s judgement (adapters/usecase/mlp_training.h), on the same pairs.
+    if (!m_slide || !m_result || m_result->division.validation.empty())
+        return {};
+    const NetworkVerdict v = judgeNetwork(m_result->net, *m_slide, m_x, m_t, m_result->division);
+    const auto mse = [](const Eigen::Vector3d &m) {
+        return QStringLiteral("%1, %2, %3")
+            .arg(QLocale().toString(m.x(), 'g', 2), QLocale().toString(m.y(), 'g', 2),
+                 QLocale().toString(m.z(), 'g', 2));
+    };
+    return QLatin1Char(' ') +
+           (v.networkBetter
+                ? tr("On %1 held-out pairs the MLP beats the slide calibration on every axis "
+                     "(MSE %2 against %3 (m/s²)²).")
+                : tr("On %1 held-out pairs the MLP does not beat the slide calibration on every "
+                     "axis (MSE %2 against %3 (m/s²)²): use the slide calibration."))
+               .arg(QLocale().toString(static_cast<qulonglong>(v.pairs)), mse(v.mseNetwork),
+                    mse(v.mseParametric));
 }
 
 void TablePage::updateComparisons()

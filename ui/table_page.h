@@ -105,6 +105,9 @@ private:
     void onTrainerChanged();
     void onEpoch(const nn::EpochReport &report);
     void onTrainingFinished();
+    /// " On N held-out pairs the MLP beats / does not beat the slide calibration ..." when a
+    /// slide calibration is loaded (train-nn --coefficients's judgement); else empty.
+    QString heldOutVerdict() const;
     void selectTrainingPairs();
     void updateComparisons();
     void updateCharts();
