@@ -6,6 +6,7 @@
 #include "adapters/formats/coefficients_json.h"
 #include "core/model/constants.h"
 #include "support/cli_runner.h"
+#include "support/test_data.h"
 
 #include <gtest/gtest.h>
 
@@ -433,6 +434,65 @@ TEST(ExportTargets, ImucalCarriesTheWholeLinearPartInItsOwnEquation)
     EXPECT_NEAR(mat("K_a")(0, 1), 0.0, 0.0);
     for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(mat("R_a").row(i).norm(), 1.0, 1e-12);
+}
+
+TEST(ExportTargets, ImucalsOwnExampleRoundTripsThroughTheExportToImucalsOutput)
+{
+    // imucal's Ferraris example (tests/data/imucal: a real IMU, six static poses, and imucal's
+    // own calibrated output for the first 50 samples): fitted by AccelCal, exported to imucal's
+    // JSON, read back here and applied as imucal applies it, acc = R_a⁻¹·K_a⁻¹·(acc − b_a),
+    // it reproduces imucal's expected.csv.
+    const std::string dir = test::imucalDir();
+    ASSERT_TRUE(test::dataFileReadable(dir + "/samples.csv"));
+    const std::string out = scratchDir();
+    CliResult r = runCli(
+        {"fit", dir + "/session.json", "--model", "linear", "--no-history", "-o", out + "/c.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = exportTo("imucal", out + "/c.json", out + "/imucal.json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_LT(printedResidualMg(r.err), 0.01); // a linear fit: imucal's form carries all of it
+    const QJsonObject o =
+        QJsonDocument::fromJson(QByteArray::fromStdString(readText(out + "/imucal.json"))).object();
+    EXPECT_EQ(o["from_acc_unit"].toString(), QStringLiteral("m/s^2"));
+    const auto mat = [&](const char *key) {
+        Mat3 x;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                x(i, j) = o[QLatin1String(key)].toArray()[i].toArray()[j].toDouble();
+        return x;
+    };
+    Vec3 ba;
+    for (int i = 0; i < 3; ++i)
+        ba[i] = o["b_a"].toArray()[i].toDouble();
+    const Mat3 accMat = mat("R_a").inverse() * mat("K_a").inverse();
+    std::istringstream raw(readText(dir + "/samples.csv")), want(readText(dir + "/expected.csv"));
+    const auto fields = [](const std::string &line) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        std::string f;
+        while (std::getline(ss, f, ','))
+            v.push_back(std::stod(f));
+        return v;
+    };
+    std::string lr, lw;
+    std::getline(want, lw); // header
+    double sum = 0.0;
+    int n = 0;
+    while (std::getline(raw, lr)) {
+        if (lr.empty() || lr[0] == '#' || lr[0] == 't')
+            continue;
+        if (!std::getline(want, lw))
+            break;
+        const std::vector<double> e = fields(lr), w = fields(lw);
+        ASSERT_GE(e.size(), 4u);
+        ASSERT_EQ(w.size(), 7u);
+        const Vec3 f = accMat * (Vec3(e[1], e[2], e[3]) - ba);
+        for (int k = 0; k < 3; ++k)
+            sum += (f[k] - w[4 + k]) * (f[k] - w[4 + k]);
+        n += 3;
+    }
+    ASSERT_EQ(n, 150);
+    EXPECT_LT(std::sqrt(sum / n), 1e-3);
 }
 
 TEST(ExportTargets, ImucalLeavesTheQuadraticTermsAndSaysHowMuch)
