@@ -157,13 +157,15 @@ if(NOT ACCELCAL_CORE_ONLY)
         cli_joint calibration_history cli_history export_targets)
     # Real-time pty timing: run alone, not beside the GUI tests competing for the cores.
     accelcal_test(acquire RUN_SERIAL LIBS accelcal_adapters PCH ${qt_core_pch} SOURCES acquire)
-    # Its own main(): a QApplication for the painter.
-    accelcal_test(report LIBS accelcal_report accelcal_i18n PCH ${qt_core_pch} SOURCES report)
-    # The widgets' tests. The sanitizer pass leaves them out (ACCELCAL_BUILD_GUI_TESTS OFF in the
-    # asan preset): Qt itself is not instrumented, so they gain little there and cost a third of
-    # that pass; the release pass runs them all.
+    # The widgets' and the certificate's tests. The sanitizer pass leaves them out
+    # (ACCELCAL_BUILD_GUI_TESTS OFF in the asan preset): their work is mostly Qt's painting, and
+    # Qt itself is not instrumented, so they gain little there and cost a third of that pass (the
+    # certificate's ten cases alone 27 s of its cases' time, 13 s of its wall time, measured
+    # 23 Dec 2026); the release pass runs them all.
     # GuiSession.CrashChild is the process CrashThenResumeKeepsEveryCompletedTrial kills.
     if(ACCELCAL_BUILD_GUI_TESTS)
+        # Its own main(): a QApplication for the painter.
+        accelcal_test(report LIBS accelcal_report accelcal_i18n PCH ${qt_core_pch} SOURCES report)
         accelcal_test(gui FILTER "-GuiSession.CrashChild" LIBS accelcal_ui Qt6::Test
             PCH ${qt_core_pch} <QtWidgets> <QTest> SOURCES
             gui_wizard gui_session live_history gui_table gui_static gui_thermal gui_language

@@ -2911,8 +2911,8 @@ rejected %1: %2</source>
         <translation>فقط %1 نمونهٔ میز: دست‌کم 10 نمونه لازم است.</translation>
     </message>
     <message>
-        <source>Training %1 weights on %2 samples…</source>
-        <translation>در حال آموزش %1 وزن روی %2 نمونه…</translation>
+        <source>Training %1 weights on %2 table pairs…</source>
+        <translation>در حال آموزش %1 وزن روی %2 جفت میز…</translation>
     </message>
     <message>
         <source>Cancelling after the current epoch…</source>

@@ -341,7 +341,7 @@ bool TablePage::startTraining()
     m_lossTimer->start();
     updateLossChart();
     updateEnabled();
-    setMessage(tr("Training %1 weights on %2 samples…")
+    setMessage(tr("Training %1 weights on %2 table pairs…")
                    .arg(nn::Mlp(3, options.hidden, 3).weightCount())
                    .arg(m_x.cols()),
                false);
