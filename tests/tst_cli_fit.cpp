@@ -16,6 +16,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -183,33 +184,14 @@ TEST(CliFit, ImucalExampleExportsWithItsUncertaintyAndMatchesImucal)
     EXPECT_EQ(r.out.find("redo them"), std::string::npos) << r.out;
     r = runCli({"apply", out + "/c.json", dir + "/samples.csv", "-o", out + "/cal.csv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    std::istringstream cal(readText(out + "/cal.csv")), want(readText(dir + "/expected.csv"));
-    std::string lc, lw;
-    std::getline(want, lw); // header
-    const auto fields = [](const std::string &line) {
-        std::vector<double> v;
-        std::stringstream ss(line);
-        std::string f;
-        while (std::getline(ss, f, ','))
-            v.push_back(std::stod(f));
-        return v;
-    };
-    double sum = 0.0;
-    int n = 0;
-    while (std::getline(cal, lc)) {
-        if (lc.empty() || lc[0] == '#' || lc[0] == 't')
-            continue;
-        if (!std::getline(want, lw))
-            break;
-        const std::vector<double> c = fields(lc), w = fields(lw);
-        ASSERT_GE(c.size(), 4u);
-        ASSERT_EQ(w.size(), 7u);
-        for (int k = 0; k < 3; ++k)
-            sum += (c[1 + k] - w[4 + k]) * (c[1 + k] - w[4 + k]);
-        n += 3;
+    std::vector<std::array<double, 3>> calibrated;
+    for (const std::vector<double> &row : numericCsvRows(readText(out + "/cal.csv"))) {
+        ASSERT_GE(row.size(), 4u);
+        calibrated.push_back({row[1], row[2], row[3]});
     }
-    ASSERT_EQ(n, 150);
-    EXPECT_LT(std::sqrt(sum / n), 1e-3);
+    int n = 0;
+    EXPECT_LT(imucalExpectedRms(calibrated, readText(dir + "/expected.csv"), n), 1e-3);
+    EXPECT_EQ(n, 150);
 }
 
 TEST(CliFit, JsonOutputAndExitCodesForUndeterminedModels)

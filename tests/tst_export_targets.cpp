@@ -16,6 +16,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -68,6 +69,34 @@ Vec3 rawOf(const SensorModel &m, const Vec3 &f)
 
 /// fit.expanded_uncertainty records at 1 g: worst U `uMg` on each axis, k = 2, one sample's
 /// noise `sampleSigma` (m/s²) on each axis; the axes' U differ a little (x, y, z: 1, 1.1, 1.2).
+/// imucal's Ferraris JSON as imucal applies it (ferraris_calibration_info.py):
+/// acc_out = inv(R_a) @ inv(K_a) @ (acc − b_a).
+struct ImucalFile
+{
+    Mat3 k, r;   ///< K_a, R_a
+    Vec3 b;      ///< b_a
+    Mat3 accMat; ///< R_a⁻¹·K_a⁻¹
+    Vec3 apply(const Vec3 &acc) const { return accMat * (acc - b); }
+};
+
+ImucalFile readImucal(const QJsonObject &o)
+{
+    const auto mat = [&](const char *key) {
+        Mat3 x;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                x(i, j) = o[QLatin1String(key)].toArray()[i].toArray()[j].toDouble();
+        return x;
+    };
+    ImucalFile f;
+    f.k = mat("K_a");
+    f.r = mat("R_a");
+    for (int i = 0; i < 3; ++i)
+        f.b[i] = o["b_a"].toArray()[i].toDouble();
+    f.accMat = f.r.inverse() * f.k.inverse();
+    return f;
+}
+
 QJsonArray uncertaintyRecords(double uMg, double sampleSigma)
 {
     QJsonArray records;
@@ -414,26 +443,15 @@ TEST(ExportTargets, ImucalCarriesTheWholeLinearPartInItsOwnEquation)
     EXPECT_EQ(o["cal_type"].toString(), QStringLiteral("Ferraris"));
     EXPECT_EQ(o["_format_version"].toString(), QStringLiteral("2.0.0"));
     EXPECT_EQ(o["from_acc_unit"].toString(), QStringLiteral("counts"));
-    const auto mat = [&](const char *key) {
-        Mat3 x;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                x(i, j) = o[QLatin1String(key)].toArray()[i].toArray()[j].toDouble();
-        return x;
-    };
-    Vec3 ba;
-    for (int i = 0; i < 3; ++i)
-        ba[i] = o["b_a"].toArray()[i].toDouble();
-    // ferraris_calibration_info.py: acc_out = inv(R_a) @ inv(K_a) @ (acc − b_a).
-    const Mat3 accMat = mat("R_a").inverse() * mat("K_a").inverse();
+    const ImucalFile imucal = readImucal(o);
     for (const Vec3 &u : orientations()) {
         const Vec3 f = kG * u;
-        EXPECT_LT((accMat * (rawOf(m, f) - ba) - f).norm(), 1e-9);
+        EXPECT_LT((imucal.apply(rawOf(m, f)) - f).norm(), 1e-9);
     }
     // K_a is diagonal, R_a's rows are unit vectors (the sensitive axes).
-    EXPECT_NEAR(mat("K_a")(0, 1), 0.0, 0.0);
+    EXPECT_NEAR(imucal.k(0, 1), 0.0, 0.0);
     for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(mat("R_a").row(i).norm(), 1.0, 1e-12);
+        EXPECT_NEAR(imucal.r.row(i).norm(), 1.0, 1e-12);
 }
 
 TEST(ExportTargets, ImucalsOwnExampleRoundTripsThroughTheExportToImucalsOutput)
@@ -454,45 +472,16 @@ TEST(ExportTargets, ImucalsOwnExampleRoundTripsThroughTheExportToImucalsOutput)
     const QJsonObject o =
         QJsonDocument::fromJson(QByteArray::fromStdString(readText(out + "/imucal.json"))).object();
     EXPECT_EQ(o["from_acc_unit"].toString(), QStringLiteral("m/s^2"));
-    const auto mat = [&](const char *key) {
-        Mat3 x;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                x(i, j) = o[QLatin1String(key)].toArray()[i].toArray()[j].toDouble();
-        return x;
-    };
-    Vec3 ba;
-    for (int i = 0; i < 3; ++i)
-        ba[i] = o["b_a"].toArray()[i].toDouble();
-    const Mat3 accMat = mat("R_a").inverse() * mat("K_a").inverse();
-    std::istringstream raw(readText(dir + "/samples.csv")), want(readText(dir + "/expected.csv"));
-    const auto fields = [](const std::string &line) {
-        std::vector<double> v;
-        std::stringstream ss(line);
-        std::string f;
-        while (std::getline(ss, f, ','))
-            v.push_back(std::stod(f));
-        return v;
-    };
-    std::string lr, lw;
-    std::getline(want, lw); // header
-    double sum = 0.0;
-    int n = 0;
-    while (std::getline(raw, lr)) {
-        if (lr.empty() || lr[0] == '#' || lr[0] == 't')
-            continue;
-        if (!std::getline(want, lw))
-            break;
-        const std::vector<double> e = fields(lr), w = fields(lw);
-        ASSERT_GE(e.size(), 4u);
-        ASSERT_EQ(w.size(), 7u);
-        const Vec3 f = accMat * (Vec3(e[1], e[2], e[3]) - ba);
-        for (int k = 0; k < 3; ++k)
-            sum += (f[k] - w[4 + k]) * (f[k] - w[4 + k]);
-        n += 3;
+    const ImucalFile imucal = readImucal(o);
+    std::vector<std::array<double, 3>> calibrated;
+    for (const std::vector<double> &row : test::numericCsvRows(readText(dir + "/samples.csv"))) {
+        ASSERT_GE(row.size(), 4u);
+        const Vec3 f = imucal.apply(Vec3(row[1], row[2], row[3]));
+        calibrated.push_back({f.x(), f.y(), f.z()});
     }
-    ASSERT_EQ(n, 150);
-    EXPECT_LT(std::sqrt(sum / n), 1e-3);
+    int n = 0;
+    EXPECT_LT(test::imucalExpectedRms(calibrated, readText(dir + "/expected.csv"), n), 1e-3);
+    EXPECT_EQ(n, 150);
 }
 
 TEST(ExportTargets, ImucalLeavesTheQuadraticTermsAndSaysHowMuch)
@@ -515,21 +504,13 @@ TEST(ExportTargets, ImucalLeavesTheQuadraticTermsAndSaysHowMuch)
     const QJsonObject o =
         QJsonDocument::fromJson(QByteArray::fromStdString(readText(out))).object();
     EXPECT_EQ(o["comment"].toString().indexOf(QStringLiteral("FORCED (--force): imucal's")), 0);
-    Mat3 k, rot;
-    Vec3 ba;
-    for (int i = 0; i < 3; ++i) {
-        ba[i] = o["b_a"].toArray()[i].toDouble();
-        for (int j = 0; j < 3; ++j) {
-            k(i, j) = o["K_a"].toArray()[i].toArray()[j].toDouble();
-            rot(i, j) = o["R_a"].toArray()[i].toArray()[j].toDouble();
-        }
-    }
+    const ImucalFile imucal = readImucal(o);
     double worst = 0.0;
     for (const Vec3 &u : gridDirections()) {
         const Vec3 f = kG * u;
         Vec3 e;
         ASSERT_TRUE(invertModel(m, f, e));
-        worst = std::max(worst, (rot.inverse() * k.inverse() * (e - ba) - f).norm());
+        worst = std::max(worst, (imucal.apply(e) - f).norm());
     }
     const double mg = worst / (1e-3 * kG);
     EXPECT_GT(mg, 1.2); // above the U the file states
