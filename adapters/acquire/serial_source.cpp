@@ -241,23 +241,19 @@ private:
     {
         m_detecting = false;
         QString message;
-        if (m_declared) {
+        const bool measured = m_probe.verdict() == parse::ClockUnitProbe::Verdict::Decided;
+        if (m_declared || measured) {
             parse::ParserOptions o = m_settings.parser;
-            o.timeUnit = *m_declared;
+            o.timeUnit = m_declared ? *m_declared : m_probe.unit();
             m_parser = parse::StreamParser(o);
             m_health.timeUnit = o.timeUnit;
             m_health.timeUnitDetected = true;
-            message = tr("device clock in %1 (the device's identification says so)")
-                          .arg(QString::fromLatin1(parse::longName(o.timeUnit)));
-        } else if (m_probe.verdict() == parse::ClockUnitProbe::Verdict::Decided) {
-            parse::ParserOptions o = m_settings.parser;
-            o.timeUnit = m_probe.unit();
-            m_parser = parse::StreamParser(o);
-            m_health.timeUnit = o.timeUnit;
-            m_health.timeUnitDetected = true;
-            message = tr("device clock in %1 (detected: %2 ticks per second of arrival time)")
-                          .arg(QString::fromLatin1(parse::longName(o.timeUnit)))
-                          .arg(m_probe.ticksPerSecond(), 0, 'g', 3);
+            const QString unit = QString::fromLatin1(parse::longName(o.timeUnit));
+            message = m_declared
+                          ? tr("device clock in %1 (the device's identification says so)").arg(unit)
+                          : tr("device clock in %1 (detected: %2 ticks per second of arrival time)")
+                                .arg(unit)
+                                .arg(m_probe.ticksPerSecond(), 0, 'g', 3);
         }
         m_parser.feed(m_held, m_batch);
         m_held.clear();

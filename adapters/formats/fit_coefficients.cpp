@@ -4,6 +4,7 @@
 #include "adapters/formats/json_util.h"
 #include "adapters/formats/noise_json.h"
 #include "core/base/strformat.h"
+#include "core/model/constants.h"
 
 #include <QDateTime>
 #include <QJsonArray>
@@ -419,10 +420,10 @@ axisUncertaintyAt1gFromJson(const QJsonObject &fit, const std::string &fileName)
     std::array<bool, 3> seen{false, false, false};
     for (const auto &[r, pi] : recordsAt1g(fit, fileName)) {
         const QString name = r.value(QStringLiteral("axis")).toString();
-        const int i = name == QLatin1String("x")   ? 0
-                      : name == QLatin1String("y") ? 1
-                      : name == QLatin1String("z") ? 2
-                                                   : -1;
+        int i = -1;
+        for (int a = 0; a < 3; ++a)
+            if (name == QLatin1String(kAxisName[a]))
+                i = a;
         if (i < 0)
             pi.key(QStringLiteral("axis")).fail("expected \"x\", \"y\" or \"z\"");
         StoredAxisUncertainty &a = axes[static_cast<std::size_t>(i)];

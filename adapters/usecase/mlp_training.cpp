@@ -15,6 +15,19 @@ int defaultEpochs(nn::Trainer trainer)
     return trainer == nn::Trainer::LevenbergMarquardt ? 1000 : 20000;
 }
 
+namespace {
+
+/// The columns `idx` of a 3 × N matrix of pairs, in that order.
+Eigen::MatrixXd pairColumns(const Eigen::MatrixXd &m, const std::vector<nn::Index> &idx)
+{
+    Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(idx.size()));
+    for (std::size_t i = 0; i < idx.size(); ++i)
+        out.col(static_cast<Eigen::Index>(i)) = m.col(idx[i]);
+    return out;
+}
+
+} // namespace
+
 std::vector<SplitMetrics> splitMetrics(const nn::Mlp &net, const Eigen::MatrixXd &x,
                                        const Eigen::MatrixXd &t, const nn::Division &division)
 {
@@ -26,12 +39,8 @@ std::vector<SplitMetrics> splitMetrics(const nn::Mlp &net, const Eigen::MatrixXd
         s.name = name;
         s.samples = idx->size();
         if (!idx->empty()) {
-            Eigen::MatrixXd xs(3, static_cast<Eigen::Index>(idx->size())), ts = xs;
-            for (std::size_t i = 0; i < idx->size(); ++i) {
-                xs.col(static_cast<Eigen::Index>(i)) = x.col((*idx)[i]);
-                ts.col(static_cast<Eigen::Index>(i)) = t.col((*idx)[i]);
-            }
-            const ForceSeries pred = net.predict(xs).transpose(), ref = ts.transpose();
+            const ForceSeries pred = net.predict(pairColumns(x, *idx)).transpose(),
+                              ref = pairColumns(t, *idx).transpose();
             s.metrics = compareSeries(pred, ref);
         }
         out.push_back(s);
@@ -71,11 +80,8 @@ NetworkVerdict judgeNetwork(const nn::Mlp &net, const SensorModel &model, const 
     c.mseParametric.setZero();
     if (c.pairs == 0)
         return c;
-    Eigen::MatrixXd xs(3, static_cast<Eigen::Index>(c.pairs)), ts = xs;
-    for (std::size_t i = 0; i < c.pairs; ++i) {
-        xs.col(static_cast<Eigen::Index>(i)) = x.col(division.validation[i]);
-        ts.col(static_cast<Eigen::Index>(i)) = t.col(division.validation[i]);
-    }
+    const Eigen::MatrixXd xs = pairColumns(x, division.validation),
+                          ts = pairColumns(t, division.validation);
     const Eigen::MatrixXd yNet = net.predict(xs);
     for (Eigen::Index i = 0; i < xs.cols(); ++i) {
         c.mseNetwork += (yNet.col(i) - ts.col(i)).cwiseAbs2();

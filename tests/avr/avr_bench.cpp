@@ -140,7 +140,8 @@ public:
         m_ptr = static_cast<std::uint8_t>(sub & 0x7F);
         m_autoInc = true;
     }
-    virtual void writeRegister(std::uint8_t reg, std::uint8_t v) { m_reg[reg] = v; }
+    // One byte written at the pointer (each part refuses its read-only registers, then store()s).
+    virtual void writeRegister(std::uint8_t reg, std::uint8_t v) = 0;
     // One byte read at the pointer; `dataRead` is set when it was an output register.
     virtual std::uint8_t readRegister(std::uint8_t reg) { return m_reg[reg]; }
     // The sample period the configuration asks for, in CPU cycles; 0 while not measuring.
@@ -177,6 +178,16 @@ public:
     bool periodChanged = false;
 
 protected:
+    // Writes a register the firmware may write; a write that changes the output data rate
+    // re-arms the bench's timer (periodChanged).
+    void store(std::uint8_t reg, std::uint8_t v)
+    {
+        const std::uint64_t before = periodCycles();
+        m_reg[reg] = v;
+        if (periodCycles() != before)
+            periodChanged = true;
+    }
+
     std::array<std::uint8_t, 128> m_reg{};
     std::uint8_t m_ptr = 0;
     bool m_autoInc = true;
@@ -207,10 +218,7 @@ public:
             reset(); // DEVICE_RESET
             return;
         }
-        const std::uint64_t before = periodCycles();
-        m_reg[reg] = v;
-        if (periodCycles() != before)
-            periodChanged = true;
+        store(reg, v);
     }
     std::uint8_t readRegister(std::uint8_t reg) override
     {
@@ -271,10 +279,7 @@ public:
     {
         if (reg == 0x00 || reg == 0x30 || (reg >= 0x32 && reg <= 0x37) || reg == 0x39)
             return; // read-only
-        const std::uint64_t before = periodCycles();
-        m_reg[reg] = v;
-        if (periodCycles() != before)
-            periodChanged = true;
+        store(reg, v);
     }
     std::uint8_t readRegister(std::uint8_t reg) override { return m_reg[reg]; }
     std::uint64_t periodCycles() const override
@@ -334,10 +339,7 @@ public:
     {
         if (reg == 0x0F || (reg >= 0x27 && reg <= 0x2D))
             return; // read-only
-        const std::uint64_t before = periodCycles();
-        m_reg[reg] = v;
-        if (periodCycles() != before)
-            periodChanged = true;
+        store(reg, v);
     }
     std::uint8_t readRegister(std::uint8_t reg) override { return m_reg[reg]; }
     std::uint64_t periodCycles() const override
