@@ -82,12 +82,13 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("epochs"), QStringLiteral("Epoch limit (default 1000 lm, 20000 gdm)."),
          QStringLiteral("N")},
         {QStringLiteral("pairs"),
-         QStringLiteral("Training pairs: averaged (default: each table state's samples averaged "
-                        "in blocks of up to 0.5 s, so each pair carries a fraction of one "
-                        "sample's noise) or decimated (every k-th raw sample, the paper's way)."),
+         QStringLiteral("Training pairs: averaged (default: the table samples whose reference "
+                        "falls in one 0.5 m/s² cell averaged into one pair, so each pair carries "
+                        "a fraction of one sample's noise) or decimated (every k-th raw sample, "
+                        "the paper's way)."),
          QStringLiteral("HOW")},
         {QStringLiteral("max-samples"),
-         QStringLiteral("At most N training pairs: every k-th block or sample (default 1000)."),
+         QStringLiteral("At most N training pairs: every k-th cell or sample (default 1000)."),
          QStringLiteral("N")},
         {QStringLiteral("learning-rate"), QStringLiteral("gdm: α (default 0.01)."),
          QStringLiteral("A")},

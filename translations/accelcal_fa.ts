@@ -2799,8 +2799,8 @@ rejected %1: %2</source>
         <translation>گرادیان کاهشی با تکانه</translation>
     </message>
     <message>
-        <source>At most this many training pairs: each table state's samples are averaged in blocks of up to 0.5 s, and every k-th block is used if there are more.</source>
-        <translation>حداکثر همین تعداد جفت آموزشی: نمونه‌های هر حالت میز در بلوک‌هایی تا ۰٫۵ ثانیه میانگین گرفته می‌شوند و اگر بیشتر باشند از هر k بلوک یکی به کار می‌رود.</translation>
+        <source>At most this many training pairs: the table samples whose reference falls in one 0.5 m/s² cell are averaged into one pair, and every k-th pair is used if there are more.</source>
+        <translation>حداکثر همین تعداد جفت آموزشی: نمونه‌های میز که مرجعشان در یک خانهٔ ۰٫۵ m/s² می‌افتد در یک جفت میانگین گرفته می‌شوند و اگر بیشتر باشند از هر k جفت یکی به کار می‌رود.</translation>
     </message>
     <message>
         <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>

@@ -88,9 +88,9 @@ QWidget *TablePage::buildControls()
     m_maxSamples = new QSpinBox;
     setSpinRange(m_maxSamples, nn::train_ranges::maxSamples);
     m_maxSamples->setValue(static_cast<int>(kDefaultTrainingSamples));
-    m_maxSamples->setToolTip(tr("At most this many training pairs: each table state's samples "
-                                "are averaged in blocks of up to 0.5 s, and every k-th block is "
-                                "used if there are more."));
+    m_maxSamples->setToolTip(tr("At most this many training pairs: the table samples whose "
+                                "reference falls in one 0.5 m/s² cell are averaged into one "
+                                "pair, and every k-th pair is used if there are more."));
     m_regularization = new QDoubleSpinBox;
     m_regularization->setDecimals(6);
     setSpinRange(m_regularization, nn::train_ranges::regularization);
@@ -278,7 +278,7 @@ bool TablePage::loadNetwork(const QString &fileName)
 
 void TablePage::selectTrainingPairs()
 {
-    // Block means, at most --max-samples of them, as `train-nn` makes them by default.
+    // Cell means, at most --max-samples of them, as `train-nn` makes them by default.
     trainingPairs(m_table, PairSelection::Averaged, m_maxSamples->value(), m_x, m_t);
 }
 
