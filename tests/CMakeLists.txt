@@ -112,6 +112,9 @@ if(NOT ACCELCAL_SANITIZE)
     # scripts/check-layers keeps the layers of docs/architecture.md and names what breaks them.
     add_test(NAME check_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh)
     set_tests_properties(check_layers PROPERTIES TIMEOUT 60)
+    # scripts/ts-digits (run by scripts/check-translations): Persian translations in Persian digits.
+    add_test(NAME ts_digits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ts_digits_test.sh)
+    set_tests_properties(ts_digits PROPERTIES TIMEOUT 30)
     # ACCELCAL_CORE_ONLY configures without Qt (a configure-only check, a few seconds).
     if(NOT ACCELCAL_CORE_ONLY)
         add_test(NAME core_only COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core_only_test.sh)

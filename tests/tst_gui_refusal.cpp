@@ -300,7 +300,7 @@ TEST(GuiRefusal, AnUndeterminedFitIsExplainedInPersianWithNoEnglishSentence)
         // So does each "Undetermined:" line (the "Add next" placements are still the core's).
         const QString addNext =
             QCoreApplication::translate("accelcal::ui::FitPage", "Add next (%1): %2\n")
-                .section(QStringLiteral("(%1)"), 0, 0);
+                .section(QRegularExpression(QStringLiteral("\\(%L?1\\)")), 0, 0);
         int lines = 0;
         for (const QString &line :
              wiz->fitPage()->undetermined()->text().split(QLatin1Char('\n'))) {

@@ -29,7 +29,7 @@
     </message>
     <message>
         <source>MLP against table reference, R = %1</source>
-        <translation>MLP در برابر مرجع میز، R = %1</translation>
+        <translation>MLP در برابر مرجع میز، R = %L1</translation>
     </message>
     <message>
         <source>MLP against table reference: R undefined</source>
@@ -37,7 +37,7 @@
     </message>
     <message>
         <source>f%1</source>
-        <translation>f%1</translation>
+        <translation>f%L1</translation>
     </message>
     <message>
         <source>predicted = reference</source>
@@ -61,7 +61,7 @@
     </message>
     <message>
         <source>axis %1</source>
-        <translation>محور %1</translation>
+        <translation>محور %L1</translation>
     </message>
     <message>
         <source>white noise N/√τ (x)</source>
@@ -73,7 +73,7 @@
     </message>
     <message>
         <source>σ(τ) (%1)</source>
-        <translation>σ(τ) (%1)</translation>
+        <translation>σ(τ) (%L1)</translation>
     </message>
     <message>
         <source>No recording loaded</source>
@@ -87,7 +87,7 @@
     </message>
     <message>
         <source>E%1</source>
-        <translation>E%1</translation>
+        <translation>E%L1</translation>
     </message>
     <message>
         <source>static</source>
@@ -130,7 +130,7 @@
     <name>Certificate</name>
     <message>
         <source>%1, %2, %3</source>
-        <translation>%1، %2، %3</translation>
+        <translation>%L1، %L2، %L3</translation>
     </message>
     <message>
         <source> It is a residual network: it corrects the 30-parameter calibration it was trained on.</source>
@@ -138,19 +138,19 @@
     </message>
     <message>
         <source> Its expanded uncertainty (k = %1) is %2 m/s² on x, y, z, from %3 held-out table pairs with their noise removed.</source>
-        <translation> عدم‌قطعیت بسط‌یافتهٔ آن (k = %1) روی x، y، z برابر %2 m/s² است، از %3 جفت کنارگذاشتهٔ میز پس از کنار گذاشتن نوفهٔ آن‌ها.</translation>
+        <translation> عدم‌قطعیت بسط‌یافتهٔ آن (k = %L1) روی x، y، z برابر %L2 m/s² است، از %L3 جفت کنارگذاشتهٔ میز پس از کنار گذاشتن نوفهٔ آن‌ها.</translation>
     </message>
     <message>
         <source> Its expanded uncertainty (k = %1) is at most %2 m/s² on x, y, z, from %3 held-out table pairs with their noise in it.</source>
-        <translation> عدم‌قطعیت بسط‌یافتهٔ آن (k = %1) روی x، y، z حداکثر %2 m/s² است، از %3 جفت کنارگذاشتهٔ میز که نوفهٔ آن‌ها در آن مانده است.</translation>
+        <translation> عدم‌قطعیت بسط‌یافتهٔ آن (k = %L1) روی x، y، z حداکثر %L2 m/s² است، از %L3 جفت کنارگذاشتهٔ میز که نوفهٔ آن‌ها در آن مانده است.</translation>
     </message>
     <message>
         <source> The slide calibration's is %1 m/s² (worst at 1 g).</source>
-        <translation> عدم‌قطعیت کالیبراسیون لغزشی %1 m/s² است (بدترین در 1 g).</translation>
+        <translation> عدم‌قطعیت کالیبراسیون لغزشی %L1 m/s² است (بدترین در ۱ g).</translation>
     </message>
     <message>
         <source>Recommended model: the slide calibration (30 parameters). The MLP's %1 is at or below it on every axis, but the MLP states no uncertainty (its file is from before AccelCal stated one); it is shown for comparison and is not recommended.</source>
-        <translation>مدل پیشنهادی: کالیبراسیون لغزشی (۳۰ پارامتر). %1 MLP در همهٔ محورها برابر با آن یا کمتر از آن است، اما MLP عدم‌قطعیتی اعلام نمی‌کند (پروندهٔ آن از پیش از آن است که AccelCal عدم‌قطعیت را اعلام کند)؛ برای مقایسه نشان داده شده و پیشنهاد نمی‌شود.</translation>
+        <translation>مدل پیشنهادی: کالیبراسیون لغزشی (۳۰ پارامتر). %L1 MLP در همهٔ محورها برابر با آن یا کمتر از آن است، اما MLP عدم‌قطعیتی اعلام نمی‌کند (پروندهٔ آن از پیش از آن است که AccelCal عدم‌قطعیت را اعلام کند)؛ برای مقایسه نشان داده شده و پیشنهاد نمی‌شود.</translation>
     </message>
     <message>
         <source>Change since the previous calibration</source>
@@ -158,11 +158,11 @@
     </message>
     <message>
         <source>%1 up, %2 along the rail</source>
-        <translation>%1 رو به بالا، %2 در امتداد ریل</translation>
+        <translation>%L1 رو به بالا، %L2 در امتداد ریل</translation>
     </message>
     <message>
         <source>up %1, along %2</source>
-        <translation>بالا %1، امتداد %2</translation>
+        <translation>بالا %L1، امتداد %L2</translation>
     </message>
     <message>
         <source>Accelerometer calibration certificate</source>
@@ -182,7 +182,7 @@
     </message>
     <message>
         <source>%1 %2 per g</source>
-        <translation>%1 %2 بر g</translation>
+        <translation>%L1 %L2 بر g</translation>
     </message>
     <message>
         <source>not given</source>
@@ -198,7 +198,7 @@
     </message>
     <message>
         <source>%1 (coefficients made by %2)</source>
-        <translation>%1 (ضرایب ساختهٔ %2)</translation>
+        <translation>%L1 (ضرایب ساختهٔ %L2)</translation>
     </message>
     <message>
         <source>Session</source>
@@ -214,7 +214,7 @@
     </message>
     <message>
         <source>%1 m/s²</source>
-        <translation>%1 m/s²</translation>
+        <translation>%L1 m/s²</translation>
     </message>
     <message>
         <source>Temperature</source>
@@ -242,7 +242,7 @@
     </message>
     <message>
         <source>%1 of %2</source>
-        <translation>%1 از %2</translation>
+        <translation>%L1 از %L2</translation>
     </message>
     <message>
         <source>Static residual (RMS)</source>
@@ -254,7 +254,7 @@
     </message>
     <message>
         <source>%1 mm</source>
-        <translation>%1 میلی‌متر</translation>
+        <translation>%L1 میلی‌متر</translation>
     </message>
     <message>
         <source>χ²/dof</source>
@@ -262,7 +262,7 @@
     </message>
     <message>
         <source>%1 (%2 degrees of freedom)</source>
-        <translation>%1 (%2 درجهٔ آزادی)</translation>
+        <translation>%L1 (%L2 درجهٔ آزادی)</translation>
     </message>
     <message>
         <source>Fixture precision</source>
@@ -270,7 +270,7 @@
     </message>
     <message>
         <source>%1° (%2)</source>
-        <translation>%1° (%2)</translation>
+        <translation>%L1° (%L2)</translation>
     </message>
     <message>
         <source>estimated from the data</source>
@@ -286,7 +286,7 @@
     </message>
     <message>
         <source>flagged: over %1σ</source>
-        <translation>علامت‌خورده: بیش از %1σ</translation>
+        <translation>علامت‌خورده: بیش از %L1σ</translation>
     </message>
     <message>
         <source>used</source>
@@ -294,7 +294,7 @@
     </message>
     <message>
         <source>rejected: %1</source>
-        <translation>ردشده: %1</translation>
+        <translation>ردشده: %L1</translation>
     </message>
     <message>
         <source>slide</source>
@@ -306,7 +306,7 @@
     </message>
     <message>
         <source>%1 – %2</source>
-        <translation>%1 – %2</translation>
+        <translation>%L1 – %L2</translation>
     </message>
     <message>
         <source>Trial</source>
@@ -346,7 +346,7 @@
     </message>
     <message>
         <source>%1 ± %2</source>
-        <translation>%1 ± %2</translation>
+        <translation>%L1 ± %L2</translation>
     </message>
     <message>
         <source>Output</source>
@@ -402,7 +402,7 @@
     </message>
     <message>
         <source>Note: %1</source>
-        <translation>توجه: %1</translation>
+        <translation>توجه: %L1</translation>
     </message>
     <message>
         <source>Verification against the table</source>
@@ -414,11 +414,11 @@
     </message>
     <message>
         <source>Reference %1: %2 samples from %3 s to %4 s.</source>
-        <translation>مرجع %1: %2 نمونه از %3 ثانیه تا %4 ثانیه.</translation>
+        <translation>مرجع %L1: %L2 نمونه از %L3 ثانیه تا %L4 ثانیه.</translation>
     </message>
     <message>
         <source> MLP model: %1.</source>
-        <translation> مدل MLP: %1.</translation>
+        <translation> مدل MLP: %L1.</translation>
     </message>
     <message>
         <source>Comparison</source>
@@ -466,7 +466,7 @@
     </message>
     <message>
         <source>Calibration certificate %1</source>
-        <translation>گواهی کالیبراسیون %1</translation>
+        <translation>گواهی کالیبراسیون %L1</translation>
     </message>
     <message>
         <source>slide calibration vs table</source>
@@ -494,7 +494,7 @@
     </message>
     <message>
         <source>No noise floor: %1</source>
-        <translation>کف نوفه در دست نیست: %1</translation>
+        <translation>کف نوفه در دست نیست: %L1</translation>
     </message>
     <message>
         <source>a noise model</source>
@@ -502,15 +502,15 @@
     </message>
     <message>
         <source>%1 table tilt holds (%2 samples)</source>
-        <translation>%1 توقف میز در زاویهٔ ثابت (%2 نمونه)</translation>
+        <translation>%L1 توقف میز در زاویهٔ ثابت (%L2 نمونه)</translation>
     </message>
     <message>
         <source>%1 static trials (%2 samples)</source>
-        <translation>%1 آزمون ایستا (%2 نمونه)</translation>
+        <translation>%L1 آزمون ایستا (%L2 نمونه)</translation>
     </message>
     <message>
         <source>Noise floor: the MSE that the sensor&apos;s noise alone gives, F = mean over the run of diag(J·Σ·Jᵀ), J = ∂f/∂E (≈ T·diag(σ²)·Tᵀ), Σ the raw per-sample noise measured on %1 (σ = %2, %3, %4 raw units). MSE − F (± 1σ) is the calibration error with the noise removed; it may be negative within the noise.</source>
-        <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، F = میانگین diag(J·Σ·Jᵀ) روی اجرا، J = ∂f/∂E (≈ T·diag(σ²)·Tᵀ)، Σ نوفهٔ خام هر نمونه که روی %1 اندازه‌گیری شده است (σ = %2، %3، %4 یکای خام). MSE − F (± ۱σ) خطای کالیبراسیون پس از کنار گذاشتن نوفه است؛ در حد نوفه ممکن است منفی شود.</translation>
+        <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، F = میانگین diag(J·Σ·Jᵀ) روی اجرا، J = ∂f/∂E (≈ T·diag(σ²)·Tᵀ)، Σ نوفهٔ خام هر نمونه که روی %L1 اندازه‌گیری شده است (σ = %L2، %L3، %L4 یکای خام). MSE − F (± ۱σ) خطای کالیبراسیون پس از کنار گذاشتن نوفه است؛ در حد نوفه ممکن است منفی شود.</translation>
     </message>
     <message>
         <source>Floor x (m/s²)²</source>
@@ -538,15 +538,15 @@
     </message>
     <message>
         <source>%1 was exported with --force although it is not a valid calibration: %2</source>
-        <translation>%1 با --force صادر شده است، هرچند کالیبراسیون معتبری نیست: %2</translation>
+        <translation>%L1 با --force صادر شده است، هرچند کالیبراسیون معتبری نیست: %L2</translation>
     </message>
     <message>
         <source>refitting %1 with the model of %2 gives no valid calibration: %3</source>
-        <translation>برازش دوبارهٔ %1 با مدل %2 کالیبراسیون معتبری نمی‌دهد: %3</translation>
+        <translation>برازش دوبارهٔ %L1 با مدل %L2 کالیبراسیون معتبری نمی‌دهد: %L3</translation>
     </message>
     <message>
         <source>%1: refused: not a valid calibration: %2 (nothing was written)</source>
-        <translation>%1: رد شد: کالیبراسیون معتبری نیست: %2 (چیزی نوشته نشد)</translation>
+        <translation>%L1: رد شد: کالیبراسیون معتبری نیست: %L2 (چیزی نوشته نشد)</translation>
     </message>
     <message>
         <source>The 1σ come from the coefficients file&apos;s σ without their correlations (refitting the session did not give this model).</source>
@@ -562,7 +562,7 @@
     </message>
     <message>
         <source>Range covered: %1–%2 °C, the temperature of the rests used. The coefficients file has no thermal compensation.</source>
-        <translation>بازهٔ پوشش‌داده‌شده: %1–%2 °C، دمای حالت‌های سکونِ به‌کاررفته. پروندهٔ ضرایب جبران‌سازی دمایی ندارد.</translation>
+        <translation>بازهٔ پوشش‌داده‌شده: %L1–%L2 °C، دمای حالت‌های سکونِ به‌کاررفته. پروندهٔ ضرایب جبران‌سازی دمایی ندارد.</translation>
     </message>
     <message>
         <source>Range covered: not known (temperature not recorded). The coefficients file has no thermal compensation.</source>
@@ -570,15 +570,15 @@
     </message>
     <message>
         <source>Range covered: %1–%2 °C, with the thermal compensation of the coefficients file (order %3, reference temperature %4 °C): f = (f_ref − d(ΔT)) / (1 + s(ΔT)), ΔT = clamp(T, %1 °C, %2 °C) − %4 °C, d and s polynomials in ΔT without a constant term. Outside the range it was fitted over, the compensation is clamped to its ends. Coefficients per output axis (fixture frame), ± 1σ (k = 1); mg = 10⁻³ g.</source>
-        <translation>بازهٔ پوشش‌داده‌شده: %1–%2 °C، با جبران‌سازی دمایی پروندهٔ ضرایب (مرتبهٔ %3، دمای مرجع %4 °C): f = (f_ref − d(ΔT)) / (1 + s(ΔT))، ΔT = clamp(T, %1 °C, %2 °C) − %4 °C، که در آن d و s چندجمله‌ای‌هایی از ΔT بدون جملهٔ ثابت‌اند. بیرون از بازه‌ای که جبران‌سازی بر آن برازش شده است، مقدار آن به دو سر بازه محدود می‌شود. ضرایب برای هر محور خروجی (چارچوب نگهدارنده)، ± ۱σ (k = ۱)؛ mg = 10⁻³ g.</translation>
+        <translation>بازهٔ پوشش‌داده‌شده: %L1–%L2 °C، با جبران‌سازی دمایی پروندهٔ ضرایب (مرتبهٔ %L3، دمای مرجع %L4 °C): f = (f_ref − d(ΔT)) / (۱ + s(ΔT))، ΔT = clamp(T, %L1 °C, %L2 °C) − %L4 °C، که در آن d و s چندجمله‌ای‌هایی از ΔT بدون جملهٔ ثابت‌اند. بیرون از بازه‌ای که جبران‌سازی بر آن برازش شده است، مقدار آن به دو سر بازه محدود می‌شود. ضرایب برای هر محور خروجی (چارچوب نگهدارنده)، ± ۱σ (k = ۱)؛ mg = ۱۰⁻³ g.</translation>
     </message>
     <message>
         <source>Zero-g drift d%1 (mg/%2)</source>
-        <translation>رانش صفر g، d%1 (mg/%2)</translation>
+        <translation>رانش صفر g، d%L1 (mg/%L2)</translation>
     </message>
     <message>
         <source>Sensitivity drift s%1 (ppm/%2)</source>
-        <translation>رانش حساسیت، s%1 (ppm/%2)</translation>
+        <translation>رانش حساسیت، s%L1 (ppm/%L2)</translation>
     </message>
     <message>
         <source>Coefficient (± 1σ)</source>
@@ -594,15 +594,15 @@
     </message>
     <message>
         <source>Recommended model: the MLP. Its %1 is at or below the slide calibration&apos;s on every axis of the verification run.</source>
-        <translation>مدل پیشنهادی: MLP. %1 آن در همهٔ محورهای اجرای راستی‌آزمایی برابر با کالیبراسیون لغزشی یا کمتر از آن است.</translation>
+        <translation>مدل پیشنهادی: MLP. %L1 آن در همهٔ محورهای اجرای راستی‌آزمایی برابر با کالیبراسیون لغزشی یا کمتر از آن است.</translation>
     </message>
     <message>
         <source>Recommended model: the slide calibration (30 parameters). The MLP&apos;s %1 is at or below it on %2 of 3 axes only; the MLP is shown for comparison and is not recommended.</source>
-        <translation>مدل پیشنهادی: کالیبراسیون لغزشی (۳۰ پارامتر). %1 MLP تنها در %2 محور از ۳ محور برابر با آن یا کمتر از آن است؛ MLP برای مقایسه نشان داده شده و پیشنهاد نمی‌شود.</translation>
+        <translation>مدل پیشنهادی: کالیبراسیون لغزشی (۳۰ پارامتر). %L1 MLP تنها در %L2 محور از ۳ محور برابر با آن یا کمتر از آن است؛ MLP برای مقایسه نشان داده شده و پیشنهاد نمی‌شود.</translation>
     </message>
     <message>
         <source>%1 UTC</source>
-        <translation>%1 به وقت UTC</translation>
+        <translation>%L1 به وقت UTC</translation>
     </message>
     <message>
         <source>not stated</source>
@@ -610,11 +610,11 @@
     </message>
     <message>
         <source>%1 °C as stated for the session (the sensor&apos;s temperature was not recorded)</source>
-        <translation>%1 °C، چنان‌که برای نشست اعلام شده است (دمای حسگر ثبت نشده است)</translation>
+        <translation>%L1 °C، چنان‌که برای نشست اعلام شده است (دمای حسگر ثبت نشده است)</translation>
     </message>
     <message>
         <source>%1–%2 °C measured by the sensor over the rests used (mean %3 °C); %4 °C stated for the session</source>
-        <translation>%1 تا %2 °C، اندازه‌گیری‌شده با خود حسگر در سکون‌های به‌کاررفته (میانگین %3 °C)؛ %4 °C اعلام‌شده برای نشست</translation>
+        <translation>%L1 تا %L2 °C، اندازه‌گیری‌شده با خود حسگر در سکون‌های به‌کاررفته (میانگین %L3 °C)؛ %L4 °C اعلام‌شده برای نشست</translation>
     </message>
     <message>
         <source>Certificate number</source>
@@ -642,11 +642,11 @@
     </message>
     <message>
         <source>%1 fit of the %2 model to %3 of %4 trials in a fixture (see Method)</source>
-        <translation>برازش %1 مدل %2 بر %3 از %4 آزمون در نگهدارنده (بنگرید به «روش»)</translation>
+        <translation>برازش %L1 مدل %L2 بر %L3 از %L4 آزمون در نگهدارنده (بنگرید به «روش»)</translation>
     </message>
     <message>
         <source>Result (k = %1)</source>
-        <translation>نتیجه (k = %1)</translation>
+        <translation>نتیجه (k = %L1)</translation>
     </message>
     <message>
         <source>Expanded uncertainty of the calibrated output</source>
@@ -654,7 +654,7 @@
     </message>
     <message>
         <source>Per fixture axis, of the calibrated specific force at 1 g, worst and RMS over %1 orientations, in mg; it covers the calibration, not the noise of a single reading (budget: Expanded uncertainty and its budget).</source>
-        <translation>برای هر محور نگهدارنده، از نیروی ویژهٔ کالیبره‌شده در ۱ g، بدترین مقدار و RMS روی %1 جهت‌گیری، بر حسب mg؛ کالیبراسیون را پوشش می‌دهد، نه نوفهٔ یک خوانش تنها را (بودجه: «عدم‌قطعیت بسط‌یافته و بودجهٔ آن»).</translation>
+        <translation>برای هر محور نگهدارنده، از نیروی ویژهٔ کالیبره‌شده در ۱ g، بدترین مقدار و RMS روی %L1 جهت‌گیری، بر حسب mg؛ کالیبراسیون را پوشش می‌دهد، نه نوفهٔ یک خوانش تنها را (بودجه: «عدم‌قطعیت بسط‌یافته و بودجهٔ آن»).</translation>
     </message>
     <message>
         <source>Quantity (mg)</source>
@@ -682,11 +682,11 @@
     </message>
     <message>
         <source>Note: refitting this session does not determine the model (%1); the residuals in Annex A are of that attempt.</source>
-        <translation>توجه: برازش دوبارهٔ این نشست مدل را تعیین نمی‌کند (%1)؛ باقی‌مانده‌های پیوست الف مربوط به همان تلاش‌اند.</translation>
+        <translation>توجه: برازش دوبارهٔ این نشست مدل را تعیین نمی‌کند (%L1)؛ باقی‌مانده‌های پیوست الف مربوط به همان تلاش‌اند.</translation>
     </message>
     <message>
         <source>Note: the coefficients differ from a refit of this session by up to %1σ (they were made with other options or data); the residuals in Annex A are of the refit.</source>
-        <translation>توجه: ضرایب تا %1σ با برازش دوبارهٔ این نشست تفاوت دارند (با گزینه‌ها یا داده‌های دیگری ساخته شده‌اند)؛ باقی‌مانده‌های پیوست الف مربوط به برازش دوباره‌اند.</translation>
+        <translation>توجه: ضرایب تا %L1σ با برازش دوبارهٔ این نشست تفاوت دارند (با گزینه‌ها یا داده‌های دیگری ساخته شده‌اند)؛ باقی‌مانده‌های پیوست الف مربوط به برازش دوباره‌اند.</translation>
     </message>
     <message>
         <source>A.3 Trials</source>
@@ -698,7 +698,7 @@
     </message>
     <message>
         <source>Condition number of the fit: %1.</source>
-        <translation>عدد حالت برازش: %1.</translation>
+        <translation>عدد حالت برازش: %L1.</translation>
     </message>
     <message>
         <source>A.2 Datasheet figures, ± 1σ</source>
@@ -718,11 +718,11 @@
     </message>
     <message>
         <source>Calibration certificate %1 · page %2 of %3</source>
-        <translation>گواهی کالیبراسیون %1 · صفحهٔ %2 از %3</translation>
+        <translation>گواهی کالیبراسیون %L1 · صفحهٔ %L2 از %L3</translation>
     </message>
     <message>
         <source>Calibration certificate %1 · page %2</source>
-        <translation>گواهی کالیبراسیون %1 · صفحهٔ %2</translation>
+        <translation>گواهی کالیبراسیون %L1 · صفحهٔ %L2</translation>
     </message>
     <message>
         <source>Annex A — trial data</source>
@@ -730,7 +730,7 @@
     </message>
     <message>
         <source>End of certificate %1.</source>
-        <translation>پایان گواهی %1.</translation>
+        <translation>پایان گواهی %L1.</translation>
     </message>
 </context>
 <context>
@@ -769,19 +769,19 @@
     </message>
     <message>
         <source>The calibration history holds no earlier calibration of %1.</source>
-        <translation>در تاریخچهٔ کالیبراسیون، کالیبراسیون پیشینی از %1 نیست.</translation>
+        <translation>در تاریخچهٔ کالیبراسیون، کالیبراسیون پیشینی از %L1 نیست.</translation>
     </message>
     <message>
         <source>%1, made %2</source>
-        <translation>%1، ساخته‌شده در %2</translation>
+        <translation>%L1، ساخته‌شده در %L2</translation>
     </message>
     <message>
         <source>The previous calibration of %1 (%2) cannot be compared with this one: %3</source>
-        <translation>کالیبراسیون پیشین %1 (%2) با این یکی مقایسه‌پذیر نیست: %3</translation>
+        <translation>کالیبراسیون پیشین %L1 (%L2) با این یکی مقایسه‌پذیر نیست: %L3</translation>
     </message>
     <message>
         <source>Compared with the previous calibration of %1 (%2): each change is this calibration minus the previous one ± the 1σ of the change; below 2σ it is not significant, from 3σ the part has changed.</source>
-        <translation>در مقایسه با کالیبراسیون پیشین %1 (%2): هر تغییر برابر این کالیبراسیون منهای پیشین ± ۱σ تغییر است؛ زیر ۲σ معنادار نیست و از ۳σ به بالا قطعه تغییر کرده است.</translation>
+        <translation>در مقایسه با کالیبراسیون پیشین %L1 (%L2): هر تغییر برابر این کالیبراسیون منهای پیشین ± ۱σ تغییر است؛ زیر ۲σ معنادار نیست و از ۳σ به بالا قطعه تغییر کرده است.</translation>
     </message>
     <message>
         <source>The previous calibration was exported with --force: not a valid calibration.</source>
@@ -789,19 +789,19 @@
     </message>
     <message>
         <source>%1 %2: %3 ± %4 %5 (%6σ): %7</source>
-        <translation>%1 %2: %3 ± %4 %5 (%6σ): %7</translation>
+        <translation>%L1 %L2: %L3 ± %L4 %L5 (%L6σ): %L7</translation>
     </message>
     <message>
         <source>U (k = 2) at 1 g, worst: %1 mg before, %2 mg now.</source>
-        <translation>U (k = ۲) در ۱ g، بدترین: پیش‌تر %1 mg، اکنون %2 mg.</translation>
+        <translation>U (k = ۲) در ۱ g، بدترین: پیش‌تر %L1 mg، اکنون %L2 mg.</translation>
     </message>
     <message>
         <source>%1 figures: %2 not significant, %3 possibly changed, %4 changed.</source>
-        <translation>%1 شاخص: %2 بی‌معنا، %3 شاید تغییرکرده، %4 تغییرکرده.</translation>
+        <translation>%L1 شاخص: %L2 بی‌معنا، %L3 شاید تغییرکرده، %L4 تغییرکرده.</translation>
     </message>
     <message>
         <source>Against the previous calibration of %1, made %2 (below 2σ a change is not significant, from 3σ the part has changed):</source>
-        <translation>در برابر کالیبراسیون پیشین %1، ساخته‌شده در %2 (تغییر کمتر از ۲σ معنادار نیست و از ۳σ به بالا قطعه تغییر کرده است):</translation>
+        <translation>در برابر کالیبراسیون پیشین %L1، ساخته‌شده در %L2 (تغییر کمتر از ۲σ معنادار نیست و از ۳σ به بالا قطعه تغییر کرده است):</translation>
     </message>
 </context>
 <context>
@@ -812,7 +812,7 @@
     </message>
     <message>
         <source>Normalised residual per trial (%1σ flags a trial)</source>
-        <translation>باقی‌ماندهٔ بهنجار هر آزمون (%1σ آزمون را علامت می‌زند)</translation>
+        <translation>باقی‌ماندهٔ بهنجار هر آزمون (%L1σ آزمون را علامت می‌زند)</translation>
     </message>
     <message>
         <source>slide</source>
@@ -836,7 +836,7 @@
     </message>
     <message>
         <source>Verification run, axis %1</source>
-        <translation>اجرای راستی‌آزمایی، محور %1</translation>
+        <translation>اجرای راستی‌آزمایی، محور %L1</translation>
     </message>
     <message>
         <source>time (s)</source>
@@ -844,22 +844,22 @@
     </message>
     <message>
         <source>f%1 (m/s²)</source>
-        <translation>f%1 (m/s²)</translation>
+        <translation>f%L1 (m/s²)</translation>
     </message>
     <message>
         <source>trials %1 to %2, in the order of the trial table</source>
-        <translation>آزمون‌های %1 تا %2، به ترتیب جدول آزمون‌ها</translation>
+        <translation>آزمون‌های %L1 تا %L2، به ترتیب جدول آزمون‌ها</translation>
     </message>
 </context>
 <context>
     <name>DatasheetText</name>
     <message>
         <source>%1 ± %2</source>
-        <translation>%1 ± %2</translation>
+        <translation>%L1 ± %L2</translation>
     </message>
     <message>
         <source>±%1 %2</source>
-        <translation>±%1 %2</translation>
+        <translation>±%L1 %L2</translation>
     </message>
     <message>
         <source>Figure (± 1σ)</source>
@@ -875,7 +875,7 @@
     </message>
     <message>
         <source>%1 (outside)</source>
-        <translation>%1 (بیرون از حد)</translation>
+        <translation>%L1 (بیرون از حد)</translation>
     </message>
     <message>
         <source>Sensitivity (LSB/g)</source>
@@ -891,11 +891,11 @@
     </message>
     <message>
         <source>%1, %2, %3 mg</source>
-        <translation>%1، %2، %3 mg</translation>
+        <translation>%L1، %L2، %L3 mg</translation>
     </message>
     <message>
         <source>%1 (%2 %)</source>
-        <translation>%1 (%2 %)</translation>
+        <translation>%L1 (%L2 %)</translation>
     </message>
     <message>
         <source>Nonlinearity (µg/g²)</source>
@@ -903,7 +903,7 @@
     </message>
     <message>
         <source>Non-orthogonality (90° minus the angle between two sensor axes): xy %1, yz %2, zx %3 mrad.</source>
-        <translation>ناعمود بودن (۹۰° منهای زاویهٔ میان دو محور حسگر): xy %1، yz %2، zx %3 mrad.</translation>
+        <translation>ناعمود بودن (۹۰° منهای زاویهٔ میان دو محور حسگر): xy %L1، yz %L2، zx %L3 mrad.</translation>
     </message>
     <message>
         <source>The session names no known part (sensor.part), so there are no datasheet limits to compare with.</source>
@@ -911,15 +911,15 @@
     </message>
     <message>
         <source>%1, axis %2</source>
-        <translation>%1، محور %2</translation>
+        <translation>%L1، محور %L2</translation>
     </message>
     <message>
         <source>Every figure is inside the %1 datasheet&apos;s limits.</source>
-        <translation>همهٔ کمیت‌ها درون حدهای برگهٔ مشخصات %1 هستند.</translation>
+        <translation>همهٔ کمیت‌ها درون حدهای برگهٔ مشخصات %L1 هستند.</translation>
     </message>
     <message>
         <source>OUTSIDE THE %1 DATASHEET: %2.</source>
-        <translation>بیرون از برگهٔ مشخصات %1: %2.</translation>
+        <translation>بیرون از برگهٔ مشخصات %L1: %L2.</translation>
     </message>
     <message>
         <source>A part far outside its datasheet usually means a wiring or range-setting mistake.</source>
@@ -927,19 +927,19 @@
     </message>
     <message>
         <source>Datasheet figures per sensor axis, with the limits of the %1 datasheet. Cross-axis to j: what the axis reads per g along fixture axis j, as a misalignment angle and in % (definitions: docs/physics.md §6).</source>
-        <translation>کمیت‌های برگهٔ مشخصات برای هر محور حسگر، با حدهای برگهٔ مشخصات %1. حساسیت متقاطع به j: آنچه محور به ازای هر g در امتداد محور j نگهدارنده می‌خواند، به صورت زاویهٔ ناهم‌راستایی و به درصد (تعریف‌ها: docs/physics.md §6).</translation>
+        <translation>کمیت‌های برگهٔ مشخصات برای هر محور حسگر، با حدهای برگهٔ مشخصات %L1. حساسیت متقاطع به j: آنچه محور به ازای هر g در امتداد محور j نگهدارنده می‌خواند، به صورت زاویهٔ ناهم‌راستایی و به درصد (تعریف‌ها: docs/physics.md §۶).</translation>
     </message>
     <message>
         <source>Datasheet figures per sensor axis. Cross-axis to j: what the axis reads per g along fixture axis j, as a misalignment angle and in % (definitions: docs/physics.md §6).</source>
-        <translation>کمیت‌های برگهٔ مشخصات برای هر محور حسگر. حساسیت متقاطع به j: آنچه محور به ازای هر g در امتداد محور j نگهدارنده می‌خواند، به صورت زاویهٔ ناهم‌راستایی و به درصد (تعریف‌ها: docs/physics.md §6).</translation>
+        <translation>کمیت‌های برگهٔ مشخصات برای هر محور حسگر. حساسیت متقاطع به j: آنچه محور به ازای هر g در امتداد محور j نگهدارنده می‌خواند، به صورت زاویهٔ ناهم‌راستایی و به درصد (تعریف‌ها: docs/physics.md §۶).</translation>
     </message>
     <message>
         <source>Deviation from nominal %1 (%)</source>
-        <translation>انحراف از مقدار اسمی %1 (%)</translation>
+        <translation>انحراف از مقدار اسمی %L1 (%)</translation>
     </message>
     <message>
         <source>Cross-axis to %1: mrad (%)</source>
-        <translation>حساسیت متقاطع به %1: mrad (%)</translation>
+        <translation>حساسیت متقاطع به %L1: mrad (%)</translation>
     </message>
 </context>
 <context>
@@ -970,46 +970,46 @@
     </message>
     <message>
         <source>cannot open %1: permission denied (or the port is in use). Add yourself to the serial-port group and log in again: sudo usermod -aG dialout $USER</source>
-        <translation>%1 باز نمی‌شود: اجازهٔ دسترسی نیست (یا درگاه در حال استفاده است). خود را به گروه درگاه سریال اضافه کنید و دوباره وارد شوید: sudo usermod -aG dialout $USER</translation>
+        <translation>%L1 باز نمی‌شود: اجازهٔ دسترسی نیست (یا درگاه در حال استفاده است). خود را به گروه درگاه سریال اضافه کنید و دوباره وارد شوید: sudo usermod -aG dialout $USER</translation>
     </message>
     <message>
         <source>cannot open %1: it is a folder, not a serial port</source>
-        <translation>%1 باز نمی‌شود: یک پوشه است، نه درگاه سریال</translation>
+        <translation>%L1 باز نمی‌شود: یک پوشه است، نه درگاه سریال</translation>
     </message>
     <message>
         <source>cannot open %1: it is a regular file, not a serial port (to read a recording, use it as a samples file)</source>
-        <translation>%1 باز نمی‌شود: یک فایل معمولی است، نه درگاه سریال (برای خواندن یک ضبط، آن را به‌عنوان فایل نمونه‌ها به کار ببرید)</translation>
+        <translation>%L1 باز نمی‌شود: یک فایل معمولی است، نه درگاه سریال (برای خواندن یک ضبط، آن را به‌عنوان فایل نمونه‌ها به کار ببرید)</translation>
     </message>
     <message>
         <source>cannot open %1: no such device (is it plugged in? typed paths such as /dev/pts/N or symlinks are accepted)</source>
-        <translation>%1 باز نمی‌شود: چنین دستگاهی نیست (آیا وصل است؟ مسیرهای تایپ‌شده مانند /dev/pts/N یا symlink پذیرفته می‌شوند)</translation>
+        <translation>%L1 باز نمی‌شود: چنین دستگاهی نیست (آیا وصل است؟ مسیرهای تایپ‌شده مانند /dev/pts/N یا symlink پذیرفته می‌شوند)</translation>
     </message>
     <message>
         <source>cannot open %1: %2</source>
-        <translation>%1 باز نمی‌شود: %2</translation>
+        <translation>%L1 باز نمی‌شود: %L2</translation>
     </message>
 </context>
 <context>
     <name>ResultText</name>
     <message>
         <source>%1 ± %2</source>
-        <translation>%1 ± %2</translation>
+        <translation>%L1 ± %L2</translation>
     </message>
     <message>
         <source>sensitivity deviation, axis %1</source>
-        <translation>انحراف حساسیت، محور %1</translation>
+        <translation>انحراف حساسیت، محور %L1</translation>
     </message>
     <message>
         <source>zero-g offset, axis %1</source>
-        <translation>آفست در صفر g، محور %1</translation>
+        <translation>آفست در صفر g، محور %L1</translation>
     </message>
     <message>
         <source>cross-axis to %1, axis %2</source>
-        <translation>حساسیت متقاطع به %1، محور %2</translation>
+        <translation>حساسیت متقاطع به %L1، محور %L2</translation>
     </message>
     <message>
         <source>nonlinearity, axis %1</source>
-        <translation>ناخطی‌بودن، محور %1</translation>
+        <translation>ناخطی‌بودن، محور %L1</translation>
     </message>
     <message>
         <source>; </source>
@@ -1017,7 +1017,7 @@
     </message>
     <message>
         <source>%1: %2</source>
-        <translation>%1: %2</translation>
+        <translation>%L1: %L2</translation>
     </message>
     <message>
         <source>conforms</source>
@@ -1045,7 +1045,7 @@
     </message>
     <message>
         <source>The result cannot be stated: %1.</source>
-        <translation>نتیجه را نمی‌توان اعلام کرد: %1.</translation>
+        <translation>نتیجه را نمی‌توان اعلام کرد: %L1.</translation>
     </message>
     <message>
         <source>No statement of conformity: the result cannot be stated.</source>
@@ -1057,11 +1057,11 @@
     </message>
     <message>
         <source>Limits: the %1 datasheet.</source>
-        <translation>حدها: برگهٔ مشخصات %1.</translation>
+        <translation>حدها: برگهٔ مشخصات %L1.</translation>
     </message>
     <message>
         <source>±%1 %2</source>
-        <translation>±%1 %2</translation>
+        <translation>±%L1 %L2</translation>
     </message>
     <message>
         <source>Sensitivity (LSB/g)</source>
@@ -1069,7 +1069,7 @@
     </message>
     <message>
         <source>Deviation from nominal %1 (%)</source>
-        <translation>انحراف از مقدار اسمی %1 (%)</translation>
+        <translation>انحراف از مقدار اسمی %L1 (%)</translation>
     </message>
     <message>
         <source>mg</source>
@@ -1077,7 +1077,7 @@
     </message>
     <message>
         <source>±%1, ±%2, ±%3 mg</source>
-        <translation>±%1، ±%2، ±%3 mg</translation>
+        <translation>±%L1، ±%L2، ±%L3 mg</translation>
     </message>
     <message>
         <source>Zero-g offset (mg)</source>
@@ -1085,7 +1085,7 @@
     </message>
     <message>
         <source>Cross-axis to %1 (%)</source>
-        <translation>حساسیت متقاطع به %1 (%)</translation>
+        <translation>حساسیت متقاطع به %L1 (%)</translation>
     </message>
     <message>
         <source>Nonlinearity (µg/g²)</source>
@@ -1109,31 +1109,31 @@
     </message>
     <message>
         <source>No statement of conformity: %1.</source>
-        <translation>بیانیهٔ انطباقی در کار نیست: %1.</translation>
+        <translation>بیانیهٔ انطباقی در کار نیست: %L1.</translation>
     </message>
     <message>
         <source>Conforms to the %1 datasheet: for all %2 figures with a datasheet limit, the value ± U lies inside the limit.</source>
-        <translation>با برگهٔ مشخصات %1 منطبق است: برای همهٔ %2 کمیتی که در برگهٔ مشخصات حد دارند، مقدار ± U درون حد است.</translation>
+        <translation>با برگهٔ مشخصات %L1 منطبق است: برای همهٔ %L2 کمیتی که در برگهٔ مشخصات حد دارند، مقدار ± U درون حد است.</translation>
     </message>
     <message>
         <source>Does not conform to the %1 datasheet: for %2 of %3 figures the value ∓ U lies outside the limit (%4).</source>
-        <translation>با برگهٔ مشخصات %1 منطبق نیست: برای %2 از %3 کمیت، مقدار ∓ U بیرون از حد است (%4).</translation>
+        <translation>با برگهٔ مشخصات %L1 منطبق نیست: برای %L2 از %L3 کمیت، مقدار ∓ U بیرون از حد است (%L4).</translation>
     </message>
     <message>
         <source>Indeterminate for %1 more (%2).</source>
-        <translation>برای %1 کمیت دیگر نامعین است (%2).</translation>
+        <translation>برای %L1 کمیت دیگر نامعین است (%L2).</translation>
     </message>
     <message>
         <source>Indeterminate against the %1 datasheet: no figure lies outside its limit, but for %2 of %3 figures the interval value ± U reaches over the limit (%4), so conformity can be neither stated nor denied.</source>
-        <translation>انطباق با برگهٔ مشخصات %1 نامعین است: هیچ کمیتی بیرون از حد خود نیست، اما برای %2 از %3 کمیت بازهٔ مقدار ± U از حد فراتر می‌رود (%4)؛ پس انطباق را نه می‌توان اعلام کرد و نه رد.</translation>
+        <translation>انطباق با برگهٔ مشخصات %L1 نامعین است: هیچ کمیتی بیرون از حد خود نیست، اما برای %L2 از %L3 کمیت بازهٔ مقدار ± U از حد فراتر می‌رود (%L4)؛ پس انطباق را نه می‌توان اعلام کرد و نه رد.</translation>
     </message>
     <message>
         <source>Decision rule: a statement with a guard band equal to U (ILAC-G8:09/2019, 4.2.3; JCGM 106:2012). A figure conforms when its value ± U lies inside the datasheet limit; it does not conform when its value ∓ U lies outside the limit; otherwise it is indeterminate. The part&apos;s statement is the worst of its figures&apos;. U = k·u with k = %1; u is the figure&apos;s standard uncertainty, propagated from the calibration&apos;s parameter covariance.</source>
-        <translation>قاعدهٔ تصمیم: بیانیه با باند محافظی برابر با U (ILAC-G8:09/2019، بند ۴.۲.۳؛ JCGM 106:2012). کمیتی منطبق است که مقدار ± U آن درون حد برگهٔ مشخصات باشد؛ منطبق نیست اگر مقدار ∓ U آن بیرون از حد باشد؛ در غیر این صورت نامعین است. بیانیهٔ قطعه بدترینِ بیانیه‌های کمیت‌های آن است. U = k·u با k = %1؛ u عدم‌قطعیت استاندارد کمیت است که از کوواریانس پارامترهای کالیبراسیون منتشر شده است.</translation>
+        <translation>قاعدهٔ تصمیم: بیانیه با باند محافظی برابر با U (ILAC-G8:09/2019، بند ۴.۲.۳؛ JCGM 106:2012). کمیتی منطبق است که مقدار ± U آن درون حد برگهٔ مشخصات باشد؛ منطبق نیست اگر مقدار ∓ U آن بیرون از حد باشد؛ در غیر این صورت نامعین است. بیانیهٔ قطعه بدترینِ بیانیه‌های کمیت‌های آن است. U = k·u با k = %L1؛ u عدم‌قطعیت استاندارد کمیت است که از کوواریانس پارامترهای کالیبراسیون منتشر شده است.</translation>
     </message>
     <message>
         <source>Per sensor axis: the value ± U, its expanded uncertainty (coverage factor k = %1, about 95 %). Cross-axis to j: the axis&apos;s reading per g along fixture axis j, in % of its sensitivity.</source>
-        <translation>برای هر محور حسگر: مقدار ± U، یعنی عدم‌قطعیت بسط‌یافتهٔ آن (ضریب پوشش k = %1، حدود ۹۵ %). حساسیت متقاطع به j: خوانش محور به ازای هر g در امتداد محور j نگهدارنده، بر حسب درصدی از حساسیت خودش.</translation>
+        <translation>برای هر محور حسگر: مقدار ± U، یعنی عدم‌قطعیت بسط‌یافتهٔ آن (ضریب پوشش k = %L1، حدود ۹۵ %). حساسیت متقاطع به j: خوانش محور به ازای هر g در امتداد محور j نگهدارنده، بر حسب درصدی از حساسیت خودش.</translation>
     </message>
     <message>
         <source>Per sensor axis, without uncertainties: the coefficients file gives none. Cross-axis to j: the axis&apos;s reading per g along fixture axis j, in % of its sensitivity.</source>
@@ -1144,11 +1144,11 @@
     <name>UncertaintyText</name>
     <message>
         <source>&lt;%1 %</source>
-        <translation>&lt;%1 %</translation>
+        <translation>&lt;%L1 %</translation>
     </message>
     <message>
         <source>%1 %</source>
-        <translation>%1 %</translation>
+        <translation>%L1 %</translation>
     </message>
     <message>
         <source>sensor noise</source>
@@ -1184,7 +1184,7 @@
     </message>
     <message>
         <source>Temperature of the rests used: %1–%2 °C (mean %3 °C); U holds over this range.</source>
-        <translation>دمای حالت‌های سکونِ به‌کاررفته: %1–%2 °C (میانگین %3 °C)؛ U در این بازه برقرار است.</translation>
+        <translation>دمای حالت‌های سکونِ به‌کاررفته: %L1–%L2 °C (میانگین %L3 °C)؛ U در این بازه برقرار است.</translation>
     </message>
     <message>
         <source>Quantity (mg; budget: % of u_c²)</source>
@@ -1192,27 +1192,27 @@
     </message>
     <message>
         <source>No expanded uncertainty can be stated: %1.</source>
-        <translation>هیچ عدم‌قطعیت بسط‌یافته‌ای نمی‌توان اعلام کرد: %1.</translation>
+        <translation>هیچ عدم‌قطعیت بسط‌یافته‌ای نمی‌توان اعلام کرد: %L1.</translation>
     </message>
     <message>
         <source>Expanded uncertainty of the calibrated output per fixture axis: U = %1·u_c (GUM, k = %1, about 95 % coverage), from the parameter covariance and the model error, worst and RMS over %2 orientations; mg = 10⁻³ g with g = %3 m/s². U covers the calibration, not the noise of the reading itself. Budget: each source&apos;s share of u_c² at 1 g.</source>
-        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی کالیبره‌شده برای هر محور نگهدارنده: U = %1·u_c (GUM، k = %1، پوشش حدود ۹۵ %)، از کوواریانس پارامترها و خطای مدل، بدترین مقدار و RMS روی %2 جهت‌گیری؛ mg = 10⁻³ g با g = %3 m/s². U کالیبراسیون را پوشش می‌دهد، نه نوفهٔ خودِ خوانش را. بودجه: سهم هر منبع از u_c² در 1 g.</translation>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی کالیبره‌شده برای هر محور نگهدارنده: U = %L1·u_c (GUM، k = %L1، پوشش حدود ۹۵ %)، از کوواریانس پارامترها و خطای مدل، بدترین مقدار و RMS روی %L2 جهت‌گیری؛ mg = ۱۰⁻³ g با g = %L3 m/s². U کالیبراسیون را پوشش می‌دهد، نه نوفهٔ خودِ خوانش را. بودجه: سهم هر منبع از u_c² در ۱ g.</translation>
     </message>
     <message>
         <source>Not a valid calibration: %1. These figures are for information only.</source>
-        <translation>کالیبراسیون معتبری نیست: %1. این ارقام فقط برای آگاهی‌اند.</translation>
+        <translation>کالیبراسیون معتبری نیست: %L1. این ارقام فقط برای آگاهی‌اند.</translation>
     </message>
     <message>
         <source>U (k = %1) at 1 g, worst</source>
-        <translation>U (k = %1) در ۱ g، بدترین</translation>
+        <translation>U (k = %L1) در ۱ g، بدترین</translation>
     </message>
     <message>
         <source>U (k = %1) at 1 g, RMS</source>
-        <translation>U (k = %1) در ۱ g، RMS</translation>
+        <translation>U (k = %L1) در ۱ g، RMS</translation>
     </message>
     <message>
         <source>over the session&apos;s %1–%2 g</source>
-        <translation>در بازهٔ %1–%2 g نشست</translation>
+        <translation>در بازهٔ %L1–%L2 g نشست</translation>
     </message>
     <message>
         <source>over the session&apos;s range (no trial data: 1 g only)</source>
@@ -1220,15 +1220,15 @@
     </message>
     <message>
         <source>U (k = %1) %2, worst</source>
-        <translation>U (k = %1) %2، بدترین</translation>
+        <translation>U (k = %L1) %L2، بدترین</translation>
     </message>
     <message>
         <source>U (k = %1) %2, RMS</source>
-        <translation>U (k = %1) %2، RMS</translation>
+        <translation>U (k = %L1) %L2، RMS</translation>
     </message>
     <message>
         <source>Budget at 1 g: %1</source>
-        <translation>بودجه در ۱ g: %1</translation>
+        <translation>بودجه در ۱ g: %L1</translation>
     </message>
     <message>
         <source>One raw sample&apos;s noise, 1σ (not in U)</source>
@@ -1236,7 +1236,7 @@
     </message>
     <message>
         <source>U (k = %1) of a single-sample reading, worst</source>
-        <translation>U (k = %1) خوانش تک‌نمونه‌ای، بدترین</translation>
+        <translation>U (k = %L1) خوانش تک‌نمونه‌ای، بدترین</translation>
     </message>
     <message>
         <source>A reading made from one raw sample also carries the sensor&apos;s noise, which U leaves out: how much of it remains depends on the rate and averaging of the readings, not on the calibration.</source>
@@ -1258,33 +1258,33 @@
     <name>accelcal::acquire::ReplaySource</name>
     <message>
         <source>replay of %1 at %2× real time</source>
-        <translation>پخش دوبارهٔ %1 با %2× زمان واقعی</translation>
+        <translation>پخش دوبارهٔ %L1 با %L2× زمان واقعی</translation>
     </message>
     <message>
         <source>replay of %1 as fast as possible</source>
-        <translation>پخش دوبارهٔ %1 با بیشترین سرعت ممکن</translation>
+        <translation>پخش دوبارهٔ %L1 با بیشترین سرعت ممکن</translation>
     </message>
 </context>
 <context>
     <name>accelcal::acquire::SerialSource</name>
     <message>
         <source>serial %1 at %2 baud</source>
-        <translation>درگاه سریال %1 با %2 باود</translation>
+        <translation>درگاه سریال %L1 با %L2 باود</translation>
     </message>
 </context>
 <context>
     <name>accelcal::acquire::SerialWorker</name>
     <message>
         <source>cannot configure %1 (%2 baud): %3</source>
-        <translation>%1 پیکربندی نمی‌شود (%2 باود): %3</translation>
+        <translation>%L1 پیکربندی نمی‌شود (%L2 باود): %L3</translation>
     </message>
     <message>
         <source>device clock in %1 (detected: %2 ticks per second of arrival time)</source>
-        <translation>ساعت دستگاه بر حسب %1 (تشخیص‌داده‌شده: %2 تیک در هر ثانیه از زمان رسیدن)</translation>
+        <translation>ساعت دستگاه بر حسب %L1 (تشخیص‌داده‌شده: %L2 تیک در هر ثانیه از زمان رسیدن)</translation>
     </message>
     <message>
         <source>device clock in %1 (the device&apos;s identification says so)</source>
-        <translation>ساعت دستگاه بر حسب %1 (شناسهٔ خود دستگاه چنین می‌گوید)</translation>
+        <translation>ساعت دستگاه بر حسب %L1 (شناسهٔ خود دستگاه چنین می‌گوید)</translation>
     </message>
     <message>
         <source>unknown error</source>
@@ -1292,26 +1292,26 @@
     </message>
     <message>
         <source>%1: %2; the port was closed, reopening every %3 s</source>
-        <translation>%1: %2؛ درگاه بسته شد، هر %3 ثانیه دوباره باز می‌شود</translation>
+        <translation>%L1: %L2؛ درگاه بسته شد، هر %L3 ثانیه دوباره باز می‌شود</translation>
     </message>
     <message>
         <source>%1: reconnected</source>
-        <translation>%1: دوباره وصل شد</translation>
+        <translation>%L1: دوباره وصل شد</translation>
     </message>
 </context>
 <context>
     <name>accelcal::acquire::SessionStore</name>
     <message>
         <source>%1: cannot create the session folder</source>
-        <translation>%1: پوشهٔ نشست ایجاد نمی‌شود</translation>
+        <translation>%L1: پوشهٔ نشست ایجاد نمی‌شود</translation>
     </message>
     <message>
         <source>%1 already holds a session; choose an empty folder or resume it</source>
-        <translation>%1 از قبل یک نشست دارد؛ یک پوشهٔ خالی انتخاب کنید یا همان نشست را ادامه دهید</translation>
+        <translation>%L1 از قبل یک نشست دارد؛ یک پوشهٔ خالی انتخاب کنید یا همان نشست را ادامه دهید</translation>
     </message>
     <message>
         <source>%1: cannot move the previous recording aside</source>
-        <translation>%1: ضبط قبلی را نمی‌توان کنار گذاشت</translation>
+        <translation>%L1: ضبط قبلی را نمی‌توان کنار گذاشت</translation>
     </message>
 </context>
 <context>
@@ -1322,7 +1322,7 @@
     </message>
     <message>
         <source>simulated sensor unplugged: no data for %1 s</source>
-        <translation>حسگر شبیه‌سازی‌شده جدا شد: %1 ثانیه بدون داده</translation>
+        <translation>حسگر شبیه‌سازی‌شده جدا شد: %L1 ثانیه بدون داده</translation>
     </message>
     <message>
         <source>waiting for the simulated sensor</source>
@@ -1330,26 +1330,26 @@
     </message>
     <message>
         <source>simulated sensor at %1 Hz, %2× real time</source>
-        <translation>حسگر شبیه‌سازی‌شده با %1 هرتز، %2× زمان واقعی</translation>
+        <translation>حسگر شبیه‌سازی‌شده با %L1 هرتز، %L2× زمان واقعی</translation>
     </message>
     <message>
         <source>simulated sensor at %1 Hz</source>
-        <translation>حسگر شبیه‌سازی‌شده با %1 هرتز</translation>
+        <translation>حسگر شبیه‌سازی‌شده با %L1 هرتز</translation>
     </message>
 </context>
 <context>
     <name>accelcal::acquire::SourceWorker</name>
     <message>
         <source>device: %1</source>
-        <translation>دستگاه: %1</translation>
+        <translation>دستگاه: %L1</translation>
     </message>
     <message>
         <source>the device says: %1</source>
-        <translation>دستگاه می‌گوید: %1</translation>
+        <translation>دستگاه می‌گوید: %L1</translation>
     </message>
     <message>
         <source>a line from the device could not be read: %1</source>
-        <translation>یک سطر از دستگاه خوانده نشد: %1</translation>
+        <translation>یک سطر از دستگاه خوانده نشد: %L1</translation>
     </message>
 </context>
 <context>
@@ -1391,11 +1391,11 @@
     </message>
     <message>
         <source>Page 1 of the certificate of %1 with %2, as it will be written.</source>
-        <translation>صفحهٔ ۱ گواهیِ %1 با %2، همان‌گونه که نوشته خواهد شد.</translation>
+        <translation>صفحهٔ ۱ گواهیِ %L1 با %L2، همان‌گونه که نوشته خواهد شد.</translation>
     </message>
     <message>
         <source>No preview of the certificate: %1</source>
-        <translation>پیش‌نمایشی از گواهی در دست نیست: %1</translation>
+        <translation>پیش‌نمایشی از گواهی در دست نیست: %L1</translation>
     </message>
 </context>
 <context>
@@ -1581,7 +1581,7 @@
     </message>
     <message>
         <source>Simulated time per real second (1 = real time)</source>
-        <translation>زمان شبیه‌سازی‌شده به ازای هر ثانیهٔ واقعی (1 = زمان واقعی)</translation>
+        <translation>زمان شبیه‌سازی‌شده به ازای هر ثانیهٔ واقعی (۱ = زمان واقعی)</translation>
     </message>
     <message>
         <source>Which simulated sensor (its errors are drawn from this seed)</source>
@@ -1609,7 +1609,7 @@
     </message>
     <message>
         <source>the baud rate must be a positive whole number, not &apos;%1&apos;</source>
-        <translation>نرخ baud باید یک عدد صحیح مثبت باشد، نه «%1»</translation>
+        <translation>نرخ baud باید یک عدد صحیح مثبت باشد، نه «%L1»</translation>
     </message>
     <message>
         <source>columns: give four field indices for t, ex, ey, ez, e.g. &apos;0 1 2 3&apos;</source>
@@ -1704,7 +1704,7 @@
     </message>
     <message>
         <source>Export failed: %1</source>
-        <translation>خروجی گرفتن ناموفق بود: %1</translation>
+        <translation>خروجی گرفتن ناموفق بود: %L1</translation>
     </message>
     <message>
         <source>Calibration ce&amp;rtificate (PDF)…</source>
@@ -1716,15 +1716,15 @@
     </message>
     <message>
         <source>Writing the certificate %1 …</source>
-        <translation>در حال نوشتن گواهی %1 …</translation>
+        <translation>در حال نوشتن گواهی %L1 …</translation>
     </message>
     <message>
         <source>Certificate written to %1.</source>
-        <translation>گواهی در %1 نوشته شد.</translation>
+        <translation>گواهی در %L1 نوشته شد.</translation>
     </message>
     <message>
         <source>The certificate could not be written: %1</source>
-        <translation>نوشتن گواهی ممکن نشد: %1</translation>
+        <translation>نوشتن گواهی ممکن نشد: %L1</translation>
     </message>
     <message>
         <source>The certificate is still being written; Finish when it is done.</source>
@@ -1733,14 +1733,14 @@
     <message>
         <source>Session: %1
 To reproduce the fit from the files: %2</source>
-        <translation>جلسه: %1
-برای بازتولید برازش از روی فایل‌ها: %2</translation>
+        <translation>جلسه: %L1
+برای بازتولید برازش از روی فایل‌ها: %L2</translation>
     </message>
     <message>
         <source>Written %1.
 The session %2 is complete; %3 gives the same coefficients.</source>
-        <translation>%1 نوشته شد.
-جلسهٔ %2 کامل است؛ اجرای %3 همین ضرایب را می‌دهد.</translation>
+        <translation>%L1 نوشته شد.
+جلسهٔ %L2 کامل است؛ اجرای %L3 همین ضرایب را می‌دهد.</translation>
     </message>
     <message>
         <source>Export an&amp;yway (not a valid calibration)</source>
@@ -1752,7 +1752,7 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>refused: not a valid calibration: %1 Nothing was written to %2. Redo the trials named on the fit page, or tick “Export anyway (not a valid calibration)”.</source>
-        <translation>رد شد: کالیبراسیون معتبری نیست: %1 چیزی در %2 نوشته نشد. آزمون‌های نام‌برده در صفحهٔ برازش را دوباره انجام دهید، یا «با این حال صادر کن (کالیبراسیون معتبری نیست)» را علامت بزنید.</translation>
+        <translation>رد شد: کالیبراسیون معتبری نیست: %L1 چیزی در %L2 نوشته نشد. آزمون‌های نام‌برده در صفحهٔ برازش را دوباره انجام دهید، یا «با این حال صادر کن (کالیبراسیون معتبری نیست)» را علامت بزنید.</translation>
     </message>
     <message>
         <source>NOT A VALID CALIBRATION: written with “Export anyway”; the file says so on its first line.
@@ -1766,23 +1766,23 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>Redo first: %1.</source>
-        <translation>نخست این‌ها را دوباره انجام دهید: %1.</translation>
+        <translation>نخست این‌ها را دوباره انجام دهید: %L1.</translation>
     </message>
     <message>
         <source>Why: %1</source>
-        <translation>چرا: %1</translation>
+        <translation>چرا: %L1</translation>
     </message>
     <message>
         <source>Export refused: not a valid calibration (why: above). Nothing was written to %1.</source>
-        <translation>صدور رد شد: کالیبراسیون معتبری نیست (چرایی: بالا). چیزی در %1 نوشته نشد.</translation>
+        <translation>صدور رد شد: کالیبراسیون معتبری نیست (چرایی: بالا). چیزی در %L1 نوشته نشد.</translation>
     </message>
     <message>
         <source>Kept in the calibration history of %1 (calibrations kept: %2): %3</source>
-        <translation>در تاریخچهٔ کالیبراسیون %1 نگه داشته شد (کالیبراسیون‌های نگه‌داشته: %2): %3</translation>
+        <translation>در تاریخچهٔ کالیبراسیون %L1 نگه داشته شد (کالیبراسیون‌های نگه‌داشته: %L2): %L3</translation>
     </message>
     <message>
         <source>Warning: not kept in the calibration history: %1</source>
-        <translation>هشدار: در تاریخچهٔ کالیبراسیون نگه داشته نشد: %1</translation>
+        <translation>هشدار: در تاریخچهٔ کالیبراسیون نگه داشته نشد: %L1</translation>
     </message>
 </context>
 <context>
@@ -1805,7 +1805,7 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>A precision target: the largest expanded uncertainty U (k = 2) at 1 g the calibration may have to be exported, in milli-g (accelcal fit --require-u). None: a consistent calibration is exported with its U, whatever it is</source>
-        <translation>هدف دقت: بزرگ‌ترین عدم‌قطعیت بسط‌یافتهٔ U (k = ۲) در 1 g که کالیبراسیون برای صادر شدن می‌تواند داشته باشد، بر حسب میلی‌g (accelcal fit --require-u). هیچ: کالیبراسیونِ سازگار با U خودش صادر می‌شود، هر چه باشد</translation>
+        <translation>هدف دقت: بزرگ‌ترین عدم‌قطعیت بسط‌یافتهٔ U (k = ۲) در ۱ g که کالیبراسیون برای صادر شدن می‌تواند داشته باشد، بر حسب میلی‌g (accelcal fit --require-u). هیچ: کالیبراسیونِ سازگار با U خودش صادر می‌شود، هر چه باشد</translation>
     </message>
     <message>
         <source>&amp;Target U:</source>
@@ -1817,7 +1817,7 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>The calibration fitted to the recorded trials, with 1σ uncertainties.</source>
-        <translation>کالیبراسیون برازش‌شده بر آزمون‌های ضبط‌شده، همراه با عدم‌قطعیت‌های 1σ.</translation>
+        <translation>کالیبراسیون برازش‌شده بر آزمون‌های ضبط‌شده، همراه با عدم‌قطعیت‌های ۱σ.</translation>
     </message>
     <message>
         <source>x</source>
@@ -1873,11 +1873,11 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>Coefficients in raw units (T: m/s² per unit, b: m/s²) ± 1σ</source>
-        <translation>ضرایب بر حسب یکاهای خام (T: m/s² به ازای هر یکا، b: m/s²) ± 1σ</translation>
+        <translation>ضرایب بر حسب یکاهای خام (T: m/s² به ازای هر یکا، b: m/s²) ± ۱σ</translation>
     </message>
     <message>
         <source>Normalised residual per trial (flagged above 3)</source>
-        <translation>باقی‌ماندهٔ نرمال‌شدهٔ هر آزمون (بالاتر از 3 علامت‌گذاری می‌شود)</translation>
+        <translation>باقی‌ماندهٔ نرمال‌شدهٔ هر آزمون (بالاتر از ۳ علامت‌گذاری می‌شود)</translation>
     </message>
     <message>
         <source>How well each trial agrees with the fit; flagged trials in red</source>
@@ -1885,7 +1885,7 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>Trials whose residual exceeds 3σ</source>
-        <translation>آزمون‌هایی که باقی‌ماندهٔ آن‌ها از 3σ بیشتر است</translation>
+        <translation>آزمون‌هایی که باقی‌ماندهٔ آن‌ها از ۳σ بیشتر است</translation>
     </message>
     <message>
         <source>&amp;Redo flagged trial</source>
@@ -1897,7 +1897,7 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>Fitting %1 trials from %2 …</source>
-        <translation>برازش %1 آزمون از %2 …</translation>
+        <translation>برازش %L1 آزمون از %L2 …</translation>
     </message>
     <message>
         <source>fitting…</source>
@@ -1905,29 +1905,29 @@ The session %2 is complete; %3 gives the same coefficients.</source>
     </message>
     <message>
         <source>done in %1 s</source>
-        <translation>انجام شد در %1 ثانیه</translation>
+        <translation>انجام شد در %L1 ثانیه</translation>
     </message>
     <message>
         <source>The session could not be read: %1</source>
-        <translation>جلسه خوانده نشد: %1</translation>
+        <translation>جلسه خوانده نشد: %L1</translation>
     </message>
     <message>
         <source>
 rejected %1: %2</source>
         <translation>
-رد شد %1: %2</translation>
+رد شد %L1: %L2</translation>
     </message>
     <message>
         <source>Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms %5 mm, χ²/dof %6.</source>
-        <translation>مدل: %1، %2 آزمون استفاده شد، عدد وضعیت %3؛ rms ایستا %4 m/s²، rms جابه‌جایی %5 میلی‌متر، χ²/dof %6.</translation>
+        <translation>مدل: %L1، %L2 آزمون استفاده شد، عدد وضعیت %L3؛ rms ایستا %L4 m/s²، rms جابه‌جایی %L5 میلی‌متر، χ²/dof %L6.</translation>
     </message>
     <message>
         <source>NOT DETERMINED: %1 Nothing can be exported yet.</source>
-        <translation>تعیین‌نشده: %1 هنوز چیزی برای خروجی وجود ندارد.</translation>
+        <translation>تعیین‌نشده: %L1 هنوز چیزی برای خروجی وجود ندارد.</translation>
     </message>
     <message>
         <source>%1: residual %2σ — redo it or check the caliper reading</source>
-        <translation>%1: باقی‌مانده %2σ — آن را تکرار کنید یا خوانش کولیس را بررسی کنید</translation>
+        <translation>%L1: باقی‌مانده %L2σ — آن را تکرار کنید یا خوانش کولیس را بررسی کنید</translation>
     </message>
     <message>
         <source>No trial is flagged.</source>
@@ -1936,13 +1936,13 @@ rejected %1: %2</source>
     <message>
         <source>Undetermined: %1 — %2; %3
 </source>
-        <translation>تعیین‌نشده: %1 — %2؛ %3
+        <translation>تعیین‌نشده: %L1 — %L2؛ %L3
 </translation>
     </message>
     <message>
         <source>Add next (%1): %2
 </source>
-        <translation>افزودن بعدی (%1): %2
+        <translation>افزودن بعدی (%L1): %L2
 </translation>
     </message>
     <message>
@@ -1979,7 +1979,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>How well the fixture places the sensor: 1σ per axis, in degrees</source>
-        <translation>دقت قرارگیری حسگر توسط فیکسچر: 1σ برای هر محور، بر حسب درجه</translation>
+        <translation>دقت قرارگیری حسگر توسط فیکسچر: ۱σ برای هر محور، بر حسب درجه</translation>
     </message>
     <message>
         <source>Re&amp;fit</source>
@@ -1991,11 +1991,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide rows; gravity-norm rms %5 m/s².</source>
-        <translation>حالت توأم، پیشین فیکسچر %1°: %2 سطر نُرم، %3 سطر جهت‌گیری، %4 سطر لغزش؛ rms نُرم گرانش %5 m/s².</translation>
+        <translation>حالت توأم، پیشین فیکسچر %L1°: %L2 سطر نُرم، %L3 سطر جهت‌گیری، %L4 سطر لغزش؛ rms نُرم گرانش %L5 m/s².</translation>
     </message>
     <message>
         <source>%1: disagrees with the other trials — redo it</source>
-        <translation>%1: با آزمون‌های دیگر ناسازگار است — دوباره انجامش دهید</translation>
+        <translation>%L1: با آزمون‌های دیگر ناسازگار است — دوباره انجامش دهید</translation>
     </message>
     <message>
         <source>NOT A VALID CALIBRATION: the export page will not write it unless you tick “Export anyway (not a valid calibration)”.</source>
@@ -2003,11 +2003,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Redo first: %1.</source>
-        <translation>نخست این‌ها را دوباره انجام دهید: %1.</translation>
+        <translation>نخست این‌ها را دوباره انجام دهید: %L1.</translation>
     </message>
     <message>
         <source>Why: %1</source>
-        <translation>چرا: %1</translation>
+        <translation>چرا: %L1</translation>
     </message>
     <message>
         <source>The calibration in the units of the sensor&apos;s datasheet, per sensor axis, ± 1σ; red: outside the part&apos;s datasheet limit</source>
@@ -2055,7 +2055,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The caliper&apos;s resolution, used as its 1σ (accelcal fit --caliper-resolution)</source>
-        <translation>تفکیک‌پذیری کولیس، به‌عنوان 1σ آن (accelcal fit --caliper-resolution)</translation>
+        <translation>تفکیک‌پذیری کولیس، به‌عنوان ۱σ آن (accelcal fit --caliper-resolution)</translation>
     </message>
     <message>
         <source>none: each rest&apos;s own variance</source>
@@ -2075,7 +2075,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>&amp;Caliper 1σ:</source>
-        <translation>1σ &amp;کولیس:</translation>
+        <translation>۱σ &amp;کولیس:</translation>
     </message>
     <message>
         <source>&amp;Noise model:</source>
@@ -2091,15 +2091,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Not fitted: %1</source>
-        <translation>برازش نشد: %1</translation>
+        <translation>برازش نشد: %L1</translation>
     </message>
     <message>
         <source>The expanded uncertainty (k = 2, GUM) of the calibrated output per fixture axis, in mg, from the parameter covariance and the model error; the budget: each source&apos;s share of u_c² at 1 g</source>
-        <translation>عدم‌قطعیت بسط‌یافتهٔ (k = 2، GUM) خروجی کالیبره‌شده برای هر محور فیکسچر، بر حسب mg، از کوواریانس پارامترها و خطای مدل؛ بودجه: سهم هر منبع از u_c² در 1 g</translation>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ (k = ۲، GUM) خروجی کالیبره‌شده برای هر محور فیکسچر، بر حسب mg، از کوواریانس پارامترها و خطای مدل؛ بودجه: سهم هر منبع از u_c² در ۱ g</translation>
     </message>
     <message>
         <source>&amp;Uncertainty (k = 2)</source>
-        <translation>&amp;عدم‌قطعیت (k = 2)</translation>
+        <translation>&amp;عدم‌قطعیت (k = ۲)</translation>
     </message>
     <message>
         <source>No expanded uncertainty: the fit is not determined.</source>
@@ -2107,11 +2107,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1: x %2 mg, y %3 mg, z %4 mg.</source>
-        <translation>%1: x %2 mg، y %3 mg، z %4 mg.</translation>
+        <translation>%L1: x %L2 mg، y %L3 mg، z %L4 mg.</translation>
     </message>
     <message>
         <source>Expanded uncertainty U (k = %5) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
-        <translation>عدم‌قطعیت بسط‌یافتهٔ U (k = %5) در ۱ g، بدترین مقدار: x %1 mg، y %2 mg، z %3 mg. %4</translation>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ U (k = %L5) در ۱ g، بدترین مقدار: x %L1 mg، y %L2 mg، z %L3 mg. %L4</translation>
     </message>
 </context>
 <context>
@@ -2230,7 +2230,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>still for %1 s</source>
-        <translation>ساکن به مدت %1 ثانیه</translation>
+        <translation>ساکن به مدت %L1 ثانیه</translation>
     </message>
     <message>
         <source>settling…</source>
@@ -2258,7 +2258,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>newest sample at device time %1 s</source>
-        <translation>تازه‌ترین نمونه در زمان دستگاه %1 ثانیه</translation>
+        <translation>تازه‌ترین نمونه در زمان دستگاه %L1 ثانیه</translation>
     </message>
     <message>
         <source>The sensor&apos;s temperature as it reports it, and whether the loaded calibration holds there</source>
@@ -2266,7 +2266,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>sensor at %1 °C</source>
-        <translation>حسگر در %1 °C</translation>
+        <translation>حسگر در %L1 °C</translation>
     </message>
     <message>
         <source>temperature not reported</source>
@@ -2274,7 +2274,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>— outside %1–%2 °C, where the calibration holds</source>
-        <translation>— بیرون از %1–%2 °C، بازه‌ای که کالیبراسیون در آن برقرار است</translation>
+        <translation>— بیرون از %L1–%L2 °C، بازه‌ای که کالیبراسیون در آن برقرار است</translation>
     </message>
 </context>
 <context>
@@ -2285,15 +2285,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Only %1 of %2 samples kept (%3): check the baud rate, the format and the columns</source>
-        <translation>تنها %1 از %2 نمونه نگه داشته شد (%3): نرخ باود، قالب و ستون‌ها را بررسی کنید</translation>
+        <translation>تنها %L1 از %L2 نمونه نگه داشته شد (%L3): نرخ باود، قالب و ستون‌ها را بررسی کنید</translation>
     </message>
     <message>
         <source>Only %1 of %2 samples kept: %3 lines rejected as time jumps; check the Time unit</source>
-        <translation>تنها %1 از %2 نمونه نگه داشته شد: %3 خط به‌عنوان پرش زمانی رد شد؛ یکای زمان را بررسی کنید</translation>
+        <translation>تنها %L1 از %L2 نمونه نگه داشته شد: %L3 خط به‌عنوان پرش زمانی رد شد؛ یکای زمان را بررسی کنید</translation>
     </message>
     <message>
         <source>Only %1 of %2 samples kept: %3 lines rejected as time jumps; the timestamps look like %4 (set Time unit to %4, or to detect)</source>
-        <translation>تنها %1 از %2 نمونه نگه داشته شد: %3 خط به‌عنوان پرش زمانی رد شد؛ زمان‌ها به %4 می‌مانند (یکای زمان را %4 یا تشخیص خودکار بگذارید)</translation>
+        <translation>تنها %L1 از %L2 نمونه نگه داشته شد: %L3 خط به‌عنوان پرش زمانی رد شد؛ زمان‌ها به %L4 می‌مانند (یکای زمان را %L4 یا تشخیص خودکار بگذارید)</translation>
     </message>
     <message>
         <source>microseconds</source>
@@ -2389,7 +2389,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation>%1: %2</translation>
+        <translation>%L1: %L2</translation>
     </message>
     <message>
         <source>not connected</source>
@@ -2397,11 +2397,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 samples/s</source>
-        <translation>%1 نمونه/s</translation>
+        <translation>%L1 نمونه/s</translation>
     </message>
     <message>
         <source>%1 of %2 B/s%3</source>
-        <translation>%1 از %2 B/s%3</translation>
+        <translation>%L1 از %L2 B/s%L3</translation>
     </message>
     <message>
         <source> — near the baud limit!</source>
@@ -2409,19 +2409,19 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 B/s</source>
-        <translation>%1 B/s</translation>
+        <translation>%L1 B/s</translation>
     </message>
     <message>
         <source>%1 bad lines</source>
-        <translation>%1 خط نامعتبر</translation>
+        <translation>%L1 خط نامعتبر</translation>
     </message>
     <message>
         <source>%1 gaps</source>
-        <translation>%1 شکاف</translation>
+        <translation>%L1 شکاف</translation>
     </message>
     <message>
         <source>recording %1 (%2 samples)</source>
-        <translation>در حال ضبط %1 (%2 نمونه)</translation>
+        <translation>در حال ضبط %L1 (%L2 نمونه)</translation>
     </message>
     <message>
         <source>not recording</source>
@@ -2429,15 +2429,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot connect: %1</source>
-        <translation>اتصال ممکن نیست: %1</translation>
+        <translation>اتصال ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>%1 — reconnecting automatically…</source>
-        <translation>%1 — در حال اتصال دوبارهٔ خودکار…</translation>
+        <translation>%L1 — در حال اتصال دوبارهٔ خودکار…</translation>
     </message>
     <message>
         <source>Reconnected at %1; recording goes on.</source>
-        <translation>اتصال دوباره در %1؛ ضبط ادامه دارد.</translation>
+        <translation>اتصال دوباره در %L1؛ ضبط ادامه دارد.</translation>
     </message>
     <message>
         <source>The source failed: connect again from the connection panel.</source>
@@ -2449,11 +2449,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The session in %1 was not finished (the application was closed or crashed). Resume it? Every completed trial is kept.</source>
-        <translation>جلسهٔ موجود در %1 تمام نشده بود (برنامه بسته شد یا از کار افتاد). آن را ادامه می‌دهید؟ همهٔ آزمون‌های کامل‌شده حفظ می‌شوند.</translation>
+        <translation>جلسهٔ موجود در %L1 تمام نشده بود (برنامه بسته شد یا از کار افتاد). آن را ادامه می‌دهید؟ همهٔ آزمون‌های کامل‌شده حفظ می‌شوند.</translation>
     </message>
     <message>
         <source>Cannot resume %1: %2</source>
-        <translation>ادامهٔ %1 ممکن نیست: %2</translation>
+        <translation>ادامهٔ %L1 ممکن نیست: %L2</translation>
     </message>
     <message>
         <source>Calibration ce&amp;rtificate (PDF)…</source>
@@ -2481,15 +2481,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Writing the certificate %1 …</source>
-        <translation>در حال نوشتن گواهی %1 …</translation>
+        <translation>در حال نوشتن گواهی %L1 …</translation>
     </message>
     <message>
         <source>Certificate written to %1.</source>
-        <translation>گواهی در %1 نوشته شد.</translation>
+        <translation>گواهی در %L1 نوشته شد.</translation>
     </message>
     <message>
         <source>The certificate could not be written: %1</source>
-        <translation>نوشتن گواهی ممکن نشد: %1</translation>
+        <translation>نوشتن گواهی ممکن نشد: %L1</translation>
     </message>
     <message>
         <source>T&amp;hermal</source>
@@ -2500,11 +2500,11 @@ rejected %1: %2</source>
     <name>accelcal::ui::PlacementView</name>
     <message>
         <source>face %1 up, axis %2 along the rail</source>
-        <translation>وجه %1 رو به بالا، محور %2 در امتداد ریل</translation>
+        <translation>وجه %L1 رو به بالا، محور %L2 در امتداد ریل</translation>
     </message>
     <message>
         <source>tilted: face %1 up (%2° off), axis %3 along the rail (%4° off)</source>
-        <translation>کج: وجه %1 رو به بالا (%2° انحراف)، محور %3 در امتداد ریل (%4° انحراف)</translation>
+        <translation>کج: وجه %L1 رو به بالا (%L2° انحراف)، محور %L3 در امتداد ریل (%L4° انحراف)</translation>
     </message>
     <message>
         <source>How to mount the fixture: the highlighted face points up, the rail runs left to right (the caliper distance is measured to the right)</source>
@@ -2555,7 +2555,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Next best placements: %1</source>
-        <translation>بهترین جای‌گذاری‌های بعدی: %1</translation>
+        <translation>بهترین جای‌گذاری‌های بعدی: %L1</translation>
     </message>
     <message>
         <source>Next best placements: the trials so far determine the model; continue with the plan.</source>
@@ -2567,7 +2567,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1. %2 (gain %3)</source>
-        <translation>%1. %2 (بهره %3)</translation>
+        <translation>%L1. %L2 (بهره %L3)</translation>
     </message>
 </context>
 <context>
@@ -2582,11 +2582,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The accuracy the session should reach: the expanded uncertainty U (k = 2) of the calibrated output at 1 g, in its worst orientation. The session stops when it is reached, or says that this fixture cannot reach it.</source>
-        <translation>دقتی که جلسه باید به آن برسد: عدم‌قطعیت گسترش‌یافتهٔ U (k = 2) خروجی کالیبره‌شده در ۱ g، در بدترین جهت. جلسه با رسیدن به آن متوقف می‌شود، یا می‌گوید که این فیکسچر به آن نمی‌رسد.</translation>
+        <translation>دقتی که جلسه باید به آن برسد: عدم‌قطعیت گسترش‌یافتهٔ U (k = ۲) خروجی کالیبره‌شده در ۱ g، در بدترین جهت. جلسه با رسیدن به آن متوقف می‌شود، یا می‌گوید که این فیکسچر به آن نمی‌رسد.</translation>
     </message>
     <message>
         <source>%1 % of the %2&apos;s ±%3 mg zero-g tolerance</source>
-        <translation>%1 % از رواداری ±%3 mg صفر-g قطعهٔ %2</translation>
+        <translation>%L1 % از رواداری ±%L3 mg صفر-g قطعهٔ %L2</translation>
     </message>
     <message>
         <source>no datasheet tolerance to compare with (part not given)</source>
@@ -2666,7 +2666,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Recommended (84 trials: faces, wedge slides, wedge holds)</source>
-        <translation>پیشنهادی (84 آزمون: وجه‌ها، لغزش‌های گُوه‌ای، نگه‌داشتن‌های گُوه‌ای)</translation>
+        <translation>پیشنهادی (۸۴ آزمون: وجه‌ها، لغزش‌های گُوه‌ای، نگه‌داشتن‌های گُوه‌ای)</translation>
     </message>
     <message>
         <source>Dynamic (recommended with brisk pushes: full quadratic model)</source>
@@ -2678,7 +2678,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>One rail direction (6 slides: a quick check, not a calibration)</source>
-        <translation>یک جهت ریل (6 لغزش: یک بررسی سریع، نه کالیبراسیون)</translation>
+        <translation>یک جهت ریل (۶ لغزش: یک بررسی سریع، نه کالیبراسیون)</translation>
     </message>
     <message>
         <source>Which trials to perform</source>
@@ -2738,7 +2738,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Unknown plan &apos;%1&apos;.</source>
-        <translation>طرح ناشناخته «%1».</translation>
+        <translation>طرح ناشناخته «%L1».</translation>
     </message>
     <message>
         <source>not given</source>
@@ -2754,7 +2754,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>From the device: %1. The units, the nominal scale and the part are its own.</source>
-        <translation>از دستگاه: %1. یکاها، مقیاس اسمی و قطعه را خود دستگاه گفته است.</translation>
+        <translation>از دستگاه: %L1. یکاها، مقیاس اسمی و قطعه را خود دستگاه گفته است.</translation>
     </message>
     <message>
         <source>optional</source>
@@ -2781,7 +2781,7 @@ rejected %1: %2</source>
     <name>accelcal::ui::StaticIntervalModel</name>
     <message>
         <source>%1 (rest)</source>
-        <translation>%1 (سکون)</translation>
+        <translation>%L1 (سکون)</translation>
     </message>
     <message>
         <source>#</source>
@@ -2844,7 +2844,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>1σ</source>
-        <translation>1σ</translation>
+        <translation>۱σ</translation>
     </message>
     <message>
         <source>Open a recording with an initial rest and many static poses.</source>
@@ -2916,15 +2916,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Bias (4)</source>
-        <translation>بایاس (4)</translation>
+        <translation>بایاس (۴)</translation>
     </message>
     <message>
         <source>Scale and bias (6)</source>
-        <translation>مقیاس و بایاس (6)</translation>
+        <translation>مقیاس و بایاس (۶)</translation>
     </message>
     <message>
         <source>Linear (9)</source>
-        <translation>خطی (9)</translation>
+        <translation>خطی (۹)</translation>
     </message>
     <message>
         <source>Quadratic (not determined)</source>
@@ -2972,19 +2972,19 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot read the recording: %1</source>
-        <translation>خواندن ضبط ممکن نیست: %1</translation>
+        <translation>خواندن ضبط ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>%1 holds only %2 samples: too short for static detection.</source>
-        <translation>%1 فقط %2 نمونه دارد: برای تشخیص ایستا بسیار کوتاه است.</translation>
+        <translation>%L1 فقط %L2 نمونه دارد: برای تشخیص ایستا بسیار کوتاه است.</translation>
     </message>
     <message>
         <source>%1: %2 samples, %3 s to %4 s.</source>
-        <translation>%1: %2 نمونه، از %3 ثانیه تا %4 ثانیه.</translation>
+        <translation>%L1: %L2 نمونه، از %L3 ثانیه تا %L4 ثانیه.</translation>
     </message>
     <message>
         <source>Notes: %1</source>
-        <translation>یادداشت‌ها: %1</translation>
+        <translation>یادداشت‌ها: %L1</translation>
     </message>
     <message>
         <source>Open a recording first.</source>
@@ -2992,7 +2992,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot detect static intervals: %1</source>
-        <translation>تشخیص بازه‌های ایستا ممکن نیست: %1</translation>
+        <translation>تشخیص بازه‌های ایستا ممکن نیست: %L1</translation>
     </message>
     <message numerus="yes">
         <source>%n static interval(s) detected.</source>
@@ -3002,15 +3002,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The interval&apos;s begin (%1 s) must be before its end (%2 s).</source>
-        <translation>شروع بازه (%1 ثانیه) باید پیش از پایان آن (%2 ثانیه) باشد.</translation>
+        <translation>شروع بازه (%L1 ثانیه) باید پیش از پایان آن (%L2 ثانیه) باشد.</translation>
     </message>
     <message>
         <source>%1 s to %2 s holds fewer than 2 samples.</source>
-        <translation>بازهٔ %1 ثانیه تا %2 ثانیه کمتر از 2 نمونه دارد.</translation>
+        <translation>بازهٔ %L1 ثانیه تا %L2 ثانیه کمتر از ۲ نمونه دارد.</translation>
     </message>
     <message>
         <source>%1 s to %2 s overlaps interval %3 (%4 s to %5 s).</source>
-        <translation>بازهٔ %1 ثانیه تا %2 ثانیه با بازهٔ %3 (%4 ثانیه تا %5 ثانیه) هم‌پوشانی دارد.</translation>
+        <translation>بازهٔ %L1 ثانیه تا %L2 ثانیه با بازهٔ %L3 (%L4 ثانیه تا %L5 ثانیه) هم‌پوشانی دارد.</translation>
     </message>
     <message>
         <source>Select an interval to move its edges.</source>
@@ -3018,11 +3018,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Interval %1 now spans %2 s to %3 s (%4 samples).</source>
-        <translation>بازهٔ %1 اکنون از %2 ثانیه تا %3 ثانیه است (%4 نمونه).</translation>
+        <translation>بازهٔ %L1 اکنون از %L2 ثانیه تا %L3 ثانیه است (%L4 نمونه).</translation>
     </message>
     <message>
         <source>Interval %1 added (%2 samples).</source>
-        <translation>بازهٔ %1 افزوده شد (%2 نمونه).</translation>
+        <translation>بازهٔ %L1 افزوده شد (%L2 نمونه).</translation>
     </message>
     <message>
         <source>Select an interval to remove.</source>
@@ -3030,7 +3030,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Interval %1 removed.</source>
-        <translation>بازهٔ %1 حذف شد.</translation>
+        <translation>بازهٔ %L1 حذف شد.</translation>
     </message>
     <message>
         <source>The intervals changed: fit again.</source>
@@ -3042,11 +3042,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 poses, %2 distinct orientations (%3 needed): enough for this model.</source>
-        <translation>%1 وضعیت، %2 جهت‌گیری متمایز (%3 مورد لازم): برای این مدل کافی است.</translation>
+        <translation>%L1 وضعیت، %L2 جهت‌گیری متمایز (%L3 مورد لازم): برای این مدل کافی است.</translation>
     </message>
     <message>
         <source>Not enough poses (%1 distinct orientations of %2 needed): %3</source>
-        <translation>وضعیت‌ها کافی نیستند (%1 جهت‌گیری متمایز از %2 مورد لازم): %3</translation>
+        <translation>وضعیت‌ها کافی نیستند (%L1 جهت‌گیری متمایز از %L2 مورد لازم): %L3</translation>
     </message>
     <message>
         <source>Not determined.</source>
@@ -3054,11 +3054,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The fit was refused: %1</source>
-        <translation>برازش رد شد: %1</translation>
+        <translation>برازش رد شد: %L1</translation>
     </message>
     <message>
         <source>%1 model: residual RMS %2 m/s² over %3 poses (uncalibrated spread %4 m/s²), condition %5, %6 iterations.</source>
-        <translation>مدل %1: RMS باقیمانده %2 m/s² روی %3 وضعیت (پراکندگی بدون کالیبراسیون %4 m/s²)، عدد شرطی %5، %6 تکرار.</translation>
+        <translation>مدل %L1: RMS باقیمانده %L2 m/s² روی %L3 وضعیت (پراکندگی بدون کالیبراسیون %L4 m/s²)، عدد شرطی %L5، %L6 تکرار.</translation>
     </message>
     <message>
         <source>Fitted.</source>
@@ -3070,11 +3070,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot write the coefficients: %1</source>
-        <translation>نوشتن ضرایب ممکن نیست: %1</translation>
+        <translation>نوشتن ضرایب ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>Coefficients written to %1.</source>
-        <translation>ضرایب در %1 نوشته شد.</translation>
+        <translation>ضرایب در %L1 نوشته شد.</translation>
     </message>
     <message>
         <source>Select a static interval for the Allan deviation.</source>
@@ -3082,11 +3082,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Interval %1 holds %2 samples; the Allan deviation needs at least 8.</source>
-        <translation>بازهٔ %1 دارای %2 نمونه است؛ انحراف آلن دست‌کم به 8 نمونه نیاز دارد.</translation>
+        <translation>بازهٔ %L1 دارای %L2 نمونه است؛ انحراف آلن دست‌کم به ۸ نمونه نیاز دارد.</translation>
     </message>
     <message>
         <source>Cannot compute the Allan deviation: %1</source>
-        <translation>محاسبهٔ انحراف آلن ممکن نیست: %1</translation>
+        <translation>محاسبهٔ انحراف آلن ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>raw units</source>
@@ -3094,11 +3094,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Interval %1 (%2 s): white-noise density %3, %4, %5 raw/√Hz; bias instability %6, %7, %8 raw.</source>
-        <translation>بازهٔ %1 (%2 ثانیه): چگالی نویز سفید %3، %4، %5 raw/√Hz؛ ناپایداری بایاس %6، %7، %8 raw.</translation>
+        <translation>بازهٔ %L1 (%L2 ثانیه): چگالی نویز سفید %L3، %L4، %L5 raw/√Hz؛ ناپایداری بایاس %L6، %L7، %L8 raw.</translation>
     </message>
     <message>
         <source>Allan deviation of interval %1 computed.</source>
-        <translation>انحراف آلن بازهٔ %1 محاسبه شد.</translation>
+        <translation>انحراف آلن بازهٔ %L1 محاسبه شد.</translation>
     </message>
     <message>
         <source>Open recording</source>
@@ -3118,7 +3118,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>It cannot be cross-validated yet: %1</source>
-        <translation>هنوز نمی‌توان آن را اعتبارسنجی متقابل کرد: %1</translation>
+        <translation>هنوز نمی‌توان آن را اعتبارسنجی متقابل کرد: %L1</translation>
     </message>
     <message>
         <source>Export an&amp;yway (not a valid calibration)</source>
@@ -3130,15 +3130,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Not a valid calibration: %1. Export is refused; redo those poses, or tick “Export anyway” to write it marked as not valid.</source>
-        <translation>کالیبراسیون معتبری نیست: %1. صدور رد شد؛ آن وضعیت‌ها را دوباره بگیرید، یا «با این حال صادر کن» را علامت بزنید تا با نشان «نامعتبر» نوشته شود.</translation>
+        <translation>کالیبراسیون معتبری نیست: %L1. صدور رد شد؛ آن وضعیت‌ها را دوباره بگیرید، یا «با این حال صادر کن» را علامت بزنید تا با نشان «نامعتبر» نوشته شود.</translation>
     </message>
     <message>
         <source>Refused: not a valid calibration: %1. Nothing was written to %2.</source>
-        <translation>رد شد: کالیبراسیون معتبری نیست: %1. چیزی در %2 نوشته نشد.</translation>
+        <translation>رد شد: کالیبراسیون معتبری نیست: %L1. چیزی در %L2 نوشته نشد.</translation>
     </message>
     <message>
         <source>Written to %1, marked NOT A VALID CALIBRATION.</source>
-        <translation>در %1 نوشته شد، با نشان NOT A VALID CALIBRATION (کالیبراسیون معتبری نیست).</translation>
+        <translation>در %L1 نوشته شد، با نشان NOT A VALID CALIBRATION (کالیبراسیون معتبری نیست).</translation>
     </message>
 </context>
 <context>
@@ -3177,27 +3177,27 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Trained the residual MLP: %1 after %2 epochs (best %3), %4 s.</source>
-        <translation>MLP باقی‌مانده آموزش دید: %1 پس از %2 دوره (بهترین %3)، %4 ثانیه.</translation>
+        <translation>MLP باقی‌مانده آموزش دید: %L1 پس از %L2 دوره (بهترین %L3)، %L4 ثانیه.</translation>
     </message>
     <message>
         <source>Trained the plain MLP: %1 after %2 epochs (best %3), %4 s.</source>
-        <translation>MLP ساده آموزش دید: %1 پس از %2 دوره (بهترین %3)، %4 ثانیه.</translation>
+        <translation>MLP ساده آموزش دید: %L1 پس از %L2 دوره (بهترین %L3)، %L4 ثانیه.</translation>
     </message>
     <message>
         <source>On %1 held-out pairs the residual MLP beats the slide calibration on every axis (MSE %2 against %3 (m/s²)²).</source>
-        <translation>روی %1 جفت کنارگذاشته، MLP باقی‌مانده در همهٔ محورها از کالیبراسیون لغزشی بهتر است (MSE %2 در برابر %3 (m/s²)²).</translation>
+        <translation>روی %L1 جفت کنارگذاشته، MLP باقی‌مانده در همهٔ محورها از کالیبراسیون لغزشی بهتر است (MSE %L2 در برابر %L3 (m/s²)²).</translation>
     </message>
     <message>
         <source>On %1 held-out pairs the plain MLP beats the slide calibration on every axis (MSE %2 against %3 (m/s²)²).</source>
-        <translation>روی %1 جفت کنارگذاشته، MLP ساده در همهٔ محورها از کالیبراسیون لغزشی بهتر است (MSE %2 در برابر %3 (m/s²)²).</translation>
+        <translation>روی %L1 جفت کنارگذاشته، MLP ساده در همهٔ محورها از کالیبراسیون لغزشی بهتر است (MSE %L2 در برابر %L3 (m/s²)²).</translation>
     </message>
     <message>
         <source>Expanded uncertainty (k = %1) of the MLP's output: %2 m/s² on x, y, z, from %3 held-out table pairs with their noise removed (physics.md eq. 3.4).</source>
-        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی MLP (k = %1): %2 m/s² روی x، y، z، از %3 جفت کنارگذاشتهٔ میز پس از کنار گذاشتن نوفهٔ آن‌ها (physics.md معادلهٔ 3.4).</translation>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی MLP (k = %L1): %L2 m/s² روی x، y، z، از %L3 جفت کنارگذاشتهٔ میز پس از کنار گذاشتن نوفهٔ آن‌ها (physics.md معادلهٔ ۳٫۴).</translation>
     </message>
     <message>
         <source>Expanded uncertainty (k = %1) of the MLP's output: %2 m/s² on x, y, z, from %3 held-out table pairs with their noise in it (no noise estimate): an upper bound.</source>
-        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی MLP (k = %1): %2 m/s² روی x، y، z، از %3 جفت کنارگذاشتهٔ میز که نوفهٔ آن‌ها در آن مانده است (بدون برآورد نوفه): یک کران بالا.</translation>
+        <translation>عدم‌قطعیت بسط‌یافتهٔ خروجی MLP (k = %L1): %L2 m/s² روی x، y، z، از %L3 جفت کنارگذاشتهٔ میز که نوفهٔ آن‌ها در آن مانده است (بدون برآورد نوفه): یک کران بالا.</translation>
     </message>
     <message>
         <source>The MLP states no uncertainty: its file is from before AccelCal stated one.</source>
@@ -3205,7 +3205,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The slide calibration states %1 m/s² (worst at 1 g).</source>
-        <translation>کالیبراسیون لغزشی %1 m/s² اعلام می‌کند (بدترین در 1 g).</translation>
+        <translation>کالیبراسیون لغزشی %L1 m/s² اعلام می‌کند (بدترین در ۱ g).</translation>
     </message>
     <message>
         <source>The network is residual: it corrects the 30-parameter calibration it was trained on, which its file holds.</source>
@@ -3213,7 +3213,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The network is residual: it corrects the 30-parameter calibration %1, which its file holds.</source>
-        <translation>شبکه باقی‌مانده است: کالیبراسیون ۳۰ پارامتری %1 را اصلاح می‌کند، و پرونده‌اش آن را در خود دارد.</translation>
+        <translation>شبکه باقی‌مانده است: کالیبراسیون ۳۰ پارامتری %L1 را اصلاح می‌کند، و پرونده‌اش آن را در خود دارد.</translation>
     </message>
     <message>
         <source>Open a session with table experiments (simulate one with &quot;accelcal simulate --table&quot;).</source>
@@ -3261,7 +3261,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Weight decay ρ: training minimises (1 − ρ)·MSE + ρ·mean squared weight, which keeps the network smooth between the table experiments. 0: plain MSE.</source>
-        <translation>کاهش وزن ρ: آموزش مقدار (1 − ρ)·MSE + ρ·میانگین مربع وزن‌ها را کمینه می‌کند تا شبکه بین آزمایش‌های میز هموار بماند. 0: همان MSE ساده.</translation>
+        <translation>کاهش وزن ρ: آموزش مقدار (۱ − ρ)·MSE + ρ·میانگین مربع وزن‌ها را کمینه می‌کند تا شبکه بین آزمایش‌های میز هموار بماند. ۰: همان MSE ساده.</translation>
     </message>
     <message>
         <source>&amp;Hidden layers:</source>
@@ -3313,15 +3313,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot open the session: %1</source>
-        <translation>باز کردن نشست ممکن نیست: %1</translation>
+        <translation>باز کردن نشست ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>The session has no usable table data: %1</source>
-        <translation>نشست دادهٔ میز قابل‌استفاده ندارد: %1</translation>
+        <translation>نشست دادهٔ میز قابل‌استفاده ندارد: %L1</translation>
     </message>
     <message>
         <source>%1: %2 table samples, verification run of %3 samples.</source>
-        <translation>%1: %2 نمونهٔ میز، اجرای راستی‌آزمایی با %3 نمونه.</translation>
+        <translation>%L1: %L2 نمونهٔ میز، اجرای راستی‌آزمایی با %L3 نمونه.</translation>
     </message>
     <message>
         <source>Session loaded.</source>
@@ -3329,15 +3329,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Session loaded, with problems: %1</source>
-        <translation>نشست با مشکلاتی بارگذاری شد: %1</translation>
+        <translation>نشست با مشکلاتی بارگذاری شد: %L1</translation>
     </message>
     <message>
         <source>Cannot read the coefficients: %1</source>
-        <translation>خواندن ضرایب ممکن نیست: %1</translation>
+        <translation>خواندن ضرایب ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>Slide calibration %1 loaded.</source>
-        <translation>کالیبراسیون لغزش %1 بارگذاری شد.</translation>
+        <translation>کالیبراسیون لغزش %L1 بارگذاری شد.</translation>
     </message>
     <message>
         <source>Cancel the training before opening a network.</source>
@@ -3345,11 +3345,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot read the network: %1</source>
-        <translation>خواندن شبکه ممکن نیست: %1</translation>
+        <translation>خواندن شبکه ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>Network %1 loaded.</source>
-        <translation>شبکهٔ %1 بارگذاری شد.</translation>
+        <translation>شبکهٔ %L1 بارگذاری شد.</translation>
     </message>
     <message>
         <source>Unknown trainer.</source>
@@ -3357,7 +3357,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Hidden layers &quot;%1&quot;: give 1 to 8 comma-separated unit counts from 1 to 1000, e.g. 50,50.</source>
-        <translation>لایه‌های پنهان «%1»: 1 تا 8 عدد تعداد واحد از 1 تا 1000، جداشده با ویرگول، وارد کنید؛ مثلاً 50,50.</translation>
+        <translation>لایه‌های پنهان «%L1»: ۱ تا ۸ عدد تعداد واحد از ۱ تا ۱۰۰۰، جداشده با ویرگول، وارد کنید؛ مثلاً 50,50.</translation>
     </message>
     <message>
         <source>Open a session with table experiments first.</source>
@@ -3365,11 +3365,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Only %1 table samples: at least 10 are needed.</source>
-        <translation>فقط %1 نمونهٔ میز: دست‌کم 10 نمونه لازم است.</translation>
+        <translation>فقط %L1 نمونهٔ میز: دست‌کم ۱۰ نمونه لازم است.</translation>
     </message>
     <message>
         <source>Training %1 weights on %2 table pairs…</source>
-        <translation>در حال آموزش %1 وزن روی %2 جفت میز…</translation>
+        <translation>در حال آموزش %L1 وزن روی %L2 جفت میز…</translation>
     </message>
     <message>
         <source>Cancelling after the current epoch…</source>
@@ -3377,7 +3377,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Training cancelled after %1 epochs (%2 s); the network keeps the best weights so far, from epoch %3.</source>
-        <translation>آموزش پس از %1 دوره (%2 ثانیه) لغو شد؛ شبکه بهترین وزن‌های تاکنون را از دورهٔ %3 نگه می‌دارد.</translation>
+        <translation>آموزش پس از %L1 دوره (%L2 ثانیه) لغو شد؛ شبکه بهترین وزن‌های تاکنون را از دورهٔ %L3 نگه می‌دارد.</translation>
     </message>
     <message>
         <source>There is no network to export: train one first.</source>
@@ -3385,11 +3385,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot write the network: %1</source>
-        <translation>نوشتن شبکه ممکن نیست: %1</translation>
+        <translation>نوشتن شبکه ممکن نیست: %L1</translation>
     </message>
     <message>
         <source>Network written to %1.</source>
-        <translation>شبکه در %1 نوشته شد.</translation>
+        <translation>شبکه در %L1 نوشته شد.</translation>
     </message>
     <message>
         <source>There is nothing to export: load a session with a verification run and a calibration or network.</source>
@@ -3397,7 +3397,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Table written to %1.</source>
-        <translation>جدول در %1 نوشته شد.</translation>
+        <translation>جدول در %L1 نوشته شد.</translation>
     </message>
     <message>
         <source>Open session</source>
@@ -3441,11 +3441,40 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Cannot write the table: %1</source>
-        <translation>جدول نوشته نمی‌شود: %1</translation>
+        <translation>جدول نوشته نمی‌شود: %L1</translation>
     </message>
     <message>
         <source>On %1 held-out pairs the MLP does not beat the slide calibration on every axis (MSE %2 against %3 (m/s²)²): use the slide calibration.</source>
-        <translation>روی %1 جفت کنارگذاشته، MLP در همهٔ محورها از کالیبراسیون لغزشی بهتر نیست (MSE %2 در برابر %3 (m/s²)²): از کالیبراسیون لغزشی استفاده کنید.</translation>
+        <translation>روی %L1 جفت کنارگذاشته، MLP در همهٔ محورها از کالیبراسیون لغزشی بهتر نیست (MSE %L2 در برابر %L3 (m/s²)²): از کالیبراسیون لغزشی استفاده کنید.</translation>
+    </message>
+    <message>
+        <source>epoch limit reached</source>
+        <translation>سقف دوره‌ها رسید</translation>
+    </message>
+    <message>
+        <source>validation stop</source>
+        <translation>توقف با داده‌های اعتبارسنجی</translation>
+    </message>
+    <message>
+        <source>performance goal met</source>
+        <translation>هدف کارایی برآورده شد</translation>
+    </message>
+    <message>
+        <source>minimum gradient reached</source>
+        <translation>گرادیان به کمینه رسید</translation>
+    </message>
+    <message>
+        <source>mu reached its maximum</source>
+        <translation>μ به بیشینهٔ خود رسید</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>لغو شد</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3</source>
+        <extracomment>the x, y and z values of one quantity, each already written as a number</extracomment>
+        <translation>%L1، %L2، %L3</translation>
     </message>
 </context>
 <context>
@@ -3516,7 +3545,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>calibrated at %1–%2 °C</source>
-        <translation>کالیبره‌شده در %1–%2 °C</translation>
+        <translation>کالیبره‌شده در %L1–%L2 °C</translation>
     </message>
     <message>
         <source>this calibration does not record its temperature: the soak&apos;s mean becomes the reference</source>
@@ -3524,11 +3553,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 samples with temperature</source>
-        <translation>%1 نمونه با دما</translation>
+        <translation>%L1 نمونه با دما</translation>
     </message>
     <message>
         <source>%1 has no temperature column: record the soak from a sensor that reports its temperature</source>
-        <translation>%1 ستون دما ندارد: ضبط دمایی را از حسگری انجام دهید که دمای خود را گزارش می‌کند</translation>
+        <translation>%L1 ستون دما ندارد: ضبط دمایی را از حسگری انجام دهید که دمای خود را گزارش می‌کند</translation>
     </message>
     <message>
         <source>Open a calibration and a soak recording first.</source>
@@ -3536,15 +3565,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Refused: %1</source>
-        <translation>رد شد: %1</translation>
+        <translation>رد شد: %L1</translation>
     </message>
     <message>
         <source>drift over the soak (RMS): x %1, y %2, z %3 mg; left after compensation: x %4, y %5, z %6 mg</source>
-        <translation>رانش در طول ضبط دمایی (RMS): x %1، y %2، z %3 mg؛ باقی‌مانده پس از جبران: x %4، y %5، z %6 mg</translation>
+        <translation>رانش در طول ضبط دمایی (RMS): x %L1، y %L2، z %L3 mg؛ باقی‌مانده پس از جبران: x %L4، y %L5، z %L6 mg</translation>
     </message>
     <message>
         <source>Fitted: order %1 over %2–%3 °C from %4 still stretch(es). Save the coefficients to use the compensation.</source>
-        <translation>برازش شد: مرتبهٔ %1 در %2–%3 °C از %4 بازهٔ بی‌حرکتی. برای به‌کاربردن جبران‌سازی، ضرایب را ذخیره کنید.</translation>
+        <translation>برازش شد: مرتبهٔ %L1 در %L2–%L3 °C از %L4 بازهٔ بی‌حرکتی. برای به‌کاربردن جبران‌سازی، ضرایب را ذخیره کنید.</translation>
     </message>
     <message>
         <source>sensor temperature (°C)</source>
@@ -3556,11 +3585,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 block means</source>
-        <translation>میانگین‌های بلوکی %1</translation>
+        <translation>میانگین‌های بلوکی %L1</translation>
     </message>
     <message>
         <source>%1 fitted</source>
-        <translation>%1 برازش‌شده</translation>
+        <translation>%L1 برازش‌شده</translation>
     </message>
     <message>
         <source>Nothing to save: fit first.</source>
@@ -3568,18 +3597,18 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation>%1 ذخیره شد</translation>
+        <translation>%L1 ذخیره شد</translation>
     </message>
 </context>
 <context>
     <name>accelcal::ui::TrialPage</name>
     <message>
         <source>%1 trials recorded, %2 deleted; the next one is proposed after each, until U reaches the target</source>
-        <translation>%1 آزمایش ضبط شد، %2 حذف شد؛ پس از هر آزمایش، آزمایش بعدی پیشنهاد می‌شود تا U به هدف برسد</translation>
+        <translation>%L1 آزمایش ضبط شد، %L2 حذف شد؛ پس از هر آزمایش، آزمایش بعدی پیشنهاد می‌شود تا U به هدف برسد</translation>
     </message>
     <message>
         <source>Trial %1 (number %2)</source>
-        <translation>آزمایش %1 (شمارهٔ %2)</translation>
+        <translation>آزمایش %L1 (شمارهٔ %L2)</translation>
     </message>
     <message>
         <source>The expanded uncertainty U (k = 2) at 1 g, worst orientation, after each trial, and the target</source>
@@ -3587,7 +3616,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The next trial could not be chosen: %1</source>
-        <translation>آزمون بعدی انتخاب نشد: %1</translation>
+        <translation>آزمون بعدی انتخاب نشد: %L1</translation>
     </message>
     <message>
         <source>Choosing the next trial…</source>
@@ -3595,11 +3624,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>target %1 mg</source>
-        <translation>هدف %1 mg</translation>
+        <translation>هدف %L1 mg</translation>
     </message>
     <message>
         <source>Target reached: %1 (%2).</source>
-        <translation>به هدف رسید: %1 (%2).</translation>
+        <translation>به هدف رسید: %L1 (%L2).</translation>
     </message>
     <message>
         <source>Press Next to fit and export the calibration.</source>
@@ -3607,7 +3636,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 of recording.</source>
-        <translation>%1 ضبط.</translation>
+        <translation>%L1 ضبط.</translation>
     </message>
     <message>
         <source> min</source>
@@ -3615,15 +3644,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>This fixture cannot reach the target: %1 (%2).</source>
-        <translation>این فیکسچر به هدف نمی‌رسد: %1 (%2).</translation>
+        <translation>این فیکسچر به هدف نمی‌رسد: %L1 (%L2).</translation>
     </message>
     <message>
         <source>Within %1 trials U cannot fall below %2 mg with a %3° fixture. Press Next to fit and export what it gives.</source>
-        <translation>در %1 آزمون، U با فیکسچر %3 درجه از %2 mg پایین‌تر نمی‌آید. برای برازش و صدور آنچه می‌دهد «بعدی» را بزنید.</translation>
+        <translation>در %L1 آزمون، U با فیکسچر %L3 درجه از %L2 mg پایین‌تر نمی‌آید. برای برازش و صدور آنچه می‌دهد «بعدی» را بزنید.</translation>
     </message>
     <message>
         <source>The trials disagree with each other: %1.</source>
-        <translation>آزمون‌ها با هم ناسازگارند: %1.</translation>
+        <translation>آزمون‌ها با هم ناسازگارند: %L1.</translation>
     </message>
     <message>
         <source>Press Next: the fit page names the trials to redo.</source>
@@ -3631,11 +3660,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1, %2: this trial is expected to leave U = %3 mg.</source>
-        <translation>%1، %2: انتظار می‌رود پس از این آزمون U = %3 mg شود.</translation>
+        <translation>%L1، %L2: انتظار می‌رود پس از این آزمون U = %L3 mg شود.</translation>
     </message>
     <message>
         <source>%1, %2: this trial adds most of what the model still needs.</source>
-        <translation>%1، %2: این آزمون بیشترین چیزی را که مدل هنوز لازم دارد می‌افزاید.</translation>
+        <translation>%L1، %L2: این آزمون بیشترین چیزی را که مدل هنوز لازم دارد می‌افزاید.</translation>
     </message>
     <message>
         <source>trials</source>
@@ -3654,7 +3683,7 @@ rejected %1: %2</source>
     <message numerus="yes">
         <source>U = %1 mg after %n trial(s)</source>
         <translation>
-            <numerusform>U = %1 mg پس از %n آزمون</numerusform>
+            <numerusform>U = %L1 mg پس از %n آزمون</numerusform>
         </translation>
     </message>
     <message numerus="yes">
@@ -3673,7 +3702,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Green after at least 1 s of rest, detected from the data</source>
-        <translation>پس از دست‌کم 1 ثانیه سکون، تشخیص‌داده از داده‌ها، سبز می‌شود</translation>
+        <translation>پس از دست‌کم ۱ ثانیه سکون، تشخیص‌داده از داده‌ها، سبز می‌شود</translation>
     </message>
     <message>
         <source>The simulator performs the steps</source>
@@ -3701,7 +3730,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The distance the carriage moved, read from the caliper (1 to 2000 mm, 0.01 mm resolution); Enter accepts</source>
-        <translation>مسافتی که ارابه جابه‌جا شد، خوانده‌شده از کولیس (1 تا 2000 میلی‌متر، تفکیک‌پذیری 0.01 میلی‌متر)؛ Enter می‌پذیرد</translation>
+        <translation>مسافتی که ارابه جابه‌جا شد، خوانده‌شده از کولیس (۱ تا ۲۰۰۰ میلی‌متر، تفکیک‌پذیری ۰٫۰۱ میلی‌متر)؛ Enter می‌پذیرد</translation>
     </message>
     <message>
         <source>&amp;Accept reading</source>
@@ -3773,7 +3802,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 of %2 planned trials recorded, %3 deleted</source>
-        <translation>%1 از %2 آزمون برنامه‌ریزی‌شده ضبط شد، %3 حذف شد</translation>
+        <translation>%L1 از %L2 آزمون برنامه‌ریزی‌شده ضبط شد، %L3 حذف شد</translation>
     </message>
     <message>
         <source>All planned trials are recorded.</source>
@@ -3785,15 +3814,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Trial %1 (%2 of %3)</source>
-        <translation>آزمون %1 (%2 از %3)</translation>
+        <translation>آزمون %L1 (%L2 از %L3)</translation>
     </message>
     <message>
         <source>Mount: %1. Put the carriage against the left stop, then press Start. You will slide it to the right stop in about %2 s (%3 mm).</source>
-        <translation>نصب: %1. ارابه را به توقف‌گاه چپ بچسبانید، سپس «شروع» را بزنید. آن را در حدود %2 ثانیه تا توقف‌گاه راست می‌لغزانید (%3 میلی‌متر).</translation>
+        <translation>نصب: %L1. ارابه را به توقف‌گاه چپ بچسبانید، سپس «شروع» را بزنید. آن را در حدود %L2 ثانیه تا توقف‌گاه راست می‌لغزانید (%L3 میلی‌متر).</translation>
     </message>
     <message>
         <source>Mount: %1. Press Start, then hold still for %2 s.</source>
-        <translation>نصب: %1. «شروع» را بزنید، سپس %2 ثانیه بی‌حرکت نگه دارید.</translation>
+        <translation>نصب: %L1. «شروع» را بزنید، سپس %L2 ثانیه بی‌حرکت نگه دارید.</translation>
     </message>
     <message>
         <source>Press Start (Enter) when the fixture is mounted.</source>
@@ -3817,7 +3846,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>STILL  (%1 s)</source>
-        <translation>ساکن  (%1 ثانیه)</translation>
+        <translation>ساکن  (%L1 ثانیه)</translation>
     </message>
     <message>
         <source>settling…</source>
@@ -3869,7 +3898,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>still, noise %1</source>
-        <translation>ساکن، نویز %1</translation>
+        <translation>ساکن، نویز %L1</translation>
     </message>
     <message>
         <source>fair</source>
@@ -3881,23 +3910,23 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>This trial&apos;s data did not show rest → one slide → rest (%1).</source>
-        <translation>داده‌های این آزمون الگوی سکون ← یک لغزش ← سکون را نشان نداد (%1).</translation>
+        <translation>داده‌های این آزمون الگوی سکون ← یک لغزش ← سکون را نشان نداد (%L1).</translation>
     </message>
     <message>
         <source>The simulator&apos;s caliper reads %1 mm.</source>
-        <translation>کولیس شبیه‌ساز %1 میلی‌متر را نشان می‌دهد.</translation>
+        <translation>کولیس شبیه‌ساز %L1 میلی‌متر را نشان می‌دهد.</translation>
     </message>
     <message>
         <source>Read the caliper and type the distance (motion integrated with the nominal scale: about %1 mm). Quality: %2</source>
-        <translation>کولیس را بخوانید و مسافت را وارد کنید (حرکت انتگرال‌گیری‌شده با مقیاس اسمی: حدود %1 میلی‌متر). کیفیت: %2</translation>
+        <translation>کولیس را بخوانید و مسافت را وارد کنید (حرکت انتگرال‌گیری‌شده با مقیاس اسمی: حدود %L1 میلی‌متر). کیفیت: %L2</translation>
     </message>
     <message>
         <source>Enter the caliper reading: from %1 to %2 mm.</source>
-        <translation>خواندن کولیس را وارد کنید: از %1 تا %2 میلی‌متر.</translation>
+        <translation>خواندن کولیس را وارد کنید: از %L1 تا %L2 میلی‌متر.</translation>
     </message>
     <message>
         <source>%1 mm is far from the %2 mm the motion suggests. Check the reading: Use anyway, or Redo the trial.</source>
-        <translation>%1 میلی‌متر با %2 میلی‌متر که حرکت نشان می‌دهد فاصلهٔ زیادی دارد. خواندن را بررسی کنید: «به‌هرحال استفاده شود» یا «تکرار آزمون».</translation>
+        <translation>%L1 میلی‌متر با %L2 میلی‌متر که حرکت نشان می‌دهد فاصلهٔ زیادی دارد. خواندن را بررسی کنید: «به‌هرحال استفاده شود» یا «تکرار آزمون».</translation>
     </message>
     <message>
         <source> (reading confirmed despite the mismatch)</source>
@@ -3905,19 +3934,19 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The sensor was not still throughout (%1).</source>
-        <translation>حسگر در تمام مدت ساکن نبود (%1).</translation>
+        <translation>حسگر در تمام مدت ساکن نبود (%L1).</translation>
     </message>
     <message>
         <source>Could not save the trial: %1</source>
-        <translation>ذخیرهٔ آزمون ممکن نشد: %1</translation>
+        <translation>ذخیرهٔ آزمون ممکن نشد: %L1</translation>
     </message>
     <message>
         <source>Trial %1 saved (%2). </source>
-        <translation>آزمون %1 ذخیره شد (%2). </translation>
+        <translation>آزمون %L1 ذخیره شد (%L2). </translation>
     </message>
     <message>
         <source>Could not delete the trial: %1</source>
-        <translation>حذف آزمون ممکن نشد: %1</translation>
+        <translation>حذف آزمون ممکن نشد: %L1</translation>
     </message>
     <message>
         <source>(resumed)</source>
@@ -3933,11 +3962,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 mm</source>
-        <translation>%1 میلی‌متر</translation>
+        <translation>%L1 میلی‌متر</translation>
     </message>
     <message>
         <source>No data from the sensor for %1 s: check the cable and the connection. The trial goes on when data arrive.</source>
-        <translation>به مدت %1 ثانیه داده‌ای از حسگر نرسید: کابل و اتصال را بررسی کنید. با رسیدن داده‌ها آزمون ادامه می‌یابد.</translation>
+        <translation>به مدت %L1 ثانیه داده‌ای از حسگر نرسید: کابل و اتصال را بررسی کنید. با رسیدن داده‌ها آزمون ادامه می‌یابد.</translation>
     </message>
     <message>
         <source>Still waiting for rest: make sure nothing touches the fixture or the rail.</source>
@@ -3953,7 +3982,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1: end speed %2 % of peak (noise alone: up to %3 %), sideways %4 % (up to %5 %), noise %6</source>
-        <translation>%1: سرعت پایانی %2 % از اوج (نوفه به‌تنهایی: تا %3 %)، جانبی %4 % (تا %5 %)، نوفه %6</translation>
+        <translation>%L1: سرعت پایانی %L2 % از اوج (نوفه به‌تنهایی: تا %L3 %)، جانبی %L4 % (تا %L5 %)، نوفه %L6</translation>
     </message>
     <message>
         <source>The last slide as the fit sees it: rests, the motion detected and the window integrated</source>
@@ -3961,11 +3990,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Trial %1 as the fit sees it</source>
-        <translation>آزمایش %1، همان‌گونه که برازش آن را می‌بیند</translation>
+        <translation>آزمایش %L1، همان‌گونه که برازش آن را می‌بیند</translation>
     </message>
     <message>
         <source>Trial %1: not rest → one slide → rest</source>
-        <translation>آزمایش %1: نه سکون ← یک لغزش ← سکون</translation>
+        <translation>آزمایش %L1: نه سکون ← یک لغزش ← سکون</translation>
     </message>
 </context>
 <context>
@@ -3980,7 +4009,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Verification %1</source>
-        <translation>راستی‌آزمایی %1</translation>
+        <translation>راستی‌آزمایی %L1</translation>
     </message>
     <message>
         <source>Comparison</source>
@@ -4056,7 +4085,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Verification run against the table (paper Table 1): MSE in (m/s²)², RMS in m/s², correlation R per axis and pooled.</source>
-        <translation>اجرای راستی‌آزمایی در برابر میز (جدول 1 مقاله): MSE بر حسب (m/s²)²، RMS بر حسب m/s²، همبستگی R برای هر محور و به‌صورت تجمیعی.</translation>
+        <translation>اجرای راستی‌آزمایی در برابر میز (جدول ۱ مقاله): MSE بر حسب (m/s²)²، RMS بر حسب m/s²، همبستگی R برای هر محور و به‌صورت تجمیعی.</translation>
     </message>
     <message>
         <source>Slide calibration vs table</source>
@@ -4084,11 +4113,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 ± %2</source>
-        <translation>%1 ± %2</translation>
+        <translation>%L1 ± %L2</translation>
     </message>
     <message>
         <source>No noise floor: %1</source>
-        <translation>کف نوفه در دست نیست: %1</translation>
+        <translation>کف نوفه در دست نیست: %L1</translation>
     </message>
     <message>
         <source>a noise model</source>
@@ -4096,15 +4125,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 table tilt holds (%2 samples)</source>
-        <translation>%1 توقف میز در زاویهٔ ثابت (%2 نمونه)</translation>
+        <translation>%L1 توقف میز در زاویهٔ ثابت (%L2 نمونه)</translation>
     </message>
     <message>
         <source>%1 static trials (%2 samples)</source>
-        <translation>%1 آزمون ایستا (%2 نمونه)</translation>
+        <translation>%L1 آزمون ایستا (%L2 نمونه)</translation>
     </message>
     <message>
         <source>Noise floor: the MSE the sensor&apos;s noise alone gives, raw σ %1, %2, %3 %4 per sample measured on %5, through the calibration&apos;s Jacobian (≈ T·diag(σ²)·Tᵀ). MSE − floor (± 1σ) is the calibration error; it may be negative within the noise.</source>
-        <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، با σ خام %1، %2، %3 %4 در هر نمونه که روی %5 اندازه‌گیری شده و از راه ژاکوبین کالیبراسیون (≈ T·diag(σ²)·Tᵀ) منتقل شده است. MSE − کف (± ۱σ) خطای کالیبراسیون است؛ در حد نوفه ممکن است منفی شود.</translation>
+        <translation>کف نوفه: MSE ای که نوفهٔ حسگر به‌تنهایی پدید می‌آورد، با σ خام %L1، %L2، %L3 %L4 در هر نمونه که روی %L5 اندازه‌گیری شده و از راه ژاکوبین کالیبراسیون (≈ T·diag(σ²)·Tᵀ) منتقل شده است. MSE − کف (± ۱σ) خطای کالیبراسیون است؛ در حد نوفه ممکن است منفی شود.</translation>
     </message>
 </context>
 <context>
@@ -4227,7 +4256,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>the calibration's: %1</source>
-        <translation>مقدار کالیبراسیون: %1</translation>
+        <translation>مقدار کالیبراسیون: %L1</translation>
     </message>
     <message>
         <source>required: the calibration states none</source>
@@ -4235,11 +4264,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Give %1.</source>
-        <translation>%1 را وارد کنید.</translation>
+        <translation>%L1 را وارد کنید.</translation>
     </message>
     <message>
         <source>%1 is not a positive number: give %2.</source>
-        <translation>%1 عدد مثبت نیست: %2 را وارد کنید.</translation>
+        <translation>%L1 عدد مثبت نیست: %L2 را وارد کنید.</translation>
     </message>
     <message>
         <source>the nominal scale, the raw units per g the flight controller's driver divides by</source>
@@ -4255,7 +4284,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>%1 is not a device id (a whole number up to 4294967295).</source>
-        <translation>%1 شناسهٔ دستگاه نیست (عددی صحیح تا ۴۲۹۴۹۶۷۲۹۵).</translation>
+        <translation>%L1 شناسهٔ دستگاه نیست (عددی صحیح تا ۴۲۹۴۹۶۷۲۹۵).</translation>
     </message>
     <message>
         <source>the IMU's rate in Hz</source>
@@ -4295,11 +4324,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The tool's correction leaves %1 mg (worst at 1 g, over %2 to %3 °C) of %4 and of the thermal drift it does not carry uncorrected.</source>
-        <translation>تصحیح این ابزار %1 mg (بدترین حالت در 1 g، در گسترهٔ %2 تا %3 °C) از %4 و از رانش دمایی‌ای که در خود ندارد را تصحیح‌نشده باقی می‌گذارد.</translation>
+        <translation>تصحیح این ابزار %L1 mg (بدترین حالت در ۱ g، در گسترهٔ %L2 تا %L3 °C) از %L4 و از رانش دمایی‌ای که در خود ندارد را تصحیح‌نشده باقی می‌گذارد.</translation>
     </message>
     <message>
         <source>The tool's correction leaves %1 mg (worst at 1 g) of %2 uncorrected.</source>
-        <translation>تصحیح این ابزار %1 mg (بدترین حالت در 1 g) از %2 را تصحیح‌نشده باقی می‌گذارد.</translation>
+        <translation>تصحیح این ابزار %L1 mg (بدترین حالت در ۱ g) از %L2 را تصحیح‌نشده باقی می‌گذارد.</translation>
     </message>
     <message>
         <source>The calibration states no expanded uncertainty U to judge it against: not written unless “Write anyway” is ticked.</source>
@@ -4307,11 +4336,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>That is within the calibration's own U = %1 mg (k = %2).</source>
-        <translation>این مقدار در محدودهٔ U خود کالیبراسیون است: U = %1 mg (k = %2).</translation>
+        <translation>این مقدار در محدودهٔ U خود کالیبراسیون است: U = %L1 mg (k = %L2).</translation>
     </message>
     <message>
         <source>That is more than the calibration's own U = %1 mg (k = %2): not written unless “Write anyway” is ticked.</source>
-        <translation>این مقدار بیش از U خود کالیبراسیون است، U = %1 mg (k = %2): تا «با این حال بنویس» علامت نخورد، چیزی نوشته نمی‌شود.</translation>
+        <translation>این مقدار بیش از U خود کالیبراسیون است، U = %L1 mg (k = %L2): تا «با این حال بنویس» علامت نخورد، چیزی نوشته نمی‌شود.</translation>
     </message>
     <message>
         <source>There is no calibration to write yet.</source>
@@ -4319,11 +4348,11 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Nothing was written: %1</source>
-        <translation>چیزی نوشته نشد: %1</translation>
+        <translation>چیزی نوشته نشد: %L1</translation>
     </message>
     <message>
         <source>Refused: nothing was written to %1 (see the line above; tick “Write anyway” to write it marked).</source>
-        <translation>رد شد: چیزی در %1 نوشته نشد (سطر بالا را ببینید؛ برای نوشتن آن با نشانه، «با این حال بنویس» را علامت بزنید).</translation>
+        <translation>رد شد: چیزی در %L1 نوشته نشد (سطر بالا را ببینید؛ برای نوشتن آن با نشانه، «با این حال بنویس» را علامت بزنید).</translation>
     </message>
     <message>
         <source>give the file to write</source>
@@ -4331,22 +4360,22 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Written %1 for %2.</source>
-        <translation>%1 برای %2 نوشته شد.</translation>
+        <translation>%L1 برای %L2 نوشته شد.</translation>
     </message>
 </context>
 <context>
     <name>accelcal::ui::FirmwarePage</name>
     <message>
         <source>, ±%1 g</source>
-        <translation>، ±%1 g</translation>
+        <translation>، ±%L1 g</translation>
     </message>
     <message>
         <source>, %1 counts/g, %2 Hz</source>
-        <translation>، %1 شمارش بر g، %2 هرتز</translation>
+        <translation>، %L1 شمارش بر g، %L2 هرتز</translation>
     </message>
     <message>
         <source>, firmware %1</source>
-        <translation>، فرم‌ور %1</translation>
+        <translation>، فرم‌ور %L1</translation>
     </message>
     <message>
         <source>AccelCal's firmware for the part on your board (firmware/ in the source, as accelcal firmware lists it)</source>
@@ -4370,7 +4399,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Part: %1. Serial link: %2 baud. I²C address %3.</source>
-        <translation>قطعه: %1. پیوند سریال: %2 باود. نشانی I²C: %3.</translation>
+        <translation>قطعه: %L1. پیوند سریال: %L2 باود. نشانی I²C: %L3.</translation>
     </message>
     <message>
         <source>1. Wiring</source>
@@ -4414,7 +4443,7 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>In the Connection panel choose Serial, this port and %1 baud. The program's first line, which AccelCal reads to fill in the session, is:</source>
-        <translation>در پنل اتصال، سریال، همین درگاه و %1 باود را برگزینید. نخستین سطر برنامه، که AccelCal برای پر کردن جلسه می‌خواند، این است:</translation>
+        <translation>در پنل اتصال، سریال، همین درگاه و %L1 باود را برگزینید. نخستین سطر برنامه، که AccelCal برای پر کردن جلسه می‌خواند، این است:</translation>
     </message>
     <message>
         <source>No source is connected.</source>
@@ -4422,15 +4451,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>The connected device runs this program: %1.</source>
-        <translation>دستگاه وصل‌شده همین برنامه را اجرا می‌کند: %1.</translation>
+        <translation>دستگاه وصل‌شده همین برنامه را اجرا می‌کند: %L1.</translation>
     </message>
     <message>
         <source>The connected device runs %1 (%2), not the program shown.</source>
-        <translation>دستگاه وصل‌شده برنامهٔ %1 (%2) را اجرا می‌کند، نه برنامهٔ نشان‌داده‌شده را.</translation>
+        <translation>دستگاه وصل‌شده برنامهٔ %L1 (%L2) را اجرا می‌کند، نه برنامهٔ نشان‌داده‌شده را.</translation>
     </message>
     <message>
         <source>The connected device says it is %1: not one of AccelCal's programs as this version knows them (an older or newer firmware?).</source>
-        <translation>دستگاه وصل‌شده می‌گوید %1 است: این یکی از برنامه‌های AccelCal که این نسخه می‌شناسد نیست (فرم‌وری قدیمی‌تر یا تازه‌تر؟).</translation>
+        <translation>دستگاه وصل‌شده می‌گوید %L1 است: این یکی از برنامه‌های AccelCal که این نسخه می‌شناسد نیست (فرم‌وری قدیمی‌تر یا تازه‌تر؟).</translation>
     </message>
     <message>
         <source>The connected source has sent no identification line. AccelCal's firmware sends it when the port opens; the built-in simulator sends none.</source>
@@ -4462,7 +4491,7 @@ rejected %1: %2</source>
     <message>
         <source>the rests disagree with the model by %1 m/s² (1σ) beyond their noise (more than %2 % of g)</source>
         <extracomment>%1: the static model error, m/s²; %2: the limit, % of g</extracomment>
-        <translation>حالت‌های سکون فراتر از نویز خود به اندازهٔ %1 m/s² (1σ) با مدل ناسازگارند (بیش از %2 % از g)</translation>
+        <translation>حالت‌های سکون فراتر از نویز خود به اندازهٔ %1 m/s² (۱σ) با مدل ناسازگارند (بیش از %2 % از g)</translation>
     </message>
     <message>
         <source>the placements disagree with the rests by more than a fixture allows (estimated precision ran into its %1° limit)</source>
@@ -4507,12 +4536,12 @@ rejected %1: %2</source>
     <message>
         <source>the stated fixture precision, %1°, is below the %2° that the plain fit estimates from these rests (%3–%4°, 2σ, from %5 mounts): the stated precision is what is wrong, not the trials; refit with a fixture precision of %6°</source>
         <extracomment>%1: the fixture precision stated, degrees; %2: the plain fit's estimate, degrees; %3, %4: its 2σ range, degrees; %5: the mounts; %6: the precision to refit with, degrees</extracomment>
-        <translation>دقت اعلام‌شدهٔ فیکسچر، %1°، کمتر از %2° است که برازش ساده از این حالت‌های سکون برآورد می‌کند (%3 تا %4°، 2σ، از %5 نصب): نادرستی در دقت اعلام‌شده است، نه در آزمایش‌ها؛ با دقت فیکسچر %6° دوباره برازش کنید</translation>
+        <translation>دقت اعلام‌شدهٔ فیکسچر، %1°، کمتر از %2° است که برازش ساده از این حالت‌های سکون برآورد می‌کند (%3 تا %4°، ۲σ، از %5 نصب): نادرستی در دقت اعلام‌شده است، نه در آزمایش‌ها؛ با دقت فیکسچر %6° دوباره برازش کنید</translation>
     </message>
     <message>
         <source>the stated fixture precision, %1°, is above the %2° that the plain fit estimates from these rests (%3–%4°, 2σ, from %5 mounts): the stated precision is what is wrong, not the trials; refit with a fixture precision of %6°</source>
         <extracomment>%1: the fixture precision stated, degrees; %2: the plain fit's estimate, degrees; %3, %4: its 2σ range, degrees; %5: the mounts; %6: the precision to refit with, degrees</extracomment>
-        <translation>دقت اعلام‌شدهٔ فیکسچر، %1°، بیشتر از %2° است که برازش ساده از این حالت‌های سکون برآورد می‌کند (%3 تا %4°، 2σ، از %5 نصب): نادرستی در دقت اعلام‌شده است، نه در آزمایش‌ها؛ با دقت فیکسچر %6° دوباره برازش کنید</translation>
+        <translation>دقت اعلام‌شدهٔ فیکسچر، %1°، بیشتر از %2° است که برازش ساده از این حالت‌های سکون برآورد می‌کند (%3 تا %4°، ۲σ، از %5 نصب): نادرستی در دقت اعلام‌شده است، نه در آزمایش‌ها؛ با دقت فیکسچر %6° دوباره برازش کنید</translation>
     </message>
     <message>
         <source>the precision target of %1 mg cannot be checked: %2</source>
@@ -4522,12 +4551,12 @@ rejected %1: %2</source>
     <message>
         <source>precision target not reached: U (k = %1) = %2 mg, worst at 1 g (%3 axis), above the %4 mg asked for (Target U). To reach it: %L</source>
         <extracomment>%1: the coverage factor k; %2: the U reached, mg; %3: the axis (x, y or z); %4: the target, mg; %L: the ways to reach it, joined by "; "</extracomment>
-        <translation>هدف دقت برآورده نشد: U (k = %1) = %2 mg، بدترین حالت در 1 g (محور %3)، بیش از %4 mg خواسته‌شده (U هدف). برای رسیدن به آن: %L</translation>
+        <translation>هدف دقت برآورده نشد: U (k = %1) = %2 mg، بدترین حالت در ۱ g (محور %3)، بیش از %4 mg خواسته‌شده (U هدف). برای رسیدن به آن: %L</translation>
     </message>
     <message>
         <source>about %1 mounts in all (now %2) of the kinds already made, as U falls with 1/√mounts</source>
         <extracomment>%1: the mounts needed; %2: the mounts made</extracomment>
-        <translation>روی هم حدود %1 نصب (اکنون %2) از گونه‌هایی که تاکنون انجام شده، چون U با 1/√(شمار نصب‌ها) کاهش می‌یابد</translation>
+        <translation>روی هم حدود %1 نصب (اکنون %2) از گونه‌هایی که تاکنون انجام شده، چون U با ۱/√(شمار نصب‌ها) کاهش می‌یابد</translation>
     </message>
     <message>
         <source>or, on the same trials, a fixture that places to %1° (now %2°: %3 % of u_c²)</source>
@@ -4557,7 +4586,7 @@ rejected %1: %2</source>
     <message>
         <source>%1; but with the fixture precision given, %2°, more placements help only slowly (U falls with 1/√mounts): a fixture with hard stops (about 0.3°) helps more</source>
         <extracomment>%1: why the model is not determined (the sentence above); %2: the fixture precision given, degrees</extracomment>
-        <translation>%1؛ اما با دقت فیکسچرِ داده‌شده، %2°، جای‌گذاری‌های بیشتر تنها به‌کندی کمک می‌کنند (U با 1/√(شمار نصب‌ها) کاهش می‌یابد): فیکسچری با توقف‌گاه‌های سخت (حدود ۰٫۳°) بیشتر کمک می‌کند</translation>
+        <translation>%1؛ اما با دقت فیکسچرِ داده‌شده، %2°، جای‌گذاری‌های بیشتر تنها به‌کندی کمک می‌کنند (U با ۱/√(شمار نصب‌ها) کاهش می‌یابد): فیکسچری با توقف‌گاه‌های سخت (حدود ۰٫۳°) بیشتر کمک می‌کند</translation>
     </message>
     <message>
         <source>only %1 usable trial(s) of %2: nothing can be determined</source>
@@ -4567,17 +4596,17 @@ rejected %1: %2</source>
     <message>
         <source>the %1 model is not determined: %2 combination(s) with 1σ above %3 m/s²</source>
         <extracomment>joint mode. %1: the model&apos;s name (linear, quadratic, …); %2: the parameter combinations left undetermined; %3: the tolerance, m/s²</extracomment>
-        <translation>مدل %1 تعیین نمی‌شود: %2 ترکیب با 1σ بیش از %3 m/s²</translation>
+        <translation>مدل %1 تعیین نمی‌شود: %2 ترکیب با ۱σ بیش از %3 m/s²</translation>
     </message>
     <message>
         <source>S·E2 + b: the “1 g sphere” combination of outputs %1</source>
         <extracomment>a parameter combination left undetermined; %1: the output axes (“x, y, z”)</extracomment>
-        <translation>S·E2 + b: ترکیب «کرهٔ 1 g» خروجی‌های %1</translation>
+        <translation>S·E2 + b: ترکیب «کرهٔ ۱ g» خروجی‌های %1</translation>
     </message>
     <message>
         <source>every static pose sits on the 1 g surface, where Ex²+Ey²+Ez² is nearly constant, so adding c·(Ex²+Ey²+Ez²) and subtracting c from b changes nothing there; rail slides (a few per cent of g, perpendicular to gravity) see it only faintly</source>
         <extracomment>why the 1 g sphere combination is undetermined; no numbers</extracomment>
-        <translation>هر وضعیت ایستا روی سطح 1 g قرار دارد، جایی که Ex²+Ey²+Ez² تقریباً ثابت است؛ پس افزودن c·(Ex²+Ey²+Ez²) و کم کردن c از b در آنجا چیزی را تغییر نمی‌دهد؛ لغزش‌های روی ریل (چند درصد g، عمود بر گرانش) آن را تنها به‌طور ضعیف می‌بینند</translation>
+        <translation>هر وضعیت ایستا روی سطح ۱ g قرار دارد، جایی که Ex²+Ey²+Ez² تقریباً ثابت است؛ پس افزودن c·(Ex²+Ey²+Ez²) و کم کردن c از b در آنجا چیزی را تغییر نمی‌دهد؛ لغزش‌های روی ریل (چند درصد g، عمود بر گرانش) آن را تنها به‌طور ضعیف می‌بینند</translation>
     </message>
     <message>
         <source>add data at other magnitudes: faster slides (≈0.3 g) or the table&apos;s rotation experiments</source>
@@ -4667,7 +4696,7 @@ rejected %1: %2</source>
     <message>
         <source>the quadratic model is not determined by gravity norms alone: every static pose lies on the 1 g surface, an ellipsoid Q(E) = 1 in raw output space, and Q(E) − 1 is itself a combination of the squared, cross-product, linear and constant regressors. Adding c·(Q(E) − 1) to any output axis leaves the output at every pose, and so every norm, unchanged while changing it arbitrarily away from 1 g (and rotations of the quadratic terms are invisible too), so such a fit is set by noise. Use the linear model, or add known-orientation rows and slide displacements (the calibration wizard) or data at other magnitudes</source>
         <extracomment>why gravity norms alone cannot determine the quadratic model; no numbers</extracomment>
-        <translation>مدل درجه دو تنها با نُرم‌های گرانش تعیین نمی‌شود: هر وضعیت ایستا روی سطح 1 g قرار دارد، یعنی بیضی‌گون Q(E) = 1 در فضای خروجی خام، و Q(E) − 1 خود ترکیبی از رگرسورهای مربعی، حاصل‌ضرب متقاطع، خطی و ثابت است. افزودن c·(Q(E) − 1) به هر محور خروجی، خروجی را در هر وضعیت، و بنابراین هر نُرم را، بدون تغییر می‌گذارد، در حالی که آن را دور از 1 g به‌دلخواه تغییر می‌دهد (چرخش‌های جمله‌های درجهٔ دوم نیز دیده نمی‌شوند)؛ پس چنین برازشی را نویز تعیین می‌کند. از مدل خطی استفاده کنید، یا سطرهای جهت‌گیری معلوم و جابه‌جایی‌های لغزش (راهنمای کالیبراسیون) یا داده‌هایی در اندازه‌های دیگر بیفزایید</translation>
+        <translation>مدل درجه دو تنها با نُرم‌های گرانش تعیین نمی‌شود: هر وضعیت ایستا روی سطح ۱ g قرار دارد، یعنی بیضی‌گون Q(E) = ۱ در فضای خروجی خام، و Q(E) − ۱ خود ترکیبی از رگرسورهای مربعی، حاصل‌ضرب متقاطع، خطی و ثابت است. افزودن c·(Q(E) − ۱) به هر محور خروجی، خروجی را در هر وضعیت، و بنابراین هر نُرم را، بدون تغییر می‌گذارد، در حالی که آن را دور از ۱ g به‌دلخواه تغییر می‌دهد (چرخش‌های جمله‌های درجهٔ دوم نیز دیده نمی‌شوند)؛ پس چنین برازشی را نویز تعیین می‌کند. از مدل خطی استفاده کنید، یا سطرهای جهت‌گیری معلوم و جابه‌جایی‌های لغزش (راهنمای کالیبراسیون) یا داده‌هایی در اندازه‌های دیگر بیفزایید</translation>
     </message>
     <message>
         <source>use the linear model, or add orientation rows (a fixture prior) or slides</source>
@@ -4777,7 +4806,7 @@ rejected %1: %2</source>
     <message>
         <source>pose %1 disagrees with the others: fitted without it, the others agree to %2 m/s² (1σ) but predict its norm %3 m/s² off (%4 times that, limit %5 times and %6 % of g); redo that pose, held still, and check that the sensor was not touched during it</source>
         <extracomment>%1: the pose (0-based, as in the table); %2: how well the others agree, 1σ, m/s²; %3: how far they predict its norm off, m/s² (signed); %4: that in their σ; %5: the limit, in σ; %6: the floor, % of g</extracomment>
-        <translation>وضعیت %1 با دیگر وضعیت‌ها ناسازگار است: در برازشِ بدون آن، دیگر وضعیت‌ها تا %2 m/s² (1σ) با هم سازگارند اما نُرم آن را %3 m/s² دورتر پیش‌بینی می‌کنند (%4 برابر آن، با حد %5 برابر و %6 % از g)؛ آن وضعیت را بی‌حرکت دوباره انجام دهید و بررسی کنید که حسگر در آن هنگام لمس نشده باشد</translation>
+        <translation>وضعیت %1 با دیگر وضعیت‌ها ناسازگار است: در برازشِ بدون آن، دیگر وضعیت‌ها تا %2 m/s² (۱σ) با هم سازگارند اما نُرم آن را %3 m/s² دورتر پیش‌بینی می‌کنند (%4 برابر آن، با حد %5 برابر و %6 % از g)؛ آن وضعیت را بی‌حرکت دوباره انجام دهید و بررسی کنید که حسگر در آن هنگام لمس نشده باشد</translation>
     </message>
     <message>
         <source>the gravity-norm residual RMS %1 m/s² is %2 % of g (limit %3 %): the poses do not agree on one calibration; largest residuals: %L; redo those poses, held still, and check the recording</source>
@@ -4829,15 +4858,15 @@ rejected %1: %2</source>
     </message>
     <message>
         <source>Why: %1</source>
-        <translation>چرا: %1</translation>
+        <translation>چرا: %L1</translation>
     </message>
     <message>
         <source>Why: %1.</source>
-        <translation>چرا: %1.</translation>
+        <translation>چرا: %L1.</translation>
     </message>
     <message>
         <source>What to do: %1.</source>
-        <translation>چه باید کرد: %1.</translation>
+        <translation>چه باید کرد: %L1.</translation>
     </message>
 </context>
 <context>
