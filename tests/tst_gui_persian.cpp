@@ -5,6 +5,7 @@
 // Screenshots wizard_*_fa.png go to the build folder.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/latin_words.h"
 #include "support/screenshot.h"
 #include "support/wizard_rig.h"
 
@@ -59,19 +60,6 @@ Catalogue persianCatalogue()
     return out;
 }
 
-/// The texts of the visible labels and buttons of `w`.
-QStringList visibleTexts(QWidget *w)
-{
-    QStringList texts;
-    for (QLabel *l : w->findChildren<QLabel *>())
-        if (l->isVisibleTo(w) && !l->text().isEmpty())
-            texts << l->text();
-    for (QAbstractButton *b : w->findChildren<QAbstractButton *>())
-        if (b->isVisibleTo(w) && !b->text().isEmpty())
-            texts << b->text();
-    return texts;
-}
-
 /// Checks the current page of `wiz` in Persian and saves its screenshot as `name`.
 void checkPage(CalibrationWizard *wiz, const Catalogue &fa, const QString &title,
                const QString &name)
@@ -82,7 +70,7 @@ void checkPage(CalibrationWizard *wiz, const Catalogue &fa, const QString &title
     guitest::screenshot(wiz, name);
     EXPECT_EQ(wiz->layoutDirection(), Qt::RightToLeft);
     EXPECT_EQ(wiz->currentPage()->layoutDirection(), Qt::RightToLeft);
-    const QStringList texts = visibleTexts(wiz);
+    const QStringList texts = guitest::visibleTexts(wiz);
     // The title as the installed translator gives it, different from the English source.
     const QString translated = QCoreApplication::translate(context, title.toUtf8().constData());
     EXPECT_NE(translated, title);

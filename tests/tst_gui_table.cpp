@@ -7,6 +7,7 @@
 // Screenshots of every chart tab go to the build folder.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/latin_words.h"
 #include "support/screenshot.h"
 #include "support/shared_folder.h"
 
@@ -14,6 +15,7 @@
 #include "adapters/formats/mlp_json.h"
 #include "adapters/formats/table_data.h"
 #include "adapters/usecase/mlp_training.h"
+#include "ui/i18n/language.h"
 #include "ui/table_page.h"
 
 #include <QComboBox>
@@ -364,6 +366,47 @@ TEST(GuiTable, AResidualNetworkSitsOnTheSlideCalibrationAndReadsBackAsOne)
     ASSERT_TRUE(other.loadNetwork(nnFile)) << other.message().toStdString();
     ASSERT_EQ(other.comparisons().size(), 1u);
     expectSameMetrics(other.comparisons()[0].metrics, compareSeries(mlpOut, ver.reference));
+}
+
+TEST(GuiTable, InPersianEveryNumberIsInPersianDigitsAndEveryWordPersian)
+{
+    guitest::guiApp();
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    {
+        TablePage page;
+        page.resize(1250, 820);
+        page.show();
+        ASSERT_TRUE(page.load(session())) << page.message().toStdString();
+        ASSERT_TRUE(page.loadCoefficients(slide())) << page.message().toStdString();
+        setSmallNetwork(page, QStringLiteral("lm"), 25);
+        page.kindCombo()->setCurrentIndex(page.kindCombo()->findData(QStringLiteral("residual")));
+        QSignalSpy finished(&page, &TablePage::trainingFinished);
+        ASSERT_TRUE(page.startTraining()) << page.message().toStdString();
+        // While it trains: how many weights on how many pairs.
+        EXPECT_TRUE(guitest::latinDigitsLeft(page.message()).isEmpty())
+            << page.message().toStdString();
+        ASSERT_TRUE(QTest::qWaitFor([&] { return finished.count() == 1; }, 120000));
+        QTest::qWait(50);
+        guitest::screenshot(&page, QStringLiteral("table_trained_fa"));
+        // The file names stay as they are; the rest a Persian reader reads: the summary, the
+        // training's outcome (why it stopped, its epochs and seconds), the held-out verdict,
+        // the uncertainty and the comparison table.
+        const QStringList names{QStringLiteral("session.json"), QStringLiteral("slide.json"),
+                                QStringLiteral("physics.md")};
+        QStringList texts = guitest::visibleTexts(&page);
+        texts << page.message();
+        for (const QString &t : texts) {
+            EXPECT_TRUE(guitest::latinDigitsLeft(t, names).isEmpty())
+                << guitest::latinDigitsLeft(t, names).join(QStringLiteral(" | ")).toStdString()
+                << "\n  in: " << t.toStdString();
+        }
+        // The network's and the error's names stay the acronyms the field writes (MLP, MSE).
+        const QStringList words = guitest::latinWordsLeft(
+            page.message(), names + QStringList{QStringLiteral("MLP"), QStringLiteral("MSE")});
+        EXPECT_TRUE(words.isEmpty()) << words.join(QLatin1Char(' ')).toStdString() << "\n"
+                                     << page.message().toStdString();
+    }
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
 }
 
 TEST(GuiTable, CancelStopsALongTrainingAndKeepsTheBestWeights)

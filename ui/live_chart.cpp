@@ -6,6 +6,7 @@
 #include "core/signal/trial_sequencer.h"
 
 #include "ui/acquisition.h"
+#include "ui/charts/charts.h"
 
 #include <QChart>
 #include <QChartView>
@@ -145,6 +146,7 @@ private:
 LiveChart::LiveChart(QWidget *parent) : QWidget(parent)
 {
     m_chart = new QChart;
+    localizeNumbers(*m_chart);
     m_chart->legend()->setAlignment(Qt::AlignTop);
     m_chart->setMargins(QMargins(4, 4, 4, 4));
     m_axisX = new QValueAxis;

@@ -6,6 +6,7 @@
 #include "adapters/usecase/mlp_training.h"
 #include "adapters/usecase/verification_csv.h"
 #include "ui/charts/charts.h"
+#include "ui/number_text.h"
 #include "ui/spin_range.h"
 #include "ui/train_runner.h"
 
@@ -449,13 +450,40 @@ void TablePage::onTrainingFinished()
                                            "%3), %4 s.")
                                       : tr("Trained the plain MLP: %1 after %2 epochs (best %3), "
                                            "%4 s."))
-                           .arg(QString::fromStdString(nn::toString(r.reason)))
+                           .arg(stopReasonText(r.reason))
                            .arg(r.epochs)
                            .arg(r.bestEpoch)
                            .arg(seconds) +
                        heldOutVerdict(),
                    false);
     Q_EMIT trainingFinished();
+}
+
+QString TablePage::stopReasonText(nn::StopReason reason)
+{
+    switch (reason) {
+    case nn::StopReason::EpochLimit:
+        return tr("epoch limit reached");
+    case nn::StopReason::ValidationStop:
+        return tr("validation stop");
+    case nn::StopReason::Goal:
+        return tr("performance goal met");
+    case nn::StopReason::MinimumGradient:
+        return tr("minimum gradient reached");
+    case nn::StopReason::MuLimit:
+        return tr("mu reached its maximum");
+    case nn::StopReason::Cancelled:
+        break;
+    }
+    return tr("cancelled");
+}
+
+QString TablePage::xyzText(double x, double y, double z, char format, int precision)
+{
+    //: the x, y and z values of one quantity, each already written as a number
+    return tr("%1, %2, %3")
+        .arg(localNumber(x, format, precision), localNumber(y, format, precision),
+             localNumber(z, format, precision));
 }
 
 QString TablePage::heldOutVerdict() const
@@ -465,11 +493,7 @@ QString TablePage::heldOutVerdict() const
         m_outcome->chosen().verdict->pairs == 0)
         return {};
     const NetworkVerdict &v = *m_outcome->chosen().verdict;
-    const auto mse = [](const Eigen::Vector3d &m) {
-        return QStringLiteral("%1, %2, %3")
-            .arg(QLocale().toString(m.x(), 'g', 2), QLocale().toString(m.y(), 'g', 2),
-                 QLocale().toString(m.z(), 'g', 2));
-    };
+    const auto mse = [](const Eigen::Vector3d &m) { return xyzText(m.x(), m.y(), m.z(), 'g', 2); };
     const QString pairs = QLocale().toString(static_cast<qulonglong>(v.pairs));
     if (!m_outcome->beatsSlide)
         return QLatin1Char(' ') +
@@ -489,11 +513,7 @@ QString TablePage::uncertaintyText() const
 {
     if (!m_net)
         return {};
-    const auto three = [](double a, double b, double c) {
-        return QStringLiteral("%1, %2, %3")
-            .arg(QLocale().toString(a, 'f', 4), QLocale().toString(b, 'f', 4),
-                 QLocale().toString(c, 'f', 4));
-    };
+    const auto three = [](double a, double b, double c) { return xyzText(a, b, c, 'f', 4); };
     QString text;
     if (const auto &u = m_net->uncertainty)
         text = (u->noiseRemoved

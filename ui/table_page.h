@@ -122,6 +122,10 @@ private:
     /// calibration ..." when a slide calibration was compared (train-nn --coefficients's
     /// judgement); else empty.
     QString heldOutVerdict() const;
+    /// Why a training stopped, in the GUI's language (nn::toString() is the file's English).
+    static QString stopReasonText(nn::StopReason reason);
+    /// Three numbers of x, y and z as one list in the GUI's language.
+    static QString xyzText(double x, double y, double z, char format, int precision);
     void updateUncertainty();
     void selectTrainingPairs();
     void updateComparisons();

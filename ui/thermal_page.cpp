@@ -2,6 +2,7 @@
 
 #include "core/io/samples_csv.h"
 #include "core/model/constants.h"
+#include "ui/charts/charts.h"
 #include "ui/i18n/diagnosis_text.h"
 #include "ui/number_text.h"
 
@@ -205,6 +206,7 @@ bool ThermalPage::fit()
 void ThermalPage::showResult()
 {
     auto *chart = new QChart;
+    localizeNumbers(*chart);
     chart->legend()->setAlignment(Qt::AlignTop);
     m_chart->setChart(chart); // deletes the previous one
     const ThermalFitOutcome &o = m_run->outcome;

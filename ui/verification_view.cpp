@@ -8,6 +8,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -71,7 +72,13 @@ VerificationView::VerificationView(QWidget *parent) : QWidget(parent)
 
     auto *split = new QSplitter(Qt::Vertical);
     split->addWidget(m_tabs);
-    split->addWidget(bottom);
+    // The labels wrap: a splitter gives the bottom less height than their wrapped lines need
+    // in a small window (they were drawn over the table), so it scrolls instead.
+    auto *bottomScroll = new QScrollArea;
+    bottomScroll->setWidgetResizable(true);
+    bottomScroll->setFrameShape(QFrame::NoFrame);
+    bottomScroll->setWidget(bottom);
+    split->addWidget(bottomScroll);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 1);
     auto *layout = new QVBoxLayout(this);

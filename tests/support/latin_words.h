@@ -1,9 +1,16 @@
 #pragma once
 // Whether a Persian text still holds an English sentence (issue 30): what is left of Latin
 // script once the units, symbols and names that stay Latin in every language are taken out.
+#include <QAbstractButton>
+#include <QGroupBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
 #include <QRegularExpression>
 #include <QString>
 #include <QStringList>
+#include <QTabWidget>
+#include <QTableWidget>
 
 namespace accelcal::guitest {
 
@@ -24,6 +31,62 @@ inline QStringList latinWordsLeft(QString text, const QStringList &names = {})
         if (w.size() > 1)
             left << w;
     return left;
+}
+
+/// The Latin digits left in a Persian `text` once `names` (file names, trial ids) and the
+/// symbols that keep theirs (E12, E2, u_c², the standards' numbers) are taken out: each run of
+/// digits with what surrounds it, so a failure shows where it is. Persian numbers are ۰–۹.
+inline QStringList latinDigitsLeft(QString text, const QStringList &names = {})
+{
+    for (const QString &n : names)
+        if (!n.isEmpty())
+            text.remove(n);
+    for (const char *kept : {"E12", "E2", "u_c²", "T_xx", "T_yy", "T_zz"})
+        text.remove(QString::fromUtf8(kept));
+    QStringList left;
+    const QRegularExpression run(QStringLiteral(".{0,12}[0-9]+.{0,12}"));
+    for (auto it = run.globalMatch(text); it.hasNext();)
+        left << it.next().captured(0);
+    return left;
+}
+
+/// What a user reads on `w` as it is shown: the visible labels, buttons, group titles, tab
+/// names, progress texts and the cells and headers of its tables.
+inline QStringList visibleTexts(QWidget *w)
+{
+    QStringList texts;
+    const auto add = [&texts](const QString &t) {
+        if (!t.isEmpty())
+            texts << t;
+    };
+    for (QLabel *l : w->findChildren<QLabel *>())
+        if (l->isVisibleTo(w))
+            add(l->text());
+    for (QAbstractButton *b : w->findChildren<QAbstractButton *>())
+        if (b->isVisibleTo(w))
+            add(b->text());
+    for (QGroupBox *g : w->findChildren<QGroupBox *>())
+        if (g->isVisibleTo(w))
+            add(g->title());
+    for (QTabWidget *t : w->findChildren<QTabWidget *>())
+        if (t->isVisibleTo(w))
+            for (int i = 0; i < t->count(); ++i)
+                add(t->tabText(i));
+    for (QProgressBar *p : w->findChildren<QProgressBar *>())
+        if (p->isVisibleTo(w) && p->isTextVisible())
+            add(p->text());
+    for (QTableWidget *t : w->findChildren<QTableWidget *>()) {
+        if (!t->isVisibleTo(w))
+            continue;
+        for (int c = 0; c < t->columnCount(); ++c)
+            if (const QTableWidgetItem *h = t->horizontalHeaderItem(c))
+                add(h->text());
+        for (int r = 0; r < t->rowCount(); ++r)
+            for (int c = 0; c < t->columnCount(); ++c)
+                if (const QTableWidgetItem *i = t->item(r, c))
+                    add(i->text());
+    }
+    return texts;
 }
 
 } // namespace accelcal::guitest

@@ -99,7 +99,7 @@ std::unique_ptr<QChart> lossCurveChart(const std::vector<LossPoint> &points, int
     chart->addSeries(validation);
     auto *x = new QValueAxis;
     x->setTitleText(AnalysisChartText::tr("epoch"));
-    x->setLabelFormat(QStringLiteral("%d"));
+    x->setLabelFormat(QStringLiteral("%.0f")); // "%d" prints nothing with localizeNumbers (Qt 6.4)
     x->setRange(0.0, points.empty() ? 10.0 : std::max(10, points.back().epoch));
     x->applyNiceNumbers();
     attachAll(*chart, x, decadeAxis(lo, hi, AnalysisChartText::tr("MSE (normalised)")));

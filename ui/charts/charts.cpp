@@ -41,7 +41,14 @@ std::unique_ptr<QChart> styledChart(const QString &title)
     chart->setBackgroundRoundness(0);
     chart->layout()->setContentsMargins(0, 0, 0, 0);
     chart->legend()->setAlignment(Qt::AlignBottom);
+    localizeNumbers(*chart);
     return chart;
+}
+
+void localizeNumbers(QChart &chart)
+{
+    chart.setLocale(QLocale());
+    chart.setLocalizeNumbers(true);
 }
 
 void replaceChart(QChartView *view, std::unique_ptr<QChart> chart)

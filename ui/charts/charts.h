@@ -32,6 +32,11 @@ struct TrialResidualBar
 /// margins, the legend below.
 std::unique_ptr<QChart> styledChart(const QString &title);
 
+/// Axis and series labels in the GUI's locale (Persian digits in Persian): QChart formats them
+/// with the C locale unless told (QChart::localizeNumbers). styledChart() does it; a chart
+/// built without it calls this.
+void localizeNumbers(QChart &chart);
+
 /// Shows `chart` in `view` and deletes the chart shown before (QChartView::setChart only
 /// releases it).
 void replaceChart(QChartView *view, std::unique_ptr<QChart> chart);

@@ -3,6 +3,7 @@
 #include "adapters/usecase/calibration_history.h"
 #include "ui/report/change_text.h"
 
+#include "ui/charts/charts.h"
 #include "ui/i18n/diagnosis_text.h"
 #include "ui/i18n/language.h"
 #include "ui/number_text.h"
@@ -119,6 +120,7 @@ FitPage::FitPage(WizardContext &ctx, QWidget *parent) : QWizardPage(parent), m_c
     historyScroll->setWidget(m_history);
     m_tabs->addTab(historyScroll, tr("&History"));
     auto *chart = new QChart;
+    localizeNumbers(*chart);
     chart->setTitle(tr("Normalised residual per trial (flagged above 3)"));
     chart->legend()->setAlignment(Qt::AlignBottom);
     m_chart = new QChartView(chart);
@@ -661,7 +663,7 @@ void FitPage::fillChart()
     auto *x = new QValueAxis;
     x->setRange(0, n + 1);
     x->setTitleText(tr("trial number"));
-    x->setLabelFormat(QStringLiteral("%d"));
+    x->setLabelFormat(QStringLiteral("%.0f")); // "%d" prints nothing with localizeNumbers (Qt 6.4)
     auto *y = new QValueAxis;
     y->setRange(0, hi);
     y->setTitleText(tr("normalised residual"));

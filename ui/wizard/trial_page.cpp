@@ -407,6 +407,7 @@ void TrialPage::designDone(const SessionProgress &p)
 void TrialPage::showUChart()
 {
     auto *chart = new QChart;
+    localizeNumbers(*chart);
     chart->legend()->hide();
     auto *series = new QLineSeries;
     double top = m_ctx.target.targetUMg * 2.0;
@@ -427,7 +428,7 @@ void TrialPage::showUChart()
     auto *x = new QValueAxis;
     x->setTitleText(tr("trials"));
     x->setRange(0, last + 1);
-    x->setLabelFormat(QStringLiteral("%d"));
+    x->setLabelFormat(QStringLiteral("%.0f")); // "%d" prints nothing with localizeNumbers (Qt 6.4)
     auto *y = new QValueAxis;
     y->setTitleText(tr("U, mg"));
     y->setRange(0.0, top);
