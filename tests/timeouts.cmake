@@ -107,6 +107,12 @@ accelcal_case_timeout(tst_core Estimator.VarianceComponentsAndTheStatedUncertain
 # the sanitizers in the in-process cases (OutputFile.*, CoefficientsJson.*, the readers') and in
 # each verb's own CLI cases; the release pass runs the sweeps, the sanitizer pass leaves them out
 # (43 s of its cases' time, 21 s of its wall time, measured 23 Dec 2026).
+# Long numeric cases carry the label "numerics": end-to-end fits (thermal soaks, joint priors,
+# the uncertainty budget, a cubic part's MLP) that run the same estimators as shorter cases many
+# times over, 3-11 s each under the sanitizers. The shorter cases of each (ThermalCli.Header...,
+# ThermalCli.NarrowSwing..., CliJoint.BadInput..., ExpandedUncertainty's other cases, TableCli's
+# other cases) keep those estimators under ASan+UBSan; the release pass runs these too. The
+# sanitizer pass leaves them out (70 s of its cases' time, measured 23 Dec 2026).
 # accelcal_labelled_case(TARGET CASE LABEL)
 function(accelcal_labelled_case target case label)
     if(NOT DEFINED ${target}_TESTS)
@@ -148,3 +154,21 @@ accelcal_labelled_case(tst_acquire SimDeviceVerb.OneKilohertzTenSecondsIntoSeria
                        realtime)
 accelcal_labelled_case(tst_acquire RecordVerb.WithNoOptionsItAgreesWithSimDeviceAndKeepsEverySample
                        realtime)
+foreach(case
+        Thermal.SixPosesSeparateSensitivityFromOffsetDrift
+        Thermal.CrossValidationPicksTheOrderTheDriftHas
+        ExpandedUncertainty.AnUndeterminedCombinationGetsNoFiniteSmallU
+        ExpandedUncertainty.EachSourcesShareFollowsThatSource
+        Joint.UnderStatedPriorBiasesNeitherFitsMagnitudeAndTheJointFitSaysSo)
+    accelcal_labelled_case(tst_core ${case} numerics)
+endforeach()
+foreach(case
+        ThermalCli.AReferenceOrASoakOutsideWhatWasMeasuredIsRefused
+        ThermalCli.SoakThroughThermalFitAndApplyReproducesTheTruth
+        TableCli.OnAPartBeyondTheModelTheChosenMlpIsRecommendedWithItsUncertainty
+        CliFit.AnImpreciseFixtureIsExportedWithItsUncertaintyAndWithoutBlamingATrial
+        CliFit.SlidesOnOneMountShareItsPlacementErrorStatedOrInferred
+        CliFit.TheExpandedUncertaintyIsStatedPerAxisWithItsBudgetAndTheTemperatureItHoldsOver
+        CliJoint.UnderStatedPriorShowsStrongDependenceAndTheFileRecordsIt)
+    accelcal_labelled_case(tst_cli ${case} numerics)
+endforeach()
