@@ -905,12 +905,16 @@ TEST(SerialSource, TheFirmwaresLinesIdentifyTheDeviceInTheRecordingAndReportItsE
     const std::string id = "#accelcal-id part=adxl345 range_g=16 lsb_per_g=256 odr_hz=200 "
                            "fw=1.0.0 columns=t_us,ex,ey,ez\n";
     std::thread device([&] {
-        // An error, repeated as the firmware does until the part answers, then the start.
-        for (int i = 0; i < 3; ++i)
-            dev.say("#accelcal-error no ADXL345 at I2C address 0x53: DEVID (0x00) read 0x00, "
-                    "expected 0xE5\n");
-        dev.say("#accelcal-id part=adxl345 lsb_per_g=oops odr_hz=200\n");
-        dev.say(id);
+        // An error, repeated as the firmware does until the part answers, then the start. The
+        // first is read alone and the others with the identification that follows them (as a
+        // loaded machine splits the reads): still said once.
+        const std::string errorLine =
+            "#accelcal-error no ADXL345 at I2C address 0x53: DEVID (0x00) "
+            "read 0x00, expected 0xE5\n";
+        dev.say(errorLine);
+        std::this_thread::sleep_for(std::chrono::milliseconds(150));
+        dev.say(errorLine + errorLine + "#accelcal-id part=adxl345 lsb_per_g=oops odr_hz=200\n" +
+                id);
         dev.stream(0.5);
         dev.say(id); // repeated for a late listener: announced once
         dev.say("#accelcal-dropped total=4\n");

@@ -73,13 +73,14 @@ DeviceLine parseDeviceLine(std::string_view line);
 struct DeviceStatus
 {
     bool identified = false;
-    DeviceIdentity identity;          ///< the latest identification
-    std::uint64_t identityLines = 0;  ///< identification lines read (one per device start)
-    std::uint64_t errorLines = 0;     ///< error lines read
-    std::string lastError;            ///< the latest error sentence
-    std::uint64_t droppedTotal = 0;   ///< the firmware's count of samples it could not send
-    std::uint64_t malformedLines = 0; ///< device lines that could not be read
-    std::string lastMalformed;        ///< why the latest one could not
+    DeviceIdentity identity;                ///< the latest identification
+    std::uint64_t identityLines = 0;        ///< identification lines read (one per device start)
+    std::uint64_t errorLines = 0;           ///< error lines read
+    std::uint64_t errorLinesAtIdentity = 0; ///< errorLines when the latest identification came
+    std::string lastError;                  ///< the latest error sentence
+    std::uint64_t droppedTotal = 0;         ///< the firmware's count of samples it could not send
+    std::uint64_t malformedLines = 0;       ///< device lines that could not be read
+    std::string lastMalformed;              ///< why the latest one could not
 };
 
 } // namespace accelcal::parse

@@ -380,6 +380,7 @@ void StreamParser::readDeviceLine(std::string_view line)
         d.identified = true;
         d.identity = std::move(l.identity);
         ++d.identityLines;
+        d.errorLinesAtIdentity = d.errorLines;
         break;
     case DeviceLineKind::Error:
         d.lastError = std::move(l.text);
