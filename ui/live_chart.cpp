@@ -7,6 +7,7 @@
 
 #include "ui/acquisition.h"
 #include "ui/charts/charts.h"
+#include "ui/number_text.h"
 
 #include <QChart>
 #include <QChartView>
@@ -503,6 +504,7 @@ void LiveChart::updateStats(std::size_t i0, std::size_t i1)
     const int base = m_view == View::Raw ? 0 : 3;
     const double scale = viewScale();
     const int digits = m_view == View::Raw ? 1 : 4;
+    const QLocale locale = pageLocale();
     for (int k = 0; k < 3; ++k) {
         RangeStats s = m_history->channel(base + k).stats(i0, i1);
         s.mean *= scale;
@@ -512,7 +514,7 @@ void LiveChart::updateStats(std::size_t i0, std::size_t i1)
         m_stats[k] = s;
         const double v[4] = {s.mean, s.sigma, s.min, s.max};
         for (int c = 0; c < 4; ++c)
-            m_statCells[k][c]->setText(QString::number(v[c], 'f', c == 1 ? digits + 1 : digits));
+            m_statCells[k][c]->setText(locale.toString(v[c], 'f', c == 1 ? digits + 1 : digits));
     }
 }
 

@@ -16,4 +16,14 @@ inline QString localNumber(double v, char format, int precision)
     return std::isfinite(v) ? QLocale().toString(v, format, precision) : QStringLiteral("–");
 }
 
+/// The GUI's locale for the numbers of a page's tables and sentences: its digits and decimal
+/// sign (Persian ۰–۹ and ٫), without group separators, so that in English a page shows the
+/// numbers the command line prints ("16857.6", not "16,857.6").
+inline QLocale pageLocale()
+{
+    QLocale locale;
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+    return locale;
+}
+
 } // namespace accelcal::ui

@@ -42,7 +42,7 @@ QVariant StaticIntervalModel::data(const QModelIndex &index, int role) const
     const QLocale locale;
     switch (index.column()) {
     case Index:
-        return iv.initialRest ? tr("%1 (rest)").arg(k) : QString::number(k);
+        return iv.initialRest ? tr("%1 (rest)").arg(k) : pageLocale().toString(qulonglong(k));
     case Begin:
         return locale.toString(iv.tBegin, 'f', 3);
     case End:
@@ -50,7 +50,7 @@ QVariant StaticIntervalModel::data(const QModelIndex &index, int role) const
     case Duration:
         return locale.toString(iv.duration(), 'f', 2);
     case Samples:
-        return QString::number(iv.count());
+        return pageLocale().toString(qulonglong(iv.count()));
     case MeanX:
     case MeanY:
     case MeanZ:

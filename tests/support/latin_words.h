@@ -12,6 +12,8 @@
 #include <QTabWidget>
 #include <QTableWidget>
 
+#include <algorithm>
+
 namespace accelcal::guitest {
 
 /// `text` without `names` (trial ids, file names) and without what may stay Latin in a Persian
@@ -33,9 +35,10 @@ inline QStringList latinWordsLeft(QString text, const QStringList &names = {})
     return left;
 }
 
-/// The Latin digits left in a Persian `text` once `names` (file names, trial ids) and the
-/// symbols that keep theirs (E12, E2, u_c², the standards' numbers) are taken out: each run of
-/// digits with what surrounds it, so a failure shows where it is. Persian numbers are ۰–۹.
+/// The Latin digits left in a Persian `text` once `names` (file names, ids) and the symbols that
+/// keep theirs (E12, E2, u_c²; digits inside a Latin name: mpu6050, f01, PX4) are taken out:
+/// each run of digits with what surrounds it, so a failure shows where it is. Persian numbers
+/// are ۰–۹.
 inline QStringList latinDigitsLeft(QString text, const QStringList &names = {})
 {
     for (const QString &n : names)
@@ -44,9 +47,13 @@ inline QStringList latinDigitsLeft(QString text, const QStringList &names = {})
     for (const char *kept : {"E12", "E2", "u_c²", "T_xx", "T_yy", "T_zz"})
         text.remove(QString::fromUtf8(kept));
     QStringList left;
-    const QRegularExpression run(QStringLiteral(".{0,12}[0-9]+.{0,12}"));
-    for (auto it = run.globalMatch(text); it.hasNext();)
-        left << it.next().captured(0);
+    // Digits that belong to a Latin name stay: mpu6050, PX4, f01, acc_1G, CRC-16.
+    const QRegularExpression run(
+        QStringLiteral("(?<![A-Za-z_0-9-])(?<![A-Za-z]-)[0-9]+(?![A-Za-z_0-9])"));
+    for (auto it = run.globalMatch(text); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        left << text.mid(std::max<qsizetype>(0, m.capturedStart() - 12), m.capturedLength() + 24);
+    }
     return left;
 }
 

@@ -27,7 +27,7 @@ struct DatasheetTable
     bool anyOutside = false; ///< some figure is outside its datasheet limit
 };
 
-/// Numbers in `locale` (the certificate: the language's digits; the fit page: QLocale::c()).
+/// Numbers in `locale` (the certificate: the language's digits; the fit page: pageLocale()).
 DatasheetTable datasheetTable(const DatasheetFigures &d, const QLocale &locale);
 
 } // namespace accelcal::ui

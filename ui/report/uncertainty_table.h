@@ -33,7 +33,7 @@ struct UncertaintyTable
     QString temperature; ///< restTemperatureText() of the rests
 };
 
-/// Numbers in `locale` (the certificate: the language's digits; the fit page: QLocale::c()).
+/// Numbers in `locale` (the certificate: the language's digits; the fit page: pageLocale()).
 /// `rests`: fitTemperatureSpan() of the fit (none: not recorded).
 UncertaintyTable uncertaintyTable(const ExpandedUncertainty &u,
                                   const std::optional<TemperatureSpan> &rests,

@@ -407,11 +407,11 @@ void FitPage::showResult()
         uncertaintyText =
             QStringLiteral("\n") +
             tr("Expanded uncertainty U (k = %5) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4")
-                .arg(leftToRight(worstAtOneG(*o.uncertainty, 0, QLocale::c())),
-                     leftToRight(worstAtOneG(*o.uncertainty, 1, QLocale::c())),
-                     leftToRight(worstAtOneG(*o.uncertainty, 2, QLocale::c())),
-                     restTemperatureText(o.temperature, QLocale::c()),
-                     QString::number(o.uncertainty->coverageFactor, 'g', 3));
+                .arg(leftToRight(worstAtOneG(*o.uncertainty, 0, pageLocale())),
+                     leftToRight(worstAtOneG(*o.uncertainty, 1, pageLocale())),
+                     leftToRight(worstAtOneG(*o.uncertainty, 2, pageLocale())),
+                     restTemperatureText(o.temperature, pageLocale()),
+                     pageLocale().toString(o.uncertainty->coverageFactor, 'g', 3));
     if (f.determined)
         m_summary->setText(
             tr("Model: %1, %2 trials used, condition %3; static rms %4 m/s², displacement rms "
@@ -547,7 +547,7 @@ void FitPage::fillDatasheet(const FitOutcome &o)
     }
     // What `accelcal fit` and the certificate state, with the session's nominal scale, gravity
     // and part (runSessionFit()).
-    const DatasheetTable t = datasheetTable(*o.figures, QLocale::c());
+    const DatasheetTable t = datasheetTable(*o.figures, pageLocale());
     m_datasheet->setHorizontalHeaderLabels(t.header);
     m_datasheet->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
     m_datasheet->setColumnWidth(0, m_datasheet->fontMetrics().horizontalAdvance(QLatin1Char('x')) *
@@ -587,7 +587,7 @@ void FitPage::fillUncertainty(const FitOutcome &o)
     }
     // The function the certificate uses; numbers as on the datasheet tab.
     const UncertaintyTable t = uncertaintyTable(
-        o.uncertainty ? *o.uncertainty : ExpandedUncertainty{}, o.temperature, QLocale::c());
+        o.uncertainty ? *o.uncertainty : ExpandedUncertainty{}, o.temperature, pageLocale());
     m_uncertainty->setHorizontalHeaderLabels(t.header);
     m_uncertainty->setRowCount(static_cast<int>(t.rows.size()));
     for (std::size_t r = 0; r < t.rows.size(); ++r)
