@@ -45,8 +45,10 @@ endfunction()
 
 # Timeout (s) by the rule at the end of each line.
 accelcal_case_timeout(tst_cli TableCli.SlideCalibrationAndMlpMeetTheTargets 14767) # 450
+# MlpUncertainty: eq. 3.5's five more trainings per campaign; release time of 24 Dec 2026 (one
+# ctest -j2 run under load, was 10616).
 accelcal_case_timeout(tst_cli
-    MlpUncertainty.TheStatedUCoversTheChosenNetworksTrueErrorOnEveryPartAndBeyondTheModel 10616) # 320
+    MlpUncertainty.TheStatedUCoversTheChosenNetworksTrueErrorOnEveryPartAndBeyondTheModel 66760) # 2010
 accelcal_case_timeout(tst_acquire
     SimDeviceVerb.OneKilohertzTenSecondsIntoSerialSourceLosesNothing 10057) # 310
 accelcal_case_timeout(tst_core

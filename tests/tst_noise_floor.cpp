@@ -12,8 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
+#include <tuple>
 
 // This file's helpers and cases, in a namespace of its own: the test executables are unity
 // builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
@@ -280,6 +283,93 @@ TEST(HeldOutError, RecoversAKnownCalibrationErrorFromNoisyCellMeansWithAnHonestS
     const nn::OutputUncertainty u = networkUncertainty(bound);
     EXPECT_FALSE(u.noiseRemoved);
     EXPECT_NEAR(u.expanded(2), 2.0 * std::sqrt(bound.mse(2) + bound.mseSigma(2)), 1e-15);
+}
+
+TEST(HeldOutError, BlockFoldsHoldOutWholeBlocksOfReferenceSpaceInBalancedFolds)
+{
+    // 400 pairs spread over ±1.5 g: eq. 3.5's blocks (cubes of 4 m/s²) go whole to one fold.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.5 * kStandardGravity, 1.5 * kStandardGravity);
+    TablePairs p;
+    const int n = 400;
+    p.x.resize(3, n);
+    p.t.resize(3, n);
+    for (int h = 0; h < n; ++h) {
+        p.t.col(h) = Vec3(u(rng), u(rng), u(rng));
+        p.x.col(h) = 1000.0 * p.t.col(h);
+        p.counts.push_back(1 + h % 5);
+    }
+    const BlockFolds options;
+    const std::vector<int> fold = blockFolds(p, options);
+    ASSERT_EQ(fold.size(), static_cast<std::size_t>(n));
+    std::map<std::tuple<long long, long long, long long>, int> blockFold;
+    std::vector<int> perFold(static_cast<std::size_t>(options.folds), 0);
+    std::size_t largestBlock = 0;
+    std::map<std::tuple<long long, long long, long long>, std::size_t> blockSize;
+    for (int h = 0; h < n; ++h) {
+        const auto key =
+            std::make_tuple(static_cast<long long>(std::floor(p.t(0, h) / options.blockMps2)),
+                            static_cast<long long>(std::floor(p.t(1, h) / options.blockMps2)),
+                            static_cast<long long>(std::floor(p.t(2, h) / options.blockMps2)));
+        const int f = fold[static_cast<std::size_t>(h)];
+        ASSERT_GE(f, 0);
+        ASSERT_LT(f, options.folds);
+        const auto [it, inserted] = blockFold.emplace(key, f);
+        EXPECT_EQ(it->second, f) << "a block split between folds";
+        largestBlock = std::max(largestBlock, ++blockSize[key]);
+        ++perFold[static_cast<std::size_t>(f)];
+    }
+    const auto [lo, hi] = std::minmax_element(perFold.begin(), perFold.end());
+    EXPECT_LE(static_cast<std::size_t>(*hi - *lo), largestBlock); // dealt to the emptiest fold
+    EXPECT_EQ(blockFolds(p, options), fold);                      // deterministic for a seed
+    BlockFolds other = options;
+    other.seed = 2;
+    EXPECT_NE(blockFolds(p, other), fold);
+
+    // Each fold is predicted by a network trained on the others alone: here a "network" that
+    // outputs its training targets' mean, so the held-out error is known by hand.
+    int trainings = 0;
+    Eigen::Index trainedOn = 0;
+    const NetworkTrainer meanOf = [&](const Eigen::MatrixXd &x, const Eigen::MatrixXd &t) {
+        ++trainings;
+        trainedOn += x.cols();
+        nn::Mlp net(3, {}, 3);
+        std::vector<nn::Layer> layers = net.layers();
+        layers.back().b = t.rowwise().mean();
+        net.setLayers(layers);
+        return net;
+    };
+    const HeldOutError e = blockHeldOutError(p, meanOf, options, nullptr);
+    EXPECT_EQ(trainings, options.folds);
+    EXPECT_EQ(trainedOn, static_cast<Eigen::Index>(options.folds - 1) * n);
+    EXPECT_EQ(e.pairs, n);
+    Vec3 mse = Vec3::Zero();
+    for (int f = 0; f < options.folds; ++f) {
+        Vec3 sum = Vec3::Zero();
+        int in = 0;
+        for (int h = 0; h < n; ++h)
+            if (fold[static_cast<std::size_t>(h)] != f) {
+                sum += p.t.col(h);
+                ++in;
+            }
+        for (int h = 0; h < n; ++h)
+            if (fold[static_cast<std::size_t>(h)] == f)
+                mse += (p.t.col(h) - sum / in).cwiseAbs2();
+    }
+    mse /= n;
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(e.mse(k), mse(k), 1e-9 * mse(k)) << k;
+
+    // The stated U is the larger of eq. 3.4's and eq. 3.5's, per axis.
+    HeldOutError nearby = e;
+    nearby.mse = Vec3(4.0 * e.mse(0), 0.25 * e.mse(1), e.mse(2));
+    const nn::OutputUncertainty both = networkUncertainty(nearby, e);
+    const nn::OutputUncertainty a = networkUncertainty(nearby), b = networkUncertainty(e);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_DOUBLE_EQ(both.expanded(k), std::max(a.expanded(k), b.expanded(k))) << k;
+    EXPECT_DOUBLE_EQ(both.mse(0), nearby.mse(0));
+    EXPECT_DOUBLE_EQ(both.mse(1), e.mse(1));
+    EXPECT_EQ(both.pairs, 2 * n);
 }
 
 } // namespace tst_noise_floor

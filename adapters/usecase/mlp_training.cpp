@@ -189,7 +189,20 @@ NetworkTrainingOutcome trainCalibrationNetwork(const NetworkTrainingRequest &rq)
     o.network = chosen.result.net;
     if (heldOut.size() > 0) {
         o.heldOut = heldOutError(o.network, heldOut, noise);
-        o.network.uncertainty = networkUncertainty(o.heldOut);
+        // And from blocks of the pairs held out whole (eq. 3.5): networks of the same kind and
+        // options, without progress reports (the cancel flag still stops them).
+        if (!o.cancelled) {
+            nn::TrainOptions options = rq.options;
+            options.progress = nullptr;
+            const bool residual = chosen.kind == "residual";
+            const NetworkTrainer train = [&](const Eigen::MatrixXd &x, const Eigen::MatrixXd &t) {
+                return (residual ? nn::trainResidual(x, t, *rq.slide, options)
+                                 : nn::train(x, t, options))
+                    .net;
+            };
+            o.blockHeldOut = blockHeldOutError(tp, train, BlockFolds{}, noise);
+        }
+        o.network.uncertainty = networkUncertainty(o.heldOut, o.blockHeldOut);
     }
     return o;
 }

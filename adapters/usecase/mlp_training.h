@@ -100,6 +100,8 @@ struct NetworkTrainingOutcome
     bool judged = false;                   ///< a slide calibration was compared
     std::optional<HeldOutError> slideTest; ///< the 30-parameter model on the test split
     HeldOutError heldOut;                  ///< `best` on the test split and left-out pairs
+    /// Networks of `best`'s kind trained without each block fold, on that fold (eq. 3.5).
+    HeldOutError blockHeldOut;
     bool cancelled = false;
     /// The network to export: candidates[best]'s, with its uncertainty (eq. 3.4) set.
     nn::Mlp network;
@@ -114,7 +116,8 @@ struct NetworkTrainingOutcome
 /// Trains what `request.kind` asks for (residual, then plain for Auto; Auto without a slide
 /// calibration is Plain), judges each against the slide calibration on the validation pairs
 /// (judgeNetwork), chooses, and states the chosen network's uncertainty from the test split and
-/// the left-out pairs (networkUncertainty()). The test split is not used by any choice.
+/// the left-out pairs and from networks of its kind trained without blocks of the pairs
+/// (networkUncertainty(), eq. 3.4 and 3.5). The test split is not used by any choice.
 /// Preconditions: a slide calibration for Residual, usable options (nn::checkTrainOptions) and at
 /// least 10 training pairs.
 NetworkTrainingOutcome trainCalibrationNetwork(const NetworkTrainingRequest &request);

@@ -25,6 +25,8 @@
 #include "core/verify/noise_floor.h"
 #include "core/verify/table_pairs.h"
 
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace accelcal {
@@ -51,11 +53,46 @@ HeldOutError heldOutError(const nn::Mlp &net, const TablePairs &pairs, const Raw
 /// The 30-parameter model's (its exact Jacobian).
 HeldOutError heldOutError(const SensorModel &model, const TablePairs &pairs, const RawNoise *noise);
 
+/// Eq. 3.5's blocks: the cubes of edge `blockMps2` of reference space (m/s², fixture frame)
+/// whose pairs are held out together, in `folds` folds, dealt in a random order (`seed`).
+struct BlockFolds
+{
+    /// About 0.4 g: eight of eq. 3.1's cells, an arc of a rate experiment or a few held tilts;
+    /// wide enough that a held-out block's pairs are about as far from the training pairs as a
+    /// verification run's samples between sparse experiments are (on foreign table sessions,
+    /// tests/coverage/table_coverage_bench.py, 2.5 m/s² covered 94.5 / 97.5 / 98.0 % of the
+    /// true error, 4 m/s² 95.1 / 97.8 / 98.2 %; docs/accuracy.md).
+    double blockMps2 = 4.0;
+    int folds = 5;
+    std::uint64_t seed = 1;
+};
+
+/// The fold (0 … folds − 1) of every pair of `pairs`: the pairs whose references fall in one
+/// block are one block, and the blocks, in a random order, go one by one to the fold that holds
+/// the fewest pairs so far. Deterministic for a seed (its own Fisher–Yates on std::mt19937_64).
+std::vector<int> blockFolds(const TablePairs &pairs, const BlockFolds &options);
+
+/// Trains a network of the kind whose uncertainty is stated on the pairs x (3 × N, raw) →
+/// t (3 × N, m/s²), with that network's options.
+using NetworkTrainer = std::function<nn::Mlp(const Eigen::MatrixXd &x, const Eigen::MatrixXd &t)>;
+
+/// Eq. 3.5: every pair of a fold predicted by a network `train`ed on the other folds (a fold
+/// whose complement has fewer than 10 pairs is skipped), and eq. 3.4 over all of them at once.
+/// The held-out pairs of eq. 3.4 are cells next to cells the network was fitted to, on the same
+/// trajectories; these are blocks away from them, as a verification run's samples between the
+/// table experiments are.
+HeldOutError blockHeldOutError(const TablePairs &pairs, const NetworkTrainer &train,
+                               const BlockFolds &options, const RawNoise *noise);
+
 /// The expanded uncertainty (k = 2) of a network's output from its held-out error: per axis
 ///     U_k = 2·√(max(ĉ_k², 0) + σ(ĉ_k²))      (m/s²)
 /// the mean squared error raised by one σ of its estimate, so that an error the held-out pairs
 /// cannot resolve is stated as the bound they can (docs/physics.md §3, "The MLP's uncertainty").
 /// Without the noise removed it is 2·√(mean d² + its standard error), an upper bound.
 nn::OutputUncertainty networkUncertainty(const HeldOutError &e);
+/// The larger of the two per axis (docs/physics.md eq. 3.5): the held-out pairs' `nearby`
+/// (eq. 3.4) and the held-out blocks' `blocks`; its mse and mseSigma are the chosen one's, its
+/// pairs the two counts' sum.
+nn::OutputUncertainty networkUncertainty(const HeldOutError &nearby, const HeldOutError &blocks);
 
 } // namespace accelcal
