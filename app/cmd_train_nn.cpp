@@ -275,9 +275,8 @@ int run(const QStringList &args)
     }
     if (const auto &u = o.network.uncertainty) {
         QString line =
-            QStringLiteral(
-                "uncertainty of %1's output (k = %2, physics.md eq. 3.4, from %3 held-out "
-                "pairs%4): x %5  y %6  z %7 m/s²")
+            QStringLiteral("uncertainty of %1's output (k = %2, physics.md eq. 3.4, 3.5, from %3 "
+                           "held-out pairs and blocks%4): x %5  y %6  z %7 m/s²")
                 .arg(QString::fromStdString(networkName(o.chosen().kind)))
                 .arg(u->coverageFactor, 0, 'g', 3)
                 .arg(u->pairs)

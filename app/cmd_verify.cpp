@@ -159,7 +159,7 @@ QString networkText(const MlpFile &f, const QString &nnName, bool baseIsCoeffici
         s += QStringLiteral("MLP %1: plain (raw output to specific force)\n").arg(nnName);
     if (const auto &u = f.net.uncertainty)
         s += QStringLiteral("expanded uncertainty (k = %1) of the MLP's output: %2, from %3 "
-                            "held-out table pairs%4 (physics.md eq. 3.4)\n")
+                            "held-out table pairs%4 (physics.md eq. 3.4, 3.5)\n")
                  .arg(u->coverageFactor, 0, 'g', 3)
                  .arg(mps2(u->expanded))
                  .arg(u->pairs)

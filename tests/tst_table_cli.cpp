@@ -214,7 +214,7 @@ TEST(TableCli, OnAPartBeyondTheModelTheChosenMlpIsRecommendedWithItsUncertainty)
           "test split, 41 pairs: MSE above the noise floor", "  30-parameter model ",
           " beats the 30-parameter model on every "
           "axis and is chosen",
-          "'s output (k = 2, physics.md eq. 3.4, from ",
+          "'s output (k = 2, physics.md eq. 3.4, 3.5, from ",
           "the 30-parameter calibration's U (worst at 1 g): x "})
         EXPECT_NE(t.out.find(line), std::string::npos) << line << "\n" << t.out;
     const MlpFile f = readMlpFile(QString::fromStdString(nn));

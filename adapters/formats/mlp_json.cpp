@@ -190,9 +190,10 @@ QJsonObject uncertaintyToJson(const nn::OutputUncertainty &u)
         {QStringLiteral("noise_removed"), u.noiseRemoved},
         {QStringLiteral("basis"),
          u.noiseRemoved
-             ? QStringLiteral("held-out table pairs, their noise removed (docs/physics.md eq. 3.4)")
+             ? QStringLiteral("held-out table pairs and blocks, their noise removed "
+                              "(docs/physics.md eq. 3.4, 3.5)")
              : QStringLiteral("held-out table pairs, their noise not removed (no noise "
-                              "estimate): an upper bound (docs/physics.md eq. 3.4)")}};
+                              "estimate): an upper bound (docs/physics.md eq. 3.4, 3.5)")}};
     if (u.mse.size() == u.expanded.size() && u.mseSigma.size() == u.expanded.size()) {
         o[QStringLiteral("mse_mps2_2")] = vectorToJson(u.mse);
         o[QStringLiteral("mse_sigma_mps2_2")] = vectorToJson(u.mseSigma);
