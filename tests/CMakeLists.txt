@@ -224,7 +224,16 @@ if(NOT ACCELCAL_CORE_ONLY)
         # user's (support/test_store.cpp does the same for the GoogleTest executables).
         set_tests_properties(foreign_coverage PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS statistics
             ENVIRONMENT "ACCELCAL_STORE=${CMAKE_CURRENT_BINARY_DIR}/tmp/calibration-store")
+        # foreign_table_coverage (tests/coverage/table_coverage_bench.py, docs/accuracy.md): the
+        # MLP's stated U (docs/physics.md eq. 3.4, 3.5) judged on table experiments from a
+        # second generator; 2 cells × 2 fixed seeds (about 15 s on 2 cores): pooled coverage
+        # of the true error at least 93 % per axis, RMS error/(U/2) at most 1.3 per cell axis.
+        add_test(NAME foreign_table_coverage
+                 COMMAND ${ACCELCAL_NUMPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/coverage/table_coverage_bench.py
+                         --matrix smoke --accelcal $<TARGET_FILE:accelcal> --check)
+        set_tests_properties(foreign_table_coverage PROPERTIES TIMEOUT 120 PROCESSORS 2
+                             LABELS statistics)
     else()
-        message(WARNING "no python3 with numpy: the foreign_coverage test is not added")
+        message(WARNING "no python3 with numpy: the foreign coverage tests are not added")
     endif()
 endif()

@@ -62,9 +62,10 @@ MATRICES = {
 }
 
 # --check (smoke matrix): pooled coverage of the true error by U per axis at least this, and no
-# axis of a cell with z above CHECK_Z.
-CHECK_COVERAGE = 0.90
-CHECK_Z = 1.5
+# axis of a cell with z above CHECK_Z. The U of eq. 3.4 alone (held-out pairs only) gave 90.0 %
+# on x and z = 1.43 on the MPU-6050's x; with eq. 3.5 see docs/accuracy.md.
+CHECK_COVERAGE = 0.93
+CHECK_Z = 1.3
 
 
 def regressor(E):
@@ -167,6 +168,11 @@ def one(args):
         Enf = ftg.raw_from_truth(tr, Ft)
         y_nn, y_sl = apply_mlp(nn, Enf), apply_coefficients(coef, Enf)
         e_nn, e_sl, e_ref = y_nn - Ft, y_sl - Ft, y_nn - Fr
+        # Inside the raw range the network was trained on (its mapminmax input range): beyond
+        # it a network extrapolates, and no held-out pair can say how well.
+        nz = nn["normalization"]
+        inside = np.all((Enf >= np.asarray(nz["input_min"])) &
+                        (Enf <= np.asarray(nz["input_max"])), axis=1)
         # Our evaluation of the network against verify's: its MSE on the recorded samples.
         w = tr["verification_window"]
         S = read_window(os.path.join(d, "samples.csv"), w["t_begin"], w["t_end"])
@@ -178,6 +184,9 @@ def one(args):
             "recommended": ver.get("recommended"),
             "coverage": np.mean(np.abs(e_nn) <= U, axis=0).tolist(),
             "coverage_ref": np.mean(np.abs(e_ref) <= U, axis=0).tolist(),
+            "inside": float(np.mean(inside)),
+            "coverage_inside": (np.mean(np.abs(e_nn[inside]) <= U, axis=0).tolist()
+                                if inside.any() else None),
             "z": (np.sqrt(np.mean(e_nn ** 2, axis=0)) / (U / 2)).tolist(),
             "z_ref": (np.sqrt(np.mean(e_ref ** 2, axis=0)) / (U / 2)).tolist(),
             "mse_nn": np.mean(e_nn ** 2, axis=0).tolist(),
