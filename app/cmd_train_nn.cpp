@@ -206,6 +206,11 @@ int run(const QStringList &args)
             cli::out(
                 QStringLiteral("training %1\n").arg(QString::fromStdString(networkName(kind))));
         };
+        rq.uncertaintyFold = [](int fold, int folds) {
+            cli::out(QStringLiteral("uncertainty: training without held-out block fold %1 of %2\n")
+                         .arg(fold)
+                         .arg(folds));
+        };
     }
     rq.options = s.train;
     rq.kind = s.kind;

@@ -342,6 +342,9 @@ TEST(GuiTable, AResidualNetworkSitsOnTheSlideCalibrationAndReadsBackAsOne)
     ASSERT_TRUE(net.residual());
     const SensorModel model = readCoefficientsFile(slide()).model;
     EXPECT_EQ(net.base()->theta, model.theta);
+    // After the candidates the bar counted eq. 3.5's five trainings without a fold, to the end.
+    EXPECT_EQ(page.progressBar()->maximum(), 5);
+    EXPECT_EQ(page.progressBar()->value(), 5);
     EXPECT_TRUE(page.message().startsWith(QStringLiteral("Trained the residual MLP: ")))
         << page.message().toStdString();
     EXPECT_TRUE(page.uncertaintyLabel()->text().contains(

@@ -207,8 +207,13 @@ TEST(TableCli, OnAPartBeyondTheModelTheChosenMlpIsRecommendedWithItsUncertainty)
         << bare.err;
     const std::string nn = d + "/nn.json";
     const test::CliResult t = runCli({"train-nn", d + "/session.json", "--coefficients",
-                                      d + "/c.json", "--max-samples", "300", "--quiet", "-o", nn});
+                                      d + "/c.json", "--max-samples", "300", "-o", nn});
     ASSERT_EQ(t.exitCode, 0) << t.out << t.err;
+    // Its progress: each candidate's epochs, then eq. 3.5's five trainings without a fold.
+    for (const char *line : {"training the residual MLP\n", "training the plain MLP\n",
+                             "uncertainty: training without held-out block fold 1 of 5\n",
+                             "uncertainty: training without held-out block fold 5 of 5\n"})
+        EXPECT_NE(t.out.find(line), std::string::npos) << line << "\n" << t.out;
     for (const char *line :
          {"residual MLP: lm on ", "plain MLP: lm on ",
           "test split, 41 pairs: MSE above the noise floor", "  30-parameter model ",

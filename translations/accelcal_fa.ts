@@ -3476,6 +3476,10 @@ rejected %1: %2</source>
         <extracomment>the x, y and z values of one quantity, each already written as a number</extracomment>
         <translation>%L1، %L2، %L3</translation>
     </message>
+    <message>
+        <source>Estimating the MLP's uncertainty between the experiments: training %1 of %2 without a block of the table pairs…</source>
+        <translation>برآورد عدم‌قطعیت MLP میان آزمایش‌ها: آموزش %L1 از %L2 بدون یک بلوک از جفت‌های میز…</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::ThermalPage</name>

@@ -46,6 +46,7 @@ TablePage::TablePage(QWidget *parent) : QWidget(parent), m_runner(new TrainRunne
             updateLossChart();
     });
     connect(m_runner, &TrainRunner::candidateStarted, this, &TablePage::onCandidateStarted);
+    connect(m_runner, &TrainRunner::uncertaintyFoldStarted, this, &TablePage::onUncertaintyFold);
     connect(m_runner, &TrainRunner::epochDone, this, &TablePage::onEpoch);
     connect(m_runner, &TrainRunner::finished, this, &TablePage::onTrainingFinished);
     updateCharts();
@@ -408,6 +409,18 @@ void TablePage::onCandidateStarted(const QString &kind)
     m_lossDirty = true;
     setMessage(kind == QLatin1String("residual") ? tr("Training the residual MLP…")
                                                  : tr("Training the plain MLP…"),
+               false);
+}
+
+void TablePage::onUncertaintyFold(int fold, int folds)
+{
+    // The candidates are trained; the bar now counts eq. 3.5's trainings without a fold.
+    m_progress->setRange(0, folds);
+    m_progress->setValue(fold - 1);
+    setMessage(tr("Estimating the MLP's uncertainty between the experiments: training %1 of %2 "
+                  "without a block of the table pairs…")
+                   .arg(fold)
+                   .arg(folds),
                false);
 }
 

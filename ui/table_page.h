@@ -121,6 +121,7 @@ private:
     /// " On N held-out pairs the residual MLP beats / the MLP does not beat the slide
     /// calibration ..." when a slide calibration was compared (train-nn --coefficients's
     /// judgement); else empty.
+    void onUncertaintyFold(int fold, int folds);
     QString heldOutVerdict() const;
     /// Why a training stopped, in the GUI's language (nn::toString() is the file's English).
     static QString stopReasonText(nn::StopReason reason);

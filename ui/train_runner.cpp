@@ -36,6 +36,11 @@ bool TrainRunner::start(const NetworkTrainingRequest &request)
         QMetaObject::invokeMethod(
             this, [this, k] { Q_EMIT candidateStarted(k); }, Qt::QueuedConnection);
     };
+    rq.uncertaintyFold = [this](int fold, int folds) {
+        QMetaObject::invokeMethod(
+            this, [this, fold, folds] { Q_EMIT uncertaintyFoldStarted(fold, folds); },
+            Qt::QueuedConnection);
+    };
     auto cancelFlag = m_cancel; // keeps the flag alive for the thread
     return m_job.start([rq, result, cancelFlag] { *result = trainCalibrationNetwork(rq); },
                        [this, result](double seconds) {

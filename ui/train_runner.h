@@ -38,6 +38,8 @@ public:
 
 Q_SIGNALS:
     void candidateStarted(const QString &kind); ///< "plain" or "residual"
+    /// Eq. 3.5's training `fold` of `folds`, after the candidates (the uncertainty).
+    void uncertaintyFoldStarted(int fold, int folds);
     void epochDone(const accelcal::nn::EpochReport &report);
     void finished();
 

@@ -195,12 +195,16 @@ NetworkTrainingOutcome trainCalibrationNetwork(const NetworkTrainingRequest &rq)
             nn::TrainOptions options = rq.options;
             options.progress = nullptr;
             const bool residual = chosen.kind == "residual";
+            const BlockFolds folds;
+            int fold = 0;
             const NetworkTrainer train = [&](const Eigen::MatrixXd &x, const Eigen::MatrixXd &t) {
+                if (rq.uncertaintyFold)
+                    rq.uncertaintyFold(++fold, folds.folds);
                 return (residual ? nn::trainResidual(x, t, *rq.slide, options)
                                  : nn::train(x, t, options))
                     .net;
             };
-            o.blockHeldOut = blockHeldOutError(tp, train, BlockFolds{}, noise);
+            o.blockHeldOut = blockHeldOutError(tp, train, folds, noise);
         }
         o.network.uncertainty = networkUncertainty(o.heldOut, o.blockHeldOut);
     }

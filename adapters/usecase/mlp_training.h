@@ -73,6 +73,9 @@ struct NetworkTrainingRequest
     std::optional<RawNoise> noise;    ///< none: the uncertainty keeps the pairs' noise
     /// Called on the training's thread before each candidate's training ("plain", "residual").
     std::function<void(const std::string &kind)> starting;
+    /// Called on the training's thread before each of eq. 3.5's trainings on the other folds
+    /// (`fold` 1 … `folds`), after the candidates: the uncertainty's share of the time.
+    std::function<void(int fold, int folds)> uncertaintyFold;
 };
 
 /// One trained network and its figures on the held-out pairs.
