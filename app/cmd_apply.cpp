@@ -73,7 +73,7 @@ int run(const QStringList &args)
     std::string text;
     text.reserve(kBlockSamples * 72);
     std::size_t written = 0;
-    std::vector<std::string> notes;
+    std::vector<Diagnosis> notes;
     try {
         notes = readSamplesCsvBlocks(
             p.positionalArguments().at(1).toStdString(), kBlockSamples,
@@ -111,8 +111,8 @@ int run(const QStringList &args)
         out.cancel();
         return cli::fail(verb, QString::fromStdString(e.what()), cli::BadInput);
     }
-    for (const std::string &n : notes)
-        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+    for (const Diagnosis &n : notes)
+        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n.english())));
     const QString samplesName = p.positionalArguments().at(1);
     if (!withTemp && c.thermal)
         cli::err(QStringLiteral("warning: %1 has no temperature: the thermal model of %2 was not "

@@ -57,7 +57,7 @@ QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
                                                    : QStringLiteral("static")},
                       {QStringLiteral("used"), t.used}};
         if (!t.used) {
-            o[QStringLiteral("rejected")] = QString::fromStdString(t.rejectReason);
+            o[QStringLiteral("rejected")] = QString::fromStdString(t.rejectReason.english());
         } else {
             const Segmentation &g = t.segmentation;
             auto span = [&](const Span &sp) {
@@ -149,7 +149,8 @@ QString summary(const SessionFitOutcome &outcome, const LoadedSession &session)
         if (!tr.used) {
             ++rejected;
             t += QStringLiteral("rejected trial %1: %2\n")
-                     .arg(QString::fromStdString(tr.id), QString::fromStdString(tr.rejectReason));
+                     .arg(QString::fromStdString(tr.id),
+                          QString::fromStdString(tr.rejectReason.english()));
         }
     if (!f.determined) {
         t +=
@@ -264,7 +265,7 @@ QString nextPlacements(const std::vector<RankedPlacement> &ranked)
     for (std::size_t i = 0; i < 3 && i < ranked.size(); ++i)
         t += QStringLiteral("  %1. %2\n")
                  .arg(i + 1)
-                 .arg(QString::fromStdString(ranked[i].trial.instruction));
+                 .arg(QString::fromStdString(ranked[i].trial.instruction.english()));
     return t;
 }
 
@@ -383,8 +384,9 @@ std::vector<RestPose> readPoses(const Request &r)
     if (r.poses.isEmpty())
         return {};
     const CsvReadResult csv = readSamplesCsv(r.poses.toStdString());
-    for (const std::string &n : csv.notes)
-        cli::err(QStringLiteral("note: %1: %2\n").arg(r.poses, QString::fromStdString(n)));
+    for (const Diagnosis &n : csv.notes)
+        cli::err(
+            QStringLiteral("note: %1: %2\n").arg(r.poses, QString::fromStdString(n.english())));
     StaticDetectionSettings ds;
     ds.initStaticSeconds = r.posesInitStatic;
     const StaticDetection det = detectStaticIntervals(csv.samples, ds);
@@ -490,8 +492,8 @@ int run(const QStringList &args)
                                                        "there is nothing to fit (record the "
                                                        "trials first)"),
                              cli::BadInput);
-        for (const std::string &n : s.notes)
-            cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+        for (const Diagnosis &n : s.notes)
+            cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n.english())));
         SessionFitRequest request;
         request.fit = r.opt;
         request.allowOverlap = p.isSet(QStringLiteral("allow-overlap"));

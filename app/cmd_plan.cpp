@@ -103,7 +103,7 @@ int run(const QStringList &args)
                               ? QStringLiteral("slide %1 mm").arg(t.distanceMm, 0, 'f', 0)
                               : QStringLiteral("static"),
                           -13)
-                     .arg(QString::fromStdString(t.instruction))
+                     .arg(QString::fromStdString(t.instruction.english()))
                      .arg(placementText(t.placement)));
     return cli::Ok;
 }

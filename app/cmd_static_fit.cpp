@@ -239,8 +239,8 @@ void printIntervals(const StaticDetection &det)
                         "sum of axes); threshold %3; window %4 samples\n")
              .arg(num(det.restMedianVariance), num(det.restQ99Variance), num(det.threshold))
              .arg(2 * det.halfWidth + 1));
-    for (const std::string &n : det.notes)
-        text(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
+    for (const Diagnosis &n : det.notes)
+        text(QStringLiteral("note: ") + QString::fromStdString(n.english()) + QLatin1Char('\n'));
     text(QStringLiteral("static intervals: %1\n").arg(det.intervals.size()));
     text(QStringLiteral("   #  t_begin[s]    t_end[s]  dur[s]  samples          mean_x       "
                         "   mean_y          mean_z\n"));
@@ -318,8 +318,8 @@ int runFit(const Options &o)
     if (!o.noiseFile.isEmpty())
         request.noise = readNoiseModelFile(o.noiseFile);
     const CsvReadResult csv = readSamplesCsv(o.input.toStdString());
-    for (const std::string &n : csv.notes)
-        text(QStringLiteral("note: ") + QString::fromStdString(n) + QLatin1Char('\n'));
+    for (const Diagnosis &n : csv.notes)
+        text(QStringLiteral("note: ") + QString::fromStdString(n.english()) + QLatin1Char('\n'));
     const StaticDetection det = [&] {
         try {
             return detectStaticIntervals(csv.samples, o.detection);

@@ -77,8 +77,8 @@ int run(const QStringList &args)
     } catch (const InputError &e) {
         return cli::fail(kVerb, QString::fromStdString(e.what()), cli::BadInput);
     }
-    for (const std::string &n : soak.notes)
-        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+    for (const Diagnosis &n : soak.notes)
+        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n.english())));
     if (!cli::acceptCoefficients(kVerb, base, coeffs, p.isSet(QStringLiteral("force")), code))
         return code;
     const ThermalFitRun r = runThermalFit(base, soak.samples, opt);

@@ -60,14 +60,15 @@ QString progressText(const SessionProgress &p, const SessionInfo &info, bool tar
         const PredictedPlacement &r = p.ranked[static_cast<std::size_t>(i)];
         const QString kind = r.trial.kind == TrialKind::Slide ? QStringLiteral("slide")
                                                               : QStringLiteral("static hold");
-        t += std::isfinite(r.uMps2) ? QStringLiteral("  %1. %2, %3  (U %4 mg)\n")
-                                          .arg(i + 1)
-                                          .arg(kind, QString::fromStdString(r.trial.instruction))
-                                          .arg(r.uMps2 / mg, 0, 'g', 3)
-                                    : QStringLiteral("  %1. %2, %3  (gain %4)\n")
-                                          .arg(i + 1)
-                                          .arg(kind, QString::fromStdString(r.trial.instruction))
-                                          .arg(r.gain, 0, 'f', 2);
+        t += std::isfinite(r.uMps2)
+                 ? QStringLiteral("  %1. %2, %3  (U %4 mg)\n")
+                       .arg(i + 1)
+                       .arg(kind, QString::fromStdString(r.trial.instruction.english()))
+                       .arg(r.uMps2 / mg, 0, 'g', 3)
+                 : QStringLiteral("  %1. %2, %3  (gain %4)\n")
+                       .arg(i + 1)
+                       .arg(kind, QString::fromStdString(r.trial.instruction.english()))
+                       .arg(r.gain, 0, 'f', 2);
     }
     return t;
 }
@@ -93,11 +94,11 @@ QJsonObject progressJson(const SessionProgress &p, const SessionInfo &info, bool
     QJsonArray next;
     for (int i = 0; i < top && i < static_cast<int>(p.ranked.size()); ++i) {
         const PredictedPlacement &r = p.ranked[static_cast<std::size_t>(i)];
-        QJsonObject n{{QStringLiteral("kind"), r.trial.kind == TrialKind::Slide
-                                                   ? QStringLiteral("slide")
-                                                   : QStringLiteral("static")},
-                      {QStringLiteral("instruction"), QString::fromStdString(r.trial.instruction)},
-                      {QStringLiteral("gain"), r.gain}};
+        QJsonObject n{
+            {QStringLiteral("kind"),
+             r.trial.kind == TrialKind::Slide ? QStringLiteral("slide") : QStringLiteral("static")},
+            {QStringLiteral("instruction"), QString::fromStdString(r.trial.instruction.english())},
+            {QStringLiteral("gain"), r.gain}};
         if (std::isfinite(r.uMps2))
             n[QStringLiteral("expected_u_mg")] = r.uMps2 / mg;
         next.append(n);

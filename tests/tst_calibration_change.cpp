@@ -204,9 +204,10 @@ TEST(CalibrationChange, AnIncompatiblePairIsRefusedNamingTheDifference)
               "file): re-export it with this version's fit");
     b = record("B.json", figures());
     b.figures->valid = false;
-    b.figures->problem = "T is singular";
+    b.figures->problem = {DiagnosisCode::DatasheetTSingular, {}, {}};
     EXPECT_EQ(whyNotComparable(a, b),
-              "B.json's datasheet figures are not available: T is singular");
+              "B.json's datasheet figures are not available: T is singular: the model does not "
+              "invert");
 }
 
 } // namespace tst_calibration_change

@@ -368,12 +368,19 @@ TEST(CalibrationHistory, TheComparisonKeysOfTheFitObjectAreReadBackStrictly)
     // None in a file from before; a refusal is read as one.
     EXPECT_FALSE(datasheetFiguresFromJson(QJsonObject{}, "c.json").has_value());
     DatasheetFigures singular;
-    singular.problem = "T is singular";
+    singular.problem = {DiagnosisCode::DatasheetTSingular, {}, {}};
     const auto none =
         datasheetFiguresFromJson({{"datasheet_figures", datasheetFiguresJson(singular)}}, "c.json");
     ASSERT_TRUE(none.has_value());
     EXPECT_FALSE(none->valid);
-    EXPECT_EQ(none->problem, "T is singular");
+    EXPECT_EQ(none->problem.code, DiagnosisCode::DatasheetTSingular);
+    // A problem in other words (a file from before the codes) is kept as the file has it.
+    QJsonObject older = datasheetFiguresJson(singular);
+    older["problem"] = "T is singular";
+    const auto old = datasheetFiguresFromJson({{"datasheet_figures", older}}, "c.json");
+    ASSERT_TRUE(old.has_value());
+    EXPECT_EQ(old->problem.code, DiagnosisCode::DatasheetAsRecorded);
+    EXPECT_EQ(old->problem.english(), "T is singular");
 
     // Strict: the file and the JSON path of what is wrong.
     const auto message = [](const QJsonObject &f) {

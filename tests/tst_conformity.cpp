@@ -112,7 +112,7 @@ TEST(Conformity, StatementJudgesEveryLimitedFigureAndTakesTheWorst)
     EXPECT_NE(conformityStatement(d, 2.0).why.find("no known part"), std::string::npos);
     EXPECT_FALSE(conformityStatement(goodPart(false), 2.0, false).stated);
     DatasheetFigures broken;
-    broken.problem = "T is singular";
+    broken.problem = {DiagnosisCode::DatasheetTSingular, {}, {}};
     EXPECT_NE(conformityStatement(broken, 2.0).why.find("T is singular"), std::string::npos);
 }
 

@@ -6,6 +6,9 @@
 #include "core/base/strformat.h"
 #include "core/calib/estimator.h"
 #include "core/calib/gravity_norm.h"
+#include "core/calib/plan.h"
+#include "core/io/input_file.h"
+#include "core/io/samples_csv.h"
 
 #include <cstdio>
 #include <sstream>
@@ -122,6 +125,13 @@ TEST(Diagnosis, AWordIsOneOfTheVocabularyTheGuiTranslates)
          {NormModel::Bias, NormModel::ScaleBias, NormModel::Linear, NormModel::Quadratic})
         models.insert(A::word(toString(m)).english());
     models.insert("counts"); // the raw units' default (gravityNormInconsistencies)
+    // The kinds of file the readers name (InputFile's `what`).
+    for (const char *kind :
+         {"samples file", "JSON file", "calibration file", "calibration index"}) {
+        EXPECT_EQ(fileKind(kind).kind, A::Kind::Word) << kind;
+        models.insert(kind);
+    }
+    EXPECT_EQ(fileKind("table file").kind, A::Kind::Name); // any other as it is
     EXPECT_EQ(models, std::set<std::string>(diagnosisWords().begin(), diagnosisWords().end()));
     EXPECT_THROW(A::word("cubic"), std::logic_error);
     EXPECT_EQ(A::word("linear").kind, A::Kind::Word);
@@ -391,6 +401,139 @@ TEST(Diagnosis, TheStaticFitsWordsAreWhatTheCommandLinePrintedBefore)
     EXPECT_EQ(Diagnosis({C::CvAddPoses, {A::integer(4)}, {}}).english(),
               "Add 4 more poses with new orientations (other faces up: +X, -X, +Y, -Y, +Z, -Z, "
               "or tilts of about 45 deg between them), each held still for a few seconds");
+}
+
+TEST(Diagnosis, TheAcquisitionWordsAreWhatTheCommandLinePrintedBefore)
+{
+    using C = DiagnosisCode;
+    const auto f2 = [](double v) { return A::number(v, 'f', 2); };
+    // Segmentation's reasons, as segment.cpp's strformat() printed them.
+    EXPECT_EQ(Diagnosis({C::SegmentTooFewSamples, {A::integer(12)}, {}}).english(),
+              "the window holds only 12 samples");
+    EXPECT_EQ(Diagnosis({C::SegmentNotStill, {f2(1.234), f2(2.5)}, {}}).english(),
+              strformat("not still: motion at t = %.2f–%.2f s (a static trial must be still "
+                        "throughout)",
+                        1.234, 2.5));
+    EXPECT_EQ(Diagnosis({C::SegmentNoMotion,
+                         {f2(0.0), f2(4.9), A::number(2.345, 'f', 1), A::number(16.4, 'f', 0),
+                          A::number(30.0, 'f', 0), A::number(8.0, 'f', 0)},
+                         {}})
+                  .english(),
+              strformat("no motion found between t = %.2f and %.2f s: the mean never leaves the "
+                        "rest mean by more than %.1fσ (χ² %.0f of %.0f needed) and the variance "
+                        "never rises above %.0f× the rest noise",
+                        0.0, 4.9, 2.345, 16.4, 30.0, 8.0));
+    EXPECT_EQ(Diagnosis({C::SegmentTwoBursts, {f2(1.0), f2(1.5), f2(2.25), f2(3.0)}, {}}).english(),
+              strformat("two separate motion bursts, at t = %.2f–%.2f s and %.2f–%.2f s: one "
+                        "slide per trial",
+                        1.0, 1.5, 2.25, 3.0));
+    EXPECT_EQ(Diagnosis({C::SegmentMotionAtStart, {f2(2.3)}, {}}).english(),
+              "the motion touches the start of the window (t = 2.30 s): the trial must begin at "
+              "rest");
+    EXPECT_EQ(Diagnosis({C::SegmentMotionAtEnd, {f2(7.0)}, {}}).english(),
+              "the motion touches the end of the window (t = 7.00 s): the trial must end at rest");
+    EXPECT_EQ(Diagnosis({C::SegmentNoRestBefore, {f2(0.2), f2(1.2), f2(0.45)}, {}}).english(),
+              strformat("no rest before the slide: only %.2f s of stillness before t = %.2f s "
+                        "(at least %.2f s needed)",
+                        0.2, 1.2, 0.45));
+    EXPECT_EQ(Diagnosis({C::SegmentNoRestAfter, {f2(0.2), f2(3.2), f2(0.45)}, {}}).english(),
+              strformat("no rest after the slide: only %.2f s of stillness after t = %.2f s (at "
+                        "least %.2f s needed)",
+                        0.2, 3.2, 0.45));
+    // The plans' instructions, as plan.cpp built them.
+    std::vector<PlannedTrial> plan = recommendedPlan();
+    EXPECT_EQ(plan.front().instruction.english(), "fixture face +x up, axis +y along the rail");
+    EXPECT_EQ(plan[24].instruction.english(),
+              "45° wedge, fixture face +z on the wedge, axis +x along the rail, leaning left");
+    EXPECT_EQ(plan[36].instruction.english(),
+              "45° wedge, fixture face +z on the wedge, axis +x along the rail, leaning right");
+    EXPECT_EQ(plan[48].instruction.english(),
+              "45° wedge leaning forward, fixture face +z on the wedge, axis +x along the rail: "
+              "hold still");
+    EXPECT_EQ(plan[60].instruction.english(),
+              "45° wedge leaning backward, fixture face +z on the wedge, axis +x along the rail: "
+              "hold still");
+    EXPECT_EQ(plan.back().instruction.english(),
+              "45° wedge leaning sideways, fixture face -y on the wedge, axis +x along the rail: "
+              "hold still");
+    EXPECT_EQ(facesPlan().front().instruction.english(), "fixture face +z up: hold still");
+    EXPECT_EQ(oneRailPlan().front().instruction.english(),
+              "fixture face +z up, axis +x along the rail");
+    EXPECT_EQ(dynamicPlan().front().instruction.english(),
+              "fixture face +x up, axis +y along the rail, a brisk push");
+    const std::vector<PlannedTrial> candidates = candidatePlacements();
+    EXPECT_EQ(candidates[24].instruction.english(),
+              "45° wedge, fixture face +x on the wedge, axis +y along the rail, wedge leaning "
+              "forward");
+    EXPECT_EQ(candidates[25].instruction.english(),
+              "45° wedge, fixture face +x on the wedge, axis +y along the rail, wedge leaning "
+              "sideways");
+    EXPECT_EQ(Diagnosis({C::PlanAsRecorded, {}, {}}).english(), "as recorded");
+    // The readers' and the static detection's notes.
+    const CsvReadResult torn = parseSamplesCsv("t,ex,ey,ez\n0,1,2,3\n0.01,1,2,3\n0.02,1", "s.csv");
+    ASSERT_EQ(torn.notes.size(), 1u);
+    EXPECT_EQ(torn.notes[0].english(),
+              "s.csv:4: the last line has no line end (a torn write?) and was ignored");
+    EXPECT_EQ(Diagnosis({C::SamplesDeviceCommentUnread, {A::name("s.csv:1"), A::name("why")}, {}})
+                  .english(),
+              "s.csv:1: the device comment could not be read (why) and was ignored");
+    EXPECT_EQ(Diagnosis({C::SessionWindowClippedLast,
+                         {A::name("'s1'"), A::number(10.0004, 'f', 6), A::number(10.0, 'f', 6)},
+                         {}})
+                  .english(),
+              strformat("trial %s: window end %.6f s clipped to the recording's %s sample at "
+                        "%.6f s",
+                        "'s1'", 10.0004, "last", 10.0));
+    EXPECT_EQ(Diagnosis({C::SessionWindowClippedFirst,
+                         {A::name("'s1'"), A::number(-0.0004, 'f', 6), A::number(0.0, 'f', 6)},
+                         {}})
+                  .english(),
+              strformat("trial %s: window end %.6f s clipped to the recording's %s sample at "
+                        "%.6f s",
+                        "'s1'", -0.0004, "first", 0.0));
+    EXPECT_EQ(Diagnosis({C::StaticRestNotWhite, {A::number(3.5, 'f', 6)}, {}}).english(),
+              "the initial rest varies far more than white noise would (q99/median = " +
+                  std::to_string(3.5) +
+                  "): was the sensor really still? Check the initial-rest duration");
+    EXPECT_EQ(Diagnosis({C::StaticMotionInRest, {A::number(1.25, 'f', 6)}, {}}).english(),
+              "motion inside the initial rest: its longest still part (" + std::to_string(1.25) +
+                  " s) is used");
+    // The readers' errors.
+    EXPECT_EQ(Diagnosis({C::FileIsFolder, {A::word("samples file")}, {}}).english(),
+              "is a folder, not a samples file");
+    EXPECT_EQ(
+        Diagnosis(
+            {C::FileCannotOpen, {A::word("JSON file"), A::name("No such file or directory")}, {}})
+            .english(),
+        "cannot open the JSON file for reading (No such file or directory)");
+    EXPECT_EQ(Diagnosis({C::SamplesTimeRepeats,
+                         {A::number(0.5, 'g', 9), A::number(0.5, 'g', 9), A::integer(3)},
+                         {}})
+                  .english(),
+              "t = 0.5 repeats the previous sample's t = 0.5 (line 3): t must be strictly "
+              "increasing");
+    EXPECT_EQ(Diagnosis({C::FileTooLarge, {A::integer(64), A::word("JSON file")}, {}}).english(),
+              "is larger than 64 MB: this is not a JSON file");
+}
+
+TEST(Diagnosis, AReadersErrorCarriesItsDiagnosisAndTheSameWhat)
+{
+    try {
+        parseSamplesCsv("t,ex,ey,ez\n0,1,2,3\n0,1,2,3\n", "s.csv");
+        FAIL() << "accepted";
+    } catch (const InputError &e) {
+        EXPECT_EQ(e.diagnosis().code, DiagnosisCode::SamplesTimeRepeats);
+        EXPECT_EQ(e.where(), "s.csv:3");
+        EXPECT_STREQ(e.what(), "s.csv:3: t = 0 repeats the previous sample's t = 0 (line 2): t "
+                               "must be strictly increasing");
+    }
+    try {
+        readSamplesCsv(".");
+        FAIL() << "accepted";
+    } catch (const InputError &e) {
+        EXPECT_EQ(e.diagnosis().code, DiagnosisCode::FileIsFolder);
+        EXPECT_STREQ(e.what(), ".: is a folder, not a samples file");
+    }
 }
 
 } // namespace tst_diagnosis

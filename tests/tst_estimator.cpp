@@ -225,7 +225,7 @@ TEST(Estimator, SixFacesLeaveCrossTermsAndTheSphereUndetermined)
     EXPECT_TRUE(names(a, "A (cross-product terms)"));
     // The ranking asks for a pose that shares gravity between two axes.
     const auto ranked = rankNextPlacements(a, candidatePlacements(), 9.80665, 100.0);
-    EXPECT_NE(ranked.front().trial.instruction.find("wedge"), std::string::npos);
+    EXPECT_NE(ranked.front().trial.instruction.english().find("wedge"), std::string::npos);
 }
 
 TEST(Estimator, OnePlacementLeavesScaleAndBiasUndetermined)
@@ -277,7 +277,7 @@ TEST(Estimator, RejectedTrialsAreReportedAndTheRestIsUsed)
     const FitResult f = fit(s);
     ASSERT_TRUE(f.determined);
     EXPECT_FALSE(f.trials[0].used);
-    EXPECT_NE(f.trials[0].rejectReason.find("touches the start"), std::string::npos);
+    EXPECT_NE(f.trials[0].rejectReason.english().find("touches the start"), std::string::npos);
     EXPECT_EQ(f.usedTrials, 83);
 }
 

@@ -5,21 +5,30 @@
 // Screenshots wizard_*_fa.png go to the build folder.
 #include "support/cli_runner.h"
 #include "support/gui_support.h"
+#include "support/latin_words.h"
 #include "support/screenshot.h"
 #include "support/wizard_rig.h"
 
 #include "adapters/acquire/session_store.h"
 #include "adapters/acquire/sim_source.h"
+#include "ui/i18n/diagnosis_text.h"
 #include "ui/i18n/language.h"
+#include "ui/main_window.h"
 #include "ui/wizard/export_page.h"
+#include "ui/wizard/plan_page.h"
 
 #include <QAbstractButton>
 #include <QDir>
 #include <QFile>
 #include <QHash>
+#include <QLabel>
+#include <QListWidget>
+#include <QSettings>
 #include <QXmlStreamReader>
 
 #include <gtest/gtest.h>
+
+#include <set>
 
 // This file's helpers and cases, in a namespace of its own: the test executables are unity
 // builds (tests/CMakeLists.txt), where the files of a batch share one translation unit.
@@ -163,6 +172,67 @@ TEST(GuiPersian, MessagesOfTheSourcesAndTheSessionStoreAreTranslated)
     ASSERT_FALSE(refusal.isEmpty());
     EXPECT_EQ(error, refusal.arg(QDir(dir).absolutePath())) << error.toStdString();
     installLanguage(QStringLiteral("en"));
+}
+
+TEST(GuiPersian, ThePlansInstructionsAreInPersian)
+{
+    // The dynamic plan: face-up slides, wedge slides leaning left and right, wedge holds leaning
+    // three ways, each slide "a brisk push".
+    guitest::guiApp();
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    {
+        guitest::WizardRig rig(QString::fromStdString(test::scratchDir()),
+                               QStringLiteral("FA-SIM-2"), QStringLiteral("dynamic"));
+        CalibrationWizard *wiz = rig.wiz;
+        ASSERT_TRUE(rig.next(CalibrationWizard::Plan));
+        const std::vector<PlannedTrial> &plan = wiz->context().plan;
+        QListWidget *list = wiz->planPage()->list();
+        ASSERT_EQ(list->count(), static_cast<int>(plan.size()));
+        std::set<DiagnosisCode> codes;
+        for (int i = 0; i < list->count(); ++i) {
+            const PlannedTrial &t = plan[static_cast<std::size_t>(i)];
+            const QString item = list->item(i)->text();
+            codes.insert(t.instruction.code);
+            EXPECT_TRUE(item.contains(diagnosisText(t.instruction))) << item.toStdString();
+            EXPECT_FALSE(item.contains(QStringLiteral("fixture"))) << item.toStdString();
+            // Only the trial's id and the faces (+z, -x: one letter each) stay Latin.
+            const QStringList left = guitest::latinWordsLeft(item, {QString::fromStdString(t.id)});
+            EXPECT_TRUE(left.isEmpty()) << left.join(QLatin1Char(' ')).toStdString() << "\n"
+                                        << item.toStdString();
+        }
+        EXPECT_EQ(codes.size(), 4u); // the brisk slide, and the three holds
+        // The slides cite their placement, worded too.
+        EXPECT_EQ(plan.front().instruction.code, DiagnosisCode::PlanBriskPush);
+        EXPECT_TRUE(list->item(0)->text().contains(
+            diagnosisText(plan.front().instruction.args.front().sentence.front())));
+        guitest::screenshot(wiz, QStringLiteral("wizard_2_plan_instructions_fa"));
+    }
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
+}
+
+TEST(GuiPersian, ASessionThatCannotBeReadIsRefusedInPersian)
+{
+    // The session's manifest is a folder: resuming it says so, in Persian, naming the file.
+    guitest::guiApp();
+    const QString dir = QString::fromStdString(test::scratchDir());
+    const QString folder = QDir(dir + QStringLiteral("/session")).absolutePath();
+    const QString manifest = folder + QStringLiteral("/session.json");
+    ASSERT_TRUE(QDir().mkpath(manifest));
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    {
+        QSettings settings(dir + QStringLiteral("/settings.ini"), QSettings::IniFormat);
+        settings.setValue(QStringLiteral("session/open"), folder);
+        MainWindow w(&settings);
+        w.show();
+        EXPECT_EQ(w.offerResume([](const QString &) { return true; }), nullptr);
+        const QString banner = w.banner()->text();
+        EXPECT_TRUE(banner.contains(manifest)) << banner.toStdString();
+        EXPECT_TRUE(banner.contains(diagnosisWord("JSON file"))) << banner.toStdString();
+        const QStringList left = guitest::latinWordsLeft(banner, {manifest, folder});
+        EXPECT_TRUE(left.isEmpty()) << left.join(QLatin1Char(' ')).toStdString() << "\n"
+                                    << banner.toStdString();
+    }
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
 }
 
 } // namespace tst_gui_persian

@@ -297,22 +297,92 @@ TEST(GuiRefusal, AnUndeterminedFitIsExplainedInPersianWithNoEnglishSentence)
         EXPECT_TRUE(summary.contains(diagnosisText(f.refusal))) << summary.toStdString();
         EXPECT_TRUE(summary.contains(diagnosisWord("linear"))) << summary.toStdString();
         EXPECT_TRUE(summary.contains(diagnosisText(f.undetermined.front().what)));
-        // So does each "Undetermined:" line (the "Add next" placements are still the core's).
+        // So does each "Undetermined:" line, and each "Add next" placement.
         const QString addNext =
             QCoreApplication::translate("accelcal::ui::FitPage", "Add next (%1): %2\n")
                 .section(QStringLiteral("(%1)"), 0, 0);
-        int lines = 0;
+        int lines = 0, placements = 0;
         for (const QString &line :
              wiz->fitPage()->undetermined()->text().split(QLatin1Char('\n'))) {
-            if (line.startsWith(addNext))
-                continue;
-            ++lines;
+            ++(line.startsWith(addNext) ? placements : lines);
             EXPECT_TRUE(latinWordsLeft(line, f).isEmpty())
                 << latinWordsLeft(line, f).join(QLatin1Char(' ')).toStdString() << "\n"
                 << line.toStdString();
         }
         EXPECT_EQ(lines, static_cast<int>(f.undetermined.size()));
+        EXPECT_GT(placements, 0);
+        const QString instruction = QCoreApplication::translate(
+            "DiagnosisText", "fixture face %1 up, axis %2 along the rail");
+        EXPECT_TRUE(wiz->fitPage()->undetermined()->text().contains(
+            instruction.section(QStringLiteral("%1"), 0, 0)))
+            << wiz->fitPage()->undetermined()->text().toStdString();
         guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_not_determined_fa"));
+        wiz->reject();
+        w.disconnectSource();
+    }
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
+}
+
+TEST(GuiRefusal, ARejectedTrialsReasonIsInPersianWithItsTimes)
+{
+    // A slide entered as a static hold: segmentation rejects it, naming when it moved.
+    guitest::guiApp();
+    const std::string dir = test::scratchDir();
+    const std::string folder = dir + "/session";
+    const test::CliResult r =
+        test::runCli({"simulate", "--out", folder, "--plan", "recommended", "--seed", "5"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string manifest = folder + "/session.json";
+    QJsonObject o =
+        QJsonDocument::fromJson(QByteArray::fromStdString(test::readText(manifest))).object();
+    QJsonArray trials = o[QStringLiteral("trials")].toArray();
+    QJsonObject first = trials[0].toObject();
+    const QString id = first[QStringLiteral("id")].toString();
+    first[QStringLiteral("kind")] = QStringLiteral("static");
+    trials[0] = first;
+    o[QStringLiteral("trials")] = trials;
+    test::writeText(manifest, QJsonDocument(o).toJson().toStdString());
+    // The command line prints the reason in English, as before.
+    const test::CliResult fit = test::runCli({"fit", manifest});
+    const std::string printed = fit.out + fit.err;
+    EXPECT_NE(printed.find("rejected trial " + id.toStdString() + ": not still: motion at t = "),
+              std::string::npos)
+        << printed;
+
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    QSettings settings(QString::fromStdString(dir + "/settings.ini"), QSettings::IniFormat);
+    settings.setValue(QStringLiteral("session/open"), QString::fromStdString(folder));
+    {
+        MainWindow w(&settings);
+        CalibrationWizard *wiz = nullptr;
+        ASSERT_NO_FATAL_FAILURE(resumeInWizard(w, wiz));
+        wiz->next();
+        ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
+        ASSERT_TRUE(QTest::qWaitFor(
+            [&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; }, 120000));
+        const FitResult &f = *wiz->context().fit;
+        ASSERT_FALSE(f.trials.empty());
+        const TrialFit &t = f.trials.front();
+        ASSERT_EQ(QString::fromStdString(t.id), id);
+        ASSERT_FALSE(t.used);
+        ASSERT_EQ(t.rejectReason.code, DiagnosisCode::SegmentNotStill);
+        EXPECT_NE(printed.find(t.rejectReason.english()), std::string::npos) << printed;
+        // The summary's line for it: Persian words, the trial's id, its times in Persian digits.
+        const QString reason = diagnosisText(t.rejectReason);
+        QString line;
+        for (const QString &l : wiz->fitPage()->summary()->text().split(QLatin1Char('\n')))
+            if (l.contains(reason))
+                line = l;
+        ASSERT_FALSE(line.isEmpty()) << wiz->fitPage()->summary()->text().toStdString();
+        EXPECT_TRUE(line.contains(id));
+        EXPECT_TRUE(latinWordsLeft(line, f).isEmpty())
+            << latinWordsLeft(line, f).join(QLatin1Char(' ')).toStdString() << "\n"
+            << line.toStdString();
+        for (const DiagnosisArg &a : t.rejectReason.args) {
+            EXPECT_TRUE(line.contains(diagnosisArgText(a))) << line.toStdString();
+            EXPECT_FALSE(line.contains(QString::fromStdString(a.english()))) << line.toStdString();
+        }
+        guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_rejected_trial_fa"));
         wiz->reject();
         w.disconnectSource();
     }

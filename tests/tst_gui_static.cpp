@@ -22,6 +22,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
@@ -469,6 +470,75 @@ TEST(GuiStatic, RefusalsAndAdviceAreInPersianWithNoEnglishSentence)
         EXPECT_TRUE(label.contains(diagnosisText(advice.message))) << label.toStdString();
         expectPersian(label);
         guitest::screenshot(&page, QStringLiteral("static_cross_validation_fa"));
+    }
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
+}
+
+/// `text` without Latin-script words once `names` (file names, paths) are taken out.
+void expectNoLatinWords(const QString &text, const QStringList &names)
+{
+    const QStringList left = guitest::latinWordsLeft(text, names);
+    EXPECT_TRUE(left.isEmpty()) << left.join(QLatin1Char(' ')).toStdString() << "\n"
+                                << text.toStdString();
+}
+
+TEST(GuiStatic, ARecordingsNotesAndErrorsAreInPersian)
+{
+    guitest::guiApp();
+    const std::string dir = test::scratchDir();
+    const std::string file = recording(dir, "rec.csv", 12, 7);
+    // The recorder killed mid-write: the last line has no line end.
+    {
+        std::ofstream out(file, std::ios::app);
+        out << "999.5,1";
+    }
+    const CsvReadResult csv = readSamplesCsv(file);
+    ASSERT_EQ(csv.notes.size(), 1u);
+    ASSERT_EQ(csv.notes[0].code, DiagnosisCode::SamplesTornLastLine);
+    const QString where = QString::fromStdString(csv.notes[0].args[0].text); // file:line
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    {
+        StaticPage page;
+        page.resize(1250, 860);
+        page.show();
+        page.initStaticSpin()->setValue(5.0);
+        // Loaded with its note, worded in Persian; the file and line stay as they are.
+        ASSERT_TRUE(page.load(QString::fromStdString(file))) << page.message().toStdString();
+        const QString message = page.message();
+        EXPECT_TRUE(message.contains(diagnosisText(csv.notes[0]))) << message.toStdString();
+        EXPECT_TRUE(message.contains(where)) << message.toStdString();
+        EXPECT_FALSE(message.contains(QStringLiteral("torn write"))) << message.toStdString();
+        expectNoLatinWords(message, {where});
+        guitest::screenshot(&page, QStringLiteral("static_torn_note_fa"));
+
+        // A folder where a recording was expected: a Persian error naming it.
+        EXPECT_FALSE(page.load(QString::fromStdString(dir)));
+        EXPECT_TRUE(page.message().contains(QString::fromStdString(dir)))
+            << page.message().toStdString();
+        EXPECT_TRUE(page.message().contains(diagnosisWord("samples file")))
+            << page.message().toStdString();
+        expectNoLatinWords(page.message(), {QString::fromStdString(dir)});
+
+        // t going back: the numbers, and the line, in Persian digits.
+        const std::string back = dir + "/back.csv";
+        test::writeText(back, "t,ex,ey,ez\n0.5,1,2,3\n0.25,1,2,3\n0.75,1,2,3\n");
+        EXPECT_FALSE(page.load(QString::fromStdString(back)));
+        const QString error = page.message();
+        expectNoLatinWords(error, {QString::fromStdString(back) + QStringLiteral(":3")});
+        for (const DiagnosisArg &a : {DiagnosisArg::number(0.25, 'g', 9),
+                                      DiagnosisArg::number(0.5, 'g', 9), DiagnosisArg::integer(2)})
+            EXPECT_TRUE(error.contains(diagnosisArgText(a))) << error.toStdString();
+        EXPECT_TRUE(error.contains(QString::fromUtf8("۰٫۲۵"))) << error.toStdString();
+        // A bad line: which column and what is wrong, in Persian.
+        const std::string nan = dir + "/nan.csv";
+        test::writeText(nan, "t,ex,ey,ez\n0,1,2,3\n0.01,1,nan,3\n");
+        EXPECT_FALSE(page.load(QString::fromStdString(nan)));
+        EXPECT_TRUE(page.message().contains(
+            diagnosisText({DiagnosisCode::SamplesValueNaN, {DiagnosisArg::name("ey")}, {}})))
+            << page.message().toStdString();
+        expectNoLatinWords(page.message(), {QString::fromStdString(nan) + QStringLiteral(":3"),
+                                            QStringLiteral("ey")});
+        guitest::screenshot(&page, QStringLiteral("static_bad_file_fa"));
     }
     ASSERT_TRUE(installLanguage(QStringLiteral("en")));
 }

@@ -61,8 +61,8 @@ TEST(SamplesCsv, TornLastLineIsIgnoredWithANote)
     const auto r = parseSamplesCsv("t,ex,ey,ez\n0,1,2,3\n0.01,1,2,3\n0.02,1,2", "s.csv");
     EXPECT_EQ(r.samples.size(), 2u);
     ASSERT_EQ(r.notes.size(), 1u);
-    EXPECT_NE(r.notes[0].find("s.csv:4"), std::string::npos);
-    EXPECT_NE(r.notes[0].find("torn"), std::string::npos);
+    EXPECT_NE(r.notes[0].english().find("s.csv:4"), std::string::npos);
+    EXPECT_NE(r.notes[0].english().find("torn"), std::string::npos);
 }
 
 TEST(SamplesCsv, RejectsEveryMalformedCaseWithFileLineAndReason)

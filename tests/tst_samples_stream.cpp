@@ -35,7 +35,7 @@ struct Blocks
 {
     SampleSeries all;
     std::vector<std::size_t> sizes;
-    std::vector<std::string> notes;
+    std::vector<Diagnosis> notes;
 };
 
 Blocks readBlocks(const std::string &path, std::size_t blockSamples)
@@ -70,7 +70,7 @@ TEST(SamplesStream, BlocksAreTheWholeFileInOrder)
     EXPECT_EQ(b.all.t, whole.samples.t);
     EXPECT_EQ(b.all.e, whole.samples.e);
     EXPECT_EQ(b.all.gaps, whole.samples.gaps);
-    EXPECT_EQ(b.notes, whole.notes);
+    EXPECT_EQ(englishJoined(b.notes, "\n"), englishJoined(whole.notes, "\n"));
     ASSERT_EQ(b.notes.size(), 1u);
     ASSERT_EQ(b.sizes.size(), (1000u + 63u) / 64u);
     for (std::size_t k = 0; k + 1 < b.sizes.size(); ++k)

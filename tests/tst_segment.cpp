@@ -83,7 +83,8 @@ TEST(Segment, RejectsAWindowWithoutMotion)
     st.rest(5.0);
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 4.9));
     EXPECT_FALSE(seg.ok);
-    EXPECT_NE(seg.reason.find("no motion found between t = 0.00 and 4.90 s"), std::string::npos)
+    EXPECT_NE(seg.reason.english().find("no motion found between t = 0.00 and 4.90 s"),
+              std::string::npos)
         << seg.reason;
 }
 
@@ -93,11 +94,13 @@ TEST(Segment, RejectsMotionTouchingEitherEdge)
     st.standardTrial();
     Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 2.3, 5.9));
     EXPECT_FALSE(seg.ok);
-    EXPECT_NE(seg.reason.find("touches the start of the window (t = 2.30 s)"), std::string::npos)
+    EXPECT_NE(seg.reason.english().find("touches the start of the window (t = 2.30 s)"),
+              std::string::npos)
         << seg.reason;
     seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 3.5));
     EXPECT_FALSE(seg.ok);
-    EXPECT_NE(seg.reason.find("touches the end of the window"), std::string::npos) << seg.reason;
+    EXPECT_NE(seg.reason.english().find("touches the end of the window"), std::string::npos)
+        << seg.reason;
 }
 
 TEST(Segment, RejectsTooShortRests)
@@ -106,7 +109,8 @@ TEST(Segment, RejectsTooShortRests)
     st.standardTrial();
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 1.55, 5.9));
     EXPECT_FALSE(seg.ok);
-    EXPECT_NE(seg.reason.find("no rest before the slide"), std::string::npos) << seg.reason;
+    EXPECT_NE(seg.reason.english().find("no rest before the slide"), std::string::npos)
+        << seg.reason;
 }
 
 TEST(Segment, RejectsTwoSeparateBursts)
@@ -119,7 +123,8 @@ TEST(Segment, RejectsTwoSeparateBursts)
     st.rest(2.0);
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Slide, 0.0, 8.4));
     EXPECT_FALSE(seg.ok);
-    EXPECT_NE(seg.reason.find("two separate motion bursts"), std::string::npos) << seg.reason;
+    EXPECT_NE(seg.reason.english().find("two separate motion bursts"), std::string::npos)
+        << seg.reason;
 }
 
 TEST(Segment, APushACruiseAndABrakeAreOneSlide)
@@ -165,7 +170,8 @@ TEST(Segment, StaticTrialMustBeStillAndNamesTheSpan)
     st.rest(3.0);
     const Segmentation seg = segmentTrial(st.s, st.trial(TrialKind::Static, 0.0, 6.5));
     EXPECT_FALSE(seg.ok);
-    EXPECT_NE(seg.reason.find("not still: motion at t = "), std::string::npos) << seg.reason;
+    EXPECT_NE(seg.reason.english().find("not still: motion at t = "), std::string::npos)
+        << seg.reason;
 }
 
 TEST(Segment, NoiseFreeDataStillSegments)
@@ -211,7 +217,7 @@ TEST(Segment, AWindowEndingInMotionAtTheLastSampleReadsNothingBeyondIt)
         results.push_back(segmentTrial(s, trial));
     }
     EXPECT_FALSE(results[0].ok) << "the slide has no rest after it";
-    EXPECT_EQ(results[0].reason, results[1].reason);
+    EXPECT_EQ(results[0].reason.english(), results[1].reason.english());
     EXPECT_EQ(results[0].detected.begin, results[1].detected.begin);
     EXPECT_EQ(results[0].detected.end, results[1].detected.end);
 }

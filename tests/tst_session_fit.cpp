@@ -54,7 +54,7 @@ TEST(SessionFit, ANoiseFreeSessionIsRecoveredWithItsUncertaintyAndFiguresAsTheir
         EXPECT_DOUBLE_EQ(o.uncertainty->oneG.axis[a].worstMps2, u.oneG.axis[a].worstMps2);
         EXPECT_DOUBLE_EQ(o.uncertainty->oneG.axis[a].rmsMps2, u.oneG.axis[a].rmsMps2);
     }
-    ASSERT_TRUE(o.figures && o.figures->valid) << (o.figures ? o.figures->problem : "");
+    ASSERT_TRUE(o.figures && o.figures->valid) << (o.figures ? o.figures->problem.english() : "");
     const DatasheetFigures d = datasheetFigures(o.fit.model, figuresCovariance(o.fit), s.info);
     for (int a = 0; a < 3; ++a) {
         EXPECT_DOUBLE_EQ(o.figures->axis[a].sensitivity.value, d.axis[a].sensitivity.value);

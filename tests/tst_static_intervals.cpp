@@ -109,7 +109,7 @@ TEST(StaticIntervals, NoiseFreeRestStillWorksWithANote)
     const StaticDetection d = detectStaticIntervals(sim.samples, settingsFor(plan));
     EXPECT_EQ(d.intervals.size(), sim.holds.size());
     ASSERT_FALSE(d.notes.empty());
-    EXPECT_NE(d.notes.front().find("no noise"), std::string::npos);
+    EXPECT_NE(d.notes.front().english().find("no noise"), std::string::npos);
 }
 
 TEST(StaticIntervals, DisturbedRestIsNoted)
@@ -120,8 +120,8 @@ TEST(StaticIntervals, DisturbedRestIsNoted)
         sim.samples.e[i] += Vec3(30.0 * std::sin(0.5 * static_cast<double>(i)), 0.0, 0.0);
     const StaticDetection d = detectStaticIntervals(sim.samples, settingsFor(plan));
     bool noted = false;
-    for (const std::string &n : d.notes)
-        noted = noted || n.find("initial rest") != std::string::npos;
+    for (const Diagnosis &n : d.notes)
+        noted = noted || n.english().find("initial rest") != std::string::npos;
     EXPECT_TRUE(noted);
 }
 

@@ -4440,6 +4440,301 @@ rejected %1: %2</source>
 <context>
     <name>DiagnosisText</name>
     <message>
+        <source>expected %1 columns (%2), found %3</source>
+        <extracomment>a bad line of a recording. %1: the columns a line needs; %2: their names (t,ex,ey,ez); %3: the fields found</extracomment>
+        <translation>%1 ستون (%2) انتظار می‌رفت، %3 پیدا شد</translation>
+    </message>
+    <message>
+        <source>column %1: value %2 is out of range</source>
+        <extracomment>a bad line of a recording. %1: the column's name; %2: the field (quoted)</extracomment>
+        <translation>ستون %1: مقدار %2 بیرون از بازه است</translation>
+    </message>
+    <message>
+        <source>column %1: %2 is not a number</source>
+        <extracomment>a bad line of a recording. %1: the column's name; %2: the field (quoted)</extracomment>
+        <translation>ستون %1: %2 عدد نیست</translation>
+    </message>
+    <message>
+        <source>column %1: value is NaN, which no sensor reports</source>
+        <extracomment>a bad line of a recording. %1: the column's name</extracomment>
+        <translation>ستون %1: مقدار «نا‌عدد» است، که هیچ حسگری گزارش نمی‌کند</translation>
+    </message>
+    <message>
+        <source>column %1: value is infinite, which no sensor reports</source>
+        <extracomment>a bad line of a recording. %1: the column's name</extracomment>
+        <translation>ستون %1: مقدار بی‌نهایت است، که هیچ حسگری گزارش نمی‌کند</translation>
+    </message>
+    <message>
+        <source>column %1: value %2 is beyond ±%3, which no sensor reports</source>
+        <extracomment>a bad line of a recording. %1: the column's name; %2: the value; %3: the largest a sensor reports</extracomment>
+        <translation>ستون %1: مقدار %2 فراتر از ±%3 است، که هیچ حسگری گزارش نمی‌کند</translation>
+    </message>
+    <message>
+        <source>column %1: %2 °C is outside %3…%4 °C, which no accelerometer reports (a wrong column, or a raw register not converted to °C?)</source>
+        <extracomment>a bad line of a recording. %1: the column's name (temp_c); %2: the value, °C; %3, %4: the range an accelerometer reports, °C</extracomment>
+        <translation>ستون %1: %2 °C بیرون از %3…%4 °C است، که هیچ شتاب‌سنجی گزارش نمی‌کند (ستونی نادرست، یا ثبات خامی که به °C تبدیل نشده است؟)</translation>
+    </message>
+    <message>
+        <source>mixed separators: commas in a whitespace-separated file</source>
+        <extracomment>a bad line of a recording; no numbers</extracomment>
+        <translation>جداکننده‌های درهم: ویرگول در پرونده‌ای که با فاصله جدا شده است</translation>
+    </message>
+    <message>
+        <source>trailing comma after the last column</source>
+        <extracomment>a bad line of a recording; no numbers</extracomment>
+        <translation>ویرگول اضافه پس از آخرین ستون</translation>
+    </message>
+    <message>
+        <source>expected a comma after column %1</source>
+        <extracomment>a bad line of a recording. %1: the column's name</extracomment>
+        <translation>پس از ستون %1 ویرگول انتظار می‌رفت</translation>
+    </message>
+    <message>
+        <source>expected the header “%1”, found %2</source>
+        <extracomment>a recording's bad header. %1: the header expected (t,ex,ey,ez); %2: the line found (quoted)</extracomment>
+        <translation>سرآیند «%1» انتظار می‌رفت، %2 پیدا شد</translation>
+    </message>
+    <message>
+        <source>the header has more than the 4 columns %1</source>
+        <extracomment>a recording's bad header. %1: the header expected (t,ex,ey,ez)</extracomment>
+        <translation>سرآیند بیش از ۴ ستون %1 دارد</translation>
+    </message>
+    <message>
+        <source>the header has more than the 4 columns %1 and the optional %2</source>
+        <extracomment>a recording's bad header. %1: the header expected (t,ex,ey,ez); %2: the optional fifth column (temp_c)</extracomment>
+        <translation>سرآیند بیش از ۴ ستون %1 و ستون اختیاری %2 دارد</translation>
+    </message>
+    <message>
+        <source>the window holds only %1 samples</source>
+        <extracomment>why a trial was rejected. %1: the samples in the trial's window</extracomment>
+        <translation>پنجرهٔ آزمایش تنها %1 نمونه دارد</translation>
+    </message>
+    <message>
+        <source>not still: motion at t = %1–%2 s (a static trial must be still throughout)</source>
+        <extracomment>why a static trial was rejected. %1, %2: when the motion starts and ends, s</extracomment>
+        <translation>ساکن نبود: حرکت در t = %1 تا %2 s (آزمایش ایستا باید از آغاز تا پایان ساکن بماند)</translation>
+    </message>
+    <message>
+        <source>no motion found between t = %1 and %2 s: the mean never leaves the rest mean by more than %3σ (χ² %4 of %5 needed) and the variance never rises above %6× the rest noise</source>
+        <extracomment>why a slide was rejected. %1, %2: the trial's window, s; %3: the largest deviation of the mean, σ; %4: its χ²; %5: the χ² that detects motion; %6: the variance factor that detects motion</extracomment>
+        <translation>میان t = %1 و %2 s حرکتی پیدا نشد: میانگین هرگز بیش از %3σ از میانگین سکون دور نمی‌شود (χ² برابر %4، در حالی که %5 لازم است) و واریانس هرگز از %6 برابر نویز سکون بالاتر نمی‌رود</translation>
+    </message>
+    <message>
+        <source>two separate motion bursts, at t = %1–%2 s and %3–%4 s: one slide per trial</source>
+        <extracomment>why a slide was rejected. %1, %2: when the first burst starts and ends, s; %3, %4: the second's, s</extracomment>
+        <translation>دو حرکت جدا از هم، در t = %1 تا %2 s و %3 تا %4 s: در هر آزمایش تنها یک لغزش</translation>
+    </message>
+    <message>
+        <source>the motion touches the start of the window (t = %1 s): the trial must begin at rest</source>
+        <extracomment>why a slide was rejected. %1: the window's start, s</extracomment>
+        <translation>حرکت به آغاز پنجره می‌رسد (t = %1 s): آزمایش باید در حال سکون آغاز شود</translation>
+    </message>
+    <message>
+        <source>the motion touches the end of the window (t = %1 s): the trial must end at rest</source>
+        <extracomment>why a slide was rejected. %1: the window's end, s</extracomment>
+        <translation>حرکت به پایان پنجره می‌رسد (t = %1 s): آزمایش باید در حال سکون پایان یابد</translation>
+    </message>
+    <message>
+        <source>no rest before the slide: only %1 s of stillness before t = %2 s (at least %3 s needed)</source>
+        <extracomment>why a slide was rejected. %1: the stillness before the slide, s; %2: when the slide starts, s; %3: the stillness needed, s</extracomment>
+        <translation>پیش از لغزش سکونی نیست: تنها %1 s سکون پیش از t = %2 s (دست‌کم %3 s لازم است)</translation>
+    </message>
+    <message>
+        <source>no rest after the slide: only %1 s of stillness after t = %2 s (at least %3 s needed)</source>
+        <extracomment>why a slide was rejected. %1: the stillness after the slide, s; %2: when the slide ends, s; %3: the stillness needed, s</extracomment>
+        <translation>پس از لغزش سکونی نیست: تنها %1 s سکون پس از t = %2 s (دست‌کم %3 s لازم است)</translation>
+    </message>
+    <message>
+        <source>fixture face %1 up: hold still</source>
+        <extracomment>a planned trial's instruction. %1: the fixture face up (+x … −z)</extracomment>
+        <translation>وجه %1 فیکسچر رو به بالا: ساکن نگه دارید</translation>
+    </message>
+    <message>
+        <source>fixture face %1 up, axis %2 along the rail</source>
+        <extracomment>a planned trial's instruction. %1: the fixture face up; %2: the fixture axis along the rail</extracomment>
+        <translation>وجه %1 فیکسچر رو به بالا، محور %2 در امتداد ریل</translation>
+    </message>
+    <message>
+        <source>45° wedge, fixture face %1 on the wedge, axis %2 along the rail, leaning left</source>
+        <extracomment>a planned slide on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵°، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل، متمایل به چپ</translation>
+    </message>
+    <message>
+        <source>45° wedge, fixture face %1 on the wedge, axis %2 along the rail, leaning right</source>
+        <extracomment>a planned slide on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵°، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل، متمایل به راست</translation>
+    </message>
+    <message>
+        <source>45° wedge, fixture face %1 on the wedge, axis %2 along the rail, wedge leaning forward</source>
+        <extracomment>a candidate slide on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵°، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل، گُوِه متمایل به جلو</translation>
+    </message>
+    <message>
+        <source>45° wedge, fixture face %1 on the wedge, axis %2 along the rail, wedge leaning sideways</source>
+        <extracomment>a candidate slide on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵°، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل، گُوِه متمایل به پهلو</translation>
+    </message>
+    <message>
+        <source>45° wedge leaning forward, fixture face %1 on the wedge, axis %2 along the rail: hold still</source>
+        <extracomment>a planned static hold on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵° متمایل به جلو، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل: ساکن نگه دارید</translation>
+    </message>
+    <message>
+        <source>45° wedge leaning backward, fixture face %1 on the wedge, axis %2 along the rail: hold still</source>
+        <extracomment>a planned static hold on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵° متمایل به عقب، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل: ساکن نگه دارید</translation>
+    </message>
+    <message>
+        <source>45° wedge leaning sideways, fixture face %1 on the wedge, axis %2 along the rail: hold still</source>
+        <extracomment>a planned static hold on the 45° wedge. %1: the fixture face on the wedge; %2: the fixture axis along the rail</extracomment>
+        <translation>گُوِهٔ ۴۵° متمایل به پهلو، وجه %1 فیکسچر روی گُوِه، محور %2 در امتداد ریل: ساکن نگه دارید</translation>
+    </message>
+    <message>
+        <source>%1, a brisk push</source>
+        <extracomment>a fast slide (the dynamic plan). %1: the slide's instruction (the sentences above)</extracomment>
+        <translation>%1، با یک هُل تند</translation>
+    </message>
+    <message>
+        <source>as recorded</source>
+        <extracomment>a resumed trial's instruction when its placement is a rotation matrix</extracomment>
+        <translation>همان‌گونه که ثبت شده است</translation>
+    </message>
+    <message>
+        <source>%1: the last line has no line end (a torn write?) and was ignored</source>
+        <extracomment>a note on a recording. %1: the file and line (file:line)</extracomment>
+        <translation>%1: خط آخر پایان خط ندارد (نوشتنی نیمه‌کاره؟) و نادیده گرفته شد</translation>
+    </message>
+    <message>
+        <source>%1: the device comment could not be read (%2) and was ignored</source>
+        <extracomment>a note on a recording. %1: the file and line (file:line); %2: why (the parser's words, in English)</extracomment>
+        <translation>%1: توضیح دستگاه خوانده نشد (%2) و نادیده گرفته شد</translation>
+    </message>
+    <message>
+        <source>trial %1: window end %2 s clipped to the recording's first sample at %3 s</source>
+        <extracomment>a note on a session. %1: the trial's id (quoted); %2: the window end given, s; %3: the first sample's t, s</extracomment>
+        <translation>آزمایش %1: پایان پنجره در %2 s به نخستین نمونهٔ ضبط در %3 s بریده شد</translation>
+    </message>
+    <message>
+        <source>trial %1: window end %2 s clipped to the recording's last sample at %3 s</source>
+        <extracomment>a note on a session. %1: the trial's id (quoted); %2: the window end given, s; %3: the last sample's t, s</extracomment>
+        <translation>آزمایش %1: پایان پنجره در %2 s به آخرین نمونهٔ ضبط در %3 s بریده شد</translation>
+    </message>
+    <message>
+        <source>the initial rest varies far more than white noise would (q99/median = %1): was the sensor really still? Check the initial-rest duration</source>
+        <extracomment>a note of the static detection. %1: the 99th percentile of the rest's window variance over its median</extracomment>
+        <translation>سکون آغازین بسیار بیش از نویز سفید تغییر می‌کند (q۹۹/میانه = %1): آیا حسگر واقعاً ساکن بود؟ مدت سکون آغازین را بررسی کنید</translation>
+    </message>
+    <message>
+        <source>the initial rest shows no noise at all: the threshold uses the numerical floor of the rolling variance instead</source>
+        <extracomment>a note of the static detection; no numbers</extracomment>
+        <translation>سکون آغازین هیچ نویزی نشان نمی‌دهد: آستانه به جای آن از کف عددی واریانس غلتان استفاده می‌کند</translation>
+    </message>
+    <message>
+        <source>motion inside the initial rest: its longest still part (%1 s) is used</source>
+        <extracomment>a note of the static detection. %1: the longest still part's duration, s</extracomment>
+        <translation>حرکت درون سکون آغازین: بلندترین بخش ساکن آن (%1 s) به کار رفته است</translation>
+    </message>
+    <message>
+        <source>T is singular: the model does not invert</source>
+        <extracomment>why the datasheet figures are not available; no numbers</extracomment>
+        <translation>T منفرد است: مدل وارون‌پذیر نیست</translation>
+    </message>
+    <message>
+        <source>no raw reading gives zero specific force (the model does not invert near 0 g)</source>
+        <extracomment>why the datasheet figures are not available; no numbers</extracomment>
+        <translation>هیچ خوانش خامی نیروی ویژهٔ صفر نمی‌دهد (مدل نزدیک ۰ g وارون‌پذیر نیست)</translation>
+    </message>
+    <message>
+        <source>the model's sensitivity matrix has a zero diagonal entry</source>
+        <extracomment>why the datasheet figures are not available; no numbers</extracomment>
+        <translation>ماتریس حساسیت مدل یک درایهٔ قطری صفر دارد</translation>
+    </message>
+    <message>
+        <source>the figures' uncertainty could not be propagated (the model does not invert near its fitted value)</source>
+        <extracomment>why the datasheet figures are not available; no numbers</extracomment>
+        <translation>عدم‌قطعیت شاخص‌ها قابل انتشار نبود (مدل نزدیک مقدار برازش‌شده‌اش وارون‌پذیر نیست)</translation>
+    </message>
+    <message>
+        <source>%1 (as the file recorded it)</source>
+        <extracomment>why the datasheet figures are not available, as an older coefficients file recorded it. %1: that text (English)</extracomment>
+        <translation>%1 (همان‌گونه که پرونده ثبت کرده است)</translation>
+    </message>
+    <message>
+        <source>is a socket, not a %1</source>
+        <extracomment>why a file cannot be read. %1: the kind of file expected (samples file, …)</extracomment>
+        <translation>یک سوکت است، نه یک %1</translation>
+    </message>
+    <message>
+        <source>cannot open the %1 for reading (%2)</source>
+        <extracomment>why a file cannot be read. %1: the kind of file expected; %2: the system's reason (English)</extracomment>
+        <translation>%1 را نمی‌توان برای خواندن باز کرد (%2)</translation>
+    </message>
+    <message>
+        <source>cannot read the %1 (%2)</source>
+        <extracomment>why a file cannot be read. %1: the kind of file expected; %2: the system's reason (English)</extracomment>
+        <translation>%1 را نمی‌توان خواند (%2)</translation>
+    </message>
+    <message>
+        <source>is a folder, not a %1</source>
+        <extracomment>why a file cannot be read. %1: the kind of file expected</extracomment>
+        <translation>یک پوشه است، نه یک %1</translation>
+    </message>
+    <message>
+        <source>is a FIFO that no program wrote to in %1 s: nothing to read (start the program that writes it first)</source>
+        <extracomment>why a file cannot be read. %1: how long it was waited for, s</extracomment>
+        <translation>یک صف نام‌دار است که هیچ برنامه‌ای در %1 s در آن ننوشت: چیزی برای خواندن نیست (نخست برنامه‌ای را که در آن می‌نویسد آغاز کنید)</translation>
+    </message>
+    <message>
+        <source>read error: the %1 could not be read completely (%2)</source>
+        <extracomment>why a file cannot be read. %1: the kind of file expected; %2: the system's reason (English)</extracomment>
+        <translation>خطای خواندن: %1 را نمی‌توان به‌طور کامل خواند (%2)</translation>
+    </message>
+    <message>
+        <source>is larger than %1 MB: this is not a %2</source>
+        <extracomment>why a file cannot be read. %1: the largest such file, MB; %2: the kind of file expected</extracomment>
+        <translation>بزرگ‌تر از %1 MB است: این یک %2 نیست</translation>
+    </message>
+    <message>
+        <source>malformed JSON: %1</source>
+        <extracomment>why a JSON file cannot be read. %1: the JSON parser's reason (English)</extracomment>
+        <translation>جی‌سان نادرست: %1</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level</source>
+        <extracomment>why a JSON file cannot be read; no numbers</extracomment>
+        <translation>در بالاترین سطح یک شیء جی‌سان انتظار می‌رفت</translation>
+    </message>
+    <message>
+        <source>no header and no samples: the file is empty</source>
+        <extracomment>why a recording cannot be read; no numbers</extracomment>
+        <translation>نه سرآیند دارد و نه نمونه: پرونده خالی است</translation>
+    </message>
+    <message>
+        <source>the file has a header but no samples</source>
+        <extracomment>why a recording cannot be read; no numbers</extracomment>
+        <translation>پرونده سرآیند دارد ولی نمونه ندارد</translation>
+    </message>
+    <message>
+        <source>t = %1 repeats the previous sample's t = %2 (line %3): t must be strictly increasing</source>
+        <extracomment>why a recording cannot be read. %1: the sample's t, s; %2: the previous sample's t, s; %3: the previous sample's line</extracomment>
+        <translation>t = %1 همان t = %2 نمونهٔ پیشین (خط %3) را تکرار می‌کند: t باید اکیداً صعودی باشد</translation>
+    </message>
+    <message>
+        <source>t = %1 goes back before the previous sample's t = %2 (line %3): t must be strictly increasing</source>
+        <extracomment>why a recording cannot be read. %1: the sample's t, s; %2: the previous sample's t, s; %3: the previous sample's line</extracomment>
+        <translation>t = %1 به پیش از t = %2 نمونهٔ پیشین (خط %3) بازمی‌گردد: t باید اکیداً صعودی باشد</translation>
+    </message>
+    <message>
+        <source>a line longer than %1 bytes: this is not a samples file (a samples line is under 200 bytes, a comment under %2)</source>
+        <extracomment>why a recording cannot be read. %1, %2: the longest line allowed, bytes (the same number twice)</extracomment>
+        <translation>خطی بلندتر از %1 بایت: این پرونده‌ای از نمونه‌ها نیست (هر خط نمونه کمتر از ۲۰۰ بایت است و هر توضیح کمتر از %2)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <extracomment>a file that cannot be read. %1: the file (with its line, or a JSON path); %2: why</extracomment>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
         <source>%1 of %2 trials were rejected: the rest were too few to trust</source>
         <extracomment>%1: trials rejected; %2: trials in the session</extracomment>
         <translation>%1 آزمایش از %2 آزمایش کنار گذاشته شد: آزمایش‌های باقی‌مانده برای اعتماد بسیار کم‌اند</translation>
@@ -4842,6 +5137,26 @@ rejected %1: %2</source>
 </context>
 <context>
     <name>DiagnosisWord</name>
+    <message>
+        <source>samples file</source>
+        <extracomment>the kind of file expected (“… is a folder, not a samples file”)</extracomment>
+        <translation>پروندهٔ نمونه‌ها</translation>
+    </message>
+    <message>
+        <source>JSON file</source>
+        <extracomment>the kind of file expected (“… is a folder, not a JSON file”)</extracomment>
+        <translation>پروندهٔ جی‌سان</translation>
+    </message>
+    <message>
+        <source>calibration file</source>
+        <extracomment>the kind of file expected: a calibration kept in the history</extracomment>
+        <translation>پروندهٔ کالیبراسیون</translation>
+    </message>
+    <message>
+        <source>calibration index</source>
+        <extracomment>the kind of file expected: the calibration history's index</extracomment>
+        <translation>فهرست کالیبراسیون‌ها</translation>
+    </message>
     <message>
         <source>linear</source>
         <extracomment>a model&apos;s name in a diagnosis (“the linear model is not determined …”)</extracomment>

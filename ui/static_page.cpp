@@ -275,7 +275,10 @@ bool StaticPage::load(const QString &fileName)
     CsvReadResult csv;
     try {
         csv = readSamplesCsv(fileName.toStdString());
-    } catch (const std::exception &e) {
+    } catch (const InputError &e) {
+        setMessage(tr("Cannot read the recording: %1").arg(inputErrorText(e)), true);
+        return false;
+    } catch (const std::exception &e) { // bad_alloc on a huge file
         setMessage(tr("Cannot read the recording: %1").arg(QString::fromStdString(e.what())), true);
         return false;
     }
@@ -304,11 +307,7 @@ bool StaticPage::load(const QString &fileName)
     intervalsChanged();
     const bool ok = detect();
     if (ok && !csv.notes.empty()) {
-        QStringList notes;
-        for (const std::string &n : csv.notes)
-            notes << QString::fromStdString(n);
-        setMessage(m_messageText + QLatin1Char(' ') +
-                       tr("Notes: %1").arg(notes.join(QLatin1String("; "))),
+        setMessage(m_messageText + QLatin1Char(' ') + tr("Notes: %1").arg(diagnosisList(csv.notes)),
                    false);
     }
     return ok;

@@ -71,11 +71,13 @@ bool SessionStore::create(const QString &folder, const SessionInfo &info, const 
 bool SessionStore::resume(const QString &folder, QString &error)
 {
     close();
+    m_inputError.reset();
     m_folder = QDir(folder).absolutePath();
     try {
         m_info = readSessionFile(manifestPath());
     } catch (const InputError &e) {
         error = QString::fromStdString(e.what());
+        m_inputError = e;
         return false;
     }
     m_plan =
@@ -97,6 +99,7 @@ bool SessionStore::resume(const QString &folder, QString &error)
             old = readSamplesCsv(keep.toStdString()).samples;
         } catch (const InputError &e) {
             error = QString::fromStdString(e.what());
+            m_inputError = e;
             return false;
         }
     }

@@ -10,12 +10,14 @@
 /// a headless recorder could); one thread, the one that owns the Recorder's caller.
 
 #include "adapters/acquire/recorder.h"
+#include "core/base/input_error.h"
 #include "core/model/session.h"
 
 #include <QCoreApplication>
 #include <QString>
 
 #include <memory>
+#include <optional>
 
 namespace accelcal::acquire {
 
@@ -34,6 +36,9 @@ public:
     /// Reopens the unfinished session in `folder`. Its recording so far is kept (the old file
     /// stays next to it as samples.run-N.csv).
     bool resume(const QString &folder, QString &error);
+    /// The reader's error when the last resume() failed on the session's files (its manifest,
+    /// its recording), for the GUI to word in the user's language; none otherwise.
+    const std::optional<InputError> &inputError() const { return m_inputError; }
     /// True if `folder` holds a session that was not finished (exported).
     static bool isUnfinished(const QString &folder);
 
@@ -60,6 +65,7 @@ private:
     bool openRecorder(QString &error);
 
     bool m_open = false;
+    std::optional<InputError> m_inputError;
     QString m_folder;
     QString m_plan;
     SessionInfo m_info;

@@ -115,11 +115,28 @@ QJsonObject figureJson(const Figure &f)
 
 } // namespace
 
+namespace {
+
+/// The datasheet figures' problem as a file recorded it (its English): the code whose words
+/// these are, or the text as it is (a file from before the codes, or with other words).
+Diagnosis datasheetProblemFrom(const std::string &text)
+{
+    for (DiagnosisCode c :
+         {DiagnosisCode::DatasheetTSingular, DiagnosisCode::DatasheetNoZeroReading,
+          DiagnosisCode::DatasheetZeroDiagonal, DiagnosisCode::DatasheetNotPropagated})
+        if (text == diagnosisInfo(c).english)
+            return {c, {}, {}};
+    return {DiagnosisCode::DatasheetAsRecorded, {DiagnosisArg::name(text)}, {}};
+}
+
+} // namespace
+
 QJsonObject datasheetFiguresJson(const DatasheetFigures &d)
 {
     if (!d.valid)
-        return QJsonObject{{QStringLiteral("available"), false},
-                           {QStringLiteral("problem"), QString::fromStdString(d.problem)}};
+        return QJsonObject{
+            {QStringLiteral("available"), false},
+            {QStringLiteral("problem"), QString::fromStdString(d.problem.english())}};
     static const char *const axis[3] = {"x", "y", "z"};
     QJsonArray axes;
     for (int i = 0; i < 3; ++i) {
@@ -287,7 +304,8 @@ std::optional<DatasheetFigures> datasheetFiguresFromJson(const QJsonObject &fit,
     DatasheetFigures d;
     if (!json::requireBool(o, QStringLiteral("available"), p)) {
         d.valid = false;
-        d.problem = json::requireString(o, QStringLiteral("problem"), p).toStdString();
+        d.problem = datasheetProblemFrom(
+            json::requireString(o, QStringLiteral("problem"), p).toStdString());
         return d;
     }
     d.valid = true;

@@ -52,10 +52,12 @@ QJsonObject parseObject(const QByteArray &bytes, const std::string &name)
             }
         }
         throw InputError(name + ":" + std::to_string(line) + ":" + std::to_string(col),
-                         "malformed JSON: " + err.errorString().toStdString());
+                         Diagnosis{DiagnosisCode::JsonMalformed,
+                                   {DiagnosisArg::name(err.errorString().toStdString())},
+                                   {}});
     }
     if (!doc.isObject())
-        throw InputError(name, "expected a JSON object at the top level");
+        throw InputError(name, Diagnosis{DiagnosisCode::JsonNotObject, {}, {}});
     return doc.object();
 }
 

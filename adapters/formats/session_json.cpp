@@ -255,7 +255,7 @@ bool writeSessionFile(const QString &fileName, const SessionInfo &s, QString &er
 }
 
 void validateTrialsAgainstSamples(SessionInfo &s, const SampleSeries &samples,
-                                  const std::string &fileName, std::vector<std::string> *notes)
+                                  const std::string &fileName, std::vector<Diagnosis> *notes)
 {
     const double first = samples.t.front(), last = samples.t.back();
     // One sample period (the recording's mean): a window end rounded to a whole millisecond or
@@ -270,10 +270,12 @@ void validateTrialsAgainstSamples(SessionInfo &s, const SampleSeries &samples,
             const double clipped = std::clamp(*end, first, last);
             if (clipped != *end && std::abs(clipped - *end) <= period) {
                 if (notes)
-                    notes->push_back(strformat("trial %s: window end %.6f s clipped to the "
-                                               "recording's %s sample at %.6f s",
-                                               quoteInput(t.id).c_str(), *end,
-                                               clipped == first ? "first" : "last", clipped));
+                    notes->push_back(
+                        {clipped == first ? DiagnosisCode::SessionWindowClippedFirst
+                                          : DiagnosisCode::SessionWindowClippedLast,
+                         {DiagnosisArg::name(quoteInput(t.id)), DiagnosisArg::number(*end, 'f', 6),
+                          DiagnosisArg::number(clipped, 'f', 6)},
+                         {}});
                 *end = clipped;
             }
         }

@@ -33,15 +33,16 @@ void checkSessionAgainstDevice(const SessionInfo &s, const parse::DeviceIdentity
 /// Throws InputError naming the trial.
 void validateTrialsAgainstSamples(SessionInfo &s, const SampleSeries &samples,
                                   const std::string &fileName,
-                                  std::vector<std::string> *notes = nullptr);
+                                  std::vector<Diagnosis> *notes = nullptr);
 
 /// A manifest with its samples loaded and checked.
 struct LoadedSession
 {
     SessionInfo info;
     SampleSeries samples;
-    QString folder;                 ///< the manifest's folder (paths resolve against it)
-    std::vector<std::string> notes; ///< non-fatal remarks from reading the samples
+    QString folder; ///< the manifest's folder (paths resolve against it)
+    std::vector<Diagnosis>
+        notes; ///< non-fatal remarks from reading the samples (samples.*, session.*)
     QString resolve(const std::string &relative) const;
 };
 

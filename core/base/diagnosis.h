@@ -15,6 +15,70 @@ namespace accelcal {
 
 enum class DiagnosisCode {
     None, ///< no diagnosis (an empty refusal): worded as nothing
+    // Why segmentation rejects a trial (core/signal/segment.cpp; TrialFit::rejectReason).
+    SegmentTooFewSamples, ///< samples %1
+    SegmentNotStill,      ///< motion from s %1, to s %2
+    SegmentNoMotion,  ///< window from s %1, to s %2, deviation σ %3, χ² %4, needed %5, factor %6
+    SegmentTwoBursts, ///< first from s %1, to s %2, second from s %3, to s %4
+    SegmentMotionAtStart, ///< window start s %1
+    SegmentMotionAtEnd,   ///< window end s %1
+    SegmentNoRestBefore,  ///< stillness s %1, before s %2, needed s %3
+    SegmentNoRestAfter,   ///< stillness s %1, after s %2, needed s %3
+    // What the technician does in a planned trial (PlannedTrial::instruction); faces are names.
+    PlanFaceHold,           ///< face up %1
+    PlanFaceSlide,          ///< face up %1, axis along the rail %2
+    PlanWedgeSlideLeft,     ///< face on the wedge %1, axis along the rail %2
+    PlanWedgeSlideRight,    ///< as PlanWedgeSlideLeft
+    PlanWedgeSlideForward,  ///< as PlanWedgeSlideLeft (candidatePlacements)
+    PlanWedgeSlideSideways, ///< as PlanWedgeSlideLeft (candidatePlacements)
+    PlanWedgeHoldForward,   ///< face on the wedge %1, axis along the rail %2
+    PlanWedgeHoldBackward,  ///< as PlanWedgeHoldForward
+    PlanWedgeHoldSideways,  ///< as PlanWedgeHoldForward
+    PlanBriskPush,          ///< the slide's instruction (sentence) %1
+    PlanAsRecorded,         ///< (no numbers): a resumed trial placed without up/along
+    // Non-fatal notes of the readers and the static detection.
+    SamplesTornLastLine,        ///< file:line (name) %1
+    SamplesDeviceCommentUnread, ///< file:line (name) %1, why (the parser's, English) %2
+    SessionWindowClippedFirst,  ///< trial (name) %1, end s %2, first sample s %3
+    SessionWindowClippedLast,   ///< trial (name) %1, end s %2, last sample s %3
+    StaticRestNotWhite,         ///< q99/median %1
+    StaticRestNoNoise,          ///< (no numbers)
+    StaticMotionInRest,         ///< still part s %1
+    // Why the datasheet figures are not available (DatasheetFigures::problem).
+    DatasheetTSingular,
+    DatasheetNoZeroReading,
+    DatasheetZeroDiagonal,
+    DatasheetNotPropagated,
+    DatasheetAsRecorded, ///< the problem as a coefficients file recorded it (English) %1
+    // Why a file cannot be read (InputError::diagnosis(); its where() names the file, line).
+    FileIsSocket,        ///< the file's kind (word) %1
+    FileCannotOpen,      ///< the file's kind (word) %1, the system's reason (English) %2
+    FileCannotRead,      ///< as FileCannotOpen
+    FileIsFolder,        ///< the file's kind (word) %1
+    FileFifoSilent,      ///< waited s %1
+    FileReadError,       ///< as FileCannotOpen
+    FileTooLarge,        ///< MB %1, the file's kind (word) %2
+    JsonMalformed,       ///< the JSON parser's reason (English) %1
+    JsonNotObject,       ///< (no numbers)
+    SamplesEmpty,        ///< (no numbers)
+    SamplesHeaderOnly,   ///< (no numbers)
+    SamplesTimeRepeats,  ///< t s %1, previous t s %2, its line %3
+    SamplesTimeGoesBack, ///< t s %1, previous t s %2, its line %3
+    SamplesLineTooLong,  ///< bytes %1, bytes %2 (the same)
+    // What is wrong with a samples file's line (its where() names file:line).
+    SamplesColumnCount,            ///< columns %1, their names (name) %2, found %3
+    SamplesValueOutOfRange,        ///< column (name) %1, the field (quoted) %2
+    SamplesNotANumber,             ///< column (name) %1, the field (quoted) %2
+    SamplesValueNaN,               ///< column (name) %1
+    SamplesValueInfinite,          ///< column (name) %1
+    SamplesValueBeyondRange,       ///< column (name) %1, value %2, limit %3
+    SamplesTemperatureImplausible, ///< column (name) %1, °C %2, from °C %3, to °C %4
+    SamplesMixedSeparators,
+    SamplesTrailingComma,
+    SamplesCommaExpected,         ///< column (name) %1
+    SamplesBadHeader,             ///< the header (name) %1, the line (quoted) %2
+    SamplesHeaderTooWide,         ///< the header (name) %1
+    SamplesHeaderTooWideOptional, ///< the header (name) %1, the optional column (name) %2
     // Why a determined fit disagrees with its data (core/calib/consistency.cpp).
     TrialsRejected,        ///< %1 trials rejected of %2
     TrialsDisagree,        ///< χ²/dof %1, limit %2

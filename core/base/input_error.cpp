@@ -1,12 +1,19 @@
 #include "core/base/input_error.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace accelcal {
 
 InputError::InputError(std::string where, const std::string &what)
     : std::runtime_error(where.empty() ? what : where + ": " + what), m_where(std::move(where))
 {
+}
+
+InputError::InputError(std::string where, Diagnosis what)
+    : InputError(std::move(where), what.english())
+{
+    m_diagnosis = std::move(what);
 }
 
 std::string fileLine(const std::string &file, long long line)

@@ -3,6 +3,8 @@
 /// The one exception type for bad input: it always names where (file, line or JSON path) and
 /// what is wrong, so every caller can show it to the user verbatim.
 
+#include "core/base/diagnosis.h"
+
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,10 +16,16 @@ class InputError : public std::runtime_error
 public:
     /// `where` is e.g. "session.json", "samples.csv:1234" or "session.json: trials[3].t_end".
     InputError(std::string where, const std::string &what);
+    /// The same with what is wrong as a diagnosis (file.*, json.*, samples.*): what() holds its
+    /// English, and the GUI words it in the user's language.
+    InputError(std::string where, Diagnosis what);
     const std::string &where() const { return m_where; }
+    /// What is wrong as a diagnosis; empty for a message given as English text only.
+    const Diagnosis &diagnosis() const { return m_diagnosis; }
 
 private:
     std::string m_where;
+    Diagnosis m_diagnosis;
 };
 
 /// "file:line" for messages.

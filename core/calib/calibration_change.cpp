@@ -106,7 +106,8 @@ std::string whyNotComparable(const CalibrationRecord &a, const CalibrationRecord
                    " has no datasheet figures (it was exported before they were kept in the "
                    "file): re-export it with this version's fit";
         if (!r->figures->valid)
-            return r->name + "'s datasheet figures are not available: " + r->figures->problem;
+            return r->name +
+                   "'s datasheet figures are not available: " + r->figures->problem.english();
     }
     const DatasheetFigures &fa = *a.figures, &fb = *b.figures;
     if (fa.hasNominal != fb.hasNominal) {

@@ -35,7 +35,7 @@ ConformityStatement conformityStatement(const DatasheetFigures &d, double covera
     ConformityStatement s;
     s.coverageFactor = coverageFactor;
     if (!d.valid) {
-        s.why = "the datasheet figures are not available: " + d.problem;
+        s.why = "the datasheet figures are not available: " + d.problem.english();
         return s;
     }
     if (!d.limits) {

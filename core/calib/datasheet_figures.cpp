@@ -51,16 +51,16 @@ Vec3 quadraticPart(const SensorModel &m, const Vec3 &d)
     return m.A() * d12 + m.S() * d2;
 }
 
-bool compute(const SensorModel &m, double g, double nominal, Values &v, std::string &why)
+bool compute(const SensorModel &m, double g, double nominal, Values &v, Diagnosis &why)
 {
     const Mat3 T = m.T();
     if (!T.allFinite() || std::abs(T.determinant()) <= 1e-12 * std::pow(T.norm(), 3)) {
-        why = "T is singular: the model does not invert";
+        why = {DiagnosisCode::DatasheetTSingular, {}, {}};
         return false;
     }
     Vec3 e0;
     if (!invertModel(m, Vec3::Zero(), e0, 1e-10 * g)) {
-        why = "no raw reading gives zero specific force (the model does not invert near 0 g)";
+        why = {DiagnosisCode::DatasheetNoZeroReading, {}, {}};
         return false;
     }
     // One more Newton step: invertModel stops at its tolerance, and the Jacobian of the figures
@@ -70,7 +70,7 @@ bool compute(const SensorModel &m, double g, double nominal, Values &v, std::str
     const Eigen::PartialPivLU<Mat3> lu(J);
     const Mat3 M = g * lu.inverse();
     if (!M.allFinite() || M.diagonal().cwiseAbs().minCoeff() <= 0.0) {
-        why = "the model's sensitivity matrix has a zero diagonal entry";
+        why = {DiagnosisCode::DatasheetZeroDiagonal, {}, {}};
         return false;
     }
     v.setZero();
@@ -151,11 +151,10 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
         plus.theta.data()[k] += h;
         minus.theta.data()[k] -= h;
         Values vp, vm;
-        std::string ignored;
+        Diagnosis ignored;
         if (!compute(plus, gravity, nominalScale, vp, ignored) ||
             !compute(minus, gravity, nominalScale, vm, ignored)) {
-            d.problem = "the figures' uncertainty could not be propagated (the model does not "
-                        "invert near its fitted value)";
+            d.problem = {DiagnosisCode::DatasheetNotPropagated, {}, {}};
             return d;
         }
         D.col(k) = (vp - vm) / (2.0 * h);
@@ -258,7 +257,7 @@ DatasheetFigures datasheetFigures(const SensorModel &model, const Mat30 &covaria
 std::string formatDatasheetFigures(const DatasheetFigures &d)
 {
     if (!d.valid)
-        return strformat("datasheet figures: not available: %s\n", d.problem.c_str());
+        return strformat("datasheet figures: not available: %s\n", d.problem.english().c_str());
     auto lim = [](const Figure &f, const char *unit) {
         if (!(f.limit > 0.0))
             return std::string();

@@ -62,7 +62,7 @@ struct AxisFigures
 struct DatasheetFigures
 {
     bool valid = false; ///< false: `problem` says why (e.g. T singular)
-    std::string problem;
+    Diagnosis problem;  ///< datasheet.* (docs/formats.md, "Diagnoses")
     bool hasNominal = false;
     bool quadratic = false;
     double gravity = kStandardGravity;

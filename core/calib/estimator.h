@@ -110,7 +110,7 @@ struct TrialFit
     std::string id;
     TrialKind kind = TrialKind::Slide;
     bool used = false;
-    std::string rejectReason; ///< segmentation's reason when not used
+    Diagnosis rejectReason; ///< segmentation's reason when not used (segment.*)
     Segmentation segmentation;
     Vec3 staticResidual = Vec3::Zero();         ///< f(φ̄) − Rᵀ[0 0 g], m/s², fixture frame
     Vec3 displacementResidualMm = Vec3::Zero(); ///< R·Θ∬Δφ − [L 0 0], mm, rail frame

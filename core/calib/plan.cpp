@@ -27,7 +27,7 @@ Placement facePlacement(const std::string &up, const std::string &along)
 }
 
 PlannedTrial slide(const std::string &id, const Placement &p, double mm, double s,
-                   const std::string &how)
+                   const Diagnosis &how)
 {
     PlannedTrial t;
     t.id = id;
@@ -44,6 +44,17 @@ std::string id(const char *prefix, std::size_t n)
     char buf[16];
     std::snprintf(buf, sizeof buf, "%s%02zu", prefix, n);
     return buf;
+}
+
+/// The instruction `code` for the fixture face `face` (up, or on the wedge) and the axis `along`
+/// the rail.
+Diagnosis planInstruction(DiagnosisCode code, const std::string &face,
+                          const std::string &along = {})
+{
+    Diagnosis d{code, {DiagnosisArg::name(face)}, {}};
+    if (!along.empty())
+        d.args.push_back(DiagnosisArg::name(along));
+    return d;
 }
 
 } // namespace
@@ -71,7 +82,7 @@ std::vector<PlannedTrial> facesPlan()
         t.kind = TrialKind::Static;
         t.placement = facePlacement(up, along);
         t.durationS = 3.0;
-        t.instruction = std::string("fixture face ") + up + " up: hold still";
+        t.instruction = planInstruction(DiagnosisCode::PlanFaceHold, up);
         plan.push_back(t);
     }
     return plan;
@@ -84,7 +95,7 @@ std::vector<PlannedTrial> oneRailPlan()
     std::vector<PlannedTrial> plan;
     for (int k = 0; k < 6; ++k)
         plan.push_back(slide(id("r", plan.size() + 1), facePlacement("+z", "+x"), 150.0, 2.0,
-                             "fixture face +z up, axis +x along the rail"));
+                             planInstruction(DiagnosisCode::PlanFaceSlide, "+z", "+x")));
     return plan;
 }
 
@@ -96,8 +107,7 @@ std::vector<PlannedTrial> candidatePlacements()
             if (perpendicular(up, along))
                 c.push_back(slide(std::string("face ") + up + " up, " + along + " along",
                                   facePlacement(up, along), 150.0, 2.0,
-                                  std::string("fixture face ") + up + " up, axis " + along +
-                                      " along the rail"));
+                                  planInstruction(DiagnosisCode::PlanFaceSlide, up, along)));
     for (const char *up : kAxes)
         for (const char *along : kAxes)
             if (perpendicular(up, along))
@@ -106,9 +116,9 @@ std::vector<PlannedTrial> candidatePlacements()
                         std::string("wedge under ") + up + ", " + along +
                             (sideways ? " along, leaning sideways" : " along, leaning forward"),
                         wedgePlacement(up, along, 45.0, sideways == 0), 150.0, 2.0,
-                        std::string("45° wedge, fixture face ") + up + " on the wedge, axis " +
-                            along + " along the rail" +
-                            (sideways ? ", wedge leaning sideways" : ", wedge leaning forward")));
+                        planInstruction(sideways ? DiagnosisCode::PlanWedgeSlideSideways
+                                                 : DiagnosisCode::PlanWedgeSlideForward,
+                                        up, along)));
     return c;
 }
 
@@ -119,8 +129,7 @@ std::vector<PlannedTrial> recommendedPlan()
         for (const char *along : kAxes)
             if (perpendicular(up, along))
                 plan.push_back(slide(id("s", plan.size() + 1), facePlacement(up, along), 150.0, 2.0,
-                                     std::string("fixture face ") + up + " up, axis " + along +
-                                         " along the rail"));
+                                     planInstruction(DiagnosisCode::PlanFaceSlide, up, along)));
     // Wedge: each face on the wedge with two rail directions, the wedge leaning sideways, so
     // that gravity is shared by two fixture axes (every edge of the cube, both signs).
     const std::pair<const char *, const char *> wedge[12] = {
@@ -129,10 +138,11 @@ std::vector<PlannedTrial> recommendedPlan()
     for (int rep = 0; rep < 2; ++rep)
         for (const auto &[up, along] : wedge) {
             const double angle = rep == 0 ? 45.0 : -45.0;
-            plan.push_back(
-                slide(id("s", plan.size() + 1), wedgePlacement(up, along, angle, false), 150.0, 2.0,
-                      std::string("45° wedge, fixture face ") + up + " on the wedge, axis " +
-                          along + " along the rail, leaning " + (rep == 0 ? "left" : "right")));
+            plan.push_back(slide(id("s", plan.size() + 1), wedgePlacement(up, along, angle, false),
+                                 150.0, 2.0,
+                                 planInstruction(rep == 0 ? DiagnosisCode::PlanWedgeSlideLeft
+                                                          : DiagnosisCode::PlanWedgeSlideRight,
+                                                 up, along)));
         }
     // Static holds on the wedge, each a fresh mount: leaning forward, backward and sideways, so
     // that every cube edge is held with both signs. At a hand-built fixture's 0.3° the placement
@@ -143,11 +153,11 @@ std::vector<PlannedTrial> recommendedPlan()
     {
         double angle;
         bool aboutRailY;
-        const char *words;
+        DiagnosisCode hold;
     };
-    const Lean leans[3] = {{45.0, true, "leaning forward"},
-                           {-45.0, true, "leaning backward"},
-                           {45.0, false, "leaning sideways"}};
+    const Lean leans[3] = {{45.0, true, DiagnosisCode::PlanWedgeHoldForward},
+                           {-45.0, true, DiagnosisCode::PlanWedgeHoldBackward},
+                           {45.0, false, DiagnosisCode::PlanWedgeHoldSideways}};
     std::size_t holds = 0;
     for (const Lean &lean : leans)
         for (const auto &[up, along] : wedge) {
@@ -156,8 +166,7 @@ std::vector<PlannedTrial> recommendedPlan()
             t.kind = TrialKind::Static;
             t.placement = wedgePlacement(up, along, lean.angle, lean.aboutRailY);
             t.durationS = 3.0;
-            t.instruction = std::string("45° wedge ") + lean.words + ", fixture face " + up +
-                            " on the wedge, axis " + along + " along the rail: hold still";
+            t.instruction = planInstruction(lean.hold, up, along);
             plan.push_back(t);
         }
     return plan;
@@ -170,7 +179,7 @@ std::vector<PlannedTrial> dynamicPlan()
         if (t.kind == TrialKind::Slide) {
             t.distanceMm = 300.0;
             t.durationS = 0.8;
-            t.instruction += ", a brisk push";
+            t.instruction = {DiagnosisCode::PlanBriskPush, {DiagnosisArg::cite(t.instruction)}, {}};
         }
     return plan;
 }

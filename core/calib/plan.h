@@ -3,6 +3,7 @@
 /// Trial plans: which placements to slide or hold, in what order. Placements are fixture-to-
 /// rail rotations (session.h); tilted ones come from a 45° wedge under the fixture.
 
+#include "core/base/diagnosis.h"
 #include "core/model/session.h"
 
 #include <string>
@@ -17,7 +18,9 @@ struct PlannedTrial
     Placement placement;
     double distanceMm = 150.0; ///< slide length between the stops
     double durationS = 2.0;    ///< how long the push should take
-    std::string instruction;   ///< what the technician does, in words
+    /// What the technician does (plan.*: docs/formats.md, "Diagnoses"): english() for the
+    /// command line, worded in the user's language by the GUI; faces and axes are names.
+    Diagnosis instruction;
 };
 
 /// The plan AccelCal recommends: 24 face-up slides (every face up, four rail directions each),

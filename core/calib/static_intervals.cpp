@@ -80,9 +80,9 @@ void noteRestQuality(StaticDetection &d, std::size_t windowSamples)
     const double relSd = std::sqrt(2.0 / (3.0 * static_cast<double>(windowSamples - 1)));
     if (d.restMedianVariance > 0.0 &&
         d.restQ99Variance > d.restMedianVariance * (1.0 + 8.0 * relSd))
-        d.notes.push_back("the initial rest varies far more than white noise would (q99/median = " +
-                          std::to_string(d.restQ99Variance / d.restMedianVariance) +
-                          "): was the sensor really still? Check the initial-rest duration");
+        d.notes.push_back({DiagnosisCode::StaticRestNotWhite,
+                           {DiagnosisArg::number(d.restQ99Variance / d.restMedianVariance, 'f', 6)},
+                           {}});
 }
 
 } // namespace
@@ -141,9 +141,7 @@ StaticDetection detectStaticIntervals(const SampleSeries &samples,
         for (const Vec3 &e : samples.e)
             range2 = std::max(range2, (e - samples.e.front()).squaredNorm());
         base = 1e-12 * static_cast<double>(samples.size()) * range2 + 1e-300;
-        d.notes.push_back(
-            "the initial rest shows no noise at all: the threshold uses the numerical "
-            "floor of the rolling variance instead");
+        d.notes.push_back({DiagnosisCode::StaticRestNoNoise, {}, {}});
     }
     d.threshold = settings.thresholdFactor * base;
 
@@ -168,8 +166,9 @@ StaticDetection detectStaticIntervals(const SampleSeries &samples,
                std::to_string(settings.initStaticSeconds) +
                " s is quieter than the threshold; shorten it to a part where the sensor was still");
     if (d.intervals.front().count() < restEnd / 2)
-        d.notes.push_back("motion inside the initial rest: its longest still part (" +
-                          std::to_string(d.intervals.front().duration()) + " s) is used");
+        d.notes.push_back({DiagnosisCode::StaticMotionInRest,
+                           {DiagnosisArg::number(d.intervals.front().duration(), 'f', 6)},
+                           {}});
     return d;
 }
 

@@ -55,7 +55,7 @@ struct StaticDetection
     double threshold = 0.0;                ///< raw units²
     std::size_t halfWidth = 0;             ///< samples each side of the centre
     double samplePeriod = 0.0;             ///< s, median time step
-    std::vector<std::string> notes;        ///< non-fatal remarks for the user
+    std::vector<Diagnosis> notes;          ///< non-fatal remarks for the user (static.*)
 };
 
 /// Detects the static intervals of `samples` (raw units, strictly increasing time).

@@ -2,6 +2,7 @@
 
 #include "core/base/input_error.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -12,6 +13,23 @@
 
 namespace accelcal {
 
+DiagnosisArg fileKind(const char *what)
+{
+    const std::string w = what;
+    const auto &words = diagnosisWords();
+    return std::find(words.begin(), words.end(), w) != words.end() ? DiagnosisArg::word(w)
+                                                                   : DiagnosisArg::name(w);
+}
+
+namespace {
+
+DiagnosisArg systemReason(int e)
+{
+    return DiagnosisArg::name(std::strerror(e));
+}
+
+} // namespace
+
 InputFile::InputFile(const std::string &path, const char *what) : m_path(path), m_what(what)
 {
     // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, for ever.
@@ -20,20 +38,20 @@ InputFile::InputFile(const std::string &path, const char *what) : m_path(path), 
         const int e = errno;
         struct stat st;
         if (::stat(path.c_str(), &st) == 0 && S_ISSOCK(st.st_mode))
-            throw InputError(path, std::string("is a socket, not a ") + what);
-        throw InputError(path, std::string("cannot open the ") + what + " for reading (" +
-                                   std::strerror(e) + ")");
+            throw InputError(path, Diagnosis{DiagnosisCode::FileIsSocket, {fileKind(what)}, {}});
+        throw InputError(
+            path, Diagnosis{DiagnosisCode::FileCannotOpen, {fileKind(what), systemReason(e)}, {}});
     }
     struct stat st;
     if (::fstat(m_fd, &st) != 0) {
         const int e = errno;
         ::close(m_fd);
-        throw InputError(path,
-                         std::string("cannot read the ") + what + " (" + std::strerror(e) + ")");
+        throw InputError(
+            path, Diagnosis{DiagnosisCode::FileCannotRead, {fileKind(what), systemReason(e)}, {}});
     }
     if (S_ISDIR(st.st_mode)) {
         ::close(m_fd);
-        throw InputError(path, std::string("is a folder, not a ") + what);
+        throw InputError(path, Diagnosis{DiagnosisCode::FileIsFolder, {fileKind(what)}, {}});
     }
     m_fifo = S_ISFIFO(st.st_mode);
     // Reading blocks again from here on: a pipe or a device that is slow to deliver is waited
@@ -60,19 +78,18 @@ std::size_t InputFile::read(char *buf, std::size_t size)
             if (ready < 0 && errno == EINTR)
                 continue;
             if (ready == 0)
-                throw InputError(m_path, "is a FIFO that no program wrote to in " +
-                                             std::to_string(kFifoWaitMs / 1000) +
-                                             " s: nothing to read (start the program that writes "
-                                             "it first)");
+                throw InputError(m_path, Diagnosis{DiagnosisCode::FileFifoSilent,
+                                                   {DiagnosisArg::integer(kFifoWaitMs / 1000)},
+                                                   {}});
             m_started = true;
         }
         const ssize_t n = ::read(m_fd, buf, size);
         if (n < 0) {
             if (errno == EINTR)
                 continue;
-            throw InputError(m_path, "read error: the " + m_what +
-                                         " could not be read completely (" + std::strerror(errno) +
-                                         ")");
+            throw InputError(m_path, Diagnosis{DiagnosisCode::FileReadError,
+                                               {fileKind(m_what.c_str()), systemReason(errno)},
+                                               {}});
         }
         return static_cast<std::size_t>(n);
     }
@@ -97,8 +114,11 @@ std::string readSmallTextFile(const std::string &path, std::size_t maxBytes, con
                                                          static_cast<const char *>(nul) - chunk),
                                        what));
         if (text.size() + n > maxBytes)
-            throw InputError(path, "is larger than " + std::to_string(maxBytes >> 20) +
-                                       " MB: this is not a " + what);
+            throw InputError(
+                path, Diagnosis{DiagnosisCode::FileTooLarge,
+                                {DiagnosisArg::integer(static_cast<long long>(maxBytes >> 20)),
+                                 fileKind(what)},
+                                {}});
         text.append(chunk, n);
     }
     return text;

@@ -7,6 +7,8 @@
 /// goes in chunks, so nothing is held that a reader does not keep; the small files (JSON) have a
 /// size limit and binary content (a NUL byte) stops a text reader at once. Plain POSIX, no Qt.
 
+#include "core/base/diagnosis.h"
+
 #include <cstddef>
 #include <string>
 
@@ -16,6 +18,10 @@ namespace accelcal {
 constexpr int kFifoWaitMs = 5000;
 
 /// An open input; closes on destruction.
+/// The kind of file `what` names ("samples file") as a diagnosis cites it: a word of
+/// diagnosisWords() the GUI translates, or the text as it is.
+DiagnosisArg fileKind(const char *what);
+
 class InputFile
 {
 public:

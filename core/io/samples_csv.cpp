@@ -68,11 +68,24 @@ const char *columnName(const CsvColumns &cols, int col)
     return col < 4 ? cols.names[col] : cols.optional;
 }
 
-/// "4 columns (t,ex,ey,ez)" or "5 columns (t,ex,ey,ez,temp_c)".
-std::string columnsText(const CsvColumns &cols, int n)
+/// "expected 4 columns (t,ex,ey,ez), found 3" (or 5, with the optional column).
+Diagnosis columnCount(const CsvColumns &cols, int want, int found)
 {
-    return std::to_string(n) + " columns (" + headerText(cols) +
-           (n == 5 ? std::string(",") + cols.optional : std::string()) + ")";
+    return {DiagnosisCode::SamplesColumnCount,
+            {DiagnosisArg::integer(want),
+             DiagnosisArg::name(headerText(cols) +
+                                (want == 5 ? std::string(",") + cols.optional : std::string())),
+             DiagnosisArg::integer(found)},
+            {}};
+}
+
+/// A line's problem with column `col`: `code`, the column's name first, then `args`.
+Diagnosis columnProblem(DiagnosisCode code, const CsvColumns &cols, int col,
+                        std::vector<DiagnosisArg> args = {})
+{
+    Diagnosis d{code, {DiagnosisArg::name(columnName(cols, col))}, {}};
+    d.args.insert(d.args.end(), args.begin(), args.end());
+    return d;
 }
 
 bool isSpace(char c)
@@ -90,9 +103,9 @@ std::string_view trim(std::string_view s)
 }
 
 /// Splits one data line into exactly `want` numbers (4, or 5 with the optional column). Returns
-/// an empty string on success, else the reason (without location).
-std::string parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols, int want,
-                      double out[5])
+/// no diagnosis on success, else the reason (samples.*, without location).
+Diagnosis parseLine(std::string_view line, bool commaSeparated, const CsvColumns &cols, int want,
+                    double out[5])
 {
     const char *p = line.data();
     const char *const end = line.data() + line.size();
@@ -108,8 +121,7 @@ std::string parseLine(std::string_view line, bool commaSeparated, const CsvColum
             int extra = 1;
             for (const char *q = p; q < end; ++q)
                 extra += (*q == (commaSeparated ? ',' : ' ')) ? 1 : 0;
-            return "expected " + columnsText(cols, want) + ", found " +
-                   std::to_string(want + extra);
+            return columnCount(cols, want, want + extra);
         }
         const char *start = p;
         if (*p == '+')
@@ -118,44 +130,47 @@ std::string parseLine(std::string_view line, bool commaSeparated, const CsvColum
         const auto res = std::from_chars(p, end, v);
         const char *fieldEnd = res.ptr;
         if (res.ec == std::errc::result_out_of_range)
-            return std::string("column ") + columnName(cols, col) + ": value " +
-                   quoteInput(std::string_view(start, static_cast<std::size_t>(end - start))) +
-                   " is out of range";
+            return columnProblem(DiagnosisCode::SamplesValueOutOfRange, cols, col,
+                                 {DiagnosisArg::name(quoteInput(std::string_view(
+                                     start, static_cast<std::size_t>(end - start))))});
         if (res.ec != std::errc() || (fieldEnd < end && !isSpace(*fieldEnd) && *fieldEnd != ',')) {
             const char *stop = start;
             while (stop < end && *stop != ',' && !isSpace(*stop))
                 ++stop;
-            return std::string("column ") + columnName(cols, col) + ": " +
-                   quoteInput(std::string_view(start, static_cast<std::size_t>(stop - start))) +
-                   " is not a number";
+            return columnProblem(DiagnosisCode::SamplesNotANumber, cols, col,
+                                 {DiagnosisArg::name(quoteInput(std::string_view(
+                                     start, static_cast<std::size_t>(stop - start))))});
         }
         if (!std::isfinite(v))
-            return std::string("column ") + columnName(cols, col) + ": value is " +
-                   (std::isnan(v) ? "NaN" : "infinite") + ", which no sensor reports";
+            return columnProblem(std::isnan(v) ? DiagnosisCode::SamplesValueNaN
+                                               : DiagnosisCode::SamplesValueInfinite,
+                                 cols, col);
         if (col < 4 && std::abs(v) > kMaxRawValue)
-            return strformat("column %s: value %g is beyond ±%g, which no sensor reports",
-                             cols.names[col], v, kMaxRawValue);
+            return columnProblem(
+                DiagnosisCode::SamplesValueBeyondRange, cols, col,
+                {DiagnosisArg::number(v, 'g', 6), DiagnosisArg::number(kMaxRawValue, 'g', 6)});
         if (col == 4 && !plausibleTemperature(v))
-            return strformat("column %s: %g °C is outside %g…%g °C, which no accelerometer "
-                             "reports (a wrong column, or a raw register not converted to °C?)",
-                             cols.optional, v, kMinTempC, kMaxTempC);
+            return columnProblem(DiagnosisCode::SamplesTemperatureImplausible, cols, col,
+                                 {DiagnosisArg::number(v, 'g', 6),
+                                  DiagnosisArg::number(kMinTempC, 'g', 6),
+                                  DiagnosisArg::number(kMaxTempC, 'g', 6)});
         out[col++] = v;
         p = fieldEnd;
         while (p < end && isSpace(*p))
             ++p;
         if (p < end && *p == ',') {
             if (!commaSeparated)
-                return "mixed separators: commas in a whitespace-separated file";
+                return {DiagnosisCode::SamplesMixedSeparators, {}, {}};
             ++p;
             afterComma = true;
             if (col == want) {
                 while (p < end && isSpace(*p))
                     ++p;
                 if (p == end)
-                    return "trailing comma after the last column";
+                    return {DiagnosisCode::SamplesTrailingComma, {}, {}};
             }
         } else if (commaSeparated && p < end && col < want) {
-            return "expected a comma after column " + std::string(columnName(cols, col - 1));
+            return columnProblem(DiagnosisCode::SamplesCommaExpected, cols, col - 1);
         }
     }
     if (col == 4 && want == 5 && afterComma) { // `t,ex,ey,ez,`: no temperature for this one
@@ -163,7 +178,7 @@ std::string parseLine(std::string_view line, bool commaSeparated, const CsvColum
         return {};
     }
     if (col < want)
-        return "expected " + columnsText(cols, want) + ", found " + std::to_string(col);
+        return columnCount(cols, want, col);
     return {};
 }
 
@@ -180,8 +195,7 @@ int countFields(std::string_view line, bool commaSeparated)
 }
 
 /// Parses the header; `withOptional` is set when it names the optional fifth column.
-bool parseHeader(std::string_view line, const CsvColumns &cols, bool &withOptional,
-                 std::string &why)
+bool parseHeader(std::string_view line, const CsvColumns &cols, bool &withOptional, Diagnosis &why)
 {
     withOptional = false;
     std::string_view rest = line;
@@ -189,13 +203,18 @@ bool parseHeader(std::string_view line, const CsvColumns &cols, bool &withOption
         const std::size_t comma = rest.find(',');
         std::string_view name = trim(rest.substr(0, comma));
         if (name != cols.names[col]) {
-            why = "expected the header '" + headerText(cols) + "', found " + quoteInput(trim(line));
+            why = {
+                DiagnosisCode::SamplesBadHeader,
+                {DiagnosisArg::name(headerText(cols)), DiagnosisArg::name(quoteInput(trim(line)))},
+                {}};
             return false;
         }
         if (col < 3) {
             if (comma == std::string_view::npos) {
-                why = "expected the header '" + headerText(cols) + "', found " +
-                      quoteInput(trim(line));
+                why = {DiagnosisCode::SamplesBadHeader,
+                       {DiagnosisArg::name(headerText(cols)),
+                        DiagnosisArg::name(quoteInput(trim(line)))},
+                       {}};
                 return false;
             }
             rest.remove_prefix(comma + 1);
@@ -206,10 +225,13 @@ bool parseHeader(std::string_view line, const CsvColumns &cols, bool &withOption
                 withOptional = true;
                 return true;
             }
-            why = cols.optional != nullptr
-                      ? "the header has more than the 4 columns " + headerText(cols) +
-                            " and the optional " + cols.optional
-                      : "the header has more than the 4 columns " + headerText(cols);
+            why = cols.optional != nullptr ? Diagnosis{DiagnosisCode::SamplesHeaderTooWideOptional,
+                                                       {DiagnosisArg::name(headerText(cols)),
+                                                        DiagnosisArg::name(cols.optional)},
+                                                       {}}
+                                           : Diagnosis{DiagnosisCode::SamplesHeaderTooWide,
+                                                       {DiagnosisArg::name(headerText(cols))},
+                                                       {}};
             return false;
         }
     }
@@ -260,7 +282,7 @@ public:
             const char c = trimmed.front();
             const bool numeric = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
             if (!numeric) {
-                std::string why;
+                Diagnosis why;
                 bool optional = false;
                 if (!parseHeader(trimmed, m_columns, optional, why))
                     throw InputError(fileLine(m_name, m_lineNo), why);
@@ -274,24 +296,24 @@ public:
                 m_want = 5;
         }
         double v[5];
-        const std::string why = parseLine(line, m_comma, m_columns, m_want, v);
+        const Diagnosis why = parseLine(line, m_comma, m_columns, m_want, v);
         if (!why.empty() || !terminated) {
             if (!terminated) {
-                m_result.notes.push_back(fileLine(m_name, m_lineNo) +
-                                         ": the last line has no line end (a torn write?) "
-                                         "and was ignored");
+                m_result.notes.push_back({DiagnosisCode::SamplesTornLastLine,
+                                          {DiagnosisArg::name(fileLine(m_name, m_lineNo))},
+                                          {}});
                 return false;
             }
             throw InputError(fileLine(m_name, m_lineNo), why);
         }
         if (m_count > 0 && !(v[0] > m_prevT)) {
-            const std::string kind = v[0] == m_prevT ? "repeats" : "goes back before";
-            char buf[160];
-            std::snprintf(buf, sizeof buf,
-                          "t = %.9g %s the previous sample's t = %.9g (line %lld): "
-                          "t must be strictly increasing",
-                          v[0], kind.c_str(), m_prevT, m_prevLine);
-            throw InputError(fileLine(m_name, m_lineNo), buf);
+            throw InputError(fileLine(m_name, m_lineNo),
+                             Diagnosis{v[0] == m_prevT ? DiagnosisCode::SamplesTimeRepeats
+                                                       : DiagnosisCode::SamplesTimeGoesBack,
+                                       {DiagnosisArg::number(v[0], 'g', 9),
+                                        DiagnosisArg::number(m_prevT, 'g', 9),
+                                        DiagnosisArg::integer(m_prevLine)},
+                                       {}});
         }
         if (m_want == 5)
             s.push(v[0], Vec3(v[1], v[2], v[3]), v[4]);
@@ -307,9 +329,9 @@ public:
     void finish() const
     {
         if (m_state == State::Header)
-            throw InputError(m_name, "no header and no samples: the file is empty");
+            throw InputError(m_name, Diagnosis{DiagnosisCode::SamplesEmpty, {}, {}});
         if (m_count == 0)
-            throw InputError(m_name, "the file has a header but no samples");
+            throw InputError(m_name, Diagnosis{DiagnosisCode::SamplesHeaderOnly, {}, {}});
     }
 
 private:
@@ -329,9 +351,10 @@ private:
         if (parse::parseDevicePairs(comment.substr(key.size()), id, why))
             m_result.device = id;
         else
-            m_result.notes.push_back(fileLine(m_name, m_lineNo) +
-                                     ": the device comment could not be read (" + why +
-                                     ") and was ignored");
+            m_result.notes.push_back(
+                {DiagnosisCode::SamplesDeviceCommentUnread,
+                 {DiagnosisArg::name(fileLine(m_name, m_lineNo)), DiagnosisArg::name(why)},
+                 {}});
     }
     State m_state = State::Header;
     bool m_comma = true;
@@ -404,11 +427,12 @@ private:
     void checkLength(std::size_t bytes) const
     {
         if (bytes > kMaxLineBytes)
-            throw InputError(fileLine(m_name, m_lines + 1),
-                             "a line longer than " + std::to_string(kMaxLineBytes) +
-                                 " bytes: this is not a samples file (a samples line is under 200 "
-                                 "bytes, a comment under " +
-                                 std::to_string(kMaxLineBytes) + ")");
+            throw InputError(
+                fileLine(m_name, m_lines + 1),
+                Diagnosis{DiagnosisCode::SamplesLineTooLong,
+                          {DiagnosisArg::integer(static_cast<long long>(kMaxLineBytes)),
+                           DiagnosisArg::integer(static_cast<long long>(kMaxLineBytes))},
+                          {}});
     }
 
     const std::string &m_name;
@@ -447,7 +471,7 @@ CsvReadResult parseSamplesCsv(std::string_view text, const std::string &name,
     return result;
 }
 
-std::vector<std::string>
+std::vector<Diagnosis>
 readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
                      const std::function<void(const SampleSeries &)> &onBlock,
                      const CsvColumns &columns)

@@ -24,8 +24,8 @@ namespace accelcal {
 struct CsvReadResult
 {
     SampleSeries samples;
-    std::vector<std::string> notes; ///< non-fatal remarks (torn last line, gap markers, ...)
-    bool headerless = false;        ///< the file had no `t,ex,ey,ez` header (whitespace import)
+    std::vector<Diagnosis> notes; ///< non-fatal remarks (samples.*: torn last line, ...)
+    bool headerless = false;      ///< the file had no `t,ex,ey,ez` header (whitespace import)
     /// The device's identification as `record` kept it (`# device part=...`, device_line.h):
     /// the last such comment; none if the file has none (or none that could be read: a note).
     std::optional<parse::DeviceIdentity> device;
@@ -63,7 +63,7 @@ CsvReadResult readSamplesCsv(const std::string &path, const CsvColumns &columns 
 /// most `blockSamples` at a time (with the gap markers among them), so memory does not grow
 /// with the file. Returns the notes. An InputError may come after earlier blocks were handed on:
 /// callers that write must not let a half result pass for a whole one.
-std::vector<std::string>
+std::vector<Diagnosis>
 readSamplesCsvBlocks(const std::string &path, std::size_t blockSamples,
                      const std::function<void(const SampleSeries &)> &onBlock,
                      const CsvColumns &columns = kSampleColumns);

@@ -1,6 +1,5 @@
 #include "core/signal/segment.h"
 
-#include "core/base/strformat.h"
 #include "core/signal/window_stats.h"
 
 #include <algorithm>
@@ -12,6 +11,12 @@
 namespace accelcal {
 
 namespace {
+
+/// A time in a rejection's reason, as "%.2f" printed it.
+DiagnosisArg segmentTime(double t)
+{
+    return DiagnosisArg::number(t, 'f', 2);
+}
 
 /// Runs of `mask` (indices local to the window), with short gaps merged.
 std::vector<Span> findRuns(const std::vector<char> &mask, std::size_t mergeGap)
@@ -206,9 +211,9 @@ Segmentation segmentStatic(const WindowStats &ws, Segmentation seg, const Segmen
     }
     for (const Span &r : findRuns(mask, 1))
         if (r.size() >= 3) {
-            seg.reason = strformat("not still: motion at t = %.2f–%.2f s (a static trial must be "
-                                   "still throughout)",
-                                   tl(r.begin), tl(r.end - 1));
+            seg.reason = {DiagnosisCode::SegmentNotStill,
+                          {segmentTime(tl(r.begin)), segmentTime(tl(r.end - 1))},
+                          {}};
             return seg;
         }
     const std::size_t i0 = seg.window.begin, i1 = seg.window.end;
@@ -232,7 +237,9 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
     seg.window = {i0, i1};
     const std::size_t n = i1 > i0 ? i1 - i0 : 0;
     if (n < 20) {
-        seg.reason = "the window holds only " + std::to_string(n) + " samples";
+        seg.reason = {DiagnosisCode::SegmentTooFewSamples,
+                      {DiagnosisArg::integer(static_cast<long long>(n))},
+                      {}};
         return seg;
     }
     const double dt = (samples.t[i1 - 1] - samples.t[i0]) / static_cast<double>(n - 1);
@@ -302,21 +309,22 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
             runs = bursts();
         }
         if (runs.empty()) {
-            seg.reason = strformat(
-                "no motion found between t = %.2f and %.2f s: the mean never leaves the rest "
-                "mean by more than %.1fσ (χ² %.0f of %.0f needed) and the variance never rises "
-                "above %.0f× the rest noise",
-                trial.tBegin, trial.tEnd, std::sqrt(seg.peakChi2 / 3.0), seg.peakChi2,
-                opt.detectChi2, opt.thresholdFactor);
+            seg.reason = {DiagnosisCode::SegmentNoMotion,
+                          {segmentTime(trial.tBegin), segmentTime(trial.tEnd),
+                           DiagnosisArg::number(std::sqrt(seg.peakChi2 / 3.0), 'f', 1),
+                           DiagnosisArg::number(seg.peakChi2, 'f', 0),
+                           DiagnosisArg::number(opt.detectChi2, 'f', 0),
+                           DiagnosisArg::number(opt.thresholdFactor, 'f', 0)},
+                          {}};
             return seg;
         }
         mergeCruises(samples, i0, runs);
         mergeLobes(ws, rest, opt.extendChi2, runs);
         if (runs.size() > 1) {
-            seg.reason = strformat(
-                "two separate motion bursts, at t = %.2f–%.2f s and %.2f–%.2f s: one "
-                "slide per trial",
-                tl(runs[0].begin), tl(runs[0].end - 1), tl(runs[1].begin), tl(runs[1].end - 1));
+            seg.reason = {DiagnosisCode::SegmentTwoBursts,
+                          {segmentTime(tl(runs[0].begin)), segmentTime(tl(runs[0].end - 1)),
+                           segmentTime(tl(runs[1].begin)), segmentTime(tl(runs[1].end - 1))},
+                          {}};
             return seg;
         }
         // Hysteresis: the slow start and end of a smooth slide belong to it.
@@ -331,28 +339,25 @@ Segmentation segmentTrial(const SampleSeries &samples, const Trial &trial,
         // motion is extended to the nearer side where it returns within the noise.
         extendToZeroVelocity(ws, rest, opt.extendChi2, minRest + minPad, s, e);
         if (s <= edge) {
-            seg.reason = strformat("the motion touches the start of the window (t = %.2f s): the "
-                                   "trial must begin at rest",
-                                   trial.tBegin);
+            seg.reason = {DiagnosisCode::SegmentMotionAtStart, {segmentTime(trial.tBegin)}, {}};
             return seg;
         }
         if (e + edge >= n) {
-            seg.reason = strformat("the motion touches the end of the window (t = %.2f s): the "
-                                   "trial must end at rest",
-                                   trial.tEnd);
+            seg.reason = {DiagnosisCode::SegmentMotionAtEnd, {segmentTime(trial.tEnd)}, {}};
             return seg;
         }
         if (s < minRest + minPad) {
-            seg.reason = strformat("no rest before the slide: only %.2f s of stillness before "
-                                   "t = %.2f s (at least %.2f s needed)",
-                                   static_cast<double>(s) * dt, tl(s), opt.minRestS + opt.padS);
+            seg.reason = {DiagnosisCode::SegmentNoRestBefore,
+                          {segmentTime(static_cast<double>(s) * dt), segmentTime(tl(s)),
+                           segmentTime(opt.minRestS + opt.padS)},
+                          {}};
             return seg;
         }
         if (n - e < minRest + minPad) {
-            seg.reason =
-                strformat("no rest after the slide: only %.2f s of stillness after "
-                          "t = %.2f s (at least %.2f s needed)",
-                          static_cast<double>(n - e) * dt, tl(e - 1), opt.minRestS + opt.padS);
+            seg.reason = {DiagnosisCode::SegmentNoRestAfter,
+                          {segmentTime(static_cast<double>(n - e) * dt), segmentTime(tl(e - 1)),
+                           segmentTime(opt.minRestS + opt.padS)},
+                          {}};
             return seg;
         }
         const std::size_t pad =

@@ -14,6 +14,7 @@
 /// its length into the rests, keeping at least minRestS of rest at each end: integrating rest
 /// costs only noise (which the trial covariance carries), cutting motion biases the displacement.
 
+#include "core/base/diagnosis.h"
 #include "core/io/samples.h"
 #include "core/model/session.h"
 
@@ -48,7 +49,7 @@ struct Span
 struct Segmentation
 {
     bool ok = false;
-    std::string reason;                 ///< why the trial was rejected (empty when ok)
+    Diagnosis reason;                   ///< why the trial was rejected (segment.*; empty when ok)
     Span window;                        ///< the whole trial window
     Span restBefore, motion, restAfter; ///< slides: motion is the integration window (padded)
     Span detected;                      ///< slides: the motion as detected, before padding

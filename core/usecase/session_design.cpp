@@ -44,7 +44,7 @@ double fixtureShare(const ExpandedUncertainty &u)
 
 std::string what(const PlannedTrial &t)
 {
-    return (t.kind == TrialKind::Slide ? "slide, " : "static hold, ") + t.instruction;
+    return (t.kind == TrialKind::Slide ? "slide, " : "static hold, ") + t.instruction.english();
 }
 
 /// Ranked by information gain, uMps2 = +inf; of the candidates within kNearBestGain of the best

@@ -22,6 +22,234 @@ public:
         switch (code) {
         case DiagnosisCode::None:
             return {};
+        case DiagnosisCode::SegmentTooFewSamples:
+            //: why a trial was rejected. %1: the samples in the trial's window
+            return tr("the window holds only %1 samples");
+        case DiagnosisCode::SegmentNotStill:
+            //: why a static trial was rejected. %1, %2: when the motion starts and ends, s
+            return tr("not still: motion at t = %1–%2 s (a static trial must be still "
+                      "throughout)");
+        case DiagnosisCode::SegmentNoMotion:
+            //: why a slide was rejected. %1, %2: the trial's window, s; %3: the largest
+            //: deviation of the mean, σ; %4: its χ²; %5: the χ² that detects motion; %6: the
+            //: variance factor that detects motion
+            return tr("no motion found between t = %1 and %2 s: the mean never leaves the rest "
+                      "mean by more than %3σ (χ² %4 of %5 needed) and the variance never rises "
+                      "above %6× the rest noise");
+        case DiagnosisCode::SegmentTwoBursts:
+            //: why a slide was rejected. %1, %2: when the first burst starts and ends, s; %3,
+            //: %4: the second's, s
+            return tr("two separate motion bursts, at t = %1–%2 s and %3–%4 s: one slide per "
+                      "trial");
+        case DiagnosisCode::SegmentMotionAtStart:
+            //: why a slide was rejected. %1: the window's start, s
+            return tr("the motion touches the start of the window (t = %1 s): the trial must "
+                      "begin at rest");
+        case DiagnosisCode::SegmentMotionAtEnd:
+            //: why a slide was rejected. %1: the window's end, s
+            return tr("the motion touches the end of the window (t = %1 s): the trial must end "
+                      "at rest");
+        case DiagnosisCode::SegmentNoRestBefore:
+            //: why a slide was rejected. %1: the stillness before the slide, s; %2: when the
+            //: slide starts, s; %3: the stillness needed, s
+            return tr("no rest before the slide: only %1 s of stillness before t = %2 s (at "
+                      "least %3 s needed)");
+        case DiagnosisCode::SegmentNoRestAfter:
+            //: why a slide was rejected. %1: the stillness after the slide, s; %2: when the
+            //: slide ends, s; %3: the stillness needed, s
+            return tr("no rest after the slide: only %1 s of stillness after t = %2 s (at least "
+                      "%3 s needed)");
+        case DiagnosisCode::PlanFaceHold:
+            //: a planned trial's instruction. %1: the fixture face up (+x … −z)
+            return tr("fixture face %1 up: hold still");
+        case DiagnosisCode::PlanFaceSlide:
+            //: a planned trial's instruction. %1: the fixture face up; %2: the fixture axis
+            //: along the rail
+            return tr("fixture face %1 up, axis %2 along the rail");
+        case DiagnosisCode::PlanWedgeSlideLeft:
+            //: a planned slide on the 45° wedge. %1: the fixture face on the wedge; %2: the
+            //: fixture axis along the rail
+            return tr("45° wedge, fixture face %1 on the wedge, axis %2 along the rail, leaning "
+                      "left");
+        case DiagnosisCode::PlanWedgeSlideRight:
+            //: a planned slide on the 45° wedge. %1: the fixture face on the wedge; %2: the
+            //: fixture axis along the rail
+            return tr("45° wedge, fixture face %1 on the wedge, axis %2 along the rail, leaning "
+                      "right");
+        case DiagnosisCode::PlanWedgeSlideForward:
+            //: a candidate slide on the 45° wedge. %1: the fixture face on the wedge; %2: the
+            //: fixture axis along the rail
+            return tr("45° wedge, fixture face %1 on the wedge, axis %2 along the rail, wedge "
+                      "leaning forward");
+        case DiagnosisCode::PlanWedgeSlideSideways:
+            //: a candidate slide on the 45° wedge. %1: the fixture face on the wedge; %2: the
+            //: fixture axis along the rail
+            return tr("45° wedge, fixture face %1 on the wedge, axis %2 along the rail, wedge "
+                      "leaning sideways");
+        case DiagnosisCode::PlanWedgeHoldForward:
+            //: a planned static hold on the 45° wedge. %1: the fixture face on the wedge; %2:
+            //: the fixture axis along the rail
+            return tr("45° wedge leaning forward, fixture face %1 on the wedge, axis %2 along the "
+                      "rail: hold still");
+        case DiagnosisCode::PlanWedgeHoldBackward:
+            //: a planned static hold on the 45° wedge. %1: the fixture face on the wedge; %2:
+            //: the fixture axis along the rail
+            return tr("45° wedge leaning backward, fixture face %1 on the wedge, axis %2 along "
+                      "the rail: hold still");
+        case DiagnosisCode::PlanWedgeHoldSideways:
+            //: a planned static hold on the 45° wedge. %1: the fixture face on the wedge; %2:
+            //: the fixture axis along the rail
+            return tr("45° wedge leaning sideways, fixture face %1 on the wedge, axis %2 along "
+                      "the rail: hold still");
+        case DiagnosisCode::PlanBriskPush:
+            //: a fast slide (the dynamic plan). %1: the slide's instruction (the sentences above)
+            return tr("%1, a brisk push");
+        case DiagnosisCode::PlanAsRecorded:
+            //: a resumed trial's instruction when its placement is a rotation matrix
+            return tr("as recorded");
+        case DiagnosisCode::SamplesTornLastLine:
+            //: a note on a recording. %1: the file and line (file:line)
+            return tr("%1: the last line has no line end (a torn write?) and was ignored");
+        case DiagnosisCode::SamplesDeviceCommentUnread:
+            //: a note on a recording. %1: the file and line (file:line); %2: why (the parser's
+            //: words, in English)
+            return tr("%1: the device comment could not be read (%2) and was ignored");
+        case DiagnosisCode::SessionWindowClippedFirst:
+            //: a note on a session. %1: the trial's id (quoted); %2: the window end given, s;
+            //: %3: the first sample's t, s
+            return tr("trial %1: window end %2 s clipped to the recording's first sample at %3 s");
+        case DiagnosisCode::SessionWindowClippedLast:
+            //: a note on a session. %1: the trial's id (quoted); %2: the window end given, s;
+            //: %3: the last sample's t, s
+            return tr("trial %1: window end %2 s clipped to the recording's last sample at %3 s");
+        case DiagnosisCode::StaticRestNotWhite:
+            //: a note of the static detection. %1: the 99th percentile of the rest's window
+            //: variance over its median
+            return tr("the initial rest varies far more than white noise would (q99/median = "
+                      "%1): was the sensor really still? Check the initial-rest duration");
+        case DiagnosisCode::StaticRestNoNoise:
+            //: a note of the static detection; no numbers
+            return tr("the initial rest shows no noise at all: the threshold uses the numerical "
+                      "floor of the rolling variance instead");
+        case DiagnosisCode::StaticMotionInRest:
+            //: a note of the static detection. %1: the longest still part's duration, s
+            return tr("motion inside the initial rest: its longest still part (%1 s) is used");
+        case DiagnosisCode::DatasheetTSingular:
+            //: why the datasheet figures are not available; no numbers
+            return tr("T is singular: the model does not invert");
+        case DiagnosisCode::DatasheetNoZeroReading:
+            //: why the datasheet figures are not available; no numbers
+            return tr("no raw reading gives zero specific force (the model does not invert near "
+                      "0 g)");
+        case DiagnosisCode::DatasheetZeroDiagonal:
+            //: why the datasheet figures are not available; no numbers
+            return tr("the model's sensitivity matrix has a zero diagonal entry");
+        case DiagnosisCode::DatasheetNotPropagated:
+            //: why the datasheet figures are not available; no numbers
+            return tr("the figures' uncertainty could not be propagated (the model does not "
+                      "invert near its fitted value)");
+        case DiagnosisCode::DatasheetAsRecorded:
+            //: why the datasheet figures are not available, as an older coefficients file
+            //: recorded it. %1: that text (English)
+            return tr("%1 (as the file recorded it)");
+        case DiagnosisCode::FileIsSocket:
+            //: why a file cannot be read. %1: the kind of file expected (samples file, …)
+            return tr("is a socket, not a %1");
+        case DiagnosisCode::FileCannotOpen:
+            //: why a file cannot be read. %1: the kind of file expected; %2: the system's
+            //: reason (English)
+            return tr("cannot open the %1 for reading (%2)");
+        case DiagnosisCode::FileCannotRead:
+            //: why a file cannot be read. %1: the kind of file expected; %2: the system's
+            //: reason (English)
+            return tr("cannot read the %1 (%2)");
+        case DiagnosisCode::FileIsFolder:
+            //: why a file cannot be read. %1: the kind of file expected
+            return tr("is a folder, not a %1");
+        case DiagnosisCode::FileFifoSilent:
+            //: why a file cannot be read. %1: how long it was waited for, s
+            return tr("is a FIFO that no program wrote to in %1 s: nothing to read (start the "
+                      "program that writes it first)");
+        case DiagnosisCode::FileReadError:
+            //: why a file cannot be read. %1: the kind of file expected; %2: the system's
+            //: reason (English)
+            return tr("read error: the %1 could not be read completely (%2)");
+        case DiagnosisCode::FileTooLarge:
+            //: why a file cannot be read. %1: the largest such file, MB; %2: the kind of file
+            //: expected
+            return tr("is larger than %1 MB: this is not a %2");
+        case DiagnosisCode::JsonMalformed:
+            //: why a JSON file cannot be read. %1: the JSON parser's reason (English)
+            return tr("malformed JSON: %1");
+        case DiagnosisCode::JsonNotObject:
+            //: why a JSON file cannot be read; no numbers
+            return tr("expected a JSON object at the top level");
+        case DiagnosisCode::SamplesEmpty:
+            //: why a recording cannot be read; no numbers
+            return tr("no header and no samples: the file is empty");
+        case DiagnosisCode::SamplesHeaderOnly:
+            //: why a recording cannot be read; no numbers
+            return tr("the file has a header but no samples");
+        case DiagnosisCode::SamplesTimeRepeats:
+            //: why a recording cannot be read. %1: the sample's t, s; %2: the previous
+            //: sample's t, s; %3: the previous sample's line
+            return tr("t = %1 repeats the previous sample's t = %2 (line %3): t must be strictly "
+                      "increasing");
+        case DiagnosisCode::SamplesTimeGoesBack:
+            //: why a recording cannot be read. %1: the sample's t, s; %2: the previous
+            //: sample's t, s; %3: the previous sample's line
+            return tr("t = %1 goes back before the previous sample's t = %2 (line %3): t must be "
+                      "strictly increasing");
+        case DiagnosisCode::SamplesLineTooLong:
+            //: why a recording cannot be read. %1, %2: the longest line allowed, bytes (the
+            //: same number twice)
+            return tr("a line longer than %1 bytes: this is not a samples file (a samples line "
+                      "is under 200 bytes, a comment under %2)");
+        case DiagnosisCode::SamplesColumnCount:
+            //: a bad line of a recording. %1: the columns a line needs; %2: their names
+            //: (t,ex,ey,ez); %3: the fields found
+            return tr("expected %1 columns (%2), found %3");
+        case DiagnosisCode::SamplesValueOutOfRange:
+            //: a bad line of a recording. %1: the column's name; %2: the field (quoted)
+            return tr("column %1: value %2 is out of range");
+        case DiagnosisCode::SamplesNotANumber:
+            //: a bad line of a recording. %1: the column's name; %2: the field (quoted)
+            return tr("column %1: %2 is not a number");
+        case DiagnosisCode::SamplesValueNaN:
+            //: a bad line of a recording. %1: the column's name
+            return tr("column %1: value is NaN, which no sensor reports");
+        case DiagnosisCode::SamplesValueInfinite:
+            //: a bad line of a recording. %1: the column's name
+            return tr("column %1: value is infinite, which no sensor reports");
+        case DiagnosisCode::SamplesValueBeyondRange:
+            //: a bad line of a recording. %1: the column's name; %2: the value; %3: the largest
+            //: a sensor reports
+            return tr("column %1: value %2 is beyond ±%3, which no sensor reports");
+        case DiagnosisCode::SamplesTemperatureImplausible:
+            //: a bad line of a recording. %1: the column's name (temp_c); %2: the value, °C;
+            //: %3, %4: the range an accelerometer reports, °C
+            return tr("column %1: %2 °C is outside %3…%4 °C, which no accelerometer reports (a "
+                      "wrong column, or a raw register not converted to °C?)");
+        case DiagnosisCode::SamplesMixedSeparators:
+            //: a bad line of a recording; no numbers
+            return tr("mixed separators: commas in a whitespace-separated file");
+        case DiagnosisCode::SamplesTrailingComma:
+            //: a bad line of a recording; no numbers
+            return tr("trailing comma after the last column");
+        case DiagnosisCode::SamplesCommaExpected:
+            //: a bad line of a recording. %1: the column's name
+            return tr("expected a comma after column %1");
+        case DiagnosisCode::SamplesBadHeader:
+            //: a recording's bad header. %1: the header expected (t,ex,ey,ez); %2: the line
+            //: found (quoted)
+            return tr("expected the header “%1”, found %2");
+        case DiagnosisCode::SamplesHeaderTooWide:
+            //: a recording's bad header. %1: the header expected (t,ex,ey,ez)
+            return tr("the header has more than the 4 columns %1");
+        case DiagnosisCode::SamplesHeaderTooWideOptional:
+            //: a recording's bad header. %1: the header expected (t,ex,ey,ez); %2: the optional
+            //: fifth column (temp_c)
+            return tr("the header has more than the 4 columns %1 and the optional %2");
         case DiagnosisCode::TrialsRejected:
             //: %1: trials rejected; %2: trials in the session
             return tr("%1 of %2 trials were rejected: the rest were too few to trust");
@@ -360,6 +588,11 @@ public:
         }
         return {};
     }
+    static QString where(const QString &where, const QString &what)
+    {
+        //: a file that cannot be read. %1: the file (with its line, or a JSON path); %2: why
+        return tr("%1: %2").arg(where, what);
+    }
     static QString listSeparator(DiagnosisCode code)
     {
         if (code == DiagnosisCode::AdviceRedoTrials || code == DiagnosisCode::NormResidualsLarge)
@@ -384,6 +617,14 @@ const char *const kDiagnosisWords[] = {
     QT_TRANSLATE_NOOP("DiagnosisWord", "scale-bias"),
     //: the raw output's units (“16384 counts per g”)
     QT_TRANSLATE_NOOP("DiagnosisWord", "counts"),
+    //: the kind of file expected (“… is a folder, not a samples file”)
+    QT_TRANSLATE_NOOP("DiagnosisWord", "samples file"),
+    //: the kind of file expected (“… is a folder, not a JSON file”)
+    QT_TRANSLATE_NOOP("DiagnosisWord", "JSON file"),
+    //: the kind of file expected: a calibration kept in the history
+    QT_TRANSLATE_NOOP("DiagnosisWord", "calibration file"),
+    //: the kind of file expected: the calibration history's index
+    QT_TRANSLATE_NOOP("DiagnosisWord", "calibration index"),
 };
 
 } // namespace
@@ -449,6 +690,16 @@ QString diagnosisText(const Diagnosis &d)
         }
     }
     return out;
+}
+
+QString inputErrorText(const InputError &e)
+{
+    if (e.diagnosis().empty())
+        return leftToRight(QString::fromStdString(e.what()));
+    const QString what = diagnosisText(e.diagnosis());
+    if (e.where().empty())
+        return what;
+    return DiagnosisText::where(leftToRight(QString::fromStdString(e.where())), what);
 }
 
 QString diagnosisList(const std::vector<Diagnosis> &parts)

@@ -6,6 +6,7 @@
 /// Diagnosis::english(); the wizard and the certificate show these.
 
 #include "core/base/diagnosis.h"
+#include "core/base/input_error.h"
 
 #include <QString>
 
@@ -22,6 +23,9 @@ QString diagnosisTemplate(DiagnosisCode code);
 /// `a` as the sentence shows it: a number in the locale's digits with the code's precision, the
 /// name kept left to right, the word translated, the cited sentence worded.
 QString diagnosisArgText(const DiagnosisArg &a);
+/// An input error in the installed language: where (the file, its line) left to right, then
+/// what is wrong, worded from its diagnosis; an error given as English text only, as it is.
+QString inputErrorText(const InputError &e);
 /// A word of diagnosisWords() (a model's name, as describe(ModelVariant) gives it) in the
 /// installed language (context "DiagnosisWord"); any other text as it is, left to right.
 QString diagnosisWord(const std::string &word);

@@ -313,7 +313,7 @@ void trials(PageLayout &page, const CertificateInput &in)
                 dispRes = fixed(f->displacementResidualMm.x(), 3);
             norm = fixed(f->normalisedResidual, 2);
         } else if (f) {
-            status = Certificate::tr("rejected: %1").arg(QString::fromStdString(f->rejectReason));
+            status = Certificate::tr("rejected: %1").arg(diagnosisText(f->rejectReason));
         }
         rows.push_back({QString::fromStdString(t.id),
                         slide ? Certificate::tr("slide") : Certificate::tr("static"),

@@ -1,5 +1,7 @@
 #include "ui/report/datasheet_table.h"
 
+#include "ui/i18n/diagnosis_text.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -58,7 +60,7 @@ DatasheetTable datasheetTable(const DatasheetFigures &d, const QLocale &locale)
                     QStringLiteral("z"), DatasheetText::tr("Datasheet limit")};
     if (!d.valid) {
         t.caption = DatasheetText::tr("Datasheet figures: not available.");
-        t.notes << QString::fromStdString(d.problem);
+        t.notes << diagnosisText(d.problem);
         return t;
     }
     const QString part = d.limits ? QString::fromStdString(d.limits->part) : QString();

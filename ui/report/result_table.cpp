@@ -1,5 +1,7 @@
 #include "ui/report/result_table.h"
 
+#include "ui/i18n/diagnosis_text.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -122,8 +124,8 @@ ResultTable resultTable(const DatasheetFigures &d, const ResultOptions &options,
                            ResultText::tr("Datasheet limit"),
                            ResultText::tr("Conformity")};
     if (!d.valid) {
-        t.caption = ResultText::tr("The result cannot be stated: %1.")
-                        .arg(QString::fromStdString(d.problem));
+        t.caption =
+            ResultText::tr("The result cannot be stated: %1.").arg(diagnosisText(d.problem));
         t.statement = options.validCalibration
                           ? ResultText::tr("No statement of conformity: the result cannot be "
                                            "stated.")

@@ -1,6 +1,7 @@
 #include "ui/wizard/calibration_wizard.h"
 
 #include "ui/acquisition.h"
+#include "ui/i18n/diagnosis_text.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/fit_page.h"
 #include "ui/wizard/plan_page.h"
@@ -69,8 +70,11 @@ void CalibrationWizard::attachRecording()
 
 bool CalibrationWizard::resume(const QString &folder, QString &error)
 {
-    if (!m_ctx.store.resume(folder, error))
+    if (!m_ctx.store.resume(folder, error)) {
+        if (m_ctx.store.inputError()) // the reader's words, in the user's language
+            error = inputErrorText(*m_ctx.store.inputError());
         return false;
+    }
     if (m_ctx.store.planName() == QLatin1String(kTargetPlan)) {
         // The trials so far are the plan; the next is proposed on the trial page.
         m_ctx.targetDriven = true;
@@ -81,9 +85,11 @@ bool CalibrationWizard::resume(const QString &folder, QString &error)
             p.kind = t.kind;
             p.placement = t.placement;
             p.instruction = t.placement.up.empty()
-                                ? std::string("as recorded")
-                                : "fixture face " + t.placement.up + " up, axis " +
-                                      t.placement.along + " along the rail";
+                                ? Diagnosis{DiagnosisCode::PlanAsRecorded, {}, {}}
+                                : Diagnosis{DiagnosisCode::PlanFaceSlide,
+                                            {DiagnosisArg::name(t.placement.up),
+                                             DiagnosisArg::name(t.placement.along)},
+                                            {}};
             m_ctx.plan.push_back(p);
         }
     } else if (!planByName(m_ctx.store.planName().toStdString(), m_ctx.plan)) {

@@ -337,7 +337,7 @@ bool FitPage::request(SessionFitRequest &out, QString &error) const
         try {
             out.fit.noise = readNoiseModelFile(noise);
         } catch (const InputError &e) {
-            error = QString::fromStdString(e.what());
+            error = inputErrorText(e);
             return false;
         }
     }
@@ -393,8 +393,7 @@ void FitPage::showResult()
         if (!t.used) {
             ++rejected;
             rejectedText += tr("\nrejected %1: %2")
-                                .arg(QString::fromStdString(t.id),
-                                     leftToRight(QString::fromStdString(t.rejectReason)));
+                                .arg(QString::fromStdString(t.id), diagnosisText(t.rejectReason));
         }
     for (const std::string &w : o.warnings) // as `accelcal fit` warns on stderr
         rejectedText += QStringLiteral("\n") + leftToRight(QString::fromStdString(w));
@@ -470,9 +469,7 @@ void FitPage::showResult()
         und += tr("Undetermined: %1 — %2; %3\n")
                    .arg(diagnosisText(u.what), diagnosisText(u.why), diagnosisText(u.advice));
     for (std::size_t i = 0; i < 3 && i < o.next.size(); ++i)
-        und += tr("Add next (%1): %2\n")
-                   .arg(i + 1)
-                   .arg(leftToRight(QString::fromStdString(o.next[i].trial.instruction)));
+        und += tr("Add next (%1): %2\n").arg(i + 1).arg(diagnosisText(o.next[i].trial.instruction));
     if (und.isEmpty())
         und = tr("Every parameter of the model is determined by the trials.");
     m_undetermined->setText(und.trimmed());

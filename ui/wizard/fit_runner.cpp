@@ -1,6 +1,7 @@
 #include "ui/wizard/fit_runner.h"
 
 #include "adapters/formats/session_json.h"
+#include "ui/i18n/diagnosis_text.h"
 
 namespace accelcal::ui {
 
@@ -24,7 +25,7 @@ void FitRunner::start(const QString &manifest, const SessionFitRequest &request,
                     outcome->progress = assessSession(*outcome, s.info, s.samples, *target);
                 outcome->loaded = true;
             } catch (const InputError &e) {
-                outcome->error = QString::fromStdString(e.what());
+                outcome->error = inputErrorText(e);
             }
         },
         [this, outcome](double seconds) {

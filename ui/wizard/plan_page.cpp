@@ -1,5 +1,6 @@
 #include "ui/wizard/plan_page.h"
 
+#include "ui/i18n/diagnosis_text.h"
 #include "ui/i18n/language.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/fit_runner.h"
@@ -50,8 +51,7 @@ void PlanPage::initializePage()
         const bool done = m_ctx.done(t.id);
         m_list->addItem(QStringLiteral("%1 %2  %3")
                             .arg(done ? QStringLiteral("✔") : QStringLiteral("  "),
-                                 QString::fromStdString(t.id),
-                                 leftToRight(QString::fromStdString(t.instruction))));
+                                 QString::fromStdString(t.id), diagnosisText(t.instruction)));
     }
     m_progress->setRange(0, static_cast<int>(m_ctx.plan.size()));
     m_progress->setValue(m_ctx.doneCount());
@@ -87,11 +87,10 @@ void PlanPage::rankingDone()
     }
     m_rankingNote->setText(tr("Next best placements:"));
     for (std::size_t i = 0; i < 5 && i < o.next.size(); ++i)
-        m_ranking->addItem(
-            tr("%1. %2 (gain %3)")
-                .arg(i + 1)
-                .arg(leftToRight(QString::fromStdString(o.next[i].trial.instruction)))
-                .arg(o.next[i].gain, 0, 'f', 1));
+        m_ranking->addItem(tr("%1. %2 (gain %3)")
+                               .arg(i + 1)
+                               .arg(diagnosisText(o.next[i].trial.instruction))
+                               .arg(o.next[i].gain, 0, 'f', 1));
 }
 
 } // namespace accelcal::ui

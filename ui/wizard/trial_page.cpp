@@ -6,6 +6,7 @@
 #include "ui/acquisition.h"
 #include "ui/charts/analysis_charts.h"
 #include "ui/charts/charts.h"
+#include "ui/i18n/diagnosis_text.h"
 #include "ui/i18n/language.h"
 #include "ui/number_text.h"
 #include "ui/wizard/calibration_wizard.h"
@@ -310,11 +311,11 @@ void TrialPage::pickNext()
         t->kind == TrialKind::Slide
             ? tr("Mount: %1. Put the carriage against the left stop, then press Start. You "
                  "will slide it to the right stop in about %2 s (%3 mm).")
-                  .arg(leftToRight(QString::fromStdString(t->instruction)))
+                  .arg(diagnosisText(t->instruction))
                   .arg(t->durationS, 0, 'f', 1)
                   .arg(t->distanceMm, 0, 'f', 0)
             : tr("Mount: %1. Press Start, then hold still for %2 s.")
-                  .arg(leftToRight(QString::fromStdString(t->instruction)))
+                  .arg(diagnosisText(t->instruction))
                   .arg(t->durationS, 0, 'f', 0));
     setStep(Step::Ready, tr("Press Start (Enter) when the fixture is mounted."));
 }
@@ -630,7 +631,7 @@ void TrialPage::finishWindow()
     const std::optional<Segmentation> seg = segmentWindow(t, m_integratedMm, q);
     if (!seg || !seg->ok) {
         abortTrial(tr("This trial's data did not show rest → one slide → rest (%1).")
-                       .arg(seg ? QString::fromStdString(seg->reason) : QString()));
+                       .arg(seg ? diagnosisText(seg->reason) : QString()));
         return;
     }
     m_pendingQuality = q.text;
@@ -686,7 +687,7 @@ void TrialPage::acceptStatic()
     const std::optional<Segmentation> seg = segmentWindow(t, unused, q);
     if (!seg || !seg->ok) {
         abortTrial(tr("The sensor was not still throughout (%1).")
-                       .arg(seg ? QString::fromStdString(seg->reason) : QString()));
+                       .arg(seg ? diagnosisText(seg->reason) : QString()));
         return;
     }
     commit(t, q);
