@@ -90,8 +90,8 @@ QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
                         {QStringLiteral("advice"), QString::fromStdString(u.advice.english())},
                         {QStringLiteral("code"), QLatin1String(diagnosisInfo(u.what.code).name)}});
     QJsonArray notes;
-    for (const std::string &n : f.notes)
-        notes.append(QString::fromStdString(n));
+    for (const Diagnosis &n : f.notes)
+        notes.append(QString::fromStdString(n.english()));
     QJsonObject o{{QStringLiteral("determined"), f.determined},
                   {QStringLiteral("trials"), trials},
                   {QStringLiteral("undetermined"), und},
@@ -132,7 +132,7 @@ QJsonObject resultJson(const SessionFitOutcome &outcome, const LoadedSession &s)
         o[QStringLiteral("expanded_uncertainty")] = expandedUncertaintyJson(*unc);
         if (!unc->valid)
             o[QStringLiteral("expanded_uncertainty_refusal")] =
-                QString::fromStdString(unc->refusal);
+                QString::fromStdString(unc->refusal.english());
     }
     return o;
 }
@@ -242,8 +242,8 @@ QString summary(const SessionFitOutcome &outcome, const LoadedSession &session)
                  .arg(QString::fromStdString(u.what.english()),
                       QString::fromStdString(u.why.english()),
                       QString::fromStdString(u.advice.english()));
-    for (const std::string &n : f.notes)
-        t += QStringLiteral("note: %1\n").arg(QString::fromStdString(n));
+    for (const Diagnosis &n : f.notes)
+        t += QStringLiteral("note: %1\n").arg(QString::fromStdString(n.english()));
     if (!f.tableOneComparison.empty())
         t += QStringLiteral("accuracy: %1\n").arg(QString::fromStdString(f.tableOneComparison));
     for (const Diagnosis &n : f.inconsistencies)

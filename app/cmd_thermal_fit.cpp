@@ -82,8 +82,8 @@ int run(const QStringList &args)
     if (!cli::acceptCoefficients(kVerb, base, coeffs, p.isSet(QStringLiteral("force")), code))
         return code;
     const ThermalFitRun r = runThermalFit(base, soak.samples, opt);
-    for (const std::string &n : r.notes)
-        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n)));
+    for (const Diagnosis &n : r.notes)
+        cli::err(QStringLiteral("note: %1\n").arg(QString::fromStdString(n.english())));
     const ThermalFitOutcome &o = r.outcome;
     if (!o.ok)
         return cli::fail(kVerb,
@@ -98,8 +98,8 @@ int run(const QStringList &args)
                        .arg(o.blocks)
                        .arg(o.swingC, 0, 'f', 1)
                        .arg(o.chi2PerDof, 0, 'f', 2);
-    for (const std::string &n : o.notes)
-        text += QStringLiteral("%1\n").arg(QString::fromStdString(n));
+    for (const Diagnosis &n : o.notes)
+        text += QStringLiteral("%1\n").arg(QString::fromStdString(n.english()));
     for (const std::string &l : describeThermalModel(o.model, g))
         text += QString::fromStdString(l) + QLatin1Char('\n');
     text += QStringLiteral("drift over the soak (RMS, mg): x %1, y %2, z %3; left after "

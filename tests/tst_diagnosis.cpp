@@ -7,6 +7,7 @@
 #include "core/calib/estimator.h"
 #include "core/calib/gravity_norm.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -391,6 +392,181 @@ TEST(Diagnosis, TheStaticFitsWordsAreWhatTheCommandLinePrintedBefore)
     EXPECT_EQ(Diagnosis({C::CvAddPoses, {A::integer(4)}, {}}).english(),
               "Add 4 more poses with new orientations (other faces up: +X, -X, +Y, -Y, +Z, -Z, "
               "or tilts of about 45 deg between them), each held still for a few seconds");
+}
+
+TEST(Diagnosis, TheFitsNotesSayWhatTheyAlwaysSaid)
+{
+    // The strformat() calls of lsq.cpp, estimator.cpp, consistency.cpp and mounts.cpp, with the
+    // same numbers, before the notes became diagnoses.
+    using C = DiagnosisCode;
+    EXPECT_EQ(Diagnosis({C::FitNoteModelNotDetermined,
+                         {A::word("quadratic"), A::integer(3), A::number(0.0123456, 'g', 3)},
+                         {}})
+                  .english(),
+              strformat("%s model not determined: %zu parameter combination(s) with 1σ above "
+                        "%.3g m/s²",
+                        "quadratic", std::size_t{3}, 0.0123456));
+    EXPECT_EQ(Diagnosis({C::FitNoteSpherePinned, {}, {}}).english(),
+              "the '1 g sphere' combination of S and b is pinned by convention: the isotropic "
+              "part of S is zero (trace of S = 0 in normalised units); outputs away from 1 g "
+              "carry that convention");
+    EXPECT_EQ(Diagnosis({C::FitNoteStoppedAtLinear, {}, {}}).english(),
+              "stopped at the linear model: the quadratic terms are not determined");
+    EXPECT_EQ(Diagnosis({C::FitNoteMountsStated, {A::integer(12), A::integer(24)}, {}}).english(),
+              strformat("%d mounts for %zu trials, as the session states: the trials of a mount "
+                        "share its placement error",
+                        12, std::size_t{24}));
+    EXPECT_EQ(
+        Diagnosis({C::FitNoteMountsInferred, {A::integer(26), A::integer(52)}, {}}).english(),
+        strformat("%d mounts for %zu trials, inferred from the recording (the session states "
+                  "none): consecutive trials in the same placement with no handling between them "
+                  "share one placement error; state `mount` per trial in the session to override",
+                  26, std::size_t{52}));
+    EXPECT_EQ(Diagnosis({C::FitNoteAllanNoise, {}, {}}).english(),
+              "noise from the Allan noise model (white-noise density and bias instability), not "
+              "from each rest's own sample variance");
+    const double ratio = 7.123;
+    EXPECT_EQ(Diagnosis({C::FitNoteResidualsScaled,
+                         {A::number(std::sqrt(ratio), 'f', 2), A::number(ratio, 'f', 2)},
+                         {}})
+                  .english(),
+              strformat("residuals are %.2f× larger than the noise model predicts (χ²/dof = "
+                        "%.2f): uncertainties scaled by √(χ²/dof)",
+                        std::sqrt(ratio), ratio));
+    EXPECT_EQ(Diagnosis({C::FitNoteLinearModelError, {A::number(0.004567, 'g', 3)}, {}}).english(),
+              strformat("the linear model leaves about %.3g m/s² of model error: combinations "
+                        "resolved better than that are fitted",
+                        0.004567));
+    EXPECT_EQ(Diagnosis({C::FitNoteStaticModelError, {A::number(0.01987, 'g', 3)}, {}}).english(),
+              strformat("the static poses disagree with the model by %.3g m/s² (1σ) beyond their "
+                        "noise: weighted accordingly",
+                        0.01987));
+    EXPECT_EQ(Diagnosis({C::FitNoteNotConverged, {A::integer(50)}, {}}).english(),
+              strformat("the fit did NOT converge in %d iterations", 50));
+    for (const bool estimated : {false, true})
+        EXPECT_EQ(Diagnosis({estimated ? C::FitNoteFixtureBeyondCheckedEstimated
+                                       : C::FitNoteFixtureBeyondChecked,
+                             {A::number(1.234, 'f', 2), A::number(1.0, 'f', 2)},
+                             {}})
+                      .english(),
+                  strformat("the fixture places the sensor to %.2f° (1σ%s), beyond the %.2f° up "
+                            "to which the stated uncertainty was checked on simulated sessions: "
+                            "a fixture with hard stops (a face pressed against a bracket places "
+                            "to about 0.3°) makes the calibration more precise",
+                            1.234, estimated ? ", estimated from the rests" : "", 1.0));
+}
+
+TEST(Diagnosis, TheJointModesNotesAndSensitivitySayWhatTheyAlwaysSaid)
+{
+    using C = DiagnosisCode;
+    EXPECT_EQ(Diagnosis({C::JointNoteImpliedPrecision,
+                         {A::number(0.4876, 'g', 2), A::number(0.05, 'g', 2)},
+                         {}})
+                  .english(),
+              strformat("the static rows' residuals across gravity imply a fixture precision of "
+                        "about %.2g°, the stated prior is %.2g°: check the setting",
+                        0.4876, 0.05));
+    for (const bool converged : {true, false})
+        EXPECT_EQ(Diagnosis({converged ? C::JointNoteSummary : C::JointNoteSummaryNotConverged,
+                             {A::integer(30), A::integer(24), A::integer(6), A::integer(48),
+                              A::number(0.2, 'g', 3), A::integer(40), A::number(0.003456, 'g', 3),
+                              A::integer(7)},
+                             {}})
+                      .english(),
+                  strformat("joint mode: %d norm rows (%zu rests + %zu poses), %d orientation rows "
+                            "with a stated fixture prior of %.3g°, %d slide rows; gravity-norm "
+                            "residual rms %.3g m/s²; Gauss–Newton %s after %d iteration(s)",
+                            30, std::size_t{24}, std::size_t{6}, 48, 0.2, 40, 0.003456,
+                            converged ? "converged" : "did NOT converge", 7));
+    EXPECT_EQ(Diagnosis({C::JointNoteNotConverged, {}, {}}).english(),
+              "Gauss–Newton did NOT converge: the last iterate is not a calibration");
+    // The sensitivity study's sentence: weak or strong, with what the refit without orientation
+    // rows gave, or that it was not determined, or nothing.
+    const auto old = [](bool strong, int without) {
+        std::string text = strformat("the result depends %s on the fixture prior: scaling it by "
+                                     "0.25 to 4 moves the calibrated output by at most %.2g m/s² "
+                                     "on the 1 g sphere and no parameter by more than %.2g σ (%s)",
+                                     strong ? "strongly" : "weakly", 0.03912, 23.45, "A[y,zx]");
+        if (without == 1)
+            text += strformat("; without orientation rows: %.2g m/s², %.2g σ", 0.0123, 1.567);
+        if (without == 2)
+            text += "; without orientation rows the fit is not determined";
+        if (strong)
+            text += " — the prior is probably mis-stated: measure the fixture's precision, or "
+                    "trust the fit only where the norm rows and slides determine it";
+        return text;
+    };
+    for (const bool strong : {false, true})
+        for (const int without : {0, 1, 2}) {
+            const Diagnosis w =
+                without == 1   ? Diagnosis{C::JointSensitivityNoOrientationRows,
+                                         {A::number(0.0123, 'g', 2), A::number(1.567, 'g', 2)},
+                                         {}}
+                : without == 2 ? Diagnosis{C::JointSensitivityNoOrientationRowsUndetermined, {}, {}}
+                               : Diagnosis{};
+            EXPECT_EQ(Diagnosis({strong ? C::JointSensitivityStrong : C::JointSensitivityWeak,
+                                 {A::number(0.03912, 'g', 2), A::number(23.45, 'g', 2),
+                                  A::name("A[y,zx]"), A::cite(w)},
+                                 {}})
+                          .english(),
+                      old(strong, without))
+                << strong << " " << without;
+        }
+}
+
+TEST(Diagnosis, TheUncertaintysRefusalAndTheThermalNotesSayWhatTheyAlwaysSaid)
+{
+    using C = DiagnosisCode;
+    EXPECT_EQ(Diagnosis({C::UncertaintyFitNotDetermined, {}, {}}).english(),
+              "the fit is not determined");
+    const Diagnosis refusal{C::TooFewUsableTrials, {A::integer(1), A::integer(6)}, {}};
+    EXPECT_EQ(Diagnosis({C::UncertaintyFitNotDeterminedBecause, {A::cite(refusal)}, {}}).english(),
+              "the fit is not determined: " + refusal.english());
+    EXPECT_EQ(Diagnosis({C::UncertaintyNotFinite, {}, {}}).english(),
+              "the fit's parameters or their covariance are not finite");
+    EXPECT_EQ(Diagnosis({C::UncertaintyUnseenCombination, {A::word("linear")}, {}}).english(),
+              std::string("a combination of the ") + "linear" +
+                  " model's parameters is not seen by the data at all (its information is "
+                  "zero): its uncertainty is unbounded");
+    EXPECT_EQ(Diagnosis({C::UncertaintyNotInvertible,
+                         {A::number(0.57735, 'f', 3), A::number(-0.57735, 'f', 3),
+                          A::number(0.57735, 'f', 3)},
+                         {}})
+                  .english(),
+              strformat("the fitted model cannot be inverted at 1 g along (%.3f, %.3f, %.3f): its "
+                        "calibrated output does not reach there",
+                        0.57735, -0.57735, 0.57735));
+    EXPECT_EQ(
+        Diagnosis({C::UncertaintyNotInvertibleInRange, {A::number(1.2345, 'f', 3)}, {}}).english(),
+        strformat("the fitted model cannot be inverted at %.3f g, within the session's range",
+                  1.2345));
+    // PrecisionUnchecked cites the uncertainty's refusal as it printed it before.
+    EXPECT_EQ(Diagnosis({C::PrecisionUnchecked,
+                         {A::number(5.0, 'g', 3),
+                          A::cite({C::UncertaintyFitNotDeterminedBecause, {A::cite(refusal)}, {}})},
+                         {}})
+                  .english(),
+              "the precision target of 5 mg cannot be checked: the fit is not determined: " +
+                  refusal.english());
+    for (const bool chosen : {false, true})
+        EXPECT_EQ(Diagnosis({chosen ? C::ThermalNoteOrderCvChosen : C::ThermalNoteOrderCv,
+                             {A::integer(2), A::number(0.34567, 'g', 3)},
+                             {}})
+                      .english(),
+                  strformat("order %d: cross-validated RMS %.3g mg%s", 2, 0.34567,
+                            chosen ? " (chosen)" : ""));
+    EXPECT_EQ(
+        Diagnosis({C::ThermalNoteShortStretches, {A::integer(3)}, {}}).english(),
+        strformat("%zu still stretch(es) shorter than two blocks were left out", std::size_t{3}));
+    EXPECT_EQ(
+        Diagnosis({C::ThermalNoteReferenceFromBase, {A::number(23.456, 'f', 2)}, {}}).english(),
+        strformat("reference temperature %.2f °C: the mean of the base calibration's "
+                  "rests, where it holds",
+                  23.456));
+    EXPECT_EQ(Diagnosis({C::ThermalNoteReferenceSoakMean, {}, {}}).english(),
+              "the base calibration does not record its temperature: the reference is the "
+              "soak's mean temperature, so the compensation is right only if the calibration "
+              "was made there");
 }
 
 } // namespace tst_diagnosis

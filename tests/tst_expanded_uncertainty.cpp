@@ -342,7 +342,7 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
     ASSERT_FALSE(one.fit.determined);
     const ExpandedUncertainty u = expandedUncertainty(one.fit, one.s.samples);
     EXPECT_FALSE(u.valid);
-    EXPECT_NE(u.refusal.find("not determined"), std::string::npos) << u.refusal;
+    EXPECT_NE(u.refusal.english().find("not determined"), std::string::npos) << u.refusal;
     EXPECT_TRUE(std::isinf(worstAt1g(u)));
     EXPECT_TRUE(std::isinf(u.sampleExpandedWorst[0]));
     EXPECT_TRUE(expandedUncertaintyRecords(u).empty());
@@ -357,7 +357,8 @@ TEST(ExpandedUncertainty, AnUndeterminedCombinationGetsNoFiniteSmallU)
     ASSERT_TRUE(forced.determined);
     const ExpandedUncertainty uf = expandedUncertainty(forced, one.s.samples);
     EXPECT_FALSE(uf.valid);
-    EXPECT_NE(uf.refusal.find("not seen by the data at all"), std::string::npos) << uf.refusal;
+    EXPECT_NE(uf.refusal.english().find("not seen by the data at all"), std::string::npos)
+        << uf.refusal;
     EXPECT_TRUE(std::isinf(worstAt1g(uf)));
 
     // Near-singular: the 24 face slides alone, the limits lifted: the estimator fits the full

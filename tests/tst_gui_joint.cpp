@@ -6,6 +6,7 @@
 #include "support/gui_support.h"
 #include "support/screenshot.h"
 #include "support/wizard_rig.h"
+#include "ui/i18n/diagnosis_text.h"
 #include "ui/wizard/export_page.h"
 
 #include "adapters/formats/coefficients_json.h"
@@ -65,7 +66,7 @@ TEST(GuiJoint, JointModeOnTheFitPageMatchesTheCliAndIsExportedWithItsPrior)
     EXPECT_FALSE(page->sensitivity()->isHidden());
     const QString shown = page->sensitivity()->text();
     EXPECT_TRUE(shown.contains(QStringLiteral("fixture prior 0.2°"))) << shown.toStdString();
-    EXPECT_TRUE(shown.contains(QString::fromStdString(joint.sensitivity.sentence).toHtmlEscaped()))
+    EXPECT_TRUE(shown.contains(diagnosisText(joint.sensitivity.sentence).toHtmlEscaped()))
         << shown.toStdString();
     EXPECT_TRUE(page->isComplete());
     guitest::screenshot(wiz, QStringLiteral("wizard_4_fit_joint"));

@@ -17,6 +17,7 @@
 #include "ui/i18n/diagnosis_text.h"
 #include "ui/i18n/language.h"
 #include "ui/main_window.h"
+#include "ui/report/uncertainty_table.h"
 #include "ui/wizard/calibration_wizard.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/fit_page.h"
@@ -317,6 +318,118 @@ TEST(GuiRefusal, AnUndeterminedFitIsExplainedInPersianWithNoEnglishSentence)
         w.disconnectSource();
     }
     ASSERT_TRUE(installLanguage(QStringLiteral("en")));
+}
+
+/// The numbers of `d` and of what it cites and lists, as the locale writes them.
+void localNumbers(const Diagnosis &d, QStringList &out)
+{
+    for (const DiagnosisArg &a : d.args) {
+        if (a.kind == DiagnosisArg::Kind::Number)
+            out << diagnosisArgText(a);
+        for (const Diagnosis &cited : a.sentence)
+            localNumbers(cited, out);
+    }
+    for (const Diagnosis &item : d.items)
+        localNumbers(item, out);
+}
+
+TEST(GuiRefusal, TheFitsNotesAndTheUncertaintysRefusalAreWordedInPersian)
+{
+    // The notes of the fit, the joint mode and thermal-fit, and why no expanded uncertainty can
+    // be stated, as the certificate, the fit page and the thermal page word them in Persian: no
+    // English sentence is left, and every number is there in Persian digits.
+    guitest::guiApp();
+    ASSERT_TRUE(installLanguage(QStringLiteral("fa")));
+    using C = DiagnosisCode;
+    using A = DiagnosisArg;
+    const Diagnosis refusal{C::TooFewUsableTrials, {A::integer(1), A::integer(6)}, {}};
+    const std::vector<Diagnosis> notes = {
+        {C::FitNoteModelNotDetermined,
+         {A::word("quadratic"), A::integer(3), A::number(0.0123456, 'g', 3)},
+         {}},
+        {C::FitNoteSpherePinned, {}, {}},
+        {C::FitNoteStoppedAtLinear, {}, {}},
+        {C::FitNoteMountsStated, {A::integer(12), A::integer(24)}, {}},
+        {C::FitNoteMountsInferred, {A::integer(26), A::integer(52)}, {}},
+        {C::FitNoteAllanNoise, {}, {}},
+        {C::FitNoteResidualsScaled, {A::number(2.67, 'f', 2), A::number(7.12, 'f', 2)}, {}},
+        {C::FitNoteLinearModelError, {A::number(0.004567, 'g', 3)}, {}},
+        {C::FitNoteStaticModelError, {A::number(0.01987, 'g', 3)}, {}},
+        {C::FitNoteNotConverged, {A::integer(50)}, {}},
+        {C::FitNoteFixtureBeyondChecked, {A::number(1.23, 'f', 2), A::number(1.0, 'f', 2)}, {}},
+        {C::FitNoteFixtureBeyondCheckedEstimated,
+         {A::number(1.23, 'f', 2), A::number(1.0, 'f', 2)},
+         {}},
+        {C::JointNoteImpliedPrecision, {A::number(0.49, 'g', 2), A::number(0.05, 'g', 2)}, {}},
+        {C::JointNoteSummary,
+         {A::integer(30), A::integer(24), A::integer(6), A::integer(48), A::number(0.2, 'g', 3),
+          A::integer(40), A::number(0.003456, 'g', 3), A::integer(7)},
+         {}},
+        {C::JointNoteSummaryNotConverged,
+         {A::integer(30), A::integer(24), A::integer(6), A::integer(48), A::number(0.2, 'g', 3),
+          A::integer(40), A::number(0.003456, 'g', 3), A::integer(7)},
+         {}},
+        {C::JointNoteNotConverged, {}, {}},
+        {C::JointSensitivityWeak,
+         {A::number(0.039, 'g', 2), A::number(0.45, 'g', 2), A::name("A[y,zx]"),
+          A::cite({C::JointSensitivityNoOrientationRows,
+                   {A::number(0.012, 'g', 2), A::number(1.6, 'g', 2)},
+                   {}})},
+         {}},
+        {C::JointSensitivityStrong,
+         {A::number(0.039, 'g', 2), A::number(23.0, 'g', 2), A::name("T[y,y]"),
+          A::cite({C::JointSensitivityNoOrientationRowsUndetermined, {}, {}})},
+         {}},
+        {C::UncertaintyFitNotDetermined, {}, {}},
+        {C::UncertaintyFitNotDeterminedBecause, {A::cite(refusal)}, {}},
+        {C::UncertaintyNotFinite, {}, {}},
+        {C::UncertaintyUnseenCombination, {A::word("linear")}, {}},
+        {C::UncertaintyNotInvertible,
+         {A::number(0.577, 'f', 3), A::number(-0.577, 'f', 3), A::number(0.577, 'f', 3)},
+         {}},
+        {C::UncertaintyNotInvertibleInRange, {A::number(1.234, 'f', 3)}, {}},
+        {C::PrecisionUnchecked,
+         {A::number(5.0, 'g', 3),
+          A::cite({C::UncertaintyFitNotDeterminedBecause, {A::cite(refusal)}, {}})},
+         {}},
+        {C::ThermalNoteOrderCv, {A::integer(1), A::number(0.345, 'g', 3)}, {}},
+        {C::ThermalNoteOrderCvChosen, {A::integer(2), A::number(0.123, 'g', 3)}, {}},
+        {C::ThermalNoteShortStretches, {A::integer(3)}, {}},
+        {C::ThermalNoteReferenceFromBase, {A::number(23.46, 'f', 2)}, {}},
+        {C::ThermalNoteReferenceSoakMean, {}, {}},
+    };
+    const QStringList names = {QStringLiteral("A[y,zx]"), QStringLiteral("T[y,y]")};
+    for (const Diagnosis &d : notes) {
+        const QString fa = diagnosisText(d);
+        const char *name = diagnosisInfo(d.code).name;
+        EXPECT_TRUE(guitest::latinWordsLeft(fa, names).isEmpty())
+            << name << ": "
+            << guitest::latinWordsLeft(fa, names).join(QLatin1Char(' ')).toStdString() << "\n"
+            << fa.toStdString();
+        QStringList numbers;
+        localNumbers(d, numbers);
+        for (const QString &n : numbers) {
+            EXPECT_TRUE(fa.contains(n)) << name << ": " << n.toStdString() << "\n"
+                                        << fa.toStdString();
+            EXPECT_FALSE(n.contains(QRegularExpression(QStringLiteral("[0-9]"))))
+                << name << ": " << n.toStdString();
+        }
+    }
+    // The uncertainty table of a fit that is not determined says why, in Persian.
+    FitResult f;
+    f.determined = false;
+    f.refusal = refusal;
+    const ExpandedUncertainty u = expandedUncertainty(f, SampleSeries{});
+    ASSERT_FALSE(u.valid);
+    ASSERT_EQ(u.refusal.code, C::UncertaintyFitNotDeterminedBecause);
+    const QString caption = uncertaintyTable(u, std::nullopt, QLocale()).caption;
+    EXPECT_TRUE(caption.contains(diagnosisText(u.refusal))) << caption.toStdString();
+    EXPECT_TRUE(guitest::latinWordsLeft(caption).isEmpty()) << caption.toStdString();
+    EXPECT_TRUE(caption.contains(QString::fromUtf8("۶"))) << caption.toStdString();
+    ASSERT_TRUE(installLanguage(QStringLiteral("en")));
+    EXPECT_EQ(uncertaintyTable(u, std::nullopt, QLocale()).caption,
+              QStringLiteral("No expanded uncertainty can be stated: %1.")
+                  .arg(QString::fromStdString(u.refusal.english())));
 }
 
 TEST(GuiRefusal, EveryDiagnosisCodeHasAPersianWordingWithTheSameNumbers)

@@ -150,11 +150,11 @@ TEST(Joint, UnderStatedPriorBiasesNeitherFitsMagnitudeAndTheJointFitSaysSo)
         // the plain fit's χ² and the joint fit's note and sensitivity table say so.
         EXPECT_GT(plain.chi2 / plain.dof, 10.0);
         bool noted = false;
-        for (const std::string &n : j.fit.notes)
-            noted = noted || n.find("imply a fixture precision of about") != std::string::npos;
+        for (const Diagnosis &n : j.fit.notes)
+            noted = noted || n.code == DiagnosisCode::JointNoteImpliedPrecision;
         EXPECT_TRUE(noted);
         EXPECT_TRUE(j.sensitivity.strong) << j.sensitivity.sentence;
-        EXPECT_NE(j.sensitivity.sentence.find("depends strongly"), std::string::npos);
+        EXPECT_NE(j.sensitivity.sentence.english().find("depends strongly"), std::string::npos);
     }
 }
 
@@ -166,7 +166,7 @@ TEST(Joint, RightPriorShowsWeakDependenceAndNoSecondOrderBias)
         const JointResult j = fitJoint(s.info, s.samples, {}, jointOptions(0.5));
         ASSERT_TRUE(j.fit.determined) << j.fit.refusal;
         EXPECT_FALSE(j.sensitivity.strong) << j.sensitivity.sentence;
-        EXPECT_NE(j.sensitivity.sentence.find("depends weakly"), std::string::npos);
+        EXPECT_NE(j.sensitivity.sentence.english().find("depends weakly"), std::string::npos);
         ASSERT_EQ(j.sensitivity.rows.size(), 5u);
         for (const PriorSensitivityRow &r : j.sensitivity.rows) {
             EXPECT_TRUE(r.determined) << r.label << ": " << r.note;
@@ -274,9 +274,10 @@ TEST(Joint, SensitivityTableColumnsLineUpInCharactersNotBytes)
 {
     // "×", "Δ", "σ", "²" take two bytes each: the columns must line up as a terminal shows them.
     PriorSensitivity s;
-    s.rows.push_back({"×0.25", 0.25, 0.0125, true, "", 0.0391, 23.4, "A[y,zx]"});
-    s.rows.push_back({"×4", 4.0, 0.2, true, "", 0.0274, 10.5, "T[y,y]"});
-    s.sentence = "the result depends strongly on the fixture prior";
+    s.rows.push_back({"×0.25", 0.25, 0.0125, true, "", 0.0391, 23.4, "A[y,zx]", {}});
+    s.rows.push_back({"×4", 4.0, 0.2, true, "", 0.0274, 10.5, "T[y,y]", {}});
+    // The sentence (which names "parameter" and the worst one too) is not what is measured here.
+    s.sentence = {DiagnosisCode::JointNoteNotConverged, {}, {}};
     const std::string table = formatSensitivityTable(s);
     std::vector<std::size_t> columns;
     std::size_t start = 0;

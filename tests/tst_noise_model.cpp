@@ -29,6 +29,14 @@ NoiseModel whiteModel(const sim::SimulatedSession &s, double rateHz, double fact
     return m;
 }
 
+bool hasNote(const std::vector<Diagnosis> &notes, const std::string &what)
+{
+    for (const Diagnosis &n : notes)
+        if (n.english().find(what) != std::string::npos)
+            return true;
+    return false;
+}
+
 bool hasNote(const std::vector<std::string> &notes, const std::string &what)
 {
     for (const std::string &n : notes)

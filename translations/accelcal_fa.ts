@@ -2113,6 +2113,41 @@ rejected %1: %2</source>
         <source>Expanded uncertainty U (k = %5) at 1 g, worst: x %1 mg, y %2 mg, z %3 mg. %4</source>
         <translation>عدم‌قطعیت بسط‌یافتهٔ U (k = %5) در ۱ g، بدترین مقدار: x %1 mg، y %2 mg، z %3 mg. %4</translation>
     </message>
+    <message>
+        <source>prior</source>
+        <extracomment>joint mode's sensitivity table: the fixture prior of a refit (×0.25 … ×4)</extracomment>
+        <translation>پیشین</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <extracomment>joint mode's sensitivity table: that prior, degrees</extracomment>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>max |Δf| on 1 g (m/s²)</source>
+        <extracomment>joint mode's sensitivity table: the largest change of the output on the 1 g sphere</extracomment>
+        <translation>بیشینهٔ |Δf| روی ۱ g (m/s²)</translation>
+    </message>
+    <message>
+        <source>max |Δθ|/σ</source>
+        <extracomment>joint mode's sensitivity table: the largest change of a parameter, in its σ</extracomment>
+        <translation>بیشینهٔ |Δθ|/σ</translation>
+    </message>
+    <message>
+        <source>parameter</source>
+        <extracomment>joint mode's sensitivity table: the parameter that changed most</extracomment>
+        <translation>پارامتر</translation>
+    </message>
+    <message>
+        <source>no orientation rows</source>
+        <extracomment>the refit of the sensitivity table without a prior</extracomment>
+        <translation>بدون سطرهای جهت‌گیری</translation>
+    </message>
+    <message>
+        <source>not determined: %1</source>
+        <extracomment>a refit of the sensitivity table; %1: why it is not determined</extracomment>
+        <translation>تعیین نشد: %1</translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::LiveChart</name>
@@ -4818,6 +4853,161 @@ rejected %1: %2</source>
         <source>Add %1 more poses with new orientations (other faces up: +X, −X, +Y, −Y, +Z, −Z, or tilts of about 45° between them), each held still for a few seconds</source>
         <extracomment>%1: the poses to add</extracomment>
         <translation>%1 وضعیت دیگر با جهت‌گیری‌های تازه بیفزایید (وجه‌های دیگر رو به بالا: ‎+X، ‎−X، ‎+Y، ‎−Y، ‎+Z، ‎−Z، یا کج‌شدگی‌هایی حدود ۴۵° میان آنها)، هر یک چند ثانیه بی‌حرکت</translation>
+    </message>
+    <message>
+        <source>%1 model not determined: %2 parameter combination(s) with 1σ above %3 m/s²</source>
+        <extracomment>how the fit chose its model. %1: the model's name (linear, quadratic, …); %2: the parameter combinations left undetermined; %3: the tolerance, m/s²</extracomment>
+        <translation>مدل %1 تعیین نشد: %2 ترکیب از پارامترها با 1σ بیش از %3 m/s²</translation>
+    </message>
+    <message>
+        <source>the '1 g sphere' combination of S and b is pinned by convention: the isotropic part of S is zero (trace of S = 0 in normalised units); outputs away from 1 g carry that convention</source>
+        <extracomment>how the fit chose its model; no numbers</extracomment>
+        <translation>ترکیب «کرهٔ ۱ g» از S و b بنا به قرارداد ثابت شده است: بخش همسانگرد S صفر است (ردّ S در یکاهای بهنجارشده برابر ۰ است)؛ خروجی‌های دور از ۱ g این قرارداد را با خود دارند</translation>
+    </message>
+    <message>
+        <source>stopped at the linear model: the quadratic terms are not determined</source>
+        <extracomment>how the fit chose its model; no numbers</extracomment>
+        <translation>برازش در مدل خطی ایستاد: جمله‌های درجه دو تعیین نمی‌شوند</translation>
+    </message>
+    <message>
+        <source>%1 mounts for %2 trials, as the session states: the trials of a mount share its placement error</source>
+        <extracomment>%1: the mounts; %2: the trials used</extracomment>
+        <translation>%1 نصب برای %2 آزمایش، همان‌گونه که نشست بیان می‌کند: آزمایش‌های یک نصب خطای جای‌گذاری آن را با هم شریک‌اند</translation>
+    </message>
+    <message>
+        <source>%1 mounts for %2 trials, inferred from the recording (the session states none): consecutive trials in the same placement with no handling between them share one placement error; state `mount` per trial in the session to override</source>
+        <extracomment>%1: the mounts; %2: the trials used</extracomment>
+        <translation>%1 نصب برای %2 آزمایش، برگرفته از ضبط (نشست هیچ نصبی بیان نمی‌کند): آزمایش‌های پیاپی در یک جای‌گذاری که میانشان دست به حسگر زده نشده یک خطای جای‌گذاری مشترک دارند؛ برای تغییر آن، نصبِ هر آزمایش را در نشست بیان کنید</translation>
+    </message>
+    <message>
+        <source>noise from the Allan noise model (white-noise density and bias instability), not from each rest's own sample variance</source>
+        <extracomment>where the fit's noise comes from; no numbers</extracomment>
+        <translation>نویز از مدل نویز آلن (چگالی نویز سفید و ناپایداری بایاس) گرفته شده است، نه از واریانس نمونه‌های خودِ هر حالت سکون</translation>
+    </message>
+    <message>
+        <source>residuals are %1× larger than the noise model predicts (χ²/dof = %2): uncertainties scaled by √(χ²/dof)</source>
+        <extracomment>%1: √(χ²/dof), how many times larger; %2: χ²/dof</extracomment>
+        <translation>باقی‌مانده‌ها %1 برابر بزرگ‌تر از پیش‌بینی مدل نویزند (χ²/dof = %2): عدم‌قطعیت‌ها در √(χ²/dof) ضرب شدند</translation>
+    </message>
+    <message>
+        <source>the linear model leaves about %1 m/s² of model error: combinations resolved better than that are fitted</source>
+        <extracomment>%1: the linear model's model error, m/s²</extracomment>
+        <translation>مدل خطی حدود %1 m/s² خطای مدل به جا می‌گذارد: ترکیب‌هایی که بهتر از این تفکیک می‌شوند برازش شدند</translation>
+    </message>
+    <message>
+        <source>the static poses disagree with the model by %1 m/s² (1σ) beyond their noise: weighted accordingly</source>
+        <extracomment>%1: the static model error σ_m, m/s²</extracomment>
+        <translation>وضعیت‌های ایستا فراتر از نویز خود به اندازهٔ %1 m/s² (1σ) با مدل ناسازگارند: وزن‌دهی بر همین پایه انجام شد</translation>
+    </message>
+    <message>
+        <source>the fit did NOT converge in %1 iterations</source>
+        <extracomment>%1: the iterations made</extracomment>
+        <translation>برازش در %1 تکرار همگرا نشد</translation>
+    </message>
+    <message>
+        <source>the fixture places the sensor to %1° (1σ), beyond the %2° up to which the stated uncertainty was checked on simulated sessions: a fixture with hard stops (a face pressed against a bracket places to about 0.3°) makes the calibration more precise</source>
+        <extracomment>%1: the fixture precision stated, degrees; %2: the precision up to which U was checked, degrees</extracomment>
+        <translation>فیکسچر حسگر را با دقت %1° (1σ) جای می‌گذارد، فراتر از %2° که عدم‌قطعیت بیان‌شده تا آنجا روی نشست‌های شبیه‌سازی‌شده بررسی شده است: فیکسچری با تکیه‌گاه سخت (وجهی که به یک براکت فشرده شود، حدود ۰٫۳° دقت دارد) کالیبراسیون را دقیق‌تر می‌کند</translation>
+    </message>
+    <message>
+        <source>the fixture places the sensor to %1° (1σ, estimated from the rests), beyond the %2° up to which the stated uncertainty was checked on simulated sessions: a fixture with hard stops (a face pressed against a bracket places to about 0.3°) makes the calibration more precise</source>
+        <extracomment>%1: the fixture precision estimated from the rests, degrees; %2: the precision up to which U was checked, degrees</extracomment>
+        <translation>فیکسچر حسگر را با دقت %1° (1σ، برآوردشده از حالت‌های سکون) جای می‌گذارد، فراتر از %2° که عدم‌قطعیت بیان‌شده تا آنجا روی نشست‌های شبیه‌سازی‌شده بررسی شده است: فیکسچری با تکیه‌گاه سخت (وجهی که به یک براکت فشرده شود، حدود ۰٫۳° دقت دارد) کالیبراسیون را دقیق‌تر می‌کند</translation>
+    </message>
+    <message>
+        <source>the static rows' residuals across gravity imply a fixture precision of about %1°, the stated prior is %2°: check the setting</source>
+        <extracomment>joint mode. %1: the fixture precision the residuals imply, degrees; %2: the stated prior, degrees</extracomment>
+        <translation>باقی‌مانده‌های سطرهای ایستا در راستای عمود بر گرانش دقت فیکسچری حدود %1° را نشان می‌دهند، در حالی که پیشین بیان‌شده %2° است: این تنظیم را بررسی کنید</translation>
+    </message>
+    <message>
+        <source>joint mode: %1 norm rows (%2 rests + %3 poses), %4 orientation rows with a stated fixture prior of %5°, %6 slide rows; gravity-norm residual rms %7 m/s²; Gauss–Newton converged after %8 iteration(s)</source>
+        <extracomment>joint mode. %1: the norm rows; %2: the trials' rests; %3: the extra poses; %4: the orientation rows; %5: the fixture prior, degrees; %6: the slide rows; %7: the gravity-norm residual RMS, m/s²; %8: the Gauss–Newton iterations</extracomment>
+        <translation>حالت توأم: %1 سطر نُرم (%2 حالت سکون + %3 وضعیت)، %4 سطر جهت‌گیری با پیشین فیکسچر بیان‌شدهٔ %5°، %6 سطر لغزش؛ rms باقی‌ماندهٔ نُرم گرانش %7 m/s²؛ گاوس–نیوتن پس از %8 تکرار همگرا شد</translation>
+    </message>
+    <message>
+        <source>joint mode: %1 norm rows (%2 rests + %3 poses), %4 orientation rows with a stated fixture prior of %5°, %6 slide rows; gravity-norm residual rms %7 m/s²; Gauss–Newton did NOT converge after %8 iteration(s)</source>
+        <extracomment>joint mode. %1: the norm rows; %2: the trials' rests; %3: the extra poses; %4: the orientation rows; %5: the fixture prior, degrees; %6: the slide rows; %7: the gravity-norm residual RMS, m/s²; %8: the Gauss–Newton iterations</extracomment>
+        <translation>حالت توأم: %1 سطر نُرم (%2 حالت سکون + %3 وضعیت)، %4 سطر جهت‌گیری با پیشین فیکسچر بیان‌شدهٔ %5°، %6 سطر لغزش؛ rms باقی‌ماندهٔ نُرم گرانش %7 m/s²؛ گاوس–نیوتن پس از %8 تکرار همگرا نشد</translation>
+    </message>
+    <message>
+        <source>Gauss–Newton did NOT converge: the last iterate is not a calibration</source>
+        <extracomment>joint mode; no numbers</extracomment>
+        <translation>گاوس–نیوتن همگرا نشد: آخرین تکرار یک کالیبراسیون نیست</translation>
+    </message>
+    <message>
+        <source>the result depends weakly on the fixture prior: scaling it by 0.25 to 4 moves the calibrated output by at most %1 m/s² on the 1 g sphere and no parameter by more than %2 σ (%3)%4</source>
+        <extracomment>joint mode. %1: the largest change of the output on the 1 g sphere, m/s²; %2: the largest change of a parameter, in its σ; %3: that parameter's name; %4: what the fit without orientation rows gives (starts with "; "), or nothing</extracomment>
+        <translation>نتیجه اندکی به پیشین فیکسچر وابسته است: ضرب آن در ۰٫۲۵ تا ۴ خروجی کالیبره‌شده را روی کرهٔ ۱ g حداکثر %1 m/s² جابه‌جا می‌کند و هیچ پارامتری را بیش از %2 σ (%3)%4</translation>
+    </message>
+    <message>
+        <source>the result depends strongly on the fixture prior: scaling it by 0.25 to 4 moves the calibrated output by at most %1 m/s² on the 1 g sphere and no parameter by more than %2 σ (%3)%4 — the prior is probably mis-stated: measure the fixture's precision, or trust the fit only where the norm rows and slides determine it</source>
+        <extracomment>joint mode. %1: the largest change of the output on the 1 g sphere, m/s²; %2: the largest change of a parameter, in its σ; %3: that parameter's name; %4: what the fit without orientation rows gives (starts with "; "), or nothing</extracomment>
+        <translation>نتیجه به‌شدت به پیشین فیکسچر وابسته است: ضرب آن در ۰٫۲۵ تا ۴ خروجی کالیبره‌شده را روی کرهٔ ۱ g حداکثر %1 m/s² جابه‌جا می‌کند و هیچ پارامتری را بیش از %2 σ (%3)%4 — پیشین احتمالاً نادرست بیان شده است: دقت فیکسچر را اندازه بگیرید، یا به برازش تنها در جایی اعتماد کنید که سطرهای نُرم و لغزش‌ها آن را تعیین می‌کنند</translation>
+    </message>
+    <message>
+        <source>; without orientation rows: %1 m/s², %2 σ</source>
+        <extracomment>ends the sentence above. %1: the change of the output without orientation rows, m/s²; %2: the largest change of a parameter, in its σ</extracomment>
+        <translation>؛ بدون سطرهای جهت‌گیری: %1 m/s²، %2 σ</translation>
+    </message>
+    <message>
+        <source>; without orientation rows the fit is not determined</source>
+        <extracomment>ends the sentence above; no numbers</extracomment>
+        <translation>؛ بدون سطرهای جهت‌گیری برازش تعیین نمی‌شود</translation>
+    </message>
+    <message>
+        <source>the fit is not determined</source>
+        <extracomment>why no expanded uncertainty can be stated; no numbers</extracomment>
+        <translation>برازش تعیین نشده است</translation>
+    </message>
+    <message>
+        <source>the fit is not determined: %1</source>
+        <extracomment>why no expanded uncertainty can be stated. %1: why the fit is not determined</extracomment>
+        <translation>برازش تعیین نشده است: %1</translation>
+    </message>
+    <message>
+        <source>the fit's parameters or their covariance are not finite</source>
+        <extracomment>why no expanded uncertainty can be stated; no numbers</extracomment>
+        <translation>پارامترهای برازش یا کوواریانس آنها متناهی نیستند</translation>
+    </message>
+    <message>
+        <source>a combination of the %1 model's parameters is not seen by the data at all (its information is zero): its uncertainty is unbounded</source>
+        <extracomment>why no expanded uncertainty can be stated. %1: the model's name (linear, quadratic, …)</extracomment>
+        <translation>داده‌ها ترکیبی از پارامترهای مدل %1 را اصلاً نمی‌بینند (اطلاعات آن صفر است): عدم‌قطعیت آن بی‌کران است</translation>
+    </message>
+    <message>
+        <source>order %1: cross-validated RMS %2 mg</source>
+        <extracomment>%1: the drift polynomial's order; %2: its cross-validated RMS, mg</extracomment>
+        <translation>مرتبهٔ %1: RMS اعتبارسنجی متقابل %2 mg</translation>
+    </message>
+    <message>
+        <source>order %1: cross-validated RMS %2 mg (chosen)</source>
+        <extracomment>%1: the drift polynomial's order (the one chosen); %2: its cross-validated RMS, mg</extracomment>
+        <translation>مرتبهٔ %1: RMS اعتبارسنجی متقابل %2 mg (برگزیده)</translation>
+    </message>
+    <message>
+        <source>%1 still stretch(es) shorter than two blocks were left out</source>
+        <extracomment>%1: the still stretches left out</extracomment>
+        <translation>%1 بازهٔ بی‌حرکتی کوتاه‌تر از دو بلوک کنار گذاشته شد</translation>
+    </message>
+    <message>
+        <source>reference temperature %1 °C: the mean of the base calibration's rests, where it holds</source>
+        <extracomment>%1: the reference temperature, °C</extracomment>
+        <translation>دمای مرجع %1 °C: میانگین حالت‌های سکون کالیبراسیون پایه، جایی که آن کالیبراسیون برقرار است</translation>
+    </message>
+    <message>
+        <source>the base calibration does not record its temperature: the reference is the soak's mean temperature, so the compensation is right only if the calibration was made there</source>
+        <extracomment>where the reference temperature comes from; no numbers</extracomment>
+        <translation>کالیبراسیون پایه دمای خود را ثبت نکرده است: مرجع، دمای میانگین ضبط دمایی است، پس جبران‌سازی تنها در صورتی درست است که کالیبراسیون در همان دما انجام شده باشد</translation>
+    </message>
+    <message>
+        <source>the fitted model cannot be inverted at 1 g along (%1, %2, %3): its calibrated output does not reach there</source>
+        <extracomment>why no expanded uncertainty can be stated. %1, %2, %3: the direction's x, y and z components, g</extracomment>
+        <translation>مدل برازش‌شده را نمی‌توان در ۱ g در راستای (%1، %2، %3) وارون کرد: خروجی کالیبره‌شدهٔ آن به آنجا نمی‌رسد</translation>
+    </message>
+    <message>
+        <source>the fitted model cannot be inverted at %1 g, within the session's range</source>
+        <extracomment>why no expanded uncertainty can be stated. %1: the magnitude, g</extracomment>
+        <translation>مدل برازش‌شده را نمی‌توان در %1 g، درون بازهٔ نشست، وارون کرد</translation>
     </message>
 </context>
 <context>

@@ -217,8 +217,8 @@ void ThermalPage::showResult()
     }
     const double mg = 1e-3 * kStandardGravity;
     QString text;
-    for (const std::string &n : o.notes)
-        text += QString::fromStdString(n) + QLatin1Char('\n');
+    for (const Diagnosis &n : o.notes)
+        text += diagnosisText(n) + QLatin1Char('\n');
     for (const std::string &l : describeThermalModel(o.model, kStandardGravity))
         text += QString::fromStdString(l) + QLatin1Char('\n');
     text +=

@@ -15,13 +15,11 @@ ThermalFitRun runThermalFit(const CoefficientsFile &base, const SampleSeries &so
     ThermalFitRun run;
     if (!std::isfinite(options.refC) && base.temperature) {
         options.refC = base.temperature->meanC;
-        run.notes.push_back(strformat("reference temperature %.2f °C: the mean of the base "
-                                      "calibration's rests, where it holds",
-                                      options.refC));
+        run.notes.push_back({DiagnosisCode::ThermalNoteReferenceFromBase,
+                             {DiagnosisArg::number(options.refC, 'f', 2)},
+                             {}});
     } else if (!std::isfinite(options.refC)) {
-        run.notes.push_back("the base calibration does not record its temperature: the "
-                            "reference is the soak's mean temperature, so the compensation is "
-                            "right only if the calibration was made there");
+        run.notes.push_back({DiagnosisCode::ThermalNoteReferenceSoakMean, {}, {}});
     }
     run.outcome = fitThermal(base.model, soak, options);
     if (!run.outcome.ok)

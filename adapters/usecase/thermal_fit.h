@@ -18,7 +18,7 @@ struct ThermalFitRun
     ThermalFitOutcome outcome;
     /// The base file with the thermal model added, when the fit succeeded.
     std::optional<CoefficientsFile> coefficients;
-    std::vector<std::string> notes; ///< where T_ref came from, ...
+    std::vector<Diagnosis> notes; ///< where T_ref came from (thermal.note_reference_*)
 };
 
 /// Fits `soak` (raw samples with temperatures) through `base`. T_ref is options.refC when set,

@@ -132,7 +132,7 @@ const std::vector<DiagnosisInfo> &diagnosisCodes()
          "to refit with, degrees"},
         {DiagnosisCode::PrecisionUnchecked, "precision.unchecked",
          "the precision target of %1 mg cannot be checked: %2", "",
-         "%1: the target U, mg; %2: why the uncertainty could not be stated (English)"},
+         "%1: the target U, mg; %2: why the uncertainty could not be stated (uncertainty.*)"},
         {DiagnosisCode::PrecisionShortfall, "precision.shortfall",
          "precision target not reached: U(k=%1) = %2 mg worst at 1 g (%3 axis), above the %4 mg "
          "required (--require-u). To reach it: %L",
@@ -382,6 +382,145 @@ const std::vector<DiagnosisInfo> &diagnosisCodes()
          "Add %1 more poses with new orientations (other faces up: +X, -X, +Y, -Y, +Z, -Z, or "
          "tilts of about 45 deg between them), each held still for a few seconds",
          "", "%1: the poses to add"},
+        // How the fit chose what it determines (FitResult::notes).
+        {DiagnosisCode::FitNoteModelNotDetermined, "note.model_not_determined",
+         "%1 model not determined: %2 parameter combination(s) with 1σ above %3 m/s²", "",
+         "%1: the model (linear, quadratic, ...); %2: the parameter combinations left "
+         "undetermined; %3: the tolerance, m/s²"},
+        {DiagnosisCode::FitNoteSpherePinned, "note.sphere_pinned",
+         "the '1 g sphere' combination of S and b is pinned by convention: the isotropic part of "
+         "S is zero (trace of S = 0 in normalised units); outputs away from 1 g carry that "
+         "convention",
+         "", "no numbers"},
+        {DiagnosisCode::FitNoteStoppedAtLinear, "note.stopped_at_linear",
+         "stopped at the linear model: the quadratic terms are not determined", "", "no numbers"},
+        {DiagnosisCode::FitNoteMountsStated, "note.mounts_stated",
+         "%1 mounts for %2 trials, as the session states: the trials of a mount share its "
+         "placement error",
+         "", "%1: the mounts; %2: the trials used"},
+        {DiagnosisCode::FitNoteMountsInferred, "note.mounts_inferred",
+         "%1 mounts for %2 trials, inferred from the recording (the session states none): "
+         "consecutive trials in the same placement with no handling between them share one "
+         "placement error; state `mount` per trial in the session to override",
+         "", "%1: the mounts; %2: the trials used"},
+        {DiagnosisCode::FitNoteAllanNoise, "note.allan_noise",
+         "noise from the Allan noise model (white-noise density and bias instability), not from "
+         "each rest's own sample variance",
+         "", "no numbers"},
+        {DiagnosisCode::FitNoteResidualsScaled, "note.residuals_scaled",
+         "residuals are %1× larger than the noise model predicts (χ²/dof = %2): uncertainties "
+         "scaled by √(χ²/dof)",
+         "", "%1: √(χ²/dof), how many times larger; %2: χ²/dof"},
+        {DiagnosisCode::FitNoteLinearModelError, "note.linear_model_error",
+         "the linear model leaves about %1 m/s² of model error: combinations resolved better "
+         "than that are fitted",
+         "", "%1: the linear model's model error, m/s²"},
+        {DiagnosisCode::FitNoteStaticModelError, "note.static_model_error",
+         "the static poses disagree with the model by %1 m/s² (1σ) beyond their noise: weighted "
+         "accordingly",
+         "", "%1: the static model error σ_m, m/s²"},
+        {DiagnosisCode::FitNoteNotConverged, "note.not_converged",
+         "the fit did NOT converge in %1 iterations", "", "%1: the iterations made"},
+        {DiagnosisCode::FitNoteFixtureBeyondChecked, "note.fixture_beyond_checked",
+         "the fixture places the sensor to %1° (1σ), beyond the %2° up to which the stated "
+         "uncertainty was checked on simulated sessions: a fixture with hard stops (a face "
+         "pressed against a bracket places to about 0.3°) makes the calibration more precise",
+         "",
+         "%1: the fixture precision stated, degrees; %2: the precision up to which U was "
+         "checked, degrees"},
+        {DiagnosisCode::FitNoteFixtureBeyondCheckedEstimated,
+         "note.fixture_beyond_checked_estimated",
+         "the fixture places the sensor to %1° (1σ, estimated from the rests), beyond the %2° "
+         "up to which the stated uncertainty was checked on simulated sessions: a fixture with "
+         "hard stops (a face pressed against a bracket places to about 0.3°) makes the "
+         "calibration more precise",
+         "",
+         "%1: the fixture precision estimated from the rests, degrees; %2: the precision up to "
+         "which U was checked, degrees"},
+        // fit --joint's notes.
+        {DiagnosisCode::JointNoteImpliedPrecision, "note.joint_implied_precision",
+         "the static rows' residuals across gravity imply a fixture precision of about %1°, the "
+         "stated prior is %2°: check the setting",
+         "", "%1: the fixture precision the residuals imply, degrees; %2: the prior, degrees"},
+        {DiagnosisCode::JointNoteSummary, "note.joint_summary",
+         "joint mode: %1 norm rows (%2 rests + %3 poses), %4 orientation rows with a stated "
+         "fixture prior of %5°, %6 slide rows; gravity-norm residual rms %7 m/s²; Gauss–Newton "
+         "converged after %8 iteration(s)",
+         "",
+         "%1: the norm rows; %2: the trials' rests; %3: the extra poses; %4: the orientation "
+         "rows; %5: the fixture prior, degrees; %6: the slide rows; %7: the gravity-norm "
+         "residual RMS, m/s²; %8: the Gauss–Newton iterations"},
+        {DiagnosisCode::JointNoteSummaryNotConverged, "note.joint_summary_not_converged",
+         "joint mode: %1 norm rows (%2 rests + %3 poses), %4 orientation rows with a stated "
+         "fixture prior of %5°, %6 slide rows; gravity-norm residual rms %7 m/s²; Gauss–Newton "
+         "did NOT converge after %8 iteration(s)",
+         "",
+         "%1: the norm rows; %2: the trials' rests; %3: the extra poses; %4: the orientation "
+         "rows; %5: the fixture prior, degrees; %6: the slide rows; %7: the gravity-norm "
+         "residual RMS, m/s²; %8: the Gauss–Newton iterations"},
+        {DiagnosisCode::JointNoteNotConverged, "note.joint_not_converged",
+         "Gauss–Newton did NOT converge: the last iterate is not a calibration", "", "no numbers"},
+        // fit --joint's prior-sensitivity study.
+        {DiagnosisCode::JointSensitivityWeak, "joint.sensitivity_weak",
+         "the result depends weakly on the fixture prior: scaling it by 0.25 to 4 moves the "
+         "calibrated output by at most %1 m/s² on the 1 g sphere and no parameter by more than "
+         "%2 σ (%3)%4",
+         "",
+         "%1: the largest change of the output on the 1 g sphere, m/s²; %2: the largest change "
+         "of a parameter, in its σ; %3: that parameter's name; %4: what the fit without "
+         "orientation rows gives (joint.sensitivity_no_orientation_rows*), or nothing"},
+        {DiagnosisCode::JointSensitivityStrong, "joint.sensitivity_strong",
+         "the result depends strongly on the fixture prior: scaling it by 0.25 to 4 moves the "
+         "calibrated output by at most %1 m/s² on the 1 g sphere and no parameter by more than "
+         "%2 σ (%3)%4 — the prior is probably mis-stated: measure the fixture's precision, or "
+         "trust the fit only where the norm rows and slides determine it",
+         "",
+         "%1: the largest change of the output on the 1 g sphere, m/s²; %2: the largest change "
+         "of a parameter, in its σ; %3: that parameter's name; %4: what the fit without "
+         "orientation rows gives (joint.sensitivity_no_orientation_rows*), or nothing"},
+        {DiagnosisCode::JointSensitivityNoOrientationRows, "joint.sensitivity_no_orientation_rows",
+         "; without orientation rows: %1 m/s², %2 σ", "",
+         "%1: the change of the output on the 1 g sphere without orientation rows, m/s²; %2: the "
+         "largest change of a parameter, in its σ"},
+        {DiagnosisCode::JointSensitivityNoOrientationRowsUndetermined,
+         "joint.sensitivity_no_orientation_rows_undetermined",
+         "; without orientation rows the fit is not determined", "", "no numbers"},
+        // Why no expanded uncertainty can be stated (core/calib/expanded_uncertainty.cpp).
+        {DiagnosisCode::UncertaintyFitNotDetermined, "uncertainty.fit_not_determined",
+         "the fit is not determined", "", "no numbers"},
+        {DiagnosisCode::UncertaintyFitNotDeterminedBecause,
+         "uncertainty.fit_not_determined_because", "the fit is not determined: %1", "",
+         "%1: why (the fit's refusal, fit.*)"},
+        {DiagnosisCode::UncertaintyNotFinite, "uncertainty.not_finite",
+         "the fit's parameters or their covariance are not finite", "", "no numbers"},
+        {DiagnosisCode::UncertaintyUnseenCombination, "uncertainty.unseen_combination",
+         "a combination of the %1 model's parameters is not seen by the data at all (its "
+         "information is zero): its uncertainty is unbounded",
+         "", "%1: the model (linear, quadratic, ...)"},
+        {DiagnosisCode::UncertaintyNotInvertible, "uncertainty.not_invertible",
+         "the fitted model cannot be inverted at 1 g along (%1, %2, %3): its calibrated output "
+         "does not reach there",
+         "", "%1, %2, %3: the direction's x, y and z components, g"},
+        {DiagnosisCode::UncertaintyNotInvertibleInRange, "uncertainty.not_invertible_in_range",
+         "the fitted model cannot be inverted at %1 g, within the session's range", "",
+         "%1: the magnitude, g"},
+        // thermal-fit's notes (core/calib/thermal.cpp, adapters/usecase/thermal_fit.cpp).
+        {DiagnosisCode::ThermalNoteOrderCv, "thermal.note_order_cv",
+         "order %1: cross-validated RMS %2 mg", "",
+         "%1: the drift polynomial's order; %2: its cross-validated RMS, mg"},
+        {DiagnosisCode::ThermalNoteOrderCvChosen, "thermal.note_order_cv_chosen",
+         "order %1: cross-validated RMS %2 mg (chosen)", "",
+         "%1: the drift polynomial's order (the one chosen); %2: its cross-validated RMS, mg"},
+        {DiagnosisCode::ThermalNoteShortStretches, "thermal.note_short_stretches",
+         "%1 still stretch(es) shorter than two blocks were left out", "",
+         "%1: the still stretches left out"},
+        {DiagnosisCode::ThermalNoteReferenceFromBase, "thermal.note_reference_from_base",
+         "reference temperature %1 °C: the mean of the base calibration's rests, where it holds",
+         "", "%1: the reference temperature, °C"},
+        {DiagnosisCode::ThermalNoteReferenceSoakMean, "thermal.note_reference_soak_mean",
+         "the base calibration does not record its temperature: the reference is the soak's "
+         "mean temperature, so the compensation is right only if the calibration was made there",
+         "", "no numbers"},
     };
     return codes;
 }

@@ -35,7 +35,7 @@ enum class DiagnosisCode {
     FixturePriorBelow,
     FixturePriorAbove,
     // A precision target (FitOptions::requireUMg) not reached, and how to reach it.
-    PrecisionUnchecked, ///< target mg %1, why (the uncertainty's refusal, English) %2
+    PrecisionUnchecked, ///< target mg %1, why (the uncertainty's refusal, sentence) %2
     PrecisionShortfall, ///< k %1, U mg %2, axis %3, target mg %4; the items: the ways to reach it
     MoreMounts,         ///< mounts needed %1, mounts now %2
     BetterFixture,      ///< fixture ° needed %1, fixture ° now %2, fixture share of u_c² % %3
@@ -103,6 +103,44 @@ enum class DiagnosisCode {
     CvAddPlanar,        ///< axis %1, poses to add %2
     CvAddOnePose,       ///< poses to add %1 (1)
     CvAddPoses,         ///< poses to add %1
+    // How the fit chose what it determines (FitResult::notes: core/calib/lsq.cpp, estimator.cpp,
+    // consistency.cpp, mounts.cpp).
+    FitNoteModelNotDetermined,            ///< model (word) %1, combinations %2, tolerance m/s² %3
+    FitNoteSpherePinned,                  ///< (no numbers)
+    FitNoteStoppedAtLinear,               ///< (no numbers)
+    FitNoteMountsStated,                  ///< mounts %1, trials %2
+    FitNoteMountsInferred,                ///< mounts %1, trials %2
+    FitNoteAllanNoise,                    ///< (no numbers)
+    FitNoteResidualsScaled,               ///< ratio %1, χ²/dof %2
+    FitNoteLinearModelError,              ///< model error m/s² %1
+    FitNoteStaticModelError,              ///< model error m/s² %1
+    FitNoteNotConverged,                  ///< iterations %1
+    FitNoteFixtureBeyondChecked,          ///< fixture ° %1, checked up to ° %2
+    FitNoteFixtureBeyondCheckedEstimated, ///< as FitNoteFixtureBeyondChecked, σ estimated
+    // fit --joint's notes (core/calib/joint.cpp).
+    JointNoteImpliedPrecision, ///< implied ° %1, stated ° %2
+    JointNoteSummary, ///< norm rows %1, rests %2, poses %3, orientation rows %4, prior ° %5,
+                      ///< slide rows %6, rms m/s² %7, iterations %8 (converged)
+    JointNoteSummaryNotConverged, ///< as JointNoteSummary, not converged
+    JointNoteNotConverged,        ///< (no numbers)
+    // fit --joint's prior-sensitivity study (PriorSensitivity::sentence).
+    JointSensitivityWeak,   ///< Δf m/s² %1, Δθ σ %2, parameter (name) %3; items: without rows
+    JointSensitivityStrong, ///< as JointSensitivityWeak, with the advice
+    JointSensitivityNoOrientationRows,             ///< Δf m/s² %1, Δθ σ %2
+    JointSensitivityNoOrientationRowsUndetermined, ///< (no numbers)
+    // Why no expanded uncertainty can be stated (ExpandedUncertainty::refusal).
+    UncertaintyFitNotDetermined,        ///< (no numbers)
+    UncertaintyFitNotDeterminedBecause, ///< the fit's refusal (sentence) %1
+    UncertaintyNotFinite,               ///< (no numbers)
+    UncertaintyUnseenCombination,       ///< model (word) %1
+    UncertaintyNotInvertible,           ///< the direction at 1 g, x %1, y %2, z %3 (g)
+    UncertaintyNotInvertibleInRange,    ///< the magnitude g %1
+    // thermal-fit's notes (ThermalFitOutcome::notes, ThermalFitRun::notes).
+    ThermalNoteOrderCv,           ///< order %1, cross-validated RMS mg %2
+    ThermalNoteOrderCvChosen,     ///< as ThermalNoteOrderCv, the order chosen
+    ThermalNoteShortStretches,    ///< stretches left out %1
+    ThermalNoteReferenceFromBase, ///< reference °C %1
+    ThermalNoteReferenceSoakMean, ///< (no numbers)
 };
 
 struct Diagnosis;

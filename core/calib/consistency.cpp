@@ -56,14 +56,12 @@ void assessConsistency(FitResult &res, const SessionInfo &info, const Consistenc
     // A fixture beyond the range where the stated U was shown to hold (docs/accuracy.md) is
     // imprecise, not wrong: the calibration is exported, with that said.
     if (!(res.fixturePrecisionDeg <= lim.maxFixturePrecisionDeg) && !res.fixturePrecisionAtBound)
-        res.notes.push_back(strformat(
-            "the fixture places the sensor to %.2f° (1σ%s), beyond the %.2f° up to which the "
-            "stated uncertainty was checked on simulated sessions: a fixture with hard stops (a "
-            "face pressed against a bracket places to about 0.3°) makes the calibration more "
-            "precise",
-            res.fixturePrecisionDeg,
-            res.fixturePrecisionEstimated ? ", estimated from the rests" : "",
-            lim.maxFixturePrecisionDeg));
+        res.notes.push_back({res.fixturePrecisionEstimated
+                                 ? DiagnosisCode::FitNoteFixtureBeyondCheckedEstimated
+                                 : DiagnosisCode::FitNoteFixtureBeyondChecked,
+                             {A::number(res.fixturePrecisionDeg, 'f', 2),
+                              A::number(lim.maxFixturePrecisionDeg, 'f', 2)},
+                             {}});
     if (startModel && startSphereSigmaMps2 > 0.0) {
         const double change = maxChangeOnSphere(res.model, *startModel, g);
         res.staticStartChangeMps2 = change;

@@ -538,9 +538,8 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
         return res;
     }
     if (chooseOpt.determinationFloorMps2 > opt.determinationFloorMps2)
-        res.notes.push_back(strformat("the linear model leaves about %.3g m/s² of model error: "
-                                      "combinations resolved better than that are fitted",
-                                      leftOut));
+        res.notes.push_back(
+            {DiagnosisCode::FitNoteLinearModelError, {DiagnosisArg::number(leftOut, 'g', 3)}, {}});
 
     // Iteratively reweighted solution: noise mapped through the current model, the variance
     // components re-estimated from the static residuals (a bounded fixed point), robust trial
@@ -607,11 +606,11 @@ FitResult fitWith(const SessionInfo &info, const SampleSeries &samples, const Fi
         }
     }
     if (st.sm > 10.0 * kRawSigmaFloor * g)
-        res.notes.push_back(strformat("the static poses disagree with the model by %.3g m/s² "
-                                      "(1σ) beyond their noise: weighted accordingly",
-                                      st.sm));
+        res.notes.push_back(
+            {DiagnosisCode::FitNoteStaticModelError, {DiagnosisArg::number(st.sm, 'g', 3)}, {}});
     if (!res.converged)
-        res.notes.push_back(strformat("the fit did NOT converge in %d iterations", res.iterations));
+        res.notes.push_back(
+            {DiagnosisCode::FitNoteNotConverged, {DiagnosisArg::integer(res.iterations)}, {}});
 
     // Results, residuals, flags.
     const Theta thetaU = unvec(sol.theta30);
@@ -668,7 +667,7 @@ void checkPrecisionTarget(FitResult &res, double requireUMg)
     const ExpandedUncertainty u = expandedUncertainty(res, SampleSeries{});
     if (!u.valid) {
         res.precisionShortfall = Diagnosis{DiagnosisCode::PrecisionUnchecked,
-                                           {A::number(requireUMg, 'g', 3), A::name(u.refusal)},
+                                           {A::number(requireUMg, 'g', 3), A::cite(u.refusal)},
                                            {}};
         return;
     }

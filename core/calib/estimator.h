@@ -208,7 +208,7 @@ struct FitResult
     int usedTrials = 0;
     std::vector<TrialFit> trials;
     std::vector<Undetermined> undetermined; ///< of the model asked for / the richest tried
-    std::vector<std::string> notes;         ///< how the model was chosen, scaling, ...
+    std::vector<Diagnosis> notes;           ///< how the model was chosen, scaling, ... (note.*)
     /// When !determined: why, in one sentence (fit.model_not_determined and the like); empty
     /// (DiagnosisCode::None) otherwise.
     Diagnosis refusal;

@@ -285,13 +285,15 @@ Vec3 expandedUncertaintyAt(const FitResult &fit, const Vec3 &raw)
     return coverageFactorFor(fit.effectiveDof) * v.cwiseMax(0.0).cwiseSqrt();
 }
 
-std::string uncertaintyRefusal(const FitResult &fit)
+Diagnosis uncertaintyRefusal(const FitResult &fit)
 {
     if (!fit.determined)
-        return "the fit is not determined" +
-               (fit.refusal.empty() ? "" : ": " + fit.refusal.english());
+        return fit.refusal.empty() ? Diagnosis{DiagnosisCode::UncertaintyFitNotDetermined, {}, {}}
+                                   : Diagnosis{DiagnosisCode::UncertaintyFitNotDeterminedBecause,
+                                               {DiagnosisArg::cite(fit.refusal)},
+                                               {}};
     if (!fit.covariance.allFinite() || !fit.model.theta.allFinite())
-        return "the fit's parameters or their covariance are not finite";
+        return {DiagnosisCode::UncertaintyNotFinite, {}, {}};
     if (fit.information.rows() == 30 && fit.information.cols() == 30) {
         // As lsq::directionSigmas: an eigenvalue below 1e-13 of the largest is a combination the
         // data do not see at all; the solver's pseudo-inverse gives it zero covariance.
@@ -300,9 +302,9 @@ std::string uncertaintyRefusal(const FitResult &fit)
         const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(F, Eigen::EigenvaluesOnly);
         const double top = es.eigenvalues().maxCoeff();
         if (!(top > 0.0) || !(es.eigenvalues().minCoeff() > 1e-13 * top))
-            return "a combination of the " + describe(fit.variant) +
-                   " model's parameters is not seen by the data at all (its information is "
-                   "zero): its uncertainty is unbounded";
+            return {DiagnosisCode::UncertaintyUnseenCombination,
+                    {DiagnosisArg::word(describe(fit.variant))},
+                    {}};
     }
     return {};
 }
@@ -338,14 +340,14 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
     out.gravity = fit.gravity;
     out.budgetSplit = fit.covarianceBySource.available;
     // A refusal states nothing but why: every U stays +inf.
-    const auto refuse = [&out](const std::string &why) {
+    const auto refuse = [&out](const Diagnosis &why) {
         ExpandedUncertainty r;
         r.gravity = out.gravity;
         r.budgetSplit = out.budgetSplit;
         r.refusal = why;
         return r;
     };
-    if (const std::string why = uncertaintyRefusal(fit); !why.empty())
+    if (const Diagnosis why = uncertaintyRefusal(fit); !why.empty())
         return refuse(why);
     out.effectiveDof = fit.effectiveDof;
     out.coverageFactor = coverageFactorFor(out.effectiveDof);
@@ -363,9 +365,11 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
     for (int i = 0; i < n; ++i) {
         const Vec3 f = g * fibonacciDirection(i, n);
         if (!invertModel(fit.model, f, e, 1e-9 * g))
-            return refuse(strformat("the fitted model cannot be inverted at 1 g along (%.3f, "
-                                    "%.3f, %.3f): its calibrated output does not reach there",
-                                    f.x() / g, f.y() / g, f.z() / g));
+            return refuse(
+                {DiagnosisCode::UncertaintyNotInvertible,
+                 {DiagnosisArg::number(f.x() / g, 'f', 3), DiagnosisArg::number(f.y() / g, 'f', 3),
+                  DiagnosisArg::number(f.z() / g, 'f', 3)},
+                 {}});
         const OutputBudget b = outputBudget(fit, e);
         one.add(b, k);
         const Mat3 J = fit.model.jacobian(e);
@@ -390,9 +394,9 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
             for (int i = 0; i < n; ++i) {
                 const Vec3 f = level * g * fibonacciDirection(i, n);
                 if (!invertModel(fit.model, f, e, 1e-9 * g))
-                    return refuse(strformat("the fitted model cannot be inverted at %.3f g, "
-                                            "within the session's range",
-                                            level));
+                    return refuse({DiagnosisCode::UncertaintyNotInvertibleInRange,
+                                   {DiagnosisArg::number(level, 'f', 3)},
+                                   {}});
                 sum.add(outputBudget(fit, e), k);
             }
         }
@@ -407,7 +411,7 @@ ExpandedUncertainty expandedUncertainty(const FitResult &fit, const SampleSeries
 std::vector<std::string> describeExpandedUncertainty(const ExpandedUncertainty &u)
 {
     if (!u.valid)
-        return {"No expanded uncertainty can be stated: " + u.refusal + "."};
+        return {"No expanded uncertainty can be stated: " + u.refusal.english() + "."};
     const double g = u.gravity;
     std::vector<std::string> lines;
     lines.push_back(strformat(

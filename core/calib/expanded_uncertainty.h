@@ -99,7 +99,7 @@ Vec3 expandedUncertaintyAt(const FitResult &fit, const Vec3 &raw);
 
 /// Why no expanded uncertainty can be stated for `fit` (empty when it can): not determined, not
 /// finite, or the information of the free parameters singular.
-std::string uncertaintyRefusal(const FitResult &fit);
+Diagnosis uncertaintyRefusal(const FitResult &fit);
 
 /// U of one output axis over a shell of orientations.
 struct AxisUncertainty
@@ -136,7 +136,7 @@ struct ExpandedUncertaintyOptions
 struct ExpandedUncertainty
 {
     bool valid = false;
-    std::string refusal; ///< when !valid: why, in one sentence
+    Diagnosis refusal; ///< when !valid: why, in one sentence (uncertainty.*)
     /// k: 2 (95.45 % for a normal error) when every source is known to many degrees of freedom;
     /// with σ_p estimated from few mounts, Student's t for the effective degrees of freedom
     /// (coverageFactorFor(effectiveDof)).

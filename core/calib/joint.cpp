@@ -327,10 +327,10 @@ void noteImpliedPrecision(const Context &c, const Solved &sv, JointResult &jr)
         std::sqrt(sum / (2.0 * static_cast<double>(c.prep.obs.size()))) / g / kDegToRad;
     const double stated = c.opt->fixturePrecisionDeg;
     if (implied > 2.0 * stated || implied < 0.5 * stated)
-        jr.fit.notes.push_back(strformat("the static rows' residuals across gravity imply a "
-                                         "fixture precision of about %.2g°, the stated prior is "
-                                         "%.2g°: check the setting",
-                                         implied, stated));
+        jr.fit.notes.push_back(
+            {DiagnosisCode::JointNoteImpliedPrecision,
+             {DiagnosisArg::number(implied, 'g', 2), DiagnosisArg::number(stated, 'g', 2)},
+             {}});
 }
 
 /// Residuals, rms and notes of the stated fit (as the slide + static estimator reports them).
@@ -366,14 +366,15 @@ void reportResiduals(const Context &c, const Solved &sv, JointResult &jr)
     res.rmsStaticMps2 = std::sqrt(ss / static_cast<double>(c.prep.obs.size()));
     res.rmsDisplacementMm = nd > 0 ? std::sqrt(sd / nd) : 0.0;
     jr.rmsNormMps2 = std::sqrt(sn / static_cast<double>(rests));
+    using A = DiagnosisArg;
     res.notes.push_back(
-        strformat("joint mode: %d norm rows (%zu rests + %zu poses), %d "
-                  "orientation rows with a stated fixture prior of %.3g°, %d slide "
-                  "rows; gravity-norm residual rms %.3g m/s²; Gauss–Newton %s after "
-                  "%d iteration(s)",
-                  jr.normRows, c.prep.obs.size(), c.poses.size(), jr.orientationRows,
-                  c.opt->fixturePrecisionDeg, jr.slideRows, jr.rmsNormMps2,
-                  jr.converged ? "converged" : "did NOT converge", jr.iterations));
+        {jr.converged ? DiagnosisCode::JointNoteSummary
+                      : DiagnosisCode::JointNoteSummaryNotConverged,
+         {A::integer(jr.normRows), A::integer(static_cast<long long>(c.prep.obs.size())),
+          A::integer(static_cast<long long>(c.poses.size())), A::integer(jr.orientationRows),
+          A::number(c.opt->fixturePrecisionDeg, 'g', 3), A::integer(jr.slideRows),
+          A::number(jr.rmsNormMps2, 'g', 3), A::integer(jr.iterations)},
+         {}});
 }
 
 PriorSensitivityRow compare(const Solved &ref, const Solved &alt, PriorSensitivityRow row, double g)
@@ -381,6 +382,7 @@ PriorSensitivityRow compare(const Solved &ref, const Solved &alt, PriorSensitivi
     row.determined = alt.res.determined;
     if (!row.determined) {
         row.note = alt.res.refusal.english();
+        row.refusal = alt.res.refusal;
         return row;
     }
     row.maxOutputChangeMps2 = maxChangeOnSphere(alt.res.model, ref.res.model, g);
@@ -403,8 +405,9 @@ PriorSensitivityRow compare(const Solved &ref, const Solved &alt, PriorSensitivi
     return row;
 }
 
-std::string sentence(const PriorSensitivity &s)
+Diagnosis sentence(const PriorSensitivity &s)
 {
+    using A = DiagnosisArg;
     double out = 0.0, par = 0.0;
     std::string worst;
     for (const PriorSensitivityRow &r : s.rows)
@@ -415,19 +418,21 @@ std::string sentence(const PriorSensitivity &s)
                 worst = r.worstParameter;
             }
         }
-    std::string text = strformat("the result depends %s on the fixture prior: scaling it by "
-                                 "0.25 to 4 moves the calibrated output by at most %.2g m/s² on "
-                                 "the 1 g sphere and no parameter by more than %.2g σ (%s)",
-                                 s.strong ? "strongly" : "weakly", out, par, worst.c_str());
+    // What the refit without orientation rows gives (sensitivityStudy makes one such row).
+    Diagnosis without;
     for (const PriorSensitivityRow &r : s.rows)
         if (r.scale == 0.0)
-            text += r.determined ? strformat("; without orientation rows: %.2g m/s², %.2g σ",
-                                             r.maxOutputChangeMps2, r.maxParameterChangeSigma)
-                                 : "; without orientation rows the fit is not determined";
-    if (s.strong)
-        text += " — the prior is probably mis-stated: measure the fixture's precision, or trust "
-                "the fit only where the norm rows and slides determine it";
-    return text;
+            without = r.determined
+                          ? Diagnosis{DiagnosisCode::JointSensitivityNoOrientationRows,
+                                      {A::number(r.maxOutputChangeMps2, 'g', 2),
+                                       A::number(r.maxParameterChangeSigma, 'g', 2)},
+                                      {}}
+                          : Diagnosis{DiagnosisCode::JointSensitivityNoOrientationRowsUndetermined,
+                                      {},
+                                      {}};
+    return {s.strong ? DiagnosisCode::JointSensitivityStrong : DiagnosisCode::JointSensitivityWeak,
+            {A::number(out, 'g', 2), A::number(par, 'g', 2), A::name(worst), A::cite(without)},
+            {}};
 }
 
 PriorSensitivity sensitivityStudy(const Context &c, const Solved &ref)
@@ -440,7 +445,7 @@ PriorSensitivity sensitivityStudy(const Context &c, const Solved &ref)
         base.trials = ref.res.trials;
         const Solved alt = solveSetting(c, st, base);
         s.rows.push_back(compare(ref, alt,
-                                 {strformat("×%g", k), k, prior * k, false, {}, 0.0, 0.0, {}},
+                                 {strformat("×%g", k), k, prior * k, false, {}, 0.0, 0.0, {}, {}},
                                  c.info->gravity));
     }
     {
@@ -448,7 +453,7 @@ PriorSensitivity sensitivityStudy(const Context &c, const Solved &ref)
         FitResult base;
         base.trials = ref.res.trials;
         const Solved alt = solveSetting(c, st, base);
-        PriorSensitivityRow row{"no orientation rows", 0.0, 0.0, false, {}, 0, 0, {}};
+        PriorSensitivityRow row{"no orientation rows", 0.0, 0.0, false, {}, 0, 0, {}, {}};
         row = compare(ref, alt, row, c.info->gravity);
         if (row.determined)
             row.note = "output frame pinned to the stated fit's (norm rows do not see it)";
@@ -519,8 +524,7 @@ JointResult fitJoint(const SessionInfo &info, const SampleSeries &samples,
     jr.fit.converged = jr.converged;
     jr.fit.iterations = jr.iterations;
     if (!jr.converged)
-        jr.fit.notes.push_back("Gauss–Newton did NOT converge: the last iterate is not a "
-                               "calibration");
+        jr.fit.notes.push_back({DiagnosisCode::JointNoteNotConverged, {}, {}});
     // The fixture precision is a prior here, and each trial's orientation is estimated: the
     // plain fit's limit on it (docs/physics.md, "Validity of the stated σ") does not apply.
     ConsistencyLimits limits = opt.fit.consistency;
@@ -550,7 +554,7 @@ std::string formatSensitivityTable(const PriorSensitivity &s)
             t += row(r.label, deg, strformat("%.3g", r.maxOutputChangeMps2),
                      strformat("%.3g", r.maxParameterChangeSigma), r.worstParameter);
     }
-    return t + s.sentence + "\n";
+    return t + s.sentence.english() + "\n";
 }
 
 std::vector<RestPose> posesFromIntervals(const std::vector<StaticInterval> &intervals,

@@ -68,13 +68,14 @@ struct PriorSensitivityRow
     double maxOutputChangeMps2 = 0.0; ///< max over the 1 g sphere of ‖f_s(E) − f(E)‖, m/s²
     double maxParameterChangeSigma = 0.0; ///< max_i |θ_s,i − θ_i| / σ_i (σ of the stated fit)
     std::string worstParameter;           ///< parameterName() of that i
+    Diagnosis refusal;                    ///< when !determined: why (the refit's refusal)
 };
 
 struct PriorSensitivity
 {
     std::vector<PriorSensitivityRow> rows;
     bool strong = false; ///< a refit moved some parameter by more than 1σ
-    std::string sentence;
+    Diagnosis sentence;  ///< joint.sensitivity_weak or _strong
 };
 
 struct JointResult

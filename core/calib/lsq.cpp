@@ -1,6 +1,5 @@
 #include "core/calib/lsq.h"
 
-#include "core/base/strformat.h"
 #include "core/calib/mounts.h"
 
 #include <Eigen/Cholesky>
@@ -328,9 +327,11 @@ bool chooseVariant(const Design &d, const FitOptions &opt, FitResult &res,
         if (res.undetermined.empty())
             res.undetermined = missing;
         simplestMissing = missing;
-        res.notes.push_back(strformat("%s model not determined: %zu parameter combination(s) "
-                                      "with 1σ above %.3g m/s²",
-                                      describe(v).c_str(), sig.size(), tolV));
+        res.notes.push_back({DiagnosisCode::FitNoteModelNotDetermined,
+                             {DiagnosisArg::word(describe(v)),
+                              DiagnosisArg::integer(static_cast<long long>(sig.size())),
+                              DiagnosisArg::number(tolV, 'g', 3)},
+                             {}});
     }
     res.information = d.A.transpose() * d.A;
     res.toleranceMps2 = tol;
@@ -344,11 +345,9 @@ bool chooseVariant(const Design &d, const FitOptions &opt, FitResult &res,
         return false;
     }
     if (res.variant == ModelVariant::QuadraticSpherePinned)
-        res.notes.push_back("the '1 g sphere' combination of S and b is pinned by convention: the "
-                            "isotropic part of S is zero (trace of S = 0 in normalised units); "
-                            "outputs away from 1 g carry that convention");
+        res.notes.push_back({DiagnosisCode::FitNoteSpherePinned, {}, {}});
     if (res.variant == ModelVariant::Linear && opt.model == ModelChoice::Auto)
-        res.notes.push_back("stopped at the linear model: the quadratic terms are not determined");
+        res.notes.push_back({DiagnosisCode::FitNoteStoppedAtLinear, {}, {}});
     return true;
 }
 
@@ -420,8 +419,7 @@ bool prepareTrials(const SessionInfo &info, const SampleSeries &samples, const F
         out.obs.push_back(o);
     }
     if (opt.noise)
-        res.notes.push_back("noise from the Allan noise model (white-noise density and bias "
-                            "instability), not from each rest's own sample variance");
+        res.notes.push_back({DiagnosisCode::FitNoteAllanNoise, {}, {}});
     return true;
 }
 
@@ -447,9 +445,10 @@ void finishCovariance(FitResult &res, const Solution &sol, const Design &d, cons
     if (ratio > tolRatio) {
         res.covarianceScaled = true;
         res.covariance *= ratio;
-        res.notes.push_back(strformat("residuals are %.2f× larger than the noise model predicts "
-                                      "(χ²/dof = %.2f): uncertainties scaled by √(χ²/dof)",
-                                      std::sqrt(ratio), ratio));
+        res.notes.push_back(
+            {DiagnosisCode::FitNoteResidualsScaled,
+             {DiagnosisArg::number(std::sqrt(ratio), 'f', 2), DiagnosisArg::number(ratio, 'f', 2)},
+             {}});
     }
     for (int j = 0; j < 10; ++j)
         for (int rr = 0; rr < 3; ++rr)

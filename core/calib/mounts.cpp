@@ -1,6 +1,5 @@
 #include "core/calib/mounts.h"
 
-#include "core/base/strformat.h"
 #include "core/model/constants.h"
 
 #include <algorithm>
@@ -85,9 +84,10 @@ MountAssignment assignMounts(const std::vector<const Trial *> &trials,
             out.mountOf[i] = it->second;
         }
         if (out.count < static_cast<int>(n))
-            out.note = strformat("%d mounts for %zu trials, as the session states: the trials of "
-                                 "a mount share its placement error",
-                                 out.count, n);
+            out.note = {DiagnosisCode::FitNoteMountsStated,
+                        {DiagnosisArg::integer(out.count),
+                         DiagnosisArg::integer(static_cast<long long>(n))},
+                        {}};
         return out;
     }
     std::vector<std::size_t> order(n);
@@ -108,11 +108,10 @@ MountAssignment assignMounts(const std::vector<const Trial *> &trials,
         out.mountOf[k] = out.count++;
     }
     if (out.inferredShared > 0)
-        out.note = strformat(
-            "%d mounts for %zu trials, inferred from the recording (the session states none): "
-            "consecutive trials in the same placement with no handling between them share one "
-            "placement error; state `mount` per trial in the session to override",
-            out.count, n);
+        out.note = {
+            DiagnosisCode::FitNoteMountsInferred,
+            {DiagnosisArg::integer(out.count), DiagnosisArg::integer(static_cast<long long>(n))},
+            {}};
     return out;
 }
 

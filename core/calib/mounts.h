@@ -15,6 +15,7 @@
 /// meet there agree across gravity to within their noise (restChangeSigma, but at least
 /// restChangeFloorDeg of tilt): a remount in the same pose moves them by its placement error.
 
+#include "core/base/diagnosis.h"
 #include "core/io/samples.h"
 #include "core/model/session.h"
 #include "core/signal/segment.h"
@@ -40,9 +41,9 @@ struct MountAssignment
     int count = 0;            ///< mounts
     bool stated = false;      ///< the session states mounts (none were inferred)
     int inferredShared = 0;   ///< trials that were found to share a mount with the one before
-    /// "26 mounts for 52 trials, inferred from the recording (...)": empty when every trial is a
-    /// mount of its own and none was inferred.
-    std::string note;
+    /// "26 mounts for 52 trials, inferred from the recording (...)" (note.mounts_*): empty when
+    /// every trial is a mount of its own and none was inferred.
+    Diagnosis note;
 };
 
 /// Mounts of `trials` (a session's used trials, each with its segmentation `seg[i]` of

@@ -444,10 +444,14 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
         }
     if (opt.order == 0)
         for (int order = lowest; order <= highest; ++order)
-            out.notes.push_back(strformat(
-                "order %d: cross-validated RMS %.3g mg%s", order,
-                1e3 * out.cvRms[static_cast<std::size_t>(order - lowest)] / kStandardGravity,
-                order == chosen ? " (chosen)" : ""));
+            out.notes.push_back(
+                {order == chosen ? DiagnosisCode::ThermalNoteOrderCvChosen
+                                 : DiagnosisCode::ThermalNoteOrderCv,
+                 {DiagnosisArg::integer(order),
+                  DiagnosisArg::number(1e3 * out.cvRms[static_cast<std::size_t>(order - lowest)] /
+                                           kStandardGravity,
+                                       'g', 3)},
+                 {}});
 
     d.order = chosen;
     AxisFit fits[3];
@@ -506,9 +510,10 @@ ThermalFitOutcome fitThermal(const SensorModel &base, const SampleSeries &soak,
     out.driftRms = (drift / nb).cwiseSqrt();
     out.residualRms = (resid / nb).cwiseSqrt();
     if (det.intervals.size() > static_cast<std::size_t>(poses))
-        out.notes.push_back(strformat("%zu still stretch(es) shorter than two blocks were left "
-                                      "out",
-                                      det.intervals.size() - static_cast<std::size_t>(poses)));
+        out.notes.push_back({DiagnosisCode::ThermalNoteShortStretches,
+                             {DiagnosisArg::integer(static_cast<long long>(
+                                 det.intervals.size() - static_cast<std::size_t>(poses)))},
+                             {}});
     out.ok = true;
     return out;
 }

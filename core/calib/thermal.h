@@ -120,7 +120,7 @@ struct ThermalFitOutcome
         Vec3 fitted = Vec3::Zero();
     };
     std::vector<Point> points;
-    std::vector<std::string> notes;
+    std::vector<Diagnosis> notes; ///< the orders tried, stretches left out (thermal.note_*)
 };
 
 /// Fits the thermal model of docs/physics.md §8 to `soak` (raw units with temperatures) through

@@ -32,7 +32,7 @@ void comparePriorWithEstimate(FitResult &joint, const FitResult &plain, double p
         {A::number(priorDeg, 'g', 3), A::number(est, 'g', 2), A::number(lo, 'g', 2),
          A::number(hi, 'g', 2), A::integer(plain.mounts), A::number(est, 'g', 2)},
         {}};
-    joint.notes.push_back(which.english());
+    joint.notes.push_back(which);
     if (!joint.inconsistencies.empty()) {
         // The trials are not to blame for a prior that does not fit them.
         joint.redo.clear();

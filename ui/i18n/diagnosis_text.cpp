@@ -89,7 +89,7 @@ public:
                       "precision is what is wrong, not the trials; refit with a fixture "
                       "precision of %6°");
         case DiagnosisCode::PrecisionUnchecked:
-            //: %1: the target U, mg; %2: why the uncertainty could not be stated (in English)
+            //: %1: the target U, mg; %2: why the uncertainty could not be stated
             return tr("the precision target of %1 mg cannot be checked: %2");
         case DiagnosisCode::PrecisionShortfall:
             //: %1: the coverage factor k; %2: the U reached, mg; %3: the axis (x, y or z); %4:
@@ -357,6 +357,148 @@ public:
             return tr("Add %1 more poses with new orientations (other faces up: +X, −X, +Y, −Y, "
                       "+Z, −Z, or tilts of about 45° between them), each held still for a few "
                       "seconds");
+        case DiagnosisCode::FitNoteModelNotDetermined:
+            //: how the fit chose its model. %1: the model's name (linear, quadratic, …); %2: the
+            //: parameter combinations left undetermined; %3: the tolerance, m/s²
+            return tr("%1 model not determined: %2 parameter combination(s) with 1σ above %3 "
+                      "m/s²");
+        case DiagnosisCode::FitNoteSpherePinned:
+            //: how the fit chose its model; no numbers
+            return tr("the '1 g sphere' combination of S and b is pinned by convention: the "
+                      "isotropic part of S is zero (trace of S = 0 in normalised units); outputs "
+                      "away from 1 g carry that convention");
+        case DiagnosisCode::FitNoteStoppedAtLinear:
+            //: how the fit chose its model; no numbers
+            return tr("stopped at the linear model: the quadratic terms are not determined");
+        case DiagnosisCode::FitNoteMountsStated:
+            //: %1: the mounts; %2: the trials used
+            return tr("%1 mounts for %2 trials, as the session states: the trials of a mount "
+                      "share its placement error");
+        case DiagnosisCode::FitNoteMountsInferred:
+            //: %1: the mounts; %2: the trials used
+            return tr("%1 mounts for %2 trials, inferred from the recording (the session states "
+                      "none): consecutive trials in the same placement with no handling between "
+                      "them share one placement error; state `mount` per trial in the session to "
+                      "override");
+        case DiagnosisCode::FitNoteAllanNoise:
+            //: where the fit's noise comes from; no numbers
+            return tr("noise from the Allan noise model (white-noise density and bias "
+                      "instability), not from each rest's own sample variance");
+        case DiagnosisCode::FitNoteResidualsScaled:
+            //: %1: √(χ²/dof), how many times larger; %2: χ²/dof
+            return tr("residuals are %1× larger than the noise model predicts (χ²/dof = %2): "
+                      "uncertainties scaled by √(χ²/dof)");
+        case DiagnosisCode::FitNoteLinearModelError:
+            //: %1: the linear model's model error, m/s²
+            return tr("the linear model leaves about %1 m/s² of model error: combinations "
+                      "resolved better than that are fitted");
+        case DiagnosisCode::FitNoteStaticModelError:
+            //: %1: the static model error σ_m, m/s²
+            return tr("the static poses disagree with the model by %1 m/s² (1σ) beyond their "
+                      "noise: weighted accordingly");
+        case DiagnosisCode::FitNoteNotConverged:
+            //: %1: the iterations made
+            return tr("the fit did NOT converge in %1 iterations");
+        case DiagnosisCode::FitNoteFixtureBeyondChecked:
+            //: %1: the fixture precision stated, degrees; %2: the precision up to which U was
+            //: checked, degrees
+            return tr("the fixture places the sensor to %1° (1σ), beyond the %2° up to which the "
+                      "stated uncertainty was checked on simulated sessions: a fixture with hard "
+                      "stops (a face pressed against a bracket places to about 0.3°) makes the "
+                      "calibration more precise");
+        case DiagnosisCode::FitNoteFixtureBeyondCheckedEstimated:
+            //: %1: the fixture precision estimated from the rests, degrees; %2: the precision
+            //: up to which U was checked, degrees
+            return tr("the fixture places the sensor to %1° (1σ, estimated from the rests), "
+                      "beyond the %2° up to which the stated uncertainty was checked on simulated "
+                      "sessions: a fixture with hard stops (a face pressed against a bracket "
+                      "places to about 0.3°) makes the calibration more precise");
+        case DiagnosisCode::JointNoteImpliedPrecision:
+            //: joint mode. %1: the fixture precision the residuals imply, degrees; %2: the
+            //: stated prior, degrees
+            return tr("the static rows' residuals across gravity imply a fixture precision of "
+                      "about %1°, the stated prior is %2°: check the setting");
+        case DiagnosisCode::JointNoteSummary:
+            //: joint mode. %1: the norm rows; %2: the trials' rests; %3: the extra poses; %4:
+            //: the orientation rows; %5: the fixture prior, degrees; %6: the slide rows; %7:
+            //: the gravity-norm residual RMS, m/s²; %8: the Gauss–Newton iterations
+            return tr("joint mode: %1 norm rows (%2 rests + %3 poses), %4 orientation rows with a "
+                      "stated fixture prior of %5°, %6 slide rows; gravity-norm residual rms %7 "
+                      "m/s²; Gauss–Newton converged after %8 iteration(s)");
+        case DiagnosisCode::JointNoteSummaryNotConverged:
+            //: joint mode. %1: the norm rows; %2: the trials' rests; %3: the extra poses; %4:
+            //: the orientation rows; %5: the fixture prior, degrees; %6: the slide rows; %7:
+            //: the gravity-norm residual RMS, m/s²; %8: the Gauss–Newton iterations
+            return tr("joint mode: %1 norm rows (%2 rests + %3 poses), %4 orientation rows with a "
+                      "stated fixture prior of %5°, %6 slide rows; gravity-norm residual rms %7 "
+                      "m/s²; Gauss–Newton did NOT converge after %8 iteration(s)");
+        case DiagnosisCode::JointNoteNotConverged:
+            //: joint mode; no numbers
+            return tr("Gauss–Newton did NOT converge: the last iterate is not a calibration");
+        case DiagnosisCode::JointSensitivityWeak:
+            //: joint mode. %1: the largest change of the output on the 1 g sphere, m/s²; %2:
+            //: the largest change of a parameter, in its σ; %3: that parameter's name; %4: what
+            //: the fit without orientation rows gives (starts with "; "), or nothing
+            return tr("the result depends weakly on the fixture prior: scaling it by 0.25 to 4 "
+                      "moves the calibrated output by at most %1 m/s² on the 1 g sphere and no "
+                      "parameter by more than %2 σ (%3)%4");
+        case DiagnosisCode::JointSensitivityStrong:
+            //: joint mode. %1: the largest change of the output on the 1 g sphere, m/s²; %2:
+            //: the largest change of a parameter, in its σ; %3: that parameter's name; %4: what
+            //: the fit without orientation rows gives (starts with "; "), or nothing
+            return tr("the result depends strongly on the fixture prior: scaling it by 0.25 to 4 "
+                      "moves the calibrated output by at most %1 m/s² on the 1 g sphere and no "
+                      "parameter by more than %2 σ (%3)%4 — the prior is probably mis-stated: "
+                      "measure the fixture's precision, or trust the fit only where the norm rows "
+                      "and slides determine it");
+        case DiagnosisCode::JointSensitivityNoOrientationRows:
+            //: ends the sentence above. %1: the change of the output without orientation rows,
+            //: m/s²; %2: the largest change of a parameter, in its σ
+            return tr("; without orientation rows: %1 m/s², %2 σ");
+        case DiagnosisCode::JointSensitivityNoOrientationRowsUndetermined:
+            //: ends the sentence above; no numbers
+            return tr("; without orientation rows the fit is not determined");
+        case DiagnosisCode::UncertaintyFitNotDetermined:
+            //: why no expanded uncertainty can be stated; no numbers
+            return tr("the fit is not determined");
+        case DiagnosisCode::UncertaintyFitNotDeterminedBecause:
+            //: why no expanded uncertainty can be stated. %1: why the fit is not determined
+            return tr("the fit is not determined: %1");
+        case DiagnosisCode::UncertaintyNotFinite:
+            //: why no expanded uncertainty can be stated; no numbers
+            return tr("the fit's parameters or their covariance are not finite");
+        case DiagnosisCode::UncertaintyUnseenCombination:
+            //: why no expanded uncertainty can be stated. %1: the model's name (linear,
+            //: quadratic, …)
+            return tr("a combination of the %1 model's parameters is not seen by the data at all "
+                      "(its information is zero): its uncertainty is unbounded");
+        case DiagnosisCode::UncertaintyNotInvertible:
+            //: why no expanded uncertainty can be stated. %1, %2, %3: the direction's x, y and z
+            //: components, g
+            return tr("the fitted model cannot be inverted at 1 g along (%1, %2, %3): its "
+                      "calibrated output does not reach there");
+        case DiagnosisCode::UncertaintyNotInvertibleInRange:
+            //: why no expanded uncertainty can be stated. %1: the magnitude, g
+            return tr("the fitted model cannot be inverted at %1 g, within the session's range");
+        case DiagnosisCode::ThermalNoteOrderCv:
+            //: %1: the drift polynomial's order; %2: its cross-validated RMS, mg
+            return tr("order %1: cross-validated RMS %2 mg");
+        case DiagnosisCode::ThermalNoteOrderCvChosen:
+            //: %1: the drift polynomial's order (the one chosen); %2: its cross-validated RMS,
+            //: mg
+            return tr("order %1: cross-validated RMS %2 mg (chosen)");
+        case DiagnosisCode::ThermalNoteShortStretches:
+            //: %1: the still stretches left out
+            return tr("%1 still stretch(es) shorter than two blocks were left out");
+        case DiagnosisCode::ThermalNoteReferenceFromBase:
+            //: %1: the reference temperature, °C
+            return tr("reference temperature %1 °C: the mean of the base calibration's rests, "
+                      "where it holds");
+        case DiagnosisCode::ThermalNoteReferenceSoakMean:
+            //: where the reference temperature comes from; no numbers
+            return tr("the base calibration does not record its temperature: the reference is "
+                      "the soak's mean temperature, so the compensation is right only if the "
+                      "calibration was made there");
         }
         return {};
     }

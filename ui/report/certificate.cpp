@@ -538,8 +538,8 @@ void modelSelection(PageLayout &page, const CertificateInput &in)
     page.paragraph(Certificate::tr("How the fit chose the parameters it determines. A model error "
                                    "named here is a threshold of that choice, not an error of the "
                                    "calibrated output: that is U, on page 1."));
-    for (const std::string &n : in.refit.notes)
-        page.paragraph(Certificate::tr("Note: %1").arg(QString::fromStdString(n)));
+    for (const Diagnosis &n : in.refit.notes)
+        page.paragraph(Certificate::tr("Note: %1").arg(diagnosisText(n)));
 }
 
 void noiseFloorTable(PageLayout &page, const CertificateVerification &v)

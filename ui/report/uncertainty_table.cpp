@@ -1,5 +1,7 @@
 #include "ui/report/uncertainty_table.h"
 
+#include "ui/i18n/diagnosis_text.h"
+
 #include <QCoreApplication>
 
 #include <cmath>
@@ -94,7 +96,7 @@ UncertaintyTable uncertaintyTable(const ExpandedUncertainty &u,
                            QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
     if (!u.valid) {
         t.caption = UncertaintyText::tr("No expanded uncertainty can be stated: %1.")
-                        .arg(QString::fromStdString(u.refusal));
+                        .arg(diagnosisText(u.refusal));
         return t;
     }
     t.valid = true;

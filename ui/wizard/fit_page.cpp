@@ -374,7 +374,7 @@ void FitPage::showResult()
     m_tick->stop();
     m_progress->setValue(100);
     const FitOutcome &o = m_runner->outcome();
-    m_progress->setFormat(tr("done in %1 s").arg(o.seconds, 0, 'f', 2));
+    m_progress->setFormat(tr("done in %1 s").arg(localNumber(o.seconds, 'f', 2)));
     if (!o.loaded) {
         m_summary->setText(tr("The session could not be read: %1").arg(o.error));
         Q_EMIT fitFinished();
@@ -482,26 +482,54 @@ void FitPage::showResult()
 
 void FitPage::showSensitivity(const JointResult &j)
 {
-    // The table is the core's fixed-width text (a fixed font, left to right in every layout);
-    // its closing sentence wraps like the rest.
-    std::string table = formatSensitivityTable(j.sensitivity);
-    const std::string sentence = j.sensitivity.sentence + "\n";
-    if (table.size() >= sentence.size() &&
-        table.compare(table.size() - sentence.size(), sentence.size(), sentence) == 0)
-        table.resize(table.size() - sentence.size());
+    // The refits of the sensitivity study as a table in the page's language (the command line
+    // prints formatSensitivityTable), numbers in the locale's digits; then the sentence.
+    const auto cell = [](const QString &text) {
+        return QStringLiteral("<td>%1</td>").arg(text.toHtmlEscaped());
+    };
+    QString rows = QStringLiteral("<tr>");
+    const QString header[] = {
+        //: joint mode's sensitivity table: the fixture prior of a refit (×0.25 … ×4)
+        tr("prior"),
+        //: joint mode's sensitivity table: that prior, degrees
+        tr("°"),
+        //: joint mode's sensitivity table: the largest change of the output on the 1 g sphere
+        tr("max |Δf| on 1 g (m/s²)"),
+        //: joint mode's sensitivity table: the largest change of a parameter, in its σ
+        tr("max |Δθ|/σ"),
+        //: joint mode's sensitivity table: the parameter that changed most
+        tr("parameter")};
+    for (const QString &h : header)
+        rows += QStringLiteral("<th>%1</th>").arg(h.toHtmlEscaped());
+    rows += QStringLiteral("</tr>");
+    for (const PriorSensitivityRow &r : j.sensitivity.rows) {
+        rows += QStringLiteral("<tr>") +
+                cell(r.scale > 0.0 ? QStringLiteral("×") + localNumber(r.scale, 'g', 3)
+                                   //: the refit of the sensitivity table without a prior
+                                   : tr("no orientation rows")) +
+                cell(r.scale > 0.0 ? localNumber(r.priorDeg, 'g', 3) : QStringLiteral("–"));
+        if (!r.determined)
+            rows +=
+                QStringLiteral("<td colspan=\"3\">%1</td>")
+                    //: a refit of the sensitivity table; %1: why it is not determined
+                    .arg(tr("not determined: %1").arg(diagnosisText(r.refusal)).toHtmlEscaped());
+        else
+            rows += cell(localNumber(r.maxOutputChangeMps2, 'g', 3)) +
+                    cell(localNumber(r.maxParameterChangeSigma, 'g', 3)) +
+                    cell(leftToRight(QString::fromStdString(r.worstParameter)));
+        rows += QStringLiteral("</tr>");
+    }
     m_sensitivity->setTextFormat(Qt::RichText);
     m_sensitivity->setText(
-        tr("Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide rows; "
-           "gravity-norm rms %5 m/s².")
-            .arg(m_ctx.request.jointPriorDeg.value_or(0.0), 0, 'g', 3)
-            .arg(j.normRows)
-            .arg(j.orientationRows)
-            .arg(j.slideRows)
-            .arg(j.rmsNormMps2, 0, 'g', 3)
-            .toHtmlEscaped() +
-        QStringLiteral("<pre dir=\"ltr\">%1</pre><p dir=\"ltr\">%2</p>")
-            .arg(QString::fromStdString(table).toHtmlEscaped(),
-                 QString::fromStdString(j.sensitivity.sentence).toHtmlEscaped()));
+        QStringLiteral("<p>%1</p>")
+            .arg(tr("Joint mode, fixture prior %1°: %2 norm rows, %3 orientation rows, %4 slide "
+                    "rows; gravity-norm rms %5 m/s².")
+                     .arg(localNumber(m_ctx.request.jointPriorDeg.value_or(0.0), 'g', 3),
+                          localNumber(j.normRows, 'f', 0), localNumber(j.orientationRows, 'f', 0),
+                          localNumber(j.slideRows, 'f', 0), localNumber(j.rmsNormMps2, 'g', 3))
+                     .toHtmlEscaped()) +
+        QStringLiteral("<table cellspacing=\"0\" cellpadding=\"3\">%1</table><p>%2</p>")
+            .arg(rows, diagnosisText(j.sensitivity.sentence).toHtmlEscaped()));
     m_sensitivity->show();
 }
 
