@@ -489,6 +489,12 @@ TEST(Report, PageOneIsTheCertificateInEnglishAndPersian)
     EXPECT_FALSE(fa1.contains(QStringLiteral("9.80665")));
     EXPECT_FALSE(fa1.contains(QStringLiteral("Conforms")));
     ASSERT_EQ(shell("pdftoppm -f 1 -l 1 -png -r 60 '" + fa + "' '" + dir + "/fa'"), 0);
+    // The model selection's notes (annex A.4) are worded in Persian too (issue 30): each is there
+    // after its "Note:", and none is left in English.
+    const QString faAll = compact(pdfText(fa));
+    EXPECT_TRUE(pdfHas(faAll, compact(QString::fromUtf8("توجه:")).left(4)));
+    for (const QJsonValue &n : notes)
+        EXPECT_FALSE(pdfHas(faAll, compact(n.toString().left(40)))) << n.toString().toStdString();
 
     // A second calibration of the same id in the store: page 1 gives the change since it.
     ASSERT_EQ(runCli({"simulate", "--out", dir + "/T", "--seed", "6"}).exitCode, 0);
