@@ -94,6 +94,16 @@ void checkPage(CalibrationWizard *wiz, const Catalogue &fa, const QString &title
         EXPECT_FALSE(it != fa.bySource.constEnd() && *it != t)
             << "untranslated: " << t.toStdString();
     }
+    // Every number in Persian digits: what is left of 0-9 once the names are out (the sensor
+    // id, the trial ids, the files and the device).
+    QStringList names{wiz->context().store.info().sensorId.c_str()};
+    for (const auto &trial : wiz->context().store.info().trials)
+        names << QString::fromStdString(trial.id);
+    for (const QString &t : texts) {
+        const QStringList left = guitest::latinDigitsLeft(t, names);
+        EXPECT_TRUE(left.isEmpty())
+            << left.join(QStringLiteral(" | ")).toStdString() << "\n  in: " << t.toStdString();
+    }
 }
 
 TEST(GuiPersian, WizardPagesAreTranslatedAndRightToLeft)
