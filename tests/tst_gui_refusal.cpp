@@ -88,6 +88,16 @@ void resumeInWizard(MainWindow &w, CalibrationWizard *&wiz)
     wiz->resize(1100, 860);
 }
 
+/// resumeInWizard(), then on to the fit page until its fit has run.
+void fitInWizard(MainWindow &w, CalibrationWizard *&wiz)
+{
+    ASSERT_NO_FATAL_FAILURE(resumeInWizard(w, wiz));
+    wiz->next();
+    ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; },
+                                120000));
+}
+
 class ChooserReset
 {
 public:
@@ -106,13 +116,8 @@ TEST(GuiRefusal, ACorruptedSessionIsRefusedInTheWizardAndExportedAnywayOnlyWhenT
     settings.setValue(QStringLiteral("session/open"), QString::fromStdString(folder));
     MainWindow w(&settings);
     CalibrationWizard *wiz = nullptr;
-    ASSERT_NO_FATAL_FAILURE(resumeInWizard(w, wiz));
-
     // The fit page: determined, but not a valid calibration; why and what to redo, in red.
-    wiz->next();
-    ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
-    ASSERT_TRUE(QTest::qWaitFor([&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; },
-                                120000));
+    ASSERT_NO_FATAL_FAILURE(fitInWizard(w, wiz));
     const FitResult &f = *wiz->context().fit;
     ASSERT_TRUE(f.determined) << f.refusal;
     ASSERT_FALSE(f.exportable());
@@ -227,11 +232,7 @@ TEST(GuiRefusal, ARefusedFitIsExplainedInPersianWithNoEnglishSentence)
     {
         MainWindow w(&settings);
         CalibrationWizard *wiz = nullptr;
-        ASSERT_NO_FATAL_FAILURE(resumeInWizard(w, wiz));
-        wiz->next();
-        ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
-        ASSERT_TRUE(QTest::qWaitFor(
-            [&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; }, 120000));
+        ASSERT_NO_FATAL_FAILURE(fitInWizard(w, wiz));
         const FitResult &f = *wiz->context().fit;
         ASSERT_TRUE(f.determined && !f.exportable());
         const QString why = wiz->fitPage()->refusal()->text();
@@ -356,11 +357,7 @@ TEST(GuiRefusal, ARejectedTrialsReasonIsInPersianWithItsTimes)
     {
         MainWindow w(&settings);
         CalibrationWizard *wiz = nullptr;
-        ASSERT_NO_FATAL_FAILURE(resumeInWizard(w, wiz));
-        wiz->next();
-        ASSERT_EQ(wiz->currentId(), CalibrationWizard::Fit);
-        ASSERT_TRUE(QTest::qWaitFor(
-            [&] { return !wiz->fitPage()->isRunning() && wiz->context().fit; }, 120000));
+        ASSERT_NO_FATAL_FAILURE(fitInWizard(w, wiz));
         const FitResult &f = *wiz->context().fit;
         ASSERT_FALSE(f.trials.empty());
         const TrialFit &t = f.trials.front();
