@@ -119,8 +119,8 @@ TEST(TableCli, AnMlpThatDoesNotBeatTheSlideCalibrationOnHeldOutPairsIsNotWritten
         runCli({"fit", other + "/session.json", "--no-history", "-o", other + "/c.json"});
     ASSERT_EQ(o.exitCode, 0) << o.err;
     const std::string better = dir + "/better.json";
-    const test::CliResult b =
-        train("10,10", "60", {"--coefficients", other + "/c.json", "-o", better});
+    const test::CliResult b = train(
+        "6,6", "30", {"--coefficients", other + "/c.json", "--max-samples", "300", "-o", better});
     EXPECT_EQ(b.exitCode, 0) << b.err;
     EXPECT_NE(b.out.find(" MLP beats the 30-parameter model on every axis and is chosen"),
               std::string::npos)
@@ -301,9 +301,14 @@ TEST(TableCli, OnAPartBeyondTheModelTheChosenMlpIsRecommendedWithItsUncertainty)
 TEST(TableCli, TrainingIsDeterministicPerSeed)
 {
     const std::string d = campaign(), dir = test::scratchDir();
-    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/a.json", "3", "8").exitCode, 0);
-    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/b.json", "3", "8").exitCode, 0);
-    ASSERT_EQ(trainSmall(d + "/session.json", dir + "/c.json", "4", "8").exitCode, 0);
+    // Each training is six (eq. 3.5's five without a fold): a small one, on few pairs.
+    const auto train = [&](const char *out, const char *seed) {
+        return runCli({"train-nn", d + "/session.json", "-o", dir + "/" + out, "--hidden", "4",
+                       "--epochs", "8", "--max-samples", "300", "--seed", seed, "--quiet"});
+    };
+    ASSERT_EQ(train("a.json", "3").exitCode, 0);
+    ASSERT_EQ(train("b.json", "3").exitCode, 0);
+    ASSERT_EQ(train("c.json", "4").exitCode, 0);
     const auto layers = [&](const char *f) -> QJsonValue {
         return parseObject(test::readText(dir + "/" + f)).value(QStringLiteral("layers"));
     };
