@@ -82,7 +82,7 @@
     <message numerus="yes">
         <source>Recording with %n static interval(s)</source>
         <translation>
-            <numerusform>ضبط با %n بازهٔ ایستا</numerusform>
+            <numerusform>ضبط با %Ln بازهٔ ایستا</numerusform>
         </translation>
     </message>
     <message>
@@ -3032,7 +3032,7 @@ rejected %1: %2</source>
     <message numerus="yes">
         <source>%n static interval(s) detected.</source>
         <translation>
-            <numerusform>%n بازهٔ ایستا تشخیص داده شد.</numerusform>
+            <numerusform>%Ln بازهٔ ایستا تشخیص داده شد.</numerusform>
         </translation>
     </message>
     <message>
@@ -3716,19 +3716,19 @@ rejected %1: %2</source>
     <message numerus="yes">
         <source>Refitting the %n trial(s) so far to find the one that lowers the uncertainty most.</source>
         <translation>
-            <numerusform>برازش دوبارهٔ %n آزمون تا کنون، برای یافتن آزمونی که عدم‌قطعیت را بیشتر از همه کاهش می‌دهد.</numerusform>
+            <numerusform>برازش دوبارهٔ %Ln آزمون تا کنون، برای یافتن آزمونی که عدم‌قطعیت را بیشتر از همه کاهش می‌دهد.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>U = %1 mg after %n trial(s)</source>
         <translation>
-            <numerusform>U = %L1 mg پس از %n آزمون</numerusform>
+            <numerusform>U = %L1 mg پس از %Ln آزمون</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>not determined yet after %n trial(s)</source>
         <translation>
-            <numerusform>پس از %n آزمون هنوز تعیین نشده</numerusform>
+            <numerusform>پس از %Ln آزمون هنوز تعیین نشده</numerusform>
         </translation>
     </message>
     <message>
