@@ -57,7 +57,7 @@ TEST(GuiThermal, FitsAsTheCommandLineDoesAndSavesTheSameFile)
     ASSERT_TRUE(page.fit()) << page.message().toStdString();
     EXPECT_TRUE(page.resultText().contains("thermal model: order 2 about 25.00 °C"))
         << page.resultText().toStdString();
-    EXPECT_TRUE(page.resultText().contains("z offset drift  +0.05996 ± 0.0025 mg/°C"))
+    EXPECT_TRUE(page.resultText().contains("z: offset drift +0.05996 ± 0.0025 mg/°C"))
         << page.resultText().toStdString();
     const QString out = QString::fromStdString(dir + "/gui.json");
     ASSERT_TRUE(page.save(out)) << page.message().toStdString();
@@ -133,6 +133,20 @@ TEST(GuiThermal, ARefusedSoakIsExplainedInPersianWithNoEnglishSentence)
             << guitest::latinWordsLeft(pose).join(QLatin1Char(' ')).toStdString() << "\n"
             << pose.toStdString();
         EXPECT_NE(pose, why);
+        // A soak wide enough: the model and its drifts in Persian, in Persian digits (the
+        // units stay SI symbols).
+        page.setSensitivity(false);
+        ASSERT_TRUE(page.fit()) << page.message().toStdString();
+        const QString model = page.resultText();
+        const QStringList units{QStringLiteral("mg/°C²"), QStringLiteral("mg/°C")};
+        EXPECT_TRUE(guitest::latinWordsLeft(model, units).isEmpty())
+            << guitest::latinWordsLeft(model, units).join(QLatin1Char(' ')).toStdString() << "\n"
+            << model.toStdString();
+        EXPECT_TRUE(guitest::latinDigitsLeft(model).isEmpty())
+            << guitest::latinDigitsLeft(model).join(QStringLiteral(" | ")).toStdString();
+        // Its terms joined as Persian joins a list.
+        EXPECT_TRUE(model.contains(QString::fromUtf8("mg/°C، "))) << model.toStdString();
+        guitest::screenshot(&page, QStringLiteral("thermal_fit_fa"));
     }
     ASSERT_TRUE(installLanguage(QStringLiteral("en")));
 }

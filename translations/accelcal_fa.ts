@@ -3638,6 +3638,28 @@ rejected %1: %2</source>
         <source>Saved %1</source>
         <translation>%L1 ذخیره شد</translation>
     </message>
+    <message>
+        <source>%1 ± %2 %3</source>
+        <extracomment>one coefficient of the thermal model: %1 its value (signed), %2 its 1σ, %3 its unit</extracomment>
+        <translation>%L1 ± %L2 %L3</translation>
+    </message>
+    <message>
+        <source>thermal model: order %1 about %2 °C, fitted over %3–%4 °C (clamped outside)</source>
+        <translation>مدل دمایی: مرتبهٔ %L1 حول %L2 °C، برازش‌شده روی %L3 تا %L4 °C (بیرون از آن محدود می‌شود)</translation>
+    </message>
+    <message>
+        <source>%1: offset drift %2; sensitivity drift %3</source>
+        <translation>%L1: رانش آفست %L2؛ رانش حساسیت %L3</translation>
+    </message>
+    <message>
+        <source>%1: offset drift %2</source>
+        <translation>%L1: رانش آفست %L2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <comment>between the terms of a drift</comment>
+        <translation>، </translation>
+    </message>
 </context>
 <context>
     <name>accelcal::ui::TrialPage</name>

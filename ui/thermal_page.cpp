@@ -203,6 +203,44 @@ bool ThermalPage::fit()
     return m_run->outcome.ok;
 }
 
+QString ThermalPage::modelText(const ThermalModel &m, double gravity)
+{
+    // describeThermalModel()'s lines (thermal-fit prints them) in the GUI's language and digits.
+    static const char *const kUnit[3] = {"mg/°C", "mg/°C²", "mg/°C³"};
+    static const char *const kPpm[3] = {"ppm/°C", "ppm/°C²", "ppm/°C³"};
+    const auto term = [](double value, double sigma, const char *unit) {
+        //: one coefficient of the thermal model: %1 its value (signed), %2 its 1σ, %3 its unit
+        return tr("%1 ± %2 %3")
+            .arg((value > 0.0 ? QLocale().positiveSign() : QString()) + localNumber(value, 'g', 4),
+                 localNumber(sigma, 'g', 2), QString::fromUtf8(unit));
+    };
+    QString text = tr("thermal model: order %1 about %2 °C, fitted over %3–%4 °C (clamped "
+                      "outside)")
+                       .arg(m.order())
+                       .arg(localNumber(m.refC, 'f', 2), localNumber(m.minC, 'f', 1),
+                            localNumber(m.maxC, 'f', 1)) +
+                   QLatin1Char('\n');
+    for (int a = 0; a < 3; ++a) {
+        QStringList offset, sensitivity;
+        for (int k = 0; k < m.order(); ++k) {
+            offset << term(1e3 * m.offset(a, k) / gravity, 1e3 * m.offsetSigma(a, k) / gravity,
+                           kUnit[k]);
+            if (m.hasSensitivity())
+                sensitivity << term(1e6 * m.sensitivity(a, k), 1e6 * m.sensitivitySigma(a, k),
+                                    kPpm[k]);
+        }
+        const QString axis(QLatin1Char("xyz"[a]));
+        text += m.hasSensitivity()
+                    ? tr("%1: offset drift %2; sensitivity drift %3")
+                          .arg(axis, offset.join(tr(", ", "between the terms of a drift")),
+                               sensitivity.join(tr(", ", "between the terms of a drift")))
+                    : tr("%1: offset drift %2")
+                          .arg(axis, offset.join(tr(", ", "between the terms of a drift")));
+        text += QLatin1Char('\n');
+    }
+    return text;
+}
+
 void ThermalPage::showResult()
 {
     auto *chart = new QChart;
@@ -221,8 +259,7 @@ void ThermalPage::showResult()
     QString text;
     for (const Diagnosis &n : o.notes)
         text += diagnosisText(n) + QLatin1Char('\n');
-    for (const std::string &l : describeThermalModel(o.model, kStandardGravity))
-        text += QString::fromStdString(l) + QLatin1Char('\n');
+    text += modelText(o.model, kStandardGravity);
     text +=
         tr("drift over the soak (RMS): x %1, y %2, z %3 mg; left after compensation: x %4, "
            "y %5, z %6 mg")

@@ -45,6 +45,8 @@ public:
 
 private:
     void showResult();
+    /// The fitted model, one line for the model and one per axis, in the GUI's language.
+    static QString modelText(const ThermalModel &m, double gravity);
     void updateButtons();
 
     QLineEdit *m_coeffsPath = nullptr;
