@@ -205,14 +205,16 @@ bool ThermalPage::fit()
 
 QString ThermalPage::modelText(const ThermalModel &m, double gravity)
 {
-    // describeThermalModel()'s lines (thermal-fit prints them) in the GUI's language and digits.
-    static const char *const kUnit[3] = {"mg/°C", "mg/°C²", "mg/°C³"};
-    static const char *const kPpm[3] = {"ppm/°C", "ppm/°C²", "ppm/°C³"};
-    const auto term = [](double value, double sigma, const char *unit) {
-        //: one coefficient of the thermal model: %1 its value (signed), %2 its 1σ, %3 its unit
-        return tr("%1 ± %2 %3")
-            .arg((value > 0.0 ? QLocale().positiveSign() : QString()) + localNumber(value, 'g', 4),
-                 localNumber(sigma, 'g', 2), QString::fromUtf8(unit));
+    // thermalModelTerms(), which thermal-fit prints, in the GUI's language and digits.
+    const auto terms = [](const std::vector<ThermalTerm> &list) {
+        QStringList words;
+        for (const ThermalTerm &t : list)
+            //: one coefficient of the thermal model: %1 its value (signed), %2 its 1σ, %3 its unit
+            words << tr("%1 ± %2 %3")
+                         .arg((t.value > 0.0 ? QLocale().positiveSign() : QString()) +
+                                  localNumber(t.value, 'g', 4),
+                              localNumber(t.sigma, 'g', 2), QString::fromUtf8(t.unit));
+        return words.join(tr(", ", "between the terms of a drift"));
     };
     QString text = tr("thermal model: order %1 about %2 °C, fitted over %3–%4 °C (clamped "
                       "outside)")
@@ -220,22 +222,13 @@ QString ThermalPage::modelText(const ThermalModel &m, double gravity)
                        .arg(localNumber(m.refC, 'f', 2), localNumber(m.minC, 'f', 1),
                             localNumber(m.maxC, 'f', 1)) +
                    QLatin1Char('\n');
+    const std::vector<ThermalAxisTerms> axes = thermalModelTerms(m, gravity);
     for (int a = 0; a < 3; ++a) {
-        QStringList offset, sensitivity;
-        for (int k = 0; k < m.order(); ++k) {
-            offset << term(1e3 * m.offset(a, k) / gravity, 1e3 * m.offsetSigma(a, k) / gravity,
-                           kUnit[k]);
-            if (m.hasSensitivity())
-                sensitivity << term(1e6 * m.sensitivity(a, k), 1e6 * m.sensitivitySigma(a, k),
-                                    kPpm[k]);
-        }
+        const ThermalAxisTerms &t = axes[static_cast<std::size_t>(a)];
         const QString axis(QLatin1Char("xyz"[a]));
-        text += m.hasSensitivity()
-                    ? tr("%1: offset drift %2; sensitivity drift %3")
-                          .arg(axis, offset.join(tr(", ", "between the terms of a drift")),
-                               sensitivity.join(tr(", ", "between the terms of a drift")))
-                    : tr("%1: offset drift %2")
-                          .arg(axis, offset.join(tr(", ", "between the terms of a drift")));
+        text += m.hasSensitivity() ? tr("%1: offset drift %2; sensitivity drift %3")
+                                         .arg(axis, terms(t.offset), terms(t.sensitivity))
+                                   : tr("%1: offset drift %2").arg(axis, terms(t.offset));
         text += QLatin1Char('\n');
     }
     return text;

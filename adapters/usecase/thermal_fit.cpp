@@ -40,24 +40,40 @@ ThermalFitRun runThermalFit(const CoefficientsFile &base, const SampleSeries &so
     return run;
 }
 
+std::vector<ThermalAxisTerms> thermalModelTerms(const ThermalModel &m, double gravity)
+{
+    static const char *const kUnit[3] = {"mg/°C", "mg/°C²", "mg/°C³"};
+    static const char *const kPpm[3] = {"ppm/°C", "ppm/°C²", "ppm/°C³"};
+    std::vector<ThermalAxisTerms> out(3);
+    for (int a = 0; a < 3; ++a) {
+        ThermalAxisTerms &t = out[static_cast<std::size_t>(a)];
+        for (int k = 0; k < m.order(); ++k) {
+            t.offset.push_back(
+                {1e3 * m.offset(a, k) / gravity, 1e3 * m.offsetSigma(a, k) / gravity, kUnit[k]});
+            if (m.hasSensitivity())
+                t.sensitivity.push_back(
+                    {1e6 * m.sensitivity(a, k), 1e6 * m.sensitivitySigma(a, k), kPpm[k]});
+        }
+    }
+    return out;
+}
+
 std::vector<std::string> describeThermalModel(const ThermalModel &m, double gravity)
 {
     std::vector<std::string> out;
     out.push_back(strformat("thermal model: order %d about %.2f °C, fitted over %.1f–%.1f °C "
                             "(clamped outside)",
                             m.order(), m.refC, m.minC, m.maxC));
-    static const char *const kUnit[3] = {"mg/°C", "mg/°C²", "mg/°C³"};
-    static const char *const kPpm[3] = {"ppm/°C", "ppm/°C²", "ppm/°C³"};
+    const std::vector<ThermalAxisTerms> terms = thermalModelTerms(m, gravity);
     for (int a = 0; a < 3; ++a) {
+        const ThermalAxisTerms &t = terms[static_cast<std::size_t>(a)];
         std::string line = strformat("  %c offset drift", "xyz"[a]);
-        for (int k = 0; k < m.order(); ++k)
-            line += strformat("  %+.4g ± %.2g %s", 1e3 * m.offset(a, k) / gravity,
-                              1e3 * m.offsetSigma(a, k) / gravity, kUnit[k]);
+        for (const ThermalTerm &term : t.offset)
+            line += strformat("  %+.4g ± %.2g %s", term.value, term.sigma, term.unit);
         if (m.hasSensitivity()) {
             line += ";  sensitivity drift";
-            for (int k = 0; k < m.order(); ++k)
-                line += strformat("  %+.4g ± %.2g %s", 1e6 * m.sensitivity(a, k),
-                                  1e6 * m.sensitivitySigma(a, k), kPpm[k]);
+            for (const ThermalTerm &term : t.sensitivity)
+                line += strformat("  %+.4g ± %.2g %s", term.value, term.sigma, term.unit);
         }
         out.push_back(line);
     }

@@ -27,6 +27,21 @@ struct ThermalFitRun
 ThermalFitRun runThermalFit(const CoefficientsFile &base, const SampleSeries &soak,
                             ThermalFitOptions options);
 
+/// One coefficient of the thermal model in datasheet units, with its 1σ.
+struct ThermalTerm
+{
+    double value = 0.0, sigma = 0.0;
+    const char *unit = ""; ///< "mg/°C", "mg/°C²", ... (offset), "ppm/°C", ... (sensitivity)
+};
+/// Per fixture axis, the offset drift's terms (mg/°C^k, with `gravity` m/s² per g) and the
+/// sensitivity drift's (ppm/°C^k; none without a sensitivity model), order 1 first. The CLI's
+/// lines (describeThermalModel) and the thermal page word the same terms.
+struct ThermalAxisTerms
+{
+    std::vector<ThermalTerm> offset, sensitivity;
+};
+std::vector<ThermalAxisTerms> thermalModelTerms(const ThermalModel &m, double gravity);
+
 /// The fitted model in words and datasheet units: order, reference, range, per axis the offset
 /// drift (mg/°C, mg/°C², ...) and the sensitivity drift (ppm/°C, ...) with ±1σ.
 std::vector<std::string> describeThermalModel(const ThermalModel &m, double gravity);
