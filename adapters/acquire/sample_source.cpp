@@ -272,28 +272,27 @@ void SourceWorker::noteDevice(const parse::DeviceStatus &device)
     // errors a firmware repeats until its part answers come before its start line, and are said
     // once however the reads split them.
     const bool newErrors = device.errorLines > m_seenErrorLines;
-    bool reported = false;
-    if (newErrors && device.lastError != m_lastDeviceError) {
-        m_lastDeviceError = device.lastError;
-        reportFault(tr("the device says: %1").arg(QString::fromStdString(device.lastError)));
-        reported = true;
-    }
-    m_seenErrorLines = std::max(m_seenErrorLines, device.errorLines);
     // Announced when it is new or differs from the last one (a firmware may repeat its line for
     // a port opened after its start; a restarted device announces itself the same).
-    if (device.identityLines > m_seenIdentities &&
-        (m_seenIdentities == 0 || device.identity != m_announced)) {
+    const bool newIdentity = device.identityLines > m_seenIdentities &&
+                             (m_seenIdentities == 0 || device.identity != m_announced);
+    // A device that recovered and fails again says so again: an error read after a new
+    // identification is said even when its sentence is the last one said.
+    const bool errorSinceIdentity = device.errorLines > device.errorLinesAtIdentity;
+    if (newErrors &&
+        (device.lastError != m_lastDeviceError || (newIdentity && errorSinceIdentity))) {
+        m_lastDeviceError = device.lastError;
+        reportFault(tr("the device says: %1").arg(QString::fromStdString(device.lastError)));
+    }
+    m_seenErrorLines = std::max(m_seenErrorLines, device.errorLines);
+    if (newIdentity) {
         m_announced = device.identity;
         if (m_recorder)
             m_recorder->appendComment("device " + device.identity.pairs());
         setState(m_health.state,
                  tr("device: %1").arg(QString::fromStdString(device.identity.describe())));
-        // A device that recovered and fails again says so again: the memory keeps only an
-        // error read after this identification (said now if it was not above).
-        const bool errorSince = device.errorLines > device.errorLinesAtIdentity;
-        if (errorSince && newErrors && !reported)
-            reportFault(tr("the device says: %1").arg(QString::fromStdString(device.lastError)));
-        m_lastDeviceError = errorSince ? device.lastError : std::string();
+        // The memory keeps only an error read after this identification.
+        m_lastDeviceError = errorSinceIdentity ? device.lastError : std::string();
     }
     m_seenIdentities = std::max(m_seenIdentities, device.identityLines);
     if (device.malformedLines > m_seenMalformedLines && device.lastMalformed != m_lastMalformed) {
